@@ -1,4 +1,4 @@
-import { defineConfig } from 'vite'
+import { defineConfig } from 'vitest/config'
 
 // One config for the gallery build and the headless Vitest suite.
 export default defineConfig({

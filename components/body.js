@@ -1,0 +1,66 @@
+/**
+ * Rigid-body state, one typed array per field (structure of arrays), indexed by entity id.
+ *
+ * Units SI: metres, kilograms, seconds, radians. +y points down (screen convention), so a
+ * positive angle turns clockwise on screen. Position is the centre of mass: shapes store their
+ * geometry relative to it (src/spawn.js recentres polygons), so the solver never needs a
+ * separate body origin.
+ *
+ * | component        | field(s)                      | written by                                     | read by |
+ * |------------------|-------------------------------|------------------------------------------------|---------|
+ * | Position         | x, y  (m)                     | spawn, integratePositions, integrateParticles, pendulumMotion | everyone |
+ * | PrevPosition     | x, y  (m)                     | the loop, before each step (interpolation)     | render |
+ * | Angle            | value (rad)                   | spawn, integratePositions                      | detect, render |
+ * | PrevAngle        | value (rad)                   | the loop, before each step                     | render |
+ * | Velocity         | x, y  (m/s)                   | spawn, integrateVelocities, solvers            | integrators, solvers |
+ * | AngularVelocity  | value (rad/s)                 | spawn, integrateVelocities, solvers            | integratePositions, solvers |
+ * | Mass             | mass (kg), invMass (1/kg), inertia (kg·m²), invInertia | spawn only          | integrators, solvers |
+ * | Force            | x, y (N), torque (N·m)        | user code (applyForce), cleared after each step | integrateVelocities, integrateParticles |
+ * | Drag             | linear (N·s/m), angular (N·m·s) | spawn                                        | integrateVelocities, integrateParticles |
+ * | GravityScale     | value (1 = world gravity)     | spawn                                          | integrateVelocities, integrateParticles |
+ *
+ * Tags (no fields): Body (every body), Dynamic / Static / Kinematic (exactly one per body),
+ * Sleeping (set and cleared by the sleep system), Bullet (continuous collision against dynamic
+ * bodies too).
+ *
+ * Static and kinematic bodies have invMass = invInertia = 0, so the solvers can treat every
+ * body alike (an infinite mass simply absorbs no impulse).
+ */
+
+/** @param {number} n capacity @returns {{x: Float64Array, y: Float64Array}} */
+const vec = (n) => ({ x: new Float64Array(n), y: new Float64Array(n) })
+/** @param {number} n @returns {{value: Float64Array}} */
+const scalar = (n) => ({ value: new Float64Array(n) })
+
+/**
+ * @param {number} capacity number of entity ids the stores hold (ids 1..capacity-1)
+ */
+export function createBodyComponents(capacity) {
+  return {
+    Body: {},
+    Dynamic: {},
+    Static: {},
+    Kinematic: {},
+    Sleeping: {},
+    Bullet: {},
+    Position: vec(capacity),
+    PrevPosition: vec(capacity),
+    Angle: scalar(capacity),
+    PrevAngle: scalar(capacity),
+    Velocity: vec(capacity),
+    AngularVelocity: scalar(capacity),
+    Mass: {
+      mass: new Float64Array(capacity),
+      invMass: new Float64Array(capacity),
+      inertia: new Float64Array(capacity),
+      invInertia: new Float64Array(capacity),
+    },
+    Force: {
+      x: new Float64Array(capacity),
+      y: new Float64Array(capacity),
+      torque: new Float64Array(capacity),
+    },
+    Drag: { linear: new Float64Array(capacity), angular: new Float64Array(capacity) },
+    GravityScale: scalar(capacity),
+  }
+}

@@ -1,0 +1,23 @@
+/**
+ * Who collides with whom, and how.
+ *
+ * | component       | fields | meaning | written by | read by |
+ * |-----------------|--------|---------|------------|---------|
+ * | CollisionFilter | layer (bits this body is on), mask (bits it collides with), group (int) | a pair collides iff (layerA & maskB) && (layerB & maskA); a shared positive group always collides, a shared negative group never does (Box2D's rule) | spawn | broad phase |
+ *
+ * Tags: Sensor (overlaps are reported as events, no contact response), Sticky (on first touch
+ * the pair is welded by a weld joint: a perfectly inelastic collision that stays together).
+ */
+
+/** @param {number} capacity */
+export function createCollisionComponents(capacity) {
+  return {
+    CollisionFilter: {
+      layer: new Uint32Array(capacity),
+      mask: new Uint32Array(capacity),
+      group: new Int32Array(capacity),
+    },
+    Sensor: {},
+    Sticky: {},
+  }
+}

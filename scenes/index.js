@@ -1,0 +1,23 @@
+/**
+ * The scene registry. Each entry loads its scene with a dynamic import(), so Vite gives every
+ * scene its own chunk and the gallery fetches only the one being opened.
+ * @type {readonly {id: string, title: string, load: () => Promise<{default: import('../src/scene.js').Scene}>}[]}
+ */
+export const SCENES = Object.freeze([
+  { id: 'pendulum', title: 'Simple pendulum', load: () => import('./pendulum.js') },
+])
+
+/** @returns {string[]} */
+export function sceneIds() {
+  return SCENES.map((s) => s.id)
+}
+
+/**
+ * @param {string} id
+ * @returns {Promise<import('../src/scene.js').Scene>}
+ */
+export async function getScene(id) {
+  const entry = SCENES.find((s) => s.id === id)
+  if (!entry) throw new Error(`unknown scene '${id}'; available scenes: ${sceneIds().join(', ')}`)
+  return (await entry.load()).default
+}

@@ -1,0 +1,31 @@
+/**
+ * bitphys public API. Every export is named here explicitly; test/api.test.js pins the list so
+ * a change to it is deliberate.
+ */
+export { createPhysicsWorld, warnOnce } from './world.js'
+export { DEFAULT_SETTINGS, resolveSettings } from './settings.js'
+export { Phase, Stage, defineSystem, buildPipeline, attachPipeline, renderFrame } from './pipeline.js'
+export { step, stepN, createLoop, checkFinite } from './loop.js'
+export { defineScene, loadScene, unloadScene, resolveParams } from './scene.js'
+export { runScene } from './headless.js'
+export {
+  spawnCircle,
+  spawnBox,
+  spawnPolygon,
+  spawnCapsule,
+  spawnSegment,
+  spawnParticle,
+  spawnPendulum,
+  spawnSpring,
+  removeBody,
+  applyForce,
+  applyImpulse,
+} from './spawn.js'
+export { INTEGRATORS, getIntegrator, createIntegratorScratch } from './integrators/index.js'
+export { stepEuler } from './integrators/euler.js'
+export { stepSemiImplicitEuler } from './integrators/semi-implicit-euler.js'
+export { stepVerlet } from './integrators/verlet.js'
+export { stepRK4 } from './integrators/rk4.js'
+export { agm, ellipticK, jacobiSn, pendulumPeriod, pendulumTheta } from './math/elliptic.js'
+export { createRng } from './math/random.js'
+export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.js'

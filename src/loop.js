@@ -1,0 +1,225 @@
+/**
+ * The fixed step, and the browser's accumulator around it.
+ *
+ * Every caller (browser, tests, benchmarks) advances the world only through step(), so they
+ * all run the same arithmetic: dt fixed, `substeps` solver substeps inside it.
+ */
+import { commitRemovals } from 'bitecs'
+
+/**
+ * Advance the world by exactly one fixed step (settings.dt).
+ * @param {import('./world.js').PhysicsWorld} world
+ */
+export function step(world) {
+  const pipeline = world.pipeline
+  if (!pipeline)
+    throw new Error('step: the world has no pipeline; load a scene (loadScene) or call attachPipeline first')
+  commitRemovals(world)
+  beginStep(world)
+  const dt = world.settings.dt
+  const n = world.settings.substeps
+  const h = dt / n
+  if (world.settings.profile) {
+    profiledStep(world, pipeline, dt, h, n)
+  } else {
+    const ph = pipeline.phases
+    runList(world, ph.input, dt)
+    runList(world, ph.forces, dt)
+    runList(world, ph.detect, dt)
+    const sub = pipeline.substep
+    for (let i = 0; i < n; i++) {
+      world.substepIndex = i
+      for (let j = 0; j < sub.length; j++) sub[j].fn(world, h)
+    }
+    runList(world, ph.postSolve, dt)
+    runList(world, ph.events, dt)
+  }
+  endStep(world)
+}
+
+/**
+ * Advance `count` steps.
+ * @param {import('./world.js').PhysicsWorld} world
+ * @param {number} count
+ */
+export function stepN(world, count) {
+  for (let i = 0; i < count; i++) step(world)
+}
+
+/** @param {any} world @param {{fn: (w: any, h: number) => void}[]} list @param {number} h */
+function runList(world, list, h) {
+  for (let i = 0; i < list.length; i++) list[i].fn(world, h)
+}
+
+/**
+ * Same as the plain path, with a wall-clock timer around every system (world.profile, ms of
+ * the last step; substep stages summed over the substeps).
+ * @param {any} world @param {import('./pipeline.js').Pipeline} pipeline @param {number} dt @param {number} h @param {number} n
+ */
+function profiledStep(world, pipeline, dt, h, n) {
+  const prof = world.profile
+  for (const k of Object.keys(prof)) prof[k] = 0
+  /** @param {{name: string, fn: (w: any, h: number) => void}} s @param {number} hh */
+  const timed = (s, hh) => {
+    const t0 = performance.now()
+    s.fn(world, hh)
+    prof[s.name] = (prof[s.name] ?? 0) + performance.now() - t0
+  }
+  const ph = pipeline.phases
+  for (const s of ph.input) timed(s, dt)
+  for (const s of ph.forces) timed(s, dt)
+  for (const s of ph.detect) timed(s, dt)
+  for (let i = 0; i < n; i++) {
+    world.substepIndex = i
+    for (const s of pipeline.substep) timed(s, h)
+  }
+  for (const s of ph.postSolve) timed(s, dt)
+  for (const s of ph.events) timed(s, dt)
+}
+
+/**
+ * Store the pose the render system interpolates from, and reset the solver's per-step
+ * displacement accumulators for awake bodies.
+ * @param {import('./world.js').PhysicsWorld} world
+ */
+function beginStep(world) {
+  const { Position, PrevPosition, Angle, PrevAngle } = world.components
+  const px = Position.x,
+    py = Position.y,
+    qx = PrevPosition.x,
+    qy = PrevPosition.y
+  const a = Angle.value,
+    qa = PrevAngle.value
+  const bodies = world.q.bodies.dense
+  for (let i = 0; i < bodies.length; i++) {
+    const e = bodies[i]
+    qx[e] = px[e]
+    qy[e] = py[e]
+    qa[e] = a[e]
+  }
+  const { dpx, dpy, dqc, dqs } = world.solverBodies
+  const awake = world.q.awake.dense
+  for (let i = 0; i < awake.length; i++) {
+    const e = awake[i]
+    dpx[e] = 0
+    dpy[e] = 0
+    dqc[e] = 1
+    dqs[e] = 0
+  }
+}
+
+/** @param {import('./world.js').PhysicsWorld} world */
+function endStep(world) {
+  if (world.forcesDirty) {
+    const F = world.components.Force
+    F.x.fill(0)
+    F.y.fill(0)
+    F.torque.fill(0)
+    world.forcesDirty = false
+  }
+  world.time += world.settings.dt
+  world.stepCount++
+  if (world.settings.nanGuard) checkFinite(world)
+}
+
+/**
+ * NaN guard: one pass summing the state of moving bodies; only when the sum is not finite do we
+ * search for the culprit, so the common case costs a few additions per body.
+ * @param {import('./world.js').PhysicsWorld} world
+ */
+export function checkFinite(world) {
+  const { Position, Velocity, Angle, AngularVelocity } = world.components
+  const px = Position.x,
+    py = Position.y,
+    vx = Velocity.x,
+    vy = Velocity.y,
+    a = Angle.value,
+    w = AngularVelocity.value
+  const ids = world.q.bodies.dense
+  let sum = 0
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    sum += px[e] + py[e] + vx[e] + vy[e] + a[e] + w[e]
+  }
+  if (Number.isFinite(sum)) return
+  /** @type {[string, Float64Array][]} */
+  const fields = [
+    ['Position.x', px],
+    ['Position.y', py],
+    ['Velocity.x', vx],
+    ['Velocity.y', vy],
+    ['Angle.value', a],
+    ['AngularVelocity.value', w],
+  ]
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    for (const [name, arr] of fields) {
+      if (!Number.isFinite(arr[e])) {
+        world.failed = true
+        throw new Error(
+          `step: non-finite ${name} = ${arr[e]} on entity ${e} after step ${world.stepCount} (t = ${world.time.toFixed(4)} s); ` +
+            'the simulation diverged (step too large for the stiffness, or a bad force); fix the settings and reload',
+        )
+      }
+    }
+  }
+  // The sum overflowed although every value is finite (|values| near 1e308): report that too.
+  world.failed = true
+  throw new Error(`step: state magnitude overflowed after step ${world.stepCount}; the simulation diverged`)
+}
+
+/**
+ * Browser driver: turns variable frame times into whole fixed steps.
+ * Accumulator with a clamp on the frame delta (no spiral of death after a stall or a hidden
+ * tab), time scale, pause and single step; `alpha` ∈ [0, 1) tells the renderer how far the
+ * wall clock is between the previous and the current step.
+ * @param {import('./world.js').PhysicsWorld} world
+ * @param {{ maxFrame?: number, maxStepsPerFrame?: number }} [options] maxFrame in s (default 0.25)
+ */
+export function createLoop(world, options = {}) {
+  const maxFrame = options.maxFrame ?? 0.25
+  const maxSteps = options.maxStepsPerFrame ?? 64
+  const loop = {
+    world,
+    paused: false,
+    timeScale: 1,
+    accumulator: 0,
+    alpha: 0,
+    /** wall-clock ms spent stepping during the last advance() */
+    lastStepMs: 0,
+    /** steps taken during the last advance() */
+    lastSteps: 0,
+    /**
+     * @param {number} frameSeconds wall time since the previous frame
+     * @returns {number} steps taken
+     */
+    advance(frameSeconds) {
+      if (!(frameSeconds >= 0)) frameSeconds = 0
+      if (loop.paused) {
+        loop.lastSteps = 0
+        return 0
+      }
+      loop.accumulator += Math.min(frameSeconds, maxFrame) * loop.timeScale
+      const dt = loop.world.settings.dt
+      let steps = 0
+      const t0 = performance.now()
+      while (loop.accumulator >= dt && steps < maxSteps) {
+        step(loop.world)
+        loop.accumulator -= dt
+        steps++
+      }
+      if (steps === maxSteps) loop.accumulator = 0
+      loop.lastStepMs = performance.now() - t0
+      loop.lastSteps = steps
+      loop.alpha = loop.accumulator / dt
+      return steps
+    },
+    /** Advance exactly one dt (used while paused). */
+    singleStep() {
+      step(loop.world)
+      loop.alpha = 0
+      loop.accumulator = 0
+    },
+  }
+  return loop
+}

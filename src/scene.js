@@ -1,0 +1,126 @@
+/**
+ * Scenes: a simulation is a file that lists its systems, its settings and its parameters, and
+ * builds its world in setup(). The same scene object drives the browser gallery, headless tests,
+ * the `sim` CLI and the benchmarks.
+ */
+import { createPhysicsWorld } from './world.js'
+import { attachPipeline } from './pipeline.js'
+
+/**
+ * @typedef {object} ParamSpec
+ * @property {number | boolean | string} value  default
+ * @property {number} [min]
+ * @property {number} [max]
+ * @property {number} [step]
+ * @property {readonly string[]} [options]       for a choice parameter
+ * @property {string} [label]
+ * @property {boolean} [integer]
+ */
+
+/**
+ * @typedef {object} SceneSpec
+ * @property {string} id                 url-safe id ('pendulum')
+ * @property {string} title
+ * @property {string} [description]
+ * @property {string} [hint]             how to interact, shown in the gallery
+ * @property {readonly import('./pipeline.js').System[]} systems   exactly what runs
+ * @property {Partial<import('./settings.js').WorldSettings>} [settings]
+ * @property {Record<string, ParamSpec>} [params]
+ * @property {(world: any, params: Record<string, any>) => void} setup
+ * @property {(world: any) => Record<string, number | string | boolean>} [metrics]  HUD, tests, benchmarks
+ * @property {{minX: number, minY: number, maxX: number, maxY: number}} [bounds]  where the action is, m
+ * @typedef {Readonly<SceneSpec>} Scene
+ */
+
+/**
+ * @param {SceneSpec} spec
+ * @returns {Scene}
+ */
+export function defineScene(spec) {
+  const where = `defineScene(${spec?.id})`
+  if (!spec || typeof spec.id !== 'string' || !/^[a-z0-9-]+$/.test(spec.id)) {
+    throw new Error(`defineScene: id must match [a-z0-9-]+, got ${spec ? String(spec.id) : spec}`)
+  }
+  if (typeof spec.title !== 'string') throw new Error(`${where}: title must be a string`)
+  if (!Array.isArray(spec.systems) || spec.systems.length === 0)
+    throw new Error(`${where}: systems must be a non-empty array`)
+  if (typeof spec.setup !== 'function') throw new Error(`${where}: setup must be a function`)
+  for (const [name, p] of Object.entries(spec.params ?? {})) {
+    if (!p || !('value' in p)) throw new Error(`${where}: param '${name}' needs a default value`)
+  }
+  return Object.freeze({ ...spec })
+}
+
+/**
+ * Defaults merged with overrides, each checked against its spec.
+ * @param {Scene} scene
+ * @param {Record<string, unknown>} [overrides]
+ * @returns {Record<string, any>}
+ */
+export function resolveParams(scene, overrides = {}) {
+  const specs = scene.params ?? {}
+  const names = Object.keys(specs)
+  /** @type {Record<string, any>} */
+  const out = {}
+  for (const [k, p] of Object.entries(specs)) out[k] = p.value
+  for (const [k, raw] of Object.entries(overrides)) {
+    const p = specs[k]
+    if (!p) {
+      throw new Error(
+        `scene '${scene.id}': unknown parameter '${k}'; valid parameters are ${names.length ? names.join(', ') : '(none)'}`,
+      )
+    }
+    out[k] = checkParam(scene.id, k, p, raw)
+  }
+  return out
+}
+
+/**
+ * @param {string} id @param {string} k @param {ParamSpec} p @param {unknown} raw
+ */
+function checkParam(id, k, p, raw) {
+  const where = `scene '${id}': parameter ${k}`
+  if (p.options) {
+    const v = String(raw)
+    if (!p.options.includes(v)) throw new Error(`${where} must be one of ${p.options.join(', ')}, got '${v}'`)
+    return v
+  }
+  if (typeof p.value === 'boolean') {
+    if (raw === true || raw === 'true' || raw === 1 || raw === '1') return true
+    if (raw === false || raw === 'false' || raw === 0 || raw === '0') return false
+    throw new Error(`${where} must be true or false, got ${String(raw)}`)
+  }
+  const v = typeof raw === 'string' && raw.trim() !== '' ? Number(raw) : raw
+  if (typeof v !== 'number' || !Number.isFinite(v))
+    throw new Error(`${where} must be a finite number, got ${String(raw)}`)
+  if (p.min !== undefined && v < p.min) throw new Error(`${where} must be >= ${p.min}, got ${v}`)
+  if (p.max !== undefined && v > p.max) throw new Error(`${where} must be <= ${p.max}, got ${v}`)
+  if (p.integer && !Number.isInteger(v)) throw new Error(`${where} must be an integer, got ${v}`)
+  return v
+}
+
+/**
+ * Build a fresh world for the scene: settings = defaults ← scene.settings ← overrides; the
+ * pipeline is the scene's systems (checked); then setup(world, params).
+ * @param {Scene} scene
+ * @param {{ params?: Record<string, unknown>, settings?: Partial<import('./settings.js').WorldSettings> }} [options]
+ */
+export function loadScene(scene, options = {}) {
+  if (!scene || typeof scene.setup !== 'function') throw new Error(`loadScene: not a scene: ${String(scene)}`)
+  const params = resolveParams(scene, options.params)
+  const world = createPhysicsWorld({ ...(scene.settings ?? {}), ...(options.settings ?? {}) })
+  world.scene = scene
+  world.params = params
+  attachPipeline(world, scene.systems)
+  scene.setup(world, params)
+  return world
+}
+
+/**
+ * Run every system's teardown (the render system frees its display objects).
+ * @param {any} world
+ */
+export function unloadScene(world) {
+  for (const s of world.pipeline?.systems ?? []) s.teardown?.(world)
+  world.pipeline = null
+}

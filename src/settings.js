@@ -1,0 +1,147 @@
+/**
+ * World settings: defaults, validation and documentation in one table. Everything that changes
+ * the arithmetic of a step is here, so a scene, a test and a benchmark that pass the same
+ * settings run the same numbers.
+ */
+import { INTEGRATORS } from './integrators/index.js'
+
+/** @typedef {'sqrt' | 'min' | 'max' | 'mean'} MixRule */
+
+/**
+ * @typedef {object} WorldSettings
+ * @property {number} dt                   fixed step, s
+ * @property {number} substeps             solver substeps per step (soft step)
+ * @property {{x: number, y: number}} gravity  m/s², +y down
+ * @property {string} integrator           'euler' | 'semi-implicit' | 'verlet' | 'rk4' (particle and pendulum systems)
+ * @property {number} capacity             entity ids the component stores hold; spawning beyond throws
+ * @property {number} contactHertz         soft contact stiffness, Hz (clamped to ¼ of the substep rate, like Box2D v3)
+ * @property {number} contactDampingRatio  soft contact damping ratio ζ
+ * @property {number} jointHertz           soft joint stiffness for "rigid" joints, Hz
+ * @property {number} jointDampingRatio    soft joint damping ratio
+ * @property {number} maxPushout           max speed at which overlap is resolved, m/s
+ * @property {number} restitutionThreshold relative normal speed below which restitution is ignored, m/s (0 = always)
+ * @property {number} linearSlop           allowed overlap, m (contacts settle at this depth instead of jittering)
+ * @property {number} speculativeDistance  contacts are created this far before touching, m
+ * @property {number} aabbMargin           broad-phase fattening, m
+ * @property {MixRule} frictionMixing      how two frictions combine (default sqrt(a·b))
+ * @property {'max' | 'min' | 'mean'} restitutionMixing  how two restitutions combine (default max)
+ * @property {boolean} warmStarting        reuse last step's impulses
+ * @property {boolean} enableSleep         islands of slow bodies go to sleep
+ * @property {number} sleepTime            s below the sleep speeds before an island sleeps
+ * @property {number} sleepLinearSpeed     m/s
+ * @property {number} sleepAngularSpeed    rad/s
+ * @property {boolean} enableContinuous    sweep fast bodies against static geometry (and bullets against dynamic)
+ * @property {boolean} nanGuard            check the state for NaN/Infinity after each step and throw with the culprit
+ * @property {boolean} profile             time each system (world.profile), off by default
+ */
+
+/** @type {Readonly<WorldSettings>} */
+export const DEFAULT_SETTINGS = Object.freeze({
+  dt: 1 / 60,
+  substeps: 4,
+  gravity: Object.freeze({ x: 0, y: 9.81 }),
+  integrator: 'semi-implicit',
+  capacity: 16384,
+  contactHertz: 30,
+  contactDampingRatio: 10,
+  jointHertz: 60,
+  jointDampingRatio: 2,
+  maxPushout: 3,
+  restitutionThreshold: 1,
+  linearSlop: 0.005,
+  speculativeDistance: 0.02,
+  aabbMargin: 0.1,
+  frictionMixing: 'sqrt',
+  restitutionMixing: 'max',
+  warmStarting: true,
+  enableSleep: true,
+  sleepTime: 0.5,
+  sleepLinearSpeed: 0.05,
+  sleepAngularSpeed: (2 * Math.PI) / 180,
+  enableContinuous: true,
+  nanGuard: true,
+  profile: false,
+})
+
+const MIX = ['sqrt', 'min', 'max', 'mean']
+
+/**
+ * @param {string} where
+ * @param {string} key
+ * @param {unknown} v
+ * @param {number} [min] inclusive lower bound
+ * @param {boolean} [positive] require > 0
+ */
+function num(where, key, v, min, positive) {
+  if (typeof v !== 'number' || !Number.isFinite(v))
+    throw new Error(`${where}: ${key} must be a finite number, got ${String(v)}`)
+  if (positive && !(v > 0)) throw new Error(`${where}: ${key} must be > 0, got ${v}`)
+  if (min !== undefined && v < min) throw new Error(`${where}: ${key} must be >= ${min}, got ${v}`)
+}
+
+/** @param {string} where @param {string} key @param {unknown} v */
+function bool(where, key, v) {
+  if (typeof v !== 'boolean') throw new Error(`${where}: ${key} must be true or false, got ${String(v)}`)
+}
+
+/**
+ * Merge overrides onto the defaults and validate every field. Unknown keys are an error (a typo
+ * must not silently fall back to a default).
+ * @param {Partial<WorldSettings>} [overrides]
+ * @param {string} [where] name used in error messages
+ * @returns {WorldSettings}
+ */
+export function resolveSettings(overrides = {}, where = 'createPhysicsWorld') {
+  if (overrides === null || typeof overrides !== 'object')
+    throw new Error(`${where}: settings must be an object, got ${String(overrides)}`)
+  for (const key of Object.keys(overrides)) {
+    if (!(key in DEFAULT_SETTINGS)) {
+      throw new Error(
+        `${where}: unknown setting '${key}'; valid settings are ${Object.keys(DEFAULT_SETTINGS).join(', ')}`,
+      )
+    }
+  }
+  /** @type {WorldSettings} */
+  const s = {
+    ...DEFAULT_SETTINGS,
+    ...overrides,
+    gravity: { ...DEFAULT_SETTINGS.gravity, ...(overrides.gravity ?? {}) },
+  }
+  num(where, 'dt', s.dt, undefined, true)
+  if (!Number.isInteger(s.substeps) || s.substeps < 1 || s.substeps > 64) {
+    throw new Error(`${where}: substeps must be an integer in 1..64, got ${s.substeps}`)
+  }
+  num(where, 'gravity.x', s.gravity.x)
+  num(where, 'gravity.y', s.gravity.y)
+  if (!INTEGRATORS.includes(s.integrator)) {
+    throw new Error(
+      `${where}: integrator: unknown '${s.integrator}'; expected one of ${INTEGRATORS.join(', ')}`,
+    )
+  }
+  if (!Number.isInteger(s.capacity) || s.capacity < 2 || s.capacity > 1 << 22) {
+    throw new Error(`${where}: capacity must be an integer in 2..${1 << 22}, got ${s.capacity}`)
+  }
+  num(where, 'contactHertz', s.contactHertz, undefined, true)
+  num(where, 'contactDampingRatio', s.contactDampingRatio, 0)
+  num(where, 'jointHertz', s.jointHertz, undefined, true)
+  num(where, 'jointDampingRatio', s.jointDampingRatio, 0)
+  num(where, 'maxPushout', s.maxPushout, 0)
+  num(where, 'restitutionThreshold', s.restitutionThreshold, 0)
+  num(where, 'linearSlop', s.linearSlop, 0)
+  num(where, 'speculativeDistance', s.speculativeDistance, 0)
+  num(where, 'aabbMargin', s.aabbMargin, 0)
+  if (!MIX.includes(s.frictionMixing))
+    throw new Error(`${where}: frictionMixing must be one of ${MIX.join(', ')}, got '${s.frictionMixing}'`)
+  if (!['max', 'min', 'mean'].includes(s.restitutionMixing)) {
+    throw new Error(`${where}: restitutionMixing must be one of max, min, mean, got '${s.restitutionMixing}'`)
+  }
+  bool(where, 'warmStarting', s.warmStarting)
+  bool(where, 'enableSleep', s.enableSleep)
+  num(where, 'sleepTime', s.sleepTime, 0)
+  num(where, 'sleepLinearSpeed', s.sleepLinearSpeed, 0)
+  num(where, 'sleepAngularSpeed', s.sleepAngularSpeed, 0)
+  bool(where, 'enableContinuous', s.enableContinuous)
+  bool(where, 'nanGuard', s.nanGuard)
+  bool(where, 'profile', s.profile)
+  return s
+}

@@ -1,0 +1,605 @@
+/**
+ * The one place that creates bodies. bitECS recycles entity ids, so every spawn function writes
+ * every field it owns; nothing is left over from a removed entity.
+ *
+ * Every option is validated before the world is touched: a bad value throws an Error naming
+ * the function, the field and the value, and the world is unchanged.
+ */
+import { $internal, addComponent, addEntity, entityExists, hasComponent, removeEntity } from 'bitecs'
+import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
+import {
+  makeBox,
+  polygonArea,
+  polygonInertia,
+  polygonNormals,
+  recenterPolygon,
+  validatePolygon,
+} from './math/polygon.js'
+
+/** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
+
+/**
+ * Options every body accepts.
+ * @typedef {object} BodyOptions
+ * @property {number} [x] - m (centre of mass)
+ * @property {number} [y] - m
+ * @property {number} [angle] - rad, clockwise on screen
+ * @property {number} [vx] - m/s
+ * @property {number} [vy] - m/s
+ * @property {number} [omega] - rad/s
+ * @property {'dynamic' | 'static' | 'kinematic'} [type] - default 'dynamic'
+ * @property {number} [density] - kg/m² (default 1); ignored when mass is given
+ * @property {number} [mass] - kg, overrides density
+ * @property {number} [restitution] - 0..1 (default 0)
+ * @property {number} [friction] - ≥ 0 (default 0.6)
+ * @property {number} [linearDrag] - N·s/m, air friction force −c·v (default 0)
+ * @property {number} [angularDrag] - N·m·s (default 0)
+ * @property {number} [gravityScale] - default 1
+ * @property {boolean} [bullet] - continuous collision against dynamic bodies too
+ * @property {boolean} [sensor] - report overlaps, no contact response
+ * @property {boolean} [sticky] - weld to whatever it first touches (perfectly inelastic)
+ * @property {number} [layer] - collision layer bits (default 1)
+ * @property {number} [mask] - collides with these layer bits (default all)
+ * @property {number} [group] - same positive group always collides, same negative never
+ * @property {number} [color] - 0xRRGGBB
+ * @property {number} [renderLayer] - draw order
+ * @property {number} [alpha] - 0..1
+ * @property {boolean} [visible] - default true
+ */
+
+const BODY_KEYS = [
+  'x',
+  'y',
+  'angle',
+  'vx',
+  'vy',
+  'omega',
+  'type',
+  'density',
+  'mass',
+  'restitution',
+  'friction',
+  'linearDrag',
+  'angularDrag',
+  'gravityScale',
+  'bullet',
+  'sensor',
+  'sticky',
+  'layer',
+  'mask',
+  'group',
+  'color',
+  'renderLayer',
+  'alpha',
+  'visible',
+]
+
+/**
+ * @param {string} where @param {string} key @param {unknown} v
+ * @returns {number}
+ */
+function finite(where, key, v) {
+  if (typeof v !== 'number' || !Number.isFinite(v))
+    throw new Error(`${where}: ${key} must be a finite number, got ${String(v)}`)
+  return v
+}
+
+/** @param {string} where @param {string} key @param {unknown} v @returns {number} */
+function positive(where, key, v) {
+  const x = finite(where, key, v)
+  if (!(x > 0)) throw new Error(`${where}: ${key} must be > 0, got ${x}`)
+  return x
+}
+
+/** @param {string} where @param {string} key @param {unknown} v @returns {number} */
+function nonNegative(where, key, v) {
+  const x = finite(where, key, v)
+  if (x < 0) throw new Error(`${where}: ${key} must be >= 0, got ${x}`)
+  return x
+}
+
+/**
+ * @param {string} where
+ * @param {Record<string, any>} o
+ * @param {readonly string[]} extra keys specific to the shape
+ */
+function checkKeys(where, o, extra) {
+  if (o === null || typeof o !== 'object')
+    throw new Error(`${where}: options must be an object, got ${String(o)}`)
+  for (const k of Object.keys(o)) {
+    if (!BODY_KEYS.includes(k) && !extra.includes(k)) {
+      throw new Error(
+        `${where}: unknown option '${k}'; valid options are ${[...extra, ...BODY_KEYS].join(', ')}`,
+      )
+    }
+  }
+}
+
+/**
+ * Validate the common options and compute mass properties from the shape's area and its
+ * second moment of area about the centroid (inertia = density × J).
+ * @param {string} where
+ * @param {BodyOptions} o
+ * @param {number} area m²
+ * @param {number} J second moment of area about the centre, m⁴
+ */
+function resolveBody(where, o, area, J) {
+  const type = o.type ?? 'dynamic'
+  if (type !== 'dynamic' && type !== 'static' && type !== 'kinematic') {
+    throw new Error(`${where}: type must be 'dynamic', 'static' or 'kinematic', got '${type}'`)
+  }
+  const b = {
+    type,
+    x: finite(where, 'x', o.x ?? 0),
+    y: finite(where, 'y', o.y ?? 0),
+    angle: finite(where, 'angle', o.angle ?? 0),
+    vx: finite(where, 'vx', o.vx ?? 0),
+    vy: finite(where, 'vy', o.vy ?? 0),
+    omega: finite(where, 'omega', o.omega ?? 0),
+    restitution: nonNegative(where, 'restitution', o.restitution ?? 0),
+    friction: nonNegative(where, 'friction', o.friction ?? 0.6),
+    linearDrag: nonNegative(where, 'linearDrag', o.linearDrag ?? 0),
+    angularDrag: nonNegative(where, 'angularDrag', o.angularDrag ?? 0),
+    gravityScale: finite(where, 'gravityScale', o.gravityScale ?? 1),
+    density: 0,
+    mass: 0,
+    inertia: 0,
+    layer: o.layer ?? 1,
+    mask: o.mask ?? 0xffffffff,
+    group: o.group ?? 0,
+    color: o.color ?? (type === 'dynamic' ? 0x4fc3f7 : 0x8a8f98),
+    renderLayer: o.renderLayer ?? 0,
+    alpha: o.alpha ?? 1,
+    visible: o.visible ?? true,
+  }
+  if (b.restitution > 1) throw new Error(`${where}: restitution must be in 0..1, got ${b.restitution}`)
+  if (type === 'dynamic') {
+    if (o.mass !== undefined) {
+      b.mass = positive(where, 'mass', o.mass)
+      b.density = area > 0 ? b.mass / area : 0
+    } else {
+      b.density = positive(where, 'density', o.density ?? 1)
+      b.mass = b.density * area
+      if (!(b.mass > 0))
+        throw new Error(`${where}: mass must be > 0 for a dynamic body, got ${b.mass} (area ${area})`)
+    }
+    b.inertia = area > 0 ? b.density * J : 0
+  } else if (o.density !== undefined) {
+    b.density = nonNegative(where, 'density', o.density)
+  }
+  for (const k of /** @type {const} */ (['layer', 'mask'])) {
+    const v = b[k]
+    if (!Number.isInteger(v) || v < 0 || v > 0xffffffff)
+      throw new Error(`${where}: ${k} must be a 32-bit unsigned integer, got ${v}`)
+  }
+  if (!Number.isInteger(b.group)) throw new Error(`${where}: group must be an integer, got ${b.group}`)
+  if (!Number.isInteger(b.color) || b.color < 0 || b.color > 0xffffff)
+    throw new Error(`${where}: color must be 0xRRGGBB, got ${b.color}`)
+  if (!(b.alpha >= 0 && b.alpha <= 1)) throw new Error(`${where}: alpha must be in 0..1, got ${b.alpha}`)
+  return b
+}
+
+/**
+ * Reserve an entity id, or throw when the component stores are full (they never grow: see
+ * src/world.js).
+ * @param {PhysicsWorld} world
+ * @param {string} where
+ */
+function newEntity(world, where) {
+  const idx = /** @type {any} */ (world)[$internal].entityIndex
+  const next = idx.aliveCount < idx.dense.length ? idx.dense[idx.aliveCount] : idx.maxId + 1
+  if (next >= world.settings.capacity) {
+    throw new Error(
+      `${where}: capacity exceeded: the world holds entity ids below ${world.settings.capacity}; ` +
+        'create the world with a larger capacity (createPhysicsWorld({ capacity }))',
+    )
+  }
+  return addEntity(world)
+}
+
+/**
+ * Create the entity and write every body field.
+ * @param {PhysicsWorld} world
+ * @param {string} where
+ * @param {ReturnType<typeof resolveBody>} b
+ * @param {BodyOptions} o
+ */
+function writeBody(world, where, b, o) {
+  const c = world.components
+  const e = newEntity(world, where)
+  addComponent(world, e, c.Body)
+  addComponent(world, e, b.type === 'dynamic' ? c.Dynamic : b.type === 'static' ? c.Static : c.Kinematic)
+  for (const C of [
+    c.Position,
+    c.PrevPosition,
+    c.Angle,
+    c.PrevAngle,
+    c.Velocity,
+    c.AngularVelocity,
+    c.Mass,
+    c.Force,
+  ]) {
+    addComponent(world, e, C)
+  }
+  for (const C of [c.Drag, c.GravityScale, c.Material, c.CollisionFilter, c.Renderable])
+    addComponent(world, e, C)
+  c.Position.x[e] = c.PrevPosition.x[e] = b.x
+  c.Position.y[e] = c.PrevPosition.y[e] = b.y
+  c.Angle.value[e] = c.PrevAngle.value[e] = b.angle
+  const moving = b.type !== 'static'
+  c.Velocity.x[e] = moving ? b.vx : 0
+  c.Velocity.y[e] = moving ? b.vy : 0
+  c.AngularVelocity.value[e] = moving ? b.omega : 0
+  const dyn = b.type === 'dynamic'
+  c.Mass.mass[e] = dyn ? b.mass : 0
+  c.Mass.invMass[e] = dyn ? 1 / b.mass : 0
+  c.Mass.inertia[e] = dyn ? b.inertia : 0
+  // A body whose shape has no rotational inertia (a point particle) does not rotate.
+  c.Mass.invInertia[e] = dyn && b.inertia > 0 ? 1 / b.inertia : 0
+  c.Force.x[e] = c.Force.y[e] = c.Force.torque[e] = 0
+  c.Drag.linear[e] = b.linearDrag
+  c.Drag.angular[e] = b.angularDrag
+  c.GravityScale.value[e] = b.gravityScale
+  c.Material.restitution[e] = b.restitution
+  c.Material.friction[e] = b.friction
+  c.Material.density[e] = b.density
+  c.CollisionFilter.layer[e] = b.layer
+  c.CollisionFilter.mask[e] = b.mask
+  c.CollisionFilter.group[e] = b.group
+  c.Renderable.color[e] = b.color
+  c.Renderable.layer[e] = b.renderLayer
+  c.Renderable.alpha[e] = b.alpha
+  c.Renderable.visible[e] = b.visible ? 1 : 0
+  const sd = world.solverBodies
+  sd.dpx[e] = sd.dpy[e] = sd.dqs[e] = 0
+  sd.dqc[e] = 1
+  if (o.bullet) addComponent(world, e, c.Bullet)
+  if (o.sensor) addComponent(world, e, c.Sensor)
+  if (o.sticky) addComponent(world, e, c.Sticky)
+  return e
+}
+
+/**
+ * A solid disc.
+ * @param {PhysicsWorld} world
+ * @param {BodyOptions & { radius: number }} o
+ * @returns {number} entity id
+ */
+export function spawnCircle(world, o) {
+  const where = 'spawnCircle'
+  checkKeys(where, o, ['radius'])
+  const r = positive(where, 'radius', o.radius)
+  const area = Math.PI * r * r
+  const b = resolveBody(where, o, area, 0.5 * area * r * r) // disc: I = ½·m·r²
+  const e = writeBody(world, where, b, o)
+  const c = world.components
+  addComponent(world, e, c.Circle)
+  addComponent(world, e, c.Shape)
+  c.Circle.radius[e] = r
+  c.Shape.type[e] = SHAPE_CIRCLE
+  c.Shape.boundRadius[e] = r
+  return e
+}
+
+/**
+ * A point mass (no collision shape, no rotation); `radius` only sets how big it is drawn.
+ * Used by particle systems such as the rope.
+ * @param {PhysicsWorld} world
+ * @param {BodyOptions & { radius?: number }} o
+ * @returns {number}
+ */
+export function spawnParticle(world, o) {
+  const where = 'spawnParticle'
+  checkKeys(where, o, ['radius'])
+  const r = positive(where, 'radius', o.radius ?? 0.05)
+  const b = resolveBody(
+    where,
+    { ...o, mass: o.mass ?? (o.type && o.type !== 'dynamic' ? undefined : 1) },
+    0,
+    0,
+  )
+  const e = writeBody(world, where, b, o)
+  addComponent(world, e, world.components.Circle)
+  world.components.Circle.radius[e] = r
+  return e
+}
+
+/**
+ * Append a validated convex polygon to the world's vertex pool.
+ * @param {PhysicsWorld} world
+ * @param {ArrayLike<number>} local vertices relative to the centre of mass, our winding
+ * @returns {number} start index (in vertices)
+ */
+function addPolygonToPool(world, local) {
+  const pool = world.shapes
+  const count = local.length / 2
+  if ((pool.used + count) * 2 > pool.verts.length) {
+    const size = Math.max(pool.verts.length * 2, (pool.used + count) * 2)
+    const v = new Float64Array(size)
+    const nn = new Float64Array(size)
+    v.set(pool.verts)
+    nn.set(pool.norms)
+    pool.verts = v
+    pool.norms = nn
+  }
+  const normals = polygonNormals(local)
+  const start = pool.used
+  for (let i = 0; i < count * 2; i++) {
+    pool.verts[start * 2 + i] = local[i]
+    pool.norms[start * 2 + i] = normals[i]
+  }
+  pool.used += count
+  return start
+}
+
+/**
+ * A convex polygon. `vertices` is a flat [x0, y0, x1, y1, ...] array in body coordinates
+ * (either winding); the body's position is placed at (x, y) + the polygon's centroid, so a
+ * polygon given around (0, 0) ends up centred on (x, y) as drawn.
+ * @param {PhysicsWorld} world
+ * @param {BodyOptions & { vertices: ArrayLike<number> }} o
+ * @returns {number}
+ */
+export function spawnPolygon(world, o) {
+  const where = 'spawnPolygon'
+  checkKeys(where, o, ['vertices'])
+  return polygonBody(world, where, o, o.vertices)
+}
+
+/**
+ * A box of the given size, centred on (x, y).
+ * @param {PhysicsWorld} world
+ * @param {BodyOptions & { width: number, height: number }} o
+ * @returns {number}
+ */
+export function spawnBox(world, o) {
+  const where = 'spawnBox'
+  checkKeys(where, o, ['width', 'height'])
+  const w = positive(where, 'width', o.width)
+  const h = positive(where, 'height', o.height)
+  const { width: _w, height: _h, ...rest } = o
+  return polygonBody(world, where, rest, makeBox(w / 2, h / 2))
+}
+
+/**
+ * @param {PhysicsWorld} world @param {string} where @param {BodyOptions} o @param {ArrayLike<number>} vertices
+ */
+function polygonBody(world, where, o, vertices) {
+  const pts = validatePolygon(vertices, where)
+  const { points, centroid } = recenterPolygon(pts)
+  const area = polygonArea(points)
+  const J = polygonInertia(points)
+  const angle = o.angle ?? 0
+  // The centroid was given in body coordinates: rotate it into the world with the body.
+  const ca = Math.cos(angle),
+    sa = Math.sin(angle)
+  const x = (o.x ?? 0) + ca * centroid.x - sa * centroid.y
+  const y = (o.y ?? 0) + sa * centroid.x + ca * centroid.y
+  const b = resolveBody(where, { ...o, x, y }, area, J)
+  let bound = 0
+  for (let i = 0; i < points.length; i += 2) bound = Math.max(bound, Math.hypot(points[i], points[i + 1]))
+  const start = addPolygonToPool(world, points)
+  const e = writeBody(world, where, b, o)
+  const c = world.components
+  addComponent(world, e, c.Polygon)
+  addComponent(world, e, c.Shape)
+  c.Polygon.start[e] = start
+  c.Polygon.count[e] = points.length / 2
+  c.Shape.type[e] = SHAPE_POLYGON
+  c.Shape.boundRadius[e] = bound
+  return e
+}
+
+/**
+ * A capsule: the segment (x1, y1)–(x2, y2) swept by a disc of `radius` (radius 0: a thin
+ * segment). Walls with rounded ends (the seed's walls and wall caps) are static capsules.
+ * The body sits at the segment's midpoint.
+ * @param {PhysicsWorld} world
+ * @param {BodyOptions & { x1: number, y1: number, x2: number, y2: number, radius?: number }} o
+ * @returns {number}
+ */
+export function spawnCapsule(world, o) {
+  const where = o.radius ? 'spawnCapsule' : 'spawnSegment'
+  checkKeys(where, o, ['x1', 'y1', 'x2', 'y2', 'radius'])
+  const x1 = finite(where, 'x1', o.x1),
+    y1 = finite(where, 'y1', o.y1)
+  const x2 = finite(where, 'x2', o.x2),
+    y2 = finite(where, 'y2', o.y2)
+  const r = nonNegative(where, 'radius', o.radius ?? 0)
+  const len = Math.hypot(x2 - x1, y2 - y1)
+  if (!(len > 1e-9)) throw new Error(`${where}: endpoints must differ, got (${x1}, ${y1}) and (${x2}, ${y2})`)
+  if ((o.type ?? 'dynamic') === 'dynamic' && r === 0) {
+    throw new Error(`${where}: a dynamic segment needs radius > 0 (it has no area), got radius 0`)
+  }
+  // Capsule mass properties (Box2D's b2ComputeCapsuleMass): a box 2r × len plus two half discs;
+  // each half disc's centroid is 4r/(3π) from the cap centre, shifted by the parallel-axis theorem.
+  const rr = r * r
+  const circleArea = Math.PI * rr
+  const boxArea = 2 * r * len
+  const lc = (4 * r) / (3 * Math.PI)
+  const hl = 0.5 * len
+  const J = circleArea * (0.5 * rr + hl * hl + 2 * hl * lc) + (boxArea * (4 * rr + len * len)) / 12
+  const cx = 0.5 * (x1 + x2),
+    cy = 0.5 * (y1 + y2)
+  const b = resolveBody(where, { ...o, x: cx, y: cy, angle: o.angle ?? 0 }, circleArea + boxArea, J)
+  const e = writeBody(world, where, b, o)
+  const c = world.components
+  addComponent(world, e, c.Capsule)
+  addComponent(world, e, c.Shape)
+  // Endpoints relative to the centre, in the body frame (undo the body's initial angle).
+  const ca = Math.cos(b.angle),
+    sa = Math.sin(b.angle)
+  const lx1 = x1 - cx,
+    ly1 = y1 - cy
+  c.Capsule.p1x[e] = ca * lx1 + sa * ly1
+  c.Capsule.p1y[e] = -sa * lx1 + ca * ly1
+  c.Capsule.p2x[e] = -c.Capsule.p1x[e]
+  c.Capsule.p2y[e] = -c.Capsule.p1y[e]
+  c.Capsule.radius[e] = r
+  c.Shape.type[e] = SHAPE_CAPSULE
+  c.Shape.boundRadius[e] = hl + r
+  return e
+}
+
+/**
+ * A segment wall (capsule of radius 0 unless given).
+ * @param {PhysicsWorld} world
+ * @param {BodyOptions & { x1: number, y1: number, x2: number, y2: number, radius?: number }} o
+ * @returns {number}
+ */
+export function spawnSegment(world, o) {
+  return spawnCapsule(world, { type: 'static', ...o })
+}
+
+/**
+ * The seed's angle-space pendulum: a bob of `radius` at the end of a massless rod of `length`
+ * hinged at (pivotX, pivotY), released at angle `theta` (rad, from the downward vertical,
+ * positive towards +x) with angular velocity `omega`. The bob is a kinematic body: its motion
+ * is prescribed by pendulumMotion, and contacts see it as infinitely heavy.
+ * @param {PhysicsWorld} world
+ * @param {{ pivotX?: number, pivotY?: number, length: number, theta: number, omega?: number, radius?: number, mass?: number, color?: number }} o
+ * @returns {number}
+ */
+export function spawnPendulum(world, o) {
+  const where = 'spawnPendulum'
+  const known = ['pivotX', 'pivotY', 'length', 'theta', 'omega', 'radius', 'mass', 'color']
+  if (o === null || typeof o !== 'object')
+    throw new Error(`${where}: options must be an object, got ${String(o)}`)
+  for (const k of Object.keys(o)) {
+    if (!known.includes(k))
+      throw new Error(`${where}: unknown option '${k}'; valid options are ${known.join(', ')}`)
+  }
+  const px = finite(where, 'pivotX', o.pivotX ?? 0)
+  const py = finite(where, 'pivotY', o.pivotY ?? 0)
+  const L = positive(where, 'length', o.length)
+  const th = finite(where, 'theta', o.theta)
+  const om = finite(where, 'omega', o.omega ?? 0)
+  const r = positive(where, 'radius', o.radius ?? 0.1)
+  const m = positive(where, 'mass', o.mass ?? 1)
+  const b = resolveBody(
+    where,
+    { type: 'kinematic', x: px + L * Math.sin(th), y: py + L * Math.cos(th), color: o.color ?? 0xffb74d },
+    0,
+    0,
+  )
+  b.vx = L * Math.cos(th) * om
+  b.vy = -L * Math.sin(th) * om
+  const e = writeBody(world, where, b, {})
+  const c = world.components
+  c.Mass.mass[e] = m // kept for energy metrics; invMass stays 0 (kinematic)
+  addComponent(world, e, c.Pendulum)
+  addComponent(world, e, c.Circle)
+  c.Circle.radius[e] = r
+  c.Pendulum.pivotX[e] = px
+  c.Pendulum.pivotY[e] = py
+  c.Pendulum.length[e] = L
+  c.Pendulum.theta[e] = th
+  c.Pendulum.omega[e] = om
+  return e
+}
+
+/**
+ * @param {PhysicsWorld} world @param {string} where @param {string} key @param {unknown} e
+ * @returns {number}
+ */
+function aliveBody(world, where, key, e) {
+  if (
+    typeof e !== 'number' ||
+    !Number.isInteger(e) ||
+    e <= 0 ||
+    !entityExists(world, e) ||
+    !hasComponent(world, e, world.components.Body)
+  ) {
+    throw new Error(`${where}: ${key} must be the entity id of a live body, got ${String(e)}`)
+  }
+  return e
+}
+
+/**
+ * A Hooke spring between bodies a and b: stiffness k (N/m), rest length (m, default: the
+ * current distance), damping along the spring on the relative velocity (N·s/m).
+ * @param {PhysicsWorld} world
+ * @param {{ a: number, b: number, k: number, restLength?: number, damping?: number, color?: number }} o
+ * @returns {number}
+ */
+export function spawnSpring(world, o) {
+  const where = 'spawnSpring'
+  const c = world.components
+  const a = aliveBody(world, where, 'a', o.a)
+  const b = aliveBody(world, where, 'b', o.b)
+  if (a === b) throw new Error(`${where}: a and b must be different bodies, got ${a} twice`)
+  const k = positive(where, 'k', o.k)
+  const d0 = Math.hypot(c.Position.x[a] - c.Position.x[b], c.Position.y[a] - c.Position.y[b])
+  const rest = nonNegative(where, 'restLength', o.restLength ?? d0)
+  const damping = nonNegative(where, 'damping', o.damping ?? 0)
+  const color = o.color ?? 0xcfd8dc
+  const e = newEntity(world, where)
+  addComponent(world, e, c.Spring)
+  addComponent(world, e, c.Renderable)
+  c.Spring.a[e] = a
+  c.Spring.b[e] = b
+  c.Spring.k[e] = k
+  c.Spring.restLength[e] = rest
+  c.Spring.damping[e] = damping
+  c.Renderable.color[e] = color
+  c.Renderable.layer[e] = -1
+  c.Renderable.alpha[e] = 1
+  c.Renderable.visible[e] = 1
+  return e
+}
+
+/**
+ * Remove a body (or a spring/joint entity). Systems that keep per-body state are told first
+ * (the sleep system wakes the island the body belonged to).
+ * @param {PhysicsWorld} world
+ * @param {number} e
+ */
+export function removeBody(world, e) {
+  if (!entityExists(world, e)) throw new Error(`removeBody: entity ${e} does not exist`)
+  for (const hook of world.removeHooks) hook(world, e)
+  removeEntity(world, e)
+}
+
+/**
+ * Accumulate a force (N) on a body for the next step, optionally at a world point (m), which
+ * adds the torque (p − x) × F. Wakes the body.
+ * @param {PhysicsWorld} world
+ * @param {number} e
+ * @param {number} fx
+ * @param {number} fy
+ * @param {number} [px]
+ * @param {number} [py]
+ */
+export function applyForce(world, e, fx, fy, px, py) {
+  const where = 'applyForce'
+  aliveBody(world, where, 'entity', e)
+  finite(where, 'fx', fx)
+  finite(where, 'fy', fy)
+  const c = world.components
+  c.Force.x[e] += fx
+  c.Force.y[e] += fy
+  if (px !== undefined && py !== undefined) {
+    finite(where, 'px', px)
+    finite(where, 'py', py)
+    c.Force.torque[e] += (px - c.Position.x[e]) * fy - (py - c.Position.y[e]) * fx
+  }
+  world.forcesDirty = true
+  world.wake(world, e)
+}
+
+/**
+ * Add a velocity change from an impulse (N·s) at the centre of mass. Wakes the body.
+ * @param {PhysicsWorld} world
+ * @param {number} e
+ * @param {number} jx
+ * @param {number} jy
+ */
+export function applyImpulse(world, e, jx, jy) {
+  aliveBody(world, 'applyImpulse', 'entity', e)
+  finite('applyImpulse', 'jx', jx)
+  finite('applyImpulse', 'jy', jy)
+  const c = world.components
+  c.Velocity.x[e] += jx * c.Mass.invMass[e]
+  c.Velocity.y[e] += jy * c.Mass.invMass[e]
+  world.wake(world, e)
+}

@@ -1,0 +1,141 @@
+/**
+ * createPhysicsWorld: a bitECS 0.4 world carrying its own component stores and resources.
+ *
+ * Components are per world (two worlds never share arrays), sized by `settings.capacity`.
+ * Capacity is fixed: spawning past it throws a clear error instead of growing, because systems
+ * hoist the typed arrays once per run and a silent reallocation would be a source of stale
+ * references. Pick the capacity for the largest scene you build (default 16384 entity ids).
+ */
+import { Not, createWorld, hasComponent, registerQuery, removeComponent } from 'bitecs'
+import { createBodyComponents } from '../components/body.js'
+import { createCollisionComponents } from '../components/collision.js'
+import { createJointComponents } from '../components/joint.js'
+import { createMaterialComponents } from '../components/material.js'
+import { createPendulumComponents } from '../components/pendulum.js'
+import { createRenderComponents } from '../components/render.js'
+import { createShapeComponents } from '../components/shape.js'
+import { resolveSettings } from './settings.js'
+
+/** @param {number} capacity */
+export function createComponents(capacity) {
+  return {
+    ...createBodyComponents(capacity),
+    ...createMaterialComponents(capacity),
+    ...createShapeComponents(capacity),
+    ...createCollisionComponents(capacity),
+    ...createPendulumComponents(capacity),
+    ...createJointComponents(capacity),
+    ...createRenderComponents(capacity),
+  }
+}
+
+/** @typedef {ReturnType<typeof createComponents>} Components */
+
+/**
+ * Shared vertex pool for polygons: local vertices and outward normals, 2 numbers per vertex.
+ * Polygons are append-only (a removed polygon's slots are not reused; the pool grows by doubling
+ * at spawn time, never during a step).
+ */
+function createShapePool() {
+  return { verts: new Float64Array(1024), norms: new Float64Array(1024), used: 0 }
+}
+
+/**
+ * @param {Partial<import('./settings.js').WorldSettings>} [options] settings overrides (see src/settings.js)
+ */
+export function createPhysicsWorld(options = {}) {
+  const settings = resolveSettings(options)
+  const n = settings.capacity
+  const components = createComponents(n)
+  const world = createWorld({
+    settings,
+    /** alias of settings.gravity: systems read world.gravity.x/y */
+    gravity: settings.gravity,
+    components,
+    /** simulated time, s, and completed steps */
+    time: 0,
+    stepCount: 0,
+    /** index of the substep being run (0..substeps-1) */
+    substepIndex: 0,
+    /** set when the NaN guard fired; the world should be reloaded */
+    failed: false,
+    /** called with (world, eid) just before a body is removed (e.g. to wake its island) */
+    removeHooks: /** @type {((world: any, eid: number) => void)[]} */ ([]),
+    /** wakes a body and everything touching it; replaced by the sleep system */
+    wake: /** @type {(world: any, eid: number) => void} */ (wakeOne),
+    shapes: createShapePool(),
+    /**
+     * Per-body solver scratch, reset at the start of every step: displacement (dpx, dpy) and
+     * rotation (dqc, dqs = cos, sin of the rotation) accumulated since the step began. The
+     * contact solver measures current separation from them (Box2D v3's deltaPosition /
+     * deltaRotation), which stays exact far from the origin.
+     */
+    solverBodies: {
+      dpx: new Float64Array(n),
+      dpy: new Float64Array(n),
+      dqc: new Float64Array(n).fill(1),
+      dqs: new Float64Array(n),
+    },
+    /** set by applyForce; Force accumulators are zeroed after a step only when dirty */
+    forcesDirty: false,
+    /** per-system wall time of the last step, ms (settings.profile) */
+    profile: /** @type {Record<string, number>} */ ({}),
+    /** one-time warnings already issued, by key */
+    warned: /** @type {Set<string>} */ (new Set()),
+    /** warnings issued, newest last (also sent to console.warn once each) */
+    warnings: /** @type {string[]} */ ([]),
+    /** pipeline built by loadScene / setPipeline */
+    pipeline: /** @type {import('./pipeline.js').Pipeline | null} */ (null),
+    /** free-form scene and app resources (render state, scene level data, input) */
+    resources: /** @type {Record<string, any>} */ ({}),
+    /** pointer/keyboard state written by the app (or by tests, headless) */
+    input: {
+      pointerX: 0,
+      pointerY: 0,
+      pointerDown: false,
+      dragTarget: 0,
+      keys: /** @type {Set<string>} */ (new Set()),
+    },
+    /** the scene this world was loaded from, and its resolved parameters */
+    scene: /** @type {any} */ (null),
+    params: /** @type {Record<string, any>} */ ({}),
+    /** live queries (registered once; .dense is the current id list) */
+    q: /** @type {any} */ (null),
+  })
+  const c = components
+  world.q = {
+    bodies: registerQuery(world, [c.Body]),
+    dynamic: registerQuery(world, [c.Dynamic]),
+    awake: registerQuery(world, [c.Dynamic, Not(c.Sleeping)]),
+    kinematic: registerQuery(world, [c.Kinematic]),
+    colliders: registerQuery(world, [c.Shape]),
+    pendulums: registerQuery(world, [c.Pendulum]),
+    springs: registerQuery(world, [c.Spring]),
+  }
+  return world
+}
+
+/** @typedef {ReturnType<typeof createPhysicsWorld>} PhysicsWorld */
+
+/**
+ * Default wake: clear the body's Sleeping tag (the sleep system installs an island-wide one).
+ * @param {any} world
+ * @param {number} eid
+ */
+function wakeOne(world, eid) {
+  if (hasComponent(world, eid, world.components.Sleeping))
+    removeComponent(world, eid, world.components.Sleeping)
+}
+
+/**
+ * Issue a warning once per key: stored on world.warnings and printed with console.warn.
+ * @param {PhysicsWorld} world
+ * @param {string} key
+ * @param {string} message
+ */
+export function warnOnce(world, key, message) {
+  if (world.warned.has(key)) return
+  world.warned.add(key)
+  world.warnings.push(message)
+  console.warn(`bitphys: ${message}`)
+}
