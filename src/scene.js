@@ -29,7 +29,18 @@ import { attachPipeline } from './pipeline.js'
  * @property {(world: any, params: Record<string, any>) => void} setup
  * @property {(world: any) => Record<string, number | string | boolean>} [metrics]  HUD, tests, benchmarks
  * @property {{minX: number, minY: number, maxX: number, maxY: number}} [bounds]  where the action is, m
+ * @property {(world: any, draw: DrawApi) => void} [draw]  extra scene drawing each frame (browser only; in metres)
  * @typedef {Readonly<SceneSpec>} Scene
+ */
+
+/**
+ * What a scene's draw() hook gets: immediate-mode drawing in world metres, no PixiJS types.
+ * @typedef {object} DrawApi
+ * @property {(x1: number, y1: number, x2: number, y2: number, color: number, width?: number, alpha?: number) => void} line  width in pixels
+ * @property {(x: number, y: number, r: number, color: number, alpha?: number) => void} circle  filled, r in metres
+ * @property {(x: number, y: number, r: number, color: number, width?: number, alpha?: number) => void} ring  outline
+ * @property {(points: ArrayLike<number>, color: number, alpha?: number) => void} polygon  filled, flat [x0, y0, ...] in metres
+ * @property {(x: number, y: number, text: string, color?: number) => void} text  label at a world point
  */
 
 /**
@@ -103,7 +114,9 @@ function checkParam(id, k, p, raw) {
  * Build a fresh world for the scene: settings = defaults ← scene.settings ← overrides; the
  * pipeline is the scene's systems (checked); then setup(world, params).
  * @param {Scene} scene
- * @param {{ params?: Record<string, unknown>, settings?: Partial<import('./settings.js').WorldSettings> }} [options]
+ * `extraSystems` are appended to the scene's own (the browser app adds its render, input and
+ * audio systems this way, so headless runs never load PixiJS).
+ * @param {{ params?: Record<string, unknown>, settings?: Partial<import('./settings.js').WorldSettings>, extraSystems?: readonly import('./pipeline.js').System[] }} [options]
  */
 export function loadScene(scene, options = {}) {
   if (!scene || typeof scene.setup !== 'function') throw new Error(`loadScene: not a scene: ${String(scene)}`)
@@ -111,7 +124,7 @@ export function loadScene(scene, options = {}) {
   const world = createPhysicsWorld({ ...(scene.settings ?? {}), ...(options.settings ?? {}) })
   world.scene = scene
   world.params = params
-  attachPipeline(world, scene.systems)
+  attachPipeline(world, [...scene.systems, ...(options.extraSystems ?? [])])
   scene.setup(world, params)
   return world
 }
