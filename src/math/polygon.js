@@ -220,8 +220,9 @@ export function polygonNormals(points) {
     const ex = points[2 * j] - points[2 * i]
     const ey = points[2 * j + 1] - points[2 * i + 1]
     const len = Math.hypot(ex, ey)
-    normals[2 * i] = ey / len
-    normals[2 * i + 1] = -ex / len
+    // + 0 turns −0 into 0, so axis-aligned normals compare and print cleanly
+    normals[2 * i] = ey / len + 0
+    normals[2 * i + 1] = -ex / len + 0
   }
   return normals
 }
