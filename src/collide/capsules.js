@@ -3,14 +3,14 @@
  * convex polygon and capsule. Pure kernels, no allocation.
  *
  * A capsule's endpoints are local to its body's centre of mass and rotate with it, like polygon
- * vertices. Feature ids of the two-point cases follow ./polygons.js with the capsule's endpoints
- * numbered 0 (p1) and 1 (p2); single smooth contacts use id 0.
+ * vertices. Feature ids follow ./manifold.js: (A's feature) << 8 | (B's feature), with a capsule's
+ * endpoints as vertices 0 (p1) and 1 (p2) and its core as edge 0 (p1→p2) or 1 (p2→p1) | ID_EDGE.
+ * Capsule–circle contacts are single smooth points with id 0.
  */
 import {
   clipEdges,
   flipManifold,
-  ID_FLIPPED,
-  ID_VERTEX,
+  ID_EDGE,
   LINEAR_SLOP,
   M_COUNT,
   M_NX,
@@ -281,7 +281,9 @@ export function collideCapsulePolygon(
     const f1 = out[M_POINTS]
     const f2 = out[M_POINTS + 1]
     if ((f1 === 0 || f1 === 1) && (f2 === 0 || f2 === 1)) {
-      const id = (flip ? ID_FLIPPED : 0) | ID_VERTEX | ((f1 === 0 ? i11 : i12) << 8) | (f2 === 0 ? i21 : i22)
+      const refV = f1 === 0 ? i11 : i12
+      const incV = f2 === 0 ? i21 : i22
+      const id = flip ? (incV << 8) | refV : (refV << 8) | incV
       return vertexContact(
         out,
         margin,
@@ -499,16 +501,25 @@ export function collideCapsules(
       const sd = (dx - ox) * nx + (dy - oy) * ny
       if (sc <= dist + LINEAR_SLOP || sd <= dist + LINEAR_SLOP) {
         const sign = flip ? -1 : 1
-        const flag = flip ? ID_FLIPPED : 0
+        // features: an unclipped end is the incident vertex (0 = p, 1 = q end) on the reference
+        // core (edge 0); a clipped one is the reference core's end vertex against the incident core
+        const clipC = cx !== cx0 || cy !== cy0
+        const clipD = dx !== dx0 || dy !== dy0
+        const refC = clipC ? (fc < 0 ? 0 : 1) : ID_EDGE
+        const incC = clipC ? ID_EDGE : 0
+        const refD = clipD ? (fd < 0 ? 0 : 1) : ID_EDGE
+        const incD = clipD ? ID_EDGE : 1
         let count = 0
         if (sc - radius < margin) {
           const k = 0.5 * (rr - ri - sc)
-          writePoint(out, count, cx + k * nx, cy + k * ny, ax, ay, bx, by, sc - radius, flag | 0x0100)
+          const id = flip ? (incC << 8) | refC : (refC << 8) | incC
+          writePoint(out, count, cx + k * nx, cy + k * ny, ax, ay, bx, by, sc - radius, id)
           count++
         }
         if (sd - radius < margin) {
           const k = 0.5 * (rr - ri - sd)
-          writePoint(out, count, dx + k * nx, dy + k * ny, ax, ay, bx, by, sd - radius, flag | 0x0101)
+          const id = flip ? (incD << 8) | refD : (refD << 8) | incD
+          writePoint(out, count, dx + k * nx, dy + k * ny, ax, ay, bx, by, sd - radius, id)
           count++
         }
         if (count > 0) {
@@ -552,10 +563,10 @@ export function collideCapsules(
     out[M_COUNT] = 0
     return 0
   }
-  // endpoint codes: 0 = p end, 1 = interior, 2 = q end
-  const e1 = f1 === 0 ? 0 : f1 === 1 ? 2 : 1
-  const e2 = f2 === 0 ? 0 : f2 === 1 ? 2 : 1
-  const id = e1 === 1 && e2 === 1 ? 0 : ID_VERTEX | (e1 << 4) | e2
+  // features: endpoint vertex 0 / 1, or the core (edge 0) when the closest point is interior
+  const featA = f1 === 0 ? 0 : f1 === 1 ? 1 : ID_EDGE
+  const featB = f2 === 0 ? 0 : f2 === 1 ? 1 : ID_EDGE
+  const id = (featA << 8) | featB
   out[M_COUNT] = 1
   out[M_NX] = nx
   out[M_NY] = ny

@@ -6,8 +6,7 @@ export { collideCapsuleCircle, collideCapsulePolygon, collideCapsules } from './
 export { collideCircles } from './circles.js'
 export {
   createManifold,
-  ID_FLIPPED,
-  ID_VERTEX,
+  ID_EDGE,
   LINEAR_SLOP,
   M_COUNT,
   M_NX,

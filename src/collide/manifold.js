@@ -56,10 +56,16 @@ export const REFERENCE_FACE_TOLERANCE = 0.1 * LINEAR_SLOP
  */
 export const VERTEX_CONTACT_MIN_SEPARATION = 1e-9
 
-/** Feature-id flag: the reference face belonged to shape B (roles were flipped). */
-export const ID_FLIPPED = 0x8000
-/** Feature-id flag: single vertex–vertex (or rounded-end) contact rather than a clipped pair. */
-export const ID_VERTEX = 0x4000
+/**
+ * Feature ids name the pair of features that produced a point, as (A's feature) << 8 | (B's
+ * feature), where a feature is a vertex index k (0..15) or an edge index k | ID_EDGE (edge k runs
+ * from vertex k to k + 1). A clipped point is "vertex of one shape against edge of the other";
+ * a vertex–vertex contact has two vertex features. Because the key is written from A's and B's
+ * point of view, not the reference/incident roles, it stays the same when the reference face
+ * switches between A and B (which REFERENCE_FACE_TOLERANCE makes rare but cannot rule out), so
+ * warm starting survives that switch. Always < 0x2000, so inside [0, 65535].
+ */
+export const ID_EDGE = 0x10
 
 /**
  * @returns {Float64Array} zeroed manifold of MANIFOLD_SIZE slots
@@ -245,7 +251,7 @@ export function vertexContact(out, margin, flip, fx, fy, fc, fs, ax, ay, bx, by,
  * lerp; here the nearest incident vertex alone is kept, so no point ever lies off the incident edge.
  * @param {Float64Array} out manifold
  * @param {number} margin speculative distance
- * @param {boolean} flip reference shape is B (output normal = −n, ids get ID_FLIPPED)
+ * @param {boolean} flip reference shape is B (output normal = −n, id halves swapped)
  * @param {number} fx frame origin (world)
  * @param {number} fy
  * @param {number} fc frame rotation cos
@@ -266,9 +272,9 @@ export function vertexContact(out, margin, flip, fx, fy, fc, fs, ax, ay, bx, by,
  * @param {number} v22y
  * @param {number} r1 reference radius (capsule) or 0
  * @param {number} r2 incident radius or 0
- * @param {number} i11 reference vertex indices (for ids)
+ * @param {number} i11 reference vertex indices (for ids); i11 is also the reference edge index
  * @param {number} i12
- * @param {number} i21 incident vertex indices
+ * @param {number} i21 incident vertex indices; i21 is also the incident edge index
  * @param {number} i22
  * @returns {number} pointCount
  */
@@ -306,22 +312,26 @@ export function clipEdges(
   const upper1 = (v12x - v11x) * tx + (v12y - v11y) * ty
   const upper2 = (v21x - v11x) * tx + (v21y - v11y) * ty
   const lower2 = (v22x - v11x) * tx + (v22y - v11y) * ty
-  const flag = flip ? ID_FLIPPED : 0
   const sign = flip ? -1 : 1
+  const refEdge = i11 | ID_EDGE
+  const incEdge = i21 | ID_EDGE
 
   let lx = v22x
   let ly = v22y
   let ux = v21x
   let uy = v21y
-  let lowerId = flag | (i11 << 8) | i22
-  const upperId = flag | (i12 << 8) | i21
+  // features (reference, incident) of each point; unclipped = incident vertex on the reference face
+  let lowerRef = refEdge
+  let lowerInc = i22
+  let upperRef = refEdge
+  const upperInc = i21
   let single = false
   if (upper2 < 0) {
     // incident edge entirely before the reference edge's start plane: keep its upper end
     single = true
     lx = v21x
     ly = v21y
-    lowerId = upperId
+    lowerInc = i21
   } else if (lower2 > upper1) {
     // entirely beyond the end plane: keep its lower end
     single = true
@@ -331,13 +341,20 @@ export function clipEdges(
       const f = -lower2 / (upper2 - lower2)
       lx = v22x + f * (v21x - v22x)
       ly = v22y + f * (v21y - v22y)
+      // clipped by the side plane through reference vertex i11
+      lowerRef = i11
+      lowerInc = incEdge
     }
     if (upper2 > upper1) {
       const f = (upper1 - lower2) / (upper2 - lower2)
       ux = v22x + f * (v21x - v22x)
       uy = v22y + f * (v21y - v22y)
+      upperRef = i12
     }
   }
+  const lowerId = flip ? (lowerInc << 8) | lowerRef : (lowerRef << 8) | lowerInc
+  const upperIncFeature = upperRef === refEdge ? upperInc : incEdge
+  const upperId = flip ? (upperIncFeature << 8) | upperRef : (upperRef << 8) | upperIncFeature
 
   const radius = r1 + r2
   const sepL = (lx - v11x) * nx + (ly - v11y) * ny

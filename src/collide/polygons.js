@@ -12,8 +12,7 @@
  *    single vertex–vertex contact with the true distance; otherwise clip the incident edge
  *    against the reference face's side planes and keep up to 2 points with separation < margin.
  *
- * Feature ids: (ID_FLIPPED if B owns the reference face) | referenceVertex << 8 | incidentVertex,
- * plus ID_VERTEX for the vertex–vertex case (see ./manifold.js).
+ * Feature ids: (A's feature) << 8 | (B's feature), vertex k or edge k | ID_EDGE (see ./manifold.js).
  */
 import {
   clipEdges,
@@ -23,8 +22,6 @@ import {
   segmentClosest,
   VERTEX_CONTACT_MIN_SEPARATION,
   vertexContact,
-  ID_FLIPPED,
-  ID_VERTEX,
 } from './manifold.js'
 
 /**
@@ -254,7 +251,7 @@ export function collidePolygons(
     if ((f1 === 0 || f1 === 1) && (f2 === 0 || f2 === 1)) {
       const refIndex = f1 === 0 ? e1 : i12
       const incIndex = f2 === 0 ? e2 : i22
-      const id = (flip ? ID_FLIPPED : 0) | ID_VERTEX | (refIndex << 8) | incIndex
+      const id = flip ? (incIndex << 8) | refIndex : (refIndex << 8) | incIndex
       return vertexContact(
         out,
         margin,
