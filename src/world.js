@@ -99,6 +99,15 @@ export function createPhysicsWorld(options = {}) {
     /** the scene this world was loaded from, and its resolved parameters */
     scene: /** @type {any} */ (null),
     params: /** @type {Record<string, any>} */ ({}),
+    /** body pairs (pairKey) that must not collide: bodies joined by a joint */
+    noCollide: /** @type {Set<number>} */ (new Set()),
+    /** called on the first touch of a Sticky body (the joint system welds the pair) */
+    onSticky: /** @type {((world: any, a: number, b: number, manifold: number) => void) | null} */ (null),
+    /** collision resources, created by detectContacts (absent in scenes without collision) */
+    broadphase: /** @type {any} */ (undefined),
+    contacts: /** @type {import('./contacts.js').ContactStore | undefined} */ (undefined),
+    contactsPrev: /** @type {import('./contacts.js').ContactStore | undefined} */ (undefined),
+    events: /** @type {any} */ (undefined),
     /** live queries (registered once; .dense is the current id list) */
     q: /** @type {any} */ (null),
   })
@@ -111,6 +120,10 @@ export function createPhysicsWorld(options = {}) {
     colliders: registerQuery(world, [c.Shape]),
     pendulums: registerQuery(world, [c.Pendulum]),
     springs: registerQuery(world, [c.Spring]),
+    sensors: registerQuery(world, [c.Sensor]),
+    sticky: registerQuery(world, [c.Sticky]),
+    bullets: registerQuery(world, [c.Bullet]),
+    sleeping: registerQuery(world, [c.Sleeping]),
   }
   return world
 }

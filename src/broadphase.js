@@ -1,0 +1,71 @@
+/**
+ * Sort-and-sweep broad phase (a.k.a. sweep and prune) on the x axis.
+ *
+ * The body order sorted by AABB min-x is kept from step to step and re-sorted by insertion
+ * sort, which is O(n) when bodies move little between steps (temporal coherence), and the sweep
+ * visits only pairs whose x-intervals overlap. It was chosen over a uniform grid because it needs
+ * no cell size (the bundled scenes mix 0.05 m bullets with 40 m floors) and its pair order is
+ * deterministic: the sweep order, which depends only on the positions.
+ *
+ * Pure: arrays in, pairs out; no ECS imports.
+ */
+
+/**
+ * Insertion sort of `order[0..n)` by key[order[i]] (stable, so ties keep their previous order
+ * and the result is deterministic).
+ * @param {Int32Array} order
+ * @param {number} n
+ * @param {Float64Array} aabb  minX of body e at 4·e
+ */
+export function sortByMinX(order, n, aabb) {
+  for (let i = 1; i < n; i++) {
+    const e = order[i]
+    const k = aabb[4 * e]
+    let j = i - 1
+    while (j >= 0 && aabb[4 * order[j]] > k) {
+      order[j + 1] = order[j]
+      j--
+    }
+    order[j + 1] = e
+  }
+}
+
+/**
+ * Sweep: call for every pair (a, b) of bodies whose AABBs overlap, a before b in sweep order,
+ * when `cls` allows it (see below). Writes pairs into out (2 ints each) and returns the count;
+ * stops at out.length / 2 and returns −1 if out is too small (the caller grows it and retries).
+ *
+ * cls[e]: 0 static, 1 kinematic, 2 awake dynamic, 3 sleeping dynamic. A pair is tested only if
+ * it can produce motion: at least one awake dynamic body, or a kinematic body against a sleeping
+ * one (so it can wake it). Static–static, static–kinematic and sleeping–sleeping pairs are never
+ * tested.
+ * @param {Int32Array} order
+ * @param {number} n
+ * @param {Float64Array} aabb   minX, minY, maxX, maxY of body e at 4·e
+ * @param {Uint8Array} cls
+ * @param {Int32Array} out
+ * @returns {number}
+ */
+export function sweepPairs(order, n, aabb, cls, out) {
+  const cap = out.length >> 1
+  let count = 0
+  for (let i = 0; i < n; i++) {
+    const a = order[i]
+    const ca = cls[a]
+    const aMaxX = aabb[4 * a + 2],
+      aMinY = aabb[4 * a + 1],
+      aMaxY = aabb[4 * a + 3]
+    for (let j = i + 1; j < n; j++) {
+      const b = order[j]
+      if (aabb[4 * b] > aMaxX) break
+      const cb = cls[b]
+      if (ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+      if (aabb[4 * b + 1] > aMaxY || aabb[4 * b + 3] < aMinY) continue
+      if (count === cap) return -1
+      out[2 * count] = a
+      out[2 * count + 1] = b
+      count++
+    }
+  }
+  return count
+}

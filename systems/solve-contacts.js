@@ -1,0 +1,397 @@
+import { defineSystem, Phase } from '../src/pipeline.js'
+
+/**
+ * The soft-step contact solver (Box2D v3 / Solver2D "soft step"; Catto, "Solver2D", 2024).
+ *
+ * Per substep h: warm start (re-apply last impulses) → solve with bias (soft constraints push
+ * overlap out at most maxPushout) → [positions integrated] → relax (solve again without bias, so
+ * the push-out leaves no velocity behind). After the last substep: the restitution pass, which
+ * sets the normal velocity of each approaching point to −e·(its approach speed at the start of
+ * the step), exactly, whenever that speed exceeds restitutionThreshold.
+ *
+ * Soft contact (REFERENCE.md, Catto's mass-independent form): ω = 2π·f, ζ = contactDampingRatio,
+ *   a1 = 2ζ + hω, a2 = hω·a1, a3 = 1/(1 + a2); bias = ω/a1 · C, mass scale a2·a3, impulse scale a3.
+ * f = min(contactHertz, ¼ substep rate); contacts against infinite mass use 2f (stiffer).
+ * Current separation is measured from the displacement and rotation since the step began
+ * (world.solverBodies), s = n·(Δp_B − Δp_A + q_B·r_B − q_A·r_A) + (s0 − n·(r_B − r_A)), so the
+ * contacts stay correct through the substeps without re-running collision.
+ * A speculative point (s > 0) lets the bodies approach by at most s during the substep.
+ * Coulomb friction: |λ_t| ≤ μ·λ_n per point, tangent t = (n_y, −n_x).
+ *
+ * Reads world.contacts, Mass, Sleeping; writes Velocity, AngularVelocity, contact impulses,
+ * world.events.begin impulse/speed.
+ */
+export const solveContacts = defineSystem({
+  name: 'solveContacts',
+  phase: Phase.Substep,
+  requires: ['contacts'],
+  stages: {
+    warmStart(world, h) {
+      if (world.substepIndex === 0) prepareContacts(world, h)
+      warmStartContacts(world)
+    },
+    solve(world, h) {
+      solve(world, h, true)
+    },
+    relax(world, h) {
+      solve(world, h, false)
+      if (world.substepIndex === world.settings.substeps - 1) {
+        applyRestitution(world)
+        reportImpulses(world)
+      }
+    },
+  },
+})
+
+/**
+ * Soft-constraint coefficients (REFERENCE.md "Soft constraints").
+ * @param {number} hertz @param {number} zeta @param {number} h
+ * @returns {[number, number, number]} biasRate, massScale, impulseScale
+ */
+export function softness(hertz, zeta, h) {
+  if (hertz === 0) return [0, 1, 0]
+  const omega = 2 * Math.PI * hertz
+  const a1 = 2 * zeta + h * omega
+  const a2 = h * omega * a1
+  const a3 = 1 / (1 + a2)
+  return [omega / a1, a2 * a3, a3]
+}
+
+/** @param {any} world @param {number} h */
+function prepareContacts(world, h) {
+  const C = world.contacts
+  const S = world.settings
+  const { invMass, invInertia } = world.components.Mass
+  const sleeping = world.q.sleeping
+  const hz = Math.min(S.contactHertz, 0.25 / h)
+  const [br, ms, is] = softness(hz, S.contactDampingRatio, h)
+  const [sbr, sms, sis] = softness(2 * hz, S.contactDampingRatio, h)
+  const warm = S.warmStarting
+  for (let i = 0; i < C.count; i++) {
+    const a = C.bodyA[i],
+      b = C.bodyB[i]
+    // a body still asleep (not woken this step) acts as immovable for this step
+    const mA = sleeping.has(a) ? 0 : invMass[a],
+      iA = sleeping.has(a) ? 0 : invInertia[a]
+    const mB = sleeping.has(b) ? 0 : invMass[b],
+      iB = sleeping.has(b) ? 0 : invInertia[b]
+    C.invMassA[i] = mA
+    C.invIA[i] = iA
+    C.invMassB[i] = mB
+    C.invIB[i] = iB
+    const rigid = mA === 0 || mB === 0
+    C.biasRate[i] = rigid ? sbr : br
+    C.massScale[i] = rigid ? sms : ms
+    C.impulseScale[i] = rigid ? sis : is
+    const nx = C.normalX[i],
+      ny = C.normalY[i]
+    const tx = ny,
+      ty = -nx
+    for (let j = 0; j < C.pointCount[i]; j++) {
+      const k = 2 * i + j
+      const rAx = C.anchorAx[k],
+        rAy = C.anchorAy[k],
+        rBx = C.anchorBx[k],
+        rBy = C.anchorBy[k]
+      C.adjustedSeparation[k] = C.separation[k] - ((rBx - rAx) * nx + (rBy - rAy) * ny)
+      const rnA = rAx * ny - rAy * nx,
+        rnB = rBx * ny - rBy * nx
+      const kN = mA + mB + iA * rnA * rnA + iB * rnB * rnB
+      C.normalMass[k] = kN > 0 ? 1 / kN : 0
+      const rtA = rAx * ty - rAy * tx,
+        rtB = rBx * ty - rBy * tx
+      const kT = mA + mB + iA * rtA * rtA + iB * rtB * rtB
+      C.tangentMass[k] = kT > 0 ? 1 / kT : 0
+      C.maxNormalImpulse[k] = 0
+      if (!warm) {
+        C.normalImpulse[k] = 0
+        C.tangentImpulse[k] = 0
+      }
+    }
+  }
+}
+
+/** @param {any} world */
+function warmStartContacts(world) {
+  const C = world.contacts
+  const c = world.components
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  const bodyA = C.bodyA,
+    bodyB = C.bodyB,
+    pcs = C.pointCount
+  const nxs = C.normalX,
+    nys = C.normalY
+  const aax = C.anchorAx,
+    aay = C.anchorAy,
+    abx = C.anchorBx,
+    aby = C.anchorBy
+  const ni = C.normalImpulse,
+    ti = C.tangentImpulse
+  const imA = C.invMassA,
+    imB = C.invMassB,
+    iiA = C.invIA,
+    iiB = C.invIB
+  for (let i = 0; i < C.count; i++) {
+    const a = bodyA[i],
+      b = bodyB[i]
+    const mA = imA[i],
+      mB = imB[i],
+      iA = iiA[i],
+      iB = iiB[i]
+    const nx = nxs[i],
+      ny = nys[i]
+    let vAx = vx[a],
+      vAy = vy[a],
+      wA = w[a],
+      vBx = vx[b],
+      vBy = vy[b],
+      wB = w[b]
+    for (let j = 0; j < pcs[i]; j++) {
+      const k = 2 * i + j
+      // P = λn·n + λt·t with t = (n_y, −n_x)
+      const Px = ni[k] * nx + ti[k] * ny
+      const Py = ni[k] * ny - ti[k] * nx
+      wA -= iA * (aax[k] * Py - aay[k] * Px)
+      vAx -= mA * Px
+      vAy -= mA * Py
+      wB += iB * (abx[k] * Py - aby[k] * Px)
+      vBx += mB * Px
+      vBy += mB * Py
+    }
+    vx[a] = vAx
+    vy[a] = vAy
+    w[a] = wA
+    vx[b] = vBx
+    vy[b] = vBy
+    w[b] = wB
+  }
+}
+
+/**
+ * One Gauss–Seidel sweep over all contact points: normal constraints, then friction.
+ * @param {any} world @param {number} h @param {boolean} useBias
+ */
+function solve(world, h, useBias) {
+  const C = world.contacts
+  const S = world.settings
+  const c = world.components
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  const { dpx, dpy, dqc, dqs } = world.solverBodies
+  const bodyA = C.bodyA,
+    bodyB = C.bodyB,
+    pcs = C.pointCount
+  const nxs = C.normalX,
+    nys = C.normalY,
+    fric = C.friction
+  const aax = C.anchorAx,
+    aay = C.anchorAy,
+    abx = C.anchorBx,
+    aby = C.anchorBy
+  const adj = C.adjustedSeparation,
+    nm = C.normalMass,
+    tm = C.tangentMass
+  const ni = C.normalImpulse,
+    ti = C.tangentImpulse,
+    mni = C.maxNormalImpulse
+  const imA = C.invMassA,
+    imB = C.invMassB,
+    iiA = C.invIA,
+    iiB = C.invIB
+  const brs = C.biasRate,
+    mss = C.massScale,
+    iss = C.impulseScale
+  const invH = 1 / h
+  const maxPush = S.maxPushout
+  for (let i = 0; i < C.count; i++) {
+    const a = bodyA[i],
+      b = bodyB[i]
+    const mA = imA[i],
+      mB = imB[i],
+      iA = iiA[i],
+      iB = iiB[i]
+    const nx = nxs[i],
+      ny = nys[i]
+    let vAx = vx[a],
+      vAy = vy[a],
+      wA = w[a],
+      vBx = vx[b],
+      vBy = vy[b],
+      wB = w[b]
+    const qAc = dqc[a],
+      qAs = dqs[a],
+      qBc = dqc[b],
+      qBs = dqs[b]
+    const ddx = dpx[b] - dpx[a],
+      ddy = dpy[b] - dpy[a]
+    const biasRate = brs[i],
+      softMass = mss[i],
+      softImpulse = iss[i]
+    const pc = pcs[i]
+    for (let j = 0; j < pc; j++) {
+      const k = 2 * i + j
+      const rAx = aax[k],
+        rAy = aay[k],
+        rBx = abx[k],
+        rBy = aby[k]
+      // current separation from the motion since the step began
+      const prAx = qAc * rAx - qAs * rAy,
+        prAy = qAs * rAx + qAc * rAy
+      const prBx = qBc * rBx - qBs * rBy,
+        prBy = qBs * rBx + qBc * rBy
+      const s = (ddx + prBx - prAx) * nx + (ddy + prBy - prAy) * ny + adj[k]
+      let bias = 0
+      let massScale = 1
+      let impulseScale = 0
+      if (s > 0) {
+        bias = s * invH // speculative: close at most the gap
+      } else if (useBias) {
+        bias = Math.max(biasRate * s, -maxPush)
+        massScale = softMass
+        impulseScale = softImpulse
+      }
+      const dvx = vBx - wB * rBy - vAx + wA * rAy
+      const dvy = vBy + wB * rBx - vAy - wA * rAx
+      const vn = dvx * nx + dvy * ny
+      const old = ni[k]
+      let lambda = -nm[k] * massScale * (vn + bias) - impulseScale * old
+      const acc = old + lambda > 0 ? old + lambda : 0
+      lambda = acc - old
+      ni[k] = acc
+      if (lambda > mni[k]) mni[k] = lambda
+      const Px = lambda * nx,
+        Py = lambda * ny
+      vAx -= mA * Px
+      vAy -= mA * Py
+      wA -= iA * (rAx * Py - rAy * Px)
+      vBx += mB * Px
+      vBy += mB * Py
+      wB += iB * (rBx * Py - rBy * Px)
+    }
+    const mu = fric[i]
+    const tx = ny,
+      ty = -nx
+    for (let j = 0; j < pc; j++) {
+      const k = 2 * i + j
+      const rAx = aax[k],
+        rAy = aay[k],
+        rBx = abx[k],
+        rBy = aby[k]
+      const dvx = vBx - wB * rBy - vAx + wA * rAy
+      const dvy = vBy + wB * rBx - vAy - wA * rAx
+      const vt = dvx * tx + dvy * ty
+      const maxF = mu * ni[k]
+      const old = ti[k]
+      let acc = old - tm[k] * vt
+      if (acc > maxF) acc = maxF
+      else if (acc < -maxF) acc = -maxF
+      const lambda = acc - old
+      ti[k] = acc
+      const Px = lambda * tx,
+        Py = lambda * ty
+      vAx -= mA * Px
+      vAy -= mA * Py
+      wA -= iA * (rAx * Py - rAy * Px)
+      vBx += mB * Px
+      vBy += mB * Py
+      wB += iB * (rBx * Py - rBy * Px)
+    }
+    vx[a] = vAx
+    vy[a] = vAy
+    w[a] = wA
+    vx[b] = vBx
+    vy[b] = vBy
+    w[b] = wB
+  }
+}
+
+/**
+ * Restitution pass (Box2D v3): for points that approached faster than the threshold and took an
+ * impulse, drive the normal velocity to −e·v_approach, keeping the accumulated impulse ≥ 0.
+ * @param {any} world
+ */
+function applyRestitution(world) {
+  const C = world.contacts
+  const threshold = world.settings.restitutionThreshold
+  const c = world.components
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  const ni = C.normalImpulse,
+    nm = C.normalMass,
+    rv = C.relativeVelocity,
+    mni = C.maxNormalImpulse
+  for (let i = 0; i < C.count; i++) {
+    const e = C.restitution[i]
+    if (e === 0) continue
+    const a = C.bodyA[i],
+      b = C.bodyB[i]
+    const mA = C.invMassA[i],
+      mB = C.invMassB[i],
+      iA = C.invIA[i],
+      iB = C.invIB[i]
+    const nx = C.normalX[i],
+      ny = C.normalY[i]
+    let vAx = vx[a],
+      vAy = vy[a],
+      wA = w[a],
+      vBx = vx[b],
+      vBy = vy[b],
+      wB = w[b]
+    for (let j = 0; j < C.pointCount[i]; j++) {
+      const k = 2 * i + j
+      if (rv[k] > -threshold || mni[k] === 0) continue
+      const rAx = C.anchorAx[k],
+        rAy = C.anchorAy[k],
+        rBx = C.anchorBx[k],
+        rBy = C.anchorBy[k]
+      const dvx = vBx - wB * rBy - vAx + wA * rAy
+      const dvy = vBy + wB * rBx - vAy - wA * rAx
+      const vn = dvx * nx + dvy * ny
+      const old = ni[k]
+      let lambda = -nm[k] * (vn + e * rv[k])
+      const acc = old + lambda > 0 ? old + lambda : 0
+      lambda = acc - old
+      ni[k] = acc
+      if (lambda > mni[k]) mni[k] = lambda
+      const Px = lambda * nx,
+        Py = lambda * ny
+      vAx -= mA * Px
+      vAy -= mA * Py
+      wA -= iA * (rAx * Py - rAy * Px)
+      vBx += mB * Px
+      vBy += mB * Py
+      wB += iB * (rBx * Py - rBy * Px)
+    }
+    vx[a] = vAx
+    vy[a] = vAy
+    w[a] = wA
+    vx[b] = vBx
+    vy[b] = vBy
+    w[b] = wB
+  }
+}
+
+/**
+ * Fill contact-begin events with the largest substep normal impulse (N·s, summed over the
+ * manifold's points) and the approach speed (m/s).
+ * @param {any} world
+ */
+function reportImpulses(world) {
+  const C = world.contacts
+  const l = world.events.begin
+  for (let q = 0; q < l.count; q++) {
+    const i = l.manifold[q]
+    let imp = 0
+    let speed = 0
+    for (let j = 0; j < C.pointCount[i]; j++) {
+      imp += C.maxNormalImpulse[2 * i + j]
+      speed = Math.max(speed, -C.relativeVelocity[2 * i + j])
+    }
+    l.impulse[q] = imp
+    l.speed[q] = speed
+  }
+}
