@@ -1,0 +1,69 @@
+/**
+ * The HUD: fps, physics ms per step, body and contact counts, simulated time, and the scene's
+ * own metrics(world), refreshed about four times a second into a <pre> (fixed position, so the
+ * page never reflows). Step time is averaged over the refresh interval, not the last frame.
+ */
+
+/** ms between refreshes */
+export const HUD_INTERVAL = 250
+
+/**
+ * Format a metric for the HUD: 4 significant digits, exponent notation for tiny/huge values.
+ * @param {number | string | boolean} v
+ * @returns {string}
+ */
+export function formatMetric(v) {
+  if (typeof v !== 'number') return String(v)
+  if (Number.isNaN(v)) return '—'
+  if (!Number.isFinite(v)) return v > 0 ? '∞' : '−∞'
+  if (v === 0) return '0'
+  const a = Math.abs(v)
+  if (a >= 1e5 || a < 1e-3) return v.toExponential(3)
+  return Number(v.toPrecision(4)).toString()
+}
+
+/**
+ * @param {HTMLElement} el
+ */
+export function createHud(el) {
+  const hud = {
+    frames: 0,
+    steps: 0,
+    stepMs: 0,
+    last: 0,
+    /**
+     * Count one rendered frame; refresh the text when the interval has passed.
+     * @param {number} now performance.now()
+     * @param {any} world
+     * @param {any} loop
+     * @param {string} [status] extra line (paused, error)
+     */
+    frame(now, world, loop, status = '') {
+      hud.frames++
+      hud.steps += loop.lastSteps
+      hud.stepMs += loop.lastSteps > 0 ? loop.lastStepMs : 0
+      if (hud.last === 0) hud.last = now
+      if (now - hud.last < HUD_INTERVAL) return
+      const fps = (1000 * hud.frames) / (now - hud.last)
+      const msPerStep = hud.steps > 0 ? hud.stepMs / hud.steps : Number.NaN
+      const lines = [
+        `fps        ${fps.toFixed(0)}`,
+        `ms/step    ${Number.isNaN(msPerStep) ? '—' : msPerStep.toFixed(3)}`,
+        `bodies     ${world.q.bodies.dense.length}`,
+        `contacts   ${world.contacts?.count ?? 0}`,
+        `t          ${world.time.toFixed(2)} s${loop.paused ? '  (paused)' : ''}`,
+      ]
+      const metrics = world.scene?.metrics?.(world)
+      if (metrics) {
+        for (const [k, v] of Object.entries(metrics)) lines.push(`${k.padEnd(10)} ${formatMetric(v)}`)
+      }
+      if (status) lines.push(status)
+      el.textContent = lines.join('\n')
+      hud.frames = 0
+      hud.steps = 0
+      hud.stepMs = 0
+      hud.last = now
+    },
+  }
+  return hud
+}

@@ -1,0 +1,193 @@
+/**
+ * Pointer, wheel and keyboard → world.input and the camera.
+ *
+ * Every pointer event writes world.input.pointerX/pointerY (world metres, through the camera),
+ * pointerPx/pointerPy (CSS px on the canvas) and pointerDown. A primary press over a draggable
+ * body (src/app/pick.js) sets world.input.dragTarget to it; release sets 0. The physics side
+ * (the pointer-joint system dragPointer, or a scene's own input system) reads that and moves
+ * the body; the app never moves bodies itself. A press on empty space, or with the middle
+ * button, pans the camera; the wheel and a two-finger pinch zoom it.
+ *
+ * The keyboard keeps world.input.keys (a Set of KeyboardEvent.code) current for scenes that
+ * steer with arrows/WASD, and runs the gallery shortcuts (Space, '.', R).
+ */
+import { pickBody } from './pick.js'
+import { panCamera, toWorldX, toWorldY, wheelZoomFactor, zoomCameraAt } from './camera.js'
+
+/** pick tolerance, CSS px (mouse / touch) */
+const PICK_PX_MOUSE = 6
+const PICK_PX_TOUCH = 14
+/** keys whose default (page scroll) is prevented when the canvas area has them */
+const STEERING = new Set(['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Space'])
+
+/**
+ * @typedef {object} InputTarget
+ * @property {() => any} world       the current world (it changes when a scene reloads)
+ * @property {import('./camera.js').Camera} camera
+ * @property {{ pause: () => void, step: () => void, reset: () => void }} actions
+ */
+
+/**
+ * Is the key event aimed at a form control (then it belongs to the control, not to us)?
+ * @param {EventTarget | null} t
+ * @returns {boolean}
+ */
+function inControl(t) {
+  if (!(t instanceof HTMLElement)) return false
+  const tag = t.tagName
+  return tag === 'INPUT' || tag === 'TEXTAREA' || tag === 'SELECT' || tag === 'BUTTON' || t.isContentEditable
+}
+
+/**
+ * Attach the handlers; returns a function that removes them.
+ * @param {HTMLCanvasElement} canvas
+ * @param {InputTarget} target
+ * @returns {() => void}
+ */
+export function attachInput(canvas, target) {
+  const cam = target.camera
+  /** active pointers: id → last CSS px position */
+  const pointers = new Map()
+  /** 'none' | 'drag' (a body) | 'pan' | 'pinch' */
+  let mode = 'none'
+  let pinchDist = 0,
+    pinchX = 0,
+    pinchY = 0
+
+  /** @param {PointerEvent | WheelEvent} ev */
+  const local = (ev) => {
+    const r = canvas.getBoundingClientRect()
+    return { x: ev.clientX - r.left, y: ev.clientY - r.top }
+  }
+  /** @param {number} x @param {number} y @param {boolean} down */
+  const writePointer = (x, y, down) => {
+    const input = target.world()?.input
+    if (!input) return
+    input.pointerPx = x
+    input.pointerPy = y
+    input.pointerX = toWorldX(cam, x)
+    input.pointerY = toWorldY(cam, y)
+    input.pointerDown = down
+  }
+  const pinchState = () => {
+    const [a, b] = [...pointers.values()]
+    pinchDist = Math.hypot(a.x - b.x, a.y - b.y)
+    pinchX = (a.x + b.x) / 2
+    pinchY = (a.y + b.y) / 2
+  }
+
+  /** @param {PointerEvent} ev */
+  const onDown = (ev) => {
+    const p = local(ev)
+    pointers.set(ev.pointerId, p)
+    canvas.setPointerCapture?.(ev.pointerId)
+    const world = target.world()
+    if (pointers.size === 2) {
+      // a second finger turns whatever the first was doing into a pinch
+      mode = 'pinch'
+      if (world) world.input.dragTarget = 0
+      pinchState()
+      writePointer(p.x, p.y, true)
+      return
+    }
+    if (pointers.size > 2) return
+    writePointer(p.x, p.y, true)
+    if (ev.button === 1) {
+      mode = 'pan'
+      ev.preventDefault()
+      return
+    }
+    if (ev.button !== 0) return
+    const tol = (ev.pointerType === 'touch' ? PICK_PX_TOUCH : PICK_PX_MOUSE) / cam.scale
+    const hit = world ? pickBody(world, world.input.pointerX, world.input.pointerY, tol) : 0
+    if (hit !== 0) {
+      mode = 'drag'
+      world.input.dragTarget = hit
+    } else {
+      mode = 'pan'
+    }
+  }
+
+  /** @param {PointerEvent} ev */
+  const onMove = (ev) => {
+    const p = local(ev)
+    const prev = pointers.get(ev.pointerId)
+    if (prev) pointers.set(ev.pointerId, p)
+    if (mode === 'pinch' && pointers.size >= 2) {
+      const d0 = pinchDist,
+        x0 = pinchX,
+        y0 = pinchY
+      pinchState()
+      panCamera(cam, pinchX - x0, pinchY - y0)
+      if (d0 > 0) zoomCameraAt(cam, pinchDist / d0, pinchX, pinchY)
+    } else if (mode === 'pan' && prev) {
+      panCamera(cam, p.x - prev.x, p.y - prev.y)
+    }
+    writePointer(p.x, p.y, pointers.size > 0)
+  }
+
+  /** @param {PointerEvent} ev */
+  const onUp = (ev) => {
+    const p = local(ev)
+    pointers.delete(ev.pointerId)
+    if (canvas.hasPointerCapture?.(ev.pointerId)) canvas.releasePointerCapture(ev.pointerId)
+    if (pointers.size === 1 && mode === 'pinch') {
+      mode = 'pan'
+      return
+    }
+    if (pointers.size > 0) return
+    mode = 'none'
+    writePointer(p.x, p.y, false)
+    const world = target.world()
+    if (world) world.input.dragTarget = 0
+  }
+
+  /** @param {WheelEvent} ev */
+  const onWheel = (ev) => {
+    ev.preventDefault()
+    const p = local(ev)
+    zoomCameraAt(cam, wheelZoomFactor(ev.deltaY, ev.deltaMode), p.x, p.y)
+    writePointer(p.x, p.y, pointers.size > 0)
+  }
+
+  /** @param {KeyboardEvent} ev */
+  const onKeyDown = (ev) => {
+    if (inControl(ev.target) || ev.ctrlKey || ev.metaKey || ev.altKey) return
+    target.world()?.input.keys.add(ev.code)
+    if (STEERING.has(ev.code)) ev.preventDefault()
+    if (ev.repeat) return
+    if (ev.code === 'Space') target.actions.pause()
+    else if (ev.code === 'Period' || ev.key === '.') target.actions.step()
+    else if (ev.code === 'KeyR') target.actions.reset()
+  }
+  /** @param {KeyboardEvent} ev */
+  const onKeyUp = (ev) => {
+    target.world()?.input.keys.delete(ev.code)
+  }
+  const onBlur = () => {
+    target.world()?.input.keys.clear()
+  }
+  /** @param {Event} ev */
+  const noMenu = (ev) => ev.preventDefault()
+
+  canvas.addEventListener('pointerdown', onDown)
+  canvas.addEventListener('pointermove', onMove)
+  canvas.addEventListener('pointerup', onUp)
+  canvas.addEventListener('pointercancel', onUp)
+  canvas.addEventListener('wheel', onWheel, { passive: false })
+  canvas.addEventListener('contextmenu', noMenu)
+  window.addEventListener('keydown', onKeyDown)
+  window.addEventListener('keyup', onKeyUp)
+  window.addEventListener('blur', onBlur)
+  return () => {
+    canvas.removeEventListener('pointerdown', onDown)
+    canvas.removeEventListener('pointermove', onMove)
+    canvas.removeEventListener('pointerup', onUp)
+    canvas.removeEventListener('pointercancel', onUp)
+    canvas.removeEventListener('wheel', onWheel)
+    canvas.removeEventListener('contextmenu', noMenu)
+    window.removeEventListener('keydown', onKeyDown)
+    window.removeEventListener('keyup', onKeyUp)
+    window.removeEventListener('blur', onBlur)
+  }
+}

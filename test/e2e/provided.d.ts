@@ -1,0 +1,10 @@
+// Values test/e2e/global-setup.js provides to the e2e tests (vitest provide/inject).
+import 'vitest'
+
+declare module 'vitest' {
+  export interface ProvidedContext {
+    baseUrl: string
+    outDir: string
+    chunks: Record<string, string[]>
+  }
+}

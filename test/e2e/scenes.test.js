@@ -1,0 +1,93 @@
+/**
+ * Every scene in the registry, in headless Chromium: the page loads, the renderer is WebGL,
+ * frames advance and the simulation clock runs, the canvas shows non-background pixels where
+ * the bodies are, and nothing is logged as an error. One screenshot per scene is saved under
+ * test-results/screenshots/ (the whole page, as a person sees it).
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest'
+import { SCENES } from '../../scenes/index.js'
+import {
+  canvasShot,
+  countDrawn,
+  drawnNear,
+  launchBrowser,
+  openScene,
+  saveShot,
+  waitFrames,
+} from './harness.js'
+
+/** @type {import('playwright-core').Browser} */
+let browser
+const baseUrl = inject('baseUrl')
+
+beforeAll(async () => {
+  browser = await launchBrowser()
+})
+afterAll(async () => {
+  await browser?.close()
+})
+
+describe('every registered scene renders in Chromium', () => {
+  it('the registry is not empty', () => {
+    expect(SCENES.length).toBeGreaterThan(0)
+  })
+
+  for (const entry of SCENES) {
+    it(`${entry.id}: WebGL, frames advance, bodies drawn, no errors`, async () => {
+      const { page, errors } = await openScene(browser, baseUrl, entry.id)
+      try {
+        const renderer = await page.evaluate(() => /** @type {any} */ (window).__bitphys.app.renderer.name)
+        expect(renderer).toBe('webgl')
+
+        const t0 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.time)
+        await waitFrames(page, 30)
+        const t1 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.time)
+        expect(t1, 'the simulation clock advances while frames render').toBeGreaterThan(t0)
+
+        // freeze the state (Space pauses) so the screenshot and the body positions agree
+        await page.keyboard.press('Space')
+        await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.loop.paused === true)
+        await waitFrames(page, 3)
+        const { bodies, width, height } = await page.evaluate(() => {
+          const b = /** @type {any} */ (window).__bitphys
+          const w = b.world
+          const c = w.components
+          const W = b.app.canvas.clientWidth,
+            H = b.app.canvas.clientHeight
+          const list = []
+          for (const e of w.q.bodies.dense) {
+            if (!c.Renderable.visible[e] || c.Renderable.alpha[e] < 0.2) continue
+            const [x, y] = b.toScreen(c.Position.x[e], c.Position.y[e])
+            if (x < 3 || y < 3 || x > W - 3 || y > H - 3) continue
+            list.push({ e, x, y })
+          }
+          return { bodies: list, width: W, height: H }
+        })
+        expect(bodies.length, 'at least one body is on screen').toBeGreaterThan(0)
+
+        const { png } = await canvasShot(page)
+        expect(png.width).toBe(width)
+        expect(png.height).toBe(height)
+        // sample at most 60 bodies spread over the list
+        const stride = Math.max(1, Math.floor(bodies.length / 60))
+        const missing = []
+        let sampled = 0
+        for (let i = 0; i < bodies.length; i += stride) {
+          sampled++
+          const { e, x, y } = bodies[i]
+          if (!drawnNear(png, x, y, 2)) missing.push(`entity ${e} at (${x.toFixed(0)}, ${y.toFixed(0)}) px`)
+        }
+        expect(missing, `bodies drawn where they are (${sampled} sampled)`).toEqual([])
+        expect(countDrawn(png), 'non-background pixels on the canvas').toBeGreaterThan(200)
+
+        // resume, and keep the page-level screenshot for people to look at
+        await page.keyboard.press('Space')
+        await waitFrames(page, 10)
+        saveShot(entry.id, await page.screenshot())
+        expect(errors).toEqual([])
+      } finally {
+        await page.close()
+      }
+    })
+  }
+})

@@ -1,0 +1,16 @@
+import { defineConfig } from 'vitest/config'
+
+// Browser end-to-end tests: test/e2e/global-setup.js builds the gallery with Vite's JS API,
+// serves it with `vite preview` and checks that a system Chromium exists (never downloads one);
+// the tests drive that Chromium headless through playwright-core.
+export default defineConfig({
+  test: {
+    environment: 'node',
+    include: ['test/e2e/**/*.test.js'],
+    globalSetup: ['test/e2e/global-setup.js'],
+    testTimeout: 60000,
+    hookTimeout: 120000,
+    // one browser per file; files run one after the other (2-core machines, one preview server)
+    fileParallelism: false,
+  },
+})
