@@ -13,9 +13,65 @@
  * | damping    | N·s/m | spawnSpring | same (the seed's inner friction p) |
  */
 
+export const JOINT_DISTANCE = 1
+export const JOINT_REVOLUTE = 2
+export const JOINT_WELD = 3
+export const JOINT_POINTER = 4
+
+/**
+ * Joint (constraint on the contact solver, warm-started; src/joints.js creates them, solveJoints
+ * solves them). Body id 0 means "the world": a fixed point (entity 0 is never a body, so its
+ * store slots stay zero: no velocity, no mass).
+ *
+ * | field                    | unit | meaning |
+ * |--------------------------|------|---------|
+ * | type                     |      | JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_WELD, JOINT_POINTER |
+ * | a, b                     |      | entity ids (a = 0: world) |
+ * | localAx, localAy         | m    | anchor on a in a's body frame (relative to its centre of mass; world point if a = 0) |
+ * | localBx, localBy         | m    | anchor on b in b's body frame |
+ * | length                   | m    | distance joint rest length |
+ * | hertz, dampingRatio      | Hz, 1 | 0 Hz = rigid (uses the world's jointHertz softness for error correction); > 0 = a soft spring |
+ * | referenceAngle           | rad  | weld: angle b − angle a to keep |
+ * | targetX, targetY         | m    | pointer joint target (written by dragPointer each step) |
+ * | maxForce                 | N    | pointer joint force limit |
+ * Solver state (solveJoints only): rAx, rAy, rBx, rBy (world anchors at step start), dcx, dcy
+ * (centre B − centre A at step start), impulseX, impulseY, impulseAxial, impulseAngular
+ * (accumulated, warm-started), and the softness coefficients.
+ */
+export function createJointStore(capacity) {
+  const f = () => new Float64Array(capacity)
+  return {
+    type: new Uint8Array(capacity),
+    a: new Int32Array(capacity),
+    b: new Int32Array(capacity),
+    localAx: f(),
+    localAy: f(),
+    localBx: f(),
+    localBy: f(),
+    length: f(),
+    hertz: f(),
+    dampingRatio: f(),
+    referenceAngle: f(),
+    targetX: f(),
+    targetY: f(),
+    maxForce: f(),
+    rAx: f(),
+    rAy: f(),
+    rBx: f(),
+    rBy: f(),
+    dcx: f(),
+    dcy: f(),
+    impulseX: f(),
+    impulseY: f(),
+    impulseAxial: f(),
+    impulseAngular: f(),
+  }
+}
+
 /** @param {number} capacity */
 export function createJointComponents(capacity) {
   return {
+    Joint: createJointStore(capacity),
     Spring: {
       a: new Int32Array(capacity),
       b: new Int32Array(capacity),

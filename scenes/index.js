@@ -5,6 +5,9 @@
  */
 export const SCENES = Object.freeze([
   { id: 'pendulum', title: 'Simple pendulum', load: () => import('./pendulum.js') },
+  { id: 'pyramid', title: 'Box pyramid', load: () => import('./pyramid.js') },
+  { id: 'rain', title: 'Circle rain', load: () => import('./rain.js') },
+  { id: 'newtons-cradle', title: "Newton's cradle", load: () => import('./newtons-cradle.js') },
 ])
 
 /** @returns {string[]} */

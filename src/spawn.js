@@ -185,7 +185,7 @@ function resolveBody(where, o, area, J) {
  * @param {PhysicsWorld} world
  * @param {string} where
  */
-function newEntity(world, where) {
+export function newEntity(world, where) {
   const idx = /** @type {any} */ (world)[$internal].entityIndex
   const next = idx.aliveCount < idx.dense.length ? idx.dense[idx.aliveCount] : idx.maxId + 1
   if (next >= world.settings.capacity) {

@@ -120,6 +120,7 @@ export function createPhysicsWorld(options = {}) {
     colliders: registerQuery(world, [c.Shape]),
     pendulums: registerQuery(world, [c.Pendulum]),
     springs: registerQuery(world, [c.Spring]),
+    joints: registerQuery(world, [c.Joint]),
     sensors: registerQuery(world, [c.Sensor]),
     sticky: registerQuery(world, [c.Sticky]),
     bullets: registerQuery(world, [c.Bullet]),

@@ -1,0 +1,59 @@
+import { spawnDistanceJoint } from '../src/joints.js'
+import { defineScene } from '../src/scene.js'
+import { spawnCircle } from '../src/spawn.js'
+import { rigidBodySystems } from '../systems/index.js'
+
+/**
+ * Newton's cradle: five equal balls on rigid rods (distance joints to fixed pivots), elastic
+ * (e = 1), frictionless, restitution threshold 0; the first ball is released from `angle`.
+ * Metrics: total momentum and kinetic + potential energy (should stay nearly constant).
+ */
+export default defineScene({
+  id: 'newtons-cradle',
+  title: "Newton's cradle",
+  description: 'Five elastic balls on rods: momentum and energy pass down the line.',
+  hint: 'Drag a ball sideways and let go.',
+  systems: rigidBodySystems,
+  // A small step and a gap wider than the speculative margin (0.02 m + motion per step) make
+  // every collision a separate two-ball event, which is what lets the impulse travel down the
+  // line; with the balls touching, the solver sees one simultaneous chain (as Box2D does).
+  settings: { dt: 1 / 240, substeps: 2, restitutionThreshold: 0, enableSleep: false },
+  params: {
+    balls: { value: 5, min: 2, max: 9, step: 1, integer: true },
+    angle: { value: 45, min: 0, max: 80, step: 1, label: 'release angle (°)' },
+  },
+  bounds: { minX: -4, minY: -1, maxX: 4, maxY: 4 },
+  setup(world, p) {
+    const r = 0.25,
+      L = 2.5
+    const gap = 0.04
+    const balls = []
+    for (let i = 0; i < p.balls; i++) {
+      const px = (i - (p.balls - 1) / 2) * (2 * r + gap)
+      let x = px,
+        y = L
+      if (i === 0) {
+        const th = (p.angle * Math.PI) / 180
+        x = px - L * Math.sin(th)
+        y = L * Math.cos(th)
+      }
+      const e = spawnCircle(world, { x, y, radius: r, restitution: 1, friction: 0, color: 0xb0bec5 })
+      spawnDistanceJoint(world, { a: 0, b: e, anchorA: { x: px, y: 0 }, length: L })
+      balls.push(e)
+    }
+    world.resources.cradle = { balls }
+  },
+  metrics(world) {
+    const { balls } = world.resources.cradle
+    const V = world.components.Velocity,
+      P = world.components.Position,
+      M = world.components.Mass
+    let px = 0
+    let energy = 0
+    for (const e of balls) {
+      px += M.mass[e] * V.x[e]
+      energy += 0.5 * M.mass[e] * (V.x[e] ** 2 + V.y[e] ** 2) - M.mass[e] * world.gravity.y * P.y[e]
+    }
+    return { momentumX: px, energy }
+  },
+})

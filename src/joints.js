@@ -1,0 +1,213 @@
+/**
+ * Creating joints. Every function validates first and writes every Joint field, so recycled
+ * entity ids carry nothing over. Anchors are given as world points and stored in each body's
+ * frame. Body id 0 is the world (a fixed anchor).
+ */
+import { addComponent, entityExists, hasComponent, removeEntity } from 'bitecs'
+import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
+import { pairKey } from './contacts.js'
+import { newEntity } from './spawn.js'
+
+/** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
+
+/** @param {string} where @param {string} key @param {unknown} v @returns {number} */
+function finite(where, key, v) {
+  if (typeof v !== 'number' || !Number.isFinite(v))
+    throw new Error(`${where}: ${key} must be a finite number, got ${String(v)}`)
+  return v
+}
+
+/**
+ * @param {PhysicsWorld} world @param {string} where @param {string} key @param {unknown} e
+ * @returns {number}
+ */
+function bodyOrWorld(world, where, key, e) {
+  if (e === 0) return 0
+  if (
+    typeof e !== 'number' ||
+    !Number.isInteger(e) ||
+    e < 0 ||
+    !entityExists(world, e) ||
+    !hasComponent(world, e, world.components.Body)
+  ) {
+    throw new Error(`${where}: ${key} must be a live body id or 0 (the world), got ${String(e)}`)
+  }
+  return e
+}
+
+/**
+ * World point → body frame of e (relative to its centre of mass); for the world (0) the point itself.
+ * @param {PhysicsWorld} world @param {number} e @param {number} x @param {number} y
+ * @returns {[number, number]}
+ */
+function toLocal(world, e, x, y) {
+  if (e === 0) return [x, y]
+  const c = world.components
+  const dx = x - c.Position.x[e],
+    dy = y - c.Position.y[e]
+  const a = c.Angle.value[e]
+  const cs = Math.cos(a),
+    sn = Math.sin(a)
+  return [cs * dx + sn * dy, -sn * dx + cs * dy]
+}
+
+/**
+ * @param {PhysicsWorld} world @param {number} e
+ * @returns {[number, number]}
+ */
+function centre(world, e) {
+  return e === 0 ? [0, 0] : [world.components.Position.x[e], world.components.Position.y[e]]
+}
+
+/**
+ * @param {PhysicsWorld} world
+ * @param {string} where
+ * @param {number} type
+ * @param {number} a
+ * @param {number} b
+ * @param {[number, number]} pa world anchor on a
+ * @param {[number, number]} pb world anchor on b
+ * @param {{ length?: number, hertz?: number, dampingRatio?: number, maxForce?: number, collideConnected?: boolean }} o
+ */
+function writeJoint(world, where, type, a, b, pa, pb, o) {
+  if (a === b) throw new Error(`${where}: a and b must be different bodies, got ${a} twice`)
+  const hertz = finite(where, 'hertz', o.hertz ?? 0)
+  const zeta = finite(where, 'dampingRatio', o.dampingRatio ?? 0.7)
+  if (hertz < 0) throw new Error(`${where}: hertz must be >= 0, got ${hertz}`)
+  if (zeta < 0) throw new Error(`${where}: dampingRatio must be >= 0, got ${zeta}`)
+  const length = o.length ?? Math.hypot(pb[0] - pa[0], pb[1] - pa[1])
+  finite(where, 'length', length)
+  if (type === JOINT_DISTANCE && !(length > 0)) throw new Error(`${where}: length must be > 0, got ${length}`)
+  const maxForce = o.maxForce === undefined ? 0 : finite(where, 'maxForce', o.maxForce)
+  if (maxForce < 0) throw new Error(`${where}: maxForce must be >= 0, got ${maxForce}`)
+  const c = world.components
+  const e = newEntity(world, where)
+  addComponent(world, e, c.Joint)
+  const J = c.Joint
+  const [lax, lay] = toLocal(world, a, pa[0], pa[1])
+  const [lbx, lby] = toLocal(world, b, pb[0], pb[1])
+  J.type[e] = type
+  J.a[e] = a
+  J.b[e] = b
+  J.localAx[e] = lax
+  J.localAy[e] = lay
+  J.localBx[e] = lbx
+  J.localBy[e] = lby
+  J.length[e] = length
+  J.hertz[e] = hertz
+  J.dampingRatio[e] = zeta
+  J.referenceAngle[e] = (b === 0 ? 0 : c.Angle.value[b]) - (a === 0 ? 0 : c.Angle.value[a])
+  J.targetX[e] = pb[0]
+  J.targetY[e] = pb[1]
+  J.maxForce[e] = maxForce
+  J.rAx[e] = J.rAy[e] = J.rBx[e] = J.rBy[e] = J.dcx[e] = J.dcy[e] = 0
+  J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
+  if (!o.collideConnected && a !== 0 && b !== 0) {
+    const cap = world.settings.capacity
+    world.noCollide.add(pairKey(a, b, cap))
+    world.noCollide.add(pairKey(b, a, cap))
+  }
+  if (a !== 0) world.wake(world, a)
+  if (b !== 0) world.wake(world, b)
+  return e
+}
+
+/**
+ * Distance joint: keeps the anchors `length` apart (default: their current distance). hertz 0
+ * makes it rigid (a rod); hertz > 0 makes it a damped spring solved implicitly on the solver
+ * (stable at any stiffness, unlike a force spring).
+ * @param {PhysicsWorld} world
+ * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, length?: number, hertz?: number, dampingRatio?: number, collideConnected?: boolean }} o
+ * @returns {number} joint entity
+ */
+export function spawnDistanceJoint(world, o) {
+  const where = 'spawnDistanceJoint'
+  const a = bodyOrWorld(world, where, 'a', o.a)
+  const b = bodyOrWorld(world, where, 'b', o.b)
+  const pa = o.anchorA
+    ? [finite(where, 'anchorA.x', o.anchorA.x), finite(where, 'anchorA.y', o.anchorA.y)]
+    : centre(world, a)
+  const pb = o.anchorB
+    ? [finite(where, 'anchorB.x', o.anchorB.x), finite(where, 'anchorB.y', o.anchorB.y)]
+    : centre(world, b)
+  return writeJoint(
+    world,
+    where,
+    JOINT_DISTANCE,
+    a,
+    b,
+    /** @type {[number, number]} */ (pa),
+    /** @type {[number, number]} */ (pb),
+    o,
+  )
+}
+
+/**
+ * Revolute (pin) joint: bodies a and b share the world point (x, y) and rotate freely about it.
+ * @param {PhysicsWorld} world
+ * @param {{ a: number, b: number, x: number, y: number, collideConnected?: boolean }} o
+ * @returns {number}
+ */
+export function spawnRevoluteJoint(world, o) {
+  const where = 'spawnRevoluteJoint'
+  const a = bodyOrWorld(world, where, 'a', o.a)
+  const b = bodyOrWorld(world, where, 'b', o.b)
+  const p = /** @type {[number, number]} */ ([finite(where, 'x', o.x), finite(where, 'y', o.y)])
+  return writeJoint(world, where, JOINT_REVOLUTE, a, b, p, p, o)
+}
+
+/**
+ * Weld joint: a and b keep their relative position and angle (a perfectly inelastic bond).
+ * @param {PhysicsWorld} world
+ * @param {{ a: number, b: number, x?: number, y?: number, collideConnected?: boolean }} o
+ * @returns {number}
+ */
+export function spawnWeldJoint(world, o) {
+  const where = 'spawnWeldJoint'
+  const a = bodyOrWorld(world, where, 'a', o.a)
+  const b = bodyOrWorld(world, where, 'b', o.b)
+  const [bx, by] = centre(world, b)
+  const p = /** @type {[number, number]} */ ([finite(where, 'x', o.x ?? bx), finite(where, 'y', o.y ?? by)])
+  return writeJoint(world, where, JOINT_WELD, a, b, p, p, o)
+}
+
+/**
+ * Pointer (mouse) joint: pulls the point of body b under (x, y) towards a target with a soft
+ * spring (default 5 Hz, ζ 0.7) and a force limit (default 1000·m·g, as in Box2D's samples).
+ * @param {PhysicsWorld} world
+ * @param {{ b: number, x: number, y: number, hertz?: number, dampingRatio?: number, maxForce?: number }} o
+ * @returns {number}
+ */
+export function spawnPointerJoint(world, o) {
+  const where = 'spawnPointerJoint'
+  const b = bodyOrWorld(world, where, 'b', o.b)
+  if (b === 0) throw new Error(`${where}: b must be a body, got 0`)
+  const p = /** @type {[number, number]} */ ([finite(where, 'x', o.x), finite(where, 'y', o.y)])
+  const g = Math.hypot(world.gravity.x, world.gravity.y) || 9.81
+  const m = world.components.Mass.mass[b]
+  return writeJoint(world, where, JOINT_POINTER, 0, b, p, p, {
+    hertz: o.hertz ?? 5,
+    dampingRatio: o.dampingRatio ?? 0.7,
+    maxForce: o.maxForce ?? 1000 * m * g,
+    collideConnected: true,
+  })
+}
+
+/**
+ * Remove a joint entity and let its bodies collide again.
+ * @param {PhysicsWorld} world
+ * @param {number} e
+ */
+export function removeJoint(world, e) {
+  const J = world.components.Joint
+  if (!entityExists(world, e) || !hasComponent(world, e, J))
+    throw new Error(`removeJoint: ${e} is not a joint`)
+  const a = J.a[e],
+    b = J.b[e]
+  const cap = world.settings.capacity
+  world.noCollide.delete(pairKey(a, b, cap))
+  world.noCollide.delete(pairKey(b, a, cap))
+  if (a !== 0) world.wake(world, a)
+  if (b !== 0) world.wake(world, b)
+  removeEntity(world, e)
+}

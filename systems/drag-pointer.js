@@ -1,0 +1,37 @@
+import { removeJoint, spawnPointerJoint } from '../src/joints.js'
+import { defineSystem, Phase } from '../src/pipeline.js'
+
+/**
+ * Drag a body with the pointer: while world.input.dragTarget names a dynamic body, a pointer
+ * joint pulls the grabbed point towards world.input.pointerX/Y (the app writes both; headless
+ * tests can too). Releasing (dragTarget = 0) removes the joint.
+ * Reads world.input; creates/removes a pointer joint entity; writes its target.
+ */
+export const dragPointer = defineSystem({
+  name: 'dragPointer',
+  phase: Phase.Input,
+  requires: ['joints'],
+  setup(world) {
+    world.resources.drag = { joint: 0, body: 0 }
+  },
+  run(world) {
+    const D = world.resources.drag
+    const input = world.input
+    const target = input.dragTarget
+    if (D.joint !== 0 && target !== D.body) {
+      removeJoint(world, D.joint)
+      D.joint = 0
+      D.body = 0
+    }
+    if (target === 0) return
+    if (D.joint === 0) {
+      if (!world.q.dynamic.has(target)) return
+      D.joint = spawnPointerJoint(world, { b: target, x: input.pointerX, y: input.pointerY })
+      D.body = target
+    }
+    const J = world.components.Joint
+    J.targetX[D.joint] = input.pointerX
+    J.targetY[D.joint] = input.pointerY
+    world.wake(world, target)
+  },
+})

@@ -1,0 +1,43 @@
+/**
+ * Every bundled system, and the standard rigid-body list in its canonical order.
+ */
+import { applySpringForces } from './apply-spring-forces.js'
+import { detectContacts } from './detect-contacts.js'
+import { dragPointer } from './drag-pointer.js'
+import { integrateParticles } from './integrate-particles.js'
+import { integratePositions } from './integrate-positions.js'
+import { integrateVelocities } from './integrate-velocities.js'
+import { pendulumMotion } from './pendulum-motion.js'
+import { solveContacts } from './solve-contacts.js'
+import { solveJoints } from './solve-joints.js'
+import { trackPendulumPeriod } from './track-pendulum-period.js'
+import { updateSleep } from './update-sleep.js'
+
+export {
+  applySpringForces,
+  detectContacts,
+  dragPointer,
+  integrateParticles,
+  integratePositions,
+  integrateVelocities,
+  pendulumMotion,
+  solveContacts,
+  solveJoints,
+  trackPendulumPeriod,
+  updateSleep,
+}
+
+/**
+ * The full rigid-body step: pointer drag, collision detection, soft-step substeps (velocities →
+ * warm start → solve contacts and joints → positions → relax, then restitution), sleeping.
+ * Scenes that need less list less.
+ */
+export const rigidBodySystems = Object.freeze([
+  dragPointer,
+  detectContacts,
+  integrateVelocities,
+  solveContacts,
+  solveJoints,
+  integratePositions,
+  updateSleep,
+])

@@ -1,0 +1,321 @@
+import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
+import { spawnWeldJoint } from '../src/joints.js'
+import { defineSystem, Phase } from '../src/pipeline.js'
+import { softness } from './solve-contacts.js'
+
+/**
+ * Joints on the soft-step solver (Box2D v3's joint solver): distance (rigid rod or implicit
+ * spring), revolute (shared point), weld (shared point and angle) and pointer (soft drag).
+ *
+ * Same sequence as the contacts: prepare at the first substep, then each substep warm start →
+ * biased solve → [positions] → relax. The position error is measured from the displacement and
+ * rotation since the step began (world.solverBodies), so a rigid joint's error correction is a
+ * soft constraint at the world's jointHertz (clamped to ¼ of the substep rate) that the relax
+ * pass strips of its velocity. Springs (hertz > 0) and the pointer joint are physical forces and
+ * act in both passes.
+ *
+ * Also welds Sticky bodies on first touch (world.onSticky), which makes a perfectly inelastic
+ * collision that stays together: the weld's impulses are equal and opposite, so momentum is
+ * conserved.
+ * Reads Joint, Mass, Position, Angle; writes Velocity, AngularVelocity, Joint impulses.
+ */
+export const solveJoints = defineSystem({
+  name: 'solveJoints',
+  phase: Phase.Substep,
+  provides: ['joints'],
+  setup(world) {
+    world.onSticky = weldOnTouch
+    world.resources.jointSolver = {
+      jointSoft: [0, 1, 0],
+      soft: new Float64Array(3 * world.settings.capacity),
+    }
+  },
+  stages: {
+    warmStart(world, h) {
+      if (world.substepIndex === 0) prepareJoints(world, h)
+      warmStartJoints(world)
+    },
+    solve(world, h) {
+      solveAll(world, h, true)
+    },
+    relax(world, h) {
+      solveAll(world, h, false)
+    },
+  },
+})
+
+/**
+ * @param {any} world @param {number} a @param {number} b @param {number} i manifold index
+ */
+function weldOnTouch(world, a, b, i) {
+  const C = world.contacts
+  const x = world.components.Position.x[a] + C.anchorAx[2 * i]
+  const y = world.components.Position.y[a] + C.anchorAy[2 * i]
+  spawnWeldJoint(world, { a, b, x, y })
+}
+
+/** @param {any} world @param {number} h */
+function prepareJoints(world, h) {
+  const J = world.components.Joint
+  const c = world.components
+  const px = c.Position.x,
+    py = c.Position.y,
+    ang = c.Angle.value
+  const S = world.settings
+  const R = world.resources.jointSolver
+  R.jointSoft = softness(Math.min(S.jointHertz, 0.25 / h), S.jointDampingRatio, h)
+  const soft = R.soft
+  const ids = world.q.joints.dense
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    const a = J.a[e],
+      b = J.b[e]
+    const ca = Math.cos(ang[a]),
+      sa = Math.sin(ang[a]),
+      cb = Math.cos(ang[b]),
+      sb = Math.sin(ang[b])
+    J.rAx[e] = ca * J.localAx[e] - sa * J.localAy[e]
+    J.rAy[e] = sa * J.localAx[e] + ca * J.localAy[e]
+    J.rBx[e] = cb * J.localBx[e] - sb * J.localBy[e]
+    J.rBy[e] = sb * J.localBx[e] + cb * J.localBy[e]
+    // the world (a = 0) sits at the origin with its anchor stored as a world point
+    J.dcx[e] = px[b] - px[a]
+    J.dcy[e] = py[b] - py[a]
+    if (J.type[e] === JOINT_POINTER) {
+      J.dcx[e] = px[b] - J.targetX[e]
+      J.dcy[e] = py[b] - J.targetY[e]
+    }
+    const hz = J.hertz[e]
+    const s = hz > 0 ? softness(hz, J.dampingRatio[e], h) : R.jointSoft
+    soft[3 * e] = s[0]
+    soft[3 * e + 1] = s[1]
+    soft[3 * e + 2] = s[2]
+    if (!S.warmStarting) J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
+  }
+}
+
+/** @param {any} world */
+function warmStartJoints(world) {
+  const J = world.components.Joint
+  const c = world.components
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  const im = c.Mass.invMass,
+    ii = c.Mass.invInertia
+  const { dpx, dpy, dqc, dqs } = world.solverBodies
+  const ids = world.q.joints.dense
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    const a = J.a[e],
+      b = J.b[e]
+    const rAx = dqc[a] * J.rAx[e] - dqs[a] * J.rAy[e],
+      rAy = dqs[a] * J.rAx[e] + dqc[a] * J.rAy[e]
+    const rBx = dqc[b] * J.rBx[e] - dqs[b] * J.rBy[e],
+      rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
+    let Px = J.impulseX[e],
+      Py = J.impulseY[e]
+    if (J.type[e] === JOINT_DISTANCE) {
+      const dx = dpx[b] - dpx[a] + J.dcx[e] + rBx - rAx,
+        dy = dpy[b] - dpy[a] + J.dcy[e] + rBy - rAy
+      const len = Math.sqrt(dx * dx + dy * dy)
+      const ax = len > 1e-12 ? dx / len : 1,
+        ay = len > 1e-12 ? dy / len : 0
+      Px = J.impulseAxial[e] * ax
+      Py = J.impulseAxial[e] * ay
+    }
+    const L = J.impulseAngular[e]
+    vx[a] -= im[a] * Px
+    vy[a] -= im[a] * Py
+    w[a] -= ii[a] * (rAx * Py - rAy * Px + L)
+    vx[b] += im[b] * Px
+    vy[b] += im[b] * Py
+    w[b] += ii[b] * (rBx * Py - rBy * Px + L)
+  }
+}
+
+/** @param {any} world @param {number} h @param {boolean} useBias */
+function solveAll(world, h, useBias) {
+  const J = world.components.Joint
+  const ids = world.q.joints.dense
+  const soft = world.resources.jointSolver.soft
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    const t = J.type[e]
+    if (t === JOINT_DISTANCE) solveDistance(world, e, soft, useBias)
+    else if (t === JOINT_REVOLUTE) solvePoint(world, e, soft, useBias, false, h)
+    else if (t === JOINT_WELD) solvePoint(world, e, soft, useBias, true, h)
+    else if (t === JOINT_POINTER) solvePointer(world, e, soft, h)
+  }
+}
+
+/**
+ * Distance joint along the current axis u = d/|d|, d = (x_B + r_B) − (x_A + r_A):
+ * λ = −m_eff·s_m·(u·Δv + bias) − s_i·λ_acc, m_eff = 1/(m_A⁻¹ + m_B⁻¹ + I_A⁻¹(r_A×u)² + I_B⁻¹(r_B×u)²).
+ * @param {any} world @param {number} e @param {Float64Array} soft @param {boolean} useBias
+ */
+function solveDistance(world, e, soft, useBias) {
+  const J = world.components.Joint
+  const c = world.components
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  const im = c.Mass.invMass,
+    ii = c.Mass.invInertia
+  const { dpx, dpy, dqc, dqs } = world.solverBodies
+  const a = J.a[e],
+    b = J.b[e]
+  const mA = im[a],
+    mB = im[b],
+    iA = ii[a],
+    iB = ii[b]
+  const rAx = dqc[a] * J.rAx[e] - dqs[a] * J.rAy[e],
+    rAy = dqs[a] * J.rAx[e] + dqc[a] * J.rAy[e]
+  const rBx = dqc[b] * J.rBx[e] - dqs[b] * J.rBy[e],
+    rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
+  const dx = dpx[b] - dpx[a] + J.dcx[e] + rBx - rAx,
+    dy = dpy[b] - dpy[a] + J.dcy[e] + rBy - rAy
+  const len = Math.sqrt(dx * dx + dy * dy)
+  if (len < 1e-12) return
+  const ux = dx / len,
+    uy = dy / len
+  const crA = rAx * uy - rAy * ux,
+    crB = rBx * uy - rBy * ux
+  const k = mA + mB + iA * crA * crA + iB * crB * crB
+  if (k === 0) return
+  const spring = J.hertz[e] > 0
+  let bias = 0
+  let ms = 1
+  let is = 0
+  if (spring || useBias) {
+    bias = soft[3 * e] * (len - J.length[e])
+    ms = soft[3 * e + 1]
+    is = soft[3 * e + 2]
+  }
+  const vr = (vx[b] - w[b] * rBy - vx[a] + w[a] * rAy) * ux + (vy[b] + w[b] * rBx - vy[a] - w[a] * rAx) * uy
+  const lambda = (-ms * (vr + bias)) / k - is * J.impulseAxial[e]
+  J.impulseAxial[e] += lambda
+  const Px = lambda * ux,
+    Py = lambda * uy
+  vx[a] -= mA * Px
+  vy[a] -= mA * Py
+  w[a] -= iA * (rAx * Py - rAy * Px)
+  vx[b] += mB * Px
+  vy[b] += mB * Py
+  w[b] += iB * (rBx * Py - rBy * Px)
+}
+
+/**
+ * Point constraint (revolute; with weld = true also the relative angle): solve the 2×2 system
+ * K·λ = −(Δv + bias) for the shared point, K = (m_A⁻¹ + m_B⁻¹)·1 + I_A⁻¹·[r_A]ₓ² + I_B⁻¹·[r_B]ₓ².
+ * @param {any} world @param {number} e @param {Float64Array} soft @param {boolean} useBias
+ * @param {boolean} weld @param {number} _h
+ */
+function solvePoint(world, e, soft, useBias, weld, _h) {
+  const J = world.components.Joint
+  const c = world.components
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value,
+    ang = c.Angle.value
+  const im = c.Mass.invMass,
+    ii = c.Mass.invInertia
+  const { dpx, dpy, dqc, dqs } = world.solverBodies
+  const a = J.a[e],
+    b = J.b[e]
+  const mA = im[a],
+    mB = im[b],
+    iA = ii[a],
+    iB = ii[b]
+  const br = useBias ? soft[3 * e] : 0
+  const ms = useBias ? soft[3 * e + 1] : 1
+  const is = useBias ? soft[3 * e + 2] : 0
+  if (weld && iA + iB > 0) {
+    // angular part first (Box2D's weld order): C = θ_B − θ_A − θ_ref
+    const C = ang[b] - ang[a] - J.referenceAngle[e]
+    const cdot = w[b] - w[a]
+    const lambda = (-ms * (cdot + br * C)) / (iA + iB) - is * J.impulseAngular[e]
+    J.impulseAngular[e] += lambda
+    w[a] -= iA * lambda
+    w[b] += iB * lambda
+  }
+  const rAx = dqc[a] * J.rAx[e] - dqs[a] * J.rAy[e],
+    rAy = dqs[a] * J.rAx[e] + dqc[a] * J.rAy[e]
+  const rBx = dqc[b] * J.rBx[e] - dqs[b] * J.rBy[e],
+    rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
+  const cx = vx[b] - w[b] * rBy - vx[a] + w[a] * rAy
+  const cy = vy[b] + w[b] * rBx - vy[a] - w[a] * rAx
+  const sx = dpx[b] - dpx[a] + J.dcx[e] + rBx - rAx
+  const sy = dpy[b] - dpy[a] + J.dcy[e] + rBy - rAy
+  const bx = cx + br * sx,
+    by = cy + br * sy
+  const k11 = mA + mB + rAy * rAy * iA + rBy * rBy * iB
+  const k12 = -rAy * rAx * iA - rBy * rBx * iB
+  const k22 = mA + mB + rAx * rAx * iA + rBx * rBx * iB
+  let det = k11 * k22 - k12 * k12
+  if (det === 0) return
+  det = 1 / det
+  const lx = -ms * det * (k22 * bx - k12 * by) - is * J.impulseX[e]
+  const ly = -ms * det * (k11 * by - k12 * bx) - is * J.impulseY[e]
+  J.impulseX[e] += lx
+  J.impulseY[e] += ly
+  vx[a] -= mA * lx
+  vy[a] -= mA * ly
+  w[a] -= iA * (rAx * ly - rAy * lx)
+  vx[b] += mB * lx
+  vy[b] += mB * ly
+  w[b] += iB * (rBx * ly - rBy * lx)
+}
+
+/**
+ * Pointer joint: a soft spring (its own hertz/damping) from the grabbed point to the target,
+ * with the accumulated impulse clamped to maxForce·h.
+ * @param {any} world @param {number} e @param {Float64Array} soft @param {number} h
+ */
+function solvePointer(world, e, soft, h) {
+  const J = world.components.Joint
+  const c = world.components
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  const { dpx, dpy, dqc, dqs } = world.solverBodies
+  const b = J.b[e]
+  const mB = c.Mass.invMass[b],
+    iB = c.Mass.invInertia[b]
+  if (mB === 0) return
+  const rBx = dqc[b] * J.rBx[e] - dqs[b] * J.rBy[e],
+    rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
+  const br = soft[3 * e],
+    ms = soft[3 * e + 1],
+    is = soft[3 * e + 2]
+  const cx = vx[b] - w[b] * rBy,
+    cy = vy[b] + w[b] * rBx
+  // grabbed point minus target: (x_B0 − target) + Δp_B + r_B
+  const sx = J.dcx[e] + dpx[b] + rBx,
+    sy = J.dcy[e] + dpy[b] + rBy
+  const bx = cx + br * sx,
+    by = cy + br * sy
+  const k11 = mB + rBy * rBy * iB,
+    k12 = -rBy * rBx * iB,
+    k22 = mB + rBx * rBx * iB
+  const det = 1 / (k11 * k22 - k12 * k12)
+  let lx = -ms * det * (k22 * bx - k12 * by) - is * J.impulseX[e]
+  let ly = -ms * det * (k11 * by - k12 * bx) - is * J.impulseY[e]
+  const ox = J.impulseX[e],
+    oy = J.impulseY[e]
+  let nx = ox + lx,
+    ny = oy + ly
+  const maxImpulse = J.maxForce[e] * h
+  const mag = Math.sqrt(nx * nx + ny * ny)
+  if (mag > maxImpulse) {
+    nx *= maxImpulse / mag
+    ny *= maxImpulse / mag
+  }
+  lx = nx - ox
+  ly = ny - oy
+  J.impulseX[e] = nx
+  J.impulseY[e] = ny
+  vx[b] += mB * lx
+  vy[b] += mB * ly
+  w[b] += iB * (rBx * ly - rBy * lx)
+}

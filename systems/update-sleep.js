@@ -1,0 +1,172 @@
+import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bitecs'
+import { defineSystem, Phase } from '../src/pipeline.js'
+
+/**
+ * Sleeping by islands. Bodies linked by touching contacts or joints form an island (union–find
+ * over this step's contacts and joints, O(bodies + links)); an island whose every body has been
+ * slower than sleepLinearSpeed / sleepAngularSpeed for sleepTime seconds falls asleep together:
+ * its bodies get the Sleeping tag, so the integrators, the solver and the broad phase skip them
+ * (sleeping–sleeping pairs are never tested), and its members are kept on a linked list so that
+ * waking one wakes them all, at once. Wakers: a touching awake or kinematic body (detectContacts),
+ * applyForce/applyImpulse, a new joint, the pointer, and the removal of a neighbour.
+ * Reads Velocity, AngularVelocity, world.contacts, Joint; writes Sleeping, Velocity (zeroed on sleep).
+ */
+export const updateSleep = defineSystem({
+  name: 'updateSleep',
+  phase: Phase.PostSolve,
+  provides: ['sleep'],
+  setup(world) {
+    const n = world.settings.capacity
+    const R = {
+      sleepTime: new Float64Array(n),
+      parent: new Int32Array(n),
+      islandMin: new Float64Array(n),
+      /** sleeping islands: members linked from first[root] through next[] (0 ends) */
+      first: new Int32Array(n),
+      next: new Int32Array(n),
+      root: new Int32Array(n),
+      toSleep: /** @type {number[]} */ ([]),
+    }
+    world.resources.sleep = R
+    world.wake = wakeIsland
+    world.removeHooks.push(onRemoveBody)
+  },
+  run(world, dt) {
+    const R = world.resources.sleep
+    const S = world.settings
+    const c = world.components
+    const awake = world.q.awake.dense
+    if (!S.enableSleep) {
+      if (world.q.sleeping.dense.length > 0) for (const e of [...world.q.sleeping.dense]) wakeIsland(world, e)
+      return
+    }
+    const vx = c.Velocity.x,
+      vy = c.Velocity.y,
+      w = c.AngularVelocity.value
+    const lin2 = S.sleepLinearSpeed * S.sleepLinearSpeed,
+      angMax = S.sleepAngularSpeed
+    const { sleepTime, parent, islandMin } = R
+    for (let i = 0; i < awake.length; i++) {
+      const e = awake[i]
+      const slow = vx[e] * vx[e] + vy[e] * vy[e] < lin2 && Math.abs(w[e]) < angMax
+      sleepTime[e] = slow ? sleepTime[e] + dt : 0
+      parent[e] = e
+      islandMin[e] = Infinity
+    }
+    const awakeSet = world.q.awake
+    const C = world.contacts
+    if (C) {
+      const kin = world.q.kinematic
+      for (let i = 0; i < C.count; i++) {
+        if (!C.touching[i]) continue
+        const a = C.bodyA[i],
+          b = C.bodyB[i]
+        const aw = awakeSet.has(a),
+          bw = awakeSet.has(b)
+        if (aw && bw) union(parent, a, b)
+        // a moving kinematic body keeps what it touches awake
+        else if (aw && kin.has(b) && moving(vx, vy, w, b)) sleepTime[a] = 0
+        else if (bw && kin.has(a) && moving(vx, vy, w, a)) sleepTime[b] = 0
+      }
+    }
+    const J = c.Joint
+    const joints = world.q.joints.dense
+    for (let i = 0; i < joints.length; i++) {
+      const a = J.a[joints[i]],
+        b = J.b[joints[i]]
+      if (awakeSet.has(a) && awakeSet.has(b)) union(parent, a, b)
+      else if (a === 0 && awakeSet.has(b) && J.type[joints[i]] === 4) sleepTime[b] = 0 // held by the pointer
+    }
+    for (let i = 0; i < awake.length; i++) {
+      const e = awake[i]
+      const r = find(parent, e)
+      if (sleepTime[e] < islandMin[r]) islandMin[r] = sleepTime[e]
+    }
+    const toSleep = R.toSleep
+    toSleep.length = 0
+    for (let i = 0; i < awake.length; i++) {
+      const e = awake[i]
+      if (islandMin[find(parent, e)] >= S.sleepTime) toSleep.push(e)
+    }
+    if (toSleep.length === 0) return
+    for (const e of toSleep) R.first[find(parent, e)] = 0
+    for (const e of toSleep) {
+      const r = find(parent, e)
+      R.root[e] = r
+      R.next[e] = R.first[r]
+      R.first[r] = e
+      vx[e] = 0
+      vy[e] = 0
+      w[e] = 0
+      addComponent(world, e, c.Sleeping)
+    }
+    commitRemovals(world)
+  },
+})
+
+/** @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {number} e */
+function moving(vx, vy, w, e) {
+  return vx[e] !== 0 || vy[e] !== 0 || w[e] !== 0
+}
+
+/** @param {Int32Array} parent @param {number} e @returns {number} */
+function find(parent, e) {
+  while (parent[e] !== e) {
+    parent[e] = parent[parent[e]] // path halving
+    e = parent[e]
+  }
+  return e
+}
+
+/** @param {Int32Array} parent @param {number} a @param {number} b */
+function union(parent, a, b) {
+  const ra = find(parent, a),
+    rb = find(parent, b)
+  // the smaller id becomes the root: deterministic whatever the contact order
+  if (ra < rb) parent[rb] = ra
+  else if (rb < ra) parent[ra] = rb
+}
+
+/**
+ * Wake e's whole sleeping island (or, for an awake body, restart its sleep timer).
+ * @param {any} world @param {number} e
+ */
+function wakeIsland(world, e) {
+  const R = world.resources.sleep
+  const Sleeping = world.components.Sleeping
+  const sb = world.solverBodies
+  if (!hasComponent(world, e, Sleeping)) {
+    R.sleepTime[e] = 0
+    return
+  }
+  const r = R.root[e]
+  let m = R.first[r]
+  while (m !== 0) {
+    const nextM = R.next[m]
+    if (hasComponent(world, m, Sleeping)) removeComponent(world, m, Sleeping)
+    R.sleepTime[m] = 0
+    sb.dpx[m] = sb.dpy[m] = sb.dqs[m] = 0
+    sb.dqc[m] = 1
+    R.next[m] = 0
+    m = nextM
+  }
+  R.first[r] = 0
+  // e itself, in case the island list was lost (it always holds e; this is belt and braces)
+  if (hasComponent(world, e, Sleeping)) removeComponent(world, e, Sleeping)
+  commitRemovals(world)
+}
+
+/**
+ * Removing a body wakes its island and everything touching it.
+ * @param {any} world @param {number} e
+ */
+function onRemoveBody(world, e) {
+  if (!hasComponent(world, e, world.components.Body)) return
+  wakeIsland(world, e)
+  const C = world.contacts
+  if (!C) return
+  for (let i = 0; i < C.count; i++) {
+    if (C.bodyA[i] === e && C.bodyB[i] !== 0) wakeIsland(world, C.bodyB[i])
+    else if (C.bodyB[i] === e && C.bodyA[i] !== 0) wakeIsland(world, C.bodyA[i])
+  }
+}
