@@ -14,15 +14,22 @@
  * Geometry is tessellated once per entity, in the body frame, at `geomScale` px per metre; the
  * body container is scaled by camera.scale / geomScale, and only when the zoom drifts more than
  * ×1.6 from geomScale is everything re-tessellated (crisp edges, no per-frame geometry).
+ * Circles are Sprites of one shared, mipmapped disc texture (tinted with the body colour): two
+ * triangles each instead of ~90 for a tessellated disc with outline, which is what lets a
+ * thousand-circle scene run at frame rate even on a software rasteriser.
  * Per frame a body costs a position, a rotation and two property writes; springs and pendulum
  * rods are unit strokes positioned, rotated and stretched.
  *
- * Extension point for joints: world.resources.jointDraw = { count, ax, ay, bx, by } (world
- * metres, typed arrays; the joint solver writes the anchor points after each step) is drawn as
- * one line per joint in the overlay. Until then Spring entities and Pendulum rods are drawn here.
+ * Joints: entities with a Joint component { type, a, b, localAx/Ay, localBx/By, targetX/Y }
+ * (components/joint.js; body 0 is the world, whose anchor is a world point) are drawn every frame
+ * in the overlay from the interpolated poses of their bodies: distance joints as a rod between
+ * the anchors, revolute joints as a ring at the pin, weld joints as a small square, pointer
+ * joints as a thin line from the grabbed point to the pointer target. Extension point for other
+ * joint types or solver-computed anchors: world.resources.jointDraw = { count, ax, ay, bx, by }
+ * (world metres, typed arrays, written after each step) is drawn as one line per entry.
  */
 import { hasComponent, observe, onAdd, onRemove, registerQuery } from 'bitecs'
-import { Container, Graphics, Text } from 'pixi.js'
+import { Container, Graphics, Sprite, Text } from 'pixi.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 
 const KIND_NONE = 0
@@ -35,6 +42,14 @@ const SPRING_WIDTH = 2
 const ROD_WIDTH = 2
 /** re-tessellate when the zoom leaves [geomScale / REBUILD, geomScale · REBUILD] */
 const REBUILD = 1.6
+/** Joint.type values (components/joint.js JOINT_*) */
+const JOINT_DISTANCE = 1
+const JOINT_REVOLUTE = 2
+const JOINT_WELD = 3
+const JOINT_POINTER = 4
+
+/** diameter of the shared disc texture, px (mipmapped, so it stays smooth when drawn small) */
+const DISC_TEXTURE = 128
 /** tint of sleeping bodies when the debug toggle is on */
 const SLEEP_TINT = 0x6a7380
 
@@ -42,6 +57,7 @@ const SLEEP_TINT = 0x6a7380
  * What the app shares with its render systems (the same objects across scene reloads).
  * @typedef {object} RenderView
  * @property {import('pixi.js').Container} stage  where the systems add their layers
+ * @property {import('pixi.js').Renderer} [renderer]  when given, circles are sprites of a generated disc texture
  * @property {import('../src/app/camera.js').Camera} camera
  * @property {{ aabbs?: boolean, contacts?: boolean, velocities?: boolean, sleeping?: boolean }} [flags]  debug toggles
  */
@@ -84,7 +100,7 @@ export function createRenderBodies(view) {
         bodies,
         overlay,
         labels,
-        /** @type {(Graphics | null)[]} */
+        /** @type {(Graphics | Sprite | null)[]} */
         objs: new Array(n).fill(null),
         /** pendulum rods, by bob entity */
         /** @type {(Graphics | null)[]} */
@@ -92,9 +108,15 @@ export function createRenderBodies(view) {
         /** rod length the rod was built for, m */
         rodLength: new Float64Array(n),
         kind: new Uint8Array(n),
+        /** 1 while the sleeping tint is applied (tint is only written when it changes) */
+        tinted: new Uint8Array(n),
         pending,
         geomScale: view.camera.scale,
         renderables: registerQuery(world, [Renderable]),
+        /** joint entities, when this world has joints at all */
+        joints: world.components.Joint ? registerQuery(world, [world.components.Joint]) : null,
+        /** two anchor points in screen px, reused every frame */
+        jointScratch: new Float64Array(4),
         /** @type {Text[]} */
         texts: [],
         textsUsed: 0,
@@ -103,6 +125,8 @@ export function createRenderBodies(view) {
         /** @type {import('../src/scene.js').DrawApi | null} */
         drawApi: null,
         camera: view.camera,
+        /** @type {import('pixi.js').Texture | null} */
+        disc: view.renderer ? makeDiscTexture(view.renderer) : null,
       }
       R.unobserve.push(observe(world, onAdd(Renderable), (e) => pending.push(e)))
       R.unobserve.push(observe(world, onRemove(Renderable), (e) => destroyObject(R, e)))
@@ -115,6 +139,7 @@ export function createRenderBodies(view) {
       if (!R) return
       for (const off of R.unobserve) off()
       R.layer.destroy({ children: true })
+      R.disc?.destroy(true)
       world.resources.render = undefined
     },
     run(world, alpha) {
@@ -151,7 +176,8 @@ export function createRenderBodies(view) {
         a0 = 1 - alpha
       const objs = R.objs,
         kind = R.kind,
-        rods = R.rods
+        rods = R.rods,
+        tinted = R.tinted
       const ids = R.renderables.dense
       for (let i = 0; i < ids.length; i++) {
         const e = ids[i]
@@ -170,7 +196,14 @@ export function createRenderBodies(view) {
             y = a0 * qy[e] + a1 * py[e]
           g.position.set(x * G, y * G)
           g.rotation = a0 * qa[e] + a1 * an[e]
-          g.tint = tintSleeping && hasComponent(world, e, Sleeping) ? SLEEP_TINT : 0xffffff
+          const tint = tintSleeping && hasComponent(world, e, Sleeping) ? 1 : 0
+          if (tint !== tinted[e]) {
+            tinted[e] = tint
+            // sprites carry the body colour in their tint; graphics are tinted from white
+            if (g instanceof Sprite)
+              g.tint = tint ? shade(c.Renderable.color[e], -0.5) : c.Renderable.color[e]
+            else g.tint = tint ? SLEEP_TINT : 0xffffff
+          }
           const rod = rods[e]
           if (rod !== null) {
             // pendulum rod: from the pivot to the interpolated bob (fixed length, so only rotated)
@@ -196,6 +229,7 @@ export function createRenderBodies(view) {
       const ov = R.overlay
       ov.clear()
       R.textsUsed = 0
+      if (R.joints !== null && R.joints.dense.length > 0) drawJoints(world, R, ov, a0, a1)
       const jd = world.resources.jointDraw
       if (jd && jd.count > 0) {
         for (let j = 0; j < jd.count; j++) {
@@ -213,6 +247,76 @@ export function createRenderBodies(view) {
 }
 
 /**
+ * Every Joint entity, at the interpolated poses, into the overlay (screen px).
+ * @param {any} world @param {any} R @param {Graphics} ov @param {number} a0 @param {number} a1 1 − alpha, alpha
+ */
+function drawJoints(world, R, ov, a0, a1) {
+  const cam = R.camera
+  const s = cam.scale,
+    ox = cam.x,
+    oy = cam.y
+  const c = world.components
+  const J = c.Joint
+  const px = c.Position.x,
+    py = c.Position.y,
+    qx = c.PrevPosition.x,
+    qy = c.PrevPosition.y,
+    an = c.Angle.value,
+    qa = c.PrevAngle.value
+  const ids = R.joints.dense
+  const P = R.jointScratch
+  /** anchor of joint j on body e (0 = world) from local (lx, ly) → P[o], P[o + 1] in screen px */
+  const anchor = (
+    /** @type {number} */ e,
+    /** @type {number} */ lx,
+    /** @type {number} */ ly,
+    /** @type {number} */ o,
+  ) => {
+    if (e === 0) {
+      P[o] = ox + s * lx
+      P[o + 1] = oy + s * ly
+      return
+    }
+    const t = a0 * qa[e] + a1 * an[e]
+    const cs = Math.cos(t),
+      sn = Math.sin(t)
+    P[o] = ox + s * (a0 * qx[e] + a1 * px[e] + cs * lx - sn * ly)
+    P[o + 1] = oy + s * (a0 * qy[e] + a1 * py[e] + sn * lx + cs * ly)
+  }
+  let pointer = false
+  // rods and pins first (one stroke for all), then the pointer lines
+  for (let i = 0; i < ids.length; i++) {
+    const j = ids[i]
+    const type = J.type[j]
+    if (type === JOINT_POINTER) {
+      pointer = true
+      continue
+    }
+    anchor(J.a[j], J.localAx[j], J.localAy[j], 0)
+    anchor(J.b[j], J.localBx[j], J.localBy[j], 2)
+    if (type === JOINT_DISTANCE) {
+      ov.moveTo(P[0], P[1]).lineTo(P[2], P[3])
+      ov.circle(P[0], P[1], 2.5).circle(P[2], P[3], 2.5)
+    } else if (type === JOINT_REVOLUTE) {
+      ov.circle(P[0], P[1], 4)
+    } else if (type === JOINT_WELD) {
+      ov.rect(P[0] - 3, P[1] - 3, 6, 6)
+    }
+  }
+  ov.stroke({ width: ROD_WIDTH, color: 0xb0bec5, alpha: 0.95 })
+  if (!pointer) return
+  for (let i = 0; i < ids.length; i++) {
+    const j = ids[i]
+    if (J.type[j] !== JOINT_POINTER) continue
+    anchor(J.b[j], J.localBx[j], J.localBy[j], 0)
+    const tx = ox + s * J.targetX[j],
+      ty = oy + s * J.targetY[j]
+    ov.moveTo(P[0], P[1]).lineTo(tx, ty).circle(tx, ty, 3)
+  }
+  ov.stroke({ width: 1.5, color: 0x80deea, alpha: 0.9 })
+}
+
+/**
  * @param {any} R world.resources.render
  * @param {number} e
  */
@@ -224,6 +328,7 @@ function destroyObject(R, e) {
   R.objs[e] = null
   R.rods[e] = null
   R.kind[e] = KIND_NONE
+  R.tinted[e] = 0
 }
 
 /**
@@ -240,30 +345,35 @@ function buildPending(world, R) {
       destroyObject(R, e)
       continue
     }
-    let g = R.objs[e]
-    if (g === null) {
-      g = new Graphics()
-      R.objs[e] = g
-      R.bodies.addChild(g)
-    } else {
-      g.clear()
-    }
+    // a rebuild (new zoom, recycled id) starts from a fresh object: the shape may have changed kind
+    const old = R.objs[e]
+    if (old !== null) old.destroy()
+    R.objs[e] = null
+    R.tinted[e] = 0
     const color = c.Renderable.color[e]
     const layer = c.Renderable.layer[e]
-    g.zIndex = layer
+    /** @type {Graphics | Sprite} */
+    let g
     if (hasComponent(world, e, c.Spring)) {
       R.kind[e] = KIND_SPRING
-      g.rect(0, -SPRING_WIDTH / 2, 1, SPRING_WIDTH).fill({ color })
-      continue
-    }
-    g.scale.set(1)
-    if (drawShape(world, e, g, G, color)) {
+      g = new Graphics().rect(0, -SPRING_WIDTH / 2, 1, SPRING_WIDTH).fill({ color })
+    } else if (R.disc !== null && hasComponent(world, e, c.Circle)) {
       R.kind[e] = KIND_BODY
+      g = new Sprite({ texture: R.disc, anchor: 0.5, tint: color })
+      g.scale.set((2 * c.Circle.radius[e] * G) / DISC_TEXTURE)
     } else {
-      R.kind[e] = KIND_NONE
-      destroyObject(R, e)
-      continue
+      const gr = new Graphics()
+      if (!drawShape(world, e, gr, G, color)) {
+        gr.destroy()
+        destroyObject(R, e)
+        continue
+      }
+      R.kind[e] = KIND_BODY
+      g = gr
     }
+    g.zIndex = layer
+    R.objs[e] = g
+    R.bodies.addChild(g)
     if (hasComponent(world, e, c.Pendulum)) {
       let rod = R.rods[e]
       if (rod === null) {
@@ -284,6 +394,33 @@ function buildPending(world, R) {
     }
   }
   list.length = 0
+}
+
+/**
+ * A white disc with a faint dark rim and a dark radius line (+x), tinted per body: the fill
+ * takes the body colour, the rim and the line stay darker shades of it.
+ * @param {import('pixi.js').Renderer} renderer
+ * @returns {import('pixi.js').Texture}
+ */
+function makeDiscTexture(renderer) {
+  const r = DISC_TEXTURE / 2
+  const g = new Graphics()
+    .rect(0, 0, DISC_TEXTURE, DISC_TEXTURE)
+    .fill({ color: 0x000000, alpha: 0 })
+    .circle(r, r, r - 1)
+    .fill({ color: 0xffffff })
+    .stroke({ width: 6, color: 0x000000, alpha: 0.3, alignment: 1 })
+    .moveTo(r, r)
+    .lineTo(DISC_TEXTURE - 4, r)
+    .stroke({ width: 7, color: 0x000000, alpha: 0.55 })
+  const tex = renderer.generateTexture({
+    target: g,
+    resolution: 1,
+    antialias: true,
+    textureSourceOptions: { autoGenerateMipmaps: true, scaleMode: 'linear' },
+  })
+  g.destroy()
+  return tex
 }
 
 /**

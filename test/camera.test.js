@@ -33,6 +33,10 @@ describe('camera', () => {
     fitCamera(c, b, 1000, 500, 0.1)
     expect(toScreenY(c, -1)).toBeCloseTo(50, 9)
     expect(c.userMoved).toBe(false)
+    // a 300 px panel on the right: the bounds are centred in the 700 px left of it
+    fitCamera(c, { minX: -1, minY: -1, maxX: 1, maxY: 1 }, 1000, 500, 0, 300)
+    expect(c.scale).toBeCloseTo(250, 12)
+    expect((toScreenX(c, -1) + toScreenX(c, 1)) / 2).toBeCloseTo(350, 9)
   })
 
   it('zoom keeps the world point under the cursor fixed, and is clamped', () => {

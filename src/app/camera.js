@@ -38,19 +38,21 @@ export function createCamera(width, height, pixelsPerMeter = 50) {
 }
 
 /**
- * Fit `bounds` into the canvas with a margin (fraction of the smaller side), centred.
+ * Fit `bounds` into the canvas with a margin (fraction of each side), centred in the part of
+ * the canvas not covered by an overlay on the right (`insetRight` px, e.g. the control panel).
  * @param {Camera} cam
  * @param {Bounds | undefined} bounds  when absent, a 20 m × 12 m view centred on the origin
  * @param {number} width CSS px
  * @param {number} height CSS px
  * @param {number} [margin] 0..0.5, default 0.04
+ * @param {number} [insetRight] CSS px kept free on the right, default 0
  * @returns {Camera} the same camera
  */
-export function fitCamera(cam, bounds, width, height, margin = 0.04) {
+export function fitCamera(cam, bounds, width, height, margin = 0.04, insetRight = 0) {
   const b = bounds ?? { minX: -10, minY: -6, maxX: 10, maxY: 6 }
   const bw = Math.max(b.maxX - b.minX, 1e-6)
   const bh = Math.max(b.maxY - b.minY, 1e-6)
-  const w = Math.max(width, 1),
+  const w = Math.max(width - Math.max(insetRight, 0), 1),
     h = Math.max(height, 1)
   const usable = 1 - 2 * margin
   cam.scale = clampScale(Math.min((w * usable) / bw, (h * usable) / bh))

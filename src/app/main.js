@@ -51,7 +51,7 @@ host.appendChild(app.canvas)
 
 const camera = createCamera(host.clientWidth, host.clientHeight)
 const flags = { aabbs: false, contacts: false, velocities: false, sleeping: false }
-const view = { stage: app.stage, camera, flags }
+const view = { stage: app.stage, renderer: app.renderer, camera, flags }
 const audio = createAudioState()
 const extraSystems = [createRenderBodies(view), createRenderDebug(view), createPlayContactSounds(audio)]
 
@@ -93,6 +93,11 @@ const hud = createHud(hudEl)
 let panel = null
 /** bumps on every navigation, so a slow import() cannot overwrite a newer one */
 let generation = 0
+
+/** On wide screens the scene is fitted beside the control panel, not under it. */
+function panelInset() {
+  return host.clientWidth >= 900 ? panelEl.offsetWidth + 16 : 0
+}
 
 /** @param {string} msg */
 function notice(msg) {
@@ -146,7 +151,7 @@ async function openScene(id) {
   for (const [k, p] of Object.entries(scene.params ?? {})) model.params[k] = p.value
   model.sim.substeps = scene.settings?.substeps ?? 4
   model.sim.integrator = scene.settings?.integrator ?? 'semi-implicit'
-  fitCamera(camera, scene.bounds, host.clientWidth, host.clientHeight)
+  fitCamera(camera, scene.bounds, host.clientWidth, host.clientHeight, 0.04, panelInset())
   start(scene)
   panel?.dispose()
   panel = createPanel(panelEl, scene, model, actions)
@@ -220,7 +225,7 @@ app.renderer.on('resize', () => {
   const w = host.clientWidth,
     h = host.clientHeight
   if (camera.userMoved) resizeCamera(camera, w, h)
-  else fitCamera(camera, T.scene?.bounds, w, h)
+  else fitCamera(camera, T.scene?.bounds, w, h, 0.04, panelInset())
 })
 
 app.ticker.add((ticker) => {
