@@ -21,6 +21,7 @@ import { createCamera, fitCamera, resizeCamera, toScreenX, toScreenY } from './c
 import { createHud } from './hud.js'
 import { attachInput } from './input.js'
 import { createPanel } from './panel.js'
+import { cleanParam } from './params.js'
 import { hashForScene, resolveRoute } from './router.js'
 
 /** canvas background; the e2e test counts pixels that differ from it */
@@ -181,7 +182,11 @@ const actions = {
     if (T.loop) T.loop.timeScale = model.sim.timeScale
   },
   reload() {
-    if (T.scene) start(T.scene)
+    if (!T.scene) return
+    const specs = T.scene.params ?? {}
+    for (const k of Object.keys(model.params)) model.params[k] = cleanParam(model.params[k], specs[k])
+    panel?.refresh()
+    start(T.scene)
   },
   mute() {
     setMuted(audio, model.sim.muted)

@@ -142,6 +142,29 @@ describe('pendulum: pause, step, reset, pointer', () => {
     }
   })
 
+  it('a parameter typed into the panel reloads the scene with it; sound starts muted', async () => {
+    const { page, errors } = await openScene(browser, baseUrl, 'pendulum')
+    try {
+      expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.muted)).toBe(true)
+      await waitFrames(page, 20)
+      const before = await sim(page)
+      expect(before.time).toBeGreaterThan(0)
+      const field = page.locator('.tp-lblv', { hasText: 'rod length' }).locator('input')
+      await field.fill('3.5')
+      await field.press('Enter')
+      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.world.params.length === 3.5)
+      const p = await page.evaluate(() => {
+        const w = /** @type {any} */ (window).__bitphys.world
+        return { L: w.components.Pendulum.length[w.resources.pendulum.bob], t: w.time }
+      })
+      expect(p.L).toBe(3.5)
+      expect(p.t, 'the reloaded world starts again from t = 0').toBeLessThan(before.time)
+      expect(errors).toEqual([])
+    } finally {
+      await page.close()
+    }
+  })
+
   it('pressing on empty space pans the camera instead; the wheel zooms about the pointer', async () => {
     const { page, errors } = await openScene(browser, baseUrl, 'pendulum')
     try {

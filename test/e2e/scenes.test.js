@@ -80,8 +80,26 @@ describe('every registered scene renders in Chromium', () => {
         expect(missing, `bodies drawn where they are (${sampled} sampled)`).toEqual([])
         expect(countDrawn(png), 'non-background pixels on the canvas').toBeGreaterThan(200)
 
-        // resume, and keep the page-level screenshot for people to look at
+        // every debug overlay draws (or does nothing when its resource is absent) without errors
+        await page.evaluate(() =>
+          Object.assign(/** @type {any} */ (window).__bitphys.flags, {
+            aabbs: true,
+            contacts: true,
+            velocities: true,
+            sleeping: true,
+          }),
+        )
         await page.keyboard.press('Space')
+        await waitFrames(page, 10)
+        await page.evaluate(() =>
+          Object.assign(/** @type {any} */ (window).__bitphys.flags, {
+            aabbs: false,
+            contacts: false,
+            velocities: false,
+            sleeping: false,
+          }),
+        )
+        // keep the page-level screenshot for people to look at
         await waitFrames(page, 10)
         saveShot(entry.id, await page.screenshot())
         expect(errors).toEqual([])
