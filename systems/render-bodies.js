@@ -108,6 +108,8 @@ export function createRenderBodies(view) {
         /** rod length the rod was built for, m */
         rodLength: new Float64Array(n),
         kind: new Uint8Array(n),
+        /** distance from the centre that bounds the drawn shape, m (for culling) */
+        cullRadius: new Float64Array(n),
         /** 1 while the sleeping tint is applied (tint is only written when it changes) */
         tinted: new Uint8Array(n),
         pending,
@@ -176,6 +178,7 @@ export function createRenderBodies(view) {
         a0 = 1 - alpha
       const objs = R.objs,
         kind = R.kind,
+        cull = R.cullRadius,
         rods = R.rods,
         tinted = R.tinted
       const ids = R.renderables.dense
@@ -194,6 +197,14 @@ export function createRenderBodies(view) {
         if (kind[e] === KIND_BODY) {
           const x = a0 * qx[e] + a1 * px[e],
             y = a0 * qy[e] + a1 * py[e]
+          // cull bodies entirely outside the view (zoomed in on a big scene)
+          const sx = cam.x + cam.scale * x,
+            sy = cam.y + cam.scale * y,
+            sr = cam.scale * cull[e] + 2
+          if (sx + sr < 0 || sy + sr < 0 || sx - sr > cam.width || sy - sr > cam.height) {
+            g.visible = false
+            if (rods[e] === null) continue // a pendulum's rod may still cross the view
+          }
           g.position.set(x * G, y * G)
           g.rotation = a0 * qa[e] + a1 * an[e]
           const tint = tintSleeping && hasComponent(world, e, Sleeping) ? 1 : 0
@@ -357,7 +368,12 @@ function buildPending(world, R) {
     if (hasComponent(world, e, c.Spring)) {
       R.kind[e] = KIND_SPRING
       g = new Graphics().rect(0, -SPRING_WIDTH / 2, 1, SPRING_WIDTH).fill({ color })
-    } else if (R.disc !== null && hasComponent(world, e, c.Circle)) {
+    } else if (
+      R.disc !== null &&
+      hasComponent(world, e, c.Circle) &&
+      c.Circle.radius[e] * G <= DISC_TEXTURE / 2
+    ) {
+      // small on screen: a sprite; larger than the texture (zoomed in): tessellated, stays crisp
       R.kind[e] = KIND_BODY
       g = new Sprite({ texture: R.disc, anchor: 0.5, tint: color })
       g.scale.set((2 * c.Circle.radius[e] * G) / DISC_TEXTURE)
@@ -372,6 +388,11 @@ function buildPending(world, R) {
       g = gr
     }
     g.zIndex = layer
+    R.cullRadius[e] = hasComponent(world, e, c.Shape)
+      ? c.Shape.boundRadius[e]
+      : hasComponent(world, e, c.Circle)
+        ? c.Circle.radius[e]
+        : 0
     R.objs[e] = g
     R.bodies.addChild(g)
     if (hasComponent(world, e, c.Pendulum)) {
@@ -434,12 +455,15 @@ function drawShape(world, e, g, G, color) {
   const edge = { width: OUTLINE, color: shade(color, 0.45), alignment: 1 }
   if (hasComponent(world, e, c.Circle)) {
     const r = c.Circle.radius[e] * G
-    g.circle(0, 0, r).fill(fill).stroke(edge)
+    // same look as the disc sprite: a darker rim and radius line
+    g.circle(0, 0, r)
+      .fill(fill)
+      .stroke({ width: Math.max(OUTLINE, r * 0.05), color: shade(color, -0.3), alignment: 1 })
     // the radius line makes the rotation visible
     if (r > 3)
       g.moveTo(0, 0)
         .lineTo(r, 0)
-        .stroke({ width: OUTLINE, color: shade(color, -0.55) })
+        .stroke({ width: Math.max(OUTLINE, r * 0.055), color: shade(color, -0.55) })
     return true
   }
   if (hasComponent(world, e, c.Polygon)) {

@@ -211,7 +211,7 @@ describe('dragging a body with the pointer moves it', () => {
       const id = /** @type {string} */ (dragScene?.id)
       const { page, errors } = await openScene(browser, baseUrl, id)
       try {
-        await waitFrames(page, 30)
+        await waitFrames(page, 10)
         // a dynamic body on screen, away from the canvas edges
         const target = await page.evaluate(() => {
           const b = /** @type {any} */ (window).__bitphys
@@ -235,7 +235,9 @@ describe('dragging a body with the pointer moves it', () => {
           t.e,
         )
         await page.mouse.move(p.x + 80, p.y - 80, { steps: 10 })
-        await waitFrames(page, 40)
+        // give the pointer joint 0.75 s of simulated time (the loop steps in real time at any fps)
+        const t0 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.time)
+        await page.waitForFunction((t) => /** @type {any} */ (window).__bitphys.world.time > t + 0.75, t0)
         const after = await page.evaluate((e) => {
           const w = /** @type {any} */ (window).__bitphys.world
           return {
