@@ -30,6 +30,8 @@ export function createContactStore(capacity) {
     touching: new Uint8Array(m),
     friction: new Float64Array(m),
     restitution: new Float64Array(m),
+    /** contact stiffness used last step, Hz (load-aware; 0 = new contact) */
+    hertz: new Float64Array(m),
     /** soft-constraint coefficients for this manifold (static pairs are twice as stiff) */
     biasRate: new Float64Array(m),
     massScale: new Float64Array(m),

@@ -251,8 +251,10 @@ export const detectContacts = defineSystem({
         cur.relativeVelocity[k] = dvx * out[1] + dvy * out[2]
       }
       let wasTouching = 0
+      cur.hertz[i] = 0
       if (pi !== undefined) {
         matched[pi] = 1
+        cur.hertz[i] = prev.hertz[pi]
         wasTouching = prev.touching[pi]
         // warm start: carry impulses of points with the same feature id
         for (let j = 0; j < pc; j++) {

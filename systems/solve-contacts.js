@@ -57,6 +57,9 @@ export function softness(hertz, zeta, h) {
   return [omega / a1, a2 * a3, a3]
 }
 
+/** Target resting deflection of a loaded contact, as a fraction of the linear slop. */
+const LOAD_DEFLECTION = 0.25
+
 /** @param {any} world @param {number} h */
 function prepareContacts(world, h) {
   const C = world.contacts
@@ -65,7 +68,8 @@ function prepareContacts(world, h) {
   const sleeping = world.q.sleeping
   const hz = Math.min(S.contactHertz, 0.25 / h)
   const [br, ms, is] = softness(hz, S.contactDampingRatio, h)
-  const [sbr, sms, sis] = softness(2 * hz, S.contactDampingRatio, h)
+  const maxHz = 0.25 / h
+  const [sbr, sms, sis] = softness(Math.min(2 * hz, maxHz), S.contactDampingRatio, h)
   const warm = S.warmStarting
   for (let i = 0; i < C.count; i++) {
     const a = C.bodyA[i],
@@ -80,9 +84,33 @@ function prepareContacts(world, h) {
     C.invMassB[i] = mB
     C.invIB[i] = iB
     const rigid = mA === 0 || mB === 0
-    C.biasRate[i] = rigid ? sbr : br
-    C.massScale[i] = rigid ? sms : ms
-    C.impulseScale[i] = rigid ? sis : is
+    // Load-aware stiffness (a bitphys decision, beyond Box2D v3). A soft contact is a spring
+    // k = m_eff·ω² whose resting deflection is a/ω², where a = λ/(h·m_eff) is the acceleration
+    // its load would give the pair (λ: last step's normal impulse per substep, m_eff = 1/(m_A⁻¹ +
+    // m_B⁻¹)). At a fixed 30 Hz a 10-box stack sinks 3 cm and a 100 kg box on a 1 kg box 4 cm.
+    // So ω is raised until the deflection is ≤ ¼ linear slop, never above ¼ of the substep rate
+    // (the soft step's stability rule). Unloaded and lightly loaded contacts keep contactHertz;
+    // like a Hertzian contact, it stiffens with load.
+    let load = 0
+    for (let j = 0; j < C.pointCount[i]; j++) load += C.normalImpulse[2 * i + j]
+    const base = rigid ? Math.min(2 * hz, maxHz) : hz
+    const needed = Math.sqrt((load * (mA + mB)) / h / (LOAD_DEFLECTION * S.linearSlop)) / (2 * Math.PI)
+    const target = warm ? Math.min(Math.max(needed, base), maxHz) : base
+    // stiffen gradually (×1.05 per step at most), soften at once: a sudden jump in stiffness
+    // under load would kick the stack
+    const prevHz = C.hertz[i]
+    const f = prevHz > 0 && target > prevHz ? Math.max(base, Math.min(target, prevHz * 1.05)) : target
+    C.hertz[i] = f
+    if (f === base) {
+      C.biasRate[i] = rigid ? sbr : br
+      C.massScale[i] = rigid ? sms : ms
+      C.impulseScale[i] = rigid ? sis : is
+    } else {
+      const sr = softness(f, S.contactDampingRatio, h)
+      C.biasRate[i] = sr[0]
+      C.massScale[i] = sr[1]
+      C.impulseScale[i] = sr[2]
+    }
     const nx = C.normalX[i],
       ny = C.normalY[i]
     const tx = ny,
