@@ -8,6 +8,8 @@ export const SCENES = Object.freeze([
   { id: 'pyramid', title: 'Box pyramid', load: () => import('./pyramid.js') },
   { id: 'rain', title: 'Circle rain', load: () => import('./rain.js') },
   { id: 'newtons-cradle', title: "Newton's cradle", load: () => import('./newtons-cradle.js') },
+  { id: 'collisions', title: 'Collision types', load: () => import('./collisions.js') },
+  { id: 'circles', title: 'Bouncing balls', load: () => import('./circles.js') },
 ])
 
 /** @returns {string[]} */
