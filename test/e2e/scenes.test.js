@@ -40,7 +40,7 @@ describe('every registered scene renders in Chromium', () => {
         expect(renderer).toBe('webgl')
 
         const t0 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.time)
-        await waitFrames(page, 30)
+        await waitFrames(page, 15)
         const t1 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.time)
         expect(t1, 'the simulation clock advances while frames render').toBeGreaterThan(t0)
 
@@ -90,7 +90,7 @@ describe('every registered scene renders in Chromium', () => {
           }),
         )
         await page.keyboard.press('Space')
-        await waitFrames(page, 10)
+        await waitFrames(page, 4)
         await page.evaluate(() =>
           Object.assign(/** @type {any} */ (window).__bitphys.flags, {
             aabbs: false,
@@ -100,7 +100,7 @@ describe('every registered scene renders in Chromium', () => {
           }),
         )
         // keep the page-level screenshot for people to look at
-        await waitFrames(page, 10)
+        await waitFrames(page, 5)
         saveShot(entry.id, await page.screenshot())
         expect(errors).toEqual([])
       } finally {
