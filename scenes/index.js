@@ -5,6 +5,11 @@
  */
 export const SCENES = Object.freeze([
   { id: 'pendulum', title: 'Simple pendulum', load: () => import('./pendulum.js') },
+  {
+    id: 'pendulum-rigid',
+    title: 'Pendulum: angle space vs rigid body',
+    load: () => import('./pendulum-rigid.js'),
+  },
   { id: 'pyramid', title: 'Box pyramid', load: () => import('./pyramid.js') },
   { id: 'rain', title: 'Circle rain', load: () => import('./rain.js') },
   { id: 'newtons-cradle', title: "Newton's cradle", load: () => import('./newtons-cradle.js') },

@@ -1,0 +1,72 @@
+import { spawnDistanceJoint } from '../src/joints.js'
+import { defineScene } from '../src/scene.js'
+import { spawnCircle } from '../src/spawn.js'
+import { integratePositions } from '../systems/integrate-positions.js'
+import { integrateVelocities } from '../systems/integrate-velocities.js'
+import { pendulumMotion } from '../systems/pendulum-motion.js'
+import { solveJoints } from '../systems/solve-joints.js'
+import { trackPendulumPeriod } from '../systems/track-pendulum-period.js'
+import {
+  createRigidPendulumTracker,
+  rigidPeriod,
+  trackRigidPendulum,
+} from '../systems/track-rigid-pendulum.js'
+import { drawPendulumGhost, pendulumMetrics, setupPendulum } from './pendulum.js'
+
+/**
+ * Both approaches to one pendulum, from the same pivot: the seed's angle-space pendulum (orange),
+ * the exact solution (ghost ring), and a rigid-body bob (blue) on a rigid distance joint solved by
+ * the soft-step solver in Cartesian coordinates (Box2D v3 style). The HUD shows each one's period
+ * and energy error against the exact figures, and the rod-length error the joint allows.
+ *
+ * integratePositions is listed before pendulumMotion: both run in the positions stage, and
+ * pendulumMotion must have the last word on its kinematic bob.
+ */
+export default defineScene({
+  id: 'pendulum-rigid',
+  title: 'Pendulum: angle space vs rigid body',
+  description:
+    'The angle-space pendulum, the exact solution (ghost) and a rigid body on a distance joint, side by side with their errors.',
+  hint: 'Compare the periods and energy errors in the HUD; change the substeps and integrator in the panel.',
+  systems: [
+    integrateVelocities,
+    solveJoints,
+    integratePositions,
+    pendulumMotion,
+    trackPendulumPeriod,
+    trackRigidPendulum,
+  ],
+  settings: { dt: 1 / 60, substeps: 4, integrator: 'verlet', gravity: { x: 0, y: 9.81 }, enableSleep: false },
+  params: {
+    length: { value: 2, min: 0.2, max: 5, step: 0.1, label: 'rod length (m)' },
+    theta0: { value: 60, min: 1, max: 179, step: 1, label: 'release angle (°)' },
+  },
+  bounds: { minX: -5.5, minY: -5.5, maxX: 5.5, maxY: 6 },
+  setup(world, p) {
+    setupPendulum(world, p)
+    const { L, theta0, g } = world.resources.pendulum
+    const bob = spawnCircle(world, {
+      x: L * Math.sin(theta0),
+      y: L * Math.cos(theta0),
+      radius: 0.12,
+      mass: 1,
+      color: 0x4fc3f7,
+    })
+    spawnDistanceJoint(world, { a: 0, b: bob, anchorA: { x: 0, y: 0 }, length: L })
+    world.resources.rigidPendulum = createRigidPendulumTracker({ bob, pivotX: 0, pivotY: 0, L, g, theta0 })
+  },
+  metrics(world) {
+    const m = pendulumMetrics(world)
+    const R = world.resources.rigidPendulum
+    const T = rigidPeriod(R)
+    return {
+      ...m,
+      rigidPeriod: T,
+      rigidPeriodError: (T - m.exactPeriod) / m.exactPeriod,
+      rigidEnergyError: R.energyError,
+      rigidMaxEnergyError: R.maxEnergyError,
+      rigidRodError: R.maxRodError,
+    }
+  },
+  draw: drawPendulumGhost,
+})
