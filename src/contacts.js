@@ -26,6 +26,8 @@ export function createContactStore(capacity) {
     normalX: new Float64Array(m),
     normalY: new Float64Array(m),
     pointCount: new Uint8Array(m),
+    /** 1: A is a circle, 2: B is a circle (a disc's surface point along n does not turn with it) */
+    round: new Uint8Array(m),
     /** 1 when the surfaces touch (some point with separation < linearSlop... see detect) */
     touching: new Uint8Array(m),
     friction: new Float64Array(m),

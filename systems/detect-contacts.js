@@ -225,27 +225,33 @@ export const detectContacts = defineSystem({
       cur.normalX[i] = out[1]
       cur.normalY[i] = out[2]
       cur.pointCount[i] = pc
+      cur.round[i] = (type[a] === SHAPE_CIRCLE ? 1 : 0) | (type[b] === SHAPE_CIRCLE ? 2 : 0)
       cur.friction[i] = mixFriction(frMix, fr[a], fr[b])
       cur.restitution[i] = mixRestitution(reMix, rest[a], rest[b])
       let minSep = Infinity
       for (let j = 0; j < pc; j++) {
         const base = 3 + 6 * j
         const k = 2 * i + j
-        cur.anchorAx[k] = out[base]
-        cur.anchorAy[k] = out[base + 1]
-        cur.anchorBx[k] = out[base + 2]
-        cur.anchorBy[k] = out[base + 3]
         const s = out[base + 4]
+        // Anchors: the kernels give the midpoint between the surfaces. For a speculative point
+        // (a gap, s > 0) each body gets its own surface point instead, so the velocity constraint
+        // acts where the surfaces will meet: a midpoint metres away from a small fast body would
+        // let spin, not stopping, satisfy the constraint (a bullet grazing a wall would tunnel).
+        const hs = s > 0 ? 0.5 * s : 0
+        const rax = out[base] - hs * out[1]
+        const ray = out[base + 1] - hs * out[2]
+        const rbx = out[base + 2] + hs * out[1]
+        const rby = out[base + 3] + hs * out[2]
+        cur.anchorAx[k] = rax
+        cur.anchorAy[k] = ray
+        cur.anchorBx[k] = rbx
+        cur.anchorBy[k] = rby
         cur.separation[k] = s
         if (s < minSep) minSep = s
         cur.id[k] = out[base + 5]
         cur.normalImpulse[k] = 0
         cur.tangentImpulse[k] = 0
         // relative normal velocity at the start of the step (restitution uses it)
-        const rax = out[base],
-          ray = out[base + 1],
-          rbx = out[base + 2],
-          rby = out[base + 3]
         const dvx = vx[b] - w[b] * rby - vx[a] + w[a] * ray
         const dvy = vy[b] + w[b] * rbx - vy[a] - w[a] * rax
         cur.relativeVelocity[k] = dvx * out[1] + dvy * out[2]

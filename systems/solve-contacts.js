@@ -232,6 +232,7 @@ function solve(world, h, useBias) {
   const brs = C.biasRate,
     mss = C.massScale,
     iss = C.impulseScale
+  const rounds = C.round
   const invH = 1 / h
   const maxPush = S.maxPushout
   for (let i = 0; i < C.count; i++) {
@@ -249,10 +250,14 @@ function solve(world, h, useBias) {
       vBx = vx[b],
       vBy = vy[b],
       wB = w[b]
-    const qAc = dqc[a],
-      qAs = dqs[a],
-      qBc = dqc[b],
-      qBs = dqs[b]
+    // A disc's support point along the normal does not turn with the disc, so its anchor is not
+    // rotated when measuring the current separation (a fast-spinning ball would otherwise look
+    // farther from a wall than it is and sink into it).
+    const round = rounds[i]
+    const qAc = round & 1 ? 1 : dqc[a],
+      qAs = round & 1 ? 0 : dqs[a],
+      qBc = round & 2 ? 1 : dqc[b],
+      qBs = round & 2 ? 0 : dqs[b]
     const ddx = dpx[b] - dpx[a],
       ddy = dpy[b] - dpy[a]
     const biasRate = brs[i],
