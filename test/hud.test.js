@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest'
-import { formatMetric } from '../src/app/hud.js'
+import { formatMetric, formatMetrics } from '../src/app/hud.js'
 
 describe('HUD number format', () => {
   it('4 significant digits, exponents at the extremes, symbols for NaN and infinities', () => {
@@ -10,5 +10,11 @@ describe('HUD number format', () => {
     expect(formatMetric(Number.NaN)).toBe('—')
     expect(formatMetric(Number.POSITIVE_INFINITY)).toBe('∞')
     expect(formatMetric(true)).toBe('true')
+  })
+
+  it('lines up metric names in a column', () => {
+    expect(formatMetrics({ energy: 1.5, periodError: -2e-7 })).toBe(
+      'energy       1.5\nperiodError  -2.000e-7',
+    )
   })
 })

@@ -1,7 +1,8 @@
 /**
- * The HUD: fps, physics ms per step, body and contact counts, simulated time, and the scene's
- * own metrics(world), refreshed about four times a second into a <pre> (fixed position, so the
- * page never reflows). Step time is averaged over the refresh interval, not the last frame.
+ * The HUD: fps, physics ms per step, body and contact counts and simulated time in a small box
+ * over the canvas, and the scene's own metrics(world) in the sidebar (a scene may report a dozen
+ * numbers; over the canvas they would hide the scene). Refreshed about four times a second.
+ * Step time is averaged over the refresh interval, not the last frame.
  */
 
 /** ms between refreshes */
@@ -23,9 +24,21 @@ export function formatMetric(v) {
 }
 
 /**
- * @param {HTMLElement} el
+ * Metric lines, names padded to a column.
+ * @param {Record<string, number | string | boolean>} metrics
+ * @returns {string}
  */
-export function createHud(el) {
+export function formatMetrics(metrics) {
+  const keys = Object.keys(metrics)
+  const w = keys.reduce((m, k) => Math.max(m, k.length), 0)
+  return keys.map((k) => `${k.padEnd(w)}  ${formatMetric(metrics[k])}`).join('\n')
+}
+
+/**
+ * @param {HTMLElement} el        statistics over the canvas
+ * @param {HTMLElement} metricsEl the scene's metrics (sidebar)
+ */
+export function createHud(el, metricsEl) {
   const hud = {
     frames: 0,
     steps: 0,
@@ -42,23 +55,23 @@ export function createHud(el) {
       hud.frames++
       hud.steps += loop.lastSteps
       hud.stepMs += loop.lastSteps > 0 ? loop.lastStepMs : 0
-      if (hud.last === 0) hud.last = now
+      // the first frame refreshes at once (no empty HUD for a quarter second), then every interval
+      const first = hud.last === 0
+      if (first) hud.last = now - HUD_INTERVAL
       if (now - hud.last < HUD_INTERVAL) return
-      const fps = (1000 * hud.frames) / (now - hud.last)
+      const fps = first ? Number.NaN : (1000 * hud.frames) / (now - hud.last)
       const msPerStep = hud.steps > 0 ? hud.stepMs / hud.steps : Number.NaN
       const lines = [
-        `fps        ${fps.toFixed(0)}`,
+        `fps        ${Number.isNaN(fps) ? '—' : fps.toFixed(0)}`,
         `ms/step    ${Number.isNaN(msPerStep) ? '—' : msPerStep.toFixed(3)}`,
         `bodies     ${world.q.bodies.dense.length}`,
         `contacts   ${world.contacts?.count ?? 0}`,
         `t          ${world.time.toFixed(2)} s${loop.paused ? '  (paused)' : ''}`,
       ]
-      const metrics = world.scene?.metrics?.(world)
-      if (metrics) {
-        for (const [k, v] of Object.entries(metrics)) lines.push(`${k.padEnd(10)} ${formatMetric(v)}`)
-      }
       if (status) lines.push(status)
       el.textContent = lines.join('\n')
+      const metrics = world.scene?.metrics?.(world)
+      metricsEl.textContent = metrics ? formatMetrics(metrics) : '(this scene reports no metrics)'
       hud.frames = 0
       hud.steps = 0
       hud.stepMs = 0

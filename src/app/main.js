@@ -89,7 +89,7 @@ const T = {
 }
 Object.assign(window, { __bitphys: T })
 
-const hud = createHud(hudEl)
+const hud = createHud(hudEl, el('metrics'))
 /** @type {{ refresh: () => void, dispose: () => void } | null} */
 let panel = null
 /** bumps on every navigation, so a slow import() cannot overwrite a newer one */
