@@ -15,6 +15,7 @@ export const SCENES = Object.freeze([
   { id: 'newtons-cradle', title: "Newton's cradle", load: () => import('./newtons-cradle.js') },
   { id: 'collisions', title: 'Collision types', load: () => import('./collisions.js') },
   { id: 'circles', title: 'Bouncing balls', load: () => import('./circles.js') },
+  { id: 'rope', title: 'Spring rope', load: () => import('./rope.js') },
 ])
 
 /** @returns {string[]} */

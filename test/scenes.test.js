@@ -70,7 +70,7 @@ function floatStores(world) {
 describe('every registered scene runs headless (600 steps, default parameters)', () => {
   it('the registry holds the bundled scenes', () => {
     const ids = SCENES.map((s) => s.id)
-    for (const id of ['pendulum', 'pyramid', 'rain', 'newtons-cradle', 'collisions', 'circles'])
+    for (const id of ['pendulum', 'pyramid', 'rain', 'newtons-cradle', 'collisions', 'circles', 'rope'])
       expect(ids).toContain(id)
     expect(new Set(ids).size).toBe(ids.length)
   })

@@ -1,0 +1,129 @@
+import { defineScene } from '../src/scene.js'
+import { spawnParticle, spawnSpring } from '../src/spawn.js'
+import { groundPlane } from '../systems/ground-plane.js'
+import { holdRopeEnd } from '../systems/hold-rope-end.js'
+import { integrateParticles } from '../systems/integrate-particles.js'
+import { warnUnstableSprings } from '../systems/warn-unstable-springs.js'
+
+const DEG = Math.PI / 180
+
+/**
+ * The seed's spring–mass rope: `count` particles of mass m joined by Hooke springs −k(x − d) with
+ * inner friction −p·v_rel along each spring, under gravity m·g with air friction −a·v, over a
+ * ground plane with friction and absorption. The first particle is the end the pointer holds
+ * (kinematic: it stays where it was left). Integrated with the scene's integrator
+ * (integrateParticles evaluates the forces inside the stepper, so RK4 really is RK4).
+ *
+ * Stability: the highest mode of a uniform chain is ω_max → 2·sqrt(k/m), so an explicit or
+ * symplectic step is stable only for h < 2/ω_max ≈ sqrt(m/k) (RK4: 2·sqrt(2)/ω_max); the HUD shows
+ * the limit against the substep, and warnUnstableSprings warns once when it is exceeded.
+ */
+export default defineScene({
+  id: 'rope',
+  title: 'Spring rope',
+  description:
+    'Particles on springs with inner and air friction, gravity and a ground plane; the pointer holds one end.',
+  hint: 'Press on the rope and drag: the first particle follows the pointer. Try a stiffer k or RK4 in the panel.',
+  systems: [warnUnstableSprings, holdRopeEnd, integrateParticles, groundPlane],
+  settings: { dt: 1 / 60, substeps: 4, integrator: 'semi-implicit', gravity: { x: 0, y: 9.81 } },
+  params: {
+    count: { value: 20, min: 2, max: 400, step: 1, integer: true, label: 'particles' },
+    segment: { value: 0.25, min: 0.02, max: 2, step: 0.01, label: 'rest length d (m)' },
+    mass: { value: 0.1, min: 0.001, max: 10, step: 0.01, label: 'particle mass m (kg)' },
+    k: { value: 500, min: 1, max: 1e7, step: 10, label: 'stiffness k (N/m)' },
+    innerFriction: { value: 0.5, min: 0, max: 100, step: 0.1, label: 'inner friction p (N·s/m)' },
+    airFriction: { value: 0.1, min: 0, max: 10, step: 0.01, label: 'air friction a (N·s/m)' },
+    groundY: { value: 5, min: 0.5, max: 200, step: 0.5, label: 'ground height (m below the end)' },
+    groundFriction: { value: 0.5, min: 0, max: 2, step: 0.05, label: 'ground friction μ' },
+    absorption: { value: 0.6, min: 0, max: 1, step: 0.05, label: 'ground absorption' },
+    startAngle: { value: 90, min: 0, max: 180, step: 1, label: 'start angle from vertical (°)' },
+  },
+  bounds: { minX: -6, minY: -1, maxX: 6, maxY: 5.5 },
+  setup(world, p) {
+    const n = p.count
+    const ids = []
+    const sx = Math.sin(p.startAngle * DEG),
+      sy = Math.cos(p.startAngle * DEG)
+    for (let i = 0; i < n; i++) {
+      ids.push(
+        spawnParticle(world, {
+          x: i * p.segment * sx,
+          y: i * p.segment * sy,
+          radius: 0.06,
+          mass: p.mass,
+          type: i === 0 ? 'kinematic' : 'dynamic',
+          linearDrag: p.airFriction,
+          color: i === 0 ? 0xffb74d : 0x4fc3f7,
+        }),
+      )
+    }
+    const springs = []
+    for (let i = 1; i < n; i++) {
+      springs.push(
+        spawnSpring(world, {
+          a: ids[i - 1],
+          b: ids[i],
+          k: p.k,
+          restLength: p.segment,
+          damping: p.innerFriction,
+        }),
+      )
+    }
+    const members = new Uint8Array(world.settings.capacity)
+    for (const e of ids) members[e] = 1
+    world.resources.rope = { ids, springs, m: p.mass, k: p.k, d: p.segment }
+    world.resources.ground = { y: p.groundY, friction: p.groundFriction, absorption: p.absorption }
+    world.resources.ropeHold = {
+      end: ids[0],
+      members,
+      grabRadius: 0.4,
+      maxSpeed: 40,
+      holding: false,
+      wasDown: false,
+    }
+    world.resources.sceneBounds = { minX: -1e3, minY: -1e3, maxX: 1e3, maxY: p.groundY }
+  },
+  metrics(world) {
+    const { ids, springs, k, d } = world.resources.rope
+    const { Position: P, Velocity: V, Mass: M, Spring: S } = world.components
+    const g = world.gravity.y
+    let kinetic = 0,
+      gravity = 0,
+      elastic = 0,
+      maxStretch = 0
+    for (const e of ids) {
+      if (M.invMass[e] === 0) continue
+      kinetic += 0.5 * M.mass[e] * (V.x[e] ** 2 + V.y[e] ** 2)
+      gravity -= M.mass[e] * g * P.y[e]
+    }
+    for (const s of springs) {
+      const a = S.a[s],
+        b = S.b[s]
+      const x = Math.hypot(P.x[a] - P.x[b], P.y[a] - P.y[b]) - S.restLength[s]
+      elastic += 0.5 * S.k[s] * x * x
+      maxStretch = Math.max(maxStretch, x / d)
+    }
+    const st = world.resources.springStability
+    return {
+      particles: ids.length,
+      kinetic,
+      potential: gravity + elastic,
+      energy: kinetic + gravity + elastic,
+      maxStretch,
+      stableStep: st.limit,
+      sqrtMOverK: Math.sqrt(world.resources.rope.m / k),
+      substep: world.settings.dt / world.settings.substeps,
+      stepRatio: st.ratio,
+      holding: world.resources.ropeHold.holding,
+    }
+  },
+  draw(world, d) {
+    const G = world.resources.ground
+    d.line(-50, G.y, 50, G.y, 0x8a8f98, 3)
+    const H = world.resources.ropeHold
+    if (H.holding) {
+      const P = world.components.Position
+      d.ring(P.x[H.end], P.y[H.end], 0.15, 0xffb74d, 2, 0.8)
+    }
+  },
+})
