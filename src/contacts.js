@@ -28,8 +28,12 @@ export function createContactStore(capacity) {
     pointCount: new Uint8Array(m),
     /** 1: A is a circle, 2: B is a circle (a disc's surface point along n does not turn with it) */
     round: new Uint8Array(m),
-    /** 1 when the surfaces touch (some point with separation < linearSlop... see detect) */
+    /** 1 when the surfaces touch: after the solve, some point took a normal impulse or overlaps */
     touching: new Uint8Array(m),
+    /** touching at the end of the previous step (for begin/end events) */
+    wasTouching: new Uint8Array(m),
+    /** 1 when either body is Sticky (welded on first touch) */
+    flags: new Uint8Array(m),
     friction: new Float64Array(m),
     restitution: new Float64Array(m),
     /** contact stiffness used last step, Hz (load-aware; 0 = new contact) */

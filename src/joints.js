@@ -97,8 +97,8 @@ function writeJoint(world, where, type, a, b, pa, pb, o) {
   J.hertz[e] = hertz
   J.dampingRatio[e] = zeta
   J.referenceAngle[e] = (b === 0 ? 0 : c.Angle.value[b]) - (a === 0 ? 0 : c.Angle.value[a])
-  J.targetX[e] = pb[0]
-  J.targetY[e] = pb[1]
+  J.targetX[e] = type === JOINT_POINTER ? pa[0] : pb[0]
+  J.targetY[e] = type === JOINT_POINTER ? pa[1] : pb[1]
   J.maxForce[e] = maxForce
   J.rAx[e] = J.rAy[e] = J.rBx[e] = J.rBy[e] = J.dcx[e] = J.dcy[e] = 0
   J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
@@ -172,10 +172,11 @@ export function spawnWeldJoint(world, o) {
 }
 
 /**
- * Pointer (mouse) joint: pulls the point of body b under (x, y) towards a target with a soft
- * spring (default 5 Hz, ζ 0.7) and a force limit (default 1000·m·g, as in Box2D's samples).
+ * Pointer (mouse) joint: pulls the grabbed point of body b (default: the target point, i.e.
+ * where the pointer pressed) towards the target (x, y) with a soft spring (default 5 Hz, ζ 0.7)
+ * and a force limit (default 1000·m·g, as in Box2D's samples).
  * @param {PhysicsWorld} world
- * @param {{ b: number, x: number, y: number, hertz?: number, dampingRatio?: number, maxForce?: number }} o
+ * @param {{ b: number, x: number, y: number, anchor?: {x: number, y: number}, hertz?: number, dampingRatio?: number, maxForce?: number }} o
  * @returns {number}
  */
 export function spawnPointerJoint(world, o) {
@@ -183,9 +184,12 @@ export function spawnPointerJoint(world, o) {
   const b = bodyOrWorld(world, where, 'b', o.b)
   if (b === 0) throw new Error(`${where}: b must be a body, got 0`)
   const p = /** @type {[number, number]} */ ([finite(where, 'x', o.x), finite(where, 'y', o.y)])
+  const q = /** @type {[number, number]} */ (
+    o.anchor ? [finite(where, 'anchor.x', o.anchor.x), finite(where, 'anchor.y', o.anchor.y)] : p
+  )
   const g = Math.hypot(world.gravity.x, world.gravity.y) || 9.81
   const m = world.components.Mass.mass[b]
-  return writeJoint(world, where, JOINT_POINTER, 0, b, p, p, {
+  return writeJoint(world, where, JOINT_POINTER, 0, b, p, q, {
     hertz: o.hertz ?? 5,
     dampingRatio: o.dampingRatio ?? 0.7,
     maxForce: o.maxForce ?? 1000 * m * g,

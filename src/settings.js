@@ -45,7 +45,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
   contactHertz: 30,
   contactDampingRatio: 10,
   jointHertz: 60,
-  jointDampingRatio: 2,
+  jointDampingRatio: 1,
   maxPushout: 3,
   restitutionThreshold: 1,
   linearSlop: 0.005,

@@ -178,7 +178,6 @@ export const detectContacts = defineSystem({
     const hasNoCollide = noCollide.size > 0
     const frMix = S.frictionMixing,
       reMix = S.restitutionMixing
-    const slop = S.linearSlop
     const out = bp.manifold
     const pairs = bp.pairs
     let count = 0
@@ -275,13 +274,11 @@ export const detectContacts = defineSystem({
           }
         }
       }
-      // touching with hysteresis: starts below 0, persists up to the linear slop
-      const touching = minSep < 0 || (wasTouching === 1 && minSep < slop) ? 1 : 0
-      cur.touching[i] = touching
-      if (touching && !wasTouching) {
-        pushBegin(ev, a, b, i)
-        if (((fa | fb) & 2) !== 0) world.onSticky?.(world, a, b, i)
-      } else if (!touching && wasTouching) pushEnd(ev, a, b)
+      // touching is decided after the solve (solveContacts: an impulse was needed, or the
+      // shapes overlap); until then it holds this step's overlap test
+      cur.wasTouching[i] = wasTouching
+      cur.touching[i] = minSep < 0 ? 1 : 0
+      cur.flags[i] = ((fa | fb) & 2) !== 0 ? 1 : 0
       // a touching awake or kinematic body wakes a sleeping one (and its whole island)
       if (minSep < S.speculativeDistance) {
         if (ca === 3 && cb !== 0) world.wake(world, a)
@@ -486,7 +483,7 @@ function ensureRoom(list) {
 }
 
 /** @param {any} ev @param {number} a @param {number} b @param {number} i */
-function pushBegin(ev, a, b, i) {
+export function pushBegin(ev, a, b, i) {
   const l = (ev.begin = ensureRoom(ev.begin))
   l.a[l.count] = a
   l.b[l.count] = b
@@ -497,7 +494,7 @@ function pushBegin(ev, a, b, i) {
 }
 
 /** @param {any} ev @param {number} a @param {number} b */
-function pushEnd(ev, a, b) {
+export function pushEnd(ev, a, b) {
   const l = (ev.end = ensureRoom(ev.end))
   l.a[l.count] = a
   l.b[l.count] = b

@@ -26,7 +26,13 @@ export const dragPointer = defineSystem({
     if (target === 0) return
     if (D.joint === 0) {
       if (!world.q.dynamic.has(target)) return
-      D.joint = spawnPointerJoint(world, { b: target, x: input.pointerX, y: input.pointerY })
+      // grab the body where the pointer is, or by its centre if the pointer is off the body
+      const P = world.components.Position
+      const dx = input.pointerX - P.x[target],
+        dy = input.pointerY - P.y[target]
+      const onBody = Math.hypot(dx, dy) <= world.components.Shape.boundRadius[target]
+      const anchor = onBody ? { x: input.pointerX, y: input.pointerY } : { x: P.x[target], y: P.y[target] }
+      D.joint = spawnPointerJoint(world, { b: target, x: input.pointerX, y: input.pointerY, anchor })
       D.body = target
     }
     const J = world.components.Joint

@@ -1,4 +1,5 @@
 import { defineSystem, Phase } from '../src/pipeline.js'
+import { pushBegin, pushEnd } from './detect-contacts.js'
 
 /**
  * The soft-step contact solver (Box2D v3 / Solver2D "soft step"; Catto, "Solver2D", 2024).
@@ -409,22 +410,33 @@ function applyRestitution(world) {
 }
 
 /**
- * Fill contact-begin events with the largest substep normal impulse (N·s, summed over the
- * manifold's points) and the approach speed (m/s).
+ * Decide which manifolds touch (a point took a normal impulse, or the shapes overlapped at
+ * detection) and emit begin events, with the largest substep normal impulse (N·s, summed over
+ * the manifold's points) and the approach speed (m/s), and end events; weld Sticky pairs on
+ * their first touch.
  * @param {any} world
  */
 function reportImpulses(world) {
   const C = world.contacts
-  const l = world.events.begin
-  for (let q = 0; q < l.count; q++) {
-    const i = l.manifold[q]
+  const ev = world.events
+  for (let i = 0; i < C.count; i++) {
     let imp = 0
     let speed = 0
     for (let j = 0; j < C.pointCount[i]; j++) {
       imp += C.maxNormalImpulse[2 * i + j]
       speed = Math.max(speed, -C.relativeVelocity[2 * i + j])
     }
-    l.impulse[q] = imp
-    l.speed[q] = speed
+    const touching = imp > 0 || C.touching[i] === 1 ? 1 : 0
+    C.touching[i] = touching
+    const was = C.wasTouching[i]
+    if (touching && !was) {
+      pushBegin(ev, C.bodyA[i], C.bodyB[i], i)
+      const l = ev.begin
+      l.impulse[l.count - 1] = imp
+      l.speed[l.count - 1] = speed
+      if (C.flags[i] === 1) world.onSticky?.(world, C.bodyA[i], C.bodyB[i], i)
+    } else if (!touching && was) {
+      pushEnd(ev, C.bodyA[i], C.bodyB[i])
+    }
   }
 }
