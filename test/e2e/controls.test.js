@@ -197,6 +197,41 @@ const dragScene = entries.find((s) => s.systems.includes('dragPointer'))
 // bodies to drag); from then on some scene must list the pointer joint, or this suite fails.
 const solverLanded = entries.some((s) => s.systems.some((n) => /^solve/i.test(n)))
 
+// a scene with contacts, for the sound test: bouncing balls collide all the time
+const contactScene =
+  entries.find((s) => s.id === 'circles') ?? entries.find((s) => s.systems.includes('detectContacts'))
+
+describe('contact sounds', () => {
+  it.skipIf(!contactScene)(
+    `${contactScene?.id ?? '(no scene detects contacts yet)'}: unmuting in the panel plays sounds on contact begin`,
+    async () => {
+      const id = /** @type {string} */ (contactScene?.id)
+      const { page, errors } = await openScene(browser, baseUrl, id)
+      try {
+        await waitFrames(page, 10)
+        const played0 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.played)
+        expect(played0, 'muted by default: nothing played').toBe(0)
+        await page.locator('.tp-fldv_b', { hasText: 'Sound' }).click()
+        await page.locator('.tp-lblv', { hasText: 'muted' }).locator('.tp-ckbv_w').click()
+        expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.muted)).toBe(false)
+        await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.audio.played > 0, null, {
+          timeout: 15000,
+        })
+        await page.locator('.tp-lblv', { hasText: 'muted' }).locator('.tp-ckbv_w').click()
+        const n = await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.played)
+        await waitFrames(page, 8)
+        expect(
+          await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.played),
+          'muted again',
+        ).toBe(n)
+        expect(errors).toEqual([])
+      } finally {
+        await page.close()
+      }
+    },
+  )
+})
+
 describe('dragging a body with the pointer moves it', () => {
   it.runIf(!dragScene && solverLanded)('a scene lists dragPointer', () => {
     throw new Error(
