@@ -1,0 +1,313 @@
+/**
+ * Stability stress (DESIGN §9): the largest stable ω·dt per integrator (bisection on a spring),
+ * the stiffest rope that stays bounded, mass-ratio stacks, deep initial overlap, a pyramid far
+ * from the origin, and a long soak of the rain scene. Each case reports pass/fail and its figure.
+ */
+import { INTEGRATORS } from '../src/integrators/index.js'
+import { step } from '../src/loop.js'
+import { loadScene } from '../src/scene.js'
+import rainScene from '../scenes/rain.js'
+import { writeResult } from './lib/harness.js'
+import { massRatioStack, pyramid } from './lib/scenes.js'
+import { bitphys } from './peers/bitphys.js'
+import { ENGINES, initEngines } from './peers/index.js'
+import { ROPE, ropeWorld } from './work-precision.js'
+import { attachPipeline } from '../src/pipeline.js'
+import { spawnParticle, spawnSpring, spawnBox } from '../src/spawn.js'
+import { createPhysicsWorld } from '../src/world.js'
+import { integrateParticles, rigidBodySystems } from '../systems/index.js'
+
+/** Theory (REFERENCE.md, linear stability on x'' = −ω²x). */
+export const THEORY = Object.freeze({ euler: 0, 'semi-implicit': 2, verlet: 2, rk4: 2 * Math.SQRT2 })
+
+/**
+ * Does a unit mass on a spring (particle system, dt = 1) with ω·dt = y stay bounded for `steps`
+ * steps? Bounded: |x| never exceeds 1000× the initial stretch (the symplectic methods' amplitude
+ * grows like 1/sqrt(1 − (ωh/2)²) near the limit, so a tight bound would stop the bisection short).
+ * @param {string} integrator @param {number} y @param {number} steps
+ */
+function springBounded(integrator, y, steps) {
+  const world = createPhysicsWorld({
+    dt: 1,
+    substeps: 1,
+    integrator,
+    gravity: { x: 0, y: 0 },
+    nanGuard: false,
+  })
+  attachPipeline(world, [integrateParticles])
+  const a = spawnParticle(world, { x: 0, y: 0, type: 'static' })
+  const b = spawnParticle(world, { x: 2, y: 0, mass: 1 })
+  spawnSpring(world, { a, b, k: y * y, restLength: 1 })
+  const px = world.components.Position.x
+  for (let i = 0; i < steps; i++) {
+    step(world)
+    const u = Math.abs(px[b] - 1)
+    if (!(u < 1000)) return false
+  }
+  return true
+}
+
+/**
+ * Largest bounded value of a monotone predicate on [lo, hi] by bisection.
+ * @param {(x: number) => boolean} ok @param {number} lo @param {number} hi @param {number} iters
+ * @param {boolean} [logScale]
+ */
+function bisect(ok, lo, hi, iters, logScale = false) {
+  if (!ok(lo)) return lo === 0 ? 0 : Number.NaN
+  if (ok(hi)) return hi
+  for (let i = 0; i < iters; i++) {
+    const mid = logScale ? Math.sqrt(lo * hi) : 0.5 * (lo + hi)
+    if (ok(mid)) lo = mid
+    else hi = mid
+  }
+  return lo
+}
+
+/**
+ * Largest stable ω·dt per integrator; explicit Euler is also run at 10× the steps to show that
+ * its "limit" is only how long it takes to blow up (it shrinks as the run gets longer).
+ * @param {import('./throughput.js').BenchOptions} o
+ */
+export function springLimits(o) {
+  const steps = o.tiny ? 200 : o.quick ? 5000 : 20000
+  const iters = o.tiny ? 6 : 30
+  return INTEGRATORS.map((name) => {
+    const limit = bisect((y) => springBounded(name, y, steps), 1e-4, 4, iters)
+    const theory = THEORY[/** @type {keyof typeof THEORY} */ (name)]
+    if (name === 'euler') {
+      const longer = bisect((y) => springBounded(name, y, 10 * steps), 1e-4, 4, iters)
+      return {
+        integrator: name,
+        steps,
+        limit,
+        limitAt10xSteps: longer,
+        theory: 'none (grows for every ωh)',
+        pass: longer < limit && limit < 0.2,
+      }
+    }
+    return {
+      integrator: name,
+      steps,
+      limit,
+      theory,
+      relError: (limit - theory) / theory,
+      pass: Math.abs(limit - theory) / theory < 0.01,
+    }
+  })
+}
+
+/**
+ * Rope stiffness sweep: the largest k (N/m) for which the 20-link rope of work-precision stays
+ * bounded (finite, no particle farther than 10 m from the pivot) for 60 s at 60 Hz. Theory: a chain's
+ * top mode ω_max → 2·sqrt(k/m), so ω_max·h < limit gives k < m·(limit/(2h))².
+ * @param {import('./throughput.js').BenchOptions} o
+ */
+export function ropeLimits(o) {
+  const seconds = o.tiny ? 0.5 : o.quick ? 20 : 60
+  const dt = 1 / 60
+  const iters = o.tiny ? 4 : 14
+  return INTEGRATORS.map((name) => {
+    /** @param {number} k */
+    const ok = (k) => {
+      const { world, ropes } = ropeWorld(name, dt, 1, { k })
+      const P = world.components.Position
+      const ids = ropes[0]
+      const steps = Math.round(seconds / dt)
+      for (let i = 0; i < steps; i++) {
+        step(world)
+        const e = ids[ids.length - 1]
+        const r = Math.hypot(P.x[e], P.y[e])
+        if (!(r < 10)) return false
+      }
+      return true
+    }
+    const limit = bisect(ok, 1, 1e5, iters, true)
+    const theoryY = THEORY[/** @type {keyof typeof THEORY} */ (name)]
+    const theory = theoryY > 0 ? ROPE.mass * (theoryY / (2 * dt)) ** 2 : 0
+    return {
+      integrator: name,
+      seconds,
+      kMax: limit,
+      kTheory: theory,
+      omegaMaxDt: 2 * Math.sqrt(limit / ROPE.mass) * dt,
+      pass: name === 'euler' ? true : limit >= 0.9 * theory,
+    }
+  })
+}
+
+/**
+ * Mass-ratio stacks on every engine: a box `ratio` times heavier on a light box on the ground,
+ * 10 s; drift of either box (pass < 2 cm, the collision issue's test for 100:1).
+ * @param {import('./throughput.js').BenchOptions} o
+ */
+export async function massRatios(o) {
+  await initEngines()
+  const steps = o.tiny ? 10 : 600
+  const engines = o.quick || o.tiny ? [bitphys] : ENGINES
+  const out = []
+  for (const ratio of [10, 100, 1000]) {
+    const desc = massRatioStack(ratio)
+    for (const eng of engines) {
+      const b = eng.build(desc, { dt: 1 / 60, substeps: 4, sleep: false })
+      for (let i = 0; i < steps; i++) b.step()
+      const s = new Float64Array(6 * desc.bodies.length)
+      b.read(s)
+      b.dispose()
+      const q = desc.quality(s, desc)
+      out.push({ ratio, engine: eng.name, maxDrift: q.maxDrift, pass: q.maxDrift < 0.02 })
+    }
+  }
+  return out
+}
+
+/**
+ * Deep initial overlap: two 1 m boxes with centres 0.5 m apart (50% overlap), no gravity. The
+ * push-out must stay at or below settings.maxPushout, with no NaN, and end separated.
+ * @param {import('./throughput.js').BenchOptions} o
+ */
+export function deepOverlap(o) {
+  const world = createPhysicsWorld({ dt: 1 / 60, substeps: 4, gravity: { x: 0, y: 0 }, enableSleep: false })
+  attachPipeline(world, rigidBodySystems)
+  const a = spawnBox(world, { x: 0, y: 0, width: 1, height: 1 })
+  const b = spawnBox(world, { x: 0.5, y: 0, width: 1, height: 1 })
+  const { Position, Velocity } = world.components
+  const steps = o.tiny ? 10 : 120
+  let maxRel = 0
+  let nan = false
+  try {
+    for (let i = 0; i < steps; i++) {
+      step(world)
+      maxRel = Math.max(maxRel, Math.abs(Velocity.x[b] - Velocity.x[a]))
+    }
+  } catch {
+    nan = true
+  }
+  const gap = Position.x[b] - Position.x[a] - 1
+  const limit = world.settings.maxPushout
+  return {
+    maxSeparationSpeed: maxRel,
+    maxPushout: limit,
+    finalGap: gap,
+    nan,
+    pass: !nan && maxRel <= limit * (1 + 1e-6) && (o.tiny || gap > -2 * world.settings.linearSlop),
+  }
+}
+
+/**
+ * Pyramid 20 at the origin and 10 km away (x0 = 10 000 m): same drift after 10 s? Engines in
+ * float32 (Rapier) lose millimetres there; bitphys stores float64 and measures separations from
+ * per-step displacements.
+ * @param {import('./throughput.js').BenchOptions} o
+ */
+export async function farFromOrigin(o) {
+  await initEngines()
+  const steps = o.tiny ? 5 : 600
+  const base = o.tiny ? 3 : 20
+  const engines = o.quick || o.tiny ? [bitphys] : ENGINES
+  const out = []
+  for (const eng of engines) {
+    /** @type {number[]} */
+    const drifts = []
+    for (const x0 of [0, 10000]) {
+      const desc = pyramid(base, { x0 })
+      const b = eng.build(desc, { dt: 1 / 60, substeps: 4, sleep: false })
+      for (let i = 0; i < steps; i++) b.step()
+      const s = new Float64Array(6 * desc.bodies.length)
+      b.read(s)
+      b.dispose()
+      drifts.push(desc.quality(s, desc).maxDrift)
+    }
+    const diff = Math.abs(drifts[1] - drifts[0])
+    out.push({
+      engine: eng.name,
+      base,
+      driftAtOrigin: drifts[0],
+      driftAt10km: drifts[1],
+      difference: diff,
+      pass: diff < 0.005,
+    })
+  }
+  return out
+}
+
+/**
+ * Soak of the rain scene (scenes/rain.js as shipped: 1000 circles, sleeping on) for an hour
+ * simulated (quick: 2 min): no NaN, nothing escapes, kinetic energy after the first 30 s never
+ * exceeds 1% of its peak during the fall.
+ * @param {import('./throughput.js').BenchOptions} o
+ */
+export function rainSoak(o) {
+  const seconds = o.tiny ? 0.5 : o.quick ? 120 : 3600
+  const count = o.tiny ? 50 : 1000
+  const world = loadScene(rainScene, { params: { count } })
+  const steps = Math.round(seconds / world.settings.dt)
+  let peak = 0
+  let lateMax = 0
+  let escapedMax = 0
+  let nan = false
+  const t0 = performance.now()
+  try {
+    for (let i = 1; i <= steps; i++) {
+      step(world)
+      if (i % 30 === 0 || i === steps) {
+        const m = rainScene.metrics?.(world) ?? {}
+        const ke = Number(m.kineticEnergy)
+        if (!Number.isFinite(ke)) nan = true
+        if (world.time <= 30) peak = Math.max(peak, ke)
+        else lateMax = Math.max(lateMax, ke)
+        escapedMax = Math.max(escapedMax, Number(m.escaped))
+      }
+    }
+  } catch {
+    nan = true
+  }
+  const wallSeconds = (performance.now() - t0) / 1000
+  const m = rainScene.metrics?.(world) ?? {}
+  return {
+    seconds,
+    count,
+    peakKineticEnergy: peak,
+    maxKineticEnergyAfter30s: lateMax,
+    escapedMax,
+    sleepingAtEnd: m.sleeping,
+    nan,
+    wallSeconds,
+    pass: !nan && escapedMax === 0 && (o.tiny || lateMax <= 0.01 * peak),
+  }
+}
+
+/**
+ * @param {import('./throughput.js').BenchOptions} [o]
+ * @returns {Promise<Record<string, any>>}
+ */
+export async function run(o = {}) {
+  const t0 = performance.now()
+  const log = (/** @type {string} */ m) => {
+    if (!o.tiny) console.log(`  ${m} (${((performance.now() - t0) / 1000).toFixed(0)} s)`)
+  }
+  const spring = springLimits(o)
+  log('spring ω·dt limits')
+  const rope = ropeLimits(o)
+  log('rope stiffness')
+  const stacks = await massRatios(o)
+  log('mass ratios')
+  const overlap = deepOverlap(o)
+  log('deep overlap')
+  const far = await farFromOrigin(o)
+  log('far from origin')
+  const soak = rainSoak(o)
+  log('rain soak')
+  const result = {
+    bench: 'stability',
+    mode: o.tiny ? 'tiny' : o.quick ? 'quick' : 'full',
+    settings: { dt: 1 / 60, substeps: 4, note: 'spring limits at dt = 1 (ω·dt = ω); rope at 60 Hz' },
+    springLimits: spring,
+    ropeLimits: rope,
+    massRatios: stacks,
+    deepOverlap: overlap,
+    farFromOrigin: far,
+    rainSoak: soak,
+  }
+  if (o.write !== false) writeResult('stability', result, o.outDir)
+  return result
+}

@@ -1,0 +1,137 @@
+/**
+ * Smoke test of the bench harness: every bench module runs in a tiny configuration (a few steps,
+ * tiny scenes, peers included) into a temporary folder, the report turns the results into
+ * summary, headline and SVG files, and each peer adapter builds the shared scene description and
+ * sees gravity as 9.81 m/s². No timing is asserted: the machines are shared and noisy.
+ */
+import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs'
+import os from 'node:os'
+import { join } from 'node:path'
+import { afterAll, describe, expect, it } from 'vitest'
+import { ENGINES, initEngines } from '../bench/peers/index.js'
+import { equalTimeRatio, report } from '../bench/report.js'
+import { parseArgs } from '../bench/run.js'
+import { run as runSkip } from '../bench/skip.js'
+import { run as runStability } from '../bench/stability.js'
+import { run as runThroughput } from '../bench/throughput.js'
+import { updateReadme } from '../bench/update-readme.js'
+import { run as runWorkPrecision } from '../bench/work-precision.js'
+import { spread } from '../bench/lib/harness.js'
+
+const dir = mkdtempSync(join(os.tmpdir(), 'bitphys-bench-smoke-'))
+afterAll(() => rmSync(dir, { recursive: true, force: true }))
+const tiny = { tiny: true, outDir: dir }
+
+describe('bench peers', () => {
+  it('every adapter free-falls at 9.81 m/s² (1 s at dt 1/60 lands within the semi-implicit/substep bracket)', async () => {
+    await initEngines()
+    const desc = {
+      name: 'fall',
+      bodies: [
+        {
+          shape: /** @type {const} */ ('circle'),
+          x: 0,
+          y: 0,
+          r: 0.5,
+          density: 1,
+          friction: 0,
+          restitution: 0,
+        },
+      ],
+      joints: [],
+      gravity: { x: 0, y: 9.81 },
+      quality: () => ({}),
+    }
+    for (const eng of ENGINES) {
+      const b = eng.build(desc)
+      for (let i = 0; i < 60; i++) b.step()
+      const s = new Float64Array(6)
+      b.read(s)
+      b.dispose()
+      // exact ½gt² = 4.905; explicit-velocity-first steppers land at ½g·t·(t + h) for h = dt or dt/substeps
+      expect(s[1], eng.name).toBeGreaterThan(4.9)
+      expect(s[1], eng.name).toBeLessThan(4.99)
+      expect(s[4], eng.name).toBeCloseTo(9.81, 3) // Rapier stores float32
+    }
+  })
+})
+
+describe('bench modules (tiny)', () => {
+  it('throughput runs every scene on every engine and reports a finite quality figure', async () => {
+    const r = await runThroughput(tiny)
+    expect(r.scenes.length).toBe(4)
+    for (const s of r.scenes) {
+      expect(s.results.map((/** @type {any} */ x) => x.engine)).toEqual(ENGINES.map((e) => e.name))
+      for (const x of s.results) {
+        expect(x.msPerStep.values.length).toBeGreaterThanOrEqual(1)
+        for (const v of Object.values(x.quality))
+          expect(Number.isFinite(v), `${s.scene} ${x.engine}`).toBe(true)
+        expect(x.quality.nan ?? 0).toBe(0)
+      }
+    }
+    expect(existsSync(join(dir, 'throughput.json'))).toBe(true)
+  })
+
+  it('work-precision produces every diagram with one series per integrator or engine', async () => {
+    const r = await runWorkPrecision(tiny)
+    for (const id of ['pendulum60', 'pendulum150', 'spring', 'rope', 'kepler'])
+      expect(r.diagrams[id].map((/** @type {any} */ s) => s.name)).toEqual([
+        'euler',
+        'semi-implicit',
+        'verlet',
+        'rk4',
+      ])
+    expect(r.diagrams.rigidPendulum.map((/** @type {any} */ s) => s.name)).toEqual(ENGINES.map((e) => e.name))
+    // the exact solution and the integrators agree to first order over a fraction of a period
+    const rk4 = r.diagrams.pendulum60.find((/** @type {any} */ s) => s.name === 'rk4')
+    expect(rk4.points[0].errors.maxAngleError).toBeLessThan(1e-6)
+  })
+
+  it('stability and skip run', async () => {
+    const s = await runStability(tiny)
+    expect(s.springLimits.length).toBe(4)
+    expect(s.deepOverlap.nan).toBe(false)
+    const k = await runSkip(tiny)
+    expect(k.profile.length).toBeGreaterThan(0)
+    expect(k.sleeping.runs.length).toBe(2)
+  })
+
+  it('the report writes summary, headline and SVG plots; update-readme fills only between the markers', () => {
+    const r = report({ dir })
+    expect(r.plots.length).toBeGreaterThan(5)
+    for (const p of r.plots)
+      expect(readFileSync(join(dir, p), 'utf8')).toMatch(/^<svg xmlns="http:\/\/www.w3.org\/2000\/svg"/)
+    expect(r.summary).toContain('## Throughput vs peer engines')
+    const readme = join(dir, 'README.md')
+    writeFileSync(readme, '# x\n\n<!-- bench:start -->\nold\n<!-- bench:end -->\n\nafter\n')
+    expect(updateReadme({ readme, headline: join(dir, 'headline.md') })).toBe(true)
+    const text = readFileSync(readme, 'utf8')
+    expect(text).not.toContain('old')
+    expect(text.endsWith('<!-- bench:end -->\n\nafter\n')).toBe(true)
+    writeFileSync(readme, '# no markers\n')
+    expect(updateReadme({ readme, headline: join(dir, 'headline.md') })).toBe(false)
+  })
+})
+
+describe('bench helpers', () => {
+  it('spread gives median, quartiles and range', () => {
+    const s = spread([5, 1, 3, 2, 4])
+    expect([s.median, s.min, s.max, s.q1, s.q3]).toEqual([3, 1, 5, 2, 4])
+  })
+
+  it('equalTimeRatio compares errors at equal run time', () => {
+    const slow = [{ msPerSimSecond: 10, errors: { e: 0.1 } }]
+    const fast = [
+      { msPerSimSecond: 1, errors: { e: 1e-3 } },
+      { msPerSimSecond: 100, errors: { e: 1e-7 } },
+    ]
+    // at t = 10, log-log interpolation between (1, 1e-3) and (100, 1e-7) gives 1e-5
+    expect(equalTimeRatio(slow, fast, 'e')).toBeCloseTo(1e4, 6)
+  })
+
+  it('parseArgs accepts --quick and --only, rejects the rest', () => {
+    expect(parseArgs(['--quick', '--only', 'throughput'])).toEqual({ quick: true, only: ['throughput'] })
+    expect(() => parseArgs(['--fast'])).toThrow(/unknown argument/)
+    expect(() => parseArgs(['--only', 'nope'])).toThrow(/unknown module/)
+  })
+})
