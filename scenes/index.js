@@ -16,6 +16,7 @@ export const SCENES = Object.freeze([
   { id: 'collisions', title: 'Collision types', load: () => import('./collisions.js') },
   { id: 'circles', title: 'Bouncing balls', load: () => import('./circles.js') },
   { id: 'rope', title: 'Spring rope', load: () => import('./rope.js') },
+  { id: 'maze', title: 'Tilting maze', load: () => import('./maze.js') },
 ])
 
 /** @returns {string[]} */

@@ -70,7 +70,16 @@ function floatStores(world) {
 describe('every registered scene runs headless (600 steps, default parameters)', () => {
   it('the registry holds the bundled scenes', () => {
     const ids = SCENES.map((s) => s.id)
-    for (const id of ['pendulum', 'pyramid', 'rain', 'newtons-cradle', 'collisions', 'circles', 'rope'])
+    for (const id of [
+      'pendulum',
+      'pyramid',
+      'rain',
+      'newtons-cradle',
+      'collisions',
+      'circles',
+      'rope',
+      'maze',
+    ])
       expect(ids).toContain(id)
     expect(new Set(ids).size).toBe(ids.length)
   })

@@ -1,0 +1,239 @@
+import { defineScene } from '../src/scene.js'
+import { spawnCapsule, spawnCircle } from '../src/spawn.js'
+import { detectContacts } from '../systems/detect-contacts.js'
+import { integratePositions } from '../systems/integrate-positions.js'
+import { integrateVelocities } from '../systems/integrate-velocities.js'
+import { mazeRules } from '../systems/maze-rules.js'
+import { solveContacts } from '../systems/solve-contacts.js'
+import { tiltGravity } from '../systems/tilt-gravity.js'
+import { tiltJoystick } from '../systems/tilt-joystick.js'
+
+const DEG = Math.PI / 180
+const W = 12,
+  H = 8
+const WALL_R = 0.1
+const BALL_R = 0.3
+
+/** Wall cores [x1, y1, x2, y2] of the classic level (the border is added to every level). */
+const CLASSIC_WALLS = [
+  [3, 0, 3, 5],
+  [6, 3, 6, 8],
+  [9, 0, 9, 5],
+  [1.2, 3.4, 2.1, 3.4],
+  [7.1, 6.4, 7.9, 6.4],
+]
+/** holes [x, y, r]; the last one is the goal */
+const CLASSIC_HOLES = [
+  [4.5, 4, 0.45],
+  [7.5, 2.2, 0.45],
+  [10.5, 3.6, 0.45],
+  [10.5, 1.2, 0.45],
+]
+const BORDER = [
+  [0, 0, W, 0],
+  [W, 0, W, H],
+  [W, H, 0, H],
+  [0, H, 0, 0],
+]
+
+/**
+ * The seed's ball on a tilting surface, seen from above. A virtual joystick tilts the board:
+ * pointer down registers the start, pointer movement becomes rotation (1 px → 1° × sensitivity;
+ * horizontal movement about the vertical axis, vertical about the horizontal axis), arrow keys too,
+ * up to ±maxTilt. The ball accelerates by g·sin(angle) per axis (5/7 of it when rolling).
+ *
+ * Walls are static capsules: their rounded ends are the seed's wall caps. On a wall the contact
+ * solver removes the velocity component into the wall (wall mode 'friction': e = 0, the ball
+ * rolls along it) or reverses it scaled by e (mode 'restitution'); on a cap the normal runs from
+ * the cap centre to the ball, so the ball is pushed out along the impact direction and its
+ * velocity turns around the cap. The walls are frictionless in the tangent direction (a top view
+ * has no normal force to make friction from). Restitution applies at any speed (threshold 0).
+ *
+ * Level: start top left, goal hole top right (win state with time), holes that send the ball back.
+ */
+export default defineScene({
+  id: 'maze',
+  title: 'Tilting maze',
+  description:
+    'A ball on a tilting board: joystick or arrow keys tilt it, g·sin(angle) per axis; reach the green goal.',
+  hint: 'Press anywhere and drag (1 px → 1° × sensitivity) or use the arrow keys. Avoid the holes.',
+  systems: [
+    tiltJoystick,
+    tiltGravity,
+    detectContacts,
+    integrateVelocities,
+    solveContacts,
+    integratePositions,
+    mazeRules,
+  ],
+  settings: { dt: 1 / 60, substeps: 4, gravity: { x: 0, y: 0 }, restitutionThreshold: 0, enableSleep: false },
+  params: {
+    level: { value: 'classic', options: ['classic', 'open'], label: 'level' },
+    maxTilt: { value: 12, min: 1, max: 45, step: 1, label: 'maximum tilt (°)' },
+    sensitivity: { value: 0.25, min: 0.01, max: 2, step: 0.01, label: 'joystick (° per px)' },
+    keyRate: { value: 20, min: 1, max: 180, step: 1, label: 'arrow keys (°/s)' },
+    rolling: { value: true, label: 'rolling ball (5/7·g·sin α)' },
+    wallMode: { value: 'restitution', options: ['friction', 'restitution'], label: 'walls' },
+    wallRestitution: { value: 0.5, min: 0, max: 1, step: 0.05, label: 'wall restitution e' },
+    g: { value: 9.81, min: 0.1, max: 30, step: 0.01, label: 'g (m/s²)' },
+  },
+  bounds: { minX: -0.5, minY: -0.5, maxX: W + 0.5, maxY: H + 0.5 },
+  setup(world, p) {
+    const e = p.wallMode === 'friction' ? 0 : p.wallRestitution
+    const walls = p.level === 'classic' ? [...BORDER, ...CLASSIC_WALLS] : BORDER
+    const segs = new Float64Array(4 * walls.length)
+    walls.forEach(([x1, y1, x2, y2], i) => {
+      spawnCapsule(world, {
+        type: 'static',
+        x1,
+        y1,
+        x2,
+        y2,
+        radius: WALL_R,
+        restitution: e,
+        friction: 0,
+        color: 0x8d6e63,
+      })
+      segs.set([x1, y1, x2, y2], 4 * i)
+    })
+    const start = p.level === 'classic' ? { x: 1.5, y: 1.5 } : { x: W / 2, y: H / 2 }
+    const ball = spawnCircle(world, {
+      x: start.x,
+      y: start.y,
+      radius: BALL_R,
+      mass: 1,
+      restitution: e,
+      friction: 0,
+      color: 0xcfd8dc,
+    })
+    const holes = p.level === 'classic' ? CLASSIC_HOLES : []
+    world.resources.maze = {
+      ball,
+      startX: start.x,
+      startY: start.y,
+      holes: Float64Array.from(holes.flat()),
+      goal: holes.length - 1,
+      won: false,
+      winTime: Number.NaN,
+      resets: 0,
+      walls: segs,
+      wallRadius: WALL_R,
+    }
+    world.resources.tilt = {
+      angleX: 0,
+      angleY: 0,
+      maxAngle: p.maxTilt * DEG,
+      sensitivity: p.sensitivity,
+      keyRate: p.keyRate,
+      rolling: p.rolling,
+      g: p.g,
+      locked: false,
+      wasDown: false,
+      startPx: 0,
+      startPy: 0,
+      startX: 0,
+      startY: 0,
+      startMx: 0,
+      startMy: 0,
+    }
+    world.resources.sceneBounds = { minX: 0, minY: 0, maxX: W, maxY: H }
+  },
+  metrics(world) {
+    const M = world.resources.maze,
+      T = world.resources.tilt
+    const P = world.components.Position,
+      V = world.components.Velocity
+    const e = M.ball
+    return {
+      tiltX: T.angleX / DEG,
+      tiltY: T.angleY / DEG,
+      speed: Math.hypot(V.x[e], V.y[e]),
+      won: M.won,
+      winTime: M.winTime,
+      resets: M.resets,
+      wallClearance: wallClearance(M, P.x[e], P.y[e], BALL_R),
+      insideWall: wallClearance(M, P.x[e], P.y[e], BALL_R) < -world.settings.linearSlop - 0.005,
+    }
+  },
+  draw(world, d) {
+    const T = world.resources.tilt,
+      M = world.resources.maze
+    // the board in perspective: corners on the low side move away (shrink towards the centre)
+    const sx = Math.sin(T.angleX),
+      sy = Math.sin(T.angleY)
+    const cx = W / 2,
+      cy = H / 2
+    const quad = []
+    for (const [u, v] of [
+      [-cx, -cy],
+      [cx, -cy],
+      [cx, cy],
+      [-cx, cy],
+    ]) {
+      const z = (u * sx + v * sy) / Math.max(W, H)
+      const s = 1 - 0.6 * z
+      quad.push(cx + u * s, cy + v * s)
+    }
+    d.polygon(quad, 0x263238, 0.9)
+    // shading: the low half darker, the more so the steeper the board
+    const tilt = Math.hypot(sx, sy)
+    if (tilt > 1e-6) {
+      const nx = sx / tilt,
+        ny = sy / tilt
+      d.polygon(
+        [
+          cx,
+          cy,
+          cx + nx * cx * 2 - ny * cx * 2,
+          cy + ny * cy * 2 + nx * cy * 2,
+          cx + nx * cx * 2 + ny * cx * 2,
+          cy + ny * cy * 2 - nx * cy * 2,
+        ],
+        0x000000,
+        Math.min(0.5, 3 * tilt),
+      )
+      // downhill arrow from the centre, length ∝ sin(tilt)
+      const L = 12 * tilt
+      d.line(cx, cy, cx + nx * L, cy + ny * L, 0xffb74d, 3, 0.8)
+    }
+    const h = M.holes
+    for (let i = 0; i < h.length; i += 3) {
+      const goal = i / 3 === M.goal
+      d.circle(h[i], h[i + 1], h[i + 2], goal ? 0x1b5e20 : 0x000000, 1)
+      d.ring(h[i], h[i + 1], h[i + 2], goal ? 0x81c784 : 0x5d4037, 2, 1)
+    }
+    d.ring(M.startX, M.startY, 0.35, 0x90a4ae, 1, 0.5)
+    // the joystick: base where the press started, knob where the pointer is
+    const input = world.input
+    if (input.pointerDown && !T.locked) {
+      d.ring(T.startMx, T.startMy, 0.6, 0xffffff, 2, 0.5)
+      d.circle(input.pointerX, input.pointerY, 0.25, 0xffffff, 0.5)
+      d.line(T.startMx, T.startMy, input.pointerX, input.pointerY, 0xffffff, 2, 0.4)
+    }
+    d.text(0.2, -0.4, `tilt ${(T.angleX / DEG).toFixed(1)}°, ${(T.angleY / DEG).toFixed(1)}°`, 0xcfd8dc)
+    if (M.won) d.text(W / 2 - 1.5, H / 2, `Goal! ${M.winTime.toFixed(2)} s`, 0x81c784)
+  },
+})
+
+/**
+ * Smallest gap between the ball and any wall capsule (negative: overlapping), m.
+ * @param {any} M maze resource
+ * @param {number} x @param {number} y @param {number} r
+ */
+export function wallClearance(M, x, y, r) {
+  const s = M.walls
+  let best = Infinity
+  for (let i = 0; i < s.length; i += 4) {
+    const ax = s[i],
+      ay = s[i + 1],
+      bx = s[i + 2],
+      by = s[i + 3]
+    const ex = bx - ax,
+      ey = by - ay
+    let t = ((x - ax) * ex + (y - ay) * ey) / (ex * ex + ey * ey)
+    t = t < 0 ? 0 : t > 1 ? 1 : t
+    const gap = Math.hypot(x - ax - t * ex, y - ay - t * ey) - M.wallRadius - r
+    if (gap < best) best = gap
+  }
+  return best
+}
