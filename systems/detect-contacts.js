@@ -8,6 +8,7 @@ import { createManifold } from '../src/collide/manifold.js'
 import { collidePolygonCircle } from '../src/collide/polygon-circle.js'
 import { collidePolygons } from '../src/collide/polygons.js'
 import { createContactStore, growContactStore, pairKey } from '../src/contacts.js'
+import { createPairTable, pairTableGet, pairTableSet, resetPairTable } from '../src/pair-table.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 
 /**
@@ -47,7 +48,7 @@ export const detectContacts = defineSystem({
       pairs: new Int32Array(8192),
       pairCount: 0,
       manifold: createManifold(),
-      map: /** @type {Map<number, number>} */ (new Map()),
+      table: createPairTable(1024),
       prevMatched: new Uint8Array(1024),
       sensorTouching: /** @type {Map<number, number>} */ (new Map()),
       sensorPairs: /** @type {Map<number, [number, number]>} */ (new Map()),
@@ -112,11 +113,16 @@ export const detectContacts = defineSystem({
     orAll(flags, bullets.dense, 4)
     for (let i = 0; i < colliders.length; i++) {
       const e = colliders[i]
-      const a = ang[e]
-      const cs = Math.cos(a),
-        sn = Math.sin(a)
-      cos[e] = cs
-      sin[e] = sn
+      const t = type[e]
+      // a disc needs no rotation for its box or its contacts: skip the trigonometry
+      let cs = 1
+      let sn = 0
+      if (t !== SHAPE_CIRCLE) {
+        cs = Math.cos(ang[e])
+        sn = Math.sin(ang[e])
+        cos[e] = cs
+        sin[e] = sn
+      }
       const k = cls[e]
       const x = px[e],
         y = py[e]
@@ -124,7 +130,6 @@ export const detectContacts = defineSystem({
       if (continuous && (k === 1 || k === 2))
         m = (Math.sqrt(vx[e] * vx[e] + vy[e] * vy[e]) + Math.abs(w[e]) * bound[e]) * dt
       ext[e] = m
-      const t = type[e]
       const o = 4 * e
       if (t === SHAPE_CIRCLE) circleAABB(x, y, rad[e], aabb, o)
       else if (t === SHAPE_POLYGON) polygonAABB(x, y, cs, sn, verts, pstart[e], pcount[e], aabb, o)
@@ -157,9 +162,8 @@ export const detectContacts = defineSystem({
     const prev = world.contacts
     let cur = world.contactsPrev
     if (cur.capacity < prev.capacity) cur = createContactStore(prev.capacity)
-    const map = bp.map
-    map.clear()
-    for (let i = 0; i < prev.count; i++) map.set(prev.key[i], i)
+    const table = (bp.table = resetPairTable(bp.table, prev.count))
+    for (let i = 0; i < prev.count; i++) pairTableSet(table, prev.key[i], i)
     if (bp.prevMatched.length < prev.count) bp.prevMatched = new Uint8Array(prev.capacity)
     const matched = bp.prevMatched
     matched.fill(0, 0, prev.count)
@@ -214,7 +218,7 @@ export const detectContacts = defineSystem({
           sensorOverlap(bp, ev, key, (fa & 1) !== 0 ? a : b, (fa & 1) !== 0 ? b : a, world.stepCount)
         continue
       }
-      const pi = map.get(key)
+      const pi = pairTableGet(table, key)
       if (pc === 0) continue
       if (count === cur.capacity) cur = growContactStore(cur, 2 * cur.capacity)
       const i = count++
@@ -257,7 +261,7 @@ export const detectContacts = defineSystem({
       }
       let wasTouching = 0
       cur.hertz[i] = 0
-      if (pi !== undefined) {
+      if (pi >= 0) {
         matched[pi] = 1
         cur.hertz[i] = prev.hertz[pi]
         wasTouching = prev.touching[pi]

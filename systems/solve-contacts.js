@@ -61,6 +61,26 @@ export function softness(hertz, zeta, h) {
 /** Target resting deflection of a loaded contact, as a fraction of the linear slop. */
 const LOAD_DEFLECTION = 0.25
 
+/**
+ * softness() written into out[o..o+2] (no allocation; for per-constraint use in hot loops).
+ * @param {Float64Array} out @param {number} o @param {number} hertz @param {number} zeta @param {number} h
+ */
+export function writeSoftness(out, o, hertz, zeta, h) {
+  if (hertz === 0) {
+    out[o] = 0
+    out[o + 1] = 1
+    out[o + 2] = 0
+    return
+  }
+  const omega = 2 * Math.PI * hertz
+  const a1 = 2 * zeta + h * omega
+  const a2 = h * omega * a1
+  const a3 = 1 / (1 + a2)
+  out[o] = omega / a1
+  out[o + 1] = a2 * a3
+  out[o + 2] = a3
+}
+
 /** @param {any} world @param {number} h */
 function prepareContacts(world, h) {
   const C = world.contacts
@@ -107,10 +127,14 @@ function prepareContacts(world, h) {
       C.massScale[i] = rigid ? sms : ms
       C.impulseScale[i] = rigid ? sis : is
     } else {
-      const sr = softness(f, S.contactDampingRatio, h)
-      C.biasRate[i] = sr[0]
-      C.massScale[i] = sr[1]
-      C.impulseScale[i] = sr[2]
+      // softness(f, ζ, h) inlined: no array per manifold per step
+      const omega = 2 * Math.PI * f
+      const a1 = 2 * S.contactDampingRatio + h * omega
+      const a2 = h * omega * a1
+      const a3 = 1 / (1 + a2)
+      C.biasRate[i] = omega / a1
+      C.massScale[i] = a2 * a3
+      C.impulseScale[i] = a3
     }
     const nx = C.normalX[i],
       ny = C.normalY[i]

@@ -1,7 +1,7 @@
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
 import { spawnWeldJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
-import { softness } from './solve-contacts.js'
+import { softness, writeSoftness } from './solve-contacts.js'
 
 /**
  * Joints on the soft-step solver (Box2D v3's joint solver): distance (rigid rod or implicit
@@ -86,10 +86,12 @@ function prepareJoints(world, h) {
       J.dcy[e] = py[b] - J.targetY[e]
     }
     const hz = J.hertz[e]
-    const s = hz > 0 ? softness(hz, J.dampingRatio[e], h) : R.jointSoft
-    soft[3 * e] = s[0]
-    soft[3 * e + 1] = s[1]
-    soft[3 * e + 2] = s[2]
+    if (hz > 0) writeSoftness(soft, 3 * e, hz, J.dampingRatio[e], h)
+    else {
+      soft[3 * e] = R.jointSoft[0]
+      soft[3 * e + 1] = R.jointSoft[1]
+      soft[3 * e + 2] = R.jointSoft[2]
+    }
     if (!S.warmStarting) J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
   }
 }
