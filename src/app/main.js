@@ -37,6 +37,18 @@ const descEl = el('scene-description')
 const hintEl = el('scene-hint')
 const noticeEl = el('notice')
 
+// scene picker: plain links, so they are keyboard-usable and shareable; built before the renderer
+// starts, so the sidebar does not shift once the canvas is up
+for (const s of SCENES) {
+  const li = document.createElement('li')
+  const a = document.createElement('a')
+  a.href = hashForScene(s.id)
+  a.textContent = s.title
+  a.dataset.id = s.id
+  li.appendChild(a)
+  navEl.appendChild(li)
+}
+
 const app = new Application()
 await app.init({
   resizeTo: host,
@@ -208,17 +220,6 @@ function guarded(fn) {
   }
 }
 
-// scene picker: plain links, so they are keyboard-usable and shareable
-for (const s of SCENES) {
-  const li = document.createElement('li')
-  const a = document.createElement('a')
-  a.href = hashForScene(s.id)
-  a.textContent = s.title
-  a.dataset.id = s.id
-  li.appendChild(a)
-  navEl.appendChild(li)
-}
-
 attachInput(app.canvas, {
   world: () => T.world,
   camera,
@@ -245,7 +246,15 @@ app.ticker.add((ticker) => {
   T.ready = true
 })
 
-window.addEventListener('hashchange', () => route())
+window.addEventListener('hashchange', () => {
+  route().catch(routeFailed)
+})
+
+/** @param {unknown} err */
+function routeFailed(err) {
+  notice(`Could not open the scene: ${String(/** @type {any} */ (err)?.message ?? err)}`)
+  console.error(err)
+}
 
 async function route() {
   const { id, unknown } = resolveRoute(
@@ -259,4 +268,4 @@ async function route() {
   if (unknown !== null) notice(`There is no scene '${unknown}'; showing '${id}'.`)
 }
 
-await route()
+await route().catch(routeFailed)

@@ -7,7 +7,7 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest'
 import { SCENES, getScene } from '../../scenes/index.js'
 import { loadScene } from '../../src/scene.js'
-import { launchBrowser, openScene, waitFrames } from './harness.js'
+import { launchBrowser, openScene, waitForScene, waitFrames } from './harness.js'
 
 /** @type {import('playwright-core').Browser} */
 let browser
@@ -196,6 +196,33 @@ const dragScene = entries.find((s) => s.systems.includes('dragPointer'))
 // The rigid-body solver counts as landed once a registered scene runs it (a scene with dynamic
 // bodies to drag); from then on some scene must list the pointer joint, or this suite fails.
 const solverLanded = entries.some((s) => s.systems.some((n) => /^solve/i.test(n)))
+
+describe('routes', () => {
+  it('#/<id> opens that scene, the picker links navigate, the back button returns, unknown ids fall back', async () => {
+    const [first, second] = SCENES
+    const { page, errors } = await openScene(browser, baseUrl, 'no-such-scene')
+    try {
+      // the default route (and an unknown id) opens the first registered scene, with a notice
+      await waitForScene(page, first.id)
+      expect(new URL(page.url()).hash).toBe(`#/${first.id}`)
+      expect(await page.locator('#notice').textContent()).toContain('no-such-scene')
+      if (second) {
+        await page.locator(`#scene-list a[data-id="${second.id}"]`).click()
+        await waitForScene(page, second.id)
+        expect(await page.locator(`#scene-list a[aria-current="page"]`).getAttribute('data-id')).toBe(
+          second.id,
+        )
+        await page.goBack()
+        await waitForScene(page, first.id)
+        await page.goForward()
+        await waitForScene(page, second.id)
+      }
+      expect(errors).toEqual([])
+    } finally {
+      await page.close()
+    }
+  })
+})
 
 // a scene with contacts, for the sound test: bouncing balls collide all the time
 const contactScene =

@@ -7,6 +7,7 @@ import { mkdirSync, writeFileSync } from 'node:fs'
 import { resolve } from 'node:path'
 import { chromium } from 'playwright-core'
 import { PNG } from 'pngjs'
+import { SCENES } from '../../scenes/index.js'
 
 export const SHOTS_DIR = resolve(import.meta.dirname, '../../test-results/screenshots')
 
@@ -53,7 +54,8 @@ export async function openScene(browser, baseUrl, id) {
   page.on('pageerror', (err) => errors.push(`page error: ${err.message}`))
   page.on('requestfailed', (req) => errors.push(`request failed: ${req.url()} ${req.failure()?.errorText}`))
   await page.goto(`${baseUrl}#/${id}`)
-  await waitForScene(page, id)
+  // an id the registry does not have falls back to the first scene (the routes test checks it)
+  if (SCENES.some((s) => s.id === id)) await waitForScene(page, id)
   return { page, errors }
 }
 
