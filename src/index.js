@@ -21,6 +21,14 @@ export {
   applyForce,
   applyImpulse,
 } from './spawn.js'
+export {
+  spawnDistanceJoint,
+  spawnRevoluteJoint,
+  spawnWeldJoint,
+  spawnPointerJoint,
+  removeJoint,
+} from './joints.js'
+export { spawnScreenBounds } from './bounds.js'
 export { INTEGRATORS, getIntegrator, createIntegratorScratch } from './integrators/index.js'
 export { stepEuler } from './integrators/euler.js'
 export { stepSemiImplicitEuler } from './integrators/semi-implicit-euler.js'
