@@ -338,12 +338,12 @@ describe('velocity-dependent force: damped oscillator x″ = −ω²x − c·x�
     for (const s of slopes) expect(Math.abs(s - 1)).toBeLessThan(0.3)
   })
 
-  it('Verlet converges, but only at first order: the second kick uses a(x1, v½)', () => {
-    // For pure drag one step multiplies v by (1 − ch/2)² instead of e^(−ch): local error c²h²/4,
-    // so the global error is O(h). This pins the documented behaviour; see verlet.js.
+  it('Verlet stays second order with damping (second force evaluated at v0 + h·a0)', () => {
+    // With the textbook a(x1, v½) the damped error is O(h) (local c²h²/4 for pure drag); the
+    // predictor keeps it O(h²). This pins the documented behaviour; see verlet.js.
     const { errors, slopes } = convergence('verlet', w, c, 0.01)
-    for (const s of slopes) expect(Math.abs(s - 1)).toBeLessThan(0.3)
-    expect(errors[2]).toBeLessThan(1e-3)
+    for (const s of slopes) expect(Math.abs(s - 2)).toBeLessThan(0.3)
+    expect(errors[0]).toBeLessThan(1e-4)
     // without damping the same steps are second order (control for the claim above)
     const undamped = convergence('verlet', w, 0, 0.01)
     for (const s of undamped.slopes) expect(Math.abs(s - 2)).toBeLessThan(0.3)
