@@ -17,6 +17,7 @@ export const SCENES = Object.freeze([
   { id: 'circles', title: 'Bouncing balls', load: () => import('./circles.js') },
   { id: 'rope', title: 'Spring rope', load: () => import('./rope.js') },
   { id: 'maze', title: 'Tilting maze', load: () => import('./maze.js') },
+  { id: 'sat', title: 'SAT polygons', load: () => import('./sat.js') },
 ])
 
 /** @returns {string[]} */
