@@ -37,33 +37,41 @@ function qualityText(scene, q) {
 }
 
 /**
- * Smallest ratio, over the points of `slow`, of its error to the best error `fast` reaches in no
- * more run time (log–log interpolation between fast's points): "at equal run time, fast's error
- * is N× below slow's".
+ * Smallest ratio, over the points of `slow`, of its error to the error `fast` reaches in the same
+ * run time: "at equal run time, fast's error is at least N× below slow's". fast's error at time t
+ * is interpolated log–log between its neighbouring points, or extrapolated from its nearest two
+ * points when t lies at most 2× outside fast's range (beyond that the point is not compared).
  * @param {any[]} slow @param {any[]} fast @param {string} key
- * @returns {number}
+ * @returns {number} NaN when no point could be compared
  */
 export function equalTimeRatio(slow, fast, key) {
   let worst = Number.POSITIVE_INFINITY
   const f = fast
-    .map((p) => ({ t: num(p.msPerSimSecond), e: num(p.errors[key]) }))
-    .filter((p) => Number.isFinite(p.e) && p.e > 0)
+    .map((p) => ({ t: num(p.msPerSimSecond), e: Math.abs(num(p.errors[key])) }))
+    .filter((p) => Number.isFinite(p.e) && p.e > 0 && p.t > 0)
     .sort((a, b) => a.t - b.t)
+  if (f.length === 0) return Number.NaN
   for (const p of slow) {
     const t = num(p.msPerSimSecond),
-      e = num(p.errors[key])
-    if (!Number.isFinite(e) || e > 1) continue // a diverged or useless slow point proves nothing
-    let best = Number.POSITIVE_INFINITY
-    for (let i = 0; i < f.length; i++) {
-      if (f[i].t <= t) best = Math.min(best, f[i].e)
-      if (i + 1 < f.length && f[i].t <= t && f[i + 1].t > t) {
-        const u = Math.log(t / f[i].t) / Math.log(f[i + 1].t / f[i].t)
-        best = Math.min(best, Math.exp(Math.log(f[i].e) + u * Math.log(f[i + 1].e / f[i].e)))
-      }
+      e = Math.abs(num(p.errors[key]))
+    if (!Number.isFinite(e) || !(t > 0)) continue // a diverged slow point has no finite ratio
+    let i = f.findIndex((q) => q.t >= t)
+    if (i < 0) {
+      if (t > 2 * f[f.length - 1].t) continue
+      i = f.length - 1
+    } else if (i === 0 && t < f[0].t / 2) continue
+    let est
+    if (f.length === 1) est = f[0].e
+    else {
+      const j = Math.max(1, i)
+      const a = f[j - 1],
+        b = f[j]
+      const u = Math.log(t / a.t) / Math.log(b.t / a.t)
+      est = Math.exp(Math.log(a.e) + u * Math.log(b.e / a.e))
     }
-    if (Number.isFinite(best)) worst = Math.min(worst, e / best)
+    worst = Math.min(worst, e / est)
   }
-  return worst
+  return Number.isFinite(worst) ? worst : Number.NaN
 }
 
 /**

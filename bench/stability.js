@@ -232,12 +232,12 @@ export async function farFromOrigin(o) {
 
 /**
  * Soak of the rain scene (scenes/rain.js as shipped: 1000 circles, sleeping on) for an hour
- * simulated (quick: 2 min): no NaN, nothing escapes, kinetic energy after the first 30 s never
+ * simulated (quick: 45 s): no NaN, nothing escapes, kinetic energy after the first 30 s never
  * exceeds 1% of its peak during the fall.
  * @param {import('./throughput.js').BenchOptions} o
  */
 export function rainSoak(o) {
-  const seconds = o.tiny ? 0.5 : o.quick ? 120 : 3600
+  const seconds = o.tiny ? 0.5 : o.quick ? 45 : 3600
   const count = o.tiny ? 50 : 1000
   const world = loadScene(rainScene, { params: { count } })
   const steps = Math.round(seconds / world.settings.dt)

@@ -17,9 +17,11 @@ import { ENGINES, initEngines } from './peers/index.js'
  */
 
 /**
- * Scene list and step counts per mode. Pyramid runs 10 s (the standard drift window); rain 5 s
- * (everything has landed: the top row falls 83 m in about 4 s); the joint grid 2 s (its worst
- * stretch comes as it first swings); pendulums 10 s.
+ * Scene list and step counts per mode (every engine runs the same count, 3 runs + a warm-up, so
+ * the slowest peer sets the budget). Pyramid 20 runs 10 s (the standard drift window), pyramid 60
+ * 5 s; rain 1000 5 s (everything has landed), rain 4000 4 s (its top row, 83 m up, lands at about
+ * 4.1 s, so most of the pile is in contact); the joint grid 2 s (its worst stretch comes as it
+ * first swings); pendulums 10 s.
  * @param {BenchOptions} o
  * @returns {{ desc: import('./lib/scenes.js').SceneDesc, steps: number, label: string }[]}
  */
@@ -34,17 +36,17 @@ export function throughputCases(o) {
   }
   if (o.quick) {
     return [
-      { desc: pyramid(20), steps: 300, label: 'pyramid 20' },
-      { desc: rain(1000), steps: 180, label: 'rain 1000' },
-      { desc: jointGrid(30), steps: 60, label: 'joint grid 30×30' },
-      { desc: pendulums(1000), steps: 120, label: 'pendulums 1000' },
+      { desc: pyramid(20), steps: 120, label: 'pyramid 20' },
+      { desc: rain(1000), steps: 90, label: 'rain 1000' },
+      { desc: jointGrid(20), steps: 30, label: 'joint grid 20×20' },
+      { desc: pendulums(300), steps: 30, label: 'pendulums 300' },
     ]
   }
   return [
     { desc: pyramid(20), steps: 600, label: 'pyramid 20' },
-    { desc: pyramid(60), steps: 600, label: 'pyramid 60' },
+    { desc: pyramid(60), steps: 300, label: 'pyramid 60' },
     { desc: rain(1000), steps: 300, label: 'rain 1000' },
-    { desc: rain(4000), steps: 300, label: 'rain 4000' },
+    { desc: rain(4000), steps: 240, label: 'rain 4000' },
     { desc: jointGrid(100), steps: 120, label: 'joint grid 100×100' },
     { desc: pendulums(1000), steps: 600, label: 'pendulums 1000' },
   ]

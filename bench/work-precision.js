@@ -61,7 +61,7 @@ function timeWorld(make, steps, dt, copies, o) {
       const w = make()
       return { step: () => step(w) }
     },
-    { steps, runs: o.tiny ? 1 : 3, warmup: o.tiny ? 0 : 1, warmupSteps: Math.min(steps, 200) },
+    { steps, runs: o.tiny ? 1 : 3, warmup: o.tiny ? 0 : 1, warmupSteps: steps },
   )
   const scale = 1 / (dt * copies)
   const s = r.msPerStep
@@ -93,7 +93,7 @@ export function pendulumDiagram(theta0Deg, o) {
   const th0 = theta0Deg * DEG
   const T = pendulumPeriod(L, G, th0)
   const periods = o.tiny ? 0.2 : 10
-  const copies = o.tiny ? 1 : o.quick ? 20 : 100
+  const copies = o.tiny ? 1 : o.quick ? 200 : 1000
   const e0 = G * L * (1 - Math.cos(th0))
   return INTEGRATORS.map((integrator) => ({
     name: integrator,
@@ -188,7 +188,7 @@ function springWorld(integrator, dt, copies) {
  */
 export function springDiagram(o) {
   const seconds = o.tiny ? 0.1 : 10
-  const copies = o.tiny ? 1 : o.quick ? 20 : 100
+  const copies = o.tiny ? 1 : o.quick ? 200 : 1000
   return INTEGRATORS.map((integrator) => ({
     name: integrator,
     points: stepSizes(o).map((dt) => {
@@ -287,7 +287,7 @@ export function ropeDiagram(o) {
   const dts = stepSizes(o)
   const refDt = dts[dts.length - 1] / 16
   const ref = ropeTrace('rk4', refDt, seconds, sample)
-  const copies = o.tiny ? 1 : o.quick ? 5 : 20
+  const copies = o.tiny ? 1 : o.quick ? 10 : 50
   const series = INTEGRATORS.map((integrator) => ({
     name: integrator,
     points: dts.map((dt) => {
@@ -346,7 +346,7 @@ export function keplerDiagram(o) {
   const E0 = -mu / (2 * a)
   const orbits = o.tiny ? 1 : 100
   const perOrbit = o.tiny ? [100] : o.quick ? [50, 100, 200, 400] : [25, 50, 100, 200, 400, 800, 1600]
-  const copies = o.tiny ? 1 : o.quick ? 4 : 16
+  const copies = o.tiny ? 1 : o.quick ? 64 : 256
   /** @param {number} n */
   const make = (n) => {
     const x = new Float64Array(2 * n),
@@ -512,7 +512,7 @@ export async function run(o = {}) {
     bench: 'work-precision',
     mode: o.tiny ? 'tiny' : o.quick ? 'quick' : 'full',
     settings: {
-      pendulum: { L: 2, g: G, horizon: '10 periods', batch: 'timed on 100 copies (quick 20)', substeps: 1 },
+      pendulum: { L: 2, g: G, horizon: '10 periods', batch: 'timed on 1000 copies (quick 200)', substeps: 1 },
       spring: { omega: 2 * Math.PI, amplitude: 0.5, horizon: '10 s', system: 'integrateParticles' },
       rope: { ...ROPE, horizon: '3 s', sample: '1/15 s', reference: rope.reference },
       kepler: { eccentricity: 0.5, a: 1, mu: 1, orbits: 100, steppers: 'src/integrators (pure)' },
