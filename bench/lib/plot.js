@@ -48,8 +48,8 @@ export function lineChart(path, data, o) {
     title: o.title,
     subtitle: o.subtitle,
     grid: true,
-    x: { type: o.logX === false ? 'linear' : 'log', label: o.x },
-    y: { type: 'log', label: o.y },
+    x: o.logX === false ? { label: o.x } : { type: 'log', label: o.x, ...decades(ok.map((d) => d.x)) },
+    y: { type: 'log', label: o.y, ...decades(ok.map((d) => d.y)) },
     color: { type: 'categorical', scheme: 'tableau10' },
     marks: [
       Plot.line(ok, { x: 'x', y: 'y', stroke: 'series', strokeWidth: 1.5 }),
@@ -75,32 +75,58 @@ export function lineChart(path, data, o) {
 }
 
 /**
+ * Ticks at whole powers of ten (labelled 1e−3 …), thinned to at most 8, for a log axis.
+ * @param {number[]} values
+ * @returns {{ ticks?: number[], tickFormat?: (d: number) => string }}
+ */
+function decades(values) {
+  if (values.length === 0) return {}
+  const lo = Math.floor(Math.log10(Math.min(...values)))
+  const hi = Math.ceil(Math.log10(Math.max(...values)))
+  const every = Math.max(1, Math.ceil((hi - lo + 1) / 8))
+  const ticks = []
+  for (let p = lo; p <= hi; p += every) ticks.push(10 ** p)
+  return {
+    ticks,
+    tickFormat: (d) =>
+      d >= 0.01 && d <= 1000 ? String(Number(d.toPrecision(1))) : `1e${Math.round(Math.log10(d))}`,
+  }
+}
+
+/**
  * Grouped horizontal bar chart (ms/step per engine per scene), log x.
  * @param {string} path
  * @param {{ group: string, bar: string, value: number, note?: string }[]} data
  * @param {{ title: string, x: string, subtitle?: string }} o
  */
 export function barChart(path, data, o) {
-  const ok = data.filter((d) => Number.isFinite(d.value) && d.value > 0)
+  const ok = data
+    .filter((d) => Number.isFinite(d.value) && d.value > 0)
+    .map((d) => ({ ...d, row: `${d.group} · ${d.bar}` }))
+  const floor = 10 ** Math.floor(Math.log10(Math.min(...ok.map((d) => d.value))))
   const node = Plot.plot({
     document: doc(),
-    width: 720,
-    height: 40 + ok.length * 16,
-    marginLeft: 130,
-    marginRight: 150,
+    width: 760,
+    height: 60 + ok.length * 16,
+    marginLeft: 230,
+    marginRight: 170,
     style: { background: 'white', fontSize: '11px' },
     title: o.title,
     subtitle: o.subtitle,
-    x: { type: 'log', label: o.x, grid: true },
-    y: { label: null },
-    fy: { label: null },
+    x: {
+      type: 'log',
+      label: o.x,
+      grid: true,
+      domain: [floor, 2 * Math.max(...ok.map((d) => d.value))],
+      ...decades([floor, ...ok.map((d) => d.value)]),
+    },
+    y: { label: null, domain: ok.map((d) => d.row) },
     color: { type: 'categorical', scheme: 'tableau10' },
     marks: [
-      Plot.barX(ok, { x1: 1e-3, x2: 'value', y: 'bar', fy: 'group', fill: 'bar' }),
+      Plot.barX(ok, { x1: floor, x2: 'value', y: 'row', fill: 'bar' }),
       Plot.text(ok, {
         x: 'value',
-        y: 'bar',
-        fy: 'group',
+        y: 'row',
         text: (d) => `${d.value.toPrecision(3)}${d.note ? ` · ${d.note}` : ''}`,
         dx: 4,
         textAnchor: 'start',
