@@ -212,7 +212,11 @@ export const detectContacts = defineSystem({
       let motion = ext[a] + ext[b]
       if (!fullSweep) motion = Math.min(motion, 0.5 * Math.min(bound[a], bound[b]))
       const margin = S.speculativeDistance + motion
-      const pc = collidePair(world, a, b, type[a], type[b], margin, out)
+      // circle pairs (the common case in particle-like scenes) skip the dispatcher
+      const pc =
+        type[a] === SHAPE_CIRCLE
+          ? collideCircles(px[a], py[a], rad[a], px[b], py[b], rad[b], margin, out)
+          : collidePair(world, a, b, type[a], type[b], margin, out)
       if (((fa | fb) & 1) !== 0) {
         if (pc > 0 && minSeparation(out, pc) < 0)
           sensorOverlap(bp, ev, key, (fa & 1) !== 0 ? a : b, (fa & 1) !== 0 ? b : a, world.stepCount)
