@@ -22,7 +22,9 @@ export const THEORY = Object.freeze({ euler: 0, 'semi-implicit': 2, verlet: 2, r
 
 /**
  * Does a unit mass on a spring (particle system, dt = 1) with ω·dt = y stay bounded for `steps`
- * steps? Bounded: |x| never exceeds 1000× the initial stretch (the symplectic methods' amplitude
+ * steps? The spring's rest length is 10⁴ m and the initial stretch 1 m, so the motion stays on the
+ * linear x'' = −ω²x (it never swings through the anchor, where the spring's direction flips).
+ * Bounded: the stretch never exceeds 1000× its initial value (the symplectic methods' amplitude
  * grows like 1/sqrt(1 − (ωh/2)²) near the limit, so a tight bound would stop the bisection short).
  * @param {string} integrator @param {number} y @param {number} steps
  */
@@ -35,13 +37,14 @@ function springBounded(integrator, y, steps) {
     nanGuard: false,
   })
   attachPipeline(world, [integrateParticles])
+  const rest = 1e4
   const a = spawnParticle(world, { x: 0, y: 0, type: 'static' })
-  const b = spawnParticle(world, { x: 2, y: 0, mass: 1 })
-  spawnSpring(world, { a, b, k: y * y, restLength: 1 })
+  const b = spawnParticle(world, { x: rest + 1, y: 0, mass: 1 })
+  spawnSpring(world, { a, b, k: y * y, restLength: rest })
   const px = world.components.Position.x
   for (let i = 0; i < steps; i++) {
     step(world)
-    const u = Math.abs(px[b] - 1)
+    const u = Math.abs(px[b] - rest)
     if (!(u < 1000)) return false
   }
   return true
@@ -97,31 +100,50 @@ export function springLimits(o) {
 }
 
 /**
- * Rope stiffness sweep: the largest k (N/m) for which the 20-link rope of work-precision stays
- * bounded (finite, no particle farther than 10 m from the pivot) for 60 s at 60 Hz. Theory: a chain's
- * top mode ω_max → 2·sqrt(k/m), so ω_max·h < limit gives k < m·(limit/(2h))².
+ * Total energy of rope 0 (kinetic + spring + gravity, y down), J.
+ * @param {any} world @param {number[]} ids particles from the top down (the static top excluded)
+ * @param {number} k
+ */
+function ropeEnergy(world, ids, k) {
+  const { Position: P, Velocity: V } = world.components
+  let e = 0
+  let px = P.x[ids[0] - 1],
+    py = P.y[ids[0] - 1] // the static top particle was spawned just before the first link
+  for (const id of ids) {
+    e += 0.5 * ROPE.mass * (V.x[id] ** 2 + V.y[id] ** 2) - ROPE.mass * 9.81 * P.y[id]
+    const len = Math.hypot(P.x[id] - px, P.y[id] - py)
+    e += 0.5 * k * (len - ROPE.spacing) ** 2
+    px = P.x[id]
+    py = P.y[id]
+  }
+  return e
+}
+
+/**
+ * Rope stiffness sweep: the largest k (N/m) for which the 20-link rope of work-precision, released
+ * horizontally, stays bounded for 60 s at 60 Hz: finite, and its total energy never above
+ * 100 × m_total·g·L (an unstable mode grows exponentially; a soft rope that merely stretches does
+ * not). Theory: a chain's top mode ω_max → 2·sqrt(k/m), so ω_max·h < limit gives k < m·(limit/(2h))².
  * @param {import('./throughput.js').BenchOptions} o
  */
 export function ropeLimits(o) {
   const seconds = o.tiny ? 0.5 : o.quick ? 20 : 60
   const dt = 1 / 60
   const iters = o.tiny ? 4 : 14
+  const scale = 100 * ROPE.links * ROPE.mass * 9.81 * ROPE.links * ROPE.spacing
   return INTEGRATORS.map((name) => {
     /** @param {number} k */
     const ok = (k) => {
       const { world, ropes } = ropeWorld(name, dt, 1, { k })
-      const P = world.components.Position
       const ids = ropes[0]
       const steps = Math.round(seconds / dt)
       for (let i = 0; i < steps; i++) {
         step(world)
-        const e = ids[ids.length - 1]
-        const r = Math.hypot(P.x[e], P.y[e])
-        if (!(r < 10)) return false
+        if (i % 10 === 0 && !(Math.abs(ropeEnergy(world, ids, k)) < scale)) return false
       }
-      return true
+      return Math.abs(ropeEnergy(world, ids, k)) < scale
     }
-    const limit = bisect(ok, 1, 1e5, iters, true)
+    const limit = bisect(ok, 10, 1e5, iters, true)
     const theoryY = THEORY[/** @type {keyof typeof THEORY} */ (name)]
     const theory = theoryY > 0 ? ROPE.mass * (theoryY / (2 * dt)) ** 2 : 0
     return {
@@ -130,7 +152,7 @@ export function ropeLimits(o) {
       kMax: limit,
       kTheory: theory,
       omegaMaxDt: 2 * Math.sqrt(limit / ROPE.mass) * dt,
-      pass: name === 'euler' ? true : limit >= 0.9 * theory,
+      pass: name === 'euler' ? !(limit > 0.5 * theory) || Number.isNaN(limit) : limit >= 0.9 * theory,
     }
   })
 }
