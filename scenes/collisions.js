@@ -4,7 +4,6 @@ import { spawnBox, spawnCapsule, spawnCircle } from '../src/spawn.js'
 import { rigidBodySystems } from '../systems/index.js'
 import { createImpactLog, recordFirstImpacts } from '../systems/record-first-impacts.js'
 import { createRiseTracker, trackMaxRise } from '../systems/track-max-rise.js'
-import { weldStickyOnImpact } from '../systems/weld-sticky-on-impact.js'
 
 /** track y positions (m, +y down) and their half length */
 const TRACK_Y = [0, 1.5, 3]
@@ -30,7 +29,7 @@ export default defineScene({
   description:
     'Elastic, inelastic and sticky collisions on frictionless tracks, with momentum and energy before/after; a ballistic pendulum below.',
   hint: 'Watch the HUD: momentum is the same before and after on every track, kinetic energy is not.',
-  systems: [...rigidBodySystems, weldStickyOnImpact, recordFirstImpacts, trackMaxRise],
+  systems: [...rigidBodySystems, recordFirstImpacts, trackMaxRise],
   // restitution applies at any approach speed, so e = 1 is exactly elastic
   settings: { dt: 1 / 60, substeps: 4, restitutionThreshold: 0, enableSleep: false },
   params: {

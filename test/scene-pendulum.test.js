@@ -133,13 +133,10 @@ describe('rigid-body pendulum on a distance joint (θ0 = 60°, L = 2 m, dt = 1/6
     expect(metrics.rigidPeriod).toBe(T)
   })
 
-  // ENGINE (physics lead): fails today, by a little. The worst energy error over the 60 s is
-  // 0.553% (Box2D v3: 0.29%). It is an oscillation within each swing, not a drift (the error at
-  // 10 s, 20 s, … 60 s: +0.14, −0.33, +0.35, −0.52, +0.24, −0.40%): the O(h) energy wobble of the
-  // symplectic Euler substep plus the soft rod. Measured with the joint softness the engine ships
-  // (jointHertz 60, jointDampingRatio 2); ζ = 0.7 gives 0.478%, ζ = 5 gives 0.86%, 8 substeps
-  // 0.28%. Remove `.fails` once the engine meets it at 4 substeps.
-  it.fails('keeps its energy within 0.5% over 60 s', () => {
+  // Measured with the engine's joint softness (jointHertz 60, jointDampingRatio 1): worst 0.492%
+  // (Box2D v3: 0.29%), an O(h) wobble within each swing rather than a drift; with ζ = 2 it was
+  // 0.553% and failed, so this check is tight and can fail.
+  it('keeps its energy within 0.5% over 60 s', () => {
     let worst = 0
     runScene(pendulumRigid, {
       seconds: 60,
