@@ -354,7 +354,9 @@ export function report(o = {}) {
     md.push('| integrator | k max (N/m) | theory | ω_max·dt at k max | result |', '|---|---|---|---|---|')
     for (const r of st.ropeLimits)
       md.push(
-        `| ${r.integrator} | ${sig(num(r.kMax))} | ${r.kTheory ? sig(num(r.kTheory)) : 'none'} | ${sig(num(r.omegaMaxDt))} | ${pf(r.pass)} |`,
+        Number.isFinite(num(r.kMax))
+          ? `| ${r.integrator} | ${sig(num(r.kMax))} | ${r.kTheory ? sig(num(r.kTheory)) : 'none'} | ${sig(num(r.omegaMaxDt))} | ${pf(r.pass)} |`
+          : `| ${r.integrator} | none (unbounded already at k = 10) | ${r.kTheory ? sig(num(r.kTheory)) : 'none'} | — | ${pf(r.pass)} |`,
       )
     md.push('', 'Mass-ratio stacks (heavy box on a light box, 10 s, pass: drift < 2 cm):', '')
     md.push('| ratio | engine | drift | result |', '|---|---|---|---|')
