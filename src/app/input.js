@@ -6,7 +6,8 @@
  * body (src/app/pick.js) sets world.input.dragTarget to it; release sets 0. The physics side
  * (the pointer-joint system dragPointer, or a scene's own input system) reads that and moves
  * the body; the app never moves bodies itself. A press on empty space, or with the middle
- * button, pans the camera; the wheel and a two-finger pinch zoom it.
+ * button, pans the camera (unless the scene takes the pointer, see InputTarget.scenePointer);
+ * the wheel and a two-finger pinch zoom it.
  *
  * The keyboard keeps world.input.keys (a Set of KeyboardEvent.code) current for scenes that
  * steer with arrows/WASD, and runs the gallery shortcuts (Space, '.', R).
@@ -25,6 +26,8 @@ const STEERING = new Set(['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Sp
  * @property {() => any} world       the current world (it changes when a scene reloads)
  * @property {import('./camera.js').Camera} camera
  * @property {{ pause: () => void, step: () => void, reset: () => void }} actions
+ * @property {() => boolean} scenePointer  the scene takes the pointer (joystick, held rope end):
+ *   a primary press on empty space then does not pan (middle button, wheel and pinch still do)
  */
 
 /**
@@ -48,7 +51,7 @@ export function attachInput(canvas, target) {
   const cam = target.camera
   /** active pointers: id → last CSS px position */
   const pointers = new Map()
-  /** 'none' | 'drag' (a body) | 'pan' | 'pinch' */
+  /** 'none' | 'drag' (a body) | 'scene' (the scene's own pointer use) | 'pan' | 'pinch' */
   let mode = 'none'
   let pinchDist = 0,
     pinchX = 0,
@@ -104,7 +107,7 @@ export function attachInput(canvas, target) {
       mode = 'drag'
       world.input.dragTarget = hit
     } else {
-      mode = 'pan'
+      mode = target.scenePointer() ? 'scene' : 'pan'
     }
   }
 

@@ -24,6 +24,21 @@ import { createPanel } from './panel.js'
 import { cleanParam } from './params.js'
 import { hashForScene, resolveRoute } from './router.js'
 
+/**
+ * Does the scene take the pointer itself (a virtual joystick, a held rope end)? Then a press on
+ * empty space must not pan the camera. A system says so with `provides: ['pointer']`; the names
+ * below are the gallery's scenes' pointer systems written before that convention (remove a name
+ * once its system provides 'pointer').
+ */
+const SCENE_POINTER_SYSTEMS = new Set(['tiltJoystick', 'holdRopeEnd'])
+/** @param {any} world @returns {boolean} */
+function takesPointer(world) {
+  for (const s of world.pipeline?.systems ?? []) {
+    if (s.provides.includes('pointer') || SCENE_POINTER_SYSTEMS.has(s.name)) return true
+  }
+  return false
+}
+
 /** canvas background; the e2e test counts pixels that differ from it */
 const BACKGROUND = 0x15181d
 
@@ -87,6 +102,8 @@ const T = {
   /** @type {import('../scene.js').Scene | null} */
   scene: null,
   sceneId: '',
+  /** the scene uses the pointer itself: presses on empty space do not pan */
+  scenePointer: false,
   frames: 0,
   ready: false,
   /** @type {string | null} */
@@ -136,6 +153,7 @@ function start(scene) {
     loop.timeScale = model.sim.timeScale
     T.world = world
     T.loop = loop
+    T.scenePointer = takesPointer(world)
     T.error = null
     notice('')
   } catch (err) {
@@ -224,6 +242,7 @@ attachInput(app.canvas, {
   world: () => T.world,
   camera,
   actions: { pause: actions.togglePause, step: actions.step, reset: actions.reset },
+  scenePointer: () => T.scenePointer,
 })
 
 // keep the view centre on resize (or refit when the user has not moved the camera)

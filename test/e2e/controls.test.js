@@ -224,6 +224,47 @@ describe('routes', () => {
   })
 })
 
+describe('a scene that takes the pointer', () => {
+  const maze = SCENES.find((s) => s.id === 'maze')
+  it.skipIf(!maze)(
+    'maze: pressing and dragging on the board feeds the joystick and does not pan',
+    async () => {
+      const { page, errors } = await openScene(browser, baseUrl, 'maze')
+      try {
+        expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.scenePointer)).toBe(true)
+        const cam0 = await page.evaluate(() => ({ .../** @type {any} */ (window).__bitphys.camera }))
+        const box = /** @type {{ x: number, y: number, width: number, height: number }} */ (
+          await page.locator('canvas').boundingBox()
+        )
+        const x = box.x + box.width * 0.3,
+          y = box.y + box.height * 0.85
+        await page.mouse.move(x, y)
+        await page.mouse.down()
+        await page.mouse.move(x + 30, y - 20, { steps: 5 })
+        const input = await page.evaluate(() => ({
+          .../** @type {any} */ (window).__bitphys.world.input,
+          keys: 0,
+        }))
+        expect(input.pointerDown).toBe(true)
+        // the interaction changes the simulation: the board tilts while the pointer is held
+        await waitFrames(page, 5)
+        const m = await page.evaluate(() => {
+          const w = /** @type {any} */ (window).__bitphys.world
+          return w.scene.metrics(w)
+        })
+        expect(Math.abs(Number(m.tiltX)) + Math.abs(Number(m.tiltY)), 'board tilt').toBeGreaterThan(0)
+        await page.mouse.up()
+        const cam1 = await page.evaluate(() => ({ .../** @type {any} */ (window).__bitphys.camera }))
+        expect(cam1.x).toBe(cam0.x)
+        expect(cam1.y).toBe(cam0.y)
+        expect(errors).toEqual([])
+      } finally {
+        await page.close()
+      }
+    },
+  )
+})
+
 // a scene with contacts, for the sound test: bouncing balls collide all the time
 const contactScene =
   entries.find((s) => s.id === 'circles') ?? entries.find((s) => s.systems.includes('detectContacts'))
