@@ -89,6 +89,29 @@ describe('pendulum: pause, step, reset, pointer', () => {
       }
       await waitFrames(page, 5)
       expect((await sim(page)).time).toBe(0)
+      // reloads free the old world's display objects: one render layer and one debug layer, and
+      // one display object per drawable entity
+      await page.keyboard.press('KeyR')
+      await page.keyboard.press('KeyR')
+      await waitFrames(page, 3)
+      const layers = await page.evaluate(() => {
+        const b = /** @type {any} */ (window).__bitphys
+        const labels = b.app.stage.children.map((/** @type {any} */ c) => c.label)
+        const R = b.world.resources.render
+        return {
+          render: labels.filter((/** @type {string} */ l) => l === 'bitphys-render').length,
+          debug: labels.filter((/** @type {string} */ l) => l === 'debug-draw').length,
+          objects: R.objs.filter((/** @type {any} */ o) => o !== null).length,
+          renderables: R.renderables.dense.length,
+        }
+      })
+      expect(layers).toEqual({
+        render: 1,
+        debug: 1,
+        objects: layers.renderables,
+        renderables: layers.renderables,
+      })
+      expect(layers.renderables).toBeGreaterThan(0)
       // resume runs again
       await page.keyboard.press('Space')
       await waitFrames(page, 10)
