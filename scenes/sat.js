@@ -232,6 +232,9 @@ export default defineScene({
         b = C.bodyB[i]
       if (isPoly[a] !== 2 || isPoly[b] !== 2) continue
       if (drag !== 0 && a !== drag && b !== drag) continue
+      // explain two moving polygons (a resting contact with a wall says little)
+      if (drag === 0 && (world.components.Mass.invMass[a] === 0 || world.components.Mass.invMass[b] === 0))
+        continue
       const s = C.separation[2 * i]
       if (s < deepest) {
         deepest = s
