@@ -31,14 +31,17 @@ const STEERING = new Set(['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Sp
  */
 
 /**
- * Is the key event aimed at a form control (then it belongs to the control, not to us)?
+ * Is the key event aimed at a control (a form element, or anything inside the tweakpane panel,
+ * whose sliders take the arrow keys)? Then it belongs to the control, not to the scene.
  * @param {EventTarget | null} t
  * @returns {boolean}
  */
 function inControl(t) {
   if (!(t instanceof HTMLElement)) return false
   const tag = t.tagName
-  return tag === 'INPUT' || tag === 'TEXTAREA' || tag === 'SELECT' || tag === 'BUTTON' || t.isContentEditable
+  if (tag === 'INPUT' || tag === 'TEXTAREA' || tag === 'SELECT' || tag === 'BUTTON' || t.isContentEditable)
+    return true
+  return t.closest('#panel') !== null
 }
 
 /**
