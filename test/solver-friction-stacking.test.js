@@ -51,9 +51,8 @@ describe('Coulomb friction on a slope', () => {
     const { samples } = boxOnSlope(theta, mu, 2)
     // fit s = s0 + v0 t + ½ a t² by least squares over the last 1.5 s (after contact settles)
     const pts = samples.filter(([t]) => t > 0.5)
-    const n = pts.length
-    let S = [0, 0, 0, 0, 0],
-      T = [0, 0, 0]
+    const S = [0, 0, 0, 0, 0]
+    const T = [0, 0, 0]
     for (const [t, x] of pts) {
       const f = [1, t, t * t]
       for (let i = 0; i < 5; i++) S[i] += t ** i
@@ -66,7 +65,6 @@ describe('Coulomb friction on a slope', () => {
       [S[2], S[3], S[4]],
     ]
     const sol = solve3(A, T)
-    void n
     const a = 2 * sol[2]
     const expected = g * (Math.sin(theta) - mu * Math.cos(theta))
     expect(Math.abs(a - expected) / expected).toBeLessThan(0.02)
@@ -130,6 +128,8 @@ describe('stacking', () => {
     for (let i = 0; i < 10; i++) boxes.push(spawnBox(world, { x: 0, y: -0.5 - i, width: 1, height: 1 }))
     stepN(world, 600)
     const P = world.components.Position
-    boxes.forEach((e, i) => expect(Math.hypot(P.x[e], P.y[e] + 0.5 + i)).toBeLessThan(0.02))
+    boxes.forEach((e, i) => {
+      expect(Math.hypot(P.x[e], P.y[e] + 0.5 + i)).toBeLessThan(0.02)
+    })
   })
 })
