@@ -15,6 +15,8 @@ import { defineSystem, Phase } from '../src/pipeline.js'
 export const holdRopeEnd = defineSystem({
   name: 'holdRopeEnd',
   phase: Phase.Input,
+  // the scene takes primary presses on empty space (the gallery does not pan the camera)
+  provides: ['pointer'],
   run(world, dt) {
     const H = world.resources.ropeHold
     if (!H) return

@@ -14,6 +14,8 @@ const DEG = Math.PI / 180
 export const tiltJoystick = defineSystem({
   name: 'tiltJoystick',
   phase: Phase.Input,
+  // the scene takes primary presses on empty space (the gallery does not pan the camera)
+  provides: ['pointer'],
   run(world, dt) {
     const T = world.resources.tilt
     if (!T || T.locked) return

@@ -26,15 +26,13 @@ import { hashForScene, resolveRoute } from './router.js'
 
 /**
  * Does the scene take the pointer itself (a virtual joystick, a held rope end)? Then a press on
- * empty space must not pan the camera. A system says so with `provides: ['pointer']`; the names
- * below are the gallery's scenes' pointer systems written before that convention (remove a name
- * once its system provides 'pointer').
+ * empty space must not pan the camera. A system says so with `provides: ['pointer']`.
+ * @param {any} world
+ * @returns {boolean}
  */
-const SCENE_POINTER_SYSTEMS = new Set(['tiltJoystick', 'holdRopeEnd'])
-/** @param {any} world @returns {boolean} */
 function takesPointer(world) {
   for (const s of world.pipeline?.systems ?? []) {
-    if (s.provides.includes('pointer') || SCENE_POINTER_SYSTEMS.has(s.name)) return true
+    if (s.provides.includes('pointer')) return true
   }
   return false
 }
