@@ -22,7 +22,8 @@ export const integratePositions = defineSystem({
       vy = Velocity.y,
       w = AngularVelocity.value
     const { dpx, dpy, dqc, dqs } = world.solverBodies
-    for (const ids of [world.q.awake.dense, world.q.kinematic.dense]) {
+    for (let pass = 0; pass < 2; pass++) {
+      const ids = pass === 0 ? world.q.awake.dense : world.q.kinematic.dense
       for (let i = 0; i < ids.length; i++) {
         const e = ids[i]
         const dx = vx[e] * h,

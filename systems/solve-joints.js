@@ -25,9 +25,27 @@ export const solveJoints = defineSystem({
   provides: ['joints'],
   setup(world) {
     world.onSticky = weldOnTouch
+    const soft = new Float64Array(3 * world.settings.capacity)
+    const c = world.components
+    const sb = world.solverBodies
     world.resources.jointSolver = {
       jointSoft: [0, 1, 0],
-      soft: new Float64Array(3 * world.settings.capacity),
+      soft,
+      // every array the solvers touch, hoisted once (component stores never reallocate)
+      ctx: {
+        J: c.Joint,
+        vx: c.Velocity.x,
+        vy: c.Velocity.y,
+        w: c.AngularVelocity.value,
+        ang: c.Angle.value,
+        im: c.Mass.invMass,
+        ii: c.Mass.invInertia,
+        dpx: sb.dpx,
+        dpy: sb.dpy,
+        dqc: sb.dqc,
+        dqs: sb.dqs,
+        soft,
+      },
     }
   },
   stages: {
@@ -138,33 +156,31 @@ function warmStartJoints(world) {
 
 /** @param {any} world @param {number} h @param {boolean} useBias */
 function solveAll(world, h, useBias) {
-  const J = world.components.Joint
+  const ctx = world.resources.jointSolver.ctx
+  const type = ctx.J.type
   const ids = world.q.joints.dense
-  const soft = world.resources.jointSolver.soft
   for (let i = 0; i < ids.length; i++) {
     const e = ids[i]
-    const t = J.type[e]
-    if (t === JOINT_DISTANCE) solveDistance(world, e, soft, useBias)
-    else if (t === JOINT_REVOLUTE) solvePoint(world, e, soft, useBias, false, h)
-    else if (t === JOINT_WELD) solvePoint(world, e, soft, useBias, true, h)
-    else if (t === JOINT_POINTER) solvePointer(world, e, soft, h)
+    const t = type[e]
+    if (t === JOINT_DISTANCE) solveDistance(ctx, e, useBias)
+    else if (t === JOINT_REVOLUTE) solvePoint(ctx, e, useBias, false)
+    else if (t === JOINT_WELD) solvePoint(ctx, e, useBias, true)
+    else if (t === JOINT_POINTER) solvePointer(ctx, e, h)
   }
 }
 
 /**
+ * @typedef {{J: any, vx: Float64Array, vy: Float64Array, w: Float64Array, ang: Float64Array, im: Float64Array,
+ *   ii: Float64Array, dpx: Float64Array, dpy: Float64Array, dqc: Float64Array, dqs: Float64Array, soft: Float64Array}} JointCtx
+ */
+
+/**
  * Distance joint along the current axis u = d/|d|, d = (x_B + r_B) − (x_A + r_A):
  * λ = −m_eff·s_m·(u·Δv + bias) − s_i·λ_acc, m_eff = 1/(m_A⁻¹ + m_B⁻¹ + I_A⁻¹(r_A×u)² + I_B⁻¹(r_B×u)²).
- * @param {any} world @param {number} e @param {Float64Array} soft @param {boolean} useBias
+ * @param {JointCtx} ctx @param {number} e @param {boolean} useBias
  */
-function solveDistance(world, e, soft, useBias) {
-  const J = world.components.Joint
-  const c = world.components
-  const vx = c.Velocity.x,
-    vy = c.Velocity.y,
-    w = c.AngularVelocity.value
-  const im = c.Mass.invMass,
-    ii = c.Mass.invInertia
-  const { dpx, dpy, dqc, dqs } = world.solverBodies
+function solveDistance(ctx, e, useBias) {
+  const { J, vx, vy, w, im, ii, dpx, dpy, dqc, dqs, soft } = ctx
   const a = J.a[e],
     b = J.b[e]
   const mA = im[a],
@@ -210,19 +226,10 @@ function solveDistance(world, e, soft, useBias) {
 /**
  * Point constraint (revolute; with weld = true also the relative angle): solve the 2×2 system
  * K·λ = −(Δv + bias) for the shared point, K = (m_A⁻¹ + m_B⁻¹)·1 + I_A⁻¹·[r_A]ₓ² + I_B⁻¹·[r_B]ₓ².
- * @param {any} world @param {number} e @param {Float64Array} soft @param {boolean} useBias
- * @param {boolean} weld @param {number} _h
+ * @param {JointCtx} ctx @param {number} e @param {boolean} useBias @param {boolean} weld
  */
-function solvePoint(world, e, soft, useBias, weld, _h) {
-  const J = world.components.Joint
-  const c = world.components
-  const vx = c.Velocity.x,
-    vy = c.Velocity.y,
-    w = c.AngularVelocity.value,
-    ang = c.Angle.value
-  const im = c.Mass.invMass,
-    ii = c.Mass.invInertia
-  const { dpx, dpy, dqc, dqs } = world.solverBodies
+function solvePoint(ctx, e, useBias, weld) {
+  const { J, vx, vy, w, ang, im, ii, dpx, dpy, dqc, dqs, soft } = ctx
   const a = J.a[e],
     b = J.b[e]
   const mA = im[a],
@@ -272,18 +279,13 @@ function solvePoint(world, e, soft, useBias, weld, _h) {
 /**
  * Pointer joint: a soft spring (its own hertz/damping) from the grabbed point to the target,
  * with the accumulated impulse clamped to maxForce·h.
- * @param {any} world @param {number} e @param {Float64Array} soft @param {number} h
+ * @param {JointCtx} ctx @param {number} e @param {number} h
  */
-function solvePointer(world, e, soft, h) {
-  const J = world.components.Joint
-  const c = world.components
-  const vx = c.Velocity.x,
-    vy = c.Velocity.y,
-    w = c.AngularVelocity.value
-  const { dpx, dpy, dqc, dqs } = world.solverBodies
+function solvePointer(ctx, e, h) {
+  const { J, vx, vy, w, im, ii, dpx, dpy, dqc, dqs, soft } = ctx
   const b = J.b[e]
-  const mB = c.Mass.invMass[b],
-    iB = c.Mass.invInertia[b]
+  const mB = im[b],
+    iB = ii[b]
   if (mB === 0) return
   const rBx = dqc[b] * J.rBx[e] - dqs[b] * J.rBy[e],
     rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
