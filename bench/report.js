@@ -98,6 +98,16 @@ export function report(o = {}) {
   /** @type {string[]} */
   const targets = []
 
+  if (tp && !tp.engines) {
+    // an interrupted run: rows written so far, no engine table
+    tp.mode = 'partial (interrupted)'
+    const names = [
+      ...new Set(
+        tp.scenes.flatMap((/** @type {any} */ s) => s.results.map((/** @type {any} */ r) => r.engine)),
+      ),
+    ]
+    tp.engines = names.map((name) => ({ name, version: '', settings: '(interrupted run)' }))
+  }
   if (tp) {
     md.push('## Throughput vs peer engines', '', machineLine(tp.machine), '')
     md.push(
@@ -124,7 +134,8 @@ export function report(o = {}) {
           value: num(r.msPerStep.median),
           note: qualityText(s.scene, r.quality),
         })
-        return `**${sig(num(r.msPerStep.median))}** (${sig(num(r.msPerStep.min))}–${sig(num(r.msPerStep.max))}) · ${qualityText(s.scene, r.quality)}`
+        const cut = r.truncated ? ` (only ${r.steps} steps: time budget)` : ''
+        return `**${sig(num(r.msPerStep.median))}** (${sig(num(r.msPerStep.min))}–${sig(num(r.msPerStep.max))}) · ${qualityText(s.scene, r.quality)}${cut}`
       })
       md.push(`| ${s.label} (${s.bodies}, ${s.steps}) | ${cells.join(' | ')} |`)
     }

@@ -4,7 +4,7 @@
  * ms/step (median and range of ≥ 3 runs after a warm-up) and each scene's quality figure, so a
  * fast engine that collapses the pyramid or lets circles escape shows it in the same row.
  */
-import { medianOfKeys, timeRuns, writeResult } from './lib/harness.js'
+import { machineInfo, medianOfKeys, timeRuns, writeResult } from './lib/harness.js'
 import { jointGrid, pendulums, pyramid, rain } from './lib/scenes.js'
 import { ENGINES, initEngines } from './peers/index.js'
 
@@ -57,6 +57,7 @@ export function throughputCases(o) {
  * @returns {Promise<Record<string, any>>}
  */
 export async function run(o = {}) {
+  const machine = machineInfo()
   await initEngines()
   const build = { dt: 1 / 60, substeps: 4, sleep: false }
   const runs = o.tiny ? 1 : 3
@@ -77,12 +78,20 @@ export async function run(o = {}) {
             dispose: b.dispose,
           }
         },
-        { steps: c.steps, runs, warmup: o.tiny ? 0 : 1, warmupSteps: Math.min(60, c.steps) },
+        {
+          steps: c.steps,
+          runs,
+          warmup: o.tiny ? 0 : 1,
+          warmupSteps: Math.min(60, c.steps),
+          budgetMs: o.tiny ? undefined : o.quick ? 12000 : 120000,
+        },
       )
       rows.push({
         engine: eng.name,
         version: eng.version,
         msPerStep: r.msPerStep,
+        steps: r.steps,
+        truncated: r.truncated,
         quality: medianOfKeys(r.quality),
         qualityRuns: r.quality,
       })
@@ -105,17 +114,19 @@ export async function run(o = {}) {
       runs,
       results: rows,
     })
+    if (o.write !== false && !o.tiny)
+      writeResult('throughput', { bench: 'throughput', partial: true, scenes }, o.outDir, machine)
   }
   const result = {
     bench: 'throughput',
     mode: o.tiny ? 'tiny' : o.quick ? 'quick' : 'full',
     settings: {
       ...build,
-      note: 'same dt for every engine; timing covers only the steps, from a freshly built scene; quality read after the last step',
+      note: 'same dt for every engine; timing covers only the steps, from a freshly built scene; quality read after the last step; an engine whose 3 runs would exceed the time budget (full 120 s, quick 12 s per scene) runs fewer steps and is marked truncated',
     },
     engines: ENGINES.map((e) => ({ name: e.name, version: e.version, settings: e.describe(build) })),
     scenes,
   }
-  if (o.write !== false) writeResult('throughput', result, o.outDir)
+  if (o.write !== false) writeResult('throughput', result, o.outDir, machine)
   return result
 }

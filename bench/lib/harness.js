@@ -94,19 +94,37 @@ export function machineInfo() {
 /**
  * Build → step `steps` times (timed) → quality → dispose, `runs` times after `warmup` discarded
  * runs of `warmupSteps` steps. Returns ms/step per run and the spread, plus every run's quality.
+ *
+ * With `budgetMs`, a slow engine is not allowed to take the whole bench: the warm-up stops once it
+ * has used a quarter of the budget, and when its ms/step × steps × runs would exceed the budget,
+ * every timed run is cut to the steps that fit (at least 3) and the result says `truncated`.
  * @template T
  * @param {() => Instance<T>} build
- * @param {{ steps: number, runs?: number, warmup?: number, warmupSteps?: number }} o
- * @returns {{ msPerStep: Spread, quality: T[], steps: number, runs: number, warmupSteps: number }}
+ * @param {{ steps: number, runs?: number, warmup?: number, warmupSteps?: number, budgetMs?: number }} o
+ * @returns {{ msPerStep: Spread, quality: T[], steps: number, runs: number, warmupSteps: number, truncated: boolean }}
  */
 export function timeRuns(build, o) {
   const runs = Math.max(1, o.runs ?? 3)
   const warmup = o.warmup ?? 1
   const warmupSteps = o.warmupSteps ?? Math.min(o.steps, 60)
+  const budget = o.budgetMs ?? Number.POSITIVE_INFINITY
+  let estimate = 0
   for (let w = 0; w < warmup; w++) {
     const inst = build()
-    for (let i = 0; i < warmupSteps; i++) inst.step()
+    const t0 = performance.now()
+    let done = 0
+    while (done < warmupSteps && (done === 0 || performance.now() - t0 < budget / 4)) {
+      inst.step()
+      done++
+    }
+    estimate = (performance.now() - t0) / done
     inst.dispose?.()
+  }
+  let steps = o.steps
+  let truncated = false
+  if (estimate * steps * runs > budget) {
+    steps = Math.max(3, Math.floor(budget / (estimate * runs)))
+    truncated = steps < o.steps
   }
   /** @type {number[]} */
   const ms = []
@@ -116,13 +134,13 @@ export function timeRuns(build, o) {
     const inst = build()
     collectGarbage()
     const t0 = performance.now()
-    for (let i = 0; i < o.steps; i++) inst.step()
+    for (let i = 0; i < steps; i++) inst.step()
     const t1 = performance.now()
-    ms.push((t1 - t0) / Math.max(1, o.steps))
+    ms.push((t1 - t0) / Math.max(1, steps))
     if (inst.quality) quality.push(inst.quality())
     inst.dispose?.()
   }
-  return { msPerStep: spread(ms), quality, steps: o.steps, runs, warmupSteps }
+  return { msPerStep: spread(ms), quality, steps, runs, warmupSteps, truncated }
 }
 
 /**
