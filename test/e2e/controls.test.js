@@ -216,9 +216,6 @@ const entries = await Promise.all(
   SCENES.map(async (s) => ({ id: s.id, systems: (await s.load()).default.systems.map((x) => x.name) })),
 )
 const dragScene = entries.find((s) => s.systems.includes('dragPointer'))
-// The rigid-body solver counts as landed once a registered scene runs it (a scene with dynamic
-// bodies to drag); from then on some scene must list the pointer joint, or this suite fails.
-const solverLanded = entries.some((s) => s.systems.some((n) => /^solve/i.test(n)))
 
 describe('routes', () => {
   it('#/<id> opens that scene, the picker links navigate, the back button returns, unknown ids fall back', async () => {
@@ -249,43 +246,41 @@ describe('routes', () => {
 
 describe('a scene that takes the pointer', () => {
   const maze = SCENES.find((s) => s.id === 'maze')
-  it.skipIf(!maze)(
-    'maze: pressing and dragging on the board feeds the joystick and does not pan',
-    async () => {
-      const { page, errors } = await openScene(browser, baseUrl, 'maze')
-      try {
-        expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.scenePointer)).toBe(true)
-        const cam0 = await page.evaluate(() => ({ .../** @type {any} */ (window).__bitphys.camera }))
-        const box = /** @type {{ x: number, y: number, width: number, height: number }} */ (
-          await page.locator('canvas').boundingBox()
-        )
-        const x = box.x + box.width * 0.3,
-          y = box.y + box.height * 0.85
-        await page.mouse.move(x, y)
-        await page.mouse.down()
-        await page.mouse.move(x + 30, y - 20, { steps: 5 })
-        const input = await page.evaluate(() => ({
-          .../** @type {any} */ (window).__bitphys.world.input,
-          keys: 0,
-        }))
-        expect(input.pointerDown).toBe(true)
-        // the interaction changes the simulation: the board tilts while the pointer is held
-        await waitFrames(page, 5)
-        const m = await page.evaluate(() => {
-          const w = /** @type {any} */ (window).__bitphys.world
-          return w.scene.metrics(w)
-        })
-        expect(Math.abs(Number(m.tiltX)) + Math.abs(Number(m.tiltY)), 'board tilt').toBeGreaterThan(0)
-        await page.mouse.up()
-        const cam1 = await page.evaluate(() => ({ .../** @type {any} */ (window).__bitphys.camera }))
-        expect(cam1.x).toBe(cam0.x)
-        expect(cam1.y).toBe(cam0.y)
-        expect(errors).toEqual([])
-      } finally {
-        await page.close()
-      }
-    },
-  )
+  it('maze: pressing and dragging on the board feeds the joystick and does not pan', async () => {
+    expect(maze, 'the maze scene is registered').toBeDefined()
+    const { page, errors } = await openScene(browser, baseUrl, 'maze')
+    try {
+      expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.scenePointer)).toBe(true)
+      const cam0 = await page.evaluate(() => ({ .../** @type {any} */ (window).__bitphys.camera }))
+      const box = /** @type {{ x: number, y: number, width: number, height: number }} */ (
+        await page.locator('canvas').boundingBox()
+      )
+      const x = box.x + box.width * 0.3,
+        y = box.y + box.height * 0.85
+      await page.mouse.move(x, y)
+      await page.mouse.down()
+      await page.mouse.move(x + 30, y - 20, { steps: 5 })
+      const input = await page.evaluate(() => ({
+        .../** @type {any} */ (window).__bitphys.world.input,
+        keys: 0,
+      }))
+      expect(input.pointerDown).toBe(true)
+      // the interaction changes the simulation: the board tilts while the pointer is held
+      await waitFrames(page, 5)
+      const m = await page.evaluate(() => {
+        const w = /** @type {any} */ (window).__bitphys.world
+        return w.scene.metrics(w)
+      })
+      expect(Math.abs(Number(m.tiltX)) + Math.abs(Number(m.tiltY)), 'board tilt').toBeGreaterThan(0)
+      await page.mouse.up()
+      const cam1 = await page.evaluate(() => ({ .../** @type {any} */ (window).__bitphys.camera }))
+      expect(cam1.x).toBe(cam0.x)
+      expect(cam1.y).toBe(cam0.y)
+      expect(errors).toEqual([])
+    } finally {
+      await page.close()
+    }
+  })
 })
 
 // a scene with contacts, for the sound test: bouncing balls collide all the time
@@ -293,94 +288,88 @@ const contactScene =
   entries.find((s) => s.id === 'circles') ?? entries.find((s) => s.systems.includes('detectContacts'))
 
 describe('contact sounds', () => {
-  it.skipIf(!contactScene)(
-    `${contactScene?.id ?? '(no scene detects contacts yet)'}: unmuting in the panel plays sounds on contact begin`,
-    async () => {
-      const id = /** @type {string} */ (contactScene?.id)
-      const { page, errors } = await openScene(browser, baseUrl, id)
-      try {
-        await waitFrames(page, 10)
-        const played0 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.played)
-        expect(played0, 'muted by default: nothing played').toBe(0)
-        await page.locator('.tp-fldv_b', { hasText: 'Sound' }).click()
-        await page.locator('.tp-lblv', { hasText: 'muted' }).locator('.tp-ckbv_w').click()
-        expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.muted)).toBe(false)
-        await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.audio.played > 0, null, {
-          timeout: 15000,
-        })
-        await page.locator('.tp-lblv', { hasText: 'muted' }).locator('.tp-ckbv_w').click()
-        const n = await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.played)
-        await waitFrames(page, 8)
-        expect(
-          await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.played),
-          'muted again',
-        ).toBe(n)
-        expect(errors).toEqual([])
-      } finally {
-        await page.close()
-      }
-    },
-  )
+  it(`${contactScene?.id ?? '(no scene detects contacts yet)'}: unmuting in the panel plays sounds on contact begin`, async () => {
+    const id = /** @type {string} */ (contactScene?.id)
+    const { page, errors } = await openScene(browser, baseUrl, id)
+    try {
+      await waitFrames(page, 10)
+      const played0 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.played)
+      expect(played0, 'muted by default: nothing played').toBe(0)
+      await page.locator('.tp-fldv_b', { hasText: 'Sound' }).click()
+      await page.locator('.tp-lblv', { hasText: 'muted' }).locator('.tp-ckbv_w').click()
+      expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.muted)).toBe(false)
+      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.audio.played > 0, null, {
+        timeout: 15000,
+      })
+      await page.locator('.tp-lblv', { hasText: 'muted' }).locator('.tp-ckbv_w').click()
+      const n = await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.played)
+      await waitFrames(page, 8)
+      expect(
+        await page.evaluate(() => /** @type {any} */ (window).__bitphys.audio.played),
+        'muted again',
+      ).toBe(n)
+      expect(errors).toEqual([])
+    } finally {
+      await page.close()
+    }
+  })
 })
 
 describe('dragging a body with the pointer moves it', () => {
-  it.runIf(!dragScene && solverLanded)('a scene lists dragPointer', () => {
-    throw new Error(
-      'a registered scene runs the contact solver but no scene in scenes/index.js lists the pointer-joint system ' +
-        "'dragPointer'; add it to a scene with dynamic bodies so the drag test has something to drag",
-    )
+  it('a scene lists dragPointer (the pointer-joint system), so the drag test has something to drag', () => {
+    expect(
+      dragScene,
+      "no scene in scenes/index.js lists the pointer-joint system 'dragPointer'",
+    ).toBeDefined()
   })
 
-  it.skipIf(!dragScene)(
-    `${dragScene?.id ?? '(no scene lists dragPointer yet)'}: drag moves the body`,
-    async () => {
-      const id = /** @type {string} */ (dragScene?.id)
-      const { page, errors } = await openScene(browser, baseUrl, id)
-      try {
-        await waitFrames(page, 10)
-        // a dynamic body on screen, away from the canvas edges
-        const target = await page.evaluate(() => {
-          const b = /** @type {any} */ (window).__bitphys
-          const w = b.world
-          const c = w.components
-          const W = b.app.canvas.clientWidth,
-            H = b.app.canvas.clientHeight
-          for (const e of w.q.dynamic.dense) {
-            const [x, y] = b.toScreen(c.Position.x[e], c.Position.y[e])
-            if (x > 120 && y > 120 && x < W - 120 && y < H - 120)
-              return { e, x: c.Position.x[e], y: c.Position.y[e] }
-          }
-          return null
-        })
-        expect(target, 'a dynamic body away from the edges').not.toBeNull()
-        const t = /** @type {{ e: number, x: number, y: number }} */ (target)
-        const p = await pagePoint(page, t.x, t.y)
-        await page.mouse.move(p.x, p.y)
-        await page.mouse.down()
-        expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.input.dragTarget)).toBe(
-          t.e,
-        )
-        await page.mouse.move(p.x + 80, p.y - 80, { steps: 10 })
-        // give the pointer joint 0.75 s of simulated time (the loop steps in real time at any fps)
-        const t0 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.time)
-        await page.waitForFunction((t) => /** @type {any} */ (window).__bitphys.world.time > t + 0.75, t0)
-        const after = await page.evaluate((e) => {
-          const w = /** @type {any} */ (window).__bitphys.world
-          return {
-            x: w.components.Position.x[e],
-            y: w.components.Position.y[e],
-            px: w.input.pointerX,
-            py: w.input.pointerY,
-          }
-        }, t.e)
-        await page.mouse.up()
-        const d0 = Math.hypot(after.px - t.x, after.py - t.y)
-        const d1 = Math.hypot(after.px - after.x, after.py - after.y)
-        expect(d1, 'the body follows the pointer').toBeLessThan(0.5 * d0)
-        expect(errors).toEqual([])
-      } finally {
-        await page.close()
-      }
-    },
-  )
+  it(`${dragScene?.id ?? '(no scene lists dragPointer yet)'}: drag moves the body`, async () => {
+    const id = /** @type {string} */ (dragScene?.id)
+    const { page, errors } = await openScene(browser, baseUrl, id)
+    try {
+      await waitFrames(page, 10)
+      // a dynamic body on screen, away from the canvas edges
+      const target = await page.evaluate(() => {
+        const b = /** @type {any} */ (window).__bitphys
+        const w = b.world
+        const c = w.components
+        const W = b.app.canvas.clientWidth,
+          H = b.app.canvas.clientHeight
+        for (const e of w.q.dynamic.dense) {
+          const [x, y] = b.toScreen(c.Position.x[e], c.Position.y[e])
+          if (x > 120 && y > 120 && x < W - 120 && y < H - 120)
+            return { e, x: c.Position.x[e], y: c.Position.y[e] }
+        }
+        return null
+      })
+      expect(target, 'a dynamic body away from the edges').not.toBeNull()
+      const t = /** @type {{ e: number, x: number, y: number }} */ (target)
+      const p = await pagePoint(page, t.x, t.y)
+      await page.mouse.move(p.x, p.y)
+      await page.mouse.down()
+      expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.input.dragTarget)).toBe(
+        t.e,
+      )
+      await page.mouse.move(p.x + 80, p.y - 80, { steps: 10 })
+      // give the pointer joint 0.75 s of simulated time (the loop steps in real time at any fps)
+      const t0 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.time)
+      await page.waitForFunction((t) => /** @type {any} */ (window).__bitphys.world.time > t + 0.75, t0)
+      const after = await page.evaluate((e) => {
+        const w = /** @type {any} */ (window).__bitphys.world
+        return {
+          x: w.components.Position.x[e],
+          y: w.components.Position.y[e],
+          px: w.input.pointerX,
+          py: w.input.pointerY,
+        }
+      }, t.e)
+      await page.mouse.up()
+      const d0 = Math.hypot(after.px - t.x, after.py - t.y)
+      const d1 = Math.hypot(after.px - after.x, after.py - after.y)
+      expect(d1, 'the body follows the pointer').toBeLessThan(0.5 * d0)
+      expect(errors).toEqual([])
+    } finally {
+      await page.close()
+    }
+  })
 })
