@@ -479,20 +479,20 @@ export function createEvents(n) {
   return { begin: eventList(n), end: eventList(n), sensorBegin: eventList(n), sensorEnd: eventList(n) }
 }
 
-/** @param {ReturnType<typeof eventList>} list @returns {ReturnType<typeof eventList>} */
-function ensureRoom(list) {
-  if (list.count < list.a.length) return list
-  const bigger = eventList(list.a.length * 2)
-  bigger.a.set(list.a)
-  bigger.b.set(list.b)
-  bigger.manifold.set(list.manifold)
-  bigger.count = list.count
-  return bigger
-}
-
-/** @param {any} ev @param {number} a @param {number} b @param {number} i */
-export function pushBegin(ev, a, b, i) {
-  const l = (ev.begin = ensureRoom(ev.begin))
+/**
+ * Append an event (a, b, manifold i) to ev[kind], doubling the buffer when full (rare: only when
+ * more events happen in one step than ever before).
+ * @param {any} ev @param {'begin' | 'end' | 'sensorBegin' | 'sensorEnd'} kind
+ * @param {number} a @param {number} b @param {number} i manifold index (−1 if none)
+ */
+function pushEvent(ev, kind, a, b, i) {
+  let l = ev[kind]
+  if (l.count === l.a.length) {
+    const bigger = eventList(l.a.length * 2)
+    for (const f of /** @type {const} */ (['a', 'b', 'manifold', 'impulse', 'speed'])) bigger[f].set(l[f])
+    bigger.count = l.count
+    l = ev[kind] = bigger
+  }
   l.a[l.count] = a
   l.b[l.count] = b
   l.manifold[l.count] = i
@@ -501,12 +501,14 @@ export function pushBegin(ev, a, b, i) {
   l.count++
 }
 
+/** @param {any} ev @param {number} a @param {number} b @param {number} i */
+export function pushBegin(ev, a, b, i) {
+  pushEvent(ev, 'begin', a, b, i)
+}
+
 /** @param {any} ev @param {number} a @param {number} b */
 export function pushEnd(ev, a, b) {
-  const l = (ev.end = ensureRoom(ev.end))
-  l.a[l.count] = a
-  l.b[l.count] = b
-  l.count++
+  pushEvent(ev, 'end', a, b, -1)
 }
 
 /**
@@ -517,10 +519,7 @@ export function pushEnd(ev, a, b) {
 function sensorOverlap(bp, ev, key, sensor, other, stepNo) {
   const t = bp.sensorTouching
   if (!t.has(key)) {
-    const l = (ev.sensorBegin = ensureRoom(ev.sensorBegin))
-    l.a[l.count] = sensor
-    l.b[l.count] = other
-    l.count++
+    pushEvent(ev, 'sensorBegin', sensor, other, -1)
     bp.sensorPairs.set(key, [sensor, other])
   }
   t.set(key, stepNo)
@@ -536,9 +535,6 @@ function sensorEnds(bp, ev, stepNo) {
     const [a, b] = bp.sensorPairs.get(key)
     bp.sensorTouching.delete(key)
     bp.sensorPairs.delete(key)
-    const l = (ev.sensorEnd = ensureRoom(ev.sensorEnd))
-    l.a[l.count] = a
-    l.b[l.count] = b
-    l.count++
+    pushEvent(ev, 'sensorEnd', a, b, -1)
   }
 }
