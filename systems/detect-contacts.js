@@ -113,6 +113,8 @@ export const detectContacts = defineSystem({
     orAll(flags, bullets.dense, 4)
     for (let i = 0; i < colliders.length; i++) {
       const e = colliders[i]
+      // a sleeping body has not moved since it fell asleep: its transform and box still hold
+      if (cls[e] === 3) continue
       const t = type[e]
       // a disc needs no rotation for its box or its contacts: skip the trigonometry
       let cs = 1
