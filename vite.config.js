@@ -9,5 +9,7 @@ export default defineConfig({
     include: ['test/**/*.test.js'],
     exclude: ['test/e2e/**', 'node_modules/**'],
     testTimeout: 60000,
+    // under CI also a JSON report, which .ci/run sums into one "N passed, N failed" line
+    reporters: process.env.CI ? ['default', ['json', { outputFile: 'test-results/unit.json' }]] : ['default'],
   },
 })

@@ -12,5 +12,6 @@ export default defineConfig({
     hookTimeout: 120000,
     // one browser per file; files run one after the other (2-core machines, one preview server)
     fileParallelism: false,
+    reporters: process.env.CI ? ['default', ['json', { outputFile: 'test-results/e2e.json' }]] : ['default'],
   },
 })
