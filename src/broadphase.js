@@ -1,5 +1,7 @@
 /**
- * Sort-and-sweep broad phase (a.k.a. sweep and prune) on the x axis.
+ * Sort-and-sweep broad phase (a.k.a. sweep and prune) along one axis, x or y, whichever the
+ * bodies spread over most (the caller picks it from the variance of the box centres; a tall
+ * pile of 4000 circles swept along x visits 40× more candidate pairs than along y).
  *
  * The body order sorted by AABB min-x is kept from step to step and re-sorted by insertion
  * sort, which is O(n) when bodies move little between steps (temporal coherence), and the sweep
@@ -11,18 +13,19 @@
  */
 
 /**
- * Insertion sort of `order[0..n)` by key[order[i]] (stable, so ties keep their previous order
- * and the result is deterministic).
+ * Insertion sort of `order[0..n)` by the box minimum along `axis` (stable, so ties keep their
+ * previous order and the result is deterministic).
  * @param {Int32Array} order
  * @param {number} n
- * @param {Float64Array} aabb  minX of body e at 4·e
+ * @param {Float64Array} aabb  minX, minY, maxX, maxY of body e at 4·e
+ * @param {number} axis 0 = x, 1 = y
  */
-export function sortByMinX(order, n, aabb) {
+export function sortByMin(order, n, aabb, axis) {
   for (let i = 1; i < n; i++) {
     const e = order[i]
-    const k = aabb[4 * e]
+    const k = aabb[4 * e + axis]
     let j = i - 1
-    while (j >= 0 && aabb[4 * order[j]] > k) {
+    while (j >= 0 && aabb[4 * order[j] + axis] > k) {
       order[j + 1] = order[j]
       j--
     }
@@ -44,23 +47,26 @@ export function sortByMinX(order, n, aabb) {
  * @param {Float64Array} aabb   minX, minY, maxX, maxY of body e at 4·e
  * @param {Uint8Array} cls
  * @param {Int32Array} out
+ * @param {number} axis sweep axis, 0 = x, 1 = y (order must be sorted along it)
  * @returns {number}
  */
-export function sweepPairs(order, n, aabb, cls, out) {
+export function sweepPairs(order, n, aabb, cls, out, axis) {
   const cap = out.length >> 1
+  const u = axis,
+    v = 1 - axis // sweep along u, test overlap along v
   let count = 0
   for (let i = 0; i < n; i++) {
     const a = order[i]
     const ca = cls[a]
-    const aMaxX = aabb[4 * a + 2],
-      aMinY = aabb[4 * a + 1],
-      aMaxY = aabb[4 * a + 3]
+    const aMaxU = aabb[4 * a + 2 + u],
+      aMinV = aabb[4 * a + v],
+      aMaxV = aabb[4 * a + 2 + v]
     for (let j = i + 1; j < n; j++) {
       const b = order[j]
-      if (aabb[4 * b] > aMaxX) break
+      if (aabb[4 * b + u] > aMaxU) break
       const cb = cls[b]
       if (ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
-      if (aabb[4 * b + 1] > aMaxY || aabb[4 * b + 3] < aMinY) continue
+      if (aabb[4 * b + v] > aMaxV || aabb[4 * b + 2 + v] < aMinV) continue
       if (count === cap) return -1
       out[2 * count] = a
       out[2 * count + 1] = b
