@@ -3,7 +3,7 @@
  * entity ids carry nothing over. Anchors are given as world points and stored in each body's
  * frame. Body id 0 is the world (a fixed anchor).
  */
-import { addComponent, entityExists, hasComponent, removeEntity } from 'bitecs'
+import { addComponent, commitRemovals, entityExists, hasComponent, removeEntity } from 'bitecs'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
 import { pairKey } from './contacts.js'
 import { newEntity } from './spawn.js'
@@ -214,4 +214,5 @@ export function removeJoint(world, e) {
   if (a !== 0) world.wake(world, a)
   if (b !== 0) world.wake(world, b)
   removeEntity(world, e)
+  commitRemovals(world)
 }

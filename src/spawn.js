@@ -5,8 +5,17 @@
  * Every option is validated before the world is touched: a bad value throws an Error naming
  * the function, the field and the value, and the world is unchanged.
  */
-import { $internal, addComponent, addEntity, entityExists, hasComponent, removeEntity } from 'bitecs'
+import {
+  $internal,
+  addComponent,
+  addEntity,
+  commitRemovals,
+  entityExists,
+  hasComponent,
+  removeEntity,
+} from 'bitecs'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
+import { pairKey } from './contacts.js'
 import {
   makeBox,
   polygonArea,
@@ -557,7 +566,21 @@ export function spawnSpring(world, o) {
 export function removeBody(world, e) {
   if (!entityExists(world, e)) throw new Error(`removeBody: entity ${e} does not exist`)
   for (const hook of world.removeHooks) hook(world, e)
+  // springs and joints that hold this body go with it (their ids would otherwise point at a
+  // recycled entity); joint pairs may collide again
+  const c = world.components
+  const attached = []
+  for (const s of world.q.springs.dense) if (c.Spring.a[s] === e || c.Spring.b[s] === e) attached.push(s)
+  for (const j of world.q.joints.dense) {
+    if (c.Joint.a[j] !== e && c.Joint.b[j] !== e) continue
+    attached.push(j)
+    const cap = world.settings.capacity
+    world.noCollide.delete(pairKey(c.Joint.a[j], c.Joint.b[j], cap))
+    world.noCollide.delete(pairKey(c.Joint.b[j], c.Joint.a[j], cap))
+  }
+  for (const x of attached) removeEntity(world, x)
   removeEntity(world, e)
+  commitRemovals(world) // queries drop the removed ids now, not at the next step
 }
 
 /**

@@ -194,3 +194,22 @@ describe('events and filters', () => {
     )
   })
 })
+
+describe('removing bodies', () => {
+  it('removing a body removes the joints and springs attached to it', async () => {
+    const { removeBody, spawnSpring } = await import('../src/index.js')
+    const world = rigidWorld({ enableSleep: false })
+    const a = spawnCircle(world, { x: 0, y: 0, radius: 0.1 })
+    const b = spawnCircle(world, { x: 1, y: 0, radius: 0.1 })
+    const c = spawnCircle(world, { x: 2, y: 0, radius: 0.1 })
+    spawnDistanceJoint(world, { a, b })
+    spawnDistanceJoint(world, { a: b, b: c })
+    spawnSpring(world, { a: b, b: c, k: 10 })
+    removeBody(world, b)
+    expect(world.q.joints.dense.length).toBe(0)
+    expect(world.q.springs.dense.length).toBe(0)
+    expect(world.noCollide.size).toBe(0)
+    stepN(world, 10) // still steps cleanly
+    expect(world.q.bodies.dense.length).toBe(2)
+  })
+})
