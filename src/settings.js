@@ -23,6 +23,8 @@ import { INTEGRATORS } from './integrators/index.js'
  * @property {number} linearSlop           allowed overlap, m (contacts settle at this depth instead of jittering)
  * @property {number} speculativeDistance  contacts are created this far before touching, m
  * @property {number} aabbMargin           broad-phase fattening, m
+ * @property {'sap' | 'grid'} broadphase  sort-and-sweep (default) or uniform grid
+ * @property {number} gridCellSize         grid cell, m (0 = automatic: twice the mean box of the dynamic bodies)
  * @property {MixRule} frictionMixing      how two frictions combine (default sqrt(a·b))
  * @property {'max' | 'min' | 'mean'} restitutionMixing  how two restitutions combine (default max)
  * @property {boolean} warmStarting        reuse last step's impulses
@@ -51,6 +53,8 @@ export const DEFAULT_SETTINGS = Object.freeze({
   linearSlop: 0.005,
   speculativeDistance: 0.02,
   aabbMargin: 0.1,
+  broadphase: 'sap',
+  gridCellSize: 0,
   frictionMixing: 'sqrt',
   restitutionMixing: 'max',
   warmStarting: true,
@@ -130,6 +134,9 @@ export function resolveSettings(overrides = {}, where = 'createPhysicsWorld') {
   num(where, 'linearSlop', s.linearSlop, 0)
   num(where, 'speculativeDistance', s.speculativeDistance, 0)
   num(where, 'aabbMargin', s.aabbMargin, 0)
+  if (s.broadphase !== 'sap' && s.broadphase !== 'grid')
+    throw new Error(`${where}: broadphase must be 'sap' or 'grid', got '${s.broadphase}'`)
+  num(where, 'gridCellSize', s.gridCellSize, 0)
   if (!MIX.includes(s.frictionMixing))
     throw new Error(`${where}: frictionMixing must be one of ${MIX.join(', ')}, got '${s.frictionMixing}'`)
   if (!['max', 'min', 'mean'].includes(s.restitutionMixing)) {

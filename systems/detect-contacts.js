@@ -1,6 +1,7 @@
 import { observe, onAdd, onRemove } from 'bitecs'
 import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { sortByMin, sweepPairs } from '../src/broadphase.js'
+import { createGridScratch, gridPairs } from '../src/broadphase-grid.js'
 import { capsuleAABB, circleAABB, polygonAABB } from '../src/collide/aabb.js'
 import { collideCapsuleCircle, collideCapsulePolygon, collideCapsules } from '../src/collide/capsules.js'
 import { collideCircles } from '../src/collide/circles.js'
@@ -146,42 +147,65 @@ export const detectContacts = defineSystem({
       aabb[o + 3] += g
     }
 
-    // 2. sort and sweep, along the axis the boxes spread over most (switch only when the other
-    // axis spreads 1.5× more, so the order stays coherent from step to step)
-    let sx = 0,
-      sy = 0,
-      sxx = 0,
-      syy = 0
-    for (let i = 0; i < colliders.length; i++) {
-      const o = 4 * colliders[i]
-      const cx = aabb[o] + aabb[o + 2],
-        cy = aabb[o + 1] + aabb[o + 3]
-      sx += cx
-      sy += cy
-      sxx += cx * cx
-      syy += cy * cy
-    }
-    const nc = colliders.length || 1
-    const varX = sxx / nc - (sx / nc) ** 2,
-      varY = syy / nc - (sy / nc) ** 2
-    const other = 1 - bp.axis
-    if ((other === 1 ? varY : varX) > 1.5 * (other === 1 ? varX : varY)) {
-      bp.axis = other
-      bp.dirty = true
-    }
-    const axis = bp.axis
-    if (bp.dirty || bp.count !== colliders.length) {
-      const ids = Int32Array.from(colliders).sort((p, q) => aabb[4 * p + axis] - aabb[4 * q + axis] || p - q)
-      bp.order.set(ids)
-      bp.count = ids.length
-      bp.dirty = false
+    let np
+    if (S.broadphase === 'grid') {
+      // 2'. uniform grid; cell = twice the mean box of the dynamic bodies unless set
+      let cell = S.gridCellSize
+      if (!(cell > 0)) {
+        const dyn = dynamic.dense
+        let sum = 0
+        for (let i = 0; i < dyn.length; i++) {
+          const o = 4 * dyn[i]
+          sum += Math.max(aabb[o + 2] - aabb[o], aabb[o + 3] - aabb[o + 1])
+        }
+        cell = dyn.length ? (2 * sum) / dyn.length : 1
+      }
+      bp.grid ??= createGridScratch(world.settings.capacity)
+      np = gridPairs(colliders, aabb, cls, cell, bp.grid, bp.pairs)
+      while (np < 0) {
+        bp.pairs = new Int32Array(bp.pairs.length * 2)
+        np = gridPairs(colliders, aabb, cls, cell, bp.grid, bp.pairs)
+      }
     } else {
-      sortByMin(bp.order, bp.count, aabb, axis)
-    }
-    let np = sweepPairs(bp.order, bp.count, aabb, cls, bp.pairs, axis)
-    while (np < 0) {
-      bp.pairs = new Int32Array(bp.pairs.length * 2)
+      // 2. sort and sweep, along the axis the boxes spread over most (switch only when the other
+      // axis spreads 1.5× more, so the order stays coherent from step to step)
+      let sx = 0,
+        sy = 0,
+        sxx = 0,
+        syy = 0
+      for (let i = 0; i < colliders.length; i++) {
+        const o = 4 * colliders[i]
+        const cx = aabb[o] + aabb[o + 2],
+          cy = aabb[o + 1] + aabb[o + 3]
+        sx += cx
+        sy += cy
+        sxx += cx * cx
+        syy += cy * cy
+      }
+      const nc = colliders.length || 1
+      const varX = sxx / nc - (sx / nc) ** 2,
+        varY = syy / nc - (sy / nc) ** 2
+      const other = 1 - bp.axis
+      if ((other === 1 ? varY : varX) > 1.5 * (other === 1 ? varX : varY)) {
+        bp.axis = other
+        bp.dirty = true
+      }
+      const axis = bp.axis
+      if (bp.dirty || bp.count !== colliders.length) {
+        const ids = Int32Array.from(colliders).sort(
+          (p, q) => aabb[4 * p + axis] - aabb[4 * q + axis] || p - q,
+        )
+        bp.order.set(ids)
+        bp.count = ids.length
+        bp.dirty = false
+      } else {
+        sortByMin(bp.order, bp.count, aabb, axis)
+      }
       np = sweepPairs(bp.order, bp.count, aabb, cls, bp.pairs, axis)
+      while (np < 0) {
+        bp.pairs = new Int32Array(bp.pairs.length * 2)
+        np = sweepPairs(bp.order, bp.count, aabb, cls, bp.pairs, axis)
+      }
     }
     bp.pairCount = np
 

@@ -1,0 +1,192 @@
+/**
+ * Uniform-grid broad phase, the alternative to sort-and-sweep (src/broadphase.js) that
+ * detectContacts can use (`settings.broadphase: 'grid'`). Bodies whose box covers at most 2×2
+ * cells are binned into the cells they touch; each cell's bodies are tested pairwise, and a pair
+ * is reported only from the lowest cell both boxes share, so no pair is reported twice. Bodies
+ * larger than that (floors, walls) are tested against everything directly.
+ *
+ * Bins are built every step by a stable LSD radix sort of 32-bit cell hashes, so the pair order
+ * is deterministic (it depends only on positions and ids, never on hash-table history).
+ * Pure: arrays in, pairs out; no ECS imports.
+ */
+
+/** @param {number} n bodies the scratch must hold */
+export function createGridScratch(n) {
+  const m = 4 * n
+  return {
+    n,
+    key: new Uint32Array(m),
+    key2: new Uint32Array(m),
+    body: new Int32Array(m),
+    body2: new Int32Array(m),
+    cx: new Int32Array(m),
+    cx2: new Int32Array(m),
+    cy: new Int32Array(m),
+    cy2: new Int32Array(m),
+    count: new Uint32Array(65536),
+    large: new Int32Array(n),
+    isLarge: new Uint8Array(n),
+    minCx: new Int32Array(n),
+    minCy: new Int32Array(n),
+  }
+}
+
+/** @typedef {ReturnType<typeof createGridScratch>} GridScratch */
+
+/**
+ * @param {number} cx @param {number} cy
+ * @returns {number} 32-bit cell hash
+ */
+function cellHash(cx, cy) {
+  return (Math.imul(cx, 0x9e3779b1) ^ Math.imul(cy, 0x85ebca77)) >>> 0
+}
+
+/**
+ * All overlapping pairs allowed by `cls` (same rule as sweepPairs), into out; −1 if out is full.
+ * `ids` are the body ids indexing `aabb` (4 per body) and the per-body arrays of the scratch,
+ * which must be sized for max id + 1.
+ * @param {ArrayLike<number>} ids
+ * @param {Float64Array} aabb
+ * @param {Uint8Array} cls
+ * @param {number} cellSize m
+ * @param {GridScratch} g
+ * @param {Int32Array} out
+ * @returns {number}
+ */
+export function gridPairs(ids, aabb, cls, cellSize, g, out) {
+  const inv = 1 / cellSize
+  const cap = out.length >> 1
+  let m = 0
+  let nl = 0
+  const { key, body, cx: ecx, cy: ecy, minCx, minCy, large, isLarge } = g
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    const o = 4 * e
+    const x0 = Math.floor(aabb[o] * inv),
+      y0 = Math.floor(aabb[o + 1] * inv)
+    const x1 = Math.floor(aabb[o + 2] * inv),
+      y1 = Math.floor(aabb[o + 3] * inv)
+    minCx[e] = x0
+    minCy[e] = y0
+    if (x1 - x0 > 1 || y1 - y0 > 1) {
+      large[nl++] = e
+      isLarge[e] = 1
+      continue
+    }
+    for (let cy = y0; cy <= y1; cy++) {
+      for (let cx = x0; cx <= x1; cx++) {
+        key[m] = cellHash(cx, cy)
+        body[m] = e
+        ecx[m] = cx
+        ecy[m] = cy
+        m++
+      }
+    }
+  }
+  radixSort(g, m)
+  let count = 0
+  // pairs within a cell, reported from the lowest cell the two boxes share
+  for (let s = 0; s < m; ) {
+    let t = s + 1
+    while (t < m && key[t] === key[s]) t++
+    for (let i = s; i < t; i++) {
+      const a = body[i]
+      const ca = cls[a]
+      const oa = 4 * a
+      for (let j = i + 1; j < t; j++) {
+        if (ecx[j] !== ecx[i] || ecy[j] !== ecy[i]) continue // a hash collision, not the same cell
+        const b = body[j]
+        const cb = cls[b]
+        if (ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+        const ob = 4 * b
+        if (
+          aabb[ob] > aabb[oa + 2] ||
+          aabb[ob + 2] < aabb[oa] ||
+          aabb[ob + 1] > aabb[oa + 3] ||
+          aabb[ob + 3] < aabb[oa + 1]
+        )
+          continue
+        const rx = minCx[a] > minCx[b] ? minCx[a] : minCx[b]
+        const ry = minCy[a] > minCy[b] ? minCy[a] : minCy[b]
+        if (rx !== ecx[i] || ry !== ecy[i]) continue
+        if (count === cap) {
+          for (let q = 0; q < nl; q++) isLarge[large[q]] = 0
+          return -1
+        }
+        out[2 * count] = a
+        out[2 * count + 1] = b
+        count++
+      }
+    }
+    s = t
+  }
+  // large bodies against everything (each large–large pair once)
+  for (let q = 0; q < nl; q++) {
+    const a = large[q]
+    const ca = cls[a]
+    const oa = 4 * a
+    for (let i = 0; i < ids.length; i++) {
+      const b = ids[i]
+      if (b === a) continue
+      if (isLarge[b] === 1 && b < a) continue
+      const cb = cls[b]
+      if (ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+      const ob = 4 * b
+      if (
+        aabb[ob] > aabb[oa + 2] ||
+        aabb[ob + 2] < aabb[oa] ||
+        aabb[ob + 1] > aabb[oa + 3] ||
+        aabb[ob + 3] < aabb[oa + 1]
+      )
+        continue
+      if (count === cap) {
+        for (let r = 0; r < nl; r++) isLarge[large[r]] = 0
+        return -1
+      }
+      out[2 * count] = a
+      out[2 * count + 1] = b
+      count++
+    }
+  }
+  for (let q = 0; q < nl; q++) isLarge[large[q]] = 0
+  return count
+}
+
+/**
+ * Stable LSD radix sort of the first m entries by key (two 16-bit passes), carrying body, cx, cy.
+ * @param {GridScratch} g @param {number} m
+ */
+function radixSort(g, m) {
+  const count = g.count
+  let k = g.key,
+    b = g.body,
+    x = g.cx,
+    y = g.cy
+  let k2 = g.key2,
+    b2 = g.body2,
+    x2 = g.cx2,
+    y2 = g.cy2
+  for (let shift = 0; shift < 32; shift += 16) {
+    count.fill(0)
+    for (let i = 0; i < m; i++) count[(k[i] >>> shift) & 0xffff]++
+    let sum = 0
+    for (let d = 0; d < 65536; d++) {
+      const c = count[d]
+      count[d] = sum
+      sum += c
+    }
+    for (let i = 0; i < m; i++) {
+      const d = (k[i] >>> shift) & 0xffff
+      const p = count[d]++
+      k2[p] = k[i]
+      b2[p] = b[i]
+      x2[p] = x[i]
+      y2[p] = y[i]
+    }
+    ;[k, k2] = [k2, k]
+    ;[b, b2] = [b2, b]
+    ;[x, x2] = [x2, x]
+    ;[y, y2] = [y2, y]
+  }
+  // after two passes the sorted data is back in the primary arrays
+}

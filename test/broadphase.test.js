@@ -1,0 +1,106 @@
+import { describe, expect, it } from 'vitest'
+import { sortByMin, sweepPairs } from '../src/broadphase.js'
+import { createGridScratch, gridPairs } from '../src/broadphase-grid.js'
+import { createRng } from '../src/math/random.js'
+import { runScene } from '../src/headless.js'
+import rain from '../scenes/rain.js'
+
+/** n random boxes (ids 1..n) of mixed sizes, some huge (walls), classes random. */
+function randomBoxes(seed, n) {
+  const rng = createRng(seed)
+  const aabb = new Float64Array(4 * (n + 1))
+  const cls = new Uint8Array(n + 1)
+  for (let e = 1; e <= n; e++) {
+    const big = rng.next() < 0.03
+    const w = big ? rng.range(5, 40) : rng.range(0.1, 1.2)
+    const h = big ? rng.range(0.2, 2) : rng.range(0.1, 1.2)
+    const x = rng.range(-20, 20),
+      y = rng.range(-20, 20)
+    aabb.set([x, y, x + w, y + h], 4 * e)
+    cls[e] = big ? 0 : [1, 2, 2, 2, 3][rng.int(5)]
+  }
+  return { aabb, cls, ids: Array.from({ length: n }, (_, i) => i + 1) }
+}
+
+/** Brute force: every pair that overlaps and may move something. */
+function brute({ aabb, cls, ids }) {
+  const set = new Set()
+  for (const a of ids) {
+    for (const b of ids) {
+      if (b <= a) continue
+      const ca = cls[a],
+        cb = cls[b]
+      if (ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+      const oa = 4 * a,
+        ob = 4 * b
+      if (
+        aabb[ob] > aabb[oa + 2] ||
+        aabb[ob + 2] < aabb[oa] ||
+        aabb[ob + 1] > aabb[oa + 3] ||
+        aabb[ob + 3] < aabb[oa + 1]
+      )
+        continue
+      set.add(`${a},${b}`)
+    }
+  }
+  return set
+}
+
+/** @param {Int32Array} out @param {number} n */
+function asSet(out, n) {
+  const set = new Set()
+  for (let i = 0; i < n; i++) {
+    const a = out[2 * i],
+      b = out[2 * i + 1]
+    const key = a < b ? `${a},${b}` : `${b},${a}`
+    expect(set.has(key)).toBe(false) // never reported twice
+    set.add(key)
+  }
+  return set
+}
+
+describe('broad phase', () => {
+  for (const seed of [1, 2, 3]) {
+    it(`sort-and-sweep (both axes) and the grid find exactly the brute-force pairs (seed ${seed})`, () => {
+      const boxes = randomBoxes(seed, 600)
+      const expected = brute(boxes)
+      expect(expected.size).toBeGreaterThan(100)
+      for (const axis of [0, 1]) {
+        const order = Int32Array.from(boxes.ids)
+        sortByMin(order, order.length, boxes.aabb, axis)
+        const out = new Int32Array(200000)
+        const n = sweepPairs(order, order.length, boxes.aabb, boxes.cls, out, axis)
+        expect(asSet(out, n)).toEqual(expected)
+      }
+      for (const cell of [0.5, 1.5, 4]) {
+        const out = new Int32Array(200000)
+        const n = gridPairs(
+          boxes.ids,
+          boxes.aabb,
+          boxes.cls,
+          cell,
+          createGridScratch(boxes.ids.length + 1),
+          out,
+        )
+        expect(asSet(out, n)).toEqual(expected)
+      }
+    })
+  }
+
+  it('a too-small output buffer is reported (−1) so the caller can grow it', () => {
+    const boxes = randomBoxes(4, 300)
+    expect(gridPairs(boxes.ids, boxes.aabb, boxes.cls, 1, createGridScratch(301), new Int32Array(4))).toBe(-1)
+  })
+
+  it('the grid broad phase runs a whole scene: nothing escapes, deterministic', () => {
+    const run = () => runScene(rain, { seconds: 3, params: { count: 300 }, settings: { broadphase: 'grid' } })
+    const a = run(),
+      b = run()
+    expect(a.metrics.escaped).toBe(0)
+    expect(
+      Buffer.from(a.world.components.Position.x.buffer).equals(
+        Buffer.from(b.world.components.Position.x.buffer),
+      ),
+    ).toBe(true)
+  })
+})
