@@ -94,9 +94,10 @@ describe('circles scene (e = 1, no friction, restitution threshold 0, no gravity
     expect(Math.abs(dot(b, t) - w)).toBeLessThan(1e-9)
   })
 
-  // ENGINE (physics lead): fails today. The default 40-ball box keeps only 37% of its kinetic
-  // energy after 60 s (dt 1/60: 0.78 after 20 s; dt 1/240: 0.91; dt 1/960: 0.97; more substeps do
-  // not help; even 10 balls lose 8% in 60 s, all of it in two steps where three bodies met). The
+  // ENGINE (physics lead): fails today. The default 40-ball box (now stepped at 240 Hz) keeps
+  // 70% of its kinetic energy after 60 s (at 60 Hz: 37%; dt 1/960: 0.97 after 20 s; more substeps
+  // do not help; even 10 balls lose 8% in 60 s at 60 Hz, all of it in two steps where three
+  // bodies met). The
   // restitution pass rebounds each point with −e × its approach speed at the START of the step,
   // so a ball squeezed between a wall and another ball within one step (the wall contact reverses
   // it, then the ball–ball contact closes during the same step) rebounds with the stale, much
