@@ -170,7 +170,9 @@ export function report(o = {}) {
     for (const s of tp.scenes) {
       const cells = engines.map((/** @type {string} */ name) => {
         const r = s.results.find((/** @type {any} */ x) => x.engine === name)
-        return r ? `${sig(num(r.msPerStep.median))} ms · ${qualityText(s.scene, r.quality)}` : '—'
+        return r
+          ? `${sig(num(r.msPerStep.median))} ms · ${qualityText(s.scene, r.quality)}${r.truncated ? ` (${r.steps} steps)` : ''}`
+          : '—'
       })
       head.push(`| ${s.label} | ${cells.join(' | ')} |`)
     }
@@ -430,7 +432,7 @@ export function report(o = {}) {
     } else md.push(`Bundle sizes: ${b?.note ?? b?.skipped ?? 'not measured'}`, '')
     const sl = sk.sleeping
     md.push(
-      'Settled pyramid, sleeping on vs off:',
+      'Pyramid 10 s after building, sleeping on vs off:',
       '',
       '| sleeping | base | asleep at start | ms/step |',
       '|---|---|---|---|',
@@ -439,7 +441,16 @@ export function report(o = {}) {
       md.push(
         `| ${r.enableSleep ? 'on' : 'off'} | ${r.base} | ${r.sleepingAtStart}/${r.bodies} | ${sig(num(r.msPerStep.median))} |`,
       )
-    md.push('', `Sleeping makes the settled pyramid ${sig(num(sl.ratioOffToOn), 3)}× cheaper per step.`, '')
+    md.push('')
+    for (const [base, ratio] of Object.entries(sl.ratioOffToOn ?? {})) {
+      const on = sl.runs.find((/** @type {any} */ r) => r.base === Number(base) && r.enableSleep)
+      md.push(
+        on && on.sleepingAtStart < on.bodies
+          ? `Base ${base}: only ${on.sleepingAtStart} of ${on.bodies} boxes asleep after ${sl.settleSteps} steps, so sleeping cannot save anything (off/on ${sig(num(ratio), 3)}×).`
+          : `Base ${base}: every box asleep; sleeping on makes a step ${sig(num(ratio), 3)}× cheaper.`,
+      )
+    }
+    md.push('')
   }
 
   if (targets.length) md.splice(4, 0, '## Targets (issue 6)', '', ...targets, '')

@@ -112,34 +112,42 @@ export async function bundleSizes(o) {
 }
 
 /**
- * A settled pyramid (10 s in, every box asleep when sleeping is on) stepped with sleeping on and
- * off: ms/step of the next steps.
+ * A pyramid 10 s after it was built, stepped with sleeping on and off: ms/step of the next steps,
+ * and how many boxes were asleep when timing began (a pyramid that never falls asleep shows the
+ * sleep system's overhead instead of its saving). Two sizes: base 10 (which sleeps) and a larger one.
  * @param {import('./throughput.js').BenchOptions} o
  */
 export function sleepingPyramid(o) {
-  const base = o.tiny ? 3 : o.quick ? 20 : 40
+  const bases = o.tiny ? [3] : o.quick ? [10, 20] : [10, 40]
   const settle = o.tiny ? 5 : 600
   const steps = o.tiny ? 5 : 120
   const out = []
-  for (const enableSleep of [true, false]) {
-    let sleeping = 0
-    let bodies = 0
-    const r = timeRuns(
-      () => {
-        const world = loadScene(pyramidScene, { params: { base }, settings: { enableSleep } })
-        for (let i = 0; i < settle; i++) step(world)
-        const m = pyramidScene.metrics?.(world) ?? {}
-        sleeping = Number(m.sleeping)
-        bodies = Number(m.bodies)
-        return { step: () => step(world) }
-      },
-      { steps, runs: o.tiny ? 1 : 3, warmup: 0 },
-    )
-    out.push({ enableSleep, base, bodies, sleepingAtStart: sleeping, msPerStep: r.msPerStep })
+  for (const base of bases) {
+    for (const enableSleep of [true, false]) {
+      let sleeping = 0
+      let bodies = 0
+      const r = timeRuns(
+        () => {
+          const world = loadScene(pyramidScene, { params: { base }, settings: { enableSleep } })
+          for (let i = 0; i < settle; i++) step(world)
+          const m = pyramidScene.metrics?.(world) ?? {}
+          sleeping = Number(m.sleeping)
+          bodies = Number(m.bodies)
+          return { step: () => step(world) }
+        },
+        { steps, runs: o.tiny ? 1 : 3, warmup: 0 },
+      )
+      out.push({ enableSleep, base, bodies, sleepingAtStart: sleeping, msPerStep: r.msPerStep })
+    }
   }
-  const on = out[0].msPerStep.median,
-    off = out[1].msPerStep.median
-  return { settleSteps: settle, runs: out, ratioOffToOn: off / on }
+  /** @type {Record<string, number>} */
+  const ratioOffToOn = {}
+  for (const base of bases) {
+    const on = out.find((r) => r.base === base && r.enableSleep)
+    const off = out.find((r) => r.base === base && !r.enableSleep)
+    if (on && off) ratioOffToOn[base] = off.msPerStep.median / on.msPerStep.median
+  }
+  return { settleSteps: settle, runs: out, ratioOffToOn }
 }
 
 /**
