@@ -60,6 +60,13 @@ export function softness(hertz, zeta, h) {
 
 /** Target resting deflection of a loaded contact, as a fraction of the linear slop. */
 const LOAD_DEFLECTION = 0.25
+/**
+ * A contact may soften by at most 5% a step (it stiffens at once). Softening at once made the
+ * stiffness follow every flicker of the load, and the chatter kept the top of a 20-box pyramid
+ * moving above the sleep speed forever; ramping the stiffening instead let a 100 kg box rock on
+ * a 1 kg one (both measured).
+ */
+const SOFTEN_PER_STEP = 0.95
 
 /**
  * softness() written into out[o..o+2] (no allocation; for per-constraint use in hot loops).
@@ -117,10 +124,8 @@ function prepareContacts(world, h) {
     const base = rigid ? Math.min(2 * hz, maxHz) : hz
     const needed = Math.sqrt((load * (mA + mB)) / h / (LOAD_DEFLECTION * S.linearSlop)) / (2 * Math.PI)
     const target = warm ? Math.min(Math.max(needed, base), maxHz) : base
-    // stiffen gradually (×1.05 per step at most), soften at once: a sudden jump in stiffness
-    // under load would kick the stack
     const prevHz = C.hertz[i]
-    const f = prevHz > 0 && target > prevHz ? Math.max(base, Math.min(target, prevHz * 1.05)) : target
+    const f = prevHz > 0 ? Math.max(base, target, prevHz * SOFTEN_PER_STEP) : base
     C.hertz[i] = f
     if (f === base) {
       C.biasRate[i] = rigid ? sbr : br

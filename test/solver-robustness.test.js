@@ -90,6 +90,11 @@ describe('sleeping', () => {
     expect(boxes.slice(1).every((e) => !world.q.sleeping.has(e))).toBe(true)
   })
 
+  it('a 20-box-base pyramid (210 boxes) settles and falls asleep within 10 s', () => {
+    const { world } = runScene(pyramid, { seconds: 10, params: { base: 20 } })
+    expect(world.q.sleeping.dense.length).toBe(world.resources.pyramid.boxes.length)
+  })
+
   it('sleeping can be turned off per world', () => {
     const { world } = runScene(pyramid, { seconds: 6, params: { base: 4 }, settings: { enableSleep: false } })
     expect(world.q.sleeping.dense.length).toBe(0)
