@@ -12,7 +12,8 @@ import { pushBegin, pushEnd } from './detect-contacts.js'
  *
  * Soft contact (REFERENCE.md, Catto's mass-independent form): ω = 2π·f, ζ = contactDampingRatio,
  *   a1 = 2ζ + hω, a2 = hω·a1, a3 = 1/(1 + a2); bias = ω/a1 · C, mass scale a2·a3, impulse scale a3.
- * f = min(contactHertz, ¼ substep rate); contacts against infinite mass use 2f (stiffer).
+ * f = min(contactHertz, ¼ substep rate); contacts against infinite mass use 2f (stiffer), and
+ * loaded contacts are stiffened further (see prepareContacts: load-aware stiffness).
  * Current separation is measured from the displacement and rotation since the step began
  * (world.solverBodies), s = n·(Δp_B − Δp_A + q_B·r_B − q_A·r_A) + (s0 − n·(r_B − r_A)), so the
  * contacts stay correct through the substeps without re-running collision.
