@@ -21,7 +21,13 @@ export default defineScene({
   systems: rigidBodySystems,
   // 240 Hz steps (1 substep each, the same solver work as 60 Hz × 4): three-ball meetings within
   // one step, which the restitution pass handles inelastically, become 4× rarer (README, Known limits)
-  settings: { dt: 1 / 240, substeps: 1, restitutionThreshold: 0, enableSleep: false, gravity: { x: 0, y: 0 } },
+  settings: {
+    dt: 1 / 240,
+    substeps: 1,
+    restitutionThreshold: 0,
+    enableSleep: false,
+    gravity: { x: 0, y: 0 },
+  },
   params: {
     count: { value: 40, min: 1, max: 400, step: 1, integer: true, label: 'balls' },
     minRadius: { value: 0.2, min: 0.05, max: 1, step: 0.05, label: 'smallest radius (m)' },
