@@ -28,7 +28,7 @@ export default defineScene({
   title: 'Collision types',
   description:
     'Elastic, inelastic and sticky collisions on frictionless tracks, with momentum and energy before/after; a ballistic pendulum below.',
-  hint: 'Watch the HUD: momentum is the same before and after on every track, kinetic energy is not.',
+  hint: 'Watch the metrics: momentum is the same before and after on every track, kinetic energy is not.',
   systems: [...rigidBodySystems, recordFirstImpacts, trackMaxRise],
   // restitution applies at any approach speed, so e = 1 is exactly elastic
   settings: { dt: 1 / 60, substeps: 4, restitutionThreshold: 0, enableSleep: false },

@@ -27,7 +27,7 @@ export default defineScene({
   title: 'Pendulum: angle space vs rigid body',
   description:
     'The angle-space pendulum, the exact solution (ghost) and a rigid body on a distance joint, side by side with their errors.',
-  hint: 'Compare the periods and energy errors in the HUD; change the substeps and integrator in the panel.',
+  hint: 'Compare the periods and energy errors in the metrics; change the substeps and integrator in the panel.',
   systems: [
     integrateVelocities,
     solveJoints,
