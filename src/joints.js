@@ -6,16 +6,9 @@
 import { addComponent, commitRemovals, entityExists, hasComponent, removeEntity } from 'bitecs'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
 import { pairKey } from './contacts.js'
-import { newEntity } from './spawn.js'
+import { finite, newEntity } from './spawn.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
-
-/** @param {string} where @param {string} key @param {unknown} v @returns {number} */
-function finite(where, key, v) {
-  if (typeof v !== 'number' || !Number.isFinite(v))
-    throw new Error(`${where}: ${key} must be a finite number, got ${String(v)}`)
-  return v
-}
 
 /**
  * @param {PhysicsWorld} world @param {string} where @param {string} key @param {unknown} e

@@ -16,6 +16,7 @@ import {
 } from 'bitecs'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { pairKey } from './contacts.js'
+import { resetSolverBody } from './world.js'
 import {
   makeBox,
   polygonArea,
@@ -87,7 +88,7 @@ const BODY_KEYS = [
  * @param {string} where @param {string} key @param {unknown} v
  * @returns {number}
  */
-function finite(where, key, v) {
+export function finite(where, key, v) {
   if (typeof v !== 'number' || !Number.isFinite(v))
     throw new Error(`${where}: ${key} must be a finite number, got ${String(v)}`)
   return v
@@ -259,9 +260,7 @@ function writeBody(world, where, b, o) {
   c.Renderable.layer[e] = b.renderLayer
   c.Renderable.alpha[e] = b.alpha
   c.Renderable.visible[e] = b.visible ? 1 : 0
-  const sd = world.solverBodies
-  sd.dpx[e] = sd.dpy[e] = sd.dqs[e] = 0
-  sd.dqc[e] = 1
+  resetSolverBody(world, e)
   if (o.bullet) addComponent(world, e, c.Bullet)
   if (o.sensor) addComponent(world, e, c.Sensor)
   if (o.sticky) addComponent(world, e, c.Sticky)

@@ -137,8 +137,21 @@ export function createPhysicsWorld(options = {}) {
  * @param {number} eid
  */
 function wakeOne(world, eid) {
-  if (hasComponent(world, eid, world.components.Sleeping))
-    removeComponent(world, eid, world.components.Sleeping)
+  if (!hasComponent(world, eid, world.components.Sleeping)) return
+  removeComponent(world, eid, world.components.Sleeping)
+  resetSolverBody(world, eid)
+}
+
+/**
+ * Zero a body's motion-since-step-start accumulators (world.solverBodies), for a body that
+ * joins a step late (spawned, or woken during detection).
+ * @param {any} world
+ * @param {number} eid
+ */
+export function resetSolverBody(world, eid) {
+  const sb = world.solverBodies
+  sb.dpx[eid] = sb.dpy[eid] = sb.dqs[eid] = 0
+  sb.dqc[eid] = 1
 }
 
 /**

@@ -46,17 +46,15 @@ export const solveContacts = defineSystem({
 })
 
 /**
- * Soft-constraint coefficients (REFERENCE.md "Soft constraints").
+ * Soft-constraint coefficients (REFERENCE.md "Soft constraints"), as a tuple (setup-time use;
+ * per-constraint code calls writeSoftness).
  * @param {number} hertz @param {number} zeta @param {number} h
  * @returns {[number, number, number]} biasRate, massScale, impulseScale
  */
 export function softness(hertz, zeta, h) {
-  if (hertz === 0) return [0, 1, 0]
-  const omega = 2 * Math.PI * hertz
-  const a1 = 2 * zeta + h * omega
-  const a2 = h * omega * a1
-  const a3 = 1 / (1 + a2)
-  return [omega / a1, a2 * a3, a3]
+  const out = new Float64Array(3)
+  writeSoftness(out, 0, hertz, zeta, h)
+  return [out[0], out[1], out[2]]
 }
 
 /** Target resting deflection of a loaded contact, as a fraction of the linear slop. */
@@ -70,7 +68,9 @@ const LOAD_DEFLECTION = 0.25
 const SOFTEN_PER_STEP = 0.95
 
 /**
- * softness() written into out[o..o+2] (no allocation; for per-constraint use in hot loops).
+ * Soft-constraint coefficients written into out[o..o+2]: biasRate = ω/a1, massScale = a2·a3,
+ * impulseScale = a3 with ω = 2π·hertz, a1 = 2ζ + hω, a2 = hω·a1, a3 = 1/(1 + a2); hertz 0 = rigid.
+ * No allocation, for per-constraint use.
  * @param {Float64Array} out @param {number} o @param {number} hertz @param {number} zeta @param {number} h
  */
 export function writeSoftness(out, o, hertz, zeta, h) {
@@ -99,6 +99,7 @@ function prepareContacts(world, h) {
   const [br, ms, is] = softness(hz, S.contactDampingRatio, h)
   const maxHz = 0.25 / h
   const [sbr, sms, sis] = softness(Math.min(2 * hz, maxHz), S.contactDampingRatio, h)
+  const soft = new Float64Array(3) // one scratch per step for the stiffened contacts
   const warm = S.warmStarting
   for (let i = 0; i < C.count; i++) {
     const a = C.bodyA[i],
@@ -133,14 +134,10 @@ function prepareContacts(world, h) {
       C.massScale[i] = rigid ? sms : ms
       C.impulseScale[i] = rigid ? sis : is
     } else {
-      // softness(f, ζ, h) inlined: no array per manifold per step
-      const omega = 2 * Math.PI * f
-      const a1 = 2 * S.contactDampingRatio + h * omega
-      const a2 = h * omega * a1
-      const a3 = 1 / (1 + a2)
-      C.biasRate[i] = omega / a1
-      C.massScale[i] = a2 * a3
-      C.impulseScale[i] = a3
+      writeSoftness(soft, 0, f, S.contactDampingRatio, h)
+      C.biasRate[i] = soft[0]
+      C.massScale[i] = soft[1]
+      C.impulseScale[i] = soft[2]
     }
     const nx = C.normalX[i],
       ny = C.normalY[i]

@@ -1,5 +1,6 @@
 import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bitecs'
 import { defineSystem, Phase } from '../src/pipeline.js'
+import { resetSolverBody } from '../src/world.js'
 
 /**
  * Sleeping by islands. Bodies linked by touching contacts or joints form an island (union–find
@@ -134,7 +135,6 @@ function union(parent, a, b) {
 function wakeIsland(world, e) {
   const R = world.resources.sleep
   const Sleeping = world.components.Sleeping
-  const sb = world.solverBodies
   if (!hasComponent(world, e, Sleeping)) {
     R.sleepTime[e] = 0
     return
@@ -145,8 +145,7 @@ function wakeIsland(world, e) {
     const nextM = R.next[m]
     if (hasComponent(world, m, Sleeping)) removeComponent(world, m, Sleeping)
     R.sleepTime[m] = 0
-    sb.dpx[m] = sb.dpy[m] = sb.dqs[m] = 0
-    sb.dqc[m] = 1
+    resetSolverBody(world, m)
     R.next[m] = 0
     m = nextM
   }
