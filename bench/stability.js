@@ -13,7 +13,7 @@ import { bitphys } from './peers/bitphys.js'
 import { ENGINES, initEngines } from './peers/index.js'
 import { ROPE, ropeWorld } from './work-precision.js'
 import { attachPipeline } from '../src/pipeline.js'
-import { spawnParticle, spawnSpring, spawnBox } from '../src/spawn.js'
+import { spawnParticle, spawnSpring, spawnBox } from '../src/body.js'
 import { createPhysicsWorld } from '../src/world.js'
 import { integrateParticles, rigidBodySystems } from '../systems/index.js'
 

@@ -13,7 +13,7 @@ import { createIntegratorScratch, getIntegrator, INTEGRATORS } from '../src/inte
 import { step } from '../src/loop.js'
 import { pendulumPeriod, pendulumTheta } from '../src/math/elliptic.js'
 import { attachPipeline } from '../src/pipeline.js'
-import { spawnParticle, spawnPendulum, spawnSpring } from '../src/spawn.js'
+import { spawnParticle, spawnPendulum, spawnSpring } from '../src/body.js'
 import { createPhysicsWorld } from '../src/world.js'
 import { integrateParticles, pendulumMotion } from '../systems/index.js'
 import { spread, timeCalls, timeRuns, writeResult } from './lib/harness.js'

@@ -3,7 +3,7 @@
  *
  * Units SI: metres, kilograms, seconds, radians. +y points down (screen convention), so a
  * positive angle turns clockwise on screen. Position is the centre of mass: shapes store their
- * geometry relative to it (src/spawn.js recentres polygons), so the solver never needs a
+ * geometry relative to it (src/body.js recentres polygons), so the solver never needs a
  * separate body origin.
  *
  * | component        | field(s)                      | written by                                     | read by |

@@ -1,7 +1,7 @@
 import { spawnScreenBounds } from '../src/bounds.js'
 import { createRng } from '../src/math/random.js'
 import { defineScene } from '../src/scene.js'
-import { spawnCircle } from '../src/spawn.js'
+import { spawnCircle } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
 
 const PALETTE = [0x4fc3f7, 0x81c784, 0xffb74d, 0xe57373, 0xba68c8, 0xfff176]

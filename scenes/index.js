@@ -8,15 +8,15 @@ export const SCENES = Object.freeze([
   {
     id: 'pendulum-rigid',
     title: 'Pendulum: angle space vs rigid body',
-    load: () => import('./pendulum-rigid.js'),
+    load: () => import('./pendulum-rigid/index.js'),
   },
   { id: 'pyramid', title: 'Box pyramid', load: () => import('./pyramid.js') },
   { id: 'rain', title: 'Circle rain', load: () => import('./rain.js') },
   { id: 'newtons-cradle', title: "Newton's cradle", load: () => import('./newtons-cradle.js') },
-  { id: 'collisions', title: 'Collision types', load: () => import('./collisions.js') },
+  { id: 'collisions', title: 'Collision types', load: () => import('./collisions/index.js') },
   { id: 'circles', title: 'Bouncing balls', load: () => import('./circles.js') },
-  { id: 'rope', title: 'Spring rope', load: () => import('./rope.js') },
-  { id: 'maze', title: 'Tilting maze', load: () => import('./maze.js') },
+  { id: 'rope', title: 'Spring rope', load: () => import('./rope/index.js') },
+  { id: 'maze', title: 'Tilting maze', load: () => import('./maze/index.js') },
   { id: 'sat', title: 'SAT polygons', load: () => import('./sat.js') },
 ])
 

@@ -1,6 +1,6 @@
 import { spawnDistanceJoint } from '../src/joints.js'
 import { defineScene } from '../src/scene.js'
-import { spawnCircle } from '../src/spawn.js'
+import { spawnCircle } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
 
 /**

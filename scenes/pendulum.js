@@ -1,6 +1,6 @@
 import { pendulumPeriod, pendulumTheta } from '../src/math/elliptic.js'
 import { defineScene } from '../src/scene.js'
-import { spawnPendulum } from '../src/spawn.js'
+import { spawnPendulum } from '../src/body.js'
 import { pendulumMotion } from '../systems/pendulum-motion.js'
 import { measuredPeriod, trackPendulumPeriod } from '../systems/track-pendulum-period.js'
 

@@ -1,5 +1,5 @@
 import { defineScene } from '../src/scene.js'
-import { spawnBox } from '../src/spawn.js'
+import { spawnBox } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
 
 /**

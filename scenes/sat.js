@@ -4,7 +4,7 @@ import { spawnWeldJoint } from '../src/joints.js'
 import { convexHull, makeRegularPolygon } from '../src/math/polygon.js'
 import { createRng } from '../src/math/random.js'
 import { defineScene } from '../src/scene.js'
-import { spawnPolygon } from '../src/spawn.js'
+import { spawnPolygon } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
 
 const W = 16,

@@ -3,7 +3,7 @@
  * size. Walls are boxes `thickness` thick placed outside the rectangle, so the inside is exactly
  * [x, x + width] × [y, y + height].
  */
-import { spawnBox } from './spawn.js'
+import { spawnBox } from './body.js'
 
 /**
  * @param {import('./world.js').PhysicsWorld} world

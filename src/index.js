@@ -20,7 +20,7 @@ export {
   removeBody,
   applyForce,
   applyImpulse,
-} from './spawn.js'
+} from './body.js'
 export {
   spawnDistanceJoint,
   spawnRevoluteJoint,

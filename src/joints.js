@@ -5,8 +5,8 @@
  */
 import { addComponent, commitRemovals, entityExists, hasComponent, removeEntity } from 'bitecs'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
-import { pairKey } from './contacts.js'
-import { finite, newEntity } from './spawn.js'
+import { pairKey } from './collision/contact-store.js'
+import { finite, newEntity } from './body.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 

@@ -105,8 +105,8 @@ export function createPhysicsWorld(options = {}) {
     onSticky: /** @type {((world: any, a: number, b: number, manifold: number) => void) | null} */ (null),
     /** collision resources, created by detectContacts (absent in scenes without collision) */
     broadphase: /** @type {any} */ (undefined),
-    contacts: /** @type {import('./contacts.js').ContactStore | undefined} */ (undefined),
-    contactsPrev: /** @type {import('./contacts.js').ContactStore | undefined} */ (undefined),
+    contacts: /** @type {import('./collision/contact-store.js').ContactStore | undefined} */ (undefined),
+    contactsPrev: /** @type {import('./collision/contact-store.js').ContactStore | undefined} */ (undefined),
     events: /** @type {any} */ (undefined),
     /** live queries (registered once; .dense is the current id list) */
     q: /** @type {any} */ (null),

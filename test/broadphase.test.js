@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest'
-import { sortByMin, sweepPairs } from '../src/broadphase.js'
-import { createGridScratch, gridPairs } from '../src/broadphase-grid.js'
+import { sortByMin, sweepPairs } from '../src/collision/broadphase-sap.js'
+import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
 import { createRng } from '../src/math/random.js'
 import { runScene } from '../src/headless.js'
 import rain from '../scenes/rain.js'

@@ -1,5 +1,5 @@
 import { describe, expect, it, vi } from 'vitest'
-import { main } from '../src/cli.js'
+import { main } from '../bin/sim.js'
 
 describe('sim CLI', () => {
   it('prints metrics as JSON', async () => {

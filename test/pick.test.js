@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest'
 import { createPhysicsWorld } from '../src/world.js'
-import { spawnBox, spawnCapsule, spawnCircle, spawnPendulum, spawnSegment } from '../src/spawn.js'
+import { spawnBox, spawnCapsule, spawnCircle, spawnPendulum, spawnSegment } from '../src/body.js'
 import { hitCapsule, hitCircle, hitPolygon, pickBody, pointSegmentDistance } from '../src/app/pick.js'
 
 describe('hit kernels', () => {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest'
 import { runScene } from '../src/headless.js'
-import collisions from '../scenes/collisions.js'
+import collisions from '../scenes/collisions/index.js'
 
 // Independent references (REFERENCE.md "Collisions"): 1D impact with restitution e.
 function after(m1, v1, m2, v2, e) {

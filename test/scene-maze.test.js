@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest'
 import { createRng, loadScene, spawnCapsule, step } from '../src/index.js'
-import maze from '../scenes/maze.js'
+import maze from '../scenes/maze/index.js'
 
 const DEG = Math.PI / 180
 const g = 9.81

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest'
 import { runScene } from '../src/headless.js'
 import pendulum from '../scenes/pendulum.js'
-import pendulumRigid from '../scenes/pendulum-rigid.js'
+import pendulumRigid from '../scenes/pendulum-rigid/index.js'
 
 const L = 2,
   g = 9.81,

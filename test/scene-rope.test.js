@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest'
 import { createRng } from '../src/math/random.js'
 import { loadScene, runScene, step } from '../src/index.js'
-import rope from '../scenes/rope.js'
+import rope from '../scenes/rope/index.js'
 
 const g = 9.81
 

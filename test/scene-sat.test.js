@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest'
 import { loadScene, step } from '../src/index.js'
-import { pairKey } from '../src/contacts.js'
+import { pairKey } from '../src/collision/contact-store.js'
 import sat, { convexParts, satQuery, worldVertices } from '../scenes/sat.js'
 
 /** Brute force: penetration depth of two convex polygons = least projection overlap over all edge normals. */

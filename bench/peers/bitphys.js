@@ -8,7 +8,7 @@
 import { spawnDistanceJoint, spawnRevoluteJoint } from '../../src/joints.js'
 import { step } from '../../src/loop.js'
 import { attachPipeline } from '../../src/pipeline.js'
-import { spawnBox, spawnCircle } from '../../src/spawn.js'
+import { spawnBox, spawnCircle } from '../../src/body.js'
 import { createPhysicsWorld } from '../../src/world.js'
 import { rigidBodySystems } from '../../systems/index.js'
 import pkg from '../../package.json' with { type: 'json' }

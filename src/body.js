@@ -15,7 +15,7 @@ import {
   removeEntity,
 } from 'bitecs'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
-import { pairKey } from './contacts.js'
+import { pairKey } from './collision/contact-store.js'
 import { resetSolverBody } from './world.js'
 import {
   makeBox,

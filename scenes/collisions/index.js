@@ -1,9 +1,9 @@
-import { spawnDistanceJoint } from '../src/joints.js'
-import { defineScene } from '../src/scene.js'
-import { spawnBox, spawnCapsule, spawnCircle } from '../src/spawn.js'
-import { rigidBodySystems } from '../systems/index.js'
-import { createImpactLog, recordFirstImpacts } from '../systems/record-first-impacts.js'
-import { createRiseTracker, trackMaxRise } from '../systems/track-max-rise.js'
+import { spawnDistanceJoint } from '../../src/joints.js'
+import { defineScene } from '../../src/scene.js'
+import { spawnBox, spawnCapsule, spawnCircle } from '../../src/body.js'
+import { rigidBodySystems } from '../../systems/index.js'
+import { createImpactLog, recordFirstImpacts } from './record-first-impacts.js'
+import { createRiseTracker, trackMaxRise } from './track-max-rise.js'
 
 /** track y positions (m, +y down) and their half length */
 const TRACK_Y = [0, 1.5, 3]

@@ -1,12 +1,12 @@
-import { defineScene } from '../src/scene.js'
-import { spawnCapsule, spawnCircle } from '../src/spawn.js'
-import { detectContacts } from '../systems/detect-contacts.js'
-import { integratePositions } from '../systems/integrate-positions.js'
-import { integrateVelocities } from '../systems/integrate-velocities.js'
-import { mazeRules } from '../systems/maze-rules.js'
-import { solveContacts } from '../systems/solve-contacts.js'
-import { tiltGravity } from '../systems/tilt-gravity.js'
-import { tiltJoystick } from '../systems/tilt-joystick.js'
+import { defineScene } from '../../src/scene.js'
+import { spawnCapsule, spawnCircle } from '../../src/body.js'
+import { detectContacts } from '../../systems/detect-contacts.js'
+import { integratePositions } from '../../systems/integrate-positions.js'
+import { integrateVelocities } from '../../systems/integrate-velocities.js'
+import { mazeRules } from './maze-rules.js'
+import { solveContacts } from '../../systems/solve-contacts.js'
+import { tiltGravity } from './tilt-gravity.js'
+import { tiltJoystick } from './tilt-joystick.js'
 
 const DEG = Math.PI / 180
 const W = 12,

@@ -1,9 +1,9 @@
-import { defineScene } from '../src/scene.js'
-import { spawnParticle, spawnSpring } from '../src/spawn.js'
-import { groundPlane } from '../systems/ground-plane.js'
-import { holdRopeEnd } from '../systems/hold-rope-end.js'
-import { integrateParticles } from '../systems/integrate-particles.js'
-import { warnUnstableSprings } from '../systems/warn-unstable-springs.js'
+import { defineScene } from '../../src/scene.js'
+import { spawnParticle, spawnSpring } from '../../src/body.js'
+import { groundPlane } from './ground-plane.js'
+import { holdRopeEnd } from './hold-rope-end.js'
+import { integrateParticles } from '../../systems/integrate-particles.js'
+import { warnUnstableSprings } from './warn-unstable-springs.js'
 
 const DEG = Math.PI / 180
 

@@ -1,17 +1,17 @@
-import { spawnDistanceJoint } from '../src/joints.js'
-import { defineScene } from '../src/scene.js'
-import { spawnCircle } from '../src/spawn.js'
-import { integratePositions } from '../systems/integrate-positions.js'
-import { integrateVelocities } from '../systems/integrate-velocities.js'
-import { pendulumMotion } from '../systems/pendulum-motion.js'
-import { solveJoints } from '../systems/solve-joints.js'
-import { trackPendulumPeriod } from '../systems/track-pendulum-period.js'
+import { spawnDistanceJoint } from '../../src/joints.js'
+import { defineScene } from '../../src/scene.js'
+import { spawnCircle } from '../../src/body.js'
+import { integratePositions } from '../../systems/integrate-positions.js'
+import { integrateVelocities } from '../../systems/integrate-velocities.js'
+import { pendulumMotion } from '../../systems/pendulum-motion.js'
+import { solveJoints } from '../../systems/solve-joints.js'
+import { trackPendulumPeriod } from '../../systems/track-pendulum-period.js'
 import {
   createRigidPendulumTracker,
   rigidPeriod,
   trackRigidPendulum,
-} from '../systems/track-rigid-pendulum.js'
-import { drawPendulumGhost, pendulumMetrics, setupPendulum } from './pendulum.js'
+} from './track-rigid-pendulum.js'
+import { drawPendulumGhost, pendulumMetrics, setupPendulum } from '../pendulum.js'
 
 /**
  * Both approaches to one pendulum, from the same pivot: the seed's angle-space pendulum (orange),

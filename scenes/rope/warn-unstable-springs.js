@@ -1,5 +1,5 @@
-import { warnOnce } from '../src/world.js'
-import { defineSystem, Phase } from '../src/pipeline.js'
+import { warnOnce } from '../../src/world.js'
+import { defineSystem, Phase } from '../../src/pipeline.js'
 
 /**
  * Estimates the largest stable step for the world's force springs and warns (once, through

@@ -1,4 +1,4 @@
-import { defineSystem, Phase } from '../src/pipeline.js'
+import { defineSystem, Phase } from '../../src/pipeline.js'
 
 /**
  * Gravity on a tilted board seen from above: the in-plane acceleration per axis is g·sin(angle)

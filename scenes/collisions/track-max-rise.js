@@ -1,4 +1,4 @@
-import { defineSystem, Phase } from '../src/pipeline.js'
+import { defineSystem, Phase } from '../../src/pipeline.js'
 
 /**
  * Tracks how high the combined centre of mass of a group of bodies has risen above where it

@@ -1,4 +1,4 @@
-import { defineSystem, Phase } from '../src/pipeline.js'
+import { defineSystem, Phase } from '../../src/pipeline.js'
 
 /**
  * The pointer holds one end of a particle rope (the seed's "planar force" that drags it). The

@@ -30,7 +30,7 @@
  */
 import { hasComponent, observe, onAdd, onRemove, registerQuery } from 'bitecs'
 import { Container, Graphics, Sprite, Text } from 'pixi.js'
-import { defineSystem, Phase } from '../src/pipeline.js'
+import { defineSystem, Phase } from '../pipeline.js'
 
 const KIND_NONE = 0
 const KIND_BODY = 1
@@ -58,7 +58,7 @@ const SLEEP_TINT = 0x6a7380
  * @typedef {object} RenderView
  * @property {import('pixi.js').Container} stage  where the systems add their layers
  * @property {import('pixi.js').Renderer} [renderer]  when given, circles are sprites of a generated disc texture
- * @property {import('../src/app/camera.js').Camera} camera
+ * @property {import('../app/camera.js').Camera} camera
  * @property {{ aabbs?: boolean, contacts?: boolean, velocities?: boolean, sleeping?: boolean }} [flags]  debug toggles
  */
 
@@ -78,7 +78,7 @@ export function shade(c, t) {
 /**
  * Create the body renderer for one app view.
  * @param {RenderView} view
- * @returns {import('../src/pipeline.js').System}
+ * @returns {import('../pipeline.js').System}
  */
 export function createRenderBodies(view) {
   return defineSystem({
@@ -124,7 +124,7 @@ export function createRenderBodies(view) {
         textsUsed: 0,
         /** @type {(() => void)[]} */
         unobserve: [],
-        /** @type {import('../src/scene.js').DrawApi | null} */
+        /** @type {import('../scene.js').DrawApi | null} */
         drawApi: null,
         camera: view.camera,
         /** @type {import('pixi.js').Texture | null} */
@@ -508,7 +508,7 @@ function drawShape(world, e, g, G, color) {
 /**
  * The scene's immediate-mode drawing in world metres, into the overlay Graphics (screen px).
  * @param {any} R
- * @returns {import('../src/scene.js').DrawApi}
+ * @returns {import('../scene.js').DrawApi}
  */
 function createDrawApi(R) {
   const cam = R.camera

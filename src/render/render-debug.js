@@ -14,7 +14,7 @@
  * Each overlay is a no-op when its resource is absent (the pendulum has no broad phase).
  */
 import { Graphics } from 'pixi.js'
-import { defineSystem, Phase } from '../src/pipeline.js'
+import { defineSystem, Phase } from '../pipeline.js'
 
 /** seconds of motion a velocity arrow shows */
 const VELOCITY_SECONDS = 0.1
@@ -23,7 +23,7 @@ const NORMAL_LENGTH = 14
 
 /**
  * @param {import('./render-bodies.js').RenderView} view
- * @returns {import('../src/pipeline.js').System}
+ * @returns {import('../pipeline.js').System}
  */
 export function createRenderDebug(view) {
   return defineSystem({

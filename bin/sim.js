@@ -3,9 +3,9 @@
  * npm run sim -- <scene> [--seconds N] [--steps N] [--dt S] [--substeps N] [--<param> value ...] [--<setting> value] [--json]
  * Runs a scene headless and prints its metrics.
  */
-import { DEFAULT_SETTINGS } from './settings.js'
+import { DEFAULT_SETTINGS } from '../src/settings.js'
 import { getScene, sceneIds } from '../scenes/index.js'
-import { runScene } from './headless.js'
+import { runScene } from '../src/headless.js'
 
 const RUN_KEYS = new Set(['seconds', 'steps'])
 

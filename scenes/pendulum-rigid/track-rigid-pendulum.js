@@ -1,4 +1,4 @@
-import { defineSystem, Phase } from '../src/pipeline.js'
+import { defineSystem, Phase } from '../../src/pipeline.js'
 
 /**
  * Measures a rigid-body pendulum (a dynamic bob on a distance joint to a fixed pivot) the way

@@ -11,7 +11,7 @@
  * Muted by default; the AudioContext is created on the first unmute (browsers only start audio
  * after a user gesture). The app passes this system as an extraSystem, so it never runs headless.
  */
-import { defineSystem, Phase } from '../src/pipeline.js'
+import { defineSystem, Phase } from '../pipeline.js'
 
 const REFILL = 12
 const BURST = 4
@@ -74,7 +74,7 @@ export function impulseGain(impulse) {
 
 /**
  * @param {AudioState} audio
- * @returns {import('../src/pipeline.js').System}
+ * @returns {import('../pipeline.js').System}
  */
 export function createPlayContactSounds(audio) {
   return defineSystem({

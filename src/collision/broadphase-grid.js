@@ -1,5 +1,5 @@
 /**
- * Uniform-grid broad phase, the alternative to sort-and-sweep (src/broadphase.js) that
+ * Uniform-grid broad phase, the alternative to sort-and-sweep (src/collision/broadphase-sap.js) that
  * detectContacts can use (`settings.broadphase: 'grid'`). Bodies whose box covers at most 2×2
  * cells are binned into the cells they touch; each cell's bodies are tested pairwise, and a pair
  * is reported only from the lowest cell both boxes share, so no pair is reported twice. Bodies

@@ -1,4 +1,4 @@
-import { defineSystem, Phase, Stage } from '../src/pipeline.js'
+import { defineSystem, Phase, Stage } from '../../src/pipeline.js'
 
 /**
  * The seed's ground plane for particles: a horizontal floor at y = groundY (+y down). After

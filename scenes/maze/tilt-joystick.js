@@ -1,4 +1,4 @@
-import { defineSystem, Phase } from '../src/pipeline.js'
+import { defineSystem, Phase } from '../../src/pipeline.js'
 
 const DEG = Math.PI / 180
 

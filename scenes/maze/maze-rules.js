@@ -1,4 +1,4 @@
-import { defineSystem, Phase } from '../src/pipeline.js'
+import { defineSystem, Phase } from '../../src/pipeline.js'
 
 /**
  * The maze's rules, after the solve: the ball falls into a hole when its centre is over it
