@@ -12,6 +12,7 @@ import {
   commitRemovals,
   entityExists,
   hasComponent,
+  removeComponent,
   removeEntity,
 } from 'bitecs'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
@@ -557,14 +558,15 @@ export function spawnSpring(world, o) {
 }
 
 /**
- * Remove a body (or a spring/joint entity). Systems that keep per-body state are told first
- * (the sleep system wakes the island the body belonged to).
+ * Remove a body (or a spring/joint entity). Systems that keep per-body state are told first,
+ * through their bodyRemoved hooks (the sleep system wakes the island the body belonged to).
  * @param {PhysicsWorld} world
  * @param {number} e
  */
 export function removeBody(world, e) {
   if (!entityExists(world, e)) throw new Error(`removeBody: entity ${e} does not exist`)
-  for (const hook of world.removeHooks) hook(world, e)
+  const removed = world.pipeline ? world.pipeline.hooks.bodyRemoved : []
+  for (let i = 0; i < removed.length; i++) removed[i](world, e)
   // springs and joints that hold this body go with it (their ids would otherwise point at a
   // recycled entity); joint pairs may collide again
   const c = world.components
@@ -606,7 +608,7 @@ export function applyForce(world, e, fx, fy, px, py) {
     c.Force.torque[e] += (px - c.Position.x[e]) * fy - (py - c.Position.y[e]) * fx
   }
   world.forcesDirty = true
-  world.wake(world, e)
+  wakeBody(world, e)
 }
 
 /**
@@ -623,5 +625,23 @@ export function applyImpulse(world, e, jx, jy) {
   const c = world.components
   c.Velocity.x[e] += jx * c.Mass.invMass[e]
   c.Velocity.y[e] += jy * c.Mass.invMass[e]
-  world.wake(world, e)
+  wakeBody(world, e)
+}
+
+/**
+ * Wake a body: the pipeline's wake hooks (the sleep system wakes the body's whole island and
+ * restarts its sleep timer), or without any, clear its Sleeping tag and reset its step
+ * accumulators so it joins the step where it is.
+ * @param {PhysicsWorld} world
+ * @param {number} e
+ */
+export function wakeBody(world, e) {
+  const hooks = world.pipeline ? world.pipeline.hooks.wake : []
+  if (hooks.length > 0) {
+    for (let i = 0; i < hooks.length; i++) hooks[i](world, e)
+    return
+  }
+  if (!hasComponent(world, e, world.components.Sleeping)) return
+  removeComponent(world, e, world.components.Sleeping)
+  resetSolverBody(world, e)
 }

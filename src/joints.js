@@ -6,7 +6,7 @@
 import { addComponent, commitRemovals, entityExists, hasComponent, removeEntity } from 'bitecs'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
 import { pairKey } from './collision/contact-store.js'
-import { finite, newEntity } from './body.js'
+import { finite, newEntity, wakeBody } from './body.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -100,8 +100,8 @@ function writeJoint(world, where, type, a, b, pa, pb, o) {
     world.noCollide.add(pairKey(a, b, cap))
     world.noCollide.add(pairKey(b, a, cap))
   }
-  if (a !== 0) world.wake(world, a)
-  if (b !== 0) world.wake(world, b)
+  if (a !== 0) wakeBody(world, a)
+  if (b !== 0) wakeBody(world, b)
   return e
 }
 
@@ -204,8 +204,8 @@ export function removeJoint(world, e) {
   const cap = world.settings.capacity
   world.noCollide.delete(pairKey(a, b, cap))
   world.noCollide.delete(pairKey(b, a, cap))
-  if (a !== 0) world.wake(world, a)
-  if (b !== 0) world.wake(world, b)
+  if (a !== 0) wakeBody(world, a)
+  if (b !== 0) wakeBody(world, b)
   removeEntity(world, e)
   commitRemovals(world)
 }

@@ -16,24 +16,7 @@ export function step(world) {
     throw new Error('step: the world has no pipeline; load a scene (loadScene) or call attachPipeline first')
   commitRemovals(world)
   beginStep(world)
-  const dt = world.settings.dt
-  const n = world.settings.substeps
-  const h = dt / n
-  if (world.settings.profile) {
-    profiledStep(world, pipeline, dt, h, n)
-  } else {
-    const ph = pipeline.phases
-    runList(world, ph.input, dt)
-    runList(world, ph.forces, dt)
-    runList(world, ph.detect, dt)
-    const sub = pipeline.substep
-    for (let i = 0; i < n; i++) {
-      world.substepIndex = i
-      for (let j = 0; j < sub.length; j++) sub[j].fn(world, h)
-    }
-    runList(world, ph.postSolve, dt)
-    runList(world, ph.events, dt)
-  }
+  runSchedule(world, pipeline.schedule, world.settings.profile ? world.profile : null)
   endStep(world)
 }
 
@@ -46,35 +29,37 @@ export function stepN(world, count) {
   for (let i = 0; i < count; i++) step(world)
 }
 
-/** @param {any} world @param {{fn: (w: any, h: number) => void}[]} list @param {number} h */
-function runList(world, list, h) {
-  for (let i = 0; i < list.length; i++) list[i].fn(world, h)
-}
-
 /**
- * Same as the plain path, with a wall-clock timer around every system (world.profile, ms of
- * the last step; substep stages summed over the substeps).
- * @param {any} world @param {import('./pipeline.js').Pipeline} pipeline @param {number} dt @param {number} h @param {number} n
+ * Walk the pipeline's schedule once: every segment with h = dt (once-per-step phases) or
+ * h = dt/substeps (substep stages; the substep loop repeats its segment `substeps` times).
+ * With `prof`, each task's wall time is added to prof[task name] (ms, summed over substeps);
+ * the same loop serves both, so the profiled step cannot drift from the plain one.
+ * @param {import('./world.js').PhysicsWorld} world
+ * @param {readonly import('./pipeline.js').Segment[]} schedule
+ * @param {Record<string, number> | null} prof
  */
-function profiledStep(world, pipeline, dt, h, n) {
-  const prof = world.profile
-  for (const k of Object.keys(prof)) prof[k] = 0
-  /** @param {{name: string, fn: (w: any, h: number) => void}} s @param {number} hh */
-  const timed = (s, hh) => {
-    const t0 = performance.now()
-    s.fn(world, hh)
-    prof[s.name] = (prof[s.name] ?? 0) + performance.now() - t0
+function runSchedule(world, schedule, prof) {
+  const dt = world.settings.dt
+  const n = world.settings.substeps
+  const h = dt / n
+  if (prof) for (const k of Object.keys(prof)) prof[k] = 0
+  for (let s = 0; s < schedule.length; s++) {
+    const seg = schedule[s]
+    const tasks = seg.tasks
+    const hh = seg.substep ? h : dt
+    const reps = seg.repeat ? n : 1
+    for (let r = 0; r < reps; r++) {
+      for (let j = 0; j < tasks.length; j++) {
+        if (prof === null) tasks[j].fn(world, hh)
+        else {
+          const t0 = performance.now()
+          tasks[j].fn(world, hh)
+          const name = tasks[j].name
+          prof[name] = (prof[name] ?? 0) + performance.now() - t0
+        }
+      }
+    }
   }
-  const ph = pipeline.phases
-  for (const s of ph.input) timed(s, dt)
-  for (const s of ph.forces) timed(s, dt)
-  for (const s of ph.detect) timed(s, dt)
-  for (let i = 0; i < n; i++) {
-    world.substepIndex = i
-    for (const s of pipeline.substep) timed(s, h)
-  }
-  for (const s of ph.postSolve) timed(s, dt)
-  for (const s of ph.events) timed(s, dt)
 }
 
 /**

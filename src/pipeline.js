@@ -2,10 +2,12 @@
  * Systems and the order they run in.
  *
  * A step runs the phases in this order; inside a phase, systems run in the order the scene
- * lists them. The Substep phase runs `substeps` times with h = dt / substeps and is split into
- * stages (the soft-step sequence: integrate velocities → warm start → solve → integrate
- * positions → relax). A system that takes part in several stages (the contact solver) gives a
- * `stages` map instead of a single `run`.
+ * lists them. The Substep phase is split into stages: `prepare` once, then `substeps` times the
+ * soft-step sequence (integrate velocities → warm start → solve → integrate positions → relax),
+ * then `restitution` and `storeImpulses` once; every stage gets h = dt / substeps. A system that
+ * takes part in several stages (the contact solver) gives a `stages` map instead of a single
+ * `run`. buildPipeline turns the list into one schedule (Pipeline.schedule) that step() and
+ * the profiled step both walk, and collects the systems' hooks (Hooks).
  */
 
 export const Phase = Object.freeze({
@@ -29,34 +31,76 @@ export const PHASE_ORDER = Object.freeze([
   'render',
 ])
 
+/**
+ * Stages of the Substep phase. `prepare` runs once per step before the substeps (constraint
+ * setup from the detected contacts and the current poses), the next five run `substeps` times
+ * (the soft-step sequence), and `restitution` and `storeImpulses` run once after the last
+ * substep (the restitution pass; impulses kept for warm starting, touching decided, events).
+ * No system needs to ask which substep it is in.
+ */
 export const Stage = Object.freeze({
+  Prepare: 'prepare',
   IntegrateVelocities: 'integrateVelocities',
   WarmStart: 'warmStart',
   Solve: 'solve',
   IntegratePositions: 'integratePositions',
   Relax: 'relax',
+  Restitution: 'restitution',
+  StoreImpulses: 'storeImpulses',
 })
 
 export const STAGE_ORDER = Object.freeze([
+  'prepare',
+  'integrateVelocities',
+  'warmStart',
+  'solve',
+  'integratePositions',
+  'relax',
+  'restitution',
+  'storeImpulses',
+])
+
+/** Stages run once per step before the substep loop, in it (repeated), and after it. */
+const STAGES_BEFORE = Object.freeze(['prepare'])
+const STAGES_REPEATED = Object.freeze([
   'integrateVelocities',
   'warmStart',
   'solve',
   'integratePositions',
   'relax',
 ])
+const STAGES_AFTER = Object.freeze(['restitution', 'storeImpulses'])
 
 /**
- * @typedef {(world: any, h: number) => void} RunFn  h = dt for once-per-step phases, dt/substeps in Substep
+ * Hooks: library events a system reacts to, declared in its definition and collected by
+ * buildPipeline (nothing patches the world at run time).
+ * - wake(world, eid): a body must wake (a touch, a force, a joint, the pointer). Without any wake
+ *   hook the body's Sleeping tag is cleared (src/body.js wakeBody); the sleep system wakes the
+ *   whole island instead.
+ * - bodyRemoved(world, eid): called just before a body is removed (the sleep system wakes what
+ *   it touched).
+ * - stickyTouch(world, a, b, manifold): a Sticky body touched another for the first time (the
+ *   joint solver welds the pair).
+ * @typedef {object} Hooks
+ * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [wake]
+ * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [bodyRemoved]
+ * @property {(world: import('./world.js').PhysicsWorld, a: number, b: number, manifold: number) => void} [stickyTouch]
+ */
+const HOOK_NAMES = Object.freeze(['wake', 'bodyRemoved', 'stickyTouch'])
+
+/**
+ * @typedef {(world: import('./world.js').PhysicsWorld, h: number) => void} RunFn  h = dt for once-per-step phases, dt/substeps for every Substep stage
  * @typedef {object} SystemSpec
  * @property {string} name
  * @property {string} phase        one of Phase
- * @property {RunFn} [run]         the work (once per step, or once per substep at `stage`)
+ * @property {RunFn} [run]         the work (once per step, or at `stage` of the Substep phase)
  * @property {string} [stage]      Substep only: which stage `run` belongs to (default 'solve')
  * @property {Partial<Record<string, RunFn>>} [stages]  Substep only: several stages at once
  * @property {string[]} [requires] capabilities another listed system must provide
  * @property {string[]} [provides] capabilities this system provides (its name is always one)
- * @property {(world: any) => void} [setup]     called once when the pipeline is attached to a world
- * @property {(world: any) => void} [teardown]  called once when the scene is unloaded
+ * @property {Hooks} [hooks]       library events this system reacts to (see Hooks)
+ * @property {(world: import('./world.js').PhysicsWorld) => void} [setup]     called once when the pipeline is attached to a world
+ * @property {(world: import('./world.js').PhysicsWorld) => void} [teardown]  called once when the scene is unloaded
  * @typedef {Readonly<Omit<SystemSpec, 'provides' | 'requires'>> & { readonly provides: readonly string[], readonly requires: readonly string[] }} System
  */
 
@@ -92,6 +136,15 @@ export function defineSystem(spec) {
       `${where}: stage '${spec.stage}' needs phase substep and one of ${STAGE_ORDER.join(', ')}`,
     )
   }
+  if (spec.hooks !== undefined) {
+    if (spec.hooks === null || typeof spec.hooks !== 'object')
+      throw new Error(`${where}: hooks must be an object, got ${String(spec.hooks)}`)
+    for (const [k, fn] of Object.entries(spec.hooks)) {
+      if (!HOOK_NAMES.includes(k))
+        throw new Error(`${where}: unknown hook '${k}'; hooks are ${HOOK_NAMES.join(', ')}`)
+      if (typeof fn !== 'function') throw new Error(`${where}: hook ${k} must be a function`)
+    }
+  }
   const provides = [spec.name, ...(spec.provides ?? [])]
   return Object.freeze({
     ...spec,
@@ -101,10 +154,17 @@ export function defineSystem(spec) {
 }
 
 /**
+ * @typedef {{name: string, fn: RunFn}} Task
+ * @typedef {object} Segment  one run of tasks in the step's schedule
+ * @property {string} name        phase (or substep part) name, for profiles and errors
+ * @property {Task[]} tasks
+ * @property {boolean} substep    true: the tasks get h = dt/substeps instead of dt
+ * @property {boolean} repeat     true: the segment runs `substeps` times
  * @typedef {object} Pipeline
  * @property {readonly System[]} systems
- * @property {Record<string, {name: string, fn: RunFn}[]>} phases   once-per-step phases
- * @property {{name: string, fn: RunFn}[]} substep                  flattened in stage order
+ * @property {Record<string, Task[]>} phases   once-per-step phases (render included)
+ * @property {Segment[]} schedule              the whole step, in order (render excluded)
+ * @property {{ wake: NonNullable<Hooks['wake']>[], bodyRemoved: NonNullable<Hooks['bodyRemoved']>[], stickyTouch: NonNullable<Hooks['stickyTouch']>[] }} hooks
  */
 
 /**
@@ -135,27 +195,51 @@ export function buildPipeline(systems) {
       }
     }
   }
-  /** @type {Record<string, {name: string, fn: RunFn}[]>} */
+  /** @type {Record<string, Task[]>} */
   const phases = {}
   for (const p of PHASE_ORDER) phases[p] = []
-  /** @type {{name: string, fn: RunFn}[]} */
-  const substep = []
-  for (const stage of STAGE_ORDER) {
-    for (const s of systems) {
-      if (s.phase !== Phase.Substep) continue
-      const fn = s.stages ? s.stages[stage] : (s.stage ?? Stage.Solve) === stage ? s.run : undefined
-      if (fn) substep.push({ name: s.stages ? `${s.name}.${stage}` : s.name, fn })
-    }
-  }
   for (const s of systems) {
     if (s.phase !== Phase.Substep && s.run) phases[s.phase].push({ name: s.name, fn: s.run })
   }
-  return { systems: Object.freeze([...systems]), phases, substep }
+  /** @param {readonly string[]} stages @returns {Task[]} */
+  const substepTasks = (stages) => {
+    /** @type {Task[]} */
+    const tasks = []
+    for (const stage of stages) {
+      for (const s of systems) {
+        if (s.phase !== Phase.Substep) continue
+        const fn = s.stages ? s.stages[stage] : (s.stage ?? Stage.Solve) === stage ? s.run : undefined
+        if (fn) tasks.push({ name: s.stages ? `${s.name}.${stage}` : s.name, fn })
+      }
+    }
+    return tasks
+  }
+  /** @param {string} name @param {Task[]} tasks @returns {Segment} */
+  const once = (name, tasks) => ({ name, tasks, substep: false, repeat: false })
+  /** @type {Segment[]} */
+  const schedule = [
+    once('input', phases.input),
+    once('forces', phases.forces),
+    once('detect', phases.detect),
+    { name: 'substep.before', tasks: substepTasks(STAGES_BEFORE), substep: true, repeat: false },
+    { name: 'substep', tasks: substepTasks(STAGES_REPEATED), substep: true, repeat: true },
+    { name: 'substep.after', tasks: substepTasks(STAGES_AFTER), substep: true, repeat: false },
+    once('postSolve', phases.postSolve),
+    once('events', phases.events),
+  ].filter((seg) => seg.tasks.length > 0)
+  /** @type {Pipeline['hooks']} */
+  const hooks = { wake: [], bodyRemoved: [], stickyTouch: [] }
+  for (const s of systems) {
+    if (s.hooks?.wake) hooks.wake.push(s.hooks.wake)
+    if (s.hooks?.bodyRemoved) hooks.bodyRemoved.push(s.hooks.bodyRemoved)
+    if (s.hooks?.stickyTouch) hooks.stickyTouch.push(s.hooks.stickyTouch)
+  }
+  return { systems: Object.freeze([...systems]), phases, schedule, hooks }
 }
 
 /**
  * Build the pipeline for `systems`, attach it to the world and run each system's setup once.
- * @param {any} world
+ * @param {import('./world.js').PhysicsWorld} world
  * @param {readonly System[]} systems
  * @returns {Pipeline}
  */
@@ -168,7 +252,7 @@ export function attachPipeline(world, systems) {
 
 /**
  * Run the Render phase once (browser frame), with the loop's interpolation factor.
- * @param {any} world
+ * @param {import('./world.js').PhysicsWorld} world
  * @param {number} alpha 0..1 between the previous and the current step
  */
 export function renderFrame(world, alpha) {

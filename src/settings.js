@@ -3,6 +3,7 @@
  * the arithmetic of a step is here, so a scene, a test and a benchmark that pass the same
  * settings run the same numbers.
  */
+import { LINEAR_SLOP } from './collide/manifold.js'
 import { INTEGRATORS } from './integrators/index.js'
 
 /** @typedef {'sqrt' | 'min' | 'max' | 'mean'} MixRule */
@@ -20,9 +21,9 @@ import { INTEGRATORS } from './integrators/index.js'
  * @property {number} jointDampingRatio    soft joint damping ratio
  * @property {number} maxPushout           max speed at which overlap is resolved, m/s
  * @property {number} restitutionThreshold relative normal speed below which restitution is ignored, m/s (0 = always)
- * @property {number} linearSlop           allowed overlap, m (contacts settle at this depth instead of jittering)
+ * @property {number} linearSlop           allowed overlap, m (contacts settle at this depth instead of jittering);
+ *   the default is the kernels' LINEAR_SLOP (src/collide/manifold.js), the one place the value is written
  * @property {number} speculativeDistance  contacts are created this far before touching, m
- * @property {number} aabbMargin           broad-phase fattening, m
  * @property {'sap' | 'grid'} broadphase  sort-and-sweep (default) or uniform grid
  * @property {number} gridCellSize         grid cell, m (0 = automatic: twice the mean box of the dynamic bodies)
  * @property {MixRule} frictionMixing      how two frictions combine (default sqrt(a·b))
@@ -50,9 +51,8 @@ export const DEFAULT_SETTINGS = Object.freeze({
   jointDampingRatio: 1,
   maxPushout: 3,
   restitutionThreshold: 1,
-  linearSlop: 0.005,
+  linearSlop: LINEAR_SLOP,
   speculativeDistance: 0.02,
-  aabbMargin: 0.1,
   broadphase: 'sap',
   gridCellSize: 0,
   frictionMixing: 'sqrt',
@@ -133,7 +133,6 @@ export function resolveSettings(overrides = {}, where = 'createPhysicsWorld') {
   num(where, 'restitutionThreshold', s.restitutionThreshold, 0)
   num(where, 'linearSlop', s.linearSlop, 0)
   num(where, 'speculativeDistance', s.speculativeDistance, 0)
-  num(where, 'aabbMargin', s.aabbMargin, 0)
   if (s.broadphase !== 'sap' && s.broadphase !== 'grid')
     throw new Error(`${where}: broadphase must be 'sap' or 'grid', got '${s.broadphase}'`)
   num(where, 'gridCellSize', s.gridCellSize, 0)

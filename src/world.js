@@ -6,7 +6,7 @@
  * hoist the typed arrays once per run and a silent reallocation would be a source of stale
  * references. Pick the capacity for the largest scene you build (default 16384 entity ids).
  */
-import { Not, createWorld, hasComponent, registerQuery, removeComponent } from 'bitecs'
+import { Not, createWorld, registerQuery } from 'bitecs'
 import { createBodyComponents } from '../components/body.js'
 import { createCollisionComponents } from '../components/collision.js'
 import { createJointComponents } from '../components/joint.js'
@@ -14,6 +14,8 @@ import { createMaterialComponents } from '../components/material.js'
 import { createPendulumComponents } from '../components/pendulum.js'
 import { createRenderComponents } from '../components/render.js'
 import { createShapeComponents } from '../components/shape.js'
+import { createContactStore } from './collision/contact-store.js'
+import { createEvents } from './collision/events.js'
 import { resolveSettings } from './settings.js'
 
 /** @param {number} capacity */
@@ -55,14 +57,8 @@ export function createPhysicsWorld(options = {}) {
     /** simulated time, s, and completed steps */
     time: 0,
     stepCount: 0,
-    /** index of the substep being run (0..substeps-1) */
-    substepIndex: 0,
     /** set when the NaN guard fired; the world should be reloaded */
     failed: false,
-    /** called with (world, eid) just before a body is removed (e.g. to wake its island) */
-    removeHooks: /** @type {((world: any, eid: number) => void)[]} */ ([]),
-    /** wakes a body and everything touching it; replaced by the sleep system */
-    wake: /** @type {(world: any, eid: number) => void} */ (wakeOne),
     shapes: createShapePool(),
     /**
      * Per-body solver scratch, reset at the start of every step: displacement (dpx, dpy) and
@@ -101,13 +97,16 @@ export function createPhysicsWorld(options = {}) {
     params: /** @type {Record<string, any>} */ ({}),
     /** body pairs (pairKey) that must not collide: bodies joined by a joint */
     noCollide: /** @type {Set<number>} */ (new Set()),
-    /** called on the first touch of a Sticky body (the joint system welds the pair) */
-    onSticky: /** @type {((world: any, a: number, b: number, manifold: number) => void) | null} */ (null),
-    /** collision resources, created by detectContacts (absent in scenes without collision) */
-    broadphase: /** @type {any} */ (undefined),
-    contacts: /** @type {import('./collision/contact-store.js').ContactStore | undefined} */ (undefined),
-    contactsPrev: /** @type {import('./collision/contact-store.js').ContactStore | undefined} */ (undefined),
-    events: /** @type {any} */ (undefined),
+    /** broad-phase state, created by detectContacts (absent in scenes without collision) */
+    broadphase: /** @type {import('../systems/detect-contacts.js').BroadPhase | undefined} */ (undefined),
+    /**
+     * This step's contact manifolds and last step's (double-buffered; empty until a detection
+     * system runs; they grow by doubling as a scene needs more).
+     */
+    contacts: createContactStore(64),
+    contactsPrev: createContactStore(64),
+    /** contact and sensor events of the last step (src/collision/events.js) */
+    events: createEvents(16),
     /** live queries (registered once; .dense is the current id list) */
     q: /** @type {any} */ (null),
   })
@@ -130,17 +129,6 @@ export function createPhysicsWorld(options = {}) {
 }
 
 /** @typedef {ReturnType<typeof createPhysicsWorld>} PhysicsWorld */
-
-/**
- * Default wake: clear the body's Sleeping tag (the sleep system installs an island-wide one).
- * @param {any} world
- * @param {number} eid
- */
-function wakeOne(world, eid) {
-  if (!hasComponent(world, eid, world.components.Sleeping)) return
-  removeComponent(world, eid, world.components.Sleeping)
-  resetSolverBody(world, eid)
-}
 
 /**
  * Zero a body's motion-since-step-start accumulators (world.solverBodies), for a body that

@@ -1,3 +1,4 @@
+import { wakeBody } from '../src/body.js'
 import { removeJoint, spawnPointerJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 
@@ -38,6 +39,6 @@ export const dragPointer = defineSystem({
     const J = world.components.Joint
     J.targetX[D.joint] = input.pointerX
     J.targetY[D.joint] = input.pointerY
-    world.wake(world, target)
+    wakeBody(world, target)
   },
 })

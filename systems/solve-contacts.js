@@ -1,16 +1,19 @@
+import { emitContactEvents } from '../src/collision/events.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
-import { pushBegin, pushEnd } from './detect-contacts.js'
+import { softness, writeSoftness } from '../src/solver/softness.js'
 
 /**
  * The soft-step contact solver (Box2D v3 / Solver2D "soft step"; Catto, "Solver2D", 2024).
  *
+ * Once per step (prepare stage): effective masses and softness from the detected manifolds.
  * Per substep h: warm start (re-apply last impulses) → solve with bias (soft constraints push
  * overlap out at most maxPushout) → [positions integrated] → relax (solve again without bias, so
  * the push-out leaves no velocity behind). After the last substep: the restitution pass, which
  * sets the normal velocity of each approaching point to −e·(its approach speed at the start of
- * the step), exactly, whenever that speed exceeds restitutionThreshold.
+ * the step), exactly, whenever that speed exceeds restitutionThreshold; then the impulses stay
+ * in the store for next step's warm start and contact begin/end events are raised.
  *
- * Soft contact (REFERENCE.md, Catto's mass-independent form): ω = 2π·f, ζ = contactDampingRatio,
+ * Soft contact (src/solver/softness.js, Catto's mass-independent form): ω = 2π·f, ζ = contactDampingRatio,
  *   a1 = 2ζ + hω, a2 = hω·a1, a3 = 1/(1 + a2); bias = ω/a1 · C, mass scale a2·a3, impulse scale a3.
  * f = min(contactHertz, ¼ substep rate); contacts against infinite mass use 2f (stiffer), and
  * loaded contacts are stiffened further (see prepareContacts: load-aware stiffness).
@@ -21,41 +24,25 @@ import { pushBegin, pushEnd } from './detect-contacts.js'
  * Coulomb friction: |λ_t| ≤ μ·λ_n per point, tangent t = (n_y, −n_x).
  *
  * Reads world.contacts, Mass, Sleeping; writes Velocity, AngularVelocity, contact impulses,
- * world.events.begin impulse/speed.
+ * world.events (begin/end, through src/collision/events.js).
  */
 export const solveContacts = defineSystem({
   name: 'solveContacts',
   phase: Phase.Substep,
   requires: ['contacts'],
   stages: {
-    warmStart(world, h) {
-      if (world.substepIndex === 0) prepareContacts(world, h)
-      warmStartContacts(world)
-    },
+    prepare: prepareContacts,
+    warmStart: warmStartContacts,
     solve(world, h) {
       solve(world, h, true)
     },
     relax(world, h) {
       solve(world, h, false)
-      if (world.substepIndex === world.settings.substeps - 1) {
-        applyRestitution(world)
-        reportImpulses(world)
-      }
     },
+    restitution: applyRestitution,
+    storeImpulses: emitContactEvents,
   },
 })
-
-/**
- * Soft-constraint coefficients (REFERENCE.md "Soft constraints"), as a tuple (setup-time use;
- * per-constraint code calls writeSoftness).
- * @param {number} hertz @param {number} zeta @param {number} h
- * @returns {[number, number, number]} biasRate, massScale, impulseScale
- */
-export function softness(hertz, zeta, h) {
-  const out = new Float64Array(3)
-  writeSoftness(out, 0, hertz, zeta, h)
-  return [out[0], out[1], out[2]]
-}
 
 /** Target resting deflection of a loaded contact, as a fraction of the linear slop. */
 const LOAD_DEFLECTION = 0.25
@@ -66,28 +53,6 @@ const LOAD_DEFLECTION = 0.25
  * a 1 kg one (both measured).
  */
 const SOFTEN_PER_STEP = 0.95
-
-/**
- * Soft-constraint coefficients written into out[o..o+2]: biasRate = ω/a1, massScale = a2·a3,
- * impulseScale = a3 with ω = 2π·hertz, a1 = 2ζ + hω, a2 = hω·a1, a3 = 1/(1 + a2); hertz 0 = rigid.
- * No allocation, for per-constraint use.
- * @param {Float64Array} out @param {number} o @param {number} hertz @param {number} zeta @param {number} h
- */
-export function writeSoftness(out, o, hertz, zeta, h) {
-  if (hertz === 0) {
-    out[o] = 0
-    out[o + 1] = 1
-    out[o + 2] = 0
-    return
-  }
-  const omega = 2 * Math.PI * hertz
-  const a1 = 2 * zeta + h * omega
-  const a2 = h * omega * a1
-  const a3 = 1 / (1 + a2)
-  out[o] = omega / a1
-  out[o + 1] = a2 * a3
-  out[o + 2] = a3
-}
 
 /** @param {any} world @param {number} h */
 function prepareContacts(world, h) {
@@ -433,37 +398,5 @@ function applyRestitution(world) {
     vx[b] = vBx
     vy[b] = vBy
     w[b] = wB
-  }
-}
-
-/**
- * Decide which manifolds touch (a point took a normal impulse, or the shapes overlapped at
- * detection) and emit begin events, with the largest substep normal impulse (N·s, summed over
- * the manifold's points) and the approach speed (m/s), and end events; weld Sticky pairs on
- * their first touch.
- * @param {any} world
- */
-function reportImpulses(world) {
-  const C = world.contacts
-  const ev = world.events
-  for (let i = 0; i < C.count; i++) {
-    let imp = 0
-    let speed = 0
-    for (let j = 0; j < C.pointCount[i]; j++) {
-      imp += C.maxNormalImpulse[2 * i + j]
-      speed = Math.max(speed, -C.relativeVelocity[2 * i + j])
-    }
-    const touching = imp > 0 || C.touching[i] === 1 ? 1 : 0
-    C.touching[i] = touching
-    const was = C.wasTouching[i]
-    if (touching && !was) {
-      pushBegin(ev, C.bodyA[i], C.bodyB[i], i)
-      const l = ev.begin
-      l.impulse[l.count - 1] = imp
-      l.speed[l.count - 1] = speed
-      if (C.flags[i] === 1) world.onSticky?.(world, C.bodyA[i], C.bodyB[i], i)
-    } else if (!touching && was) {
-      pushEnd(ev, C.bodyA[i], C.bodyB[i])
-    }
   }
 }

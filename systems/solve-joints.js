@@ -1,20 +1,20 @@
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
 import { spawnWeldJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
-import { softness, writeSoftness } from './solve-contacts.js'
+import { softness, writeSoftness } from '../src/solver/softness.js'
 
 /**
  * Joints on the soft-step solver (Box2D v3's joint solver): distance (rigid rod or implicit
  * spring), revolute (shared point), weld (shared point and angle) and pointer (soft drag).
  *
- * Same sequence as the contacts: prepare at the first substep, then each substep warm start →
+ * Same sequence as the contacts: prepare once per step, then each substep warm start →
  * biased solve → [positions] → relax. The position error is measured from the displacement and
  * rotation since the step began (world.solverBodies), so a rigid joint's error correction is a
  * soft constraint at the world's jointHertz (clamped to ¼ of the substep rate) that the relax
  * pass strips of its velocity. Springs (hertz > 0) and the pointer joint are physical forces and
  * act in both passes.
  *
- * Also welds Sticky bodies on first touch (world.onSticky), which makes a perfectly inelastic
+ * Also welds Sticky bodies on first touch (the stickyTouch hook), which makes a perfectly inelastic
  * collision that stays together: the weld's impulses are equal and opposite, so momentum is
  * conserved.
  * Reads Joint, Mass, Position, Angle; writes Velocity, AngularVelocity, Joint impulses.
@@ -23,8 +23,8 @@ export const solveJoints = defineSystem({
   name: 'solveJoints',
   phase: Phase.Substep,
   provides: ['joints'],
+  hooks: { stickyTouch: weldOnTouch },
   setup(world) {
-    world.onSticky = weldOnTouch
     const soft = new Float64Array(3 * world.settings.capacity)
     const c = world.components
     const sb = world.solverBodies
@@ -49,10 +49,8 @@ export const solveJoints = defineSystem({
     }
   },
   stages: {
-    warmStart(world, h) {
-      if (world.substepIndex === 0) prepareJoints(world, h)
-      warmStartJoints(world)
-    },
+    prepare: prepareJoints,
+    warmStart: warmStartJoints,
     solve(world, h) {
       solveAll(world, h, true)
     },

@@ -1,4 +1,5 @@
 import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bitecs'
+import { JOINT_POINTER } from '../components/joint.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { resetSolverBody } from '../src/world.js'
 
@@ -16,6 +17,7 @@ export const updateSleep = defineSystem({
   name: 'updateSleep',
   phase: Phase.PostSolve,
   provides: ['sleep'],
+  hooks: { wake: wakeIsland, bodyRemoved: onRemoveBody },
   setup(world) {
     const n = world.settings.capacity
     const R = {
@@ -29,8 +31,6 @@ export const updateSleep = defineSystem({
       toSleep: /** @type {number[]} */ ([]),
     }
     world.resources.sleep = R
-    world.wake = wakeIsland
-    world.removeHooks.push(onRemoveBody)
   },
   run(world, dt) {
     const R = world.resources.sleep
@@ -76,7 +76,7 @@ export const updateSleep = defineSystem({
       const a = J.a[joints[i]],
         b = J.b[joints[i]]
       if (awakeSet.has(a) && awakeSet.has(b)) union(parent, a, b)
-      else if (a === 0 && awakeSet.has(b) && J.type[joints[i]] === 4) sleepTime[b] = 0 // held by the pointer
+      else if (a === 0 && awakeSet.has(b) && J.type[joints[i]] === JOINT_POINTER) sleepTime[b] = 0 // held by the pointer
     }
     for (let i = 0; i < awake.length; i++) {
       const e = awake[i]

@@ -11,7 +11,7 @@ import {
   toWorldY,
   wheelZoomFactor,
   zoomCameraAt,
-} from '../src/app/camera.js'
+} from '../src/render/camera.js'
 
 describe('camera', () => {
   it('world ↔ screen round trip, +y down in both', () => {

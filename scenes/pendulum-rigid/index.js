@@ -6,11 +6,7 @@ import { integrateVelocities } from '../../systems/integrate-velocities.js'
 import { pendulumMotion } from '../../systems/pendulum-motion.js'
 import { solveJoints } from '../../systems/solve-joints.js'
 import { trackPendulumPeriod } from '../../systems/track-pendulum-period.js'
-import {
-  createRigidPendulumTracker,
-  rigidPeriod,
-  trackRigidPendulum,
-} from './track-rigid-pendulum.js'
+import { createRigidPendulumTracker, rigidPeriod, trackRigidPendulum } from './track-rigid-pendulum.js'
 import { drawPendulumGhost, pendulumMetrics, setupPendulum } from '../pendulum.js'
 
 /**

@@ -13,7 +13,7 @@
  * steer with arrows/WASD, and runs the gallery shortcuts (Space, '.', R).
  */
 import { pickBody } from './pick.js'
-import { panCamera, toWorldX, toWorldY, wheelZoomFactor, zoomCameraAt } from './camera.js'
+import { panCamera, toWorldX, toWorldY, wheelZoomFactor, zoomCameraAt } from '../render/camera.js'
 
 /** pick tolerance, CSS px (mouse / touch) */
 const PICK_PX_MOUSE = 6
@@ -24,7 +24,7 @@ const STEERING = new Set(['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Sp
 /**
  * @typedef {object} InputTarget
  * @property {() => any} world       the current world (it changes when a scene reloads)
- * @property {import('./camera.js').Camera} camera
+ * @property {import('../render/camera.js').Camera} camera
  * @property {{ pause: () => void, step: () => void, reset: () => void }} actions
  * @property {() => boolean} scenePointer  the scene takes the pointer (joystick, held rope end):
  *   a primary press on empty space then does not pan (middle button, wheel and pinch still do)

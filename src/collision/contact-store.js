@@ -7,8 +7,9 @@
  * contact point from each body's centre of mass at the time of detection.
  *
  * Who writes what: detectContacts fills bodies, normal, points, separation, ids, key and copies
- * matched impulses; solveContacts fills the solver fields (masses, softness, relative velocity)
- * and accumulates normalImpulse / tangentImpulse, which the next step warm-starts from.
+ * matched impulses (and marks the matched manifolds of last step's store); solveContacts fills
+ * the solver fields (masses, softness) and accumulates normalImpulse / tangentImpulse, which the
+ * next step warm-starts from; emitContactEvents (src/collision/events.js) decides `touching`.
  */
 
 /**
@@ -32,6 +33,8 @@ export function createContactStore(capacity) {
     touching: new Uint8Array(m),
     /** touching at the end of the previous step (for begin/end events) */
     wasTouching: new Uint8Array(m),
+    /** on last step's store: 1 when this step's detection found the pair again */
+    matched: new Uint8Array(m),
     /** 1 when either body is Sticky (welded on first touch) */
     flags: new Uint8Array(m),
     friction: new Float64Array(m),

@@ -30,6 +30,7 @@
  */
 import { hasComponent, observe, onAdd, onRemove, registerQuery } from 'bitecs'
 import { Container, Graphics, Sprite, Text } from 'pixi.js'
+import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../../components/joint.js'
 import { defineSystem, Phase } from '../pipeline.js'
 
 const KIND_NONE = 0
@@ -42,11 +43,6 @@ const SPRING_WIDTH = 2
 const ROD_WIDTH = 2
 /** re-tessellate when the zoom leaves [geomScale / REBUILD, geomScale · REBUILD] */
 const REBUILD = 1.6
-/** Joint.type values (components/joint.js JOINT_*) */
-const JOINT_DISTANCE = 1
-const JOINT_REVOLUTE = 2
-const JOINT_WELD = 3
-const JOINT_POINTER = 4
 
 /** diameter of the shared disc texture, px (mipmapped, so it stays smooth when drawn small) */
 const DISC_TEXTURE = 128
@@ -58,7 +54,7 @@ const SLEEP_TINT = 0x6a7380
  * @typedef {object} RenderView
  * @property {import('pixi.js').Container} stage  where the systems add their layers
  * @property {import('pixi.js').Renderer} [renderer]  when given, circles are sprites of a generated disc texture
- * @property {import('../app/camera.js').Camera} camera
+ * @property {import('./camera.js').Camera} camera
  * @property {{ aabbs?: boolean, contacts?: boolean, velocities?: boolean, sleeping?: boolean }} [flags]  debug toggles
  */
 

@@ -1,0 +1,153 @@
+/**
+ * Contact and sensor events: the one module that writes world.events.
+ *
+ * Four lists, rewritten every step (read them after step() returns; no callbacks run inside
+ * the solver):
+ *   begin       a pair started touching: a, b (the manifold's bodies: the normal points from a
+ *               to b), manifold index, impulse (largest substep normal impulse summed over the
+ *               points, N·s) and speed (approach speed at the start of the step, m/s)
+ *   end         a pair stopped touching (or one of its bodies was removed)
+ *   sensorBegin a body started overlapping a sensor: a = the sensor, b = the other body
+ *   sensorEnd   it stopped overlapping
+ * Sensor events are pushed by detection (sensorOverlap / sensorEnds, called by detectContacts);
+ * contact events by emitContactEvents after the solve, because "touching" is decided there (a
+ * speculative contact that took an impulse touched this step).
+ */
+/** @typedef {'begin' | 'end' | 'sensorBegin' | 'sensorEnd'} EventKind */
+
+/** @param {number} n */
+function eventList(n) {
+  return {
+    count: 0,
+    a: new Int32Array(n),
+    b: new Int32Array(n),
+    manifold: new Int32Array(n),
+    impulse: new Float64Array(n),
+    speed: new Float64Array(n),
+  }
+}
+
+/** @typedef {ReturnType<typeof eventList>} EventList */
+
+/**
+ * @param {number} n initial capacity of each list (lists double when a step has more events)
+ * @returns {Events}
+ */
+export function createEvents(n) {
+  return { begin: eventList(n), end: eventList(n), sensorBegin: eventList(n), sensorEnd: eventList(n) }
+}
+
+/** @typedef {{ begin: EventList, end: EventList, sensorBegin: EventList, sensorEnd: EventList }} Events */
+
+/**
+ * Sensor overlap bookkeeping kept between steps: pair key → last step seen overlapping, and
+ * pair key → [sensor, other].
+ * @returns {SensorState}
+ */
+export function createSensorState() {
+  return { touching: new Map(), pairs: new Map() }
+}
+
+/** @typedef {{ touching: Map<number, number>, pairs: Map<number, [number, number]> }} SensorState */
+
+/** Empty every list (start of detection). @param {Events} ev */
+export function clearEvents(ev) {
+  ev.begin.count = 0
+  ev.end.count = 0
+  ev.sensorBegin.count = 0
+  ev.sensorEnd.count = 0
+}
+
+/**
+ * Append an event, doubling the list when full (rare: only when more events happen in one step
+ * than ever before).
+ * @param {Events} ev @param {EventKind} kind
+ * @param {number} a @param {number} b @param {number} i manifold index (−1 if none)
+ * @returns {number} the event's index in its list
+ */
+function pushEvent(ev, kind, a, b, i) {
+  let l = ev[kind]
+  if (l.count === l.a.length) {
+    const bigger = eventList(l.a.length * 2)
+    bigger.a.set(l.a)
+    bigger.b.set(l.b)
+    bigger.manifold.set(l.manifold)
+    bigger.impulse.set(l.impulse)
+    bigger.speed.set(l.speed)
+    bigger.count = l.count
+    l = ev[kind] = bigger
+  }
+  const k = l.count++
+  l.a[k] = a
+  l.b[k] = b
+  l.manifold[k] = i
+  l.impulse[k] = 0
+  l.speed[k] = 0
+  return k
+}
+
+/**
+ * A sensor pair overlaps this step: sensorBegin if it did not before.
+ * @param {SensorState} st @param {Events} ev @param {number} key @param {number} sensor
+ * @param {number} other @param {number} stepNo
+ */
+export function sensorOverlap(st, ev, key, sensor, other, stepNo) {
+  if (!st.touching.has(key)) {
+    pushEvent(ev, 'sensorBegin', sensor, other, -1)
+    st.pairs.set(key, [sensor, other])
+  }
+  st.touching.set(key, stepNo)
+}
+
+/**
+ * Sensor pairs not seen overlapping this step end.
+ * @param {SensorState} st @param {Events} ev @param {number} stepNo
+ */
+export function sensorEnds(st, ev, stepNo) {
+  if (st.touching.size === 0) return
+  for (const [key, last] of st.touching) {
+    if (last === stepNo) continue
+    const pair = /** @type {[number, number]} */ (st.pairs.get(key))
+    st.touching.delete(key)
+    st.pairs.delete(key)
+    pushEvent(ev, 'sensorEnd', pair[0], pair[1], -1)
+  }
+}
+
+/**
+ * After the solve: pairs that touched last step and were not detected again end; every current
+ * manifold touches if a point took a normal impulse or the shapes overlapped at detection, and
+ * a change from last step raises begin (with impulse and approach speed) or end. A Sticky pair's
+ * first touch calls the pipeline's stickyTouch hooks.
+ * @param {import('../world.js').PhysicsWorld} world
+ */
+export function emitContactEvents(world) {
+  const C = world.contacts
+  const P = world.contactsPrev
+  const ev = world.events
+  if (!C || !P || !ev) return
+  for (let i = 0; i < P.count; i++) {
+    if (!P.matched[i] && P.touching[i]) pushEvent(ev, 'end', P.bodyA[i], P.bodyB[i], -1)
+  }
+  const sticky = world.pipeline ? world.pipeline.hooks.stickyTouch : []
+  for (let i = 0; i < C.count; i++) {
+    let imp = 0
+    let speed = 0
+    for (let j = 0; j < C.pointCount[i]; j++) {
+      imp += C.maxNormalImpulse[2 * i + j]
+      speed = Math.max(speed, -C.relativeVelocity[2 * i + j])
+    }
+    const touching = imp > 0 || C.touching[i] === 1 ? 1 : 0
+    C.touching[i] = touching
+    const was = C.wasTouching[i]
+    if (touching && !was) {
+      const k = pushEvent(ev, 'begin', C.bodyA[i], C.bodyB[i], i)
+      ev.begin.impulse[k] = imp
+      ev.begin.speed[k] = speed
+      if (C.flags[i] === 1)
+        for (let h = 0; h < sticky.length; h++) sticky[h](world, C.bodyA[i], C.bodyB[i], i)
+    } else if (!touching && was) {
+      pushEvent(ev, 'end', C.bodyA[i], C.bodyB[i], -1)
+    }
+  }
+}

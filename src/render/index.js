@@ -1,0 +1,12 @@
+/**
+ * bitphys/render: the PixiJS v8 render, debug-draw and contact-sound systems, for games and the
+ * gallery alike. A separate entry point, so a headless user of `bitphys` never loads PixiJS.
+ *
+ *   import { createRenderBodies, createRenderDebug } from 'bitphys/render'
+ *   const view = { stage: app.stage, renderer: app.renderer, camera }     // see RenderView
+ *   loadScene(scene, { extraSystems: [createRenderBodies(view), createRenderDebug(view)] })
+ *   // each frame: step the loop, then renderFrame(world, loop.alpha) and app.render()
+ */
+export { createRenderBodies, shade } from './render-bodies.js'
+export { createRenderDebug } from './render-debug.js'
+export { createAudioState, createPlayContactSounds, impulseGain, setMuted } from './play-contact-sounds.js'
