@@ -17,7 +17,7 @@ import { spawnParticle, spawnSpring, spawnBox } from '../src/body.js'
 import { createPhysicsWorld } from '../src/world.js'
 import { integrateParticles, rigidBodySystems } from '../systems/index.js'
 
-/** Theory (REFERENCE.md, linear stability on x'' = −ω²x). */
+/** Theory (docs/physics.md, linear stability on x'' = −ω²x). */
 export const THEORY = Object.freeze({ euler: 0, 'semi-implicit': 2, verlet: 2, rk4: 2 * Math.SQRT2 })
 
 /**

@@ -1,7 +1,7 @@
 /**
  * Springs and joints are entities of their own that name two bodies.
  *
- * Spring (force element, the seed's rope): force on a from b
+ * Spring (force element, the rope): force on a from b
  *   F = −k·(|x_a − x_b| − restLength)·n − damping·((v_a − v_b)·n)·n,   n = (x_a − x_b)/|x_a − x_b|
  * and the opposite force on b (Newton's third law, so momentum is conserved).
  *
@@ -10,7 +10,7 @@
  * | a, b       | entity ids of the two bodies | spawnSpring | applySpringForces, integrateParticles, render |
  * | k          | N/m   | spawnSpring | same |
  * | restLength | m     | spawnSpring | same |
- * | damping    | N·s/m | spawnSpring | same (the seed's inner friction p) |
+ * | damping    | N·s/m | spawnSpring | same (the inner friction p) |
  */
 
 export const JOINT_DISTANCE = 1
@@ -37,6 +37,7 @@ export const JOINT_POINTER = 4
  * Solver state (solveJoints only): rAx, rAy, rBx, rBy (world anchors at step start), dcx, dcy
  * (centre B − centre A at step start), impulseX, impulseY, impulseAxial, impulseAngular
  * (accumulated, warm-started), and the softness coefficients.
+ * @param {number} capacity entity ids
  */
 export function createJointStore(capacity) {
   const f = () => new Float64Array(capacity)

@@ -1,5 +1,5 @@
 /**
- * The seed's angle-space pendulum: a point bob on a massless rod of length L hinged at a pivot.
+ * The angle-space pendulum: a point bob on a massless rod of length L hinged at a pivot.
  * θ is measured from the downward vertical (+y), positive towards +x, so the bob sits at
  * x = pivotX + L·sin θ, y = pivotY + L·cos θ and obeys θ'' = −(g/L)·sin θ (g = |gravity|).
  *

@@ -7,7 +7,7 @@ import { rigidBodySystems } from '../systems/index.js'
 const PALETTE = [0x4fc3f7, 0x81c784, 0xffb74d, 0xe57373, 0xba68c8, 0xfff176]
 
 /**
- * The seed's bouncing balls: `count` discs (radii drawn between minRadius and maxRadius, seeded)
+ * The bouncing balls: `count` discs (radii drawn between minRadius and maxRadius, seeded)
  * with random velocities inside the screen rectangle (spawnScreenBounds). Mass is proportional to
  * area (density 1 kg/m²: m = π·r²). With e = 1, no friction and restitution threshold 0 every
  * collision, ball–ball and ball–wall, is elastic, so the kinetic energy stays where it started

@@ -9,7 +9,7 @@ const GHOST = 0xb0bec5
 
 /**
  * Spawn the angle-space pendulum (pivot at the origin) and its bookkeeping.
- * @param {any} world
+ * @param {import('../src/world.js').PhysicsWorld} world
  * @param {Record<string, any>} p params: length (m), theta0 (°)
  */
 export function setupPendulum(world, p) {
@@ -32,7 +32,7 @@ export function setupPendulum(world, p) {
  * The angle-space pendulum against the exact solution: measured and exact period, angle, and the
  * energy split (potential is largest at the extreme positions, kinetic at the mean position).
  * Energies are per unit mass, measured from the lowest point.
- * @param {any} world
+ * @param {import('../src/world.js').PhysicsWorld} world
  * @returns {Record<string, number>}
  */
 export function pendulumMetrics(world) {
@@ -64,7 +64,7 @@ export function pendulumMetrics(world) {
 
 /**
  * Browser overlay: the exact solution as a ghost bob on its own rod, and the mean position.
- * @param {any} world
+ * @param {import('../src/world.js').PhysicsWorld} world
  * @param {import('../src/scene.js').DrawApi} d
  */
 export function drawPendulumGhost(world, d) {
@@ -79,7 +79,7 @@ export function drawPendulumGhost(world, d) {
 }
 
 /**
- * The seed's simple pendulum in angle space, θ'' = −(g/L)·sin θ, released from rest at θ0.
+ * The simple pendulum in angle space, θ'' = −(g/L)·sin θ, released from rest at θ0.
  * Beside it (drawn as a ghost) the exact solution θ(t) = 2·asin(k·sn(K − t·sqrt(g/L), k)); the
  * metrics compare the two, so the HUD, the tests and the benchmarks read the same error figures.
  * The same pendulum next to a rigid body on a distance joint is the 'pendulum-rigid' scene (its

@@ -54,7 +54,7 @@ export default defineScene({
     const P = world.components.Position
     let drift = 0
     let fallen = 0
-    boxes.forEach((e, i) => {
+    boxes.forEach((/** @type {number} */ e, /** @type {number} */ i) => {
       drift = Math.max(drift, Math.hypot(P.x[e] - x0[i], P.y[e] - y0[i]))
       if (P.y[e] > 0) fallen++
     })

@@ -45,7 +45,7 @@ export function convexParts(flat) {
   const poly = []
   for (let i = 0; i < flat.length; i += 2) poly.push([flat[i], flat[i + 1]])
   decomp.makeCCW(poly)
-  return decomp.quickDecomp(poly).map((part) => {
+  return decomp.quickDecomp(poly).map((/** @type {number[][]} */ part) => {
     // a cut can leave a vertex in the middle of a straight edge; the engine rejects those
     decomp.removeCollinearPoints(part, 1e-6)
     return part.flat()
@@ -112,7 +112,7 @@ function project(p, nx, ny) {
 
 /**
  * World vertices of polygon body e, flat.
- * @param {any} world @param {number} e
+ * @param {import('../src/world.js').PhysicsWorld} world @param {number} e
  * @returns {number[]}
  */
 export function worldVertices(world, e) {
@@ -165,6 +165,7 @@ export default defineScene({
     const rng = createRng(p.seed)
     const bodies = []
     const common = { friction: p.friction, restitution: p.restitution }
+    /** @type {[number, number][]} */
     const slots = []
     for (let r = 0; r < 4; r++) for (let c = 0; c < 7; c++) slots.push([1.2 + c * 2.2, 1.2 + r * 2.2])
     let slot = 0
@@ -192,6 +193,7 @@ export default defineScene({
         }),
       )
     }
+    /** @type {number[][]} */
     const compounds = []
     if (p.concave) {
       OUTLINES.forEach((outline, k) => {

@@ -401,7 +401,7 @@ function polygonBody(world, where, o, vertices) {
 
 /**
  * A capsule: the segment (x1, y1)–(x2, y2) swept by a disc of `radius` (radius 0: a thin
- * segment). Walls with rounded ends (the seed's walls and wall caps) are static capsules.
+ * segment). Walls with rounded ends (the walls and wall caps) are static capsules.
  * The body sits at the segment's midpoint.
  * @param {PhysicsWorld} world
  * @param {BodyOptions & { x1: number, y1: number, x2: number, y2: number, radius?: number }} o
@@ -461,7 +461,7 @@ export function spawnSegment(world, o) {
 }
 
 /**
- * The seed's angle-space pendulum: a bob of `radius` at the end of a massless rod of `length`
+ * The angle-space pendulum: a bob of `radius` at the end of a massless rod of `length`
  * hinged at (pivotX, pivotY), released at angle `theta` (rad, from the downward vertical,
  * positive towards +x) with angular velocity `omega`. The bob is a kinematic body: its motion
  * is prescribed by pendulumMotion, and contacts see it as infinitely heavy.

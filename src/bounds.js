@@ -1,5 +1,5 @@
 /**
- * The seed's screen-edge collision: four static walls around a rectangle, built from the view
+ * The screen-edge collision: four static walls around a rectangle, built from the view
  * size. Walls are boxes `thickness` thick placed outside the rectangle, so the inside is exactly
  * [x, x + width] × [y, y + height].
  */

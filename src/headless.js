@@ -12,13 +12,13 @@ import { step } from './loop.js'
  * @property {number} [substeps]   overrides the scene's substeps
  * @property {Record<string, unknown>} [params]
  * @property {Partial<import('./settings.js').WorldSettings>} [settings]
- * @property {(world: any, stepIndex: number) => void} [onStep]  called after every step
+ * @property {(world: import('./world.js').PhysicsWorld, stepIndex: number) => void} [onStep]  called after every step
  */
 
 /**
  * @param {import('./scene.js').Scene} scene
  * @param {RunOptions} [options]
- * @returns {{ world: any, metrics: Record<string, number | string | boolean>, steps: number, simTime: number, wallMs: number }}
+ * @returns {{ world: import('./world.js').PhysicsWorld, metrics: Record<string, number | string | boolean>, steps: number, simTime: number, wallMs: number }}
  */
 export function runScene(scene, options = {}) {
   const settings = { ...(options.settings ?? {}) }

@@ -26,10 +26,10 @@ import { attachPipeline } from './pipeline.js'
  * @property {readonly import('./pipeline.js').System[]} systems   exactly what runs
  * @property {Partial<import('./settings.js').WorldSettings>} [settings]
  * @property {Record<string, ParamSpec>} [params]
- * @property {(world: any, params: Record<string, any>) => void} setup
- * @property {(world: any) => Record<string, number | string | boolean>} [metrics]  HUD, tests, benchmarks
+ * @property {(world: import('./world.js').PhysicsWorld, params: Record<string, any>) => void} setup
+ * @property {(world: import('./world.js').PhysicsWorld) => Record<string, number | string | boolean>} [metrics]  HUD, tests, benchmarks
  * @property {{minX: number, minY: number, maxX: number, maxY: number}} [bounds]  where the action is, m
- * @property {(world: any, draw: DrawApi) => void} [draw]  extra scene drawing each frame (browser only; in metres)
+ * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [draw]  extra scene drawing each frame (browser only; in metres)
  * @typedef {Readonly<SceneSpec>} Scene
  */
 
@@ -131,7 +131,7 @@ export function loadScene(scene, options = {}) {
 
 /**
  * Run every system's teardown (the render system frees its display objects).
- * @param {any} world
+ * @param {import('./world.js').PhysicsWorld} world
  */
 export function unloadScene(world) {
   for (const s of world.pipeline?.systems ?? []) s.teardown?.(world)

@@ -88,12 +88,15 @@ export function createPhysicsWorld(options = {}) {
     input: {
       pointerX: 0,
       pointerY: 0,
+      /** pointer position in CSS pixels of the canvas (scenes that read raw screen motion, e.g. a joystick) */
+      pointerPx: 0,
+      pointerPy: 0,
       pointerDown: false,
       dragTarget: 0,
       keys: /** @type {Set<string>} */ (new Set()),
     },
     /** the scene this world was loaded from, and its resolved parameters */
-    scene: /** @type {any} */ (null),
+    scene: /** @type {import('./scene.js').Scene | null} */ (null),
     params: /** @type {Record<string, any>} */ ({}),
     /** body pairs (pairKey) that must not collide: bodies joined by a joint */
     noCollide: /** @type {Set<number>} */ (new Set()),
@@ -108,32 +111,44 @@ export function createPhysicsWorld(options = {}) {
     /** contact and sensor events of the last step (src/collision/events.js) */
     events: createEvents(16),
     /** live queries (registered once; .dense is the current id list) */
-    q: /** @type {any} */ (null),
+    q: /** @type {Queries} */ (/** @type {unknown} */ (null)),
   })
   const c = components
+  /** @param {object[]} terms @returns {Query} */
+  const live = (terms) => /** @type {Query} */ (registerQuery(world, terms))
   world.q = {
-    bodies: registerQuery(world, [c.Body]),
-    dynamic: registerQuery(world, [c.Dynamic]),
-    awake: registerQuery(world, [c.Dynamic, Not(c.Sleeping)]),
-    kinematic: registerQuery(world, [c.Kinematic]),
-    colliders: registerQuery(world, [c.Shape]),
-    pendulums: registerQuery(world, [c.Pendulum]),
-    springs: registerQuery(world, [c.Spring]),
-    joints: registerQuery(world, [c.Joint]),
-    sensors: registerQuery(world, [c.Sensor]),
-    sticky: registerQuery(world, [c.Sticky]),
-    bullets: registerQuery(world, [c.Bullet]),
-    sleeping: registerQuery(world, [c.Sleeping]),
+    bodies: live([c.Body]),
+    dynamic: live([c.Dynamic]),
+    awake: live([c.Dynamic, Not(c.Sleeping)]),
+    kinematic: live([c.Kinematic]),
+    colliders: live([c.Shape]),
+    pendulums: live([c.Pendulum]),
+    springs: live([c.Spring]),
+    joints: live([c.Joint]),
+    sensors: live([c.Sensor]),
+    sticky: live([c.Sticky]),
+    bullets: live([c.Bullet]),
+    sleeping: live([c.Sleeping]),
   }
   return world
 }
+
+/**
+ * The live queries every world registers (bitECS 0.4 queries: .dense is the current id list,
+ * .has(e) a membership test).
+ * @typedef {{ bodies: Query, dynamic: Query, awake: Query, kinematic: Query, colliders: Query,
+ *   pendulums: Query, springs: Query, joints: Query, sensors: Query, sticky: Query, bullets: Query,
+ *   sleeping: Query }} Queries
+ * bitECS's default sparse set keeps `dense` as a plain array (the typed-array variant is opt-in).
+ * @typedef {ReturnType<typeof registerQuery> & { dense: number[] }} Query
+ */
 
 /** @typedef {ReturnType<typeof createPhysicsWorld>} PhysicsWorld */
 
 /**
  * Zero a body's motion-since-step-start accumulators (world.solverBodies), for a body that
  * joins a step late (spawned, or woken during detection).
- * @param {any} world
+ * @param {import('./world.js').PhysicsWorld} world
  * @param {number} eid
  */
 export function resetSolverBody(world, eid) {

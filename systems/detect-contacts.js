@@ -491,12 +491,12 @@ function narrowPhase(world, bp, cur) {
   return cur
 }
 
-/** @param {Uint8Array} arr @param {readonly number[]} ids @param {number} v */
+/** @param {Uint8Array} arr @param {ArrayLike<number>} ids @param {number} v */
 function markAll(arr, ids, v) {
   for (let i = 0; i < ids.length; i++) arr[ids[i]] = v
 }
 
-/** @param {Uint8Array} arr @param {readonly number[]} ids @param {number} bit */
+/** @param {Uint8Array} arr @param {ArrayLike<number>} ids @param {number} bit */
 function orAll(arr, ids, bit) {
   for (let i = 0; i < ids.length; i++) arr[ids[i]] |= bit
 }

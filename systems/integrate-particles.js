@@ -3,7 +3,7 @@ import { createIntegratorScratch, getIntegrator } from '../src/integrators/index
 
 /**
  * Force-based particle dynamics with the integrator chosen by the scene setting
- * `integrator` ('euler' | 'semi-implicit' | 'verlet' | 'rk4'): the seed's spring–mass rope.
+ * `integrator` ('euler' | 'semi-implicit' | 'verlet' | 'rk4'): the spring–mass rope.
  *
  * Every body is a particle (position and velocity, no rotation). The acceleration of particle a:
  *   a = g·scale + (F_user − c_air·v + Σ F_spring)/m

@@ -2,7 +2,7 @@ import { defineSystem, Phase, Stage } from '../src/pipeline.js'
 import { createIntegratorScratch, getIntegrator } from '../src/integrators/index.js'
 
 /**
- * The seed's pendulum in angle space: θ'' = −(g/L)·sin θ, with g = |world gravity| (gravity
+ * The pendulum in angle space: θ'' = −(g/L)·sin θ, with g = |world gravity| (gravity
  * assumed along +y, i.e. down), integrated by the scene's `integrator`. All pendulums are advanced
  * together as one state vector (so 1000 pendulums cost one integrator call). The bob's Position
  * and Velocity are written from θ, ω: x = pivot + L·(sin θ, cos θ), v = L·ω·(cos θ, −sin θ).

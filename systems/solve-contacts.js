@@ -54,7 +54,7 @@ const LOAD_DEFLECTION = 0.25
  */
 const SOFTEN_PER_STEP = 0.95
 
-/** @param {any} world @param {number} h */
+/** @param {import('../src/world.js').PhysicsWorld} world @param {number} h */
 function prepareContacts(world, h) {
   const C = world.contacts
   const S = world.settings
@@ -132,7 +132,7 @@ function prepareContacts(world, h) {
   }
 }
 
-/** @param {any} world */
+/** @param {import('../src/world.js').PhysicsWorld} world */
 function warmStartContacts(world) {
   const C = world.contacts
   const c = world.components
@@ -192,7 +192,7 @@ function warmStartContacts(world) {
 
 /**
  * One Gauss–Seidel sweep over all contact points: normal constraints, then friction.
- * @param {any} world @param {number} h @param {boolean} useBias
+ * @param {import('../src/world.js').PhysicsWorld} world @param {number} h @param {boolean} useBias
  */
 function solve(world, h, useBias) {
   const C = world.contacts
@@ -337,7 +337,7 @@ function solve(world, h, useBias) {
 /**
  * Restitution pass (Box2D v3): for points that approached faster than the threshold and took an
  * impulse, drive the normal velocity to −e·v_approach, keeping the accumulated impulse ≥ 0.
- * @param {any} world
+ * @param {import('../src/world.js').PhysicsWorld} world
  */
 function applyRestitution(world) {
   const C = world.contacts

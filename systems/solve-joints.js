@@ -61,7 +61,7 @@ export const solveJoints = defineSystem({
 })
 
 /**
- * @param {any} world @param {number} a @param {number} b @param {number} i manifold index
+ * @param {import('../src/world.js').PhysicsWorld} world @param {number} a @param {number} b @param {number} i manifold index
  */
 function weldOnTouch(world, a, b, i) {
   const C = world.contacts
@@ -70,7 +70,7 @@ function weldOnTouch(world, a, b, i) {
   spawnWeldJoint(world, { a, b, x, y })
 }
 
-/** @param {any} world @param {number} h */
+/** @param {import('../src/world.js').PhysicsWorld} world @param {number} h */
 function prepareJoints(world, h) {
   const J = world.components.Joint
   const c = world.components
@@ -112,7 +112,7 @@ function prepareJoints(world, h) {
   }
 }
 
-/** @param {any} world */
+/** @param {import('../src/world.js').PhysicsWorld} world */
 function warmStartJoints(world) {
   const J = world.components.Joint
   const c = world.components
@@ -152,7 +152,7 @@ function warmStartJoints(world) {
   }
 }
 
-/** @param {any} world @param {number} h @param {boolean} useBias */
+/** @param {import('../src/world.js').PhysicsWorld} world @param {number} h @param {boolean} useBias */
 function solveAll(world, h, useBias) {
   const ctx = world.resources.jointSolver.ctx
   const type = ctx.J.type

@@ -42,7 +42,7 @@ export const trackPendulumPeriod = defineSystem({
 
 /**
  * Mean measured period of pendulum e, or NaN before two crossings.
- * @param {any} world
+ * @param {import('../src/world.js').PhysicsWorld} world
  * @param {number} e
  * @returns {number}
  */

@@ -130,7 +130,7 @@ function union(parent, a, b) {
 
 /**
  * Wake e's whole sleeping island (or, for an awake body, restart its sleep timer).
- * @param {any} world @param {number} e
+ * @param {import('../src/world.js').PhysicsWorld} world @param {number} e
  */
 function wakeIsland(world, e) {
   const R = world.resources.sleep
@@ -157,7 +157,7 @@ function wakeIsland(world, e) {
 
 /**
  * Removing a body wakes its island and everything touching it.
- * @param {any} world @param {number} e
+ * @param {import('../src/world.js').PhysicsWorld} world @param {number} e
  */
 function onRemoveBody(world, e) {
   if (!hasComponent(world, e, world.components.Body)) return

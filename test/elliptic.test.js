@@ -1,4 +1,4 @@
-// Exact pendulum and its special functions, checked against REFERENCE.md's table and against
+// Exact pendulum and its special functions, checked against docs/physics.md's table and against
 // computations that share no code with src/math/elliptic.js (quadrature, an inline RK4 run).
 import { describe, expect, it } from 'vitest'
 import { agm, ellipticK, jacobiSn, pendulumPeriod, pendulumTheta } from '../src/math/elliptic.js'
@@ -69,7 +69,7 @@ describe('agm and K', () => {
       expect(rel(ellipticK(k), incompleteF(Math.PI / 2, k * k))).toBeLessThan(1e-13)
   })
 
-  // REFERENCE.md check values, L = 2 m, g = 9.81
+  // docs/physics.md check values, L = 2 m, g = 9.81
   it.each([
     [10, 1.573792130924768, 2.842417412439],
     [60, 1.685750354812596, 3.044624551992],
@@ -136,7 +136,7 @@ describe('pendulumTheta', () => {
     [0.5, 0.547166239076],
     [1.0, -0.504965965726],
     [2.5, 0.461584749378],
-  ])('θ0 = 60°: θ(%f) = %f (REFERENCE.md)', (t, expected) => {
+  ])('θ0 = 60°: θ(%f) = %f (docs/physics.md)', (t, expected) => {
     expect(Math.abs(pendulumTheta(L, g, 60 * DEG, t) - expected)).toBeLessThan(1e-10)
   })
 

@@ -1,4 +1,4 @@
-// Integrators on problems with closed-form solutions (REFERENCE.md, "Harmonic oscillator").
+// Integrators on problems with closed-form solutions (docs/physics.md, "Harmonic oscillator").
 // Every expected value here comes from a formula derived in the comments, never from a run.
 import { describe, expect, it } from 'vitest'
 import {

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest'
 import { runScene } from '../src/headless.js'
 import pendulum from '../scenes/pendulum.js'
 
-// Independent reference: T = 4·sqrt(L/g)·K(k), K by the arithmetic–geometric mean (REFERENCE.md).
+// Independent reference: T = 4·sqrt(L/g)·K(k), K by the arithmetic–geometric mean (docs/physics.md).
 function exactPeriod(L, g, theta0) {
   let a = 1
   let b = Math.sqrt(1 - Math.sin(theta0 / 2) ** 2)
@@ -11,7 +11,7 @@ function exactPeriod(L, g, theta0) {
 }
 
 describe('pendulum scene (angle space, dt = 1/60)', () => {
-  it('the reference itself reproduces REFERENCE.md check values', () => {
+  it('the reference itself reproduces docs/physics.md check values', () => {
     expect(exactPeriod(2, 9.81, (60 * Math.PI) / 180)).toBeCloseTo(3.044624551992, 11)
     expect(exactPeriod(2, 9.81, (170 * Math.PI) / 180)).toBeCloseTo(6.920488396242, 11)
   })

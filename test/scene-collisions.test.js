@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest'
 import { runScene } from '../src/headless.js'
 import collisions from '../scenes/collisions/index.js'
 
-// Independent references (REFERENCE.md "Collisions"): 1D impact with restitution e.
+// Independent references (docs/physics.md "Collisions"): 1D impact with restitution e.
 function after(m1, v1, m2, v2, e) {
   const P = m1 * v1 + m2 * v2
   return [(P + m2 * e * (v2 - v1)) / (m1 + m2), (P + m1 * e * (v1 - v2)) / (m1 + m2)]

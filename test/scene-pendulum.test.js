@@ -7,7 +7,7 @@ const L = 2,
   g = 9.81,
   DEG = Math.PI / 180
 
-// Independent references (REFERENCE.md "Simple pendulum"), written here from the formulas.
+// Independent references (docs/physics.md "Simple pendulum"), written here from the formulas.
 function agm(a, b) {
   while (Math.abs(a - b) > 1e-15 * a) [a, b] = [(a + b) / 2, Math.sqrt(a * b)]
   return a
@@ -37,7 +37,7 @@ function exactTheta(theta0, t) {
 }
 
 describe('pendulum references', () => {
-  it('reproduce the REFERENCE.md check values', () => {
+  it('reproduce the docs/physics.md check values', () => {
     expect(period(60 * DEG)).toBeCloseTo(3.044624551992, 11)
     expect(period(120 * DEG)).toBeCloseTo(3.894871188007, 11)
     expect(exactTheta(60 * DEG, 0.5)).toBeCloseTo(0.547166239076, 11)

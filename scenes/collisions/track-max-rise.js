@@ -29,7 +29,7 @@ export const trackMaxRise = defineSystem({
 })
 
 /**
- * @param {any} world
+ * @param {import('../../src/world.js').PhysicsWorld} world
  * @param {readonly number[]} bodies
  */
 export function createRiseTracker(world, bodies) {

@@ -37,12 +37,12 @@ const BORDER = [
 ]
 
 /**
- * The seed's ball on a tilting surface, seen from above. A virtual joystick tilts the board:
+ * The ball on a tilting surface, seen from above. A virtual joystick tilts the board:
  * pointer down registers the start, pointer movement becomes rotation (1 px → 1° × sensitivity;
  * horizontal movement about the vertical axis, vertical about the horizontal axis), arrow keys too,
  * up to ±maxTilt. The ball accelerates by g·sin(angle) per axis (5/7 of it when rolling).
  *
- * Walls are static capsules: their rounded ends are the seed's wall caps. On a wall the contact
+ * Walls are static capsules: their rounded ends are the wall caps. On a wall the contact
  * solver removes the velocity component into the wall (wall mode 'friction': e = 0, the ball
  * rolls along it) or reverses it scaled by e (mode 'restitution'); on a cap the normal runs from
  * the cap centre to the ball, so the ball is pushed out along the impact direction and its

@@ -2,7 +2,7 @@ import { defineSystem, Phase } from '../../src/pipeline.js'
 
 /**
  * Gravity on a tilted board seen from above: the in-plane acceleration per axis is g·sin(angle)
- * (REFERENCE.md "Inclines and tilting surfaces"), and 5/7 of it for a solid sphere rolling without
+ * (docs/physics.md "Inclines and tilting surfaces"), and 5/7 of it for a solid sphere rolling without
  * slipping (the "rolling ball" option: I = 2/5·m·r² takes 2/7 of the work into spin). The world's
  * gravity is set from the tilt once per step, so integrateVelocities applies it like any gravity.
  *

@@ -3,7 +3,7 @@ import { defineSystem, Phase } from '../../src/pipeline.js'
 const DEG = Math.PI / 180
 
 /**
- * The seed's virtual joystick for the tilting maze: pointer down registers the start (pixel
+ * The virtual joystick for the tilting maze: pointer down registers the start (pixel
  * position and the tilt at that moment); while the pointer is down its movement turns into
  * rotation one to one, 1 px → 1° × sensitivity: horizontal movement tilts the board about its
  * vertical axis (angleX: the ball runs along ±x), vertical movement about its horizontal axis

@@ -10,7 +10,7 @@ import { createRigidPendulumTracker, rigidPeriod, trackRigidPendulum } from './t
 import { drawPendulumGhost, pendulumMetrics, setupPendulum } from '../pendulum.js'
 
 /**
- * Both approaches to one pendulum, from the same pivot: the seed's angle-space pendulum (orange),
+ * Both approaches to one pendulum, from the same pivot: the angle-space pendulum (orange),
  * the exact solution (ghost ring), and a rigid-body bob (blue) on a rigid distance joint solved by
  * the soft-step solver in Cartesian coordinates (Box2D v3 style). The HUD shows each one's period
  * and energy error against the exact figures, and the rod-length error the joint allows.

@@ -1,7 +1,7 @@
 import { defineSystem, Phase, Stage } from '../../src/pipeline.js'
 
 /**
- * The seed's ground plane for particles: a horizontal floor at y = groundY (+y down). After
+ * The ground plane for particles: a horizontal floor at y = groundY (+y down). After
  * every substep's position update, a particle whose disc reaches below the floor is put back on
  * it and, if it was moving into the floor, its normal speed is reversed and scaled by
  * (1 − absorption) (absorption 1: no bounce). Friction is Coulomb's: the tangential speed

@@ -1,7 +1,7 @@
 import { defineSystem, Phase } from '../../src/pipeline.js'
 
 /**
- * The pointer holds one end of a particle rope (the seed's "planar force" that drags it). The
+ * The pointer holds one end of a particle rope (the "planar force" that drags it). The
  * held end is a kinematic particle: integrateParticles moves it at its velocity and springs
  * cannot move it. While the pointer is down and holding (the press picked a rope particle, i.e.
  * world.input.dragTarget is one, or started within grabRadius of the end), the end's velocity is

@@ -8,7 +8,7 @@ import { warnUnstableSprings } from './warn-unstable-springs.js'
 const DEG = Math.PI / 180
 
 /**
- * The seed's spring–mass rope: `count` particles of mass m joined by Hooke springs −k(x − d) with
+ * The spring–mass rope: `count` particles of mass m joined by Hooke springs −k(x − d) with
  * inner friction −p·v_rel along each spring, under gravity m·g with air friction −a·v, over a
  * ground plane with friction and absorption. The first particle is the end the pointer holds
  * (kinematic: it stays where it was left). Integrated with the scene's integrator

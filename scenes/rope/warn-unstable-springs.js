@@ -8,7 +8,7 @@ import { defineSystem, Phase } from '../../src/pipeline.js'
  * Highest mode: for the mass-normalised stiffness matrix, Gershgorin's theorem bounds the largest
  * eigenvalue by ω_max² ≤ max_i Σ_springs at i k·(1/m_i + 1/sqrt(m_i·m_j)) (a fixed or kinematic
  * neighbour j has 1/m_j = 0). For a uniform chain this is 4k/m, i.e. ω_max → 2·sqrt(k/m)
- * (REFERENCE.md). On x'' = −ω²x one step is bounded iff ω·h < 2 for semi-implicit Euler and
+ * (docs/physics.md). On x'' = −ω²x one step is bounded iff ω·h < 2 for semi-implicit Euler and
  * Verlet, and ω·h < 2·sqrt(2) for RK4, so the limit is h < 2/ω_max (≈ sqrt(m/k) for a chain), or
  * 2·sqrt(2)/ω_max for RK4. Explicit Euler grows at every step size (|λ| = sqrt(1 + ω²h²)); it
  * gets its own warning. Spring damping is ignored (it only narrows the limit by O(p·h/m)).
@@ -69,7 +69,7 @@ function fmt(v) {
 
 /**
  * Gershgorin bound on the highest angular frequency of the spring network, rad/s.
- * @param {any} world
+ * @param {import('../../src/world.js').PhysicsWorld} world
  * @param {Float64Array} sum per-body scratch
  * @returns {number}
  */

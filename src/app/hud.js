@@ -47,7 +47,7 @@ export function createHud(el, metricsEl) {
     /**
      * Count one rendered frame; refresh the text when the interval has passed.
      * @param {number} now performance.now()
-     * @param {any} world
+     * @param {import('../world.js').PhysicsWorld} world
      * @param {any} loop
      * @param {string} [status] extra line (paused, error)
      */

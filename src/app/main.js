@@ -27,7 +27,7 @@ import { hashForScene, resolveRoute } from './router.js'
 /**
  * Does the scene take the pointer itself (a virtual joystick, a held rope end)? Then a press on
  * empty space must not pan the camera. A system says so with `provides: ['pointer']`.
- * @param {any} world
+ * @param {import('../world.js').PhysicsWorld} world
  * @returns {boolean}
  */
 function takesPointer(world) {

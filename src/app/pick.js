@@ -84,7 +84,7 @@ export function hitCapsule(px, py, x, y, angle, p1x, p1y, p2x, p2y, r, tol) {
 
 /**
  * Does the body's shape contain the world point (within tol)? Bodies without a shape: false.
- * @param {any} world @param {number} e @param {number} px @param {number} py @param {number} tol
+ * @param {import('../world.js').PhysicsWorld} world @param {number} e @param {number} px @param {number} py @param {number} tol
  * @returns {boolean}
  */
 export function bodyContains(world, e, px, py, tol) {
@@ -129,7 +129,7 @@ export function bodyContains(world, e, px, py, tol) {
  * The draggable body under the world point (px, py), or 0 when there is none. When several
  * overlap, the one drawn on top wins (higher Renderable.layer), then the one whose centre is
  * nearest. Exact hits beat hits that only fall inside the tolerance.
- * @param {any} world
+ * @param {import('../world.js').PhysicsWorld} world
  * @param {number} px m
  * @param {number} py m
  * @param {number} [tol] m, default 0

@@ -1,5 +1,5 @@
 /**
- * Narrow-phase collision kernels and manifold layout (named explicitly, STYLE.md rule 12).
+ * Narrow-phase collision kernels and manifold layout (named explicitly, docs/architecture.md).
  */
 export { circleAABB, polygonAABB, capsuleAABB, aabbOverlap } from './aabb.js'
 export { collideCapsuleCircle, collideCapsulePolygon, collideCapsules } from './capsules.js'

@@ -15,7 +15,7 @@
  * point and the position error is split evenly.
  *
  * Slots of points beyond pointCount hold garbage: kernels use them as scratch space (there is
- * no module-level scratch, see STYLE.md rule 4).
+ * no module-level scratch, see docs/architecture.md).
  */
 
 export const MANIFOLD_SIZE = 15

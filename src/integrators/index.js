@@ -12,7 +12,7 @@
  * | `verlet`        | 2     | ωh < 2                | yes        | 2 |
  * | `rk4`           | 4     | ωh < 2·sqrt(2) ≈ 2.83 | no (slightly dissipative) | 4 |
  *
- * (Stability bounds: /work/shared/REFERENCE.md, "Linear stability of one step".)
+ * (Stability bounds: docs/physics.md, "Harmonic oscillator, springs and ropes".)
  *
  * Nothing here allocates: all temporaries live in the scratch object from
  * `createIntegratorScratch(n)`, which one caller creates once and reuses for every stepper.

@@ -1,6 +1,6 @@
 /**
  * Complete elliptic integral K, Jacobi sn, and the exact simple pendulum built on them.
- * Formulas: /work/shared/REFERENCE.md ("Simple pendulum"); Abramowitz & Stegun 17.6 (AGM for K)
+ * Formulas: docs/physics.md ("Simple pendulum"); Abramowitz & Stegun 17.6 (AGM for K)
  * and 16.4 (descending Landen / AGM scheme for sn). Nothing here allocates, so the pendulum
  * "ghost" can call pendulumTheta every frame.
  */

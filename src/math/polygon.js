@@ -71,7 +71,7 @@ export function polygonCentroid(points) {
  * Second moment of area about the centroid (polar, ∫ r² dA), so a body's rotational inertia is
  * density × this. For each fan triangle (centroid, v_i, v_{i+1}) with edge vectors a, b from the
  * centroid, ∫ r² dA = (cross(a, b)/12)·(a·a + a·b + b·b); summing them is exact for any simple
- * polygon (REFERENCE.md: triangles about the centroid, no parallel-axis shift needed because the
+ * polygon (docs/physics.md: triangles about the centroid, no parallel-axis shift needed because the
  * fan apex is the centroid itself).
  * @param {ArrayLike<number>} points flat [x0, y0, ...], either winding
  * @returns {number} m⁴, always ≥ 0

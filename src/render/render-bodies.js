@@ -255,7 +255,7 @@ export function createRenderBodies(view) {
 
 /**
  * Every Joint entity, at the interpolated poses, into the overlay (screen px).
- * @param {any} world @param {any} R @param {Graphics} ov @param {number} a0 @param {number} a1 1 − alpha, alpha
+ * @param {import('../world.js').PhysicsWorld} world @param {any} R @param {Graphics} ov @param {number} a0 @param {number} a1 1 − alpha, alpha
  */
 function drawJoints(world, R, ov, a0, a1) {
   const cam = R.camera
@@ -340,7 +340,7 @@ function destroyObject(R, e) {
 
 /**
  * Build (or rebuild) the display objects of the queued entities.
- * @param {any} world @param {any} R
+ * @param {import('../world.js').PhysicsWorld} world @param {any} R
  */
 function buildPending(world, R) {
   const c = world.components
@@ -442,7 +442,7 @@ function makeDiscTexture(renderer) {
 
 /**
  * Tessellate the entity's shape in its body frame at G px/m. Returns false when it has none.
- * @param {any} world @param {number} e @param {Graphics} g @param {number} G @param {number} color
+ * @param {import('../world.js').PhysicsWorld} world @param {number} e @param {Graphics} g @param {number} G @param {number} color
  * @returns {boolean}
  */
 function drawShape(world, e, g, G, color) {

@@ -1,6 +1,6 @@
 /**
  * Shared helpers for the browser tests: launching the system Chromium through playwright-core
- * (flags from shared/browser-testing.md), opening a gallery page that records console errors
+ * (flags from test/e2e/README.md), opening a gallery page that records console errors
  * and page errors, and reading canvas screenshots.
  */
 import { mkdirSync, writeFileSync } from 'node:fs'

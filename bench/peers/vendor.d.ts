@@ -1,0 +1,5 @@
+// matter-js ships no declarations; the bench adapter uses it untyped (a peer, not our API).
+declare module 'matter-js' {
+  const Matter: any
+  export default Matter
+}
