@@ -5,7 +5,11 @@ import { createRng } from '../src/math/random.js'
 import { runScene } from '../src/headless.js'
 import rain from '../scenes/rain.js'
 
-/** n random boxes (ids 1..n) of mixed sizes, some huge (walls), classes random. */
+/**
+ * n random boxes (ids 1..n) of mixed sizes, some huge (walls), classes random.
+ * @param {number} seed
+ * @param {number} n
+ */
 function randomBoxes(seed, n) {
   const rng = createRng(seed)
   const aabb = new Float64Array(4 * (n + 1))
@@ -22,7 +26,10 @@ function randomBoxes(seed, n) {
   return { aabb, cls, ids: Array.from({ length: n }, (_, i) => i + 1) }
 }
 
-/** Brute force: every pair that overlaps and may move something. */
+/**
+ * Brute force: every pair that overlaps and may move something.
+ * @param {{ aabb: Float64Array, cls: Uint8Array, ids: number[] }} boxes
+ */
 function brute({ aabb, cls, ids }) {
   const set = new Set()
   for (const a of ids) {

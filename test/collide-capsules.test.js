@@ -16,6 +16,13 @@ import {
 import { collidePolygonCircle } from '../src/collide/polygon-circle.js'
 import { makeBox, polygonNormals } from '../src/math/polygon.js'
 
+/**
+ * @param {Float64Array} out
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} bx
+ * @param {number} by
+ */
 function points(out, ax, ay, bx, by) {
   const list = []
   for (let i = 0; i < out[M_COUNT]; i++) {
@@ -37,6 +44,7 @@ const BIG = 4
 
 describe('collideCapsuleCircle', () => {
   // capsule core (−1, 0)–(1, 0), radius 0.25, body at the origin
+  /** @type {(ax: number, ay: number, angle: number, bx: number, by: number, rb: number, margin: number) => number} */
   const hit = (ax, ay, angle, bx, by, rb, margin) =>
     collideCapsuleCircle(ax, ay, Math.cos(angle), Math.sin(angle), -1, 0, 1, 0, 0.25, bx, by, rb, margin, out)
 
@@ -100,6 +108,21 @@ describe('collideCapsuleCircle', () => {
 })
 
 describe('collideCapsulePolygon', () => {
+  /**
+   * @param {number} ax
+   * @param {number} ay
+   * @param {number} angle
+   * @param {number} p1x
+   * @param {number} p1y
+   * @param {number} p2x
+   * @param {number} p2y
+   * @param {number} ra
+   * @param {number} bx
+   * @param {number} by
+   * @param {number} bAngle
+   * @param {number} offB
+   * @param {number} margin
+   */
   const cap = (ax, ay, angle, p1x, p1y, p2x, p2y, ra, bx, by, bAngle, offB, margin) =>
     collideCapsulePolygon(
       ax,
@@ -224,6 +247,11 @@ describe('collideCapsulePolygon', () => {
 
 describe('collideCapsules', () => {
   // capsule as [x, y, angle, p1x, p1y, p2x, p2y, r]
+  /**
+   * @param {number[]} a
+   * @param {number[]} b
+   * @param {number} margin
+   */
   const caps = (a, b, margin) =>
     collideCapsules(
       a[0],

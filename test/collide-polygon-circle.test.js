@@ -22,6 +22,15 @@ const norms = new Float64Array([...polygonNormals(tri), ...polygonNormals(box)])
 const OFF = 3
 const out = createManifold()
 
+/**
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} angle
+ * @param {number} bx
+ * @param {number} by
+ * @param {number} r
+ * @param {number} margin
+ */
 function hit(ax, ay, angle, bx, by, r, margin) {
   return collidePolygonCircle(
     ax,

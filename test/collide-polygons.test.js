@@ -17,7 +17,10 @@ import { collidePolygons } from '../src/collide/polygons.js'
 import { makeBox, makeRegularPolygon, polygonNormals } from '../src/math/polygon.js'
 import { createRng } from '../src/math/random.js'
 
-/** Shared pool of several polygons, as the engine stores them. */
+/**
+ * Shared pool of several polygons, as the engine stores them.
+ * @param {...number[]} polys
+ */
 function pool(...polys) {
   const n = polys.reduce((sum, p) => sum + p.length / 2, 0)
   const verts = new Float64Array(2 * n)
@@ -33,7 +36,14 @@ function pool(...polys) {
   return { verts, norms, offs }
 }
 
-/** Contact points of a manifold as world positions plus separation and id. */
+/**
+ * Contact points of a manifold as world positions plus separation and id.
+ * @param {Float64Array} out
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} bx
+ * @param {number} by
+ */
 function points(out, ax, ay, bx, by) {
   const list = []
   for (let i = 0; i < out[M_COUNT]; i++) {
@@ -53,7 +63,20 @@ const P = pool(small, ground, hexagon)
 const [SMALL, GROUND, HEX] = P.offs
 const out = createManifold()
 
-/** A at (ax, ay, angle a), B at (bx, by, angle b). */
+/**
+ * A at (ax, ay, angle a), B at (bx, by, angle b).
+ * @param {number} offA
+ * @param {number} countA
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} a
+ * @param {number} offB
+ * @param {number} countB
+ * @param {number} bx
+ * @param {number} by
+ * @param {number} b
+ * @param {number} margin
+ */
 function collide(offA, countA, ax, ay, a, offB, countB, bx, by, b, margin) {
   return collidePolygons(
     ax,
@@ -145,6 +168,7 @@ describe('collidePolygons: box resting on a box', () => {
     const s = Math.sin(q)
     const ox = 2
     const oy = -1
+    /** @type {(x: number, y: number) => number[]} */
     const rot = (x, y) => [ox + c * (x - ox) - s * (y - oy), oy + s * (x - ox) + c * (y - oy)]
     const [ax, ay] = rot(0, 0)
     const [bx, by] = rot(0, 0.99)
@@ -223,6 +247,7 @@ describe('collidePolygons: other configurations', () => {
     // B's top face: sepB = 0.49 − (max y of A) = 0.49 − 0.5·sin θ − 0.5·cos θ;
     // A's bottom face (normal (−sin θ, cos θ)): sepA = −0.5·sin θ + 0.49·cos θ − 0.5,
     // so sepB − sepA = (1 − cos θ)·(0.49 + 0.5).
+    /** @param {number} t */
     const gain = (t) => (1 - Math.cos(t)) * 0.99
     const small = 0.02
     const large = 0.04

@@ -31,6 +31,15 @@ const TOL = 1e-9
 
 // ---------- brute-force geometry on world-space point lists [[x, y], ...] ----------
 
+/** @typedef {number[]} Point  [x, y] */
+
+/**
+ * @param {ArrayLike<number>} local flat [x0, y0, ...]
+ * @param {number} x
+ * @param {number} y
+ * @param {number} angle
+ * @returns {Point[]}
+ */
 function toWorld(local, x, y, angle) {
   const c = Math.cos(angle)
   const s = Math.sin(angle)
@@ -40,14 +49,22 @@ function toWorld(local, x, y, angle) {
   return pts
 }
 
+/** @type {(o: Point, a: Point, b: Point) => number} */
 const cross = (o, a, b) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
+/**
+ * @param {Point} p
+ * @param {Point} q
+ * @param {Point} r
+ * @param {Point} s
+ */
 function segmentsIntersect(p, q, r, s) {
   const d1 = cross(r, s, p)
   const d2 = cross(r, s, q)
   const d3 = cross(p, q, r)
   const d4 = cross(p, q, s)
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true
+  /** @type {(a: Point, b: Point, c: Point) => boolean} */
   const on = (a, b, c) =>
     Math.min(a[0], b[0]) <= c[0] &&
     c[0] <= Math.max(a[0], b[0]) &&
@@ -61,12 +78,21 @@ function segmentsIntersect(p, q, r, s) {
   )
 }
 
-/** Strictly inside a convex polygon of positive winding (counter-clockwise in maths axes). */
+/**
+ * Strictly inside a convex polygon of positive winding (counter-clockwise in maths axes).
+ * @param {Point} pt
+ * @param {Point[]} poly
+ */
 function inside(pt, poly) {
   for (let i = 0; i < poly.length; i++) if (cross(poly[i], poly[(i + 1) % poly.length], pt) <= 0) return false
   return true
 }
 
+/**
+ * @param {Point} p
+ * @param {Point} a
+ * @param {Point} b
+ */
 function pointSegmentDistance(p, a, b) {
   const ex = b[0] - a[0]
   const ey = b[1] - a[1]
@@ -74,21 +100,34 @@ function pointSegmentDistance(p, a, b) {
   return Math.hypot(p[0] - a[0] - t * ex, p[1] - a[1] - t * ey)
 }
 
+/** @type {(poly: Point[]) => Point[][]} */
 const edges = (poly) => poly.map((p, i) => [p, poly[(i + 1) % poly.length]])
 
+/**
+ * @param {Point[]} P
+ * @param {Point[]} Q
+ */
 function overlapBrute(P, Q) {
   for (const [a, b] of edges(P)) for (const [c, d] of edges(Q)) if (segmentsIntersect(a, b, c, d)) return true
   return P.some((p) => inside(p, Q)) || Q.some((q) => inside(q, P))
 }
 
-/** Outward normals from world vertices (positive winding). */
+/**
+ * Outward normals from world vertices (positive winding).
+ * @type {(poly: Point[]) => Point[]}
+ */
 const normalsOf = (poly) =>
   edges(poly).map(([a, b]) => {
     const len = Math.hypot(b[0] - a[0], b[1] - a[1])
     return [(b[1] - a[1]) / len, -(b[0] - a[0]) / len]
   })
 
-/** min over the axes of the shorter separating push (negative = gap along that axis). */
+/**
+ * min over the axes of the shorter separating push (negative = gap along that axis).
+ * @param {Point[]} P
+ * @param {Point[]} Q
+ * @param {Point[]} axes
+ */
 function pushDepth(P, Q, axes) {
   let best = Infinity
   for (const n of axes) {
@@ -105,6 +144,7 @@ function pushDepth(P, Q, axes) {
 /**
  * Uniform coordinate in [lo, hi] on a 1e-6 grid. (fc.double samples bit patterns, so most of its
  * values would be sub-micrometre; physics shapes live at the metre scale.)
+ * @type {(lo: number, hi: number) => import('fast-check').Arbitrary<number>}
  */
 const coord = (lo, hi) => fc.integer({ min: 0, max: 1_000_000 }).map((k) => lo + ((hi - lo) * k) / 1_000_000)
 
@@ -133,6 +173,7 @@ const polygonArb = fc
 
 const pose = fc.record({ x: coord(-2, 2), y: coord(-2, 2), angle: coord(-Math.PI, Math.PI) })
 
+/** @param {...number[]} polys */
 function pool(...polys) {
   const n = polys.reduce((sum, p) => sum + p.length / 2, 0)
   const verts = new Float64Array(2 * n)
@@ -148,6 +189,7 @@ function pool(...polys) {
   return { verts, norms, offs }
 }
 
+/** @param {Float64Array} out */
 function minSeparation(out) {
   let m = Infinity
   for (let i = 0; i < out[M_COUNT]; i++) m = Math.min(m, out[3 + 6 * i + P_SEP])

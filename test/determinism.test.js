@@ -2,7 +2,10 @@ import { describe, expect, it } from 'vitest'
 import { runScene } from '../src/headless.js'
 import pendulum from '../scenes/pendulum.js'
 
-/** Bytes of every Float64 store of the world, concatenated. */
+/**
+ * Bytes of every Float64 store of the world, concatenated.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
 function stateBytes(world) {
   const parts = []
   for (const comp of Object.values(world.components)) {

@@ -3,7 +3,12 @@ import { attachPipeline, createPhysicsWorld, spawnCircle, step } from '../src/in
 import { integratePositions } from '../systems/integrate-positions.js'
 import { integrateVelocities } from '../systems/integrate-velocities.js'
 
-/** Drop a ball for `steps` steps and return its state. */
+/**
+ * Drop a ball for `steps` steps and return its state.
+ * @param {number} dt
+ * @param {number} substeps
+ * @param {number} steps
+ */
 function drop(dt, substeps, steps) {
   const world = createPhysicsWorld({ dt, substeps, gravity: { x: 0, y: 9.81 } })
   attachPipeline(world, [integrateVelocities, integratePositions])

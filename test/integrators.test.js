@@ -79,6 +79,7 @@ function convergence(name, w, c, h) {
   return { errors, slopes: [Math.log2(errors[0] / errors[1]), Math.log2(errors[1] / errors[2])] }
 }
 
+/** @type {Record<string, number>} */
 const ORDER = { euler: 1, 'semi-implicit': 1, verlet: 2, rk4: 4 }
 
 describe('index', () => {

@@ -3,6 +3,11 @@ import { runScene } from '../src/headless.js'
 import pendulum from '../scenes/pendulum.js'
 
 // Independent reference: T = 4·sqrt(L/g)·K(k), K by the arithmetic–geometric mean (REFERENCE.md).
+/**
+ * @param {number} L
+ * @param {number} g
+ * @param {number} theta0
+ */
 function exactPeriod(L, g, theta0) {
   let a = 1
   let b = Math.sqrt(1 - Math.sin(theta0 / 2) ** 2)

@@ -11,7 +11,12 @@ import {
   step,
 } from '../src/index.js'
 
-/** A system that appends its name to world.resources.log when it runs. */
+/**
+ * A system that appends its name to world.resources.log when it runs.
+ * @param {string} name
+ * @param {string} phase
+ * @param {Partial<import('../src/pipeline.js').SystemSpec>} [extra]
+ */
 const logger = (name, phase, extra = {}) =>
   defineSystem({
     name,

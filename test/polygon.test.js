@@ -13,7 +13,11 @@ import {
 } from '../src/math/polygon.js'
 import { createRng } from '../src/math/random.js'
 
-/** Independent reference: midpoint-rule integration over a fine grid with a ray-cast inside test. */
+/**
+ * Independent reference: midpoint-rule integration over a fine grid with a ray-cast inside test.
+ * @param {ArrayLike<number>} points flat [x0, y0, ...]
+ * @param {number} cells
+ */
 function gridMoments(points, cells) {
   const n = points.length / 2
   let minX = Infinity
@@ -28,6 +32,7 @@ function gridMoments(points, cells) {
   }
   const hx = (maxX - minX) / cells
   const hy = (maxY - minY) / cells
+  /** @type {(x: number, y: number) => boolean} */
   const inside = (x, y) => {
     let odd = false
     for (let i = 0, j = n - 1; i < n; j = i++) {
@@ -172,6 +177,7 @@ describe('validatePolygon', () => {
 
   it('rejects a pentagram (every turn has the same sign but it winds twice)', () => {
     const p = makeRegularPolygon(5, 1)
+    /** @type {number[]} */
     const star = []
     for (const k of [0, 2, 4, 1, 3]) star.push(p[2 * k], p[2 * k + 1])
     expect(() => validatePolygon(star, 'spawnPolygon')).toThrow(

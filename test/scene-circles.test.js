@@ -3,7 +3,10 @@ import { attachPipeline, createPhysicsWorld, runScene, spawnCircle, step } from 
 import circles from '../scenes/circles.js'
 import { rigidBodySystems } from '../systems/index.js'
 
-/** Total kinetic energy of the scene's balls, computed here from the state. */
+/**
+ * Total kinetic energy of the scene's balls, computed here from the state.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
 function kinetic(world) {
   const V = world.components.Velocity,
     M = world.components.Mass
@@ -12,7 +15,10 @@ function kinetic(world) {
   return ke
 }
 
-/** Run the scene for 60 s; KE ratio end/start and the worst excursion of a ball edge past the screen. */
+/**
+ * Run the scene for 60 s; KE ratio end/start and the worst excursion of a ball edge past the screen.
+ * @param {Record<string, unknown>} params
+ */
 function soak(params) {
   let ke0 = Number.NaN
   let worst = -Infinity
@@ -87,6 +93,7 @@ describe('circles scene (e = 1, no friction, restitution threshold 0, no gravity
     const P = m1 * u1 + m2 * u2
     const u1x = (P + m2 * (u2 - u1)) / (m1 + m2),
       u2x = (P + m1 * (u1 - u2)) / (m1 + m2)
+    /** @type {(e: number, d: number[]) => number} */
     const dot = (e, d) => V.x[e] * d[0] + V.y[e] * d[1]
     expect(Math.abs(dot(a, n) - u1x)).toBeLessThan(1e-9)
     expect(Math.abs(dot(b, n) - u2x)).toBeLessThan(1e-9)

@@ -3,6 +3,13 @@ import { runScene } from '../src/headless.js'
 import collisions from '../scenes/collisions/index.js'
 
 // Independent references (REFERENCE.md "Collisions"): 1D impact with restitution e.
+/**
+ * @param {number} m1
+ * @param {number} v1
+ * @param {number} m2
+ * @param {number} v2
+ * @param {number} e
+ */
 function after(m1, v1, m2, v2, e) {
   const P = m1 * v1 + m2 * v2
   return [(P + m2 * e * (v2 - v1)) / (m1 + m2), (P + m1 * e * (v1 - v2)) / (m1 + m2)]

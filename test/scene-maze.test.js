@@ -5,7 +5,15 @@ import maze from '../scenes/maze/index.js'
 const DEG = Math.PI / 180
 const g = 9.81
 
-/** Distance from (x, y) to the segment (ax, ay)–(bx, by). */
+/**
+ * Distance from (x, y) to the segment (ax, ay)–(bx, by).
+ * @param {number} x
+ * @param {number} y
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} bx
+ * @param {number} by
+ */
 function segDist(x, y, ax, ay, bx, by) {
   const ex = bx - ax,
     ey = by - ay
@@ -13,7 +21,12 @@ function segDist(x, y, ax, ay, bx, by) {
   return Math.hypot(x - ax - t * ex, y - ay - t * ey)
 }
 
-/** Hold a constant tilt (degrees about each axis) by pointer: press at (0, 0), move by angle/sensitivity px. */
+/**
+ * Hold a constant tilt (degrees about each axis) by pointer: press at (0, 0), move by angle/sensitivity px.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ * @param {number} degX
+ * @param {number} degY
+ */
 function holdTilt(world, degX, degY) {
   const s = world.resources.tilt.sensitivity
   world.input.pointerPx = 0

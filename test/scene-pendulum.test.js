@@ -8,13 +8,23 @@ const L = 2,
   DEG = Math.PI / 180
 
 // Independent references (REFERENCE.md "Simple pendulum"), written here from the formulas.
+/**
+ * @param {number} a
+ * @param {number} b
+ */
 function agm(a, b) {
   while (Math.abs(a - b) > 1e-15 * a) [a, b] = [(a + b) / 2, Math.sqrt(a * b)]
   return a
 }
+/** @param {number} k */
 const K = (k) => Math.PI / (2 * agm(1, Math.sqrt(1 - k * k)))
+/** @param {number} theta0 */
 const period = (theta0) => 4 * Math.sqrt(L / g) * K(Math.sin(theta0 / 2))
-/** Jacobi sn(u | m) by the AGM / descending Landen scheme. */
+/**
+ * Jacobi sn(u | m) by the AGM / descending Landen scheme.
+ * @param {number} u
+ * @param {number} m
+ */
 function sn(u, m) {
   const a = [1],
     c = [Math.sqrt(m)]
@@ -30,7 +40,11 @@ function sn(u, m) {
   for (let n = N; n >= 1; n--) phi = (phi + Math.asin((c[n] / a[n]) * Math.sin(phi))) / 2
   return Math.sin(phi)
 }
-/** θ(t) = 2·asin(k·sn(K − t·sqrt(g/L) | k²)), release from rest at θ0. */
+/**
+ * θ(t) = 2·asin(k·sn(K − t·sqrt(g/L) | k²)), release from rest at θ0.
+ * @param {number} theta0
+ * @param {number} t
+ */
 function exactTheta(theta0, t) {
   const k = Math.sin(theta0 / 2)
   return 2 * Math.asin(k * sn(K(k) - t * Math.sqrt(g / L), k * k))
@@ -97,6 +111,7 @@ describe('pendulum scene (angle space, dt = 1/60)', () => {
 
   it('the ghost is drawn at the exact solution and the HUD splits the energy', () => {
     const { world, metrics } = runScene(pendulum, { seconds: 1.3, params: { theta0: 60 } })
+    /** @type {number[][]} */
     const rings = []
     pendulum.draw?.(world, {
       line() {},

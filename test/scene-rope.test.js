@@ -5,10 +5,14 @@ import rope from '../scenes/rope/index.js'
 
 const g = 9.81
 
-/** Spring extensions from the top, and the analytic ones: spring i carries the n − i + 1 masses below it. */
+/**
+ * Spring extensions from the top, and the analytic ones: spring i carries the n − i + 1 masses below it.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
 function stretches(world) {
   const P = world.components.Position,
     S = world.components.Spring
+  /** @type {{ springs: number[], m: number, k: number }} */
   const { springs, m, k } = world.resources.rope
   return springs.map((s, i) => {
     const ext = Math.hypot(P.x[S.a[s]] - P.x[S.b[s]], P.y[S.a[s]] - P.y[S.b[s]]) - S.restLength[s]
@@ -16,7 +20,10 @@ function stretches(world) {
   })
 }
 
-/** Total energy computed here from the state: kinetic + gravity (+y down) + spring. */
+/**
+ * Total energy computed here from the state: kinetic + gravity (+y down) + spring.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
 function energy(world) {
   const { Position: P, Velocity: V, Mass: M, Spring: S } = world.components
   let E = 0
@@ -31,7 +38,10 @@ function energy(world) {
   return E
 }
 
-/** Bytes of every Float64 store of the world. */
+/**
+ * Bytes of every Float64 store of the world.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
 function stateBytes(world) {
   const parts = []
   for (const comp of Object.values(world.components))
@@ -64,6 +74,7 @@ describe('rope scene', () => {
   })
 
   it('with friction the total energy decays: each 1 s window mean is below the previous one (20 s)', () => {
+    /** @type {number[]} */
     const means = []
     let acc = 0,
       n = 0

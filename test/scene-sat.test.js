@@ -3,7 +3,11 @@ import { loadScene, step } from '../src/index.js'
 import { pairKey } from '../src/collision/contact-store.js'
 import sat, { convexParts, satQuery, worldVertices } from '../scenes/sat.js'
 
-/** Brute force: penetration depth of two convex polygons = least projection overlap over all edge normals. */
+/**
+ * Brute force: penetration depth of two convex polygons = least projection overlap over all edge normals.
+ * @param {ArrayLike<number>} a flat [x0, y0, ...]
+ * @param {ArrayLike<number>} b flat [x0, y0, ...]
+ */
 function depth(a, b) {
   let best = Infinity
   for (const p of [a, b]) {
@@ -35,7 +39,10 @@ function depth(a, b) {
   return best
 }
 
-/** Shoelace area of a flat polygon (absolute). */
+/**
+ * Shoelace area of a flat polygon (absolute).
+ * @param {ArrayLike<number>} p flat [x0, y0, ...]
+ */
 function area(p) {
   let s = 0
   for (let i = 0; i < p.length; i += 2) {
@@ -85,9 +92,11 @@ describe('sat scene', () => {
     const world = loadScene(sat)
     const S = world.settings
     const c = world.components
-    const polys = world.q.colliders.dense.filter((e) => c.Shape.type[e] === 2)
+    const polys = world.q.colliders.dense.filter((/** @type {number} */ e) => c.Shape.type[e] === 2)
     const statics = new Set(
-      world.q.bodies.dense.filter((e) => !world.q.dynamic.has(e) && !world.q.kinematic.has(e)),
+      world.q.bodies.dense.filter(
+        (/** @type {number} */ e) => !world.q.dynamic.has(e) && !world.q.kinematic.has(e),
+      ),
     )
     const cap = S.capacity
     let checkedPairs = 0,
@@ -96,9 +105,9 @@ describe('sat scene', () => {
       beyond = []
     for (let stepNo = 0; stepNo < 600; stepNo++) {
       // state at the start of the step: what detectContacts sees
-      const verts = new Map(polys.map((e) => [e, worldVertices(world, e)]))
+      const verts = new Map(polys.map((/** @type {number} */ e) => [e, worldVertices(world, e)]))
       const ext = new Map(
-        polys.map((e) => [
+        polys.map((/** @type {number} */ e) => [
           e,
           statics.has(e)
             ? 0

@@ -56,7 +56,10 @@ const INVARIANTS = {
   },
 }
 
-/** Every Float64Array in the component stores. */
+/**
+ * Every Float64Array in the component stores.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
 function floatStores(world) {
   /** @type {[string, Float64Array][]} */
   const out = []

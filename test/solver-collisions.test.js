@@ -4,7 +4,14 @@ import { rigidWorld } from './helpers/rigid.js'
 
 const ZERO_G = { x: 0, y: 0 }
 
-/** Two circles on the x axis approaching head-on; returns their final x velocities. */
+/**
+ * Two circles on the x axis approaching head-on; returns their final x velocities.
+ * @param {number} m1
+ * @param {number} m2
+ * @param {number} v1
+ * @param {number} v2
+ * @param {number} e
+ */
 function headOn(m1, m2, v1, v2, e) {
   const world = rigidWorld({ gravity: ZERO_G, restitutionThreshold: 0, enableSleep: false })
   const a = spawnCircle(world, { x: -1, y: 0, radius: 0.25, mass: m1, vx: v1, restitution: e, friction: 0 })

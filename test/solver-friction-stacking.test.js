@@ -9,6 +9,9 @@ const g = 9.81
  * A 0.5 m box resting on a static slope of angle θ (slope surface through the origin, tilted
  * about z; +y down, so a positive angle lowers the +x side). Returns displacement along the
  * slope after `seconds`, and the time series for the acceleration fit.
+ * @param {number} theta
+ * @param {number} mu
+ * @param {number} seconds
  */
 function boxOnSlope(theta, mu, seconds) {
   const world = rigidWorld({ enableSleep: false })
@@ -71,7 +74,11 @@ describe('Coulomb friction on a slope', () => {
   })
 })
 
-/** Gaussian elimination for a 3×3 system. */
+/**
+ * Gaussian elimination for a 3×3 system.
+ * @param {number[][]} A
+ * @param {number[]} b
+ */
 function solve3(A, b) {
   const M = A.map((r, i) => [...r, b[i]])
   for (let i = 0; i < 3; i++) {

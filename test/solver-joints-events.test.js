@@ -156,6 +156,7 @@ describe('events and filters', () => {
   })
 
   it('layers/masks and negative groups stop collisions; positive groups force them', () => {
+    /** @type {(oa: import('../src/body.js').BodyOptions, ob: import('../src/body.js').BodyOptions) => boolean} */
     const run = (oa, ob) => {
       const world = rigidWorld({ enableSleep: false, gravity: { x: 0, y: 0 } })
       const a = spawnCircle(world, { x: 0, y: 0, radius: 0.5, vx: 2, ...oa })

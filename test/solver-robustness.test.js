@@ -73,6 +73,7 @@ describe('deep overlap', () => {
 describe('sleeping', () => {
   it('a settled pyramid sleeps; a dropped ball wakes it; removing a bottom box wakes the ones above', () => {
     const { world } = runScene(pyramid, { seconds: 6, params: { base: 6 } })
+    /** @type {number[]} */
     const boxes = world.resources.pyramid.boxes
     const sleeping = () => boxes.filter((e) => world.q.sleeping.has(e)).length
     expect(sleeping()).toBe(boxes.length)

@@ -11,7 +11,10 @@ import {
 import { loadScene } from '../src/scene.js'
 import pendulum from '../scenes/pendulum.js'
 
-/** A copy of every typed array of every component, to prove a failed spawn changed nothing. */
+/**
+ * A copy of every typed array of every component, to prove a failed spawn changed nothing.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
 function snapshot(world) {
   const out = []
   for (const comp of Object.values(world.components)) {
