@@ -3,7 +3,7 @@
  * the arithmetic of a step is here, so a scene, a test and a benchmark that pass the same
  * settings run the same numbers.
  */
-import { LINEAR_SLOP } from './collide/manifold.js'
+import { LINEAR_SLOP } from './math/tolerances.js'
 import { INTEGRATORS } from './integrators/index.js'
 
 /** @typedef {'sqrt' | 'min' | 'max' | 'mean'} MixRule */
@@ -22,7 +22,7 @@ import { INTEGRATORS } from './integrators/index.js'
  * @property {number} maxPushout           max speed at which overlap is resolved, m/s
  * @property {number} restitutionThreshold relative normal speed below which restitution is ignored, m/s (0 = always)
  * @property {number} linearSlop           allowed overlap, m (contacts settle at this depth instead of jittering);
- *   the default is the kernels' LINEAR_SLOP (src/collide/manifold.js), the one place the value is written
+ *   the default is LINEAR_SLOP (src/math/tolerances.js), which the kernels share
  * @property {number} speculativeDistance  contacts are created this far before touching, m
  * @property {'sap' | 'grid'} broadphase  sort-and-sweep (default) or uniform grid
  * @property {number} gridCellSize         grid cell, m (0 = automatic: twice the mean box of the dynamic bodies)

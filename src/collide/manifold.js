@@ -18,6 +18,8 @@
  * no module-level scratch, see docs/architecture.md).
  */
 
+import { LINEAR_SLOP } from '../math/tolerances.js'
+
 export const MANIFOLD_SIZE = 15
 export const M_COUNT = 0
 export const M_NX = 1
@@ -32,11 +34,11 @@ export const P_SEP = 4
 export const P_ID = 5
 
 /**
- * Box2D's linear slop (5 mm): the penetration the solver tolerates at rest. The kernels use it
- * only as a yardstick for "nearly as good" decisions (reference-face hysteresis, accepting a
- * clipped capsule pair), never to change reported distances.
+ * Box2D's linear slop (5 mm, src/math/tolerances.js): the penetration the solver tolerates at
+ * rest. The kernels use it only as a yardstick for "nearly as good" decisions (reference-face
+ * hysteresis, accepting a clipped capsule pair), never to change reported distances.
  */
-export const LINEAR_SLOP = 0.005
+export { LINEAR_SLOP }
 
 /**
  * Hysteresis for the reference face: B's face is used only if it beats A's separation by more

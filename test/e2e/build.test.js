@@ -71,6 +71,10 @@ describe('build: scenes are their own chunks and ship only what they use', () =>
     const dynamic = Object.entries(manifest)
       .filter(([, v]) => v.isDynamicEntry)
       .map(([k]) => k)
-    for (const s of SCENES) expect(dynamic, `scene ${s.id}`).toContain(`scenes/${s.id}.js`)
+    // a scene is a file scenes/<id>.js or a folder scenes/<id>/index.js
+    for (const s of SCENES) {
+      const entry = dynamic.find((k) => k === `scenes/${s.id}.js` || k === `scenes/${s.id}/index.js`)
+      expect(entry, `scene ${s.id}`).toBeDefined()
+    }
   })
 })
