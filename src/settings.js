@@ -29,6 +29,7 @@ import { INTEGRATORS } from './integrators/index.js'
  * @property {MixRule} frictionMixing      how two frictions combine (default sqrt(a·b))
  * @property {'max' | 'min' | 'mean'} restitutionMixing  how two restitutions combine (default max)
  * @property {boolean} warmStarting        reuse last step's impulses
+ * @property {boolean} massScaling         contacts solve a weight-carrying body with its supported mass added (stacks, heavy on light)
  * @property {boolean} enableSleep         islands of slow bodies go to sleep
  * @property {number} sleepTime            s below the sleep speeds before an island sleeps
  * @property {number} sleepLinearSpeed     m/s
@@ -58,6 +59,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
   frictionMixing: 'sqrt',
   restitutionMixing: 'max',
   warmStarting: true,
+  massScaling: true,
   enableSleep: true,
   sleepTime: 0.5,
   sleepLinearSpeed: 0.05,
@@ -142,6 +144,7 @@ export function resolveSettings(overrides = {}, where = 'createPhysicsWorld') {
     throw new Error(`${where}: restitutionMixing must be one of max, min, mean, got '${s.restitutionMixing}'`)
   }
   bool(where, 'warmStarting', s.warmStarting)
+  bool(where, 'massScaling', s.massScaling)
   bool(where, 'enableSleep', s.enableSleep)
   num(where, 'sleepTime', s.sleepTime, 0)
   num(where, 'sleepLinearSpeed', s.sleepLinearSpeed, 0)

@@ -458,10 +458,8 @@ function narrowPhase(world, bp, cur) {
       cur.relativeVelocity[k] = dvx * nx + dvy * ny
     }
     let wasTouching = 0
-    cur.hertz[i] = 0
     if (pi >= 0) {
       prev.matched[pi] = 1
-      cur.hertz[i] = prev.hertz[pi]
       wasTouching = prev.touching[pi]
       // warm start: carry impulses of points with the same feature id
       for (let j = 0; j < pc; j++) {

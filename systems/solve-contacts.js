@@ -1,6 +1,7 @@
 import { emitContactEvents } from '../src/collision/events.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
-import { softness, writeSoftness } from '../src/solver/softness.js'
+import { softness } from '../src/solver/softness.js'
+import { computeSupport, createSupport } from '../src/solver/support.js'
 
 /**
  * The soft-step contact solver (Box2D v3 / Solver2D "soft step"; Catto, "Solver2D", 2024).
@@ -16,7 +17,8 @@ import { softness, writeSoftness } from '../src/solver/softness.js'
  * Soft contact (src/solver/softness.js, Catto's mass-independent form): ω = 2π·f, ζ = contactDampingRatio,
  *   a1 = 2ζ + hω, a2 = hω·a1, a3 = 1/(1 + a2); bias = ω/a1 · C, mass scale a2·a3, impulse scale a3.
  * f = min(contactHertz, ¼ substep rate); contacts against infinite mass use 2f (stiffer), and
- * loaded contacts are stiffened further (see prepareContacts: load-aware stiffness).
+ * bodies that carry weight are solved with their supported mass added (settings.massScaling;
+ * see prepareContacts).
  * Current separation is measured from the displacement and rotation since the step began
  * (world.solverBodies), s = n·(Δp_B − Δp_A + q_B·r_B − q_A·r_A) + (s0 − n·(r_B − r_A)), so the
  * contacts stay correct through the substeps without re-running collision.
@@ -30,6 +32,9 @@ export const solveContacts = defineSystem({
   name: 'solveContacts',
   phase: Phase.Substep,
   requires: ['contacts'],
+  setup(world) {
+    world.resources.contactSolver = { support: createSupport(world.settings.capacity) }
+  },
   stages: {
     prepare: prepareContacts,
     warmStart: warmStartContacts,
@@ -44,66 +49,78 @@ export const solveContacts = defineSystem({
   },
 })
 
-/** Target resting deflection of a loaded contact, as a fraction of the linear slop. */
-const LOAD_DEFLECTION = 0.25
 /**
- * A contact may soften by at most 5% a step (it stiffens at once). Softening at once made the
- * stiffness follow every flicker of the load, and the chatter kept the top of a 20-box pyramid
- * moving above the sleep speed forever; ramping the stiffening instead let a 100 kg box rock on
- * a 1 kg one (both measured).
+ * Stacks and heavy-on-light: mass scaling by supported mass (a bitphys decision, beyond
+ * Box2D v3). A soft contact is a spring k = m_eff·ω² whose resting deflection is W/(m_eff·ω²)
+ * for a load W: under a 100 kg box a 1 kg box (m_eff ≈ 1 kg) sinks 100 times deeper than under
+ * its twin, and Gauss–Seidel needs about as many iterations as the mass ratio to carry the load
+ * down (a 1000:1 stack passes through the ground). So in the contacts of a body that carries
+ * weight, that body is solved as if it weighed its own mass plus the mass resting on it
+ * (src/solver/support.js: geometric, from this step's contacts). The lower bodies of a stack then
+ * act as heavy spacers: every contact in the column sees an effective mass of the order of the
+ * load it carries, so each deflects like a contact of equal boxes (≈ g/ω², sub-millimetre) and
+ * the load reaches the ground in one sweep. It is shock propagation made soft: only the contact
+ * solve sees the scaled masses (integration, gravity and joints use the real ones). The price:
+ * inside a resting stack momentum exchange is not exact (a heavy box pressing a light one into
+ * the ground moves the light one as if heavier) — which is what the ground does anyway. Bodies
+ * carrying nothing (collisions in flight, pendulums, sliding blocks) keep their real masses, so
+ * the closed-form collision tests are untouched. Measured (60 Hz, 4 substeps, 10 s): 10-box
+ * stack 1.4 → 0.9 cm, 100:1 pair 1.75 → 0.12 cm, 1000:1 five-stack through the ground → 0.6 cm,
+ * pyramid 20 drift 1.85 → 0.7 cm; and the load-aware stiffening it replaces made big pyramids
+ * creep (base 40: 49 cm at 10 s, 139 cm at 30 s).
  */
-const SOFTEN_PER_STEP = 0.95
 
 /** @param {import('../src/world.js').PhysicsWorld} world @param {number} h */
 function prepareContacts(world, h) {
   const C = world.contacts
   const S = world.settings
-  const { invMass, invInertia } = world.components.Mass
+  const { invMass, invInertia, mass } = world.components.Mass
   const sleeping = world.q.sleeping
   const hz = Math.min(S.contactHertz, 0.25 / h)
   const [br, ms, is] = softness(hz, S.contactDampingRatio, h)
   const maxHz = 0.25 / h
   const [sbr, sms, sis] = softness(Math.min(2 * hz, maxHz), S.contactDampingRatio, h)
-  const soft = new Float64Array(3) // one scratch per step for the stiffened contacts
   const warm = S.warmStarting
+  const gx = world.gravity.x,
+    gy = world.gravity.y
+  const gLen = Math.hypot(gx, gy)
+  const R = world.resources.contactSolver
+  const scaled = S.massScaling && gLen > 0 && C.count > 0
+  const P = world.components.Position
+  const sup = scaled
+    ? computeSupport(R.support, C, P.x, P.y, mass, invMass, gx / gLen, gy / gLen).supported
+    : null
   for (let i = 0; i < C.count; i++) {
     const a = C.bodyA[i],
       b = C.bodyB[i]
     // a body still asleep (not woken this step) acts as immovable for this step
-    const mA = sleeping.has(a) ? 0 : invMass[a],
+    let mA = sleeping.has(a) ? 0 : invMass[a],
       iA = sleeping.has(a) ? 0 : invInertia[a]
-    const mB = sleeping.has(b) ? 0 : invMass[b],
+    let mB = sleeping.has(b) ? 0 : invMass[b],
       iB = sleeping.has(b) ? 0 : invInertia[b]
+    if (sup !== null) {
+      // solved as mass m + M (M: the mass resting on the body): 1/m → 1/(m + M), inertia alike
+      if (mA > 0 && sup[a] > 0) {
+        const f = 1 / (1 + sup[a] * mA)
+        mA *= f
+        iA *= f
+      }
+      if (mB > 0 && sup[b] > 0) {
+        const f = 1 / (1 + sup[b] * mB)
+        mB *= f
+        iB *= f
+      }
+    }
     C.invMassA[i] = mA
     C.invIA[i] = iA
     C.invMassB[i] = mB
     C.invIB[i] = iB
+    // contacts against infinite mass are twice as stiff (Box2D v3's static softness)
     const rigid = mA === 0 || mB === 0
-    // Load-aware stiffness (a bitphys decision, beyond Box2D v3). A soft contact is a spring
-    // k = m_eff·ω² whose resting deflection is a/ω², where a = λ/(h·m_eff) is the acceleration
-    // its load would give the pair (λ: last step's normal impulse per substep, m_eff = 1/(m_A⁻¹ +
-    // m_B⁻¹)). At a fixed 30 Hz a 10-box stack sinks 3 cm and a 100 kg box on a 1 kg box 4 cm.
-    // So ω is raised until the deflection is ≤ ¼ linear slop, never above ¼ of the substep rate
-    // (the soft step's stability rule). Unloaded and lightly loaded contacts keep contactHertz;
-    // like a Hertzian contact, it stiffens with load.
-    let load = 0
-    for (let j = 0; j < C.pointCount[i]; j++) load += C.normalImpulse[2 * i + j]
-    const base = rigid ? Math.min(2 * hz, maxHz) : hz
-    const needed = Math.sqrt((load * (mA + mB)) / h / (LOAD_DEFLECTION * S.linearSlop)) / (2 * Math.PI)
-    const target = warm ? Math.min(Math.max(needed, base), maxHz) : base
-    const prevHz = C.hertz[i]
-    const f = prevHz > 0 ? Math.max(base, target, prevHz * SOFTEN_PER_STEP) : base
-    C.hertz[i] = f
-    if (f === base) {
-      C.biasRate[i] = rigid ? sbr : br
-      C.massScale[i] = rigid ? sms : ms
-      C.impulseScale[i] = rigid ? sis : is
-    } else {
-      writeSoftness(soft, 0, f, S.contactDampingRatio, h)
-      C.biasRate[i] = soft[0]
-      C.massScale[i] = soft[1]
-      C.impulseScale[i] = soft[2]
-    }
+    C.hertz[i] = rigid ? Math.min(2 * hz, maxHz) : hz
+    C.biasRate[i] = rigid ? sbr : br
+    C.massScale[i] = rigid ? sms : ms
+    C.impulseScale[i] = rigid ? sis : is
     const nx = C.normalX[i],
       ny = C.normalY[i]
     const tx = ny,

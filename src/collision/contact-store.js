@@ -39,7 +39,7 @@ export function createContactStore(capacity) {
     flags: new Uint8Array(m),
     friction: new Float64Array(m),
     restitution: new Float64Array(m),
-    /** contact stiffness used last step, Hz (load-aware; 0 = new contact) */
+    /** contact stiffness used this step, Hz (contactHertz, doubled against static bodies) */
     hertz: new Float64Array(m),
     /** soft-constraint coefficients for this manifold (static pairs are twice as stiff) */
     biasRate: new Float64Array(m),

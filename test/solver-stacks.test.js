@@ -1,0 +1,92 @@
+// Long-window stacking (issue: big stacks creep, heavy on light crushes through the ground).
+// Targets: pyramid drift between 10 s and 30 s < 1 cm, drift at 10 s no worse than Rapier's on
+// the same scene (base 20: 3 cm, base 40: 12.3 cm, base 60: 27 cm, from the benchmark); with
+// sleeping on, base 40 and 60 fall asleep within 15 s and nothing wakes by itself; a 1000:1
+// stack holds within 2 cm; at 10⁶:1 no box ever passes through the static ground.
+import { describe, expect, it } from 'vitest'
+import { loadScene, spawnBox, step, stepN } from '../src/index.js'
+import pyramid from '../scenes/pyramid.js'
+import { rigidWorld } from './helpers/rigid.js'
+
+/** @param {import('../src/world.js').PhysicsWorld} world */
+const drift = (world) => Number(pyramid.metrics?.(world).maxDrift)
+
+describe('big stacks settle and stop creeping', () => {
+  it.each([
+    [20, 0.03],
+    [40, 0.123],
+    [60, 0.27],
+  ])(
+    'pyramid base %i, sleeping off: drift at 10 s ≤ %f m and grows < 1 cm from 10 s to 30 s',
+    (base, rapier) => {
+      const world = loadScene(pyramid, { params: { base }, settings: { enableSleep: false } })
+      stepN(world, 600)
+      const d10 = drift(world)
+      stepN(world, 1200)
+      const d30 = drift(world)
+      expect(d10).toBeLessThanOrEqual(rapier)
+      expect(d30 - d10).toBeLessThan(0.01)
+      expect(pyramid.metrics?.(world).fallen).toBe(0)
+    },
+    300_000,
+  ) // base 60 is 1830 boxes for 1800 steps: tens of seconds on a shared 2-core machine
+
+  it.each([40, 60])(
+    'pyramid base %i, sleeping on: all asleep within 15 s and never woken by itself (60 s)',
+    (base) => {
+      const world = loadScene(pyramid, { params: { base } })
+      const n = world.q.dynamic.dense.length
+      let asleepAt = -1
+      let wakes = 0
+      let prev = 0
+      for (let i = 1; i <= 3600; i++) {
+        step(world)
+        const sleeping = world.q.sleeping.dense.length
+        if (asleepAt >= 0 && sleeping < prev) wakes++
+        if (asleepAt < 0 && sleeping === n) asleepAt = i / 60
+        prev = sleeping
+      }
+      expect(asleepAt).toBeGreaterThan(0)
+      expect(asleepAt).toBeLessThanOrEqual(15)
+      expect(wakes).toBe(0)
+      expect(world.q.sleeping.dense.length).toBe(n)
+    },
+  )
+})
+
+describe('heavy on light', () => {
+  /** A 5-box stack of 1 kg boxes whose top box weighs `ratio` kg, on a 2 m thick static ground. */
+  function stack(/** @type {number} */ ratio) {
+    const world = rigidWorld({ enableSleep: false })
+    spawnBox(world, { x: 0, y: 1, width: 20, height: 2, type: 'static' })
+    const boxes = []
+    for (let i = 0; i < 5; i++)
+      boxes.push(spawnBox(world, { x: 0, y: -0.5 - i, width: 1, height: 1, mass: i === 4 ? ratio : 1 }))
+    return { world, boxes }
+  }
+
+  it('1000:1 — every box of the stack stays within 2 cm of its place for 10 s', () => {
+    const { world, boxes } = stack(1000)
+    const P = world.components.Position
+    let worst = 0
+    for (let s = 0; s < 600; s++) {
+      step(world)
+      boxes.forEach((e, i) => {
+        worst = Math.max(worst, Math.hypot(P.x[e], P.y[e] + 0.5 + i))
+      })
+    }
+    expect(worst).toBeLessThan(0.02)
+  })
+
+  it('10⁶:1 — no box ever passes into the static ground (top face at y = 0)', () => {
+    const { world, boxes } = stack(1e6)
+    const P = world.components.Position
+    let lowest = -Infinity
+    for (let s = 0; s < 600; s++) {
+      step(world)
+      // the largest y of a box's centre (+y down); a box inside the ground has y > 0
+      for (const e of boxes) lowest = Math.max(lowest, P.y[e])
+    }
+    expect(lowest).toBeLessThan(0)
+  })
+})
