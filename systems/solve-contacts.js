@@ -274,7 +274,105 @@ function solve(world, h, useBias) {
       softMass = mss[i],
       softImpulse = iss[i]
     const pc = pcs[i]
-    for (let j = 0; j < pc; j++) {
+    // Two points that are both rigid in this pass (speculative, or the relax pass) are solved
+    // together (Box2D v2's block solver: the 2×2 LCP by enumeration). One after the other, the
+    // first point's impulse spins a flat box that hits at speed and the second cannot undo it
+    // in one sweep: a box falling flat at 1,000 m/s left spinning at 79 rad/s, at 10,000 m/s it
+    // bounced back at 644 m/s with e = 0.
+    let blocked = false
+    if (pc === 2) {
+      const k0 = 2 * i,
+        k1 = k0 + 1
+      const rA0x = aax[k0],
+        rA0y = aay[k0],
+        rB0x = abx[k0],
+        rB0y = aby[k0]
+      const rA1x = aax[k1],
+        rA1y = aay[k1],
+        rB1x = abx[k1],
+        rB1y = aby[k1]
+      const s0 =
+        (ddx + qBc * rB0x - qBs * rB0y - (qAc * rA0x - qAs * rA0y)) * nx +
+        (ddy + qBs * rB0x + qBc * rB0y - (qAs * rA0x + qAc * rA0y)) * ny +
+        adj[k0]
+      const s1 =
+        (ddx + qBc * rB1x - qBs * rB1y - (qAc * rA1x - qAs * rA1y)) * nx +
+        (ddy + qBs * rB1x + qBc * rB1y - (qAs * rA1x + qAc * rA1y)) * ny +
+        adj[k1]
+      // per point: speculative (close at most the gap, rigid), soft (biased pass), or rigid (relax)
+      const soft0 = s0 <= 0 && useBias,
+        soft1 = s1 <= 0 && useBias
+      if (soft0 === soft1) {
+        const msc = soft0 ? softMass : 1,
+          isc = soft0 ? softImpulse : 0
+        const bias0 = s0 > 0 ? s0 * invH : soft0 ? Math.max(biasRate * s0, -maxPush) : 0
+        const bias1 = s1 > 0 ? s1 * invH : soft1 ? Math.max(biasRate * s1, -maxPush) : 0
+        const rnA0 = rA0x * ny - rA0y * nx,
+          rnB0 = rB0x * ny - rB0y * nx,
+          rnA1 = rA1x * ny - rA1y * nx,
+          rnB1 = rB1x * ny - rB1y * nx
+        // K/massScale: the soft constraint is the rigid one with a scaled mass matrix
+        // (Δλ = −s_m·K⁻¹(v_n + bias) − s_i·λ  ⇔  (K/s_m)·λ_new = (K/s_m)·λ − (v_n + bias) − (s_i/s_m)·K·λ)
+        const k11 = (mA + mB + iA * rnA0 * rnA0 + iB * rnB0 * rnB0) / msc
+        const k22 = (mA + mB + iA * rnA1 * rnA1 + iB * rnB1 * rnB1) / msc
+        const k12 = (mA + mB + iA * rnA0 * rnA1 + iB * rnB0 * rnB1) / msc
+        const det = k11 * k22 - k12 * k12
+        const vn0 = (vBx - wB * rB0y - vAx + wA * rA0y) * nx + (vBy + wB * rB0x - vAy - wA * rA0x) * ny
+        const vn1 = (vBx - wB * rB1y - vAx + wA * rA1y) * nx + (vBy + wB * rB1x - vAy - wA * rA1x) * ny
+        // Soft points are solved together only when both separate faster than any push-out can
+        // make them (the warm start re-applied an impact's impulse); at rest the sequential sweep
+        // settles piles better (pyramid 20: 1.9 cm sequential, 3.0 cm as blocks). And only when K
+        // is well conditioned (the two points are not nearly the same constraint).
+        const overshoot = vn0 > maxPush && vn1 > maxPush
+        if ((!soft0 || overshoot) && k11 * k11 < 1000 * det) {
+          blocked = true
+          const a0 = ni[k0],
+            a1 = ni[k1]
+          // b = v_n + bias − (1 − s_i)·(K/s_m)·a: the velocities with the old impulses taken out
+          const keep = 1 - isc
+          const b0 = vn0 + bias0 - keep * (k11 * a0 + k12 * a1)
+          const b1 = vn1 + bias1 - keep * (k12 * a0 + k22 * a1)
+          // both points push: x = −K⁻¹·b
+          let x0 = -(k22 * b0 - k12 * b1) / det
+          let x1 = -(k11 * b1 - k12 * b0) / det
+          if (!(x0 >= 0 && x1 >= 0)) {
+            // only the first pushes; the second separates
+            x0 = -b0 / k11
+            x1 = 0
+            if (!(x0 >= 0 && k12 * x0 + b1 >= 0)) {
+              // only the second pushes
+              x0 = 0
+              x1 = -b1 / k22
+              if (!(x1 >= 0 && k12 * x1 + b0 >= 0)) {
+                // neither pushes (both separate), else no solution: keep the old impulses
+                if (b0 >= 0 && b1 >= 0) x0 = x1 = 0
+                else {
+                  x0 = a0
+                  x1 = a1
+                }
+              }
+            }
+          }
+          const d0 = x0 - a0,
+            d1 = x1 - a1
+          ni[k0] = x0
+          ni[k1] = x1
+          if (d0 > mni[k0]) mni[k0] = d0
+          if (d1 > mni[k1]) mni[k1] = d1
+          const P0x = d0 * nx,
+            P0y = d0 * ny,
+            P1x = d1 * nx,
+            P1y = d1 * ny
+          vAx -= mA * (P0x + P1x)
+          vAy -= mA * (P0y + P1y)
+          wA -= iA * (rA0x * P0y - rA0y * P0x + rA1x * P1y - rA1y * P1x)
+          vBx += mB * (P0x + P1x)
+          vBy += mB * (P0y + P1y)
+          wB += iB * (rB0x * P0y - rB0y * P0x + rB1x * P1y - rB1y * P1x)
+        }
+      }
+    }
+    for (let j = 0; !blocked && j < pc; j++) {
       const k = 2 * i + j
       const rAx = aax[k],
         rAy = aay[k],
