@@ -23,8 +23,19 @@ const pct = (x) => (Number.isFinite(x) ? `${sig(100 * x, 3)}%` : String(x))
 /** @param {any} m @returns {string} */
 function machineLine(m) {
   if (!m) return ''
-  return `${m.cpu}, ${m.cores} cores, Node ${m.node}, ${m.date.slice(0, 16).replace('T', ' ')} UTC, commit ${m.commit.slice(0, 7)}${m.dirty ? ' (+ uncommitted changes)' : ''}, load average ${m.loadAverage?.join(' / ') ?? '?'}`
+  return `${m.cpu}, ${m.cores} cores, Node ${m.node}, ${m.date.slice(0, 16).replace('T', ' ')} UTC, ${provenance(m)}, load average ${m.loadAverage?.join(' / ') ?? '?'}`
 }
+
+/** Commit and tree state of one result file. @param {any} m @returns {string} */
+function provenance(m) {
+  if (!m) return 'no result'
+  return `commit ${String(m.commit).slice(0, 7)} ${m.dirty === false ? '(clean tree)' : '(**dirty tree: uncommitted changes**)'}`
+}
+
+/** The headline timing of a throughput row: median single step, or the old mean. @param {any} r */
+const allMs = (r) => num((r.medianStep ?? r.msPerStep).median)
+/** Mean of the last half of the steps (absent in results older than the settled window). @param {any} r */
+const settledMs = (r) => num(r.settled?.median)
 
 /** Quality figure of a throughput row in words. @param {string} scene @param {Record<string, any>} q */
 function qualityText(scene, q) {
@@ -111,7 +122,7 @@ export function report(o = {}) {
   if (tp) {
     md.push('## Throughput vs peer engines', '', machineLine(tp.machine), '')
     md.push(
-      `Mode ${tp.mode}; dt 1/60 s for every engine, sleeping off; ms/step = median of ${tp.scenes[0]?.runs} runs (min–max), timed over the first N steps of a freshly built scene after a warm-up; quality read after the last step.`,
+      `Mode ${tp.mode}; dt 1/60 s for every engine, sleeping off; each engine × scene timed in a node process of its own (bench/lib/child.js), after a warm-up, from a freshly built scene. Cells: **all** = median single step over all N steps, settled = mean of the last N/2 steps, each the median of up to ${tp.scenes[0]?.runs} runs (fewer for a slow engine: the runs are shown), (min–max of "all" over the runs); quality read after the last step.`,
       '',
     )
     md.push('| engine | settings |', '|---|---|')
@@ -131,32 +142,46 @@ export function report(o = {}) {
         bars.push({
           group: s.label,
           bar: name,
-          value: num(r.msPerStep.median),
+          value: allMs(r),
           note: qualityText(s.scene, r.quality),
         })
         const cut = r.truncated ? ` (only ${r.steps} steps: time budget)` : ''
-        return `**${sig(num(r.msPerStep.median))}** (${sig(num(r.msPerStep.min))}–${sig(num(r.msPerStep.max))}) · ${qualityText(s.scene, r.quality)}${cut}`
+        const spreadAll = r.medianStep ?? r.msPerStep
+        const runs =
+          r.runs !== undefined && r.runs !== s.runs ? `, ${r.runs} run${r.runs > 1 ? 's' : ''}` : ''
+        return `**${sig(allMs(r))}** / ${sig(settledMs(r))} (${sig(num(spreadAll.min))}–${sig(num(spreadAll.max))}${runs}) · ${qualityText(s.scene, r.quality)}${cut}`
       })
       md.push(`| ${s.label} (${s.bodies}, ${s.steps}) | ${cells.join(' | ')} |`)
     }
     md.push('')
-    md.push('Ratios (engine ms/step ÷ bitphys ms/step; > 1 means bitphys is faster):', '')
     md.push(
-      `| scene | ${engines.slice(1).join(' | ')} |`,
-      `|---|${engines
-        .slice(1)
-        .map(() => '---')
-        .join('|')}|`,
+      'Ratios to Rapier (engine ms/step ÷ rapier2d-compat ms/step, all / settled; < 1 means faster than Rapier):',
+      '',
     )
+    md.push(`| scene | ${engines.join(' | ')} |`, `|---|${engines.map(() => '---').join('|')}|`)
     for (const s of tp.scenes) {
-      const b = s.results.find((/** @type {any} */ x) => x.engine === 'bitphys')
-      const cells = engines.slice(1).map((/** @type {string} */ name) => {
+      const ra = s.results.find((/** @type {any} */ x) => x.engine === 'rapier2d-compat')
+      const cells = engines.map((/** @type {string} */ name) => {
         const r = s.results.find((/** @type {any} */ x) => x.engine === name)
-        return r && b ? `${sig(num(r.msPerStep.median) / num(b.msPerStep.median), 2)}×` : '—'
+        return r && ra ? `${sig(allMs(r) / allMs(ra), 2)} / ${sig(settledMs(r) / settledMs(ra), 2)}` : '—'
       })
       md.push(`| ${s.label} | ${cells.join(' | ')} |`)
     }
     md.push('')
+    const oc = tp.orderCheck
+    if (oc) {
+      md.push(
+        `Order check: ${oc.scene} timed twice, engines in the order ${oc.firstOrder.join(', ')} and then reversed; ms/step ${oc.rows.map((/** @type {any} */ r) => `${r.engine} ${sig(num(r.firstPass))} vs ${sig(num(r.reversedPass))}`).join(', ')}; largest difference ${pct(num(oc.maxRelDiff))}; rule: ${oc.rule}: ${
+          oc.agree
+            ? 'agree (the order does not matter)'
+            : `**differ beyond the noise** for ${oc.rows
+                .filter((/** @type {any} */ r) => !r.agree)
+                .map((/** @type {any} */ r) => r.engine)
+                .join(', ')}`
+        }.`,
+        '',
+      )
+    }
     const svg = 'throughput.svg'
     barChart(join(dir, svg), bars, {
       title: 'Throughput: ms per step (log), dt 1/60, sleeping off',
@@ -168,21 +193,28 @@ export function report(o = {}) {
 
     head.push('| scene | ' + engines.join(' | ') + ' |', `|---|${engines.map(() => '---').join('|')}|`)
     for (const s of tp.scenes) {
+      const ra = s.results.find((/** @type {any} */ x) => x.engine === 'rapier2d-compat')
       const cells = engines.map((/** @type {string} */ name) => {
         const r = s.results.find((/** @type {any} */ x) => x.engine === name)
+        const vsRapier = ra && name !== ra.engine ? ` (${sig(allMs(r) / allMs(ra), 2)}× Rapier)` : ''
         return r
-          ? `${sig(num(r.msPerStep.median))} ms · ${qualityText(s.scene, r.quality)}${r.truncated ? ` (${r.steps} steps)` : ''}`
+          ? `${sig(allMs(r))} / ${sig(settledMs(r))} ms${vsRapier} · ${qualityText(s.scene, r.quality)}${r.truncated ? ` (${r.steps} steps)` : ''}`
           : '—'
       })
       head.push(`| ${s.label} | ${cells.join(' | ')} |`)
     }
     head.push('')
+    if (oc)
+      head.push(
+        `Each engine × scene ran in its own process; ${oc.scene} re-run with the engines in reverse order differs by at most ${pct(num(oc.maxRelDiff))} (${oc.agree ? 'within the runs’ own spread' : '**beyond the runs’ own spread: a noisy machine**'}).`,
+        '',
+      )
     // targets: rain 4000 and pyramid 60 ≥ 5× planck and matter, ≤ Rapier, drift ≤ best peer
     for (const id of ['pyramid60', 'rain4000', 'pyramid20', 'rain1000']) {
       const s = tp.scenes.find((/** @type {any} */ x) => x.scene === id)
       if (!s) continue
       /** @param {string} n */
-      const ms = (n) => num(s.results.find((/** @type {any} */ x) => x.engine === n)?.msPerStep.median)
+      const ms = (n) => allMs(s.results.find((/** @type {any} */ x) => x.engine === n))
       const b = ms('bitphys')
       const vsPlanck = ms('planck') / b,
         vsMatter = ms('matter-js') / b,
@@ -240,7 +272,7 @@ export function report(o = {}) {
       [
         'rope',
         'maxPositionError',
-        'Spring–mass rope (20 links) vs RK4 at 1/16 of the finest step, 3 s',
+        'Rope self-convergence (20 links): vs the same code with RK4 at 1/16 of the finest step (not an independent reference), 3 s',
         'max particle position error (m)',
       ],
       ['kepler', 'maxEnergyDrift', 'Kepler orbit e = 0.5, 100 orbits: energy drift', 'max |ΔE/E0|'],
@@ -253,11 +285,21 @@ export function report(o = {}) {
       [
         'rigidPendulum',
         'maxAngleError',
-        'Rigid-body pendulum (distance joint), θ0 = 60°, 60 s: max angle error',
+        'Rigid-body pendulum (distance joint), θ0 = 60°, every engine at k = 1, 2, 4, 8 sub-steps per 1/60 s: max angle error',
         'max |θ − θexact| (rad)',
       ],
-      ['rigidPendulum', 'energyChange', 'Rigid-body pendulum: |energy change| after 60 s', '|ΔE/E0|'],
-      ['rigidPendulum', 'periodError', 'Rigid-body pendulum: |period error|', '|ΔT/T|'],
+      [
+        'rigidPendulum',
+        'energyChange',
+        'Rigid-body pendulum, k = 1, 2, 4, 8 sub-steps per frame: |energy change| after 60 s',
+        '|ΔE/E0|',
+      ],
+      [
+        'rigidPendulum',
+        'periodError',
+        'Rigid-body pendulum, k = 1, 2, 4, 8 sub-steps per frame: |period error|',
+        '|ΔT/T|',
+      ],
     ]
     for (const [id, key, title, ylabel] of charts) {
       const series = D[id]
@@ -287,35 +329,49 @@ export function report(o = {}) {
     }
     const rp = D.rigidPendulum
     if (rp) {
-      md.push('### Rigid-body pendulum on the solver (θ0 = 60°, L = 2 m, dt 1/60)', '')
+      md.push('### Rigid-body pendulum on the solver (θ0 = 60°, L = 2 m, frame dt 1/60)', '')
       md.push(
-        '| engine | setting | energy change | period error | max angle error (rad) | ms/sim s per pendulum |',
-        '|---|---|---|---|---|---|',
+        `Every engine at k sub-steps per frame (step h = 1/(60k)): ${wp.settings.rigidPendulum.sweep ?? 'bitphys substeps; peers at defaults'}.`,
+        '',
+      )
+      md.push(
+        '| engine | setting | h | energy change | period error | max angle error (rad) | ms/sim s per pendulum |',
+        '|---|---|---|---|---|---|---|',
       )
       for (const s of rp)
         for (const p of s.points)
           md.push(
-            `| ${s.name} | ${p.label} | ${pct(num(p.errors.energyChange))} | ${pct(num(p.errors.periodError))} | ${sig(num(p.errors.maxAngleError))} | ${sig(num(p.msPerSimSecond))} |`,
+            `| ${s.name} | ${p.label} | ${p.h ? `1/${Math.round(1 / p.h)}` : '—'} | ${pct(num(p.errors.energyChange))} | ${pct(num(p.errors.periodError))} | ${sig(num(p.errors.maxAngleError))} | ${sig(num(p.msPerSimSecond))} |`,
           )
       md.push('')
-      const b4 = rp
-        .find((/** @type {any} */ s) => s.name === 'bitphys')
-        ?.points.find((/** @type {any} */ p) => p.param === 4)
+      /** @param {any} s @param {number} k */
+      const at = (s, k) => s.points.find((/** @type {any} */ p) => p.param === k)
+      const b4 = at(
+        rp.find((/** @type {any} */ s) => s.name === 'bitphys'),
+        4,
+      )
       if (b4) {
         const e = Math.abs(num(b4.errors.energyChange)),
           t = Math.abs(num(b4.errors.periodError))
         targets.push(
           `- rigid-body pendulum (4 substeps, ${wp.settings.rigidPendulum.seconds} s): energy change ${pct(num(b4.errors.energyChange))} (target < 0.29%: ${e < 0.0029 ? 'met' : 'missed'}), period error ${pct(num(b4.errors.periodError))} (target < 0.0074%: ${t < 0.000074 ? 'met' : 'missed'})`,
         )
-        const peers = rp
-          .filter((/** @type {any} */ s) => s.name !== 'bitphys')
+      }
+      /** @param {number} k */
+      const line = (k) =>
+        rp
           .map((/** @type {any} */ s) => {
-            const p = s.points.find((/** @type {any} */ q) => q.param === 4) ?? s.points[0]
-            return `${s.name} ${pct(num(p.errors.energyChange))}`
+            const p = at(s, k)
+            return p ? `${s.name} ${pct(num(p.errors.energyChange))}` : null
           })
-        targets.push(`  - peers' energy change at their defaults: ${peers.join(', ')}`)
+          .filter(Boolean)
+          .join(', ')
+      const ks = [1, 4].filter((k) => rp.some((/** @type {any} */ s) => at(s, k)))
+      const text = ks.map((k) => `k = ${k} (h = 1/${60 * k}): ${line(k)}`).join('; ')
+      if (text) {
+        targets.push(`  - energy change at equal step sizes, every engine: ${text}`)
         head.push(
-          `Rigid-body pendulum (θ0 60°, dt 1/60, 4 substeps, ${wp.settings.rigidPendulum.seconds} s): energy change ${pct(num(b4.errors.energyChange))}, period error ${pct(num(b4.errors.periodError))}; ${peers.join(', ')}.`,
+          `Rigid-body pendulum (θ0 60°, ${wp.settings.rigidPendulum.seconds} s), energy change with every engine at the same step h (bitphys substeps, peers k × step(dt/k)): ${text}.`,
           '',
         )
       }
@@ -391,20 +447,34 @@ export function report(o = {}) {
       md.push(
         `| ${r.engine} | ${sig(num(r.driftAtOrigin) * 100)} cm | ${sig(num(r.driftAt10km) * 100)} cm | ${pf(r.pass)} |`,
       )
-    const s = st.rainSoak
-    md.push(
-      '',
-      `Rain soak (${s.count} circles, scene defaults incl. sleeping, ${s.seconds} s simulated in ${sig(num(s.wallSeconds))} s): peak KE ${sig(num(s.peakKineticEnergy))} J, max KE after 30 s ${sig(num(s.maxKineticEnergyAfter30s))} J, escaped ${s.escapedMax}, NaN ${s.nan}: ${pf(s.pass)}`,
-      '',
-    )
+    /** @param {any} s */
+    const soakLine = (s) =>
+      `Rain soak (${s.count} circles, sleeping ${s.sleep === false ? 'off' : 'on (the scene default)'}, ${s.seconds} s simulated in ${sig(num(s.wallSeconds))} s): peak KE ${sig(num(s.peakKineticEnergy))} J, max KE after 30 s ${sig(num(s.maxKineticEnergyAfter30s))} J, escaped ${s.escapedMax}, NaN ${s.nan}: ${pf(s.pass)}`
+    const soaks = [st.rainSoak, st.rainSoakAwake].filter(Boolean)
+    md.push('')
+    for (const s of soaks) md.push(soakLine(s), '')
+    // The headline shows every case, each with its verdict and the peers' figures beside bitphys.
+    /** @param {boolean} p */
+    const v = (p) => (p ? 'pass' : 'FAIL')
+    const ratios = [...new Set(st.massRatios.map((/** @type {any} */ r) => r.ratio))]
+    const stacks = ratios
+      .map((ratio) => {
+        const rows = st.massRatios.filter((/** @type {any} */ r) => r.ratio === ratio)
+        return `1:${ratio} ${rows.map((/** @type {any} */ r) => `${r.engine} ${sig(num(r.maxDrift) * 100, 2)} cm ${v(r.pass)}`).join(', ')}`
+      })
+      .join('; ')
     head.push(
-      `Stability: ω·dt limits ${st.springLimits
-        .filter((/** @type {any} */ r) => r.integrator !== 'euler')
-        .map((/** @type {any} */ r) => `${r.integrator} ${sig(num(r.limit), 4)}`)
-        .join(', ')} (theory 2, 2, 2.83); mass ratios ${st.massRatios
-        .filter((/** @type {any} */ r) => r.engine === 'bitphys')
-        .map((/** @type {any} */ r) => `1:${r.ratio} ${sig(num(r.maxDrift) * 100, 2)} cm`)
-        .join(', ')}; rain soak ${s.seconds} s: ${s.escapedMax} escaped, NaN ${s.nan}.`,
+      [
+        `Stability (every case; pass/fail): ω·dt limits ${st.springLimits.map((/** @type {any} */ r) => `${r.integrator} ${sig(num(r.limit), 4)} ${v(r.pass)}`).join(', ')} (theory: Euler none, 2, 2, 2.83)`,
+        `rope k max ${st.ropeLimits.map((/** @type {any} */ r) => `${r.integrator} ${Number.isFinite(num(r.kMax)) ? `${sig(num(r.kMax))} N/m` : 'none'} ${v(r.pass)}`).join(', ')} (theory ${st.ropeLimits.map((/** @type {any} */ r) => (r.kTheory ? sig(num(r.kTheory)) : 'none')).join(', ')} N/m)`,
+        `mass-ratio stacks (drift < 2 cm) ${stacks}`,
+        `deep overlap ${v(d.pass)}`,
+        `pyramid 10 km out ${st.farFromOrigin.map((/** @type {any} */ r) => `${r.engine} ${sig(num(r.difference) * 100, 2)} cm ${v(r.pass)}`).join(', ')}`,
+        ...soaks.map(
+          (/** @type {any} */ s) =>
+            `rain soak ${s.seconds} s sleeping ${s.sleep === false ? 'off' : 'on'}: ${s.escapedMax} escaped, NaN ${s.nan}, late KE ${sig(num(s.maxKineticEnergyAfter30s))} J ${v(s.pass)}`,
+        ),
+      ].join('; ') + '.',
       '',
     )
   }
@@ -465,10 +535,22 @@ export function report(o = {}) {
         p.includes('rigidPendulum-energyChange'),
     )
     .map((p) => `[${p.replace(/\.svg$/, '')}](bench/results/${p})`)
+  const m0 = tp?.machine ?? wp?.machine ?? st?.machine
+  const parts = [
+    ['throughput', tp],
+    ['work-precision', wp],
+    ['stability', st],
+    ['skip', sk],
+  ]
+    .filter(([, r]) => r)
+    .map(
+      ([name, r]) =>
+        `${name} ${r.mode ?? ''} ${provenance(r.machine)} ${r.machine?.date?.slice(0, 16).replace('T', ' ') ?? ''}`,
+    )
   const headline = [
-    `Measured by \`npm run bench\` on ${machineLine(tp?.machine ?? wp?.machine ?? st?.machine)}. Full tables: [bench/results/summary.md](bench/results/summary.md).`,
+    `Measured by \`npm run bench\` on ${m0 ? `${m0.cpu}, ${m0.cores} cores, Node ${m0.node}` : 'an unknown machine'}. Each part names the commit it ran at: ${parts.join('; ')}. Full tables: [bench/results/summary.md](bench/results/summary.md).`,
     '',
-    "ms/step at dt 1/60, sleeping off, median of 3 runs, with each scene's quality figure:",
+    "ms/step at dt 1/60, sleeping off, each engine × scene in its own process: median single step over all steps / mean of the settled last half, ratio to Rapier, and each scene's quality figure:",
     '',
     ...head,
     `Plots: ${links.join(' · ')}`,

@@ -1,19 +1,28 @@
 /**
  * `npm run bench` — every benchmark, then the plots, the summary and the README section.
  *
- *   npm run bench                     full run (tens of minutes on 2 cores)
- *   npm run bench -- --quick          the < 2 minute subset
+ *   npm run bench                     full run (tens of minutes on 2 cores) into bench/results,
+ *                                     then the README section (refused unless every result
+ *                                     file and the working tree are clean; bench/update-readme.js)
+ *   npm run bench -- --quick          the few-minute subset, into QUICK_DIR (a temporary folder):
+ *                                     it never overwrites the committed full results or the README
  *   npm run bench -- --only throughput   one module: throughput | work-precision | stability | skip | report
- *   npm run bench -- --quick --out /tmp/b  write somewhere else (keeps the committed full results;
- *                                          the README is only rewritten from bench/results)
+ *   npm run bench -- --out /tmp/b     write somewhere else (the README is only rewritten from
+ *                                     bench/results)
  *
  * Results go to bench/results/*.json, summary.md, headline.md and *.svg. Node is restarted with
- * --expose-gc (if it was not given) so garbage is collected between timed runs.
+ * --expose-gc (if it was not given) so garbage is collected between timed runs; every timed engine
+ * × scene runs in a child process of its own (bench/lib/child.js).
  */
 import { spawnSync } from 'node:child_process'
+import os from 'node:os'
+import { join } from 'node:path'
 import { fileURLToPath } from 'node:url'
 import { report } from './report.js'
 import { updateReadme } from './update-readme.js'
+
+/** Where `--quick` writes unless `--out` says otherwise (quick figures are not the published ones). */
+export const QUICK_DIR = join(os.tmpdir(), 'bitphys-bench-quick')
 
 /** Bench modules in the order they run (cheap and most important first). */
 export const MODULES = Object.freeze({
@@ -69,7 +78,9 @@ async function main() {
     )
     process.exit(r.status ?? 1)
   }
-  const { quick, only, out } = parseArgs(process.argv.slice(2))
+  const args = parseArgs(process.argv.slice(2))
+  const { quick, only } = args
+  const out = args.out ?? (quick ? QUICK_DIR : undefined)
   const names = only.length ? only.filter((n) => n !== 'report') : Object.keys(MODULES)
   const t0 = performance.now()
   for (const name of names) {
@@ -82,7 +93,14 @@ async function main() {
   console.log(
     `bench: wrote summary.md, headline.md and ${r.plots.length} plots to ${out ?? 'bench/results/'}`,
   )
-  if (!out) updateReadme()
+  if (!out) {
+    try {
+      updateReadme()
+    } catch (err) {
+      console.error(/** @type {Error} */ (err).message)
+      process.exitCode = 1
+    }
+  }
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {

@@ -7,7 +7,7 @@ import { INTEGRATORS } from '../src/integrators/index.js'
 import { step } from '../src/loop.js'
 import { loadScene } from '../src/scene.js'
 import rainScene from '../scenes/rain.js'
-import { writeResult } from './lib/harness.js'
+import { machineInfo, writeResult } from './lib/harness.js'
 import { massRatioStack, pyramid } from './lib/scenes.js'
 import { bitphys } from './peers/bitphys.js'
 import { ENGINES, initEngines } from './peers/index.js'
@@ -253,15 +253,17 @@ export async function farFromOrigin(o) {
 }
 
 /**
- * Soak of the rain scene (scenes/rain.js as shipped: 1000 circles, sleeping on) for an hour
- * simulated (quick: 45 s): no NaN, nothing escapes, kinetic energy after the first 30 s never
- * exceeds 1% of its peak during the fall.
+ * Soak of the rain scene (scenes/rain.js: 1000 circles) for an hour simulated (quick: 45 s): no NaN,
+ * nothing escapes, kinetic energy after the first 30 s never exceeds 1% of its peak during the
+ * fall. Run twice: as shipped (sleeping on, where a sleeping pile hides jitter by not stepping it)
+ * and with sleeping off (every contact solved every step for the whole hour).
  * @param {import('./throughput.js').BenchOptions} o
+ * @param {boolean} [sleep] sleeping on (the scene's default) or off
  */
-export function rainSoak(o) {
+export function rainSoak(o, sleep = true) {
   const seconds = o.tiny ? 0.5 : o.quick ? 45 : 3600
   const count = o.tiny ? 50 : 1000
-  const world = loadScene(rainScene, { params: { count } })
+  const world = loadScene(rainScene, { params: { count }, settings: { enableSleep: sleep } })
   const steps = Math.round(seconds / world.settings.dt)
   let peak = 0
   let lateMax = 0
@@ -288,6 +290,7 @@ export function rainSoak(o) {
   return {
     seconds,
     count,
+    sleep,
     peakKineticEnergy: peak,
     maxKineticEnergyAfter30s: lateMax,
     escapedMax,
@@ -303,6 +306,7 @@ export function rainSoak(o) {
  * @returns {Promise<Record<string, any>>}
  */
 export async function run(o = {}) {
+  const machine = machineInfo() // provenance as this part starts
   const t0 = performance.now()
   const log = (/** @type {string} */ m) => {
     if (!o.tiny) console.log(`  ${m} (${((performance.now() - t0) / 1000).toFixed(0)} s)`)
@@ -317,8 +321,10 @@ export async function run(o = {}) {
   log('deep overlap')
   const far = await farFromOrigin(o)
   log('far from origin')
-  const soak = rainSoak(o)
-  log('rain soak')
+  const soak = rainSoak(o, true)
+  log('rain soak, sleeping on')
+  const soakAwake = rainSoak(o, false)
+  log('rain soak, sleeping off')
   const result = {
     bench: 'stability',
     mode: o.tiny ? 'tiny' : o.quick ? 'quick' : 'full',
@@ -329,7 +335,8 @@ export async function run(o = {}) {
     deepOverlap: overlap,
     farFromOrigin: far,
     rainSoak: soak,
+    rainSoakAwake: soakAwake,
   }
-  if (o.write !== false) writeResult('stability', result, o.outDir)
+  if (o.write !== false) writeResult('stability', result, o.outDir, machine)
   return result
 }

@@ -1,12 +1,17 @@
 /**
  * Throughput vs peer engines: the same scene descriptions (bench/lib/scenes.js) built by every
- * adapter in bench/peers/, stepped at dt = 1/60 with sleeping off, in this one process. Reports
- * ms/step (median and range of ≥ 3 runs after a warm-up) and each scene's quality figure, so a
- * fast engine that collapses the pyramid or lets circles escape shows it in the same row.
+ * adapter in bench/peers/, stepped at dt = 1/60 with sleeping off, each engine × scene in a node
+ * process of its own (bench/lib/child.js explains why one shared process inflated the ratios).
+ * Reports, per engine and scene, the median single step over the whole window and the mean of its
+ * last half (the settled pile costs more than the free fall), each the median of up to 3 runs after
+ * a warm-up, with the scene's quality figure, so a fast engine that collapses the pyramid or lets
+ * circles escape shows it in the same row. Pyramid 20 is run a second time with the engines in
+ * reverse order, to show that the order no longer matters.
  */
-import { machineInfo, medianOfKeys, timeRuns, writeResult } from './lib/harness.js'
+import os from 'node:os'
+import { machineInfo, mapPool, runInChild, runInChildAsync, writeResult } from './lib/harness.js'
 import { jointGrid, pendulums, pyramid, rain } from './lib/scenes.js'
-import { ENGINES, initEngines } from './peers/index.js'
+import { ENGINES } from './peers/index.js'
 
 /**
  * @typedef {object} BenchOptions
@@ -17,40 +22,103 @@ import { ENGINES, initEngines } from './peers/index.js'
  */
 
 /**
- * Scene list and step counts per mode (every engine runs the same count, 3 runs + a warm-up, so
- * the slowest peer sets the budget). Pyramid 20 runs 10 s (the standard drift window), pyramid 60
- * 5 s; rain 1000 5 s (everything has landed), rain 4000 4 s (its top row, 83 m up, lands at about
- * 4.1 s, so most of the pile is in contact); the joint grid 2 s (its worst stretch comes as it
- * first swings); pendulums 10 s.
+ * Scene list and step counts per mode. Every throughput scene runs 600 steps (10 s) in full mode
+ * and reports the last 300 separately: rain 4000's top row, 83 m up, lands at about 4.1 s, so only
+ * the last 300 steps time the settled pile; the joint grid swings out in its first 2 s and hangs
+ * after. Quick mode runs 120 steps (last 60 reported separately), tiny mode 6 (last 3).
+ * `scene` is the builder call the child process repeats (a description holds functions, which
+ * cannot cross a process boundary).
  * @param {BenchOptions} o
- * @returns {{ desc: import('./lib/scenes.js').SceneDesc, steps: number, label: string }[]}
+ * @returns {{ desc: import('./lib/scenes.js').SceneDesc, scene: { fn: string, args: unknown[] }, steps: number, settledSteps: number, label: string }[]}
  */
 export function throughputCases(o) {
+  /** @type {[string, unknown[], string][]} */
+  let list
+  let steps
   if (o.tiny) {
-    return [
-      { desc: pyramid(3), steps: 5, label: 'pyramid 3' },
-      { desc: rain(20), steps: 5, label: 'rain 20' },
-      { desc: jointGrid(4), steps: 5, label: 'joint grid 4×4' },
-      { desc: pendulums(3), steps: 5, label: 'pendulums 3' },
+    steps = 6
+    list = [
+      ['pyramid', [3], 'pyramid 3'],
+      ['rain', [20], 'rain 20'],
+      ['jointGrid', [4], 'joint grid 4×4'],
+      ['pendulums', [3], 'pendulums 3'],
+    ]
+  } else if (o.quick) {
+    steps = 120
+    list = [
+      ['pyramid', [20], 'pyramid 20'],
+      ['rain', [1000], 'rain 1000'],
+      ['jointGrid', [20], 'joint grid 20×20'],
+      ['pendulums', [300], 'pendulums 300'],
+    ]
+  } else {
+    steps = 600
+    list = [
+      ['pyramid', [20], 'pyramid 20'],
+      ['pyramid', [60], 'pyramid 60'],
+      ['rain', [1000], 'rain 1000'],
+      ['rain', [4000], 'rain 4000'],
+      ['jointGrid', [100], 'joint grid 100×100'],
+      ['pendulums', [1000], 'pendulums 1000'],
     ]
   }
-  if (o.quick) {
-    return [
-      { desc: pyramid(20), steps: 120, label: 'pyramid 20' },
-      { desc: rain(1000), steps: 90, label: 'rain 1000' },
-      { desc: jointGrid(20), steps: 30, label: 'joint grid 20×20' },
-      { desc: pendulums(300), steps: 30, label: 'pendulums 300' },
-    ]
-  }
-  return [
-    { desc: pyramid(20), steps: 600, label: 'pyramid 20' },
-    { desc: pyramid(60), steps: 300, label: 'pyramid 60' },
-    { desc: rain(1000), steps: 300, label: 'rain 1000' },
-    { desc: rain(4000), steps: 240, label: 'rain 4000' },
-    { desc: jointGrid(100), steps: 120, label: 'joint grid 100×100' },
-    { desc: pendulums(1000), steps: 600, label: 'pendulums 1000' },
-  ]
+  /** @type {Record<string, (...a: any[]) => import('./lib/scenes.js').SceneDesc>} */
+  const builders = { pyramid, rain, jointGrid, pendulums }
+  return list.map(([fn, args, label]) => ({
+    desc: builders[fn](...args),
+    scene: { fn, args },
+    steps,
+    settledSteps: steps / 2,
+    label,
+  }))
 }
+
+/**
+ * The child job that times one engine on one case.
+ * @param {string} engine
+ * @param {ReturnType<typeof throughputCases>[number]} c
+ * @param {{ dt: number, substeps: number, sleep: boolean }} build
+ * @param {BenchOptions} o
+ */
+function caseJob(engine, c, build, o) {
+  return {
+    task: 'throughput',
+    engine,
+    scene: c.scene,
+    build,
+    steps: c.steps,
+    settledSteps: c.settledSteps,
+    runs: o.tiny ? 1 : 3,
+    warmup: o.tiny ? 0 : 1,
+    warmupSteps: Math.min(60, c.steps),
+    // runs are cut (down to one) to fit; steps only past twice the budget (see timeRuns)
+    budgetMs: o.tiny ? null : o.quick ? 12000 : 120000,
+  }
+}
+
+/**
+ * Run jobs one after the other, each in a fresh process (timed: nothing else may share the
+ * cores). In tiny mode, whose figures are never read as timings, one process per engine runs that
+ * engine's jobs, and the engines run side by side, to keep the smoke test short.
+ * @param {Record<string, any>[]} jobs
+ * @param {BenchOptions} o
+ * @returns {Promise<any[]>}
+ */
+async function runJobs(jobs, o) {
+  if (!o.tiny) return jobs.map((j) => runInChild(j))
+  const engines = [...new Set(jobs.map((j) => j.engine))]
+  const answers = await mapPool(engines, Math.max(2, os.availableParallelism()), (engine) =>
+    runInChildAsync({ task: 'batch', jobs: jobs.filter((j) => j.engine === engine) }),
+  )
+  const queues = answers.map((a) => [...a.results])
+  return jobs.map((j) => queues[engines.indexOf(j.engine)].shift())
+}
+
+/**
+ * Relative difference of two timings, |a − b| / min(a, b).
+ * @param {number} a @param {number} b
+ */
+const relDiff = (a, b) => Math.abs(a - b) / Math.min(a, b)
 
 /**
  * @param {BenchOptions} [o]
@@ -58,49 +126,32 @@ export function throughputCases(o) {
  */
 export async function run(o = {}) {
   const machine = machineInfo()
-  await initEngines()
   const build = { dt: 1 / 60, substeps: 4, sleep: false }
-  const runs = o.tiny ? 1 : 3
-  const scenes = []
-  for (const c of throughputCases(o)) {
-    const rows = []
-    for (const eng of ENGINES) {
-      const state = new Float64Array(6 * c.desc.bodies.length)
-      const r = timeRuns(
-        () => {
-          const b = eng.build(c.desc, build)
-          return {
-            step: b.step,
-            quality: () => {
-              b.read(state)
-              return c.desc.quality(state, c.desc)
-            },
-            dispose: b.dispose,
-          }
-        },
-        {
-          steps: c.steps,
-          runs,
-          warmup: o.tiny ? 0 : 1,
-          warmupSteps: Math.min(60, c.steps),
-          budgetMs: o.tiny ? undefined : o.quick ? 12000 : 120000,
-        },
+  const cases = throughputCases(o)
+  const first = cases[0]
+  const reverseJobs = [...ENGINES].reverse().map((eng) => caseJob(eng.name, first, build, o))
+  // tiny mode: every job up front (one process per engine); otherwise scene by scene
+  const tinyAll = o.tiny
+    ? await runJobs(
+        [...cases.flatMap((c) => ENGINES.map((eng) => caseJob(eng.name, c, build, o))), ...reverseJobs],
+        o,
       )
-      rows.push({
-        engine: eng.name,
-        version: eng.version,
-        msPerStep: r.msPerStep,
-        steps: r.steps,
-        truncated: r.truncated,
-        quality: medianOfKeys(r.quality),
-        qualityRuns: r.quality,
-      })
+    : []
+  const scenes = []
+  for (const [ci, c] of cases.entries()) {
+    const rows = o.tiny
+      ? tinyAll.slice(ci * ENGINES.length, (ci + 1) * ENGINES.length)
+      : await runJobs(
+          ENGINES.map((eng) => caseJob(eng.name, c, build, o)),
+          o,
+        )
+    for (const r of rows) {
       if (!o.tiny) {
-        const q = Object.entries(medianOfKeys(r.quality))
-          .map(([k, v]) => `${k} ${Number(v.toPrecision(3))}`)
+        const q = Object.entries(r.quality)
+          .map(([k, v]) => `${k} ${Number(Number(v).toPrecision(3))}`)
           .join(', ')
         console.log(
-          `  ${c.label.padEnd(20)} ${eng.name.padEnd(16)} ${r.msPerStep.median.toFixed(2).padStart(8)} ms/step  ${q}`,
+          `  ${c.label.padEnd(20)} ${r.engine.padEnd(16)} ${r.medianStep.median.toFixed(3).padStart(8)} ms/step, settled ${r.settled.median.toFixed(3).padStart(8)}  (${r.runs} runs)  ${q}`,
         )
       }
     }
@@ -110,22 +161,58 @@ export async function run(o = {}) {
       bodies: c.desc.bodies.length,
       joints: c.desc.joints.length,
       steps: c.steps,
+      settledSteps: c.settledSteps,
       simulatedSeconds: c.steps * build.dt,
-      runs,
+      runs: o.tiny ? 1 : 3,
       results: rows,
     })
     if (o.write !== false && !o.tiny)
       writeResult('throughput', { bench: 'throughput', partial: true, scenes }, o.outDir, machine)
   }
+  // Order check: the first scene again, engines in reverse order. With one process per engine ×
+  // scene the order can only matter through the machine (load, clocks), not through V8.
+  const reversed = o.tiny ? tinyAll.slice(cases.length * ENGINES.length) : await runJobs(reverseJobs, o)
+  const rows = scenes[0].results.map((/** @type {any} */ a) => {
+    const b = reversed.find((x) => x.engine === a.engine)
+    // Within noise: the two passes' run ranges (min–max of "all") overlap, or they differ by at
+    // most 10%. The shared 2-core machine moves one engine's figure by tens of percent between
+    // runs when other work starts, so the runs' own spread is the noise yardstick.
+    const overlap = a.medianStep.min <= b.medianStep.max && b.medianStep.min <= a.medianStep.max
+    const d = relDiff(a.medianStep.median, b.medianStep.median)
+    return {
+      engine: a.engine,
+      firstPass: a.medianStep.median,
+      firstRange: [a.medianStep.min, a.medianStep.max],
+      reversedPass: b.medianStep.median,
+      reversedRange: [b.medianStep.min, b.medianStep.max],
+      relDiff: d,
+      agree: overlap || d <= 0.1,
+    }
+  })
+  const maxRelDiff = Math.max(...rows.map((/** @type {any} */ r) => r.relDiff))
+  const orderCheck = {
+    scene: first.label,
+    firstOrder: ENGINES.map((e) => e.name),
+    reversedOrder: [...ENGINES].reverse().map((e) => e.name),
+    rows,
+    maxRelDiff,
+    rule: "per engine: the passes' run ranges overlap, or the medians differ by ≤ 10%",
+    agree: rows.every((/** @type {any} */ r) => r.agree),
+  }
+  if (!o.tiny)
+    console.log(
+      `  order check (${first.label}, reversed): largest difference ${(100 * maxRelDiff).toFixed(1)}%`,
+    )
   const result = {
     bench: 'throughput',
     mode: o.tiny ? 'tiny' : o.quick ? 'quick' : 'full',
     settings: {
       ...build,
-      note: 'same dt for every engine; timing covers only the steps, from a freshly built scene; quality read after the last step; an engine whose 3 runs would exceed the time budget (full 120 s, quick 12 s per scene) runs fewer steps and is marked truncated',
+      note: 'same dt for every engine; each engine × scene in its own node --expose-gc process; timing covers only the steps, from a freshly built scene; "all" = median single step over every step, "settled" = mean of the last half of the steps; quality read after the last step; a slow engine runs fewer than 3 runs to fit the time budget (full 120 s, quick 12 s per engine × scene), and only past twice the budget fewer steps (marked truncated)',
     },
     engines: ENGINES.map((e) => ({ name: e.name, version: e.version, settings: e.describe(build) })),
     scenes,
+    orderCheck,
   }
   if (o.write !== false) writeResult('throughput', result, o.outDir, machine)
   return result

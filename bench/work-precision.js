@@ -1,7 +1,8 @@
 /**
  * Work-precision diagrams (DESIGN §9, after SciML's): for each integrator or solver setting and
  * each step size (or substep count), the run time per simulated second against the error from a
- * reference — the exact elliptic pendulum, cos(ωt) for a spring, a fine RK4 rope, Kepler's exact
+ * reference — the exact elliptic pendulum, cos(ωt) for a spring, the same rope code at a fine step
+ * (self-convergence only), Kepler's exact
  * period and energy, and the exact pendulum again for the rigid-body pendulum on the contact
  * solver (bitphys and the peers).
  *
@@ -16,9 +17,18 @@ import { attachPipeline } from '../src/pipeline.js'
 import { spawnParticle, spawnPendulum, spawnSpring } from '../src/spawn.js'
 import { createPhysicsWorld } from '../src/world.js'
 import { integrateParticles, pendulumMotion } from '../systems/index.js'
-import { spread, timeCalls, timeRuns, writeResult } from './lib/harness.js'
-import { pendulums } from './lib/scenes.js'
-import { ENGINES, initEngines } from './peers/index.js'
+import {
+  machineInfo,
+  mapPool,
+  runInChild,
+  runInChildAsync,
+  spread,
+  timeCalls,
+  timeRuns,
+  writeResult,
+} from './lib/harness.js'
+export { rigidPendulumErrors } from './lib/rigid-pendulum.js'
+import { ENGINES } from './peers/index.js'
 
 const DEG = Math.PI / 180
 const G = 9.81
@@ -276,8 +286,10 @@ function ropeTrace(integrator, dt, seconds, sample) {
 }
 
 /**
- * Rope vs a reference run with RK4 at 1/16 of the finest step: max position error of any
- * particle at the sample times (every 1/15 s) over 3 s.
+ * Rope self-convergence: each run against a reference run of the same spring–mass code with RK4 at
+ * 1/16 of the finest step (there is no closed form for a swinging 20-link rope, so this is not an
+ * independent reference: a modelling error common to both would not show). Max position error of
+ * any particle at the sample times (every 1/15 s) over 3 s.
  * @param {import('./throughput.js').BenchOptions} o
  * @returns {{ series: WpSeries[], reference: { integrator: string, dt: number } }}
  */
@@ -397,87 +409,53 @@ export function keplerDiagram(o) {
 }
 
 /**
- * Error figures of one rigid-body pendulum (circle on a rigid distance joint) on an engine:
- * max angle error vs the exact solution, relative energy change at the end, period error.
- * @param {import('./peers/bitphys.js').EngineAdapter} eng
- * @param {import('./peers/bitphys.js').BuildOptions} build
- * @param {number} seconds
- */
-export function rigidPendulumErrors(eng, build, seconds) {
-  const L = 2,
-    th0 = 60 * DEG
-  const desc = pendulums(1, { L, theta0Deg: 60 })
-  const b = eng.build(desc, build)
-  const dt = build.dt ?? 1 / 60
-  const s = new Float64Array(6)
-  const steps = Math.round(seconds / dt)
-  let maxErr = 0
-  let prevTh = th0
-  /** @type {number[]} */
-  const crossings = []
-  for (let i = 1; i <= steps; i++) {
-    b.step()
-    b.read(s)
-    const th = Math.atan2(s[0], s[1])
-    const t = i * dt
-    const err = Math.abs(th - pendulumTheta(L, G, th0, t))
-    maxErr = Number.isFinite(err) ? Math.max(maxErr, err) : Number.POSITIVE_INFINITY
-    // same-direction zero crossings (θ from + to −), linearly interpolated inside the step
-    if (prevTh > 0 && th <= 0) crossings.push(t - dt + (dt * prevTh) / (prevTh - th))
-    prevTh = th
-  }
-  b.read(s)
-  const q = desc.quality(s, desc)
-  b.dispose()
-  const T = pendulumPeriod(L, G, th0)
-  const period =
-    crossings.length >= 2
-      ? (crossings[crossings.length - 1] - crossings[0]) / (crossings.length - 1)
-      : Number.NaN
-  return {
-    maxAngleError: maxErr,
-    energyChange: q.meanEnergyChange,
-    period,
-    periodError: (period - T) / T,
-    exactPeriod: T,
-  }
-}
-
-/**
- * The rigid-body pendulum on the solver (θ0 = 60°, L = 2 m, 60 s, dt 1/60): bitphys over
- * substeps 1–16, Rapier over solver iterations 1–16, planck, matter-js and p2-es at their defaults.
- * Timing: a batch of independent pendulums.
+ * The rigid-body pendulum on the solver (θ0 = 60°, L = 2 m, 60 s, frame dt 1/60), every engine at
+ * k = 1, 2, 4, 8 sub-steps per frame, so equal step sizes are compared: bitphys through its own
+ * `substeps` setting (h = dt/k inside one solver step), every peer as k × step(dt/k) at its
+ * default iterations (BuildOptions.split; Rapier keeps numSolverIterations 4). One diagram, one
+ * line per engine. Each point runs in a child process of its own (bench/lib/child.js): the errors
+ * of one pendulum, and the cost of a batch of pendulums.
  * @param {import('./throughput.js').BenchOptions} o
  * @returns {Promise<WpSeries[]>}
  */
 export async function rigidPendulumDiagram(o) {
-  await initEngines()
   const seconds = o.tiny ? 0.5 : o.quick ? 20 : 60
   const copies = o.tiny ? 2 : o.quick ? 50 : 200
-  const subs = o.tiny ? [4] : [1, 2, 4, 8, 16]
-  const batch = pendulums(copies)
+  const ks = o.tiny ? [1] : [1, 2, 4, 8]
+  /** @param {string} engine @param {number} k */
+  const job = (engine, k) => ({
+    task: 'rigidPendulum',
+    engine,
+    build:
+      engine === 'bitphys'
+        ? { dt: 1 / 60, substeps: k, sleep: false }
+        : { dt: 1 / 60, split: k, sleep: false },
+    seconds,
+    copies,
+    timedSteps: Math.min(Math.round(seconds * 60), 600),
+    runs: o.tiny ? 1 : 3,
+    warmup: o.tiny ? 0 : 1,
+  })
+  // tiny mode (untimed smoke test): one process per engine, engines side by side
+  const tinyAnswers = o.tiny
+    ? await mapPool([...ENGINES], 2, (eng) =>
+        runInChildAsync({ task: 'batch', jobs: ks.map((k) => job(eng.name, k)) }),
+      )
+    : []
   /** @type {WpSeries[]} */
   const out = []
-  for (const eng of ENGINES) {
-    const sweep = eng.name === 'bitphys' || eng.name === 'rapier2d-compat'
-    const list = sweep ? subs : [4]
-    const points = list.map((n) => {
-      const build = { dt: 1 / 60, substeps: n, sleep: false }
-      const errors = rigidPendulumErrors(eng, build, seconds)
-      const steps = Math.round(seconds * 60)
-      const r = timeRuns(() => eng.build(batch, build), {
-        steps: Math.min(steps, 600),
-        runs: o.tiny ? 1 : 3,
-        warmup: o.tiny ? 0 : 1,
-        warmupSteps: 60,
-      })
-      const timing = spread(r.msPerStep.values.map((v) => (v * 60) / copies))
+  for (const [ei, eng] of ENGINES.entries()) {
+    const mine = eng.name === 'bitphys'
+    const points = ks.map((k, ki) => {
+      const r = o.tiny ? tinyAnswers[ei].results[ki] : runInChild(job(eng.name, k))
       return {
-        label: sweep ? `${n} ${eng.name === 'bitphys' ? 'substeps' : 'iterations'}` : 'defaults',
-        param: n,
-        msPerSimSecond: timing.median,
-        timing,
-        errors,
+        label: mine ? `${k} substeps` : `${k} × step(dt/${k})`,
+        param: k,
+        h: 1 / (60 * k),
+        settings: r.settings,
+        msPerSimSecond: r.timing.median,
+        timing: r.timing,
+        errors: r.errors,
       }
     })
     out.push({ name: eng.name, points })
@@ -490,6 +468,7 @@ export async function rigidPendulumDiagram(o) {
  * @returns {Promise<Record<string, any>>}
  */
 export async function run(o = {}) {
+  const machine = machineInfo() // provenance as this part starts (the commit may move on)
   const t0 = performance.now()
   const log = (/** @type {string} */ m) => {
     if (!o.tiny) console.log(`  ${m} (${((performance.now() - t0) / 1000).toFixed(0)} s)`)
@@ -514,7 +493,13 @@ export async function run(o = {}) {
     settings: {
       pendulum: { L: 2, g: G, horizon: '10 periods', batch: 'timed on 1000 copies (quick 200)', substeps: 1 },
       spring: { omega: 2 * Math.PI, amplitude: 0.5, horizon: '10 s', system: 'integrateParticles' },
-      rope: { ...ROPE, horizon: '3 s', sample: '1/15 s', reference: rope.reference },
+      rope: {
+        ...ROPE,
+        horizon: '3 s',
+        sample: '1/15 s',
+        reference: rope.reference,
+        note: 'self-convergence: the reference is the same spring-mass code (RK4) at 1/16 of the finest step, not an independent solution; it shows how fast each integrator converges to what this code converges to, not the error against the true rope',
+      },
       kepler: { eccentricity: 0.5, a: 1, mu: 1, orbits: 100, steppers: 'src/integrators (pure)' },
       rigidPendulum: {
         L: 2,
@@ -522,6 +507,8 @@ export async function run(o = {}) {
         dt: 1 / 60,
         seconds: o.tiny ? 0.5 : o.quick ? 20 : 60,
         joint: 'rigid distance joint to the world',
+        sweep:
+          'k = 1, 2, 4, 8 per 1/60 s frame: bitphys substeps = k; peers k × step(dt/k) at their default iterations',
       },
     },
     diagrams: {
@@ -534,6 +521,6 @@ export async function run(o = {}) {
     },
     verletHour: hour,
   }
-  if (o.write !== false) writeResult('work-precision', result, o.outDir)
+  if (o.write !== false) writeResult('work-precision', result, o.outDir, machine)
   return result
 }

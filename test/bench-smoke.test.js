@@ -10,13 +10,13 @@ import { join } from 'node:path'
 import { afterAll, describe, expect, it } from 'vitest'
 import { ENGINES, initEngines } from '../bench/peers/index.js'
 import { equalTimeRatio, report } from '../bench/report.js'
-import { parseArgs } from '../bench/run.js'
+import { parseArgs, QUICK_DIR } from '../bench/run.js'
 import { run as runSkip } from '../bench/skip.js'
 import { run as runStability } from '../bench/stability.js'
 import { run as runThroughput } from '../bench/throughput.js'
-import { updateReadme } from '../bench/update-readme.js'
+import { provenanceProblems, updateReadme } from '../bench/update-readme.js'
 import { run as runWorkPrecision } from '../bench/work-precision.js'
-import { spread } from '../bench/lib/harness.js'
+import { RESULTS_DIR, spread } from '../bench/lib/harness.js'
 
 const dir = mkdtempSync(join(os.tmpdir(), 'bitphys-bench-smoke-'))
 afterAll(() => rmSync(dir, { recursive: true, force: true }))
@@ -57,18 +57,32 @@ describe('bench peers', () => {
 })
 
 describe('bench modules (tiny)', () => {
-  it('throughput runs every scene on every engine and reports a finite quality figure', async () => {
+  it('throughput runs every scene on every engine, engines in separate processes, with both windows and a finite quality figure', async () => {
     const r = await runThroughput(tiny)
     expect(r.scenes.length).toBe(4)
+    const pids = new Set()
     for (const s of r.scenes) {
       expect(s.results.map((/** @type {any} */ x) => x.engine)).toEqual(ENGINES.map((e) => e.name))
       for (const x of s.results) {
+        pids.add(x.pid)
         expect(x.msPerStep.values.length).toBeGreaterThanOrEqual(1)
+        expect(x.medianStep.values.length).toBe(x.msPerStep.values.length)
+        expect(x.settled.values.length).toBe(x.msPerStep.values.length)
+        expect(x.settledSteps).toBe(s.steps / 2)
         for (const v of Object.values(x.quality))
           expect(Number.isFinite(v), `${s.scene} ${x.engine}`).toBe(true)
         expect(x.quality.nan ?? 0).toBe(0)
       }
     }
+    // engines never share a process, and none runs in this test's process (tiny mode batches one
+    // engine's scenes in one child; full and quick runs give every engine × scene its own)
+    expect(pids.size).toBe(ENGINES.length)
+    expect(pids.has(process.pid)).toBe(false)
+    for (const s of r.scenes)
+      expect(new Set(s.results.map((/** @type {any} */ x) => x.pid)).size).toBe(ENGINES.length)
+    // the order check times the first scene again with the engines reversed
+    expect(r.orderCheck.reversedOrder).toEqual([...ENGINES].map((e) => e.name).reverse())
+    expect(r.orderCheck.rows.map((/** @type {any} */ x) => x.engine)).toEqual(ENGINES.map((e) => e.name))
     expect(existsSync(join(dir, 'throughput.json'))).toBe(true)
   })
 
@@ -82,6 +96,12 @@ describe('bench modules (tiny)', () => {
         'rk4',
       ])
     expect(r.diagrams.rigidPendulum.map((/** @type {any} */ s) => s.name)).toEqual(ENGINES.map((e) => e.name))
+    // every engine on the same sub-step sweep (tiny mode: k = 1 only)
+    for (const s of r.diagrams.rigidPendulum)
+      expect(
+        s.points.map((/** @type {any} */ p) => p.param),
+        s.name,
+      ).toEqual([1])
     // the exact solution and the integrators agree to first order over a fraction of a period
     const rk4 = r.diagrams.pendulum60.find((/** @type {any} */ s) => s.name === 'rk4')
     expect(rk4.points[0].errors.maxAngleError).toBeLessThan(1e-6)
@@ -104,12 +124,44 @@ describe('bench modules (tiny)', () => {
     expect(r.summary).toContain('## Throughput vs peer engines')
     const readme = join(dir, 'README.md')
     writeFileSync(readme, '# x\n\n<!-- bench:start -->\nold\n<!-- bench:end -->\n\nafter\n')
-    expect(updateReadme({ readme, headline: join(dir, 'headline.md') })).toBe(true)
+    const headline = join(dir, 'headline.md')
+    // tiny results are not publishable: refused with the reason
+    expect(() => updateReadme({ readme, headline })).toThrow(/refusing.*tiny run, not a full one/)
+    expect(readFileSync(readme, 'utf8')).toContain('old')
+    expect(updateReadme({ readme, headline, requireClean: false })).toBe(true)
     const text = readFileSync(readme, 'utf8')
     expect(text).not.toContain('old')
     expect(text.endsWith('<!-- bench:end -->\n\nafter\n')).toBe(true)
     writeFileSync(readme, '# no markers\n')
-    expect(updateReadme({ readme, headline: join(dir, 'headline.md') })).toBe(false)
+    expect(updateReadme({ readme, headline, requireClean: false })).toBe(false)
+  })
+
+  it('provenance: a full run from a clean tree is publishable, a dirty or quick one is not', () => {
+    const p = mkdtempSync(join(os.tmpdir(), 'bitphys-bench-prov-'))
+    try {
+      /** @param {boolean} dirty @param {string} mode */
+      const write = (dirty, mode) =>
+        writeFileSync(
+          join(p, 'throughput.json'),
+          JSON.stringify({ machine: { commit: 'a'.repeat(40), dirty }, bench: 'throughput', mode }),
+        )
+      write(false, 'full')
+      expect(provenanceProblems(p, { checkTree: false })).toEqual([])
+      write(true, 'full')
+      expect(provenanceProblems(p, { checkTree: false }).join()).toMatch(/throughput.json .*uncommitted/)
+      write(false, 'quick')
+      expect(provenanceProblems(p, { checkTree: false }).join()).toMatch(/quick run/)
+    } finally {
+      rmSync(p, { recursive: true, force: true })
+    }
+  })
+
+  it('the summary names every part with its commit and tree state', () => {
+    const r = report({ dir })
+    for (const part of ['throughput', 'work-precision', 'stability', 'skip'])
+      expect(r.headline).toMatch(
+        new RegExp(`${part} tiny commit [0-9a-f]{7} \\((clean tree|\\*\\*dirty tree)`),
+      )
   })
 })
 
@@ -127,6 +179,11 @@ describe('bench helpers', () => {
     ]
     // at t = 10, log-log interpolation between (1, 1e-3) and (100, 1e-7) gives 1e-5
     expect(equalTimeRatio(slow, fast, 'e')).toBeCloseTo(1e4, 6)
+  })
+
+  it('a quick run writes outside the committed results by default', () => {
+    expect(QUICK_DIR).not.toBe(RESULTS_DIR)
+    expect(QUICK_DIR.startsWith(os.tmpdir())).toBe(true)
   })
 
   it('parseArgs accepts --quick and --only, rejects the rest', () => {

@@ -3,11 +3,11 @@
  * statistics, and JSON output under bench/results/.
  *
  * Timing rules (DESIGN §9): only the stepping is inside the timer (building a world and reading
- * state back for the quality figure are outside), every figure is the median of ≥ 3 runs in one
- * process after a discarded warm-up run, and the garbage collector runs between runs when node
+ * state back for the quality figure are outside), every figure is the median of up to 3 runs after
+ * a discarded warm-up run, each engine × scene in a process of its own (bench/lib/child.js), and the garbage collector runs between runs when node
  * was started with --expose-gc (bench/run.js restarts itself with it).
  */
-import { execFileSync } from 'node:child_process'
+import { execFileSync, spawn, spawnSync } from 'node:child_process'
 import { mkdirSync, writeFileSync } from 'node:fs'
 import os from 'node:os'
 import { dirname, join } from 'node:path'
@@ -53,6 +53,20 @@ export function collectGarbage() {
 }
 
 /**
+ * Whether the working tree differs from HEAD: any tracked change or untracked file (an untracked
+ * bench file changes results as much as an edited one), except bench/results itself, which a
+ * running bench writes part by part (so a later part would otherwise see its own output).
+ * @returns {boolean}
+ */
+export function treeDirty() {
+  const out = execFileSync('git', ['status', '--porcelain', '--', '.', ':(exclude)bench/results'], {
+    cwd: ROOT,
+    encoding: 'utf8',
+  })
+  return out.trim().length > 0
+}
+
+/**
  * Machine, runtime and commit, recorded with every result.
  * @returns {{ cpu: string, cores: number, memoryGiB: number, node: string, v8: string, platform: string, date: string, commit: string, dirty: boolean, gcExposed: boolean, loadAverage: number[] }}
  */
@@ -62,9 +76,7 @@ export function machineInfo() {
   let dirty = false
   try {
     commit = execFileSync('git', ['rev-parse', 'HEAD'], { cwd: ROOT, encoding: 'utf8' }).trim()
-    dirty =
-      execFileSync('git', ['status', '--porcelain', '--untracked-files=no'], { cwd: ROOT, encoding: 'utf8' })
-        .length > 0
+    dirty = treeDirty()
   } catch {
     // not a git checkout: keep 'unknown'
   }
@@ -92,19 +104,25 @@ export function machineInfo() {
  */
 
 /**
- * Build → step `steps` times (timed) → quality → dispose, `runs` times after `warmup` discarded
- * runs of `warmupSteps` steps. Returns ms/step per run and the spread, plus every run's quality.
+ * Build → step `steps` times (timed step by step) → quality → dispose, `runs` times after `warmup`
+ * discarded runs of `warmupSteps` steps. Per run it keeps three figures, each summarised over the
+ * runs by a Spread: `msPerStep` the mean (total time ÷ steps, what a batch costs), `medianStep` the
+ * median single step (robust to a stray pause of the shared machine), and `settled` the mean of
+ * the last `settledSteps` steps (the settled pile or the swinging grid, which can cost more than
+ * the first steps of a freshly built scene). One performance.now() per step (tens of ns) is
+ * negligible against the ≥ 0.1 ms steps timed here.
  *
  * With `budgetMs`, a slow engine is not allowed to take the whole bench: the warm-up stops once it
- * has used a quarter of the budget, and when its ms/step × steps × runs would exceed the budget,
- * every timed run is cut to the steps that fit (at least 3) and the result says `truncated`.
+ * has used a quarter of the budget, then the number of runs is cut (down to one) to fit the budget;
+ * only when a single run would take over twice the budget are its steps cut too (at least 3), and
+ * the result says `truncated` (its settled window then is not the one the scene asks for).
  * @template T
  * @param {() => Instance<T>} build
- * @param {{ steps: number, runs?: number, warmup?: number, warmupSteps?: number, budgetMs?: number }} o
- * @returns {{ msPerStep: Spread, quality: T[], steps: number, runs: number, warmupSteps: number, truncated: boolean }}
+ * @param {{ steps: number, runs?: number, warmup?: number, warmupSteps?: number, budgetMs?: number, settledSteps?: number }} o
+ * @returns {{ msPerStep: Spread, medianStep: Spread, settled: Spread, quality: T[], steps: number, runs: number, settledSteps: number, warmupSteps: number, truncated: boolean }}
  */
 export function timeRuns(build, o) {
-  const runs = Math.max(1, o.runs ?? 3)
+  let runs = Math.max(1, o.runs ?? 3)
   const warmup = o.warmup ?? 1
   const warmupSteps = o.warmupSteps ?? Math.min(o.steps, 60)
   const budget = o.budgetMs ?? Number.POSITIVE_INFINITY
@@ -123,24 +141,52 @@ export function timeRuns(build, o) {
   let steps = o.steps
   let truncated = false
   if (estimate * steps * runs > budget) {
-    steps = Math.max(3, Math.floor(budget / (estimate * runs)))
-    truncated = steps < o.steps
+    runs = Math.max(1, Math.min(runs, Math.floor(budget / (estimate * steps))))
+    if (estimate * steps > 2 * budget) {
+      steps = Math.max(3, Math.floor((2 * budget) / estimate))
+      truncated = steps < o.steps
+    }
   }
+  const settledSteps = Math.max(1, Math.min(o.settledSteps ?? Math.ceil(steps / 2), steps))
+  const times = new Float64Array(steps)
   /** @type {number[]} */
-  const ms = []
+  const mean = []
+  /** @type {number[]} */
+  const median = []
+  /** @type {number[]} */
+  const settled = []
   /** @type {T[]} */
   const quality = []
   for (let r = 0; r < runs; r++) {
     const inst = build()
     collectGarbage()
     const t0 = performance.now()
-    for (let i = 0; i < steps; i++) inst.step()
-    const t1 = performance.now()
-    ms.push((t1 - t0) / Math.max(1, steps))
+    let t = t0
+    for (let i = 0; i < steps; i++) {
+      inst.step()
+      const t1 = performance.now()
+      times[i] = t1 - t
+      t = t1
+    }
+    mean.push((t - t0) / Math.max(1, steps))
+    median.push(spread(Array.from(times)).median)
+    let tail = 0
+    for (let i = steps - settledSteps; i < steps; i++) tail += times[i]
+    settled.push(tail / settledSteps)
     if (inst.quality) quality.push(inst.quality())
     inst.dispose?.()
   }
-  return { msPerStep: spread(ms), quality, steps, runs, warmupSteps, truncated }
+  return {
+    msPerStep: spread(mean),
+    medianStep: spread(median),
+    settled: spread(settled),
+    quality,
+    steps,
+    runs,
+    settledSteps,
+    warmupSteps,
+    truncated,
+  }
 }
 
 /**
@@ -190,6 +236,93 @@ export function writeResult(name, data, dir = RESULTS_DIR, machine = machineInfo
   writeFileSync(path, `${JSON.stringify({ machine, ...data }, replacer, 2)}\n`)
   return path
 }
+
+/**
+ * JSON with ±Infinity and NaN kept as strings (a diverged run stays visible).
+ * @param {unknown} data
+ * @returns {string}
+ */
+export function toJson(data) {
+  return JSON.stringify(data, replacer)
+}
+
+/**
+ * Run one job of bench/lib/child.js in a fresh `node --expose-gc` (see there for why) and return
+ * its JSON answer. Synchronous on purpose: the parent waits, so two timed children never share
+ * the two cores.
+ * @param {Record<string, unknown>} job
+ * @returns {any}
+ */
+export function runInChild(job) {
+  const r = spawnSync(process.execPath, ['--expose-gc', CHILD, JSON.stringify(job)], {
+    encoding: 'utf8',
+    maxBuffer: 256 * 2 ** 20,
+  })
+  const what = `${job.task} ${job.engine ?? ''} ${JSON.stringify(job.scene ?? '')}`
+  if (r.status !== 0)
+    throw new Error(`runInChild: job ${what} failed (exit ${r.status}): ${r.stderr || r.error?.message}`)
+  const line = r.stdout.trim().split('\n').pop() ?? ''
+  try {
+    return JSON.parse(line)
+  } catch {
+    throw new Error(`runInChild: job ${what} printed no JSON: ${r.stdout.slice(0, 500)}`)
+  }
+}
+
+/**
+ * runInChild for untimed work (the tiny smoke mode): the same job in a child, without blocking,
+ * so several can run at once.
+ * @param {Record<string, unknown>} job
+ * @returns {Promise<any>}
+ */
+export function runInChildAsync(job) {
+  return new Promise((resolve, reject) => {
+    const child = spawn(process.execPath, ['--expose-gc', CHILD, JSON.stringify(job)])
+    let out = ''
+    let err = ''
+    child.stdout.on('data', (d) => {
+      out += d
+    })
+    child.stderr.on('data', (d) => {
+      err += d
+    })
+    child.on('error', reject)
+    child.on('close', (code) => {
+      const what = `${job.task} ${job.engine ?? ''} ${JSON.stringify(job.scene ?? '')}`
+      if (code !== 0) reject(new Error(`runInChildAsync: job ${what} failed (exit ${code}): ${err}`))
+      else {
+        try {
+          resolve(JSON.parse(out.trim().split('\n').pop() ?? ''))
+        } catch {
+          reject(new Error(`runInChildAsync: job ${what} printed no JSON: ${out.slice(0, 500)}`))
+        }
+      }
+    })
+  })
+}
+
+/**
+ * Map over `items` with at most `n` promises in flight, results in input order.
+ * @template T, U
+ * @param {T[]} items @param {number} n @param {(item: T) => Promise<U>} fn
+ * @returns {Promise<U[]>}
+ */
+export async function mapPool(items, n, fn) {
+  /** @type {U[]} */
+  const out = new Array(items.length)
+  let next = 0
+  const worker = async () => {
+    while (next < items.length) {
+      const i = next++
+      out[i] = await fn(items[i])
+    }
+  }
+  await Promise.all(Array.from({ length: Math.min(n, items.length) }, worker))
+  return out
+}
+
+/** bench/lib/child.js, the entry runInChild spawns. */
+const CHILD = join(dirname(fileURLToPath(import.meta.url)), 'child.js')
 
 /** JSON has no NaN/Infinity: write them as strings so a diverged run stays visible. */
 /** @param {string} _k @param {unknown} v */

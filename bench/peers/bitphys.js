@@ -12,12 +12,15 @@ import { spawnBox, spawnCircle } from '../../src/spawn.js'
 import { createPhysicsWorld } from '../../src/world.js'
 import { rigidBodySystems } from '../../systems/index.js'
 import pkg from '../../package.json' with { type: 'json' }
+import { fmtDt } from './format.js'
 
 /**
  * @typedef {object} BuildOptions
  * @property {number} [dt]         s (default 1/60)
  * @property {number} [substeps]   solver substeps or iterations (default 4; see each adapter)
  * @property {boolean} [sleep]     sleeping on (default off)
+ * @property {number} [split]      peers only: engine steps of dt/split per bench step (k × step(dt/k),
+ *                                 the peers' counterpart of bitphys's substeps; default 1)
  * @property {Record<string, unknown>} [settings]  engine-specific extra settings (bitphys only)
  */
 
@@ -107,12 +110,4 @@ export const bitphys = {
   },
 }
 
-/**
- * @param {number | undefined} dt
- * @returns {string}
- */
-export function fmtDt(dt) {
-  const d = dt ?? 1 / 60
-  const inv = 1 / d
-  return Math.abs(inv - Math.round(inv)) < 1e-9 ? `1/${Math.round(inv)} s` : `${d} s`
-}
+export { fmtDt }

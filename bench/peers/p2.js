@@ -9,17 +9,18 @@
  */
 import * as p2 from 'p2-es'
 import pkg from '../../package.json' with { type: 'json' }
-import { fmtDt } from './bitphys.js'
+import { fmtDt, fmtSplit } from './format.js'
 
 /** @type {import('./bitphys.js').EngineAdapter} */
 export const p2Adapter = {
   name: 'p2-es',
   version: pkg.devDependencies['p2-es'],
   describe: (o) =>
-    `dt ${fmtDt(o.dt)}, one world.step(dt) per step, GS solver 10 iterations (default), damping 0, sleeping ${o.sleep ? 'on' : 'off'}`,
+    `dt ${fmtDt(o.dt)}, ${fmtSplit(o.split)} (world.step(h), fixed), SI units, GS solver 10 iterations (default), damping 0, sleeping ${o.sleep ? 'on' : 'off'}`,
   async init() {},
   build(desc, o = {}) {
-    const dt = o.dt ?? 1 / 60
+    const split = o.split ?? 1
+    const h = (o.dt ?? 1 / 60) / split
     const world = new p2.World({ gravity: [desc.gravity.x, desc.gravity.y] })
     world.sleepMode = o.sleep ? p2.World.ISLAND_SLEEPING : p2.World.NO_SLEEPING
     /** @type {Map<string, p2.Material>} */
@@ -89,7 +90,9 @@ export const p2Adapter = {
     }
     return {
       world,
-      step: () => world.step(dt),
+      step: () => {
+        for (let k = 0; k < split; k++) world.step(h)
+      },
       read(out) {
         for (let i = 0; i < bodies.length; i++) {
           const b = bodies[i]

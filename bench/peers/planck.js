@@ -8,7 +8,7 @@
  */
 import * as planckNs from 'planck'
 import pkg from '../../package.json' with { type: 'json' }
-import { fmtDt } from './bitphys.js'
+import { fmtDt, fmtSplit } from './format.js'
 
 /** @type {any} */
 const planck = planckNs
@@ -18,10 +18,11 @@ export const planckAdapter = {
   name: 'planck',
   version: pkg.devDependencies.planck,
   describe: (o) =>
-    `dt ${fmtDt(o.dt)}, 8 velocity / 3 position iterations (Box2D v2 defaults), sleeping ${o.sleep ? 'on' : 'off'}`,
+    `dt ${fmtDt(o.dt)}, ${fmtSplit(o.split)}, SI units (metres, as Box2D is tuned for), 8 velocity / 3 position iterations (Box2D v2 defaults), sleeping ${o.sleep ? 'on' : 'off'}`,
   async init() {},
   build(desc, o = {}) {
-    const dt = o.dt ?? 1 / 60
+    const split = o.split ?? 1
+    const h = (o.dt ?? 1 / 60) / split
     const world = new planck.World({
       gravity: planck.Vec2(desc.gravity.x, desc.gravity.y),
       allowSleep: !!o.sleep,
@@ -63,7 +64,9 @@ export const planckAdapter = {
     }
     return {
       world,
-      step: () => world.step(dt, 8, 3),
+      step: () => {
+        for (let k = 0; k < split; k++) world.step(h, 8, 3)
+      },
       read(out) {
         for (let i = 0; i < bodies.length; i++) {
           const b = bodies[i]

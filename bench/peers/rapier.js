@@ -11,7 +11,7 @@
  */
 import RAPIER from '@dimforge/rapier2d-compat'
 import pkg from '../../package.json' with { type: 'json' }
-import { fmtDt } from './bitphys.js'
+import { fmtDt, fmtSplit } from './format.js'
 
 let ready = false
 
@@ -20,7 +20,7 @@ export const rapier = {
   name: 'rapier2d-compat',
   version: pkg.devDependencies['@dimforge/rapier2d-compat'],
   describe: (o) =>
-    `dt ${fmtDt(o.dt)}, numSolverIterations ${o.substeps ?? 4} (soft-step TGS), CCD off, sleeping ${o.sleep ? 'on' : 'off'}`,
+    `dt ${fmtDt(o.dt)}, ${fmtSplit(o.split)}, SI units, numSolverIterations ${o.substeps ?? 4} (soft-step TGS), CCD off, sleeping ${o.sleep ? 'on' : 'off'}`,
   async init() {
     if (!ready) {
       await RAPIER.init()
@@ -30,7 +30,8 @@ export const rapier = {
   build(desc, o = {}) {
     if (!ready) throw new Error('rapier adapter: call await rapier.init() first')
     const world = new RAPIER.World({ x: desc.gravity.x, y: desc.gravity.y })
-    world.timestep = o.dt ?? 1 / 60
+    const split = o.split ?? 1
+    world.timestep = (o.dt ?? 1 / 60) / split
     world.numSolverIterations = o.substeps ?? 4
     const ground = world.createRigidBody(RAPIER.RigidBodyDesc.fixed())
     const bodies = desc.bodies.map((b) => {
@@ -74,7 +75,9 @@ export const rapier = {
     }
     return {
       world,
-      step: () => world.step(),
+      step: () => {
+        for (let k = 0; k < split; k++) world.step()
+      },
       read(out) {
         for (let i = 0; i < bodies.length; i++) {
           const b = bodies[i]
