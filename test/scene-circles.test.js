@@ -37,6 +37,14 @@ function soak(params) {
   return { ratio: kinetic(world) / ke0, worst, centreOutside, world }
 }
 
+/** @type {ReturnType<typeof soak> | undefined} */
+let defaultSoak
+/** The default scene's 60 s soak, run once for the tests that read it. */
+const soakDefault = () => {
+  defaultSoak ??= soak({})
+  return defaultSoak
+}
+
 describe('circles scene (e = 1, no friction, restitution threshold 0, no gravity)', () => {
   it('the scene really is set up that way, with mass ∝ area', () => {
     const { world } = runScene(circles, { steps: 0 })
@@ -103,12 +111,23 @@ describe('circles scene (e = 1, no friction, restitution threshold 0, no gravity
   // it, then the ball–ball contact closes during the same step) rebounds with the stale, much
   // smaller approach speed. Remove `.fails` when the engine is fixed.
   it.fails('the default 40-ball box keeps its kinetic energy within 2% over 60 s', () => {
-    const { ratio } = soak({})
+    const { ratio } = soakDefault()
     expect(Math.abs(ratio - 1)).toBeLessThan(0.02)
   })
 
+  // The it.fails above passes on any failure, a crash or a NaN included. This one passes today
+  // and pins the figure the engine reaches now (about 70% kept after 60 s, see above), so it
+  // can only get better: a regression below 65%, a NaN (every comparison false) or a gain of
+  // energy (an elastic, frictionless box cannot gain any) fails it. Raise the bound as the
+  // restitution fix lands; delete it with the `.fails` above.
+  it('regression bound: the default 40-ball box keeps at least 65% of its kinetic energy over 60 s, and gains none', () => {
+    const { ratio } = soakDefault()
+    expect(ratio).toBeGreaterThan(0.65)
+    expect(ratio).toBeLessThan(1 + 1e-6)
+  })
+
   it('no ball ever leaves the screen (default scene, 60 s)', () => {
-    const { worst, centreOutside } = soak({})
+    const { worst, centreOutside } = soakDefault()
     expect(centreOutside).toBe(0)
     // a ball's edge may sink into a wall by the soft contact's slop, never further than 1 cm
     expect(worst).toBeLessThan(0.01)

@@ -5,7 +5,7 @@ import { spawnScreenBounds } from '../src/bounds.js'
 import { rigidWorld } from './helpers/rigid.js'
 
 describe('joints', () => {
-  it('rigid distance joint pendulum (θ0 = 60°, L = 2 m, 60 Hz, 4 substeps): rod length within 1e-3 L, period within 0.05%, energy within 0.5% over 60 s', () => {
+  it('rigid distance joint pendulum (θ0 = 60°, L = 2 m, 60 Hz, 4 substeps): rod length within 1e-3 L, period within 0.05%, net energy at the turning points within 0.5% over 60 s, energy at every step within 0.5% + ωh/2 (0.96%)', () => {
     const L = 2,
       g = 9.81,
       th0 = Math.PI / 3

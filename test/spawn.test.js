@@ -104,6 +104,19 @@ describe('capacity', () => {
     expect(spawnCircle(world, { x: 0, y: 0, radius: 0.1 })).toBe(ids[3])
   })
 
+  it('the default capacity is the documented 16384 entity ids (src/world.js): 16383 bodies fit, one more throws', () => {
+    const world = createPhysicsWorld()
+    expect(world.settings.capacity).toBe(16384)
+    let last = 0
+    // id 0 is the world body: 16383 more fill ids 1..16383
+    for (let i = 1; i < 16384; i++)
+      last = spawnCircle(world, { x: i % 128, y: Math.floor(i / 128), radius: 0.1 })
+    expect(last).toBe(16383)
+    expect(() => spawnCircle(world, { x: 0, y: 0, radius: 0.1 })).toThrow(
+      /spawnCircle: capacity exceeded: the world holds entity ids below 16384/,
+    )
+  })
+
   it('a recycled id gets every field rewritten', () => {
     const world = createPhysicsWorld()
     const a = spawnCircle(world, {
