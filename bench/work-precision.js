@@ -449,7 +449,7 @@ export async function rigidPendulumDiagram(o) {
     const points = ks.map((k, ki) => {
       const r = o.tiny ? tinyAnswers[ei].results[ki] : runInChild(job(eng.name, k))
       return {
-        label: mine ? `${k} substeps` : `${k} × step(dt/${k})`,
+        label: mine ? `${k} substep${k > 1 ? 's' : ''}` : `${k} × step(dt/${k})`,
         param: k,
         h: 1 / (60 * k),
         settings: r.settings,
