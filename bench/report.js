@@ -36,6 +36,8 @@ function provenance(m) {
 const allMs = (r) => num((r.medianStep ?? r.msPerStep).median)
 /** Mean of the last half of the steps (absent in results older than the settled window). @param {any} r */
 const settledMs = (r) => num(r.settled?.median)
+/** Median single step of the last half. @param {any} r */
+const settledMedMs = (r) => num(r.settledMedian?.median)
 
 /** Quality figure of a throughput row in words. @param {string} scene @param {Record<string, any>} q */
 function qualityText(scene, q) {
@@ -122,7 +124,7 @@ export function report(o = {}) {
   if (tp) {
     md.push('## Throughput vs peer engines', '', machineLine(tp.machine), '')
     md.push(
-      `Mode ${tp.mode}; dt 1/60 s for every engine, sleeping off; each engine × scene timed in a node process of its own (bench/lib/child.js), after a warm-up, from a freshly built scene. Cells: **all** = median single step over all N steps, settled = mean of the last N/2 steps, each the median of up to ${tp.scenes[0]?.runs} runs (fewer for a slow engine: the runs are shown), (min–max of "all" over the runs); quality read after the last step.`,
+      `Mode ${tp.mode}; dt 1/60 s for every engine, sleeping off; each engine × scene timed in a node process of its own (bench/lib/child.js), after a warm-up, from a freshly built scene. Cells: **all** = median single step over all N steps / settled mean = mean of the last N/2 steps / settled median = their median single step (a pause of the shared machine moves the mean, not the medians), each the median of up to ${tp.scenes[0]?.runs} runs (fewer for a slow engine: the runs are shown), (min–max of "all" over the runs); quality read after the last step.`,
       '',
     )
     md.push('| engine | settings |', '|---|---|')
@@ -149,13 +151,13 @@ export function report(o = {}) {
         const spreadAll = r.medianStep ?? r.msPerStep
         const runs =
           r.runs !== undefined && r.runs !== s.runs ? `, ${r.runs} run${r.runs > 1 ? 's' : ''}` : ''
-        return `**${sig(allMs(r))}** / ${sig(settledMs(r))} (${sig(num(spreadAll.min))}–${sig(num(spreadAll.max))}${runs}) · ${qualityText(s.scene, r.quality)}${cut}`
+        return `**${sig(allMs(r))}** / ${sig(settledMs(r))} / ${sig(settledMedMs(r))} (${sig(num(spreadAll.min))}–${sig(num(spreadAll.max))}${runs}) · ${qualityText(s.scene, r.quality)}${cut}`
       })
       md.push(`| ${s.label} (${s.bodies}, ${s.steps}) | ${cells.join(' | ')} |`)
     }
     md.push('')
     md.push(
-      'Ratios to Rapier (engine ms/step ÷ rapier2d-compat ms/step, all / settled; < 1 means faster than Rapier):',
+      'Ratios to Rapier (engine ms/step ÷ rapier2d-compat ms/step: all / settled mean / settled median; < 1 means faster than Rapier):',
       '',
     )
     md.push(`| scene | ${engines.join(' | ')} |`, `|---|${engines.map(() => '---').join('|')}|`)
@@ -163,7 +165,9 @@ export function report(o = {}) {
       const ra = s.results.find((/** @type {any} */ x) => x.engine === 'rapier2d-compat')
       const cells = engines.map((/** @type {string} */ name) => {
         const r = s.results.find((/** @type {any} */ x) => x.engine === name)
-        return r && ra ? `${sig(allMs(r) / allMs(ra), 2)} / ${sig(settledMs(r) / settledMs(ra), 2)}` : '—'
+        return r && ra
+          ? `${sig(allMs(r) / allMs(ra), 2)} / ${sig(settledMs(r) / settledMs(ra), 2)} / ${sig(settledMedMs(r) / settledMedMs(ra), 2)}`
+          : '—'
       })
       md.push(`| ${s.label} | ${cells.join(' | ')} |`)
     }
@@ -198,7 +202,7 @@ export function report(o = {}) {
         const r = s.results.find((/** @type {any} */ x) => x.engine === name)
         const vsRapier = ra && name !== ra.engine ? ` (${sig(allMs(r) / allMs(ra), 2)}× Rapier)` : ''
         return r
-          ? `${sig(allMs(r))} / ${sig(settledMs(r))} ms${vsRapier} · ${qualityText(s.scene, r.quality)}${r.truncated ? ` (${r.steps} steps)` : ''}`
+          ? `${sig(allMs(r))} / ${sig(settledMs(r))} / ${sig(settledMedMs(r))} ms${vsRapier} · ${qualityText(s.scene, r.quality)}${r.truncated ? ` (${r.steps} steps)` : ''}`
           : '—'
       })
       head.push(`| ${s.label} | ${cells.join(' | ')} |`)
@@ -550,7 +554,7 @@ export function report(o = {}) {
   const headline = [
     `Measured by \`npm run bench\` on ${m0 ? `${m0.cpu}, ${m0.cores} cores, Node ${m0.node}` : 'an unknown machine'}. Each part names the commit it ran at: ${parts.join('; ')}. Full tables: [bench/results/summary.md](bench/results/summary.md).`,
     '',
-    "ms/step at dt 1/60, sleeping off, each engine × scene in its own process: median single step over all steps / mean of the settled last half, ratio to Rapier, and each scene's quality figure:",
+    "ms/step at dt 1/60, sleeping off, each engine × scene in its own process: median single step over all steps / mean of the settled last half / its median, ratio to Rapier (all steps), and each scene's quality figure:",
     '',
     ...head,
     `Plots: ${links.join(' · ')}`,

@@ -151,7 +151,7 @@ export async function run(o = {}) {
           .map(([k, v]) => `${k} ${Number(Number(v).toPrecision(3))}`)
           .join(', ')
         console.log(
-          `  ${c.label.padEnd(20)} ${r.engine.padEnd(16)} ${r.medianStep.median.toFixed(3).padStart(8)} ms/step, settled ${r.settled.median.toFixed(3).padStart(8)}  (${r.runs} runs)  ${q}`,
+          `  ${c.label.padEnd(20)} ${r.engine.padEnd(16)} ${r.medianStep.median.toFixed(3).padStart(8)} ms/step, settled mean ${r.settled.median.toFixed(3).padStart(8)} median ${r.settledMedian.median.toFixed(3).padStart(8)}  (${r.runs} runs, load ${r.loadAverage[0]})  ${q}`,
         )
       }
     }
@@ -208,7 +208,7 @@ export async function run(o = {}) {
     mode: o.tiny ? 'tiny' : o.quick ? 'quick' : 'full',
     settings: {
       ...build,
-      note: 'same dt for every engine; each engine × scene in its own node --expose-gc process; timing covers only the steps, from a freshly built scene; "all" = median single step over every step, "settled" = mean of the last half of the steps; quality read after the last step; a slow engine runs fewer than 3 runs to fit the time budget (full 120 s, quick 12 s per engine × scene), and only past twice the budget fewer steps (marked truncated)',
+      note: 'same dt for every engine; each engine × scene in its own node --expose-gc process; timing covers only the steps, from a freshly built scene; "all" = median single step over every step, "settled" = mean of the last half of the steps, and its median (a pause of the shared machine moves the mean, not the median); quality read after the last step; a slow engine runs fewer than 3 runs to fit the time budget (full 120 s, quick 12 s per engine × scene), and only past twice the budget fewer steps (marked truncated)',
     },
     engines: ENGINES.map((e) => ({ name: e.name, version: e.version, settings: e.describe(build) })),
     scenes,

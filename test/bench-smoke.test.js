@@ -68,6 +68,7 @@ describe('bench modules (tiny)', () => {
         expect(x.msPerStep.values.length).toBeGreaterThanOrEqual(1)
         expect(x.medianStep.values.length).toBe(x.msPerStep.values.length)
         expect(x.settled.values.length).toBe(x.msPerStep.values.length)
+        expect(x.settledMedian.values.length).toBe(x.msPerStep.values.length)
         expect(x.settledSteps).toBe(s.steps / 2)
         for (const v of Object.values(x.quality))
           expect(Number.isFinite(v), `${s.scene} ${x.engine}`).toBe(true)

@@ -95,6 +95,7 @@ async function throughput(job) {
     msPerStep: r.msPerStep,
     medianStep: r.medianStep,
     settled: r.settled,
+    settledMedian: r.settledMedian,
     steps: r.steps,
     runs: r.runs,
     settledSteps: r.settledSteps,

@@ -107,9 +107,11 @@ export function machineInfo() {
  * Build → step `steps` times (timed step by step) → quality → dispose, `runs` times after `warmup`
  * discarded runs of `warmupSteps` steps. Per run it keeps three figures, each summarised over the
  * runs by a Spread: `msPerStep` the mean (total time ÷ steps, what a batch costs), `medianStep` the
- * median single step (robust to a stray pause of the shared machine), and `settled` the mean of
+ * median single step (robust to a stray pause of the shared machine), `settled` the mean of
  * the last `settledSteps` steps (the settled pile or the swinging grid, which can cost more than
- * the first steps of a freshly built scene). One performance.now() per step (tens of ns) is
+ * the first steps of a freshly built scene) and `settledMedian` their median (a mean over 300
+ * steps of 1 ms is moved by a single 100 ms pause when other work preempts the process, so both
+ * are kept: the mean is what a frame budget pays, the median what the engine costs). One performance.now() per step (tens of ns) is
  * negligible against the ≥ 0.1 ms steps timed here.
  *
  * With `budgetMs`, a slow engine is not allowed to take the whole bench: the warm-up stops once it
@@ -119,7 +121,7 @@ export function machineInfo() {
  * @template T
  * @param {() => Instance<T>} build
  * @param {{ steps: number, runs?: number, warmup?: number, warmupSteps?: number, budgetMs?: number, settledSteps?: number }} o
- * @returns {{ msPerStep: Spread, medianStep: Spread, settled: Spread, quality: T[], steps: number, runs: number, settledSteps: number, warmupSteps: number, truncated: boolean }}
+ * @returns {{ msPerStep: Spread, medianStep: Spread, settled: Spread, settledMedian: Spread, quality: T[], steps: number, runs: number, settledSteps: number, warmupSteps: number, truncated: boolean }}
  */
 export function timeRuns(build, o) {
   let runs = Math.max(1, o.runs ?? 3)
@@ -155,6 +157,8 @@ export function timeRuns(build, o) {
   const median = []
   /** @type {number[]} */
   const settled = []
+  /** @type {number[]} */
+  const settledMedian = []
   /** @type {T[]} */
   const quality = []
   for (let r = 0; r < runs; r++) {
@@ -173,6 +177,7 @@ export function timeRuns(build, o) {
     let tail = 0
     for (let i = steps - settledSteps; i < steps; i++) tail += times[i]
     settled.push(tail / settledSteps)
+    settledMedian.push(spread(Array.from(times.subarray(steps - settledSteps))).median)
     if (inst.quality) quality.push(inst.quality())
     inst.dispose?.()
   }
@@ -180,6 +185,7 @@ export function timeRuns(build, o) {
     msPerStep: spread(mean),
     medianStep: spread(median),
     settled: spread(settled),
+    settledMedian: spread(settledMedian),
     quality,
     steps,
     runs,
