@@ -115,7 +115,9 @@ export function machineInfo() {
  * negligible against the ≥ 0.1 ms steps timed here.
  *
  * With `budgetMs`, a slow engine is not allowed to take the whole bench: the warm-up stops once it
- * has used a quarter of the budget, then the number of runs is cut (down to one) to fit the budget;
+ * has used a quarter of the budget, then the number of runs is cut (down to one) to fit the budget,
+ * and again after every run from what that run really cost (the warm-up times only the first
+ * steps, the cheap free fall of a rain scene; the settled pile can cost several times more);
  * only when a single run would take over twice the budget are its steps cut too (at least 3), and
  * the result says `truncated` (its settled window then is not the one the scene asks for).
  * @template T
@@ -161,7 +163,13 @@ export function timeRuns(build, o) {
   const settledMedian = []
   /** @type {T[]} */
   const quality = []
+  const tRuns = performance.now()
   for (let r = 0; r < runs; r++) {
+    // another run like the last one would overrun the budget: stop with what was measured
+    if (r > 0 && performance.now() - tRuns + mean[r - 1] * steps > budget) {
+      runs = r
+      break
+    }
     const inst = build()
     collectGarbage()
     const t0 = performance.now()
