@@ -1,5 +1,6 @@
 import { spawnScreenBounds } from '../src/bounds.js'
 import { createRng } from '../src/math/random.js'
+import { warnOnce } from '../src/world.js'
 import { defineScene } from '../src/scene.js'
 import { spawnCircle } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
@@ -41,22 +42,40 @@ export default defineScene({
     seed: { value: 7, min: 0, max: 1e9, step: 1, integer: true },
   },
   bounds: { minX: -0.5, minY: -0.5, maxX: 16.5, maxY: 10.5 },
+  view: (p) => ({ minX: -0.3, minY: -0.3, maxX: p.width + 0.3, maxY: p.height + 0.3 }),
+  metricsSpec: {
+    bodies: { label: 'balls placed', integer: true, group: 'Balls' },
+    requested: { label: 'balls asked for', integer: true, group: 'Balls' },
+    outside: { label: 'outside the walls', integer: true, group: 'Balls' },
+    kineticEnergy: { label: 'kinetic energy', unit: 'J', group: 'Energy' },
+    energy: { label: 'total energy', unit: 'J', group: 'Energy' },
+    momentumX: { label: 'momentum x', unit: 'kg·m/s', group: 'Momentum' },
+    momentumY: { label: 'momentum y', unit: 'kg·m/s', group: 'Momentum' },
+  },
+  plots: [
+    { title: 'Energy', unit: 'J', series: ['kineticEnergy', 'energy'] },
+    { title: 'Momentum', unit: 'kg·m/s', series: ['momentumX', 'momentumY'] },
+  ],
   setup(world, p) {
-    if (p.minRadius > p.maxRadius) {
-      throw new Error(`scene 'circles': minRadius (${p.minRadius}) must be <= maxRadius (${p.maxRadius})`)
-    }
+    // the two radius sliders may cross: the smaller value is the lower end of the range
+    const rMin = Math.min(p.minRadius, p.maxRadius),
+      rMax = Math.max(p.minRadius, p.maxRadius)
     world.gravity.y = p.gravity
     const W = p.width,
       H = p.height
     spawnScreenBounds(world, { width: W, height: H, restitution: p.restitution, friction: p.friction })
     const rng = createRng(p.seed)
     // place on a grid of cells as large as the biggest ball, in a seeded order, so none overlap
-    const cell = 2 * p.maxRadius + 0.05
+    const cell = 2 * rMax + 0.05
     const cols = Math.floor(W / cell),
       rows = Math.floor(H / cell)
-    if (cols * rows < p.count) {
-      throw new Error(
-        `scene 'circles': ${p.count} balls of radius up to ${p.maxRadius} m do not fit a ${W} × ${H} m screen (room for ${cols * rows})`,
+    // more balls than cells: place what fits and say so (the metric 'bodies' counts them)
+    const placed = Math.min(p.count, cols * rows)
+    if (placed < p.count) {
+      warnOnce(
+        world,
+        'circles-fit',
+        `only ${placed} of ${p.count} balls of radius up to ${rMax} m fit a ${W} × ${H} m screen`,
       )
     }
     const cells = Array.from({ length: cols * rows }, (_, i) => i)
@@ -69,9 +88,9 @@ export default defineScene({
     const x0 = (W - cols * cell) / 2,
       y0 = (H - rows * cell) / 2
     const balls = []
-    for (let i = 0; i < p.count; i++) {
+    for (let i = 0; i < placed; i++) {
       const c = cells[i]
-      const r = rng.range(p.minRadius, p.maxRadius)
+      const r = rng.range(rMin, rMax)
       const a = rng.range(0, 2 * Math.PI)
       balls.push(
         spawnCircle(world, {
@@ -87,11 +106,11 @@ export default defineScene({
         }),
       )
     }
-    world.resources.circles = { balls, width: W, height: H }
+    world.resources.circles = { balls, width: W, height: H, requested: p.count }
     world.resources.sceneBounds = { minX: 0, minY: 0, maxX: W, maxY: H }
   },
   metrics(world) {
-    const { balls, width, height } = world.resources.circles
+    const { balls, width, height, requested } = world.resources.circles
     const P = world.components.Position,
       V = world.components.Velocity,
       M = world.components.Mass,
@@ -108,6 +127,14 @@ export default defineScene({
       py += M.mass[e] * V.y[e]
       if (P.x[e] < 0 || P.x[e] > width || P.y[e] < 0 || P.y[e] > height || !(R[e] > 0)) outside++
     }
-    return { bodies: balls.length, kineticEnergy: ke, energy: ke + pe, momentumX: px, momentumY: py, outside }
+    return {
+      bodies: balls.length,
+      requested,
+      kineticEnergy: ke,
+      energy: ke + pe,
+      momentumX: px,
+      momentumY: py,
+      outside,
+    }
   },
 })

@@ -23,6 +23,18 @@ export default defineScene({
     angle: { value: 45, min: 0, max: 80, step: 1, label: 'release angle (°)' },
   },
   bounds: { minX: -4, minY: -1, maxX: 4, maxY: 4 },
+  view: (p) => {
+    const half = ((p.balls - 1) / 2) * 0.54 + 0.25 + 2.5 * Math.sin((Math.max(p.angle, 20) * Math.PI) / 180)
+    return { minX: -half - 0.6, minY: -0.6, maxX: half + 0.6, maxY: 3.4 }
+  },
+  metricsSpec: {
+    momentumX: { label: 'momentum x', unit: 'kg·m/s', group: 'Conserved' },
+    energy: { label: 'energy (kinetic + potential)', unit: 'J', group: 'Conserved' },
+  },
+  plots: [
+    { title: 'Energy', unit: 'J', series: ['energy'] },
+    { title: 'Momentum x', unit: 'kg·m/s', series: ['momentumX'] },
+  ],
   setup(world, p) {
     const r = 0.25,
       L = 2.5
@@ -41,7 +53,17 @@ export default defineScene({
       spawnDistanceJoint(world, { a: 0, b: e, anchorA: { x: px, y: 0 }, length: L })
       balls.push(e)
     }
-    world.resources.cradle = { balls }
+    world.resources.cradle = { balls, r, L, gap }
+  },
+  // the frame the rods hang from: a top beam on two posts, and a base
+  drawUnder(world, d) {
+    const { balls, L } = world.resources.cradle
+    const half = ((balls.length - 1) / 2) * 0.54 + 0.9
+    const beam = -0.12
+    d.line(-half, beam, half, beam, 0x78909c, 6)
+    d.line(-half, beam, -half, L + 0.55, 0x607d8b, 5)
+    d.line(half, beam, half, L + 0.55, 0x607d8b, 5)
+    d.line(-half - 0.4, L + 0.6, half + 0.4, L + 0.6, 0x546e7a, 8)
   },
   metrics(world) {
     const { balls } = world.resources.cradle

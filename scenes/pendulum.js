@@ -79,6 +79,38 @@ export function drawPendulumGhost(world, d) {
 }
 
 /**
+ * How the gallery lists the pendulum's metrics (shared with 'pendulum-rigid').
+ * @type {Record<string, import('../src/scene.js').MetricSpec>}
+ */
+export const PENDULUM_METRICS = {
+  theta: { label: 'angle θ', unit: 'rad', group: 'Angle' },
+  exactTheta: { label: 'exact angle', unit: 'rad', group: 'Angle' },
+  thetaError: { label: 'angle error', unit: 'rad', digits: 3, group: 'Angle' },
+  kinetic: { label: 'kinetic', unit: 'J/kg', group: 'Energy per kg' },
+  potential: { label: 'potential', unit: 'J/kg', group: 'Energy per kg' },
+  energy: { label: 'total', unit: 'J/kg', group: 'Energy per kg' },
+  exactEnergy: { label: 'exact total', unit: 'J/kg', group: 'Energy per kg' },
+  energyError: { label: 'energy error', percent: true, digits: 3, group: 'Energy per kg' },
+  period: { label: 'measured period', unit: 's', group: 'Period' },
+  exactPeriod: { label: 'exact period', unit: 's', group: 'Period' },
+  periodError: { label: 'period error', percent: true, digits: 3, group: 'Period' },
+}
+
+/**
+ * The region the pendulum sweeps: the pivot at the origin, the bob on a circle of radius L
+ * between ±θ0 (above the pivot when θ0 > 90°), plus room for the bob and the ghost's label.
+ * @param {Record<string, any>} p
+ * @returns {import('../src/scene.js').Region}
+ */
+export function pendulumView(p) {
+  const L = p.length,
+    th = p.theta0 * DEG
+  const reachX = th >= Math.PI / 2 ? L : L * Math.sin(th)
+  const pad = 0.3 + 0.08 * L
+  return { minX: -reachX - pad, minY: Math.min(L * Math.cos(th), 0) - pad, maxX: reachX + pad, maxY: L + pad }
+}
+
+/**
  * The simple pendulum in angle space, θ'' = −(g/L)·sin θ, released from rest at θ0.
  * Beside it (drawn as a ghost) the exact solution θ(t) = 2·asin(k·sn(K − t·sqrt(g/L), k)); the
  * metrics compare the two, so the HUD, the tests and the benchmarks read the same error figures.
@@ -98,6 +130,12 @@ export default defineScene({
     theta0: { value: 60, min: 1, max: 179, step: 1, label: 'release angle (°)' },
   },
   bounds: { minX: -5.5, minY: -5.5, maxX: 5.5, maxY: 6 },
+  view: pendulumView,
+  metricsSpec: PENDULUM_METRICS,
+  plots: [
+    { title: 'Energy per kg', unit: 'J/kg', series: ['kinetic', 'potential', 'energy'] },
+    { title: 'Angle error', unit: 'rad', series: ['thetaError'] },
+  ],
   setup: setupPendulum,
   metrics: pendulumMetrics,
   draw: drawPendulumGhost,

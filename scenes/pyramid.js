@@ -11,7 +11,7 @@ export default defineScene({
   id: 'pyramid',
   title: 'Box pyramid',
   description: 'Stacking stress test: a pyramid of boxes resting exactly on each other.',
-  hint: 'Drag boxes with the pointer; watch them fall asleep (tint) once settled.',
+  hint: 'Drag boxes with the pointer. Turn on “tint sleeping” under Debug draw to see settled boxes fall asleep.',
   systems: rigidBodySystems,
   settings: { dt: 1 / 60, substeps: 4 },
   params: {
@@ -19,6 +19,16 @@ export default defineScene({
     friction: { value: 0.6, min: 0, max: 2, step: 0.05 },
   },
   bounds: { minX: -22, minY: -22, maxX: 22, maxY: 2 },
+  // the pyramid and a little floor on each side
+  view: (p) => ({ minX: -p.base / 2 - 1.5, minY: -p.base - 1, maxX: p.base / 2 + 1.5, maxY: 2 }),
+  metricsSpec: {
+    bodies: { label: 'boxes', integer: true, group: 'Stack' },
+    fallen: { label: 'fallen off', integer: true, group: 'Stack' },
+    maxDrift: { label: 'largest drift', unit: 'm', digits: 3, group: 'Stack' },
+    sleeping: { label: 'asleep', integer: true, group: 'Solver' },
+    contacts: { label: 'contact pairs', integer: true, group: 'Solver' },
+  },
+  plots: [{ title: 'Largest drift', unit: 'm', series: ['maxDrift'] }],
   setup(world, p) {
     spawnBox(world, {
       x: 0,

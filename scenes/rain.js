@@ -24,6 +24,16 @@ export default defineScene({
     restitution: { value: 0.1, min: 0, max: 1, step: 0.05 },
   },
   bounds: { minX: -2, minY: -42, maxX: WIDTH + 2, maxY: 2 },
+  // the lower part of the tall box, where the circles fall and pile up
+  view: (p) => ({ minX: -2.2, minY: -Math.max(12, 3 + (0.9 * p.count) / 44), maxX: WIDTH + 2.2, maxY: 2.2 }),
+  metricsSpec: {
+    bodies: { label: 'circles', integer: true, group: 'Circles' },
+    escaped: { label: 'escaped the box', integer: true, group: 'Circles' },
+    kineticEnergy: { label: 'kinetic energy', unit: 'J', group: 'Energy' },
+    contacts: { label: 'contact pairs', integer: true, group: 'Solver' },
+    sleeping: { label: 'asleep', integer: true, group: 'Solver' },
+  },
+  plots: [{ title: 'Kinetic energy', unit: 'J', series: ['kineticEnergy'] }],
   setup(world, p) {
     const height = 40
     const rng = createRng(p.seed)

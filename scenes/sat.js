@@ -159,26 +159,52 @@ export default defineScene({
     seed: { value: 3, min: 0, max: 1e9, step: 1, integer: true },
   },
   bounds: { minX: -0.5, minY: -0.5, maxX: W + 0.5, maxY: H + 0.5 },
+  view: { minX: -0.3, minY: -1.1, maxX: W + 0.3, maxY: H + 0.3 },
+  metricsSpec: {
+    shapes: { label: 'shapes placed', integer: true, group: 'Shapes' },
+    wanted: { label: 'shapes asked for', integer: true, group: 'Shapes' },
+    bodies: { label: 'bodies (convex parts)', integer: true, group: 'Shapes' },
+    escaped: { label: 'escaped the box', integer: true, group: 'Shapes' },
+    contacts: { label: 'contact pairs', integer: true, group: 'Solver' },
+  },
   setup(world, p) {
     world.gravity.y = p.gravity
     spawnScreenBounds(world, { width: W, height: H, friction: p.friction, restitution: p.restitution })
     const rng = createRng(p.seed)
     const bodies = []
     const common = { friction: p.friction, restitution: p.restitution }
+    // One slot per shape on a grid of 2.2 m cells (shapes up to 0.8 m from their centre); when
+    // more shapes are asked for than 28 slots hold, the shapes and the cells shrink together
+    // until every one fits, so the count the panel shows is the count placed.
+    const wanted = p.count + (p.concave ? OUTLINES.length : 0)
+    let size = 1
+    const fits = (/** @type {number} */ s) =>
+      Math.floor((W - 0.2) / (2.2 * s)) * Math.floor((H - 0.8) / (2.2 * s))
+    while (fits(size) < wanted && size > 0.2) size *= 0.95
+    const pitch = 2.2 * size,
+      cols = Math.floor((W - 0.2) / pitch),
+      rows = Math.floor((H - 0.8) / pitch)
     /** @type {[number, number][]} */
     const slots = []
-    for (let r = 0; r < 4; r++) for (let c = 0; c < 7; c++) slots.push([1.2 + c * 2.2, 1.2 + r * 2.2])
+    for (let r = 0; r < rows; r++)
+      for (let c = 0; c < cols; c++)
+        slots.push([(W - cols * pitch) / 2 + (c + 0.5) * pitch, 0.2 + (r + 0.5) * pitch])
+    // the default layout (size 1) keeps the historic slots exactly
+    if (size === 1) {
+      slots.length = 0
+      for (let r = 0; r < 4; r++) for (let c = 0; c < 7; c++) slots.push([1.2 + c * 2.2, 1.2 + r * 2.2])
+    }
     let slot = 0
     for (let i = 0; i < p.count && slot < slots.length; i++) {
       const [x, y] = slots[slot++]
       let verts
       if (i % 2 === 0) {
-        verts = makeRegularPolygon(3 + rng.int(6), rng.range(0.35, 0.8), rng.range(0, Math.PI))
+        verts = makeRegularPolygon(3 + rng.int(6), size * rng.range(0.35, 0.8), rng.range(0, Math.PI))
       } else {
         const pts = []
-        for (let k = 0; k < 8; k++) pts.push(rng.range(-0.8, 0.8), rng.range(-0.8, 0.8))
+        for (let k = 0; k < 8; k++) pts.push(size * rng.range(-0.8, 0.8), size * rng.range(-0.8, 0.8))
         verts = convexHull(pts)
-        if (verts.length < 6) verts = makeRegularPolygon(4, 0.6)
+        if (verts.length < 6) verts = makeRegularPolygon(4, 0.6 * size)
       }
       bodies.push(
         spawnPolygon(world, {
@@ -203,7 +229,7 @@ export default defineScene({
           vy = rng.range(-2, 2)
         const parts = convexParts(outline).map((part) => {
           const moved = []
-          for (let i = 0; i < part.length; i += 2) moved.push(part[i] + x, part[i + 1] + y)
+          for (let i = 0; i < part.length; i += 2) moved.push(size * part[i] + x, size * part[i + 1] + y)
           return spawnPolygon(world, { ...common, vertices: moved, vx, vy, group: -(k + 1), color: 0xfff176 })
         })
         for (let i = 1; i < parts.length; i++) spawnWeldJoint(world, { a: parts[0], b: parts[i] })
@@ -211,7 +237,7 @@ export default defineScene({
         bodies.push(...parts)
       })
     }
-    world.resources.sat = { bodies, compounds }
+    world.resources.sat = { bodies, compounds, shapes: slot, wanted }
     world.resources.sceneBounds = { minX: 0, minY: 0, maxX: W, maxY: H }
   },
   metrics(world) {
@@ -219,7 +245,8 @@ export default defineScene({
     const P = world.components.Position
     let escaped = 0
     for (const e of bodies) if (!(P.x[e] > 0 && P.x[e] < W && P.y[e] > 0 && P.y[e] < H)) escaped++
-    return { bodies: bodies.length, contacts: world.contacts?.count ?? 0, escaped }
+    const { shapes, wanted } = world.resources.sat
+    return { bodies: bodies.length, shapes, wanted, contacts: world.contacts?.count ?? 0, escaped }
   },
   draw(world, d) {
     const C = world.contacts
@@ -265,24 +292,31 @@ export default defineScene({
         chosen ? 1 : 0.6,
       )
     }
-    // projections on the chosen axis, drawn on a parallel line offset to the side
+    // projections on the chosen axis, drawn on a parallel line offset to the side of the pair
+    // that points up (away from the floor), kept inside the box
     const nx = q.axes[2 * q.best],
       ny = q.axes[2 * q.best + 1]
-    const ox = -ny * 1.5,
+    let ox = -ny * 1.5,
       oy = nx * 1.5
+    if (oy > 0) {
+      ox = -ox
+      oy = -oy
+    }
     const lineAt = (
       /** @type {number} */ s0,
       /** @type {number} */ s1,
       /** @type {number} */ off,
       /** @type {number} */ color,
     ) => {
-      // points on the axis through the origin, shifted next to the pair
+      // points on the axis through the origin, shifted next to the pair and clamped to the box
       const base = mx * nx + my * ny
+      const clampX = (/** @type {number} */ v) => Math.min(W - 0.1, Math.max(0.1, v))
+      const clampY = (/** @type {number} */ v) => Math.min(H - 0.1, Math.max(0.1, v))
       d.line(
-        mx + ox + (s0 - base) * nx + off * -ny,
-        my + oy + (s0 - base) * ny + off * nx,
-        mx + ox + (s1 - base) * nx + off * -ny,
-        my + oy + (s1 - base) * ny + off * nx,
+        clampX(mx + ox + (s0 - base) * nx + off * -ny),
+        clampY(my + oy + (s0 - base) * ny + off * nx),
+        clampX(mx + ox + (s1 - base) * nx + off * -ny),
+        clampY(my + oy + (s1 - base) * ny + off * nx),
         color,
         5,
         0.9,
@@ -290,13 +324,19 @@ export default defineScene({
     }
     lineAt(q.aMin, q.aMax, 0, 0x4fc3f7)
     lineAt(q.bMin, q.bMax, 0.15, 0xe57373)
-    // minimum translation vector (push B out of A), drawn from B's centre
+    // minimum translation vector (push B out of A), drawn from B's centre; its figure goes in the
+    // caption above the box, where it never covers the shapes
     if (q.depth > 0) {
       const L = Math.max(q.depth, 0.05)
       d.line(P.x[b], P.y[b], P.x[b] + q.nx * L * 4, P.y[b] + q.ny * L * 4, 0xff1744, 3, 1)
-      d.text(P.x[b] + q.nx * L * 4, P.y[b] + q.ny * L * 4, `MTV ${(q.depth * 100).toFixed(1)} cm`, 0xff1744)
+      d.text(
+        0.1,
+        -0.85,
+        `MTV ${(q.depth * 100).toFixed(1)} cm (drawn ×4) · projections: blue A, red B`,
+        0xff8a80,
+      )
     } else {
-      d.text(mx, my - 0.3, `separated by ${(-q.depth * 100).toFixed(1)} cm`, 0xcfd8dc)
+      d.text(0.1, -0.85, `separated by ${(-q.depth * 100).toFixed(1)} cm`, 0xcfd8dc)
     }
   },
 })

@@ -28,9 +28,41 @@ import { attachPipeline } from './pipeline.js'
  * @property {Record<string, ParamSpec>} [params]
  * @property {(world: import('./world.js').PhysicsWorld, params: Record<string, any>) => void} setup
  * @property {(world: import('./world.js').PhysicsWorld) => Record<string, number | string | boolean>} [metrics]  HUD, tests, benchmarks
- * @property {{minX: number, minY: number, maxX: number, maxY: number}} [bounds]  where the action is, m
- * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [draw]  extra scene drawing each frame (browser only; in metres)
+ * @property {Region} [bounds]  the box every moving body must stay inside (headless tests), m
+ * @property {Region | ((params: Record<string, any>) => Region)} [view]  the region the scene lives
+ *   in, m: the gallery's camera frames it on load, resize, R and fit-view (default: bounds)
+ * @property {Record<string, MetricSpec>} [metricsSpec]  how the gallery shows each metric
+ * @property {readonly PlotSpec[]} [plots]  live plots of metrics over simulated time (gallery)
+ * @property {(params: Record<string, any>, settings: import('./settings.js').WorldSettings) => number} [minSubsteps]
+ *   fewest substeps the scene runs stably with at these params (the gallery raises the substeps
+ *   to it; headless runs keep the settings they are given, so a test can still step past the limit)
+ * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [draw]  extra scene drawing each frame over the bodies (browser only; in metres)
+ * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [drawUnder]  scene drawing under the bodies (a board, a frame)
  * @typedef {Readonly<SceneSpec>} Scene
+ */
+
+/**
+ * @typedef {{minX: number, minY: number, maxX: number, maxY: number}} Region  metres, +y down
+ */
+
+/**
+ * How a metric reads in the gallery. Metrics themselves stay plain numbers (tests, the CLI).
+ * @typedef {object} MetricSpec
+ * @property {string} label        words, not an identifier ('kinetic energy')
+ * @property {string} [unit]       SI unit ('J', 'm/s', 's', '°'); '' for a pure number
+ * @property {number} [digits]     significant digits (default 4)
+ * @property {boolean} [integer]   a count: printed without decimals
+ * @property {boolean} [percent]   a ratio shown ×100 with a % sign
+ * @property {string} [group]      heading it is listed under
+ * @property {boolean} [hidden]    computed for tests only, not shown
+ */
+
+/**
+ * A live plot: metric series against simulated time.
+ * @typedef {object} PlotSpec
+ * @property {string} title
+ * @property {readonly string[]} series  metric names
+ * @property {string} [unit]
  */
 
 /**
@@ -59,7 +91,44 @@ export function defineScene(spec) {
   for (const [name, p] of Object.entries(spec.params ?? {})) {
     if (!p || !('value' in p)) throw new Error(`${where}: param '${name}' needs a default value`)
   }
+  if (spec.bounds !== undefined) checkRegion(`${where}: bounds`, spec.bounds)
+  if (spec.view !== undefined && typeof spec.view !== 'function') checkRegion(`${where}: view`, spec.view)
+  for (const plot of spec.plots ?? []) {
+    if (!plot || typeof plot.title !== 'string' || !Array.isArray(plot.series) || plot.series.length === 0)
+      throw new Error(`${where}: a plot needs a title and a non-empty series list`)
+  }
   return Object.freeze({ ...spec })
+}
+
+/**
+ * @param {string} where @param {any} r
+ * @returns {Region}
+ */
+function checkRegion(where, r) {
+  const ok =
+    r &&
+    ['minX', 'minY', 'maxX', 'maxY'].every((k) => typeof r[k] === 'number' && Number.isFinite(r[k])) &&
+    r.maxX > r.minX &&
+    r.maxY > r.minY
+  if (!ok) {
+    throw new Error(
+      `${where} must be { minX, minY, maxX, maxY } in metres with max > min, got ${JSON.stringify(r)}`,
+    )
+  }
+  return r
+}
+
+/**
+ * The region a scene lives in for these parameters (scene.view, else scene.bounds), validated.
+ * @param {Scene} scene
+ * @param {Record<string, any>} [params] resolved parameters (defaults when absent)
+ * @returns {Region | undefined}
+ */
+export function sceneView(scene, params) {
+  const v = scene.view ?? scene.bounds
+  if (v === undefined) return undefined
+  const r = typeof v === 'function' ? v(params ?? resolveParams(scene)) : v
+  return checkRegion(`scene '${scene.id}': view`, r)
 }
 
 /**

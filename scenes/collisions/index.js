@@ -5,6 +5,33 @@ import { rigidBodySystems } from '../../systems/index.js'
 import { createImpactLog, recordFirstImpacts } from './record-first-impacts.js'
 import { createRiseTracker, trackMaxRise } from './track-max-rise.js'
 
+/**
+ * Labels and units for the metrics: one group per track, one for the ballistic pendulum.
+ * @returns {Record<string, import('../../src/scene.js').MetricSpec>}
+ */
+function collisionMetricsSpec() {
+  /** @type {Record<string, import('../../src/scene.js').MetricSpec>} */
+  const spec = {}
+  for (const k of ['elastic', 'inelastic', 'sticky']) {
+    const group = `${k[0].toUpperCase()}${k.slice(1)} track`
+    spec[`${k}Momentum`] = { label: 'momentum now', unit: 'kg·m/s', group, hidden: true }
+    spec[`${k}Kinetic`] = { label: 'kinetic energy now', unit: 'J', group, hidden: true }
+    spec[`${k}Collided`] = { label: 'collided', group }
+    spec[`${k}MomentumBefore`] = { label: 'momentum before', unit: 'kg·m/s', group }
+    spec[`${k}MomentumAfter`] = { label: 'momentum after', unit: 'kg·m/s', group }
+    spec[`${k}KineticBefore`] = { label: 'kinetic energy before', unit: 'J', group }
+    spec[`${k}KineticAfter`] = { label: 'kinetic energy after', unit: 'J', group }
+  }
+  spec.ballisticRise = { label: 'highest rise', unit: 'm', digits: 3, group: 'Ballistic pendulum' }
+  spec.ballisticRiseExact = {
+    label: 'exact rise (m·v/(m+M))²/2g',
+    unit: 'm',
+    digits: 3,
+    group: 'Ballistic pendulum',
+  }
+  return spec
+}
+
 /** track y positions (m, +y down) and their half length */
 const TRACK_Y = [0, 1.5, 3]
 const TRACK_HALF = 8
@@ -43,6 +70,20 @@ export default defineScene({
     blockMass: { value: 1.9, min: 0.1, max: 10, step: 0.1, label: 'block mass (kg)' },
   },
   bounds: { minX: -9, minY: -1.5, maxX: 9, maxY: 8 },
+  view: { minX: -8.6, minY: -1.4, maxX: 8.6, maxY: 6.9 },
+  metricsSpec: collisionMetricsSpec(),
+  plots: [
+    {
+      title: 'Kinetic energy per track',
+      unit: 'J',
+      series: ['elasticKinetic', 'inelasticKinetic', 'stickyKinetic'],
+    },
+    {
+      title: 'Momentum per track',
+      unit: 'kg·m/s',
+      series: ['elasticMomentum', 'inelasticMomentum', 'stickyMomentum'],
+    },
+  ],
   setup(world, p) {
     const pairs = /** @type {[number, number][]} */ ([])
     const before = []
@@ -138,9 +179,14 @@ export default defineScene({
     const M = world.components.Mass.mass
     /** @type {Record<string, number | boolean>} */
     const out = {}
+    const Vel = world.components.Velocity
     for (let t = 0; t < 3; t++) {
       const [a, b] = R.pairs[t]
       const k = KINDS[t]
+      // the pair's momentum and kinetic energy now (the live plots)
+      out[`${k}Momentum`] = M[a] * Vel.x[a] + M[b] * Vel.x[b]
+      out[`${k}Kinetic`] =
+        0.5 * M[a] * (Vel.x[a] ** 2 + Vel.y[a] ** 2) + 0.5 * M[b] * (Vel.x[b] ** 2 + Vel.y[b] ** 2)
       out[`${k}MomentumBefore`] = R.before[2 * t]
       out[`${k}KineticBefore`] = R.before[2 * t + 1]
       const done = log.done[t] === 1

@@ -104,7 +104,7 @@ export default defineScene({
       mass: 1,
       restitution: e,
       friction: 0,
-      color: 0xcfd8dc,
+      color: 0xeceff1,
     })
     const holes = p.level === 'classic' ? CLASSIC_HOLES : []
     world.resources.maze = {
@@ -155,54 +155,64 @@ export default defineScene({
       insideWall: wallClearance(M, P.x[e], P.y[e], BALL_R) < -world.settings.linearSlop - 0.005,
     }
   },
-  draw(world, d) {
-    const T = world.resources.tilt,
-      M = world.resources.maze
-    // the board in perspective: corners on the low side move away (shrink towards the centre)
+  view: { minX: -0.4, minY: -0.9, maxX: W + 0.4, maxY: H + 0.4 },
+  metricsSpec: {
+    won: { label: 'reached the goal', group: 'Game' },
+    winTime: { label: 'time to goal', unit: 's', digits: 3, group: 'Game' },
+    resets: { label: 'fell in a hole', integer: true, group: 'Game' },
+    tiltX: { label: 'tilt about the vertical axis', unit: '°', digits: 3, group: 'Board' },
+    tiltY: { label: 'tilt about the horizontal axis', unit: '°', digits: 3, group: 'Board' },
+    speed: { label: 'ball speed', unit: 'm/s', digits: 3, group: 'Ball' },
+    wallClearance: { label: 'gap to the nearest wall', unit: 'm', digits: 3, group: 'Ball' },
+    insideWall: { label: 'inside a wall', group: 'Ball' },
+  },
+  // The board is drawn under the walls and the ball, flat and exactly where the walls are (the
+  // physics is a top view, so the walls do not move with the tilt); the tilt shows as shading
+  // that darkens the board towards its low edge, clipped to the board, and a downhill arrow.
+  drawUnder(world, d) {
+    const T = world.resources.tilt
+    d.polygon([0, 0, W, 0, W, H, 0, H], 0x2e3b43, 1)
     const sx = Math.sin(T.angleX),
       sy = Math.sin(T.angleY)
-    const cx = W / 2,
-      cy = H / 2
-    const quad = []
-    for (const [u, v] of [
-      [-cx, -cy],
-      [cx, -cy],
-      [cx, cy],
-      [-cx, cy],
-    ]) {
-      const z = (u * sx + v * sy) / Math.max(W, H)
-      const s = 1 - 0.6 * z
-      quad.push(cx + u * s, cy + v * s)
-    }
-    d.polygon(quad, 0x263238, 0.9)
-    // shading: the low half darker, the more so the steeper the board
     const tilt = Math.hypot(sx, sy)
     if (tilt > 1e-6) {
       const nx = sx / tilt,
         ny = sy / tilt
-      d.polygon(
-        [
-          cx,
-          cy,
-          cx + nx * cx * 2 - ny * cx * 2,
-          cy + ny * cy * 2 + nx * cy * 2,
-          cx + nx * cx * 2 + ny * cx * 2,
-          cy + ny * cy * 2 - nx * cy * 2,
-        ],
-        0x000000,
-        Math.min(0.5, 3 * tilt),
-      )
-      // downhill arrow from the centre, length ∝ sin(tilt)
-      const L = 12 * tilt
-      d.line(cx, cy, cx + nx * L, cy + ny * L, 0xffb74d, 3, 0.8)
+      // bands across the board, each darker the further downhill (u = along the slope, 0..1)
+      const BANDS = 6
+      const half = 0.5 * (Math.abs(nx) * W + Math.abs(ny) * H)
+      for (let k = 0; k < BANDS; k++) {
+        const u0 = k / BANDS,
+          u1 = (k + 1) / BANDS
+        const poly = clipBand(W / 2, H / 2, nx, ny, -half + 2 * half * u0, -half + 2 * half * u1)
+        if (poly.length >= 6) d.polygon(poly, 0x000000, Math.min(0.45, 2.2 * tilt) * ((k + 0.5) / BANDS))
+      }
     }
+    const M = world.resources.maze
     const h = M.holes
     for (let i = 0; i < h.length; i += 3) {
       const goal = i / 3 === M.goal
-      d.circle(h[i], h[i + 1], h[i + 2], goal ? 0x1b5e20 : 0x000000, 1)
+      d.circle(h[i], h[i + 1], h[i + 2], goal ? 0x1b5e20 : 0x07090b, 1)
       d.ring(h[i], h[i + 1], h[i + 2], goal ? 0x81c784 : 0x5d4037, 2, 1)
     }
     d.ring(M.startX, M.startY, 0.35, 0x90a4ae, 1, 0.5)
+  },
+  draw(world, d) {
+    const T = world.resources.tilt,
+      M = world.resources.maze
+    const sx = Math.sin(T.angleX),
+      sy = Math.sin(T.angleY)
+    const cx = W / 2,
+      cy = H / 2
+    const tilt = Math.hypot(sx, sy)
+    if (tilt > 1e-6) {
+      // downhill arrow from the centre, length ∝ sin(tilt)
+      const L = 12 * tilt
+      d.line(cx, cy, cx + (sx / tilt) * L, cy + (sy / tilt) * L, 0xffb74d, 3, 0.8)
+    }
+    // the controlled ball stands out: a bright ring around it
+    const P = world.components.Position
+    d.ring(P.x[M.ball], P.y[M.ball], BALL_R + 0.06, 0xffffff, 2, 0.9)
     // the joystick: base where the press started, knob where the pointer is
     const input = world.input
     if (input.pointerDown && !T.locked) {
@@ -210,10 +220,47 @@ export default defineScene({
       d.circle(input.pointerX, input.pointerY, 0.25, 0xffffff, 0.5)
       d.line(T.startMx, T.startMy, input.pointerX, input.pointerY, 0xffffff, 2, 0.4)
     }
-    d.text(0.2, -0.4, `tilt ${(T.angleX / DEG).toFixed(1)}°, ${(T.angleY / DEG).toFixed(1)}°`, 0xcfd8dc)
+    d.text(0.1, -0.75, `tilt ${(T.angleX / DEG).toFixed(1)}°, ${(T.angleY / DEG).toFixed(1)}°`, 0xcfd8dc)
     if (M.won) d.text(W / 2 - 1.5, H / 2, `Goal! ${M.winTime.toFixed(2)} s`, 0x81c784)
   },
 })
+
+/**
+ * The part of the rectangle [0, W] × [0, H] whose coordinate along the unit direction (nx, ny),
+ * measured from (cx, cy), lies in [s0, s1]: the rectangle clipped by two half-planes
+ * (Sutherland–Hodgman). Flat [x, y, ...], empty when the band misses the board.
+ * @param {number} cx @param {number} cy @param {number} nx @param {number} ny @param {number} s0 @param {number} s1
+ * @returns {number[]}
+ */
+export function clipBand(cx, cy, nx, ny, s0, s1) {
+  let poly = [0, 0, W, 0, W, H, 0, H]
+  for (const [sign, lim] of [
+    [1, s0],
+    [-1, -s1],
+  ]) {
+    /** @type {number[]} */
+    const out = []
+    const n = poly.length / 2
+    const f = (/** @type {number} */ i) =>
+      sign * ((poly[2 * i] - cx) * nx + (poly[2 * i + 1] - cy) * ny) - lim
+    for (let i = 0; i < n; i++) {
+      const j = (i + 1) % n
+      const fi = f(i),
+        fj = f(j)
+      if (fi >= 0) out.push(poly[2 * i], poly[2 * i + 1])
+      if (fi >= 0 !== fj >= 0) {
+        const t = fi / (fi - fj)
+        out.push(
+          poly[2 * i] + t * (poly[2 * j] - poly[2 * i]),
+          poly[2 * i + 1] + t * (poly[2 * j + 1] - poly[2 * i + 1]),
+        )
+      }
+    }
+    poly = out
+    if (poly.length < 6) return []
+  }
+  return poly
+}
 
 /**
  * Smallest gap between the ball and any wall capsule (negative: overlapping), m.

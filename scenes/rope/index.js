@@ -6,6 +6,28 @@ import { integrateParticles } from '../../systems/integrate-particles.js'
 import { warnUnstableSprings } from './warn-unstable-springs.js'
 
 const DEG = Math.PI / 180
+/** fraction of the stability limit the gallery's automatic substeps aim for */
+const SAFETY = 0.5
+/** the gallery never runs more substeps than this per step */
+const MAX_SUBSTEPS = 4096
+
+/**
+ * Fewest substeps with which the rope's integrator stays bounded at these parameters. A
+ * semi-implicit Euler step of x'' = −ω²x − γx' is bounded iff h²ω² + 2hγ < 4 (Jury's test on its
+ * 2×2 step matrix: det = 1 − hγ, trace = 2 − hγ − h²ω²); for the chain ω² ≤ 4k/m (Gershgorin,
+ * scenes/rope/warn-unstable-springs.js) and, by the same bound, γ ≤ (a + 4p)/m. The substep is
+ * then h = dt / n with h ≤ SAFETY · h_max. Verlet and RK4 reach at least as far.
+ * @param {Record<string, any>} p resolved rope parameters
+ * @param {{ dt: number }} settings
+ * @returns {number}
+ */
+export function ropeMinSubsteps(p, settings) {
+  const w2 = (4 * p.k) / p.mass
+  const gamma = (p.airFriction + 4 * p.innerFriction) / p.mass
+  // positive root of ω²h² + 2γh − 4 = 0
+  const hMax = w2 > 0 ? (-gamma + Math.sqrt(gamma * gamma + 4 * w2)) / w2 : gamma > 0 ? 2 / gamma : Infinity
+  return Math.min(MAX_SUBSTEPS, Math.max(1, Math.ceil(settings.dt / (SAFETY * hMax))))
+}
 
 /**
  * The spring–mass rope: `count` particles of mass m joined by Hooke springs −k(x − d) with
@@ -39,6 +61,31 @@ export default defineScene({
     startAngle: { value: 90, min: 0, max: 180, step: 1, label: 'start angle from vertical (°)' },
   },
   bounds: { minX: -6, minY: -1, maxX: 6, maxY: 5.5 },
+  // the circle the free end can sweep around the held end, cut off by the ground
+  view: (p) => {
+    const len = Math.max((p.count - 1) * p.segment, 1)
+    const half = Math.min(len, 2 * Math.max(p.groundY, 3)) + 0.4
+    return {
+      minX: -half,
+      minY: -Math.min(len, 1) - 0.3,
+      maxX: half,
+      maxY: Math.min(p.groundY, len + 1) + 0.4,
+    }
+  },
+  minSubsteps: ropeMinSubsteps,
+  metricsSpec: {
+    particles: { label: 'particles', integer: true, group: 'Rope' },
+    maxStretch: { label: 'largest stretch', percent: true, digits: 3, group: 'Rope' },
+    holding: { label: 'end held', group: 'Rope' },
+    kinetic: { label: 'kinetic', unit: 'J', group: 'Energy' },
+    potential: { label: 'potential (gravity + springs)', unit: 'J', group: 'Energy' },
+    energy: { label: 'total', unit: 'J', group: 'Energy' },
+    substep: { label: 'substep h', unit: 's', digits: 3, group: 'Stability' },
+    stableStep: { label: 'stable limit', unit: 's', digits: 3, group: 'Stability' },
+    sqrtMOverK: { label: '√(m/k)', unit: 's', digits: 3, group: 'Stability' },
+    stepRatio: { label: 'h / limit (< 1 is stable)', digits: 3, group: 'Stability' },
+  },
+  plots: [{ title: 'Energy', unit: 'J', series: ['kinetic', 'potential', 'energy'] }],
   setup(world, p) {
     const n = p.count
     const ids = []
@@ -117,9 +164,19 @@ export default defineScene({
       holding: world.resources.ropeHold.holding,
     }
   },
+  drawUnder(world, d) {
+    // the ground, and a soft band along the rope so it reads as one cord, not loose beads
+    const G = world.resources.ground
+    d.polygon([-1e3, G.y, 1e3, G.y, 1e3, G.y + 1e3, -1e3, G.y + 1e3], 0x2b2f36, 1)
+    const { ids } = world.resources.rope
+    const P = world.components.Position
+    for (let i = 1; i < ids.length; i++) {
+      d.line(P.x[ids[i - 1]], P.y[ids[i - 1]], P.x[ids[i]], P.y[ids[i]], 0x4fc3f7, 7, 0.18)
+    }
+  },
   draw(world, d) {
     const G = world.resources.ground
-    d.line(-50, G.y, 50, G.y, 0x8a8f98, 3)
+    d.line(-1e3, G.y, 1e3, G.y, 0x8a8f98, 3)
     const H = world.resources.ropeHold
     if (H.holding) {
       const P = world.components.Position

@@ -38,26 +38,42 @@ export function createCamera(width, height, pixelsPerMeter = 50) {
 }
 
 /**
+ * @typedef {{ top?: number, right?: number, bottom?: number, left?: number }} Insets  CSS px of the
+ *   canvas covered by overlays (panel, HUD, toolbar) on each side
+ */
+
+/**
  * Fit `bounds` into the canvas with a margin (fraction of each side), centred in the part of
- * the canvas not covered by an overlay on the right (`insetRight` px, e.g. the control panel).
+ * the canvas not covered by overlays: `inset` is the px kept free on the right (a number, e.g.
+ * the control panel) or on each side (an Insets object).
  * @param {Camera} cam
  * @param {Bounds | undefined} bounds  when absent, a 20 m × 12 m view centred on the origin
  * @param {number} width CSS px
  * @param {number} height CSS px
  * @param {number} [margin] 0..0.5, default 0.04
- * @param {number} [insetRight] CSS px kept free on the right, default 0
+ * @param {number | Insets} [inset] CSS px kept free, default 0
  * @returns {Camera} the same camera
  */
-export function fitCamera(cam, bounds, width, height, margin = 0.04, insetRight = 0) {
+export function fitCamera(cam, bounds, width, height, margin = 0.04, inset = 0) {
   const b = bounds ?? { minX: -10, minY: -6, maxX: 10, maxY: 6 }
+  const ins = typeof inset === 'number' ? { right: inset } : inset
+  const left = Math.max(ins.left ?? 0, 0),
+    right = Math.max(ins.right ?? 0, 0),
+    top = Math.max(ins.top ?? 0, 0),
+    bottom = Math.max(ins.bottom ?? 0, 0)
   const bw = Math.max(b.maxX - b.minX, 1e-6)
   const bh = Math.max(b.maxY - b.minY, 1e-6)
-  const w = Math.max(width - Math.max(insetRight, 0), 1),
-    h = Math.max(height, 1)
+  // an inset that would leave less than half the canvas is ignored on that axis (tiny screens)
+  const useX = width - left - right >= width / 2
+  const useY = height - top - bottom >= height / 2
+  const x0 = useX ? left : 0,
+    y0 = useY ? top : 0
+  const w = Math.max(useX ? width - left - right : width, 1),
+    h = Math.max(useY ? height - top - bottom : height, 1)
   const usable = 1 - 2 * margin
   cam.scale = clampScale(Math.min((w * usable) / bw, (h * usable) / bh))
-  cam.x = w / 2 - cam.scale * (0.5 * (b.minX + b.maxX))
-  cam.y = h / 2 - cam.scale * (0.5 * (b.minY + b.maxY))
+  cam.x = x0 + w / 2 - cam.scale * (0.5 * (b.minX + b.maxX))
+  cam.y = y0 + h / 2 - cam.scale * (0.5 * (b.minY + b.maxY))
   cam.width = width
   cam.height = height
   cam.userMoved = false

@@ -39,7 +39,7 @@ const KIND_SPRING = 2
 
 /** line widths, px */
 const OUTLINE = 1.5
-const SPRING_WIDTH = 2
+const SPRING_WIDTH = 3.5
 const ROD_WIDTH = 2
 /** re-tessellate when the zoom leaves [geomScale / REBUILD, geomScale · REBUILD] */
 const REBUILD = 1.6
@@ -84,15 +84,17 @@ export function createRenderBodies(view) {
       const { Renderable } = world.components
       const n = world.settings.capacity
       const layer = new Container({ label: 'bitphys-render' })
+      const under = new Graphics({ label: 'scene-draw-under' })
       const bodies = new Container({ label: 'bodies', sortableChildren: true })
       const overlay = new Graphics({ label: 'scene-draw' })
       const labels = new Container({ label: 'scene-labels' })
-      layer.addChild(bodies, overlay, labels)
+      layer.addChild(under, bodies, overlay, labels)
       view.stage.addChild(layer)
       /** @type {number[]} */
       const pending = []
       const R = {
         layer,
+        under,
         bodies,
         overlay,
         labels,
@@ -122,6 +124,8 @@ export function createRenderBodies(view) {
         unobserve: [],
         /** @type {import('../scene.js').DrawApi | null} */
         drawApi: null,
+        /** @type {import('../scene.js').DrawApi | null} */
+        drawUnderApi: null,
         camera: view.camera,
         /** @type {import('pixi.js').Texture | null} */
         disc: view.renderer ? makeDiscTexture(view.renderer) : null,
@@ -129,7 +133,8 @@ export function createRenderBodies(view) {
       R.unobserve.push(observe(world, onAdd(Renderable), (e) => pending.push(e)))
       R.unobserve.push(observe(world, onRemove(Renderable), (e) => destroyObject(R, e)))
       for (const e of R.renderables.dense) pending.push(e)
-      R.drawApi = createDrawApi(R)
+      R.drawApi = createDrawApi(R, overlay)
+      R.drawUnderApi = createDrawApi(R, under)
       world.resources.render = R
     },
     teardown(world) {
@@ -232,10 +237,14 @@ export function createRenderBodies(view) {
         }
       }
 
+      // Under the bodies: the scene's board, frame or ground (screen px).
+      R.under.clear()
+      R.textsUsed = 0
+      const scene = world.scene
+      if (scene?.drawUnder && R.drawUnderApi) scene.drawUnder(world, R.drawUnderApi)
       // Overlay (screen px): joint anchors from the joint solver, then the scene's own drawing.
       const ov = R.overlay
       ov.clear()
-      R.textsUsed = 0
       if (R.joints !== null && R.joints.dense.length > 0) drawJoints(world, R, ov, a0, a1)
       const jd = world.resources.jointDraw
       if (jd && jd.count > 0) {
@@ -245,12 +254,33 @@ export function createRenderBodies(view) {
         }
         ov.stroke({ width: 2, color: 0xb0bec5, alpha: 0.9 })
       }
-      const scene = world.scene
+      drawGrab(world, R, ov, a0, a1)
       if (scene?.draw && R.drawApi) scene.draw(world, R.drawApi)
       const texts = R.texts
       for (let j = R.textsUsed; j < texts.length; j++) texts[j].visible = false
     },
   })
+}
+
+/**
+ * The body the pointer holds stands out: a bright ring around it and a line from it to the
+ * pointer (bodies dragged by a pointer joint also get the joint's own line from the grabbed
+ * point; pendulum bobs and scene-held bodies have no joint, so this line is what shows the pull).
+ * @param {import('../world.js').PhysicsWorld} world @param {any} R @param {Graphics} ov @param {number} a0 @param {number} a1
+ */
+function drawGrab(world, R, ov, a0, a1) {
+  const e = world.input.dragTarget
+  if (!e || R.objs[e] === null || R.objs[e] === undefined) return
+  const cam = R.camera
+  const c = world.components
+  const x = cam.x + cam.scale * (a0 * c.PrevPosition.x[e] + a1 * c.Position.x[e]),
+    y = cam.y + cam.scale * (a0 * c.PrevPosition.y[e] + a1 * c.Position.y[e])
+  const px = cam.x + cam.scale * world.input.pointerX,
+    py = cam.y + cam.scale * world.input.pointerY
+  const r = Math.max(cam.scale * R.cullRadius[e], 4) + 4
+  ov.circle(x, y, r).stroke({ width: 2.5, color: 0xffffff, alpha: 0.85 })
+  ov.moveTo(x, y).lineTo(px, py).stroke({ width: 2, color: 0xffe082, alpha: 0.9 })
+  ov.circle(px, py, 5).fill({ color: 0xffe082, alpha: 0.9 })
 }
 
 /**
@@ -502,13 +532,14 @@ function drawShape(world, e, g, G, color) {
 }
 
 /**
- * The scene's immediate-mode drawing in world metres, into the overlay Graphics (screen px).
+ * The scene's immediate-mode drawing in world metres, into one of the render layer's Graphics
+ * (screen px): the overlay over the bodies, or the layer under them.
  * @param {any} R
+ * @param {Graphics} ov
  * @returns {import('../scene.js').DrawApi}
  */
-function createDrawApi(R) {
+function createDrawApi(R, ov) {
   const cam = R.camera
-  const ov = /** @type {Graphics} */ (R.overlay)
   const stroke = { width: 1, color: 0xffffff, alpha: 1 }
   const fill = { color: 0xffffff, alpha: 1 }
   /** @param {number} x */

@@ -1,0 +1,120 @@
+/**
+ * renderGrid (browser only, PixiJS v8): a subtle metre grid behind the bodies and a scale bar in
+ * the lower right corner of the canvas, so a visitor can read sizes and distances in metres.
+ *
+ * The grid pitch is the "nice" length (1, 2 or 5 × 10^n m) closest to GRID_PX on screen, with a
+ * brighter line every fifth; the scale bar shows a nice length of about SCALE_PX. Both are
+ * redrawn only when the camera or the canvas size changes (a handful of lines, no per-body work).
+ */
+import { Container, Graphics, Text } from 'pixi.js'
+import { defineSystem, Phase } from '../pipeline.js'
+
+/** target grid pitch and scale bar length, CSS px */
+const GRID_PX = 48
+const SCALE_PX = 110
+/** the grid never draws more lines than this per axis (a zoomed-out view) */
+const MAX_LINES = 400
+
+/**
+ * The nice length (1, 2 or 5 × 10^n) nearest to `x` on a log scale.
+ * @param {number} x > 0
+ * @returns {number}
+ */
+export function niceLength(x) {
+  if (!(x > 0) || !Number.isFinite(x)) return 1
+  const e = Math.floor(Math.log10(x))
+  const base = 10 ** e
+  const f = x / base
+  const m = f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10
+  return m * base
+}
+
+/**
+ * A length in metres as a short label (cm below 1 m, km from 1000 m).
+ * @param {number} m
+ * @returns {string}
+ */
+export function lengthLabel(m) {
+  if (m >= 1000) return `${Number((m / 1000).toPrecision(3))} km`
+  if (m >= 1) return `${Number(m.toPrecision(3))} m`
+  if (m >= 0.01) return `${Number((m * 100).toPrecision(3))} cm`
+  return `${Number((m * 1000).toPrecision(3))} mm`
+}
+
+/**
+ * @param {import('./render-bodies.js').RenderView} view
+ * @returns {import('../pipeline.js').System}
+ */
+export function createRenderGrid(view) {
+  return defineSystem({
+    name: 'renderGrid',
+    phase: Phase.Render,
+    setup(world) {
+      const layer = new Container({ label: 'grid' })
+      const grid = new Graphics()
+      const bar = new Graphics()
+      const label = new Text({
+        text: '',
+        style: { fontFamily: 'system-ui, sans-serif', fontSize: 12, fill: 0xaab4be },
+      })
+      layer.addChild(grid, bar, label)
+      // under everything the other render systems add
+      view.stage.addChildAt(layer, 0)
+      world.resources.renderGrid = { layer, grid, bar, label, key: '' }
+    },
+    teardown(world) {
+      const R = world.resources.renderGrid
+      if (!R) return
+      R.layer.destroy({ children: true })
+      world.resources.renderGrid = undefined
+    },
+    run(world) {
+      const R = world.resources.renderGrid
+      const cam = view.camera
+      const key = `${cam.scale}|${cam.x}|${cam.y}|${cam.width}|${cam.height}`
+      if (key === R.key) return
+      R.key = key
+      const g = /** @type {Graphics} */ (R.grid)
+      g.clear()
+      const pitch = niceLength(GRID_PX / cam.scale)
+      const px = pitch * cam.scale
+      const i0 = Math.floor(-cam.x / px),
+        i1 = Math.ceil((cam.width - cam.x) / px)
+      const j0 = Math.floor(-cam.y / px),
+        j1 = Math.ceil((cam.height - cam.y) / px)
+      if (i1 - i0 < MAX_LINES && j1 - j0 < MAX_LINES) {
+        for (let pass = 0; pass < 2; pass++) {
+          const major = pass === 1
+          for (let i = i0; i <= i1; i++) {
+            if ((i % 5 === 0) !== major) continue
+            const x = Math.round(cam.x + i * px) + 0.5
+            g.moveTo(x, 0).lineTo(x, cam.height)
+          }
+          for (let j = j0; j <= j1; j++) {
+            if ((j % 5 === 0) !== major) continue
+            const y = Math.round(cam.y + j * px) + 0.5
+            g.moveTo(0, y).lineTo(cam.width, y)
+          }
+          g.stroke({ width: 1, color: 0xffffff, alpha: major ? 0.075 : 0.035 })
+        }
+      }
+      // scale bar, lower right
+      const len = niceLength(SCALE_PX / cam.scale)
+      const w = len * cam.scale
+      const x1 = cam.width - 16,
+        x0 = x1 - w,
+        y = cam.height - 14
+      const b = /** @type {Graphics} */ (R.bar)
+      b.clear()
+      b.moveTo(x0, y)
+        .lineTo(x1, y)
+        .moveTo(x0, y - 5)
+        .lineTo(x0, y + 1)
+        .moveTo(x1, y - 5)
+        .lineTo(x1, y + 1)
+      b.stroke({ width: 2, color: 0xaab4be, alpha: 0.9 })
+      R.label.text = lengthLabel(len)
+      R.label.position.set(Math.round(x0 + w / 2 - R.label.width / 2), Math.round(y - 20))
+    },
+  })
+}
