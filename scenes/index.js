@@ -1,23 +1,40 @@
 /**
  * The scene registry. Each entry loads its scene with a dynamic import(), so Vite gives every
  * scene its own chunk and the gallery fetches only the one being opened.
- * @type {readonly {id: string, title: string, load: () => Promise<{default: import('../src/scene.js').Scene}>}[]}
+ * `file` is the scene's source in the repository (the gallery's "view source").
+ * @type {readonly {id: string, title: string, file: string, load: () => Promise<{default: import('../src/scene.js').Scene}>}[]}
  */
 export const SCENES = Object.freeze([
-  { id: 'pendulum', title: 'Simple pendulum', load: () => import('./pendulum.js') },
+  {
+    id: 'pendulum',
+    title: 'Simple pendulum',
+    file: 'scenes/pendulum.js',
+    load: () => import('./pendulum.js'),
+  },
   {
     id: 'pendulum-rigid',
     title: 'Pendulum: angle space vs rigid body',
+    file: 'scenes/pendulum-rigid/index.js',
     load: () => import('./pendulum-rigid/index.js'),
   },
-  { id: 'pyramid', title: 'Box pyramid', load: () => import('./pyramid.js') },
-  { id: 'rain', title: 'Circle rain', load: () => import('./rain.js') },
-  { id: 'newtons-cradle', title: "Newton's cradle", load: () => import('./newtons-cradle.js') },
-  { id: 'collisions', title: 'Collision types', load: () => import('./collisions/index.js') },
-  { id: 'circles', title: 'Bouncing balls', load: () => import('./circles.js') },
-  { id: 'rope', title: 'Spring rope', load: () => import('./rope/index.js') },
-  { id: 'maze', title: 'Tilting maze', load: () => import('./maze/index.js') },
-  { id: 'sat', title: 'SAT polygons', load: () => import('./sat.js') },
+  { id: 'pyramid', title: 'Box pyramid', file: 'scenes/pyramid.js', load: () => import('./pyramid.js') },
+  { id: 'rain', title: 'Circle rain', file: 'scenes/rain.js', load: () => import('./rain.js') },
+  {
+    id: 'newtons-cradle',
+    title: "Newton's cradle",
+    file: 'scenes/newtons-cradle.js',
+    load: () => import('./newtons-cradle.js'),
+  },
+  {
+    id: 'collisions',
+    title: 'Collision types',
+    file: 'scenes/collisions/index.js',
+    load: () => import('./collisions/index.js'),
+  },
+  { id: 'circles', title: 'Bouncing balls', file: 'scenes/circles.js', load: () => import('./circles.js') },
+  { id: 'rope', title: 'Spring rope', file: 'scenes/rope/index.js', load: () => import('./rope/index.js') },
+  { id: 'maze', title: 'Tilting maze', file: 'scenes/maze/index.js', load: () => import('./maze/index.js') },
+  { id: 'sat', title: 'SAT polygons', file: 'scenes/sat.js', load: () => import('./sat.js') },
 ])
 
 /** @returns {string[]} */

@@ -206,3 +206,18 @@ export function unloadScene(world) {
   for (const s of world.pipeline?.systems ?? []) s.teardown?.(world)
   world.pipeline = null
 }
+
+/**
+ * Raise the world's substeps to the scene's own stability floor (scene.minSubsteps), for the
+ * gallery and the parameter-range test: every value a control offers must run. Headless runs
+ * that do not call it keep exactly the settings they asked for. The floor may exceed the 1..64
+ * range resolveSettings accepts from users; the step itself runs any count.
+ * @param {import('./world.js').PhysicsWorld} world a world loadScene built
+ * @returns {number} the substeps now in force
+ */
+export function applyMinSubsteps(world) {
+  const scene = world.scene
+  const n = scene?.minSubsteps?.(world.params, world.settings) ?? 0
+  if (Number.isInteger(n) && n > world.settings.substeps) world.settings.substeps = n
+  return world.settings.substeps
+}

@@ -35,11 +35,78 @@ export function formatMetrics(metrics) {
 }
 
 /**
+ * Words from an identifier, for metrics a scene does not describe ('maxDrift' → 'max drift').
+ * @param {string} name
+ * @returns {string}
+ */
+export function labelFromName(name) {
+  return name
+    .replace(/([a-z0-9])([A-Z])/g, '$1 $2')
+    .replace(/_/g, ' ')
+    .toLowerCase()
+}
+
+/**
+ * A metric as the gallery shows it, with its spec: counts without decimals, ratios as percent,
+ * `digits` significant digits (4 by default), booleans as yes/no, NaN as '—' ("not measured yet").
+ * @param {number | string | boolean} v
+ * @param {import('../scene.js').MetricSpec} [spec]
+ * @returns {string} value and unit
+ */
+export function formatValue(v, spec) {
+  if (typeof v === 'boolean') return v ? 'yes' : 'no'
+  if (typeof v !== 'number') return String(v)
+  if (Number.isNaN(v)) return '—'
+  const unit = spec?.unit ? ` ${spec.unit}` : ''
+  if (spec?.integer) return `${Math.round(v)}${unit}`
+  const digits = spec?.digits ?? 4
+  const x = spec?.percent ? 100 * v : v
+  let text
+  if (!Number.isFinite(x)) text = x > 0 ? '∞' : '−∞'
+  else if (x === 0) text = '0'
+  else if (Math.abs(x) >= 1e5 || Math.abs(x) < 1e-3) text = x.toExponential(Math.max(digits - 1, 0))
+  else text = Number(x.toPrecision(digits)).toString()
+  return spec?.percent ? `${text} %` : `${text}${unit}`
+}
+
+/**
+ * The metrics table's rows, grouped in the order the spec lists them; metrics without a spec
+ * come last under 'Other', labelled from their names; hidden ones are left out.
+ * @param {Record<string, number | string | boolean>} metrics
+ * @param {Record<string, import('../scene.js').MetricSpec>} [specs]
+ * @returns {{ group: string, rows: { name: string, label: string, value: string }[] }[]}
+ */
+export function metricRows(metrics, specs = {}) {
+  /** @type {Map<string, { name: string, label: string, value: string }[]>} */
+  const groups = new Map()
+  const add = (/** @type {string} */ group, /** @type {string} */ name) => {
+    const spec = specs[name]
+    if (spec?.hidden) return
+    let list = groups.get(group)
+    if (!list) groups.set(group, (list = []))
+    list.push({ name, label: spec?.label ?? labelFromName(name), value: formatValue(metrics[name], spec) })
+  }
+  for (const [name, spec] of Object.entries(specs)) if (name in metrics) add(spec.group ?? 'Metrics', name)
+  for (const name of Object.keys(metrics)) if (!(name in specs)) add('Other', name)
+  return [...groups].map(([group, rows]) => ({ group, rows }))
+}
+
+/**
  * @param {HTMLElement} el        statistics over the canvas
  * @param {HTMLElement} metricsEl the scene's metrics (sidebar)
  */
 export function createHud(el, metricsEl) {
   const hud = {
+    status: '',
+    /**
+     * No world to show (a scene failed to load): the HUD says so instead of freezing.
+     * @param {string} text
+     */
+    message(text) {
+      el.textContent = text
+      metricsEl.textContent = ''
+      hud.last = 0
+    },
     frames: 0,
     steps: 0,
     stepMs: 0,
@@ -50,33 +117,83 @@ export function createHud(el, metricsEl) {
      * @param {import('../world.js').PhysicsWorld} world
      * @param {any} loop
      * @param {string} [status] extra line (paused, error)
+     * @returns {Record<string, number | string | boolean> | undefined} the metrics, when refreshed
      */
     frame(now, world, loop, status = '') {
+      hud.status = status
       hud.frames++
       hud.steps += loop.lastSteps
       hud.stepMs += loop.lastSteps > 0 ? loop.lastStepMs : 0
       // the first frame refreshes at once (no empty HUD for a quarter second), then every interval
       const first = hud.last === 0
       if (first) hud.last = now - HUD_INTERVAL
-      if (now - hud.last < HUD_INTERVAL) return
+      if (now - hud.last < HUD_INTERVAL) return undefined
       const fps = first ? Number.NaN : (1000 * hud.frames) / (now - hud.last)
       const msPerStep = hud.steps > 0 ? hud.stepMs / hud.steps : Number.NaN
+      const moving = world.q.dynamic.dense.length + world.q.kinematic.dense.length
+      const all = world.q.bodies.dense.length
       const lines = [
         `fps        ${Number.isNaN(fps) ? '—' : fps.toFixed(0)}`,
         `ms/step    ${Number.isNaN(msPerStep) ? '—' : msPerStep.toFixed(3)}`,
-        `bodies     ${world.q.bodies.dense.length}`,
+        // moving and fixed bodies apart, so the count agrees with the scene's own metrics
+        `bodies     ${moving} moving${all > moving ? ` + ${all - moving} fixed` : ''}`,
         `contacts   ${world.contacts?.count ?? 0}`,
         `t          ${world.time.toFixed(2)} s${loop.paused ? '  (paused)' : ''}`,
       ]
       if (status) lines.push(status)
       el.textContent = lines.join('\n')
       const metrics = world.scene?.metrics?.(world)
-      metricsEl.textContent = metrics ? formatMetrics(metrics) : '(this scene reports no metrics)'
+      renderMetrics(metricsEl, metrics, world.scene?.metricsSpec)
       hud.frames = 0
       hud.steps = 0
       hud.stepMs = 0
       hud.last = now
+      return metrics
     },
   }
   return hud
+}
+
+/**
+ * Fill the metrics element with a grouped table (label, value with unit), reusing the table's
+ * cells between refreshes when the rows are the same.
+ * @param {HTMLElement} el
+ * @param {Record<string, number | string | boolean> | undefined} metrics
+ * @param {Record<string, import('../scene.js').MetricSpec>} [specs]
+ */
+export function renderMetrics(el, metrics, specs) {
+  if (!metrics) {
+    el.textContent = '(this scene reports no metrics)'
+    el.dataset.key = ''
+    return
+  }
+  const groups = metricRows(metrics, specs)
+  const key = groups.map((g) => `${g.group}:${g.rows.map((r) => r.name).join(',')}`).join('|')
+  if (el.dataset.key !== key) {
+    el.textContent = ''
+    el.dataset.key = key
+    for (const g of groups) {
+      const table = document.createElement('table')
+      const cap = document.createElement('caption')
+      cap.textContent = g.group
+      table.appendChild(cap)
+      for (const r of g.rows) {
+        const tr = document.createElement('tr')
+        const th = document.createElement('th')
+        th.scope = 'row'
+        th.textContent = r.label
+        const td = document.createElement('td')
+        td.dataset.metric = r.name
+        tr.append(th, td)
+        table.appendChild(tr)
+      }
+      el.appendChild(table)
+    }
+  }
+  for (const g of groups) {
+    for (const r of g.rows) {
+      const td = el.querySelector(`td[data-metric="${r.name}"]`)
+      if (td && td.textContent !== r.value) td.textContent = r.value
+    }
+  }
 }

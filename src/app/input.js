@@ -10,7 +10,8 @@
  * the wheel and a two-finger pinch zoom it.
  *
  * The keyboard keeps world.input.keys (a Set of KeyboardEvent.code) current for scenes that
- * steer with arrows/WASD, and runs the gallery shortcuts (Space, '.', R).
+ * steer with arrows/WASD, and runs the gallery shortcuts (Space, '.', R, F) whatever has the
+ * focus, except while the user types in a text field (see shortcutFor).
  */
 import { pickBody } from './pick.js'
 import { panCamera, toWorldX, toWorldY, wheelZoomFactor, zoomCameraAt } from '../render/camera.js'
@@ -25,23 +26,53 @@ const STEERING = new Set(['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Sp
  * @typedef {object} InputTarget
  * @property {() => any} world       the current world (it changes when a scene reloads)
  * @property {import('../render/camera.js').Camera} camera
- * @property {{ pause: () => void, step: () => void, reset: () => void }} actions
+ * @property {{ pause: () => void, step: () => void, reset: () => void, fit: () => void }} actions
  * @property {() => boolean} scenePointer  the scene takes the pointer (joystick, held rope end):
  *   a primary press on empty space then does not pan (middle button, wheel and pinch still do)
  */
 
+/** input types that take typed text (the shortcuts pause while one has the keyboard) */
+const TEXT_INPUTS = new Set(['text', 'number', 'search', 'email', 'url', 'tel', 'password', ''])
+
 /**
- * Is the key event aimed at a control (a form element, or anything inside the tweakpane panel,
- * whose sliders take the arrow keys)? Then it belongs to the control, not to the scene.
+ * Is the user typing into this element (a text field, a text area, an editable element)? Then
+ * every key belongs to it; typing ends on Enter, Escape or blur.
  * @param {EventTarget | null} t
  * @returns {boolean}
  */
-function inControl(t) {
+export function isTyping(t) {
+  if (!(t instanceof HTMLElement)) return false
+  if (t.isContentEditable || t.tagName === 'TEXTAREA') return true
+  return t.tagName === 'INPUT' && TEXT_INPUTS.has(/** @type {HTMLInputElement} */ (t).type)
+}
+
+/**
+ * Does Space (or Enter) activate this element (a button, a checkbox, a select, a link)? Then a
+ * keyboard user who tabbed to it gets the control's action, not the pause.
+ * @param {EventTarget | null} t
+ * @returns {boolean}
+ */
+export function activatesOnSpace(t) {
   if (!(t instanceof HTMLElement)) return false
   const tag = t.tagName
-  if (tag === 'INPUT' || tag === 'TEXTAREA' || tag === 'SELECT' || tag === 'BUTTON' || t.isContentEditable)
-    return true
-  return t.closest('#panel') !== null
+  return tag === 'BUTTON' || tag === 'SELECT' || tag === 'A' || (tag === 'INPUT' && !isTyping(t))
+}
+
+/**
+ * Which gallery shortcut a key runs, given what has the keyboard; null when the key belongs to
+ * the focused control. Pure, so the focus rules are unit-tested.
+ * @param {{ code: string, key: string, target: EventTarget | null }} ev
+ * @param {boolean} inPanel the target is inside the control panel (its sliders take the arrows)
+ * @returns {'pause' | 'step' | 'reset' | 'fit' | 'steer' | null}
+ */
+export function shortcutFor(ev, inPanel) {
+  if (isTyping(ev.target)) return null
+  if (ev.code === 'Space') return activatesOnSpace(ev.target) ? null : 'pause'
+  if (ev.code === 'Period' || ev.key === '.') return 'step'
+  if (ev.code === 'KeyR') return 'reset'
+  if (ev.code === 'KeyF') return 'fit'
+  if (STEERING.has(ev.code)) return inPanel ? null : 'steer'
+  return 'steer'
 }
 
 /**
@@ -158,13 +189,23 @@ export function attachInput(canvas, target) {
 
   /** @param {KeyboardEvent} ev */
   const onKeyDown = (ev) => {
-    if (inControl(ev.target) || ev.ctrlKey || ev.metaKey || ev.altKey) return
+    if (ev.ctrlKey || ev.metaKey || ev.altKey) return
+    const t = ev.target
+    if (isTyping(t)) {
+      // Enter or Escape ends typing in a field (the field commits on blur): the shortcuts are back
+      if ((ev.key === 'Enter' || ev.key === 'Escape') && t instanceof HTMLElement) t.blur()
+      return
+    }
+    const inPanel = t instanceof HTMLElement && t.closest('#panel') !== null
+    const action = shortcutFor(ev, inPanel)
+    if (action === null) return
     target.world()?.input.keys.add(ev.code)
     if (STEERING.has(ev.code)) ev.preventDefault()
     if (ev.repeat) return
-    if (ev.code === 'Space') target.actions.pause()
-    else if (ev.code === 'Period' || ev.key === '.') target.actions.step()
-    else if (ev.code === 'KeyR') target.actions.reset()
+    if (action === 'pause') target.actions.pause()
+    else if (action === 'step') target.actions.step()
+    else if (action === 'reset') target.actions.reset()
+    else if (action === 'fit') target.actions.fit()
   }
   /** @param {KeyboardEvent} ev */
   const onKeyUp = (ev) => {

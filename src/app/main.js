@@ -6,23 +6,31 @@
  * extraSystems, so scenes and headless runs never touch PixiJS. The Pixi ticker drives the
  * fixed-step loop (src/loop.js) and then the Render phase with the loop's alpha.
  *
- * Routes: #/<scene-id> (shareable; the back button works; the default route opens the first
- * scene). For tests: window.__bitphys = { world, loop, app, sceneId, frames, ready, camera, ... }.
+ * Routes: #/<scene-id> (shareable; the back button works); #/ is the landing page of scene cards
+ * (thumbnails drawn from the scenes); an unknown id opens the first scene with a notice.
+ * For tests: window.__bitphys = { world, loop, app, sceneId, frames, ready, camera, plots, ... }.
+ *
+ * The camera frames the scene's declared view region (src/scene.js sceneView) on load, on
+ * resize (until the user pans or zooms), on R and on fit-view (F or the toolbar), leaving out the
+ * part of the canvas the panel, the HUD and the toolbar cover.
  */
 import { Application } from 'pixi.js'
 import { SCENES, getScene } from '../../scenes/index.js'
 import { createLoop } from '../loop.js'
 import { renderFrame } from '../pipeline.js'
-import { loadScene, unloadScene } from '../scene.js'
+import { applyMinSubsteps, loadScene, sceneView, unloadScene } from '../scene.js'
 import { createRenderBodies } from '../render/render-bodies.js'
+import { createRenderGrid } from '../render/render-grid.js'
 import { createRenderDebug } from '../render/render-debug.js'
 import { createAudioState, createPlayContactSounds, setMuted } from '../render/play-contact-sounds.js'
 import { createCamera, fitCamera, resizeCamera, toScreenX, toScreenY } from '../render/camera.js'
 import { createHud } from './hud.js'
-import { attachInput } from './input.js'
+import { attachInput, isTyping } from './input.js'
 import { createPanel } from './panel.js'
 import { cleanParam } from './params.js'
-import { hashForScene, resolveRoute } from './router.js'
+import { createPlots } from './plots.js'
+import { hashForScene, resolveRoute, sceneIdFromHash } from './router.js'
+import { drawThumbnail } from './thumbnail.js'
 
 /**
  * Does the scene take the pointer itself (a virtual joystick, a held rope end)? Then a press on
@@ -49,6 +57,17 @@ const titleEl = el('scene-title')
 const descEl = el('scene-description')
 const hintEl = el('scene-hint')
 const noticeEl = el('notice')
+const legendEl = el('legend')
+const plotsEl = el('plots')
+const sourceEl = el('source')
+const toolbarEl = el('toolbar')
+const pauseBtn = el('tb-pause')
+const cardsEl = el('cards')
+/** phones and narrow windows: the panel starts collapsed, the sidebar is a drawer */
+const narrow = window.matchMedia('(max-width: 700px)')
+
+/** the scene files' sources, fetched only when "view source" is opened (Vite: own chunks) */
+const SOURCES = import.meta.glob('../../scenes/**/*.js', { query: '?raw', import: 'default' })
 
 // scene picker: plain links, so they are keyboard-usable and shareable; built before the renderer
 // starts, so the sidebar does not shift once the canvas is up
@@ -79,7 +98,12 @@ const camera = createCamera(host.clientWidth, host.clientHeight)
 const flags = { aabbs: false, contacts: false, velocities: false, sleeping: false }
 const view = { stage: app.stage, renderer: app.renderer, camera, flags }
 const audio = createAudioState()
-const extraSystems = [createRenderBodies(view), createRenderDebug(view), createPlayContactSounds(audio)]
+const extraSystems = [
+  createRenderGrid(view),
+  createRenderBodies(view),
+  createRenderDebug(view),
+  createPlayContactSounds(audio),
+]
 
 /** Panel model: survives reloads of the same scene (params, substeps) and is reset per scene. */
 const model = {
@@ -108,6 +132,12 @@ const T = {
   error: null,
   audio,
   flags,
+  /** @type {import('./plots.js').LivePlots | null} */
+  plots: null,
+  /** the landing page is shown */
+  landing: false,
+  /** thumbnails drawn on the landing page */
+  thumbnails: 0,
   /** world metres → canvas CSS px (tests aim the pointer with it) */
   toScreen: (/** @type {number} */ x, /** @type {number} */ y) => [
     toScreenX(camera, x),
@@ -122,16 +152,55 @@ let panel = null
 /** bumps on every navigation, so a slow import() cannot overwrite a newer one */
 let generation = 0
 
-/** On wide screens the scene is fitted beside the control panel, not under it. */
-function panelInset() {
-  return host.clientWidth >= 900 ? panelEl.offsetWidth + 16 : 0
+/**
+ * The parts of the canvas that overlays cover, for fitting the scene beside them: the panel on
+ * the right (on wide screens, when expanded), the HUD on the top left, the toolbar at the bottom.
+ * @returns {import('../render/camera.js').Insets}
+ */
+function insets() {
+  const host_ = host.getBoundingClientRect()
+  const bottom = host_.bottom - toolbarEl.getBoundingClientRect().top + 6
+  const panel = panelEl.getBoundingClientRect()
+  const hudBox = hudEl.getBoundingClientRect()
+  const wide = host.clientWidth >= 900
+  return {
+    right: wide ? panel.width + 16 : 0,
+    // on narrow screens the collapsed panel and the HUD sit in a strip along the top
+    top: wide ? 0 : Math.max(panel.bottom, hudBox.bottom) - host_.top + 6,
+    bottom,
+  }
 }
 
-/** @param {string} msg */
-function notice(msg) {
+/** Frame the scene's view region (load, R, F, the toolbar, a resize before any pan). */
+function fitView() {
+  const region = T.scene ? sceneView(T.scene, T.world?.params ?? undefined) : undefined
+  fitCamera(camera, region, host.clientWidth, host.clientHeight, 0.03, insets())
+}
+
+/**
+ * @param {string} msg '' hides the notice
+ * @param {'error' | 'info'} [kind]
+ */
+function notice(msg, kind = 'error') {
   noticeEl.textContent = msg
   noticeEl.hidden = msg === ''
+  noticeEl.className = kind === 'info' ? 'info' : ''
 }
+
+/**
+ * An error's message without the scene prefix the notice already has ("scene 'circles': …").
+ * @param {unknown} err @param {string} id
+ * @returns {string}
+ */
+function errorText(err, id) {
+  const msg = String(/** @type {any} */ (err)?.message ?? err)
+  const prefix = `scene '${id}': `
+  return msg.startsWith(prefix) ? msg.slice(prefix.length) : msg
+}
+
+/** parameters the current scene last loaded with, to fall back to when new ones fail */
+/** @type {Record<string, any> | null} */
+let lastGood = null
 
 /**
  * (Re)load the current scene with the panel's params and settings, keeping pause and speed.
@@ -146,6 +215,8 @@ function start(scene) {
   if (scene.settings?.integrator !== undefined) settings.integrator = model.sim.integrator
   try {
     const world = loadScene(scene, { params: { ...model.params }, settings, extraSystems })
+    // a scene with a stability floor (stiff springs) runs at least that many substeps
+    const raised = applyMinSubsteps(world) > model.sim.substeps
     const loop = createLoop(world)
     loop.paused = model.sim.paused
     loop.timeScale = model.sim.timeScale
@@ -153,11 +224,28 @@ function start(scene) {
     T.loop = loop
     T.scenePointer = takesPointer(world)
     T.error = null
-    notice('')
+    lastGood = { ...model.params }
+    const notes = [...world.warnings]
+    if (raised) notes.push(`substeps raised to ${world.settings.substeps} so that this scene stays stable`)
+    notice(notes.join(' · '), 'info')
+    T.plots?.dispose()
+    T.plots = createPlots(plotsEl, scene)
   } catch (err) {
-    T.error = String(/** @type {any} */ (err)?.message ?? err)
-    notice(`Could not load '${scene.id}': ${T.error}`)
+    T.error = errorText(err, scene.id)
     console.error(err)
+    const failed = { ...model.params }
+    if (lastGood && JSON.stringify(lastGood) !== JSON.stringify(failed)) {
+      // keep the scene running: back to the parameters that last worked, and say what failed
+      model.params = { ...lastGood }
+      panel?.refresh()
+      start(scene)
+      notice(
+        `Could not load '${scene.id}' with these parameters: ${errorText(err, scene.id)}. Back to the previous values.`,
+      )
+      return
+    }
+    notice(`Could not load '${scene.id}': ${T.error}`)
+    hud.message(`stopped: '${scene.id}' did not load\nsee the notice below`)
   }
 }
 
@@ -166,24 +254,155 @@ async function openScene(id) {
   const gen = ++generation
   const scene = await getScene(id)
   if (gen !== generation) return
+  showLanding(false)
   T.scene = scene
   T.sceneId = id
   document.title = `${scene.title} · bitphys`
   titleEl.textContent = scene.title
+  el('topbar-title').textContent = scene.title
   descEl.textContent = scene.description ?? ''
   hintEl.textContent = scene.hint ?? 'Drag bodies with the pointer; drag empty space to pan, wheel to zoom.'
   for (const a of navEl.querySelectorAll('a')) {
     if (a.dataset.id === id) a.setAttribute('aria-current', 'page')
     else a.removeAttribute('aria-current')
   }
+  // previous / next scene, wrapping around the registry
+  const i = SCENES.findIndex((s) => s.id === id)
+  const prev = SCENES[(i - 1 + SCENES.length) % SCENES.length],
+    next = SCENES[(i + 1) % SCENES.length]
+  for (const [a, s, label] of /** @type {const} */ ([
+    ['prev', prev, `‹ ${prev.title}`],
+    ['next', next, `${next.title} ›`],
+    ['top-prev', prev, '‹'],
+    ['top-next', next, '›'],
+  ])) {
+    const link = /** @type {HTMLAnchorElement} */ (el(a))
+    link.href = hashForScene(s.id)
+    if (!a.startsWith('top')) link.textContent = label
+    link.title = s.title
+  }
+  showSource(SCENES[i].file)
   model.params = {}
   for (const [k, p] of Object.entries(scene.params ?? {})) model.params[k] = p.value
   model.sim.substeps = scene.settings?.substeps ?? 4
   model.sim.integrator = scene.settings?.integrator ?? 'semi-implicit'
-  fitCamera(camera, scene.bounds, host.clientWidth, host.clientHeight, 0.04, panelInset())
-  start(scene)
+  lastGood = null
   panel?.dispose()
-  panel = createPanel(panelEl, scene, model, actions)
+  panel = createPanel(panelEl, scene, model, actions, { expanded: !narrow.matches })
+  start(scene)
+  fitView()
+}
+
+/**
+ * "view source": the scene file's path, and a button that shows its text in a dialog.
+ * @param {string} file path in the repository
+ */
+function showSource(file) {
+  sourceEl.textContent = 'Source: '
+  const code = document.createElement('code')
+  code.textContent = file
+  const key = `../../${file}`
+  if (SOURCES[key]) {
+    const a = document.createElement('a')
+    a.id = 'source-link'
+    a.href = `#/${T.sceneId}`
+    a.appendChild(code)
+    a.addEventListener('click', async (ev) => {
+      ev.preventDefault()
+      const text = String(await SOURCES[key]())
+      const dlg = document.createElement('dialog')
+      dlg.style.cssText =
+        'width:min(60rem,94vw);height:86vh;padding:0;border:1px solid #2a3038;background:#15181d;color:#dfe3e8'
+      const bar = document.createElement('form')
+      bar.method = 'dialog'
+      bar.style.cssText =
+        'display:flex;justify-content:space-between;align-items:center;padding:0.4rem 0.7rem;background:#1d2127'
+      const title = document.createElement('code')
+      title.textContent = file
+      const close = document.createElement('button')
+      close.textContent = 'Close'
+      bar.append(title, close)
+      const pre = document.createElement('pre')
+      pre.style.cssText = 'margin:0;padding:0.7rem;overflow:auto;height:calc(100% - 2.6rem);font-size:12px'
+      pre.textContent = text
+      dlg.append(bar, pre)
+      dlg.addEventListener('close', () => dlg.remove())
+      document.body.appendChild(dlg)
+      dlg.showModal()
+    })
+    sourceEl.appendChild(a)
+  } else {
+    sourceEl.appendChild(code)
+  }
+}
+
+/** @param {boolean} on */
+function showLanding(on) {
+  T.landing = on
+  document.body.classList.toggle('landing', on)
+  if (on) {
+    if (T.world) unloadScene(T.world)
+    T.world = null
+    T.loop = null
+    T.scene = null
+    T.sceneId = ''
+    T.ready = false
+    T.plots?.dispose()
+    T.plots = null
+    panel?.dispose()
+    panel = null
+    document.title = 'bitphys · scene gallery'
+    titleEl.textContent = 'All scenes'
+    el('topbar-title').textContent = 'bitphys gallery'
+    descEl.textContent = 'Pick a scene card, or a name in the list.'
+    hintEl.textContent = 'Every scene runs the same in the browser, in headless tests and in the benchmarks.'
+    sourceEl.textContent = ''
+    el('metrics').textContent = ''
+    for (const a of navEl.querySelectorAll('a')) a.removeAttribute('aria-current')
+    notice('')
+    buildCards()
+  }
+}
+
+/** The landing page's scene cards; thumbnails are drawn one per idle slot, from the scenes. */
+function buildCards() {
+  if (cardsEl.childElementCount > 0) return
+  const dpr = window.devicePixelRatio || 1
+  /** @type {{ canvas: HTMLCanvasElement, id: string }[]} */
+  const todo = []
+  for (const s of SCENES) {
+    const li = document.createElement('li')
+    const a = document.createElement('a')
+    a.href = hashForScene(s.id)
+    a.dataset.id = s.id
+    const canvas = document.createElement('canvas')
+    canvas.width = Math.round(320 * dpr)
+    canvas.height = Math.round(200 * dpr)
+    canvas.setAttribute('aria-hidden', 'true')
+    const h3 = document.createElement('h3')
+    h3.textContent = s.title
+    const p = document.createElement('p')
+    p.textContent = ''
+    a.append(canvas, h3, p)
+    li.appendChild(a)
+    cardsEl.appendChild(li)
+    todo.push({ canvas, id: s.id })
+  }
+  const next = async () => {
+    const job = todo.shift()
+    if (!job) return
+    try {
+      const scene = await getScene(job.id)
+      const desc = job.canvas.parentElement?.querySelector('p')
+      if (desc) desc.textContent = scene.description ?? ''
+      drawThumbnail(job.canvas, scene)
+      T.thumbnails++
+    } catch (err) {
+      console.error(err)
+    }
+    setTimeout(next, 0)
+  }
+  setTimeout(next, 0)
 }
 
 const actions = {
@@ -204,7 +423,12 @@ const actions = {
     guarded(() => T.loop?.singleStep())
   },
   reset() {
-    if (T.scene) start(T.scene)
+    if (!T.scene) return
+    start(T.scene)
+    fitView()
+  },
+  fit() {
+    fitView()
   },
   timeScale() {
     if (T.loop) T.loop.timeScale = model.sim.timeScale
@@ -239,7 +463,7 @@ function guarded(fn) {
 attachInput(app.canvas, {
   world: () => T.world,
   camera,
-  actions: { pause: actions.togglePause, step: actions.step, reset: actions.reset },
+  actions: { pause: actions.togglePause, step: actions.step, reset: actions.reset, fit: actions.fit },
   scenePointer: () => T.scenePointer,
 })
 
@@ -248,18 +472,83 @@ app.renderer.on('resize', () => {
   const w = host.clientWidth,
     h = host.clientHeight
   if (camera.userMoved) resizeCamera(camera, w, h)
-  else fitCamera(camera, T.scene?.bounds, w, h, 0.04, panelInset())
+  else fitView()
+  T.plots?.resize()
 })
 
+// the touch toolbar: the same actions as Space, '.', R and F
+el('tb-pause').addEventListener('click', () => actions.togglePause())
+el('tb-step').addEventListener('click', () => actions.step())
+el('tb-reset').addEventListener('click', () => actions.reset())
+el('tb-fit').addEventListener('click', () => actions.fit())
+
+// Buttons and checkboxes never keep the keyboard after a pointer click (Space would press them
+// again instead of pausing); text fields keep it until Enter, Escape or blur (src/app/input.js).
+for (const box of [panelEl, toolbarEl]) {
+  box.addEventListener('pointerup', () => {
+    setTimeout(() => {
+      const a = document.activeElement
+      if (a instanceof HTMLElement && box.contains(a) && !isTyping(a)) a.blur()
+    }, 0)
+  })
+}
+panelEl.addEventListener('click', (ev) => {
+  // tweakpane folders change height: the fit insets change with them
+  if (ev.target instanceof HTMLElement && ev.target.closest('.tp-rotv_b, .tp-fldv_b') && !camera.userMoved)
+    setTimeout(fitView, 250)
+})
+
+// the phone drawer
+const menuBtn = el('menu-button')
+/** @param {boolean} open */
+function drawer(open) {
+  document.body.classList.toggle('drawer-open', open)
+  menuBtn.setAttribute('aria-expanded', String(open))
+  if (open) T.plots?.resize()
+}
+menuBtn.addEventListener('click', () => drawer(!document.body.classList.contains('drawer-open')))
+el('drawer-backdrop').addEventListener('click', () => drawer(false))
+navEl.addEventListener('click', () => drawer(false))
+
+/** the debug-colour legend, rebuilt when the set of overlays changes */
+let legendKey = ''
+function updateLegend() {
+  const key = `${flags.aabbs}${flags.contacts}${flags.velocities}${flags.sleeping}`
+  if (key === legendKey) return
+  legendKey = key
+  /** @type {[string, string][]} */
+  const rows = []
+  if (flags.aabbs) rows.push(['#66bb6a', 'bounding box (AABB)'])
+  if (flags.contacts)
+    rows.push(
+      ['#ff5252', 'contact point'],
+      ['#ffd54f', 'normal A → B'],
+      ['#e040fb', 'overlap (MTV, to scale)'],
+    )
+  if (flags.velocities) rows.push(['#40c4ff', 'velocity (0.1 s of motion)'])
+  if (flags.sleeping) rows.push(['#6a7380', 'asleep (darker)'])
+  legendEl.hidden = rows.length === 0
+  legendEl.innerHTML = rows.map(([c, t]) => `<span style="background:${c}"></span>${t}`).join('<br>')
+}
+
+let shownPaused = false
 app.ticker.add((ticker) => {
   const world = T.world,
     loop = T.loop
+  updateLegend()
   if (!world || !loop) return
   guarded(() => loop.advance(ticker.deltaMS / 1000))
   // paused: show the current state exactly (alpha 1), so a single step is visible at once
   renderFrame(world, loop.paused ? 1 : loop.alpha)
   T.frames++
-  hud.frame(performance.now(), world, loop, T.error ? 'stopped: see the notice' : '')
+  const refreshed = hud.frame(performance.now(), world, loop, T.error ? 'stopped: see the notice' : '')
+  // the plots sample every frame (they keep one point per 1/20 s of simulated time)
+  if (T.plots?.active) T.plots.sample(world, refreshed ?? world.scene?.metrics?.(world))
+  if (loop.paused !== shownPaused) {
+    shownPaused = loop.paused
+    pauseBtn.textContent = loop.paused ? 'Play' : 'Pause'
+    pauseBtn.setAttribute('aria-pressed', String(loop.paused))
+  }
   T.ready = true
 })
 
@@ -274,6 +563,13 @@ function routeFailed(err) {
 }
 
 async function route() {
+  // #/ (or no hash): the landing page of scene cards
+  if (sceneIdFromHash(location.hash) === null) {
+    if (location.hash !== '#/') history.replaceState(null, '', '#/')
+    generation++
+    showLanding(true)
+    return
+  }
   const { id, unknown } = resolveRoute(
     location.hash,
     SCENES.map((s) => s.id),

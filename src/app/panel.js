@@ -31,12 +31,13 @@ import { INTEGRATORS } from '../integrators/index.js'
  * @param {import('../scene.js').Scene} scene
  * @param {PanelModel} model
  * @param {PanelActions} actions
+ * @param {{ expanded?: boolean }} [options] expanded: false starts with only the title bar (phones)
  * @returns {{ refresh: () => void, dispose: () => void }}
  */
-export function createPanel(container, scene, model, actions) {
+export function createPanel(container, scene, model, actions, options = {}) {
   // tweakpane's types come from a package it does not install (@tweakpane/core); use it untyped.
   /** @type {any} */
-  const pane = new Pane({ container, title: 'Controls' })
+  const pane = new Pane({ container, title: 'Controls', expanded: options.expanded ?? true })
 
   const sim = pane.addFolder({ title: 'Simulation' })
   sim.addBinding(model.sim, 'paused', { label: 'paused (Space)' }).on('change', actions.pause)
