@@ -41,9 +41,11 @@ const TEXT_INPUTS = new Set(['text', 'number', 'search', 'email', 'url', 'tel', 
  * @returns {boolean}
  */
 export function isTyping(t) {
-  if (!(t instanceof HTMLElement)) return false
-  if (t.isContentEditable || t.tagName === 'TEXTAREA') return true
-  return t.tagName === 'INPUT' && TEXT_INPUTS.has(/** @type {HTMLInputElement} */ (t).type)
+  // duck-typed (tagName, type), so the rules also run headless in the unit tests
+  const el = /** @type {HTMLInputElement | null} */ (t && typeof t === 'object' && 'tagName' in t ? t : null)
+  if (el === null) return false
+  if (el.isContentEditable || el.tagName === 'TEXTAREA') return true
+  return el.tagName === 'INPUT' && TEXT_INPUTS.has(el.type)
 }
 
 /**
@@ -53,7 +55,7 @@ export function isTyping(t) {
  * @returns {boolean}
  */
 export function activatesOnSpace(t) {
-  if (!(t instanceof HTMLElement)) return false
+  if (!(t && typeof t === 'object' && 'tagName' in t)) return false
   const tag = t.tagName
   return tag === 'BUTTON' || tag === 'SELECT' || tag === 'A' || (tag === 'INPUT' && !isTyping(t))
 }

@@ -177,3 +177,29 @@ export function wheelZoomFactor(deltaY, deltaMode) {
   const px = deltaMode === 1 ? deltaY * 33 : deltaMode === 2 ? deltaY * 400 : deltaY
   return Math.exp(-px * 0.0012)
 }
+
+/**
+ * The nice length (1, 2 or 5 × 10^n) nearest to `x` on a log scale.
+ * @param {number} x > 0
+ * @returns {number}
+ */
+export function niceLength(x) {
+  if (!(x > 0) || !Number.isFinite(x)) return 1
+  const e = Math.floor(Math.log10(x))
+  const base = 10 ** e
+  const f = x / base
+  const m = f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10
+  return m * base
+}
+
+/**
+ * A length in metres as a short label (cm below 1 m, km from 1000 m).
+ * @param {number} m
+ * @returns {string}
+ */
+export function lengthLabel(m) {
+  if (m >= 1000) return `${Number((m / 1000).toPrecision(3))} km`
+  if (m >= 1) return `${Number(m.toPrecision(3))} m`
+  if (m >= 0.01) return `${Number((m * 100).toPrecision(3))} cm`
+  return `${Number((m * 1000).toPrecision(3))} mm`
+}

@@ -8,38 +8,15 @@
  */
 import { Container, Graphics, Text } from 'pixi.js'
 import { defineSystem, Phase } from '../pipeline.js'
+import { lengthLabel, niceLength } from './camera.js'
+
+export { lengthLabel, niceLength }
 
 /** target grid pitch and scale bar length, CSS px */
 const GRID_PX = 48
 const SCALE_PX = 110
 /** the grid never draws more lines than this per axis (a zoomed-out view) */
 const MAX_LINES = 400
-
-/**
- * The nice length (1, 2 or 5 × 10^n) nearest to `x` on a log scale.
- * @param {number} x > 0
- * @returns {number}
- */
-export function niceLength(x) {
-  if (!(x > 0) || !Number.isFinite(x)) return 1
-  const e = Math.floor(Math.log10(x))
-  const base = 10 ** e
-  const f = x / base
-  const m = f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10
-  return m * base
-}
-
-/**
- * A length in metres as a short label (cm below 1 m, km from 1000 m).
- * @param {number} m
- * @returns {string}
- */
-export function lengthLabel(m) {
-  if (m >= 1000) return `${Number((m / 1000).toPrecision(3))} km`
-  if (m >= 1) return `${Number(m.toPrecision(3))} m`
-  if (m >= 0.01) return `${Number((m * 100).toPrecision(3))} cm`
-  return `${Number((m * 1000).toPrecision(3))} mm`
-}
 
 /**
  * @param {import('./render-bodies.js').RenderView} view
