@@ -467,14 +467,16 @@ attachInput(app.canvas, {
   scenePointer: () => T.scenePointer,
 })
 
-// keep the view centre on resize (or refit when the user has not moved the camera)
-app.renderer.on('resize', () => {
+// keep the view centre on resize (or refit when the user has not moved the camera); observed on
+// the canvas host itself, so layout changes that are not window resizes refit too
+new ResizeObserver(() => {
   const w = host.clientWidth,
     h = host.clientHeight
+  if (w === camera.width && h === camera.height) return
   if (camera.userMoved) resizeCamera(camera, w, h)
   else fitView()
   T.plots?.resize()
-})
+}).observe(host)
 
 // the touch toolbar: the same actions as Space, '.', R and F
 el('tb-pause').addEventListener('click', () => actions.togglePause())

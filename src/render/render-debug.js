@@ -12,9 +12,28 @@
  * - Velocities: Velocity of awake dynamic bodies, drawn as the displacement over 0.1 s.
  * - Sleeping bodies are tinted by renderBodies (same flags object).
  * Each overlay is a no-op when its resource is absent (the pendulum has no broad phase).
+ * In a dense scene (more than DENSE bodies) everything is drawn only inside a lens around the
+ * pointer, outlined, so the overlays stay readable on thousands of circles.
  */
 import { Graphics } from 'pixi.js'
 import { defineSystem, Phase } from '../pipeline.js'
+
+/**
+ * Above this many bodies the overlays are drawn only inside a lens around the pointer (or the
+ * view centre): a few hundred boxes, arrows and dots are readable, three thousand are not.
+ */
+const DENSE = 300
+/** lens radius, CSS px */
+const LENS_PX = 170
+
+/**
+ * Is the screen point (x, y) within sqrt(r2) px of (cx, cy)?
+ * @param {number} x @param {number} y @param {number} cx @param {number} cy @param {number} r2
+ * @returns {boolean}
+ */
+function within(x, y, cx, cy, r2) {
+  return (x - cx) * (x - cx) + (y - cy) * (y - cy) <= r2
+}
 
 /** seconds of motion a velocity arrow shows */
 const VELOCITY_SECONDS = 0.1
@@ -50,6 +69,14 @@ export function createRenderDebug(view) {
         ox = cam.x,
         oy = cam.y
       const { Position, Velocity } = world.components
+      // the lens: in a dense scene only what lies within LENS_PX of the pointer is drawn
+      const dense = world.q.bodies.dense.length > DENSE
+      const lx = dense && world.input.pointerPx !== undefined ? world.input.pointerPx : cam.width / 2,
+        ly = dense && world.input.pointerPy !== undefined ? world.input.pointerPy : cam.height / 2
+      const R2 = dense ? LENS_PX * LENS_PX : Number.POSITIVE_INFINITY
+      if (dense && (flags.aabbs || flags.contacts || flags.velocities)) {
+        g.circle(lx, ly, LENS_PX).stroke({ width: 1, color: 0xffffff, alpha: 0.35 })
+      }
 
       const aabb = world.broadphase?.aabb
       if (flags.aabbs && aabb) {
@@ -60,6 +87,7 @@ export function createRenderDebug(view) {
           if (o + 3 >= aabb.length) continue
           const x0 = ox + s * aabb[o],
             y0 = oy + s * aabb[o + 1]
+          if (dense && !within(x0, y0, lx, ly, R2)) continue
           g.rect(x0, y0, s * (aabb[o + 2] - aabb[o]), s * (aabb[o + 3] - aabb[o + 1]))
           any = true
         }
@@ -75,7 +103,9 @@ export function createRenderDebug(view) {
           const a = C.bodyA[i]
           for (let j = 0; j < C.pointCount[i]; j++) {
             const k = 2 * i + j
-            g.circle(ox + s * (px[a] + C.anchorAx[k]), oy + s * (py[a] + C.anchorAy[k]), 2.5)
+            const x = ox + s * (px[a] + C.anchorAx[k]),
+              y = oy + s * (py[a] + C.anchorAy[k])
+            if (within(x, y, lx, ly, R2)) g.circle(x, y, 2.5)
           }
         }
         g.fill({ color: 0xff5252 })
@@ -88,6 +118,7 @@ export function createRenderDebug(view) {
             const k = 2 * i + j
             const x = ox + s * (px[a] + C.anchorAx[k]),
               y = oy + s * (py[a] + C.anchorAy[k])
+            if (!within(x, y, lx, ly, R2)) continue
             g.moveTo(x, y).lineTo(x + NORMAL_LENGTH * nx, y + NORMAL_LENGTH * ny)
           }
         }
@@ -105,6 +136,7 @@ export function createRenderDebug(view) {
             const len = Math.max(-sep * s, 4)
             const x = ox + s * (px[a] + C.anchorAx[k]),
               y = oy + s * (py[a] + C.anchorAy[k])
+            if (!within(x, y, lx, ly, R2)) continue
             g.moveTo(x, y).lineTo(x + len * nx, y + len * ny)
             any = true
           }
@@ -125,6 +157,7 @@ export function createRenderDebug(view) {
           if (vx[e] === 0 && vy[e] === 0) continue
           const x = ox + s * px[e],
             y = oy + s * py[e]
+          if (!within(x, y, lx, ly, R2)) continue
           g.moveTo(x, y).lineTo(x + k * vx[e], y + k * vy[e])
           any = true
         }

@@ -80,7 +80,8 @@ export function createRenderGrid(view) {
       const w = len * cam.scale
       const x1 = cam.width - 16,
         x0 = x1 - w,
-        y = cam.height - 14
+        // on a narrow (phone) canvas the toolbar takes the bottom: the bar sits above it
+        y = cam.width < 560 ? cam.height - 76 : cam.height - 14
       const b = /** @type {Graphics} */ (R.bar)
       b.clear()
       b.moveTo(x0, y)

@@ -71,6 +71,6 @@ describe('build: scenes are their own chunks and ship only what they use', () =>
     const dynamic = Object.entries(manifest)
       .filter(([, v]) => v.isDynamicEntry)
       .map(([k]) => k)
-    for (const s of SCENES) expect(dynamic, `scene ${s.id}`).toContain(`scenes/${s.id}.js`)
+    for (const s of SCENES) expect(dynamic, `scene ${s.id}`).toContain(s.file)
   })
 })

@@ -192,7 +192,12 @@ describe('pendulum: pause, step, reset, pointer', () => {
     const { page, errors } = await openScene(browser, baseUrl, 'pendulum')
     try {
       const cam0 = await page.evaluate(() => ({ .../** @type {any} */ (window).__bitphys.camera }))
-      const p = await pagePoint(page, -4, 5) // far from the pivot, rod and bob
+      // far from the pivot, rod and bob: the lower left of the canvas (the camera frames the
+      // pendulum's swing, so a fixed world point could be off screen)
+      const box = /** @type {{ x: number, y: number, width: number, height: number }} */ (
+        await page.locator('#canvas-host canvas').boundingBox()
+      )
+      const p = { x: box.x + 30, y: box.y + box.height - 120 }
       await page.mouse.move(p.x, p.y)
       await page.mouse.down()
       expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.input.dragTarget)).toBe(0)
@@ -253,7 +258,7 @@ describe('a scene that takes the pointer', () => {
       expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.scenePointer)).toBe(true)
       const cam0 = await page.evaluate(() => ({ .../** @type {any} */ (window).__bitphys.camera }))
       const box = /** @type {{ x: number, y: number, width: number, height: number }} */ (
-        await page.locator('canvas').boundingBox()
+        await page.locator('#canvas-host canvas').boundingBox()
       )
       const x = box.x + box.width * 0.3,
         y = box.y + box.height * 0.85

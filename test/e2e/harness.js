@@ -11,6 +11,10 @@ import { SCENES } from '../../scenes/index.js'
 
 export const SHOTS_DIR = resolve(import.meta.dirname, '../../test-results/screenshots')
 
+/** The two sizes every scene is checked at. */
+export const DESKTOP = { name: 'desktop', width: 1280, height: 800, mobile: false }
+export const PHONE = { name: 'phone', width: 390, height: 844, mobile: true }
+
 /** The gallery's canvas background (src/app/main.js BACKGROUND). */
 export const BACKGROUND = [0x15, 0x18, 0x1d]
 
@@ -43,9 +47,16 @@ export async function launchBrowser() {
  * @param {import('playwright-core').Browser} browser
  * @param {string} baseUrl
  * @param {string} id
+ * @param {{ width: number, height: number, mobile?: boolean }} [size] default 1280 × 800 desktop;
+ *   mobile: touch events and a mobile viewport (a phone)
  */
-export async function openScene(browser, baseUrl, id) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 })
+export async function openScene(browser, baseUrl, id, size = DESKTOP) {
+  const page = await browser.newPage({
+    viewport: { width: size.width, height: size.height },
+    deviceScaleFactor: 1,
+    isMobile: size.mobile === true,
+    hasTouch: size.mobile === true,
+  })
   /** @type {string[]} */
   const errors = []
   page.on('console', (msg) => {
@@ -99,7 +110,7 @@ export async function canvasShot(page) {
     }
   })
   await waitFrames(page, 2)
-  const buffer = await page.locator('canvas').screenshot()
+  const buffer = await page.locator('#canvas-host canvas').screenshot()
   await page.evaluate(() => {
     for (const id of ['hud', 'panel', 'notice']) {
       const el = document.getElementById(id)
