@@ -202,7 +202,7 @@ describe('phone: touch', () => {
         await page.locator('#canvas-host canvas').boundingBox()
       )
       const cx = box.x + box.width / 2,
-        cy = box.y + box.height - 40
+        cy = box.y + box.height * 0.8
       /** @param {'touchStart' | 'touchMove' | 'touchEnd'} type @param {number} d */
       const pinch = (type, d) =>
         cdp.send('Input.dispatchTouchEvent', {
