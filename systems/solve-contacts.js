@@ -54,8 +54,9 @@ export const solveContacts = defineSystem({
  * Box2D v3). A soft contact is a spring k = m_eff·ω² whose resting deflection is W/(m_eff·ω²)
  * for a load W: under a 100 kg box a 1 kg box (m_eff ≈ 1 kg) sinks 100 times deeper than under
  * its twin, and Gauss–Seidel needs about as many iterations as the mass ratio to carry the load
- * down (a 1000:1 stack passes through the ground). So in the contacts of a body that carries
- * weight, that body is solved as if it weighed its own mass plus the mass resting on it
+ * down (a 1000:1 stack passes through the ground). So in the support contacts (normal within
+ * 60° of gravity) of a body that carries weight, that body is solved as if it weighed its own
+ * mass plus the mass resting on it
  * (src/solver/support.js: geometric, from this step's contacts). The lower bodies of a stack then
  * act as heavy spacers: every contact in the column sees an effective mass of the order of the
  * load it carries, so each deflects like a contact of equal boxes (≈ g/ω², sub-millimetre) and
@@ -98,7 +99,10 @@ function prepareContacts(world, h) {
       iA = sleeping.has(a) ? 0 : invInertia[a]
     let mB = sleeping.has(b) ? 0 : invMass[b],
       iB = sleeping.has(b) ? 0 : invInertia[b]
-    if (sup !== null) {
+    // only support contacts (normal within 60° of gravity): a ball thrown at the side of a stack
+    // meets the crates' real masses and knocks them over
+    const cg = sup !== null ? (C.normalX[i] * gx + C.normalY[i] * gy) / gLen : 0
+    if (sup !== null && (cg >= 0.5 || cg <= -0.5)) {
       // solved as mass m + M (M: the mass resting on the body): 1/m → 1/(m + M), inertia alike
       if (mA > 0 && sup[a] > 0) {
         const f = 1 / (1 + sup[a] * mA)

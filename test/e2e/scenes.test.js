@@ -13,6 +13,7 @@ import {
   launchBrowser,
   openScene,
   saveShot,
+  waitForScene,
   waitFrames,
 } from './harness.js'
 
@@ -32,10 +33,28 @@ describe('every registered scene renders in Chromium', () => {
     expect(SCENES.length).toBeGreaterThan(0)
   })
 
+  // one page for the whole registry, navigating by hash like a visitor (a fresh page per scene
+  // costs seconds of the CI budget); errors are checked per scene from where the scene began
+  /** @type {{ page: import('playwright-core').Page, errors: string[] }} */
+  let tab
+  beforeAll(async () => {
+    tab = await openScene(browser, baseUrl, SCENES[0].id)
+  })
+  afterAll(async () => {
+    await tab?.page.close()
+  })
+
   for (const entry of SCENES) {
     it(`${entry.id}: WebGL, frames advance, bodies drawn, no errors`, async () => {
-      const { page, errors } = await openScene(browser, baseUrl, entry.id)
-      try {
+      const { page, errors } = tab
+      const seen = errors.length
+      await page.evaluate((id) => {
+        location.hash = `#/${id}`
+      }, entry.id)
+      await waitForScene(page, entry.id)
+      // start running whatever state the previous scene left the loop in
+      if (await page.evaluate(() => /** @type {any} */ (window).__bitphys.loop.paused)) await page.keyboard.press('Space')
+      {
         const renderer = await page.evaluate(() => /** @type {any} */ (window).__bitphys.app.renderer.name)
         expect(renderer).toBe('webgl')
 
@@ -102,9 +121,7 @@ describe('every registered scene renders in Chromium', () => {
         // keep the page-level screenshot for people to look at
         await waitFrames(page, 5)
         saveShot(entry.id, await page.screenshot())
-        expect(errors).toEqual([])
-      } finally {
-        await page.close()
+        expect(errors.slice(seen)).toEqual([])
       }
     })
   }
