@@ -16,7 +16,8 @@ import {
   removeEntity,
 } from 'bitecs'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
-import { pairKey } from './collision/contact-store.js'
+import { pairKey, removeManifoldsOf } from './collision/contact-store.js'
+import { dropSensorPairs, pushEvent } from './collision/events.js'
 import { resetSolverBody } from './world.js'
 import {
   makeBox,
@@ -57,6 +58,10 @@ import {
  * @property {number} [alpha] - 0..1
  * @property {boolean} [visible] - default true
  */
+
+/** Largest mass (kg) and rotational inertia (kg·m²) a dynamic body may have. */
+const MAX_MASS = 1e15
+const MAX_INERTIA = 1e24
 
 const BODY_KEYS = [
   'x',
@@ -164,6 +169,11 @@ function resolveBody(where, o, area, J) {
     visible: o.visible ?? true,
   }
   if (b.restitution > 1) throw new Error(`${where}: restitution must be in 0..1, got ${b.restitution}`)
+  for (const k of /** @type {const} */ (['bullet', 'sensor', 'sticky', 'visible'])) {
+    if (o[k] !== undefined && typeof o[k] !== 'boolean')
+      throw new Error(`${where}: ${k} must be true or false, got ${String(o[k])}`)
+  }
+  if (type !== 'dynamic' && o.mass !== undefined) positive(where, 'mass', o.mass)
   if (type === 'dynamic') {
     if (o.mass !== undefined) {
       b.mass = positive(where, 'mass', o.mass)
@@ -175,6 +185,14 @@ function resolveBody(where, o, area, J) {
         throw new Error(`${where}: mass must be > 0 for a dynamic body, got ${b.mass} (area ${area})`)
     }
     b.inertia = area > 0 ? b.density * J : 0
+    // a huge size or density gives an infinite (or absurd) mass and 1/m = 0: the body would act
+    // as static while integrated as dynamic, or turn the solver's sums into NaN
+    if (!Number.isFinite(b.mass) || b.mass > MAX_MASS)
+      throw new Error(
+        `${where}: mass must be at most ${MAX_MASS} kg, got ${b.mass} (density ${b.density}, area ${area} m²)`,
+      )
+    if (!Number.isFinite(b.inertia) || b.inertia > MAX_INERTIA)
+      throw new Error(`${where}: rotational inertia must be at most ${MAX_INERTIA} kg·m², got ${b.inertia}`)
   } else if (o.density !== undefined) {
     b.density = nonNegative(where, 'density', o.density)
   }
@@ -183,10 +201,26 @@ function resolveBody(where, o, area, J) {
     if (!Number.isInteger(v) || v < 0 || v > 0xffffffff)
       throw new Error(`${where}: ${k} must be a 32-bit unsigned integer, got ${v}`)
   }
-  if (!Number.isInteger(b.group)) throw new Error(`${where}: group must be an integer, got ${b.group}`)
+  // CollisionFilter.group is an Int32Array: a larger value would wrap silently into another group
+  if (
+    typeof b.group !== 'number' ||
+    !Number.isInteger(b.group) ||
+    b.group < -0x80000000 ||
+    b.group > 0x7fffffff
+  )
+    throw new Error(`${where}: group must be an integer in -2147483648..2147483647, got ${b.group}`)
+  // Renderable.layer is an Int16Array
+  if (
+    typeof b.renderLayer !== 'number' ||
+    !Number.isInteger(b.renderLayer) ||
+    b.renderLayer < -32768 ||
+    b.renderLayer > 32767
+  )
+    throw new Error(`${where}: renderLayer must be an integer in -32768..32767, got ${b.renderLayer}`)
   if (!Number.isInteger(b.color) || b.color < 0 || b.color > 0xffffff)
     throw new Error(`${where}: color must be 0xRRGGBB, got ${b.color}`)
-  if (!(b.alpha >= 0 && b.alpha <= 1)) throw new Error(`${where}: alpha must be in 0..1, got ${b.alpha}`)
+  if (typeof b.alpha !== 'number' || !(b.alpha >= 0 && b.alpha <= 1))
+    throw new Error(`${where}: alpha must be in 0..1, got ${b.alpha}`)
   return b
 }
 
@@ -322,6 +356,12 @@ export function spawnParticle(world, o) {
 function addPolygonToPool(world, local) {
   const pool = world.shapes
   const count = local.length / 2
+  const reuse = pool.free[count]
+  if (reuse !== undefined && reuse.length > 0) {
+    const start = /** @type {number} */ (reuse.pop())
+    writePolygon(pool, start, local)
+    return start
+  }
   if ((pool.used + count) * 2 > pool.verts.length) {
     const size = Math.max(pool.verts.length * 2, (pool.used + count) * 2)
     const v = new Float64Array(size)
@@ -331,14 +371,21 @@ function addPolygonToPool(world, local) {
     pool.verts = v
     pool.norms = nn
   }
-  const normals = polygonNormals(local)
   const start = pool.used
-  for (let i = 0; i < count * 2; i++) {
+  writePolygon(pool, start, local)
+  pool.used += count
+  return start
+}
+
+/**
+ * @param {PhysicsWorld['shapes']} pool @param {number} start @param {ArrayLike<number>} local
+ */
+function writePolygon(pool, start, local) {
+  const normals = polygonNormals(local)
+  for (let i = 0; i < local.length; i++) {
     pool.verts[start * 2 + i] = local[i]
     pool.norms[start * 2 + i] = normals[i]
   }
-  pool.used += count
-  return start
 }
 
 /**
@@ -387,8 +434,9 @@ function polygonBody(world, where, o, vertices) {
   const b = resolveBody(where, { ...o, x, y }, area, J)
   let bound = 0
   for (let i = 0; i < points.length; i += 2) bound = Math.max(bound, Math.hypot(points[i], points[i + 1]))
-  const start = addPolygonToPool(world, points)
+  // the entity first: a spawn that fails (capacity) must not take vertex slots
   const e = writeBody(world, where, b, o)
+  const start = addPolygonToPool(world, points)
   const c = world.components
   addComponent(world, e, c.Polygon)
   addComponent(world, e, c.Shape)
@@ -508,20 +556,73 @@ export function spawnPendulum(world, o) {
 }
 
 /**
+ * Entity ids and handles. Ids are the typed-array indices of the component stores and are
+ * recycled: after removeBody(5) the next spawn may be 5 again. A handle names one life of an id:
+ * handle = (generation + 1)·capacity + id, where world.generation[id] is bumped when the id is
+ * removed, so a handle is always ≥ capacity (it never reads as a plain id) and a handle kept past
+ * its body's removal is an error wherever the API takes an id (removeBody, applyForce,
+ * applyImpulse, joints, springs) instead of naming the body that recycled the id. Plain ids are
+ * checked too (an id that is not alive is an error) but cannot tell a recycled id from the old
+ * one: hold a handle (bodyHandle) to keep a reference across removals.
+ */
+
+/**
+ * The handle of live entity e (a body, joint or spring).
+ * @param {PhysicsWorld} world @param {number} e id or handle
+ * @returns {number}
+ */
+export function bodyHandle(world, e) {
+  const id = entityId(world, 'bodyHandle', 'e', e)
+  return (world.generation[id] + 1) * world.settings.capacity + id
+}
+
+/**
+ * True when v is a live id or a handle of a still-live entity (never throws).
+ * @param {PhysicsWorld} world @param {unknown} v
+ */
+export function isAlive(world, v) {
+  if (typeof v !== 'number' || !Number.isSafeInteger(v) || v <= 0) return false
+  const cap = world.settings.capacity
+  if (v < cap) return entityExists(world, v)
+  const e = v % cap
+  return Math.floor(v / cap) - 1 === world.generation[e] && entityExists(world, e)
+}
+
+/**
+ * Resolve an id or a handle to the live entity id, or throw naming the function, the field and
+ * the value (stale handles say so).
+ * @param {PhysicsWorld} world @param {string} where @param {string} key @param {unknown} v
+ * @param {string} [what] what the id must name, for the message
+ * @returns {number}
+ */
+export function entityId(world, where, key, v, what = 'entity') {
+  if (typeof v !== 'number' || !Number.isSafeInteger(v) || v <= 0)
+    throw new Error(
+      `${where}: ${key} must be the id or handle of a live ${what} (a positive integer), got ${String(v)}`,
+    )
+  const cap = world.settings.capacity
+  if (v < cap) {
+    if (!entityExists(world, v))
+      throw new Error(
+        `${where}: ${key} must be the entity id of a live ${what}, got ${v} (removed, or never spawned)`,
+      )
+    return v
+  }
+  const e = v % cap
+  if (Math.floor(v / cap) - 1 !== world.generation[e] || !entityExists(world, e))
+    throw new Error(`${where}: ${key}: stale handle ${v}: entity ${e} was removed after the handle was made`)
+  return e
+}
+
+/**
  * @param {PhysicsWorld} world @param {string} where @param {string} key @param {unknown} e
  * @returns {number}
  */
 function aliveBody(world, where, key, e) {
-  if (
-    typeof e !== 'number' ||
-    !Number.isInteger(e) ||
-    e <= 0 ||
-    !entityExists(world, e) ||
-    !hasComponent(world, e, world.components.Body)
-  ) {
-    throw new Error(`${where}: ${key} must be the entity id of a live body, got ${String(e)}`)
-  }
-  return e
+  const id = entityId(world, where, key, e, 'body')
+  if (!hasComponent(world, id, world.components.Body))
+    throw new Error(`${where}: ${key} must be the entity id of a live body, got ${String(e)} (not a body)`)
+  return id
 }
 
 /**
@@ -533,6 +634,13 @@ function aliveBody(world, where, key, e) {
  */
 export function spawnSpring(world, o) {
   const where = 'spawnSpring'
+  if (o === null || typeof o !== 'object')
+    throw new Error(`${where}: options must be an object, got ${String(o)}`)
+  const known = ['a', 'b', 'k', 'restLength', 'damping', 'color']
+  for (const key of Object.keys(o)) {
+    if (!known.includes(key))
+      throw new Error(`${where}: unknown option '${key}'; valid options are ${known.join(', ')}`)
+  }
   const c = world.components
   const a = aliveBody(world, where, 'a', o.a)
   const b = aliveBody(world, where, 'b', o.b)
@@ -542,6 +650,8 @@ export function spawnSpring(world, o) {
   const rest = nonNegative(where, 'restLength', o.restLength ?? d0)
   const damping = nonNegative(where, 'damping', o.damping ?? 0)
   const color = o.color ?? 0xcfd8dc
+  if (!Number.isInteger(color) || color < 0 || color > 0xffffff)
+    throw new Error(`${where}: color must be 0xRRGGBB, got ${color}`)
   const e = newEntity(world, where)
   addComponent(world, e, c.Spring)
   addComponent(world, e, c.Renderable)
@@ -558,30 +668,86 @@ export function spawnSpring(world, o) {
 }
 
 /**
- * Remove a body (or a spring/joint entity). Systems that keep per-body state are told first,
- * through their bodyRemoved hooks (the sleep system wakes the island the body belonged to).
+ * Remove a body (or a spring/joint entity), given its id or handle. Systems that keep per-body
+ * state are told first, through their bodyRemoved hooks (the sleep system wakes the island the
+ * body belonged to and what touched it; the pointer drag lets go). Then every reference to the
+ * id is dropped, so an id recycled by the next spawn starts with no history: its manifolds in
+ * both contact buffers (each touching one raises `end` in the next step's events, naming the
+ * removed id), its sensor overlaps (`sensorEnd` likewise), the joints and springs holding it
+ * and their no-collide pairs, and its polygon's vertex slots (reused by the next polygon of the
+ * same vertex count). The id's generation is bumped: handles to it go stale.
  * @param {PhysicsWorld} world
  * @param {number} e
  */
 export function removeBody(world, e) {
-  if (!entityExists(world, e)) throw new Error(`removeBody: entity ${e} does not exist`)
+  e = entityId(world, 'removeBody', 'e', e)
+  const c = world.components
+  if (hasComponent(world, e, c.Joint) && !hasComponent(world, e, c.Body)) {
+    removeJointEntity(world, e)
+    return
+  }
   const removed = world.pipeline ? world.pipeline.hooks.bodyRemoved : []
   for (let i = 0; i < removed.length; i++) removed[i](world, e)
+  const pending = world.pendingEvents
+  removeManifoldsOf(world.contacts, e, (a, b) => {
+    pushEvent(pending, 'end', a, b, -1)
+  })
+  removeManifoldsOf(world.contactsPrev, e, null)
+  if (world.broadphase) dropSensorPairs(world.broadphase.sensors, pending, e)
+  if (hasComponent(world, e, c.Polygon)) {
+    const free = world.shapes.free
+    const n = c.Polygon.count[e]
+    ;(free[n] ??= []).push(c.Polygon.start[e])
+  }
   // springs and joints that hold this body go with it (their ids would otherwise point at a
-  // recycled entity); joint pairs may collide again
-  const c = world.components
+  // recycled entity)
   const attached = []
   for (const s of world.q.springs.dense) if (c.Spring.a[s] === e || c.Spring.b[s] === e) attached.push(s)
-  for (const j of world.q.joints.dense) {
-    if (c.Joint.a[j] !== e && c.Joint.b[j] !== e) continue
-    attached.push(j)
-    const cap = world.settings.capacity
-    world.noCollide.delete(pairKey(c.Joint.a[j], c.Joint.b[j], cap))
-    world.noCollide.delete(pairKey(c.Joint.b[j], c.Joint.a[j], cap))
+  for (const j of world.q.joints.dense) if (c.Joint.a[j] === e || c.Joint.b[j] === e) attached.push(j)
+  for (const x of attached) {
+    for (let i = 0; i < removed.length; i++) removed[i](world, x)
+    world.generation[x]++
+    removeEntity(world, x)
   }
-  for (const x of attached) removeEntity(world, x)
+  // no-collide pairs naming e (joint pairs, and any a scene added)
+  if (world.noCollide.size > 0) {
+    const cap = world.settings.capacity
+    for (const key of world.noCollide) {
+      if (key % cap === e || Math.floor(key / cap) === e) world.noCollide.delete(key)
+    }
+  }
+  world.generation[e]++
   removeEntity(world, e)
   commitRemovals(world) // queries drop the removed ids now, not at the next step
+}
+
+/**
+ * Remove a joint entity: its bodies may collide again (unless another joint still joins them)
+ * and wake. Shared by removeBody and removeJoint (src/joints.js).
+ * @param {PhysicsWorld} world @param {number} e a live joint id
+ */
+export function removeJointEntity(world, e) {
+  const J = world.components.Joint
+  const a = J.a[e],
+    b = J.b[e]
+  const removed = world.pipeline ? world.pipeline.hooks.bodyRemoved : []
+  for (let i = 0; i < removed.length; i++) removed[i](world, e)
+  world.generation[e]++
+  removeEntity(world, e)
+  commitRemovals(world)
+  if (a !== 0 && b !== 0) {
+    let still = false
+    for (const j of world.q.joints.dense) {
+      if ((J.a[j] === a && J.b[j] === b) || (J.a[j] === b && J.b[j] === a)) still = true
+    }
+    if (!still) {
+      const cap = world.settings.capacity
+      world.noCollide.delete(pairKey(a, b, cap))
+      world.noCollide.delete(pairKey(b, a, cap))
+    }
+  }
+  if (a !== 0) wakeBody(world, a)
+  if (b !== 0) wakeBody(world, b)
 }
 
 /**
@@ -596,16 +762,22 @@ export function removeBody(world, e) {
  */
 export function applyForce(world, e, fx, fy, px, py) {
   const where = 'applyForce'
-  aliveBody(world, where, 'entity', e)
+  e = aliveBody(world, where, 'entity', e)
   finite(where, 'fx', fx)
   finite(where, 'fy', fy)
+  const atPoint = px !== undefined || py !== undefined
+  if (atPoint) {
+    // a point needs both coordinates: px alone used to be ignored silently (no torque)
+    finite(where, 'px', px)
+    finite(where, 'py', py)
+  }
   const c = world.components
   c.Force.x[e] += fx
   c.Force.y[e] += fy
-  if (px !== undefined && py !== undefined) {
-    finite(where, 'px', px)
-    finite(where, 'py', py)
-    c.Force.torque[e] += (px - c.Position.x[e]) * fy - (py - c.Position.y[e]) * fx
+  if (atPoint) {
+    const ax = /** @type {number} */ (px) - c.Position.x[e]
+    const ay = /** @type {number} */ (py) - c.Position.y[e]
+    c.Force.torque[e] += ax * fy - ay * fx
   }
   world.forcesDirty = true
   wakeBody(world, e)
@@ -619,7 +791,7 @@ export function applyForce(world, e, fx, fy, px, py) {
  * @param {number} jy
  */
 export function applyImpulse(world, e, jx, jy) {
-  aliveBody(world, 'applyImpulse', 'entity', e)
+  e = aliveBody(world, 'applyImpulse', 'entity', e)
   finite('applyImpulse', 'jx', jx)
   finite('applyImpulse', 'jy', jy)
   const c = world.components

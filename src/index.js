@@ -18,6 +18,8 @@ export {
   spawnPendulum,
   spawnSpring,
   removeBody,
+  bodyHandle,
+  isAlive,
   applyForce,
   applyImpulse,
 } from './body.js'

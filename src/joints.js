@@ -3,10 +3,10 @@
  * entity ids carry nothing over. Anchors are given as world points and stored in each body's
  * frame. Body id 0 is the world (a fixed anchor).
  */
-import { addComponent, commitRemovals, entityExists, hasComponent, removeEntity } from 'bitecs'
+import { addComponent, hasComponent } from 'bitecs'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
 import { pairKey } from './collision/contact-store.js'
-import { finite, newEntity, wakeBody } from './body.js'
+import { entityId, finite, newEntity, removeJointEntity, wakeBody } from './body.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -16,16 +16,35 @@ import { finite, newEntity, wakeBody } from './body.js'
  */
 function bodyOrWorld(world, where, key, e) {
   if (e === 0) return 0
-  if (
-    typeof e !== 'number' ||
-    !Number.isInteger(e) ||
-    e < 0 ||
-    !entityExists(world, e) ||
-    !hasComponent(world, e, world.components.Body)
-  ) {
-    throw new Error(`${where}: ${key} must be a live body id or 0 (the world), got ${String(e)}`)
+  const id = entityId(world, where, key, e)
+  if (!hasComponent(world, id, world.components.Body))
+    throw new Error(`${where}: ${key} must be a live body id or 0 (the world), got ${String(e)} (not a body)`)
+  return id
+}
+
+/**
+ * Options must be an object with only the known keys (a typo must not fall back to a default).
+ * @param {string} where @param {unknown} o @param {readonly string[]} known
+ */
+export function checkOptions(where, o, known) {
+  if (o === null || typeof o !== 'object')
+    throw new Error(`${where}: options must be an object, got ${String(o)}`)
+  for (const k of Object.keys(o)) {
+    if (!known.includes(k))
+      throw new Error(`${where}: unknown option '${k}'; valid options are ${known.join(', ')}`)
   }
-  return e
+}
+
+/**
+ * An anchor option: an {x, y} object of finite numbers.
+ * @param {string} where @param {string} key @param {unknown} p
+ * @returns {[number, number]}
+ */
+function point(where, key, p) {
+  if (p === null || typeof p !== 'object')
+    throw new Error(`${where}: ${key} must be an {x, y} object, got ${String(p)}`)
+  const q = /** @type {{x: unknown, y: unknown}} */ (p)
+  return [finite(where, `${key}.x`, q.x), finite(where, `${key}.y`, q.y)]
 }
 
 /**
@@ -64,6 +83,8 @@ function centre(world, e) {
  */
 function writeJoint(world, where, type, a, b, pa, pb, o) {
   if (a === b) throw new Error(`${where}: a and b must be different bodies, got ${a} twice`)
+  if (o.collideConnected !== undefined && typeof o.collideConnected !== 'boolean')
+    throw new Error(`${where}: collideConnected must be true or false, got ${String(o.collideConnected)}`)
   const hertz = finite(where, 'hertz', o.hertz ?? 0)
   const zeta = finite(where, 'dampingRatio', o.dampingRatio ?? 0.7)
   if (hertz < 0) throw new Error(`${where}: hertz must be >= 0, got ${hertz}`)
@@ -115,14 +136,20 @@ function writeJoint(world, where, type, a, b, pa, pb, o) {
  */
 export function spawnDistanceJoint(world, o) {
   const where = 'spawnDistanceJoint'
+  checkOptions(where, o, [
+    'a',
+    'b',
+    'anchorA',
+    'anchorB',
+    'length',
+    'hertz',
+    'dampingRatio',
+    'collideConnected',
+  ])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
-  const pa = o.anchorA
-    ? [finite(where, 'anchorA.x', o.anchorA.x), finite(where, 'anchorA.y', o.anchorA.y)]
-    : centre(world, a)
-  const pb = o.anchorB
-    ? [finite(where, 'anchorB.x', o.anchorB.x), finite(where, 'anchorB.y', o.anchorB.y)]
-    : centre(world, b)
+  const pa = o.anchorA !== undefined ? point(where, 'anchorA', o.anchorA) : centre(world, a)
+  const pb = o.anchorB !== undefined ? point(where, 'anchorB', o.anchorB) : centre(world, b)
   return writeJoint(
     world,
     where,
@@ -143,6 +170,7 @@ export function spawnDistanceJoint(world, o) {
  */
 export function spawnRevoluteJoint(world, o) {
   const where = 'spawnRevoluteJoint'
+  checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected'])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
   const p = /** @type {[number, number]} */ ([finite(where, 'x', o.x), finite(where, 'y', o.y)])
@@ -157,6 +185,7 @@ export function spawnRevoluteJoint(world, o) {
  */
 export function spawnWeldJoint(world, o) {
   const where = 'spawnWeldJoint'
+  checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected'])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
   const [bx, by] = centre(world, b)
@@ -174,12 +203,11 @@ export function spawnWeldJoint(world, o) {
  */
 export function spawnPointerJoint(world, o) {
   const where = 'spawnPointerJoint'
+  checkOptions(where, o, ['b', 'x', 'y', 'anchor', 'hertz', 'dampingRatio', 'maxForce'])
   const b = bodyOrWorld(world, where, 'b', o.b)
   if (b === 0) throw new Error(`${where}: b must be a body, got 0`)
   const p = /** @type {[number, number]} */ ([finite(where, 'x', o.x), finite(where, 'y', o.y)])
-  const q = /** @type {[number, number]} */ (
-    o.anchor ? [finite(where, 'anchor.x', o.anchor.x), finite(where, 'anchor.y', o.anchor.y)] : p
-  )
+  const q = o.anchor !== undefined ? point(where, 'anchor', o.anchor) : p
   const g = Math.hypot(world.gravity.x, world.gravity.y) || 9.81
   const m = world.components.Mass.mass[b]
   return writeJoint(world, where, JOINT_POINTER, 0, b, p, q, {
@@ -196,16 +224,7 @@ export function spawnPointerJoint(world, o) {
  * @param {number} e
  */
 export function removeJoint(world, e) {
-  const J = world.components.Joint
-  if (!entityExists(world, e) || !hasComponent(world, e, J))
-    throw new Error(`removeJoint: ${e} is not a joint`)
-  const a = J.a[e],
-    b = J.b[e]
-  const cap = world.settings.capacity
-  world.noCollide.delete(pairKey(a, b, cap))
-  world.noCollide.delete(pairKey(b, a, cap))
-  if (a !== 0) wakeBody(world, a)
-  if (b !== 0) wakeBody(world, b)
-  removeEntity(world, e)
-  commitRemovals(world)
+  const id = entityId(world, 'removeJoint', 'e', e)
+  if (!hasComponent(world, id, world.components.Joint)) throw new Error(`removeJoint: ${e} is not a joint`)
+  removeJointEntity(world, id)
 }

@@ -99,17 +99,29 @@ export function resolveSettings(overrides = {}, where = 'createPhysicsWorld') {
   if (overrides === null || typeof overrides !== 'object')
     throw new Error(`${where}: settings must be an object, got ${String(overrides)}`)
   for (const key of Object.keys(overrides)) {
-    if (!(key in DEFAULT_SETTINGS)) {
+    // own keys only: 'toString' or '__proto__' are in every object, not settings
+    if (!Object.hasOwn(DEFAULT_SETTINGS, key)) {
       throw new Error(
         `${where}: unknown setting '${key}'; valid settings are ${Object.keys(DEFAULT_SETTINGS).join(', ')}`,
       )
     }
   }
+  const g = overrides.gravity
+  if (g !== undefined) {
+    if (g === null || typeof g !== 'object' || Array.isArray(g))
+      throw new Error(`${where}: gravity must be an {x, y} object of finite numbers (m/s²), got ${String(g)}`)
+    for (const k of Object.keys(g)) {
+      if (k !== 'x' && k !== 'y')
+        throw new Error(`${where}: gravity: unknown key '${k}'; gravity has x and y`)
+    }
+    num(where, 'gravity.x', g.x)
+    num(where, 'gravity.y', g.y)
+  }
   /** @type {WorldSettings} */
   const s = {
     ...DEFAULT_SETTINGS,
     ...overrides,
-    gravity: { ...DEFAULT_SETTINGS.gravity, ...(overrides.gravity ?? {}) },
+    gravity: g === undefined ? { ...DEFAULT_SETTINGS.gravity } : { x: g.x, y: g.y },
   }
   num(where, 'dt', s.dt, undefined, true)
   if (!Number.isInteger(s.substeps) || s.substeps < 1 || s.substeps > 64) {

@@ -35,11 +35,18 @@ export function createComponents(capacity) {
 
 /**
  * Shared vertex pool for polygons: local vertices and outward normals, 2 numbers per vertex.
- * Polygons are append-only (a removed polygon's slots are not reused; the pool grows by doubling
- * at spawn time, never during a step).
+ * A removed polygon's block goes on a free list by vertex count and the next polygon with that
+ * count takes it, so spawning and removing forever keeps the pool bounded by the most polygons
+ * alive at once (per count); the pool grows by doubling at spawn time, never during a step.
  */
 function createShapePool() {
-  return { verts: new Float64Array(1024), norms: new Float64Array(1024), used: 0 }
+  return {
+    verts: new Float64Array(1024),
+    norms: new Float64Array(1024),
+    used: 0,
+    /** free[count]: start slots of removed polygons with `count` vertices, reused first (LIFO) */
+    free: /** @type {number[][]} */ ([]),
+  }
 }
 
 /**
@@ -98,6 +105,14 @@ export function createPhysicsWorld(options = {}) {
     /** the scene this world was loaded from, and its resolved parameters */
     scene: /** @type {import('./scene.js').Scene | null} */ (null),
     params: /** @type {Record<string, any>} */ ({}),
+    /**
+     * Generation of every entity id, bumped when the id is removed: a handle (src/body.js
+     * bodyHandle) carries the generation it was made at, so a handle kept past its body's
+     * removal is an error instead of naming whatever body recycles the id.
+     */
+    generation: new Uint32Array(n),
+    /** end / sensorEnd events of removed bodies, raised with the next step's events */
+    pendingEvents: createEvents(4),
     /** body pairs (pairKey) that must not collide: bodies joined by a joint */
     noCollide: /** @type {Set<number>} */ (new Set()),
     /** broad-phase state, created by detectContacts (absent in scenes without collision) */

@@ -3,8 +3,19 @@ import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { wakeBody } from '../src/body.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
 import { sortByMin, sweepPairs } from '../src/collision/broadphase-sap.js'
-import { createContactStore, growContactStore, pairKey } from '../src/collision/contact-store.js'
-import { clearEvents, createSensorState, sensorEnds, sensorOverlap } from '../src/collision/events.js'
+import {
+  copyManifold,
+  createContactStore,
+  growContactStore,
+  pairKey,
+} from '../src/collision/contact-store.js'
+import {
+  clearEvents,
+  createSensorState,
+  flushPendingEvents,
+  sensorEnds,
+  sensorOverlap,
+} from '../src/collision/events.js'
 import { collidePair } from '../src/collision/narrowphase.js'
 import { createPairTable, pairTableGet, pairTableSet, resetPairTable } from '../src/collision/pair-table.js'
 import { capsuleAABB, circleAABB, polygonAABB } from '../src/collide/aabb.js'
@@ -68,6 +79,7 @@ export const detectContacts = defineSystem({
       dirty: true,
       pairs: new Int32Array(8192),
       pairCount: 0,
+      carry: new Int32Array(256),
       grid: null,
       manifold: createManifold(),
       table: createPairTable(1024),
@@ -134,6 +146,7 @@ export const detectContacts = defineSystem({
  * @property {boolean} dirty       the collider set changed: re-sort from scratch
  * @property {Int32Array} pairs    candidate pairs (a, b) of this step
  * @property {number} pairCount
+ * @property {Int32Array} carry    scratch: last step's manifolds kept for bodies that sleep this step
  * @property {ReturnType<typeof createGridScratch> | null} grid  grid scratch (broadphase 'grid')
  * @property {Float64Array} manifold  kernel output scratch
  * @property {import('../src/collision/pair-table.js').PairTable} table  last step's pair key → manifold
@@ -331,7 +344,9 @@ function matchPrevious(world, bp) {
   const table = (bp.table = resetPairTable(bp.table, prev.count))
   for (let i = 0; i < prev.count; i++) pairTableSet(table, prev.key[i], i)
   prev.matched.fill(0, 0, prev.count)
-  clearEvents(/** @type {import('../src/collision/events.js').Events} */ (world.events))
+  const ev = /** @type {import('../src/collision/events.js').Events} */ (world.events)
+  clearEvents(ev)
+  flushPendingEvents(ev, world.pendingEvents) // ends of pairs whose body was removed
   return cur
 }
 
@@ -481,10 +496,89 @@ function narrowPhase(world, bp, cur) {
     cur.wasTouching[i] = wasTouching
     cur.touching[i] = minSep < 0 ? 1 : 0
     cur.flags[i] = ((fa | fb) & F_STICKY) !== 0 ? 1 : 0
-    // a touching awake or kinematic body wakes a sleeping one (and its whole island)
-    if (minSep < spec) {
-      if (ca === SLEEPING && cb !== STATIC) wakeBody(world, a)
-      else if (cb === SLEEPING && ca !== STATIC) wakeBody(world, b)
+    // An awake or kinematic body that may reach a sleeping one this step wakes it (and its
+    // island) now, before the solver is prepared: the margin test above already covers this
+    // step's motion, so a fast body hitting a sleeping stack meets dynamic boxes, not a wall.
+    // (Waking only below the speculative distance let the ball of the README bounce off a
+    // stack of sleeping crates, which were solved as immovable for the step of the impact.)
+    if (ca === SLEEPING && cb !== STATIC) wakeBody(world, a)
+    else if (cb === SLEEPING && ca !== STATIC) wakeBody(world, b)
+  }
+  cur.count = count
+  return carrySleepingContacts(world, bp, prev, cur)
+}
+
+/**
+ * Keep last step's manifolds between bodies that were all asleep or static at classification
+ * (the broad phase does not test those pairs): a sleeping body has not moved, so its manifolds,
+ * impulses and touching state still hold (Box2D v3 likewise keeps a sleeping island's contacts
+ * in its sleeping set). So sleep changes nothing about what touches what: falling asleep raises
+ * no end event, waking no begin, and removing the ground under a sleeping pile finds the pile
+ * through these contacts and wakes it. Kept manifolds whose island woke this step (a body of
+ * theirs is awake now) are solved; the others go after them, at [awakeCount, count), and are
+ * not solved. A kept manifold linking an awake body to a still-sleeping one wakes the latter.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
+ * @param {import('../src/collision/contact-store.js').ContactStore} prev
+ * @param {import('../src/collision/contact-store.js').ContactStore} cur
+ * @returns {import('../src/collision/contact-store.js').ContactStore} cur, or a larger copy
+ */
+function carrySleepingContacts(world, bp, prev, cur) {
+  const cls = bp.cls
+  const awake = world.q.awake
+  let n = 0
+  for (let i = 0; i < prev.count; i++) {
+    if (prev.matched[i]) continue
+    const ka = cls[prev.bodyA[i]],
+      kb = cls[prev.bodyB[i]]
+    if ((ka !== SLEEPING && ka !== STATIC) || (kb !== SLEEPING && kb !== STATIC)) continue
+    if (n === bp.carry.length) {
+      const bigger = new Int32Array(2 * n)
+      bigger.set(bp.carry)
+      bp.carry = bigger
+    }
+    bp.carry[n++] = i
+    prev.matched[i] = 1
+  }
+  if (n === 0) {
+    cur.awakeCount = cur.count
+    return cur
+  }
+  const carry = bp.carry
+  // wake across kept links until no kept manifold joins an awake body to a sleeping one
+  // (islands wake whole, so this settles in one or two passes)
+  for (let changed = true; changed; ) {
+    changed = false
+    for (let t = 0; t < n; t++) {
+      const a = prev.bodyA[carry[t]],
+        b = prev.bodyB[carry[t]]
+      const aw = awake.has(a),
+        bw = awake.has(b)
+      if (aw && !bw && cls[b] === SLEEPING) {
+        wakeBody(world, b)
+        changed = true
+      } else if (bw && !aw && cls[a] === SLEEPING) {
+        wakeBody(world, a)
+        changed = true
+      }
+    }
+  }
+  let count = cur.count
+  if (count + n > cur.capacity) cur = growContactStore(cur, Math.max(2 * cur.capacity, count + n))
+  for (let pass = 0; pass < 2; pass++) {
+    if (pass === 1) cur.awakeCount = count
+    for (let t = 0; t < n; t++) {
+      const i = carry[t]
+      const live = awake.has(prev.bodyA[i]) || awake.has(prev.bodyB[i])
+      if (live !== (pass === 0)) continue
+      copyManifold(prev, i, cur, count)
+      // the pair was at rest: no approach speed, no restitution; touching stays as decided
+      cur.wasTouching[count] = prev.touching[i]
+      cur.matched[count] = 0
+      for (let j = 0; j < 2; j++) {
+        cur.relativeVelocity[2 * count + j] = 0
+        cur.maxNormalImpulse[2 * count + j] = 0
+      }
+      count++
     }
   }
   cur.count = count

@@ -12,6 +12,7 @@ export const dragPointer = defineSystem({
   name: 'dragPointer',
   phase: Phase.Input,
   requires: ['joints'],
+  hooks: { bodyRemoved: releaseRemoved },
   setup(world) {
     world.resources.drag = { joint: 0, body: 0 }
   },
@@ -42,3 +43,16 @@ export const dragPointer = defineSystem({
     wakeBody(world, target)
   },
 })
+
+/**
+ * The dragged body (or the drag's joint) is being removed: let go, so the drag state names no
+ * id that a later spawn may recycle (removeBody removes the joint with the body).
+ * @param {import('../src/world.js').PhysicsWorld} world @param {number} e
+ */
+function releaseRemoved(world, e) {
+  const D = world.resources.drag
+  if (!D || (e !== D.body && e !== D.joint)) return
+  if (world.input.dragTarget === D.body) world.input.dragTarget = 0
+  D.joint = 0
+  D.body = 0
+}

@@ -23,7 +23,7 @@ import { softness, writeSoftness } from '../src/solver/softness.js'
  * A speculative point (s > 0) lets the bodies approach by at most s during the substep.
  * Coulomb friction: |λ_t| ≤ μ·λ_n per point, tangent t = (n_y, −n_x).
  *
- * Reads world.contacts, Mass, Sleeping; writes Velocity, AngularVelocity, contact impulses,
+ * Reads world.contacts (the awake manifolds, [0, awakeCount)), Mass; writes Velocity, AngularVelocity, contact impulses,
  * world.events (begin/end, through src/collision/events.js).
  */
 export const solveContacts = defineSystem({
@@ -59,21 +59,21 @@ function prepareContacts(world, h) {
   const C = world.contacts
   const S = world.settings
   const { invMass, invInertia } = world.components.Mass
-  const sleeping = world.q.sleeping
   const hz = Math.min(S.contactHertz, 0.25 / h)
   const [br, ms, is] = softness(hz, S.contactDampingRatio, h)
   const maxHz = 0.25 / h
   const [sbr, sms, sis] = softness(Math.min(2 * hz, maxHz), S.contactDampingRatio, h)
   const soft = new Float64Array(3) // one scratch per step for the stiffened contacts
   const warm = S.warmStarting
-  for (let i = 0; i < C.count; i++) {
+  for (let i = 0; i < C.awakeCount; i++) {
     const a = C.bodyA[i],
       b = C.bodyB[i]
-    // a body still asleep (not woken this step) acts as immovable for this step
-    const mA = sleeping.has(a) ? 0 : invMass[a],
-      iA = sleeping.has(a) ? 0 : invInertia[a]
-    const mB = sleeping.has(b) ? 0 : invMass[b],
-      iB = sleeping.has(b) ? 0 : invInertia[b]
+    // [0, awakeCount): every dynamic body here is awake (detection wakes a sleeping body before
+    // the solve when an awake one may reach it); sleeping contacts lie beyond and are not solved
+    const mA = invMass[a],
+      iA = invInertia[a]
+    const mB = invMass[b],
+      iB = invInertia[b]
     C.invMassA[i] = mA
     C.invIA[i] = iA
     C.invMassB[i] = mB
@@ -154,7 +154,7 @@ function warmStartContacts(world) {
     imB = C.invMassB,
     iiA = C.invIA,
     iiB = C.invIB
-  for (let i = 0; i < C.count; i++) {
+  for (let i = 0; i < C.awakeCount; i++) {
     const a = bodyA[i],
       b = bodyB[i]
     const mA = imA[i],
@@ -228,7 +228,7 @@ function solve(world, h, useBias) {
   const rounds = C.round
   const invH = 1 / h
   const maxPush = S.maxPushout
-  for (let i = 0; i < C.count; i++) {
+  for (let i = 0; i < C.awakeCount; i++) {
     const a = bodyA[i],
       b = bodyB[i]
     const mA = imA[i],
@@ -350,7 +350,7 @@ function applyRestitution(world) {
     nm = C.normalMass,
     rv = C.relativeVelocity,
     mni = C.maxNormalImpulse
-  for (let i = 0; i < C.count; i++) {
+  for (let i = 0; i < C.awakeCount; i++) {
     const e = C.restitution[i]
     if (e === 0) continue
     const a = C.bodyA[i],

@@ -156,12 +156,14 @@ function wakeIsland(world, e) {
 }
 
 /**
- * Removing a body wakes its island and everything touching it.
+ * Removing a body wakes its island and everything touching it (sleeping contacts are kept in
+ * the store, so a sleeping pile on a removed ground is found here).
  * @param {import('../src/world.js').PhysicsWorld} world @param {number} e
  */
 function onRemoveBody(world, e) {
   if (!hasComponent(world, e, world.components.Body)) return
   wakeIsland(world, e)
+  world.resources.sleep.sleepTime[e] = 0 // a recycled id starts its sleep timer from zero
   const C = world.contacts
   if (!C) return
   for (let i = 0; i < C.count; i++) {

@@ -22,9 +22,16 @@ describe('README', () => {
     }
     const line = String(log.mock.calls[0]?.[0])
     log.mockRestore()
-    const m = /crates hit: (\d+), ball at x = (-?[\d.]+) m/.exec(line)
+    const m = /crates hit: (\d+), knocked over: (\d+), ball at x = (-?[\d.]+) m/.exec(line)
     expect(m).not.toBeNull()
-    expect(Number(/** @type {RegExpExecArray} */ (m)[1])).toBeGreaterThan(0)
+    const [, hits, knocked, ballX] = /** @type {RegExpExecArray} */ (m).map(Number)
+    expect(hits).toBeGreaterThan(0)
+    // The crates have fallen asleep by the time the ball (1.3 kg at 14 m/s against 1 kg crates)
+    // arrives: they must still be knocked about like awake ones, not act as a wall. Before the
+    // fix the sleeping stack was solved as immovable on the impact step: 1 hit, nothing moved,
+    // and the ball bounced back to x = -9.8 m.
+    expect(knocked).toBeGreaterThanOrEqual(3)
+    expect(ballX).toBeGreaterThan(0)
   })
 
   it('names the two set-up commands that package.json provides', () => {

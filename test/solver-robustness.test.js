@@ -77,8 +77,10 @@ describe('sleeping', () => {
     const boxes = world.resources.pyramid.boxes
     const sleeping = () => boxes.filter((e) => world.q.sleeping.has(e)).length
     expect(sleeping()).toBe(boxes.length)
-    // asleep costs nothing: no contact pairs between sleeping bodies are tested
-    expect(world.contacts.count).toBe(0)
+    // asleep costs nothing: no contact between sleeping bodies is tested or solved (they are kept,
+    // unsolved, after the awake ones, so sleep changes nothing about what touches what)
+    expect(world.contacts.awakeCount).toBe(0)
+    expect(world.contacts.count).toBeGreaterThan(0)
     const top = boxes[boxes.length - 1]
     const P = world.components.Position
     spawnCircle(world, { x: P.x[top], y: P.y[top] - 2, radius: 0.3, density: 2 })

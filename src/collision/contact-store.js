@@ -21,6 +21,12 @@ export function createContactStore(capacity) {
   return {
     capacity: m,
     count: 0,
+    /**
+     * Manifolds [0, awakeCount) have an awake body and are solved; [awakeCount, count) are kept
+     * between bodies that are all asleep or static (sleeping contacts: carried unchanged from
+     * step to step, so falling asleep ends no contact and waking begins none).
+     */
+    awakeCount: 0,
     key: new Float64Array(m),
     bodyA: new Int32Array(m),
     bodyB: new Int32Array(m),
@@ -83,7 +89,95 @@ export function growContactStore(s, capacity) {
     if (ArrayBuffer.isView(v)) /** @type {any} */ (t)[k].set(/** @type {any} */ (v))
   }
   t.count = s.count
+  t.awakeCount = s.awakeCount
   return t
+}
+
+/** Per-manifold arrays of a store (index i), by name. */
+export const MANIFOLD_FIELDS = Object.freeze(
+  /** @type {const} */ ([
+    'key',
+    'bodyA',
+    'bodyB',
+    'normalX',
+    'normalY',
+    'pointCount',
+    'round',
+    'touching',
+    'wasTouching',
+    'matched',
+    'flags',
+    'friction',
+    'restitution',
+    'hertz',
+    'biasRate',
+    'massScale',
+    'impulseScale',
+    'invMassA',
+    'invMassB',
+    'invIA',
+    'invIB',
+  ]),
+)
+
+/** Per-point arrays of a store (index 2·i + j), by name. */
+export const POINT_FIELDS = Object.freeze(
+  /** @type {const} */ ([
+    'id',
+    'anchorAx',
+    'anchorAy',
+    'anchorBx',
+    'anchorBy',
+    'separation',
+    'adjustedSeparation',
+    'normalMass',
+    'tangentMass',
+    'normalImpulse',
+    'tangentImpulse',
+    'maxNormalImpulse',
+    'relativeVelocity',
+  ]),
+)
+
+/**
+ * Copy manifold i of `src` (both point slots) to slot j of `dst` (dst may be src).
+ * @param {ContactStore} src @param {number} i @param {ContactStore} dst @param {number} j
+ */
+export function copyManifold(src, i, dst, j) {
+  for (let f = 0; f < MANIFOLD_FIELDS.length; f++) {
+    const k = MANIFOLD_FIELDS[f]
+    dst[k][j] = src[k][i]
+  }
+  for (let f = 0; f < POINT_FIELDS.length; f++) {
+    const k = POINT_FIELDS[f]
+    dst[k][2 * j] = src[k][2 * i]
+    dst[k][2 * j + 1] = src[k][2 * i + 1]
+  }
+}
+
+/**
+ * Drop every manifold of body e, keeping the others in order (the store is compacted in place).
+ * Calls onTouching(a, b) for each dropped manifold that was touching (its end event).
+ * @param {ContactStore} s @param {number} e
+ * @param {((a: number, b: number) => void) | null} onTouching
+ * @returns {number} manifolds dropped
+ */
+export function removeManifoldsOf(s, e, onTouching) {
+  let w = 0
+  let awake = s.awakeCount
+  const n = s.count
+  for (let i = 0; i < n; i++) {
+    if (s.bodyA[i] === e || s.bodyB[i] === e) {
+      if (onTouching && s.touching[i]) onTouching(s.bodyA[i], s.bodyB[i])
+      if (i < s.awakeCount) awake--
+      continue
+    }
+    if (w !== i) copyManifold(s, i, s, w)
+    w++
+  }
+  s.count = w
+  s.awakeCount = awake
+  return n - w
 }
 
 /**

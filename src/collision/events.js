@@ -6,9 +6,10 @@
  *   begin       a pair started touching: a, b (the manifold's bodies: the normal points from a
  *               to b), manifold index, impulse (largest substep normal impulse summed over the
  *               points, N·s) and speed (approach speed at the start of the step, m/s)
- *   end         a pair stopped touching (or one of its bodies was removed)
+ *   end         a pair stopped touching (or one of its bodies was removed: then it is raised in
+ *               the first step after removeBody, naming the removed id)
  *   sensorBegin a body started overlapping a sensor: a = the sensor, b = the other body
- *   sensorEnd   it stopped overlapping
+ *   sensorEnd   it stopped overlapping (or either was removed, as for end)
  * Sensor events are pushed by detection (sensorOverlap / sensorEnds, called by detectContacts);
  * contact events by emitContactEvents after the solve, because "touching" is decided there (a
  * speculative contact that took an impulse touched this step).
@@ -65,7 +66,7 @@ export function clearEvents(ev) {
  * @param {number} a @param {number} b @param {number} i manifold index (−1 if none)
  * @returns {number} the event's index in its list
  */
-function pushEvent(ev, kind, a, b, i) {
+export function pushEvent(ev, kind, a, b, i) {
   let l = ev[kind]
   if (l.count === l.a.length) {
     const bigger = eventList(l.a.length * 2)
@@ -84,6 +85,34 @@ function pushEvent(ev, kind, a, b, i) {
   l.impulse[k] = 0
   l.speed[k] = 0
   return k
+}
+
+/**
+ * Move the end / sensorEnd events recorded when bodies were removed (world.pendingEvents) into
+ * this step's lists (detection calls it right after clearing them).
+ * @param {Events} ev @param {Events} pending
+ */
+export function flushPendingEvents(ev, pending) {
+  for (const kind of /** @type {const} */ (['end', 'sensorEnd'])) {
+    const l = pending[kind]
+    for (let k = 0; k < l.count; k++) pushEvent(ev, kind, l.a[k], l.b[k], -1)
+    l.count = 0
+  }
+}
+
+/**
+ * Forget every sensor overlap of body e (it is being removed): each live one ends, recorded in
+ * `pending` (raised with the next step's events, naming e).
+ * @param {SensorState} st @param {Events} pending @param {number} e
+ */
+export function dropSensorPairs(st, pending, e) {
+  if (st.pairs.size === 0) return
+  for (const [key, pair] of st.pairs) {
+    if (pair[0] !== e && pair[1] !== e) continue
+    st.pairs.delete(key)
+    st.touching.delete(key)
+    pushEvent(pending, 'sensorEnd', pair[0], pair[1], -1)
+  }
 }
 
 /**
