@@ -8,6 +8,7 @@ export { Phase, Stage, defineSystem, buildPipeline, attachPipeline, renderFrame 
 export { step, stepN, createLoop, checkFinite } from './loop.js'
 export { defineScene, loadScene, unloadScene, resolveParams } from './scene.js'
 export { runScene } from './headless.js'
+export { snapshot, restore } from './snapshot.js'
 export {
   spawnCircle,
   spawnBox,

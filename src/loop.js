@@ -16,6 +16,7 @@ export function step(world) {
     throw new Error('step: the world has no pipeline; load a scene (loadScene) or call attachPipeline first')
   commitRemovals(world)
   beginStep(world)
+  world.nanOrigin = ''
   runSchedule(world, pipeline.schedule, world.settings.profile ? world.profile : null)
   endStep(world)
 }
@@ -43,8 +44,12 @@ function runSchedule(world, schedule, prof) {
   const n = world.settings.substeps
   const h = dt / n
   if (prof) for (const k of Object.keys(prof)) prof[k] = 0
+  const guard = world.settings.nanGuard
   for (let s = 0; s < schedule.length; s++) {
     const seg = schedule[s]
+    // NaN blame: before detection couples the bodies (contacts, joints), a non-finite body was
+    // made so directly (by an input or forces system): remember the first, one sum per step
+    if (guard && seg.name === 'detect' && !Number.isFinite(stateSum(world))) recordOrigin(world)
     const tasks = seg.tasks
     const hh = seg.substep ? h : dt
     const reps = seg.repeat ? n : 1
@@ -95,6 +100,10 @@ function beginStep(world) {
 
 /** @param {import('./world.js').PhysicsWorld} world */
 function endStep(world) {
+  world.time += world.settings.dt
+  world.stepCount++
+  // checked before the forces are cleared: a non-finite force names its body
+  if (world.settings.nanGuard) checkFinite(world)
   if (world.forcesDirty) {
     const F = world.components.Force
     F.x.fill(0)
@@ -102,17 +111,10 @@ function endStep(world) {
     F.torque.fill(0)
     world.forcesDirty = false
   }
-  world.time += world.settings.dt
-  world.stepCount++
-  if (world.settings.nanGuard) checkFinite(world)
 }
 
-/**
- * NaN guard: one pass summing the state of moving bodies; only when the sum is not finite do we
- * search for the culprit, so the common case costs a few additions per body.
- * @param {import('./world.js').PhysicsWorld} world
- */
-export function checkFinite(world) {
+/** @param {import('./world.js').PhysicsWorld} world */
+function stateSum(world) {
   const { Position, Velocity, Angle, AngularVelocity } = world.components
   const px = Position.x,
     py = Position.y,
@@ -126,30 +128,112 @@ export function checkFinite(world) {
     const e = ids[i]
     sum += px[e] + py[e] + vx[e] + vy[e] + a[e] + w[e]
   }
-  if (Number.isFinite(sum)) return
-  /** @type {[string, Float64Array][]} */
-  const fields = [
-    ['Position.x', px],
-    ['Position.y', py],
-    ['Velocity.x', vx],
-    ['Velocity.y', vy],
-    ['Angle.value', a],
-    ['AngularVelocity.value', w],
+  return sum
+}
+
+/**
+ * @param {import('./world.js').PhysicsWorld} world
+ * @returns {[string, Float64Array][]}
+ */
+function stateFields(world) {
+  const { Position, Velocity, Angle, AngularVelocity } = world.components
+  return [
+    ['Position.x', Position.x],
+    ['Position.y', Position.y],
+    ['Velocity.x', Velocity.x],
+    ['Velocity.y', Velocity.y],
+    ['Angle.value', Angle.value],
+    ['AngularVelocity.value', AngularVelocity.value],
   ]
+}
+
+/**
+ * The first (entity, field) in `ids` order whose value is not finite, among `fields`.
+ * @param {readonly number[]} ids @param {[string, Float64Array][]} fields
+ * @param {((e: number) => boolean) | null} only
+ * @returns {{ e: number, name: string, value: number } | null}
+ */
+function firstNonFinite(ids, fields, only) {
   for (let i = 0; i < ids.length; i++) {
     const e = ids[i]
-    for (const [name, arr] of fields) {
-      if (!Number.isFinite(arr[e])) {
-        world.failed = true
-        throw new Error(
-          `step: non-finite ${name} = ${arr[e]} on entity ${e} after step ${world.stepCount} (t = ${world.time.toFixed(4)} s); ` +
-            'the simulation diverged (step too large for the stiffness, or a bad force); fix the settings and reload',
-        )
-      }
-    }
+    if (only && !only(e)) continue
+    for (const [name, arr] of fields) if (!Number.isFinite(arr[e])) return { e, name, value: arr[e] }
+  }
+  return null
+}
+
+/**
+ * Remember which body was non-finite before detection (world.nanOrigin, world.failedEntity).
+ * @param {import('./world.js').PhysicsWorld} world
+ */
+function recordOrigin(world) {
+  if (world.nanOrigin !== '') return
+  const hit = firstNonFinite(world.q.bodies.dense, stateFields(world), null)
+  if (!hit) return
+  world.failedEntity = hit.e
+  world.nanOrigin = `${hit.name} = ${hit.value} on entity ${hit.e} before detection (written by an input or forces system)`
+}
+
+/**
+ * NaN guard: one pass summing the state of moving bodies; only when the sum is not finite do we
+ * search for the culprit, so the common case costs a few additions per body.
+ *
+ * Blame: a NaN spreads within a substep to every body coupled to the first one (a contact or a
+ * joint multiplies it into both bodies, and 0·NaN = NaN reaches even static ones), so the first
+ * non-finite body in id order is often not the cause. The body named (world.failedEntity) is, in
+ * order: a body whose own inputs are non-finite (Force, Mass, Drag, GravityScale: nothing couples
+ * into those); else the body that was non-finite before detection this step (recorded by the
+ * step); else the first dynamic, then kinematic, body (static bodies never start a NaN: only
+ * spawn writes their state), reported as having diverged inside the solver.
+ * @param {import('./world.js').PhysicsWorld} world
+ */
+export function checkFinite(world) {
+  if (Number.isFinite(stateSum(world))) return
+  const c = world.components
+  const ids = world.q.bodies.dense
+  const fields = stateFields(world)
+  const after = `after step ${world.stepCount} (t = ${world.time.toFixed(4)} s)`
+  /** @type {[string, Float64Array][]} */
+  const inputs = [
+    ['Force.x', c.Force.x],
+    ['Force.y', c.Force.y],
+    ['Force.torque', c.Force.torque],
+    ['Mass.invMass', c.Mass.invMass],
+    ['Mass.invInertia', c.Mass.invInertia],
+    ['Drag.linear', c.Drag.linear],
+    ['Drag.angular', c.Drag.angular],
+    ['GravityScale.value', c.GravityScale.value],
+  ]
+  world.failed = true
+  const input = firstNonFinite(ids, inputs, null)
+  /** @type {string} */
+  let cause
+  let culprit = 0
+  if (input) {
+    culprit = input.e
+    cause = `the cause: non-finite ${input.name} = ${input.value} on entity ${input.e}`
+  } else if (world.nanOrigin !== '') {
+    culprit = world.failedEntity
+    cause = `it first appeared in ${world.nanOrigin}`
+  } else {
+    const q = world.q
+    const hit =
+      firstNonFinite(ids, fields, (e) => q.dynamic.has(e)) ??
+      firstNonFinite(ids, fields, (e) => q.kinematic.has(e))
+    culprit = hit ? hit.e : 0
+    cause = hit ? `it appeared inside the step's solve, first on entity ${hit.e}` : ''
+  }
+  const own = culprit ? firstNonFinite([culprit], fields, null) : null
+  const shown = own ?? firstNonFinite(ids, fields, null)
+  if (shown) {
+    world.failedEntity = culprit || shown.e
+    throw new Error(
+      `step: non-finite ${shown.name} = ${shown.value} on entity ${shown.e} ${after}` +
+        `${cause ? `; ${cause}` : ''}; ` +
+        'the simulation diverged (step too large for the stiffness, or a bad force); fix the settings and reload',
+    )
   }
   // The sum overflowed although every value is finite (|values| near 1e308): report that too.
-  world.failed = true
   throw new Error(`step: state magnitude overflowed after step ${world.stepCount}; the simulation diverged`)
 }
 

@@ -66,6 +66,10 @@ export function createPhysicsWorld(options = {}) {
     stepCount: 0,
     /** set when the NaN guard fired; the world should be reloaded */
     failed: false,
+    /** the body the NaN guard blamed (src/loop.js checkFinite), 0 if none */
+    failedEntity: 0,
+    /** this step's NaN origin found before detection, '' if none (src/loop.js) */
+    nanOrigin: '',
     shapes: createShapePool(),
     /**
      * Per-body solver scratch, reset at the start of every step: displacement (dpx, dpy) and

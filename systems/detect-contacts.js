@@ -120,11 +120,12 @@ export const detectContacts = defineSystem({
     updateBoxes(world, bp, dt)
     bp.pairCount = findPairs(world, bp)
     const cur = matchPrevious(world, bp)
-    const filled = narrowPhase(world, bp, cur)
+    const filled = narrowPhase(world, bp, cur, dt)
     sensorEnds(
       bp.sensors,
       /** @type {import('../src/collision/events.js').Events} */ (world.events),
       world.stepCount,
+      bp.cls,
     )
     world.contactsPrev = world.contacts
     world.contacts = filled
@@ -355,10 +356,11 @@ function matchPrevious(world, bp) {
  * impulses, sensor overlaps, waking.
  * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
  * @param {import('../src/collision/contact-store.js').ContactStore} cur
+ * @param {number} dt step, s (sensor sweeps)
  * @returns {import('../src/collision/contact-store.js').ContactStore} the filled store (a larger one
  *   when this step has more manifolds than the buffer held)
  */
-function narrowPhase(world, bp, cur) {
+function narrowPhase(world, bp, cur, dt) {
   const c = world.components
   const S = world.settings
   const cap = S.capacity
@@ -413,7 +415,8 @@ function narrowPhase(world, bp, cur) {
       cb = cls[b]
     const fa = flags[a],
       fb = flags[b]
-    const fullSweep = ca < AWAKE || cb < AWAKE || ((fa | fb) & F_BULLET) !== 0
+    // sensors sweep the whole motion too: a sensor pair makes no contact, so it costs no ghosts
+    const fullSweep = ca < AWAKE || cb < AWAKE || ((fa | fb) & (F_BULLET | F_SENSOR)) !== 0
     let motion = ext[a] + ext[b]
     if (!fullSweep) motion = Math.min(motion, 0.5 * Math.min(bound[a], bound[b]))
     const margin = spec + motion
@@ -423,7 +426,7 @@ function narrowPhase(world, bp, cur) {
         ? collideCircles(px[a], py[a], rad[a], px[b], py[b], rad[b], margin, out)
         : collidePair(narrow, a, b, type[a], type[b], margin, out)
     if (((fa | fb) & F_SENSOR) !== 0) {
-      if (pc > 0 && minSeparation(out, pc) < 0) {
+      if (pc > 0 && sweptOverlap(world, bp, a, b, margin, minSeparation(out, pc), dt)) {
         const aIsSensor = (fa & F_SENSOR) !== 0
         sensorOverlap(bp.sensors, ev, key, aIsSensor ? a : b, aIsSensor ? b : a, stepNo)
       }
@@ -583,6 +586,55 @@ function carrySleepingContacts(world, bp, prev, cur) {
   }
   cur.count = count
   return cur
+}
+
+/** Sensor sweep: at most this many conservative-advancement iterations per pair and step. */
+const SWEEP_ITERATIONS = 32
+
+/**
+ * Does body b (or a) overlap the other at some time of this step? Overlap now (s0 < 0), or
+ * else conservative advancement along the relative translation d = (v_b − v_a)·dt, the same
+ * motion the swept boxes and contact margins use: the gap s can close at most |d| per unit of
+ * step time, so advancing t by s/|d| never steps over a touch (Mirtich's conservative
+ * advancement, translation only: rotation during the step is not swept). A gap below a quarter
+ * of the linear slop counts as touching. Without this a body faster than the sensor's width per
+ * step passed through it between two detections and raised no event. The kernels read the
+ * positions from Position, so b's position is moved for each probe and restored bit for bit.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
+ * @param {number} a @param {number} b @param {number} margin @param {number} s0 @param {number} dt
+ */
+function sweptOverlap(world, bp, a, b, margin, s0, dt) {
+  if (s0 < 0) return true
+  const V = world.components.Velocity
+  const dx = (V.x[b] - V.x[a]) * dt,
+    dy = (V.y[b] - V.y[a]) * dt
+  const len = Math.sqrt(dx * dx + dy * dy)
+  if (!(len > 0)) return false
+  const tol = 0.25 * world.settings.linearSlop
+  const P = world.components.Position
+  const type = world.components.Shape.type
+  const x0 = P.x[b],
+    y0 = P.y[b]
+  const out = bp.manifold
+  let t = 0
+  let s = s0
+  let hit = false
+  for (let it = 0; it < SWEEP_ITERATIONS; it++) {
+    t += s / len
+    if (t > 1) break
+    P.x[b] = x0 + t * dx
+    P.y[b] = y0 + t * dy
+    const pc = collidePair(bp.narrow, a, b, type[a], type[b], margin, out)
+    if (pc === 0) break // farther than the whole remaining motion
+    s = minSeparation(out, pc)
+    if (s < tol) {
+      hit = true
+      break
+    }
+  }
+  P.x[b] = x0
+  P.y[b] = y0
+  return hit
 }
 
 /** @param {Uint8Array} arr @param {ArrayLike<number>} ids @param {number} v */

@@ -129,14 +129,22 @@ export function sensorOverlap(st, ev, key, sensor, other, stepNo) {
 }
 
 /**
- * Sensor pairs not seen overlapping this step end.
- * @param {SensorState} st @param {Events} ev @param {number} stepNo
+ * Sensor pairs not seen overlapping this step end, except pairs whose bodies are all asleep or
+ * static (motion class 0 or 3 in `cls`, detectContacts' classes): the broad phase does not test
+ * those, and a body that falls asleep inside a sensor is still inside it.
+ * @param {SensorState} st @param {Events} ev @param {number} stepNo @param {Uint8Array} cls
  */
-export function sensorEnds(st, ev, stepNo) {
+export function sensorEnds(st, ev, stepNo, cls) {
   if (st.touching.size === 0) return
   for (const [key, last] of st.touching) {
     if (last === stepNo) continue
     const pair = /** @type {[number, number]} */ (st.pairs.get(key))
+    const c0 = cls[pair[0]],
+      c1 = cls[pair[1]]
+    if ((c0 === 0 || c0 === 3) && (c1 === 0 || c1 === 3)) {
+      st.touching.set(key, stepNo)
+      continue
+    }
     st.touching.delete(key)
     st.pairs.delete(key)
     pushEvent(ev, 'sensorEnd', pair[0], pair[1], -1)
