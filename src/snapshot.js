@@ -293,8 +293,10 @@ export function snapshot(world) {
     pendingEvents: packEvents(world.pendingEvents),
     broadphase: bp
       ? {
-          order: pack(bp.order, bp.count),
-          count: bp.count,
+          // a dirty order (the collider set changed since the last sort) is rebuilt from scratch
+          // by the next step: it may name removed ids, so it is not kept
+          order: pack(bp.order, bp.dirty ? 0 : bp.count),
+          count: bp.dirty ? 0 : bp.count,
           axis: bp.axis,
           dirty: bp.dirty,
           aabb: pack(bp.aabb, 4 * n),
@@ -444,6 +446,7 @@ export function restore(snap, options) {
   const used = int(`${W}: shapes.used`, sh.used, 0, 255 * cap)
   let size = world.shapes.verts.length
   while (size < 2 * used) size *= 2
+  world.shapes.used = used
   world.shapes.verts = new Float64Array(size)
   world.shapes.norms = new Float64Array(size)
   unpackInto(`${W}: shapes.verts`, sh.verts, world.shapes.verts, 2 * used)

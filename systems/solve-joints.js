@@ -31,6 +31,9 @@ export const solveJoints = defineSystem({
     world.resources.jointSolver = {
       jointSoft: [0, 1, 0],
       soft,
+      /** this step's joints with an awake body (prepare lists them; the substeps solve them) */
+      active: new Int32Array(world.settings.capacity),
+      activeCount: 0,
       // every array the solvers touch, hoisted once (component stores never reallocate)
       ctx: {
         J: c.Joint,
@@ -82,10 +85,18 @@ function prepareJoints(world, h) {
   R.jointSoft = softness(Math.min(S.jointHertz, 0.25 / h), S.jointDampingRatio, h)
   const soft = R.soft
   const ids = world.q.joints.dense
+  // A joint none of whose bodies is awake is not solved (Box2D v3 keeps it in the sleeping
+  // set): solving it pushed its sleeping bodies' velocities away from zero (warm start), which
+  // they carried when they woke. Its impulses stay for the warm start after waking.
+  const awake = world.q.awake
+  const active = R.active
+  let n = 0
   for (let i = 0; i < ids.length; i++) {
     const e = ids[i]
     const a = J.a[e],
       b = J.b[e]
+    if (!awake.has(a) && !awake.has(b)) continue
+    active[n++] = e
     const ca = Math.cos(ang[a]),
       sa = Math.sin(ang[a]),
       cb = Math.cos(ang[b]),
@@ -110,6 +121,7 @@ function prepareJoints(world, h) {
     }
     if (!S.warmStarting) J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
   }
+  R.activeCount = n
 }
 
 /** @param {import('../src/world.js').PhysicsWorld} world */
@@ -122,8 +134,9 @@ function warmStartJoints(world) {
   const im = c.Mass.invMass,
     ii = c.Mass.invInertia
   const { dpx, dpy, dqc, dqs } = world.solverBodies
-  const ids = world.q.joints.dense
-  for (let i = 0; i < ids.length; i++) {
+  const R = world.resources.jointSolver
+  const ids = R.active
+  for (let i = 0; i < R.activeCount; i++) {
     const e = ids[i]
     const a = J.a[e],
       b = J.b[e]
@@ -154,10 +167,11 @@ function warmStartJoints(world) {
 
 /** @param {import('../src/world.js').PhysicsWorld} world @param {number} h @param {boolean} useBias */
 function solveAll(world, h, useBias) {
-  const ctx = world.resources.jointSolver.ctx
+  const R = world.resources.jointSolver
+  const ctx = R.ctx
   const type = ctx.J.type
-  const ids = world.q.joints.dense
-  for (let i = 0; i < ids.length; i++) {
+  const ids = R.active
+  for (let i = 0; i < R.activeCount; i++) {
     const e = ids[i]
     const t = type[e]
     if (t === JOINT_DISTANCE) solveDistance(ctx, e, useBias)

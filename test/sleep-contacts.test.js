@@ -6,6 +6,8 @@ import {
   removeBody,
   spawnBox,
   spawnCircle,
+  spawnDistanceJoint,
+  spawnRevoluteJoint,
   step,
 } from '../src/index.js'
 import { rigidBodySystems } from '../systems/index.js'
@@ -115,5 +117,23 @@ describe('sleep does not change what touches what (issue 10, items 4 and 6)', ()
     // the awake box is pushed well along; the sleeping one must be too (it used to stay put)
     expect(awake.x).toBeGreaterThan(5.5)
     expect(Math.abs(sleeping.x - awake.x)).toBeLessThan(0.05 * (awake.x - 4))
+  })
+})
+
+describe('sleeping joints', () => {
+  it('a body hanging from a joint stays exactly at rest while asleep (found by the property test)', () => {
+    const world = world0()
+    const bob = spawnCircle(world, { x: 0, y: 1, radius: 0.2 })
+    const box = spawnBox(world, { x: 0, y: 1.6, width: 0.3, height: 0.3 })
+    spawnRevoluteJoint(world, { a: 0, b: bob, x: 0, y: 0 })
+    spawnDistanceJoint(world, { a: bob, b: box })
+    expect(stepUntilAsleep(world, 2000).asleep).toBe(true)
+    for (let i = 0; i < 30; i++) step(world)
+    const V = world.components.Velocity
+    const W = world.components.AngularVelocity.value
+    for (const e of [bob, box]) {
+      expect(world.q.sleeping.has(e)).toBe(true)
+      expect([V.x[e], V.y[e], W[e]]).toEqual([0, 0, 0])
+    }
   })
 })
