@@ -77,8 +77,9 @@ const STAGES_AFTER = Object.freeze(['restitution', 'storeImpulses'])
  * - wake(world, eid): a body must wake (a touch, a force, a joint, the pointer). Without any wake
  *   hook the body's Sleeping tag is cleared (src/body.js wakeBody); the sleep system wakes the
  *   whole island instead.
- * - bodyRemoved(world, eid): called just before a body is removed (the sleep system wakes what
- *   it touched).
+ * - bodyRemoved(world, eid): called just before an entity is removed: a body, or a joint or
+ *   spring (removeBody, removeJoint; the sleep system wakes what a body touched, the pointer drag
+ *   lets go of a removed body or joint).
  * - stickyTouch(world, a, b, manifold): a Sticky body touched another for the first time (the
  *   joint solver welds the pair).
  * @typedef {object} Hooks

@@ -217,7 +217,10 @@ function updateBoxes(world, bp, dt) {
   for (let i = 0; i < colliders.length; i++) {
     const e = colliders[i]
     const k = cls[e]
-    if (k === SLEEPING) continue
+    if (k === SLEEPING) {
+      ext[e] = 0 // at rest: it does not move this step (unless woken, and then from rest)
+      continue
+    }
     const t = type[e]
     // a disc needs no rotation for its box or its contacts: skip the trigonometry
     let cs = 1
