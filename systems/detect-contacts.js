@@ -80,6 +80,7 @@ export const detectContacts = defineSystem({
       pairs: new Int32Array(8192),
       pairCount: 0,
       carry: new Int32Array(256),
+      woke: 0,
       grid: null,
       manifold: createManifold(),
       table: createPairTable(1024),
@@ -148,6 +149,7 @@ export const detectContacts = defineSystem({
  * @property {Int32Array} pairs    candidate pairs (a, b) of this step
  * @property {number} pairCount
  * @property {Int32Array} carry    scratch: last step's manifolds kept for bodies that sleep this step
+ * @property {number} woke         sleeping bodies woken by this step's narrow phase
  * @property {ReturnType<typeof createGridScratch> | null} grid  grid scratch (broadphase 'grid')
  * @property {Float64Array} manifold  kernel output scratch
  * @property {import('../src/collision/pair-table.js').PairTable} table  last step's pair key → manifold
@@ -396,6 +398,8 @@ function narrowPhase(world, bp, cur, dt) {
   const pairs = bp.pairs
   const np = bp.pairCount
   const stepNo = world.stepCount
+  const awake = world.q.awake
+  bp.woke = 0
   let count = 0
   for (let p = 0; p < np; p++) {
     let a = pairs[2 * p],
@@ -507,8 +511,13 @@ function narrowPhase(world, bp, cur, dt) {
     // step's motion, so a fast body hitting a sleeping stack meets dynamic boxes, not a wall.
     // (Waking only below the speculative distance let the ball of the README bounce off a
     // stack of sleeping crates, which were solved as immovable for the step of the impact.)
-    if (ca === SLEEPING && cb !== STATIC) wakeBody(world, a)
-    else if (cb === SLEEPING && ca !== STATIC) wakeBody(world, b)
+    if (ca === SLEEPING && cb !== STATIC && !awake.has(a)) {
+      wakeBody(world, a)
+      bp.woke++
+    } else if (cb === SLEEPING && ca !== STATIC && !awake.has(b)) {
+      wakeBody(world, b)
+      bp.woke++
+    }
   }
   cur.count = count
   return carrySleepingContacts(world, bp, prev, cur)
@@ -550,6 +559,15 @@ function carrySleepingContacts(world, bp, prev, cur) {
     return cur
   }
   const carry = bp.carry
+  let count = cur.count
+  if (count + n > cur.capacity) cur = growContactStore(cur, Math.max(2 * cur.capacity, count + n))
+  if (bp.woke === 0) {
+    // nothing woke this step (the common case): every kept manifold stays asleep, unsolved
+    cur.awakeCount = count
+    for (let t = 0; t < n; t++) keepManifold(prev, carry[t], cur, count++)
+    cur.count = count
+    return cur
+  }
   // wake across kept links until no kept manifold joins an awake body to a sleeping one
   // (islands wake whole, so this settles in one or two passes)
   for (let changed = true; changed; ) {
@@ -568,27 +586,30 @@ function carrySleepingContacts(world, bp, prev, cur) {
       }
     }
   }
-  let count = cur.count
-  if (count + n > cur.capacity) cur = growContactStore(cur, Math.max(2 * cur.capacity, count + n))
   for (let pass = 0; pass < 2; pass++) {
     if (pass === 1) cur.awakeCount = count
     for (let t = 0; t < n; t++) {
       const i = carry[t]
       const live = awake.has(prev.bodyA[i]) || awake.has(prev.bodyB[i])
-      if (live !== (pass === 0)) continue
-      copyManifold(prev, i, cur, count)
-      // the pair was at rest: no approach speed, no restitution; touching stays as decided
-      cur.wasTouching[count] = prev.touching[i]
-      cur.matched[count] = 0
-      for (let j = 0; j < 2; j++) {
-        cur.relativeVelocity[2 * count + j] = 0
-        cur.maxNormalImpulse[2 * count + j] = 0
-      }
-      count++
+      if (live === (pass === 0)) keepManifold(prev, i, cur, count++)
     }
   }
   cur.count = count
   return cur
+}
+
+/**
+ * Copy kept manifold i of last step to slot k of this step's store.
+ * @param {import('../src/collision/contact-store.js').ContactStore} prev @param {number} i
+ * @param {import('../src/collision/contact-store.js').ContactStore} cur @param {number} k
+ */
+function keepManifold(prev, i, cur, k) {
+  copyManifold(prev, i, cur, k)
+  // the pair was at rest: no approach speed, no restitution; touching stays as decided
+  cur.wasTouching[k] = prev.touching[i]
+  cur.matched[k] = 0
+  cur.relativeVelocity[2 * k] = cur.relativeVelocity[2 * k + 1] = 0
+  cur.maxNormalImpulse[2 * k] = cur.maxNormalImpulse[2 * k + 1] = 0
 }
 
 /** Sensor sweep: at most this many conservative-advancement iterations per pair and step. */

@@ -93,7 +93,7 @@ export function growContactStore(s, capacity) {
   return t
 }
 
-/** Per-manifold arrays of a store (index i), by name. */
+/** Per-manifold arrays of a store (index i), by name (copyManifold lists the same fields). */
 export const MANIFOLD_FIELDS = Object.freeze(
   /** @type {const} */ ([
     'key',
@@ -144,15 +144,57 @@ export const POINT_FIELDS = Object.freeze(
  * @param {ContactStore} src @param {number} i @param {ContactStore} dst @param {number} j
  */
 export function copyManifold(src, i, dst, j) {
-  for (let f = 0; f < MANIFOLD_FIELDS.length; f++) {
-    const k = MANIFOLD_FIELDS[f]
-    dst[k][j] = src[k][i]
-  }
-  for (let f = 0; f < POINT_FIELDS.length; f++) {
-    const k = POINT_FIELDS[f]
-    dst[k][2 * j] = src[k][2 * i]
-    dst[k][2 * j + 1] = src[k][2 * i + 1]
-  }
+  // field by field: a loop over the names (dst[name][j]) is a megamorphic lookup per field and
+  // made keeping a sleeping pyramid's 590 manifolds cost ~1 ms a step (measured)
+  dst.key[j] = src.key[i]
+  dst.bodyA[j] = src.bodyA[i]
+  dst.bodyB[j] = src.bodyB[i]
+  dst.normalX[j] = src.normalX[i]
+  dst.normalY[j] = src.normalY[i]
+  dst.pointCount[j] = src.pointCount[i]
+  dst.round[j] = src.round[i]
+  dst.touching[j] = src.touching[i]
+  dst.wasTouching[j] = src.wasTouching[i]
+  dst.matched[j] = src.matched[i]
+  dst.flags[j] = src.flags[i]
+  dst.friction[j] = src.friction[i]
+  dst.restitution[j] = src.restitution[i]
+  dst.hertz[j] = src.hertz[i]
+  dst.biasRate[j] = src.biasRate[i]
+  dst.massScale[j] = src.massScale[i]
+  dst.impulseScale[j] = src.impulseScale[i]
+  dst.invMassA[j] = src.invMassA[i]
+  dst.invMassB[j] = src.invMassB[i]
+  dst.invIA[j] = src.invIA[i]
+  dst.invIB[j] = src.invIB[i]
+  const p = 2 * i,
+    q = 2 * j
+  dst.id[q] = src.id[p]
+  dst.id[q + 1] = src.id[p + 1]
+  dst.anchorAx[q] = src.anchorAx[p]
+  dst.anchorAx[q + 1] = src.anchorAx[p + 1]
+  dst.anchorAy[q] = src.anchorAy[p]
+  dst.anchorAy[q + 1] = src.anchorAy[p + 1]
+  dst.anchorBx[q] = src.anchorBx[p]
+  dst.anchorBx[q + 1] = src.anchorBx[p + 1]
+  dst.anchorBy[q] = src.anchorBy[p]
+  dst.anchorBy[q + 1] = src.anchorBy[p + 1]
+  dst.separation[q] = src.separation[p]
+  dst.separation[q + 1] = src.separation[p + 1]
+  dst.adjustedSeparation[q] = src.adjustedSeparation[p]
+  dst.adjustedSeparation[q + 1] = src.adjustedSeparation[p + 1]
+  dst.normalMass[q] = src.normalMass[p]
+  dst.normalMass[q + 1] = src.normalMass[p + 1]
+  dst.tangentMass[q] = src.tangentMass[p]
+  dst.tangentMass[q + 1] = src.tangentMass[p + 1]
+  dst.normalImpulse[q] = src.normalImpulse[p]
+  dst.normalImpulse[q + 1] = src.normalImpulse[p + 1]
+  dst.tangentImpulse[q] = src.tangentImpulse[p]
+  dst.tangentImpulse[q + 1] = src.tangentImpulse[p + 1]
+  dst.maxNormalImpulse[q] = src.maxNormalImpulse[p]
+  dst.maxNormalImpulse[q + 1] = src.maxNormalImpulse[p + 1]
+  dst.relativeVelocity[q] = src.relativeVelocity[p]
+  dst.relativeVelocity[q + 1] = src.relativeVelocity[p + 1]
 }
 
 /**

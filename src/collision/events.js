@@ -87,13 +87,16 @@ export function pushEvent(ev, kind, a, b, i) {
   return k
 }
 
+const REMOVAL_KINDS = /** @type {const} */ (['end', 'sensorEnd'])
+
 /**
  * Move the end / sensorEnd events recorded when bodies were removed (world.pendingEvents) into
  * this step's lists (detection calls it right after clearing them).
  * @param {Events} ev @param {Events} pending
  */
 export function flushPendingEvents(ev, pending) {
-  for (const kind of /** @type {const} */ (['end', 'sensorEnd'])) {
+  if (pending.end.count === 0 && pending.sensorEnd.count === 0) return
+  for (const kind of REMOVAL_KINDS) {
     const l = pending[kind]
     for (let k = 0; k < l.count; k++) pushEvent(ev, kind, l.a[k], l.b[k], -1)
     l.count = 0
