@@ -3,8 +3,19 @@ import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { wakeBody } from '../src/body.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
 import { sortByMin, sweepPairs } from '../src/collision/broadphase-sap.js'
-import { createContactStore, growContactStore, pairKey } from '../src/collision/contact-store.js'
-import { clearEvents, createSensorState, sensorEnds, sensorOverlap } from '../src/collision/events.js'
+import {
+  copyManifold,
+  createContactStore,
+  growContactStore,
+  pairKey,
+} from '../src/collision/contact-store.js'
+import {
+  clearEvents,
+  createSensorState,
+  flushPendingEvents,
+  sensorEnds,
+  sensorOverlap,
+} from '../src/collision/events.js'
 import { collidePair } from '../src/collision/narrowphase.js'
 import { createPairTable, pairTableGet, pairTableSet, resetPairTable } from '../src/collision/pair-table.js'
 import { capsuleAABB, circleAABB, polygonAABB } from '../src/collide/aabb.js'
@@ -68,6 +79,8 @@ export const detectContacts = defineSystem({
       dirty: true,
       pairs: new Int32Array(8192),
       pairCount: 0,
+      carry: new Int32Array(256),
+      woke: 0,
       grid: null,
       manifold: createManifold(),
       table: createPairTable(1024),
@@ -108,11 +121,12 @@ export const detectContacts = defineSystem({
     updateBoxes(world, bp, dt)
     bp.pairCount = findPairs(world, bp)
     const cur = matchPrevious(world, bp)
-    const filled = narrowPhase(world, bp, cur)
+    const filled = narrowPhase(world, bp, cur, dt)
     sensorEnds(
       bp.sensors,
       /** @type {import('../src/collision/events.js').Events} */ (world.events),
       world.stepCount,
+      bp.cls,
     )
     world.contactsPrev = world.contacts
     world.contacts = filled
@@ -134,6 +148,8 @@ export const detectContacts = defineSystem({
  * @property {boolean} dirty       the collider set changed: re-sort from scratch
  * @property {Int32Array} pairs    candidate pairs (a, b) of this step
  * @property {number} pairCount
+ * @property {Int32Array} carry    scratch: last step's manifolds kept for bodies that sleep this step
+ * @property {number} woke         sleeping bodies woken by this step's narrow phase
  * @property {ReturnType<typeof createGridScratch> | null} grid  grid scratch (broadphase 'grid')
  * @property {Float64Array} manifold  kernel output scratch
  * @property {import('../src/collision/pair-table.js').PairTable} table  last step's pair key → manifold
@@ -203,7 +219,10 @@ function updateBoxes(world, bp, dt) {
   for (let i = 0; i < colliders.length; i++) {
     const e = colliders[i]
     const k = cls[e]
-    if (k === SLEEPING) continue
+    if (k === SLEEPING) {
+      ext[e] = 0 // at rest: it does not move this step (unless woken, and then from rest)
+      continue
+    }
     const t = type[e]
     // a disc needs no rotation for its box or its contacts: skip the trigonometry
     let cs = 1
@@ -331,7 +350,9 @@ function matchPrevious(world, bp) {
   const table = (bp.table = resetPairTable(bp.table, prev.count))
   for (let i = 0; i < prev.count; i++) pairTableSet(table, prev.key[i], i)
   prev.matched.fill(0, 0, prev.count)
-  clearEvents(/** @type {import('../src/collision/events.js').Events} */ (world.events))
+  const ev = /** @type {import('../src/collision/events.js').Events} */ (world.events)
+  clearEvents(ev)
+  flushPendingEvents(ev, world.pendingEvents) // ends of pairs whose body was removed
   return cur
 }
 
@@ -340,10 +361,11 @@ function matchPrevious(world, bp) {
  * impulses, sensor overlaps, waking.
  * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
  * @param {import('../src/collision/contact-store.js').ContactStore} cur
+ * @param {number} dt step, s (sensor sweeps)
  * @returns {import('../src/collision/contact-store.js').ContactStore} the filled store (a larger one
  *   when this step has more manifolds than the buffer held)
  */
-function narrowPhase(world, bp, cur) {
+function narrowPhase(world, bp, cur, dt) {
   const c = world.components
   const S = world.settings
   const cap = S.capacity
@@ -376,6 +398,8 @@ function narrowPhase(world, bp, cur) {
   const pairs = bp.pairs
   const np = bp.pairCount
   const stepNo = world.stepCount
+  const awake = world.q.awake
+  bp.woke = 0
   let count = 0
   for (let p = 0; p < np; p++) {
     let a = pairs[2 * p],
@@ -398,7 +422,8 @@ function narrowPhase(world, bp, cur) {
       cb = cls[b]
     const fa = flags[a],
       fb = flags[b]
-    const fullSweep = ca < AWAKE || cb < AWAKE || ((fa | fb) & F_BULLET) !== 0
+    // sensors sweep the whole motion too: a sensor pair makes no contact, so it costs no ghosts
+    const fullSweep = ca < AWAKE || cb < AWAKE || ((fa | fb) & (F_BULLET | F_SENSOR)) !== 0
     let motion = ext[a] + ext[b]
     if (!fullSweep) motion = Math.min(motion, 0.5 * Math.min(bound[a], bound[b]))
     const margin = spec + motion
@@ -408,7 +433,7 @@ function narrowPhase(world, bp, cur) {
         ? collideCircles(px[a], py[a], rad[a], px[b], py[b], rad[b], margin, out)
         : collidePair(narrow, a, b, type[a], type[b], margin, out)
     if (((fa | fb) & F_SENSOR) !== 0) {
-      if (pc > 0 && minSeparation(out, pc) < 0) {
+      if (pc > 0 && sweptOverlap(world, bp, a, b, margin, minSeparation(out, pc), dt)) {
         const aIsSensor = (fa & F_SENSOR) !== 0
         sensorOverlap(bp.sensors, ev, key, aIsSensor ? a : b, aIsSensor ? b : a, stepNo)
       }
@@ -479,14 +504,159 @@ function narrowPhase(world, bp, cur) {
     cur.wasTouching[i] = wasTouching
     cur.touching[i] = minSep < 0 ? 1 : 0
     cur.flags[i] = ((fa | fb) & F_STICKY) !== 0 ? 1 : 0
-    // a touching awake or kinematic body wakes a sleeping one (and its whole island)
-    if (minSep < spec) {
-      if (ca === SLEEPING && cb !== STATIC) wakeBody(world, a)
-      else if (cb === SLEEPING && ca !== STATIC) wakeBody(world, b)
+    // An awake or kinematic body that may reach a sleeping one this step wakes it (and its
+    // island) now, before the solver is prepared: the margin test above already covers this
+    // step's motion, so a fast body hitting a sleeping stack meets dynamic boxes, not a wall.
+    // (Waking only below the speculative distance let the ball of the README bounce off a
+    // stack of sleeping crates, which were solved as immovable for the step of the impact.)
+    if (ca === SLEEPING && cb !== STATIC && !awake.has(a)) {
+      wakeBody(world, a)
+      bp.woke++
+    } else if (cb === SLEEPING && ca !== STATIC && !awake.has(b)) {
+      wakeBody(world, b)
+      bp.woke++
+    }
+  }
+  cur.count = count
+  return carrySleepingContacts(world, bp, prev, cur)
+}
+
+/**
+ * Keep last step's manifolds between bodies that were all asleep or static at classification
+ * (the broad phase does not test those pairs): a sleeping body has not moved, so its manifolds,
+ * impulses and touching state still hold (Box2D v3 likewise keeps a sleeping island's contacts
+ * in its sleeping set). So sleep changes nothing about what touches what: falling asleep raises
+ * no end event, waking no begin, and removing the ground under a sleeping pile finds the pile
+ * through these contacts and wakes it. Kept manifolds whose island woke this step (a body of
+ * theirs is awake now) are solved; the others go after them, at [awakeCount, count), and are
+ * not solved. A kept manifold linking an awake body to a still-sleeping one wakes the latter.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
+ * @param {import('../src/collision/contact-store.js').ContactStore} prev
+ * @param {import('../src/collision/contact-store.js').ContactStore} cur
+ * @returns {import('../src/collision/contact-store.js').ContactStore} cur, or a larger copy
+ */
+function carrySleepingContacts(world, bp, prev, cur) {
+  const cls = bp.cls
+  const awake = world.q.awake
+  let n = 0
+  for (let i = 0; i < prev.count; i++) {
+    if (prev.matched[i]) continue
+    const ka = cls[prev.bodyA[i]],
+      kb = cls[prev.bodyB[i]]
+    if ((ka !== SLEEPING && ka !== STATIC) || (kb !== SLEEPING && kb !== STATIC)) continue
+    if (n === bp.carry.length) {
+      const bigger = new Int32Array(2 * n)
+      bigger.set(bp.carry)
+      bp.carry = bigger
+    }
+    bp.carry[n++] = i
+    prev.matched[i] = 1
+  }
+  if (n === 0) {
+    cur.awakeCount = cur.count
+    return cur
+  }
+  const carry = bp.carry
+  let count = cur.count
+  if (count + n > cur.capacity) cur = growContactStore(cur, Math.max(2 * cur.capacity, count + n))
+  if (bp.woke === 0) {
+    // nothing woke this step (the common case): every kept manifold stays asleep, unsolved
+    cur.awakeCount = count
+    for (let t = 0; t < n; t++) keepManifold(prev, carry[t], cur, count++)
+    cur.count = count
+    return cur
+  }
+  // wake across kept links until no kept manifold joins an awake body to a sleeping one
+  // (islands wake whole, so this settles in one or two passes)
+  for (let changed = true; changed; ) {
+    changed = false
+    for (let t = 0; t < n; t++) {
+      const a = prev.bodyA[carry[t]],
+        b = prev.bodyB[carry[t]]
+      const aw = awake.has(a),
+        bw = awake.has(b)
+      if (aw && !bw && cls[b] === SLEEPING) {
+        wakeBody(world, b)
+        changed = true
+      } else if (bw && !aw && cls[a] === SLEEPING) {
+        wakeBody(world, a)
+        changed = true
+      }
+    }
+  }
+  for (let pass = 0; pass < 2; pass++) {
+    if (pass === 1) cur.awakeCount = count
+    for (let t = 0; t < n; t++) {
+      const i = carry[t]
+      const live = awake.has(prev.bodyA[i]) || awake.has(prev.bodyB[i])
+      if (live === (pass === 0)) keepManifold(prev, i, cur, count++)
     }
   }
   cur.count = count
   return cur
+}
+
+/**
+ * Copy kept manifold i of last step to slot k of this step's store.
+ * @param {import('../src/collision/contact-store.js').ContactStore} prev @param {number} i
+ * @param {import('../src/collision/contact-store.js').ContactStore} cur @param {number} k
+ */
+function keepManifold(prev, i, cur, k) {
+  copyManifold(prev, i, cur, k)
+  // the pair was at rest: no approach speed, no restitution; touching stays as decided
+  cur.wasTouching[k] = prev.touching[i]
+  cur.matched[k] = 0
+  cur.relativeVelocity[2 * k] = cur.relativeVelocity[2 * k + 1] = 0
+  cur.maxNormalImpulse[2 * k] = cur.maxNormalImpulse[2 * k + 1] = 0
+}
+
+/** Sensor sweep: at most this many conservative-advancement iterations per pair and step. */
+const SWEEP_ITERATIONS = 32
+
+/**
+ * Does body b (or a) overlap the other at some time of this step? Overlap now (s0 < 0), or
+ * else conservative advancement along the relative translation d = (v_b − v_a)·dt, the same
+ * motion the swept boxes and contact margins use: the gap s can close at most |d| per unit of
+ * step time, so advancing t by s/|d| never steps over a touch (Mirtich's conservative
+ * advancement, translation only: rotation during the step is not swept). A gap below a quarter
+ * of the linear slop counts as touching. Without this a body faster than the sensor's width per
+ * step passed through it between two detections and raised no event. The kernels read the
+ * positions from Position, so b's position is moved for each probe and restored bit for bit.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
+ * @param {number} a @param {number} b @param {number} margin @param {number} s0 @param {number} dt
+ */
+function sweptOverlap(world, bp, a, b, margin, s0, dt) {
+  if (s0 < 0) return true
+  const V = world.components.Velocity
+  const dx = (V.x[b] - V.x[a]) * dt,
+    dy = (V.y[b] - V.y[a]) * dt
+  const len = Math.sqrt(dx * dx + dy * dy)
+  if (!(len > 0)) return false
+  const tol = 0.25 * world.settings.linearSlop
+  const P = world.components.Position
+  const type = world.components.Shape.type
+  const x0 = P.x[b],
+    y0 = P.y[b]
+  const out = bp.manifold
+  let t = 0
+  let s = s0
+  let hit = false
+  for (let it = 0; it < SWEEP_ITERATIONS; it++) {
+    t += s / len
+    if (t > 1) break
+    P.x[b] = x0 + t * dx
+    P.y[b] = y0 + t * dy
+    const pc = collidePair(bp.narrow, a, b, type[a], type[b], margin, out)
+    if (pc === 0) break // farther than the whole remaining motion
+    s = minSeparation(out, pc)
+    if (s < tol) {
+      hit = true
+      break
+    }
+  }
+  P.x[b] = x0
+  P.y[b] = y0
+  return hit
 }
 
 /** @param {Uint8Array} arr @param {ArrayLike<number>} ids @param {number} v */

@@ -25,7 +25,7 @@ import { computeSupport, createSupport } from '../src/solver/support.js'
  * A speculative point (s > 0) lets the bodies approach by at most s during the substep.
  * Coulomb friction: |λ_t| ≤ μ·λ_n per point, tangent t = (n_y, −n_x).
  *
- * Reads world.contacts, Mass, Sleeping; writes Velocity, AngularVelocity, contact impulses,
+ * Reads world.contacts (the awake manifolds, [0, awakeCount)), Mass; writes Velocity, AngularVelocity, contact impulses,
  * world.events (begin/end, through src/collision/events.js).
  */
 export const solveContacts = defineSystem({
@@ -76,7 +76,6 @@ function prepareContacts(world, h) {
   const C = world.contacts
   const S = world.settings
   const { invMass, invInertia, mass } = world.components.Mass
-  const sleeping = world.q.sleeping
   const hz = Math.min(S.contactHertz, 0.25 / h)
   const [br, ms, is] = softness(hz, S.contactDampingRatio, h)
   const maxHz = 0.25 / h
@@ -86,19 +85,20 @@ function prepareContacts(world, h) {
     gy = world.gravity.y
   const gLen = Math.hypot(gx, gy)
   const R = world.resources.contactSolver
-  const scaled = S.massScaling && gLen > 0 && C.count > 0
+  const scaled = S.massScaling && gLen > 0 && C.awakeCount > 0
   const P = world.components.Position
   const sup = scaled
-    ? computeSupport(R.support, C, P.x, P.y, mass, invMass, gx / gLen, gy / gLen).supported
+    ? computeSupport(R.support, C, C.awakeCount, P.x, P.y, mass, invMass, gx / gLen, gy / gLen).supported
     : null
-  for (let i = 0; i < C.count; i++) {
+  for (let i = 0; i < C.awakeCount; i++) {
     const a = C.bodyA[i],
       b = C.bodyB[i]
-    // a body still asleep (not woken this step) acts as immovable for this step
-    let mA = sleeping.has(a) ? 0 : invMass[a],
-      iA = sleeping.has(a) ? 0 : invInertia[a]
-    let mB = sleeping.has(b) ? 0 : invMass[b],
-      iB = sleeping.has(b) ? 0 : invInertia[b]
+    // [0, awakeCount): every dynamic body here is awake (detection wakes a sleeping body before
+    // the solve when an awake one may reach it); sleeping contacts lie beyond and are not solved
+    let mA = invMass[a],
+      iA = invInertia[a]
+    let mB = invMass[b],
+      iB = invInertia[b]
     // only support contacts (normal within 60° of gravity): a ball thrown at the side of a stack
     // meets the crates' real masses and knocks them over
     const cg = sup !== null ? (C.normalX[i] * gx + C.normalY[i] * gy) / gLen : 0
@@ -175,7 +175,7 @@ function warmStartContacts(world) {
     imB = C.invMassB,
     iiA = C.invIA,
     iiB = C.invIB
-  for (let i = 0; i < C.count; i++) {
+  for (let i = 0; i < C.awakeCount; i++) {
     const a = bodyA[i],
       b = bodyB[i]
     const mA = imA[i],
@@ -249,7 +249,7 @@ function solve(world, h, useBias) {
   const rounds = C.round
   const invH = 1 / h
   const maxPush = S.maxPushout
-  for (let i = 0; i < C.count; i++) {
+  for (let i = 0; i < C.awakeCount; i++) {
     const a = bodyA[i],
       b = bodyB[i]
     const mA = imA[i],
@@ -469,7 +469,7 @@ function applyRestitution(world) {
     nm = C.normalMass,
     rv = C.relativeVelocity,
     mni = C.maxNormalImpulse
-  for (let i = 0; i < C.count; i++) {
+  for (let i = 0; i < C.awakeCount; i++) {
     const e = C.restitution[i]
     if (e === 0) continue
     const a = C.bodyA[i],

@@ -21,6 +21,12 @@ export function createContactStore(capacity) {
   return {
     capacity: m,
     count: 0,
+    /**
+     * Manifolds [0, awakeCount) have an awake body and are solved; [awakeCount, count) are kept
+     * between bodies that are all asleep or static (sleeping contacts: carried unchanged from
+     * step to step, so falling asleep ends no contact and waking begins none).
+     */
+    awakeCount: 0,
     key: new Float64Array(m),
     bodyA: new Int32Array(m),
     bodyB: new Int32Array(m),
@@ -83,7 +89,137 @@ export function growContactStore(s, capacity) {
     if (ArrayBuffer.isView(v)) /** @type {any} */ (t)[k].set(/** @type {any} */ (v))
   }
   t.count = s.count
+  t.awakeCount = s.awakeCount
   return t
+}
+
+/** Per-manifold arrays of a store (index i), by name (copyManifold lists the same fields). */
+export const MANIFOLD_FIELDS = Object.freeze(
+  /** @type {const} */ ([
+    'key',
+    'bodyA',
+    'bodyB',
+    'normalX',
+    'normalY',
+    'pointCount',
+    'round',
+    'touching',
+    'wasTouching',
+    'matched',
+    'flags',
+    'friction',
+    'restitution',
+    'hertz',
+    'biasRate',
+    'massScale',
+    'impulseScale',
+    'invMassA',
+    'invMassB',
+    'invIA',
+    'invIB',
+  ]),
+)
+
+/** Per-point arrays of a store (index 2·i + j), by name. */
+export const POINT_FIELDS = Object.freeze(
+  /** @type {const} */ ([
+    'id',
+    'anchorAx',
+    'anchorAy',
+    'anchorBx',
+    'anchorBy',
+    'separation',
+    'adjustedSeparation',
+    'normalMass',
+    'tangentMass',
+    'normalImpulse',
+    'tangentImpulse',
+    'maxNormalImpulse',
+    'relativeVelocity',
+  ]),
+)
+
+/**
+ * Copy manifold i of `src` (both point slots) to slot j of `dst` (dst may be src).
+ * @param {ContactStore} src @param {number} i @param {ContactStore} dst @param {number} j
+ */
+export function copyManifold(src, i, dst, j) {
+  // field by field: a loop over the names (dst[name][j]) is a megamorphic lookup per field and
+  // made keeping a sleeping pyramid's 590 manifolds cost ~1 ms a step (measured)
+  dst.key[j] = src.key[i]
+  dst.bodyA[j] = src.bodyA[i]
+  dst.bodyB[j] = src.bodyB[i]
+  dst.normalX[j] = src.normalX[i]
+  dst.normalY[j] = src.normalY[i]
+  dst.pointCount[j] = src.pointCount[i]
+  dst.round[j] = src.round[i]
+  dst.touching[j] = src.touching[i]
+  dst.wasTouching[j] = src.wasTouching[i]
+  dst.matched[j] = src.matched[i]
+  dst.flags[j] = src.flags[i]
+  dst.friction[j] = src.friction[i]
+  dst.restitution[j] = src.restitution[i]
+  dst.hertz[j] = src.hertz[i]
+  dst.biasRate[j] = src.biasRate[i]
+  dst.massScale[j] = src.massScale[i]
+  dst.impulseScale[j] = src.impulseScale[i]
+  dst.invMassA[j] = src.invMassA[i]
+  dst.invMassB[j] = src.invMassB[i]
+  dst.invIA[j] = src.invIA[i]
+  dst.invIB[j] = src.invIB[i]
+  const p = 2 * i,
+    q = 2 * j
+  dst.id[q] = src.id[p]
+  dst.id[q + 1] = src.id[p + 1]
+  dst.anchorAx[q] = src.anchorAx[p]
+  dst.anchorAx[q + 1] = src.anchorAx[p + 1]
+  dst.anchorAy[q] = src.anchorAy[p]
+  dst.anchorAy[q + 1] = src.anchorAy[p + 1]
+  dst.anchorBx[q] = src.anchorBx[p]
+  dst.anchorBx[q + 1] = src.anchorBx[p + 1]
+  dst.anchorBy[q] = src.anchorBy[p]
+  dst.anchorBy[q + 1] = src.anchorBy[p + 1]
+  dst.separation[q] = src.separation[p]
+  dst.separation[q + 1] = src.separation[p + 1]
+  dst.adjustedSeparation[q] = src.adjustedSeparation[p]
+  dst.adjustedSeparation[q + 1] = src.adjustedSeparation[p + 1]
+  dst.normalMass[q] = src.normalMass[p]
+  dst.normalMass[q + 1] = src.normalMass[p + 1]
+  dst.tangentMass[q] = src.tangentMass[p]
+  dst.tangentMass[q + 1] = src.tangentMass[p + 1]
+  dst.normalImpulse[q] = src.normalImpulse[p]
+  dst.normalImpulse[q + 1] = src.normalImpulse[p + 1]
+  dst.tangentImpulse[q] = src.tangentImpulse[p]
+  dst.tangentImpulse[q + 1] = src.tangentImpulse[p + 1]
+  dst.maxNormalImpulse[q] = src.maxNormalImpulse[p]
+  dst.maxNormalImpulse[q + 1] = src.maxNormalImpulse[p + 1]
+  dst.relativeVelocity[q] = src.relativeVelocity[p]
+  dst.relativeVelocity[q + 1] = src.relativeVelocity[p + 1]
+}
+
+/**
+ * Drop every manifold of body e, keeping the others in order (the store is compacted in place).
+ * Calls onTouching(a, b) for each dropped manifold that was touching (its end event).
+ * @param {ContactStore} s @param {number} e
+ * @param {((a: number, b: number) => void) | null} onTouching
+ * @returns {number} manifolds dropped
+ */
+export function removeManifoldsOf(s, e, onTouching) {
+  let w = 0
+  let awake = s.awakeCount
+  const n = s.count
+  for (let i = 0; i < n; i++) {
+    if (s.bodyA[i] === e || s.bodyB[i] === e) {
+      if (onTouching && s.touching[i]) onTouching(s.bodyA[i], s.bodyB[i])
+      if (i < s.awakeCount) awake--
+      continue
+    }
+    if (w !== i) copyManifold(s, i, s, w)
+    w++
+  }
+  s.count = w
+  s.awakeCount = awake
+  return n - w
 }
 
 /**

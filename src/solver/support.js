@@ -54,17 +54,18 @@ export function createSupport(capacity) {
  * Fill scratch.supported for every body in the contact store.
  * @param {SupportScratch} S
  * @param {import('../collision/contact-store.js').ContactStore} C
+ * @param {number} count the manifolds [0, count) of C to read (the awake ones)
  * @param {Float64Array} px @param {Float64Array} py positions
  * @param {Float64Array} mass kg (0 or unused for static bodies)
  * @param {Float64Array} invMass 0 for static and kinematic bodies
  * @param {number} ux @param {number} uy unit gravity direction
  * @returns {SupportScratch} S, with links grown if needed
  */
-export function computeSupport(S, C, px, py, mass, invMass, ux, uy) {
+export function computeSupport(S, C, count, px, py, mass, invMass, ux, uy) {
   const gen = (S.gen = (S.gen + 1) >>> 0 || 1)
   const { supported, height, supports, stamp, bodies, rank } = S
   let nb = 0
-  for (let i = 0; i < C.count; i++) {
+  for (let i = 0; i < count; i++) {
     for (let side = 0; side < 2; side++) {
       const e = side === 0 ? C.bodyA[i] : C.bodyB[i]
       if (stamp[e] === gen) continue
@@ -79,14 +80,14 @@ export function computeSupport(S, C, px, py, mass, invMass, ux, uy) {
   if (nb === 0) return S
   const order = bodies.subarray(0, nb).sort(S.byHeight)
   for (let r = 0; r < nb; r++) rank[order[r]] = r
-  if (S.links.length < C.count) {
+  if (S.links.length < count) {
     S.links = new Float64Array(2 * C.capacity)
     S.upper = new Int32Array(2 * C.capacity)
     S.lower = new Int32Array(2 * C.capacity)
   }
   const { links, upper, lower } = S
   let nl = 0
-  for (let i = 0; i < C.count; i++) {
+  for (let i = 0; i < count; i++) {
     const cg = C.normalX[i] * ux + C.normalY[i] * uy
     if (cg > -0.5 && cg < 0.5) continue
     // the normal points from A to B: along gravity means B is below A
