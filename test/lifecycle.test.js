@@ -114,6 +114,40 @@ describe('entity lifecycle: stale ids are errors, recycled ids start clean (issu
     expect(world.resources.drag).toEqual({ joint: 0, body: 0 })
   })
 
+  it('after removing a dragged body, releasing the pointer never removes a user joint that took the recycled id', () => {
+    const world = world0()
+    const box = spawnBox(world, { x: 0, y: 0, width: 1, height: 1 })
+    world.input.dragTarget = box
+    world.input.pointerX = 1
+    step(world)
+    const pointerJoint = world.q.joints.dense[0]
+    const p = spawnCircle(world, { x: 10, y: 0, radius: 0.2 })
+    const q = spawnCircle(world, { x: 11, y: 0, radius: 0.2 })
+    removeBody(world, box) // takes the pointer joint with it
+    // a user joint: its id is one of the freed ones
+    const user = spawnDistanceJoint(world, { a: p, b: q })
+    expect([box, pointerJoint]).toContain(user)
+    world.input.dragTarget = 0 // the pointer is released
+    for (let i = 0; i < 5; i++) step(world)
+    expect(world.q.joints.dense).toEqual([user])
+  })
+
+  it('with two joints on one pair, removing one keeps the pair from colliding; removing both lets it collide', () => {
+    const world = world0()
+    const a = spawnCircle(world, { x: 0, y: 0, radius: 0.5 })
+    const b = spawnCircle(world, { x: 0.8, y: 0, radius: 0.5 })
+    const j1 = spawnDistanceJoint(world, { a, b })
+    const j2 = spawnDistanceJoint(world, { a: b, b: a })
+    removeBody(world, j1)
+    expect(world.noCollide.size).toBe(2)
+    step(world)
+    expect(world.contacts.count).toBe(0) // overlapping, yet not colliding: j2 still joins them
+    removeBody(world, j2)
+    expect(world.noCollide.size).toBe(0)
+    step(world)
+    expect(world.contacts.count).toBe(1)
+  })
+
   it('removing a joint entity with removeBody lets its bodies collide again', () => {
     const world = world0()
     const a = spawnCircle(world, { x: 0, y: 0, radius: 0.5 })

@@ -53,7 +53,8 @@ describe('every registered scene renders in Chromium', () => {
       }, entry.id)
       await waitForScene(page, entry.id)
       // start running whatever state the previous scene left the loop in
-      if (await page.evaluate(() => /** @type {any} */ (window).__bitphys.loop.paused)) await page.keyboard.press('Space')
+      if (await page.evaluate(() => /** @type {any} */ (window).__bitphys.loop.paused))
+        await page.keyboard.press('Space')
       {
         const renderer = await page.evaluate(() => /** @type {any} */ (window).__bitphys.app.renderer.name)
         expect(renderer).toBe('webgl')
