@@ -33,7 +33,11 @@ export const solveContacts = defineSystem({
   phase: Phase.Substep,
   requires: ['contacts'],
   setup(world) {
-    world.resources.contactSolver = { support: createSupport(world.settings.capacity) }
+    world.resources.contactSolver = {
+      support: createSupport(world.settings.capacity),
+      deep: new Int32Array(world.settings.capacity),
+      pushScale: new Float64Array(1024),
+    }
   },
   stages: {
     prepare: prepareContacts,
@@ -90,6 +94,33 @@ function prepareContacts(world, h) {
   const sup = scaled
     ? computeSupport(R.support, C, C.awakeCount, P.x, P.y, mass, invMass, gx / gLen, gy / gLen).supported
     : null
+  // Push-out shared among deep overlaps: a body pushed out of n deep overlaps at once (bodies
+  // spawned on top of each other) gets maxPushout / n from each, so it leaves at about
+  // maxPushout in total instead of n times it (1000 coincident circles reached 265 m/s).
+  const deepLimit = -2 * S.linearSlop
+  if (R.pushScale.length < C.capacity) R.pushScale = new Float64Array(C.capacity)
+  const deep = R.deep,
+    pushScale = R.pushScale
+  for (let i = 0; i < C.awakeCount; i++) {
+    deep[C.bodyA[i]] = 0
+    deep[C.bodyB[i]] = 0
+  }
+  for (let i = 0; i < C.awakeCount; i++) {
+    const sep =
+      C.pointCount[i] === 2 ? Math.min(C.separation[2 * i], C.separation[2 * i + 1]) : C.separation[2 * i]
+    if (sep < deepLimit) {
+      deep[C.bodyA[i]]++
+      deep[C.bodyB[i]]++
+    }
+  }
+  for (let i = 0; i < C.awakeCount; i++) {
+    const a = C.bodyA[i],
+      b = C.bodyB[i]
+    const sep =
+      C.pointCount[i] === 2 ? Math.min(C.separation[2 * i], C.separation[2 * i + 1]) : C.separation[2 * i]
+    const n = sep < deepLimit ? Math.max(invMass[a] > 0 ? deep[a] : 1, invMass[b] > 0 ? deep[b] : 1) : 1
+    pushScale[i] = 1 / n
+  }
   for (let i = 0; i < C.awakeCount; i++) {
     const a = C.bodyA[i],
       b = C.bodyB[i]
@@ -249,6 +280,7 @@ function solve(world, h, useBias) {
   const rounds = C.round
   const invH = 1 / h
   const maxPush = S.maxPushout
+  const pushScale = world.resources.contactSolver.pushScale
   for (let i = 0; i < C.awakeCount; i++) {
     const a = bodyA[i],
       b = bodyB[i]
@@ -277,6 +309,7 @@ function solve(world, h, useBias) {
     const biasRate = brs[i],
       softMass = mss[i],
       softImpulse = iss[i]
+    const maxPushI = maxPush * pushScale[i]
     const pc = pcs[i]
     // Two points that are both rigid in this pass (speculative, or the relax pass) are solved
     // together (Box2D v2's block solver: the 2×2 LCP by enumeration). One after the other, the
@@ -309,8 +342,8 @@ function solve(world, h, useBias) {
       if (soft0 === soft1) {
         const msc = soft0 ? softMass : 1,
           isc = soft0 ? softImpulse : 0
-        const bias0 = s0 > 0 ? s0 * invH : soft0 ? Math.max(biasRate * s0, -maxPush) : 0
-        const bias1 = s1 > 0 ? s1 * invH : soft1 ? Math.max(biasRate * s1, -maxPush) : 0
+        const bias0 = s0 > 0 ? s0 * invH : soft0 ? Math.max(biasRate * s0, -maxPushI) : 0
+        const bias1 = s1 > 0 ? s1 * invH : soft1 ? Math.max(biasRate * s1, -maxPushI) : 0
         const rnA0 = rA0x * ny - rA0y * nx,
           rnB0 = rB0x * ny - rB0y * nx,
           rnA1 = rA1x * ny - rA1y * nx,
@@ -394,7 +427,7 @@ function solve(world, h, useBias) {
       if (s > 0) {
         bias = s * invH // speculative: close at most the gap
       } else if (useBias) {
-        bias = Math.max(biasRate * s, -maxPush)
+        bias = Math.max(biasRate * s, -maxPushI)
         massScale = softMass
         impulseScale = softImpulse
       }
