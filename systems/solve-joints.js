@@ -33,6 +33,8 @@ export const solveJoints = defineSystem({
       soft,
       /** this step's joints with an awake body (prepare lists them; the substeps solve them) */
       active: new Int32Array(world.settings.capacity),
+      /** per-body sum of the rigid joints' stiffness (limitJointStiffness scratch) */
+      kSum: new Float64Array(world.settings.capacity),
       activeCount: 0,
       // every array the solvers touch, hoisted once (component stores never reallocate)
       ctx: {
@@ -72,6 +74,9 @@ function weldOnTouch(world, a, b, i) {
   const y = world.components.Position.y[a] + C.anchorAy[2 * i]
   spawnWeldJoint(world, { a, b, x, y })
 }
+
+/** Largest frequency, as a fraction of the substep rate, at which rigid joints may hold one body. */
+const JOINT_BUDGET = 0.25
 
 /** @param {import('../src/world.js').PhysicsWorld} world @param {number} h */
 function prepareJoints(world, h) {
@@ -122,6 +127,57 @@ function prepareJoints(world, h) {
     if (!S.warmStarting) J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
   }
   R.activeCount = n
+  limitJointStiffness(world, h, n)
+}
+
+/**
+ * Per-body stiffness budget for the rigid joints (a bitphys decision). Each rigid joint is a
+ * soft constraint at jointHertz, a spring k = m_eff·ω² on both its bodies; a light body held by
+ * several of them (a star welded from four parts around one tip) feels their sum, and at
+ * jointHertz = ¼ of the substep rate that sum is past what the soft step integrates stably: the
+ * welded star dropped on a floor reached 65 m/s at 4 substeps. So each joint's frequency is
+ * lowered until, on each of its bodies, √(Σk/m) ≤ JOINT_BUDGET × substep rate; a body held by a
+ * single joint keeps jointHertz.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {number} h @param {number} n active joints
+ */
+function limitJointStiffness(world, h, n) {
+  const J = world.components.Joint
+  const im = world.components.Mass.invMass
+  const R = world.resources.jointSolver
+  const S = world.settings
+  const { active, soft, kSum } = R
+  const beta = JOINT_BUDGET
+  const f0 = Math.min(S.jointHertz, 0.25 / h)
+  for (let i = 0; i < n; i++) {
+    const e = active[i]
+    kSum[J.a[e]] = 0
+    kSum[J.b[e]] = 0
+  }
+  let crowded = false
+  for (let i = 0; i < n; i++) {
+    const e = active[i]
+    if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER) continue
+    const a = J.a[e],
+      b = J.b[e]
+    const mSum = im[a] + im[b]
+    if (mSum === 0) continue
+    const k = (f0 * f0) / mSum
+    kSum[a] += k
+    kSum[b] += k
+    if (kSum[a] * im[a] > f0 * f0 || kSum[b] * im[b] > f0 * f0) crowded = true
+  }
+  if (!crowded) return
+  const lim = (beta / h) * (beta / h)
+  for (let i = 0; i < n; i++) {
+    const e = active[i]
+    if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER) continue
+    const a = J.a[e],
+      b = J.b[e]
+    let sc = 1
+    if (im[a] > 0 && kSum[a] * im[a] > lim) sc = Math.min(sc, lim / (kSum[a] * im[a]))
+    if (im[b] > 0 && kSum[b] * im[b] > lim) sc = Math.min(sc, lim / (kSum[b] * im[b]))
+    if (sc < 1) writeSoftness(soft, 3 * e, f0 * Math.sqrt(sc), S.jointDampingRatio, h)
+  }
 }
 
 /** @param {import('../src/world.js').PhysicsWorld} world */

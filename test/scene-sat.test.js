@@ -89,7 +89,10 @@ describe('sat scene', () => {
   })
 
   it('every overlapping pair (brute force, > linear slop) has a contact; no contact is beyond its speculative margin (seeded 10 s)', () => {
-    const world = loadScene(sat)
+    // a crowded box (the most shapes the scene offers), so that the run has real overlaps to
+    // check: with welds that no longer shake the concave shapes, the default scene settles
+    // with few overlaps deeper than the slop
+    const world = loadScene(sat, { params: { count: 80 } })
     const S = world.settings
     const c = world.components
     const polys = world.q.colliders.dense.filter((/** @type {number} */ e) => c.Shape.type[e] === 2)
