@@ -1,6 +1,6 @@
 import { emitContactEvents } from '../src/collision/events.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
-import { softness } from '../src/solver/softness.js'
+import { softness, warnLongSubstep } from '../src/solver/softness.js'
 import { computeSupport, createSupport } from '../src/solver/support.js'
 
 /**
@@ -33,6 +33,7 @@ export const solveContacts = defineSystem({
   phase: Phase.Substep,
   requires: ['contacts'],
   setup(world) {
+    warnLongSubstep(world)
     world.resources.contactSolver = {
       support: createSupport(world.settings.capacity),
       deep: new Int32Array(world.settings.capacity),

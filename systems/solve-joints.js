@@ -1,7 +1,7 @@
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
 import { spawnWeldJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
-import { softness, writeSoftness } from '../src/solver/softness.js'
+import { softness, warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
 
 /**
  * Joints on the soft-step solver (Box2D v3's joint solver): distance (rigid rod or implicit
@@ -25,6 +25,7 @@ export const solveJoints = defineSystem({
   provides: ['joints'],
   hooks: { stickyTouch: weldOnTouch },
   setup(world) {
+    warnLongSubstep(world)
     const soft = new Float64Array(3 * world.settings.capacity)
     const c = world.components
     const sb = world.solverBodies

@@ -11,6 +11,8 @@
  * f = 0 means rigid: no bias, full mass, no impulse feedback.
  */
 
+import { warnOnce } from '../world.js'
+
 /**
  * Soft-constraint coefficients as a tuple, for setup-time use (per-constraint code calls
  * writeSoftness, which allocates nothing).
@@ -41,4 +43,28 @@ export function writeSoftness(out, o, hertz, zeta, h) {
   out[o] = omega / a1
   out[o + 1] = a2 * a3
   out[o + 2] = a3
+}
+
+/** The longest substep the soft step is meant for, s (a substep rate of 60 Hz). */
+export const MAX_SUBSTEP = 1 / 60
+
+/**
+ * One-time warning when the substep is longer than MAX_SUBSTEP: contacts and rigid joints are
+ * clamped to ¼ of the substep rate, so at dt 1/15 s with one substep they are 3.75 Hz springs
+ * (a chain's 0.5 m links stretched by 2.6 m; at dt 1/5 s boxes sank below the ground).
+ * Called by the contact and joint solvers' setup.
+ * @param {import('../world.js').PhysicsWorld} world
+ */
+export function warnLongSubstep(world) {
+  const { dt, substeps } = world.settings
+  const h = dt / substeps
+  if (h <= MAX_SUBSTEP * (1 + 1e-9)) return
+  const need = Math.ceil(dt / MAX_SUBSTEP - 1e-9)
+  warnOnce(
+    world,
+    'long-substep',
+    `settings.substeps: dt / substeps = ${h.toPrecision(3)} s is longer than the soft step's range ` +
+      `(substeps of at most 1/60 s); contacts and joints soften to ${(0.25 / h).toPrecision(3)} Hz ` +
+      `(¼ of the substep rate) and bodies sink or stretch. Use substeps >= ${need} for dt = ${dt.toPrecision(3)} s`,
+  )
 }
