@@ -9,6 +9,10 @@ export default defineConfig({
     include: ['test/**/*.test.js'],
     exclude: ['test/e2e/**', 'node_modules/**'],
     testTimeout: 60000,
+    // the benchmark's peer engines (bench/package.json) for test/bench-smoke.test.js, installed when missing
+    globalSetup: ['test/bench-deps-setup.js'],
+    // it.fails tests carry meta.expectedFailure into the JSON report (.ci/run counts them apart)
+    setupFiles: ['test/expected-failures-setup.js'],
     // under CI also a JSON report, which .ci/run sums into one "N passed, N failed" line
     reporters: process.env.CI ? ['default', ['json', { outputFile: 'test-results/unit.json' }]] : ['default'],
   },

@@ -18,8 +18,7 @@ import { spawnSync } from 'node:child_process'
 import os from 'node:os'
 import { join } from 'node:path'
 import { fileURLToPath } from 'node:url'
-import { report } from './report.js'
-import { updateReadme } from './update-readme.js'
+import { ensureBenchDeps } from './deps.js'
 
 /** Where `--quick` writes unless `--out` says otherwise (quick figures are not the published ones). */
 export const QUICK_DIR = join(os.tmpdir(), 'bitphys-bench-quick')
@@ -79,6 +78,11 @@ async function main() {
     process.exit(r.status ?? 1)
   }
   const args = parseArgs(process.argv.slice(2))
+  // the peer engines and the chart library are the bench's own dependencies (bench/deps.js);
+  // loaded only after they are installed
+  ensureBenchDeps()
+  const { report } = await import('./report.js')
+  const { updateReadme } = await import('./update-readme.js')
   const { quick, only } = args
   const out = args.out ?? (quick ? QUICK_DIR : undefined)
   const names = only.length ? only.filter((n) => n !== 'report') : Object.keys(MODULES)

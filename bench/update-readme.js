@@ -43,15 +43,17 @@ export function provenanceProblems(dir, o = {}) {
 }
 
 /**
- * @param {{ readme?: string, headline?: string, requireClean?: boolean }} [o] paths (defaults:
- *   README.md, bench/results/headline.md); requireClean (default true) applies the provenance rule
+ * @param {{ readme?: string, headline?: string, requireClean?: boolean, log?: (line: string) => void }} [o]
+ *   paths (defaults: README.md, bench/results/headline.md); requireClean (default true) applies the
+ *   provenance rule; log receives the progress lines (default console.log; tests collect them)
  * @returns {boolean} whether the README was rewritten
  */
 export function updateReadme(o = {}) {
   const readme = o.readme ?? join(ROOT, 'README.md')
   const headlinePath = o.headline ?? join(RESULTS_DIR, 'headline.md')
+  const log = o.log ?? console.log
   if (!existsSync(headlinePath)) {
-    console.log(`update-readme: ${headlinePath} not found; run npm run bench first`)
+    log(`update-readme: ${headlinePath} not found; run npm run bench first`)
     return false
   }
   if (o.requireClean !== false) {
@@ -62,22 +64,20 @@ export function updateReadme(o = {}) {
       )
   }
   if (!existsSync(readme)) {
-    console.log(
-      `update-readme: notice: ${readme} does not exist; add a README with ${START} … ${END} markers`,
-    )
+    log(`update-readme: notice: ${readme} does not exist; add a README with ${START} … ${END} markers`)
     return false
   }
   const text = readFileSync(readme, 'utf8')
   const a = text.indexOf(START),
     b = text.indexOf(END)
   if (a < 0 || b < a) {
-    console.log(`update-readme: notice: README.md has no ${START} … ${END} markers yet; section not written`)
+    log(`update-readme: notice: README.md has no ${START} … ${END} markers yet; section not written`)
     return false
   }
   const body = readFileSync(headlinePath, 'utf8').trim()
   const next = `${text.slice(0, a + START.length)}\n${body}\n${text.slice(b)}`
   if (next !== text) writeFileSync(readme, next)
-  console.log('update-readme: README.md benchmark section rewritten')
+  log('update-readme: README.md benchmark section rewritten')
   return true
 }
 

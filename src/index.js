@@ -40,3 +40,16 @@ export { stepRK4 } from './integrators/rk4.js'
 export { agm, ellipticK, jacobiSn, pendulumPeriod, pendulumTheta } from './math/elliptic.js'
 export { createRng } from './math/random.js'
 export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.js'
+
+// Types for TypeScript and JSDoc users (declarations only; no runtime export, so the list that
+// test/api.test.js pins is unchanged): import type { PhysicsWorld, Scene } from 'bitphys'
+/** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
+/** @typedef {import('./world.js').Components} Components */
+/** @typedef {import('./settings.js').WorldSettings} WorldSettings */
+/** @typedef {import('./pipeline.js').System} System */
+/** @typedef {import('./pipeline.js').SystemSpec} SystemSpec */
+/** @typedef {import('./scene.js').Scene} Scene */
+/** @typedef {import('./scene.js').SceneSpec} SceneSpec */
+/** @typedef {import('./scene.js').ParamSpec} ParamSpec */
+/** @typedef {import('./headless.js').RunOptions} RunOptions */
+/** @typedef {import('./body.js').BodyOptions} BodyOptions */

@@ -34,8 +34,9 @@ import { attachPipeline } from './pipeline.js'
  * @property {Record<string, MetricSpec>} [metricsSpec]  how the gallery shows each metric
  * @property {readonly PlotSpec[]} [plots]  live plots of metrics over simulated time (gallery)
  * @property {(params: Record<string, any>, settings: import('./settings.js').WorldSettings) => number} [minSubsteps]
- *   fewest substeps the scene runs stably with at these params (the gallery raises the substeps
- *   to it; headless runs keep the settings they are given, so a test can still step past the limit)
+ *   fewest substeps the scene runs stably with at these params (the gallery, runScene and the
+ *   `sim` CLI raise the substeps to it; loadScene alone, or runScene with minSubsteps: false, keeps
+ *   the settings it is given, so a test can still step past the limit)
  * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [draw]  extra scene drawing each frame over the bodies (browser only; in metres)
  * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [drawUnder]  scene drawing under the bodies (a board, a frame)
  * @typedef {Readonly<SceneSpec>} Scene
@@ -209,8 +210,9 @@ export function unloadScene(world) {
 
 /**
  * Raise the world's substeps to the scene's own stability floor (scene.minSubsteps), for the
- * gallery and the parameter-range test: every value a control offers must run. Headless runs
- * that do not call it keep exactly the settings they asked for. The floor may exceed the 1..64
+ * gallery, runScene (unless told minSubsteps: false), the CLI and the parameter-range test: every
+ * value a control offers must run. Worlds built by loadScene alone keep exactly the settings they
+ * asked for. The floor may exceed the 1..64
  * range resolveSettings accepts from users; the step itself runs any count.
  * @param {import('./world.js').PhysicsWorld} world a world loadScene built
  * @returns {number} the substeps now in force

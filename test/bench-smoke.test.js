@@ -126,15 +126,22 @@ describe('bench modules (tiny)', () => {
     const readme = join(dir, 'README.md')
     writeFileSync(readme, '# x\n\n<!-- bench:start -->\nold\n<!-- bench:end -->\n\nafter\n')
     const headline = join(dir, 'headline.md')
+    /** @type {string[]} */
+    const lines = []
+    const log = (/** @type {string} */ line) => lines.push(line)
     // tiny results are not publishable: refused with the reason
-    expect(() => updateReadme({ readme, headline })).toThrow(/refusing.*tiny run, not a full one/)
+    expect(() => updateReadme({ readme, headline, log })).toThrow(/refusing.*tiny run, not a full one/)
     expect(readFileSync(readme, 'utf8')).toContain('old')
-    expect(updateReadme({ readme, headline, requireClean: false })).toBe(true)
+    expect(updateReadme({ readme, headline, requireClean: false, log })).toBe(true)
+    expect(lines).toEqual(['update-readme: README.md benchmark section rewritten'])
     const text = readFileSync(readme, 'utf8')
     expect(text).not.toContain('old')
     expect(text.endsWith('<!-- bench:end -->\n\nafter\n')).toBe(true)
     writeFileSync(readme, '# no markers\n')
-    expect(updateReadme({ readme, headline, requireClean: false })).toBe(false)
+    expect(updateReadme({ readme, headline, requireClean: false, log })).toBe(false)
+    expect(lines[1]).toMatch(
+      /has no <!-- bench:start --> … <!-- bench:end --> markers yet; section not written/,
+    )
   })
 
   it('provenance: a full run from a clean tree is publishable, a dirty or quick one is not', () => {

@@ -52,7 +52,9 @@ export function lineChart(path, data, o) {
     y: { type: 'log', label: o.y, ...decades(ok.map((d) => d.y)) },
     color: { type: 'categorical', scheme: 'tableau10' },
     marks: [
-      Plot.line(ok, { x: 'x', y: 'y', stroke: 'series', strokeWidth: 1.5 }),
+      // z named explicitly: a short run has one or two points per series, and Plot warns about
+      // an implicit z of high cardinality (it guesses a quantitative colour); one line per series is meant
+      Plot.line(ok, { x: 'x', y: 'y', z: 'series', stroke: 'series', strokeWidth: 1.5 }),
       Plot.dot(ok, { x: 'x', y: 'y', stroke: 'series', fill: 'white', r: 3 }),
       Plot.text(ok, { x: 'x', y: 'y', text: 'label', dy: -8, fontSize: 8, fill: 'series', fillOpacity: 0.7 }),
       Plot.text(

@@ -17,7 +17,7 @@
  * Revolute joints are zero-length constraints (stiffness 1) between the two anchor points.
  */
 import Matter from 'matter-js'
-import pkg from '../../package.json' with { type: 'json' }
+import pkg from '../package.json' with { type: 'json' }
 import { fmtDt, fmtSplit } from './format.js'
 
 const { Engine, Bodies, Body, Composite, Constraint } = Matter
@@ -28,7 +28,7 @@ export const PX_PER_M = 50
 /** @type {import('./bitphys.js').EngineAdapter} */
 export const matter = {
   name: 'matter-js',
-  version: pkg.devDependencies['matter-js'],
+  version: pkg.dependencies['matter-js'],
   describe: (o) =>
     `dt ${fmtDt(o.dt)}, ${fmtSplit(o.split)} (Engine.update), ${PX_PER_M} units per metre (pixels; gravity 9.81 m/s² = ${9.81 * PX_PER_M} px/s², density ÷ ${PX_PER_M}² so masses stay in kg), defaults: 6 position / 4 velocity / 2 constraint iterations, frictionAir 0, sleeping ${o.sleep ? 'on' : 'off'}`,
   async init() {},

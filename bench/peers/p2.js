@@ -8,13 +8,13 @@
  * bitphys.
  */
 import * as p2 from 'p2-es'
-import pkg from '../../package.json' with { type: 'json' }
+import pkg from '../package.json' with { type: 'json' }
 import { fmtDt, fmtSplit } from './format.js'
 
 /** @type {import('./bitphys.js').EngineAdapter} */
 export const p2Adapter = {
   name: 'p2-es',
-  version: pkg.devDependencies['p2-es'],
+  version: pkg.dependencies['p2-es'],
   describe: (o) =>
     `dt ${fmtDt(o.dt)}, ${fmtSplit(o.split)} (world.step(h), fixed), SI units, GS solver 10 iterations (default), damping 0, sleeping ${o.sleep ? 'on' : 'off'}`,
   async init() {},

@@ -7,7 +7,7 @@
  * (frequencyHz 0).
  */
 import * as planckNs from 'planck'
-import pkg from '../../package.json' with { type: 'json' }
+import pkg from '../package.json' with { type: 'json' }
 import { fmtDt, fmtSplit } from './format.js'
 
 /** @type {any} */
@@ -16,7 +16,7 @@ const planck = planckNs
 /** @type {import('./bitphys.js').EngineAdapter} */
 export const planckAdapter = {
   name: 'planck',
-  version: pkg.devDependencies.planck,
+  version: pkg.dependencies.planck,
   describe: (o) =>
     `dt ${fmtDt(o.dt)}, ${fmtSplit(o.split)}, SI units (metres, as Box2D is tuned for), 8 velocity / 3 position iterations (Box2D v2 defaults), sleeping ${o.sleep ? 'on' : 'off'}`,
   async init() {},

@@ -10,7 +10,7 @@
  * tension, so it acts as a rigid rod). The world is freed after each run (WebAssembly heap).
  */
 import RAPIER from '@dimforge/rapier2d-compat'
-import pkg from '../../package.json' with { type: 'json' }
+import pkg from '../package.json' with { type: 'json' }
 import { fmtDt, fmtSplit } from './format.js'
 
 let ready = false
@@ -18,7 +18,7 @@ let ready = false
 /** @type {import('./bitphys.js').EngineAdapter} */
 export const rapier = {
   name: 'rapier2d-compat',
-  version: pkg.devDependencies['@dimforge/rapier2d-compat'],
+  version: pkg.dependencies['@dimforge/rapier2d-compat'],
   describe: (o) =>
     `dt ${fmtDt(o.dt)}, ${fmtSplit(o.split)}, SI units, numSolverIterations ${o.substeps ?? 4} (soft-step TGS), CCD off, sleeping ${o.sleep ? 'on' : 'off'}`,
   async init() {

@@ -1,0 +1,134 @@
+/**
+ * `npm run test:package`: the package as a user gets it. Packs the tarball (prepack generates the
+ * declarations into dist/types), checks what it carries, installs it alone into a scratch
+ * consumer under the OS temp dir, then
+ *   1. runs a JavaScript consumer (consumer.mjs: every export path, a world stepped, a scene run,
+ *      and bitphys/render failing for want of the optional peer pixi.js),
+ *   2. runs the `bitphys-sim` bin the package declares,
+ *   3. compiles a strict NodeNext TypeScript consumer (consumer.ts) that must pass, and
+ *   4. one with a misspelt setting (misspelt.ts) that must fail, naming the key.
+ * tsc is this repository's own (devDependencies); the consumer installs only the tarball and its
+ * dependencies. Prints the tarball's file count and size and the consumer's install size.
+ */
+import { execFileSync, spawnSync } from 'node:child_process'
+import { copyFileSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs'
+import os from 'node:os'
+import { dirname, join } from 'node:path'
+import { fileURLToPath } from 'node:url'
+
+const here = dirname(fileURLToPath(import.meta.url))
+const root = join(here, '..', '..')
+const tsc = join(root, 'node_modules', 'typescript', 'bin', 'tsc')
+const npm = process.platform === 'win32' ? 'npm.cmd' : 'npm'
+const pkg = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'))
+
+/** @param {string} msg */
+function fail(msg) {
+  throw new Error(`test:package: ${msg}`)
+}
+
+/** @param {string} dir @returns {number} bytes under dir (files only, not following links) */
+function du(dir) {
+  const out = execFileSync('du', ['-sk', dir], { encoding: 'utf8' })
+  return Number(out.split(/\s+/)[0]) * 1024
+}
+
+const tmp = mkdtempSync(join(os.tmpdir(), 'bitphys-package-'))
+const t0 = performance.now()
+try {
+  // 1. pack (runs prepack: tsc -p tsconfig.types.json)
+  const packed = JSON.parse(
+    execFileSync(npm, ['pack', '--json', '--pack-destination', tmp], {
+      cwd: root,
+      encoding: 'utf8',
+      stdio: ['ignore', 'pipe', 'inherit'],
+    }),
+  )[0]
+  /** @type {string[]} */
+  const files = packed.files.map((/** @type {{path: string}} */ f) => f.path)
+  const have = new Set(files)
+  const stray = files.filter(
+    (f) => /^(test|bench|\.ci|docs|public|src\/app)\//.test(f) || /config|tsconfig/.test(f),
+  )
+  if (stray.length) fail(`the tarball carries files a user does not run: ${stray.join(', ')}`)
+  for (const f of ['LICENSE', 'README.md', 'package.json', 'bin/sim.js'])
+    if (!have.has(f)) fail(`the tarball lacks ${f}`)
+  // every export path's JavaScript and declarations are in the tarball
+  for (const [path, target] of Object.entries(pkg.exports)) {
+    if (typeof target === 'string') continue
+    for (const cond of ['types', 'default']) {
+      const f = String(target[cond] ?? '').replace(/^\.\//, '')
+      if (!have.has(f)) fail(`exports['${path}'].${cond} = ${target[cond]} is not in the tarball`)
+    }
+  }
+  console.log(
+    `test:package: ${packed.filename}: ${packed.entryCount} files, ${(packed.size / 1024).toFixed(0)} kB packed, ` +
+      `${(packed.unpackedSize / 1024).toFixed(0)} kB unpacked`,
+  )
+
+  // 2. a fresh consumer that installs the tarball alone
+  const consumer = join(tmp, 'consumer')
+  execFileSync('mkdir', [consumer])
+  writeFileSync(
+    join(consumer, 'package.json'),
+    `${JSON.stringify({ name: 'bitphys-consumer', private: true, type: 'module' }, null, 2)}\n`,
+  )
+  const ti = performance.now()
+  execFileSync(npm, ['install', '--no-audit', '--no-fund', '--loglevel=error', join(tmp, packed.filename)], {
+    cwd: consumer,
+    stdio: ['ignore', 'inherit', 'inherit'],
+  })
+  console.log(
+    `test:package: consumer install ${((performance.now() - ti) / 1000).toFixed(1)} s, ` +
+      `node_modules ${(du(join(consumer, 'node_modules')) / 1e6).toFixed(1)} MB (without the optional pixi.js)`,
+  )
+
+  // 3. the JavaScript consumer
+  for (const f of ['consumer.mjs', 'consumer.ts', 'misspelt.ts'])
+    copyFileSync(join(here, f), join(consumer, f))
+  execFileSync(process.execPath, ['consumer.mjs'], { cwd: consumer, stdio: 'inherit' })
+
+  // 4. the CLI the package declares, from the consumer's node_modules/.bin
+  const sim = spawnSync(
+    join(consumer, 'node_modules', '.bin', 'bitphys-sim'),
+    ['pendulum', '--steps', '60', '--json'],
+    {
+      cwd: consumer,
+      encoding: 'utf8',
+    },
+  )
+  if (sim.status !== 0) fail(`bitphys-sim exited ${sim.status}: ${sim.stderr}`)
+  if (JSON.parse(sim.stdout).steps !== 60) fail(`bitphys-sim printed ${sim.stdout}`)
+  console.log('test:package: bitphys-sim pendulum --steps 60 --json: ok')
+
+  // 5. strict TypeScript, NodeNext, the declarations checked too (skipLibCheck off)
+  const tsconfig = {
+    compilerOptions: {
+      target: 'ES2022',
+      module: 'NodeNext',
+      moduleResolution: 'NodeNext',
+      lib: ['ES2022'],
+      types: [],
+      strict: true,
+      noImplicitAny: true,
+      skipLibCheck: false,
+      noEmit: true,
+    },
+  }
+  /** @param {string} file */
+  const compile = (file) => {
+    writeFileSync(join(consumer, 'tsconfig.json'), JSON.stringify({ ...tsconfig, files: [file] }, null, 2))
+    return spawnSync(process.execPath, [tsc, '-p', 'tsconfig.json'], { cwd: consumer, encoding: 'utf8' })
+  }
+  const ok = compile('consumer.ts')
+  if (ok.status !== 0) fail(`the strict TypeScript consumer does not compile:\n${ok.stdout}${ok.stderr}`)
+  console.log('test:package: strict NodeNext TypeScript consumer compiles')
+  const bad = compile('misspelt.ts')
+  if (bad.status === 0) fail('misspelt.ts compiled: the declarations do not reject an unknown setting')
+  if (!/misspelt\.ts.*error TS\d+:.*'substep'/.test(bad.stdout))
+    fail(`misspelt.ts failed, but not on the misspelt key 'substep':\n${bad.stdout}${bad.stderr}`)
+  console.log(`test:package: misspelt.ts rejected as it must: ${bad.stdout.trim().split('\n')[0]}`)
+  console.log(`test:package: passed in ${((performance.now() - t0) / 1000).toFixed(1)} s`)
+} finally {
+  rmSync(tmp, { recursive: true, force: true })
+}
