@@ -6,9 +6,12 @@
  *      and bitphys/render failing for want of the optional peer pixi.js),
  *   2. runs the `bitphys-sim` bin the package declares,
  *   3. compiles a strict NodeNext TypeScript consumer (consumer.ts) that must pass, and
- *   4. one with a misspelt setting (misspelt.ts) that must fail, naming the key.
- * tsc is this repository's own (devDependencies); the consumer installs only the tarball and its
- * dependencies. Prints the tarball's file count and size and the consumer's install size.
+ *   4. one with a misspelt setting (misspelt.ts) that must fail, naming the key, then
+ *   5. installs the optional peer pixi.js (this repository's devDependencies version) and compiles
+ *      render.ts, the render entry point's types against pixi's own.
+ * tsc is this repository's own (devDependencies); the consumer installs only the tarball, its
+ * dependencies and, last, pixi.js. Prints the tarball's file count and size and the consumer's
+ * install size without and with pixi.js.
  */
 import { execFileSync, spawnSync } from 'node:child_process'
 import { copyFileSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs'
@@ -84,7 +87,7 @@ try {
   )
 
   // 3. the JavaScript consumer
-  for (const f of ['consumer.mjs', 'consumer.ts', 'misspelt.ts'])
+  for (const f of ['consumer.mjs', 'consumer.ts', 'misspelt.ts', 'render.ts'])
     copyFileSync(join(here, f), join(consumer, f))
   execFileSync(process.execPath, ['consumer.mjs'], { cwd: consumer, stdio: 'inherit' })
 
@@ -115,9 +118,10 @@ try {
       noEmit: true,
     },
   }
-  /** @param {string} file */
-  const compile = (file) => {
-    writeFileSync(join(consumer, 'tsconfig.json'), JSON.stringify({ ...tsconfig, files: [file] }, null, 2))
+  /** @param {string} file @param {string[]} [lib] */
+  const compile = (file, lib = ['ES2022']) => {
+    const config = { compilerOptions: { ...tsconfig.compilerOptions, lib }, files: [file] }
+    writeFileSync(join(consumer, 'tsconfig.json'), JSON.stringify(config, null, 2))
     return spawnSync(process.execPath, [tsc, '-p', 'tsconfig.json'], { cwd: consumer, encoding: 'utf8' })
   }
   const ok = compile('consumer.ts')
@@ -128,6 +132,23 @@ try {
   if (!/misspelt\.ts.*error TS\d+:.*'substep'/.test(bad.stdout))
     fail(`misspelt.ts failed, but not on the misspelt key 'substep':\n${bad.stdout}${bad.stderr}`)
   console.log(`test:package: misspelt.ts rejected as it must: ${bad.stdout.trim().split('\n')[0]}`)
+
+  // 6. the render side: pixi.js is an optional peer; with it installed, bitphys/render type-checks
+  const pixi = `pixi.js@${pkg.devDependencies['pixi.js']}`
+  const tp = performance.now()
+  execFileSync(npm, ['install', '--no-audit', '--no-fund', '--loglevel=error', pixi], {
+    cwd: consumer,
+    stdio: ['ignore', 'inherit', 'inherit'],
+  })
+  console.log(
+    `test:package: ${pixi} install ${((performance.now() - tp) / 1000).toFixed(1)} s, ` +
+      `node_modules ${(du(join(consumer, 'node_modules')) / 1e6).toFixed(1)} MB with it`,
+  )
+  // pixi's declarations name DOM types (canvas, WebGL): a browser project's lib
+  const render = compile('render.ts', ['ES2022', 'DOM', 'DOM.Iterable'])
+  if (render.status !== 0)
+    fail(`render.ts does not compile with pixi.js installed:\n${render.stdout}${render.stderr}`)
+  console.log('test:package: bitphys/render type-checks against pixi.js')
   console.log(`test:package: passed in ${((performance.now() - t0) / 1000).toFixed(1)} s`)
 } finally {
   rmSync(tmp, { recursive: true, force: true })
