@@ -8,6 +8,8 @@ export default defineConfig({
     environment: 'node',
     include: ['test/e2e/**/*.test.js'],
     globalSetup: ['test/e2e/global-setup.js'],
+    // it.fails tests carry meta.expectedFailure into the JSON report (.ci/run counts them apart)
+    setupFiles: ['test/expected-failures-setup.js'],
     testTimeout: 60000,
     hookTimeout: 120000,
     // one browser per file; files run one after the other (2-core machines, one preview server)
