@@ -509,10 +509,13 @@ function narrowPhase(world, bp, cur, dt) {
     // step's motion, so a fast body hitting a sleeping stack meets dynamic boxes, not a wall.
     // (Waking only below the speculative distance let the ball of the README bounce off a
     // stack of sleeping crates, which were solved as immovable for the step of the impact.)
-    if (ca === SLEEPING && cb !== STATIC && !awake.has(a)) {
+    // A neighbour at rest does not reach it: it must move this step by more than the gap (else
+    // a settled pile whose islands fell asleep one after the other woke each other for ever,
+    // and rain 1000 never slept).
+    if (ca === SLEEPING && cb !== STATIC && !awake.has(a) && minSep < ext[b]) {
       wakeBody(world, a)
       bp.woke++
-    } else if (cb === SLEEPING && ca !== STATIC && !awake.has(b)) {
+    } else if (cb === SLEEPING && ca !== STATIC && !awake.has(b) && minSep < ext[a]) {
       wakeBody(world, b)
       bp.woke++
     }
