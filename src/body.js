@@ -239,6 +239,7 @@ export function newEntity(world, where) {
         'create the world with a larger capacity (createPhysicsWorld({ capacity }))',
     )
   }
+  world.queryVersion++ // world queries rebuild their tree (src/query.js)
   return addEntity(world)
 }
 
@@ -717,6 +718,7 @@ export function removeBody(world, e) {
     }
   }
   world.generation[e]++
+  world.queryVersion++
   removeEntity(world, e)
   commitRemovals(world) // queries drop the removed ids now, not at the next step
 }

@@ -32,6 +32,15 @@ export {
   removeJoint,
 } from './joints.js'
 export { spawnScreenBounds } from './bounds.js'
+export {
+  raycast,
+  raycastAll,
+  queryPoint,
+  queryAABB,
+  overlapShape,
+  shapeCast,
+  refreshQueries,
+} from './query.js'
 export { INTEGRATORS, getIntegrator, createIntegratorScratch } from './integrators/index.js'
 export { stepEuler } from './integrators/euler.js'
 export { stepSemiImplicitEuler } from './integrators/semi-implicit-euler.js'

@@ -129,6 +129,13 @@ export function createPhysicsWorld(options = {}) {
     contactsPrev: createContactStore(64),
     /** contact and sensor events of the last step (src/collision/events.js) */
     events: createEvents(16),
+    /**
+     * World queries' bounding-volume tree (src/query.js), built by the first query after a step
+     * or a change; queryVersion is bumped by every call that creates, removes or moves a body
+     * between steps, so the next query rebuilds it. Derived data: not in snapshots.
+     */
+    queryCache: /** @type {import('./query.js').QueryCache | null} */ (null),
+    queryVersion: 0,
     /** live queries (registered once; .dense is the current id list) */
     q: /** @type {Queries} */ (/** @type {unknown} */ (null)),
   })
