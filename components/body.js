@@ -21,7 +21,8 @@
  *
  * Tags (no fields): Body (every body), Dynamic / Static / Kinematic (exactly one per body),
  * Sleeping (set and cleared by the sleep system), Bullet (continuous collision against dynamic
- * bodies too).
+ * bodies too), KeepAwake (never falls asleep, nor does its island: src/control.js keepAwake),
+ * FixedRotation (invInertia held at 0: src/control.js setFixedRotation).
  *
  * Static and kinematic bodies have invMass = invInertia = 0, so the solvers can treat every
  * body alike (an infinite mass simply absorbs no impulse).
@@ -43,6 +44,8 @@ export function createBodyComponents(capacity) {
     Kinematic: {},
     Sleeping: {},
     Bullet: {},
+    KeepAwake: {},
+    FixedRotation: {},
     Position: vec(capacity),
     PrevPosition: vec(capacity),
     Angle: scalar(capacity),

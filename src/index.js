@@ -33,6 +33,21 @@ export {
 } from './joints.js'
 export { spawnScreenBounds } from './bounds.js'
 export {
+  setVelocity,
+  setAngularVelocity,
+  teleport,
+  wake,
+  putToSleep,
+  keepAwake,
+  setBodyType,
+  setFixedRotation,
+  moveKinematic,
+  applyForceAtPoint,
+  applyImpulseAtPoint,
+  applyTorque,
+  applyAngularImpulse,
+} from './control.js'
+export {
   raycast,
   raycastAll,
   queryPoint,

@@ -82,12 +82,15 @@ const STAGES_AFTER = Object.freeze(['restitution', 'storeImpulses'])
  *   lets go of a removed body or joint).
  * - stickyTouch(world, a, b, manifold): a Sticky body touched another for the first time (the
  *   joint solver welds the pair).
+ * - sleep(world, eid): the game asked for body eid to sleep now (src/control.js putToSleep; the
+ *   sleep system puts its whole island to sleep).
  * @typedef {object} Hooks
  * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [wake]
  * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [bodyRemoved]
  * @property {(world: import('./world.js').PhysicsWorld, a: number, b: number, manifold: number) => void} [stickyTouch]
+ * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [sleep]
  */
-const HOOK_NAMES = Object.freeze(['wake', 'bodyRemoved', 'stickyTouch'])
+const HOOK_NAMES = Object.freeze(['wake', 'bodyRemoved', 'stickyTouch', 'sleep'])
 
 /**
  * @typedef {(world: import('./world.js').PhysicsWorld, h: number) => void} RunFn  h = dt for once-per-step phases, dt/substeps for every Substep stage
@@ -165,7 +168,7 @@ export function defineSystem(spec) {
  * @property {readonly System[]} systems
  * @property {Record<string, Task[]>} phases   once-per-step phases (render included)
  * @property {Segment[]} schedule              the whole step, in order (render excluded)
- * @property {{ wake: NonNullable<Hooks['wake']>[], bodyRemoved: NonNullable<Hooks['bodyRemoved']>[], stickyTouch: NonNullable<Hooks['stickyTouch']>[] }} hooks
+ * @property {{ wake: NonNullable<Hooks['wake']>[], bodyRemoved: NonNullable<Hooks['bodyRemoved']>[], stickyTouch: NonNullable<Hooks['stickyTouch']>[], sleep: NonNullable<Hooks['sleep']>[] }} hooks
  */
 
 /**
@@ -229,11 +232,12 @@ export function buildPipeline(systems) {
     once('events', phases.events),
   ].filter((seg) => seg.tasks.length > 0)
   /** @type {Pipeline['hooks']} */
-  const hooks = { wake: [], bodyRemoved: [], stickyTouch: [] }
+  const hooks = { wake: [], bodyRemoved: [], stickyTouch: [], sleep: [] }
   for (const s of systems) {
     if (s.hooks?.wake) hooks.wake.push(s.hooks.wake)
     if (s.hooks?.bodyRemoved) hooks.bodyRemoved.push(s.hooks.bodyRemoved)
     if (s.hooks?.stickyTouch) hooks.stickyTouch.push(s.hooks.stickyTouch)
+    if (s.hooks?.sleep) hooks.sleep.push(s.hooks.sleep)
   }
   return { systems: Object.freeze([...systems]), phases, schedule, hooks }
 }

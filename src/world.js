@@ -155,6 +155,7 @@ export function createPhysicsWorld(options = {}) {
     sticky: live([c.Sticky]),
     bullets: live([c.Bullet]),
     sleeping: live([c.Sleeping]),
+    keepAwake: live([c.KeepAwake]),
   }
   return world
 }
@@ -164,7 +165,7 @@ export function createPhysicsWorld(options = {}) {
  * .has(e) a membership test).
  * @typedef {{ bodies: Query, dynamic: Query, awake: Query, kinematic: Query, colliders: Query,
  *   pendulums: Query, springs: Query, joints: Query, sensors: Query, sticky: Query, bullets: Query,
- *   sleeping: Query }} Queries
+ *   sleeping: Query, keepAwake: Query }} Queries
  * bitECS's default sparse set keeps `dense` as a plain array (the typed-array variant is opt-in).
  * @typedef {ReturnType<typeof registerQuery> & { dense: number[] }} Query
  */

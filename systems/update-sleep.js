@@ -17,7 +17,7 @@ export const updateSleep = defineSystem({
   name: 'updateSleep',
   phase: Phase.PostSolve,
   provides: ['sleep'],
-  hooks: { wake: wakeIsland, bodyRemoved: onRemoveBody },
+  hooks: { wake: wakeIsland, bodyRemoved: onRemoveBody, sleep: sleepIsland },
   setup(world) {
     const n = world.settings.capacity
     const R = {
@@ -47,9 +47,12 @@ export const updateSleep = defineSystem({
     const lin2 = S.sleepLinearSpeed * S.sleepLinearSpeed,
       angMax = S.sleepAngularSpeed
     const { sleepTime, parent, islandMin } = R
+    const keep = world.q.keepAwake
+    const keeping = keep.dense.length > 0
     for (let i = 0; i < awake.length; i++) {
       const e = awake[i]
-      const slow = vx[e] * vx[e] + vy[e] * vy[e] < lin2 && Math.abs(w[e]) < angMax
+      const slow =
+        vx[e] * vx[e] + vy[e] * vy[e] < lin2 && Math.abs(w[e]) < angMax && !(keeping && keep.has(e))
       sleepTime[e] = slow ? sleepTime[e] + dt : 0
       parent[e] = e
       islandMin[e] = Infinity
@@ -91,19 +94,77 @@ export const updateSleep = defineSystem({
     }
     if (toSleep.length === 0) return
     for (const e of toSleep) R.first[find(parent, e)] = 0
-    for (const e of toSleep) {
-      const r = find(parent, e)
-      R.root[e] = r
-      R.next[e] = R.first[r]
-      R.first[r] = e
-      vx[e] = 0
-      vy[e] = 0
-      w[e] = 0
-      addComponent(world, e, c.Sleeping)
-    }
+    for (const e of toSleep) sleepMember(world, R, e, find(parent, e))
     commitRemovals(world)
   },
 })
+
+/**
+ * Put e to sleep as a member of the island rooted at r (zero velocity, Sleeping tag, on r's list).
+ * @param {import('../src/world.js').PhysicsWorld} world @param {any} R @param {number} e @param {number} r
+ */
+function sleepMember(world, R, e, r) {
+  const c = world.components
+  R.root[e] = r
+  R.next[e] = R.first[r]
+  R.first[r] = e
+  c.Velocity.x[e] = 0
+  c.Velocity.y[e] = 0
+  c.AngularVelocity.value[e] = 0
+  addComponent(world, e, c.Sleeping)
+}
+
+/**
+ * The sleep hook (putToSleep): e's island now, found from e through this step's touching
+ * contacts and the joints between awake dynamic bodies (the links the island search of run()
+ * uses), goes to sleep at once; its root is its smallest id, as run() makes it. Throws, before
+ * anything changes, when a member is kept awake.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {number} e
+ */
+function sleepIsland(world, e) {
+  const R = world.resources.sleep
+  const awake = world.q.awake
+  if (!awake.has(e)) return // asleep already
+  const members = [e]
+  const seen = new Set(members)
+  const C = world.contacts
+  const J = world.components.Joint
+  const joints = world.q.joints.dense
+  for (let k = 0; k < members.length; k++) {
+    const m = members[k]
+    /** @param {number} o */
+    const visit = (o) => {
+      if (o !== 0 && !seen.has(o) && awake.has(o)) {
+        seen.add(o)
+        members.push(o)
+      }
+    }
+    for (let i = 0; i < C.count; i++) {
+      if (!C.touching[i]) continue
+      if (C.bodyA[i] === m) visit(C.bodyB[i])
+      else if (C.bodyB[i] === m) visit(C.bodyA[i])
+    }
+    for (let i = 0; i < joints.length; i++) {
+      const j = joints[i]
+      if (J.a[j] === m) visit(J.b[j])
+      else if (J.b[j] === m) visit(J.a[j])
+    }
+  }
+  for (const m of members) {
+    if (world.q.keepAwake.has(m))
+      throw new Error(
+        `putToSleep: body ${m} in the island of ${e} is kept awake (keepAwake); release it first`,
+      )
+  }
+  members.sort((a, b) => a - b)
+  const r = members[0]
+  R.first[r] = 0
+  for (const m of members) {
+    sleepMember(world, R, m, r)
+    R.sleepTime[m] = world.settings.sleepTime
+  }
+  commitRemovals(world)
+}
 
 /** @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {number} e */
 function moving(vx, vy, w, e) {
