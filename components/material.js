@@ -6,6 +6,9 @@
  * | restitution | 1       | coefficient of restitution e in [0, 1] (1 = elastic)      | spawn      | contact solver (mixing: max, configurable) |
  * | friction    | 1       | Coulomb friction coefficient μ ≥ 0                        | spawn      | contact solver (mixing: sqrt(μa·μb)) |
  * | density     | kg/m²   | areal density (2D); mass = density × area                 | spawn      | spawn (mass properties) |
+ * | restitutionThreshold | m/s | approach speed below which the body does not bounce (default: the world's setting) | spawn | detect (mixing: min), restitution pass |
+ *
+ * Named presets of these fields: MATERIALS in src/materials.js.
  */
 
 /** @param {number} capacity */
@@ -15,6 +18,7 @@ export function createMaterialComponents(capacity) {
       restitution: new Float64Array(capacity),
       friction: new Float64Array(capacity),
       density: new Float64Array(capacity),
+      restitutionThreshold: new Float64Array(capacity),
     },
   }
 }

@@ -18,6 +18,7 @@ import {
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { pairKey, removeManifoldsOf } from './collision/contact-store.js'
 import { dropSensorPairs, pushEvent } from './collision/events.js'
+import { resolveMaterial } from './materials.js'
 import { resetSolverBody } from './world.js'
 import {
   makeBox,
@@ -44,6 +45,10 @@ import {
  * @property {number} [mass] - kg, overrides density
  * @property {number} [restitution] - 0..1 (default 0)
  * @property {number} [friction] - ≥ 0 (default 0.6)
+ * @property {string | Partial<import('./materials.js').Material>} [material] - a preset name of
+ *   MATERIALS (src/materials.js) or its fields; the options given beside it win
+ * @property {number} [restitutionThreshold] - m/s, approach speed below which this body does not
+ *   bounce (default: the world's setting; a contact uses the smaller of its two bodies')
  * @property {number} [linearDrag] - N·s/m, air friction force −c·v (default 0)
  * @property {number} [angularDrag] - N·m·s (default 0)
  * @property {number} [gravityScale] - default 1
@@ -75,6 +80,8 @@ const BODY_KEYS = [
   'mass',
   'restitution',
   'friction',
+  'material',
+  'restitutionThreshold',
   'linearDrag',
   'angularDrag',
   'gravityScale',
@@ -144,6 +151,8 @@ function resolveBody(where, o, area, J) {
   if (type !== 'dynamic' && type !== 'static' && type !== 'kinematic') {
     throw new Error(`${where}: type must be 'dynamic', 'static' or 'kinematic', got '${type}'`)
   }
+  const mat = resolveMaterial(where, o.material)
+  const thr = o.restitutionThreshold ?? mat.restitutionThreshold
   const b = {
     type,
     x: finite(where, 'x', o.x ?? 0),
@@ -152,8 +161,10 @@ function resolveBody(where, o, area, J) {
     vx: finite(where, 'vx', o.vx ?? 0),
     vy: finite(where, 'vy', o.vy ?? 0),
     omega: finite(where, 'omega', o.omega ?? 0),
-    restitution: nonNegative(where, 'restitution', o.restitution ?? 0),
-    friction: nonNegative(where, 'friction', o.friction ?? 0.6),
+    restitution: nonNegative(where, 'restitution', o.restitution ?? mat.restitution ?? 0),
+    friction: nonNegative(where, 'friction', o.friction ?? mat.friction ?? 0.6),
+    /** undefined: the world's setting (writeBody) */
+    restitutionThreshold: thr === undefined ? undefined : nonNegative(where, 'restitutionThreshold', thr),
     linearDrag: nonNegative(where, 'linearDrag', o.linearDrag ?? 0),
     angularDrag: nonNegative(where, 'angularDrag', o.angularDrag ?? 0),
     gravityScale: finite(where, 'gravityScale', o.gravityScale ?? 1),
@@ -179,7 +190,7 @@ function resolveBody(where, o, area, J) {
       b.mass = positive(where, 'mass', o.mass)
       b.density = area > 0 ? b.mass / area : 0
     } else {
-      b.density = positive(where, 'density', o.density ?? 1)
+      b.density = positive(where, 'density', o.density ?? mat.density ?? 1)
       b.mass = b.density * area
       if (!(b.mass > 0))
         throw new Error(`${where}: mass must be > 0 for a dynamic body, got ${b.mass} (area ${area})`)
@@ -193,8 +204,8 @@ function resolveBody(where, o, area, J) {
       )
     if (!Number.isFinite(b.inertia) || b.inertia > MAX_INERTIA)
       throw new Error(`${where}: rotational inertia must be at most ${MAX_INERTIA} kg·m², got ${b.inertia}`)
-  } else if (o.density !== undefined) {
-    b.density = nonNegative(where, 'density', o.density)
+  } else if ((o.density ?? mat.density) !== undefined) {
+    b.density = nonNegative(where, 'density', o.density ?? mat.density)
   }
   for (const k of /** @type {const} */ (['layer', 'mask'])) {
     const v = b[k]
@@ -289,6 +300,7 @@ function writeBody(world, where, b, o) {
   c.Material.restitution[e] = b.restitution
   c.Material.friction[e] = b.friction
   c.Material.density[e] = b.density
+  c.Material.restitutionThreshold[e] = b.restitutionThreshold ?? world.settings.restitutionThreshold
   c.CollisionFilter.layer[e] = b.layer
   c.CollisionFilter.mask[e] = b.mask
   c.CollisionFilter.group[e] = b.group

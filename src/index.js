@@ -32,6 +32,8 @@ export {
   removeJoint,
 } from './joints.js'
 export { spawnScreenBounds } from './bounds.js'
+export { contactsOf } from './contacts.js'
+export { MATERIALS } from './materials.js'
 export {
   setVelocity,
   setAngularVelocity,

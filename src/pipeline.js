@@ -82,6 +82,14 @@ const STAGES_AFTER = Object.freeze(['restitution', 'storeImpulses'])
  *   lets go of a removed body or joint).
  * - stickyTouch(world, a, b, manifold): a Sticky body touched another for the first time (the
  *   joint solver welds the pair).
+ * - preSolve(world, a, b, nx, ny, separation) → boolean: called by detectContacts for every
+ *   contact manifold it finds this step (not sensors, not the kept contacts of sleeping bodies),
+ *   before the solver sees it, in the broad phase's pair order (deterministic: it depends only on
+ *   the state); a, b are the manifold's bodies (normal (nx, ny) from a to b: test both orders),
+ *   separation the closest point's gap (m, < 0 overlapping). Returning false disables the
+ *   contact for this step: no impulse, no waking, and it counts as not touching (a pair that
+ *   touched last step raises `end`, and `begin` when it is next let through). One-way platforms
+ *   return false while the other body is below the platform's top or moving up.
  * - sleep(world, eid): the game asked for body eid to sleep now (src/control.js putToSleep; the
  *   sleep system puts its whole island to sleep).
  * @typedef {object} Hooks
@@ -89,8 +97,9 @@ const STAGES_AFTER = Object.freeze(['restitution', 'storeImpulses'])
  * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [bodyRemoved]
  * @property {(world: import('./world.js').PhysicsWorld, a: number, b: number, manifold: number) => void} [stickyTouch]
  * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [sleep]
+ * @property {(world: import('./world.js').PhysicsWorld, a: number, b: number, nx: number, ny: number, separation: number) => boolean} [preSolve]
  */
-const HOOK_NAMES = Object.freeze(['wake', 'bodyRemoved', 'stickyTouch', 'sleep'])
+const HOOK_NAMES = Object.freeze(['wake', 'bodyRemoved', 'stickyTouch', 'sleep', 'preSolve'])
 
 /**
  * @typedef {(world: import('./world.js').PhysicsWorld, h: number) => void} RunFn  h = dt for once-per-step phases, dt/substeps for every Substep stage
@@ -168,7 +177,7 @@ export function defineSystem(spec) {
  * @property {readonly System[]} systems
  * @property {Record<string, Task[]>} phases   once-per-step phases (render included)
  * @property {Segment[]} schedule              the whole step, in order (render excluded)
- * @property {{ wake: NonNullable<Hooks['wake']>[], bodyRemoved: NonNullable<Hooks['bodyRemoved']>[], stickyTouch: NonNullable<Hooks['stickyTouch']>[], sleep: NonNullable<Hooks['sleep']>[] }} hooks
+ * @property {{ wake: NonNullable<Hooks['wake']>[], bodyRemoved: NonNullable<Hooks['bodyRemoved']>[], stickyTouch: NonNullable<Hooks['stickyTouch']>[], sleep: NonNullable<Hooks['sleep']>[], preSolve: NonNullable<Hooks['preSolve']>[] }} hooks
  */
 
 /**
@@ -232,12 +241,13 @@ export function buildPipeline(systems) {
     once('events', phases.events),
   ].filter((seg) => seg.tasks.length > 0)
   /** @type {Pipeline['hooks']} */
-  const hooks = { wake: [], bodyRemoved: [], stickyTouch: [], sleep: [] }
+  const hooks = { wake: [], bodyRemoved: [], stickyTouch: [], sleep: [], preSolve: [] }
   for (const s of systems) {
     if (s.hooks?.wake) hooks.wake.push(s.hooks.wake)
     if (s.hooks?.bodyRemoved) hooks.bodyRemoved.push(s.hooks.bodyRemoved)
     if (s.hooks?.stickyTouch) hooks.stickyTouch.push(s.hooks.stickyTouch)
     if (s.hooks?.sleep) hooks.sleep.push(s.hooks.sleep)
+    if (s.hooks?.preSolve) hooks.preSolve.push(s.hooks.preSolve)
   }
   return { systems: Object.freeze([...systems]), phases, schedule, hooks }
 }

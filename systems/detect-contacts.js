@@ -381,7 +381,8 @@ function narrowPhase(world, bp, cur, dt) {
     mask = c.CollisionFilter.mask,
     group = c.CollisionFilter.group
   const fr = c.Material.friction,
-    rest = c.Material.restitution
+    rest = c.Material.restitution,
+    rthr = c.Material.restitutionThreshold
   const { cls, flags, ext, table } = bp
   const narrow = bp.narrow
   // the vertex pool may have been replaced by a larger one at spawn time
@@ -399,6 +400,7 @@ function narrowPhase(world, bp, cur, dt) {
   const np = bp.pairCount
   const stepNo = world.stepCount
   const awake = world.q.awake
+  const preSolve = world.pipeline ? world.pipeline.hooks.preSolve : NO_HOOKS
   bp.woke = 0
   let count = 0
   for (let p = 0; p < np; p++) {
@@ -441,6 +443,8 @@ function narrowPhase(world, bp, cur, dt) {
     }
     const pi = pairTableGet(table, key)
     if (pc === 0) continue
+    // the game's pre-solve filters (one-way platforms): a disabled contact does not exist this step
+    if (preSolve.length > 0 && !allowContact(world, preSolve, a, b, out, pc)) continue
     if (count === cur.capacity) cur = growContactStore(cur, 2 * cur.capacity)
     const i = count++
     const nx = out[M_NX],
@@ -454,6 +458,8 @@ function narrowPhase(world, bp, cur, dt) {
     cur.round[i] = (type[a] === SHAPE_CIRCLE ? 1 : 0) | (type[b] === SHAPE_CIRCLE ? 2 : 0)
     cur.friction[i] = mixFriction(frMix, fr[a], fr[b])
     cur.restitution[i] = mixRestitution(reMix, rest[a], rest[b])
+    // the more bouncy-prone body decides: a bouncy ground (threshold 0) bounces slow balls
+    cur.restitutionThreshold[i] = rthr[a] < rthr[b] ? rthr[a] : rthr[b]
     let minSep = Infinity
     for (let j = 0; j < pc; j++) {
       const base = M_POINTS + M_POINT_STRIDE * j
@@ -477,6 +483,7 @@ function narrowPhase(world, bp, cur, dt) {
       cur.id[k] = out[base + P_ID]
       cur.normalImpulse[k] = 0
       cur.tangentImpulse[k] = 0
+      cur.stepImpulse[k] = 0
       // relative normal velocity at the start of the step (restitution uses it)
       const dvx = vx[b] - w[b] * rby - vx[a] + w[a] * ray
       const dvy = vy[b] + w[b] * rbx - vy[a] - w[a] * rax
@@ -608,6 +615,29 @@ function keepManifold(prev, i, cur, k) {
   cur.matched[k] = 0
   cur.relativeVelocity[2 * k] = cur.relativeVelocity[2 * k + 1] = 0
   cur.maxNormalImpulse[2 * k] = cur.maxNormalImpulse[2 * k + 1] = 0
+  cur.stepImpulse[2 * k] = cur.stepImpulse[2 * k + 1] = 0
+}
+
+/** @type {readonly NonNullable<import('../src/pipeline.js').Hooks['preSolve']>[]} */
+const NO_HOOKS = Object.freeze([])
+
+/**
+ * Ask every preSolve hook (src/pipeline.js Hooks) whether the contact (a, b) in `out` is kept.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ * @param {readonly NonNullable<import('../src/pipeline.js').Hooks['preSolve']>[]} hooks
+ * @param {number} a @param {number} b @param {Float64Array} out @param {number} pc
+ */
+function allowContact(world, hooks, a, b, out, pc) {
+  const s = minSeparation(out, pc)
+  for (let h = 0; h < hooks.length; h++) {
+    const keep = hooks[h](world, a, b, out[M_NX], out[M_NY], s)
+    if (keep === false) return false
+    if (keep !== true)
+      throw new Error(
+        `detectContacts: a preSolve hook must return true (keep the contact) or false (disable it), got ${String(keep)} for bodies ${a} and ${b}`,
+      )
+  }
+  return true
 }
 
 /** Sensor sweep: at most this many conservative-advancement iterations per pair and step. */

@@ -237,6 +237,7 @@ function solve(world, h, useBias) {
     nm = C.normalMass,
     tm = C.tangentMass
   const ni = C.normalImpulse,
+    si = C.stepImpulse,
     ti = C.tangentImpulse,
     mni = C.maxNormalImpulse
   const imA = C.invMassA,
@@ -361,6 +362,11 @@ function solve(world, h, useBias) {
             d1 = x1 - a1
           ni[k0] = x0
           ni[k1] = x1
+          if (!useBias) {
+            // after the relax pass, normalImpulse is what this substep applied (events)
+            si[k0] += x0
+            si[k1] += x1
+          }
           if (d0 > mni[k0]) mni[k0] = d0
           if (d1 > mni[k1]) mni[k1] = d1
           const P0x = d0 * nx,
@@ -406,6 +412,7 @@ function solve(world, h, useBias) {
       const acc = old + lambda > 0 ? old + lambda : 0
       lambda = acc - old
       ni[k] = acc
+      if (!useBias) si[k] += acc // this substep's impulse, once relaxed (events)
       if (lambda > mni[k]) mni[k] = lambda
       const Px = lambda * nx,
         Py = lambda * ny
@@ -460,7 +467,7 @@ function solve(world, h, useBias) {
  */
 function applyRestitution(world) {
   const C = world.contacts
-  const threshold = world.settings.restitutionThreshold
+  const threshold = C.restitutionThreshold // per manifold: min of the two bodies' (materials)
   const c = world.components
   const vx = c.Velocity.x,
     vy = c.Velocity.y,
@@ -468,10 +475,12 @@ function applyRestitution(world) {
   const ni = C.normalImpulse,
     nm = C.normalMass,
     rv = C.relativeVelocity,
-    mni = C.maxNormalImpulse
+    mni = C.maxNormalImpulse,
+    si = C.stepImpulse
   for (let i = 0; i < C.awakeCount; i++) {
     const e = C.restitution[i]
     if (e === 0) continue
+    const vmin = threshold[i]
     const a = C.bodyA[i],
       b = C.bodyB[i]
     const mA = C.invMassA[i],
@@ -488,7 +497,7 @@ function applyRestitution(world) {
       wB = w[b]
     for (let j = 0; j < C.pointCount[i]; j++) {
       const k = 2 * i + j
-      if (rv[k] > -threshold || mni[k] === 0) continue
+      if (rv[k] > -vmin || mni[k] === 0) continue
       const rAx = C.anchorAx[k],
         rAy = C.anchorAy[k],
         rBx = C.anchorBx[k],
@@ -501,6 +510,7 @@ function applyRestitution(world) {
       const acc = old + lambda > 0 ? old + lambda : 0
       lambda = acc - old
       ni[k] = acc
+      si[k] += lambda // the bounce's share of the step's impulse (begin events report it)
       if (lambda > mni[k]) mni[k] = lambda
       const Px = lambda * nx,
         Py = lambda * ny

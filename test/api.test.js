@@ -5,6 +5,7 @@ import * as api from '../src/index.js'
 const EXPECTED = [
   'DEFAULT_SETTINGS',
   'INTEGRATORS',
+  'MATERIALS',
   'Phase',
   'SHAPE_CAPSULE',
   'SHAPE_CIRCLE',
@@ -30,6 +31,7 @@ const EXPECTED = [
   'bodyHandle',
   'buildPipeline',
   'checkFinite',
+  'contactsOf',
   'createIntegratorScratch',
   'createLoop',
   'createPhysicsWorld',

@@ -45,6 +45,8 @@ export function createContactStore(capacity) {
     flags: new Uint8Array(m),
     friction: new Float64Array(m),
     restitution: new Float64Array(m),
+    /** approach speed below which the pair does not bounce, m/s: the smaller of the two bodies' */
+    restitutionThreshold: new Float64Array(m),
     /** contact stiffness used this step, Hz (contactHertz, doubled against static bodies) */
     hertz: new Float64Array(m),
     /** soft-constraint coefficients for this manifold (static pairs are twice as stiff) */
@@ -69,6 +71,13 @@ export function createContactStore(capacity) {
     tangentImpulse: new Float64Array(p),
     /** largest normal impulse applied in any substep (restitution applies only if > 0) */
     maxNormalImpulse: new Float64Array(p),
+    /**
+     * normal impulse applied at the point over the whole step, N·s: the sum over the substeps of
+     * each substep's impulse (its accumulated normalImpulse after the relax pass: the warm start
+     * re-applies the previous substep's, the solve and relax adjust it) plus the restitution
+     * pass's; begin events report it (an impact's whole momentum change, bounce included)
+     */
+    stepImpulse: new Float64Array(p),
     /** relative normal velocity at the start of the step (negative = approaching) */
     relativeVelocity: new Float64Array(p),
   }
@@ -109,6 +118,7 @@ export const MANIFOLD_FIELDS = Object.freeze(
     'flags',
     'friction',
     'restitution',
+    'restitutionThreshold',
     'hertz',
     'biasRate',
     'massScale',
@@ -135,6 +145,7 @@ export const POINT_FIELDS = Object.freeze(
     'normalImpulse',
     'tangentImpulse',
     'maxNormalImpulse',
+    'stepImpulse',
     'relativeVelocity',
   ]),
 )
@@ -159,6 +170,7 @@ export function copyManifold(src, i, dst, j) {
   dst.flags[j] = src.flags[i]
   dst.friction[j] = src.friction[i]
   dst.restitution[j] = src.restitution[i]
+  dst.restitutionThreshold[j] = src.restitutionThreshold[i]
   dst.hertz[j] = src.hertz[i]
   dst.biasRate[j] = src.biasRate[i]
   dst.massScale[j] = src.massScale[i]
@@ -193,6 +205,8 @@ export function copyManifold(src, i, dst, j) {
   dst.tangentImpulse[q + 1] = src.tangentImpulse[p + 1]
   dst.maxNormalImpulse[q] = src.maxNormalImpulse[p]
   dst.maxNormalImpulse[q + 1] = src.maxNormalImpulse[p + 1]
+  dst.stepImpulse[q] = src.stepImpulse[p]
+  dst.stepImpulse[q + 1] = src.stepImpulse[p + 1]
   dst.relativeVelocity[q] = src.relativeVelocity[p]
   dst.relativeVelocity[q + 1] = src.relativeVelocity[p + 1]
 }

@@ -4,8 +4,11 @@
  * Four lists, rewritten every step (read them after step() returns; no callbacks run inside
  * the solver):
  *   begin       a pair started touching: a, b (the manifold's bodies: the normal points from a
- *               to b), manifold index, impulse (largest substep normal impulse summed over the
- *               points, N·s) and speed (approach speed at the start of the step, m/s)
+ *               to b), manifold index, impulse (N·s, summed over the points: the normal
+ *               impulse applied over the whole step, every substep's and the restitution
+ *               pass's, i.e. the impact's momentum change: m·(1 + e)·v for a ball of mass m
+ *               hitting a wall at v with restitution e) and speed (approach speed at the start
+ *               of the step, m/s)
  *   end         a pair stopped touching (or one of its bodies was removed: then it is raised in
  *               the first step after removeBody, naming the removed id)
  *   sensorBegin a body started overlapping a sensor: a = the sensor, b = the other body
@@ -172,12 +175,17 @@ export function emitContactEvents(world) {
   const sticky = world.pipeline ? world.pipeline.hooks.stickyTouch : []
   for (let i = 0; i < C.count; i++) {
     let imp = 0
+    let touched = 0
     let speed = 0
     for (let j = 0; j < C.pointCount[i]; j++) {
-      imp += C.maxNormalImpulse[2 * i + j]
+      // the whole step's impulse, not the largest substep's (that reported 20 N·s for a 30 N·s
+      // momentum change at e = 0.5: the bounce, and an approach stopped over two substeps, were
+      // missing); touching still follows maxNormalImpulse
+      imp += C.stepImpulse[2 * i + j]
+      touched += C.maxNormalImpulse[2 * i + j]
       speed = Math.max(speed, -C.relativeVelocity[2 * i + j])
     }
-    const touching = imp > 0 || C.touching[i] === 1 ? 1 : 0
+    const touching = touched > 0 || C.touching[i] === 1 ? 1 : 0
     C.touching[i] = touching
     const was = C.wasTouching[i]
     if (touching && !was) {
