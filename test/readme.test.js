@@ -44,3 +44,82 @@ describe('README', () => {
     expect(ci).toMatch(/npm ci\s*\n\s*npm test/)
   })
 })
+
+/**
+ * Run a marked README example (<!-- example:NAME:start --> … <!-- example:NAME:end -->) as a
+ * module inside the repo, so that 'bitphys' resolves to this package; returns what it logged.
+ * @param {string} name
+ */
+async function runExample(name) {
+  const start = `<!-- example:${name}:start -->`
+  const end = `<!-- example:${name}:end -->`
+  expect(readme).toContain(start)
+  const block = readme.split(start)[1].split(end)[0]
+  const code = block.replace(/^[\s\S]*?```js\n/, '').replace(/```[\s\S]*$/, '')
+  expect(code.split('\n').length).toBeLessThan(36)
+  const dir = mkdtempSync(join(new URL('.', import.meta.url).pathname, '.readme-'))
+  const file = join(dir, `${name}.mjs`)
+  writeFileSync(file, code)
+  const log = vi.spyOn(console, 'log').mockImplementation(() => {})
+  try {
+    await import(pathToFileURL(file).href)
+  } finally {
+    rmSync(dir, { recursive: true, force: true })
+  }
+  const line = String(log.mock.calls[0]?.[0])
+  log.mockRestore()
+  return line
+}
+
+describe('README: the "Build your own game" examples of queries, body control and contact hooks', () => {
+  it('every marked example has a test here', () => {
+    const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
+    expect(names.sort()).toEqual(['control', 'hooks', 'queries'])
+  })
+
+  it('queries: the ray meets the crate face, the pointer picks it, a dropped box lands on the ground', async () => {
+    const line = await runExample('queries')
+    const m =
+      /ray: (\w+) at x = (-?[\d.]+) m, normal x (-?[\d.]+); picked: (\w+); box lands at y = (-?[\d.]+) m; coins in reach: (\d+)/.exec(
+        line,
+      )
+    expect(m, line).not.toBeNull()
+    const [, what, x, nx, picked, landY, coins] = /** @type {RegExpExecArray} */ (m)
+    expect(what).toBe('crate')
+    expect(Number(x)).toBeCloseTo(2.5, 2) // the crate (1 m, centred at x = 3) settles in place
+    expect(Number(nx)).toBeCloseTo(-1, 2)
+    expect(picked).toBe('crate')
+    // a 1 m box on a ground whose top is y = 0 has its centre at y = −0.5
+    expect(Number(landY)).toBeCloseTo(-0.5, 2)
+    expect(Number(coins)).toBe(1)
+  })
+
+  it('body control: walks at the set speed without tipping, the lift reaches its targets, respawn, the lift falls', async () => {
+    const line = await runExample('control')
+    const m =
+      /walked to x = (-?[\d.]+) m upright \(angle (-?[\d.e-]+)\), respawned at x = (-?[\d.]+) m; lift fell from y = (-?[\d.]+) m to y = (-?[\d.]+) m/.exec(
+        line,
+      )
+    expect(m, line).not.toBeNull()
+    const [, walked, angle, respawned, top, fell] = /** @type {RegExpExecArray} */ (m).map(Number)
+    expect(walked).toBeCloseTo(3 * 2, 2) // 3 m/s for 2 s on a frictionless foot
+    expect(angle).toBe(0)
+    expect(respawned).toBe(-5)
+    expect(top).toBeCloseTo(-0.25 - 0.02 * 120, 9)
+    expect(fell).toBeCloseTo(-0.25, 1) // resting on the ground (top at 0), 0.5 m thick
+  })
+
+  it('contact hooks: the hard hit breaks the crate (m (1 + e) v > its strength), the ball lands on the one-way platform', async () => {
+    const line = await runExample('hooks')
+    const m =
+      /^(crate broken by a ([\d.]+) N·s hit|crate intact); ball rests on the platform at y = (-?[\d.]+) m/.exec(
+        line,
+      )
+    expect(m, line).not.toBeNull()
+    const [, , impulse, y] = /** @type {RegExpExecArray} */ (m)
+    // a 0.3 m disc at 8 kg/m² (2.26 kg) at 12 m/s into a static crate, e = 0: 27.1 N·s > 10
+    expect(Number(impulse)).toBeCloseTo(Math.PI * 0.09 * 8 * 12, 0)
+    // through the platform on the way up, then on its top (y = −2.25) with its 0.2 m radius
+    expect(Number(y)).toBeCloseTo(-2.25 - 0.2, 1)
+  })
+})
