@@ -132,6 +132,12 @@ function createQueryCache(n) {
     nodeCount: new Int32Array(0),
     nodes: 0,
     stack: new Int32Array(64),
+    /** ray walk state (nextOnRay): stack depth, and the leaf slots still to visit */
+    sp: 0,
+    leafAt: 0,
+    leafEnd: 0,
+    /** candidates of a box walk (boxCandidates), sized with the tree */
+    cand: new Int32Array(0),
     /** cos, sin of each collider's angle at the build (entity-indexed) */
     cos: new Float64Array(n),
     sin: new Float64Array(n),
@@ -191,6 +197,7 @@ function build(world, q) {
     q.nodeBox = new Float64Array(4 * nodes)
     q.nodeFirst = new Int32Array(nodes)
     q.nodeCount = new Int32Array(nodes)
+    q.cand = new Int32Array(size)
   }
   const pool = world.shapes
   const need = 2 * (pool.used + MAX_POLYGON_VERTICES)
@@ -355,13 +362,17 @@ function swap(q, i, j) {
   }
 }
 
-/** @param {QueryCache} q @param {number} depth */
+/**
+ * Make room for two more entries on the walk stack.
+ * @param {QueryCache} q @param {number} depth @returns {Int32Array} the (possibly new) stack
+ */
 function growStack(q, depth) {
   if (depth + 2 >= q.stack.length) {
     const s = new Int32Array(2 * q.stack.length)
     s.set(q.stack)
     q.stack = s
   }
+  return q.stack
 }
 
 // ---------------------------------------------------------------- options and validation
@@ -502,36 +513,44 @@ function rayEntity(world, q, e, ox, oy, dx, dy, maxF) {
 }
 
 /**
- * Walk the tree along a ray: calls visit(e) for each collider whose box the ray meets before
- * `limit()` (re-read at every node, so a closest-hit search narrows as it goes).
+ * Walk the tree along a ray, from node stack state in q: returns the next collider whose box the
+ * ray meets before fraction `maxF`, or 0 when the walk is over. The caller may lower maxF between
+ * calls (a closest-hit search narrows as it goes). Start a walk with startRay.
  * @param {QueryCache} q @param {number} ox @param {number} oy @param {number} dx @param {number} dy
- * @param {{ maxF: number }} state  current fraction limit (updated by visit)
- * @param {(e: number) => void} visit
+ * @param {number} maxF
+ * @returns {number}
  */
-function walkRay(q, ox, oy, dx, dy, state, visit) {
-  if (q.count === 0) return
-  const nb = q.nodeBox
-  const stack = q.stack
-  let sp = 0
-  stack[sp++] = 0
-  while (sp > 0) {
-    const node = stack[--sp]
+function nextOnRay(q, ox, oy, dx, dy, maxF) {
+  const nb = q.nodeBox,
+    b = q.box
+  for (;;) {
+    // the rest of the current leaf first
+    while (q.leafAt < q.leafEnd) {
+      const i = q.leafAt++
+      const k = 4 * i
+      if (raycastAABB(ox, oy, dx, dy, maxF, b[k], b[k + 1], b[k + 2], b[k + 3]) >= 0) return q.perm[i]
+    }
+    if (q.sp === 0) return 0
+    const node = q.stack[--q.sp]
     const o = 4 * node
-    if (raycastAABB(ox, oy, dx, dy, state.maxF, nb[o], nb[o + 1], nb[o + 2], nb[o + 3]) < 0) continue
-    const n = q.nodeCount[node]
-    if (n > 0) {
-      const first = q.nodeFirst[node]
-      for (let i = first; i < first + n; i++) {
-        const b = 4 * i
-        if (raycastAABB(ox, oy, dx, dy, state.maxF, q.box[b], q.box[b + 1], q.box[b + 2], q.box[b + 3]) >= 0)
-          visit(q.perm[i])
-      }
+    if (raycastAABB(ox, oy, dx, dy, maxF, nb[o], nb[o + 1], nb[o + 2], nb[o + 3]) < 0) continue
+    const count = q.nodeCount[node]
+    if (count > 0) {
+      q.leafAt = q.nodeFirst[node]
+      q.leafEnd = q.leafAt + count
     } else {
-      growStack(q, sp)
-      stack[sp++] = q.nodeFirst[node]
-      stack[sp++] = node + 1
+      const stack = growStack(q, q.sp)
+      stack[q.sp++] = q.nodeFirst[node]
+      stack[q.sp++] = node + 1
     }
   }
+}
+
+/** @param {QueryCache} q */
+function startRay(q) {
+  q.sp = 0
+  q.leafAt = q.leafEnd = 0
+  if (q.count > 0) q.stack[q.sp++] = 0
 }
 
 /**
@@ -551,27 +570,28 @@ export function raycast(world, ray, out) {
   const q = cacheOf(world)
   let best = 0,
     bnx = 0,
-    bny = 0
-  const state = { maxF: maxFraction }
+    bny = 0,
+    maxF = maxFraction
   let found = false
-  walkRay(q, x, y, dx, dy, state, (e) => {
-    if (!rayEntity(world, q, e, x, y, dx, dy, state.maxF)) return
+  startRay(q)
+  for (let e = nextOnRay(q, x, y, dx, dy, maxF); e !== 0; e = nextOnRay(q, x, y, dx, dy, maxF)) {
+    if (!rayEntity(world, q, e, x, y, dx, dy, maxF)) continue
     const t = q.ray[RAY_FRACTION]
     // equal fractions: the lower id wins, whatever order the tree met them in
-    if (found && (t > state.maxF || (t === state.maxF && e > best))) return
-    if (!passes(world, f, e)) return
+    if (found && (t > maxF || (t === maxF && e > best))) continue
+    if (!passes(world, f, e)) continue
     found = true
     best = e
-    state.maxF = t
+    maxF = t
     bnx = q.ray[RAY_NX]
     bny = q.ray[RAY_NY]
-  })
+  }
   if (!found) return null
   const hit = out ?? { entity: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
   hit.entity = best
-  hit.fraction = state.maxF
-  hit.x = x + state.maxF * dx
-  hit.y = y + state.maxF * dy
+  hit.fraction = maxF
+  hit.x = x + maxF * dx
+  hit.y = y + maxF * dy
   hit.nx = bnx
   hit.ny = bny
   return hit
@@ -592,9 +612,14 @@ export function raycastAll(world, ray, out) {
   const res = out ?? []
   const q = cacheOf(world)
   let n = 0
-  walkRay(q, x, y, dx, dy, { maxF: maxFraction }, (e) => {
-    if (!rayEntity(world, q, e, x, y, dx, dy, maxFraction)) return
-    if (!passes(world, f, e)) return
+  startRay(q)
+  for (
+    let e = nextOnRay(q, x, y, dx, dy, maxFraction);
+    e !== 0;
+    e = nextOnRay(q, x, y, dx, dy, maxFraction)
+  ) {
+    if (!rayEntity(world, q, e, x, y, dx, dy, maxFraction)) continue
+    if (!passes(world, f, e)) continue
     const t = q.ray[RAY_FRACTION]
     let h = res[n]
     if (h === undefined || h === null || typeof h !== 'object')
@@ -606,7 +631,7 @@ export function raycastAll(world, ray, out) {
     h.nx = q.ray[RAY_NX]
     h.ny = q.ray[RAY_NY]
     n++
-  })
+  }
   res.length = n
   res.sort((a, b) => a.fraction - b.fraction || a.entity - b.entity)
   return res
@@ -615,35 +640,39 @@ export function raycastAll(world, ray, out) {
 // ---------------------------------------------------------------- box walks
 
 /**
- * Calls visit(e) for each collider whose box overlaps [minX, maxX] × [minY, maxY].
+ * The colliders whose box overlaps [minX, maxX] × [minY, maxY], into q.cand (no callback, no
+ * allocation: the scratch is sized with the tree).
  * @param {QueryCache} q @param {number} minX @param {number} minY @param {number} maxX @param {number} maxY
- * @param {(e: number) => void} visit
+ * @returns {number} how many
  */
-function walkBox(q, minX, minY, maxX, maxY, visit) {
-  if (q.count === 0) return
+function boxCandidates(q, minX, minY, maxX, maxY) {
+  if (q.count === 0) return 0
   const nb = q.nodeBox
-  const stack = q.stack
+  const cand = q.cand
+  let stack = /** @type {Int32Array} */ (q.stack)
   let sp = 0
+  let n = 0
   stack[sp++] = 0
   while (sp > 0) {
     const node = stack[--sp]
     const o = 4 * node
     if (nb[o] > maxX || nb[o + 2] < minX || nb[o + 1] > maxY || nb[o + 3] < minY) continue
-    const n = q.nodeCount[node]
-    if (n > 0) {
+    const count = q.nodeCount[node]
+    if (count > 0) {
       const first = q.nodeFirst[node]
       const b = q.box
-      for (let i = first; i < first + n; i++) {
+      for (let i = first; i < first + count; i++) {
         const k = 4 * i
         if (b[k] > maxX || b[k + 2] < minX || b[k + 1] > maxY || b[k + 3] < minY) continue
-        visit(q.perm[i])
+        cand[n++] = q.perm[i]
       }
     } else {
-      growStack(q, sp)
+      stack = growStack(q, sp)
       stack[sp++] = q.nodeFirst[node]
       stack[sp++] = node + 1
     }
   }
+  return n
 }
 
 /**
@@ -667,7 +696,9 @@ export function queryPoint(world, x, y, opts, out) {
   res.length = 0
   const q = cacheOf(world)
   const c = world.components
-  walkBox(q, x, y, x, y, (e) => {
+  const nc = boxCandidates(q, x, y, x, y)
+  for (let ci = 0; ci < nc; ci++) {
+    const e = q.cand[ci]
     const t = c.Shape.type[e]
     const ex = c.Position.x[e],
       ey = c.Position.y[e]
@@ -703,7 +734,7 @@ export function queryPoint(world, x, y, opts, out) {
       )
     }
     if (inside && passes(world, f, e)) res.push(e)
-  })
+  }
   return res.sort((a, b) => a - b)
 }
 
@@ -731,9 +762,11 @@ export function queryAABB(world, minX, minY, maxX, maxY, opts, out) {
   const res = out ?? []
   res.length = 0
   const q = cacheOf(world)
-  walkBox(q, minX, minY, maxX, maxY, (e) => {
+  const nc = boxCandidates(q, minX, minY, maxX, maxY)
+  for (let ci = 0; ci < nc; ci++) {
+    const e = q.cand[ci]
     if (passes(world, f, e)) res.push(e)
-  })
+  }
   return res.sort((a, b) => a - b)
 }
 
@@ -990,11 +1023,13 @@ export function overlapShape(world, shape, pose, opts, out) {
   const res = out ?? []
   res.length = 0
   const b = q.qbox
-  walkBox(q, b[0], b[1], b[2], b[3], (e) => {
+  const nc = boxCandidates(q, b[0], b[1], b[2], b[3])
+  for (let ci = 0; ci < nc; ci++) {
+    const e = q.cand[ci]
     setEntityProxy(world, q, e)
     const pc = collideProxies(q, 0, 0, 0)
     if (pc > 0 && minSeparation(q.manifold, pc) < 0 && passes(world, f, e)) res.push(e)
-  })
+  }
   return res.sort((a, b) => a - b)
 }
 
@@ -1040,46 +1075,47 @@ export function shapeCast(world, shape, pose, translation, opts, out) {
     bpx = 0,
     bpy = 0
   const m = q.manifold
-  walkBox(
+  const nc = boxCandidates(
     q,
     Math.min(b[0], b[0] + tx),
     Math.min(b[1], b[1] + ty),
     Math.max(b[2], b[2] + tx),
     Math.max(b[3], b[3] + ty),
-    (e) => {
-      if (!passes(world, f, e)) return
-      setEntityProxy(world, q, e)
-      // margin: the whole motion, so a candidate the shape can reach always reports a gap
-      const margin = len + tol
-      let t = 0
-      let pc = collideProxies(q, 0, 0, margin)
-      if (pc === 0) return
-      let s = minSeparation(m, pc)
-      let hit = s < tol
-      for (let it = 0; !hit && it < CAST_ITERATIONS; it++) {
-        // aim at half the stopping gap: landing exactly on the surface would leave the shape
-        // touching, or overlapping by round-off, where it stops
-        t += (s - 0.5 * tol) / len
-        if (t > 1 || t > bestT) return
-        pc = collideProxies(q, t * tx, t * ty, margin)
-        if (pc === 0) return
-        s = minSeparation(m, pc)
-        hit = s < tol
-      }
-      if (!hit || t > bestT || (t === bestT && e > best)) return
-      best = e
-      bestT = t
-      bnx = m[M_NX]
-      bny = m[M_NY]
-      // the point: anchors are relative to kernel A's centre (the query shape, moved, or the body)
-      const ax = q.flipped ? q.pq[X] + t * tx : q.pe[X]
-      const ay = q.flipped ? q.pq[Y] + t * ty : q.pe[Y]
-      let k = M_POINTS
-      if (pc === 2 && m[M_POINTS + M_POINT_STRIDE + P_SEP] < m[M_POINTS + P_SEP]) k += M_POINT_STRIDE
-      bpx = ax + m[k + P_AAX]
-      bpy = ay + m[k + P_AAY]
-    },
   )
+  candidates: for (let ci = 0; ci < nc; ci++) {
+    const e = q.cand[ci]
+    if (!passes(world, f, e)) continue
+    setEntityProxy(world, q, e)
+    // margin: the whole motion, so a candidate the shape can reach always reports a gap
+    const margin = len + tol
+    let t = 0
+    let pc = collideProxies(q, 0, 0, margin)
+    if (pc === 0) continue
+    let s = minSeparation(m, pc)
+    let hit = s < tol
+    for (let it = 0; !hit && it < CAST_ITERATIONS; it++) {
+      // aim at half the stopping gap: landing exactly on the surface would leave the shape
+      // touching, or overlapping by round-off, where it stops
+      t += (s - 0.5 * tol) / len
+      if (t > 1 || t > bestT) continue candidates
+      pc = collideProxies(q, t * tx, t * ty, margin)
+      if (pc === 0) continue candidates
+      s = minSeparation(m, pc)
+      hit = s < tol
+    }
+    if (!hit || t > bestT || (t === bestT && e > best)) continue
+    best = e
+    bestT = t
+    bnx = m[M_NX]
+    bny = m[M_NY]
+    // the point: anchors are relative to kernel A's centre (the query shape, moved, or the body)
+    const ax = q.flipped ? q.pq[X] + t * tx : q.pe[X]
+    const ay = q.flipped ? q.pq[Y] + t * ty : q.pe[Y]
+    let k = M_POINTS
+    if (pc === 2 && m[M_POINTS + M_POINT_STRIDE + P_SEP] < m[M_POINTS + P_SEP]) k += M_POINT_STRIDE
+    bpx = ax + m[k + P_AAX]
+    bpy = ay + m[k + P_AAY]
+  }
   if (best < 0) return null
   const hit = out ?? { entity: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
   hit.entity = best
