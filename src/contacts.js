@@ -86,3 +86,89 @@ export function contactsOf(world, e, kind, out) {
   res.length = n
   return res
 }
+
+/**
+ * @typedef {object} Ground
+ * @property {number} ground  the body e stands on
+ * @property {number} nx      the ground's surface normal there, unit, pointing from the ground to e
+ * @property {number} ny
+ * @property {number} slope   angle between that normal and "up" (against gravity), rad
+ * @property {number} vx      the ground's velocity at the contact point, m/s (ride moving platforms with it)
+ * @property {number} vy
+ */
+
+/**
+ * What body e stands on: among the bodies it touches (this step's touching contacts, sleeping
+ * ones included), the one whose surface normal is closest to "up" (against gravity; −y when there
+ * is none), if that normal is within `maxSlope` of up (default 50°, rad). Ties go to the lower id.
+ * Returns null when e stands on nothing (in the air, or only against walls and steep slopes).
+ * The ground's velocity is taken at the contact point (v + ω × r), so a character on a turning
+ * or moving platform can be carried with it.
+ * @param {PhysicsWorld} world
+ * @param {number} e id or handle
+ * @param {{ maxSlope?: number }} [opts]
+ * @param {Ground} [out] object to fill and return
+ * @returns {Ground | null}
+ */
+export function groundOf(world, e, opts, out) {
+  const where = 'groundOf'
+  if (!world || typeof world !== 'object' || !(/** @type {any} */ (world).contacts))
+    throw new Error(`${where}: world must be a world made by createPhysicsWorld, got ${String(world)}`)
+  const id = entityId(world, where, 'e', e, 'body')
+  if (!hasComponent(world, id, world.components.Body))
+    throw new Error(`${where}: e must be the entity id of a live body, got ${String(e)} (not a body)`)
+  if (opts !== undefined && (opts === null || typeof opts !== 'object'))
+    throw new Error(`${where}: options must be an object, got ${String(opts)}`)
+  for (const k of Object.keys(opts ?? {})) {
+    if (k !== 'maxSlope') throw new Error(`${where}: unknown option '${k}'; valid options are maxSlope`)
+  }
+  const maxSlope = opts?.maxSlope ?? (50 * Math.PI) / 180
+  if (typeof maxSlope !== 'number' || !(maxSlope >= 0 && maxSlope <= Math.PI))
+    throw new Error(`${where}: maxSlope must be an angle in 0..π rad, got ${String(maxSlope)}`)
+  if (out !== undefined && (out === null || typeof out !== 'object'))
+    throw new Error(`${where}: out must be an object to fill, got ${String(out)}`)
+  const g = world.gravity
+  const gl = Math.hypot(g.x, g.y)
+  const ux = gl > 0 ? -g.x / gl : 0,
+    uy = gl > 0 ? -g.y / gl : -1
+  const minCos = Math.cos(maxSlope)
+  const C = world.contacts
+  let best = -1,
+    bestCos = -2,
+    bestOther = 0
+  for (let i = 0; i < C.count; i++) {
+    if (!C.touching[i]) continue
+    const a = C.bodyA[i],
+      b = C.bodyB[i]
+    if (a !== id && b !== id) continue
+    // the manifold normal points from A to B; the ground's normal points from the ground to e
+    const cs = (b === id ? 1 : -1) * (C.normalX[i] * ux + C.normalY[i] * uy)
+    const other = a === id ? b : a
+    if (cs < minCos - 1e-12) continue
+    if (cs > bestCos || (cs === bestCos && other < bestOther)) {
+      best = i
+      bestCos = cs
+      bestOther = other
+    }
+  }
+  if (best < 0) return null
+  const i = best
+  const ground = C.bodyA[i] === id ? C.bodyB[i] : C.bodyA[i]
+  const s = C.bodyB[i] === id ? 1 : -1
+  const nx = s * C.normalX[i] + 0,
+    ny = s * C.normalY[i] + 0
+  // contact point (the first point's anchor on the ground) and the ground's velocity there
+  const c = world.components
+  const groundIsA = C.bodyA[i] === ground
+  const rx = groundIsA ? C.anchorAx[2 * i] : C.anchorBx[2 * i]
+  const ry = groundIsA ? C.anchorAy[2 * i] : C.anchorBy[2 * i]
+  const w = c.AngularVelocity.value[ground]
+  const r = out ?? { ground: 0, nx: 0, ny: 0, slope: 0, vx: 0, vy: 0 }
+  r.ground = ground
+  r.nx = nx
+  r.ny = ny
+  r.slope = Math.acos(Math.min(1, Math.max(-1, bestCos)))
+  r.vx = c.Velocity.x[ground] - w * ry
+  r.vy = c.Velocity.y[ground] + w * rx
+  return r
+}

@@ -32,7 +32,7 @@ export {
   removeJoint,
 } from './joints.js'
 export { spawnScreenBounds } from './bounds.js'
-export { contactsOf } from './contacts.js'
+export { contactsOf, groundOf } from './contacts.js'
 export { MATERIALS } from './materials.js'
 export {
   setVelocity,

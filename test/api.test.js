@@ -40,6 +40,7 @@ const EXPECTED = [
   'defineSystem',
   'ellipticK',
   'getIntegrator',
+  'groundOf',
   'isAlive',
   'jacobiSn',
   'loadScene',

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest'
 import {
   attachPipeline,
   contactsOf,
+  groundOf,
   createPhysicsWorld,
   defineSystem,
   Phase,
@@ -206,5 +207,89 @@ describe('preSolve hook', () => {
     expect(() => step(world)).toThrow(
       'detectContacts: a preSolve hook must return true (keep the contact) or false (disable it), got 1',
     )
+  })
+})
+
+describe('groundOf', () => {
+  it('standing on flat ground, in the air, against a wall', () => {
+    const world = rigidWorld()
+    const ground = spawnBox(world, { x: 0, y: 0.5, width: 20, height: 1, type: 'static' })
+    const wall = spawnBox(world, { x: 3, y: -3, width: 1, height: 6, type: 'static' })
+    const box = spawnBox(world, { x: 0, y: -0.5, width: 1, height: 1 })
+    const flyer = spawnCircle(world, { x: -5, y: -6, radius: 0.3 })
+    // pressed against the wall, off the ground (gravity sideways for this one body is not
+    // possible: a body pushed into the wall by a force instead)
+    const leaner = spawnBox(world, { x: 2.25, y: -4, width: 0.5, height: 0.5, gravityScale: 0 })
+    for (let i = 0; i < 30; i++) {
+      world.components.Force.x[leaner] = 20
+      world.forcesDirty = true
+      step(world)
+    }
+    const g = groundOf(world, box)
+    expect(g?.ground).toBe(ground)
+    expect(g?.nx).toBeCloseTo(0, 9)
+    expect(g?.ny).toBeCloseTo(-1, 9) // up, from the ground to the box
+    expect(g?.slope).toBeCloseTo(0, 6)
+    expect([g?.vx, g?.vy]).toEqual([0, 0])
+    expect(groundOf(world, flyer)).toBeNull()
+    expect(world.contacts.count).toBeGreaterThan(0)
+    expect(groundOf(world, leaner)).toBeNull() // touches only the wall (slope 90°)
+    expect(groundOf(world, leaner, { maxSlope: Math.PI / 2 })?.ground).toBe(wall)
+  })
+
+  it('a slope counts up to maxSlope', () => {
+    const world = rigidWorld()
+    const a = (30 * Math.PI) / 180
+    const slope = spawnBox(world, { x: 0, y: 0, width: 10, height: 1, angle: a, type: 'static', friction: 1 })
+    // a box resting on the slope's top face, turned with it
+    const box = spawnBox(world, {
+      x: -Math.sin(a) * 1,
+      y: -Math.cos(a) * 1,
+      width: 1,
+      height: 1,
+      angle: a,
+      friction: 1,
+    })
+    stepN(world, 20)
+    const g = groundOf(world, box)
+    expect(g?.ground).toBe(slope)
+    expect(g?.slope).toBeCloseTo(a, 2)
+    expect(groundOf(world, box, { maxSlope: (20 * Math.PI) / 180 })).toBeNull()
+  })
+
+  it("a moving platform's velocity at the contact, to ride it", () => {
+    const world = rigidWorld()
+    const lift = spawnBox(world, { x: 0, y: 0, width: 4, height: 0.5, type: 'kinematic', vx: 2, vy: -1 })
+    const box = spawnBox(world, { x: 0, y: -0.75, width: 1, height: 1, friction: 1 })
+    stepN(world, 5)
+    const g = groundOf(world, box)
+    expect(g?.ground).toBe(lift)
+    expect(g?.vx).toBeCloseTo(2, 12)
+    expect(g?.vy).toBeCloseTo(-1, 12)
+    // a turning platform: v + ω × r at the contact point
+    const world2 = rigidWorld()
+    const wheel = spawnBox(world2, { x: 0, y: 0, width: 6, height: 0.5, type: 'kinematic', omega: -0.1 })
+    const rider = spawnBox(world2, { x: 2, y: -0.75, width: 0.5, height: 1, friction: 1 })
+    step(world2)
+    const h = groundOf(world2, rider)
+    expect(h?.ground).toBe(wheel)
+    const C = world2.contacts
+    const i = [...Array(C.count).keys()].find((k) => C.bodyA[k] === rider || C.bodyB[k] === rider) ?? 0
+    const gA = C.bodyA[i] === wheel
+    const rx = gA ? C.anchorAx[2 * i] : C.anchorBx[2 * i]
+    expect(h?.vy).toBeCloseTo(-0.1 * rx, 12) // ω × r, r about 2 m out along x (turning up under the rider)
+    expect(rx).toBeGreaterThan(1.5)
+  })
+
+  it('bad input names function, field and value', () => {
+    const world = rigidWorld()
+    const e = spawnCircle(world, { x: 0, y: 0, radius: 1 })
+    expect(() => groundOf(world, e, { maxSlope: -1 })).toThrow(
+      'groundOf: maxSlope must be an angle in 0..π rad, got -1',
+    )
+    expect(() => groundOf(world, e, /** @type {any} */ ({ slope: 1 }))).toThrow(
+      "groundOf: unknown option 'slope'",
+    )
+    expect(() => groundOf(world, 99, {})).toThrow('groundOf: e must be the entity id of a live body, got 99')
   })
 })
