@@ -32,6 +32,32 @@ export {
   removeJoint,
 } from './joints.js'
 export { spawnScreenBounds } from './bounds.js'
+export { contactsOf, groundOf } from './contacts.js'
+export { MATERIALS } from './materials.js'
+export {
+  setVelocity,
+  setAngularVelocity,
+  teleport,
+  wake,
+  putToSleep,
+  keepAwake,
+  setBodyType,
+  setFixedRotation,
+  moveKinematic,
+  applyForceAtPoint,
+  applyImpulseAtPoint,
+  applyTorque,
+  applyAngularImpulse,
+} from './control.js'
+export {
+  raycast,
+  raycastAll,
+  queryPoint,
+  queryAABB,
+  overlapShape,
+  shapeCast,
+  refreshQueries,
+} from './query.js'
 export { INTEGRATORS, getIntegrator, createIntegratorScratch } from './integrators/index.js'
 export { stepEuler } from './integrators/euler.js'
 export { stepSemiImplicitEuler } from './integrators/semi-implicit-euler.js'

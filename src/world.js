@@ -129,6 +129,13 @@ export function createPhysicsWorld(options = {}) {
     contactsPrev: createContactStore(64),
     /** contact and sensor events of the last step (src/collision/events.js) */
     events: createEvents(16),
+    /**
+     * World queries' bounding-volume tree (src/query.js), built by the first query after a step
+     * or a change; queryVersion is bumped by every call that creates, removes or moves a body
+     * between steps, so the next query rebuilds it. Derived data: not in snapshots.
+     */
+    queryCache: /** @type {import('./query.js').QueryCache | null} */ (null),
+    queryVersion: 0,
     /** live queries (registered once; .dense is the current id list) */
     q: /** @type {Queries} */ (/** @type {unknown} */ (null)),
   })
@@ -148,6 +155,7 @@ export function createPhysicsWorld(options = {}) {
     sticky: live([c.Sticky]),
     bullets: live([c.Bullet]),
     sleeping: live([c.Sleeping]),
+    keepAwake: live([c.KeepAwake]),
   }
   return world
 }
@@ -157,7 +165,7 @@ export function createPhysicsWorld(options = {}) {
  * .has(e) a membership test).
  * @typedef {{ bodies: Query, dynamic: Query, awake: Query, kinematic: Query, colliders: Query,
  *   pendulums: Query, springs: Query, joints: Query, sensors: Query, sticky: Query, bullets: Query,
- *   sleeping: Query }} Queries
+ *   sleeping: Query, keepAwake: Query }} Queries
  * bitECS's default sparse set keeps `dense` as a plain array (the typed-array variant is opt-in).
  * @typedef {ReturnType<typeof registerQuery> & { dense: number[] }} Query
  */

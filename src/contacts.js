@@ -1,0 +1,174 @@
+/**
+ * Contact hooks for games: one body's view of the last step's events. world.events holds every
+ * pair in the manifold's order (a, b with the normal from a to b, the order detection picks by
+ * shape type), so a game that asks "what did my ball hit?" would otherwise test both orders and
+ * flip the normal itself; contactsOf does that, deterministically (events in the order the step
+ * raised them).
+ *
+ * Game data and tags (score values, "breakable", "coin") are the game's own bitECS components:
+ * `const Breakable = { hp: new Float32Array(world.settings.capacity) }`, `addComponent(world, e,
+ * Breakable)`, `hasComponent(world, other, Breakable)` on an event's `other` (README, "Build your
+ * own game").
+ *
+ * To disable contacts before the solver sees them (one-way platforms), a system declares a
+ * preSolve hook (src/pipeline.js Hooks).
+ */
+import { hasComponent } from 'bitecs'
+import { entityId } from './body.js'
+
+/** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
+
+/**
+ * One event as seen from body e.
+ * @typedef {object} ContactOf
+ * @property {number} other    the other body (for sensor events: the other party, sensor or not)
+ * @property {number} nx       unit contact normal pointing from e towards `other`
+ * @property {number} ny       (0, 0 for end and sensor events: no manifold)
+ * @property {number} speed    approach speed at the start of the step, m/s (begin only, else 0)
+ * @property {number} impulse  whole normal impulse of the impact, N·s, restitution included (begin only)
+ * @property {number} manifold index into world.contacts (begin), −1 otherwise
+ */
+
+const KINDS = ['begin', 'end', 'sensorBegin', 'sensorEnd']
+
+/**
+ * The last step's `kind` events that involve body e, as { other, nx, ny, speed, impulse,
+ * manifold } seen from e. Read after step() returns.
+ * @param {PhysicsWorld} world
+ * @param {number} e id or handle
+ * @param {'begin' | 'end' | 'sensorBegin' | 'sensorEnd'} kind
+ * @param {ContactOf[]} [out] array to fill (its objects are reused; its length is set)
+ * @returns {ContactOf[]}
+ */
+export function contactsOf(world, e, kind, out) {
+  const where = 'contactsOf'
+  if (!world || typeof world !== 'object' || !(/** @type {any} */ (world).events))
+    throw new Error(`${where}: world must be a world made by createPhysicsWorld, got ${String(world)}`)
+  // a removed body's end events name its old id: accept any positive id, live or not, for 'end'
+  let id
+  if (
+    (kind === 'end' || kind === 'sensorEnd') &&
+    Number.isSafeInteger(e) &&
+    e > 0 &&
+    e < world.settings.capacity
+  )
+    id = e
+  else {
+    id = entityId(world, where, 'e', e, 'body')
+    if (!hasComponent(world, id, world.components.Body))
+      throw new Error(`${where}: e must be the entity id of a live body, got ${String(e)} (not a body)`)
+  }
+  if (!KINDS.includes(kind))
+    throw new Error(`${where}: kind must be one of ${KINDS.join(', ')}, got '${String(kind)}'`)
+  if (out !== undefined && !Array.isArray(out))
+    throw new Error(`${where}: out must be an array to fill, got ${String(out)}`)
+  const res = out ?? []
+  const list = world.events[kind]
+  const C = world.contacts
+  let n = 0
+  for (let k = 0; k < list.count; k++) {
+    const a = list.a[k],
+      b = list.b[k]
+    if (a !== id && b !== id) continue
+    let r = res[n]
+    if (r === undefined || r === null || typeof r !== 'object')
+      r = res[n] = { other: 0, nx: 0, ny: 0, speed: 0, impulse: 0, manifold: -1 }
+    const sign = a === id ? 1 : -1
+    const m = list.manifold[k]
+    r.other = a === id ? b : a
+    r.manifold = m
+    r.nx = m >= 0 ? sign * C.normalX[m] + 0 : 0
+    r.ny = m >= 0 ? sign * C.normalY[m] + 0 : 0
+    r.speed = list.speed[k]
+    r.impulse = list.impulse[k]
+    n++
+  }
+  res.length = n
+  return res
+}
+
+/**
+ * @typedef {object} Ground
+ * @property {number} ground  the body e stands on
+ * @property {number} nx      the ground's surface normal there, unit, pointing from the ground to e
+ * @property {number} ny
+ * @property {number} slope   angle between that normal and "up" (against gravity), rad
+ * @property {number} vx      the ground's velocity at the contact point, m/s (ride moving platforms with it)
+ * @property {number} vy
+ */
+
+/**
+ * What body e stands on: among the bodies it touches (this step's touching contacts, sleeping
+ * ones included), the one whose surface normal is closest to "up" (against gravity; −y when there
+ * is none), if that normal is within `maxSlope` of up (default 50°, rad). Ties go to the lower id.
+ * Returns null when e stands on nothing (in the air, or only against walls and steep slopes).
+ * The ground's velocity is taken at the contact point (v + ω × r), so a character on a turning
+ * or moving platform can be carried with it.
+ * @param {PhysicsWorld} world
+ * @param {number} e id or handle
+ * @param {{ maxSlope?: number }} [opts]
+ * @param {Ground} [out] object to fill and return
+ * @returns {Ground | null}
+ */
+export function groundOf(world, e, opts, out) {
+  const where = 'groundOf'
+  if (!world || typeof world !== 'object' || !(/** @type {any} */ (world).contacts))
+    throw new Error(`${where}: world must be a world made by createPhysicsWorld, got ${String(world)}`)
+  const id = entityId(world, where, 'e', e, 'body')
+  if (!hasComponent(world, id, world.components.Body))
+    throw new Error(`${where}: e must be the entity id of a live body, got ${String(e)} (not a body)`)
+  if (opts !== undefined && (opts === null || typeof opts !== 'object'))
+    throw new Error(`${where}: options must be an object, got ${String(opts)}`)
+  for (const k of Object.keys(opts ?? {})) {
+    if (k !== 'maxSlope') throw new Error(`${where}: unknown option '${k}'; valid options are maxSlope`)
+  }
+  const maxSlope = opts?.maxSlope ?? (50 * Math.PI) / 180
+  if (typeof maxSlope !== 'number' || !(maxSlope >= 0 && maxSlope <= Math.PI))
+    throw new Error(`${where}: maxSlope must be an angle in 0..π rad, got ${String(maxSlope)}`)
+  if (out !== undefined && (out === null || typeof out !== 'object'))
+    throw new Error(`${where}: out must be an object to fill, got ${String(out)}`)
+  const g = world.gravity
+  const gl = Math.hypot(g.x, g.y)
+  const ux = gl > 0 ? -g.x / gl : 0,
+    uy = gl > 0 ? -g.y / gl : -1
+  const minCos = Math.cos(maxSlope)
+  const C = world.contacts
+  let best = -1,
+    bestCos = -2,
+    bestOther = 0
+  for (let i = 0; i < C.count; i++) {
+    if (!C.touching[i]) continue
+    const a = C.bodyA[i],
+      b = C.bodyB[i]
+    if (a !== id && b !== id) continue
+    // the manifold normal points from A to B; the ground's normal points from the ground to e
+    const cs = (b === id ? 1 : -1) * (C.normalX[i] * ux + C.normalY[i] * uy)
+    const other = a === id ? b : a
+    if (cs < minCos - 1e-12) continue
+    if (cs > bestCos || (cs === bestCos && other < bestOther)) {
+      best = i
+      bestCos = cs
+      bestOther = other
+    }
+  }
+  if (best < 0) return null
+  const i = best
+  const ground = C.bodyA[i] === id ? C.bodyB[i] : C.bodyA[i]
+  const s = C.bodyB[i] === id ? 1 : -1
+  const nx = s * C.normalX[i] + 0,
+    ny = s * C.normalY[i] + 0
+  // contact point (the first point's anchor on the ground) and the ground's velocity there
+  const c = world.components
+  const groundIsA = C.bodyA[i] === ground
+  const rx = groundIsA ? C.anchorAx[2 * i] : C.anchorBx[2 * i]
+  const ry = groundIsA ? C.anchorAy[2 * i] : C.anchorBy[2 * i]
+  const w = c.AngularVelocity.value[ground]
+  const r = out ?? { ground: 0, nx: 0, ny: 0, slope: 0, vx: 0, vy: 0 }
+  r.ground = ground
+  r.nx = nx
+  r.ny = ny
+  r.slope = Math.acos(Math.min(1, Math.max(-1, bestCos)))
+  r.vx = c.Velocity.x[ground] - w * ry
+  r.vy = c.Velocity.y[ground] + w * rx
+  return r
+}
