@@ -106,21 +106,22 @@ function prepareContacts(world, h) {
     deep[C.bodyA[i]] = 0
     deep[C.bodyB[i]] = 0
   }
+  // pass 1 marks each deep manifold (pushScale 0) and counts them per body; pass 2 shares
   for (let i = 0; i < C.awakeCount; i++) {
     const sep =
       C.pointCount[i] === 2 ? Math.min(C.separation[2 * i], C.separation[2 * i + 1]) : C.separation[2 * i]
-    if (sep < deepLimit) {
+    const isDeep = sep < deepLimit
+    pushScale[i] = isDeep ? 0 : 1
+    if (isDeep) {
       deep[C.bodyA[i]]++
       deep[C.bodyB[i]]++
     }
   }
   for (let i = 0; i < C.awakeCount; i++) {
+    if (pushScale[i] !== 0) continue
     const a = C.bodyA[i],
       b = C.bodyB[i]
-    const sep =
-      C.pointCount[i] === 2 ? Math.min(C.separation[2 * i], C.separation[2 * i + 1]) : C.separation[2 * i]
-    const n = sep < deepLimit ? Math.max(invMass[a] > 0 ? deep[a] : 1, invMass[b] > 0 ? deep[b] : 1) : 1
-    pushScale[i] = 1 / n
+    pushScale[i] = 1 / Math.max(invMass[a] > 0 ? deep[a] : 1, invMass[b] > 0 ? deep[b] : 1)
   }
   for (let i = 0; i < C.awakeCount; i++) {
     const a = C.bodyA[i],
