@@ -24,6 +24,12 @@ import { INTEGRATORS } from './integrators/index.js'
  * @property {number} linearSlop           allowed overlap, m (contacts settle at this depth instead of jittering);
  *   the default is LINEAR_SLOP (src/math/tolerances.js), which the kernels share
  * @property {number} speculativeDistance  contacts are created this far before touching, m
+ * @property {number} lengthUnit           the size of a typical body, m (default 1: bodies of 5 cm to 50 m). Like
+ *   Box2D's length units per metre, it scales the defaults of every length tolerance (linearSlop,
+ *   speculativeDistance, maxPushout, restitutionThreshold, sleepLinearSpeed ∝ L), the soft
+ *   stiffness (contactHertz, jointHertz ∝ 1/√L, so a resting stack sinks the same fraction of
+ *   its size: the static deflection is g/ω²) and the substeps that stiffness needs; a value
+ *   given explicitly wins over the scaled default (docs/physics.md, "Length unit")
  * @property {'sap' | 'grid'} broadphase  sort-and-sweep (default) or uniform grid
  * @property {number} gridCellSize         grid cell, m (0 = automatic: twice the mean box of the dynamic bodies)
  * @property {MixRule} frictionMixing      how two frictions combine (default sqrt(a·b))
@@ -54,6 +60,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
   restitutionThreshold: 1,
   linearSlop: LINEAR_SLOP,
   speculativeDistance: 0.02,
+  lengthUnit: 1,
   broadphase: 'sap',
   gridCellSize: 0,
   frictionMixing: 'sqrt',
@@ -70,6 +77,49 @@ export const DEFAULT_SETTINGS = Object.freeze({
 })
 
 const MIX = ['sqrt', 'min', 'max', 'mean']
+
+/** the defaults that are lengths (or speeds: lengths per second) and scale with lengthUnit */
+const LENGTH_SCALED = /** @type {const} */ ([
+  'linearSlop',
+  'speculativeDistance',
+  'maxPushout',
+  'restitutionThreshold',
+  'sleepLinearSpeed',
+])
+/** the defaults that are stiffnesses and scale with 1/√lengthUnit */
+const STIFFNESS_SCALED = /** @type {const} */ (['contactHertz', 'jointHertz'])
+
+/**
+ * The defaults a world of length unit L gets. Under gravity g a resting contact of stiffness ω
+ * sinks g/ω² (docs/physics.md, "Length unit"); keeping that a fixed fraction of the body size
+ * L needs ω ∝ 1/√L, and the soft step needs a substep rate of at least 4ω/2π (stiffness is
+ * clamped to ¼ of it), so the default substeps rise to that too. Only keys the user did not
+ * give are returned.
+ * @param {number} L
+ * @param {Partial<WorldSettings>} given
+ * @param {string} where
+ * @returns {Partial<WorldSettings>}
+ */
+function scaledDefaults(L, given, where) {
+  /** @type {Record<string, number>} */
+  const out = {}
+  for (const k of LENGTH_SCALED) if (given[k] === undefined) out[k] = DEFAULT_SETTINGS[k] * L
+  for (const k of STIFFNESS_SCALED) if (given[k] === undefined) out[k] = DEFAULT_SETTINGS[k] / Math.sqrt(L)
+  if (given.substeps === undefined) {
+    const hz = given.contactHertz ?? out.contactHertz
+    const dt = given.dt ?? DEFAULT_SETTINGS.dt
+    // 1e-9: 4·hz·dt that is an integer up to rounding must not ask for one more substep
+    const need = Math.max(DEFAULT_SETTINGS.substeps, Math.ceil(4 * hz * dt - 1e-9))
+    if (need > 64) {
+      throw new Error(
+        `${where}: lengthUnit ${L} m needs ${need} substeps at dt ${dt} s (at most 64): ` +
+          `use dt <= ${(64 / (4 * hz)).toPrecision(3)} s or set contactHertz and substeps yourself`,
+      )
+    }
+    out.substeps = need
+  }
+  return out
+}
 
 /**
  * @param {string} where
@@ -119,9 +169,13 @@ export function resolveSettings(overrides = {}, where = 'createPhysicsWorld') {
     num(where, 'gravity.x', g.x)
     num(where, 'gravity.y', g.y)
   }
+  const L = overrides.lengthUnit ?? 1
+  num(where, 'lengthUnit', L, undefined, true)
+  if (L < 1e-4 || L > 1e4) throw new Error(`${where}: lengthUnit must be in 1e-4..1e4 m, got ${L}`)
   /** @type {WorldSettings} */
   const s = {
     ...DEFAULT_SETTINGS,
+    ...(L === 1 ? {} : scaledDefaults(L, overrides, where)),
     ...overrides,
     gravity: g === undefined ? { ...DEFAULT_SETTINGS.gravity } : { x: g.x, y: g.y },
   }
