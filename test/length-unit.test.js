@@ -56,7 +56,12 @@ describe('settings.lengthUnit', () => {
   })
 
   it('lets explicit settings win over the scaled defaults', () => {
-    const s = createPhysicsWorld({ lengthUnit: 0.01, linearSlop: 0.001, substeps: 8, contactHertz: 50 }).settings
+    const s = createPhysicsWorld({
+      lengthUnit: 0.01,
+      linearSlop: 0.001,
+      substeps: 8,
+      contactHertz: 50,
+    }).settings
     expect(s.linearSlop).toBe(0.001)
     expect(s.substeps).toBe(8)
     expect(s.contactHertz).toBe(50)
@@ -71,11 +76,19 @@ describe('settings.lengthUnit', () => {
   })
 
   it('rejects bad values naming the setting and the value', () => {
-    expect(() => createPhysicsWorld({ lengthUnit: 0 })).toThrow(/createPhysicsWorld: lengthUnit must be > 0, got 0/)
-    expect(() => createPhysicsWorld({ lengthUnit: NaN })).toThrow(/lengthUnit must be a finite number, got NaN/)
-    expect(() => createPhysicsWorld({ lengthUnit: 1e-5 })).toThrow(/lengthUnit must be in 1e-4\.\.1e4 m, got 0\.00001|lengthUnit must be in 1e-4\.\.1e4 m, got 1e-5/)
+    expect(() => createPhysicsWorld({ lengthUnit: 0 })).toThrow(
+      /createPhysicsWorld: lengthUnit must be > 0, got 0/,
+    )
+    expect(() => createPhysicsWorld({ lengthUnit: NaN })).toThrow(
+      /lengthUnit must be a finite number, got NaN/,
+    )
+    expect(() => createPhysicsWorld({ lengthUnit: 1e-5 })).toThrow(
+      /lengthUnit must be in 1e-4\.\.1e4 m, got 0\.00001|lengthUnit must be in 1e-4\.\.1e4 m, got 1e-5/,
+    )
     // 0.1 mm at 60 Hz would need 200 substeps: an error that says what to do instead
-    expect(() => createPhysicsWorld({ lengthUnit: 1e-4 })).toThrow(/lengthUnit 0\.0001 m needs 200 substeps at dt .* use dt <= 0\.00533 s/)
+    expect(() => createPhysicsWorld({ lengthUnit: 1e-4 })).toThrow(
+      /lengthUnit 0\.0001 m needs 200 substeps at dt .* use dt <= 0\.00533 s/,
+    )
   })
 
   it('without it, a stack of 1 cm boxes falls over (the defaults are for bodies from ~5 cm up)', () => {
