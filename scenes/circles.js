@@ -3,7 +3,7 @@ import { createRng } from '../src/math/random.js'
 import { warnOnce } from '../src/world.js'
 import { defineScene } from '../src/scene.js'
 import { spawnCircle } from '../src/body.js'
-import { rigidBodySystems } from '../systems/index.js'
+import { impactSystems } from '../systems/index.js'
 
 const PALETTE = [0x4fc3f7, 0x81c784, 0xffb74d, 0xe57373, 0xba68c8, 0xfff176]
 
@@ -19,12 +19,11 @@ export default defineScene({
   title: 'Bouncing balls',
   description: 'Circle–circle elastic collisions inside the screen edges; mass proportional to area.',
   hint: 'Drag a ball to throw it; change the count, sizes and restitution in the panel.',
-  systems: rigidBodySystems,
-  // 240 Hz steps (1 substep each, the same solver work as 60 Hz × 4): three-ball meetings within
-  // one step, which the restitution pass handles inelastically, become 4× rarer (README, Known limits)
+  // Exact, time-ordered impacts (systems/resolve-impacts.js) instead of the soft contact solve:
+  // every ball–ball and ball–wall collision is an exact two-body impact at its own instant, so
+  // the box keeps its energy at the library's default step (60 Hz, 4 substeps).
+  systems: impactSystems,
   settings: {
-    dt: 1 / 240,
-    substeps: 1,
     restitutionThreshold: 0,
     enableSleep: false,
     gravity: { x: 0, y: 0 },

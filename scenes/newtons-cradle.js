@@ -1,7 +1,7 @@
 import { spawnDistanceJoint } from '../src/joints.js'
 import { defineScene } from '../src/scene.js'
 import { spawnCircle } from '../src/body.js'
-import { rigidBodySystems } from '../systems/index.js'
+import { impactSystems } from '../systems/index.js'
 
 /**
  * Newton's cradle: five equal balls on rigid rods (distance joints to fixed pivots), elastic
@@ -13,11 +13,13 @@ export default defineScene({
   title: "Newton's cradle",
   description: 'Five elastic balls on rods: momentum and energy pass down the line.',
   hint: 'Drag a ball sideways and let go.',
-  systems: rigidBodySystems,
-  // A small step and a gap wider than the speculative margin (0.02 m + motion per step) make
-  // every collision a separate two-ball event, which is what lets the impulse travel down the
-  // line; with the balls touching, the solver sees one simultaneous chain (as Box2D does).
-  settings: { dt: 1 / 240, substeps: 2, restitutionThreshold: 0, enableSleep: false },
+  // Exact, time-ordered impacts (systems/resolve-impacts.js): the balls hang touching, as in a
+  // real cradle, and the blow passes down the line as a chain of two-ball impacts at one
+  // instant, so the far ball leaves with the first ball's speed and the middle ones stay put.
+  // (The soft contact solve sees the touching line as one simultaneous contact and spreads the
+  // blow over all five balls.) The rods are joints, solved by the soft step.
+  systems: impactSystems,
+  settings: { restitutionThreshold: 0, enableSleep: false },
   params: {
     balls: { value: 5, min: 2, max: 9, step: 1, integer: true },
     angle: { value: 45, min: 0, max: 80, step: 1, label: 'release angle (°)' },
@@ -38,7 +40,7 @@ export default defineScene({
   setup(world, p) {
     const r = 0.25,
       L = 2.5
-    const gap = 0.04
+    const gap = 0
     const balls = []
     for (let i = 0; i < p.balls; i++) {
       const px = (i - (p.balls - 1) / 2) * (2 * r + gap)

@@ -81,6 +81,10 @@ export const detectContacts = defineSystem({
       pairCount: 0,
       carry: new Int32Array(256),
       woke: 0,
+      // an exact impact resolver in the pipeline takes every pair that may meet this step as a
+      // candidate (its times of impact are exact, so a wide margin makes no ghost contacts)
+      sweepAll: world.pipeline?.systems.some((s) => s.provides.includes('exactImpacts')) ?? false,
+      wallSweep: 0,
       grid: null,
       manifold: createManifold(),
       table: createPairTable(1024),
@@ -150,6 +154,10 @@ export const detectContacts = defineSystem({
  * @property {number} pairCount
  * @property {Int32Array} carry    scratch: last step's manifolds kept for bodies that sleep this step
  * @property {number} woke         sleeping bodies woken by this step's narrow phase
+ * @property {boolean} sweepAll    every pair's margin covers both bodies' whole motion (an
+ *   'exactImpacts' system is listed); otherwise a dynamic pair's is capped at half the smaller body
+ * @property {number} wallSweep    with sweepAll: the motion a struck body may reach this step (twice
+ *   the fastest speed × dt), the margin of its pairs with static and kinematic bodies, m
  * @property {ReturnType<typeof createGridScratch> | null} grid  grid scratch (broadphase 'grid')
  * @property {Float64Array} manifold  kernel output scratch
  * @property {import('../src/collision/pair-table.js').PairTable} table  last step's pair key → manifold
@@ -216,6 +224,23 @@ function updateBoxes(world, bp, dt) {
   const colliders = world.q.colliders.dense
   const continuous = S.enableContinuous
   const halfSpec = 0.5 * S.speculativeDistance
+  // With exact impacts a body struck within the step can leave faster than it came: an elastic
+  // blow gives it at most twice the striker's speed (a light ball hit by a heavy one), so against
+  // static and kinematic bodies every awake body is swept by twice the fastest speed in the
+  // world, and the wall a struck body then reaches is still a candidate (a missed pair of two
+  // moving bodies only overlaps, which the resolver undoes; a missed wall would let it through).
+  let sweepAllMotion = 0
+  if (bp.sweepAll && continuous) {
+    const awake = world.q.awake.dense
+    let v2 = 0
+    for (let i = 0; i < awake.length; i++) {
+      const e = awake[i]
+      const s2 = vx[e] * vx[e] + vy[e] * vy[e]
+      if (s2 > v2) v2 = s2
+    }
+    sweepAllMotion = 2 * Math.sqrt(v2) * dt
+  }
+  bp.wallSweep = sweepAllMotion
   for (let i = 0; i < colliders.length; i++) {
     const e = colliders[i]
     const k = cls[e]
@@ -244,7 +269,7 @@ function updateBoxes(world, bp, dt) {
     else if (t === SHAPE_POLYGON) polygonAABB(x, y, cs, sn, verts, pstart[e], pcount[e], aabb, o)
     else capsuleAABB(x, y, cs, sn, k1x[e], k1y[e], k2x[e], k2y[e], krad[e], aabb, o)
     // sweep the box along the motion (conservatively: by the full motion in every direction)
-    const g = halfSpec + m
+    const g = halfSpec + (m > sweepAllMotion || k === STATIC ? m : sweepAllMotion)
     aabb[o] -= g
     aabb[o + 1] -= g
     aabb[o + 2] += g
@@ -425,9 +450,10 @@ function narrowPhase(world, bp, cur, dt) {
     const fa = flags[a],
       fb = flags[b]
     // sensors sweep the whole motion too: a sensor pair makes no contact, so it costs no ghosts
-    const fullSweep = ca < AWAKE || cb < AWAKE || ((fa | fb) & (F_BULLET | F_SENSOR)) !== 0
+    const fullSweep = ca < AWAKE || cb < AWAKE || ((fa | fb) & (F_BULLET | F_SENSOR)) !== 0 || bp.sweepAll
     let motion = ext[a] + ext[b]
     if (!fullSweep) motion = Math.min(motion, 0.5 * Math.min(bound[a], bound[b]))
+    else if (bp.wallSweep > 0 && (ca < AWAKE || cb < AWAKE)) motion = Math.max(motion, bp.wallSweep)
     const margin = spec + motion
     // circle pairs (the common case in particle-like scenes) skip the dispatch table
     const pc =

@@ -8,6 +8,7 @@ import { integrateParticles } from './integrate-particles.js'
 import { integratePositions } from './integrate-positions.js'
 import { integrateVelocities } from './integrate-velocities.js'
 import { pendulumMotion } from './pendulum-motion.js'
+import { resolveImpacts } from './resolve-impacts.js'
 import { solveContacts } from './solve-contacts.js'
 import { solveJoints } from './solve-joints.js'
 import { trackPendulumPeriod } from './track-pendulum-period.js'
@@ -21,6 +22,7 @@ export {
   integratePositions,
   integrateVelocities,
   pendulumMotion,
+  resolveImpacts,
   solveContacts,
   solveJoints,
   trackPendulumPeriod,
@@ -39,5 +41,20 @@ export const rigidBodySystems = Object.freeze([
   solveContacts,
   solveJoints,
   integratePositions,
+  updateSleep,
+])
+
+/**
+ * The rigid-body step with exact, time-ordered impacts (resolveImpacts) in place of the soft
+ * contact solve: for discs against discs and against static or kinematic walls, where every
+ * collision must be an exact two-body impact (elastic balls, Newton's cradle). Joints still run
+ * the soft step.
+ */
+export const impactSystems = Object.freeze([
+  dragPointer,
+  detectContacts,
+  integrateVelocities,
+  solveJoints,
+  resolveImpacts,
   updateSleep,
 ])
