@@ -451,6 +451,32 @@ export function report(o = {}) {
       md.push(
         `| ${r.engine} | ${sig(num(r.driftAtOrigin) * 100)} cm | ${sig(num(r.driftAt10km) * 100)} cm | ${pf(r.pass)} |`,
       )
+    if (st.pyramidCreep) {
+      md.push(
+        '',
+        'Pyramid creep (sleeping off, 60 Hz, 4 substeps; drift of the worst box from its start; pass: creep from 10 s to 30 s < 1 cm):',
+        '',
+        '| base | engine | drift at 10 s | drift at 30 s | creep 10 → 30 s | result |',
+        '|---|---|---|---|---|---|',
+      )
+      for (const r of st.pyramidCreep)
+        md.push(
+          `| ${r.base} | ${r.engine} | ${sig(num(r.driftAt10s) * 100)} cm | ${sig(num(r.driftAt30s) * 100)} cm | ${sig(num(r.creep) * 100)} cm | ${pf(r.pass)} |`,
+        )
+    }
+    if (st.pileSettle) {
+      md.push(
+        '',
+        'Piles settle (bitphys, sleeping on; pass: all asleep by 20 s, no wake and no begin/end event after, to 60 s):',
+        '',
+        '| pile | bodies | all asleep at | wakes after | events after | wall time | result |',
+        '|---|---|---|---|---|---|---|',
+      )
+      for (const r of st.pileSettle)
+        md.push(
+          `| ${r.pile} | ${r.bodies} | ${r.asleepAt > 0 ? `${sig(num(r.asleepAt))} s` : 'never'} | ${r.wakesAfter} | ${r.eventsAfter} | ${sig(num(r.wallSeconds))} s | ${pf(r.pass)} |`,
+        )
+    }
     /** @param {any} s */
     const soakLine = (s) =>
       `Rain soak (${s.count} circles, sleeping ${s.sleep === false ? 'off' : 'on (the scene default)'}, ${s.seconds} s simulated in ${sig(num(s.wallSeconds))} s): peak KE ${sig(num(s.peakKineticEnergy))} J, max KE after 30 s ${sig(num(s.maxKineticEnergyAfter30s))} J, escaped ${s.escapedMax}, NaN ${s.nan}: ${pf(s.pass)}`
@@ -473,6 +499,28 @@ export function report(o = {}) {
         `rope k max ${st.ropeLimits.map((/** @type {any} */ r) => `${r.integrator} ${Number.isFinite(num(r.kMax)) ? `${sig(num(r.kMax))} N/m` : 'none'} ${v(r.pass)}`).join(', ')} (theory ${st.ropeLimits.map((/** @type {any} */ r) => (r.kTheory ? sig(num(r.kTheory)) : 'none')).join(', ')} N/m)`,
         `mass-ratio stacks (drift < 2 cm) ${stacks}`,
         `deep overlap ${v(d.pass)}`,
+        ...(st.pyramidCreep
+          ? [
+              `pyramid creep 10 → 30 s ${[...new Set(st.pyramidCreep.map((/** @type {any} */ r) => r.base))]
+                .map(
+                  (base) =>
+                    `base ${base}: ${st.pyramidCreep
+                      .filter((/** @type {any} */ r) => r.base === base)
+                      .map(
+                        (/** @type {any} */ r) =>
+                          `${r.engine} ${sig(num(r.driftAt10s) * 100, 3)} → ${sig(num(r.driftAt30s) * 100, 3)} cm ${v(r.pass)}`,
+                      )
+                      .join(', ')}`,
+                )
+                .join('; ')}`,
+            ]
+          : []),
+        ...(st.pileSettle
+          ? st.pileSettle.map(
+              (/** @type {any} */ r) =>
+                `${r.pile} asleep at ${r.asleepAt > 0 ? `${sig(num(r.asleepAt), 3)} s` : 'never'}, ${r.wakesAfter} wakes and ${r.eventsAfter} events after ${v(r.pass)}`,
+            )
+          : []),
         `pyramid 10 km out ${st.farFromOrigin.map((/** @type {any} */ r) => `${r.engine} ${sig(num(r.difference) * 100, 2)} cm ${v(r.pass)}`).join(', ')}`,
         ...soaks.map(
           (/** @type {any} */ s) =>

@@ -13,7 +13,8 @@ import { bitphys } from './peers/bitphys.js'
 import { ENGINES, initEngines } from './peers/index.js'
 import { ROPE, ropeWorld } from './work-precision.js'
 import { attachPipeline } from '../src/pipeline.js'
-import { spawnParticle, spawnSpring, spawnBox } from '../src/body.js'
+import { spawnParticle, spawnSpring, spawnBox, spawnCircle } from '../src/body.js'
+import { createRng } from '../src/math/random.js'
 import { createPhysicsWorld } from '../src/world.js'
 import { integrateParticles, rigidBodySystems } from '../systems/index.js'
 
@@ -253,6 +254,103 @@ export async function farFromOrigin(o) {
 }
 
 /**
+ * Long-window creep of big pyramids on every engine (sleeping off): the drift of the worst box
+ * from its start at 10 s and at 30 s. A solver that holds a pile adds nothing after the first
+ * seconds; the issue's target for bitphys is creep (30 s minus 10 s) < 1 cm at base 20, 40, 60.
+ * @param {import('./throughput.js').BenchOptions} o
+ */
+export async function pyramidCreep(o) {
+  await initEngines()
+  const bases = o.tiny ? [3] : [20, 40, 60]
+  const s10 = o.tiny ? 5 : 600,
+    s30 = o.tiny ? 10 : 1800
+  const engines = o.quick || o.tiny ? [bitphys] : ENGINES
+  const out = []
+  for (const base of bases) {
+    const desc = pyramid(base)
+    for (const eng of engines) {
+      const b = eng.build(desc, { dt: 1 / 60, substeps: 4, sleep: false })
+      const st = new Float64Array(6 * desc.bodies.length)
+      let at10 = Number.NaN
+      for (let i = 1; i <= s30; i++) {
+        b.step()
+        if (i === s10) {
+          b.read(st)
+          at10 = desc.quality(st, desc).maxDrift
+        }
+      }
+      b.read(st)
+      const at30 = desc.quality(st, desc).maxDrift
+      b.dispose()
+      out.push({
+        base,
+        engine: eng.name,
+        driftAt10s: at10,
+        driftAt30s: at30,
+        creep: at30 - at10,
+        pass: at30 - at10 < 0.01,
+      })
+    }
+  }
+  return out
+}
+
+/**
+ * Piles settle (bitphys, sleeping on, as shipped): a seeded pile of 300 boxes and circles and
+ * the rain scene's 1000 circles, stepped to 60 s: when everything first slept, and the wakes and
+ * begin/end events after that (target: asleep by 20 s, none after).
+ * @param {import('./throughput.js').BenchOptions} o
+ */
+export function pileSettle(o) {
+  const seconds = o.tiny ? 1 : 60
+  /** @param {string} name @param {import('../src/world.js').PhysicsWorld} world */
+  const settle = (name, world) => {
+    const n = world.q.dynamic.dense.length
+    const steps = Math.round(seconds / world.settings.dt)
+    let asleepAt = -1,
+      wakes = 0,
+      events = 0,
+      prev = 0
+    const t0 = performance.now()
+    for (let s = 1; s <= steps; s++) {
+      step(world)
+      const sleeping = world.q.sleeping.dense.length
+      if (asleepAt >= 0) {
+        if (sleeping < prev) wakes++
+        events += world.events.begin.count + world.events.end.count
+      } else if (sleeping === n) asleepAt = s * world.settings.dt
+      prev = sleeping
+    }
+    const wallSeconds = (performance.now() - t0) / 1000
+    return {
+      pile: name,
+      bodies: n,
+      seconds,
+      asleepAt,
+      wakesAfter: wakes,
+      eventsAfter: events,
+      wallSeconds,
+      pass: o.tiny || (asleepAt > 0 && asleepAt <= 20 && wakes === 0 && events === 0),
+    }
+  }
+  const pile = createPhysicsWorld({ dt: 1 / 60, substeps: 4 })
+  attachPipeline(pile, rigidBodySystems)
+  spawnBox(pile, { x: 0, y: 1, width: 40, height: 2, type: 'static' })
+  spawnBox(pile, { x: -10.5, y: -10, width: 1, height: 20, type: 'static' })
+  spawnBox(pile, { x: 10.5, y: -10, width: 1, height: 20, type: 'static' })
+  const rng = createRng(7)
+  const count = o.tiny ? 30 : 300
+  for (let i = 0; i < count; i++) {
+    const x = rng.range(-9, 9),
+      y = -1 - (i / count) * 30 - rng.range(0, 1)
+    if (i % 2) spawnCircle(pile, { x, y, radius: rng.range(0.2, 0.5) })
+    else spawnBox(pile, { x, y, width: rng.range(0.3, 1), height: rng.range(0.3, 1), angle: rng.range(0, 3) })
+  }
+  const rain = loadScene(rainScene, { params: { count: o.tiny ? 50 : 1000 } })
+  return [settle(`random ${count} boxes and circles`, pile), settle(`rain ${o.tiny ? 50 : 1000}`, rain)]
+}
+
+/**
  * Soak of the rain scene (scenes/rain.js: 1000 circles) for an hour simulated (quick: 45 s): no NaN,
  * nothing escapes, kinetic energy after the first 30 s never exceeds 1% of its peak during the
  * fall. Run twice: as shipped (sleeping on, where a sleeping pile hides jitter by not stepping it)
@@ -321,6 +419,10 @@ export async function run(o = {}) {
   log('deep overlap')
   const far = await farFromOrigin(o)
   log('far from origin')
+  const creep = await pyramidCreep(o)
+  log('pyramid creep')
+  const settle = pileSettle(o)
+  log('pile settle')
   const soak = rainSoak(o, true)
   log('rain soak, sleeping on')
   const soakAwake = rainSoak(o, false)
@@ -334,6 +436,8 @@ export async function run(o = {}) {
     massRatios: stacks,
     deepOverlap: overlap,
     farFromOrigin: far,
+    pyramidCreep: creep,
+    pileSettle: settle,
     rainSoak: soak,
     rainSoakAwake: soakAwake,
   }
