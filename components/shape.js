@@ -1,11 +1,21 @@
 /**
- * Collision shapes, all expressed relative to the body's centre of mass (Position) in the
- * body's local frame (rotated by Angle). Exactly one shape component per collidable body;
- * Shape.type says which, so the narrow phase dispatches without testing components.
+ * Collision shapes. A shape is an entity with Shape and one of Circle / Polygon / Capsule;
+ * Shape.type says which, so the narrow phase dispatches without testing components. Two kinds
+ * (docs/architecture.md, "Bodies and shapes"):
+ * - a body with its own shape (spawnCircle, spawnBox, …): the body entity is also its one shape
+ *   (Shape.body[e] = e), its geometry relative to its centre of mass (Position), rotated by Angle;
+ * - a compound body (spawnCompound, src/compound.js): the body entity carries Compound and no
+ *   shape; each part is an entity of its own with Part, Shape, its geometry relative to the part's
+ *   centre (Shape.offsetX/Y from the body's centre of mass, in the body frame), its own Material,
+ *   CollisionFilter and Sensor tag. A part has no Position / Velocity components, but its slots
+ *   of those arrays hold the part's world pose and the velocity of its centre (written by
+ *   syncParts, src/compound.js, before detection and queries), so the kernels read parts and
+ *   single-shape bodies alike.
  *
  * | component | fields                                  | unit | written by | read by |
  * |-----------|-----------------------------------------|------|------------|---------|
- * | Shape     | type (SHAPE_*), boundRadius (m, max distance from the centre to the shape) | | spawn | detect, CCD, render |
+ * | Shape     | type (SHAPE_*), boundRadius (m, max distance from the shape's centre to its outline), body (the body it belongs to), offsetX, offsetY (m, part centre from the body's centre of mass, body frame; 0 for a body's own shape), next (the body's next part, 0 = last) | | spawn | detect, CCD, queries, render |
+ * | Compound  | first (first part), count (parts), boundRadius (m, farthest outline point from the centre of mass) | | spawnCompound | removeBody, shapesOf, render, drag |
  * | Circle    | radius                                  | m    | spawn      | detect, render |
  * | Polygon   | start, count: vertices in world.shapes.verts / norms (local, CCW-in-shoelace sense, see src/math/polygon.js) | | spawn | detect, render |
  * | Capsule   | p1x, p1y, p2x, p2y (local endpoints), radius (0 = segment) | m | spawn | detect, render |
@@ -18,7 +28,21 @@ export const SHAPE_CAPSULE = 3
 /** @param {number} capacity */
 export function createShapeComponents(capacity) {
   return {
-    Shape: { type: new Uint8Array(capacity), boundRadius: new Float64Array(capacity) },
+    Shape: {
+      type: new Uint8Array(capacity),
+      boundRadius: new Float64Array(capacity),
+      body: new Int32Array(capacity),
+      offsetX: new Float64Array(capacity),
+      offsetY: new Float64Array(capacity),
+      next: new Int32Array(capacity),
+    },
+    /** tag: a shape entity of a compound body */
+    Part: {},
+    Compound: {
+      first: new Int32Array(capacity),
+      count: new Uint16Array(capacity),
+      boundRadius: new Float64Array(capacity),
+    },
     Circle: { radius: new Float64Array(capacity) },
     Polygon: { start: new Uint32Array(capacity), count: new Uint8Array(capacity) },
     Capsule: {

@@ -65,10 +65,10 @@ import {
  */
 
 /** Largest mass (kg) and rotational inertia (kg·m²) a dynamic body may have. */
-const MAX_MASS = 1e15
-const MAX_INERTIA = 1e24
+export const MAX_MASS = 1e15
+export const MAX_INERTIA = 1e24
 
-const BODY_KEYS = [
+export const BODY_KEYS = [
   'x',
   'y',
   'angle',
@@ -108,14 +108,14 @@ export function finite(where, key, v) {
 }
 
 /** @param {string} where @param {string} key @param {unknown} v @returns {number} */
-function positive(where, key, v) {
+export function positive(where, key, v) {
   const x = finite(where, key, v)
   if (!(x > 0)) throw new Error(`${where}: ${key} must be > 0, got ${x}`)
   return x
 }
 
 /** @param {string} where @param {string} key @param {unknown} v @returns {number} */
-function nonNegative(where, key, v) {
+export function nonNegative(where, key, v) {
   const x = finite(where, key, v)
   if (x < 0) throw new Error(`${where}: ${key} must be >= 0, got ${x}`)
   return x
@@ -146,7 +146,7 @@ function checkKeys(where, o, extra) {
  * @param {number} area m²
  * @param {number} J second moment of area about the centre, m⁴
  */
-function resolveBody(where, o, area, J) {
+export function resolveBody(where, o, area, J) {
   const type = o.type ?? 'dynamic'
   if (type !== 'dynamic' && type !== 'static' && type !== 'kinematic') {
     throw new Error(`${where}: type must be 'dynamic', 'static' or 'kinematic', got '${type}'`)
@@ -261,7 +261,7 @@ export function newEntity(world, where) {
  * @param {ReturnType<typeof resolveBody>} b
  * @param {BodyOptions} o
  */
-function writeBody(world, where, b, o) {
+export function writeBody(world, where, b, o) {
   const c = world.components
   const e = newEntity(world, where)
   addComponent(world, e, c.Body)
@@ -308,6 +308,10 @@ function writeBody(world, where, b, o) {
   c.Renderable.layer[e] = b.renderLayer
   c.Renderable.alpha[e] = b.alpha
   c.Renderable.visible[e] = b.visible ? 1 : 0
+  // a body is its own shape until spawnCompound says otherwise (components/shape.js)
+  c.Shape.body[e] = e
+  c.Shape.offsetX[e] = c.Shape.offsetY[e] = 0
+  c.Shape.next[e] = 0
   resetSolverBody(world, e)
   if (o.bullet) addComponent(world, e, c.Bullet)
   if (o.sensor) addComponent(world, e, c.Sensor)
@@ -366,7 +370,7 @@ export function spawnParticle(world, o) {
  * @param {ArrayLike<number>} local vertices relative to the centre of mass, our winding
  * @returns {number} start index (in vertices)
  */
-function addPolygonToPool(world, local) {
+export function addPolygonToPool(world, local) {
   const pool = world.shapes
   const count = local.length / 2
   const reuse = pool.free[count]
@@ -699,18 +703,35 @@ export function removeBody(world, e) {
     removeJointEntity(world, e)
     return
   }
+  if (hasComponent(world, e, c.Part))
+    throw new Error(
+      `removeBody: e ${e} is a shape of compound body ${c.Shape.body[e]}, not a body; remove the body`,
+    )
   const removed = world.pipeline ? world.pipeline.hooks.bodyRemoved : []
   for (let i = 0; i < removed.length; i++) removed[i](world, e)
   const pending = world.pendingEvents
-  removeManifoldsOf(world.contacts, e, (a, b) => {
-    pushEvent(pending, 'end', a, b, -1)
+  removeManifoldsOf(world.contacts, e, (a, b, sa, sb) => {
+    pushEvent(pending, 'end', a, b, -1, sa, sb)
   })
   removeManifoldsOf(world.contactsPrev, e, null)
-  if (world.broadphase) dropSensorPairs(world.broadphase.sensors, pending, e)
+  if (world.broadphase) dropSensorPairs(world.broadphase.sensors, pending, e, c.Shape.body)
+  const free = world.shapes.free
   if (hasComponent(world, e, c.Polygon)) {
-    const free = world.shapes.free
     const n = c.Polygon.count[e]
     ;(free[n] ??= []).push(c.Polygon.start[e])
+  }
+  if (hasComponent(world, e, c.Compound)) {
+    // the parts go with their body: vertex slots freed, ids recycled, handles stale
+    for (let p = c.Compound.first[e]; p !== 0; ) {
+      const next = c.Shape.next[p]
+      if (hasComponent(world, p, c.Polygon)) {
+        const n = c.Polygon.count[p]
+        ;(free[n] ??= []).push(c.Polygon.start[p])
+      }
+      world.generation[p]++
+      removeEntity(world, p)
+      p = next
+    }
   }
   // springs and joints that hold this body go with it (their ids would otherwise point at a
   // recycled entity)

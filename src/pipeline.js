@@ -82,10 +82,11 @@ const STAGES_AFTER = Object.freeze(['restitution', 'storeImpulses'])
  *   lets go of a removed body or joint).
  * - stickyTouch(world, a, b, manifold): a Sticky body touched another for the first time (the
  *   joint solver welds the pair).
- * - preSolve(world, a, b, nx, ny, separation) → boolean: called by detectContacts for every
+ * - preSolve(world, a, b, nx, ny, separation, shapeA, shapeB) → boolean: called by detectContacts for every
  *   contact manifold it finds this step (not sensors, not the kept contacts of sleeping bodies),
  *   before the solver sees it, in the broad phase's pair order (deterministic: it depends only on
  *   the state); a, b are the manifold's bodies (normal (nx, ny) from a to b: test both orders),
+ *   shapeA, shapeB their shapes (the body ids themselves unless a compound's part touched),
  *   separation the closest point's gap (m, < 0 overlapping). Returning false disables the
  *   contact for this step: no impulse, no waking, and it counts as not touching (a pair that
  *   touched last step raises `end`, and `begin` when it is next let through). One-way platforms
@@ -97,7 +98,7 @@ const STAGES_AFTER = Object.freeze(['restitution', 'storeImpulses'])
  * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [bodyRemoved]
  * @property {(world: import('./world.js').PhysicsWorld, a: number, b: number, manifold: number) => void} [stickyTouch]
  * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [sleep]
- * @property {(world: import('./world.js').PhysicsWorld, a: number, b: number, nx: number, ny: number, separation: number) => boolean} [preSolve]
+ * @property {(world: import('./world.js').PhysicsWorld, a: number, b: number, nx: number, ny: number, separation: number, shapeA: number, shapeB: number) => boolean} [preSolve]
  */
 const HOOK_NAMES = Object.freeze(['wake', 'bodyRemoved', 'stickyTouch', 'sleep', 'preSolve'])
 

@@ -175,6 +175,8 @@ const QUERY_NAMES = /** @type {const} */ ([
   'sticky',
   'bullets',
   'sleeping',
+  'parts',
+  'compounds',
 ])
 
 /**
@@ -192,6 +194,8 @@ function packEvents(ev) {
       manifold: pack(l.manifold, l.count),
       impulse: pack(l.impulse, l.count),
       speed: pack(l.speed, l.count),
+      shapeA: pack(l.shapeA, l.count),
+      shapeB: pack(l.shapeB, l.count),
     }
   }
   return out
@@ -204,7 +208,7 @@ function unpackEvents(where, v, ev) {
   const o = record(where, v, ['begin', 'end', 'sensorBegin', 'sensorEnd'])
   for (const kind of /** @type {const} */ (['begin', 'end', 'sensorBegin', 'sensorEnd'])) {
     const w = `${where}.${kind}`
-    const l = record(w, o[kind], ['count', 'a', 'b', 'manifold', 'impulse', 'speed'])
+    const l = record(w, o[kind], ['count', 'a', 'b', 'manifold', 'impulse', 'speed', 'shapeA', 'shapeB'])
     const n = int(`${w}.count`, l.count, 0, MAX_COUNT)
     let size = ev[kind].a.length
     while (size < n) size *= 2
@@ -215,8 +219,10 @@ function unpackEvents(where, v, ev) {
       manifold: new Int32Array(size),
       impulse: new Float64Array(size),
       speed: new Float64Array(size),
+      shapeA: new Int32Array(size),
+      shapeB: new Int32Array(size),
     }
-    for (const f of /** @type {const} */ (['a', 'b', 'manifold', 'impulse', 'speed']))
+    for (const f of /** @type {const} */ (['a', 'b', 'manifold', 'impulse', 'speed', 'shapeA', 'shapeB']))
       unpackInto(`${w}.${f}`, l[f], fresh[f], n)
     ev[kind] = fresh
   }

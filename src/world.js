@@ -156,6 +156,8 @@ export function createPhysicsWorld(options = {}) {
     bullets: live([c.Bullet]),
     sleeping: live([c.Sleeping]),
     keepAwake: live([c.KeepAwake]),
+    parts: live([c.Part]),
+    compounds: live([c.Compound]),
   }
   return world
 }
@@ -165,7 +167,7 @@ export function createPhysicsWorld(options = {}) {
  * .has(e) a membership test).
  * @typedef {{ bodies: Query, dynamic: Query, awake: Query, kinematic: Query, colliders: Query,
  *   pendulums: Query, springs: Query, joints: Query, sensors: Query, sticky: Query, bullets: Query,
- *   sleeping: Query, keepAwake: Query }} Queries
+ *   sleeping: Query, keepAwake: Query, parts: Query, compounds: Query }} Queries
  * bitECS's default sparse set keeps `dense` as a plain array (the typed-array variant is opt-in).
  * @typedef {ReturnType<typeof registerQuery> & { dense: number[] }} Query
  */

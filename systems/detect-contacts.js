@@ -1,6 +1,7 @@
 import { observe, onAdd, onRemove } from 'bitecs'
 import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { wakeBody } from '../src/body.js'
+import { syncParts } from '../src/compound.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
 import { sortByMin, sweepPairs } from '../src/collision/broadphase-sap.js'
 import {
@@ -127,6 +128,7 @@ export const detectContacts = defineSystem({
       /** @type {import('../src/collision/events.js').Events} */ (world.events),
       world.stepCount,
       bp.cls,
+      world.components.Shape.body,
     )
     world.contactsPrev = world.contacts
     world.contacts = filled
@@ -169,7 +171,9 @@ const F_SENSOR = 1,
   F_BULLET = 4
 
 /**
- * 1. Motion class and flags from the tag queries (no per-body component lookups).
+ * 1. Motion class and flags from the tag queries (no per-body component lookups). Classes and
+ * flags are per collider (shape); a compound's parts take their body's class and its sticky and
+ * bullet flags, and carry their own sensor flag (components/shape.js).
  * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
  */
 function classifyBodies(world, bp) {
@@ -179,12 +183,25 @@ function classifyBodies(world, bp) {
     cls[colliders[i]] = STATIC
     flags[colliders[i]] = 0
   }
+  const compounds = world.q.compounds.dense
+  for (let i = 0; i < compounds.length; i++) {
+    cls[compounds[i]] = STATIC
+    flags[compounds[i]] = 0
+  }
   markAll(cls, world.q.dynamic.dense, SLEEPING)
   markAll(cls, world.q.awake.dense, AWAKE)
   markAll(cls, world.q.kinematic.dense, KINEMATIC)
   orAll(flags, world.q.sensors.dense, F_SENSOR)
   orAll(flags, world.q.sticky.dense, F_STICKY)
   orAll(flags, world.q.bullets.dense, F_BULLET)
+  const parts = world.q.parts.dense
+  const owner = world.components.Shape.body
+  for (let i = 0; i < parts.length; i++) {
+    const p = parts[i]
+    const b = owner[p]
+    cls[p] = cls[b]
+    flags[p] |= flags[b] & (F_STICKY | F_BULLET)
+  }
 }
 
 /**
@@ -193,6 +210,7 @@ function classifyBodies(world, bp) {
  * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp @param {number} dt
  */
 function updateBoxes(world, bp, dt) {
+  syncParts(world) // parts' poses and velocities from their bodies (src/compound.js)
   const c = world.components
   const S = world.settings
   const px = c.Position.x,
@@ -377,6 +395,7 @@ function narrowPhase(world, bp, cur, dt) {
   const type = c.Shape.type,
     bound = c.Shape.boundRadius
   const rad = c.Circle.radius
+  const owner = c.Shape.body
   const layer = c.CollisionFilter.layer,
     mask = c.CollisionFilter.mask,
     group = c.CollisionFilter.group
@@ -406,6 +425,10 @@ function narrowPhase(world, bp, cur, dt) {
   for (let p = 0; p < np; p++) {
     let a = pairs[2 * p],
       b = pairs[2 * p + 1]
+    // shapes of one body never collide (a compound's parts; a and b are shapes, ba and bb bodies)
+    let ba = owner[a],
+      bb = owner[b]
+    if (ba === bb) continue
     // filters: layers/masks, then groups (shared positive group always collides, negative never)
     const ga = group[a]
     if (ga !== 0 && ga === group[b]) {
@@ -417,9 +440,13 @@ function narrowPhase(world, bp, cur, dt) {
       const t = a
       a = b
       b = t
+      const tb = ba
+      ba = bb
+      bb = tb
     }
+    // manifolds are keyed by shape pair; joints' no-collide pairs name bodies
     const key = pairKey(a, b, cap)
-    if (hasNoCollide && noCollide.has(key)) continue
+    if (hasNoCollide && noCollide.has(ba === a && bb === b ? key : pairKey(ba, bb, cap))) continue
     const ca = cls[a],
       cb = cls[b]
     const fa = flags[a],
@@ -437,25 +464,34 @@ function narrowPhase(world, bp, cur, dt) {
     if (((fa | fb) & F_SENSOR) !== 0) {
       if (pc > 0 && sweptOverlap(world, bp, a, b, margin, minSeparation(out, pc), dt)) {
         const aIsSensor = (fa & F_SENSOR) !== 0
-        sensorOverlap(bp.sensors, ev, key, aIsSensor ? a : b, aIsSensor ? b : a, stepNo)
+        sensorOverlap(bp.sensors, ev, key, aIsSensor ? a : b, aIsSensor ? b : a, stepNo, owner)
       }
       continue
     }
     const pi = pairTableGet(table, key)
     if (pc === 0) continue
     // the game's pre-solve filters (one-way platforms): a disabled contact does not exist this step
-    if (preSolve.length > 0 && !allowContact(world, preSolve, a, b, out, pc)) continue
+    if (preSolve.length > 0 && !allowContact(world, preSolve, ba, bb, a, b, out, pc)) continue
     if (count === cur.capacity) cur = growContactStore(cur, 2 * cur.capacity)
     const i = count++
     const nx = out[M_NX],
       ny = out[M_NY]
     cur.key[i] = key
-    cur.bodyA[i] = a
-    cur.bodyB[i] = b
+    cur.bodyA[i] = ba
+    cur.bodyB[i] = bb
+    cur.shapeA[i] = a
+    cur.shapeB[i] = b
     cur.normalX[i] = nx
     cur.normalY[i] = ny
     cur.pointCount[i] = pc
-    cur.round[i] = (type[a] === SHAPE_CIRCLE ? 1 : 0) | (type[b] === SHAPE_CIRCLE ? 2 : 0)
+    // a disc's surface point does not turn with it only when the disc is centred on its body
+    cur.round[i] = (type[a] === SHAPE_CIRCLE && ba === a ? 1 : 0) | (type[b] === SHAPE_CIRCLE && bb === b ? 2 : 0)
+    // a part's anchors are shifted from its centre to its body's centre of mass (0 for own shapes)
+    const sax = ba === a ? 0 : px[a] - px[ba],
+      say = ba === a ? 0 : py[a] - py[ba]
+    const sbx = bb === b ? 0 : px[b] - px[bb],
+      sby = bb === b ? 0 : py[b] - py[bb]
+    const shifted = ba !== a || bb !== b
     cur.friction[i] = mixFriction(frMix, fr[a], fr[b])
     cur.restitution[i] = mixRestitution(reMix, rest[a], rest[b])
     // the more bouncy-prone body decides: a bouncy ground (threshold 0) bounces slow balls
@@ -474,17 +510,25 @@ function narrowPhase(world, bp, cur, dt) {
       const ray = out[base + P_AAY] - hs * ny
       const rbx = out[base + P_ABX] + hs * nx
       const rby = out[base + P_ABY] + hs * ny
-      cur.anchorAx[k] = rax
-      cur.anchorAy[k] = ray
-      cur.anchorBx[k] = rbx
-      cur.anchorBy[k] = rby
+      if (shifted) {
+        cur.anchorAx[k] = rax + sax
+        cur.anchorAy[k] = ray + say
+        cur.anchorBx[k] = rbx + sbx
+        cur.anchorBy[k] = rby + sby
+      } else {
+        cur.anchorAx[k] = rax
+        cur.anchorAy[k] = ray
+        cur.anchorBx[k] = rbx
+        cur.anchorBy[k] = rby
+      }
       cur.separation[k] = s
       if (s < minSep) minSep = s
       cur.id[k] = out[base + P_ID]
       cur.normalImpulse[k] = 0
       cur.tangentImpulse[k] = 0
       cur.stepImpulse[k] = 0
-      // relative normal velocity at the start of the step (restitution uses it)
+      // relative normal velocity at the start of the step (restitution uses it); a part's slots
+      // hold the velocity of its centre, which the unshifted anchors are measured from
       const dvx = vx[b] - w[b] * rby - vx[a] + w[a] * ray
       const dvy = vy[b] + w[b] * rbx - vy[a] - w[a] * rax
       cur.relativeVelocity[k] = dvx * nx + dvy * ny
@@ -519,11 +563,11 @@ function narrowPhase(world, bp, cur, dt) {
     // A neighbour at rest does not reach it: it must move this step by more than the gap (else
     // a settled pile whose islands fell asleep one after the other woke each other for ever,
     // and rain 1000 never slept).
-    if (ca === SLEEPING && cb !== STATIC && !awake.has(a) && minSep < ext[b]) {
-      wakeBody(world, a)
+    if (ca === SLEEPING && cb !== STATIC && !awake.has(ba) && minSep < ext[b]) {
+      wakeBody(world, ba)
       bp.woke++
-    } else if (cb === SLEEPING && ca !== STATIC && !awake.has(b) && minSep < ext[a]) {
-      wakeBody(world, b)
+    } else if (cb === SLEEPING && ca !== STATIC && !awake.has(bb) && minSep < ext[a]) {
+      wakeBody(world, bb)
       bp.woke++
     }
   }
@@ -625,15 +669,16 @@ function keepManifold(prev, i, cur, k) {
 const NO_HOOKS = Object.freeze([])
 
 /**
- * Ask every preSolve hook (src/pipeline.js Hooks) whether the contact (a, b) in `out` is kept.
+ * Ask every preSolve hook (src/pipeline.js Hooks) whether the contact between bodies a and b
+ * (shapes sa and sb) in `out` is kept.
  * @param {import('../src/world.js').PhysicsWorld} world
  * @param {readonly NonNullable<import('../src/pipeline.js').Hooks['preSolve']>[]} hooks
- * @param {number} a @param {number} b @param {Float64Array} out @param {number} pc
+ * @param {number} a @param {number} b @param {number} sa @param {number} sb @param {Float64Array} out @param {number} pc
  */
-function allowContact(world, hooks, a, b, out, pc) {
+function allowContact(world, hooks, a, b, sa, sb, out, pc) {
   const s = minSeparation(out, pc)
   for (let h = 0; h < hooks.length; h++) {
-    const keep = hooks[h](world, a, b, out[M_NX], out[M_NY], s)
+    const keep = hooks[h](world, a, b, out[M_NX], out[M_NY], s, sa, sb)
     if (keep === false) return false
     if (keep !== true)
       throw new Error(

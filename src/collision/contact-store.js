@@ -2,9 +2,11 @@
  * Contact manifolds in typed arrays (structure of arrays), double-buffered so that each step's
  * new manifolds can pick up last step's impulses (warm starting) by body pair + feature id.
  *
- * Manifold i: bodies bodyA[i], bodyB[i]; unit normal (normalX, normalY) from A to B; up to two
+ * Manifold i: shapes shapeA[i], shapeB[i] (the kernel's A and B: a body's own shape is the body
+ * id, a compound's part its own entity), their bodies bodyA[i], bodyB[i]; unit normal (normalX, normalY) from A to B; up to two
  * points. Point j of manifold i lives at k = 2·i + j. Anchors are world-frame offsets of the
- * contact point from each body's centre of mass at the time of detection.
+ * contact point from each body's centre of mass (not the part's centre) at the time of
+ * detection. Manifolds are keyed by shape pair; the solver, sleep and events use the bodies.
  *
  * Who writes what: detectContacts fills bodies, normal, points, separation, ids, key and copies
  * matched impulses (and marks the matched manifolds of last step's store); solveContacts fills
@@ -30,6 +32,8 @@ export function createContactStore(capacity) {
     key: new Float64Array(m),
     bodyA: new Int32Array(m),
     bodyB: new Int32Array(m),
+    shapeA: new Int32Array(m),
+    shapeB: new Int32Array(m),
     normalX: new Float64Array(m),
     normalY: new Float64Array(m),
     pointCount: new Uint8Array(m),
@@ -108,6 +112,8 @@ export const MANIFOLD_FIELDS = Object.freeze(
     'key',
     'bodyA',
     'bodyB',
+    'shapeA',
+    'shapeB',
     'normalX',
     'normalY',
     'pointCount',
@@ -160,6 +166,8 @@ export function copyManifold(src, i, dst, j) {
   dst.key[j] = src.key[i]
   dst.bodyA[j] = src.bodyA[i]
   dst.bodyB[j] = src.bodyB[i]
+  dst.shapeA[j] = src.shapeA[i]
+  dst.shapeB[j] = src.shapeB[i]
   dst.normalX[j] = src.normalX[i]
   dst.normalY[j] = src.normalY[i]
   dst.pointCount[j] = src.pointCount[i]
@@ -213,9 +221,9 @@ export function copyManifold(src, i, dst, j) {
 
 /**
  * Drop every manifold of body e, keeping the others in order (the store is compacted in place).
- * Calls onTouching(a, b) for each dropped manifold that was touching (its end event).
+ * Calls onTouching(a, b, shapeA, shapeB) for each dropped manifold that was touching (its end event).
  * @param {ContactStore} s @param {number} e
- * @param {((a: number, b: number) => void) | null} onTouching
+ * @param {((a: number, b: number, sa: number, sb: number) => void) | null} onTouching
  * @returns {number} manifolds dropped
  */
 export function removeManifoldsOf(s, e, onTouching) {
@@ -224,7 +232,7 @@ export function removeManifoldsOf(s, e, onTouching) {
   const n = s.count
   for (let i = 0; i < n; i++) {
     if (s.bodyA[i] === e || s.bodyB[i] === e) {
-      if (onTouching && s.touching[i]) onTouching(s.bodyA[i], s.bodyB[i])
+      if (onTouching && s.touching[i]) onTouching(s.bodyA[i], s.bodyB[i], s.shapeA[i], s.shapeB[i])
       if (i < s.awakeCount) awake--
       continue
     }
@@ -237,7 +245,7 @@ export function removeManifoldsOf(s, e, onTouching) {
 }
 
 /**
- * Pair key for bodies a, b (order matters: a is the kernel's shape A): a·capacity + b. Below
+ * Pair key for shapes (or bodies) a, b (order matters: a is the kernel's shape A): a·capacity + b. Below
  * capacity 46341 it fits a small integer, which a Map stores without allocating; above, it is
  * still exact in a double.
  * @param {number} a

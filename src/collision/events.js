@@ -11,8 +11,11 @@
  *               of the step, m/s)
  *   end         a pair stopped touching (or one of its bodies was removed: then it is raised in
  *               the first step after removeBody, naming the removed id)
- *   sensorBegin a body started overlapping a sensor: a = the sensor, b = the other body
+ *   sensorBegin a body started overlapping a sensor: a = the sensor's body, b = the other body
  *   sensorEnd   it stopped overlapping (or either was removed, as for end)
+ * Every event also names the two shapes, shapeA and shapeB (of a and b): for a body with its own
+ * shape the body id itself, for a compound body (src/compound.js) the part that touched; a and b
+ * are always bodies. Two parts of one compound touching one body raise one event each.
  * Sensor events are pushed by detection (sensorOverlap / sensorEnds, called by detectContacts);
  * contact events by emitContactEvents after the solve, because "touching" is decided there (a
  * speculative contact that took an impulse touched this step).
@@ -28,6 +31,8 @@ function eventList(n) {
     manifold: new Int32Array(n),
     impulse: new Float64Array(n),
     speed: new Float64Array(n),
+    shapeA: new Int32Array(n),
+    shapeB: new Int32Array(n),
   }
 }
 
@@ -67,9 +72,10 @@ export function clearEvents(ev) {
  * than ever before).
  * @param {Events} ev @param {EventKind} kind
  * @param {number} a @param {number} b @param {number} i manifold index (−1 if none)
+ * @param {number} [sa] shape of a (default a: a body with its own shape) @param {number} [sb]
  * @returns {number} the event's index in its list
  */
-export function pushEvent(ev, kind, a, b, i) {
+export function pushEvent(ev, kind, a, b, i, sa = a, sb = b) {
   let l = ev[kind]
   if (l.count === l.a.length) {
     const bigger = eventList(l.a.length * 2)
@@ -78,6 +84,8 @@ export function pushEvent(ev, kind, a, b, i) {
     bigger.manifold.set(l.manifold)
     bigger.impulse.set(l.impulse)
     bigger.speed.set(l.speed)
+    bigger.shapeA.set(l.shapeA)
+    bigger.shapeB.set(l.shapeB)
     bigger.count = l.count
     l = ev[kind] = bigger
   }
@@ -87,6 +95,8 @@ export function pushEvent(ev, kind, a, b, i) {
   l.manifold[k] = i
   l.impulse[k] = 0
   l.speed[k] = 0
+  l.shapeA[k] = sa
+  l.shapeB[k] = sb
   return k
 }
 
@@ -101,34 +111,38 @@ export function flushPendingEvents(ev, pending) {
   if (pending.end.count === 0 && pending.sensorEnd.count === 0) return
   for (const kind of REMOVAL_KINDS) {
     const l = pending[kind]
-    for (let k = 0; k < l.count; k++) pushEvent(ev, kind, l.a[k], l.b[k], -1)
+    for (let k = 0; k < l.count; k++) pushEvent(ev, kind, l.a[k], l.b[k], -1, l.shapeA[k], l.shapeB[k])
     l.count = 0
   }
 }
 
 /**
  * Forget every sensor overlap of body e (it is being removed): each live one ends, recorded in
- * `pending` (raised with the next step's events, naming e).
- * @param {SensorState} st @param {Events} pending @param {number} e
+ * `pending` (raised with the next step's events, naming e). Pairs hold shapes; `owner` maps a
+ * shape to its body (Shape.body), so a compound's parts go with it.
+ * @param {SensorState} st @param {Events} pending @param {number} e @param {Int32Array} owner
  */
-export function dropSensorPairs(st, pending, e) {
+export function dropSensorPairs(st, pending, e, owner) {
   if (st.pairs.size === 0) return
   for (const [key, pair] of st.pairs) {
-    if (pair[0] !== e && pair[1] !== e) continue
+    const a = owner[pair[0]],
+      b = owner[pair[1]]
+    if (a !== e && b !== e) continue
     st.pairs.delete(key)
     st.touching.delete(key)
-    pushEvent(pending, 'sensorEnd', pair[0], pair[1], -1)
+    pushEvent(pending, 'sensorEnd', a, b, -1, pair[0], pair[1])
   }
 }
 
 /**
  * A sensor pair overlaps this step: sensorBegin if it did not before.
- * @param {SensorState} st @param {Events} ev @param {number} key @param {number} sensor
- * @param {number} other @param {number} stepNo
+ * @param {SensorState} st @param {Events} ev @param {number} key @param {number} sensor the
+ * sensor shape @param {number} other the other shape @param {number} stepNo
+ * @param {Int32Array} owner shape → body (Shape.body)
  */
-export function sensorOverlap(st, ev, key, sensor, other, stepNo) {
+export function sensorOverlap(st, ev, key, sensor, other, stepNo, owner) {
   if (!st.touching.has(key)) {
-    pushEvent(ev, 'sensorBegin', sensor, other, -1)
+    pushEvent(ev, 'sensorBegin', owner[sensor], owner[other], -1, sensor, other)
     st.pairs.set(key, [sensor, other])
   }
   st.touching.set(key, stepNo)
@@ -139,8 +153,9 @@ export function sensorOverlap(st, ev, key, sensor, other, stepNo) {
  * static (motion class 0 or 3 in `cls`, detectContacts' classes): the broad phase does not test
  * those, and a body that falls asleep inside a sensor is still inside it.
  * @param {SensorState} st @param {Events} ev @param {number} stepNo @param {Uint8Array} cls
+ * @param {Int32Array} owner shape → body (Shape.body)
  */
-export function sensorEnds(st, ev, stepNo, cls) {
+export function sensorEnds(st, ev, stepNo, cls, owner) {
   if (st.touching.size === 0) return
   for (const [key, last] of st.touching) {
     if (last === stepNo) continue
@@ -153,7 +168,7 @@ export function sensorEnds(st, ev, stepNo, cls) {
     }
     st.touching.delete(key)
     st.pairs.delete(key)
-    pushEvent(ev, 'sensorEnd', pair[0], pair[1], -1)
+    pushEvent(ev, 'sensorEnd', owner[pair[0]], owner[pair[1]], -1, pair[0], pair[1])
   }
 }
 
@@ -170,7 +185,8 @@ export function emitContactEvents(world) {
   const ev = world.events
   if (!C || !P || !ev) return
   for (let i = 0; i < P.count; i++) {
-    if (!P.matched[i] && P.touching[i]) pushEvent(ev, 'end', P.bodyA[i], P.bodyB[i], -1)
+    if (!P.matched[i] && P.touching[i])
+      pushEvent(ev, 'end', P.bodyA[i], P.bodyB[i], -1, P.shapeA[i], P.shapeB[i])
   }
   const sticky = world.pipeline ? world.pipeline.hooks.stickyTouch : []
   for (let i = 0; i < C.count; i++) {
@@ -189,13 +205,13 @@ export function emitContactEvents(world) {
     C.touching[i] = touching
     const was = C.wasTouching[i]
     if (touching && !was) {
-      const k = pushEvent(ev, 'begin', C.bodyA[i], C.bodyB[i], i)
+      const k = pushEvent(ev, 'begin', C.bodyA[i], C.bodyB[i], i, C.shapeA[i], C.shapeB[i])
       ev.begin.impulse[k] = imp
       ev.begin.speed[k] = speed
       if (C.flags[i] === 1)
         for (let h = 0; h < sticky.length; h++) sticky[h](world, C.bodyA[i], C.bodyB[i], i)
     } else if (!touching && was) {
-      pushEvent(ev, 'end', C.bodyA[i], C.bodyB[i], -1)
+      pushEvent(ev, 'end', C.bodyA[i], C.bodyB[i], -1, C.shapeA[i], C.shapeB[i])
     }
   }
 }

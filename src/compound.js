@@ -1,0 +1,498 @@
+/**
+ * Compound bodies: one rigid body, several shapes (docs/architecture.md, "Bodies and shapes").
+ *
+ * The body entity carries the motion (Position = the combined centre of mass, Angle, Velocity,
+ * Mass, …) and the Compound component; each part is an entity of its own (Part, Shape and one of
+ * Circle / Polygon / Capsule, Material, CollisionFilter, Sensor) whose geometry is stored about
+ * the part's own centre, placed at Shape.offsetX/Y from the body's centre of mass in the body
+ * frame. A part's angle given at spawn is baked into its geometry (polygon vertices and capsule
+ * endpoints are turned once), so a part turns with its body and detection needs one rotation
+ * per body, not per part.
+ *
+ * Mass properties (docs/physics.md, "Compound bodies"): m = Σ ρᵢAᵢ, centre c = Σ mᵢcᵢ / m,
+ * I = Σ (ρᵢJᵢ + mᵢ|cᵢ − c|²) (parallel-axis theorem; Jᵢ is part i's second moment of area
+ * about its own centroid cᵢ).
+ */
+import { $internal, addComponent, hasComponent } from 'bitecs'
+import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
+import {
+  addPolygonToPool,
+  BODY_KEYS,
+  entityId,
+  finite,
+  MAX_INERTIA,
+  MAX_MASS,
+  newEntity,
+  nonNegative,
+  positive,
+  resolveBody,
+  writeBody,
+} from './body.js'
+import { resolveMaterial } from './materials.js'
+import { decomposePolygon } from './math/decompose.js'
+import { makeBox, polygonArea, polygonInertia, recenterPolygon, validatePolygon } from './math/polygon.js'
+
+/** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
+
+/**
+ * One part of a compound body, in the body's frame as the caller places it (x, y from the body
+ * origin the caller gives; the body's Position becomes the combined centre of mass).
+ * @typedef {object} PartOptions
+ * @property {'circle' | 'box' | 'polygon' | 'capsule'} type
+ * @property {number} [x] - m, part centre (circle centre, box centre, origin of the polygon's or capsule's coordinates)
+ * @property {number} [y] - m
+ * @property {number} [angle] - rad, turns the part about (x, y) (baked into its geometry)
+ * @property {number} [radius] - m (circle; capsule, default 0 = a segment, static bodies only)
+ * @property {number} [width] - m (box)
+ * @property {number} [height] - m (box)
+ * @property {ArrayLike<number>} [vertices] - convex, flat [x0, y0, …], either winding (polygon)
+ * @property {number} [x1] - m, capsule endpoints in the part frame
+ * @property {number} [y1]
+ * @property {number} [x2]
+ * @property {number} [y2]
+ * @property {number} [density] - kg/m² (default: the body's, else 1; sensors 0)
+ * @property {number} [friction]
+ * @property {number} [restitution]
+ * @property {number} [restitutionThreshold]
+ * @property {string | Partial<import('./materials.js').Material>} [material]
+ * @property {boolean} [sensor] - report overlaps, no contact response (and no mass unless a density is given)
+ * @property {number} [layer]
+ * @property {number} [mask]
+ */
+
+/**
+ * @typedef {Omit<import('./body.js').BodyOptions, 'sensor'> & { sensor?: boolean, shapes: PartOptions[] }} CompoundOptions
+ *   body options (x, y, angle: the origin the parts are placed from; type, velocities, drag,
+ *   bullet, sticky, group, colour…) plus the parts; density, friction, restitution, material,
+ *   restitutionThreshold, layer, mask and sensor given on the body are the parts' defaults; mass
+ *   scales every part's density so the parts weigh that much together
+ */
+
+const PART_KEYS = [
+  'type',
+  'x',
+  'y',
+  'angle',
+  'radius',
+  'width',
+  'height',
+  'vertices',
+  'x1',
+  'y1',
+  'x2',
+  'y2',
+  'density',
+  'friction',
+  'restitution',
+  'restitutionThreshold',
+  'material',
+  'sensor',
+  'layer',
+  'mask',
+]
+/** keys each part type takes besides the common ones */
+const TYPE_KEYS = /** @type {Record<string, string[]>} */ ({
+  circle: ['radius'],
+  box: ['width', 'height'],
+  polygon: ['vertices'],
+  capsule: ['x1', 'y1', 'x2', 'y2', 'radius'],
+})
+const GEOMETRY_KEYS = ['radius', 'width', 'height', 'vertices', 'x1', 'y1', 'x2', 'y2']
+
+/** Most parts one compound may have (Compound.count is a Uint16Array). */
+const MAX_PARTS = 4096
+
+/**
+ * A validated part: geometry in the body frame (from the caller's origin), its centroid, area,
+ * second moment about the centroid and material.
+ * @typedef {object} ResolvedPart
+ * @property {number} type SHAPE_*
+ * @property {number} cx centroid in the caller's body frame, m
+ * @property {number} cy
+ * @property {number} area m²
+ * @property {number} J m⁴, about (cx, cy)
+ * @property {number} radius circle / capsule radius
+ * @property {number[]} local polygon vertices about the centroid (body orientation); capsule endpoints [p1x, p1y, p2x, p2y]
+ * @property {number} bound m, farthest outline point from the centroid
+ * @property {number} density
+ * @property {number} friction
+ * @property {number} restitution
+ * @property {number | undefined} restitutionThreshold
+ * @property {number} layer
+ * @property {number} mask
+ * @property {boolean} sensor
+ */
+
+/**
+ * @param {string} where @param {string} f field name for messages @param {Record<string, any>} p
+ * @param {Record<string, any>} body the body's options (part defaults)
+ * @returns {ResolvedPart}
+ */
+function resolvePart(where, f, p, body) {
+  if (p === null || typeof p !== 'object' || Array.isArray(p))
+    throw new Error(`${where}: ${f} must be an object { type, … }, got ${String(p)}`)
+  const type = p.type
+  if (typeof type !== 'string' || !Object.hasOwn(TYPE_KEYS, type))
+    throw new Error(`${where}: ${f}.type must be 'circle', 'box', 'polygon' or 'capsule', got ${String(type)}`)
+  for (const k of Object.keys(p)) {
+    if (!PART_KEYS.includes(k))
+      throw new Error(`${where}: ${f}: unknown option '${k}'; valid options are ${PART_KEYS.join(', ')}`)
+    if (GEOMETRY_KEYS.includes(k) && !TYPE_KEYS[type].includes(k))
+      throw new Error(`${where}: ${f}: a ${type} part takes ${TYPE_KEYS[type].join(', ')}, not '${k}'`)
+  }
+  const x = finite(where, `${f}.x`, p.x ?? 0)
+  const y = finite(where, `${f}.y`, p.y ?? 0)
+  const angle = finite(where, `${f}.angle`, p.angle ?? 0)
+  const ca = Math.cos(angle),
+    sa = Math.sin(angle)
+  /** part frame → body frame (turn by the part's angle about its origin, then place it) */
+  const toBody = (/** @type {number} */ u, /** @type {number} */ v) => [x + ca * u - sa * v, y + sa * u + ca * v]
+  let shape = 0,
+    cx = x,
+    cy = y,
+    area = 0,
+    J = 0,
+    radius = 0,
+    bound = 0
+  /** @type {number[]} */
+  let local = []
+  if (type === 'circle') {
+    shape = SHAPE_CIRCLE
+    radius = positive(where, `${f}.radius`, p.radius)
+    area = Math.PI * radius * radius
+    J = 0.5 * area * radius * radius
+    bound = radius
+  } else if (type === 'box' || type === 'polygon') {
+    shape = SHAPE_POLYGON
+    if (type === 'box') {
+      const hw = 0.5 * positive(where, `${f}.width`, p.width)
+      const hh = 0.5 * positive(where, `${f}.height`, p.height)
+      const b = makeBox(hw, hh)
+      // the box's centre is (x, y) exactly; turned, its vertices turn about it
+      local = angle === 0 ? b : []
+      if (angle !== 0)
+        for (let i = 0; i < b.length; i += 2) local.push(ca * b[i] - sa * b[i + 1], sa * b[i] + ca * b[i + 1])
+    } else {
+      const pts = validatePolygon(p.vertices, `${where}: ${f}.vertices`)
+      const world = []
+      for (let i = 0; i < pts.length; i += 2) world.push(...toBody(pts[i], pts[i + 1]))
+      const r = recenterPolygon(world)
+      local = r.points
+      cx = r.centroid.x
+      cy = r.centroid.y
+    }
+    area = polygonArea(local)
+    J = polygonInertia(local)
+    for (let i = 0; i < local.length; i += 2) bound = Math.max(bound, Math.hypot(local[i], local[i + 1]))
+  } else {
+    shape = SHAPE_CAPSULE
+    const [x1, y1] = toBody(finite(where, `${f}.x1`, p.x1), finite(where, `${f}.y1`, p.y1))
+    const [x2, y2] = toBody(finite(where, `${f}.x2`, p.x2), finite(where, `${f}.y2`, p.y2))
+    radius = nonNegative(where, `${f}.radius`, p.radius ?? 0)
+    const len = Math.hypot(x2 - x1, y2 - y1)
+    if (!(len > 1e-9))
+      throw new Error(`${where}: ${f}: capsule endpoints must differ, got (${p.x1}, ${p.y1}) and (${p.x2}, ${p.y2})`)
+    cx = 0.5 * (x1 + x2)
+    cy = 0.5 * (y1 + y2)
+    local = [x1 - cx, y1 - cy, x2 - cx, y2 - cy]
+    // as spawnCapsule (src/body.js): a box 2r × len plus two half discs, parallel-axis shifted
+    const rr = radius * radius
+    const circleArea = Math.PI * rr
+    const boxArea = 2 * radius * len
+    const lc = (4 * radius) / (3 * Math.PI)
+    const hl = 0.5 * len
+    area = circleArea + boxArea
+    J = circleArea * (0.5 * rr + hl * hl + 2 * hl * lc) + (boxArea * (4 * rr + len * len)) / 12
+    bound = hl + radius
+  }
+  const mat = resolveMaterial(`${where}: ${f}`, p.material ?? body.material)
+  if (p.sensor !== undefined && typeof p.sensor !== 'boolean')
+    throw new Error(`${where}: ${f}.sensor must be true or false, got ${String(p.sensor)}`)
+  const sensor = p.sensor ?? body.sensor ?? false
+  // a sensor part (a foot probe, a trigger zone) weighs nothing unless it is given a density
+  const density = nonNegative(
+    where,
+    `${f}.density`,
+    p.density ?? (sensor ? 0 : (body.density ?? mat.density ?? 1)),
+  )
+  const restitution = nonNegative(
+    where,
+    `${f}.restitution`,
+    p.restitution ?? body.restitution ?? mat.restitution ?? 0,
+  )
+  if (restitution > 1) throw new Error(`${where}: ${f}.restitution must be in 0..1, got ${restitution}`)
+  const friction = nonNegative(where, `${f}.friction`, p.friction ?? body.friction ?? mat.friction ?? 0.6)
+  const thr = p.restitutionThreshold ?? body.restitutionThreshold ?? mat.restitutionThreshold
+  const layer = p.layer ?? body.layer ?? 1
+  const mask = p.mask ?? body.mask ?? 0xffffffff
+  for (const [k, v] of /** @type {const} */ ([
+    ['layer', layer],
+    ['mask', mask],
+  ])) {
+    if (!Number.isInteger(v) || v < 0 || v > 0xffffffff)
+      throw new Error(`${where}: ${f}.${k} must be a 32-bit unsigned integer, got ${v}`)
+  }
+  return {
+    type: shape,
+    cx,
+    cy,
+    area,
+    J,
+    radius,
+    local,
+    bound,
+    density,
+    friction,
+    restitution,
+    restitutionThreshold: thr === undefined ? undefined : nonNegative(where, `${f}.restitutionThreshold`, thr),
+    layer,
+    mask,
+    sensor,
+  }
+}
+
+/**
+ * Ids free for spawning (recycled ones plus never used ones below capacity).
+ * @param {PhysicsWorld} world
+ */
+function freeIds(world) {
+  const idx = /** @type {any} */ (world)[$internal].entityIndex
+  return idx.dense.length - idx.aliveCount + (world.settings.capacity - 1 - idx.maxId)
+}
+
+/**
+ * A rigid body made of several shapes (circles, boxes, convex polygons, capsules) at local
+ * offsets and angles, with combined mass, centre of mass and inertia from the parts (see the
+ * module comment). Returns the body's id; its parts are shapesOf(world, body). The body's
+ * Position is the combined centre of mass: (x, y) + the centre turned by `angle`, as spawnPolygon
+ * places a polygon given about its origin. Everything is validated before the world is touched.
+ * @param {PhysicsWorld} world
+ * @param {CompoundOptions} o
+ * @returns {number} the body's entity id
+ */
+export function spawnCompound(world, o) {
+  return compoundBody(world, 'spawnCompound', o)
+}
+
+/**
+ * @param {PhysicsWorld} world @param {string} where @param {CompoundOptions} o
+ * @returns {number}
+ */
+function compoundBody(world, where, o) {
+  if (o === null || typeof o !== 'object')
+    throw new Error(`${where}: options must be an object, got ${String(o)}`)
+  for (const k of Object.keys(o)) {
+    if (k !== 'shapes' && !BODY_KEYS.includes(k))
+      throw new Error(`${where}: unknown option '${k}'; valid options are shapes, ${BODY_KEYS.join(', ')}`)
+  }
+  const list = o.shapes
+  if (!Array.isArray(list) || list.length === 0)
+    throw new Error(
+      `${where}: shapes must be a non-empty array of parts { type, … }, got ${Array.isArray(list) ? '[]' : String(list)}`,
+    )
+  if (list.length > MAX_PARTS)
+    throw new Error(`${where}: shapes may hold at most ${MAX_PARTS} parts, got ${list.length}`)
+  if (o.sensor !== undefined && typeof o.sensor !== 'boolean')
+    throw new Error(`${where}: sensor must be true or false, got ${String(o.sensor)}`)
+  const parts = list.map((p, i) => resolvePart(where, `shapes[${i}]`, p, o))
+  const type = o.type ?? 'dynamic'
+  // combined mass and centre; without mass (a static compound of densities 0) the area centroid
+  let m = 0,
+    mx = 0,
+    my = 0,
+    A = 0,
+    ax = 0,
+    ay = 0
+  for (const p of parts) {
+    const mi = p.density * p.area
+    m += mi
+    mx += mi * p.cx
+    my += mi * p.cy
+    A += p.area
+    ax += p.area * p.cx
+    ay += p.area * p.cy
+  }
+  if (type === 'dynamic' && !(m > 0))
+    throw new Error(
+      `${where}: a dynamic compound needs mass > 0, got ${m} kg (every part has density 0 or no area)`,
+    )
+  const cx = m > 0 ? mx / m : A > 0 ? ax / A : parts[0].cx
+  const cy = m > 0 ? my / m : A > 0 ? ay / A : parts[0].cy
+  let I = 0
+  for (const p of parts) {
+    const dx = p.cx - cx,
+      dy = p.cy - cy
+    I += p.density * (p.J + p.area * (dx * dx + dy * dy))
+  }
+  // a given mass scales every density (the shape of the mass distribution is kept)
+  let scale = 1
+  if (o.mass !== undefined) {
+    const want = positive(where, 'mass', o.mass)
+    if (m > 0) scale = want / m
+  }
+  m *= scale
+  I *= scale
+  if (type === 'dynamic') {
+    if (!Number.isFinite(m) || m > MAX_MASS) throw new Error(`${where}: mass must be at most ${MAX_MASS} kg, got ${m}`)
+    if (!Number.isFinite(I) || I > MAX_INERTIA)
+      throw new Error(`${where}: rotational inertia must be at most ${MAX_INERTIA} kg·m², got ${I}`)
+  }
+  const angle = finite(where, 'angle', o.angle ?? 0)
+  const cs = Math.cos(angle),
+    sn = Math.sin(angle)
+  const bx = finite(where, 'x', o.x ?? 0) + cs * cx - sn * cy
+  const by = finite(where, 'y', o.y ?? 0) + sn * cx + cs * cy
+  // resolveBody's mass from "area" m at density 1 is m, its inertia I
+  const { shapes: _s, density: _d, mass: _m, sensor: _sensor, ...rest } = o
+  const b = resolveBody(where, { ...rest, x: bx, y: by, angle, density: 1 }, type === 'dynamic' ? m : 0, I)
+  if (type !== 'dynamic') b.density = 0
+  if (freeIds(world) < 1 + parts.length)
+    throw new Error(
+      `${where}: capacity exceeded: ${1 + parts.length} entity ids needed (a body and its ${parts.length} parts), ` +
+        `${freeIds(world)} free below ${world.settings.capacity}; create the world with a larger capacity (createPhysicsWorld({ capacity }))`,
+    )
+  const e = writeBody(world, where, b, { bullet: o.bullet, sticky: o.sticky })
+  const c = world.components
+  addComponent(world, e, c.Compound)
+  c.Material.density[e] = A > 0 ? m / A : 0
+  let reach = 0
+  let prev = 0
+  for (const p of parts) {
+    const s = newEntity(world, where)
+    addComponent(world, s, c.Part)
+    addComponent(world, s, c.Shape)
+    addComponent(world, s, c.Material)
+    addComponent(world, s, c.CollisionFilter)
+    const S = c.Shape
+    S.type[s] = p.type
+    S.boundRadius[s] = p.bound
+    S.body[s] = e
+    S.offsetX[s] = p.cx - cx
+    S.offsetY[s] = p.cy - cy
+    S.next[s] = 0
+    reach = Math.max(reach, Math.hypot(S.offsetX[s], S.offsetY[s]) + p.bound)
+    if (p.type === SHAPE_CIRCLE) {
+      addComponent(world, s, c.Circle)
+      c.Circle.radius[s] = p.radius
+    } else if (p.type === SHAPE_POLYGON) {
+      addComponent(world, s, c.Polygon)
+      c.Polygon.start[s] = addPolygonToPool(world, p.local)
+      c.Polygon.count[s] = p.local.length / 2
+    } else {
+      addComponent(world, s, c.Capsule)
+      const K = c.Capsule
+      K.p1x[s] = p.local[0]
+      K.p1y[s] = p.local[1]
+      K.p2x[s] = p.local[2]
+      K.p2y[s] = p.local[3]
+      K.radius[s] = p.radius
+    }
+    c.Material.density[s] = p.density * scale
+    c.Material.friction[s] = p.friction
+    c.Material.restitution[s] = p.restitution
+    c.Material.restitutionThreshold[s] = p.restitutionThreshold ?? world.settings.restitutionThreshold
+    c.CollisionFilter.layer[s] = p.layer
+    c.CollisionFilter.mask[s] = p.mask
+    c.CollisionFilter.group[s] = b.group
+    if (p.sensor) addComponent(world, s, c.Sensor)
+    if (prev === 0) c.Compound.first[e] = s
+    else S.next[prev] = s
+    prev = s
+  }
+  c.Compound.count[e] = parts.length
+  c.Compound.boundRadius[e] = reach
+  syncParts(world)
+  return e
+}
+
+/**
+ * The shapes of body e, in the order they were given: its parts for a compound body, [e] for a
+ * body with its own shape, [] for a body without one (a particle).
+ * @param {PhysicsWorld} world @param {number} e id or handle
+ * @param {number[]} [out] array to fill
+ * @returns {number[]}
+ */
+export function shapesOf(world, e, out) {
+  const where = 'shapesOf'
+  const id = entityId(world, where, 'e', e, 'body')
+  const c = world.components
+  if (!hasComponent(world, id, c.Body))
+    throw new Error(
+      `${where}: e must be the entity id of a live body, got ${String(e)} (${hasComponent(world, id, c.Part) ? `a shape of body ${c.Shape.body[id]}` : 'not a body'})`,
+    )
+  if (out !== undefined && !Array.isArray(out))
+    throw new Error(`${where}: out must be an array to fill, got ${String(out)}`)
+  const res = out ?? []
+  res.length = 0
+  if (hasComponent(world, id, c.Compound)) {
+    for (let p = c.Compound.first[id]; p !== 0; p = c.Shape.next[p]) res.push(p)
+  } else if (hasComponent(world, id, c.Shape)) res.push(id)
+  return res
+}
+
+/**
+ * Write every part's world pose and the velocity of its centre into its slots of Position,
+ * Angle, Velocity and AngularVelocity, from its body: x_p = x_b + R(θ)·offset, θ_p = θ_b,
+ * v_p = v_b + ω × r (r = R(θ)·offset), ω_p = ω_b. Detection calls it before the broad phase,
+ * queries before building their tree, the render before drawing; a world without compounds
+ * pays one empty loop. A part's velocity is the rigid velocity of its centre, so the kernels'
+ * anchors (from the part's centre) and part velocities give the same relative velocities as the
+ * body's (v_b + ω × (offset + anchor)).
+ * @param {PhysicsWorld} world
+ */
+export function syncParts(world) {
+  const parts = world.q.parts.dense
+  if (parts.length === 0) return
+  const c = world.components
+  const px = c.Position.x,
+    py = c.Position.y,
+    ang = c.Angle.value
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  const owner = c.Shape.body,
+    ox = c.Shape.offsetX,
+    oy = c.Shape.offsetY
+  for (let i = 0; i < parts.length; i++) {
+    const p = parts[i]
+    const b = owner[p]
+    const a = ang[b]
+    const cs = Math.cos(a),
+      sn = Math.sin(a)
+    const rx = cs * ox[p] - sn * oy[p],
+      ry = sn * ox[p] + cs * oy[p]
+    px[p] = px[b] + rx
+    py[p] = py[b] + ry
+    ang[p] = a
+    const wb = w[b]
+    vx[p] = vx[b] - wb * ry
+    vy[p] = vy[b] + wb * rx
+    w[p] = wb
+  }
+}
+
+/**
+ * A concave (or convex) simple polygon as one rigid body: `vertices` (flat [x0, y0, …], either
+ * winding, no self-intersection) is split into convex parts (decomposePolygon,
+ * src/math/decompose.js) that become the parts of a compound body. Takes the body options of
+ * spawnCompound (x, y place the outline's origin), with the part options (density, friction, …)
+ * on the body.
+ * @param {PhysicsWorld} world
+ * @param {Omit<CompoundOptions, 'shapes'> & { vertices: ArrayLike<number> }} o
+ * @returns {number} the body's entity id
+ */
+export function spawnConcave(world, o) {
+  const where = 'spawnConcave'
+  if (o === null || typeof o !== 'object')
+    throw new Error(`${where}: options must be an object, got ${String(o)}`)
+  const { vertices, ...rest } = o
+  const pieces = decomposePolygon(vertices, where)
+  return compoundBody(
+    world,
+    where,
+    /** @type {CompoundOptions} */ ({
+      ...rest,
+      shapes: pieces.map((v) => ({ type: /** @type {const} */ ('polygon'), vertices: v })),
+    }),
+  )
+}
