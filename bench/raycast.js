@@ -15,7 +15,7 @@ const rays = Number(process.argv[4] ?? 20000)
 const world = loadScene(rain, { params: { count } })
 for (let i = 0; i < Math.round(seconds / world.settings.dt); i++) step(world)
 const rng = createRng(7)
-const hit = { entity: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
+const hit = { entity: 0, shape: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
 // rays from random points of the lower box towards random directions, 10 m long
 const ray = { x: 0, y: 0, dx: 0, dy: 0 }
 /** @param {number} n */

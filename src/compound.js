@@ -133,7 +133,9 @@ function resolvePart(where, f, p, body) {
     throw new Error(`${where}: ${f} must be an object { type, … }, got ${String(p)}`)
   const type = p.type
   if (typeof type !== 'string' || !Object.hasOwn(TYPE_KEYS, type))
-    throw new Error(`${where}: ${f}.type must be 'circle', 'box', 'polygon' or 'capsule', got ${String(type)}`)
+    throw new Error(
+      `${where}: ${f}.type must be 'circle', 'box', 'polygon' or 'capsule', got ${String(type)}`,
+    )
   for (const k of Object.keys(p)) {
     if (!PART_KEYS.includes(k))
       throw new Error(`${where}: ${f}: unknown option '${k}'; valid options are ${PART_KEYS.join(', ')}`)
@@ -146,7 +148,10 @@ function resolvePart(where, f, p, body) {
   const ca = Math.cos(angle),
     sa = Math.sin(angle)
   /** part frame → body frame (turn by the part's angle about its origin, then place it) */
-  const toBody = (/** @type {number} */ u, /** @type {number} */ v) => [x + ca * u - sa * v, y + sa * u + ca * v]
+  const toBody = (/** @type {number} */ u, /** @type {number} */ v) => [
+    x + ca * u - sa * v,
+    y + sa * u + ca * v,
+  ]
   let shape = 0,
     cx = x,
     cy = y,
@@ -191,7 +196,9 @@ function resolvePart(where, f, p, body) {
     radius = nonNegative(where, `${f}.radius`, p.radius ?? 0)
     const len = Math.hypot(x2 - x1, y2 - y1)
     if (!(len > 1e-9))
-      throw new Error(`${where}: ${f}: capsule endpoints must differ, got (${p.x1}, ${p.y1}) and (${p.x2}, ${p.y2})`)
+      throw new Error(
+        `${where}: ${f}: capsule endpoints must differ, got (${p.x1}, ${p.y1}) and (${p.x2}, ${p.y2})`,
+      )
     cx = 0.5 * (x1 + x2)
     cy = 0.5 * (y1 + y2)
     local = [x1 - cx, y1 - cy, x2 - cx, y2 - cy]
@@ -244,7 +251,8 @@ function resolvePart(where, f, p, body) {
     density,
     friction,
     restitution,
-    restitutionThreshold: thr === undefined ? undefined : nonNegative(where, `${f}.restitutionThreshold`, thr),
+    restitutionThreshold:
+      thr === undefined ? undefined : nonNegative(where, `${f}.restitutionThreshold`, thr),
     layer,
     mask,
     sensor,
@@ -333,7 +341,8 @@ function compoundBody(world, where, o) {
   m *= scale
   I *= scale
   if (type === 'dynamic') {
-    if (!Number.isFinite(m) || m > MAX_MASS) throw new Error(`${where}: mass must be at most ${MAX_MASS} kg, got ${m}`)
+    if (!Number.isFinite(m) || m > MAX_MASS)
+      throw new Error(`${where}: mass must be at most ${MAX_MASS} kg, got ${m}`)
     if (!Number.isFinite(I) || I > MAX_INERTIA)
       throw new Error(`${where}: rotational inertia must be at most ${MAX_INERTIA} kg·m², got ${I}`)
   }

@@ -27,13 +27,16 @@ import { entityId } from './body.js'
  * @property {number} speed    approach speed at the start of the step, m/s (begin only, else 0)
  * @property {number} impulse  whole normal impulse of the impact, N·s, restitution included (begin only)
  * @property {number} manifold index into world.contacts (begin), −1 otherwise
+ * @property {number} shape    e's shape in the event (a compound's part; e itself for a body with its own shape)
+ * @property {number} otherShape the other body's shape
  */
 
 const KINDS = ['begin', 'end', 'sensorBegin', 'sensorEnd']
 
 /**
  * The last step's `kind` events that involve body e, as { other, nx, ny, speed, impulse,
- * manifold } seen from e. Read after step() returns.
+ * manifold, shape, otherShape } seen from e. Read after step() returns. A compound body gets one
+ * record per part pair (two of its parts landing on the ground: two begins, each with its shape).
  * @param {PhysicsWorld} world
  * @param {number} e id or handle
  * @param {'begin' | 'end' | 'sensorBegin' | 'sensorEnd'} kind
@@ -72,10 +75,12 @@ export function contactsOf(world, e, kind, out) {
     if (a !== id && b !== id) continue
     let r = res[n]
     if (r === undefined || r === null || typeof r !== 'object')
-      r = res[n] = { other: 0, nx: 0, ny: 0, speed: 0, impulse: 0, manifold: -1 }
+      r = res[n] = { other: 0, nx: 0, ny: 0, speed: 0, impulse: 0, manifold: -1, shape: 0, otherShape: 0 }
     const sign = a === id ? 1 : -1
     const m = list.manifold[k]
     r.other = a === id ? b : a
+    r.shape = a === id ? list.shapeA[k] : list.shapeB[k]
+    r.otherShape = a === id ? list.shapeB[k] : list.shapeA[k]
     r.manifold = m
     r.nx = m >= 0 ? sign * C.normalX[m] + 0 : 0
     r.ny = m >= 0 ? sign * C.normalY[m] + 0 : 0

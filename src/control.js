@@ -11,6 +11,7 @@ import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bit
 import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'
 import { entityId, finite, wakeBody } from './body.js'
+import { syncParts } from './compound.js'
 import { polygonArea, polygonInertia } from './math/polygon.js'
 import { resetSolverBody } from './world.js'
 
@@ -127,6 +128,12 @@ export function teleport(world, e, pose) {
 function updateBox(world, e) {
   const bp = world.broadphase
   const c = world.components
+  if (bp && hasComponent(world, e, c.Compound)) {
+    // a compound's boxes are its parts' (src/compound.js): place the parts, then box each
+    syncParts(world)
+    for (let p = c.Compound.first[e]; p !== 0; p = c.Shape.next[p]) updateBox(world, p)
+    return
+  }
   if (!bp || !hasComponent(world, e, c.Shape)) return
   const t = c.Shape.type[e]
   const x = c.Position.x[e],
@@ -263,14 +270,30 @@ export function setBodyType(world, e, type) {
   if (type !== 'dynamic' && type !== 'static' && type !== 'kinematic')
     throw new Error(`${where}: type must be 'dynamic', 'static' or 'kinematic', got '${String(type)}'`)
   const c = world.components
-  if (!hasComponent(world, id, c.Shape))
+  const compound = hasComponent(world, id, c.Compound)
+  if (!compound && !hasComponent(world, id, c.Shape))
     throw new Error(
       `${where}: e ${id} has no collision shape (a particle or pendulum bob); its type is fixed`,
     )
   let mass = 0,
     inertia = 0,
     density = c.Material.density[id]
-  if (type === 'dynamic') {
+  if (type === 'dynamic' && compound) {
+    // the parts' densities about the body's centre of mass (parallel-axis theorem,
+    // docs/physics.md "Compound bodies"); parts all of density 0 count at 1 kg/m², as at spawn
+    let any = false
+    for (let p = c.Compound.first[id]; p !== 0; p = c.Shape.next[p]) any ||= c.Material.density[p] > 0
+    for (let p = c.Compound.first[id]; p !== 0; p = c.Shape.next[p]) {
+      const { area, J } = shapeMass(world, p)
+      const rho = any ? c.Material.density[p] : 1
+      const ox = c.Shape.offsetX[p],
+        oy = c.Shape.offsetY[p]
+      mass += rho * area
+      inertia += rho * (J + area * (ox * ox + oy * oy))
+    }
+    if (!(mass > 0))
+      throw new Error(`${where}: e ${id}: its parts have no area (segments); a dynamic body needs mass > 0`)
+  } else if (type === 'dynamic') {
     const { area, J } = shapeMass(world, id)
     if (!(area > 0))
       throw new Error(`${where}: e ${id} has no area (a segment); a dynamic body needs radius > 0`)
@@ -292,7 +315,7 @@ export function setBodyType(world, e, type) {
   M.invMass[id] = mass > 0 ? 1 / mass : 0
   M.inertia[id] = inertia
   M.invInertia[id] = inertia > 0 && !hasComponent(world, id, c.FixedRotation) ? 1 / inertia : 0
-  c.Material.density[id] = type === 'dynamic' ? density : c.Material.density[id]
+  if (!compound) c.Material.density[id] = type === 'dynamic' ? density : c.Material.density[id]
   if (type === 'static') {
     c.Velocity.x[id] = c.Velocity.y[id] = c.AngularVelocity.value[id] = 0
   }

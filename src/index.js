@@ -31,6 +31,8 @@ export {
   spawnPointerJoint,
   removeJoint,
 } from './joints.js'
+export { spawnCompound, spawnConcave, shapesOf } from './compound.js'
+export { decomposePolygon } from './math/decompose.js'
 export { spawnScreenBounds } from './bounds.js'
 export { contactsOf, groundOf } from './contacts.js'
 export { MATERIALS } from './materials.js'

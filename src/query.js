@@ -21,6 +21,12 @@
  * unless includeSensors is true. `filter(entity) → boolean` is called last, for what passes the
  * layers (return false to skip a body, e.g. the player's own). Results are deterministic: lists
  * come sorted by entity id (ray hits by fraction, ties by id).
+ *
+ * Compound bodies (src/compound.js): the tree holds shapes, and filters (layer, mask, sensor)
+ * apply per shape; `entity` is always the body and `filter` is asked about the body. Ray and
+ * shape-cast hits also say which `shape` was hit (the body id itself for a body with its own
+ * shape). queryPoint, queryAABB and overlapShape list each body once; with `shapes: true` they
+ * list the shapes instead (sorted by id).
  */
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'
@@ -50,6 +56,7 @@ import {
   raycastCircle,
   raycastPolygon,
 } from './collide/raycast.js'
+import { syncParts } from './compound.js'
 import { MAX_POLYGON_VERTICES, makeBox, polygonNormals, validatePolygon } from './math/polygon.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -59,7 +66,8 @@ import { MAX_POLYGON_VERTICES, makeBox, polygonNormals, validatePolygon } from '
  * @property {number} [mask]   layer bits to report (default every bit)
  * @property {number} [layer]  the query's own layer bits, tested against each shape's mask (default every bit)
  * @property {boolean} [includeSensors] report sensors too (default false)
- * @property {(entity: number) => boolean} [filter] last say on each candidate
+ * @property {(entity: number) => boolean} [filter] last say on each candidate (asked about the body)
+ * @property {boolean} [shapes] list shapes (a compound's parts) instead of bodies: queryPoint, queryAABB, overlapShape
  */
 
 /**
@@ -70,6 +78,7 @@ import { MAX_POLYGON_VERTICES, makeBox, polygonNormals, validatePolygon } from '
 /**
  * @typedef {object} RayHit
  * @property {number} entity  the body hit
+ * @property {number} shape   the shape hit (a compound's part; the body itself for a body with its own shape)
  * @property {number} x       hit point (m)
  * @property {number} y
  * @property {number} nx      unit surface normal there, out of the body hit
@@ -183,6 +192,7 @@ function cacheOf(world) {
  * @param {PhysicsWorld} world @param {QueryCache} q
  */
 function build(world, q) {
+  syncParts(world) // parts where their bodies are now (src/compound.js)
   q.step = world.stepCount
   q.version = world.queryVersion
   const c = world.components
@@ -379,6 +389,7 @@ function growStack(q, depth) {
 
 const RAY_KEYS = ['x', 'y', 'dx', 'dy', 'maxFraction', 'mask', 'layer', 'includeSensors', 'filter']
 const OPT_KEYS = ['mask', 'layer', 'includeSensors', 'filter']
+const LIST_KEYS = ['mask', 'layer', 'includeSensors', 'filter', 'shapes']
 
 /**
  * @param {string} where @param {string} key @param {unknown} v
@@ -416,12 +427,15 @@ function filterOptions(where, o, keys) {
   }
   if (o.includeSensors !== undefined && typeof o.includeSensors !== 'boolean')
     throw new Error(`${where}: includeSensors must be true or false, got ${String(o.includeSensors)}`)
+  if (o.shapes !== undefined && typeof o.shapes !== 'boolean')
+    throw new Error(`${where}: shapes must be true or false, got ${String(o.shapes)}`)
   if (o.filter !== undefined && typeof o.filter !== 'function')
     throw new Error(`${where}: filter must be a function (entity) => boolean, got ${String(o.filter)}`)
   return {
     mask: /** @type {number} */ (o.mask ?? 0xffffffff),
     layer: /** @type {number} */ (o.layer ?? 0xffffffff),
     sensors: o.includeSensors === true,
+    shapes: o.shapes === true,
     filter: /** @type {((e: number) => boolean) | null} */ (o.filter ?? null),
   }
 }
@@ -429,14 +443,33 @@ function filterOptions(where, o, keys) {
 /** @typedef {ReturnType<typeof filterOptions>} Filter */
 
 /**
- * Does entity e pass the filter?
+ * Does shape e pass the filter? (layers and sensor per shape, the predicate on its body)
  * @param {PhysicsWorld} world @param {Filter} f @param {number} e
  */
 function passes(world, f, e) {
   const CF = world.components.CollisionFilter
   if ((CF.layer[e] & f.mask) === 0 || (f.layer & CF.mask[e]) === 0) return false
   if (!f.sensors && world.q.sensors.has(e)) return false
-  return f.filter === null || f.filter(e) === true
+  return f.filter === null || f.filter(world.components.Shape.body[e]) === true
+}
+
+/**
+ * A list query's result: the shapes found (res), sorted by id; as bodies (each once, sorted)
+ * unless the query asked for shapes.
+ * @param {PhysicsWorld} world @param {Filter} f @param {number[]} res
+ * @returns {number[]}
+ */
+function finishList(world, f, res) {
+  if (!f.shapes && world.q.parts.dense.length > 0) {
+    const owner = world.components.Shape.body
+    for (let i = 0; i < res.length; i++) res[i] = owner[res[i]]
+  }
+  res.sort((a, b) => a - b)
+  if (f.shapes) return res
+  let n = 0
+  for (let i = 0; i < res.length; i++) if (i === 0 || res[i] !== res[n - 1]) res[n++] = res[i]
+  res.length = n
+  return res
 }
 
 /** @param {string} where @param {unknown} out */
@@ -587,8 +620,9 @@ export function raycast(world, ray, out) {
     bny = q.ray[RAY_NY]
   }
   if (!found) return null
-  const hit = out ?? { entity: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
-  hit.entity = best
+  const hit = out ?? { entity: 0, shape: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
+  hit.entity = world.components.Shape.body[best]
+  hit.shape = best
   hit.fraction = maxF
   hit.x = x + maxF * dx
   hit.y = y + maxF * dy
@@ -598,7 +632,8 @@ export function raycast(world, ray, out) {
 }
 
 /**
- * Every body a ray hits (its entry point on each), sorted by fraction, ties by entity id.
+ * Every shape a ray hits (its entry point on each: a compound hit through two parts is listed
+ * twice, with each `shape`), sorted by fraction, ties by entity id then shape id.
  * @param {PhysicsWorld} world
  * @param {Ray} ray
  * @param {RayHit[]} [out] array to fill (its hit objects are reused; its length is set)
@@ -623,8 +658,9 @@ export function raycastAll(world, ray, out) {
     const t = q.ray[RAY_FRACTION]
     let h = res[n]
     if (h === undefined || h === null || typeof h !== 'object')
-      h = res[n] = { entity: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
-    h.entity = e
+      h = res[n] = { entity: 0, shape: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
+    h.entity = world.components.Shape.body[e]
+    h.shape = e
     h.fraction = t
     h.x = x + t * dx
     h.y = y + t * dy
@@ -633,7 +669,7 @@ export function raycastAll(world, ray, out) {
     n++
   }
   res.length = n
-  res.sort((a, b) => a.fraction - b.fraction || a.entity - b.entity)
+  res.sort((a, b) => a.fraction - b.fraction || a.entity - b.entity || a.shape - b.shape)
   return res
 }
 
@@ -690,7 +726,7 @@ export function queryPoint(world, x, y, opts, out) {
   checkWorld(where, world)
   finite(where, 'x', x)
   finite(where, 'y', y)
-  const f = filterOptions(where, opts, OPT_KEYS)
+  const f = filterOptions(where, opts, LIST_KEYS)
   checkOut(where, out)
   const res = out ?? []
   res.length = 0
@@ -735,7 +771,7 @@ export function queryPoint(world, x, y, opts, out) {
     }
     if (inside && passes(world, f, e)) res.push(e)
   }
-  return res.sort((a, b) => a - b)
+  return finishList(world, f, res)
 }
 
 /**
@@ -757,7 +793,7 @@ export function queryAABB(world, minX, minY, maxX, maxY, opts, out) {
   finite(where, 'maxY', maxY)
   if (minX > maxX) throw new Error(`${where}: minX must be <= maxX, got ${minX} > ${maxX}`)
   if (minY > maxY) throw new Error(`${where}: minY must be <= maxY, got ${minY} > ${maxY}`)
-  const f = filterOptions(where, opts, OPT_KEYS)
+  const f = filterOptions(where, opts, LIST_KEYS)
   checkOut(where, out)
   const res = out ?? []
   res.length = 0
@@ -767,7 +803,7 @@ export function queryAABB(world, minX, minY, maxX, maxY, opts, out) {
     const e = q.cand[ci]
     if (passes(world, f, e)) res.push(e)
   }
-  return res.sort((a, b) => a - b)
+  return finishList(world, f, res)
 }
 
 // ---------------------------------------------------------------- shape queries
@@ -1016,7 +1052,7 @@ function minSeparation(out, pc) {
 export function overlapShape(world, shape, pose, opts, out) {
   const where = 'overlapShape'
   checkWorld(where, world)
-  const f = filterOptions(where, opts, OPT_KEYS)
+  const f = filterOptions(where, opts, LIST_KEYS)
   checkOut(where, out)
   const q = cacheOf(world)
   setQueryShape(where, q, shape, pose)
@@ -1030,7 +1066,7 @@ export function overlapShape(world, shape, pose, opts, out) {
     const pc = collideProxies(q, 0, 0, 0)
     if (pc > 0 && minSeparation(q.manifold, pc) < 0 && passes(world, f, e)) res.push(e)
   }
-  return res.sort((a, b) => a - b)
+  return finishList(world, f, res)
 }
 
 /**
@@ -1117,8 +1153,9 @@ export function shapeCast(world, shape, pose, translation, opts, out) {
     bpy = ay + m[k + P_AAY]
   }
   if (best < 0) return null
-  const hit = out ?? { entity: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
-  hit.entity = best
+  const hit = out ?? { entity: 0, shape: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
+  hit.entity = world.components.Shape.body[best]
+  hit.shape = best
   hit.fraction = bestT
   hit.x = bpx
   hit.y = bpy

@@ -485,7 +485,8 @@ function narrowPhase(world, bp, cur, dt) {
     cur.normalY[i] = ny
     cur.pointCount[i] = pc
     // a disc's surface point does not turn with it only when the disc is centred on its body
-    cur.round[i] = (type[a] === SHAPE_CIRCLE && ba === a ? 1 : 0) | (type[b] === SHAPE_CIRCLE && bb === b ? 2 : 0)
+    cur.round[i] =
+      (type[a] === SHAPE_CIRCLE && ba === a ? 1 : 0) | (type[b] === SHAPE_CIRCLE && bb === b ? 2 : 0)
     // a part's anchors are shifted from its centre to its body's centre of mass (0 for own shapes)
     const sax = ba === a ? 0 : px[a] - px[ba],
       say = ba === a ? 0 : py[a] - py[ba]

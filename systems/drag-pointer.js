@@ -1,3 +1,4 @@
+import { hasComponent } from 'bitecs'
 import { wakeBody } from '../src/body.js'
 import { removeJoint, spawnPointerJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
@@ -32,7 +33,11 @@ export const dragPointer = defineSystem({
       const P = world.components.Position
       const dx = input.pointerX - P.x[target],
         dy = input.pointerY - P.y[target]
-      const onBody = Math.hypot(dx, dy) <= world.components.Shape.boundRadius[target]
+      const C = world.components
+      const reach = hasComponent(world, target, C.Compound)
+        ? C.Compound.boundRadius[target]
+        : C.Shape.boundRadius[target]
+      const onBody = Math.hypot(dx, dy) <= reach
       const anchor = onBody ? { x: input.pointerX, y: input.pointerY } : { x: P.x[target], y: P.y[target] }
       D.joint = spawnPointerJoint(world, { b: target, x: input.pointerX, y: input.pointerY, anchor })
       D.body = target

@@ -499,7 +499,7 @@ describe('queries: cases', () => {
     const sensor = spawnCircle(world, { x: 2, y: 0, radius: 0.5, type: 'static', sensor: true })
     const far = spawnBox(world, { x: 9, y: 0, width: 1, height: 1, type: 'static', layer: 2 })
     const hit = raycast(world, { x: 0, y: 0, dx: 10, dy: 0 })
-    expect(hit).toEqual({ entity: wall, x: 4, y: 0, nx: -1, ny: 0, fraction: 0.4 })
+    expect(hit).toEqual({ entity: wall, shape: wall, x: 4, y: 0, nx: -1, ny: 0, fraction: 0.4 })
     expect(raycast(world, { x: 0, y: 0, dx: 10, dy: 0, includeSensors: true })?.entity).toBe(sensor)
     expect(raycast(world, { x: 0, y: 0, dx: 10, dy: 0, mask: 2 })?.entity).toBe(far)
     expect(raycast(world, { x: 0, y: 0, dx: 10, dy: 0, filter: (e) => e !== wall })?.entity).toBe(far)
@@ -512,7 +512,7 @@ describe('queries: cases', () => {
     const again = raycastAll(world, { x: 0, y: 0, dx: 10, dy: 0 }, all)
     expect(again).toBe(all)
     expect(all.length).toBe(2)
-    const reused = { entity: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
+    const reused = { entity: 0, shape: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 }
     expect(raycast(world, { x: 0, y: 0, dx: 10, dy: 0 }, reused)).toBe(reused)
   })
 

@@ -88,24 +88,35 @@ export function hitCapsule(px, py, x, y, angle, p1x, p1y, p2x, p2y, r, tol) {
  * @returns {boolean}
  */
 export function bodyContains(world, e, px, py, tol) {
-  const { Position, Angle, Circle, Polygon, Capsule } = world.components
-  const x = Position.x[e],
-    y = Position.y[e]
+  const { Position, Angle, Compound, Shape } = world.components
+  if (hasComponent(world, e, Compound)) {
+    // a compound body: any of its parts, each at its offset turned with the body (src/compound.js)
+    const cs = Math.cos(Angle.value[e]),
+      sn = Math.sin(Angle.value[e])
+    for (let p = Compound.first[e]; p !== 0; p = Shape.next[p]) {
+      const ox = Shape.offsetX[p],
+        oy = Shape.offsetY[p]
+      const cx = Position.x[e] + cs * ox - sn * oy,
+        cy = Position.y[e] + sn * ox + cs * oy
+      if (partContains(world, p, Angle.value[e], cx, cy, px, py, tol)) return true
+    }
+    return false
+  }
+  return partContains(world, e, Angle.value[e], Position.x[e], Position.y[e], px, py, tol)
+}
+
+/**
+ * Does shape e, centred at (x, y) and turned by `angle`, contain the world point (within tol)?
+ * @param {import('../world.js').PhysicsWorld} world @param {number} e @param {number} angle
+ * @param {number} x @param {number} y @param {number} px @param {number} py @param {number} tol
+ * @returns {boolean}
+ */
+function partContains(world, e, angle, x, y, px, py, tol) {
+  const { Circle, Polygon, Capsule } = world.components
   if (hasComponent(world, e, Circle)) return hitCircle(px, py, x, y, Circle.radius[e], tol)
   if (hasComponent(world, e, Polygon)) {
     const pool = world.shapes
-    return hitPolygon(
-      px,
-      py,
-      x,
-      y,
-      Angle.value[e],
-      pool.verts,
-      pool.norms,
-      Polygon.start[e],
-      Polygon.count[e],
-      tol,
-    )
+    return hitPolygon(px, py, x, y, angle, pool.verts, pool.norms, Polygon.start[e], Polygon.count[e], tol)
   }
   if (hasComponent(world, e, Capsule)) {
     return hitCapsule(
@@ -113,7 +124,7 @@ export function bodyContains(world, e, px, py, tol) {
       py,
       x,
       y,
-      Angle.value[e],
+      angle,
       Capsule.p1x[e],
       Capsule.p1y[e],
       Capsule.p2x[e],

@@ -42,7 +42,10 @@ function segmentsMeet(p, a, b, c, d) {
     Math.min(p[2 * s + 1], p[2 * t + 1]) <= p[2 * q + 1] &&
     p[2 * q + 1] <= Math.max(p[2 * s + 1], p[2 * t + 1])
   return (
-    (d1 === 0 && on(a, b, c)) || (d2 === 0 && on(a, b, d)) || (d3 === 0 && on(c, d, a)) || (d4 === 0 && on(c, d, b))
+    (d1 === 0 && on(a, b, c)) ||
+    (d2 === 0 && on(a, b, d)) ||
+    (d3 === 0 && on(c, d, a)) ||
+    (d4 === 0 && on(c, d, b))
   )
 }
 
@@ -56,7 +59,9 @@ export function decomposePolygon(vertices, where = 'decomposePolygon') {
   if (vertices === null || typeof vertices !== 'object' || typeof vertices.length !== 'number')
     throw new Error(`${where}: vertices must be a flat array [x0, y0, x1, y1, …], got ${String(vertices)}`)
   if (vertices.length % 2 !== 0 || vertices.length < 6)
-    throw new Error(`${where}: vertices must hold at least 3 points as x, y pairs, got ${vertices.length} numbers`)
+    throw new Error(
+      `${where}: vertices must hold at least 3 points as x, y pairs, got ${vertices.length} numbers`,
+    )
   for (let i = 0; i < vertices.length; i++) {
     const v = vertices[i]
     if (typeof v !== 'number' || !Number.isFinite(v))
@@ -150,7 +155,8 @@ export function decomposePolygon(vertices, where = 'decomposePolygon') {
           if (out.length > MAX_POLYGON_VERTICES) continue
           let convex = true
           for (let t = 0; t < out.length && convex; t++)
-            convex = turn(pts, out[(t + out.length - 1) % out.length], out[t], out[(t + 1) % out.length]) > eps
+            convex =
+              turn(pts, out[(t + out.length - 1) % out.length], out[t], out[(t + 1) % out.length]) > eps
           if (!convex) continue
           pieces[a] = out
           pieces.splice(b, 1)

@@ -414,11 +414,13 @@ function buildPending(world, R) {
       g = gr
     }
     g.zIndex = layer
-    R.cullRadius[e] = hasComponent(world, e, c.Shape)
-      ? c.Shape.boundRadius[e]
-      : hasComponent(world, e, c.Circle)
-        ? c.Circle.radius[e]
-        : 0
+    R.cullRadius[e] = hasComponent(world, e, c.Compound)
+      ? c.Compound.boundRadius[e]
+      : hasComponent(world, e, c.Shape)
+        ? c.Shape.boundRadius[e]
+        : hasComponent(world, e, c.Circle)
+          ? c.Circle.radius[e]
+          : 0
     R.objs[e] = g
     R.bodies.addChild(g)
     if (hasComponent(world, e, c.Pendulum)) {
@@ -477,18 +479,36 @@ function makeDiscTexture(renderer) {
  */
 function drawShape(world, e, g, G, color) {
   const c = world.components
+  if (hasComponent(world, e, c.Compound)) {
+    // every part at its offset in the body frame (parts turn with the body: src/compound.js)
+    let any = false
+    for (let p = c.Compound.first[e]; p !== 0; p = c.Shape.next[p])
+      any = drawPart(world, p, g, G, color, c.Shape.offsetX[p] * G, c.Shape.offsetY[p] * G) || any
+    return any
+  }
+  return drawPart(world, e, g, G, color, 0, 0)
+}
+
+/**
+ * Tessellate one shape, its centre at (ox, oy) px in the body frame.
+ * @param {import('../world.js').PhysicsWorld} world @param {number} e @param {Graphics} g @param {number} G @param {number} color
+ * @param {number} ox @param {number} oy
+ * @returns {boolean}
+ */
+function drawPart(world, e, g, G, color, ox, oy) {
+  const c = world.components
   const fill = { color, alpha: 0.92 }
   const edge = { width: OUTLINE, color: shade(color, 0.45), alignment: 1 }
   if (hasComponent(world, e, c.Circle)) {
     const r = c.Circle.radius[e] * G
     // same look as the disc sprite: a darker rim and radius line
-    g.circle(0, 0, r)
+    g.circle(ox, oy, r)
       .fill(fill)
       .stroke({ width: Math.max(OUTLINE, r * 0.05), color: shade(color, -0.3), alignment: 1 })
     // the radius line makes the rotation visible
     if (r > 3)
-      g.moveTo(0, 0)
-        .lineTo(r, 0)
+      g.moveTo(ox, oy)
+        .lineTo(ox + r, oy)
         .stroke({ width: Math.max(OUTLINE, r * 0.055), color: shade(color, -0.55) })
     return true
   }
@@ -497,16 +517,16 @@ function drawShape(world, e, g, G, color) {
       count = c.Polygon.count[e]
     const v = world.shapes.verts
     const pts = new Array(2 * count)
-    for (let k = 0; k < 2 * count; k++) pts[k] = v[2 * start + k] * G
+    for (let k = 0; k < 2 * count; k++) pts[k] = v[2 * start + k] * G + (k & 1 ? oy : ox)
     g.poly(pts, true).fill(fill).stroke(edge)
     return true
   }
   if (hasComponent(world, e, c.Capsule)) {
     const K = c.Capsule
-    const x1 = K.p1x[e] * G,
-      y1 = K.p1y[e] * G,
-      x2 = K.p2x[e] * G,
-      y2 = K.p2y[e] * G
+    const x1 = K.p1x[e] * G + ox,
+      y1 = K.p1y[e] * G + oy,
+      x2 = K.p2x[e] * G + ox,
+      y2 = K.p2y[e] * G + oy
     const r = K.radius[e] * G
     if (r < 0.75) {
       // a segment wall: drawn 2 px wide whatever the zoom
