@@ -1,6 +1,6 @@
 import decomp from 'poly-decomp'
 import { spawnScreenBounds } from '../src/bounds.js'
-import { spawnWeldJoint } from '../src/joints.js'
+import { spawnConcave } from '../src/compound.js'
 import { convexHull, makeRegularPolygon } from '../src/math/polygon.js'
 import { createRng } from '../src/math/random.js'
 import { defineScene } from '../src/scene.js'
@@ -37,7 +37,9 @@ function starOutline(n, R, r) {
 
 /**
  * Convex parts of a simple polygon (flat [x, y, ...]) by poly-decomp (Bayazit's decomposition),
- * each part flat again.
+ * each part flat again. The scene itself builds its concave shapes with spawnConcave (its own
+ * ear-clipping decomposition, src/math/decompose.js); this split feeds the welded-parts test of
+ * test/solver-welds.test.js (welds stay sound for breakable structures).
  * @param {readonly number[]} flat
  * @returns {number[][]}
  */
@@ -111,7 +113,8 @@ function project(p, nx, ny) {
 }
 
 /**
- * World vertices of polygon body e, flat.
+ * World vertices of polygon shape e (a polygon body, or a polygon part of a compound body:
+ * placed from its body's pose), flat.
  * @param {import('../src/world.js').PhysicsWorld} world @param {number} e
  * @returns {number[]}
  */
@@ -120,10 +123,13 @@ export function worldVertices(world, e) {
   const start = c.Polygon.start[e],
     count = c.Polygon.count[e]
   const v = world.shapes.verts
-  const cs = Math.cos(c.Angle.value[e]),
-    sn = Math.sin(c.Angle.value[e])
-  const x = c.Position.x[e],
-    y = c.Position.y[e]
+  const b = c.Shape.body[e]
+  const cs = Math.cos(c.Angle.value[b]),
+    sn = Math.sin(c.Angle.value[b])
+  const ox = c.Shape.offsetX[e],
+    oy = c.Shape.offsetY[e]
+  const x = c.Position.x[b] + cs * ox - sn * oy,
+    y = c.Position.y[b] + sn * ox + cs * oy
   const out = []
   for (let k = 0; k < count; k++) {
     const lx = v[2 * (start + k)],
@@ -135,9 +141,8 @@ export function worldVertices(world, e) {
 
 /**
  * Convex polygons and the separating axis theorem: seeded random regular and irregular convex
- * polygons, plus concave outlines (an L, an arrow, a star) decomposed into convex parts with
- * poly-decomp and welded together (one negative collision group per outline, so its parts never
- * collide with each other), falling into the screen box. Drag any of them with the pointer.
+ * polygons, plus concave outlines (an L, an arrow, a star), each one rigid compound body of
+ * convex parts (spawnConcave, src/compound.js), falling into the screen box. Drag any of them with the pointer.
  * The overlay shows, for the dragged body's deepest contact (or the deepest contact in the
  * scene), every candidate axis (edge normals of both polygons), the two projections on the
  * chosen axis and the minimum translation vector.
@@ -152,7 +157,7 @@ export default defineScene({
   settings: { dt: 1 / 60, substeps: 4 },
   params: {
     count: { value: 14, min: 0, max: 80, step: 1, integer: true, label: 'convex polygons' },
-    concave: { value: true, label: 'concave outlines (decomposed)' },
+    concave: { value: true, label: 'concave outlines (compound bodies)' },
     gravity: { value: 9.81, min: 0, max: 20, step: 0.1, label: 'gravity (m/s²)' },
     friction: { value: 0.4, min: 0, max: 1, step: 0.05 },
     restitution: { value: 0.2, min: 0, max: 1, step: 0.05 },
@@ -163,7 +168,8 @@ export default defineScene({
   metricsSpec: {
     shapes: { label: 'shapes placed', integer: true, group: 'Shapes' },
     wanted: { label: 'shapes asked for', integer: true, group: 'Shapes' },
-    bodies: { label: 'bodies (convex parts)', integer: true, group: 'Shapes' },
+    bodies: { label: 'bodies', integer: true, group: 'Shapes' },
+    parts: { label: 'convex parts of the concave bodies', integer: true, group: 'Shapes' },
     escaped: { label: 'escaped the box', integer: true, group: 'Shapes' },
     contacts: { label: 'contact pairs', integer: true, group: 'Solver' },
   },
@@ -219,23 +225,19 @@ export default defineScene({
         }),
       )
     }
-    /** @type {number[][]} */
+    /** @type {number[]} the concave shapes: one compound body each */
     const compounds = []
     if (p.concave) {
-      OUTLINES.forEach((outline, k) => {
-        if (slot >= slots.length) return
+      for (const outline of OUTLINES) {
+        if (slot >= slots.length) break
         const [x, y] = slots[slot++]
         const vx = rng.range(-2, 2),
           vy = rng.range(-2, 2)
-        const parts = convexParts(outline).map((part) => {
-          const moved = []
-          for (let i = 0; i < part.length; i += 2) moved.push(size * part[i] + x, size * part[i + 1] + y)
-          return spawnPolygon(world, { ...common, vertices: moved, vx, vy, group: -(k + 1), color: 0xfff176 })
-        })
-        for (let i = 1; i < parts.length; i++) spawnWeldJoint(world, { a: parts[0], b: parts[i] })
-        compounds.push(parts)
-        bodies.push(...parts)
-      })
+        const vertices = outline.map((v) => size * v)
+        const e = spawnConcave(world, { ...common, x, y, vertices, vx, vy, color: 0xfff176 })
+        compounds.push(e)
+        bodies.push(e)
+      }
     }
     world.resources.sat = { bodies, compounds, shapes: slot, wanted }
     world.resources.sceneBounds = { minX: 0, minY: 0, maxX: W, maxY: H }
@@ -245,8 +247,10 @@ export default defineScene({
     const P = world.components.Position
     let escaped = 0
     for (const e of bodies) if (!(P.x[e] > 0 && P.x[e] < W && P.y[e] > 0 && P.y[e] < H)) escaped++
-    const { shapes, wanted } = world.resources.sat
-    return { bodies: bodies.length, shapes, wanted, contacts: world.contacts?.count ?? 0, escaped }
+    const { shapes, wanted, compounds } = world.resources.sat
+    let parts = 0
+    for (const e of compounds) parts += world.components.Compound.count[e]
+    return { bodies: bodies.length, parts, shapes, wanted, contacts: world.contacts?.count ?? 0, escaped }
   },
   draw(world, d) {
     const C = world.contacts
@@ -257,12 +261,15 @@ export default defineScene({
     let pick = -1,
       deepest = Infinity
     for (let i = 0; i < C.count; i++) {
-      const a = C.bodyA[i],
-        b = C.bodyB[i]
+      // shapes (a compound's parts are explained one by one), and their bodies
+      const a = C.shapeA[i],
+        b = C.shapeB[i]
+      const ba = C.bodyA[i],
+        bb = C.bodyB[i]
       if (isPoly[a] !== 2 || isPoly[b] !== 2) continue
-      if (drag !== 0 && a !== drag && b !== drag) continue
+      if (drag !== 0 && ba !== drag && bb !== drag) continue
       // explain two moving polygons (a resting contact with a wall says little)
-      if (drag === 0 && (world.components.Mass.invMass[a] === 0 || world.components.Mass.invMass[b] === 0))
+      if (drag === 0 && (world.components.Mass.invMass[ba] === 0 || world.components.Mass.invMass[bb] === 0))
         continue
       const s = C.separation[2 * i]
       if (s < deepest) {
@@ -271,14 +278,15 @@ export default defineScene({
       }
     }
     if (pick < 0) return
-    const a = C.bodyA[pick],
-      b = C.bodyB[pick]
+    const a = C.shapeA[pick],
+      b = C.shapeB[pick]
     const va = worldVertices(world, a),
       vb = worldVertices(world, b)
     const q = satQuery(va, vb)
     const P = world.components.Position
-    const mx = (P.x[a] + P.x[b]) / 2,
-      my = (P.y[a] + P.y[b]) / 2
+    const b0 = C.bodyB[pick]
+    const mx = (P.x[C.bodyA[pick]] + P.x[b0]) / 2,
+      my = (P.y[C.bodyA[pick]] + P.y[b0]) / 2
     // candidate axes: every edge normal, from the midpoint between the centres
     for (let i = 0; i < q.axes.length; i += 2) {
       const chosen = i / 2 === q.best
@@ -328,7 +336,7 @@ export default defineScene({
     // caption above the box, where it never covers the shapes
     if (q.depth > 0) {
       const L = Math.max(q.depth, 0.05)
-      d.line(P.x[b], P.y[b], P.x[b] + q.nx * L * 4, P.y[b] + q.ny * L * 4, 0xff1744, 3, 1)
+      d.line(P.x[b0], P.y[b0], P.x[b0] + q.nx * L * 4, P.y[b0] + q.ny * L * 4, 0xff1744, 3, 1)
       d.text(
         0.1,
         -0.85,
