@@ -95,12 +95,25 @@ describe('sat scene', () => {
     const world = loadScene(sat, { params: { count: 80 } })
     const S = world.settings
     const c = world.components
+    // shapes: polygon bodies and the polygon parts of the concave compound bodies
     const polys = world.q.colliders.dense.filter((/** @type {number} */ e) => c.Shape.type[e] === 2)
+    const owner = c.Shape.body
+    expect(polys.some((/** @type {number} */ e) => owner[e] !== e)).toBe(true)
     const statics = new Set(
-      world.q.bodies.dense.filter(
-        (/** @type {number} */ e) => !world.q.dynamic.has(e) && !world.q.kinematic.has(e),
+      polys.filter(
+        (/** @type {number} */ e) => !world.q.dynamic.has(owner[e]) && !world.q.kinematic.has(owner[e]),
       ),
     )
+    /** velocity of shape e's centre: its body's v + ω × r (r: the part's offset, turned) */
+    const speedOf = (/** @type {number} */ e) => {
+      const b = owner[e]
+      const cs = Math.cos(c.Angle.value[b]),
+        sn = Math.sin(c.Angle.value[b])
+      const rx = cs * c.Shape.offsetX[e] - sn * c.Shape.offsetY[e],
+        ry = sn * c.Shape.offsetX[e] + cs * c.Shape.offsetY[e]
+      const w = c.AngularVelocity.value[b]
+      return Math.hypot(c.Velocity.x[b] - w * ry, c.Velocity.y[b] + w * rx)
+    }
     const cap = S.capacity
     let checkedPairs = 0,
       overlapping = 0,
@@ -114,9 +127,7 @@ describe('sat scene', () => {
           e,
           statics.has(e)
             ? 0
-            : (Math.hypot(c.Velocity.x[e], c.Velocity.y[e]) +
-                Math.abs(c.AngularVelocity.value[e]) * c.Shape.boundRadius[e]) *
-              S.dt,
+            : (speedOf(e) + Math.abs(c.AngularVelocity.value[owner[e]]) * c.Shape.boundRadius[e]) * S.dt,
         ]),
       )
       const must = []
@@ -125,9 +136,10 @@ describe('sat scene', () => {
           const a = polys[i],
             b = polys[j]
           if (statics.has(a) && statics.has(b)) continue
+          if (owner[a] === owner[b]) continue // parts of one body never collide
           const ga = c.CollisionFilter.group[a]
           if (ga < 0 && ga === c.CollisionFilter.group[b]) continue
-          if (world.noCollide.has(pairKey(a, b, cap))) continue
+          if (world.noCollide.has(pairKey(owner[a], owner[b], cap))) continue
           checkedPairs++
           if (
             depth(/** @type {number[]} */ (verts.get(a)), /** @type {number[]} */ (verts.get(b))) >
@@ -140,8 +152,8 @@ describe('sat scene', () => {
       const C = /** @type {NonNullable<typeof world.contacts>} */ (world.contacts)
       const have = new Set()
       for (let i = 0; i < C.count; i++) {
-        const a = C.bodyA[i],
-          b = C.bodyB[i]
+        const a = C.shapeA[i],
+          b = C.shapeB[i]
         have.add(pairKey(Math.min(a, b), Math.max(a, b), cap))
         const margin = S.speculativeDistance + (ext.get(a) ?? 0) + (ext.get(b) ?? 0)
         for (let k = 0; k < C.pointCount[i]; k++) {
@@ -158,6 +170,27 @@ describe('sat scene', () => {
     expect(overlapping, 'the run has real overlaps to check').toBeGreaterThan(20)
     expect(missed.slice(0, 5)).toEqual([])
     expect(beyond.slice(0, 5)).toEqual([])
+    expect(sat.metrics?.(world).escaped).toBe(0)
+  })
+
+  it('the concave outlines are one rigid compound body each and come to rest like the convex ones (10 s, 4 substeps)', () => {
+    const world = loadScene(sat, { settings: { enableSleep: false } })
+    const c = world.components
+    const { compounds, bodies } = world.resources.sat
+    expect(compounds.length).toBe(3)
+    for (const e of compounds) {
+      expect(world.q.compounds.has(e)).toBe(true)
+      expect(c.Compound.count[e]).toBeGreaterThan(1)
+    }
+    expect(world.q.joints.dense.length).toBe(0) // no welds
+    for (let i = 0; i < 600; i++) step(world)
+    const speed = (/** @type {number} */ e) => Math.hypot(c.Velocity.x[e], c.Velocity.y[e])
+    const convex = bodies.filter((/** @type {number} */ e) => !compounds.includes(e))
+    const fastestConvex = Math.max(...convex.map(speed))
+    const fastestConcave = Math.max(...compounds.map(speed))
+    expect(fastestConvex).toBeLessThan(0.1)
+    expect(fastestConcave).toBeLessThan(0.1)
+    for (const e of compounds) expect(Math.abs(c.AngularVelocity.value[e])).toBeLessThan(0.1)
     expect(sat.metrics?.(world).escaped).toBe(0)
   })
 
