@@ -25,6 +25,7 @@ import {
   spawnBox,
   spawnCapsule,
   spawnCircle,
+  spawnCompound,
   spawnPolygon,
   spawnSegment,
   step,
@@ -34,8 +35,9 @@ import { makeRegularPolygon } from '../src/math/polygon.js'
 import { rigidWorld } from './helpers/rigid.js'
 
 /**
- * A random world: circles, boxes, pentagons, capsules and static segments, some sensors, some on
- * layer 2, with random angles; optionally stepped so that bodies fall, touch and sleep.
+ * A random world: circles, boxes, pentagons, capsules, static segments and compound bodies (two
+ * or three parts: discs, boxes, capsules, each part maybe a sensor or on layer 2), some sensors,
+ * some on layer 2, with random angles; optionally stepped so that bodies fall, touch and sleep.
  * @param {number} seed @param {number} n @param {number} steps
  */
 function randomWorld(seed, n, steps) {
@@ -44,7 +46,7 @@ function randomWorld(seed, n, steps) {
   const u = (/** @type {number} */ a, /** @type {number} */ b) => a + (b - a) * rng.next()
   spawnBox(world, { x: 0, y: 6, width: 40, height: 1, type: 'static' })
   for (let i = 0; i < n; i++) {
-    const k = Math.floor(u(0, 5))
+    const k = Math.floor(u(0, 6))
     const common = {
       x: u(-8, 8),
       y: u(-8, 4),
@@ -68,25 +70,72 @@ function randomWorld(seed, n, steps) {
         y2: y + h * Math.sin(a),
         radius: u(0.1, 0.4),
       })
-    } else {
+    } else if (k === 4) {
       const x = common.x,
         y = common.y
       spawnSegment(world, { x1: x - 1, y1: y, x2: x + u(0, 1), y2: y + u(-1, 1) })
+    } else {
+      const { sensor: _s, layer: _l, ...rest } = common
+      const shapes = []
+      const np = 2 + Math.floor(u(0, 2))
+      for (let j = 0; j < np; j++) {
+        const part = {
+          x: u(-1, 1),
+          y: u(-1, 1),
+          angle: u(-3, 3),
+          sensor: j > 0 && rng.next() < 0.2,
+          layer: rng.next() < 0.2 ? 2 : 1,
+        }
+        const t = Math.floor(u(0, 3))
+        if (t === 0) shapes.push({ ...part, type: /** @type {const} */ ('circle'), radius: u(0.1, 0.6) })
+        else if (t === 1)
+          shapes.push({
+            ...part,
+            type: /** @type {const} */ ('box'),
+            width: u(0.2, 1.2),
+            height: u(0.2, 1.2),
+          })
+        else
+          shapes.push({
+            ...part,
+            type: /** @type {const} */ ('capsule'),
+            x1: -0.4,
+            y1: 0,
+            x2: 0.4,
+            y2: 0,
+            radius: u(0.1, 0.3),
+          })
+      }
+      spawnCompound(world, { ...rest, shapes })
     }
   }
   stepN(world, steps)
   return world
 }
 
-/** @param {any} world @param {number} e */
+/**
+ * Shape e's pose, from its body's (a compound's part sits at its offset, turned with the body).
+ * @param {any} world @param {number} e
+ */
 function pose(world, e) {
-  const a = world.components.Angle.value[e]
+  const S = world.components.Shape
+  const b = S.body[e]
+  const a = world.components.Angle.value[b]
+  const c = Math.cos(a),
+    s = Math.sin(a)
+  // the body's position plus the turned offset, summed in this order as src/compound.js does (a
+  // graze at the ray's end, fraction 1, depends on the last bit)
   return {
-    x: world.components.Position.x[e],
-    y: world.components.Position.y[e],
-    c: Math.cos(a),
-    s: Math.sin(a),
+    x: world.components.Position.x[b] + (c * S.offsetX[e] - s * S.offsetY[e]),
+    y: world.components.Position.y[b] + (s * S.offsetX[e] + c * S.offsetY[e]),
+    c,
+    s,
   }
+}
+
+/** The bodies of shapes `ids`, each once, sorted. @param {any} world @param {number[]} ids */
+function bodiesOf(world, ids) {
+  return [...new Set(ids.map((e) => world.components.Shape.body[e]))].sort((a, b) => a - b)
 }
 
 /** Brute force: every collider, straight from the components. @param {any} world */
@@ -226,12 +275,14 @@ describe('queries equal brute force on random worlds (property)', () => {
             const hit = raycast(world, opts)
             if (best < 0) expect(hit).toBeNull()
             else {
-              expect(hit?.entity).toBe(best)
+              expect(hit?.shape).toBe(best)
+              expect(hit?.entity).toBe(world.components.Shape.body[best])
               expect(hit?.fraction).toBe(bestT)
               expect(hit?.x).toBeCloseTo(ox + bestT * dx, 12)
             }
             const hits = raycastAll(world, opts)
-            expect(hits.map((h) => h.entity).sort((a, b) => a - b)).toEqual(all)
+            expect(hits.map((h) => h.shape).sort((a, b) => a - b)).toEqual(all)
+            for (const h of hits) expect(h.entity).toBe(world.components.Shape.body[h.shape])
             for (let i = 1; i < hits.length; i++)
               expect(hits[i].fraction).toBeGreaterThanOrEqual(hits[i - 1].fraction)
           }
@@ -254,14 +305,19 @@ describe('queries equal brute force on random worlds (property)', () => {
         (seed, steps, x, y, w, h, sensors) => {
           const world = randomWorld(seed, 40, steps)
           const ids = colliders(world).filter((e) => passes(world, e, 0xffffffff, sensors))
-          expect(queryPoint(world, x, y, { includeSensors: sensors })).toEqual(
-            ids.filter((e) => bruteInside(world, e, x, y)),
-          )
+          const inside = ids.filter((e) => bruteInside(world, e, x, y))
+          expect(queryPoint(world, x, y, { includeSensors: sensors })).toEqual(bodiesOf(world, inside))
+          expect(queryPoint(world, x, y, { includeSensors: sensors, shapes: true })).toEqual(inside)
           const inBox = ids.filter((e) => {
             const b = bruteBox(world, e)
             return b[0] <= x + w && b[2] >= x && b[1] <= y + h && b[3] >= y
           })
-          expect(queryAABB(world, x, y, x + w, y + h, { includeSensors: sensors })).toEqual(inBox)
+          expect(queryAABB(world, x, y, x + w, y + h, { includeSensors: sensors })).toEqual(
+            bodiesOf(world, inBox),
+          )
+          expect(queryAABB(world, x, y, x + w, y + h, { includeSensors: sensors, shapes: true })).toEqual(
+            inBox,
+          )
         },
       ),
       { seed: 1202, numRuns: 60 },
@@ -310,14 +366,19 @@ describe('queries equal brute force on random worlds (property)', () => {
           const c = world.components
           const n = world.settings.capacity
           const cos = new Float64Array(n),
-            sin = new Float64Array(n)
+            sin = new Float64Array(n),
+            px = new Float64Array(n),
+            py = new Float64Array(n)
           for (const e of [...ids, q]) {
-            cos[e] = Math.cos(c.Angle.value[e])
-            sin[e] = Math.sin(c.Angle.value[e])
+            const p = pose(world, e)
+            cos[e] = p.c
+            sin[e] = p.s
+            px[e] = p.x
+            py[e] = p.y
           }
           const ctx = {
-            px: c.Position.x,
-            py: c.Position.y,
+            px,
+            py,
             cos,
             sin,
             radius: c.Circle.radius,
@@ -342,7 +403,7 @@ describe('queries equal brute force on random worlds (property)', () => {
                 : m[M_POINTS + P_SEP]
             return pc > 0 && s < 0
           })
-          expect(got).toEqual(want)
+          expect(got).toEqual(bodiesOf(world, want))
         },
       ),
       { seed: 1203, numRuns: 80 },
