@@ -74,7 +74,7 @@ async function runExample(name) {
 describe('README: the "Build your own game" examples of queries, body control and contact hooks', () => {
   it('every marked example has a test here', () => {
     const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
-    expect(names.sort()).toEqual(['control', 'hooks', 'queries'])
+    expect(names.sort()).toEqual(['compound', 'control', 'hooks', 'queries'])
   })
 
   it('queries: the ray meets the crate face, the pointer picks it, a dropped box lands on the ground', async () => {
@@ -107,6 +107,27 @@ describe('README: the "Build your own game" examples of queries, body control an
     expect(respawned).toBe(-5)
     expect(top).toBeCloseTo(-0.25 - 0.02 * 120, 9)
     expect(fell).toBeCloseTo(-0.25, 1) // resting on the ground (top at 0), 0.5 m thick
+  })
+
+  it('compound bodies: the hammer weighs its parts, lands on its heavy head; the ray names the L and its part; the L rests', async () => {
+    const line = await runExample('compound')
+    const m =
+      /hammer ([\d.]+) kg, centre of mass ([\d.]+) m from the handle's middle; landed on its (\w+); ray hit (.+?), part (\d+) of (\d+), at x = (-?[\d.]+) m; L at y = (-?[\d.]+) m/.exec(
+        line,
+      )
+    expect(m, line).not.toBeNull()
+    const [, mass, com, landed, what, part, parts, x, y] = /** @type {RegExpExecArray} */ (m)
+    // handle 2 × 0.15 m at 1 kg/m² (0.3 kg), head 0.3 × 0.6 m at 8 kg/m² (1.44 kg) 1 m along it
+    expect(Number(mass)).toBeCloseTo(0.3 + 1.44, 9)
+    expect(Number(com)).toBeCloseTo(1.44 / 1.74, 2)
+    expect(landed).toBe('head') // tilted 0.3 rad clockwise: the head end is lower
+    expect(what).toBe('the L')
+    expect(Number(parts)).toBeGreaterThanOrEqual(2)
+    expect(Number(part)).toBeGreaterThanOrEqual(1)
+    // the L (origin x = 3) reaches x = 6 along its foot; its centre of mass is 0.1 m above the
+    // foot's middle line: resting on the ground top (y = 0) it sits at y = −1.1
+    expect(Number(x)).toBeCloseTo(6, 2)
+    expect(Number(y)).toBeCloseTo(-1.1, 2)
   })
 
   it('contact hooks: the hard hit breaks the crate (m (1 + e) v > its strength), the ball lands on the one-way platform', async () => {
