@@ -470,6 +470,29 @@ export function restore(snap, options) {
         `${W}: components.Polygon of entity ${e} points past the vertex pool (${used} vertices)`,
       )
   }
+  // shapes name their bodies, compounds list their parts (src/compound.js): a tampered link would
+  // send detection or removal to another entity
+  const Sh = world.components.Shape,
+    Cp = world.components.Compound
+  for (const e of world.q.colliders.dense) {
+    const part = world.q.parts.has(e)
+    const b = Sh.body[e]
+    if (part ? !world.q.compounds.has(b) : b !== e)
+      throw new Error(
+        `${W}: components.Shape.body of entity ${e} must be ${part ? 'a live compound body' : `${e} (its own shape)`}, got ${b}`,
+      )
+  }
+  for (const b of world.q.compounds.dense) {
+    let n = 0
+    for (let p = Cp.first[b]; p !== 0; p = Sh.next[p]) {
+      if (!world.q.parts.has(p) || Sh.body[p] !== b || ++n > Cp.count[b])
+        throw new Error(`${W}: components.Compound of body ${b}: its part list is broken at entity ${p}`)
+    }
+    if (n !== Cp.count[b] || n === 0)
+      throw new Error(
+        `${W}: components.Compound.count of body ${b} is ${Cp.count[b]}, but it lists ${n} parts`,
+      )
+  }
   const J = world.components.Joint
   for (const j of world.q.joints.dense) {
     liveId(`${W}: components.Joint.a of joint ${j}`, J.a[j], true)

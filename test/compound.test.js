@@ -448,6 +448,17 @@ describe('lifecycle', () => {
     }
     expect(Array.from(b.Angle.value)).toEqual(Array.from(a.Angle.value))
     expect(copy.contacts.count).toBe(world.contacts.count)
+    // a tampered part link is rejected, naming the field
+    const bad = JSON.parse(JSON.stringify(snapshot(world)))
+    const fields = bad.components.Shape.fields
+    const bytes = new Uint8Array(Buffer.from(fields.body.data, 'base64'))
+    const body = new Int32Array(bytes.buffer)
+    const part = world.q.parts.dense[0]
+    body[part] = part
+    fields.body.data = Buffer.from(bytes).toString('base64')
+    expect(() => restore(bad, { systems: rigidBodySystems })).toThrow(
+      `components.Shape.body of entity ${part} must be a live compound body, got ${part}`,
+    )
   })
 
   it('removing a part directly is an error naming the body; setBodyType turns a static compound dynamic with its parts’ mass', () => {

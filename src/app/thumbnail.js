@@ -82,43 +82,55 @@ export function drawThumbnail(canvas, scene) {
   for (const e of world.q.bodies.dense) {
     if (!hasComponent(world, e, c.Renderable) || c.Renderable.visible[e] === 0) continue
     const color = c.Renderable.color[e]
-    const x = P.x[e],
-      y = P.y[e],
-      a = A.value[e]
+    const a = A.value[e]
     ctx.fillStyle = css(color)
     ctx.strokeStyle = css(color, 1)
     if (hasComponent(world, e, c.Pendulum)) {
-      draw.line(c.Pendulum.pivotX[e], c.Pendulum.pivotY[e], x, y, 0xb0bec5, 2)
+      draw.line(c.Pendulum.pivotX[e], c.Pendulum.pivotY[e], P.x[e], P.y[e], 0xb0bec5, 2)
     }
-    if (hasComponent(world, e, c.Circle)) {
-      draw.circle(x, y, c.Circle.radius[e], color)
-    } else if (hasComponent(world, e, c.Polygon)) {
-      const start = c.Polygon.start[e],
-        n = c.Polygon.count[e]
-      const vv = world.shapes.verts
-      const cs = Math.cos(a),
-        sn = Math.sin(a)
-      ctx.beginPath()
-      for (let k = 0; k < n; k++) {
-        const lx = vv[2 * (start + k)],
-          ly = vv[2 * (start + k) + 1]
-        const px = X(x + cs * lx - sn * ly),
-          py = Y(y + sn * lx + cs * ly)
-        if (k === 0) ctx.moveTo(px, py)
-        else ctx.lineTo(px, py)
+    // a compound body draws each part at its offset, turned with the body (src/compound.js)
+    const compound = hasComponent(world, e, c.Compound)
+    const ca = Math.cos(a),
+      sa = Math.sin(a)
+    for (
+      let part = compound ? c.Compound.first[e] : e;
+      part !== 0;
+      part = compound ? c.Shape.next[part] : 0
+    ) {
+      const ox = compound ? c.Shape.offsetX[part] : 0,
+        oy = compound ? c.Shape.offsetY[part] : 0
+      const x = P.x[e] + ca * ox - sa * oy,
+        y = P.y[e] + sa * ox + ca * oy
+      if (hasComponent(world, part, c.Circle)) {
+        draw.circle(x, y, c.Circle.radius[part], color)
+      } else if (hasComponent(world, part, c.Polygon)) {
+        const start = c.Polygon.start[part],
+          n = c.Polygon.count[part]
+        const vv = world.shapes.verts
+        const cs = Math.cos(a),
+          sn = Math.sin(a)
+        ctx.beginPath()
+        for (let k = 0; k < n; k++) {
+          const lx = vv[2 * (start + k)],
+            ly = vv[2 * (start + k) + 1]
+          const px = X(x + cs * lx - sn * ly),
+            py = Y(y + sn * lx + cs * ly)
+          if (k === 0) ctx.moveTo(px, py)
+          else ctx.lineTo(px, py)
+        }
+        ctx.closePath()
+        ctx.fill()
+      } else if (hasComponent(world, part, c.Capsule)) {
+        const K = c.Capsule
+        const cs = Math.cos(a),
+          sn = Math.sin(a)
+        ctx.lineCap = 'round'
+        ctx.lineWidth = Math.max(1.5, 2 * K.radius[part] * s)
+        ctx.beginPath()
+        ctx.moveTo(X(x + cs * K.p1x[part] - sn * K.p1y[part]), Y(y + sn * K.p1x[part] + cs * K.p1y[part]))
+        ctx.lineTo(X(x + cs * K.p2x[part] - sn * K.p2y[part]), Y(y + sn * K.p2x[part] + cs * K.p2y[part]))
+        ctx.stroke()
       }
-      ctx.closePath()
-      ctx.fill()
-    } else if (hasComponent(world, e, c.Capsule)) {
-      const K = c.Capsule
-      const cs = Math.cos(a),
-        sn = Math.sin(a)
-      ctx.lineCap = 'round'
-      ctx.lineWidth = Math.max(1.5, 2 * K.radius[e] * s)
-      ctx.beginPath()
-      ctx.moveTo(X(x + cs * K.p1x[e] - sn * K.p1y[e]), Y(y + sn * K.p1x[e] + cs * K.p1y[e]))
-      ctx.lineTo(X(x + cs * K.p2x[e] - sn * K.p2y[e]), Y(y + sn * K.p2x[e] + cs * K.p2y[e]))
-      ctx.stroke()
     }
   }
   for (const sp of world.q.springs?.dense ?? []) {
