@@ -13,7 +13,7 @@
  * I = Σ (ρᵢJᵢ + mᵢ|cᵢ − c|²) (parallel-axis theorem; Jᵢ is part i's second moment of area
  * about its own centroid cᵢ).
  */
-import { $internal, addComponent, hasComponent } from 'bitecs'
+import { $internal, addComponent, commitRemovals, hasComponent, removeEntity } from 'bitecs'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import {
   addPolygonToPool,
@@ -26,11 +26,15 @@ import {
   nonNegative,
   positive,
   resolveBody,
+  wakeBody,
   writeBody,
 } from './body.js'
+import { removeManifoldsOfShape } from './collision/contact-store.js'
+import { dropSensorPairsOfShape, pushEvent } from './collision/events.js'
 import { resolveMaterial } from './materials.js'
 import { decomposePolygon } from './math/decompose.js'
 import { makeBox, polygonArea, polygonInertia, recenterPolygon, validatePolygon } from './math/polygon.js'
+import { resetSolverBody } from './world.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -364,54 +368,293 @@ function compoundBody(world, where, o) {
   const c = world.components
   addComponent(world, e, c.Compound)
   c.Material.density[e] = A > 0 ? m / A : 0
-  let reach = 0
   let prev = 0
   for (const p of parts) {
-    const s = newEntity(world, where)
-    addComponent(world, s, c.Part)
-    addComponent(world, s, c.Shape)
-    addComponent(world, s, c.Material)
-    addComponent(world, s, c.CollisionFilter)
-    const S = c.Shape
-    S.type[s] = p.type
-    S.boundRadius[s] = p.bound
-    S.body[s] = e
-    S.offsetX[s] = p.cx - cx
-    S.offsetY[s] = p.cy - cy
-    S.next[s] = 0
-    reach = Math.max(reach, Math.hypot(S.offsetX[s], S.offsetY[s]) + p.bound)
-    if (p.type === SHAPE_CIRCLE) {
-      addComponent(world, s, c.Circle)
-      c.Circle.radius[s] = p.radius
-    } else if (p.type === SHAPE_POLYGON) {
-      addComponent(world, s, c.Polygon)
-      c.Polygon.start[s] = addPolygonToPool(world, p.local)
-      c.Polygon.count[s] = p.local.length / 2
-    } else {
-      addComponent(world, s, c.Capsule)
-      const K = c.Capsule
-      K.p1x[s] = p.local[0]
-      K.p1y[s] = p.local[1]
-      K.p2x[s] = p.local[2]
-      K.p2y[s] = p.local[3]
-      K.radius[s] = p.radius
-    }
-    c.Material.density[s] = p.density * scale
-    c.Material.friction[s] = p.friction
-    c.Material.restitution[s] = p.restitution
-    c.Material.restitutionThreshold[s] = p.restitutionThreshold ?? world.settings.restitutionThreshold
-    c.CollisionFilter.layer[s] = p.layer
-    c.CollisionFilter.mask[s] = p.mask
-    c.CollisionFilter.group[s] = b.group
-    if (p.sensor) addComponent(world, s, c.Sensor)
+    const s = writePart(world, where, e, p, p.cx - cx, p.cy - cy, scale, b.group)
     if (prev === 0) c.Compound.first[e] = s
-    else S.next[prev] = s
+    else c.Shape.next[prev] = s
     prev = s
   }
   c.Compound.count[e] = parts.length
-  c.Compound.boundRadius[e] = reach
+  c.Compound.boundRadius[e] = reachOf(world, e)
   syncParts(world)
   return e
+}
+
+/**
+ * Create part entity for resolved part p of body e at offset (ox, oy) from its centre of mass.
+ * @param {PhysicsWorld} world @param {string} where @param {number} e @param {ResolvedPart} p
+ * @param {number} ox @param {number} oy @param {number} scale density factor @param {number} group
+ * @returns {number} the part's entity id
+ */
+function writePart(world, where, e, p, ox, oy, scale, group) {
+  const c = world.components
+  const s = newEntity(world, where)
+  addComponent(world, s, c.Part)
+  addComponent(world, s, c.Shape)
+  addComponent(world, s, c.Material)
+  addComponent(world, s, c.CollisionFilter)
+  const S = c.Shape
+  S.type[s] = p.type
+  S.boundRadius[s] = p.bound
+  S.body[s] = e
+  S.offsetX[s] = ox
+  S.offsetY[s] = oy
+  S.next[s] = 0
+  if (p.type === SHAPE_CIRCLE) {
+    addComponent(world, s, c.Circle)
+    c.Circle.radius[s] = p.radius
+  } else if (p.type === SHAPE_POLYGON) {
+    addComponent(world, s, c.Polygon)
+    c.Polygon.start[s] = addPolygonToPool(world, p.local)
+    c.Polygon.count[s] = p.local.length / 2
+  } else {
+    addComponent(world, s, c.Capsule)
+    const K = c.Capsule
+    K.p1x[s] = p.local[0]
+    K.p1y[s] = p.local[1]
+    K.p2x[s] = p.local[2]
+    K.p2y[s] = p.local[3]
+    K.radius[s] = p.radius
+  }
+  c.Material.density[s] = p.density * scale
+  c.Material.friction[s] = p.friction
+  c.Material.restitution[s] = p.restitution
+  c.Material.restitutionThreshold[s] = p.restitutionThreshold ?? world.settings.restitutionThreshold
+  c.CollisionFilter.layer[s] = p.layer
+  c.CollisionFilter.mask[s] = p.mask
+  c.CollisionFilter.group[s] = group
+  if (p.sensor) addComponent(world, s, c.Sensor)
+  return s
+}
+
+/**
+ * Farthest outline point of compound e from its centre of mass, m.
+ * @param {PhysicsWorld} world @param {number} e
+ */
+function reachOf(world, e) {
+  const S = world.components.Shape
+  let reach = 0
+  for (let p = world.components.Compound.first[e]; p !== 0; p = S.next[p])
+    reach = Math.max(reach, Math.hypot(S.offsetX[p], S.offsetY[p]) + S.boundRadius[p])
+  return reach
+}
+
+/**
+ * Area (m²) and second moment of area about its own centre (m⁴) of part p, from its stored
+ * geometry (the spawn formulas).
+ * @param {PhysicsWorld} world @param {number} p
+ */
+function partArea(world, p) {
+  const c = world.components
+  const t = c.Shape.type[p]
+  if (t === SHAPE_CIRCLE) {
+    const r = c.Circle.radius[p]
+    const A = Math.PI * r * r
+    return { A, J: 0.5 * A * r * r }
+  }
+  if (t === SHAPE_POLYGON) {
+    const start = c.Polygon.start[p]
+    const pts = Array.from(world.shapes.verts.subarray(2 * start, 2 * (start + c.Polygon.count[p])))
+    return { A: polygonArea(pts), J: polygonInertia(pts) }
+  }
+  const K = c.Capsule
+  const r = K.radius[p]
+  const len = Math.hypot(K.p2x[p] - K.p1x[p], K.p2y[p] - K.p1y[p])
+  const rr = r * r
+  const circleArea = Math.PI * rr
+  const boxArea = 2 * r * len
+  const lc = (4 * r) / (3 * Math.PI)
+  const hl = 0.5 * len
+  return {
+    A: circleArea + boxArea,
+    J: circleArea * (0.5 * rr + hl * hl + 2 * hl * lc) + (boxArea * (4 * rr + len * len)) / 12,
+  }
+}
+
+/**
+ * Mass properties of compound e over `parts` (ids; an extra resolved part may join at offset
+ * (ex, ey)): the shift δ of the centre of mass (body frame) and mass and inertia about the new
+ * centre (docs/physics.md, "Compound bodies"). Pure: the world is not changed.
+ * @param {PhysicsWorld} world @param {number[]} parts @param {ResolvedPart | null} extra
+ * @param {number} ex @param {number} ey
+ */
+function massOver(world, parts, extra, ex, ey) {
+  const c = world.components
+  /** @type {{ A: number, J: number, rho: number, ox: number, oy: number }[]} */
+  const list = parts.map((p) => ({
+    ...partArea(world, p),
+    rho: c.Material.density[p],
+    ox: c.Shape.offsetX[p],
+    oy: c.Shape.offsetY[p],
+  }))
+  if (extra) list.push({ A: extra.area, J: extra.J, rho: extra.density, ox: ex, oy: ey })
+  let m = 0,
+    mx = 0,
+    my = 0,
+    A = 0,
+    ax = 0,
+    ay = 0
+  for (const q of list) {
+    m += q.rho * q.A
+    mx += q.rho * q.A * q.ox
+    my += q.rho * q.A * q.oy
+    A += q.A
+    ax += q.A * q.ox
+    ay += q.A * q.oy
+  }
+  const dx = m > 0 ? mx / m : A > 0 ? ax / A : 0
+  const dy = m > 0 ? my / m : A > 0 ? ay / A : 0
+  let I = 0
+  for (const q of list) {
+    const rx = q.ox - dx,
+      ry = q.oy - dy
+    I += q.rho * (q.J + q.A * (rx * rx + ry * ry))
+  }
+  return { m, I, A, dx, dy }
+}
+
+/**
+ * Move compound e's centre of mass by δ (body frame) and give it mass m and inertia I: Position
+ * (and PrevPosition, so the render does not slide) move by R·δ, the parts' offsets by −δ, and
+ * the new centre takes the velocity its material point had, v + ω × R·δ (momentum is kept).
+ * @param {PhysicsWorld} world @param {number} e @param {{ m: number, I: number, A: number, dx: number, dy: number }} mp
+ */
+function applyMass(world, e, mp) {
+  const c = world.components
+  const a = c.Angle.value[e]
+  const cs = Math.cos(a),
+    sn = Math.sin(a)
+  const wx = cs * mp.dx - sn * mp.dy,
+    wy = sn * mp.dx + cs * mp.dy
+  c.Position.x[e] += wx
+  c.Position.y[e] += wy
+  c.PrevPosition.x[e] += wx
+  c.PrevPosition.y[e] += wy
+  const w = c.AngularVelocity.value[e]
+  c.Velocity.x[e] -= w * wy
+  c.Velocity.y[e] += w * wx
+  for (let p = c.Compound.first[e]; p !== 0; p = c.Shape.next[p]) {
+    c.Shape.offsetX[p] -= mp.dx
+    c.Shape.offsetY[p] -= mp.dy
+  }
+  if (hasComponent(world, e, c.Dynamic)) {
+    const M = c.Mass
+    M.mass[e] = mp.m
+    M.invMass[e] = 1 / mp.m
+    M.inertia[e] = mp.I
+    M.invInertia[e] = mp.I > 0 && !hasComponent(world, e, c.FixedRotation) ? 1 / mp.I : 0
+  }
+  c.Material.density[e] = mp.A > 0 ? mp.m / mp.A : 0
+  c.Compound.boundRadius[e] = reachOf(world, e)
+  resetSolverBody(world, e)
+  world.queryVersion++
+  syncParts(world)
+}
+
+/**
+ * Attach a new part to compound body e (a body made by spawnCompound or spawnConcave). The part
+ * is given as spawnCompound's parts are, with x, y (and angle) in the body frame from the body's
+ * current centre of mass. Mass, centre of mass and inertia are recomputed from the parts (the
+ * centre moves: the parts stay where they are in the world); the body wakes. Returns the part's
+ * entity id.
+ * @param {PhysicsWorld} world @param {number} e id or handle of a compound body
+ * @param {PartOptions} part
+ * @returns {number}
+ */
+export function addShape(world, e, part) {
+  const where = 'addShape'
+  const id = compoundOf(world, where, e)
+  const c = world.components
+  const defaults = { friction: c.Material.friction[id], restitution: c.Material.restitution[id] }
+  const p = resolvePart(where, 'part', /** @type {Record<string, any>} */ (part), defaults)
+  const parts = shapesOf(world, id)
+  if (parts.length >= MAX_PARTS)
+    throw new Error(`${where}: body ${id} has ${parts.length} parts, the most a compound may have`)
+  const mp = massOver(world, parts, p, p.cx, p.cy)
+  checkMass(world, where, id, mp)
+  const s = writePart(world, where, id, p, p.cx, p.cy, 1, c.CollisionFilter.group[id])
+  c.Shape.next[parts[parts.length - 1]] = s
+  c.Compound.count[id] = parts.length + 1
+  applyMass(world, id, mp)
+  wakeBody(world, id)
+  return s
+}
+
+/**
+ * Detach part `shape` from its compound body and remove it: its contacts and sensor overlaps end
+ * (raised with the next step's events, as for removeBody), its vertex slots are freed, and the
+ * body's mass properties are recomputed from the remaining parts (the body wakes). A body's last
+ * part cannot be removed (remove the body).
+ * @param {PhysicsWorld} world @param {number} shape id or handle of a part
+ */
+export function removeShape(world, shape) {
+  const where = 'removeShape'
+  const s = entityId(world, where, 'shape', shape, 'shape')
+  const c = world.components
+  if (!hasComponent(world, s, c.Part))
+    throw new Error(
+      `${where}: shape must be a part of a compound body (shapesOf), got ${s}${hasComponent(world, s, c.Body) ? ' (a body: use removeBody)' : ''}`,
+    )
+  const b = c.Shape.body[s]
+  const rest = shapesOf(world, b).filter((p) => p !== s)
+  if (rest.length === 0)
+    throw new Error(`${where}: shape ${s} is the last part of body ${b}; remove the body (removeBody)`)
+  // the remaining parts' offsets are about the old centre: the new one is their mass centre
+  const mp = massOver(world, rest, null, 0, 0)
+  checkMass(world, where, b, mp)
+  const pending = world.pendingEvents
+  removeManifoldsOfShape(world.contacts, s, (a, bb, sa, sb) => {
+    pushEvent(pending, 'end', a, bb, -1, sa, sb)
+  })
+  removeManifoldsOfShape(world.contactsPrev, s, null)
+  if (world.broadphase) dropSensorPairsOfShape(world.broadphase.sensors, pending, s, c.Shape.body)
+  if (hasComponent(world, s, c.Polygon)) {
+    const n = c.Polygon.count[s]
+    ;(world.shapes.free[n] ??= []).push(c.Polygon.start[s])
+  }
+  // unlink
+  if (c.Compound.first[b] === s) c.Compound.first[b] = c.Shape.next[s]
+  else {
+    let p = c.Compound.first[b]
+    while (c.Shape.next[p] !== s) p = c.Shape.next[p]
+    c.Shape.next[p] = c.Shape.next[s]
+  }
+  c.Compound.count[b] = rest.length
+  world.generation[s]++
+  removeEntity(world, s)
+  commitRemovals(world)
+  applyMass(world, b, mp)
+  wakeBody(world, b)
+}
+
+/**
+ * @param {PhysicsWorld} world @param {string} where @param {number} e
+ * @param {{ m: number, I: number }} mp
+ */
+function checkMass(world, where, e, mp) {
+  if (!hasComponent(world, e, world.components.Dynamic)) return
+  if (!(mp.m > 0))
+    throw new Error(
+      `${where}: body ${e} would have mass ${mp.m} kg (its parts have density 0 or no area); a dynamic body needs mass > 0`,
+    )
+  if (!Number.isFinite(mp.m) || mp.m > MAX_MASS)
+    throw new Error(`${where}: mass must be at most ${MAX_MASS} kg, got ${mp.m}`)
+  if (!Number.isFinite(mp.I) || mp.I > MAX_INERTIA)
+    throw new Error(`${where}: rotational inertia must be at most ${MAX_INERTIA} kg·m², got ${mp.I}`)
+}
+
+/**
+ * @param {PhysicsWorld} world @param {string} where @param {unknown} e
+ * @returns {number}
+ */
+function compoundOf(world, where, e) {
+  const id = entityId(world, where, 'e', e, 'body')
+  if (!hasComponent(world, id, world.components.Compound))
+    throw new Error(
+      `${where}: e must be a compound body (spawnCompound, spawnConcave), got ${id}${hasComponent(world, id, world.components.Body) ? ' (a body with its own single shape)' : ''}`,
+    )
+  return id
 }
 
 /**

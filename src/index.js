@@ -31,7 +31,7 @@ export {
   spawnPointerJoint,
   removeJoint,
 } from './joints.js'
-export { spawnCompound, spawnConcave, shapesOf } from './compound.js'
+export { spawnCompound, spawnConcave, shapesOf, addShape, removeShape } from './compound.js'
 export { decomposePolygon } from './math/decompose.js'
 export { spawnScreenBounds } from './bounds.js'
 export { contactsOf, groundOf } from './contacts.js'

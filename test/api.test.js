@@ -66,6 +66,8 @@ const EXPECTED = [
   'spawnCompound',
   'spawnConcave',
   'shapesOf',
+  'addShape',
+  'removeShape',
   'decomposePolygon',
   'spawnDistanceJoint',
   'spawnParticle',

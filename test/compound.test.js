@@ -3,6 +3,7 @@
 // queries, churn, snapshots and bad input.
 import { describe, expect, it } from 'vitest'
 import {
+  addShape,
   contactsOf,
   decomposePolygon,
   queryAABB,
@@ -10,6 +11,7 @@ import {
   raycast,
   raycastAll,
   removeBody,
+  removeShape,
   restore,
   setBodyType,
   shapeCast,
@@ -476,6 +478,107 @@ describe('lifecycle', () => {
     const M = world.components.Mass
     expect(M.mass[e]).toBeCloseTo(4, 12)
     expect(M.inertia[e]).toBeCloseTo((4 * (4 + 1)) / 12, 12)
+  })
+})
+
+describe('addShape and removeShape', () => {
+  it('adding a part gives the mass properties of the compound spawned with it, keeps the parts where they are and the momentum', () => {
+    const world = rigidWorld({ gravity: { x: 0, y: 0 } })
+    const { Mass, Position, Velocity, AngularVelocity } = world.components
+    const e = spawnCompound(world, {
+      x: 1,
+      y: 2,
+      angle: 0.4,
+      vx: 1,
+      omega: 0.5,
+      shapes: [{ type: 'box', width: 2, height: 1 }],
+    })
+    // a disc 1.5 m along the box's x axis, in the body frame from the centre of mass (the box's centre)
+    const disc = addShape(world, e, { type: 'circle', x: 1.5, radius: 0.5, density: 2 })
+    const ref = spawnCompound(world, {
+      x: 1,
+      y: 2,
+      angle: 0.4,
+      shapes: [
+        { type: 'box', width: 2, height: 1 },
+        { type: 'circle', x: 1.5, radius: 0.5, density: 2 },
+      ],
+    })
+    expect(Mass.mass[e]).toBeCloseTo(Mass.mass[ref], 12)
+    expect(Mass.inertia[e]).toBeCloseTo(Mass.inertia[ref], 12)
+    expect(Position.x[e]).toBeCloseTo(Position.x[ref], 12)
+    expect(Position.y[e]).toBeCloseTo(Position.y[ref], 12)
+    expect(shapesOf(world, e)).toEqual([shapesOf(world, e)[0], disc])
+    // the new centre moves with the velocity its point had: v + ω × r
+    const rx = Position.x[e] - 1,
+      ry = Position.y[e] - 2
+    expect(Velocity.x[e]).toBeCloseTo(1 - 0.5 * ry, 12)
+    expect(Velocity.y[e]).toBeCloseTo(0.5 * rx, 12)
+    expect(AngularVelocity.value[e]).toBe(0.5)
+    // removing it again gives back the box alone, where it was (moved by the motion only)
+    const box = spawnBox(world, { x: 5, width: 2, height: 1 })
+    removeShape(world, disc)
+    expect(Mass.mass[e]).toBeCloseTo(Mass.mass[box], 12)
+    expect(Mass.inertia[e]).toBeCloseTo(Mass.inertia[box], 12)
+    expect(Position.x[e]).toBeCloseTo(1, 12)
+    expect(Position.y[e]).toBeCloseTo(2, 12)
+    expect(Velocity.x[e]).toBeCloseTo(1, 12)
+    expect(Velocity.y[e]).toBeCloseTo(0, 12)
+  })
+
+  it('a part knocked off a resting compound ends its contact (naming the shape); the rest falls on', () => {
+    const world = rigidWorld()
+    const ground = spawnBox(world, { x: 0, y: 0.5, width: 20, height: 1, type: 'static' })
+    // a table: top and two legs; the legs stand on the ground
+    const table = spawnCompound(world, {
+      y: -1,
+      shapes: [
+        { type: 'box', y: -0.45, width: 3, height: 0.1 },
+        { type: 'box', x: -1.4, y: 0.05, width: 0.2, height: 0.9 },
+        { type: 'box', x: 1.4, y: 0.05, width: 0.2, height: 0.9 },
+      ],
+    })
+    const [, left] = shapesOf(world, table)
+    for (let i = 0; i < 120; i++) step(world)
+    const Y = world.components.Position.y
+    const y0 = Y[table]
+    removeShape(world, left)
+    step(world)
+    const ended = contactsOf(world, table, 'end')
+    expect(ended.length).toBeGreaterThan(0)
+    for (const r of ended) {
+      expect(r.shape).toBe(left)
+      expect(r.other).toBe(ground)
+    }
+    expect(() => removeShape(world, left)).toThrow(
+      `removeShape: shape must be the entity id of a live shape, got ${left} (removed, or never spawned)`,
+    )
+    // one leg left: the table tips over onto its top's end
+    for (let i = 0; i < 180; i++) step(world)
+    expect(Math.abs(world.components.Angle.value[table])).toBeGreaterThan(0.2)
+    expect(Y[table]).not.toBeCloseTo(y0, 2)
+    expect(shapesOf(world, table).length).toBe(2)
+  })
+
+  it('bad input: not a compound, a body id for removeShape, the last part, a part that would leave no mass', () => {
+    const world = rigidWorld()
+    const box = spawnBox(world, { width: 1, height: 1 })
+    expect(() => addShape(world, box, { type: 'circle', radius: 1 })).toThrow(
+      `addShape: e must be a compound body (spawnCompound, spawnConcave), got ${box} (a body with its own single shape)`,
+    )
+    const e = spawnCompound(world, { shapes: [{ type: 'circle', radius: 0.5 }] })
+    const [only] = shapesOf(world, e)
+    expect(() => removeShape(world, e)).toThrow(
+      `removeShape: shape must be a part of a compound body (shapesOf), got ${e} (a body: use removeBody)`,
+    )
+    expect(() => removeShape(world, only)).toThrow(`removeShape: shape ${only} is the last part of body ${e}`)
+    expect(() => addShape(world, e, { type: 'circle', radius: Number.NaN })).toThrow(
+      'addShape: part.radius must be a finite number, got NaN',
+    )
+    const sensor = addShape(world, e, { type: 'box', width: 1, height: 1, sensor: true })
+    expect(() => removeShape(world, only)).toThrow(`removeShape: body ${e} would have mass 0 kg`)
+    expect(shapesOf(world, e)).toEqual([only, sensor])
+    expect(world.components.Mass.mass[e]).toBeCloseTo(Math.PI * 0.25, 12)
   })
 })
 

@@ -245,6 +245,31 @@ export function removeManifoldsOf(s, e, onTouching) {
 }
 
 /**
+ * Drop every manifold of shape e (a compound's part being removed), as removeManifoldsOf does for
+ * a body.
+ * @param {ContactStore} s @param {number} e
+ * @param {((a: number, b: number, sa: number, sb: number) => void) | null} onTouching
+ * @returns {number} manifolds dropped
+ */
+export function removeManifoldsOfShape(s, e, onTouching) {
+  let w = 0
+  let awake = s.awakeCount
+  const n = s.count
+  for (let i = 0; i < n; i++) {
+    if (s.shapeA[i] === e || s.shapeB[i] === e) {
+      if (onTouching && s.touching[i]) onTouching(s.bodyA[i], s.bodyB[i], s.shapeA[i], s.shapeB[i])
+      if (i < s.awakeCount) awake--
+      continue
+    }
+    if (w !== i) copyManifold(s, i, s, w)
+    w++
+  }
+  s.count = w
+  s.awakeCount = awake
+  return n - w
+}
+
+/**
  * Pair key for shapes (or bodies) a, b (order matters: a is the kernel's shape A): a·capacity + b. Below
  * capacity 46341 it fits a small integer, which a Map stores without allocating; above, it is
  * still exact in a double.

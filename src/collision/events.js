@@ -135,6 +135,21 @@ export function dropSensorPairs(st, pending, e, owner) {
 }
 
 /**
+ * Forget every sensor overlap of shape e (a compound's part being removed): each ends, recorded
+ * in `pending` as dropSensorPairs does for a body.
+ * @param {SensorState} st @param {Events} pending @param {number} e @param {Int32Array} owner
+ */
+export function dropSensorPairsOfShape(st, pending, e, owner) {
+  if (st.pairs.size === 0) return
+  for (const [key, pair] of st.pairs) {
+    if (pair[0] !== e && pair[1] !== e) continue
+    st.pairs.delete(key)
+    st.touching.delete(key)
+    pushEvent(pending, 'sensorEnd', owner[pair[0]], owner[pair[1]], -1, pair[0], pair[1])
+  }
+}
+
+/**
  * A sensor pair overlaps this step: sensorBegin if it did not before.
  * @param {SensorState} st @param {Events} ev @param {number} key @param {number} sensor the
  * sensor shape @param {number} other the other shape @param {number} stepNo
