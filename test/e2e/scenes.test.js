@@ -77,9 +77,21 @@ describe('every registered scene renders in Chromium', () => {
           const list = []
           for (const e of w.q.bodies.dense) {
             if (!c.Renderable.visible[e] || c.Renderable.alpha[e] < 0.2) continue
-            const [x, y] = b.toScreen(c.Position.x[e], c.Position.y[e])
-            if (x < 3 || y < 3 || x > W - 3 || y > H - 3) continue
-            list.push({ e, x, y })
+            // a compound body's centre of mass may lie outside its outline (an L): check each
+            // part's centre, turned with the body, instead
+            const compound = w.q.compounds.has(e)
+            const cs = Math.cos(c.Angle.value[e]),
+              sn = Math.sin(c.Angle.value[e])
+            for (let p = compound ? c.Compound.first[e] : e; p !== 0; p = compound ? c.Shape.next[p] : 0) {
+              const ox = compound ? c.Shape.offsetX[p] : 0,
+                oy = compound ? c.Shape.offsetY[p] : 0
+              const [x, y] = b.toScreen(
+                c.Position.x[e] + cs * ox - sn * oy,
+                c.Position.y[e] + sn * ox + cs * oy,
+              )
+              if (x < 3 || y < 3 || x > W - 3 || y > H - 3) continue
+              list.push({ e: p, x, y })
+            }
           }
           return { bodies: list, width: W, height: H }
         })
