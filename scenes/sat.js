@@ -1,6 +1,6 @@
-import decomp from 'poly-decomp'
 import { spawnScreenBounds } from '../src/bounds.js'
 import { spawnConcave } from '../src/compound.js'
+import { decomposePolygon } from '../src/math/decompose.js'
 import { convexHull, makeRegularPolygon } from '../src/math/polygon.js'
 import { createRng } from '../src/math/random.js'
 import { defineScene } from '../src/scene.js'
@@ -36,22 +36,15 @@ function starOutline(n, R, r) {
 }
 
 /**
- * Convex parts of a simple polygon (flat [x, y, ...]) by poly-decomp (Bayazit's decomposition),
- * each part flat again. The scene itself builds its concave shapes with spawnConcave (its own
- * ear-clipping decomposition, src/math/decompose.js); this split feeds the welded-parts test of
- * test/solver-welds.test.js (welds stay sound for breakable structures).
+ * Convex parts of a simple polygon (flat [x, y, ...]), each flat: the library's decomposition
+ * (ear clipping and Hertel–Mehlhorn merging, src/math/decompose.js), the split spawnConcave uses.
+ * The scene builds its concave shapes with spawnConcave; the split itself also feeds the
+ * welded-parts test of test/solver-welds.test.js (welds stay sound for breakable structures).
  * @param {readonly number[]} flat
  * @returns {number[][]}
  */
 export function convexParts(flat) {
-  const poly = []
-  for (let i = 0; i < flat.length; i += 2) poly.push([flat[i], flat[i + 1]])
-  decomp.makeCCW(poly)
-  return decomp.quickDecomp(poly).map((/** @type {number[][]} */ part) => {
-    // a cut can leave a vertex in the middle of a straight edge; the engine rejects those
-    decomp.removeCollinearPoints(part, 1e-6)
-    return part.flat()
-  })
+  return decomposePolygon(flat, 'convexParts')
 }
 
 /**
