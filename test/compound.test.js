@@ -19,6 +19,7 @@ import {
   snapshot,
   spawnBox,
   spawnCapsule,
+  spawnCircle,
   spawnCompound,
   spawnConcave,
   step,
@@ -478,6 +479,71 @@ describe('lifecycle', () => {
     const M = world.components.Mass
     expect(M.mass[e]).toBeCloseTo(4, 12)
     expect(M.inertia[e]).toBeCloseTo((4 * (4 + 1)) / 12, 12)
+  })
+})
+
+describe('sleep, wake and long runs', () => {
+  it('a resting compound falls asleep, and a ball thrown at it wakes it and moves it', () => {
+    const world = rigidWorld()
+    spawnBox(world, { x: 0, y: 0.5, width: 40, height: 1, type: 'static' })
+    const star = spawnConcave(world, { x: 0, y: -1.5, vertices: starOutline() })
+    let slept = -1
+    for (let i = 0; i < 600 && slept < 0; i++) {
+      step(world)
+      if (world.q.sleeping.has(star)) slept = i
+    }
+    expect(slept).toBeGreaterThan(0)
+    // the sleeping star's contacts are kept (unsolved) and its parts do not move
+    const P = world.components.Position
+    const x0 = P.x[star]
+    for (let i = 0; i < 30; i++) step(world)
+    expect(P.x[star]).toBe(x0)
+    spawnCircle(world, { x: -6, y: -0.8, radius: 0.3, vx: 15, density: 5 })
+    let woke = false
+    for (let i = 0; i < 60; i++) {
+      step(world)
+      woke ||= !world.q.sleeping.has(star)
+    }
+    expect(woke).toBe(true)
+    expect(P.x[star] - x0).toBeGreaterThan(0.05)
+  })
+
+  it('30 s of 24 concave and compound bodies piling up in a box: finite, none escape, all come to rest', () => {
+    const world = rigidWorld()
+    spawnBox(world, { x: 0, y: 0.5, width: 14, height: 1, type: 'static' })
+    spawnBox(world, { x: -7.5, y: -5, width: 1, height: 12, type: 'static' })
+    spawnBox(world, { x: 7.5, y: -5, width: 1, height: 12, type: 'static' })
+    const L = [0, -1, 0.5, -1, 0.5, 0, 1.5, 0, 1.5, 0.5, 0, 0.5]
+    const bodies = []
+    for (let i = 0; i < 24; i++) {
+      const x = -5 + (i % 6) * 2,
+        y = -2 - 2 * Math.floor(i / 6)
+      if (i % 3 === 0)
+        bodies.push(spawnConcave(world, { x, y, angle: i, vertices: starOutline().map((v) => 0.6 * v) }))
+      else if (i % 3 === 1) bodies.push(spawnConcave(world, { x, y, angle: i, vertices: L }))
+      else
+        bodies.push(
+          spawnCompound(world, {
+            x,
+            y,
+            angle: i,
+            shapes: [
+              { type: 'capsule', x1: -0.5, y1: 0, x2: 0.5, y2: 0, radius: 0.15 },
+              { type: 'circle', x: 0.6, radius: 0.25 },
+              { type: 'box', x: -0.6, width: 0.3, height: 0.5, density: 3 },
+            ],
+          }),
+        )
+    }
+    const { Position: P, Velocity: V } = world.components
+    for (let i = 0; i < 1800; i++) step(world)
+    for (const e of bodies) {
+      expect(Number.isFinite(P.x[e]) && Number.isFinite(P.y[e])).toBe(true)
+      expect(Math.abs(P.x[e])).toBeLessThan(7)
+      expect(P.y[e]).toBeLessThan(0.1)
+      expect(P.y[e]).toBeGreaterThan(-6)
+      expect(Math.hypot(V.x[e], V.y[e])).toBeLessThan(0.05)
+    }
   })
 })
 
