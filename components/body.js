@@ -3,8 +3,10 @@
  *
  * Units SI: metres, kilograms, seconds, radians. +y points down (screen convention), so a
  * positive angle turns clockwise on screen. Position is the centre of mass: shapes store their
- * geometry relative to it (src/body.js recentres polygons), so the solver never needs a
- * separate body origin.
+ * geometry relative to it (src/body.js recentres polygons; a compound body's parts sit at offsets
+ * from it, src/compound.js), so the solver never needs a separate body origin. A compound's part
+ * is not a body, but its slots of Position, Angle, Velocity and AngularVelocity hold its world
+ * pose and centre velocity (written by syncParts: components/shape.js).
  *
  * | component        | field(s)                      | written by                                     | read by |
  * |------------------|-------------------------------|------------------------------------------------|---------|

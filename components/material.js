@@ -1,5 +1,6 @@
 /**
- * Surface and bulk material of a body.
+ * Surface and bulk material of a shape: a body with its own shape, or a compound's part (each
+ * part its own; the compound body's Material holds the defaults and its mean density).
  *
  * | field       | unit    | meaning                                                   | written by | read by |
  * |-------------|---------|-----------------------------------------------------------|------------|---------|
