@@ -62,6 +62,7 @@ import { resetSolverBody } from './world.js'
  * @property {boolean} [sensor] - report overlaps, no contact response (and no mass unless a density is given)
  * @property {number} [layer]
  * @property {number} [mask]
+ * @property {number} [color] - 0xRRGGBB (default: the body's)
  */
 
 /**
@@ -93,6 +94,7 @@ const PART_KEYS = [
   'sensor',
   'layer',
   'mask',
+  'color',
 ]
 /** keys each part type takes besides the common ones */
 const TYPE_KEYS = /** @type {Record<string, string[]>} */ ({
@@ -125,6 +127,7 @@ const MAX_PARTS = 4096
  * @property {number} layer
  * @property {number} mask
  * @property {boolean} sensor
+ * @property {number | undefined} color 0xRRGGBB, undefined: the body's
  */
 
 /**
@@ -243,7 +246,11 @@ function resolvePart(where, f, p, body) {
     if (!Number.isInteger(v) || v < 0 || v > 0xffffffff)
       throw new Error(`${where}: ${f}.${k} must be a 32-bit unsigned integer, got ${v}`)
   }
+  const color = p.color
+  if (color !== undefined && (!Number.isInteger(color) || color < 0 || color > 0xffffff))
+    throw new Error(`${where}: ${f}.color must be 0xRRGGBB, got ${color}`)
   return {
+    color,
     type: shape,
     cx,
     cy,
@@ -425,6 +432,8 @@ function writePart(world, where, e, p, ox, oy, scale, group) {
   c.CollisionFilter.mask[s] = p.mask
   c.CollisionFilter.group[s] = group
   if (p.sensor) addComponent(world, s, c.Sensor)
+  // the part's colour, drawn inside its body's display object (a part has no Renderable of its own)
+  c.Renderable.color[s] = p.color ?? c.Renderable.color[e]
   return s
 }
 

@@ -275,6 +275,8 @@ describe('contacts, events and sensors per shape', () => {
       ],
     })
     const [body, foot] = shapesOf(world, player)
+    // parts take the body's colour unless given their own
+    expect(world.components.Renderable.color[foot]).toBe(world.components.Renderable.color[player])
     expect(world.components.Mass.mass[player]).toBeCloseTo(0.8, 12)
     let seen = null
     for (let i = 0; i < 120 && !seen; i++) {
@@ -709,6 +711,10 @@ describe('bad input', () => {
         'spawnCompound: shapes[0]: capsule endpoints must differ',
       ],
       [{ shapes: [null] }, 'spawnCompound: shapes[0] must be an object'],
+      [
+        { shapes: [{ type: 'circle', radius: 1, color: 0x1000000 }] },
+        'spawnCompound: shapes[0].color must be 0xRRGGBB, got 16777216',
+      ],
     ]
     for (const [o, msg] of cases) expect(() => spawnCompound(world, o), msg).toThrow(msg)
     expect(() => spawnConcave(world, { vertices: [0, 0, 4, 0, 1, 3, 4, 3] })).toThrow(

@@ -82,3 +82,23 @@ describe('pickBody', () => {
     expect(pickBody(w, 0, 1)).toBe(0)
   })
 })
+
+describe('picking a compound body', () => {
+  it('picks the body by any of its parts, turned with it, and not in the gap between them', async () => {
+    const { spawnCompound } = await import('../src/compound.js')
+    const w = createPhysicsWorld()
+    // a dumbbell turned a quarter turn: its discs at (0, ±2) around (5, 0)
+    const e = spawnCompound(w, {
+      x: 5,
+      angle: Math.PI / 2,
+      shapes: [
+        { type: 'circle', x: -2, radius: 0.5 },
+        { type: 'box', x: 2, width: 1, height: 1 },
+      ],
+    })
+    expect(pickBody(w, 5, -2.3)).toBe(e) // the disc, now above the centre
+    expect(pickBody(w, 5.4, 2.4)).toBe(e) // the box, below it
+    expect(pickBody(w, 5, 0)).toBe(0) // the gap between the parts
+    expect(pickBody(w, 3, 0)).toBe(0) // where the disc was before the turn
+  })
+})

@@ -101,8 +101,13 @@ export function drawThumbnail(canvas, scene) {
         oy = compound ? c.Shape.offsetY[part] : 0
       const x = P.x[e] + ca * ox - sa * oy,
         y = P.y[e] + sa * ox + ca * oy
+      if (compound) {
+        // a part's own colour (components/shape.js)
+        ctx.fillStyle = css(c.Renderable.color[part])
+        ctx.strokeStyle = css(c.Renderable.color[part], 1)
+      }
       if (hasComponent(world, part, c.Circle)) {
-        draw.circle(x, y, c.Circle.radius[part], color)
+        draw.circle(x, y, c.Circle.radius[part], compound ? c.Renderable.color[part] : color)
       } else if (hasComponent(world, part, c.Polygon)) {
         const start = c.Polygon.start[part],
           n = c.Polygon.count[part]

@@ -483,7 +483,8 @@ function drawShape(world, e, g, G, color) {
     // every part at its offset in the body frame (parts turn with the body: src/compound.js)
     let any = false
     for (let p = c.Compound.first[e]; p !== 0; p = c.Shape.next[p])
-      any = drawPart(world, p, g, G, color, c.Shape.offsetX[p] * G, c.Shape.offsetY[p] * G) || any
+      any =
+        drawPart(world, p, g, G, c.Renderable.color[p], c.Shape.offsetX[p] * G, c.Shape.offsetY[p] * G) || any
     return any
   }
   return drawPart(world, e, g, G, color, 0, 0)
