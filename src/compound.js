@@ -384,7 +384,7 @@ function compoundBody(world, where, o) {
   }
   c.Compound.count[e] = parts.length
   c.Compound.boundRadius[e] = reachOf(world, e)
-  syncParts(world)
+  syncBodyParts(world, e)
   return e
 }
 
@@ -558,7 +558,7 @@ function applyMass(world, e, mp) {
   c.Compound.boundRadius[e] = reachOf(world, e)
   resetSolverBody(world, e)
   world.queryVersion++
-  syncParts(world)
+  syncBodyParts(world, e)
 }
 
 /**
@@ -729,6 +729,34 @@ export function syncParts(world) {
     vx[p] = vx[b] - wb * ry
     vy[p] = vy[b] + wb * rx
     w[p] = wb
+  }
+}
+
+/**
+ * syncParts for the parts of one compound body e (after a spawn, a teleport, a change of parts).
+ * @param {PhysicsWorld} world @param {number} e
+ */
+export function syncBodyParts(world, e) {
+  const c = world.components
+  const px = c.Position.x,
+    py = c.Position.y,
+    ang = c.Angle.value
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  const a = ang[e]
+  const cs = Math.cos(a),
+    sn = Math.sin(a)
+  for (let p = c.Compound.first[e]; p !== 0; p = c.Shape.next[p]) {
+    // the same arithmetic as syncParts, so both write the same bits
+    const rx = cs * c.Shape.offsetX[p] - sn * c.Shape.offsetY[p],
+      ry = sn * c.Shape.offsetX[p] + cs * c.Shape.offsetY[p]
+    px[p] = px[e] + rx
+    py[p] = py[e] + ry
+    ang[p] = a
+    vx[p] = vx[e] - w[e] * ry
+    vy[p] = vy[e] + w[e] * rx
+    w[p] = w[e]
   }
 }
 

@@ -11,7 +11,7 @@ import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bit
 import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'
 import { entityId, finite, wakeBody } from './body.js'
-import { syncParts } from './compound.js'
+import { syncBodyParts } from './compound.js'
 import { polygonArea, polygonInertia } from './math/polygon.js'
 import { resetSolverBody } from './world.js'
 
@@ -130,7 +130,7 @@ function updateBox(world, e) {
   const c = world.components
   if (bp && hasComponent(world, e, c.Compound)) {
     // a compound's boxes are its parts' (src/compound.js): place the parts, then box each
-    syncParts(world)
+    syncBodyParts(world, e)
     for (let p = c.Compound.first[e]; p !== 0; p = c.Shape.next[p]) updateBox(world, p)
     return
   }
