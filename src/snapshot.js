@@ -175,6 +175,8 @@ const QUERY_NAMES = /** @type {const} */ ([
   'sticky',
   'bullets',
   'sleeping',
+  'parts',
+  'compounds',
 ])
 
 /**
@@ -192,6 +194,8 @@ function packEvents(ev) {
       manifold: pack(l.manifold, l.count),
       impulse: pack(l.impulse, l.count),
       speed: pack(l.speed, l.count),
+      shapeA: pack(l.shapeA, l.count),
+      shapeB: pack(l.shapeB, l.count),
     }
   }
   return out
@@ -204,7 +208,7 @@ function unpackEvents(where, v, ev) {
   const o = record(where, v, ['begin', 'end', 'sensorBegin', 'sensorEnd'])
   for (const kind of /** @type {const} */ (['begin', 'end', 'sensorBegin', 'sensorEnd'])) {
     const w = `${where}.${kind}`
-    const l = record(w, o[kind], ['count', 'a', 'b', 'manifold', 'impulse', 'speed'])
+    const l = record(w, o[kind], ['count', 'a', 'b', 'manifold', 'impulse', 'speed', 'shapeA', 'shapeB'])
     const n = int(`${w}.count`, l.count, 0, MAX_COUNT)
     let size = ev[kind].a.length
     while (size < n) size *= 2
@@ -215,8 +219,10 @@ function unpackEvents(where, v, ev) {
       manifold: new Int32Array(size),
       impulse: new Float64Array(size),
       speed: new Float64Array(size),
+      shapeA: new Int32Array(size),
+      shapeB: new Int32Array(size),
     }
-    for (const f of /** @type {const} */ (['a', 'b', 'manifold', 'impulse', 'speed']))
+    for (const f of /** @type {const} */ (['a', 'b', 'manifold', 'impulse', 'speed', 'shapeA', 'shapeB']))
       unpackInto(`${w}.${f}`, l[f], fresh[f], n)
     ev[kind] = fresh
   }
@@ -462,6 +468,29 @@ export function restore(snap, options) {
     if (P.count[e] > 0 && P.start[e] + P.count[e] > used)
       throw new Error(
         `${W}: components.Polygon of entity ${e} points past the vertex pool (${used} vertices)`,
+      )
+  }
+  // shapes name their bodies, compounds list their parts (src/compound.js): a tampered link would
+  // send detection or removal to another entity
+  const Sh = world.components.Shape,
+    Cp = world.components.Compound
+  for (const e of world.q.colliders.dense) {
+    const part = world.q.parts.has(e)
+    const b = Sh.body[e]
+    if (part ? !world.q.compounds.has(b) : b !== e)
+      throw new Error(
+        `${W}: components.Shape.body of entity ${e} must be ${part ? 'a live compound body' : `${e} (its own shape)`}, got ${b}`,
+      )
+  }
+  for (const b of world.q.compounds.dense) {
+    let n = 0
+    for (let p = Cp.first[b]; p !== 0; p = Sh.next[p]) {
+      if (!world.q.parts.has(p) || Sh.body[p] !== b || ++n > Cp.count[b])
+        throw new Error(`${W}: components.Compound of body ${b}: its part list is broken at entity ${p}`)
+    }
+    if (n !== Cp.count[b] || n === 0)
+      throw new Error(
+        `${W}: components.Compound.count of body ${b} is ${Cp.count[b]}, but it lists ${n} parts`,
       )
   }
   const J = world.components.Joint
