@@ -38,7 +38,8 @@ const DISC_CAPSULE = 3
  * Candidate pairs are this step's contact manifolds (detectContacts finds every pair within the
  * speculative distance plus the step's motion). Handled: disc–disc (any body types), and a disc
  * against a static or kinematic polygon or capsule (walls, platforms: they do not turn within the
- * substep). Other pairs (two dynamic boxes) are not resolved: a one-time warning names them; such
+ * substep), each a single-shape body. Other pairs (two dynamic boxes, a compound's parts) are not
+ * resolved: a one-time warning names them; such
  * scenes use solveContacts. Resting contact (a ball on the floor under gravity) is a train of
  * impacts of the speed gravity adds per substep; e below restitutionThreshold counts as 0, which
  * stops the approach. A body wedged between two others can ask for impacts without end at one
@@ -135,8 +136,10 @@ function collectPairs(world) {
     C.maxNormalImpulse[2 * i] = C.maxNormalImpulse[2 * i + 1] = 0
     const a = C.bodyA[i],
       b = C.bodyB[i]
-    const ta = type[a],
-      tb = type[b]
+    // a compound's part (shape ≠ body) is not resolved: the discs here are whole bodies
+    const single = C.shapeA[i] === a && C.shapeB[i] === b
+    const ta = single ? type[a] : 0,
+      tb = single ? type[b] : 0
     let kind = 0,
       wall = 0,
       disc = 0
@@ -155,8 +158,8 @@ function collectPairs(world) {
       warnOnce(
         world,
         'resolveImpacts-pair',
-        `resolveImpacts: bodies ${a} and ${b} (shape types ${ta}, ${tb}) are not resolved: it handles ` +
-          'disc–disc pairs and discs against static or kinematic polygons and capsules; use solveContacts for other shapes',
+        `resolveImpacts: bodies ${a} and ${b} (shape types ${type[C.shapeA[i]]}, ${type[C.shapeB[i]]}) are not resolved: it handles ` +
+          'disc–disc pairs and discs against static or kinematic polygons and capsules (single-shape bodies); use solveContacts for other shapes',
       )
       continue
     }
