@@ -39,11 +39,23 @@ import { attachPipeline } from './pipeline.js'
  *   the settings it is given, so a test can still step past the limit)
  * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [draw]  extra scene drawing each frame over the bodies (browser only; in metres)
  * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [drawUnder]  scene drawing under the bodies (a board, a frame)
+ * @property {readonly string[]} [claimKeys]  KeyboardEvent.code values the scene takes from the
+ *   gallery's shortcuts ('Space', 'KeyR', 'KeyF', 'Period'): the gallery then passes them to
+ *   world.input instead of pausing or resetting (src/app/input.js shortcutFor)
+ * @property {readonly TouchControl[]} [touchControls]  on-screen buttons the gallery shows on
+ *   touch screens; each holds its key in world.input while pressed
+ * @property {readonly string[]} [assets]  images under public/ the render system uses as sprites
+ *   ('sprites/coin.png'); the gallery loads them before the scene's first frame
  * @typedef {Readonly<SceneSpec>} Scene
  */
 
 /**
  * @typedef {{minX: number, minY: number, maxX: number, maxY: number}} Region  metres, +y down
+ */
+
+/**
+ * An on-screen button for touch screens: pressing it is the same as holding `key`.
+ * @typedef {{ key: string, label: string }} TouchControl
  */
 
 /**
@@ -92,6 +104,15 @@ export function defineScene(spec) {
   for (const [name, p] of Object.entries(spec.params ?? {})) {
     if (!p || !('value' in p)) throw new Error(`${where}: param '${name}' needs a default value`)
   }
+  checkKeyList(`${where}: claimKeys`, spec.claimKeys)
+  checkKeyList(
+    `${where}: touchControls`,
+    spec.touchControls?.map((t) => (t && typeof t.label === 'string' && t.label !== '' ? t.key : '')),
+  )
+  if (spec.assets !== undefined) {
+    const ok = Array.isArray(spec.assets) && spec.assets.every((a) => typeof a === 'string' && /^[\w./-]+$/.test(a) && !a.startsWith('/') && !a.includes('..'))
+    if (!ok) throw new Error(`${where}: assets must be paths under public/ ('sprites/coin.png'), got ${JSON.stringify(spec.assets)}`)
+  }
   if (spec.bounds !== undefined) checkRegion(`${where}: bounds`, spec.bounds)
   if (spec.view !== undefined && typeof spec.view !== 'function') checkRegion(`${where}: view`, spec.view)
   for (const plot of spec.plots ?? []) {
@@ -99,6 +120,16 @@ export function defineScene(spec) {
       throw new Error(`${where}: a plot needs a title and a non-empty series list`)
   }
   return Object.freeze({ ...spec })
+}
+
+/**
+ * A list of KeyboardEvent.code values (claimKeys, touch buttons' keys), when given.
+ * @param {string} where @param {unknown} v
+ */
+function checkKeyList(where, v) {
+  if (v === undefined) return
+  if (!Array.isArray(v) || !v.every((k) => typeof k === 'string' && /^[A-Za-z][A-Za-z0-9]*$/.test(k)))
+    throw new Error(`${where} must be KeyboardEvent.code values ('Space', 'KeyR'), got ${JSON.stringify(v)}`)
 }
 
 /**

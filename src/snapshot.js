@@ -324,6 +324,7 @@ export function snapshot(world) {
       pointerDown: world.input.pointerDown,
       dragTarget: world.input.dragTarget,
       keys: [...world.input.keys],
+      taps: [...world.input.taps],
     },
   }
 }
@@ -522,6 +523,7 @@ export function restore(snap, options) {
     'pointerDown',
     'dragTarget',
     'keys',
+    'taps',
   ])
   world.input.pointerX = num(`${W}: input.pointerX`, inp.pointerX)
   world.input.pointerY = num(`${W}: input.pointerY`, inp.pointerY)
@@ -532,6 +534,11 @@ export function restore(snap, options) {
   for (const k of list(`${W}: input.keys`, inp.keys, 1024)) {
     if (typeof k !== 'string') throw new Error(`${W}: input.keys must be strings`)
     world.input.keys.add(k)
+  }
+  // taps came with the input module; older snapshots have none
+  for (const k of inp.taps === undefined ? [] : list(`${W}: input.taps`, inp.taps, 1024)) {
+    if (typeof k !== 'string') throw new Error(`${W}: input.taps must be strings`)
+    world.input.taps.add(k)
   }
 
   // the systems: their setup, then their saved state

@@ -105,6 +105,8 @@ export function createPhysicsWorld(options = {}) {
       pointerDown: false,
       dragTarget: 0,
       keys: /** @type {Set<string>} */ (new Set()),
+      /** codes (and 'pointer') that went down since the last step: a tap shorter than a step (src/actions.js) */
+      taps: /** @type {Set<string>} */ (new Set()),
     },
     /** the scene this world was loaded from, and its resolved parameters */
     scene: /** @type {import('./scene.js').Scene | null} */ (null),

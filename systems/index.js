@@ -11,6 +11,7 @@ import { pendulumMotion } from './pendulum-motion.js'
 import { solveContacts } from './solve-contacts.js'
 import { solveJoints } from './solve-joints.js'
 import { trackPendulumPeriod } from './track-pendulum-period.js'
+import { updateActions } from './update-actions.js'
 import { updateSleep } from './update-sleep.js'
 
 export {
@@ -24,6 +25,7 @@ export {
   solveContacts,
   solveJoints,
   trackPendulumPeriod,
+  updateActions,
   updateSleep,
 }
 

@@ -41,6 +41,11 @@ const EXPECTED = [
   'ellipticK',
   'getIntegrator',
   'groundOf',
+  // input actions (src/actions.js)
+  'defineActions',
+  'isActionDown',
+  'wasActionPressed',
+  'wasActionReleased',
   'isAlive',
   'jacobiSn',
   'loadScene',

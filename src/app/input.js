@@ -11,7 +11,10 @@
  *
  * The keyboard keeps world.input.keys (a Set of KeyboardEvent.code) current for scenes that
  * steer with arrows/WASD, and runs the gallery shortcuts (Space, '.', R, F) whatever has the
- * focus, except while the user types in a text field (see shortcutFor).
+ * focus, except while the user types in a text field (see shortcutFor). A scene that claims
+ * keys (defineScene({ claimKeys: ['Space', 'KeyR'] })) gets them in world.input instead of the
+ * shortcut. Every key press and primary pointer press is also added to world.input.taps, so a
+ * tap shorter than a step still reaches the scene's actions (src/actions.js).
  */
 import { pickBody } from './pick.js'
 import { panCamera, toWorldX, toWorldY, wheelZoomFactor, zoomCameraAt } from '../render/camera.js'
@@ -29,6 +32,7 @@ const STEERING = new Set(['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Sp
  * @property {{ pause: () => void, step: () => void, reset: () => void, fit: () => void }} actions
  * @property {() => boolean} scenePointer  the scene takes the pointer (joystick, held rope end):
  *   a primary press on empty space then does not pan (middle button, wheel and pinch still do)
+ * @property {() => readonly string[] | undefined} [claims]  the keys the current scene claims
  */
 
 /** input types that take typed text (the shortcuts pause while one has the keyboard) */
@@ -65,10 +69,17 @@ export function activatesOnSpace(t) {
  * the focused control. Pure, so the focus rules are unit-tested.
  * @param {{ code: string, key: string, target: EventTarget | null }} ev
  * @param {boolean} inPanel the target is inside the control panel (its sliders take the arrows)
+ * @param {readonly string[]} [claimed] codes the scene claims (scene.claimKeys): they steer the
+ *   scene instead of running a shortcut, unless a focused control takes them (typing, Space on a
+ *   button)
  * @returns {'pause' | 'step' | 'reset' | 'fit' | 'steer' | null}
  */
-export function shortcutFor(ev, inPanel) {
+export function shortcutFor(ev, inPanel, claimed) {
   if (isTyping(ev.target)) return null
+  if (claimed?.includes(ev.code)) {
+    if (ev.code === 'Space' && activatesOnSpace(ev.target)) return null
+    return inPanel && STEERING.has(ev.code) ? null : 'steer'
+  }
   if (ev.code === 'Space') return activatesOnSpace(ev.target) ? null : 'pause'
   if (ev.code === 'Period' || ev.key === '.') return 'step'
   if (ev.code === 'KeyR') return 'reset'
@@ -137,6 +148,7 @@ export function attachInput(canvas, target) {
       return
     }
     if (ev.button !== 0) return
+    if (world) world.input.taps.add('pointer')
     const tol = (ev.pointerType === 'touch' ? PICK_PX_TOUCH : PICK_PX_MOUSE) / cam.scale
     const hit = world ? pickBody(world, world.input.pointerX, world.input.pointerY, tol) : 0
     if (hit !== 0) {
@@ -199,9 +211,11 @@ export function attachInput(canvas, target) {
       return
     }
     const inPanel = t instanceof HTMLElement && t.closest('#panel') !== null
-    const action = shortcutFor(ev, inPanel)
+    const action = shortcutFor(ev, inPanel, target.claims?.())
     if (action === null) return
-    target.world()?.input.keys.add(ev.code)
+    const input = target.world()?.input
+    input?.keys.add(ev.code)
+    if (!ev.repeat) input?.taps.add(ev.code)
     if (STEERING.has(ev.code)) ev.preventDefault()
     if (ev.repeat) return
     if (action === 'pause') target.actions.pause()

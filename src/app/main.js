@@ -31,6 +31,7 @@ import { cleanParam } from './params.js'
 import { createPlots } from './plots.js'
 import { hashForScene, resolveRoute, sceneIdFromHash } from './router.js'
 import { drawThumbnail } from './thumbnail.js'
+import { createTouchPad } from './touch-pad.js'
 
 /**
  * Does the scene take the pointer itself (a virtual joystick, a held rope end)? Then a press on
@@ -282,6 +283,7 @@ async function openScene(id) {
     link.title = s.title
   }
   showSource(SCENES[i].file)
+  touchPad.show(scene.touchControls)
   model.params = {}
   for (const [k, p] of Object.entries(scene.params ?? {})) model.params[k] = p.value
   model.sim.substeps = scene.settings?.substeps ?? 4
@@ -357,6 +359,7 @@ function showLanding(on) {
     descEl.textContent = 'Pick a scene card, or a name in the list.'
     hintEl.textContent = 'Every scene runs the same in the browser, in headless tests and in the benchmarks.'
     sourceEl.textContent = ''
+    touchPad.show(undefined)
     el('metrics').textContent = ''
     for (const a of navEl.querySelectorAll('a')) a.removeAttribute('aria-current')
     notice('')
@@ -465,7 +468,9 @@ attachInput(app.canvas, {
   camera,
   actions: { pause: actions.togglePause, step: actions.step, reset: actions.reset, fit: actions.fit },
   scenePointer: () => T.scenePointer,
+  claims: () => T.scene?.claimKeys,
 })
+const touchPad = createTouchPad(el('touch-pad'), () => T.world)
 
 // keep the view centre on resize (or refit when the user has not moved the camera); observed on
 // the canvas host itself, so layout changes that are not window resizes refit too
