@@ -110,8 +110,15 @@ export function defineScene(spec) {
     spec.touchControls?.map((t) => (t && typeof t.label === 'string' && t.label !== '' ? t.key : '')),
   )
   if (spec.assets !== undefined) {
-    const ok = Array.isArray(spec.assets) && spec.assets.every((a) => typeof a === 'string' && /^[\w./-]+$/.test(a) && !a.startsWith('/') && !a.includes('..'))
-    if (!ok) throw new Error(`${where}: assets must be paths under public/ ('sprites/coin.png'), got ${JSON.stringify(spec.assets)}`)
+    const ok =
+      Array.isArray(spec.assets) &&
+      spec.assets.every(
+        (a) => typeof a === 'string' && /^[\w./-]+$/.test(a) && !a.startsWith('/') && !a.includes('..'),
+      )
+    if (!ok)
+      throw new Error(
+        `${where}: assets must be paths under public/ ('sprites/coin.png'), got ${JSON.stringify(spec.assets)}`,
+      )
   }
   if (spec.bounds !== undefined) checkRegion(`${where}: bounds`, spec.bounds)
   if (spec.view !== undefined && typeof spec.view !== 'function') checkRegion(`${where}: view`, spec.view)

@@ -8,6 +8,7 @@
  */
 import { Not, createWorld, registerQuery } from 'bitecs'
 import { createBodyComponents } from '../components/body.js'
+import { createCharacterComponents } from '../components/character.js'
 import { createCollisionComponents } from '../components/collision.js'
 import { createJointComponents } from '../components/joint.js'
 import { createMaterialComponents } from '../components/material.js'
@@ -28,6 +29,7 @@ export function createComponents(capacity) {
     ...createPendulumComponents(capacity),
     ...createJointComponents(capacity),
     ...createRenderComponents(capacity),
+    ...createCharacterComponents(capacity),
   }
 }
 

@@ -2,6 +2,7 @@
  * Every bundled system, and the standard rigid-body list in its canonical order.
  */
 import { applySpringForces } from './apply-spring-forces.js'
+import { controlCharacters } from './control-characters.js'
 import { detectContacts } from './detect-contacts.js'
 import { dragPointer } from './drag-pointer.js'
 import { integrateParticles } from './integrate-particles.js'
@@ -16,6 +17,7 @@ import { updateSleep } from './update-sleep.js'
 
 export {
   applySpringForces,
+  controlCharacters,
   detectContacts,
   dragPointer,
   integrateParticles,

@@ -121,15 +121,27 @@ describe('named actions', () => {
 
   it('bad definitions and unknown names are errors naming the function and the value', () => {
     const w = createPhysicsWorld()
-    expect(() => defineActions(w, /** @type {any} */ (null))).toThrow(/defineActions: actions must be an object/)
+    expect(() => defineActions(w, /** @type {any} */ (null))).toThrow(
+      /defineActions: actions must be an object/,
+    )
     expect(() => defineActions(w, {})).toThrow(/defineActions: actions must name at least one action/)
-    expect(() => defineActions(w, { jump: [] })).toThrow(/defineActions: action 'jump' must list at least one key/)
-    expect(() => defineActions(w, { jump: ['space bar'] })).toThrow(/action 'jump': a binding must be a KeyboardEvent.code .* got "space bar"/)
-    expect(() => defineActions(w, /** @type {any} */ ({ jump: 'Space' }))).toThrow(/must list at least one key/)
+    expect(() => defineActions(w, { jump: [] })).toThrow(
+      /defineActions: action 'jump' must list at least one key/,
+    )
+    expect(() => defineActions(w, { jump: ['space bar'] })).toThrow(
+      /action 'jump': a binding must be a KeyboardEvent.code .* got "space bar"/,
+    )
+    expect(() => defineActions(w, /** @type {any} */ ({ jump: 'Space' }))).toThrow(
+      /must list at least one key/,
+    )
     expect(() => isActionDown(w, 'jump')).toThrow(/isActionDown: no actions defined/)
     defineActions(w, { jump: ['Space'] })
-    expect(() => wasActionPressed(w, 'jmup')).toThrow(/wasActionPressed: unknown action "jmup"; defined actions are jump/)
-    expect(() => wasActionReleased(/** @type {any} */ ({}), 'jump')).toThrow(/wasActionReleased: world must be a world/)
+    expect(() => wasActionPressed(w, 'jmup')).toThrow(
+      /wasActionPressed: unknown action "jmup"; defined actions are jump/,
+    )
+    expect(() => wasActionReleased(/** @type {any} */ ({}), 'jump')).toThrow(
+      /wasActionReleased: world must be a world/,
+    )
   })
 })
 
@@ -144,8 +156,12 @@ describe('scenes claim gallery keys', () => {
     // typing in a field, or Space on a focused button, still belongs to the control
     const text = { tagName: 'INPUT', type: 'text', isContentEditable: false }
     const button = { tagName: 'BUTTON', isContentEditable: false }
-    expect(shortcutFor({ code: 'KeyR', key: 'r', target: /** @type {any} */ (text) }, false, claimed)).toBe(null)
-    expect(shortcutFor({ code: 'Space', key: ' ', target: /** @type {any} */ (button) }, false, claimed)).toBe(null)
+    expect(shortcutFor({ code: 'KeyR', key: 'r', target: /** @type {any} */ (text) }, false, claimed)).toBe(
+      null,
+    )
+    expect(
+      shortcutFor({ code: 'Space', key: ' ', target: /** @type {any} */ (button) }, false, claimed),
+    ).toBe(null)
   })
 
   it('defineScene checks claimKeys, touchControls and assets', () => {
@@ -156,7 +172,16 @@ describe('scenes claim gallery keys', () => {
     expect(() => defineScene({ ...base, touchControls: [{ key: 'ArrowLeft', label: '' }] })).toThrow(
       /defineScene\(x\): touchControls must be/,
     )
-    expect(() => defineScene({ ...base, assets: ['../secret.png'] })).toThrow(/defineScene\(x\): assets must be paths under public/)
-    expect(defineScene({ ...base, claimKeys: ['Space'], touchControls: [{ key: 'Space', label: 'jump' }], assets: ['sprites/coin.png'] }).claimKeys).toEqual(['Space'])
+    expect(() => defineScene({ ...base, assets: ['../secret.png'] })).toThrow(
+      /defineScene\(x\): assets must be paths under public/,
+    )
+    expect(
+      defineScene({
+        ...base,
+        claimKeys: ['Space'],
+        touchControls: [{ key: 'Space', label: 'jump' }],
+        assets: ['sprites/coin.png'],
+      }).claimKeys,
+    ).toEqual(['Space'])
   })
 })

@@ -41,6 +41,10 @@ const EXPECTED = [
   'ellipticK',
   'getIntegrator',
   'groundOf',
+  // character controller (src/character.js)
+  'spawnCharacter',
+  'setCharacterInput',
+  'isGrounded',
   // input actions (src/actions.js)
   'defineActions',
   'isActionDown',
