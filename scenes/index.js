@@ -35,6 +35,12 @@ export const SCENES = Object.freeze([
   { id: 'rope', title: 'Spring rope', file: 'scenes/rope/index.js', load: () => import('./rope/index.js') },
   { id: 'maze', title: 'Tilting maze', file: 'scenes/maze/index.js', load: () => import('./maze/index.js') },
   { id: 'sat', title: 'SAT polygons', file: 'scenes/sat.js', load: () => import('./sat.js') },
+  {
+    id: 'platformer',
+    title: 'Platformer',
+    file: 'scenes/platformer/index.js',
+    load: () => import('./platformer/index.js'),
+  },
 ])
 
 /** @returns {string[]} */

@@ -308,6 +308,8 @@ function writeBody(world, where, b, o) {
   c.Renderable.layer[e] = b.renderLayer
   c.Renderable.alpha[e] = b.alpha
   c.Renderable.visible[e] = b.visible ? 1 : 0
+  c.Renderable.sprite[e] = c.Renderable.label[e] = 0
+  c.Renderable.tint[e] = 0xffffff
   resetSolverBody(world, e)
   if (o.bullet) addComponent(world, e, c.Bullet)
   if (o.sensor) addComponent(world, e, c.Sensor)
@@ -677,6 +679,8 @@ export function spawnSpring(world, o) {
   c.Renderable.layer[e] = -1
   c.Renderable.alpha[e] = 1
   c.Renderable.visible[e] = 1
+  c.Renderable.sprite[e] = c.Renderable.label[e] = 0
+  c.Renderable.tint[e] = 0xffffff
   return e
 }
 

@@ -34,6 +34,7 @@ export {
 export { spawnScreenBounds } from './bounds.js'
 export { contactsOf, groundOf } from './contacts.js'
 export { MATERIALS } from './materials.js'
+export { setSprite, setLabel, setTint } from './appearance.js'
 export { spawnCharacter, setCharacterInput, isGrounded } from './character.js'
 export { defineActions, isActionDown, wasActionPressed, wasActionReleased } from './actions.js'
 export {

@@ -41,6 +41,10 @@ const EXPECTED = [
   'ellipticK',
   'getIntegrator',
   'groundOf',
+  // appearance (src/appearance.js)
+  'setSprite',
+  'setLabel',
+  'setTint',
   // character controller (src/character.js)
   'spawnCharacter',
   'setCharacterInput',

@@ -1,0 +1,234 @@
+/**
+ * A small platformer, built only on the public API (as a game outside this repository would be):
+ * walk and jump with named actions, a platform moving sideways over a gap, a one-way platform
+ * (a preSolve hook), coins (sensors) that raise the score, a goal, lives, and a restart that is
+ * exactly a fresh start (test/scene-platformer.test.js).
+ *
+ * Level rules (the platformerRules system, after each step's events): touching a coin collects it
+ * (+1 score, the coin is removed); touching the goal wins; falling below the level costs a life
+ * and puts the player back at the start; with no lives left, or on R, the level restarts: every
+ * level body is removed and the level is built again, so nothing of the old run is left.
+ */
+import {
+  contactsOf,
+  defineActions,
+  defineScene,
+  defineSystem,
+  isActionDown,
+  moveKinematic,
+  Phase,
+  removeBody,
+  setCharacterInput,
+  setLabel,
+  setSprite,
+  setTint,
+  setVelocity,
+  spawnBox,
+  spawnCharacter,
+  spawnCircle,
+  teleport,
+  wasActionPressed,
+} from 'bitphys'
+import { controlCharacters, rigidBodySystems, updateActions } from 'bitphys/systems'
+
+const START = { x: -2, y: -0.8 }
+/** below this the player has fallen off the level, m (+y down) */
+const FALL_Y = 8
+const LIVES = 3
+const COINS = [
+  [3, -1.2],
+  [7, -1.6],
+  [15, -2.2],
+  [22.8, -3.4],
+  [24.2, -3.4],
+  [28, -1.2],
+]
+/** the moving platform: centre x = MID + AMP·sin(2π·t/PERIOD) at height Y */
+const PLATFORM = { mid: 15, amp: 2.2, period: 5, y: -0.25, width: 2.4 }
+const ONE_WAY = { x: 23.5, y: -2.2, width: 3.4 }
+
+/** @typedef {import('bitphys').PhysicsWorld} PhysicsWorld */
+
+/**
+ * Build (or rebuild) the level into world.resources.platformer.
+ * @param {PhysicsWorld} world
+ */
+function build(world) {
+  const L = world.resources.platformer
+  const ground = { type: /** @type {const} */ ('static'), color: 0x5d6b7a, material: 'normalGround' }
+  L.bodies = [
+    spawnBox(world, { ...ground, x: 4, y: 0.5, width: 16, height: 1 }), // x −4 … 12, top at 0
+    spawnBox(world, { ...ground, x: 7, y: -0.15, width: 2, height: 0.3 }), // a step to climb
+    spawnBox(world, { ...ground, x: 26, y: 0.5, width: 16, height: 1 }), // x 18 … 34
+    spawnBox(world, { ...ground, x: -4.5, y: -2, width: 1, height: 5 }), // walls at both ends
+    spawnBox(world, { ...ground, x: 34.5, y: -2, width: 1, height: 5 }),
+  ]
+  L.platform = spawnBox(world, {
+    x: PLATFORM.mid,
+    y: PLATFORM.y,
+    width: PLATFORM.width,
+    height: 0.3,
+    type: 'kinematic',
+    color: 0x8d6e63,
+  })
+  L.oneWay = spawnBox(world, { ...ONE_WAY, height: 0.2, type: 'static', color: 0x90a4ae })
+  L.bodies.push(L.platform, L.oneWay)
+  L.coins = COINS.map(([x, y]) => {
+    const c = spawnCircle(world, { x, y, radius: 0.3, type: 'static', sensor: true, layer: 2, color: 0xffd54f })
+    setSprite(world, c, 'sprites/coin.png')
+    return c
+  })
+  L.goal = spawnBox(world, { x: 32, y: -1, width: 1, height: 2, type: 'static', sensor: true, color: 0x66bb6a })
+  setLabel(world, L.goal, 'GOAL')
+  L.bodies.push(L.goal)
+  L.player = spawnCharacter(world, { ...START, width: 0.8, height: 1.4, maxSpeed: 6, jumpHeight: 2.6, color: 0x4fc3f7 })
+  setSprite(world, L.player, 'sprites/player.png')
+  L.bodies.push(L.player)
+  L.score = 0
+  L.lives = LIVES
+  L.won = false
+  L.time = 0
+  L.falls = 0
+}
+
+/** @param {PhysicsWorld} world */
+function restart(world) {
+  const L = world.resources.platformer
+  for (const e of [...L.bodies, ...L.coins]) removeBody(world, e)
+  L.restarts++
+  build(world)
+}
+
+/** Input → the character, restart on R (the scene claims R from the gallery). */
+const platformerInput = defineSystem({
+  name: 'platformerInput',
+  phase: Phase.Input,
+  requires: ['actions'],
+  run(world) {
+    const L = world.resources.platformer
+    if (wasActionPressed(world, 'restart')) restart(world)
+    const move = L.won ? 0 : (isActionDown(world, 'right') ? 1 : 0) - (isActionDown(world, 'left') ? 1 : 0)
+    setCharacterInput(world, L.player, move, !L.won && wasActionPressed(world, 'jump'))
+  },
+})
+
+/** The platform over the gap: a sine along x, driven to this step's pose (moveKinematic). */
+const movePlatform = defineSystem({
+  name: 'movePlatform',
+  phase: Phase.Forces,
+  run(world, dt) {
+    const L = world.resources.platformer
+    L.time += dt
+    const x = PLATFORM.mid + PLATFORM.amp * Math.sin((2 * Math.PI * L.time) / PLATFORM.period)
+    moveKinematic(world, L.platform, x, PLATFORM.y)
+  },
+})
+
+/**
+ * One-way platform: the contact is off while the other body is below its top or moving up
+ * through it (a jump from below), on when it comes down from above.
+ */
+const oneWayPlatform = defineSystem({
+  name: 'oneWayPlatform',
+  phase: Phase.Forces,
+  run() {},
+  hooks: {
+    preSolve(world, a, b) {
+      const L = world.resources.platformer
+      if (a !== L.oneWay && b !== L.oneWay) return true
+      const other = a === L.oneWay ? b : a
+      const c = world.components
+      const top = c.Position.y[L.oneWay] - 0.1
+      const bottom = c.Position.y[other] + (other === L.player ? c.Character.halfHeight[other] : 0)
+      return c.Velocity.y[other] >= -0.01 && bottom <= top + 0.1
+    },
+  },
+})
+
+/** Coins, goal and falls, from this step's events. */
+const platformerRules = defineSystem({
+  name: 'platformerRules',
+  phase: Phase.Events,
+  run(world) {
+    const L = world.resources.platformer
+    const p = L.player
+    for (const ev of contactsOf(world, p, 'sensorBegin', L.scratch)) {
+      const k = L.coins.indexOf(ev.other)
+      if (k >= 0) {
+        L.coins.splice(k, 1)
+        removeBody(world, ev.other)
+        L.score++
+      } else if (ev.other === L.goal && !L.won) {
+        L.won = true
+        setTint(world, L.goal, 0xfff59d)
+        setLabel(world, L.goal, 'YOU WIN')
+      }
+    }
+    if (world.components.Position.y[p] > FALL_Y) {
+      L.lives--
+      L.falls++
+      if (L.lives <= 0) restart(world)
+      else {
+        teleport(world, p, START)
+        setVelocity(world, p, 0, 0)
+      }
+    }
+  },
+})
+
+export default defineScene({
+  id: 'platformer',
+  title: 'Platformer',
+  description:
+    'A small game on the public API: walk and jump, ride the moving platform, jump up through the one-way ledge, collect the coins and reach the goal.',
+  hint: '← → or A D walk, Space / ↑ / W jump, R restarts the level. On a phone: the on-screen buttons.',
+  systems: [
+    updateActions,
+    platformerInput,
+    movePlatform,
+    controlCharacters,
+    oneWayPlatform,
+    ...rigidBodySystems,
+    platformerRules,
+  ],
+  claimKeys: ['Space', 'KeyR'],
+  touchControls: [
+    { key: 'ArrowLeft', label: '◀' },
+    { key: 'ArrowRight', label: '▶' },
+    { key: 'Space', label: '▲' },
+  ],
+  assets: ['sprites/coin.png', 'sprites/player.png'],
+  view: { minX: -5.5, minY: -6, maxX: 35.5, maxY: 2 },
+  bounds: { minX: -6, minY: -40, maxX: 36, maxY: FALL_Y + 20 },
+  setup(world) {
+    defineActions(world, {
+      left: ['ArrowLeft', 'KeyA'],
+      right: ['ArrowRight', 'KeyD'],
+      jump: ['Space', 'ArrowUp', 'KeyW'],
+      restart: ['KeyR'],
+    })
+    world.resources.platformer = { restarts: 0, scratch: [] }
+    build(world)
+  },
+  metrics(world) {
+    const L = world.resources.platformer
+    return {
+      score: L.score,
+      coinsLeft: L.coins.length,
+      lives: L.lives,
+      won: L.won,
+      time: L.time,
+      restarts: L.restarts,
+      grounded: world.components.Character.grounded[L.player] === 1,
+    }
+  },
+  metricsSpec: {
+    score: { label: 'score', integer: true, group: 'game' },
+    coinsLeft: { label: 'coins left', integer: true, group: 'game' },
+    lives: { label: 'lives', integer: true, group: 'game' },
+    won: { label: 'reached the goal', group: 'game' },
+    time: { label: 'level time', unit: 's', digits: 3, group: 'game' },
+    restarts: { label: 'restarts', integer: true, group: 'game' },
+    grounded: { label: 'on the ground', group: 'player' },
+  },
+})
