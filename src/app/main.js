@@ -19,6 +19,7 @@ import { SCENES, getScene } from '../../scenes/index.js'
 import { createLoop } from '../loop.js'
 import { renderFrame } from '../pipeline.js'
 import { applyMinSubsteps, loadScene, sceneView, unloadScene } from '../scene.js'
+import { loadSceneAssets } from '../render/assets.js'
 import { createRenderBodies } from '../render/render-bodies.js'
 import { createRenderGrid } from '../render/render-grid.js'
 import { createRenderDebug } from '../render/render-debug.js'
@@ -255,6 +256,9 @@ async function openScene(id) {
   const gen = ++generation
   const scene = await getScene(id)
   if (gen !== generation) return
+  // the scene's images, before its first frame (a failure is shown; those bodies draw their shapes)
+  const missing = await loadSceneAssets(scene)
+  if (gen !== generation) return
   showLanding(false)
   T.scene = scene
   T.sceneId = id
@@ -293,6 +297,8 @@ async function openScene(id) {
   panel = createPanel(panelEl, scene, model, actions, { expanded: !narrow.matches })
   start(scene)
   fitView()
+  if (missing.length > 0)
+    notice(`Could not load ${missing.map((m) => `'${m.url}' (${m.reason})`).join(', ')}: drawn as shapes instead.`)
 }
 
 /**

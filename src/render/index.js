@@ -7,6 +7,7 @@
  *   loadScene(scene, { extraSystems: [createRenderBodies(view), createRenderDebug(view)] })
  *   // each frame: step the loop, then renderFrame(world, loop.alpha) and app.render()
  */
-export { createRenderBodies, shade } from './render-bodies.js'
+export { createRenderBodies, mulColor, shade } from './render-bodies.js'
+export { loadSceneAssets } from './assets.js'
 export { createRenderDebug } from './render-debug.js'
 export { createAudioState, createPlayContactSounds, impulseGain, setMuted } from './play-contact-sounds.js'

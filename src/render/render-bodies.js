@@ -20,6 +20,14 @@
  * Per frame a body costs a position, a rotation and two property writes; springs and pendulum
  * rods are unit strokes positioned, rotated and stretched.
  *
+ * Games (src/appearance.js): an entity with Renderable.sprite is drawn as that image (loaded
+ * beforehand by loadSceneAssets, src/render/assets.js, and taken from PixiJS's Assets cache),
+ * stretched over its shape's box in the body frame and turning with it; an image that is not in
+ * the cache (it failed to load) falls back to the shape, with one warning naming the URL.
+ * Renderable.label is an upright Text centred on the body; Renderable.tint multiplies the sprite
+ * or the shape. A change of sprite or label rebuilds that entity's objects on the next frame; a
+ * tint is written only when it changes.
+ *
  * Joints: entities with a Joint component { type, a, b, localAx/Ay, localBx/By, targetX/Y }
  * (components/joint.js; body 0 is the world, whose anchor is a world point) are drawn every frame
  * in the overlay from the interpolated poses of their bodies: distance joints as a rod between
@@ -29,9 +37,10 @@
  * (world metres, typed arrays, written after each step) is drawn as one line per entry.
  */
 import { hasComponent, observe, onAdd, onRemove, registerQuery } from 'bitecs'
-import { Container, Graphics, Sprite, Text } from 'pixi.js'
+import { Assets, Container, Graphics, Sprite, Text } from 'pixi.js'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../../components/joint.js'
 import { defineSystem, Phase } from '../pipeline.js'
+import { warnOnce } from '../world.js'
 
 const KIND_NONE = 0
 const KIND_BODY = 1
@@ -108,8 +117,15 @@ export function createRenderBodies(view) {
         kind: new Uint8Array(n),
         /** distance from the centre that bounds the drawn shape, m (for culling) */
         cullRadius: new Float64Array(n),
-        /** 1 while the sleeping tint is applied (tint is only written when it changes) */
-        tinted: new Uint8Array(n),
+        /** the tint last written (tint is only written when it changes); 0xffffffff: none yet */
+        tintShown: new Uint32Array(n).fill(0xffffffff),
+        /** Renderable.sprite / label the objects were built for */
+        spriteShown: new Uint32Array(n),
+        labelShown: new Uint32Array(n),
+        /** 1 when the object is an image sprite (carries the tint alone, no body colour) */
+        image: new Uint8Array(n),
+        /** @type {(Text | null)[]} labels by entity */
+        labelObjs: new Array(n).fill(null),
         pending,
         geomScale: view.camera.scale,
         renderables: registerQuery(world, [Renderable]),
@@ -117,6 +133,8 @@ export function createRenderBodies(view) {
         joints: world.components.Joint ? registerQuery(world, [world.components.Joint]) : null,
         /** two anchor points in screen px, reused every frame */
         jointScratch: new Float64Array(4),
+        /** a shape's box in the body frame (minX, minY, maxX, maxY), m */
+        box: new Float64Array(4),
         /** @type {Text[]} */
         texts: [],
         textsUsed: 0,
@@ -181,7 +199,15 @@ export function createRenderBodies(view) {
         kind = R.kind,
         cull = R.cullRadius,
         rods = R.rods,
-        tinted = R.tinted
+        tintShown = R.tintShown,
+        spriteShown = R.spriteShown,
+        labelShown = R.labelShown,
+        image = R.image,
+        labelObjs = R.labelObjs
+      const color = c.Renderable.color,
+        tintOf = c.Renderable.tint,
+        sprite = c.Renderable.sprite,
+        label = c.Renderable.label
       const ids = R.renderables.dense
       for (let i = 0; i < ids.length; i++) {
         const e = ids[i]
@@ -192,6 +218,8 @@ export function createRenderBodies(view) {
         if (!shown) {
           const rod = rods[e]
           if (rod !== null) rod.visible = false
+          const t = labelObjs[e]
+          if (t !== null) t.visible = false
           continue
         }
         g.alpha = al[e]
@@ -204,17 +232,27 @@ export function createRenderBodies(view) {
             sr = cam.scale * cull[e] + 2
           if (sx + sr < 0 || sy + sr < 0 || sx - sr > cam.width || sy - sr > cam.height) {
             g.visible = false
+            const t = labelObjs[e]
+            if (t !== null) t.visible = false
             if (rods[e] === null) continue // a pendulum's rod may still cross the view
           }
           g.position.set(x * G, y * G)
           g.rotation = a0 * qa[e] + a1 * an[e]
-          const tint = tintSleeping && hasComponent(world, e, Sleeping) ? 1 : 0
-          if (tint !== tinted[e]) {
-            tinted[e] = tint
-            // sprites carry the body colour in their tint; graphics are tinted from white
-            if (g instanceof Sprite)
-              g.tint = tint ? shade(c.Renderable.color[e], -0.5) : c.Renderable.color[e]
-            else g.tint = tint ? SLEEP_TINT : 0xffffff
+          // disc sprites carry the body colour in their tint, image sprites and graphics only the
+          // game's tint; the debug toggle darkens sleeping bodies
+          const asleep = tintSleeping && hasComponent(world, e, Sleeping)
+          const base = g instanceof Sprite && image[e] === 0 ? color[e] : 0xffffff
+          let want = mulColor(base, tintOf[e])
+          if (asleep) want = base === 0xffffff ? mulColor(want, SLEEP_TINT) : shade(want, -0.5)
+          if (want !== tintShown[e]) {
+            tintShown[e] = want
+            g.tint = want
+          }
+          if (sprite[e] !== spriteShown[e] || label[e] !== labelShown[e]) R.pending.push(e)
+          const t = labelObjs[e]
+          if (t !== null) {
+            t.visible = g.visible
+            t.position.set(Math.round(sx), Math.round(sy))
           }
           const rod = rods[e]
           if (rod !== null) {
@@ -365,7 +403,12 @@ function destroyObject(R, e) {
   R.objs[e] = null
   R.rods[e] = null
   R.kind[e] = KIND_NONE
-  R.tinted[e] = 0
+  R.tintShown[e] = 0xffffffff
+  R.spriteShown[e] = R.labelShown[e] = 0
+  R.image[e] = 0
+  const t = R.labelObjs[e]
+  if (t) t.destroy()
+  R.labelObjs[e] = null
 }
 
 /**
@@ -386,12 +429,27 @@ function buildPending(world, R) {
     const old = R.objs[e]
     if (old !== null) old.destroy()
     R.objs[e] = null
-    R.tinted[e] = 0
+    R.tintShown[e] = 0xffffffff
+    R.image[e] = 0
     const color = c.Renderable.color[e]
     const layer = c.Renderable.layer[e]
+    buildLabel(world, R, e)
+    R.spriteShown[e] = c.Renderable.sprite[e]
+    const tex = c.Renderable.sprite[e] > 0 ? spriteTexture(world, e) : null
     /** @type {Graphics | Sprite} */
     let g
-    if (hasComponent(world, e, c.Spring)) {
+    if (tex !== null && !hasComponent(world, e, c.Spring) && boxOf(world, e, R.box)) {
+      // an image over the shape's box, anchored at the body origin so that it turns about it
+      R.kind[e] = KIND_BODY
+      R.image[e] = 1
+      const b = R.box
+      const w = b[2] - b[0],
+        h = b[3] - b[1]
+      g = new Sprite({ texture: tex })
+      g.anchor.set(-b[0] / w, -b[1] / h)
+      g.width = w * G
+      g.height = h * G
+    } else if (hasComponent(world, e, c.Spring)) {
       R.kind[e] = KIND_SPRING
       g = new Graphics().rect(0, -SPRING_WIDTH / 2, 1, SPRING_WIDTH).fill({ color })
     } else if (
@@ -441,6 +499,104 @@ function buildPending(world, R) {
     }
   }
   list.length = 0
+}
+
+/**
+ * Multiply two 0xRRGGBB colours channel by channel (a tint).
+ * @param {number} a @param {number} b
+ * @returns {number}
+ */
+export function mulColor(a, b) {
+  if (b === 0xffffff) return a
+  const r = Math.round((((a >> 16) & 255) * ((b >> 16) & 255)) / 255),
+    g = Math.round((((a >> 8) & 255) * ((b >> 8) & 255)) / 255),
+    bl = Math.round(((a & 255) * (b & 255)) / 255)
+  return (r << 16) | (g << 8) | bl
+}
+
+/**
+ * The texture of e's sprite from PixiJS's Assets cache, or null (then the shape is drawn) with
+ * one warning naming the URL when it was not loaded.
+ * @param {import('../world.js').PhysicsWorld} world @param {number} e
+ * @returns {import('pixi.js').Texture | null}
+ */
+function spriteTexture(world, e) {
+  const url = world.resources.appearance?.sprites[world.components.Renderable.sprite[e] - 1]
+  if (url === undefined) return null
+  const tex = Assets.cache.has(url) ? Assets.get(url) : undefined
+  if (tex) return tex
+  warnOnce(
+    world,
+    `sprite:${url}`,
+    `renderBodies: sprite '${url}' is not loaded (missing from public/, or not listed in the scene's assets); drawing the shape instead`,
+  )
+  return null
+}
+
+/**
+ * The box of e's shape in its body frame, into out; false when it has none.
+ * @param {import('../world.js').PhysicsWorld} world @param {number} e @param {Float64Array} out
+ * @returns {boolean}
+ */
+function boxOf(world, e, out) {
+  const c = world.components
+  if (hasComponent(world, e, c.Circle)) {
+    const r = c.Circle.radius[e]
+    out[0] = out[1] = -r
+    out[2] = out[3] = r
+    return r > 0
+  }
+  if (hasComponent(world, e, c.Polygon)) {
+    const v = world.shapes.verts
+    const s = c.Polygon.start[e],
+      n = c.Polygon.count[e]
+    out[0] = out[1] = Infinity
+    out[2] = out[3] = -Infinity
+    for (let k = 0; k < n; k++) {
+      const x = v[2 * (s + k)],
+        y = v[2 * (s + k) + 1]
+      if (x < out[0]) out[0] = x
+      if (y < out[1]) out[1] = y
+      if (x > out[2]) out[2] = x
+      if (y > out[3]) out[3] = y
+    }
+    return n > 0
+  }
+  if (hasComponent(world, e, c.Capsule)) {
+    const K = c.Capsule
+    const r = K.radius[e]
+    out[0] = Math.min(K.p1x[e], K.p2x[e]) - r
+    out[1] = Math.min(K.p1y[e], K.p2y[e]) - r
+    out[2] = Math.max(K.p1x[e], K.p2x[e]) + r
+    out[3] = Math.max(K.p1y[e], K.p2y[e]) + r
+    return out[2] > out[0] && out[3] > out[1]
+  }
+  return false
+}
+
+/**
+ * (Re)build e's upright label Text (screen px, in the labels layer), or drop it.
+ * @param {import('../world.js').PhysicsWorld} world @param {any} R @param {number} e
+ */
+function buildLabel(world, R, e) {
+  const k = world.components.Renderable.label[e]
+  R.labelShown[e] = k
+  const text = k > 0 ? world.resources.appearance?.labels[k - 1] : undefined
+  let t = R.labelObjs[e]
+  if (text === undefined) {
+    if (t) t.destroy()
+    R.labelObjs[e] = null
+    return
+  }
+  if (t === null) {
+    t = new Text({
+      text,
+      anchor: 0.5,
+      style: { fontFamily: 'system-ui, sans-serif', fontSize: 14, fontWeight: '600', fill: 0xffffff, stroke: { color: 0x15181d, width: 3 } },
+    })
+    R.labelObjs[e] = t
+    R.labels.addChild(t)
+  } else if (t.text !== text) t.text = text
 }
 
 /**
