@@ -51,7 +51,9 @@ export function setSprite(world, e, url) {
     return
   }
   if (typeof url !== 'string' || !/^[\w./-]+$/.test(url) || url.startsWith('/') || url.includes('..'))
-    throw new Error(`${where}: url must be a path under public/ ('sprites/coin.png') or null, got ${JSON.stringify(url)}`)
+    throw new Error(
+      `${where}: url must be a path under public/ ('sprites/coin.png') or null, got ${JSON.stringify(url)}`,
+    )
   const assets = world.scene?.assets
   if (world.scene && !assets?.includes(url))
     throw new Error(
@@ -72,7 +74,9 @@ export function setLabel(world, e, text) {
     return
   }
   if (typeof text !== 'string' || text.length > 200)
-    throw new Error(`${where}: text must be a string of at most 200 characters or null, got ${JSON.stringify(text)?.slice(0, 40)}`)
+    throw new Error(
+      `${where}: text must be a string of at most 200 characters or null, got ${JSON.stringify(text)?.slice(0, 40)}`,
+    )
   world.components.Renderable.label[id] = intern(appearanceOf(world), 'labels', 'labelIndex', text)
 }
 

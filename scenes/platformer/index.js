@@ -5,9 +5,12 @@
  * exactly a fresh start (test/scene-platformer.test.js).
  *
  * Level rules (the platformerRules system, after each step's events): touching a coin collects it
- * (+1 score, the coin is removed); touching the goal wins; falling below the level costs a life
- * and puts the player back at the start; with no lives left, or on R, the level restarts: every
- * level body is removed and the level is built again, so nothing of the old run is left.
+ * (+1 score; the coin stops colliding and is hidden); touching the goal wins; falling below the
+ * level costs a life and puts the player back at the start; with no lives left, or on R, the
+ * level restarts: every body is removed, newest first, and the level is built again. Nothing is
+ * removed during play, so the ids come back in the same order and the restarted level is the
+ * fresh one to the last bit (the step's order depends on ids: bitECS hands out freed ids last
+ * freed first).
  */
 import {
   contactsOf,
@@ -34,7 +37,6 @@ import { controlCharacters, rigidBodySystems, updateActions } from 'bitphys/syst
 const START = { x: -2, y: -0.8 }
 /** below this the player has fallen off the level, m (+y down) */
 const FALL_Y = 8
-const LIVES = 3
 const COINS = [
   [3, -1.2],
   [7, -1.6],
@@ -74,18 +76,42 @@ function build(world) {
   L.oneWay = spawnBox(world, { ...ONE_WAY, height: 0.2, type: 'static', color: 0x90a4ae })
   L.bodies.push(L.platform, L.oneWay)
   L.coins = COINS.map(([x, y]) => {
-    const c = spawnCircle(world, { x, y, radius: 0.3, type: 'static', sensor: true, layer: 2, color: 0xffd54f })
+    const c = spawnCircle(world, {
+      x,
+      y,
+      radius: 0.3,
+      type: 'static',
+      sensor: true,
+      layer: 2,
+      color: 0xffd54f,
+    })
     setSprite(world, c, 'sprites/coin.png')
     return c
   })
-  L.goal = spawnBox(world, { x: 32, y: -1, width: 1, height: 2, type: 'static', sensor: true, color: 0x66bb6a })
+  L.goal = spawnBox(world, {
+    x: 32,
+    y: -1,
+    width: 1,
+    height: 2,
+    type: 'static',
+    sensor: true,
+    color: 0x66bb6a,
+  })
   setLabel(world, L.goal, 'GOAL')
   L.bodies.push(L.goal)
-  L.player = spawnCharacter(world, { ...START, width: 0.8, height: 1.4, maxSpeed: 6, jumpHeight: 2.6, color: 0x4fc3f7 })
+  L.player = spawnCharacter(world, {
+    ...START,
+    width: 0.8,
+    height: 1.4,
+    maxSpeed: 6,
+    jumpHeight: 2.6,
+    color: 0x4fc3f7,
+  })
   setSprite(world, L.player, 'sprites/player.png')
   L.bodies.push(L.player)
+  L.taken = L.coins.map(() => false)
   L.score = 0
-  L.lives = LIVES
+  L.lives = world.params.lives
   L.won = false
   L.time = 0
   L.falls = 0
@@ -94,7 +120,8 @@ function build(world) {
 /** @param {PhysicsWorld} world */
 function restart(world) {
   const L = world.resources.platformer
-  for (const e of [...L.bodies, ...L.coins]) removeBody(world, e)
+  const all = [...L.bodies, ...L.coins].sort((a, b) => b - a)
+  for (const e of all) removeBody(world, e)
   L.restarts++
   build(world)
 }
@@ -154,9 +181,12 @@ const platformerRules = defineSystem({
     const p = L.player
     for (const ev of contactsOf(world, p, 'sensorBegin', L.scratch)) {
       const k = L.coins.indexOf(ev.other)
-      if (k >= 0) {
-        L.coins.splice(k, 1)
-        removeBody(world, ev.other)
+      if (k >= 0 && !L.taken[k]) {
+        // taken: it no longer overlaps anything and is not drawn (removing it would change the
+        // order ids come back in on a restart)
+        L.taken[k] = true
+        world.components.CollisionFilter.mask[ev.other] = 0
+        world.components.Renderable.visible[ev.other] = 0
         L.score++
       } else if (ev.other === L.goal && !L.won) {
         L.won = true
@@ -198,6 +228,11 @@ export default defineScene({
     { key: 'Space', label: '▲' },
   ],
   assets: ['sprites/coin.png', 'sprites/player.png'],
+  params: {
+    lives: { value: 3, min: 1, max: 9, step: 1, integer: true, label: 'lives' },
+    walkSpeed: { value: 6, min: 2, max: 12, label: 'walk speed (m/s)' },
+    jumpHeight: { value: 2.6, min: 1.5, max: 4, label: 'jump height (m)' },
+  },
   view: { minX: -5.5, minY: -6, maxX: 35.5, maxY: 2 },
   bounds: { minX: -6, minY: -40, maxX: 36, maxY: FALL_Y + 20 },
   setup(world) {
@@ -214,7 +249,7 @@ export default defineScene({
     const L = world.resources.platformer
     return {
       score: L.score,
-      coinsLeft: L.coins.length,
+      coinsLeft: L.taken.filter((/** @type {boolean} */ t) => !t).length,
       lives: L.lives,
       won: L.won,
       time: L.time,

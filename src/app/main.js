@@ -298,7 +298,9 @@ async function openScene(id) {
   start(scene)
   fitView()
   if (missing.length > 0)
-    notice(`Could not load ${missing.map((m) => `'${m.url}' (${m.reason})`).join(', ')}: drawn as shapes instead.`)
+    notice(
+      `Could not load ${missing.map((m) => `'${m.url}' (${m.reason})`).join(', ')}: drawn as shapes instead.`,
+    )
 }
 
 /**

@@ -18,7 +18,10 @@ export async function loadSceneAssets(scene) {
   const failed = []
   results.forEach((r, i) => {
     if (r.status === 'rejected' || !r.value)
-      failed.push({ url: urls[i], reason: r.status === 'rejected' ? String(r.reason?.message ?? r.reason) : 'empty' })
+      failed.push({
+        url: urls[i],
+        reason: r.status === 'rejected' ? String(r.reason?.message ?? r.reason) : 'empty',
+      })
   })
   return failed
 }

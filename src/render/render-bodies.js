@@ -592,7 +592,13 @@ function buildLabel(world, R, e) {
     t = new Text({
       text,
       anchor: 0.5,
-      style: { fontFamily: 'system-ui, sans-serif', fontSize: 14, fontWeight: '600', fill: 0xffffff, stroke: { color: 0x15181d, width: 3 } },
+      style: {
+        fontFamily: 'system-ui, sans-serif',
+        fontSize: 14,
+        fontWeight: '600',
+        fill: 0xffffff,
+        stroke: { color: 0x15181d, width: 3 },
+      },
     })
     R.labelObjs[e] = t
     R.labels.addChild(t)
