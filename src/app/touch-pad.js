@@ -24,14 +24,18 @@ export function createTouchPad(host, world) {
       const up = () => world()?.input.keys.delete(c.key)
       b.addEventListener('pointerdown', (ev) => {
         ev.preventDefault()
-        b.setPointerCapture?.(ev.pointerId)
         const input = world()?.input
         input?.keys.add(c.key)
         input?.taps.add(c.key)
+        // the finger may slide off the button: keep its events until it lifts
+        try {
+          b.setPointerCapture(ev.pointerId)
+        } catch {
+          // a synthetic or already-ended pointer cannot be captured; pointerup still releases
+        }
       })
       b.addEventListener('pointerup', up)
       b.addEventListener('pointercancel', up)
-      b.addEventListener('lostpointercapture', up)
       b.addEventListener('contextmenu', (ev) => ev.preventDefault())
       host.appendChild(b)
     }
