@@ -64,8 +64,9 @@ describe('every registered scene renders in Chromium', () => {
         const t1 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.time)
         expect(t1, 'the simulation clock advances while frames render').toBeGreaterThan(t0)
 
-        // freeze the state (Space pauses) so the screenshot and the body positions agree
-        await page.keyboard.press('Space')
+        // freeze the state so the screenshot and the body positions agree (the toolbar's pause:
+        // a game scene may claim Space for itself)
+        await page.click('#tb-pause')
         await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.loop.paused === true)
         await waitFrames(page, 3)
         const { bodies, width, height } = await page.evaluate(() => {
