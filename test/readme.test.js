@@ -74,7 +74,22 @@ async function runExample(name) {
 describe('README: the "Build your own game" examples of queries, body control and contact hooks', () => {
   it('every marked example has a test here', () => {
     const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
-    expect(names.sort()).toEqual(['control', 'hooks', 'queries'])
+    expect(names.sort()).toEqual(['character', 'control', 'hooks', 'queries'])
+  })
+
+  it('character: walks at maxSpeed, climbs the 25 cm step, jumps v0²/2g = 2 m (within 1%), lands', async () => {
+    const line = await runExample('character')
+    const m =
+      /walked at (-?[\d.]+) m\/s, up the step to y = (-?[\d.]+) m, jumped (-?[\d.]+) m, grounded again: (\w+)/.exec(
+        line,
+      )
+    expect(m, line).not.toBeNull()
+    const [, speed, standY, apex, grounded] = /** @type {RegExpExecArray} */ (m)
+    expect(Number(speed)).toBeCloseTo(5, 6)
+    // on the step: its top at y = −0.25, the box's centre 0.8 m above (within the contact slop)
+    expect(Math.abs(Number(standY) - (-0.25 - 0.8))).toBeLessThan(0.006)
+    expect(Math.abs(Number(apex) - 2) / 2).toBeLessThan(0.01)
+    expect(grounded).toBe('true')
   })
 
   it('queries: the ray meets the crate face, the pointer picks it, a dropped box lands on the ground', async () => {
