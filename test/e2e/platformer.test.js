@@ -105,6 +105,21 @@ describe('platformer in the gallery', () => {
       const g4 = await game(page)
       expect(g4.won).toBe(true)
       expect(g4.hudWon).toMatch(/yes|true/)
+      // an image that was never loaded: the coin is drawn as its shape, with a warning naming it
+      const fallback = await page.evaluate(async () => {
+        const b = /** @type {any} */ (window).__bitphys
+        const w = b.world
+        const coin = w.resources.platformer.coins[5]
+        w.resources.appearance.sprites.push('sprites/missing.png')
+        w.components.Renderable.sprite[coin] = w.resources.appearance.sprites.length
+        const f = b.frames
+        while (b.frames < f + 3) await new Promise((r) => requestAnimationFrame(r))
+        const R = w.resources.render
+        return { drawn: R.objs[coin] !== null, image: R.image[coin], warnings: [...w.warnings] }
+      })
+      expect(fallback.drawn).toBe(true)
+      expect(fallback.image).toBe(0)
+      expect(fallback.warnings.join('\n')).toMatch(/sprite 'sprites\/missing.png' is not loaded/)
       expect(errors).toEqual([])
     } finally {
       await page.close()
