@@ -82,3 +82,4 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.
 /** @typedef {import('./scene.js').ParamSpec} ParamSpec */
 /** @typedef {import('./headless.js').RunOptions} RunOptions */
 /** @typedef {import('./body.js').BodyOptions} BodyOptions */
+/** @typedef {import('./character.js').CharacterOptions} CharacterOptions */

@@ -234,6 +234,32 @@ describe('character controller', () => {
     expect(Math.abs(P.y[p] + 0.8)).toBeLessThan(0.006) // within the contact slop
   })
 
+  it('30 s of random play on flat ground, a slope, a step and a ledge: never sinks into or leaves the level', async () => {
+    const { createRng } = await import('../src/index.js')
+    const w = flat()
+    spawnBox(w, { x: 10, y: 0, width: 12, height: 1, angle: -25 * DEG, type: 'static' }) // a 25° ramp
+    spawnBox(w, { x: -8, y: -0.15, width: 6, height: 0.3, type: 'static' }) // a step
+    spawnBox(w, { x: 0, y: -3, width: 4, height: 0.3, type: 'static' }) // a ledge to jump onto
+    spawnBox(w, { x: -30, y: -5, width: 1, height: 12, type: 'static' }) // walls
+    spawnBox(w, { x: 30, y: -5, width: 1, height: 12, type: 'static' })
+    const p = spawnCharacter(w, { x: 0, y: -0.8 })
+    const rng = createRng(12)
+    const P = w.components.Position
+    let move = 0,
+      lowest = -Infinity
+    for (let i = 0; i < 1800; i++) {
+      if (i % 20 === 0) move = rng.int(3) - 1
+      setCharacterInput(w, p, move, rng.next() < 0.03)
+      step(w)
+      lowest = Math.max(lowest, P.y[p])
+      expect(Number.isFinite(P.x[p]) && Number.isFinite(P.y[p])).toBe(true)
+    }
+    // the ground's top is y = 0 and the box half height 0.8: never deeper than the contact slop
+    expect(lowest).toBeLessThan(-0.8 + 0.006)
+    expect(Math.abs(P.x[p])).toBeLessThan(29.5)
+    expect(w.components.Character.jumps[p]).toBeGreaterThan(10)
+  })
+
   it('survives churn: 2000 characters spawned, walked and removed in turn', async () => {
     const { removeBody } = await import('../src/index.js')
     const w = flat()

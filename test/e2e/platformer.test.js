@@ -67,7 +67,8 @@ describe('platformer in the gallery', () => {
       expect(g1.hudScore).toBe('1')
       // Space: a jump, not a pause
       await page.evaluate(() => {
-        /** @type {any} */ ;(window).__bitphys.world.__e2eMarker = 'same world'
+        /** @type {any} */
+        window.__bitphys.world.__e2eMarker = 'same world'
       })
       await page.keyboard.press('Space')
       await waitFrames(page, 10)
