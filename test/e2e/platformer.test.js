@@ -36,7 +36,7 @@ const game = (page) =>
       hudScore: hud('score'),
       hudWon: hud('won'),
       image: w.resources.render.image[L.player],
-      warnings: [...w.warnings],
+      warnings: /** @type {string[]} */ ([...w.warnings]),
       marker: w.__e2eMarker ?? null,
     }
   })
@@ -67,8 +67,8 @@ describe('platformer in the gallery', () => {
       expect(g1.hudScore).toBe('1')
       // Space: a jump, not a pause
       await page.evaluate(() => {
-        /** @type {any} */
-        window.__bitphys.world.__e2eMarker = 'same world'
+        const b = /** @type {any} */ (window).__bitphys
+        b.world.__e2eMarker = 'same world'
       })
       await page.keyboard.press('Space')
       await waitFrames(page, 10)
