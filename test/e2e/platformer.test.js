@@ -49,7 +49,7 @@ describe('platformer in the gallery', () => {
       const g0 = await game(page)
       expect(g0.score).toBe(0)
       expect(g0.image, 'the player is drawn from its sprite').toBe(1)
-      expect(g0.warnings.filter((s) => s.includes('sprite'))).toEqual([])
+      expect(g0.warnings.filter((/** @type {string} */ s) => s.includes('sprite'))).toEqual([])
       // walk right through the first coin (x = 3)
       await page.keyboard.down('ArrowRight')
       await page.waitForFunction(
