@@ -127,6 +127,17 @@ export function groundOf(world, e, opts, out) {
     throw new Error(`${where}: maxSlope must be an angle in 0..π rad, got ${String(maxSlope)}`)
   if (out !== undefined && (out === null || typeof out !== 'object'))
     throw new Error(`${where}: out must be an object to fill, got ${String(out)}`)
+  return findGround(world, id, maxSlope, out)
+}
+
+/**
+ * groundOf without the checks, for systems that call it per body per step with validated
+ * arguments (systems/control-characters.js): no allocation when `out` is given.
+ * @param {PhysicsWorld} world @param {number} id a live body id @param {number} maxSlope rad
+ * @param {Ground} [out]
+ * @returns {Ground | null}
+ */
+export function findGround(world, id, maxSlope, out) {
   const g = world.gravity
   const gl = Math.hypot(g.x, g.y)
   const ux = gl > 0 ? -g.x / gl : 0,

@@ -1,5 +1,5 @@
 import { query } from 'bitecs'
-import { groundOf } from '../src/contacts.js'
+import { findGround } from '../src/contacts.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { shapeCast } from '../src/query.js'
 import { teleport } from '../src/control.js'
@@ -8,7 +8,7 @@ import { teleport } from '../src/control.js'
  * The character controller (src/character.js, components/character.js), once per step before
  * detection. For every Character:
  *
- * 1. Ground: groundOf (src/contacts.js) with the character's maxSlope, on the last step's
+ * 1. Ground: groundOf's search (src/contacts.js findGround) with the character's maxSlope, on the last step's
  *    contacts. Not grounded for 0.15 s after a take-off (the contacts it jumped from are still
  *    listed) nor while leaving the ground faster than 0.5 m/s.
  * 2. Walk: the velocity relative to the ground along the ground's tangent t = (−n_y, n_x) moves
@@ -44,7 +44,6 @@ export const controlCharacters = defineSystem({
       tr: { x: 0, y: 0 },
       hit: { entity: 0, x: 0, y: 0, nx: 0, ny: 0, fraction: 0 },
       ground: { ground: 0, nx: 0, ny: 0, slope: 0, vx: 0, vy: 0 },
-      slopeOpts: { maxSlope: 0 },
       to: { x: 0, y: 0 },
     }
     S.opts = { filter: (/** @type {number} */ o) => o !== S.self }
@@ -72,8 +71,7 @@ export const controlCharacters = defineSystem({
       const e = ents[i]
       const gx = gx0 * gs[e],
         gy = gy0 * gs[e]
-      S.slopeOpts.maxSlope = C.maxSlope[e]
-      let gr = groundOf(world, e, S.slopeOpts, S.ground)
+      let gr = findGround(world, e, C.maxSlope[e], S.ground)
       C.sinceJump[e] += dt
       if (gr !== null) {
         // leaving it: just jumped, or moving away from it faster than a landing settles
