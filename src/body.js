@@ -312,6 +312,8 @@ export function writeBody(world, where, b, o) {
   c.Shape.body[e] = e
   c.Shape.offsetX[e] = c.Shape.offsetY[e] = 0
   c.Shape.next[e] = 0
+  c.Renderable.sprite[e] = c.Renderable.label[e] = 0
+  c.Renderable.tint[e] = 0xffffff
   resetSolverBody(world, e)
   if (o.bullet) addComponent(world, e, c.Bullet)
   if (o.sensor) addComponent(world, e, c.Sensor)
@@ -681,6 +683,8 @@ export function spawnSpring(world, o) {
   c.Renderable.layer[e] = -1
   c.Renderable.alpha[e] = 1
   c.Renderable.visible[e] = 1
+  c.Renderable.sprite[e] = c.Renderable.label[e] = 0
+  c.Renderable.tint[e] = 0xffffff
   return e
 }
 

@@ -36,6 +36,9 @@ export { decomposePolygon } from './math/decompose.js'
 export { spawnScreenBounds } from './bounds.js'
 export { contactsOf, groundOf } from './contacts.js'
 export { MATERIALS } from './materials.js'
+export { setSprite, setLabel, setTint } from './appearance.js'
+export { spawnCharacter, setCharacterInput, isGrounded } from './character.js'
+export { defineActions, isActionDown, wasActionPressed, wasActionReleased } from './actions.js'
 export {
   setVelocity,
   setAngularVelocity,
@@ -81,3 +84,4 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.
 /** @typedef {import('./scene.js').ParamSpec} ParamSpec */
 /** @typedef {import('./headless.js').RunOptions} RunOptions */
 /** @typedef {import('./body.js').BodyOptions} BodyOptions */
+/** @typedef {import('./character.js').CharacterOptions} CharacterOptions */

@@ -8,6 +8,7 @@
  */
 import { Not, createWorld, registerQuery } from 'bitecs'
 import { createBodyComponents } from '../components/body.js'
+import { createCharacterComponents } from '../components/character.js'
 import { createCollisionComponents } from '../components/collision.js'
 import { createJointComponents } from '../components/joint.js'
 import { createMaterialComponents } from '../components/material.js'
@@ -28,6 +29,7 @@ export function createComponents(capacity) {
     ...createPendulumComponents(capacity),
     ...createJointComponents(capacity),
     ...createRenderComponents(capacity),
+    ...createCharacterComponents(capacity),
   }
 }
 
@@ -105,6 +107,8 @@ export function createPhysicsWorld(options = {}) {
       pointerDown: false,
       dragTarget: 0,
       keys: /** @type {Set<string>} */ (new Set()),
+      /** codes (and 'pointer') that went down since the last step: a tap shorter than a step (src/actions.js) */
+      taps: /** @type {Set<string>} */ (new Set()),
     },
     /** the scene this world was loaded from, and its resolved parameters */
     scene: /** @type {import('./scene.js').Scene | null} */ (null),

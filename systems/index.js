@@ -2,6 +2,7 @@
  * Every bundled system, and the standard rigid-body list in its canonical order.
  */
 import { applySpringForces } from './apply-spring-forces.js'
+import { controlCharacters } from './control-characters.js'
 import { detectContacts } from './detect-contacts.js'
 import { dragPointer } from './drag-pointer.js'
 import { integrateParticles } from './integrate-particles.js'
@@ -12,10 +13,12 @@ import { resolveImpacts } from './resolve-impacts.js'
 import { solveContacts } from './solve-contacts.js'
 import { solveJoints } from './solve-joints.js'
 import { trackPendulumPeriod } from './track-pendulum-period.js'
+import { updateActions } from './update-actions.js'
 import { updateSleep } from './update-sleep.js'
 
 export {
   applySpringForces,
+  controlCharacters,
   detectContacts,
   dragPointer,
   integrateParticles,
@@ -26,6 +29,7 @@ export {
   solveContacts,
   solveJoints,
   trackPendulumPeriod,
+  updateActions,
   updateSleep,
 }
 

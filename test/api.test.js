@@ -41,6 +41,19 @@ const EXPECTED = [
   'ellipticK',
   'getIntegrator',
   'groundOf',
+  // appearance (src/appearance.js)
+  'setSprite',
+  'setLabel',
+  'setTint',
+  // character controller (src/character.js)
+  'spawnCharacter',
+  'setCharacterInput',
+  'isGrounded',
+  // input actions (src/actions.js)
+  'defineActions',
+  'isActionDown',
+  'wasActionPressed',
+  'wasActionReleased',
   'isAlive',
   'jacobiSn',
   'loadScene',

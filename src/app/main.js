@@ -19,6 +19,7 @@ import { SCENES, getScene } from '../../scenes/index.js'
 import { createLoop } from '../loop.js'
 import { renderFrame } from '../pipeline.js'
 import { applyMinSubsteps, loadScene, sceneView, unloadScene } from '../scene.js'
+import { loadSceneAssets } from '../render/assets.js'
 import { createRenderBodies } from '../render/render-bodies.js'
 import { createRenderGrid } from '../render/render-grid.js'
 import { createRenderDebug } from '../render/render-debug.js'
@@ -31,6 +32,7 @@ import { cleanParam } from './params.js'
 import { createPlots } from './plots.js'
 import { hashForScene, resolveRoute, sceneIdFromHash } from './router.js'
 import { drawThumbnail } from './thumbnail.js'
+import { createTouchPad } from './touch-pad.js'
 
 /**
  * Does the scene take the pointer itself (a virtual joystick, a held rope end)? Then a press on
@@ -254,6 +256,9 @@ async function openScene(id) {
   const gen = ++generation
   const scene = await getScene(id)
   if (gen !== generation) return
+  // the scene's images, before its first frame (a failure is shown; those bodies draw their shapes)
+  const missing = await loadSceneAssets(scene)
+  if (gen !== generation) return
   showLanding(false)
   T.scene = scene
   T.sceneId = id
@@ -282,6 +287,7 @@ async function openScene(id) {
     link.title = s.title
   }
   showSource(SCENES[i].file)
+  touchPad.show(scene.touchControls)
   model.params = {}
   for (const [k, p] of Object.entries(scene.params ?? {})) model.params[k] = p.value
   model.sim.substeps = scene.settings?.substeps ?? 4
@@ -291,6 +297,10 @@ async function openScene(id) {
   panel = createPanel(panelEl, scene, model, actions, { expanded: !narrow.matches })
   start(scene)
   fitView()
+  if (missing.length > 0)
+    notice(
+      `Could not load ${missing.map((m) => `'${m.url}' (${m.reason})`).join(', ')}: drawn as shapes instead.`,
+    )
 }
 
 /**
@@ -357,6 +367,7 @@ function showLanding(on) {
     descEl.textContent = 'Pick a scene card, or a name in the list.'
     hintEl.textContent = 'Every scene runs the same in the browser, in headless tests and in the benchmarks.'
     sourceEl.textContent = ''
+    touchPad.show(undefined)
     el('metrics').textContent = ''
     for (const a of navEl.querySelectorAll('a')) a.removeAttribute('aria-current')
     notice('')
@@ -465,7 +476,9 @@ attachInput(app.canvas, {
   camera,
   actions: { pause: actions.togglePause, step: actions.step, reset: actions.reset, fit: actions.fit },
   scenePointer: () => T.scenePointer,
+  claims: () => T.scene?.claimKeys,
 })
+const touchPad = createTouchPad(el('touch-pad'), () => T.world)
 
 // keep the view centre on resize (or refit when the user has not moved the camera); observed on
 // the canvas host itself, so layout changes that are not window resizes refit too
