@@ -17,6 +17,8 @@ export const JOINT_DISTANCE = 1
 export const JOINT_REVOLUTE = 2
 export const JOINT_WELD = 3
 export const JOINT_POINTER = 4
+/** a distance joint that only pulls: keeps its anchors at most `length` apart (Box2D v2's rope joint) */
+export const JOINT_ROPE = 5
 
 /**
  * Joint (constraint on the contact solver, warm-started; src/joints.js creates them, solveJoints
@@ -25,11 +27,11 @@ export const JOINT_POINTER = 4
  *
  * | field                    | unit | meaning |
  * |--------------------------|------|---------|
- * | type                     |      | JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_WELD, JOINT_POINTER |
+ * | type                     |      | JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_WELD, JOINT_POINTER, JOINT_ROPE |
  * | a, b                     |      | entity ids (a = 0: world) |
  * | localAx, localAy         | m    | anchor on a in a's body frame (relative to its centre of mass; world point if a = 0) |
  * | localBx, localBy         | m    | anchor on b in b's body frame |
- * | length                   | m    | distance joint rest length |
+ * | length                   | m    | distance joint rest length; rope joint: the largest distance |
  * | hertz, dampingRatio      | Hz, 1 | 0 Hz = rigid (uses the world's jointHertz softness for error correction); > 0 = a soft spring |
  * | referenceAngle           | rad  | weld: angle b − angle a to keep |
  * | targetX, targetY         | m    | pointer joint target (written by dragPointer each step) |

@@ -29,8 +29,11 @@ export {
   spawnRevoluteJoint,
   spawnWeldJoint,
   spawnPointerJoint,
+  spawnRopeJoint,
   removeJoint,
+  jointForce,
 } from './joints.js'
+export { spawnRope, removeRope } from './rope.js'
 export { spawnScreenBounds } from './bounds.js'
 export { contactsOf, groundOf } from './contacts.js'
 export { MATERIALS } from './materials.js'

@@ -4,7 +4,7 @@
  * frame. Body id 0 is the world (a fixed anchor).
  */
 import { addComponent, hasComponent } from 'bitecs'
-import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
+import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_ROPE, JOINT_WELD } from '../components/joint.js'
 import { pairKey } from './collision/contact-store.js'
 import { entityId, finite, newEntity, removeJointEntity, wakeBody } from './body.js'
 
@@ -91,7 +91,7 @@ function writeJoint(world, where, type, a, b, pa, pb, o) {
   if (zeta < 0) throw new Error(`${where}: dampingRatio must be >= 0, got ${zeta}`)
   const length = o.length ?? Math.hypot(pb[0] - pa[0], pb[1] - pa[1])
   finite(where, 'length', length)
-  if (type === JOINT_DISTANCE && !(length > 0)) throw new Error(`${where}: length must be > 0, got ${length}`)
+  if ((type === JOINT_DISTANCE || type === JOINT_ROPE) && !(length > 0)) throw new Error(`${where}: length must be > 0, got ${length}`)
   const maxForce = o.maxForce === undefined ? 0 : finite(where, 'maxForce', o.maxForce)
   if (maxForce < 0) throw new Error(`${where}: maxForce must be >= 0, got ${maxForce}`)
   const c = world.components
@@ -163,6 +163,35 @@ export function spawnDistanceJoint(world, o) {
 }
 
 /**
+ * Rope joint: keeps the anchors at most `length` apart (default: their current distance) and
+ * lets them come closer freely, like a taut string; it only ever pulls (Box2D v2's b2RopeJoint).
+ * spawnRope (src/rope.js) tethers every link to the rope's anchor with one, so that a heavy load
+ * does not stretch the chain of light links. Bodies it joins still collide unless
+ * `collideConnected` is false (default true: a string does not keep things apart).
+ * @param {PhysicsWorld} world
+ * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, length?: number, collideConnected?: boolean }} o
+ * @returns {number} joint entity
+ */
+export function spawnRopeJoint(world, o) {
+  const where = 'spawnRopeJoint'
+  checkOptions(where, o, ['a', 'b', 'anchorA', 'anchorB', 'length', 'collideConnected'])
+  const a = bodyOrWorld(world, where, 'a', o.a)
+  const b = bodyOrWorld(world, where, 'b', o.b)
+  const pa = o.anchorA !== undefined ? point(where, 'anchorA', o.anchorA) : centre(world, a)
+  const pb = o.anchorB !== undefined ? point(where, 'anchorB', o.anchorB) : centre(world, b)
+  return writeJoint(
+    world,
+    where,
+    JOINT_ROPE,
+    a,
+    b,
+    /** @type {[number, number]} */ (pa),
+    /** @type {[number, number]} */ (pb),
+    { length: o.length, collideConnected: o.collideConnected ?? true },
+  )
+}
+
+/**
  * Revolute (pin) joint: bodies a and b share the world point (x, y) and rotate freely about it.
  * @param {PhysicsWorld} world
  * @param {{ a: number, b: number, x: number, y: number, collideConnected?: boolean }} o
@@ -227,4 +256,56 @@ export function removeJoint(world, e) {
   const id = entityId(world, 'removeJoint', 'e', e)
   if (!hasComponent(world, id, world.components.Joint)) throw new Error(`removeJoint: ${e} is not a joint`)
   removeJointEntity(world, id)
+}
+
+/**
+ * The force (N) joint e applied to its body b during the last substep of the last step (on a it
+ * is the opposite): the accumulated impulse of that substep over the substep h = dt / substeps
+ * (Box2D v3's joint reaction force). For a distance joint it acts along the axis between its
+ * anchors; for a revolute, weld or pointer joint it is the pin force. A weld's torque is
+ * `torque`, N·m. A joint asleep keeps the force it had when it fell asleep.
+ * @param {PhysicsWorld} world
+ * @param {number} e joint entity
+ * @param {{ x: number, y: number, torque: number }} [out] object to fill and return
+ * @returns {{ x: number, y: number, torque: number }}
+ */
+export function jointForce(world, e, out) {
+  const id = entityId(world, 'jointForce', 'e', e, 'joint')
+  const c = world.components
+  if (!hasComponent(world, id, c.Joint))
+    throw new Error(`jointForce: e must be a joint entity, got ${String(e)} (not a joint)`)
+  const J = c.Joint
+  const invH = world.settings.substeps / world.settings.dt
+  const r = out ?? { x: 0, y: 0, torque: 0 }
+  if (J.type[id] === JOINT_DISTANCE || J.type[id] === JOINT_ROPE) {
+    // current axis between the anchors, from a to b
+    const a = J.a[id],
+      b = J.b[id]
+    const [ax, ay] = anchorWorld(world, a, J.localAx[id], J.localAy[id])
+    const [bx, by] = anchorWorld(world, b, J.localBx[id], J.localBy[id])
+    const len = Math.hypot(bx - ax, by - ay)
+    const ux = len > 1e-12 ? (bx - ax) / len : 1,
+      uy = len > 1e-12 ? (by - ay) / len : 0
+    r.x = J.impulseAxial[id] * ux * invH
+    r.y = J.impulseAxial[id] * uy * invH
+  } else {
+    r.x = J.impulseX[id] * invH
+    r.y = J.impulseY[id] * invH
+  }
+  r.torque = J.impulseAngular[id] * invH
+  return r
+}
+
+/**
+ * A body-frame anchor in world coordinates (for the world, 0, the anchor is a world point).
+ * @param {PhysicsWorld} world @param {number} e @param {number} lx @param {number} ly
+ * @returns {[number, number]}
+ */
+function anchorWorld(world, e, lx, ly) {
+  if (e === 0) return [lx, ly]
+  const c = world.components
+  const a = c.Angle.value[e]
+  const cs = Math.cos(a),
+    sn = Math.sin(a)
+  return [c.Position.x[e] + cs * lx - sn * ly, c.Position.y[e] + sn * lx + cs * ly]
 }

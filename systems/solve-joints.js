@@ -1,4 +1,4 @@
-import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
+import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_ROPE, JOINT_WELD } from '../components/joint.js'
 import { spawnWeldJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { softness, warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
@@ -203,7 +203,7 @@ function warmStartJoints(world) {
       rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
     let Px = J.impulseX[e],
       Py = J.impulseY[e]
-    if (J.type[e] === JOINT_DISTANCE) {
+    if (J.type[e] === JOINT_DISTANCE || J.type[e] === JOINT_ROPE) {
       const dx = dpx[b] - dpx[a] + J.dcx[e] + rBx - rAx,
         dy = dpy[b] - dpy[a] + J.dcy[e] + rBy - rAy
       const len = Math.sqrt(dx * dx + dy * dy)
@@ -235,6 +235,7 @@ function solveAll(world, h, useBias) {
     else if (t === JOINT_REVOLUTE) solvePoint(ctx, e, useBias, false)
     else if (t === JOINT_WELD) solvePoint(ctx, e, useBias, true)
     else if (t === JOINT_POINTER) solvePointer(ctx, e, h)
+    else if (t === JOINT_ROPE) solveRope(ctx, e, h, useBias)
   }
 }
 
@@ -282,6 +283,63 @@ function solveDistance(ctx, e, useBias) {
   const vr = (vx[b] - w[b] * rBy - vx[a] + w[a] * rAy) * ux + (vy[b] + w[b] * rBx - vy[a] - w[a] * rAx) * uy
   const lambda = (-ms * (vr + bias)) / k - is * J.impulseAxial[e]
   J.impulseAxial[e] += lambda
+  const Px = lambda * ux,
+    Py = lambda * uy
+  vx[a] -= mA * Px
+  vy[a] -= mA * Py
+  w[a] -= iA * (rAx * Py - rAy * Px)
+  vx[b] += mB * Px
+  vy[b] += mB * Py
+  w[b] += iB * (rBx * Py - rBy * Px)
+}
+
+/**
+ * Rope joint (one-sided distance): C = |d| − L ≤ 0, the accumulated impulse only pulls (λ ≤ 0).
+ * Taut (C > 0) it is the rigid distance constraint (soft bias in the biased pass, none in the
+ * relax pass); slack (C < 0) it is speculative, bias C/h, so the anchors may close up to the
+ * limit in this substep but not past it (Box2D v3's distance-joint limits). Ropes use it as a
+ * long-range tether from the rope's anchor to every link (src/rope.js): the load then hangs on
+ * one constraint with the anchor instead of on a chain of light links, whose pins alone stretch
+ * under a heavy end (mass ratio).
+ * @param {JointCtx} ctx @param {number} e @param {number} h @param {boolean} useBias
+ */
+function solveRope(ctx, e, h, useBias) {
+  const { J, vx, vy, w, im, ii, dpx, dpy, dqc, dqs, soft } = ctx
+  const a = J.a[e],
+    b = J.b[e]
+  const mA = im[a],
+    mB = im[b],
+    iA = ii[a],
+    iB = ii[b]
+  const rAx = dqc[a] * J.rAx[e] - dqs[a] * J.rAy[e],
+    rAy = dqs[a] * J.rAx[e] + dqc[a] * J.rAy[e]
+  const rBx = dqc[b] * J.rBx[e] - dqs[b] * J.rBy[e],
+    rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
+  const dx = dpx[b] - dpx[a] + J.dcx[e] + rBx - rAx,
+    dy = dpy[b] - dpy[a] + J.dcy[e] + rBy - rAy
+  const len = Math.sqrt(dx * dx + dy * dy)
+  if (len < 1e-12) return
+  const ux = dx / len,
+    uy = dy / len
+  const crA = rAx * uy - rAy * ux,
+    crB = rBx * uy - rBy * ux
+  const k = mA + mB + iA * crA * crA + iB * crB * crB
+  if (k === 0) return
+  const C = len - J.length[e]
+  let bias = 0
+  let ms = 1
+  let is = 0
+  if (C < 0) bias = C / h
+  else if (useBias) {
+    bias = soft[3 * e] * C
+    ms = soft[3 * e + 1]
+    is = soft[3 * e + 2]
+  }
+  const vr = (vx[b] - w[b] * rBy - vx[a] + w[a] * rAy) * ux + (vy[b] + w[b] * rBx - vy[a] - w[a] * rAx) * uy
+  const old = J.impulseAxial[e]
+  const acc = Math.min(0, old + (-ms * (vr + bias)) / k - is * old)
+  const lambda = acc - old
+  J.impulseAxial[e] = acc
   const Px = lambda * ux,
     Py = lambda * uy
   vx[a] -= mA * Px
