@@ -88,13 +88,18 @@ function beginStep(world) {
     qa[e] = a[e]
   }
   const { dpx, dpy, dqc, dqs } = world.solverBodies
-  const awake = world.q.awake.dense
-  for (let i = 0; i < awake.length; i++) {
-    const e = awake[i]
-    dpx[e] = 0
-    dpy[e] = 0
-    dqc[e] = 1
-    dqs[e] = 0
+  // kinematic bodies too: integratePositions accumulates their displacement as well, and the
+  // contact and joint solvers measure separations from it (left to grow across steps, a joint to
+  // a moving kinematic body pulled its dynamic body along at twice the kinematic's speed)
+  for (let pass = 0; pass < 2; pass++) {
+    const ids = pass === 0 ? world.q.awake.dense : world.q.kinematic.dense
+    for (let i = 0; i < ids.length; i++) {
+      const e = ids[i]
+      dpx[e] = 0
+      dpy[e] = 0
+      dqc[e] = 1
+      dqs[e] = 0
+    }
   }
 }
 

@@ -10,7 +10,8 @@ import { resetSolverBody } from '../src/world.js'
  * its bodies get the Sleeping tag, so the integrators, the solver and the broad phase skip them
  * (sleeping–sleeping pairs are never tested), and its members are kept on a linked list so that
  * waking one wakes them all, at once. Wakers: a touching awake or kinematic body (detectContacts),
- * applyForce/applyImpulse, a new joint, the pointer, and the removal of a neighbour.
+ * applyForce/applyImpulse, a new joint, the pointer, a moving kinematic body it is jointed to, and
+ * the removal of a neighbour.
  * Reads Velocity, AngularVelocity, world.contacts, Joint; writes Sleeping, Velocity (zeroed on sleep).
  */
 export const updateSleep = defineSystem({
@@ -29,6 +30,8 @@ export const updateSleep = defineSystem({
       next: new Int32Array(n),
       root: new Int32Array(n),
       toSleep: /** @type {number[]} */ ([]),
+      /** sleeping bodies jointed to a moving kinematic body, woken at the end of this run */
+      toWake: /** @type {number[]} */ ([]),
     }
     world.resources.sleep = R
   },
@@ -75,11 +78,15 @@ export const updateSleep = defineSystem({
     }
     const J = c.Joint
     const joints = world.q.joints.dense
+    const kinematic = world.q.kinematic
     for (let i = 0; i < joints.length; i++) {
       const a = J.a[joints[i]],
         b = J.b[joints[i]]
       if (awakeSet.has(a) && awakeSet.has(b)) union(parent, a, b)
       else if (a === 0 && awakeSet.has(b) && J.type[joints[i]] === JOINT_POINTER) sleepTime[b] = 0 // held by the pointer
+      // a moving kinematic body keeps what it is jointed to awake, and wakes it (a rope's hand)
+      else if (kinematic.has(a) && moving(vx, vy, w, a)) keepJointed(world, R, b)
+      else if (kinematic.has(b) && moving(vx, vy, w, b)) keepJointed(world, R, a)
     }
     for (let i = 0; i < awake.length; i++) {
       const e = awake[i]
@@ -92,10 +99,15 @@ export const updateSleep = defineSystem({
       const e = awake[i]
       if (islandMin[find(parent, e)] >= S.sleepTime) toSleep.push(e)
     }
-    if (toSleep.length === 0) return
-    for (const e of toSleep) R.first[find(parent, e)] = 0
-    for (const e of toSleep) sleepMember(world, R, e, find(parent, e))
-    commitRemovals(world)
+    if (toSleep.length > 0) {
+      for (const e of toSleep) R.first[find(parent, e)] = 0
+      for (const e of toSleep) sleepMember(world, R, e, find(parent, e))
+      commitRemovals(world)
+    }
+    if (R.toWake.length > 0) {
+      for (const e of R.toWake) wakeIsland(world, e)
+      R.toWake.length = 0
+    }
   },
 })
 
@@ -164,6 +176,16 @@ function sleepIsland(world, e) {
     R.sleepTime[m] = world.settings.sleepTime
   }
   commitRemovals(world)
+}
+
+/**
+ * Body e is jointed to a moving kinematic body: restart its sleep timer if awake, wake its island
+ * if asleep.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {any} R world.resources.sleep @param {number} e
+ */
+function keepJointed(world, R, e) {
+  if (world.q.awake.has(e)) R.sleepTime[e] = 0
+  else if (world.q.sleeping.has(e)) R.toWake.push(e) // woken after the island search (run's end)
 }
 
 /** @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {number} e */
