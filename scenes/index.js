@@ -33,6 +33,12 @@ export const SCENES = Object.freeze([
   },
   { id: 'circles', title: 'Bouncing balls', file: 'scenes/circles.js', load: () => import('./circles.js') },
   { id: 'rope', title: 'Spring rope', file: 'scenes/rope/index.js', load: () => import('./rope/index.js') },
+  {
+    id: 'rope-crate',
+    title: 'Rope and crate',
+    file: 'scenes/rope/crate.js',
+    load: () => import('./rope/crate.js'),
+  },
   { id: 'maze', title: 'Tilting maze', file: 'scenes/maze/index.js', load: () => import('./maze/index.js') },
   { id: 'sat', title: 'SAT polygons', file: 'scenes/sat.js', load: () => import('./sat.js') },
 ])
