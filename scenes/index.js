@@ -41,6 +41,12 @@ export const SCENES = Object.freeze([
   },
   { id: 'maze', title: 'Tilting maze', file: 'scenes/maze/index.js', load: () => import('./maze/index.js') },
   { id: 'sat', title: 'SAT polygons', file: 'scenes/sat.js', load: () => import('./sat.js') },
+  {
+    id: 'slingshot',
+    title: 'Slingshot',
+    file: 'scenes/slingshot/index.js',
+    load: () => import('./slingshot/index.js'),
+  },
 ])
 
 /** @returns {string[]} */

@@ -91,7 +91,8 @@ function writeJoint(world, where, type, a, b, pa, pb, o) {
   if (zeta < 0) throw new Error(`${where}: dampingRatio must be >= 0, got ${zeta}`)
   const length = o.length ?? Math.hypot(pb[0] - pa[0], pb[1] - pa[1])
   finite(where, 'length', length)
-  if ((type === JOINT_DISTANCE || type === JOINT_ROPE) && !(length > 0)) throw new Error(`${where}: length must be > 0, got ${length}`)
+  if ((type === JOINT_DISTANCE || type === JOINT_ROPE) && !(length > 0))
+    throw new Error(`${where}: length must be > 0, got ${length}`)
   const maxForce = o.maxForce === undefined ? 0 : finite(where, 'maxForce', o.maxForce)
   if (maxForce < 0) throw new Error(`${where}: maxForce must be >= 0, got ${maxForce}`)
   const c = world.components

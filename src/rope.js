@@ -43,7 +43,7 @@ import { checkOptions, spawnRevoluteJoint, spawnRopeJoint } from './joints.js'
  * @property {number} [layer]    collision layer bits of the links (default 1)
  * @property {number} [mask]     layers the links collide with (default all)
  * @property {number} [group]    collision group of the links (negative: the rope never collides with itself)
- * @property {number} [color]    0xRRGGBB
+ * @property {number} [color]    colour as 0xRRGGBB
  * @property {boolean} [tethers] tie every link to the pinned end with a rope joint of its arc
  *   length (default true): the rope then does not stretch under a heavy load (see spawnRope)
  */
@@ -76,13 +76,17 @@ const MAX_SEGMENTS = 4096
 function ropeEnd(world, key, v) {
   const where = 'spawnRope'
   if (v === null || typeof v !== 'object')
-    throw new Error(`${where}: ${key} must be {x, y}, {x, y, free: true} or {body, anchor?}, got ${String(v)}`)
+    throw new Error(
+      `${where}: ${key} must be {x, y}, {x, y, free: true} or {body, anchor?}, got ${String(v)}`,
+    )
   const o = /** @type {Record<string, any>} */ (v)
   if ('body' in o) {
     checkOptions(`${where}: ${key}`, o, ['body', 'anchor'])
     const id = entityId(world, where, `${key}.body`, o.body, 'body')
     if (!hasComponent(world, id, world.components.Body))
-      throw new Error(`${where}: ${key}.body must be the id of a live body, got ${String(o.body)} (not a body)`)
+      throw new Error(
+        `${where}: ${key}.body must be the id of a live body, got ${String(o.body)} (not a body)`,
+      )
     const P = world.components.Position
     if (o.anchor === undefined) return { body: id, x: P.x[id], y: P.y[id], free: false }
     const a = o.anchor
@@ -98,7 +102,12 @@ function ropeEnd(world, key, v) {
   checkOptions(`${where}: ${key}`, o, ['x', 'y', 'free'])
   if (o.free !== undefined && typeof o.free !== 'boolean')
     throw new Error(`${where}: ${key}.free must be true or false, got ${String(o.free)}`)
-  return { body: 0, x: finite(where, `${key}.x`, o.x), y: finite(where, `${key}.y`, o.y), free: o.free === true }
+  return {
+    body: 0,
+    x: finite(where, `${key}.x`, o.x),
+    y: finite(where, `${key}.y`, o.y),
+    free: o.free === true,
+  }
 }
 
 /** @param {PhysicsWorld} world @returns {number} entity ids that can still be created */
@@ -278,13 +287,19 @@ export function spawnRope(world, o) {
  */
 export function removeRope(world, rope) {
   if (rope === null || typeof rope !== 'object' || !Array.isArray(rope.links))
-    throw new Error(`removeRope: rope must be what spawnRope returned ({ links, joints }), got ${String(rope)}`)
+    throw new Error(
+      `removeRope: rope must be what spawnRope returned ({ links, joints }), got ${String(rope)}`,
+    )
   for (const e of rope.links) {
     if (typeof e !== 'number' || !Number.isSafeInteger(e) || e <= 0)
       throw new Error(`removeRope: rope.links must hold entity ids, got ${String(e)}`)
   }
   for (const e of rope.links) {
-    if (e < world.settings.capacity && entityExists(world, e) && hasComponent(world, e, world.components.Body))
+    if (
+      e < world.settings.capacity &&
+      entityExists(world, e) &&
+      hasComponent(world, e, world.components.Body)
+    )
       removeBody(world, e)
   }
 }

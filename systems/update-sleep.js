@@ -83,7 +83,8 @@ export const updateSleep = defineSystem({
       const a = J.a[joints[i]],
         b = J.b[joints[i]]
       if (awakeSet.has(a) && awakeSet.has(b)) union(parent, a, b)
-      else if (a === 0 && awakeSet.has(b) && J.type[joints[i]] === JOINT_POINTER) sleepTime[b] = 0 // held by the pointer
+      else if (a === 0 && awakeSet.has(b) && J.type[joints[i]] === JOINT_POINTER)
+        sleepTime[b] = 0 // held by the pointer
       // a moving kinematic body keeps what it is jointed to awake, and wakes it (a rope's hand)
       else if (kinematic.has(a) && moving(vx, vy, w, a)) keepJointed(world, R, b)
       else if (kinematic.has(b) && moving(vx, vy, w, b)) keepJointed(world, R, a)

@@ -63,7 +63,8 @@ function topForce(w, rope) {
 function kineticEnergy(w) {
   const { Velocity: V, AngularVelocity: W, Mass: M } = w.components
   let ke = 0
-  for (const e of w.q.dynamic.dense) ke += 0.5 * M.mass[e] * (V.x[e] ** 2 + V.y[e] ** 2) + 0.5 * M.inertia[e] * W.value[e] ** 2
+  for (const e of w.q.dynamic.dense)
+    ke += 0.5 * M.mass[e] * (V.x[e] ** 2 + V.y[e] ** 2) + 0.5 * M.inertia[e] * W.value[e] ** 2
   return ke
 }
 
@@ -117,7 +118,12 @@ describe('a crate hanging from a rope', () => {
     const w = world()
     const crate = spawnBox(w, { x: 1.5, y: 0.5, width: 0.5, height: 0.5, mass: 3 })
     // 3 m of rope from (0, 0) to the crate's top, 1.52 m away: it starts slack, laid out in a V
-    spawnRope(w, { from: { x: 0, y: 0 }, to: { body: crate, anchor: { x: 1.5, y: 0.25 } }, length: 3, segments: 20 })
+    spawnRope(w, {
+      from: { x: 0, y: 0 },
+      to: { body: crate, anchor: { x: 1.5, y: 0.25 } },
+      length: 3,
+      segments: 20,
+    })
     const P = w.components.Position,
       A = w.components.Angle
     let peak = 0,
@@ -127,7 +133,10 @@ describe('a crate hanging from a rope', () => {
     for (let s = 0; s < 1800; s++) {
       step(w)
       // the attachment point (the crate's top centre) in the world
-      const d = Math.hypot(P.x[crate] + 0.25 * Math.sin(A.value[crate]), P.y[crate] - 0.25 * Math.cos(A.value[crate]))
+      const d = Math.hypot(
+        P.x[crate] + 0.25 * Math.sin(A.value[crate]),
+        P.y[crate] - 0.25 * Math.cos(A.value[crate]),
+      )
       peak = Math.max(peak, d)
       if (s >= 300) swing = Math.max(swing, d)
       if (s >= 300 && s < 600) early = Math.max(early, kineticEnergy(w))
@@ -149,7 +158,11 @@ describe('a rope acting on other bodies', () => {
     spawnBox(w, { x: 0, y: 0.5, width: 40, height: 1, type: 'static', friction: mu })
     const box = spawnBox(w, { x: 0, y: -0.5, width: 1, height: 1, mass: 2, friction: mu })
     const hand = spawnBox(w, { x: 3.5, y: -0.5, width: 0.2, height: 0.2, type: 'kinematic' })
-    const rope = spawnRope(w, { from: { body: hand }, to: { body: box, anchor: { x: 0.5, y: -0.5 } }, segments: 12 })
+    const rope = spawnRope(w, {
+      from: { body: hand },
+      to: { body: box, anchor: { x: 0.5, y: -0.5 } },
+      segments: 12,
+    })
     stepN(w, 300) // the rope sags onto the ground, slack; box and rope fall asleep
     expect(w.q.sleeping.dense).toContain(box)
     const P = w.components.Position
@@ -281,23 +294,92 @@ describe('rope lifecycle', () => {
 describe('rope validation: clear errors, world unchanged', () => {
   /** @type {[string, (w: any, b: number) => any, RegExp][]} */
   const cases = [
-    ['no from', (w) => spawnRope(w, /** @type {any} */ ({ to: { x: 1, y: 0 } })), /spawnRope: from is required/],
-    ['bad end', (w) => spawnRope(w, /** @type {any} */ ({ from: 3, to: { x: 1, y: 0 } })), /spawnRope: from must be/],
-    ['NaN end', (w) => spawnRope(w, { from: { x: Number.NaN, y: 0 }, to: { x: 1, y: 0 } }), /spawnRope: from\.x must be a finite number, got NaN/],
-    ['dead body', (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { body: 99 } }), /spawnRope: to\.body must be the entity id of a live body, got 99/],
-    ['unknown end key', (w, b) => spawnRope(w, /** @type {any} */ ({ from: { x: 0, y: 0 }, to: { body: b, ancor: { x: 0, y: 0 } } })), /unknown option 'ancor'/],
-    ['segments', (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, segments: 2.5 }), /spawnRope: segments must be an integer in 1\.\.4096, got 2\.5/],
-    ['too short', (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 3, y: 4 }, length: 4 }), /spawnRope: length must be at least the distance between from and to \(5 m\), got 4/],
-    ['radius', (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, segments: 10, radius: 0.06 }), /spawnRope: radius must be > 0 and less than half a link .* got 0\.06/],
-    ['density', (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, density: -1 }), /spawnRope: density must be > 0, got -1/],
-    ['friction', (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, friction: -1 }), /friction must be >= 0, got -1/],
-    ['both free', (w) => spawnRope(w, { from: { x: 0, y: 0, free: true }, to: { x: 1, y: 0, free: true } }), /both free/],
-    ['tethers', (w) => spawnRope(w, /** @type {any} */ ({ from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, tethers: 1 })), /spawnRope: tethers must be true or false, got 1/],
-    ['typo', (w) => spawnRope(w, /** @type {any} */ ({ from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, segmnts: 3 })), /spawnRope: unknown option 'segmnts'/],
-    ['capacity', (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 100, y: 0 }, segments: 200 }), /spawnRope: capacity exceeded: 200 links and their pins need 601 entity ids/],
-    ['rope joint length', (w, b) => spawnRopeJoint(w, { a: 0, b, length: 0 }), /spawnRopeJoint: length must be > 0, got 0/],
-    ['jointForce of a body', (w, b) => jointForce(w, b), /jointForce: e must be a joint entity, got \d+ \(not a joint\)/],
-    ['removeRope', (w) => removeRope(w, /** @type {any} */ ({ links: [0] })), /removeRope: rope\.links must hold entity ids, got 0/],
+    [
+      'no from',
+      (w) => spawnRope(w, /** @type {any} */ ({ to: { x: 1, y: 0 } })),
+      /spawnRope: from is required/,
+    ],
+    [
+      'bad end',
+      (w) => spawnRope(w, /** @type {any} */ ({ from: 3, to: { x: 1, y: 0 } })),
+      /spawnRope: from must be/,
+    ],
+    [
+      'NaN end',
+      (w) => spawnRope(w, { from: { x: Number.NaN, y: 0 }, to: { x: 1, y: 0 } }),
+      /spawnRope: from\.x must be a finite number, got NaN/,
+    ],
+    [
+      'dead body',
+      (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { body: 99 } }),
+      /spawnRope: to\.body must be the entity id of a live body, got 99/,
+    ],
+    [
+      'unknown end key',
+      (w, b) =>
+        spawnRope(w, /** @type {any} */ ({ from: { x: 0, y: 0 }, to: { body: b, ancor: { x: 0, y: 0 } } })),
+      /unknown option 'ancor'/,
+    ],
+    [
+      'segments',
+      (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, segments: 2.5 }),
+      /spawnRope: segments must be an integer in 1\.\.4096, got 2\.5/,
+    ],
+    [
+      'too short',
+      (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 3, y: 4 }, length: 4 }),
+      /spawnRope: length must be at least the distance between from and to \(5 m\), got 4/,
+    ],
+    [
+      'radius',
+      (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, segments: 10, radius: 0.06 }),
+      /spawnRope: radius must be > 0 and less than half a link .* got 0\.06/,
+    ],
+    [
+      'density',
+      (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, density: -1 }),
+      /spawnRope: density must be > 0, got -1/,
+    ],
+    [
+      'friction',
+      (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, friction: -1 }),
+      /friction must be >= 0, got -1/,
+    ],
+    [
+      'both free',
+      (w) => spawnRope(w, { from: { x: 0, y: 0, free: true }, to: { x: 1, y: 0, free: true } }),
+      /both free/,
+    ],
+    [
+      'tethers',
+      (w) => spawnRope(w, /** @type {any} */ ({ from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, tethers: 1 })),
+      /spawnRope: tethers must be true or false, got 1/,
+    ],
+    [
+      'typo',
+      (w) => spawnRope(w, /** @type {any} */ ({ from: { x: 0, y: 0 }, to: { x: 1, y: 0 }, segmnts: 3 })),
+      /spawnRope: unknown option 'segmnts'/,
+    ],
+    [
+      'capacity',
+      (w) => spawnRope(w, { from: { x: 0, y: 0 }, to: { x: 100, y: 0 }, segments: 200 }),
+      /spawnRope: capacity exceeded: 200 links and their pins need 601 entity ids/,
+    ],
+    [
+      'rope joint length',
+      (w, b) => spawnRopeJoint(w, { a: 0, b, length: 0 }),
+      /spawnRopeJoint: length must be > 0, got 0/,
+    ],
+    [
+      'jointForce of a body',
+      (w, b) => jointForce(w, b),
+      /jointForce: e must be a joint entity, got \d+ \(not a joint\)/,
+    ],
+    [
+      'removeRope',
+      (w) => removeRope(w, /** @type {any} */ ({ links: [0] })),
+      /removeRope: rope\.links must hold entity ids, got 0/,
+    ],
   ]
   for (const [name, call, msg] of cases) {
     it(name, () => {

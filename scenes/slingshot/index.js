@@ -1,0 +1,148 @@
+import { addComponent } from 'bitecs'
+import { defineScene, restore, snapshot } from 'bitphys'
+import { rigidBodySystems } from 'bitphys/systems'
+import { aimSling } from './aim-sling.js'
+import { buildLevel, createGameComponents, loadProjectile, SLING } from './level.js'
+import { scoreHits } from './score-hits.js'
+
+/** @typedef {import('./level.js').GameState} GameState */
+
+/**
+ * Slingshot: a game built only on the public API. Drag the ball back from the sling and let go:
+ * it flies at a speed proportional to the pull (capped); crates topple; a target hit harder than
+ * its strength is destroyed and scores. Three shots per level. The game's data are its own bitECS
+ * components (Target, Projectile in level.js) and world.resources.slingshot; its rules are two
+ * systems (aimSling: input; scoreHits: events). restartLevel() returns the level as it started:
+ * the engine state from a snapshot taken when the level was built, the game's state rebuilt.
+ */
+const scene = defineScene({
+  id: 'slingshot',
+  title: 'Slingshot',
+  description:
+    'A game on the public API: drag the ball back and release to launch it at the tower; hard hits destroy the green targets.',
+  hint: 'Press on the red ball, pull it back (up to 2 m) and release. Three shots; R restarts the level.',
+  systems: [aimSling, ...rigidBodySystems, scoreHits],
+  settings: { dt: 1 / 60, substeps: 4 },
+  params: {
+    shots: { value: 3, min: 1, max: 10, step: 1, integer: true, label: 'shots' },
+    strength: { value: 3, min: 0.1, max: 50, step: 0.1, label: 'target strength (N·s)' },
+    launchGain: { value: 11, min: 1, max: 30, step: 0.5, label: 'launch speed per m of pull (1/s)' },
+  },
+  bounds: { minX: -45, minY: -60, maxX: 45, maxY: 10 },
+  view: { minX: -11, minY: -6, maxX: 12, maxY: 1 },
+  metricsSpec: {
+    score: { label: 'score', integer: true, group: 'Game' },
+    shots: { label: 'shots left', integer: true, group: 'Game' },
+    targets: { label: 'targets left', integer: true, group: 'Game' },
+    phase: { label: 'state', group: 'Game' },
+    pull: { label: 'pull', unit: 'm', digits: 3, group: 'Aim' },
+    launchSpeed: { label: 'launch speed', unit: 'm/s', digits: 3, group: 'Aim' },
+  },
+  setup(world, p) {
+    /** @type {GameState} */
+    const G = {
+      C: createGameComponents(world.settings.capacity),
+      score: 0,
+      shots: p.shots,
+      phase: 'ready',
+      projectile: 0,
+      pullX: 0,
+      pullY: 0,
+      flightTime: 0,
+      restTime: 0,
+      targetsLeft: 0,
+      targets: [],
+      wasDown: false,
+      rules: {
+        maxPull: 2,
+        minPull: 0.2,
+        launchGain: p.launchGain,
+        grabRadius: 0.8,
+        strength: p.strength,
+        value: 100,
+      },
+    }
+    world.resources.slingshot = G
+    buildLevel(world, G)
+    loadProjectile(world, G)
+    // the level as built: what restartLevel goes back to (the engine's state; the game's own
+    // state is rebuilt from `shots`, the targets and the projectile listed here)
+    world.resources.slingshotLevel = {
+      snapshot: snapshot(world),
+      shots: p.shots,
+      rules: { ...G.rules },
+      targets: G.targets.map((e) => ({ e, value: G.C.Target.value[e], strength: G.C.Target.strength[e] })),
+      projectile: G.projectile,
+    }
+  },
+  metrics(world) {
+    /** @type {GameState} */
+    const G = world.resources.slingshot
+    const pull = Math.hypot(G.pullX, G.pullY)
+    return {
+      score: G.score,
+      shots: G.shots,
+      targets: G.targetsLeft,
+      phase: G.phase,
+      pull,
+      launchSpeed: G.rules.launchGain * pull,
+    }
+  },
+  draw(world, d) {
+    /** @type {GameState} */
+    const G = world.resources.slingshot
+    // the two bands from the fork to the ball while it is in the sling
+    const P = world.components.Position
+    const e = G.projectile
+    if (e !== 0 && (G.phase === 'ready' || G.phase === 'aiming')) {
+      d.line(SLING.x - 0.35, SLING.y + 0.1, P.x[e], P.y[e], 0x6d4c41, 4)
+      d.line(SLING.x + 0.35, SLING.y + 0.1, P.x[e], P.y[e], 0x6d4c41, 4)
+    }
+    d.line(SLING.x - 0.35, SLING.y + 0.1, SLING.x, SLING.y + 1.5, 0x8d6e63, 5)
+    d.line(SLING.x + 0.35, SLING.y + 0.1, SLING.x, SLING.y + 1.5, 0x8d6e63, 5)
+    if (G.phase === 'won' || G.phase === 'over')
+      d.text(0, -5, G.phase === 'won' ? `level cleared: ${G.score}` : `out of shots: ${G.score}`, 0xffffff)
+  },
+})
+export default scene
+
+/**
+ * The level as it started, as a new world (swap your reference to it): the engine state is
+ * restored from the snapshot taken when the level was built, and the game's own state (score,
+ * shots, its components on the targets and the projectile) is rebuilt, since snapshots hold only
+ * the engine's state (README, "Snapshots").
+ * @param {import('bitphys').PhysicsWorld} world a world of this scene
+ * @returns {import('bitphys').PhysicsWorld}
+ */
+export function restartLevel(world) {
+  const L = world.resources.slingshotLevel
+  if (!L) throw new Error('restartLevel: world is not a slingshot level (no world.resources.slingshotLevel)')
+  const w = restore(L.snapshot, { systems: world.pipeline?.systems ?? scene.systems })
+  w.scene = world.scene
+  w.params = world.params
+  /** @type {GameState} */
+  const G = {
+    C: createGameComponents(w.settings.capacity),
+    score: 0,
+    shots: L.shots,
+    phase: 'ready',
+    projectile: L.projectile,
+    pullX: 0,
+    pullY: 0,
+    flightTime: 0,
+    restTime: 0,
+    targetsLeft: L.targets.length,
+    targets: L.targets.map((/** @type {{ e: number }} */ t) => t.e),
+    wasDown: false,
+    rules: { ...L.rules },
+  }
+  for (const t of L.targets) {
+    addComponent(w, t.e, G.C.Target)
+    G.C.Target.value[t.e] = t.value
+    G.C.Target.strength[t.e] = t.strength
+  }
+  addComponent(w, L.projectile, G.C.Projectile)
+  w.resources.slingshot = G
+  w.resources.slingshotLevel = L
+  return w
+}
