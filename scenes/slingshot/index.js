@@ -21,7 +21,9 @@ const scene = defineScene({
   description:
     'A game on the public API: drag the ball back and release to launch it at the tower; hard hits destroy the green targets.',
   hint: 'Press on the red ball, pull it back (up to 2 m) and release. Three shots; R restarts the level.',
-  systems: [aimSling, ...rigidBodySystems, scoreHits],
+  // the engine's rigid-body systems without the gallery's pointer drag: in this game the pointer
+  // only aims (no dragging crates off the tower by hand)
+  systems: [aimSling, ...rigidBodySystems.filter((s) => s.name !== 'dragPointer'), scoreHits],
   settings: { dt: 1 / 60, substeps: 4 },
   params: {
     shots: { value: 3, min: 1, max: 10, step: 1, integer: true, label: 'shots' },
