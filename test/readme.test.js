@@ -74,7 +74,7 @@ async function runExample(name) {
 describe('README: the "Build your own game" examples of queries, body control and contact hooks', () => {
   it('every marked example has a test here', () => {
     const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
-    expect(names.sort()).toEqual(['control', 'hooks', 'queries'])
+    expect(names.sort()).toEqual(['control', 'hooks', 'queries', 'rope'])
   })
 
   it('queries: the ray meets the crate face, the pointer picks it, a dropped box lands on the ground', async () => {
@@ -121,5 +121,14 @@ describe('README: the "Build your own game" examples of queries, body control an
     expect(Number(impulse)).toBeCloseTo(Math.PI * 0.09 * 8 * 12, 0)
     // through the platform on the way up, then on its top (y = −2.25) with its 0.2 m radius
     expect(Number(y)).toBeCloseTo(-2.25 - 0.2, 1)
+  })
+
+  it('rope: the hook carries the crate and the rope, (M + m_rope)·g, and the rope stretches under 1% of its 3 m', async () => {
+    const line = await runExample('rope')
+    const m = /hook carries (-?[\d.]+) N for a weight of ([\d.]+) N; stretch (-?[\d.]+) mm/.exec(line)
+    expect(m, line).not.toBeNull()
+    const [, up, weight, mm] = /** @type {RegExpExecArray} */ (m).map(Number)
+    expect(up / weight).toBeCloseTo(1, 3)
+    expect(Math.abs(mm)).toBeLessThan(30)
   })
 })
