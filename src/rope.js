@@ -7,9 +7,12 @@
  *
  * Why rigid links and pins, not particles on springs (the rope scene's chain): a pin is an
  * inextensible constraint solved with the contacts on the soft step, so the rope's stretch does
- * not depend on a spring constant that has to be tuned against the step (a force spring stiff
- * enough to hold a 1 kg crate within 1% would be unstable at 4 substeps, docs/physics.md "spring
- * chains"), and a pin transmits the load straight to whatever body it holds. Neighbouring links
+ * not depend on a spring constant that has to be tuned against the step, and a pin transmits the
+ * load straight to whatever body it holds. A force spring chain stiff enough to hang a 1 kg crate
+ * on 2 m of rope within 1% needs k ≥ 10 N / 1 mm = 10⁴ N/m per spring of 20; with 7 g particles
+ * its highest mode is ω = 2·√(k/m) ≈ 2400 rad/s, so ω·h ≈ 10 at h = 1/240 s, far past the
+ * symplectic step's bound ω·h < 2 (docs/physics.md, "Harmonic oscillator, springs and ropes"):
+ * it would need about 20 substeps per step and still not collide with anything. Neighbouring links
  * do not collide (each pin registers its pair as no-collide); links further apart do, so a rope
  * that coils on the floor does not pass through itself (pass a negative `group` to turn that off).
  *
