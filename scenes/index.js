@@ -33,6 +33,12 @@ export const SCENES = Object.freeze([
   },
   { id: 'circles', title: 'Bouncing balls', file: 'scenes/circles.js', load: () => import('./circles.js') },
   { id: 'rope', title: 'Spring rope', file: 'scenes/rope/index.js', load: () => import('./rope/index.js') },
+  {
+    id: 'rope-crate',
+    title: 'Rope and crate',
+    file: 'scenes/rope/crate.js',
+    load: () => import('./rope/crate.js'),
+  },
   { id: 'maze', title: 'Tilting maze', file: 'scenes/maze/index.js', load: () => import('./maze/index.js') },
   { id: 'sat', title: 'SAT polygons', file: 'scenes/sat.js', load: () => import('./sat.js') },
   {
@@ -40,6 +46,12 @@ export const SCENES = Object.freeze([
     title: 'Platformer',
     file: 'scenes/platformer/index.js',
     load: () => import('./platformer/index.js'),
+  },
+  {
+    id: 'slingshot',
+    title: 'Slingshot',
+    file: 'scenes/slingshot/index.js',
+    load: () => import('./slingshot/index.js'),
   },
 ])
 

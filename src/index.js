@@ -29,10 +29,13 @@ export {
   spawnRevoluteJoint,
   spawnWeldJoint,
   spawnPointerJoint,
+  spawnRopeJoint,
   removeJoint,
+  jointForce,
 } from './joints.js'
 export { spawnCompound, spawnConcave, shapesOf, addShape, removeShape } from './compound.js'
 export { decomposePolygon } from './math/decompose.js'
+export { spawnRope, removeRope } from './rope.js'
 export { spawnScreenBounds } from './bounds.js'
 export { contactsOf, groundOf } from './contacts.js'
 export { MATERIALS } from './materials.js'

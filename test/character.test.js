@@ -196,11 +196,9 @@ describe('character controller', () => {
     expect(drift).toBeLessThan(0.01)
   })
 
-  // Engine limit, not the controller's: any dynamic body on a kinematic body that moves
-  // vertically is not carried (a plain 0.8 × 1.6 box on a platform rising at a constant
-  // 0.5 m/s is thrown up to 14 cm above it; on one sinking at 0.5 m/s it falls through). Kept
-  // as a known failure until the contact solver handles moving kinematic supports.
-  it.fails('rides a lift moving up and down: relative drift < 1 cm over 10 s (engine: vertical kinematic supports)', () => {
+  // This failed until the step reset kinematic bodies' per-step displacement (src/loop.js): a
+  // box on a platform rising at 0.5 m/s was thrown 14 cm above it, on one sinking fell through.
+  it('rides a lift moving up and down: relative drift < 1 cm over 10 s (vertical kinematic supports)', () => {
     const w = createPhysicsWorld()
     attachPipeline(w, [controlCharacters, ...rigidBodySystems])
     const plat = spawnBox(w, { x: 0, y: -2, width: 3, height: 0.4, type: 'kinematic' })
