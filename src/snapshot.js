@@ -306,6 +306,11 @@ export function snapshot(world) {
           axis: bp.axis,
           dirty: bp.dirty,
           aabb: pack(bp.aabb, 4 * n),
+          fat: pack(bp.fat, 4 * n),
+          // the persistent pair list (its order decides the manifolds' order): kept unless the
+          // next step rebuilds it anyway
+          allCount: bp.dirty ? -1 : bp.allCount,
+          all: pack(bp.all, bp.dirty || bp.allCount < 0 ? 0 : 2 * bp.allCount),
           cos: pack(bp.cos, n),
           sin: pack(bp.sin, n),
           ext: pack(bp.ext, n),
@@ -585,6 +590,9 @@ export function restore(snap, options) {
       'axis',
       'dirty',
       'aabb',
+      'fat',
+      'allCount',
+      'all',
       'cos',
       'sin',
       'ext',
@@ -597,6 +605,13 @@ export function restore(snap, options) {
     bp.axis = int(`${where}.axis`, b.axis, 0, 1)
     bp.dirty = bool(`${where}.dirty`, b.dirty)
     unpackInto(`${where}.aabb`, b.aabb, bp.aabb, 4 * n)
+    unpackInto(`${where}.fat`, b.fat, bp.fat, 4 * n)
+    bp.allCount = int(`${where}.allCount`, b.allCount, -1, maxId * maxId)
+    if (bp.allCount > 0) {
+      if (bp.all.length < 2 * bp.allCount) bp.all = new Int32Array(2 * bp.allCount)
+      unpackInto(`${where}.all`, b.all, bp.all, 2 * bp.allCount)
+      for (let i = 0; i < 2 * bp.allCount; i++) liveId(`${where}.all[${i}]`, bp.all[i])
+    }
     unpackInto(`${where}.cos`, b.cos, bp.cos, n)
     unpackInto(`${where}.sin`, b.sin, bp.sin, n)
     unpackInto(`${where}.ext`, b.ext, bp.ext, n)

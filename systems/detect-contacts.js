@@ -3,7 +3,7 @@ import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { wakeBody } from '../src/body.js'
 import { syncParts } from '../src/compound.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
-import { sortByMin, sweepPairs } from '../src/collision/broadphase-sap.js'
+import { filterPairs, sortByMin, sweepAllPairs } from '../src/collision/broadphase-sap.js'
 import {
   copyManifold,
   createContactStore,
@@ -69,6 +69,10 @@ export const detectContacts = defineSystem({
     /** @type {BroadPhase} */
     const bp = {
       aabb: new Float64Array(4 * n),
+      fat: new Float64Array(4 * n),
+      refits: 1,
+      all: new Int32Array(8192),
+      allCount: -1,
       cos: new Float64Array(n).fill(1),
       sin: new Float64Array(n),
       ext: new Float64Array(n),
@@ -149,6 +153,11 @@ export const detectContacts = defineSystem({
  * @property {Uint8Array} cls      motion class: 0 static, 1 kinematic, 2 awake dynamic, 3 sleeping
  * @property {Uint8Array} flags    1 sensor, 2 sticky, 4 bullet (from the tags, refreshed every step)
  * @property {Int32Array} order    sort-and-sweep order of the colliders
+ * @property {Float64Array} fat    fat box of collider e at 4·e: encloses its swept box, refitted
+ *   (grown by a margin) only when the swept box leaves it; the sweep runs on these
+ * @property {number} refits       fat boxes refitted this step (0: last step's pair list holds)
+ * @property {Int32Array} all      every fat-overlapping pair of the last sweep (a, b), any class
+ * @property {number} allCount     pairs in `all`; −1 before the first sweep
  * @property {number} count        colliders in `order`
  * @property {number} axis         sweep axis: 0 = x, 1 = y
  * @property {boolean} dirty       the collider set changed: re-sort from scratch
@@ -238,7 +247,9 @@ function updateBoxes(world, bp, dt) {
     k2y = c.Capsule.p2y,
     krad = c.Capsule.radius
   const verts = world.shapes.verts
-  const { aabb, cos, sin, ext, cls } = bp
+  const { aabb, fat, cos, sin, ext, cls } = bp
+  const fatMargin = 0.1 * S.lengthUnit
+  let refits = 0
   const colliders = world.q.colliders.dense
   const continuous = S.enableContinuous
   const halfSpec = 0.5 * S.speculativeDistance
@@ -288,11 +299,22 @@ function updateBoxes(world, bp, dt) {
     else capsuleAABB(x, y, cs, sn, k1x[e], k1y[e], k2x[e], k2y[e], krad[e], aabb, o)
     // sweep the box along the motion (conservatively: by the full motion in every direction)
     const g = halfSpec + (m > sweepAllMotion || k === STATIC ? m : sweepAllMotion)
-    aabb[o] -= g
-    aabb[o + 1] -= g
-    aabb[o + 2] += g
-    aabb[o + 3] += g
+    const x0 = (aabb[o] -= g),
+      y0 = (aabb[o + 1] -= g),
+      x1 = (aabb[o + 2] += g),
+      y1 = (aabb[o + 3] += g)
+    // the fat box holds while it encloses the swept box; else refit it with a margin of a tenth
+    // of the length unit (Box2D's 10 cm), at most half the body's size
+    if (x0 < fat[o] || y0 < fat[o + 1] || x1 > fat[o + 2] || y1 > fat[o + 3]) {
+      const mg = k === STATIC ? 0 : fatMargin < 0.5 * bound[e] ? fatMargin : 0.5 * bound[e]
+      fat[o] = x0 - mg
+      fat[o + 1] = y0 - mg
+      fat[o + 2] = x1 + mg
+      fat[o + 3] = y1 + mg
+      refits++
+    }
   }
+  bp.refits = refits
 }
 
 /**
@@ -316,19 +338,29 @@ function findPairs(world, bp) {
   }
   chooseSweepAxis(bp, colliders)
   const axis = bp.axis
+  const fat = bp.fat
   if (bp.dirty || bp.count !== colliders.length) {
-    const ids = Int32Array.from(colliders).sort((p, q) => aabb[4 * p + axis] - aabb[4 * q + axis] || p - q)
+    const ids = Int32Array.from(colliders).sort((p, q) => fat[4 * p + axis] - fat[4 * q + axis] || p - q)
     bp.order.set(ids)
     bp.count = ids.length
     bp.dirty = false
-  } else {
-    // insertion sort from last step's order: nearly sorted, so close to linear
-    sortByMin(bp.order, bp.count, aabb, axis)
+    bp.allCount = -1
   }
-  np = sweepPairs(bp.order, bp.count, aabb, cls, bp.pairs, axis)
+  if (bp.allCount < 0 || bp.refits > 0) {
+    // insertion sort from last step's order: nearly sorted, so close to linear
+    sortByMin(bp.order, bp.count, fat, axis)
+    let na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
+    while (na < 0) {
+      bp.all = new Int32Array(bp.all.length * 2)
+      na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
+    }
+    bp.allCount = na
+  }
+  // no fat box moved: the pair set is last step's; only the motion classes are new
+  np = filterPairs(bp.all, bp.allCount, cls, bp.pairs)
   while (np < 0) {
     bp.pairs = new Int32Array(bp.pairs.length * 2)
-    np = sweepPairs(bp.order, bp.count, aabb, cls, bp.pairs, axis)
+    np = filterPairs(bp.all, bp.allCount, cls, bp.pairs)
   }
   return np
 }
@@ -559,6 +591,15 @@ function narrowPhase(world, bp, cur, dt) {
       const dvx = vx[b] - w[b] * rby - vx[a] + w[a] * ray
       const dvy = vy[b] + w[b] * rbx - vy[a] - w[a] * rax
       cur.relativeVelocity[k] = dvx * nx + dvy * ny
+    }
+    if (pc === 1) {
+      // the unused slot holds no stale point (the store's content is then a function of the
+      // state alone, as a restored snapshot's is)
+      const k = 2 * i + 1
+      cur.anchorAx[k] = cur.anchorAy[k] = cur.anchorBx[k] = cur.anchorBy[k] = 0
+      cur.separation[k] = cur.normalImpulse[k] = cur.tangentImpulse[k] = cur.stepImpulse[k] = 0
+      cur.relativeVelocity[k] = 0
+      cur.id[k] = 0
     }
     let wasTouching = 0
     if (pi >= 0) {

@@ -9,6 +9,12 @@
  * no cell size (the bundled scenes mix 0.05 m bullets with 40 m floors) and its pair order is
  * deterministic: the sweep order, which depends only on the positions.
  *
+ * Persistent pairs (Box2D's fattened proxies, kept with sort and sweep): each collider's
+ * swept box is enclosed in a fat box (grown by a margin) that is only refitted when the swept box
+ * leaves it. While no fat box changes, the set of fat-overlapping pairs cannot change either, so
+ * the caller keeps last step's full list (sweepAllPairs) and only re-filters it by motion class
+ * (filterPairs), skipping the sort and the sweep: a settled pile costs one pass over its pairs.
+ *
  * Pure: arrays in, pairs out; no ECS imports.
  */
 
@@ -72,6 +78,60 @@ export function sweepPairs(order, n, aabb, cls, out, axis) {
       out[2 * count + 1] = b
       count++
     }
+  }
+  return count
+}
+
+/**
+ * Every pair whose boxes overlap, whatever the bodies' motion classes (the persistent list that
+ * filterPairs narrows each step). Same order and overflow contract as sweepPairs.
+ * @param {Int32Array} order @param {number} n @param {Float64Array} aabb @param {Int32Array} out
+ * @param {number} axis
+ * @returns {number}
+ */
+export function sweepAllPairs(order, n, aabb, out, axis) {
+  const cap = out.length >> 1
+  const u = axis,
+    v = 1 - axis
+  let count = 0
+  for (let i = 0; i < n; i++) {
+    const a = order[i]
+    const aMaxU = aabb[4 * a + 2 + u],
+      aMinV = aabb[4 * a + v],
+      aMaxV = aabb[4 * a + 2 + v]
+    for (let j = i + 1; j < n; j++) {
+      const b = order[j]
+      if (aabb[4 * b + u] > aMaxU) break
+      if (aabb[4 * b + v] > aMaxV || aabb[4 * b + 2 + v] < aMinV) continue
+      if (count === cap) return -1
+      out[2 * count] = a
+      out[2 * count + 1] = b
+      count++
+    }
+  }
+  return count
+}
+
+/**
+ * The pairs of `all` (count n) that can produce motion, by sweepPairs' class rule (at least one
+ * awake dynamic body, or a kinematic body against a sleeping one), in their order, into out.
+ * Returns the count, or −1 if out is too small.
+ * @param {Int32Array} all @param {number} n @param {Uint8Array} cls @param {Int32Array} out
+ * @returns {number}
+ */
+export function filterPairs(all, n, cls, out) {
+  const cap = out.length >> 1
+  let count = 0
+  for (let p = 0; p < n; p++) {
+    const a = all[2 * p],
+      b = all[2 * p + 1]
+    const ca = cls[a],
+      cb = cls[b]
+    if (ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+    if (count === cap) return -1
+    out[2 * count] = a
+    out[2 * count + 1] = b
+    count++
   }
   return count
 }
