@@ -310,6 +310,8 @@ export function setBodyType(world, e, type) {
   }
   addComponent(world, id, type === 'dynamic' ? c.Dynamic : type === 'static' ? c.Static : c.Kinematic)
   commitRemovals(world)
+  // the broad phase keeps static bodies apart from the moving ones: a type change rebuilds it
+  if (world.broadphase) world.broadphase.dirty = true
   const M = c.Mass
   M.mass[id] = mass
   M.invMass[id] = mass > 0 ? 1 / mass : 0

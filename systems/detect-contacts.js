@@ -3,7 +3,7 @@ import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { wakeBody } from '../src/body.js'
 import { syncParts } from '../src/compound.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
-import { filterPairs, sortByMin, sweepAllPairs } from '../src/collision/broadphase-sap.js'
+import { filterPairs, sortByMin, sweepAllPairs, updatePairs } from '../src/collision/broadphase-sap.js'
 import {
   copyManifold,
   createContactStore,
@@ -71,6 +71,10 @@ export const detectContacts = defineSystem({
       aabb: new Float64Array(4 * n),
       fat: new Float64Array(4 * n),
       refits: 1,
+      moved: new Uint8Array(n),
+      movedList: new Int32Array(n),
+      pos: new Int32Array(n),
+      statics: new Int32Array(n),
       all: new Int32Array(8192),
       allCount: -1,
       cos: new Float64Array(n).fill(1),
@@ -156,6 +160,10 @@ export const detectContacts = defineSystem({
  * @property {Float64Array} fat    fat box of collider e at 4·e: encloses its swept box, refitted
  *   (grown by a margin) only when the swept box leaves it; the sweep runs on these
  * @property {number} refits       fat boxes refitted this step (0: last step's pair list holds)
+ * @property {Uint8Array} moved    1 for a collider refitted this step (listed in movedList[0, refits))
+ * @property {Int32Array} movedList
+ * @property {Int32Array} pos      scratch: index of each collider in `order`
+ * @property {Int32Array} statics  scratch: the static colliders
  * @property {Int32Array} all      every fat-overlapping pair of the last sweep (a, b), any class
  * @property {number} allCount     pairs in `all`; −1 before the first sweep
  * @property {number} count        colliders in `order`
@@ -311,7 +319,8 @@ function updateBoxes(world, bp, dt) {
       fat[o + 1] = y0 - mg
       fat[o + 2] = x1 + mg
       fat[o + 3] = y1 + mg
-      refits++
+      bp.moved[e] = 1
+      bp.movedList[refits++] = e
     }
   }
   bp.refits = refits
@@ -349,13 +358,19 @@ function findPairs(world, bp) {
   if (bp.allCount < 0 || bp.refits > 0) {
     // insertion sort from last step's order: nearly sorted, so close to linear
     sortByMin(bp.order, bp.count, fat, axis)
-    let na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
-    while (na < 0) {
-      bp.all = new Int32Array(bp.all.length * 2)
+    let na = -1
+    if (bp.allCount >= 0 && 8 * bp.refits < bp.count) na = repairPairs(bp, axis)
+    if (na < 0) {
+      // many moved (or the first sweep): sweep everything
       na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
+      while (na < 0) {
+        bp.all = new Int32Array(bp.all.length * 2)
+        na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
+      }
     }
     bp.allCount = na
   }
+  for (let i = 0; i < bp.refits; i++) bp.moved[bp.movedList[i]] = 0
   // no fat box moved: the pair set is last step's; only the motion classes are new
   np = filterPairs(bp.all, bp.allCount, cls, bp.pairs)
   while (np < 0) {
@@ -363,6 +378,46 @@ function findPairs(world, bp) {
     np = filterPairs(bp.all, bp.allCount, cls, bp.pairs)
   }
   return np
+}
+
+/**
+ * The pair list after a few refits (fewer than 1 in 8 colliders): see updatePairs. Returns −1
+ * when the list would overflow (the caller then sweeps from scratch into a grown list).
+ * @param {BroadPhase} bp @param {number} axis
+ * @returns {number}
+ */
+function repairPairs(bp, axis) {
+  const { order, pos, fat, cls, statics } = bp
+  const n = bp.count
+  let ns = 0,
+    reach = 0
+  for (let i = 0; i < n; i++) {
+    const e = order[i]
+    pos[e] = i
+    if (cls[e] === STATIC) statics[ns++] = e
+    else {
+      const ext = fat[4 * e + 2 + axis] - fat[4 * e + axis]
+      if (ext > reach) reach = ext
+    }
+  }
+  const na = updatePairs(
+    bp.all,
+    bp.allCount,
+    order,
+    pos,
+    n,
+    fat,
+    bp.moved,
+    bp.movedList,
+    bp.refits,
+    cls,
+    statics,
+    ns,
+    reach,
+    axis,
+  )
+  if (na < 0) bp.all = new Int32Array(bp.all.length * 2)
+  return na
 }
 
 /**

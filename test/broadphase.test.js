@@ -111,3 +111,57 @@ describe('broad phase', () => {
     ).toBe(true)
   })
 })
+
+describe('persistent pairs (fat boxes, refits, incremental repair)', () => {
+  it('after every step of a falling, settling pile the kept pair list is exactly the fat-box overlaps (brute force)', () => {
+    let checked = 0,
+      repaired = 0,
+      kept = 0
+    runScene(rain, {
+      seconds: 8,
+      params: { count: 250 },
+      settings: { enableSleep: false },
+      onStep(w) {
+        const bp = /** @type {NonNullable<typeof w.broadphase>} */ (w.broadphase)
+        const ids = [...w.q.colliders.dense]
+        const fat = bp.fat
+        /** @type {Set<string>} */
+        const want = new Set()
+        for (let i = 0; i < ids.length; i++)
+          for (let j = i + 1; j < ids.length; j++) {
+            const a = ids[i],
+              b = ids[j]
+            if (bp.cls[a] === 0 && bp.cls[b] === 0) continue // static pairs are never needed
+            if (fat[4 * a] > fat[4 * b + 2] || fat[4 * b] > fat[4 * a + 2]) continue
+            if (fat[4 * a + 1] > fat[4 * b + 3] || fat[4 * b + 1] > fat[4 * a + 3]) continue
+            want.add(a < b ? `${a},${b}` : `${b},${a}`)
+          }
+        /** @type {Set<string>} */
+        const got = new Set()
+        for (let p = 0; p < bp.allCount; p++) {
+          const a = bp.all[2 * p],
+            b = bp.all[2 * p + 1]
+          if (bp.cls[a] === 0 && bp.cls[b] === 0) continue
+          const k = a < b ? `${a},${b}` : `${b},${a}`
+          expect(got.has(k), `pair ${k} listed twice`).toBe(false)
+          got.add(k)
+        }
+        expect(got).toEqual(want)
+        // every swept box lies inside its fat box
+        for (const e of ids)
+          if (bp.cls[e] !== 3)
+            for (let k = 0; k < 2; k++) {
+              expect(bp.aabb[4 * e + k]).toBeGreaterThanOrEqual(fat[4 * e + k])
+              expect(bp.aabb[4 * e + 2 + k]).toBeLessThanOrEqual(fat[4 * e + 2 + k])
+            }
+        checked++
+        if (bp.refits === 0) kept++
+        else if (8 * bp.refits < ids.length) repaired++
+      },
+    })
+    expect(checked).toBeGreaterThan(400)
+    // all three paths ran: full sweeps while it falls, repairs as it settles, the list kept at rest
+    expect(repaired).toBeGreaterThan(10)
+    expect(kept).toBeGreaterThan(10)
+  }, 120_000)
+})

@@ -135,3 +135,85 @@ export function filterPairs(all, n, cls, out) {
   }
   return count
 }
+
+/**
+ * Incremental update of the persistent pair list when only a few fat boxes were refitted
+ * (moved[e] = 1): the pairs of moved colliders are dropped from `all`, then each moved collider
+ * is tested again against the others: along the sorted axis forward while the others' minima are
+ * below its maximum, backward while they are within `reach` (the largest fat extent along the
+ * axis of any non-static collider) of its minimum, and against every static collider in
+ * `statics` (static boxes can be long: a 40 m floor would make the backward reach everything).
+ * A pair of two moved colliders is added once, by the one with the smaller id. `pos[e]` is e's
+ * index in `order`. Returns the new count, or −1 if `all` is too small (the caller grows it and
+ * sweeps from scratch).
+ * @param {Int32Array} all @param {number} nAll
+ * @param {Int32Array} order @param {Int32Array} pos @param {number} n
+ * @param {Float64Array} aabb @param {Uint8Array} moved @param {Int32Array} movedList @param {number} nMoved
+ * @param {Uint8Array} cls 0 = static
+ * @param {Int32Array} statics @param {number} nStatics
+ * @param {number} reach @param {number} axis
+ * @returns {number}
+ */
+export function updatePairs(
+  all,
+  nAll,
+  order,
+  pos,
+  n,
+  aabb,
+  moved,
+  movedList,
+  nMoved,
+  cls,
+  statics,
+  nStatics,
+  reach,
+  axis,
+) {
+  const cap = all.length >> 1
+  let count = 0
+  for (let p = 0; p < nAll; p++) {
+    const a = all[2 * p],
+      b = all[2 * p + 1]
+    if (moved[a] === 1 || moved[b] === 1) continue
+    all[2 * count] = a
+    all[2 * count + 1] = b
+    count++
+  }
+  const u = axis,
+    v = 1 - axis
+  for (let m = 0; m < nMoved; m++) {
+    const a = movedList[m]
+    const aMinU = aabb[4 * a + u],
+      aMaxU = aabb[4 * a + 2 + u],
+      aMinV = aabb[4 * a + v],
+      aMaxV = aabb[4 * a + 2 + v]
+    const i = pos[a]
+    for (let dir = -1; dir <= 1; dir += 2) {
+      for (let j = i + dir; j >= 0 && j < n; j += dir) {
+        const b = order[j]
+        const bMinU = aabb[4 * b + u]
+        if (dir > 0 ? bMinU > aMaxU : bMinU < aMinU - reach) break
+        if (cls[b] === 0) continue // statics are tested below
+        if (moved[b] === 1 && b < a) continue // that pair is added by b
+        if (aabb[4 * b + 2 + u] < aMinU || bMinU > aMaxU) continue
+        if (aabb[4 * b + v] > aMaxV || aabb[4 * b + 2 + v] < aMinV) continue
+        if (count === cap) return -1
+        all[2 * count] = a
+        all[2 * count + 1] = b
+        count++
+      }
+    }
+    if (cls[a] === 0) continue
+    for (let s = 0; s < nStatics; s++) {
+      const b = statics[s]
+      if (aabb[4 * b + u] > aMaxU || aabb[4 * b + 2 + u] < aMinU) continue
+      if (aabb[4 * b + v] > aMaxV || aabb[4 * b + 2 + v] < aMinV) continue
+      if (count === cap) return -1
+      all[2 * count] = a
+      all[2 * count + 1] = b
+      count++
+    }
+  }
+  return count
+}
