@@ -3,7 +3,7 @@ import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { wakeBody } from '../src/body.js'
 import { syncParts } from '../src/compound.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
-import { sortByMin, sweepPairs } from '../src/collision/broadphase-sap.js'
+import { filterPairs, sortByMin, sweepAllPairs, updatePairs } from '../src/collision/broadphase-sap.js'
 import {
   copyManifold,
   createContactStore,
@@ -69,6 +69,14 @@ export const detectContacts = defineSystem({
     /** @type {BroadPhase} */
     const bp = {
       aabb: new Float64Array(4 * n),
+      fat: new Float64Array(4 * n),
+      refits: 1,
+      moved: new Uint8Array(n),
+      movedList: new Int32Array(n),
+      pos: new Int32Array(n),
+      statics: new Int32Array(n),
+      all: new Int32Array(8192),
+      allCount: -1,
       cos: new Float64Array(n).fill(1),
       sin: new Float64Array(n),
       ext: new Float64Array(n),
@@ -149,6 +157,15 @@ export const detectContacts = defineSystem({
  * @property {Uint8Array} cls      motion class: 0 static, 1 kinematic, 2 awake dynamic, 3 sleeping
  * @property {Uint8Array} flags    1 sensor, 2 sticky, 4 bullet (from the tags, refreshed every step)
  * @property {Int32Array} order    sort-and-sweep order of the colliders
+ * @property {Float64Array} fat    fat box of collider e at 4·e: encloses its swept box, refitted
+ *   (grown by a margin) only when the swept box leaves it; the sweep runs on these
+ * @property {number} refits       fat boxes refitted this step (0: last step's pair list holds)
+ * @property {Uint8Array} moved    1 for a collider refitted this step (listed in movedList[0, refits))
+ * @property {Int32Array} movedList
+ * @property {Int32Array} pos      scratch: index of each collider in `order`
+ * @property {Int32Array} statics  scratch: the static colliders
+ * @property {Int32Array} all      every fat-overlapping pair of the last sweep (a, b), any class
+ * @property {number} allCount     pairs in `all`; −1 before the first sweep
  * @property {number} count        colliders in `order`
  * @property {number} axis         sweep axis: 0 = x, 1 = y
  * @property {boolean} dirty       the collider set changed: re-sort from scratch
@@ -238,7 +255,9 @@ function updateBoxes(world, bp, dt) {
     k2y = c.Capsule.p2y,
     krad = c.Capsule.radius
   const verts = world.shapes.verts
-  const { aabb, cos, sin, ext, cls } = bp
+  const { aabb, fat, cos, sin, ext, cls } = bp
+  const fatMargin = 0.1 * S.lengthUnit
+  let refits = 0
   const colliders = world.q.colliders.dense
   const continuous = S.enableContinuous
   const halfSpec = 0.5 * S.speculativeDistance
@@ -288,11 +307,23 @@ function updateBoxes(world, bp, dt) {
     else capsuleAABB(x, y, cs, sn, k1x[e], k1y[e], k2x[e], k2y[e], krad[e], aabb, o)
     // sweep the box along the motion (conservatively: by the full motion in every direction)
     const g = halfSpec + (m > sweepAllMotion || k === STATIC ? m : sweepAllMotion)
-    aabb[o] -= g
-    aabb[o + 1] -= g
-    aabb[o + 2] += g
-    aabb[o + 3] += g
+    const x0 = (aabb[o] -= g),
+      y0 = (aabb[o + 1] -= g),
+      x1 = (aabb[o + 2] += g),
+      y1 = (aabb[o + 3] += g)
+    // the fat box holds while it encloses the swept box; else refit it with a margin of a tenth
+    // of the length unit (Box2D's 10 cm), at most half the body's size
+    if (x0 < fat[o] || y0 < fat[o + 1] || x1 > fat[o + 2] || y1 > fat[o + 3]) {
+      const mg = k === STATIC ? 0 : fatMargin < 0.5 * bound[e] ? fatMargin : 0.5 * bound[e]
+      fat[o] = x0 - mg
+      fat[o + 1] = y0 - mg
+      fat[o + 2] = x1 + mg
+      fat[o + 3] = y1 + mg
+      bp.moved[e] = 1
+      bp.movedList[refits++] = e
+    }
   }
+  bp.refits = refits
 }
 
 /**
@@ -316,21 +347,77 @@ function findPairs(world, bp) {
   }
   chooseSweepAxis(bp, colliders)
   const axis = bp.axis
+  const fat = bp.fat
   if (bp.dirty || bp.count !== colliders.length) {
-    const ids = Int32Array.from(colliders).sort((p, q) => aabb[4 * p + axis] - aabb[4 * q + axis] || p - q)
+    const ids = Int32Array.from(colliders).sort((p, q) => fat[4 * p + axis] - fat[4 * q + axis] || p - q)
     bp.order.set(ids)
     bp.count = ids.length
     bp.dirty = false
-  } else {
-    // insertion sort from last step's order: nearly sorted, so close to linear
-    sortByMin(bp.order, bp.count, aabb, axis)
+    bp.allCount = -1
   }
-  np = sweepPairs(bp.order, bp.count, aabb, cls, bp.pairs, axis)
+  if (bp.allCount < 0 || bp.refits > 0) {
+    // insertion sort from last step's order: nearly sorted, so close to linear
+    sortByMin(bp.order, bp.count, fat, axis)
+    let na = -1
+    if (bp.allCount >= 0 && 8 * bp.refits < bp.count) na = repairPairs(bp, axis)
+    if (na < 0) {
+      // many moved (or the first sweep): sweep everything
+      na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
+      while (na < 0) {
+        bp.all = new Int32Array(bp.all.length * 2)
+        na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
+      }
+    }
+    bp.allCount = na
+  }
+  for (let i = 0; i < bp.refits; i++) bp.moved[bp.movedList[i]] = 0
+  // no fat box moved: the pair set is last step's; only the motion classes are new
+  np = filterPairs(bp.all, bp.allCount, cls, bp.pairs)
   while (np < 0) {
     bp.pairs = new Int32Array(bp.pairs.length * 2)
-    np = sweepPairs(bp.order, bp.count, aabb, cls, bp.pairs, axis)
+    np = filterPairs(bp.all, bp.allCount, cls, bp.pairs)
   }
   return np
+}
+
+/**
+ * The pair list after a few refits (fewer than 1 in 8 colliders): see updatePairs. Returns −1
+ * when the list would overflow (the caller then sweeps from scratch into a grown list).
+ * @param {BroadPhase} bp @param {number} axis
+ * @returns {number}
+ */
+function repairPairs(bp, axis) {
+  const { order, pos, fat, cls, statics } = bp
+  const n = bp.count
+  let ns = 0,
+    reach = 0
+  for (let i = 0; i < n; i++) {
+    const e = order[i]
+    pos[e] = i
+    if (cls[e] === STATIC) statics[ns++] = e
+    else {
+      const ext = fat[4 * e + 2 + axis] - fat[4 * e + axis]
+      if (ext > reach) reach = ext
+    }
+  }
+  const na = updatePairs(
+    bp.all,
+    bp.allCount,
+    order,
+    pos,
+    n,
+    fat,
+    bp.moved,
+    bp.movedList,
+    bp.refits,
+    cls,
+    statics,
+    ns,
+    reach,
+    axis,
+  )
+  if (na < 0) bp.all = new Int32Array(bp.all.length * 2)
+  return na
 }
 
 /**
@@ -559,6 +646,15 @@ function narrowPhase(world, bp, cur, dt) {
       const dvx = vx[b] - w[b] * rby - vx[a] + w[a] * ray
       const dvy = vy[b] + w[b] * rbx - vy[a] - w[a] * rax
       cur.relativeVelocity[k] = dvx * nx + dvy * ny
+    }
+    if (pc === 1) {
+      // the unused slot holds no stale point (the store's content is then a function of the
+      // state alone, as a restored snapshot's is)
+      const k = 2 * i + 1
+      cur.anchorAx[k] = cur.anchorAy[k] = cur.anchorBx[k] = cur.anchorBy[k] = 0
+      cur.separation[k] = cur.normalImpulse[k] = cur.tangentImpulse[k] = cur.stepImpulse[k] = 0
+      cur.relativeVelocity[k] = 0
+      cur.id[k] = 0
     }
     let wasTouching = 0
     if (pi >= 0) {
