@@ -8,19 +8,27 @@
  * 4 substeps, sleeping off), stepped `steps` times; the figures are over the last half (the
  * settled window). Time: settings.profile's per-task ms (src/loop.js), averaged, beside the mean
  * and median of the whole step timed without the profile. Allocation: each pipeline task is
- * wrapped (here, in the bench only) by two reads of process.memoryUsage().heapUsed; the young
- * generation grows by exactly what a call allocates unless a collection runs in between, and such
- * samples (negative) are dropped. The wrapper's own cost (calibrated on an empty function) is
- * taken off. The node process is restarted with a 64 MB young generation so collections are
- * rare. A steady state that allocates nothing reads 0 B per step for every solver stage.
+ * wrapped (here, in the bench only) by two readings of the young generation's used size
+ * (v8.getHeapSpaceStatistics), which grows by what the call allocates; the reading's own cost,
+ * the smallest growth seen across all calls, is taken off, and a call during which a collection
+ * ran (negative growth; rare, as the process is restarted with a 64 MB young generation) is
+ * dropped. A stage that allocates nothing reads 0 B per step, give or take the readings' jitter
+ * of 16–32 B on a few calls.
  */
 import { spawnSync } from 'node:child_process'
 import { fileURLToPath } from 'node:url'
 import os from 'node:os'
+import v8 from 'node:v8'
 import * as scenes from './lib/scenes.js'
 import { bitphys } from './peers/bitphys.js'
 
 const FLAG = '--min-semi-space-size=64'
+
+/** Bytes in use in V8's young generation (where a step's short-lived objects are allocated). */
+function newSpaceUsed() {
+  for (const sp of v8.getHeapSpaceStatistics()) if (sp.space_name === 'new_space') return sp.space_used_size
+  return 0
+}
 
 function main() {
   if (!process.execArgv.includes(FLAG)) {
@@ -43,8 +51,9 @@ function main() {
   const desc = make(...rest.map(Number))
   const settled = Math.floor(steps / 2)
 
-  // the whole step, unprofiled
-  {
+  // the whole step, unprofiled (not in --alloc mode: one world per process, so the allocation
+  // figures are those of code the JIT trained on that world alone)
+  if (!alloc) {
     const b = bitphys.build(desc, {})
     const times = []
     for (let i = 0; i < steps; i++) {
@@ -62,70 +71,69 @@ function main() {
 
   const b = bitphys.build(desc, {})
   const world = b.world
-  const schedule = /** @type {import('../src/pipeline.js').Pipeline} */ (world.pipeline).schedule
-  /** @type {Record<string, number>} */
-  const sum = {}
-  /** @type {Record<string, number>} */
-  const bytes = {}
-  /** @type {Record<string, number>} */
-  const samples = {}
-  let measuring = false
-  let overhead = 0
   if (alloc) {
-    const probe = () => {}
-    const d = []
-    for (let i = 0; i < 2000; i++) {
-      const a = process.memoryUsage().heapUsed
-      probe()
-      d.push(process.memoryUsage().heapUsed - a)
-    }
-    overhead = d.sort((x, y) => x - y)[d.length >> 1]
+    const schedule = /** @type {import('../src/pipeline.js').Pipeline} */ (world.pipeline).schedule
+    const { substeps } = world.settings
+    /** @type {{ name: string, perStep: number, deltas: number[] }[]} */
+    const tasks = []
+    let measuring = false
     for (const seg of schedule) {
       for (const task of seg.tasks) {
         const inner = task.fn
-        const name = task.name
-        bytes[name] = 0
-        samples[name] = 0
+        const rec = {
+          name: task.name,
+          perStep: seg.repeat ? substeps : 1,
+          deltas: /** @type {number[]} */ ([]),
+        }
+        tasks.push(rec)
+        // bench-only wrapper: the young generation's growth across one call
         task.fn = (w, h) => {
-          const a = process.memoryUsage().heapUsed
+          const a = newSpaceUsed()
           inner(w, h)
-          const dlt = process.memoryUsage().heapUsed - a - overhead
-          if (measuring && dlt >= 0) {
-            bytes[name] += dlt
-            samples[name]++
-          }
+          const d = newSpaceUsed() - a
+          if (measuring) rec.deltas.push(d)
         }
       }
     }
-  } else world.settings.profile = true
-  let whole = 0
-  let wholeN = 0
-  for (let i = 0; i < steps; i++) {
-    measuring = i >= steps - settled
-    const a = alloc ? process.memoryUsage().heapUsed : 0
-    b.step()
-    if (alloc && measuring) {
-      const dlt = process.memoryUsage().heapUsed - a - overhead
-      if (dlt >= 0) {
-        whole += dlt
-        wholeN++
-      }
+    for (let i = 0; i < steps; i++) {
+      measuring = i >= steps - settled
+      b.step()
     }
-    if (!alloc && measuring) for (const [k, v] of Object.entries(world.profile)) sum[k] = (sum[k] ?? 0) + v
+    // the reading's own cost: the smallest growth seen across any call (a task that allocates
+    // nothing); a collection in between reads negative and is dropped
+    let floor = Number.POSITIVE_INFINITY
+    for (const t of tasks) for (const d of t.deltas) if (d >= 0 && d < floor) floor = d
+    console.log(
+      `${spec}: bytes allocated per step over the last ${settled} of ${steps} steps (the reading's own ${floor} B per call taken off; load ${os.loadavg()[0].toFixed(2)}):`,
+    )
+    const rows = tasks.map((t) => {
+      const ok = t.deltas.filter((d) => d >= 0).map((d) => d - floor)
+      const mean = ok.reduce((s, d) => s + d, 0) / Math.max(1, ok.length)
+      return { t, mean, sorted: ok.sort((x, y) => x - y) }
+    })
+    const total = rows.reduce((s, r) => s + r.mean * r.t.perStep, 0)
+    const solver = rows
+      .filter((r) => r.t.name !== 'detectContacts')
+      .reduce((s, r) => s + r.mean * r.t.perStep, 0)
+    console.log(`  ${'all tasks'.padEnd(28)} ${total.toFixed(0).padStart(9)} B`)
+    console.log(`  ${'all but detectContacts'.padEnd(28)} ${solver.toFixed(0).padStart(9)} B`)
+    for (const { t, mean, sorted } of rows) {
+      console.log(
+        `  ${t.name.padEnd(28)} ${(mean * t.perStep).toFixed(0).padStart(9)} B   (median call ${sorted[sorted.length >> 1] ?? 0} B)`,
+      )
+    }
+    return
   }
-  if (alloc) {
-    console.log(`bytes allocated per step over the last ${settled} steps (wrapper cost ${overhead} B taken off):`)
-    console.log(`  ${'whole step'.padEnd(28)} ${(whole / Math.max(1, wholeN)).toFixed(0).padStart(9)} B`)
-    for (const [k, v] of Object.entries(bytes)) {
-      // per step: a substep task runs `substeps` times a step; samples count calls
-      const calls = samples[k] / Math.max(1, wholeN)
-      console.log(`  ${k.padEnd(28)} ${((v / Math.max(1, samples[k])) * calls).toFixed(0).padStart(9)} B`)
-    }
-  } else {
-    console.log(`profile, mean ms per step over the last ${settled} steps:`)
-    for (const [k, v] of Object.entries(sum)) {
-      if (v / settled >= 0.005) console.log(`  ${k.padEnd(28)} ${(v / settled).toFixed(3).padStart(8)}`)
-    }
+  world.settings.profile = true
+  /** @type {Record<string, number>} */
+  const sum = {}
+  for (let i = 0; i < steps; i++) {
+    b.step()
+    if (i >= steps - settled) for (const [k, v] of Object.entries(world.profile)) sum[k] = (sum[k] ?? 0) + v
+  }
+  console.log(`profile, mean ms per step over the last ${settled} steps:`)
+  for (const [k, v] of Object.entries(sum)) {
+    if (v / settled >= 0.005) console.log(`  ${k.padEnd(28)} ${(v / settled).toFixed(3).padStart(8)}`)
   }
 }
 

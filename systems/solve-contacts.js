@@ -1,6 +1,6 @@
 import { emitContactEvents } from '../src/collision/events.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
-import { softness, warnLongSubstep } from '../src/solver/softness.js'
+import { warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
 import { computeSupport, createSupport } from '../src/solver/support.js'
 
 /**
@@ -38,6 +38,8 @@ export const solveContacts = defineSystem({
       support: createSupport(world.settings.capacity),
       deep: new Int32Array(world.settings.capacity),
       pushScale: new Float64Array(1024),
+      /** this step's softness: [0, 3) between dynamic bodies, [3, 6) against infinite mass */
+      soft: new Float64Array(6),
     }
   },
   stages: {
@@ -82,14 +84,21 @@ function prepareContacts(world, h) {
   const S = world.settings
   const { invMass, invInertia, mass } = world.components.Mass
   const hz = Math.min(S.contactHertz, 0.25 / h)
-  const [br, ms, is] = softness(hz, S.contactDampingRatio, h)
   const maxHz = 0.25 / h
-  const [sbr, sms, sis] = softness(Math.min(2 * hz, maxHz), S.contactDampingRatio, h)
+  const R = world.resources.contactSolver
+  const soft = R.soft
+  writeSoftness(soft, 0, hz, S.contactDampingRatio, h)
+  writeSoftness(soft, 3, Math.min(2 * hz, maxHz), S.contactDampingRatio, h)
+  const br = soft[0],
+    ms = soft[1],
+    is = soft[2],
+    sbr = soft[3],
+    sms = soft[4],
+    sis = soft[5]
   const warm = S.warmStarting
   const gx = world.gravity.x,
     gy = world.gravity.y
   const gLen = Math.hypot(gx, gy)
-  const R = world.resources.contactSolver
   const scaled = S.massScaling && gLen > 0 && C.awakeCount > 0
   const P = world.components.Position
   const sup = scaled
