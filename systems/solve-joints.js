@@ -1,7 +1,7 @@
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../components/joint.js'
 import { spawnWeldJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
-import { softness, warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
+import { warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
 
 /**
  * Joints on the soft-step solver (Box2D v3's joint solver): distance (rigid rod or implicit
@@ -17,6 +17,13 @@ import { softness, warnLongSubstep, writeSoftness } from '../src/solver/softness
  * Also welds Sticky bodies on first touch (the stickyTouch hook), which makes a perfectly inelastic
  * collision that stays together: the weld's impulses are equal and opposite, so momentum is
  * conserved.
+ * Layout (Box2D v3's solver arrays): prepare copies every active joint into a row of one
+ * Float64Array (anchors, centre offset, the bodies' inverse masses, softness, impulses; ROW
+ * fields below), in the order the joints are solved, with the two body ids in a parallel
+ * Int32Array; consecutive joints of one type form a segment that one type-specific loop solves,
+ * so the substeps read one array per joint instead of twenty, branch on type once per segment
+ * and keep the order (and so the arithmetic) of a per-joint dispatch. The impulses live in the
+ * rows during the step and go back to the Joint store after the substeps (storeImpulses).
  * Reads Joint, Mass, Position, Angle; writes Velocity, AngularVelocity, Joint impulses.
  */
 export const solveJoints = defineSystem({
@@ -26,32 +33,39 @@ export const solveJoints = defineSystem({
   hooks: { stickyTouch: weldOnTouch },
   setup(world) {
     warnLongSubstep(world)
-    const soft = new Float64Array(3 * world.settings.capacity)
+    const cap = world.settings.capacity
     const c = world.components
     const sb = world.solverBodies
     world.resources.jointSolver = {
-      jointSoft: [0, 1, 0],
-      soft,
-      /** this step's joints with an awake body (prepare lists them; the substeps solve them) */
-      active: new Int32Array(world.settings.capacity),
-      /** per-body sum of the rigid joints' stiffness (limitJointStiffness scratch) */
-      kSum: new Float64Array(world.settings.capacity),
+      /** the world's rigid-joint softness this step: biasRate, massScale, impulseScale */
+      jointSoft: new Float64Array(3),
+      /** ROW doubles per active joint, in solve order */
+      rows: new Float64Array(ROW * 64),
+      /** bodies a, b of each row */
+      ab: new Int32Array(2 * 64),
+      /** joint entity of each row */
+      ents: new Int32Array(64),
+      /** segments: rows [segStart[s], segStart[s + 1]) are all of type segType[s] */
+      segType: new Uint8Array(64),
+      segStart: new Int32Array(65),
+      segCount: 0,
+      /** rows this step (the joints with an awake body) */
       activeCount: 0,
-      // every array the solvers touch, hoisted once (component stores never reallocate)
-      ctx: {
-        J: c.Joint,
-        vx: c.Velocity.x,
-        vy: c.Velocity.y,
-        w: c.AngularVelocity.value,
-        ang: c.Angle.value,
-        im: c.Mass.invMass,
-        ii: c.Mass.invInertia,
-        dpx: sb.dpx,
-        dpy: sb.dpy,
-        dqc: sb.dqc,
-        dqs: sb.dqs,
-        soft,
-      },
+      /** per-body cos, sin of the angle at step start (prepare scratch, stamped by generation) */
+      trig: new Float64Array(2 * cap),
+      trigGen: new Uint32Array(cap),
+      gen: 0,
+      /** per-body sum of the rigid joints' stiffness (limitJointStiffness scratch) */
+      kSum: new Float64Array(cap),
+      // every body array the solvers touch, hoisted once (component stores never reallocate)
+      vx: c.Velocity.x,
+      vy: c.Velocity.y,
+      w: c.AngularVelocity.value,
+      ang: c.Angle.value,
+      dpx: sb.dpx,
+      dpy: sb.dpy,
+      dqc: sb.dqc,
+      dqs: sb.dqs,
     }
   },
   stages: {
@@ -63,8 +77,46 @@ export const solveJoints = defineSystem({
     relax(world, h) {
       solveAll(world, h, false)
     },
+    storeImpulses: storeJointImpulses,
   },
 })
+
+/**
+ * @typedef {{ jointSoft: Float64Array, rows: Float64Array, ab: Int32Array, ents: Int32Array,
+ *   segType: Uint8Array, segStart: Int32Array, segCount: number, activeCount: number,
+ *   trig: Float64Array, trigGen: Uint32Array, gen: number, kSum: Float64Array,
+ *   vx: Float64Array, vy: Float64Array, w: Float64Array, ang: Float64Array,
+ *   dpx: Float64Array, dpy: Float64Array, dqc: Float64Array, dqs: Float64Array }} JointSolver
+ */
+/** @param {PW} world @returns {JointSolver} */
+function jointSolverShape(world) {
+  return world.resources.jointSolver
+}
+/** @typedef {import('../src/world.js').PhysicsWorld} PW */
+
+// Row fields (doubles per joint). Anchors and the centre offset are world-frame at step start.
+const ROW = 22
+const RAX = 0,
+  RAY = 1,
+  RBX = 2,
+  RBY = 3,
+  DCX = 4,
+  DCY = 5,
+  MA = 6,
+  MB = 7,
+  IA = 8,
+  IB = 9,
+  BR = 10,
+  MS = 11,
+  IS = 12,
+  PX = 13,
+  PY = 14,
+  PAX = 15,
+  PANG = 16,
+  LEN = 17,
+  SPRING = 18,
+  REF = 19,
+  MAXF = 20
 
 /**
  * @param {import('../src/world.js').PhysicsWorld} world @param {number} a @param {number} b @param {number} i manifold index
@@ -79,6 +131,34 @@ function weldOnTouch(world, a, b, i) {
 /** Largest frequency, as a fraction of the substep rate, at which rigid joints may hold one body. */
 const JOINT_BUDGET = 0.25
 
+/**
+ * The rows' arrays, grown (doubling) to hold n joints.
+ * @param {JointSolver} R @param {number} n
+ */
+function reserveRows(R, n) {
+  if (R.ents.length >= n) return
+  let m = R.ents.length
+  while (m < n) m *= 2
+  R.rows = new Float64Array(ROW * m)
+  R.ab = new Int32Array(2 * m)
+  R.ents = new Int32Array(m)
+  R.segType = new Uint8Array(m)
+  R.segStart = new Int32Array(m + 1)
+}
+
+/**
+ * cos and sin of body e's angle at step start, computed once per body per step (a body held by
+ * four joints of a grid needed them four times).
+ * @param {JointSolver} R @param {Float64Array} ang @param {number} e
+ */
+function bodyTrig(R, ang, e) {
+  if (R.trigGen[e] !== R.gen) {
+    R.trigGen[e] = R.gen
+    R.trig[2 * e] = Math.cos(ang[e])
+    R.trig[2 * e + 1] = Math.sin(ang[e])
+  }
+}
+
 /** @param {import('../src/world.js').PhysicsWorld} world @param {number} h */
 function prepareJoints(world, h) {
   const J = world.components.Joint
@@ -86,47 +166,91 @@ function prepareJoints(world, h) {
   const px = c.Position.x,
     py = c.Position.y,
     ang = c.Angle.value
+  const im = c.Mass.invMass,
+    ii = c.Mass.invInertia
   const S = world.settings
-  const R = world.resources.jointSolver
-  R.jointSoft = softness(Math.min(S.jointHertz, 0.25 / h), S.jointDampingRatio, h)
-  const soft = R.soft
+  const R = jointSolverShape(world)
+  const js = R.jointSoft
+  writeSoftness(js, 0, Math.min(S.jointHertz, 0.25 / h), S.jointDampingRatio, h)
   const ids = world.q.joints.dense
+  reserveRows(R, ids.length)
+  const { rows, ab, ents, segType, segStart, trig } = R
+  R.gen = (R.gen + 1) >>> 0 || 1
+  const warm = S.warmStarting
   // A joint none of whose bodies is awake is not solved (Box2D v3 keeps it in the sleeping
   // set): solving it pushed its sleeping bodies' velocities away from zero (warm start), which
   // they carried when they woke. Its impulses stay for the warm start after waking.
   const awake = world.q.awake
-  const active = R.active
   let n = 0
+  let segs = 0
+  let lastType = -1
   for (let i = 0; i < ids.length; i++) {
     const e = ids[i]
     const a = J.a[e],
       b = J.b[e]
     if (!awake.has(a) && !awake.has(b)) continue
-    active[n++] = e
-    const ca = Math.cos(ang[a]),
-      sa = Math.sin(ang[a]),
-      cb = Math.cos(ang[b]),
-      sb = Math.sin(ang[b])
-    J.rAx[e] = ca * J.localAx[e] - sa * J.localAy[e]
-    J.rAy[e] = sa * J.localAx[e] + ca * J.localAy[e]
-    J.rBx[e] = cb * J.localBx[e] - sb * J.localBy[e]
-    J.rBy[e] = sb * J.localBx[e] + cb * J.localBy[e]
-    // the world (a = 0) sits at the origin with its anchor stored as a world point
-    J.dcx[e] = px[b] - px[a]
-    J.dcy[e] = py[b] - py[a]
-    if (J.type[e] === JOINT_POINTER) {
-      J.dcx[e] = px[b] - J.targetX[e]
-      J.dcy[e] = py[b] - J.targetY[e]
+    const type = J.type[e]
+    if (type !== lastType) {
+      segType[segs] = type
+      segStart[segs++] = n
+      lastType = type
     }
+    const o = ROW * n
+    ents[n] = e
+    ab[2 * n] = a
+    ab[2 * n + 1] = b
+    n++
+    bodyTrig(R, ang, a)
+    bodyTrig(R, ang, b)
+    const ca = trig[2 * a],
+      sa = trig[2 * a + 1],
+      cb = trig[2 * b],
+      sb = trig[2 * b + 1]
+    const rAx = ca * J.localAx[e] - sa * J.localAy[e],
+      rAy = sa * J.localAx[e] + ca * J.localAy[e],
+      rBx = cb * J.localBx[e] - sb * J.localBy[e],
+      rBy = sb * J.localBx[e] + cb * J.localBy[e]
+    // the world (a = 0) sits at the origin with its anchor stored as a world point; the pointer
+    // measures from its target
+    const pointer = type === JOINT_POINTER
+    const dcx = pointer ? px[b] - J.targetX[e] : px[b] - px[a],
+      dcy = pointer ? py[b] - J.targetY[e] : py[b] - py[a]
+    // also kept on the Joint store (its documented solver state)
+    J.rAx[e] = rAx
+    J.rAy[e] = rAy
+    J.rBx[e] = rBx
+    J.rBy[e] = rBy
+    J.dcx[e] = dcx
+    J.dcy[e] = dcy
+    rows[o + RAX] = rAx
+    rows[o + RAY] = rAy
+    rows[o + RBX] = rBx
+    rows[o + RBY] = rBy
+    rows[o + DCX] = dcx
+    rows[o + DCY] = dcy
+    rows[o + MA] = im[a]
+    rows[o + MB] = im[b]
+    rows[o + IA] = ii[a]
+    rows[o + IB] = ii[b]
     const hz = J.hertz[e]
-    if (hz > 0) writeSoftness(soft, 3 * e, hz, J.dampingRatio[e], h)
+    if (hz > 0) writeSoftness(rows, o + BR, hz, J.dampingRatio[e], h)
     else {
-      soft[3 * e] = R.jointSoft[0]
-      soft[3 * e + 1] = R.jointSoft[1]
-      soft[3 * e + 2] = R.jointSoft[2]
+      rows[o + BR] = js[0]
+      rows[o + MS] = js[1]
+      rows[o + IS] = js[2]
     }
-    if (!S.warmStarting) J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
+    if (!warm) J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
+    rows[o + PX] = J.impulseX[e]
+    rows[o + PY] = J.impulseY[e]
+    rows[o + PAX] = J.impulseAxial[e]
+    rows[o + PANG] = J.impulseAngular[e]
+    rows[o + LEN] = J.length[e]
+    rows[o + SPRING] = hz > 0 ? 1 : 0
+    rows[o + REF] = J.referenceAngle[e]
+    rows[o + MAXF] = J.maxForce[e]
   }
+  segStart[segs] = n
+  R.segCount = segs
   R.activeCount = n
   limitJointStiffness(world, h, n)
 }
@@ -144,22 +268,21 @@ function prepareJoints(world, h) {
 function limitJointStiffness(world, h, n) {
   const J = world.components.Joint
   const im = world.components.Mass.invMass
-  const R = world.resources.jointSolver
+  const R = jointSolverShape(world)
   const S = world.settings
-  const { active, soft, kSum } = R
+  const { ents, ab, rows, kSum } = R
   const beta = JOINT_BUDGET
   const f0 = Math.min(S.jointHertz, 0.25 / h)
-  for (let i = 0; i < n; i++) {
-    const e = active[i]
-    kSum[J.a[e]] = 0
-    kSum[J.b[e]] = 0
+  for (let r = 0; r < n; r++) {
+    kSum[ab[2 * r]] = 0
+    kSum[ab[2 * r + 1]] = 0
   }
   let crowded = false
-  for (let i = 0; i < n; i++) {
-    const e = active[i]
+  for (let r = 0; r < n; r++) {
+    const e = ents[r]
     if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER) continue
-    const a = J.a[e],
-      b = J.b[e]
+    const a = ab[2 * r],
+      b = ab[2 * r + 1]
     const mSum = im[a] + im[b]
     if (mSum === 0) continue
     const k = (f0 * f0) / mSum
@@ -169,226 +292,249 @@ function limitJointStiffness(world, h, n) {
   }
   if (!crowded) return
   const lim = (beta / h) * (beta / h)
-  for (let i = 0; i < n; i++) {
-    const e = active[i]
+  for (let r = 0; r < n; r++) {
+    const e = ents[r]
     if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER) continue
-    const a = J.a[e],
-      b = J.b[e]
+    const a = ab[2 * r],
+      b = ab[2 * r + 1]
     let sc = 1
     if (im[a] > 0 && kSum[a] * im[a] > lim) sc = Math.min(sc, lim / (kSum[a] * im[a]))
     if (im[b] > 0 && kSum[b] * im[b] > lim) sc = Math.min(sc, lim / (kSum[b] * im[b]))
-    if (sc < 1) writeSoftness(soft, 3 * e, f0 * Math.sqrt(sc), S.jointDampingRatio, h)
+    if (sc < 1) writeSoftness(rows, ROW * r + BR, f0 * Math.sqrt(sc), S.jointDampingRatio, h)
+  }
+}
+
+/**
+ * After the substeps: the accumulated impulses back to the Joint store (next step's warm start,
+ * snapshots).
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
+function storeJointImpulses(world) {
+  const J = world.components.Joint
+  const R = jointSolverShape(world)
+  const { rows, ents } = R
+  for (let r = 0; r < R.activeCount; r++) {
+    const e = ents[r],
+      o = ROW * r
+    J.impulseX[e] = rows[o + PX]
+    J.impulseY[e] = rows[o + PY]
+    J.impulseAxial[e] = rows[o + PAX]
+    J.impulseAngular[e] = rows[o + PANG]
   }
 }
 
 /** @param {import('../src/world.js').PhysicsWorld} world */
 function warmStartJoints(world) {
-  const J = world.components.Joint
-  const c = world.components
-  const vx = c.Velocity.x,
-    vy = c.Velocity.y,
-    w = c.AngularVelocity.value
-  const im = c.Mass.invMass,
-    ii = c.Mass.invInertia
-  const { dpx, dpy, dqc, dqs } = world.solverBodies
-  const R = world.resources.jointSolver
-  const ids = R.active
-  for (let i = 0; i < R.activeCount; i++) {
-    const e = ids[i]
-    const a = J.a[e],
-      b = J.b[e]
-    const rAx = dqc[a] * J.rAx[e] - dqs[a] * J.rAy[e],
-      rAy = dqs[a] * J.rAx[e] + dqc[a] * J.rAy[e]
-    const rBx = dqc[b] * J.rBx[e] - dqs[b] * J.rBy[e],
-      rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
-    let Px = J.impulseX[e],
-      Py = J.impulseY[e]
-    if (J.type[e] === JOINT_DISTANCE) {
-      const dx = dpx[b] - dpx[a] + J.dcx[e] + rBx - rAx,
-        dy = dpy[b] - dpy[a] + J.dcy[e] + rBy - rAy
-      const len = Math.sqrt(dx * dx + dy * dy)
-      const ax = len > 1e-12 ? dx / len : 1,
-        ay = len > 1e-12 ? dy / len : 0
-      Px = J.impulseAxial[e] * ax
-      Py = J.impulseAxial[e] * ay
+  const R = jointSolverShape(world)
+  const { rows, ab, segType, segStart, vx, vy, w, dpx, dpy, dqc, dqs } = R
+  for (let s = 0; s < R.segCount; s++) {
+    const distance = segType[s] === JOINT_DISTANCE
+    for (let r = segStart[s]; r < segStart[s + 1]; r++) {
+      const o = ROW * r
+      const a = ab[2 * r],
+        b = ab[2 * r + 1]
+      const rAx = dqc[a] * rows[o + RAX] - dqs[a] * rows[o + RAY],
+        rAy = dqs[a] * rows[o + RAX] + dqc[a] * rows[o + RAY]
+      const rBx = dqc[b] * rows[o + RBX] - dqs[b] * rows[o + RBY],
+        rBy = dqs[b] * rows[o + RBX] + dqc[b] * rows[o + RBY]
+      let Px = rows[o + PX],
+        Py = rows[o + PY]
+      if (distance) {
+        const dx = dpx[b] - dpx[a] + rows[o + DCX] + rBx - rAx,
+          dy = dpy[b] - dpy[a] + rows[o + DCY] + rBy - rAy
+        const len = Math.sqrt(dx * dx + dy * dy)
+        const ax = len > 1e-12 ? dx / len : 1,
+          ay = len > 1e-12 ? dy / len : 0
+        Px = rows[o + PAX] * ax
+        Py = rows[o + PAX] * ay
+      }
+      const L = rows[o + PANG]
+      const mA = rows[o + MA],
+        mB = rows[o + MB],
+        iA = rows[o + IA],
+        iB = rows[o + IB]
+      vx[a] -= mA * Px
+      vy[a] -= mA * Py
+      w[a] -= iA * (rAx * Py - rAy * Px + L)
+      vx[b] += mB * Px
+      vy[b] += mB * Py
+      w[b] += iB * (rBx * Py - rBy * Px + L)
     }
-    const L = J.impulseAngular[e]
-    vx[a] -= im[a] * Px
-    vy[a] -= im[a] * Py
-    w[a] -= ii[a] * (rAx * Py - rAy * Px + L)
-    vx[b] += im[b] * Px
-    vy[b] += im[b] * Py
-    w[b] += ii[b] * (rBx * Py - rBy * Px + L)
   }
 }
 
 /** @param {import('../src/world.js').PhysicsWorld} world @param {number} h @param {boolean} useBias */
 function solveAll(world, h, useBias) {
-  const R = world.resources.jointSolver
-  const ctx = R.ctx
-  const type = ctx.J.type
-  const ids = R.active
-  for (let i = 0; i < R.activeCount; i++) {
-    const e = ids[i]
-    const t = type[e]
-    if (t === JOINT_DISTANCE) solveDistance(ctx, e, useBias)
-    else if (t === JOINT_REVOLUTE) solvePoint(ctx, e, useBias, false)
-    else if (t === JOINT_WELD) solvePoint(ctx, e, useBias, true)
-    else if (t === JOINT_POINTER) solvePointer(ctx, e, h)
+  const R = jointSolverShape(world)
+  const { segType, segStart } = R
+  for (let s = 0; s < R.segCount; s++) {
+    const t = segType[s],
+      r0 = segStart[s],
+      r1 = segStart[s + 1]
+    if (t === JOINT_DISTANCE) solveDistance(R, r0, r1, useBias)
+    else if (t === JOINT_REVOLUTE) solvePoint(R, r0, r1, useBias, false)
+    else if (t === JOINT_WELD) solvePoint(R, r0, r1, useBias, true)
+    else if (t === JOINT_POINTER) solvePointer(R, r0, r1, h)
   }
 }
 
 /**
- * @typedef {{J: any, vx: Float64Array, vy: Float64Array, w: Float64Array, ang: Float64Array, im: Float64Array,
- *   ii: Float64Array, dpx: Float64Array, dpy: Float64Array, dqc: Float64Array, dqs: Float64Array, soft: Float64Array}} JointCtx
- */
-
-/**
- * Distance joint along the current axis u = d/|d|, d = (x_B + r_B) − (x_A + r_A):
+ * Distance joints of rows [r0, r1), along the current axis u = d/|d|, d = (x_B + r_B) − (x_A + r_A):
  * λ = −m_eff·s_m·(u·Δv + bias) − s_i·λ_acc, m_eff = 1/(m_A⁻¹ + m_B⁻¹ + I_A⁻¹(r_A×u)² + I_B⁻¹(r_B×u)²).
- * @param {JointCtx} ctx @param {number} e @param {boolean} useBias
+ * @param {JointSolver} R @param {number} r0 @param {number} r1 @param {boolean} useBias
  */
-function solveDistance(ctx, e, useBias) {
-  const { J, vx, vy, w, im, ii, dpx, dpy, dqc, dqs, soft } = ctx
-  const a = J.a[e],
-    b = J.b[e]
-  const mA = im[a],
-    mB = im[b],
-    iA = ii[a],
-    iB = ii[b]
-  const rAx = dqc[a] * J.rAx[e] - dqs[a] * J.rAy[e],
-    rAy = dqs[a] * J.rAx[e] + dqc[a] * J.rAy[e]
-  const rBx = dqc[b] * J.rBx[e] - dqs[b] * J.rBy[e],
-    rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
-  const dx = dpx[b] - dpx[a] + J.dcx[e] + rBx - rAx,
-    dy = dpy[b] - dpy[a] + J.dcy[e] + rBy - rAy
-  const len = Math.sqrt(dx * dx + dy * dy)
-  if (len < 1e-12) return
-  const ux = dx / len,
-    uy = dy / len
-  const crA = rAx * uy - rAy * ux,
-    crB = rBx * uy - rBy * ux
-  const k = mA + mB + iA * crA * crA + iB * crB * crB
-  if (k === 0) return
-  const spring = J.hertz[e] > 0
-  let bias = 0
-  let ms = 1
-  let is = 0
-  if (spring || useBias) {
-    bias = soft[3 * e] * (len - J.length[e])
-    ms = soft[3 * e + 1]
-    is = soft[3 * e + 2]
+function solveDistance(R, r0, r1, useBias) {
+  const { rows, ab, vx, vy, w, dpx, dpy, dqc, dqs } = R
+  for (let r = r0; r < r1; r++) {
+    const o = ROW * r
+    const a = ab[2 * r],
+      b = ab[2 * r + 1]
+    const mA = rows[o + MA],
+      mB = rows[o + MB],
+      iA = rows[o + IA],
+      iB = rows[o + IB]
+    const rAx = dqc[a] * rows[o + RAX] - dqs[a] * rows[o + RAY],
+      rAy = dqs[a] * rows[o + RAX] + dqc[a] * rows[o + RAY]
+    const rBx = dqc[b] * rows[o + RBX] - dqs[b] * rows[o + RBY],
+      rBy = dqs[b] * rows[o + RBX] + dqc[b] * rows[o + RBY]
+    const dx = dpx[b] - dpx[a] + rows[o + DCX] + rBx - rAx,
+      dy = dpy[b] - dpy[a] + rows[o + DCY] + rBy - rAy
+    const len = Math.sqrt(dx * dx + dy * dy)
+    if (len < 1e-12) continue
+    const ux = dx / len,
+      uy = dy / len
+    const crA = rAx * uy - rAy * ux,
+      crB = rBx * uy - rBy * ux
+    const k = mA + mB + iA * crA * crA + iB * crB * crB
+    if (k === 0) continue
+    let bias = 0
+    let ms = 1
+    let is = 0
+    if (rows[o + SPRING] !== 0 || useBias) {
+      bias = rows[o + BR] * (len - rows[o + LEN])
+      ms = rows[o + MS]
+      is = rows[o + IS]
+    }
+    const vr = (vx[b] - w[b] * rBy - vx[a] + w[a] * rAy) * ux + (vy[b] + w[b] * rBx - vy[a] - w[a] * rAx) * uy
+    const lambda = (-ms * (vr + bias)) / k - is * rows[o + PAX]
+    rows[o + PAX] += lambda
+    const Px = lambda * ux,
+      Py = lambda * uy
+    vx[a] -= mA * Px
+    vy[a] -= mA * Py
+    w[a] -= iA * (rAx * Py - rAy * Px)
+    vx[b] += mB * Px
+    vy[b] += mB * Py
+    w[b] += iB * (rBx * Py - rBy * Px)
   }
-  const vr = (vx[b] - w[b] * rBy - vx[a] + w[a] * rAy) * ux + (vy[b] + w[b] * rBx - vy[a] - w[a] * rAx) * uy
-  const lambda = (-ms * (vr + bias)) / k - is * J.impulseAxial[e]
-  J.impulseAxial[e] += lambda
-  const Px = lambda * ux,
-    Py = lambda * uy
-  vx[a] -= mA * Px
-  vy[a] -= mA * Py
-  w[a] -= iA * (rAx * Py - rAy * Px)
-  vx[b] += mB * Px
-  vy[b] += mB * Py
-  w[b] += iB * (rBx * Py - rBy * Px)
 }
 
 /**
- * Point constraint (revolute; with weld = true also the relative angle): solve the 2×2 system
- * K·λ = −(Δv + bias) for the shared point, K = (m_A⁻¹ + m_B⁻¹)·1 + I_A⁻¹·[r_A]ₓ² + I_B⁻¹·[r_B]ₓ².
- * @param {JointCtx} ctx @param {number} e @param {boolean} useBias @param {boolean} weld
+ * Point constraints of rows [r0, r1) (revolute; with weld = true also the relative angle): solve
+ * the 2×2 system K·λ = −(Δv + bias) for the shared point,
+ * K = (m_A⁻¹ + m_B⁻¹)·1 + I_A⁻¹·[r_A]ₓ² + I_B⁻¹·[r_B]ₓ².
+ * @param {JointSolver} R @param {number} r0 @param {number} r1 @param {boolean} useBias @param {boolean} weld
  */
-function solvePoint(ctx, e, useBias, weld) {
-  const { J, vx, vy, w, ang, im, ii, dpx, dpy, dqc, dqs, soft } = ctx
-  const a = J.a[e],
-    b = J.b[e]
-  const mA = im[a],
-    mB = im[b],
-    iA = ii[a],
-    iB = ii[b]
-  const br = useBias ? soft[3 * e] : 0
-  const ms = useBias ? soft[3 * e + 1] : 1
-  const is = useBias ? soft[3 * e + 2] : 0
-  if (weld && iA + iB > 0) {
-    // angular part first (Box2D's weld order): C = θ_B − θ_A − θ_ref
-    const C = ang[b] - ang[a] - J.referenceAngle[e]
-    const cdot = w[b] - w[a]
-    const lambda = (-ms * (cdot + br * C)) / (iA + iB) - is * J.impulseAngular[e]
-    J.impulseAngular[e] += lambda
-    w[a] -= iA * lambda
-    w[b] += iB * lambda
+function solvePoint(R, r0, r1, useBias, weld) {
+  const { rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs } = R
+  for (let r = r0; r < r1; r++) {
+    const o = ROW * r
+    const a = ab[2 * r],
+      b = ab[2 * r + 1]
+    const mA = rows[o + MA],
+      mB = rows[o + MB],
+      iA = rows[o + IA],
+      iB = rows[o + IB]
+    const br = useBias ? rows[o + BR] : 0
+    const ms = useBias ? rows[o + MS] : 1
+    const is = useBias ? rows[o + IS] : 0
+    if (weld && iA + iB > 0) {
+      // angular part first (Box2D's weld order): C = θ_B − θ_A − θ_ref
+      const C = ang[b] - ang[a] - rows[o + REF]
+      const cdot = w[b] - w[a]
+      const lambda = (-ms * (cdot + br * C)) / (iA + iB) - is * rows[o + PANG]
+      rows[o + PANG] += lambda
+      w[a] -= iA * lambda
+      w[b] += iB * lambda
+    }
+    const rAx = dqc[a] * rows[o + RAX] - dqs[a] * rows[o + RAY],
+      rAy = dqs[a] * rows[o + RAX] + dqc[a] * rows[o + RAY]
+    const rBx = dqc[b] * rows[o + RBX] - dqs[b] * rows[o + RBY],
+      rBy = dqs[b] * rows[o + RBX] + dqc[b] * rows[o + RBY]
+    const wA = w[a],
+      wB = w[b]
+    const cx = vx[b] - wB * rBy - vx[a] + wA * rAy
+    const cy = vy[b] + wB * rBx - vy[a] - wA * rAx
+    const sx = dpx[b] - dpx[a] + rows[o + DCX] + rBx - rAx
+    const sy = dpy[b] - dpy[a] + rows[o + DCY] + rBy - rAy
+    const bx = cx + br * sx,
+      by = cy + br * sy
+    const k11 = mA + mB + rAy * rAy * iA + rBy * rBy * iB
+    const k12 = -rAy * rAx * iA - rBy * rBx * iB
+    const k22 = mA + mB + rAx * rAx * iA + rBx * rBx * iB
+    let det = k11 * k22 - k12 * k12
+    if (det === 0) continue
+    det = 1 / det
+    const lx = -ms * det * (k22 * bx - k12 * by) - is * rows[o + PX]
+    const ly = -ms * det * (k11 * by - k12 * bx) - is * rows[o + PY]
+    rows[o + PX] += lx
+    rows[o + PY] += ly
+    vx[a] -= mA * lx
+    vy[a] -= mA * ly
+    w[a] = wA - iA * (rAx * ly - rAy * lx)
+    vx[b] += mB * lx
+    vy[b] += mB * ly
+    w[b] = wB + iB * (rBx * ly - rBy * lx)
   }
-  const rAx = dqc[a] * J.rAx[e] - dqs[a] * J.rAy[e],
-    rAy = dqs[a] * J.rAx[e] + dqc[a] * J.rAy[e]
-  const rBx = dqc[b] * J.rBx[e] - dqs[b] * J.rBy[e],
-    rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
-  const cx = vx[b] - w[b] * rBy - vx[a] + w[a] * rAy
-  const cy = vy[b] + w[b] * rBx - vy[a] - w[a] * rAx
-  const sx = dpx[b] - dpx[a] + J.dcx[e] + rBx - rAx
-  const sy = dpy[b] - dpy[a] + J.dcy[e] + rBy - rAy
-  const bx = cx + br * sx,
-    by = cy + br * sy
-  const k11 = mA + mB + rAy * rAy * iA + rBy * rBy * iB
-  const k12 = -rAy * rAx * iA - rBy * rBx * iB
-  const k22 = mA + mB + rAx * rAx * iA + rBx * rBx * iB
-  let det = k11 * k22 - k12 * k12
-  if (det === 0) return
-  det = 1 / det
-  const lx = -ms * det * (k22 * bx - k12 * by) - is * J.impulseX[e]
-  const ly = -ms * det * (k11 * by - k12 * bx) - is * J.impulseY[e]
-  J.impulseX[e] += lx
-  J.impulseY[e] += ly
-  vx[a] -= mA * lx
-  vy[a] -= mA * ly
-  w[a] -= iA * (rAx * ly - rAy * lx)
-  vx[b] += mB * lx
-  vy[b] += mB * ly
-  w[b] += iB * (rBx * ly - rBy * lx)
 }
 
 /**
- * Pointer joint: a soft spring (its own hertz/damping) from the grabbed point to the target,
- * with the accumulated impulse clamped to maxForce·h.
- * @param {JointCtx} ctx @param {number} e @param {number} h
+ * Pointer joints of rows [r0, r1): a soft spring (its own hertz/damping) from the grabbed point
+ * to the target, with the accumulated impulse clamped to maxForce·h.
+ * @param {JointSolver} R @param {number} r0 @param {number} r1 @param {number} h
  */
-function solvePointer(ctx, e, h) {
-  const { J, vx, vy, w, im, ii, dpx, dpy, dqc, dqs, soft } = ctx
-  const b = J.b[e]
-  const mB = im[b],
-    iB = ii[b]
-  if (mB === 0) return
-  const rBx = dqc[b] * J.rBx[e] - dqs[b] * J.rBy[e],
-    rBy = dqs[b] * J.rBx[e] + dqc[b] * J.rBy[e]
-  const br = soft[3 * e],
-    ms = soft[3 * e + 1],
-    is = soft[3 * e + 2]
-  const cx = vx[b] - w[b] * rBy,
-    cy = vy[b] + w[b] * rBx
-  // grabbed point minus target: (x_B0 − target) + Δp_B + r_B
-  const sx = J.dcx[e] + dpx[b] + rBx,
-    sy = J.dcy[e] + dpy[b] + rBy
-  const bx = cx + br * sx,
-    by = cy + br * sy
-  const k11 = mB + rBy * rBy * iB,
-    k12 = -rBy * rBx * iB,
-    k22 = mB + rBx * rBx * iB
-  const det = 1 / (k11 * k22 - k12 * k12)
-  let lx = -ms * det * (k22 * bx - k12 * by) - is * J.impulseX[e]
-  let ly = -ms * det * (k11 * by - k12 * bx) - is * J.impulseY[e]
-  const ox = J.impulseX[e],
-    oy = J.impulseY[e]
-  let nx = ox + lx,
-    ny = oy + ly
-  const maxImpulse = J.maxForce[e] * h
-  const mag = Math.sqrt(nx * nx + ny * ny)
-  if (mag > maxImpulse) {
-    nx *= maxImpulse / mag
-    ny *= maxImpulse / mag
+function solvePointer(R, r0, r1, h) {
+  const { rows, ab, vx, vy, w, dpx, dpy, dqc, dqs } = R
+  for (let r = r0; r < r1; r++) {
+    const o = ROW * r
+    const b = ab[2 * r + 1]
+    const mB = rows[o + MB],
+      iB = rows[o + IB]
+    if (mB === 0) continue
+    const rBx = dqc[b] * rows[o + RBX] - dqs[b] * rows[o + RBY],
+      rBy = dqs[b] * rows[o + RBX] + dqc[b] * rows[o + RBY]
+    const br = rows[o + BR],
+      ms = rows[o + MS],
+      is = rows[o + IS]
+    const cx = vx[b] - w[b] * rBy,
+      cy = vy[b] + w[b] * rBx
+    // grabbed point minus target: (x_B0 − target) + Δp_B + r_B
+    const sx = rows[o + DCX] + dpx[b] + rBx,
+      sy = rows[o + DCY] + dpy[b] + rBy
+    const bx = cx + br * sx,
+      by = cy + br * sy
+    const k11 = mB + rBy * rBy * iB,
+      k12 = -rBy * rBx * iB,
+      k22 = mB + rBx * rBx * iB
+    const det = 1 / (k11 * k22 - k12 * k12)
+    const ox = rows[o + PX],
+      oy = rows[o + PY]
+    let lx = -ms * det * (k22 * bx - k12 * by) - is * ox
+    let ly = -ms * det * (k11 * by - k12 * bx) - is * oy
+    let nx = ox + lx,
+      ny = oy + ly
+    const maxImpulse = rows[o + MAXF] * h
+    const mag = Math.sqrt(nx * nx + ny * ny)
+    if (mag > maxImpulse) {
+      nx *= maxImpulse / mag
+      ny *= maxImpulse / mag
+    }
+    lx = nx - ox
+    ly = ny - oy
+    rows[o + PX] = nx
+    rows[o + PY] = ny
+    vx[b] += mB * lx
+    vy[b] += mB * ly
+    w[b] += iB * (rBx * ly - rBy * lx)
   }
-  lx = nx - ox
-  ly = ny - oy
-  J.impulseX[e] = nx
-  J.impulseY[e] = ny
-  vx[b] += mB * lx
-  vy[b] += mB * ly
-  w[b] += iB * (rBx * ly - rBy * lx)
 }
