@@ -40,6 +40,10 @@ export const solveContacts = defineSystem({
       pushScale: new Float64Array(1024),
       /** this step's softness: [0, 3) between dynamic bodies, [3, 6) against infinite mass */
       soft: new Float64Array(6),
+      /** MROW doubles per awake manifold (ROW fields below), in solve order */
+      rows: new Float64Array(MROW * 64),
+      /** bodies a, b, point count and round flags per awake manifold */
+      ints: new Int32Array(4 * 64),
     }
   },
   stages: {
@@ -55,6 +59,35 @@ export const solveContacts = defineSystem({
     storeImpulses: emitContactEvents,
   },
 })
+
+// Solver rows (Box2D v3's contact constraints): per awake manifold, MROW doubles in solve order,
+// written once per step by prepareContacts; the substeps read and write nothing else of the
+// store (impulses go back to it after the substeps, storeRows). Manifold fields, then two points.
+const NX = 0,
+  NY = 1,
+  MA = 2,
+  MB = 3,
+  IA = 4,
+  IB = 5,
+  BR = 6,
+  MS = 7,
+  IS = 8,
+  MU = 9,
+  PUSH = 10
+const P0 = 12,
+  PSTRIDE = 11
+const RAX = 0,
+  RAY = 1,
+  RBX = 2,
+  RBY = 3,
+  ADJ = 4,
+  NM = 5,
+  TM = 6,
+  NI = 7,
+  TI = 8,
+  MNI = 9,
+  SI = 10
+const MROW = P0 + 2 * PSTRIDE
 
 /**
  * Stacks and heavy-on-light: mass scaling by supported mass (a bitphys decision, beyond
@@ -132,6 +165,15 @@ function prepareContacts(world, h) {
       b = C.bodyB[i]
     pushScale[i] = 1 / Math.max(invMass[a] > 0 ? deep[a] : 1, invMass[b] > 0 ? deep[b] : 1)
   }
+  if (R.ints.length < 4 * C.awakeCount) {
+    let m = R.ints.length / 4
+    while (m < C.awakeCount) m *= 2
+    R.rows = new Float64Array(MROW * m)
+    R.ints = new Int32Array(4 * m)
+  }
+  const rows = R.rows,
+    ints = R.ints
+  const maxPush = S.maxPushout
   for (let i = 0; i < C.awakeCount; i++) {
     const a = C.bodyA[i],
       b = C.bodyB[i]
@@ -169,6 +211,23 @@ function prepareContacts(world, h) {
     C.impulseScale[i] = rigid ? sis : is
     const nx = C.normalX[i],
       ny = C.normalY[i]
+    const o = MROW * i
+    const pc = C.pointCount[i]
+    ints[4 * i] = a
+    ints[4 * i + 1] = b
+    ints[4 * i + 2] = pc
+    ints[4 * i + 3] = C.round[i]
+    rows[o + NX] = nx
+    rows[o + NY] = ny
+    rows[o + MA] = mA
+    rows[o + MB] = mB
+    rows[o + IA] = iA
+    rows[o + IB] = iB
+    rows[o + BR] = C.biasRate[i]
+    rows[o + MS] = C.massScale[i]
+    rows[o + IS] = C.impulseScale[i]
+    rows[o + MU] = C.friction[i]
+    rows[o + PUSH] = maxPush * pushScale[i]
     const tx = ny,
       ty = -nx
     for (let j = 0; j < C.pointCount[i]; j++) {
@@ -191,6 +250,45 @@ function prepareContacts(world, h) {
         C.normalImpulse[k] = 0
         C.tangentImpulse[k] = 0
       }
+      const q = o + P0 + PSTRIDE * j
+      rows[q + RAX] = rAx
+      rows[q + RAY] = rAy
+      rows[q + RBX] = rBx
+      rows[q + RBY] = rBy
+      rows[q + ADJ] = C.adjustedSeparation[k]
+      rows[q + NM] = C.normalMass[k]
+      rows[q + TM] = C.tangentMass[k]
+      rows[q + NI] = C.normalImpulse[k]
+      rows[q + TI] = C.tangentImpulse[k]
+      rows[q + MNI] = 0
+      rows[q + SI] = C.stepImpulse[k]
+    }
+  }
+}
+
+/**
+ * After the substeps: the rows' accumulated impulses back to the contact store (the restitution
+ * pass, the events and next step's warm start read them there).
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
+function storeRows(world) {
+  const C = world.contacts
+  const R = world.resources.contactSolver
+  const rows = R.rows,
+    ints = R.ints
+  const ni = C.normalImpulse,
+    ti = C.tangentImpulse,
+    mni = C.maxNormalImpulse,
+    si = C.stepImpulse
+  for (let i = 0; i < C.awakeCount; i++) {
+    const pc = ints[4 * i + 2]
+    for (let j = 0; j < pc; j++) {
+      const k = 2 * i + j,
+        q = MROW * i + P0 + PSTRIDE * j
+      ni[k] = rows[q + NI]
+      ti[k] = rows[q + TI]
+      mni[k] = rows[q + MNI]
+      si[k] = rows[q + SI]
     }
   }
 }
@@ -202,45 +300,37 @@ function warmStartContacts(world) {
   const vx = c.Velocity.x,
     vy = c.Velocity.y,
     w = c.AngularVelocity.value
-  const bodyA = C.bodyA,
-    bodyB = C.bodyB,
-    pcs = C.pointCount
-  const nxs = C.normalX,
-    nys = C.normalY
-  const aax = C.anchorAx,
-    aay = C.anchorAy,
-    abx = C.anchorBx,
-    aby = C.anchorBy
-  const ni = C.normalImpulse,
-    ti = C.tangentImpulse
-  const imA = C.invMassA,
-    imB = C.invMassB,
-    iiA = C.invIA,
-    iiB = C.invIB
+  const R = world.resources.contactSolver
+  const rows = R.rows,
+    ints = R.ints
   for (let i = 0; i < C.awakeCount; i++) {
-    const a = bodyA[i],
-      b = bodyB[i]
-    const mA = imA[i],
-      mB = imB[i],
-      iA = iiA[i],
-      iB = iiB[i]
-    const nx = nxs[i],
-      ny = nys[i]
+    const o = MROW * i
+    const a = ints[4 * i],
+      b = ints[4 * i + 1],
+      pc = ints[4 * i + 2]
+    const mA = rows[o + MA],
+      mB = rows[o + MB],
+      iA = rows[o + IA],
+      iB = rows[o + IB]
+    const nx = rows[o + NX],
+      ny = rows[o + NY]
     let vAx = vx[a],
       vAy = vy[a],
       wA = w[a],
       vBx = vx[b],
       vBy = vy[b],
       wB = w[b]
-    for (let j = 0; j < pcs[i]; j++) {
-      const k = 2 * i + j
+    for (let j = 0; j < pc; j++) {
+      const q = o + P0 + PSTRIDE * j
+      const ni = rows[q + NI],
+        ti = rows[q + TI]
       // P = λn·n + λt·t with t = (n_y, −n_x)
-      const Px = ni[k] * nx + ti[k] * ny
-      const Py = ni[k] * ny - ti[k] * nx
-      wA -= iA * (aax[k] * Py - aay[k] * Px)
+      const Px = ni * nx + ti * ny
+      const Py = ni * ny - ti * nx
+      wA -= iA * (rows[q + RAX] * Py - rows[q + RAY] * Px)
       vAx -= mA * Px
       vAy -= mA * Py
-      wB += iB * (abx[k] * Py - aby[k] * Px)
+      wB += iB * (rows[q + RBX] * Py - rows[q + RBY] * Px)
       vBx += mB * Px
       vBy += mB * Py
     }
@@ -265,43 +355,23 @@ function solve(world, h, useBias) {
     vy = c.Velocity.y,
     w = c.AngularVelocity.value
   const { dpx, dpy, dqc, dqs } = world.solverBodies
-  const bodyA = C.bodyA,
-    bodyB = C.bodyB,
-    pcs = C.pointCount
-  const nxs = C.normalX,
-    nys = C.normalY,
-    fric = C.friction
-  const aax = C.anchorAx,
-    aay = C.anchorAy,
-    abx = C.anchorBx,
-    aby = C.anchorBy
-  const adj = C.adjustedSeparation,
-    nm = C.normalMass,
-    tm = C.tangentMass
-  const ni = C.normalImpulse,
-    si = C.stepImpulse,
-    ti = C.tangentImpulse,
-    mni = C.maxNormalImpulse
-  const imA = C.invMassA,
-    imB = C.invMassB,
-    iiA = C.invIA,
-    iiB = C.invIB
-  const brs = C.biasRate,
-    mss = C.massScale,
-    iss = C.impulseScale
-  const rounds = C.round
+  const R = world.resources.contactSolver
+  const rows = R.rows,
+    ints = R.ints
   const invH = 1 / h
   const maxPush = S.maxPushout
-  const pushScale = world.resources.contactSolver.pushScale
   for (let i = 0; i < C.awakeCount; i++) {
-    const a = bodyA[i],
-      b = bodyB[i]
-    const mA = imA[i],
-      mB = imB[i],
-      iA = iiA[i],
-      iB = iiB[i]
-    const nx = nxs[i],
-      ny = nys[i]
+    const o = MROW * i
+    const a = ints[4 * i],
+      b = ints[4 * i + 1],
+      pc = ints[4 * i + 2],
+      round = ints[4 * i + 3]
+    const mA = rows[o + MA],
+      mB = rows[o + MB],
+      iA = rows[o + IA],
+      iB = rows[o + IB]
+    const nx = rows[o + NX],
+      ny = rows[o + NY]
     let vAx = vx[a],
       vAy = vy[a],
       wA = w[a],
@@ -311,18 +381,16 @@ function solve(world, h, useBias) {
     // A disc's support point along the normal does not turn with the disc, so its anchor is not
     // rotated when measuring the current separation (a fast-spinning ball would otherwise look
     // farther from a wall than it is and sink into it).
-    const round = rounds[i]
     const qAc = round & 1 ? 1 : dqc[a],
       qAs = round & 1 ? 0 : dqs[a],
       qBc = round & 2 ? 1 : dqc[b],
       qBs = round & 2 ? 0 : dqs[b]
     const ddx = dpx[b] - dpx[a],
       ddy = dpy[b] - dpy[a]
-    const biasRate = brs[i],
-      softMass = mss[i],
-      softImpulse = iss[i]
-    const maxPushI = maxPush * pushScale[i]
-    const pc = pcs[i]
+    const biasRate = rows[o + BR],
+      softMass = rows[o + MS],
+      softImpulse = rows[o + IS]
+    const maxPushI = rows[o + PUSH]
     // Two points that are both rigid in this pass (speculative, or the relax pass) are solved
     // together (Box2D v2's block solver: the 2×2 LCP by enumeration). One after the other, the
     // first point's impulse spins a flat box that hits at speed and the second cannot undo it
@@ -330,114 +398,116 @@ function solve(world, h, useBias) {
     // bounced back at 644 m/s with e = 0.
     let blocked = false
     if (pc === 2) {
-      const k0 = 2 * i,
-        k1 = k0 + 1
-      const rA0x = aax[k0],
-        rA0y = aay[k0],
-        rB0x = abx[k0],
-        rB0y = aby[k0]
-      const rA1x = aax[k1],
-        rA1y = aay[k1],
-        rB1x = abx[k1],
-        rB1y = aby[k1]
+      const q0 = o + P0,
+        q1 = q0 + PSTRIDE
+      const rA0x = rows[q0 + RAX],
+        rA0y = rows[q0 + RAY],
+        rB0x = rows[q0 + RBX],
+        rB0y = rows[q0 + RBY]
+      const rA1x = rows[q1 + RAX],
+        rA1y = rows[q1 + RAY],
+        rB1x = rows[q1 + RBX],
+        rB1y = rows[q1 + RBY]
       const s0 =
         (ddx + qBc * rB0x - qBs * rB0y - (qAc * rA0x - qAs * rA0y)) * nx +
         (ddy + qBs * rB0x + qBc * rB0y - (qAs * rA0x + qAc * rA0y)) * ny +
-        adj[k0]
+        rows[q0 + ADJ]
       const s1 =
         (ddx + qBc * rB1x - qBs * rB1y - (qAc * rA1x - qAs * rA1y)) * nx +
         (ddy + qBs * rB1x + qBc * rB1y - (qAs * rA1x + qAc * rA1y)) * ny +
-        adj[k1]
+        rows[q1 + ADJ]
       // per point: speculative (close at most the gap, rigid), soft (biased pass), or rigid (relax)
       const soft0 = s0 <= 0 && useBias,
         soft1 = s1 <= 0 && useBias
       if (soft0 === soft1) {
-        const msc = soft0 ? softMass : 1,
-          isc = soft0 ? softImpulse : 0
-        const bias0 = s0 > 0 ? s0 * invH : soft0 ? Math.max(biasRate * s0, -maxPushI) : 0
-        const bias1 = s1 > 0 ? s1 * invH : soft1 ? Math.max(biasRate * s1, -maxPushI) : 0
-        const rnA0 = rA0x * ny - rA0y * nx,
-          rnB0 = rB0x * ny - rB0y * nx,
-          rnA1 = rA1x * ny - rA1y * nx,
-          rnB1 = rB1x * ny - rB1y * nx
-        // K/massScale: the soft constraint is the rigid one with a scaled mass matrix
-        // (Δλ = −s_m·K⁻¹(v_n + bias) − s_i·λ  ⇔  (K/s_m)·λ_new = (K/s_m)·λ − (v_n + bias) − (s_i/s_m)·K·λ)
-        const k11 = (mA + mB + iA * rnA0 * rnA0 + iB * rnB0 * rnB0) / msc
-        const k22 = (mA + mB + iA * rnA1 * rnA1 + iB * rnB1 * rnB1) / msc
-        const k12 = (mA + mB + iA * rnA0 * rnA1 + iB * rnB0 * rnB1) / msc
-        const det = k11 * k22 - k12 * k12
         const vn0 = (vBx - wB * rB0y - vAx + wA * rA0y) * nx + (vBy + wB * rB0x - vAy - wA * rA0x) * ny
         const vn1 = (vBx - wB * rB1y - vAx + wA * rA1y) * nx + (vBy + wB * rB1x - vAy - wA * rA1x) * ny
         // Soft points are solved together only when both separate faster than any push-out can
         // make them (the warm start re-applied an impact's impulse); at rest the sequential sweep
-        // settles piles better (pyramid 20: 1.9 cm sequential, 3.0 cm as blocks). And only when K
-        // is well conditioned (the two points are not nearly the same constraint).
-        const overshoot = vn0 > maxPush && vn1 > maxPush
-        if ((!soft0 || overshoot) && k11 * k11 < 1000 * det) {
-          blocked = true
-          const a0 = ni[k0],
-            a1 = ni[k1]
-          // b = v_n + bias − (1 − s_i)·(K/s_m)·a: the velocities with the old impulses taken out
-          const keep = 1 - isc
-          const b0 = vn0 + bias0 - keep * (k11 * a0 + k12 * a1)
-          const b1 = vn1 + bias1 - keep * (k12 * a0 + k22 * a1)
-          // both points push: x = −K⁻¹·b
-          let x0 = -(k22 * b0 - k12 * b1) / det
-          let x1 = -(k11 * b1 - k12 * b0) / det
-          if (!(x0 >= 0 && x1 >= 0)) {
-            // only the first pushes; the second separates
-            x0 = -b0 / k11
-            x1 = 0
-            if (!(x0 >= 0 && k12 * x0 + b1 >= 0)) {
-              // only the second pushes
-              x0 = 0
-              x1 = -b1 / k22
-              if (!(x1 >= 0 && k12 * x1 + b0 >= 0)) {
-                // neither pushes (both separate), else no solution: keep the old impulses
-                if (b0 >= 0 && b1 >= 0) x0 = x1 = 0
-                else {
-                  x0 = a0
-                  x1 = a1
+        // settles piles better (pyramid 20: 1.9 cm sequential, 3.0 cm as blocks). Tested before
+        // K is built: a resting pile's biased pass never needs it.
+        if (!soft0 || (vn0 > maxPush && vn1 > maxPush)) {
+          const msc = soft0 ? softMass : 1,
+            isc = soft0 ? softImpulse : 0
+          const bias0 = s0 > 0 ? s0 * invH : soft0 ? Math.max(biasRate * s0, -maxPushI) : 0
+          const bias1 = s1 > 0 ? s1 * invH : soft1 ? Math.max(biasRate * s1, -maxPushI) : 0
+          const rnA0 = rA0x * ny - rA0y * nx,
+            rnB0 = rB0x * ny - rB0y * nx,
+            rnA1 = rA1x * ny - rA1y * nx,
+            rnB1 = rB1x * ny - rB1y * nx
+          // K/massScale: the soft constraint is the rigid one with a scaled mass matrix
+          // (Δλ = −s_m·K⁻¹(v_n + bias) − s_i·λ  ⇔  (K/s_m)·λ_new = (K/s_m)·λ − (v_n + bias) − (s_i/s_m)·K·λ)
+          const k11 = (mA + mB + iA * rnA0 * rnA0 + iB * rnB0 * rnB0) / msc
+          const k22 = (mA + mB + iA * rnA1 * rnA1 + iB * rnB1 * rnB1) / msc
+          const k12 = (mA + mB + iA * rnA0 * rnA1 + iB * rnB0 * rnB1) / msc
+          const det = k11 * k22 - k12 * k12
+          // and only when K is well conditioned (the two points are not nearly the same constraint)
+          if (k11 * k11 < 1000 * det) {
+            blocked = true
+            const a0 = rows[q0 + NI],
+              a1 = rows[q1 + NI]
+            // b = v_n + bias − (1 − s_i)·(K/s_m)·a: the velocities with the old impulses taken out
+            const keep = 1 - isc
+            const b0 = vn0 + bias0 - keep * (k11 * a0 + k12 * a1)
+            const b1 = vn1 + bias1 - keep * (k12 * a0 + k22 * a1)
+            // both points push: x = −K⁻¹·b
+            let x0 = -(k22 * b0 - k12 * b1) / det
+            let x1 = -(k11 * b1 - k12 * b0) / det
+            if (!(x0 >= 0 && x1 >= 0)) {
+              // only the first pushes; the second separates
+              x0 = -b0 / k11
+              x1 = 0
+              if (!(x0 >= 0 && k12 * x0 + b1 >= 0)) {
+                // only the second pushes
+                x0 = 0
+                x1 = -b1 / k22
+                if (!(x1 >= 0 && k12 * x1 + b0 >= 0)) {
+                  // neither pushes (both separate), else no solution: keep the old impulses
+                  if (b0 >= 0 && b1 >= 0) x0 = x1 = 0
+                  else {
+                    x0 = a0
+                    x1 = a1
+                  }
                 }
               }
             }
+            const d0 = x0 - a0,
+              d1 = x1 - a1
+            rows[q0 + NI] = x0
+            rows[q1 + NI] = x1
+            if (!useBias) {
+              // after the relax pass, normalImpulse is what this substep applied (events)
+              rows[q0 + SI] += x0
+              rows[q1 + SI] += x1
+            }
+            if (d0 > rows[q0 + MNI]) rows[q0 + MNI] = d0
+            if (d1 > rows[q1 + MNI]) rows[q1 + MNI] = d1
+            const P0x = d0 * nx,
+              P0y = d0 * ny,
+              P1x = d1 * nx,
+              P1y = d1 * ny
+            vAx -= mA * (P0x + P1x)
+            vAy -= mA * (P0y + P1y)
+            wA -= iA * (rA0x * P0y - rA0y * P0x + rA1x * P1y - rA1y * P1x)
+            vBx += mB * (P0x + P1x)
+            vBy += mB * (P0y + P1y)
+            wB += iB * (rB0x * P0y - rB0y * P0x + rB1x * P1y - rB1y * P1x)
           }
-          const d0 = x0 - a0,
-            d1 = x1 - a1
-          ni[k0] = x0
-          ni[k1] = x1
-          if (!useBias) {
-            // after the relax pass, normalImpulse is what this substep applied (events)
-            si[k0] += x0
-            si[k1] += x1
-          }
-          if (d0 > mni[k0]) mni[k0] = d0
-          if (d1 > mni[k1]) mni[k1] = d1
-          const P0x = d0 * nx,
-            P0y = d0 * ny,
-            P1x = d1 * nx,
-            P1y = d1 * ny
-          vAx -= mA * (P0x + P1x)
-          vAy -= mA * (P0y + P1y)
-          wA -= iA * (rA0x * P0y - rA0y * P0x + rA1x * P1y - rA1y * P1x)
-          vBx += mB * (P0x + P1x)
-          vBy += mB * (P0y + P1y)
-          wB += iB * (rB0x * P0y - rB0y * P0x + rB1x * P1y - rB1y * P1x)
         }
       }
     }
     for (let j = 0; !blocked && j < pc; j++) {
-      const k = 2 * i + j
-      const rAx = aax[k],
-        rAy = aay[k],
-        rBx = abx[k],
-        rBy = aby[k]
+      const q = o + P0 + PSTRIDE * j
+      const rAx = rows[q + RAX],
+        rAy = rows[q + RAY],
+        rBx = rows[q + RBX],
+        rBy = rows[q + RBY]
       // current separation from the motion since the step began
       const prAx = qAc * rAx - qAs * rAy,
         prAy = qAs * rAx + qAc * rAy
       const prBx = qBc * rBx - qBs * rBy,
         prBy = qBs * rBx + qBc * rBy
-      const s = (ddx + prBx - prAx) * nx + (ddy + prBy - prAy) * ny + adj[k]
+      const s = (ddx + prBx - prAx) * nx + (ddy + prBy - prAy) * ny + rows[q + ADJ]
       let bias = 0
       let massScale = 1
       let impulseScale = 0
@@ -451,13 +521,13 @@ function solve(world, h, useBias) {
       const dvx = vBx - wB * rBy - vAx + wA * rAy
       const dvy = vBy + wB * rBx - vAy - wA * rAx
       const vn = dvx * nx + dvy * ny
-      const old = ni[k]
-      let lambda = -nm[k] * massScale * (vn + bias) - impulseScale * old
+      const old = rows[q + NI]
+      let lambda = -rows[q + NM] * massScale * (vn + bias) - impulseScale * old
       const acc = old + lambda > 0 ? old + lambda : 0
       lambda = acc - old
-      ni[k] = acc
-      if (!useBias) si[k] += acc // this substep's impulse, once relaxed (events)
-      if (lambda > mni[k]) mni[k] = lambda
+      rows[q + NI] = acc
+      if (!useBias) rows[q + SI] += acc // this substep's impulse, once relaxed (events)
+      if (lambda > rows[q + MNI]) rows[q + MNI] = lambda
       const Px = lambda * nx,
         Py = lambda * ny
       vAx -= mA * Px
@@ -467,25 +537,25 @@ function solve(world, h, useBias) {
       vBy += mB * Py
       wB += iB * (rBx * Py - rBy * Px)
     }
-    const mu = fric[i]
+    const mu = rows[o + MU]
     const tx = ny,
       ty = -nx
     for (let j = 0; j < pc; j++) {
-      const k = 2 * i + j
-      const rAx = aax[k],
-        rAy = aay[k],
-        rBx = abx[k],
-        rBy = aby[k]
+      const q = o + P0 + PSTRIDE * j
+      const rAx = rows[q + RAX],
+        rAy = rows[q + RAY],
+        rBx = rows[q + RBX],
+        rBy = rows[q + RBY]
       const dvx = vBx - wB * rBy - vAx + wA * rAy
       const dvy = vBy + wB * rBx - vAy - wA * rAx
       const vt = dvx * tx + dvy * ty
-      const maxF = mu * ni[k]
-      const old = ti[k]
-      let acc = old - tm[k] * vt
+      const maxF = mu * rows[q + NI]
+      const old = rows[q + TI]
+      let acc = old - rows[q + TM] * vt
       if (acc > maxF) acc = maxF
       else if (acc < -maxF) acc = -maxF
       const lambda = acc - old
-      ti[k] = acc
+      rows[q + TI] = acc
       const Px = lambda * tx,
         Py = lambda * ty
       vAx -= mA * Px
@@ -510,6 +580,7 @@ function solve(world, h, useBias) {
  * @param {import('../src/world.js').PhysicsWorld} world
  */
 function applyRestitution(world) {
+  storeRows(world)
   const C = world.contacts
   const threshold = C.restitutionThreshold // per manifold: min of the two bodies' (materials)
   const c = world.components
