@@ -170,9 +170,13 @@ function prepareJoints(world, h) {
     ii = c.Mass.invInertia
   const S = world.settings
   const R = jointSolverShape(world)
+  const ids = world.q.joints.dense
+  if (ids.length === 0) {
+    R.activeCount = R.segCount = 0
+    return
+  }
   const js = R.jointSoft
   writeSoftness(js, 0, Math.min(S.jointHertz, 0.25 / h), S.jointDampingRatio, h)
-  const ids = world.q.joints.dense
   reserveRows(R, ids.length)
   const { rows, ab, ents, segType, segStart, trig } = R
   R.gen = (R.gen + 1) >>> 0 || 1

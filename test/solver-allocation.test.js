@@ -1,0 +1,86 @@
+// Steady state allocates nothing per body (issue 14): the solver stages of a settled scene are
+// called on their own, many times, and V8's young generation (where short-lived objects go) must
+// grow by less than a byte per body per call. Anything allocated per body or per contact (a
+// sort comparator boxing its doubles, a tuple per constraint, a subarray per pass) costs at
+// least 16 bytes per body, so it fails this; what is left (at most a few hundred bytes a call,
+// whatever the scene's size) is the JIT's and does not grow with the scene. Not a timed test.
+import v8 from 'node:v8'
+import { describe, expect, it } from 'vitest'
+import { loadScene, spawnCircle, spawnRevoluteJoint, stepN } from '../src/index.js'
+import pyramid from '../scenes/pyramid.js'
+import { rigidWorld } from './helpers/rigid.js'
+
+/** Bytes in use in the young generation. */
+function newSpaceUsed() {
+  for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size
+  throw new Error('no new_space in v8.getHeapSpaceStatistics()')
+}
+
+/**
+ * Bytes allocated per call of each solver task (not detection), over `calls` calls.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {number} calls
+ * @returns {Record<string, number>}
+ */
+function solverBytesPerCall(world, calls) {
+  const { dt, substeps } = world.settings
+  /** @type {Record<string, number>} */
+  const out = {}
+  for (const seg of /** @type {import('../src/pipeline.js').Pipeline} */ (world.pipeline).schedule) {
+    for (const task of seg.tasks) {
+      if (task.name === 'detectContacts') continue
+      const h = seg.substep ? dt / substeps : dt
+      for (let i = 0; i < 200; i++) task.fn(world, h) // let the JIT settle on this call site
+      // in chunks of 20 calls: a chunk during which a collection ran (the young generation
+      // shrank) is dropped, so even a stage that allocates a lot is measured
+      let bytes = 0
+      let measured = 0
+      for (let chunk = 0; chunk < calls / 10 && measured < calls; chunk++) {
+        const a = newSpaceUsed()
+        for (let i = 0; i < 20; i++) task.fn(world, h)
+        const d = newSpaceUsed() - a
+        if (d < 0) continue
+        bytes += d
+        measured += 20
+      }
+      out[task.name] = measured > 0 ? bytes / measured : Number.POSITIVE_INFINITY
+    }
+  }
+  return out
+}
+
+describe('the solver allocates nothing per body in a settled scene', () => {
+  it('pyramid base 20 (210 boxes, ~400 manifolds), settled 5 s, sleeping off: < 1 B per body per solver call', () => {
+    const world = loadScene(pyramid, { params: { base: 20 }, settings: { enableSleep: false } })
+    stepN(world, 300)
+    const bodies = world.q.awake.dense.length
+    expect(bodies).toBe(210)
+    const bytes = solverBytesPerCall(world, 2000)
+    for (const [name, b] of Object.entries(bytes)) expect(b / bodies, name).toBeLessThan(1)
+  }, 120_000)
+
+  it('a 30 × 30 grid of discs on revolute joints (1740 joints), settled 5 s: < 1 B per joint per solver call', () => {
+    const world = rigidWorld({ enableSleep: false })
+    const n = 30
+    const ids = []
+    for (let k = 0; k < n; k++) {
+      for (let i = 0; i < n; i++) {
+        const pinned = i === 0 && k % 10 === 0
+        const e = spawnCircle(world, {
+          x: k,
+          y: i,
+          radius: 0.4,
+          type: pinned ? 'static' : 'dynamic',
+          group: -1,
+        })
+        if (i > 0) spawnRevoluteJoint(world, { a: ids[ids.length - 1], b: e, x: k, y: i - 0.5 })
+        if (k > 0) spawnRevoluteJoint(world, { a: ids[ids.length - n], b: e, x: k - 0.5, y: i })
+        ids.push(e)
+      }
+    }
+    stepN(world, 300)
+    const joints = world.q.joints.dense.length
+    expect(joints).toBe(2 * n * (n - 1))
+    const bytes = solverBytesPerCall(world, 1000)
+    for (const [name, b] of Object.entries(bytes)) expect(b / joints, name).toBeLessThan(1)
+  }, 120_000)
+})
