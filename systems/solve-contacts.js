@@ -62,7 +62,8 @@ export const solveContacts = defineSystem({
 
 // Solver rows (Box2D v3's contact constraints): per awake manifold, MROW doubles in solve order,
 // written once per step by prepareContacts; the substeps read and write nothing else of the
-// store (impulses go back to it after the substeps, storeRows). Manifold fields, then two points.
+// store (impulses go back to it after the substeps, storeRows). Manifold fields (K11, K22, K12:
+// the two-point block's normal mass matrix, fixed for the step as the anchors are), then two points.
 const NX = 0,
   NY = 1,
   MA = 2,
@@ -73,8 +74,11 @@ const NX = 0,
   MS = 7,
   IS = 8,
   MU = 9,
-  PUSH = 10
-const P0 = 12,
+  PUSH = 10,
+  K11 = 11,
+  K22 = 12,
+  K12 = 13
+const P0 = 14,
   PSTRIDE = 11
 const RAX = 0,
   RAY = 1,
@@ -241,6 +245,7 @@ function prepareContacts(world, h) {
         rnB = rBx * ny - rBy * nx
       const kN = mA + mB + iA * rnA * rnA + iB * rnB * rnB
       C.normalMass[k] = kN > 0 ? 1 / kN : 0
+      rows[o + K11 + j] = kN
       const rtA = rAx * ty - rAy * tx,
         rtB = rBx * ty - rBy * tx
       const kT = mA + mB + iA * rtA * rtA + iB * rtB * rtB
@@ -262,6 +267,15 @@ function prepareContacts(world, h) {
       rows[q + TI] = C.tangentImpulse[k]
       rows[q + MNI] = 0
       rows[q + SI] = C.stepImpulse[k]
+    }
+    if (pc === 2) {
+      const q0 = o + P0,
+        q1 = q0 + PSTRIDE
+      const rnA0 = rows[q0 + RAX] * ny - rows[q0 + RAY] * nx,
+        rnB0 = rows[q0 + RBX] * ny - rows[q0 + RBY] * nx,
+        rnA1 = rows[q1 + RAX] * ny - rows[q1 + RAY] * nx,
+        rnB1 = rows[q1 + RBX] * ny - rows[q1 + RBY] * nx
+      rows[o + K12] = mA + mB + iA * rnA0 * rnA1 + iB * rnB0 * rnB1
     }
   }
 }
@@ -431,15 +445,11 @@ function solve(world, h, useBias) {
             isc = soft0 ? softImpulse : 0
           const bias0 = s0 > 0 ? s0 * invH : soft0 ? Math.max(biasRate * s0, -maxPushI) : 0
           const bias1 = s1 > 0 ? s1 * invH : soft1 ? Math.max(biasRate * s1, -maxPushI) : 0
-          const rnA0 = rA0x * ny - rA0y * nx,
-            rnB0 = rB0x * ny - rB0y * nx,
-            rnA1 = rA1x * ny - rA1y * nx,
-            rnB1 = rB1x * ny - rB1y * nx
           // K/massScale: the soft constraint is the rigid one with a scaled mass matrix
           // (Δλ = −s_m·K⁻¹(v_n + bias) − s_i·λ  ⇔  (K/s_m)·λ_new = (K/s_m)·λ − (v_n + bias) − (s_i/s_m)·K·λ)
-          const k11 = (mA + mB + iA * rnA0 * rnA0 + iB * rnB0 * rnB0) / msc
-          const k22 = (mA + mB + iA * rnA1 * rnA1 + iB * rnB1 * rnB1) / msc
-          const k12 = (mA + mB + iA * rnA0 * rnA1 + iB * rnB0 * rnB1) / msc
+          const k11 = rows[o + K11] / msc
+          const k22 = rows[o + K22] / msc
+          const k12 = rows[o + K12] / msc
           const det = k11 * k22 - k12 * k12
           // and only when K is well conditioned (the two points are not nearly the same constraint)
           if (k11 * k11 < 1000 * det) {
