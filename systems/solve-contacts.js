@@ -411,6 +411,9 @@ function solve(world, h, useBias) {
     // in one sweep: a box falling flat at 1,000 m/s left spinning at 79 rad/s, at 10,000 m/s it
     // bounced back at 644 m/s with e = 0.
     let blocked = false
+    // both points' current separations, measured once for the block test and the sweep
+    let s0 = 0,
+      s1 = 0
     if (pc === 2) {
       const q0 = o + P0,
         q1 = q0 + PSTRIDE
@@ -422,13 +425,14 @@ function solve(world, h, useBias) {
         rA1y = rows[q1 + RAY],
         rB1x = rows[q1 + RBX],
         rB1y = rows[q1 + RBY]
-      const s0 =
-        (ddx + qBc * rB0x - qBs * rB0y - (qAc * rA0x - qAs * rA0y)) * nx +
-        (ddy + qBs * rB0x + qBc * rB0y - (qAs * rA0x + qAc * rA0y)) * ny +
+      // current separation from the motion since the step began
+      s0 =
+        (ddx + (qBc * rB0x - qBs * rB0y) - (qAc * rA0x - qAs * rA0y)) * nx +
+        (ddy + (qBs * rB0x + qBc * rB0y) - (qAs * rA0x + qAc * rA0y)) * ny +
         rows[q0 + ADJ]
-      const s1 =
-        (ddx + qBc * rB1x - qBs * rB1y - (qAc * rA1x - qAs * rA1y)) * nx +
-        (ddy + qBs * rB1x + qBc * rB1y - (qAs * rA1x + qAc * rA1y)) * ny +
+      s1 =
+        (ddx + (qBc * rB1x - qBs * rB1y) - (qAc * rA1x - qAs * rA1y)) * nx +
+        (ddy + (qBs * rB1x + qBc * rB1y) - (qAs * rA1x + qAc * rA1y)) * ny +
         rows[q1 + ADJ]
       // per point: speculative (close at most the gap, rigid), soft (biased pass), or rigid (relax)
       const soft0 = s0 <= 0 && useBias,
@@ -512,12 +516,14 @@ function solve(world, h, useBias) {
         rAy = rows[q + RAY],
         rBx = rows[q + RBX],
         rBy = rows[q + RBY]
-      // current separation from the motion since the step began
-      const prAx = qAc * rAx - qAs * rAy,
-        prAy = qAs * rAx + qAc * rAy
-      const prBx = qBc * rBx - qBs * rBy,
-        prBy = qBs * rBx + qBc * rBy
-      const s = (ddx + prBx - prAx) * nx + (ddy + prBy - prAy) * ny + rows[q + ADJ]
+      const s =
+        pc === 2
+          ? j === 0
+            ? s0
+            : s1
+          : (ddx + (qBc * rBx - qBs * rBy) - (qAc * rAx - qAs * rAy)) * nx +
+            (ddy + (qBs * rBx + qBc * rBy) - (qAs * rAx + qAc * rAy)) * ny +
+            rows[q + ADJ]
       let bias = 0
       let massScale = 1
       let impulseScale = 0
