@@ -268,7 +268,15 @@ function prepareContacts(world, h) {
       rows[q + MNI] = 0
       rows[q + SI] = C.stepImpulse[k]
     }
-    if (pc === 2) {
+    if (pc === 1) {
+      // the unused second slot holds zeros, as a restored snapshot's does (snapshots keep only the
+      // live points): otherwise a one-point manifold carries a stale impulse and separation
+      // from when it had two, and a restored world differs from the original in bytes no step
+      // reads (test/snapshot.test.js compares them)
+      C.normalImpulse[2 * i + 1] = 0
+      C.tangentImpulse[2 * i + 1] = 0
+      C.separation[2 * i + 1] = 0
+    } else if (pc === 2) {
       const q0 = o + P0,
         q1 = q0 + PSTRIDE
       const rnA0 = rows[q0 + RAX] * ny - rows[q0 + RAY] * nx,
