@@ -1,9 +1,12 @@
 // Steady state allocates nothing per body (issue 14): the solver stages of a settled scene are
-// called on their own, many times, and V8's young generation (where short-lived objects go) must
-// grow by less than a byte per body per call. Anything allocated per body or per contact (a
-// sort comparator boxing its doubles, a tuple per constraint, a subarray per pass) costs at
-// least 16 bytes per body, so it fails this; what is left (at most a few hundred bytes a call,
-// whatever the scene's size) is the JIT's and does not grow with the scene. Not a timed test.
+// called on their own, many times, and V8's young generation (where short-lived objects go) is
+// read around them. Anything allocated per body, contact or joint (a sort comparator boxing its
+// doubles, a tuple per constraint, a subarray per pass) costs at least 16 bytes each (a boxed
+// double, the smallest heap object), so the bound is a quarter of that: 4 B per body (joint)
+// per call. What is left is a few hundred bytes to ~2 KB a call in some runs, whatever the
+// scene's size: the JIT's (frames that box their doubles while a function changes tier), not the
+// solver's. Main before issue 14 read 117 B per body per call (the support pass's sort). Not a
+// timed test.
 import v8 from 'node:v8'
 import { describe, expect, it } from 'vitest'
 import { loadScene, spawnCircle, spawnRevoluteJoint, stepN } from '../src/index.js'
@@ -17,7 +20,8 @@ function newSpaceUsed() {
 }
 
 /**
- * Bytes allocated per call of each solver task (not detection), over `calls` calls.
+ * Bytes allocated per call of each solver task (not detection), the least of three rounds of
+ * `calls` calls.
  * @param {import('../src/world.js').PhysicsWorld} world @param {number} calls
  * @returns {Record<string, number>}
  */
@@ -31,34 +35,40 @@ function solverBytesPerCall(world, calls) {
       const h = seg.substep ? dt / substeps : dt
       for (let i = 0; i < 200; i++) task.fn(world, h) // let the JIT settle on this call site
       // in chunks of 20 calls: a chunk during which a collection ran (the young generation
-      // shrank) is dropped, so even a stage that allocates a lot is measured
-      let bytes = 0
-      let measured = 0
-      for (let chunk = 0; chunk < calls / 10 && measured < calls; chunk++) {
-        const a = newSpaceUsed()
-        for (let i = 0; i < 20; i++) task.fn(world, h)
-        const d = newSpaceUsed() - a
-        if (d < 0) continue
-        bytes += d
-        measured += 20
+      // shrank) is dropped, so even a stage that allocates a lot is measured. Three rounds, the
+      // least kept: a round may catch the JIT moving the function between tiers (unoptimised
+      // frames box their doubles once), which is not the steady state
+      let least = Number.POSITIVE_INFINITY
+      for (let round = 0; round < 3; round++) {
+        let bytes = 0
+        let measured = 0
+        for (let chunk = 0; chunk < calls / 10 && measured < calls; chunk++) {
+          const a = newSpaceUsed()
+          for (let i = 0; i < 20; i++) task.fn(world, h)
+          const d = newSpaceUsed() - a
+          if (d < 0) continue
+          bytes += d
+          measured += 20
+        }
+        if (measured > 0) least = Math.min(least, bytes / measured)
       }
-      out[task.name] = measured > 0 ? bytes / measured : Number.POSITIVE_INFINITY
+      out[task.name] = least
     }
   }
   return out
 }
 
 describe('the solver allocates nothing per body in a settled scene', () => {
-  it('pyramid base 20 (210 boxes, ~400 manifolds), settled 5 s, sleeping off: < 1 B per body per solver call', () => {
+  it('pyramid base 20 (210 boxes, ~400 manifolds), settled 5 s, sleeping off: < 4 B per body per solver call', () => {
     const world = loadScene(pyramid, { params: { base: 20 }, settings: { enableSleep: false } })
     stepN(world, 300)
     const bodies = world.q.awake.dense.length
     expect(bodies).toBe(210)
     const bytes = solverBytesPerCall(world, 2000)
-    for (const [name, b] of Object.entries(bytes)) expect(b / bodies, name).toBeLessThan(1)
+    for (const [name, b] of Object.entries(bytes)) expect(b / bodies, name).toBeLessThan(4)
   }, 120_000)
 
-  it('a 30 × 30 grid of discs on revolute joints (1740 joints), settled 5 s: < 1 B per joint per solver call', () => {
+  it('a 30 × 30 grid of discs on revolute joints (1740 joints), settled 5 s: < 4 B per joint per solver call', () => {
     const world = rigidWorld({ enableSleep: false })
     const n = 30
     const ids = []
@@ -81,6 +91,6 @@ describe('the solver allocates nothing per body in a settled scene', () => {
     const joints = world.q.joints.dense.length
     expect(joints).toBe(2 * n * (n - 1))
     const bytes = solverBytesPerCall(world, 1000)
-    for (const [name, b] of Object.entries(bytes)) expect(b / joints, name).toBeLessThan(1)
+    for (const [name, b] of Object.entries(bytes)) expect(b / joints, name).toBeLessThan(4)
   }, 120_000)
 })
