@@ -138,7 +138,10 @@ describe('a crate hanging from a rope', () => {
         P.y[crate] - 0.25 * Math.cos(A.value[crate]),
       )
       peak = Math.max(peak, d)
-      if (s >= 300) swing = Math.max(swing, d)
+      // in the first seconds the crate rebounds towards the anchor and is caught again, several
+      // times (distance 3 m → 0.7 m → 3 m): each catch is a jerk, bounded by `peak`; the swing
+      // bound is for the rope once it stays taut (from 10 s)
+      if (s >= 600) swing = Math.max(swing, d)
       if (s >= 300 && s < 600) early = Math.max(early, kineticEnergy(w))
       if (s >= 1500) late = Math.max(late, kineticEnergy(w))
     }

@@ -7,90 +7,34 @@
 // scene's size: the JIT's (frames that box their doubles while a function changes tier), not the
 // solver's. Main before issue 14 read 117 B per body per call (the support pass's sort). Not a
 // timed test.
-import v8 from 'node:v8'
+import { spawnSync } from 'node:child_process'
+import { fileURLToPath } from 'node:url'
 import { describe, expect, it } from 'vitest'
-import { loadScene, spawnCircle, spawnRevoluteJoint, stepN } from '../src/index.js'
-import pyramid from '../scenes/pyramid.js'
-import { rigidWorld } from './helpers/rigid.js'
-
-/** Bytes in use in the young generation. */
-function newSpaceUsed() {
-  for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size
-  throw new Error('no new_space in v8.getHeapSpaceStatistics()')
-}
 
 /**
- * Bytes allocated per call of each solver task (not detection), the least of three rounds of
- * `calls` calls.
- * @param {import('../src/world.js').PhysicsWorld} world @param {number} calls
- * @returns {Record<string, number>}
+ * Bytes allocated per call of each solver task, measured in a plain Node process
+ * (test/helpers/solver-alloc-child.js: the least of five rounds after a warm-up).
+ * @param {'pyramid' | 'grid'} which
+ * @returns {{ count: number, bytes: Record<string, number> }}
  */
-function solverBytesPerCall(world, calls) {
-  const { dt, substeps } = world.settings
-  /** @type {Record<string, number>} */
-  const out = {}
-  for (const seg of /** @type {import('../src/pipeline.js').Pipeline} */ (world.pipeline).schedule) {
-    for (const task of seg.tasks) {
-      if (task.name === 'detectContacts') continue
-      const h = seg.substep ? dt / substeps : dt
-      for (let i = 0; i < 200; i++) task.fn(world, h) // let the JIT settle on this call site
-      // in chunks of 20 calls: a chunk during which a collection ran (the young generation
-      // shrank) is dropped, so even a stage that allocates a lot is measured. Three rounds, the
-      // least kept: a round may catch the JIT moving the function between tiers (unoptimised
-      // frames box their doubles once), which is not the steady state
-      let least = Number.POSITIVE_INFINITY
-      for (let round = 0; round < 3; round++) {
-        let bytes = 0
-        let measured = 0
-        for (let chunk = 0; chunk < calls / 10 && measured < calls; chunk++) {
-          const a = newSpaceUsed()
-          for (let i = 0; i < 20; i++) task.fn(world, h)
-          const d = newSpaceUsed() - a
-          if (d < 0) continue
-          bytes += d
-          measured += 20
-        }
-        if (measured > 0) least = Math.min(least, bytes / measured)
-      }
-      out[task.name] = least
-    }
-  }
-  return out
+function measure(which) {
+  const child = fileURLToPath(new URL('./helpers/solver-alloc-child.js', import.meta.url))
+  const r = spawnSync(process.execPath, [child, which], { encoding: 'utf8', timeout: 110_000 })
+  if (r.status !== 0) throw new Error(`solver-alloc-child ${which} failed: ${r.stderr}`)
+  return JSON.parse(r.stdout.trim().split('\n').pop() ?? '{}')
 }
 
 describe('the solver allocates nothing per body in a settled scene', () => {
   it('pyramid base 20 (210 boxes, ~400 manifolds), settled 5 s, sleeping off: < 4 B per body per solver call', () => {
-    const world = loadScene(pyramid, { params: { base: 20 }, settings: { enableSleep: false } })
-    stepN(world, 300)
-    const bodies = world.q.awake.dense.length
-    expect(bodies).toBe(210)
-    const bytes = solverBytesPerCall(world, 2000)
-    for (const [name, b] of Object.entries(bytes)) expect(b / bodies, name).toBeLessThan(4)
+    const { count, bytes } = measure('pyramid')
+    expect(count).toBe(210)
+    expect(Object.keys(bytes).length).toBeGreaterThan(8)
+    for (const [name, b] of Object.entries(bytes)) expect(b / count, name).toBeLessThan(4)
   }, 120_000)
 
   it('a 30 × 30 grid of discs on revolute joints (1740 joints), settled 5 s: < 4 B per joint per solver call', () => {
-    const world = rigidWorld({ enableSleep: false })
-    const n = 30
-    const ids = []
-    for (let k = 0; k < n; k++) {
-      for (let i = 0; i < n; i++) {
-        const pinned = i === 0 && k % 10 === 0
-        const e = spawnCircle(world, {
-          x: k,
-          y: i,
-          radius: 0.4,
-          type: pinned ? 'static' : 'dynamic',
-          group: -1,
-        })
-        if (i > 0) spawnRevoluteJoint(world, { a: ids[ids.length - 1], b: e, x: k, y: i - 0.5 })
-        if (k > 0) spawnRevoluteJoint(world, { a: ids[ids.length - n], b: e, x: k - 0.5, y: i })
-        ids.push(e)
-      }
-    }
-    stepN(world, 300)
-    const joints = world.q.joints.dense.length
-    expect(joints).toBe(2 * n * (n - 1))
-    const bytes = solverBytesPerCall(world, 1000)
-    for (const [name, b] of Object.entries(bytes)) expect(b / joints, name).toBeLessThan(4)
+    const { count, bytes } = measure('grid')
+    expect(count).toBe(2 * 30 * 29)
+    for (const [name, b] of Object.entries(bytes)) expect(b / count, name).toBeLessThan(4)
   }, 120_000)
 })
