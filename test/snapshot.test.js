@@ -135,7 +135,12 @@ describe('restore rejects malformed snapshots, naming the field', () => {
   const cases = [
     ['not an object', () => 'x', /restore: snapshot must be an object/],
     ['wrong format', (s) => ({ ...s, format: 'other' }), /restore: format must be 'bitphys-snapshot'/],
-    ['future version', (s) => ({ ...s, version: 2 }), /restore: version must be 1, got 2/],
+    ['future version', (s) => ({ ...s, version: 3 }), /restore: version must be 2, got 3/],
+    [
+      'old version',
+      (s) => ({ ...s, version: 1 }),
+      /restore: version must be 2, got 1 \(a snapshot from bitphys before compound bodies/,
+    ],
     [
       'truncated',
       (s) => {
