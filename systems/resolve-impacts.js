@@ -564,12 +564,7 @@ function applyImpact(X, C, a, b, nx, ny, bounce, m) {
   jt = jt > maxT ? maxT : jt < -maxT ? -maxT : jt
   const Px = jn * nx + jt * tx,
     Py = jn * ny + jt * ty
-  vx[a] -= ma * Px
-  vy[a] -= ma * Py
-  w[a] -= ia * (rAx * Py - rAy * Px)
-  vx[b] += mb * Px
-  vy[b] += mb * Py
-  w[b] += ib * (rBx * Py - rBy * Px)
+  pushPair(X, a, b, Px, Py, rAx, rAy, rBx, rBy)
   C.stepImpulse[2 * m] += jn
   if (jn > C.maxNormalImpulse[2 * m]) C.maxNormalImpulse[2 * m] = jn
 }
@@ -592,7 +587,7 @@ const RESTING_SWEEPS = 8
  * @returns {boolean}
  */
 function selectResting(R, X, vRest) {
-  const { vx, vy, w, im, ii, radius } = X
+  const { vx, vy, im, radius } = X
   const n = R.count
   let m = 0
   // select: touching now and approaching slowly; the normal from a to b goes to snx/sny
@@ -649,12 +644,7 @@ function selectResting(R, X, vRest) {
     const Px = jn * nx + jt * tx,
       Py = jn * ny + jt * ty
     // lever arms along n: only the tangential part turns the discs (r × P = ±r·jt)
-    vx[a] -= im[a] * Px
-    vy[a] -= im[a] * Py
-    w[a] -= ii[a] * ra * (nx * Py - ny * Px)
-    vx[b] += im[b] * Px
-    vy[b] += im[b] * Py
-    w[b] += ii[b] * -rb * (nx * Py - ny * Px)
+    pushPair(X, a, b, Px, Py, ra * nx, ra * ny, -rb * nx, -rb * ny)
   }
   return m > 0
 }
@@ -705,14 +695,25 @@ function solveResting(R, X) {
       R.accT[p] = accT
       const Px = jn * nx + jt * tx,
         Py = jn * ny + jt * ty
-      vx[a] -= ma * Px
-      vy[a] -= ma * Py
-      w[a] -= ia * (rAx * Py - rAy * Px)
-      vx[b] += mb * Px
-      vy[b] += mb * Py
-      w[b] += ib * (rBx * Py - rBy * Px)
+      pushPair(X, a, b, Px, Py, rAx, rAy, rBx, rBy)
     }
   }
+}
+
+/**
+ * Impulse P on b at r_B and −P on a at r_A (offsets from each centre of mass): the one place
+ * the impacts, the warm start and the resting solve change velocities.
+ * @param {ImpactContext} X @param {number} a @param {number} b @param {number} Px @param {number} Py
+ * @param {number} rAx @param {number} rAy @param {number} rBx @param {number} rBy
+ */
+function pushPair(X, a, b, Px, Py, rAx, rAy, rBx, rBy) {
+  const { vx, vy, w, im, ii } = X
+  vx[a] -= im[a] * Px
+  vy[a] -= im[a] * Py
+  w[a] -= ii[a] * (rAx * Py - rAy * Px)
+  vx[b] += im[b] * Px
+  vy[b] += im[b] * Py
+  w[b] += ii[b] * (rBx * Py - rBy * Px)
 }
 
 /**
