@@ -24,6 +24,10 @@ import { INTEGRATORS } from './integrators/index.js'
  * @property {number} linearSlop           allowed overlap, m (contacts settle at this depth instead of jittering);
  *   the default is LINEAR_SLOP (src/math/tolerances.js), which the kernels share
  * @property {number} speculativeDistance  contacts are created this far before touching, m
+ * @property {number} manifoldReuse        a pair of non-disc shapes whose relative pose moved less than this
+ *   since its kernel ran (translation plus rotation times the size of shape B, m) rebuilds its
+ *   manifold from the kept kernel output instead of colliding again; 0 = always collide
+ *   (docs/architecture.md, "Manifold reuse")
  * @property {number} lengthUnit           the size of a typical body, m (default 1: bodies of 5 cm to 50 m). Like
  *   Box2D's length units per metre, it scales the defaults of every length tolerance (linearSlop,
  *   speculativeDistance, maxPushout, restitutionThreshold, sleepLinearSpeed ∝ L), the soft
@@ -60,6 +64,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
   restitutionThreshold: 1,
   linearSlop: LINEAR_SLOP,
   speculativeDistance: 0.02,
+  manifoldReuse: 0.1 * LINEAR_SLOP,
   lengthUnit: 1,
   broadphase: 'sap',
   gridCellSize: 0,
@@ -82,6 +87,7 @@ const MIX = ['sqrt', 'min', 'max', 'mean']
 const LENGTH_SCALED = /** @type {const} */ ([
   'linearSlop',
   'speculativeDistance',
+  'manifoldReuse',
   'maxPushout',
   'restitutionThreshold',
   'sleepLinearSpeed',
@@ -201,6 +207,7 @@ export function resolveSettings(overrides = {}, where = 'createPhysicsWorld') {
   num(where, 'restitutionThreshold', s.restitutionThreshold, 0)
   num(where, 'linearSlop', s.linearSlop, 0)
   num(where, 'speculativeDistance', s.speculativeDistance, 0)
+  num(where, 'manifoldReuse', s.manifoldReuse, 0)
   if (s.broadphase !== 'sap' && s.broadphase !== 'grid')
     throw new Error(`${where}: broadphase must be 'sap' or 'grid', got '${s.broadphase}'`)
   num(where, 'gridCellSize', s.gridCellSize, 0)

@@ -2,7 +2,7 @@
  * Snapshots: the whole state of a world as a plain, JSON-serialisable object, and a world
  * rebuilt from one that continues bit for bit as the original would have.
  *
- * What a snapshot holds (format 'bitphys-snapshot', version 2):
+ * What a snapshot holds (format 'bitphys-snapshot', version 3):
  * - the resolved settings, the clock (time, stepCount) and the world's flags;
  * - the entity index (bitECS's dense list, alive count and largest id), which fixes the order in
  *   which removed ids are recycled, and the id generations (handles stay valid across a restore);
@@ -33,7 +33,7 @@ import { createPhysicsWorld } from './world.js'
 
 export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 2: compound parts and shapes in manifolds and events, the persistent broad-phase pairs, input taps
-export const SNAPSHOT_VERSION = 2
+export const SNAPSHOT_VERSION = 3
 /** Largest manifold / event / free-list count a snapshot may declare. */
 const MAX_COUNT = 1 << 24
 
@@ -383,7 +383,9 @@ export function restore(snap, options) {
       `${W}: version must be ${SNAPSHOT_VERSION}, got ${String(o.version)}` +
         (o.version === 1
           ? ' (a snapshot from bitphys before compound bodies: take it again with this version)'
-          : ''),
+          : o.version === 2
+            ? ' (a snapshot from bitphys before manifold reuse kept kernel output in the contacts: take it again with this version)'
+            : ''),
     )
   for (const k of TOP_KEYS)
     if (!Object.hasOwn(o, k)) throw new Error(`${W}: snapshot is missing '${k}' (truncated?)`)

@@ -5,6 +5,7 @@ import { syncParts } from '../src/compound.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
 import { filterPairs, sortByMin, sweepAllPairs, updatePairs } from '../src/collision/broadphase-sap.js'
 import {
+  copyKept,
   copyManifold,
   createContactStore,
   growContactStore,
@@ -23,6 +24,7 @@ import { capsuleAABB, circleAABB, polygonAABB } from '../src/collide/aabb.js'
 import { collideCircles } from '../src/collide/circles.js'
 import {
   createManifold,
+  M_COUNT,
   M_NX,
   M_NY,
   M_POINT_STRIDE,
@@ -90,6 +92,8 @@ export const detectContacts = defineSystem({
       pairCount: 0,
       carry: new Int32Array(256),
       woke: 0,
+      reused: 0,
+      reusePose: new Float64Array(9),
       // an exact impact resolver in the pipeline takes every pair that may meet this step as a
       // candidate (its times of impact are exact, so a wide margin makes no ghost contacts)
       sweepAll: world.pipeline?.systems.some((s) => s.provides.includes('exactImpacts')) ?? false,
@@ -173,6 +177,10 @@ export const detectContacts = defineSystem({
  * @property {number} pairCount
  * @property {Int32Array} carry    scratch: last step's manifolds kept for bodies that sleep this step
  * @property {number} woke         sleeping bodies woken by this step's narrow phase
+ * @property {number} reused       manifolds rebuilt from kept kernel output this step (manifold reuse)
+ * @property {Float64Array} reusePose  scratch: cos, sin of A and B, B's pose in A's frame (x, y, cos,
+ *   sin) and the margin of the pair being collided (passed in an array: doubles passed as
+ *   arguments to a function V8 does not inline are boxed)
  * @property {boolean} sweepAll    every pair's margin covers both bodies' whole motion (an
  *   'exactImpacts' system is listed); otherwise a dynamic pair's is capped at half the smaller body
  * @property {number} wallSweep    with sweepAll: the motion a struck body may reach this step (twice
@@ -532,7 +540,12 @@ function narrowPhase(world, bp, cur, dt) {
   const stepNo = world.stepCount
   const awake = world.q.awake
   const preSolve = world.pipeline ? world.pipeline.hooks.preSolve : NO_HOOKS
+  const reuse = S.manifoldReuse
+  const cosA = bp.cos,
+    sinA = bp.sin
+  const T = bp.reusePose
   bp.woke = 0
+  bp.reused = 0
   let count = 0
   for (let p = 0; p < np; p++) {
     let a = pairs[2 * p],
@@ -569,11 +582,56 @@ function narrowPhase(world, bp, cur, dt) {
     if (!fullSweep) motion = Math.min(motion, 0.5 * Math.min(bound[a], bound[b]))
     else if (bp.wallSweep > 0 && (ca < AWAKE || cb < AWAKE)) motion = Math.max(motion, bp.wallSweep)
     const margin = spec + motion
+    const pi = pairTableGet(table, key)
+    // Manifold reuse (docs/architecture.md): a pair without a disc keeps its kernel output in
+    // the shapes' frames; while B's pose in A's frame stays within `reuse` of the pose the kernel
+    // ran at, the manifold is rebuilt from it (the separations corrected for the small motion)
+    const cacheable = reuse > 0 && type[b] !== SHAPE_CIRCLE
+    let pc = -1
+    if (cacheable) {
+      const ca_ = cosA[a],
+        sa_ = sinA[a],
+        cb_ = cosA[b],
+        sb_ = sinA[b]
+      const dx = px[b] - px[a],
+        dy = py[b] - py[a]
+      // B's centre in A's frame, and B's rotation relative to A
+      const tx = ca_ * dx + sa_ * dy,
+        ty = ca_ * dy - sa_ * dx
+      const rc = ca_ * cb_ + sa_ * sb_,
+        rs = ca_ * sb_ - sa_ * cb_
+      T[0] = ca_
+      T[1] = sa_
+      T[2] = cb_
+      T[3] = sb_
+      T[4] = tx
+      T[5] = ty
+      T[6] = rc
+      T[7] = rs
+      T[8] = margin
+      const kept = pi >= 0 ? prev.reuseCount[pi] : 0
+      if (kept > 0) {
+        // how far B's points moved in A's frame since the kernel ran: translation + rotation ×
+        // B's size (the cosine test rejects a half turn, whose sine is small too)
+        const c0 = prev.reuseC[pi],
+          s0 = prev.reuseS[pi]
+        const dtx = tx - prev.reuseTx[pi],
+          dty = ty - prev.reuseTy[pi]
+        const moved = Math.abs(dtx) + Math.abs(dty) + Math.abs(rs * c0 - rc * s0) * bound[b]
+        // a point the kernel left out (beyond its margin) can enter only if the kept manifold has
+        // room for it and the margin grew past the kernel's by more than the motion allows
+        if (rc * c0 + rs * s0 > 0 && moved <= reuse && (kept === 2 || margin + moved <= prev.reuseMargin[pi]))
+          pc = rebuildManifold(prev, pi, kept, T, out)
+      }
+    }
+    const rebuilt = pc >= 0
+    if (rebuilt) bp.reused++
     // circle pairs (the common case in particle-like scenes) skip the dispatch table
-    const pc =
-      type[a] === SHAPE_CIRCLE
-        ? collideCircles(px[a], py[a], rad[a], px[b], py[b], rad[b], margin, out)
-        : collidePair(narrow, a, b, type[a], type[b], margin, out)
+    else
+      pc =
+        type[a] === SHAPE_CIRCLE
+          ? collideCircles(px[a], py[a], rad[a], px[b], py[b], rad[b], margin, out)
+          : collidePair(narrow, a, b, type[a], type[b], margin, out)
     if (((fa | fb) & F_SENSOR) !== 0) {
       if (pc > 0 && sweptOverlap(world, bp, a, b, margin, minSeparation(out, pc), dt)) {
         const aIsSensor = (fa & F_SENSOR) !== 0
@@ -581,7 +639,6 @@ function narrowPhase(world, bp, cur, dt) {
       }
       continue
     }
-    const pi = pairTableGet(table, key)
     if (pc === 0) continue
     // the game's pre-solve filters (one-way platforms): a disabled contact does not exist this step
     if (preSolve.length > 0 && !allowContact(world, preSolve, ba, bb, a, b, out, pc)) continue
@@ -597,6 +654,10 @@ function narrowPhase(world, bp, cur, dt) {
     cur.normalX[i] = nx
     cur.normalY[i] = ny
     cur.pointCount[i] = pc
+    if (!cacheable) cur.reuseCount[i] = 0
+    else if (rebuilt)
+      copyKept(prev, pi, cur, i) // kept as the kernel gave it, at its pose
+    else keepKernelOutput(cur, i, pc, T, out)
     // a disc's surface point does not turn with it only when the disc is centred on its body
     cur.round[i] =
       (type[a] === SHAPE_CIRCLE && ba === a ? 1 : 0) | (type[b] === SHAPE_CIRCLE && bb === b ? 2 : 0)
@@ -696,6 +757,95 @@ function narrowPhase(world, bp, cur, dt) {
   }
   cur.count = count
   return carrySleepingContacts(world, bp, prev, cur)
+}
+
+/**
+ * Manifold reuse: rebuild kept manifold pi of `prev` into the kernel output `out` at the current
+ * pose. The kept normal and contact points turn with their shapes; each separation is corrected by
+ * how far B's point moved along the normal in A's frame since the kernel ran,
+ * s = s₀ + n_A·(Δt + (R − R₀)·l_B), exact to first order in the motion (the solver measures its
+ * substeps' separations the same way). −1 when a point has left the margin (collide again).
+ * @param {import('../src/collision/contact-store.js').ContactStore} prev
+ * @param {number} pi @param {number} kept point count
+ * @param {Float64Array} T cos/sin of A and B, B's pose in A's frame, margin (BroadPhase.reusePose)
+ * @param {Float64Array} out
+ * @returns {number} point count, or −1
+ */
+function rebuildManifold(prev, pi, kept, T, out) {
+  const cA = T[0],
+    sA = T[1],
+    cB = T[2],
+    sB = T[3],
+    margin = T[8]
+  const dtx = T[4] - prev.reuseTx[pi],
+    dty = T[5] - prev.reuseTy[pi],
+    dc = T[6] - prev.reuseC[pi],
+    ds = T[7] - prev.reuseS[pi]
+  const nx = prev.reuseNx[pi],
+    ny = prev.reuseNy[pi]
+  for (let j = 0; j < kept; j++) {
+    const k = 2 * pi + j
+    const lBx = prev.reuseBx[k],
+      lBy = prev.reuseBy[k]
+    const mx = dtx + dc * lBx - ds * lBy,
+      my = dty + ds * lBx + dc * lBy
+    const sep = prev.reuseSep[k] + nx * mx + ny * my
+    if (!(sep < margin)) return -1
+    const lAx = prev.reuseAx[k],
+      lAy = prev.reuseAy[k]
+    const base = M_POINTS + M_POINT_STRIDE * j
+    out[base + P_AAX] = cA * lAx - sA * lAy
+    out[base + P_AAY] = sA * lAx + cA * lAy
+    out[base + P_ABX] = cB * lBx - sB * lBy
+    out[base + P_ABY] = sB * lBx + cB * lBy
+    out[base + P_SEP] = sep
+    out[base + P_ID] = prev.id[k]
+  }
+  out[M_NX] = cA * nx - sA * ny
+  out[M_NY] = sA * nx + cA * ny
+  out[M_COUNT] = kept
+  return kept
+}
+
+/**
+ * Manifold reuse: keep the kernel output `out` (pc points) in manifold i, in the shapes' frames,
+ * with the pose and margin it was found at (T, as rebuildManifold reads it).
+ * @param {import('../src/collision/contact-store.js').ContactStore} cur
+ * @param {number} i @param {number} pc @param {Float64Array} T @param {Float64Array} out
+ */
+function keepKernelOutput(cur, i, pc, T, out) {
+  const cA = T[0],
+    sA = T[1],
+    cB = T[2],
+    sB = T[3]
+  cur.reuseCount[i] = pc
+  cur.reuseTx[i] = T[4]
+  cur.reuseTy[i] = T[5]
+  cur.reuseC[i] = T[6]
+  cur.reuseS[i] = T[7]
+  cur.reuseMargin[i] = T[8]
+  const nx = out[M_NX],
+    ny = out[M_NY]
+  cur.reuseNx[i] = cA * nx + sA * ny
+  cur.reuseNy[i] = cA * ny - sA * nx
+  for (let j = 0; j < 2; j++) {
+    const k = 2 * i + j
+    if (j >= pc) {
+      // no stale point in the unused slot (a restored snapshot holds zeros there)
+      cur.reuseAx[k] = cur.reuseAy[k] = cur.reuseBx[k] = cur.reuseBy[k] = cur.reuseSep[k] = 0
+      continue
+    }
+    const base = M_POINTS + M_POINT_STRIDE * j
+    const ax = out[base + P_AAX],
+      ay = out[base + P_AAY],
+      bx = out[base + P_ABX],
+      by = out[base + P_ABY]
+    cur.reuseAx[k] = cA * ax + sA * ay
+    cur.reuseAy[k] = cA * ay - sA * ax
+    cur.reuseBx[k] = cB * bx + sB * by
+    cur.reuseBy[k] = cB * by - sB * bx
+    cur.reuseSep[k] = out[base + P_SEP]
+  }
 }
 
 /**

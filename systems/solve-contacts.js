@@ -79,7 +79,11 @@ const NX = 0,
   K22 = 12,
   K12 = 13
 const P0 = 14,
-  PSTRIDE = 11
+  PSTRIDE = 15
+// per point: anchors, adjusted separation, masses, impulses, and the anchors' cross products with
+// the normal and the tangent (r × n, r × t: the lever arms of the point's impulses, fixed for the
+// step as the anchors are), so a row's relative velocity along n is (v_B − v_A)·n + ω_B·(r_B × n)
+// − ω_A·(r_A × n) and its impulse turns each body by ±I⁻¹·λ·(r × n)
 const RAX = 0,
   RAY = 1,
   RBX = 2,
@@ -90,7 +94,11 @@ const RAX = 0,
   NI = 7,
   TI = 8,
   MNI = 9,
-  SI = 10
+  SI = 10,
+  RNA = 11,
+  RNB = 12,
+  RTA = 13,
+  RTB = 14
 const MROW = P0 + 2 * PSTRIDE
 
 /**
@@ -267,6 +275,10 @@ function prepareContacts(world, h) {
       rows[q + TI] = C.tangentImpulse[k]
       rows[q + MNI] = 0
       rows[q + SI] = C.stepImpulse[k]
+      rows[q + RNA] = rnA
+      rows[q + RNB] = rnB
+      rows[q + RTA] = rtA
+      rows[q + RTB] = rtB
     }
     if (pc === 1) {
       // the unused second slot holds zeros, as a restored snapshot's does (snapshots keep only the
@@ -279,11 +291,7 @@ function prepareContacts(world, h) {
     } else if (pc === 2) {
       const q0 = o + P0,
         q1 = q0 + PSTRIDE
-      const rnA0 = rows[q0 + RAX] * ny - rows[q0 + RAY] * nx,
-        rnB0 = rows[q0 + RBX] * ny - rows[q0 + RBY] * nx,
-        rnA1 = rows[q1 + RAX] * ny - rows[q1 + RAY] * nx,
-        rnB1 = rows[q1 + RBX] * ny - rows[q1 + RBY] * nx
-      rows[o + K12] = mA + mB + iA * rnA0 * rnA1 + iB * rnB0 * rnB1
+      rows[o + K12] = mA + mB + iA * rows[q0 + RNA] * rows[q1 + RNA] + iB * rows[q0 + RNB] * rows[q1 + RNB]
     }
   }
 }
@@ -346,13 +354,13 @@ function warmStartContacts(world) {
       const q = o + P0 + PSTRIDE * j
       const ni = rows[q + NI],
         ti = rows[q + TI]
-      // P = λn·n + λt·t with t = (n_y, −n_x)
+      // P = λn·n + λt·t with t = (n_y, −n_x); r × P = λn·(r × n) + λt·(r × t)
       const Px = ni * nx + ti * ny
       const Py = ni * ny - ti * nx
-      wA -= iA * (rows[q + RAX] * Py - rows[q + RAY] * Px)
+      wA -= iA * (ni * rows[q + RNA] + ti * rows[q + RTA])
       vAx -= mA * Px
       vAy -= mA * Py
-      wB += iB * (rows[q + RBX] * Py - rows[q + RBY] * Px)
+      wB += iB * (ni * rows[q + RNB] + ti * rows[q + RTB])
       vBx += mB * Px
       vBy += mB * Py
     }
@@ -446,8 +454,9 @@ function solve(world, h, useBias) {
       const soft0 = s0 <= 0 && useBias,
         soft1 = s1 <= 0 && useBias
       if (soft0 === soft1) {
-        const vn0 = (vBx - wB * rB0y - vAx + wA * rA0y) * nx + (vBy + wB * rB0x - vAy - wA * rA0x) * ny
-        const vn1 = (vBx - wB * rB1y - vAx + wA * rA1y) * nx + (vBy + wB * rB1x - vAy - wA * rA1x) * ny
+        const dvn = (vBx - vAx) * nx + (vBy - vAy) * ny
+        const vn0 = dvn + wB * rows[q0 + RNB] - wA * rows[q0 + RNA]
+        const vn1 = dvn + wB * rows[q1 + RNB] - wA * rows[q1 + RNA]
         // Soft points are solved together only when both separate faster than any push-out can
         // make them (the warm start re-applied an impact's impulse); at rest the sequential sweep
         // settles piles better (pyramid 20: 1.9 cm sequential, 3.0 cm as blocks). Tested before
@@ -504,34 +513,30 @@ function solve(world, h, useBias) {
             }
             if (d0 > rows[q0 + MNI]) rows[q0 + MNI] = d0
             if (d1 > rows[q1 + MNI]) rows[q1 + MNI] = d1
-            const P0x = d0 * nx,
-              P0y = d0 * ny,
-              P1x = d1 * nx,
-              P1y = d1 * ny
-            vAx -= mA * (P0x + P1x)
-            vAy -= mA * (P0y + P1y)
-            wA -= iA * (rA0x * P0y - rA0y * P0x + rA1x * P1y - rA1y * P1x)
-            vBx += mB * (P0x + P1x)
-            vBy += mB * (P0y + P1y)
-            wB += iB * (rB0x * P0y - rB0y * P0x + rB1x * P1y - rB1y * P1x)
+            const d = d0 + d1
+            vAx -= mA * d * nx
+            vAy -= mA * d * ny
+            wA -= iA * (d0 * rows[q0 + RNA] + d1 * rows[q1 + RNA])
+            vBx += mB * d * nx
+            vBy += mB * d * ny
+            wB += iB * (d0 * rows[q0 + RNB] + d1 * rows[q1 + RNB])
           }
         }
       }
     }
     for (let j = 0; !blocked && j < pc; j++) {
       const q = o + P0 + PSTRIDE * j
-      const rAx = rows[q + RAX],
-        rAy = rows[q + RAY],
-        rBx = rows[q + RBX],
-        rBy = rows[q + RBY]
-      const s =
-        pc === 2
-          ? j === 0
-            ? s0
-            : s1
-          : (ddx + (qBc * rBx - qBs * rBy) - (qAc * rAx - qAs * rAy)) * nx +
-            (ddy + (qBs * rBx + qBc * rBy) - (qAs * rAx + qAc * rAy)) * ny +
-            rows[q + ADJ]
+      let s = j === 0 ? s0 : s1
+      if (pc === 1) {
+        const rAx = rows[q + RAX],
+          rAy = rows[q + RAY],
+          rBx = rows[q + RBX],
+          rBy = rows[q + RBY]
+        s =
+          (ddx + (qBc * rBx - qBs * rBy) - (qAc * rAx - qAs * rAy)) * nx +
+          (ddy + (qBs * rBx + qBc * rBy) - (qAs * rAx + qAc * rAy)) * ny +
+          rows[q + ADJ]
+      }
       let bias = 0
       let massScale = 1
       let impulseScale = 0
@@ -542,9 +547,9 @@ function solve(world, h, useBias) {
         massScale = softMass
         impulseScale = softImpulse
       }
-      const dvx = vBx - wB * rBy - vAx + wA * rAy
-      const dvy = vBy + wB * rBx - vAy - wA * rAx
-      const vn = dvx * nx + dvy * ny
+      const rnA = rows[q + RNA],
+        rnB = rows[q + RNB]
+      const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * rnB - wA * rnA
       const old = rows[q + NI]
       let lambda = -rows[q + NM] * massScale * (vn + bias) - impulseScale * old
       const acc = old + lambda > 0 ? old + lambda : 0
@@ -556,23 +561,19 @@ function solve(world, h, useBias) {
         Py = lambda * ny
       vAx -= mA * Px
       vAy -= mA * Py
-      wA -= iA * (rAx * Py - rAy * Px)
+      wA -= iA * lambda * rnA
       vBx += mB * Px
       vBy += mB * Py
-      wB += iB * (rBx * Py - rBy * Px)
+      wB += iB * lambda * rnB
     }
     const mu = rows[o + MU]
     const tx = ny,
       ty = -nx
     for (let j = 0; j < pc; j++) {
       const q = o + P0 + PSTRIDE * j
-      const rAx = rows[q + RAX],
-        rAy = rows[q + RAY],
-        rBx = rows[q + RBX],
-        rBy = rows[q + RBY]
-      const dvx = vBx - wB * rBy - vAx + wA * rAy
-      const dvy = vBy + wB * rBx - vAy - wA * rAx
-      const vt = dvx * tx + dvy * ty
+      const rtA = rows[q + RTA],
+        rtB = rows[q + RTB]
+      const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + wB * rtB - wA * rtA
       const maxF = mu * rows[q + NI]
       const old = rows[q + TI]
       let acc = old - rows[q + TM] * vt
@@ -584,10 +585,10 @@ function solve(world, h, useBias) {
         Py = lambda * ty
       vAx -= mA * Px
       vAy -= mA * Py
-      wA -= iA * (rAx * Py - rAy * Px)
+      wA -= iA * lambda * rtA
       vBx += mB * Px
       vBy += mB * Py
-      wB += iB * (rBx * Py - rBy * Px)
+      wB += iB * lambda * rtB
     }
     vx[a] = vAx
     vy[a] = vAy

@@ -135,11 +135,16 @@ describe('restore rejects malformed snapshots, naming the field', () => {
   const cases = [
     ['not an object', () => 'x', /restore: snapshot must be an object/],
     ['wrong format', (s) => ({ ...s, format: 'other' }), /restore: format must be 'bitphys-snapshot'/],
-    ['future version', (s) => ({ ...s, version: 3 }), /restore: version must be 2, got 3/],
+    ['future version', (s) => ({ ...s, version: 4 }), /restore: version must be 3, got 4/],
     [
       'old version',
       (s) => ({ ...s, version: 1 }),
-      /restore: version must be 2, got 1 \(a snapshot from bitphys before compound bodies/,
+      /restore: version must be 3, got 1 \(a snapshot from bitphys before compound bodies/,
+    ],
+    [
+      'version 2',
+      (s) => ({ ...s, version: 2 }),
+      /restore: version must be 3, got 2 \(a snapshot from bitphys before manifold reuse/,
     ],
     [
       'truncated',

@@ -61,6 +61,24 @@ export function createContactStore(capacity) {
     invMassB: new Float64Array(m),
     invIA: new Float64Array(m),
     invIB: new Float64Array(m),
+    // Manifold reuse (detectContacts; docs/architecture.md "Manifold reuse"): the kernel's output
+    // in the frames of the two shapes, with B's pose in A's frame when the kernel ran. While that
+    // relative pose stays within settings.manifoldReuse, the next steps rebuild the manifold from
+    // these instead of running the kernel. reuseCount 0: nothing kept (a pair with a disc, or
+    // manifold reuse off).
+    /** kernel point count (0: no reusable kernel output) */
+    reuseCount: new Uint8Array(m),
+    /** B's centre in A's frame when the kernel ran, m */
+    reuseTx: new Float64Array(m),
+    reuseTy: new Float64Array(m),
+    /** cos and sin of B's angle relative to A's when the kernel ran */
+    reuseC: new Float64Array(m),
+    reuseS: new Float64Array(m),
+    /** the contact margin the kernel ran with, m */
+    reuseMargin: new Float64Array(m),
+    /** the normal in A's frame */
+    reuseNx: new Float64Array(m),
+    reuseNy: new Float64Array(m),
     // points
     id: new Int32Array(p),
     anchorAx: new Float64Array(p),
@@ -84,6 +102,13 @@ export function createContactStore(capacity) {
     stepImpulse: new Float64Array(p),
     /** relative normal velocity at the start of the step (negative = approaching) */
     relativeVelocity: new Float64Array(p),
+    /** the kernel's contact point in A's frame (from A's centre) and in B's frame (from B's), m */
+    reuseAx: new Float64Array(p),
+    reuseAy: new Float64Array(p),
+    reuseBx: new Float64Array(p),
+    reuseBy: new Float64Array(p),
+    /** the kernel's separation, m */
+    reuseSep: new Float64Array(p),
   }
 }
 
@@ -133,6 +158,14 @@ export const MANIFOLD_FIELDS = Object.freeze(
     'invMassB',
     'invIA',
     'invIB',
+    'reuseCount',
+    'reuseTx',
+    'reuseTy',
+    'reuseC',
+    'reuseS',
+    'reuseMargin',
+    'reuseNx',
+    'reuseNy',
   ]),
 )
 
@@ -153,6 +186,11 @@ export const POINT_FIELDS = Object.freeze(
     'maxNormalImpulse',
     'stepImpulse',
     'relativeVelocity',
+    'reuseAx',
+    'reuseAy',
+    'reuseBx',
+    'reuseBy',
+    'reuseSep',
   ]),
 )
 
@@ -217,6 +255,35 @@ export function copyManifold(src, i, dst, j) {
   dst.stepImpulse[q + 1] = src.stepImpulse[p + 1]
   dst.relativeVelocity[q] = src.relativeVelocity[p]
   dst.relativeVelocity[q + 1] = src.relativeVelocity[p + 1]
+  copyKept(src, i, dst, j)
+}
+
+/**
+ * Copy manifold i's kept kernel output (the reuse* fields: manifold reuse, detectContacts) to
+ * manifold j of `dst`.
+ * @param {ContactStore} src @param {number} i @param {ContactStore} dst @param {number} j
+ */
+export function copyKept(src, i, dst, j) {
+  dst.reuseCount[j] = src.reuseCount[i]
+  dst.reuseTx[j] = src.reuseTx[i]
+  dst.reuseTy[j] = src.reuseTy[i]
+  dst.reuseC[j] = src.reuseC[i]
+  dst.reuseS[j] = src.reuseS[i]
+  dst.reuseMargin[j] = src.reuseMargin[i]
+  dst.reuseNx[j] = src.reuseNx[i]
+  dst.reuseNy[j] = src.reuseNy[i]
+  const p = 2 * i,
+    q = 2 * j
+  dst.reuseAx[q] = src.reuseAx[p]
+  dst.reuseAx[q + 1] = src.reuseAx[p + 1]
+  dst.reuseAy[q] = src.reuseAy[p]
+  dst.reuseAy[q + 1] = src.reuseAy[p + 1]
+  dst.reuseBx[q] = src.reuseBx[p]
+  dst.reuseBx[q + 1] = src.reuseBx[p + 1]
+  dst.reuseBy[q] = src.reuseBy[p]
+  dst.reuseBy[q + 1] = src.reuseBy[p + 1]
+  dst.reuseSep[q] = src.reuseSep[p]
+  dst.reuseSep[q + 1] = src.reuseSep[p + 1]
 }
 
 /**
