@@ -57,11 +57,15 @@ export const solveJoints = defineSystem({
       gen: 0,
       /** per-body sum of the rigid joints' stiffness (limitJointStiffness scratch) */
       kSum: new Float64Array(cap),
+      trees: createWeldTrees(cap),
       // every body array the solvers touch, hoisted once (component stores never reallocate)
       vx: c.Velocity.x,
       vy: c.Velocity.y,
       w: c.AngularVelocity.value,
       ang: c.Angle.value,
+      jointType: c.Joint.type,
+      im: c.Mass.invMass,
+      ii: c.Mass.invInertia,
       dpx: sb.dpx,
       dpy: sb.dpy,
       dqc: sb.dqc,
@@ -84,9 +88,9 @@ export const solveJoints = defineSystem({
 /**
  * @typedef {{ jointSoft: Float64Array, rows: Float64Array, ab: Int32Array, ents: Int32Array,
  *   segType: Uint8Array, segStart: Int32Array, segCount: number, activeCount: number,
- *   trig: Float64Array, trigGen: Uint32Array, gen: number, kSum: Float64Array,
+ *   trig: Float64Array, trigGen: Uint32Array, gen: number, kSum: Float64Array, trees: WeldTrees,
  *   vx: Float64Array, vy: Float64Array, w: Float64Array, ang: Float64Array,
- *   dpx: Float64Array, dpy: Float64Array, dqc: Float64Array, dqs: Float64Array }} JointSolver
+ *   jointType: Uint8Array, im: Float64Array, ii: Float64Array, dpx: Float64Array, dpy: Float64Array, dqc: Float64Array, dqs: Float64Array }} JointSolver
  */
 /** @param {PW} world @returns {JointSolver} */
 function jointSolverShape(world) {
@@ -116,7 +120,8 @@ const RAX = 0,
   LEN = 17,
   SPRING = 18,
   REF = 19,
-  MAXF = 20
+  MAXF = 20,
+  TREE = 21
 
 /**
  * @param {import('../src/world.js').PhysicsWorld} world @param {number} a @param {number} b @param {number} i manifold index
@@ -252,11 +257,13 @@ function prepareJoints(world, h) {
     rows[o + SPRING] = hz > 0 ? 1 : 0
     rows[o + REF] = J.referenceAngle[e]
     rows[o + MAXF] = J.maxForce[e]
+    rows[o + TREE] = 0
   }
   segStart[segs] = n
   R.segCount = segs
   R.activeCount = n
   limitJointStiffness(world, h, n)
+  buildWeldTrees(R, n)
 }
 
 /**
@@ -372,6 +379,7 @@ function warmStartJoints(world) {
 function solveAll(world, h, useBias) {
   const R = jointSolverShape(world)
   const { segType, segStart } = R
+  if (R.trees.nodeCount > 0) solveWeldTrees(R, useBias)
   for (let s = 0; s < R.segCount; s++) {
     const t = segType[s],
       r0 = segStart[s],
@@ -505,6 +513,8 @@ function solvePoint(R, r0, r1, useBias, weld) {
   const { rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs } = R
   for (let r = r0; r < r1; r++) {
     const o = ROW * r
+    // a weld of a tree was solved exactly by solveWeldTrees
+    if (weld && rows[o + TREE] !== 0) continue
     const a = ab[2 * r],
       b = ab[2 * r + 1]
     const mA = rows[o + MA],
@@ -602,5 +612,352 @@ function solvePointer(R, r0, r1, h) {
     vx[b] += mB * lx
     vy[b] += mB * ly
     w[b] += iB * (rBx * ly - rBy * lx)
+  }
+}
+
+/**
+ * @typedef {{ uf: Int32Array, ground: Uint8Array, stamp: Uint32Array, gen: number,
+ *   nodeOf: Int32Array, head: Int32Array, next: Int32Array, kind: Int32Array, parent: Int32Array,
+ *   D: Float64Array, E: Float64Array, L: Float64Array, y: Float64Array, x: Float64Array,
+ *   anc: Float64Array, inv: Float64Array, nodeCount: number }} WeldTrees
+ */
+
+/** @param {number} cap @returns {WeldTrees} */
+function createWeldTrees(cap) {
+  return {
+    uf: new Int32Array(cap),
+    ground: new Uint8Array(cap),
+    stamp: new Uint32Array(cap),
+    gen: 0,
+    nodeOf: new Int32Array(cap),
+    head: new Int32Array(cap),
+    next: new Int32Array(128),
+    kind: new Int32Array(192),
+    parent: new Int32Array(192),
+    D: new Float64Array(9 * 192),
+    E: new Float64Array(9 * 192),
+    L: new Float64Array(9 * 192),
+    y: new Float64Array(3 * 192),
+    x: new Float64Array(3 * 192),
+    anc: new Float64Array(4 * 192),
+    inv: new Float64Array(9),
+    nodeCount: 0,
+  }
+}
+
+/** @param {WeldTrees} T @param {number} n rows */
+function reserveTrees(T, n) {
+  if (T.next.length < 2 * n) T.next = new Int32Array(4 * n)
+  const m = 3 * n
+  if (T.kind.length >= m) return
+  const k = 2 * m
+  T.kind = new Int32Array(k)
+  T.parent = new Int32Array(k)
+  T.D = new Float64Array(9 * k)
+  T.E = new Float64Array(9 * k)
+  T.L = new Float64Array(9 * k)
+  T.y = new Float64Array(3 * k)
+  T.x = new Float64Array(3 * k)
+  T.anc = new Float64Array(4 * k)
+}
+
+/** union-find root of body e (entries stamped by T.gen) @param {WeldTrees} T @param {number} e */
+function findRoot(T, e) {
+  if (T.stamp[e] !== T.gen) {
+    T.stamp[e] = T.gen
+    T.uf[e] = e
+    T.ground[e] = 0
+    T.head[e] = -1
+    T.nodeOf[e] = -1
+  }
+  let r = e
+  while (T.uf[r] !== r) r = T.uf[r]
+  while (T.uf[e] !== r) {
+    const up = T.uf[e]
+    T.uf[e] = r
+    e = up
+  }
+  return r
+}
+
+/**
+ * Welds solved exactly, as trees (a bitphys decision). A weld locks all three relative degrees
+ * of freedom, so its Gauss–Seidel solve is a chain of 3×3 soft springs k = m_eff·ω²; a beam of
+ * welded boxes bends by its bending moment over that stiffness (ten 1 m × 0.2 m boxes: 138 mm at
+ * midspan at jointHertz 60) whatever the substeps, and without the springs' impulse feedback
+ * (the soft constraint's impulseScale) the sweeps do not converge on a beam (its stiffness matrix
+ * has a condition number growing as n⁴) and the beam oscillated to metres. Welds whose bodies
+ * form a tree are instead solved together, exactly, each pass: the velocity change Δv and weld
+ * impulses λ solve [M −Jᵀ; −J 0]·(Δv, λ) = (0, m_s·(J·v + bias)), eliminated leaves first over
+ * the body–weld tree (Baraff's linear-time sparse factorisation; no fill-in on a tree), so each
+ * weld ends with J·v = −bias and the static load is carried with no deflection. The position
+ * error is still corrected softly (bias rate and mass scale of jointHertz), but without the
+ * impulse feedback that made each weld a spring. A tree may hang from at most one fixed body (a
+ * weld to a static or kinematic body is its root); welds that close a loop, a second fixed
+ * attachment, or touch a body with only one of mass or rotation fixed stay on the Gauss–Seidel
+ * path.
+ * @param {JointSolver} R @param {number} n active rows
+ */
+function buildWeldTrees(R, n) {
+  const T = R.trees
+  T.nodeCount = 0
+  const { rows, ab, ents } = R
+  let any = false
+  T.gen = (T.gen + 1) >>> 0 || 1
+  for (let r = 0; r < n; r++) {
+    const o = ROW * r
+    if (rows[o + SPRING] !== 0 || rowType(R, ents[r]) !== JOINT_WELD) continue
+    const fa = rows[o + MA] === 0 && rows[o + IA] === 0,
+      fb = rows[o + MB] === 0 && rows[o + IB] === 0
+    const da = rows[o + MA] > 0 && rows[o + IA] > 0,
+      db = rows[o + MB] > 0 && rows[o + IB] > 0
+    if (!(fa || da) || !(fb || db) || (fa && fb)) continue
+    if (fa || fb) {
+      const g = findRoot(T, fa ? ab[2 * r + 1] : ab[2 * r])
+      if (T.ground[g]) continue
+      T.ground[g] = 1
+    } else {
+      const ra = findRoot(T, ab[2 * r]),
+        rb = findRoot(T, ab[2 * r + 1])
+      if (ra === rb || (T.ground[ra] && T.ground[rb])) continue
+      T.uf[rb] = ra
+      T.ground[ra] |= T.ground[rb]
+    }
+    rows[o + TREE] = 1
+    any = true
+  }
+  if (!any) return
+  reserveTrees(T, n)
+  // adjacency: entry 2r + side on its (dynamic) body's list
+  for (let r = 0; r < n; r++) {
+    if (rows[ROW * r + TREE] === 0) continue
+    for (let side = 0; side < 2; side++) {
+      const e = ab[2 * r + side]
+      if (rows[ROW * r + (side ? MB : MA)] === 0) continue
+      T.next[2 * r + side] = T.head[e]
+      T.head[e] = 2 * r + side
+    }
+  }
+  // roots: the fixed attachments first, then any body of the trees left
+  for (let r = 0; r < n; r++) {
+    const o = ROW * r
+    if (rows[o + TREE] === 1 && (rows[o + MA] === 0 || rows[o + MB] === 0)) placeTree(R, -1 - r)
+  }
+  for (let r = 0; r < n; r++) if (rows[ROW * r + TREE] === 1) placeTree(R, ab[2 * r])
+}
+
+/** @param {JointSolver} R @param {number} e joint entity */
+function rowType(R, e) {
+  return R.jointType[e]
+}
+
+/**
+ * Breadth-first from root node kind (body entity ≥ 0, or −1 − row for a weld): appends the tree's
+ * nodes, parents before children.
+ * @param {JointSolver} R @param {number} rootKind
+ */
+function placeTree(R, rootKind) {
+  const T = R.trees
+  const { rows, ab } = R
+  let q = T.nodeCount
+  addNode(R, rootKind, -1)
+  while (q < T.nodeCount) {
+    const k = T.kind[q]
+    if (k < 0) {
+      const r = -1 - k
+      for (let side = 0; side < 2; side++) {
+        const e = ab[2 * r + side]
+        if (rows[ROW * r + (side ? MB : MA)] > 0 && T.nodeOf[e] < 0) addNode(R, e, q)
+      }
+    } else {
+      for (let j = T.head[k]; j >= 0; j = T.next[j]) {
+        const r = j >> 1
+        if (rows[ROW * r + TREE] === 1) addNode(R, -1 - r, q)
+      }
+    }
+    q++
+  }
+}
+
+/** @param {JointSolver} R @param {number} kind @param {number} parent */
+function addNode(R, kind, parent) {
+  const T = R.trees
+  const i = T.nodeCount++
+  T.kind[i] = kind
+  T.parent[i] = parent
+  if (kind >= 0) T.nodeOf[kind] = i
+  else R.rows[ROW * (-1 - kind) + TREE] = 2
+}
+
+/**
+ * Writes into T.E[9i..] the block −J of weld row r on body e (rows: point x, point y, angle;
+ * columns: vx, vy, ω), transposed when the node i is the body: J = ±[1 0 −r_y; 0 1 r_x; 0 0 1],
+ * + for body b. Anchors from T.anc of the weld's node.
+ * @param {WeldTrees} T @param {number} i @param {number} jn weld node @param {number} side 0 = a, 1 = b @param {boolean} transpose
+ */
+function writeEdge(T, i, jn, side, transpose) {
+  const s = side ? -1 : 1 // −J
+  const rx = T.anc[4 * jn + 2 * side],
+    ry = T.anc[4 * jn + 2 * side + 1]
+  const E = T.E,
+    o = 9 * i
+  E[o] = s
+  E[o + 4] = s
+  E[o + 8] = s
+  if (!transpose) {
+    E[o + 1] = 0
+    E[o + 2] = -s * ry
+    E[o + 3] = 0
+    E[o + 5] = s * rx
+    E[o + 6] = 0
+    E[o + 7] = 0
+  } else {
+    E[o + 1] = 0
+    E[o + 2] = 0
+    E[o + 3] = 0
+    E[o + 5] = 0
+    E[o + 6] = -s * ry
+    E[o + 7] = s * rx
+  }
+}
+
+/** 3×3 inverse of A[a..a+8] into out (cofactors) @param {Float64Array} A @param {number} a @param {Float64Array} out */
+function invert3(A, a, out) {
+  const m00 = A[a],
+    m01 = A[a + 1],
+    m02 = A[a + 2],
+    m10 = A[a + 3],
+    m11 = A[a + 4],
+    m12 = A[a + 5],
+    m20 = A[a + 6],
+    m21 = A[a + 7],
+    m22 = A[a + 8]
+  const c00 = m11 * m22 - m12 * m21,
+    c01 = m12 * m20 - m10 * m22,
+    c02 = m10 * m21 - m11 * m20
+  const det = m00 * c00 + m01 * c01 + m02 * c02
+  const d = det !== 0 ? 1 / det : 0
+  out[0] = c00 * d
+  out[1] = (m02 * m21 - m01 * m22) * d
+  out[2] = (m01 * m12 - m02 * m11) * d
+  out[3] = c01 * d
+  out[4] = (m00 * m22 - m02 * m20) * d
+  out[5] = (m02 * m10 - m00 * m12) * d
+  out[6] = c02 * d
+  out[7] = (m01 * m20 - m00 * m21) * d
+  out[8] = (m00 * m11 - m01 * m10) * d
+}
+
+/**
+ * One pass over the weld trees (see buildWeldTrees): assemble, eliminate leaves first, back
+ * substitute, apply Δv to the bodies and λ to the welds' accumulated impulses.
+ * @param {JointSolver} R @param {boolean} useBias
+ */
+function solveWeldTrees(R, useBias) {
+  const T = R.trees
+  const { rows, ab, vx, vy, w, ang, im, ii, dpx, dpy, dqc, dqs } = R
+  const N = T.nodeCount
+  const { kind, parent, D, E, L, y, x, anc, inv } = T
+  for (let i = 0; i < N; i++) {
+    const k = kind[i],
+      o9 = 9 * i,
+      o3 = 3 * i
+    for (let c = 0; c < 9; c++) D[o9 + c] = 0
+    if (k >= 0) {
+      D[o9] = D[o9 + 4] = 1 / im[k]
+      D[o9 + 8] = 1 / ii[k]
+      y[o3] = y[o3 + 1] = y[o3 + 2] = 0
+      if (parent[i] >= 0) {
+        const r = -1 - kind[parent[i]]
+        writeEdge(T, i, parent[i], ab[2 * r + 1] === k ? 1 : 0, true)
+      }
+      continue
+    }
+    const r = -1 - k,
+      o = ROW * r
+    const a = ab[2 * r],
+      b = ab[2 * r + 1]
+    const rAx = dqc[a] * rows[o + RAX] - dqs[a] * rows[o + RAY],
+      rAy = dqs[a] * rows[o + RAX] + dqc[a] * rows[o + RAY]
+    const rBx = dqc[b] * rows[o + RBX] - dqs[b] * rows[o + RBY],
+      rBy = dqs[b] * rows[o + RBX] + dqc[b] * rows[o + RBY]
+    anc[4 * i] = rAx
+    anc[4 * i + 1] = rAy
+    anc[4 * i + 2] = rBx
+    anc[4 * i + 3] = rBy
+    const br = useBias ? rows[o + BR] : 0
+    const ms = useBias ? rows[o + MS] : 1
+    const cx = vx[b] - w[b] * rBy - vx[a] + w[a] * rAy
+    const cy = vy[b] + w[b] * rBx - vy[a] - w[a] * rAx
+    const cw = w[b] - w[a]
+    const sx = dpx[b] - dpx[a] + rows[o + DCX] + rBx - rAx
+    const sy = dpy[b] - dpy[a] + rows[o + DCY] + rBy - rAy
+    const sw = ang[b] - ang[a] - rows[o + REF]
+    y[o3] = ms * (cx + br * sx)
+    y[o3 + 1] = ms * (cy + br * sy)
+    y[o3 + 2] = ms * (cw + br * sw)
+    if (parent[i] >= 0) writeEdge(T, i, i, kind[parent[i]] === b ? 1 : 0, false)
+  }
+  // eliminate children into parents (children come after their parent in the node order)
+  for (let i = N - 1; i >= 0; i--) {
+    const p = parent[i]
+    if (p < 0) continue
+    const o9 = 9 * i,
+      o3 = 3 * i,
+      p9 = 9 * p,
+      p3 = 3 * p
+    invert3(D, o9, inv)
+    // L = D⁻¹·E, y ← D⁻¹·y
+    for (let rr = 0; rr < 3; rr++)
+      for (let cc = 0; cc < 3; cc++)
+        L[o9 + 3 * rr + cc] =
+          inv[3 * rr] * E[o9 + cc] + inv[3 * rr + 1] * E[o9 + 3 + cc] + inv[3 * rr + 2] * E[o9 + 6 + cc]
+    const y0 = y[o3],
+      y1 = y[o3 + 1],
+      y2 = y[o3 + 2]
+    y[o3] = inv[0] * y0 + inv[1] * y1 + inv[2] * y2
+    y[o3 + 1] = inv[3] * y0 + inv[4] * y1 + inv[5] * y2
+    y[o3 + 2] = inv[6] * y0 + inv[7] * y1 + inv[8] * y2
+    // D_p −= Eᵀ·L, y_p −= Eᵀ·y
+    for (let rr = 0; rr < 3; rr++) {
+      for (let cc = 0; cc < 3; cc++)
+        D[p9 + 3 * rr + cc] -=
+          E[o9 + rr] * L[o9 + cc] + E[o9 + 3 + rr] * L[o9 + 3 + cc] + E[o9 + 6 + rr] * L[o9 + 6 + cc]
+      y[p3 + rr] -= E[o9 + rr] * y[o3] + E[o9 + 3 + rr] * y[o3 + 1] + E[o9 + 6 + rr] * y[o3 + 2]
+    }
+  }
+  // back substitution, parents first: x = D⁻¹·y at a root, x = y − L·x_parent below
+  for (let i = 0; i < N; i++) {
+    const p = parent[i],
+      o3 = 3 * i,
+      o9 = 9 * i
+    if (p < 0) {
+      invert3(D, o9, inv)
+      const y0 = y[o3],
+        y1 = y[o3 + 1],
+        y2 = y[o3 + 2]
+      x[o3] = inv[0] * y0 + inv[1] * y1 + inv[2] * y2
+      x[o3 + 1] = inv[3] * y0 + inv[4] * y1 + inv[5] * y2
+      x[o3 + 2] = inv[6] * y0 + inv[7] * y1 + inv[8] * y2
+    } else {
+      const p3 = 3 * p
+      for (let rr = 0; rr < 3; rr++)
+        x[o3 + rr] =
+          y[o3 + rr] -
+          L[o9 + 3 * rr] * x[p3] -
+          L[o9 + 3 * rr + 1] * x[p3 + 1] -
+          L[o9 + 3 * rr + 2] * x[p3 + 2]
+    }
+    const k = kind[i]
+    if (k >= 0) {
+      vx[k] += x[o3]
+      vy[k] += x[o3 + 1]
+      w[k] += x[o3 + 2]
+    } else {
+      const o = ROW * (-1 - k)
+      rows[o + PX] += x[o3]
+      rows[o + PY] += x[o3 + 1]
+      rows[o + PANG] += x[o3 + 2]
+    }
   }
 }
