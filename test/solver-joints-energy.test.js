@@ -16,10 +16,24 @@ const TH0 = Math.PI / 3
  * @param {Partial<import('../src/settings.js').WorldSettings>} [settings]
  */
 function pendulumEnergy(settings = {}) {
-  const world = rigidWorld({ enableSleep: false, dt: 1 / 60, substeps: 4, gravity: { x: 0, y: G }, ...settings })
+  const world = rigidWorld({
+    enableSleep: false,
+    dt: 1 / 60,
+    substeps: 4,
+    gravity: { x: 0, y: G },
+    ...settings,
+  })
   const x0 = L * Math.sin(TH0),
     y0 = L * Math.cos(TH0)
-  const bob = spawnCircle(world, { x: x0, y: y0, radius: 0.1, density: 1, friction: 0, restitution: 0, group: -1 })
+  const bob = spawnCircle(world, {
+    x: x0,
+    y: y0,
+    radius: 0.1,
+    density: 1,
+    friction: 0,
+    restitution: 0,
+    group: -1,
+  })
   spawnDistanceJoint(world, { a: 0, b: bob, anchorA: { x: 0, y: 0 }, anchorB: { x: x0, y: y0 }, length: L })
   const h = world.settings.dt / world.settings.substeps
   const P = world.components.Position,
