@@ -101,6 +101,7 @@ export const detectContacts = defineSystem({
       grid: null,
       manifold: createManifold(),
       table: createPairTable(1024),
+      tableFilled: false,
       sensors: createSensorState(),
       narrow: {
         px: c.Position.x,
@@ -188,6 +189,7 @@ export const detectContacts = defineSystem({
  * @property {ReturnType<typeof createGridScratch> | null} grid  grid scratch (broadphase 'grid')
  * @property {Float64Array} manifold  kernel output scratch
  * @property {import('../src/collision/pair-table.js').PairTable} table  last step's pair key → manifold
+ * @property {boolean} tableFilled  `table` holds this step's previous store (filled on first need)
  * @property {import('../src/collision/events.js').SensorState} sensors
  * @property {import('../src/collision/narrowphase.js').NarrowContext} narrow  what the kernels read
  * @property {(() => void)[]} unobserve
@@ -476,8 +478,8 @@ function chooseSweepAxis(bp, colliders) {
 }
 
 /**
- * 4. Take the spare contact buffer for this step and index last step's manifolds by pair key
- * (their `matched` flags are set by the narrow phase); clear the event lists.
+ * 4. Take the spare contact buffer for this step; clear the event lists. Last step's manifolds
+ * are found by pair key (prevIndex; their `matched` flags are set by the narrow phase).
  * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
  * @returns {import('../src/collision/contact-store.js').ContactStore}
  */
@@ -485,13 +487,29 @@ function matchPrevious(world, bp) {
   const prev = /** @type {import('../src/collision/contact-store.js').ContactStore} */ (world.contacts)
   let cur = /** @type {import('../src/collision/contact-store.js').ContactStore} */ (world.contactsPrev)
   if (cur.capacity < prev.capacity) cur = createContactStore(prev.capacity)
-  const table = (bp.table = resetPairTable(bp.table, prev.count))
-  for (let i = 0; i < prev.count; i++) pairTableSet(table, prev.key[i], i)
+  bp.tableFilled = false // filled on the narrow phase's first miss (prevIndex)
   prev.matched.fill(0, 0, prev.count)
   const ev = /** @type {import('../src/collision/events.js').Events} */ (world.events)
   clearEvents(ev)
   flushPendingEvents(ev, world.pendingEvents) // ends of pairs whose body was removed
   return cur
+}
+
+/**
+ * Index in last step's store of the manifold with pair key `key`, or −1. The key table is filled
+ * on the first call of a step (a settled scene, whose manifolds come in last step's order, never
+ * needs it).
+ * @param {BroadPhase} bp
+ * @param {import('../src/collision/contact-store.js').ContactStore} prev
+ * @param {number} key
+ */
+function prevIndex(bp, prev, key) {
+  if (!bp.tableFilled) {
+    const table = (bp.table = resetPairTable(bp.table, prev.count))
+    for (let i = 0; i < prev.count; i++) pairTableSet(table, prev.key[i], i)
+    bp.tableFilled = true
+  }
+  return pairTableGet(bp.table, key)
 }
 
 /**
@@ -522,7 +540,7 @@ function narrowPhase(world, bp, cur, dt) {
   const fr = c.Material.friction,
     rest = c.Material.restitution,
     rthr = c.Material.restitutionThreshold
-  const { cls, flags, ext, table } = bp
+  const { cls, flags, ext } = bp
   const narrow = bp.narrow
   // the vertex pool may have been replaced by a larger one at spawn time
   narrow.verts = world.shapes.verts
@@ -582,7 +600,9 @@ function narrowPhase(world, bp, cur, dt) {
     if (!fullSweep) motion = Math.min(motion, 0.5 * Math.min(bound[a], bound[b]))
     else if (bp.wallSweep > 0 && (ca < AWAKE || cb < AWAKE)) motion = Math.max(motion, bp.wallSweep)
     const margin = spec + motion
-    const pi = pairTableGet(table, key)
+    // last step's manifold of this pair: while the pair list and what it touches are as last
+    // step's, the manifolds come in last step's order, so the one at this index is tried first
+    const pi = count < prev.count && prev.key[count] === key ? count : prevIndex(bp, prev, key)
     // Manifold reuse (docs/architecture.md): a pair without a disc keeps its kernel output in
     // the shapes' frames; while B's pose in A's frame stays within `reuse` of the pose the kernel
     // ran at, the manifold is rebuilt from it (the separations corrected for the small motion)
