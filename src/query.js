@@ -30,10 +30,34 @@
  */
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'
-import { collideCapsuleCircle, collideCapsulePolygon, collideCapsules } from './collide/capsules.js'
+import {
+  collideCapsuleCircleBlock,
+  collideCapsulePolygonBlock,
+  collideCapsulesBlock,
+} from './collide/capsules.js'
 import { collideCircles } from './collide/circles.js'
 import {
   createManifold,
+  createPairBlock,
+  K_A1X,
+  K_A1Y,
+  K_A2X,
+  K_A2Y,
+  K_AC,
+  K_AS,
+  K_AX,
+  K_AY,
+  K_B1X,
+  K_B1Y,
+  K_B2X,
+  K_B2Y,
+  K_BC,
+  K_BS,
+  K_BX,
+  K_BY,
+  K_MARGIN,
+  K_RA,
+  K_RB,
   M_NX,
   M_NY,
   M_POINT_STRIDE,
@@ -42,8 +66,8 @@ import {
   P_AAY,
   P_SEP,
 } from './collide/manifold.js'
-import { collidePolygonCircle } from './collide/polygon-circle.js'
-import { collidePolygons } from './collide/polygons.js'
+import { collidePolygonCircleBlock } from './collide/polygon-circle.js'
+import { collidePolygonsBlock } from './collide/polygons.js'
 import {
   pointInCapsule,
   pointInCircle,
@@ -157,6 +181,8 @@ function createQueryCache(n) {
     pe: new Float64Array(12),
     pq: new Float64Array(12),
     manifold: createManifold(),
+    /** the kernels' pair block (src/collide/manifold.js) */
+    block: createPairBlock(),
     ray: new Float64Array(3),
     qbox: new Float64Array(4),
     /** 1 when the last collideProxies call put the query shape as the kernel's A */
@@ -940,89 +966,36 @@ function collideProxies(q, sx, sy, margin) {
     tb = B[TYPE]
   let pc
   if (ta === SHAPE_CIRCLE) pc = collideCircles(ax, ay, A[R], bx, by, B[R], margin, out)
-  else if (ta === SHAPE_POLYGON && tb === SHAPE_CIRCLE)
-    pc = collidePolygonCircle(ax, ay, A[C], A[S], q.verts, q.norms, A[OFF], A[CNT], bx, by, B[R], margin, out)
-  else if (ta === SHAPE_POLYGON)
-    pc = collidePolygons(
-      ax,
-      ay,
-      A[C],
-      A[S],
-      A[OFF],
-      A[CNT],
-      bx,
-      by,
-      B[C],
-      B[S],
-      B[OFF],
-      B[CNT],
-      q.verts,
-      q.norms,
-      margin,
-      out,
-    )
-  else if (tb === SHAPE_CIRCLE)
-    pc = collideCapsuleCircle(
-      ax,
-      ay,
-      A[C],
-      A[S],
-      A[P1X],
-      A[P1Y],
-      A[P2X],
-      A[P2Y],
-      A[R],
-      bx,
-      by,
-      B[R],
-      margin,
-      out,
-    )
-  else if (tb === SHAPE_POLYGON)
-    pc = collideCapsulePolygon(
-      ax,
-      ay,
-      A[C],
-      A[S],
-      A[P1X],
-      A[P1Y],
-      A[P2X],
-      A[P2Y],
-      A[R],
-      bx,
-      by,
-      B[C],
-      B[S],
-      B[OFF],
-      B[CNT],
-      q.verts,
-      q.norms,
-      margin,
-      out,
-    )
-  else
-    pc = collideCapsules(
-      ax,
-      ay,
-      A[C],
-      A[S],
-      A[P1X],
-      A[P1Y],
-      A[P2X],
-      A[P2Y],
-      A[R],
-      bx,
-      by,
-      B[C],
-      B[S],
-      B[P1X],
-      B[P1Y],
-      B[P2X],
-      B[P2Y],
-      B[R],
-      margin,
-      out,
-    )
+  else {
+    // every other pair through the pair block: poses, shapes' doubles and margin (src/collide/manifold.js)
+    const k = q.block
+    k[K_AX] = ax
+    k[K_AY] = ay
+    k[K_AC] = A[C]
+    k[K_AS] = A[S]
+    k[K_RA] = A[R]
+    k[K_A1X] = A[P1X]
+    k[K_A1Y] = A[P1Y]
+    k[K_A2X] = A[P2X]
+    k[K_A2Y] = A[P2Y]
+    k[K_BX] = bx
+    k[K_BY] = by
+    k[K_BC] = B[C]
+    k[K_BS] = B[S]
+    k[K_RB] = B[R]
+    k[K_B1X] = B[P1X]
+    k[K_B1Y] = B[P1Y]
+    k[K_B2X] = B[P2X]
+    k[K_B2Y] = B[P2Y]
+    k[K_MARGIN] = margin
+    if (ta === SHAPE_POLYGON && tb === SHAPE_CIRCLE)
+      pc = collidePolygonCircleBlock(k, q.verts, q.norms, A[OFF], A[CNT], out)
+    else if (ta === SHAPE_POLYGON)
+      pc = collidePolygonsBlock(k, q.verts, q.norms, A[OFF], A[CNT], B[OFF], B[CNT], out)
+    else if (tb === SHAPE_CIRCLE) pc = collideCapsuleCircleBlock(k, out)
+    else if (tb === SHAPE_POLYGON) pc = collideCapsulePolygonBlock(k, q.verts, q.norms, B[OFF], B[CNT], out)
+    else pc = collideCapsulesBlock(k, out)
+  }
   if (queryIsA && pc > 0) {
     // normal body → query shape; anchors are kept relative to A's centre (the point is rebuilt
     // from them by the caller, see contactPoint)

@@ -23,6 +23,7 @@ import { capsuleAABB, circleAABB, polygonAABB } from '../src/collide/aabb.js'
 import { collideCircles } from '../src/collide/circles.js'
 import {
   createManifold,
+  createPairBlock,
   M_NX,
   M_NY,
   M_POINT_STRIDE,
@@ -113,6 +114,7 @@ export const detectContacts = defineSystem({
         krad: c.Capsule.radius,
         verts: world.shapes.verts,
         norms: world.shapes.norms,
+        block: createPairBlock(),
       },
       unobserve: [],
     }

@@ -2,7 +2,7 @@ import fc from 'fast-check'
 import { describe, expect, it } from 'vitest'
 import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from '../src/collide/aabb.js'
-import { createManifold, M_POINT_STRIDE, M_POINTS, P_SEP } from '../src/collide/manifold.js'
+import { createManifold, createPairBlock, M_POINT_STRIDE, M_POINTS, P_SEP } from '../src/collide/manifold.js'
 import {
   pointInCapsule,
   pointInCircle,
@@ -391,6 +391,7 @@ describe('queries equal brute force on random worlds (property)', () => {
             krad: c.Capsule.radius,
             verts: world.shapes.verts,
             norms: world.shapes.norms,
+            block: createPairBlock(),
           }
           const m = createManifold()
           const T = c.Shape.type

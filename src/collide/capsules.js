@@ -6,11 +6,51 @@
  * vertices. Feature ids follow ./manifold.js: (A's feature) << 8 | (B's feature), with a capsule's
  * endpoints as vertices 0 (p1) and 1 (p2) and its core as edge 0 (p1→p2) or 1 (p2→p1) | ID_EDGE.
  * Capsule–circle contacts are single smooth points with id 0.
+ *
+ * Each kernel proper is a *Block function reading poses, shapes and margin from a pair block
+ * (./manifold.js) so that no double is boxed on its calls; the scalar forms write the block.
  */
 import {
   clipEdges,
+  createPairBlock,
   flipManifold,
   ID_EDGE,
+  K_A1X,
+  K_A1Y,
+  K_A2X,
+  K_A2Y,
+  K_AC,
+  K_AS,
+  K_AX,
+  K_AY,
+  K_B1X,
+  K_B1Y,
+  K_B2X,
+  K_B2Y,
+  K_BC,
+  K_BS,
+  K_BX,
+  K_BY,
+  K_C,
+  K_MARGIN,
+  K_NX,
+  K_NY,
+  K_OUT,
+  K_R1,
+  K_R2,
+  K_RA,
+  K_RB,
+  K_S,
+  K_TX,
+  K_TY,
+  K_V11X,
+  K_V11Y,
+  K_V12X,
+  K_V12Y,
+  K_V21X,
+  K_V21Y,
+  K_V22X,
+  K_V22Y,
   LINEAR_SLOP,
   M_COUNT,
   M_NX,
@@ -22,7 +62,7 @@ import {
   vertexContact,
   writePoint,
 } from './manifold.js'
-import { collidePolygonCircle } from './polygon-circle.js'
+import { collidePolygonCircleBlock } from './polygon-circle.js'
 
 /**
  * Segments shorter than this are treated as a point (the capsule is a circle): the direction
@@ -48,9 +88,63 @@ const DEGENERATE_LENGTH = 1e-12
  * @param {number} rb circle radius, ≥ 0
  * @param {number} margin speculative distance
  * @param {Float64Array} out manifold, overwritten; normal points capsule → circle
+ * @param {Float64Array} [kb] pair block to work in (createPairBlock); a new one per call if omitted
  * @returns {number} pointCount (0 or 1)
  */
-export function collideCapsuleCircle(ax, ay, ac, as, p1x, p1y, p2x, p2y, ra, bx, by, rb, margin, out) {
+export function collideCapsuleCircle(
+  ax,
+  ay,
+  ac,
+  as,
+  p1x,
+  p1y,
+  p2x,
+  p2y,
+  ra,
+  bx,
+  by,
+  rb,
+  margin,
+  out,
+  kb = createPairBlock(),
+) {
+  kb[K_AX] = ax
+  kb[K_AY] = ay
+  kb[K_AC] = ac
+  kb[K_AS] = as
+  kb[K_A1X] = p1x
+  kb[K_A1Y] = p1y
+  kb[K_A2X] = p2x
+  kb[K_A2Y] = p2y
+  kb[K_RA] = ra
+  kb[K_BX] = bx
+  kb[K_BY] = by
+  kb[K_RB] = rb
+  kb[K_MARGIN] = margin
+  return collideCapsuleCircleBlock(kb, out)
+}
+
+/**
+ * collideCapsuleCircle from a pair block: capsule A's pose K_AX … K_AS, core K_A1X … K_A2Y and
+ * radius K_RA; circle B's centre K_BX, K_BY and radius K_RB; K_MARGIN.
+ * @param {Float64Array} kb pair block
+ * @param {Float64Array} out manifold, overwritten; normal points capsule → circle
+ * @returns {number} pointCount (0 or 1)
+ */
+export function collideCapsuleCircleBlock(kb, out) {
+  const ax = kb[K_AX],
+    ay = kb[K_AY],
+    ac = kb[K_AC],
+    as = kb[K_AS]
+  const p1x = kb[K_A1X],
+    p1y = kb[K_A1Y],
+    p2x = kb[K_A2X],
+    p2y = kb[K_A2Y],
+    ra = kb[K_RA]
+  const bx = kb[K_BX],
+    by = kb[K_BY],
+    rb = kb[K_RB]
+  const margin = kb[K_MARGIN]
   // endpoints in world frame
   const w1x = ax + ac * p1x - as * p1y
   const w1y = ay + as * p1x + ac * p1y
@@ -125,6 +219,7 @@ export function collideCapsuleCircle(ax, ay, ac, as, p1x, p1y, p2x, p2y, ra, bx,
  * @param {Float64Array} norms normal pool
  * @param {number} margin speculative distance
  * @param {Float64Array} out manifold, overwritten; normal points capsule → polygon
+ * @param {Float64Array} [kb] pair block to work in (createPairBlock); a new one per call if omitted
  * @returns {number} pointCount (0, 1 or 2)
  */
 export function collideCapsulePolygon(
@@ -147,7 +242,51 @@ export function collideCapsulePolygon(
   norms,
   margin,
   out,
+  kb = createPairBlock(),
 ) {
+  kb[K_AX] = ax
+  kb[K_AY] = ay
+  kb[K_AC] = ac
+  kb[K_AS] = as
+  kb[K_A1X] = p1x
+  kb[K_A1Y] = p1y
+  kb[K_A2X] = p2x
+  kb[K_A2Y] = p2y
+  kb[K_RA] = ra
+  kb[K_BX] = bx
+  kb[K_BY] = by
+  kb[K_BC] = bc
+  kb[K_BS] = bs
+  kb[K_MARGIN] = margin
+  return collideCapsulePolygonBlock(kb, verts, norms, offB, countB, out)
+}
+
+/**
+ * collideCapsulePolygon from a pair block: capsule A's pose K_AX … K_AS, core K_A1X … K_A2Y and
+ * radius K_RA; polygon B's pose K_BX … K_BS; K_MARGIN. The block's other slots are overwritten.
+ * @param {Float64Array} kb pair block
+ * @param {Float64Array} verts vertex pool
+ * @param {Float64Array} norms normal pool
+ * @param {number} offB polygon's first vertex index in the pools
+ * @param {number} countB polygon's vertex count
+ * @param {Float64Array} out manifold, overwritten; normal points capsule → polygon
+ * @returns {number} pointCount (0, 1 or 2)
+ */
+export function collideCapsulePolygonBlock(kb, verts, norms, offB, countB, out) {
+  const ax = kb[K_AX],
+    ay = kb[K_AY],
+    ac = kb[K_AC],
+    as = kb[K_AS]
+  const p1x = kb[K_A1X],
+    p1y = kb[K_A1Y],
+    p2x = kb[K_A2X],
+    p2y = kb[K_A2Y],
+    ra = kb[K_RA]
+  const bx = kb[K_BX],
+    by = kb[K_BY],
+    bc = kb[K_BC],
+    bs = kb[K_BS]
+  const margin = kb[K_MARGIN]
   // capsule frame → B frame: rotation R_Bᵀ·R_A, translation R_Bᵀ·(a − b)
   const c = bc * ac + bs * as
   const s = bc * as - bs * ac
@@ -166,8 +305,20 @@ export function collideCapsulePolygon(
     // point-like core: a circle of radius ra at p1, solved as polygon–circle with roles swapped
     const wx = ax + ac * p1x - as * p1y
     const wy = ay + as * p1x + ac * p1y
-    collidePolygonCircle(bx, by, bc, bs, verts, norms, offB, countB, wx, wy, ra, margin, out)
-    return flipManifold(out, bx, by, ax, ay)
+    // the block becomes the swapped pair: A = the polygon, B = the circle (margin kept)
+    kb[K_C] = bx
+    kb[K_S] = by
+    kb[K_TX] = ax
+    kb[K_TY] = ay
+    kb[K_AX] = bx
+    kb[K_AY] = by
+    kb[K_AC] = bc
+    kb[K_AS] = bs
+    kb[K_BX] = wx
+    kb[K_BY] = wy
+    kb[K_RB] = ra
+    collidePolygonCircleBlock(kb, verts, norms, offB, countB, out)
+    return flipManifold(out, kb, K_C)
   }
   // capsule edge 0 normal (edge 1 has the opposite one)
   const cnx = ey / len
@@ -275,67 +426,33 @@ export function collideCapsulePolygon(
     r2 = ra
   }
 
+  kb[K_NX] = nx
+  kb[K_NY] = ny
+  kb[K_V11X] = v11x
+  kb[K_V11Y] = v11y
+  kb[K_V12X] = v12x
+  kb[K_V12Y] = v12y
+  kb[K_V21X] = v21x
+  kb[K_V21Y] = v21y
+  kb[K_V22X] = v22x
+  kb[K_V22Y] = v22y
+  kb[K_R1] = r1
+  kb[K_R2] = r2
   if (sepA + ra > VERTEX_CONTACT_MIN_SEPARATION || sepB + ra > VERTEX_CONTACT_MIN_SEPARATION) {
     // cores apart: check for a vertex–vertex (capsule end against polygon corner) closest pair
-    segmentClosest(v11x, v11y, v12x, v12y, v21x, v21y, v22x, v22y, out, M_POINTS)
+    segmentClosest(kb, out, M_POINTS)
     const f1 = out[M_POINTS]
     const f2 = out[M_POINTS + 1]
     if ((f1 === 0 || f1 === 1) && (f2 === 0 || f2 === 1)) {
       const refV = f1 === 0 ? i11 : i12
       const incV = f2 === 0 ? i21 : i22
       const id = flip ? (incV << 8) | refV : (refV << 8) | incV
-      return vertexContact(
-        out,
-        margin,
-        flip,
-        bx,
-        by,
-        bc,
-        bs,
-        ax,
-        ay,
-        bx,
-        by,
-        f1 === 0 ? v11x : v12x,
-        f1 === 0 ? v11y : v12y,
-        f2 === 0 ? v21x : v22x,
-        f2 === 0 ? v21y : v22y,
-        r1,
-        r2,
-        id,
-      )
+      // everything is in B's frame
+      return vertexContact(out, kb, flip, K_BX, f1 === 0 ? K_V11X : K_V12X, f2 === 0 ? K_V21X : K_V22X, id)
     }
   }
   // normal n points reference → incident; the capsule is A, so flip ⇔ reference is the polygon
-  return clipEdges(
-    out,
-    margin,
-    flip,
-    bx,
-    by,
-    bc,
-    bs,
-    ax,
-    ay,
-    bx,
-    by,
-    nx,
-    ny,
-    v11x,
-    v11y,
-    v12x,
-    v12y,
-    v21x,
-    v21y,
-    v22x,
-    v22y,
-    r1,
-    r2,
-    i11,
-    i12,
-    i21,
-    i22,
-  )
+  return clipEdges(out, kb, flip, K_BX, i11, i12, i21, i22)
 }
 
 /**
@@ -367,6 +484,7 @@ export function collideCapsulePolygon(
  * @param {number} rb B's radius, ≥ 0
  * @param {number} margin speculative distance
  * @param {Float64Array} out manifold, overwritten; normal points A → B
+ * @param {Float64Array} [kb] pair block to work in (createPairBlock); a new one per call if omitted
  * @returns {number} pointCount (0, 1 or 2)
  */
 export function collideCapsules(
@@ -390,7 +508,57 @@ export function collideCapsules(
   rb,
   margin,
   out,
+  kb = createPairBlock(),
 ) {
+  kb[K_AX] = ax
+  kb[K_AY] = ay
+  kb[K_AC] = ac
+  kb[K_AS] = as
+  kb[K_A1X] = a1x
+  kb[K_A1Y] = a1y
+  kb[K_A2X] = a2x
+  kb[K_A2Y] = a2y
+  kb[K_RA] = ra
+  kb[K_BX] = bx
+  kb[K_BY] = by
+  kb[K_BC] = bc
+  kb[K_BS] = bs
+  kb[K_B1X] = b1x
+  kb[K_B1Y] = b1y
+  kb[K_B2X] = b2x
+  kb[K_B2Y] = b2y
+  kb[K_RB] = rb
+  kb[K_MARGIN] = margin
+  return collideCapsulesBlock(kb, out)
+}
+
+/**
+ * collideCapsules from a pair block: A's pose K_AX … K_AS, core K_A1X … K_A2Y, radius K_RA;
+ * B's K_BX … K_BS, K_B1X … K_B2Y, K_RB; K_MARGIN. The block's other slots are overwritten.
+ * @param {Float64Array} kb pair block
+ * @param {Float64Array} out manifold, overwritten; normal points A → B
+ * @returns {number} pointCount (0, 1 or 2)
+ */
+export function collideCapsulesBlock(kb, out) {
+  const ax = kb[K_AX],
+    ay = kb[K_AY],
+    ac = kb[K_AC],
+    as = kb[K_AS]
+  const a1x = kb[K_A1X],
+    a1y = kb[K_A1Y],
+    a2x = kb[K_A2X],
+    a2y = kb[K_A2Y],
+    ra = kb[K_RA]
+  const bx = kb[K_BX],
+    by = kb[K_BY],
+    bc = kb[K_BC],
+    bs = kb[K_BS]
+  const b1x = kb[K_B1X],
+    b1y = kb[K_B1Y],
+    b2x = kb[K_B2X],
+    b2y = kb[K_B2Y],
+    rb = kb[K_RB]
+  const margin = kb[K_MARGIN]
   const p1x = ax + ac * a1x - as * a1y
   const p1y = ay + as * a1x + ac * a1y
   const q1x = ax + ac * a2x - as * a2y
@@ -401,7 +569,16 @@ export function collideCapsules(
   const q2y = by + bs * b2x + bc * b2y
   const radius = ra + rb
 
-  const dist2 = segmentClosest(p1x, p1y, q1x, q1y, p2x, p2y, q2x, q2y, out, M_POINTS)
+  kb[K_V11X] = p1x
+  kb[K_V11Y] = p1y
+  kb[K_V12X] = q1x
+  kb[K_V12Y] = q1y
+  kb[K_V21X] = p2x
+  kb[K_V21Y] = p2y
+  kb[K_V22X] = q2x
+  kb[K_V22Y] = q2y
+  segmentClosest(kb, out, M_POINTS)
+  const dist2 = kb[K_OUT]
   const f1 = out[M_POINTS]
   const f2 = out[M_POINTS + 1]
   const dist = Math.sqrt(dist2)

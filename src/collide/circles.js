@@ -1,7 +1,7 @@
 /**
  * Circle–circle narrow phase. Pure kernel: numbers in, manifold out (layout in ./manifold.js).
  */
-import { M_COUNT, M_NX, M_NY, writePoint } from './manifold.js'
+import { M_COUNT, M_NX, M_NY, M_POINTS, P_AAX, P_AAY, P_ABX, P_ABY, P_ID, P_SEP } from './manifold.js'
 
 /**
  * Centre distances at or below this are treated as concentric: the direction B − A is then
@@ -45,6 +45,14 @@ export function collideCircles(ax, ay, ra, bx, by, rb, margin, out) {
   out[M_COUNT] = 1
   out[M_NX] = nx
   out[M_NY] = ny
-  writePoint(out, 0, px, py, ax, ay, bx, by, separation, 0)
+  // point 0 written here rather than by writePoint: detection calls this kernel directly and V8
+  // inlines it there, but in a large caller its inlining budget may run out before the nested
+  // writePoint, whose call would then box eight doubles per circle pair (issue 14)
+  out[M_POINTS + P_AAX] = px - ax
+  out[M_POINTS + P_AAY] = py - ay
+  out[M_POINTS + P_ABX] = px - bx
+  out[M_POINTS + P_ABY] = py - by
+  out[M_POINTS + P_SEP] = separation
+  out[M_POINTS + P_ID] = 0
   return 1
 }

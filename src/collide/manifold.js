@@ -16,6 +16,23 @@
  *
  * Slots of points beyond pointCount hold garbage: kernels use them as scratch space (there is
  * no module-level scratch, see docs/architecture.md).
+ *
+ * Pair block: the kernels' inputs and scratch, a Float64Array(PAIR_BLOCK_SIZE) owned by the caller
+ * (one per world's narrow phase, one per query cache; createPairBlock). The *Block kernels read
+ * both poses, the margin and the shapes' doubles from it and pass doubles between their helpers
+ * through it, so no double crosses a call boundary: V8 passes arguments and return values of a
+ * function it does not inline as tagged values, and a double that is not a small integer is
+ * boxed into a fresh 16-byte heap number on every such call. With scalar argument lists that was
+ * ~40 boxes (~650 B) per polygon pair per step (issue 14; bench/split.js --alloc). Integers
+ * (vertex offsets, counts, feature indices, slot numbers) stay arguments: V8 passes them unboxed.
+ *   K_AX, K_AY, K_AC, K_AS   A's centre of mass (world) and cos, sin of its angle
+ *   K_BX, K_BY, K_BC, K_BS   the same for B (A's four slots and B's are each x, y, cos, sin in
+ *                            that order: the helpers take a frame as the index of its first slot)
+ *   K_MARGIN                 speculative distance, m
+ *   K_RA, K_A1X … K_A2Y      A's radius (circle, capsule) and capsule core endpoints (local)
+ *   K_RB, K_B1X … K_B2Y      the same for B
+ *   K_NX … K_TY              scratch of the kernels' helpers (reference normal and edges, radii,
+ *                            a returned separation, a transform), overwritten by every call
  */
 
 import { LINEAR_SLOP } from '../math/tolerances.js'
@@ -32,6 +49,49 @@ export const P_ABX = 2
 export const P_ABY = 3
 export const P_SEP = 4
 export const P_ID = 5
+
+export const K_AX = 0
+export const K_AY = 1
+export const K_AC = 2
+export const K_AS = 3
+export const K_BX = 4
+export const K_BY = 5
+export const K_BC = 6
+export const K_BS = 7
+export const K_MARGIN = 8
+export const K_RA = 9
+export const K_A1X = 10
+export const K_A1Y = 11
+export const K_A2X = 12
+export const K_A2Y = 13
+export const K_RB = 14
+export const K_B1X = 15
+export const K_B1Y = 16
+export const K_B2X = 17
+export const K_B2Y = 18
+/** reference normal (frame F) for clipEdges */
+export const K_NX = 19
+export const K_NY = 20
+/** reference edge v11 → v12 and incident edge v21 → v22 (frame F); segmentClosest's two segments */
+export const K_V11X = 21
+export const K_V11Y = 22
+export const K_V12X = 23
+export const K_V12Y = 24
+export const K_V21X = 25
+export const K_V21Y = 26
+export const K_V22X = 27
+export const K_V22Y = 28
+/** reference and incident radius for clipEdges and vertexContact */
+export const K_R1 = 29
+export const K_R2 = 30
+/** a helper's returned double (maxSeparation's separation, segmentClosest's squared distance) */
+export const K_OUT = 31
+/** a rotation (cos, sin) and translation handed to a helper */
+export const K_C = 32
+export const K_S = 33
+export const K_TX = 34
+export const K_TY = 35
+export const PAIR_BLOCK_SIZE = 36
 
 /**
  * Box2D's linear slop (5 mm, src/math/tolerances.js): the penetration the solver tolerates at
@@ -77,6 +137,13 @@ export function createManifold() {
 }
 
 /**
+ * @returns {Float64Array} zeroed pair block of PAIR_BLOCK_SIZE slots (layout in the module comment)
+ */
+export function createPairBlock() {
+  return new Float64Array(PAIR_BLOCK_SIZE)
+}
+
+/**
  * Write contact point `i` from its world position.
  * @param {Float64Array} out manifold
  * @param {number} i point index 0 or 1
@@ -104,13 +171,16 @@ export function writePoint(out, i, px, py, ax, ay, bx, by, separation, id) {
  * Swap the roles of A and B in a finished manifold: negate the normal and re-base the anchors.
  * Used when a kernel for (B, A) computes a (A, B) query.
  * @param {Float64Array} out manifold computed with A = old, B = new A
- * @param {number} oldAx old A's centre (becomes B)
- * @param {number} oldAy
- * @param {number} newAx new A's centre (was B)
- * @param {number} newAy
+ * @param {Float64Array} kb pair block holding, from slot o: old A's centre (becomes B) x, y, then
+ *   new A's centre (was B) x, y
+ * @param {number} o first of the four slots
  * @returns {number} pointCount
  */
-export function flipManifold(out, oldAx, oldAy, newAx, newAy) {
+export function flipManifold(out, kb, o) {
+  const oldAx = kb[o],
+    oldAy = kb[o + 1],
+    newAx = kb[o + 2],
+    newAy = kb[o + 3]
   const count = out[M_COUNT]
   out[M_NX] = -out[M_NX]
   out[M_NY] = -out[M_NY]
@@ -130,21 +200,24 @@ export function flipManifold(out, oldAx, oldAy, newAx, newAy) {
 
 /**
  * Closest points of segments p1→q1 and p2→q2 (Ericson, Real-Time Collision Detection §5.1.9,
- * with its degenerate-segment branches). Writes the fractions f1 (along segment 1) and f2 into
- * out[o], out[o + 1]; both are exactly 0 or 1 when an endpoint is closest, which callers test.
- * @param {number} p1x
- * @param {number} p1y
- * @param {number} q1x
- * @param {number} q1y
- * @param {number} p2x
- * @param {number} p2y
- * @param {number} q2x
- * @param {number} q2y
+ * with its degenerate-segment branches), read from the pair block's edge slots: p1 = K_V11,
+ * q1 = K_V12, p2 = K_V21, q2 = K_V22. Writes the fractions f1 (along segment 1) and f2 into
+ * out[o], out[o + 1] (both exactly 0 or 1 when an endpoint is closest, which callers test) and
+ * the squared distance between the closest points into kb[K_OUT].
+ * @param {Float64Array} kb pair block
  * @param {Float64Array} out scratch destination
  * @param {number} o offset of the two fractions
- * @returns {number} squared distance between the closest points
+ * @returns {void}
  */
-export function segmentClosest(p1x, p1y, q1x, q1y, p2x, p2y, q2x, q2y, out, o) {
+export function segmentClosest(kb, out, o) {
+  const p1x = kb[K_V11X],
+    p1y = kb[K_V11Y],
+    q1x = kb[K_V12X],
+    q1y = kb[K_V12Y]
+  const p2x = kb[K_V21X],
+    p2y = kb[K_V21Y],
+    q2x = kb[K_V22X],
+    q2y = kb[K_V22Y]
   const d1x = q1x - p1x
   const d1y = q1y - p1y
   const d2x = q2x - p2x
@@ -158,24 +231,34 @@ export function segmentClosest(p1x, p1y, q1x, q1y, p2x, p2y, q2x, q2y, out, o) {
   let t = 0
   // Squared lengths below this are points: (1e-12 m)² is far below any shape the engine keeps.
   const eps = 1e-24
+  // the clamps to [0, 1] are written out: a helper returning a double would box it if not inlined
   if (a <= eps) {
-    if (e > eps) t = clamp01(f / e)
+    if (e > eps) {
+      const u = f / e
+      t = u < 0 ? 0 : Math.min(u, 1)
+    }
   } else {
     const c = d1x * rx + d1y * ry
     if (e <= eps) {
-      s = clamp01(-c / a)
+      const u = -c / a
+      s = u < 0 ? 0 : Math.min(u, 1)
     } else {
       const b = d1x * d2x + d1y * d2y
       const denom = a * e - b * b
       // parallel segments (denom 0): any s works, take s = 0 and let the clamp on t fix it up
-      s = denom > 0 ? clamp01((b * f - c * e) / denom) : 0
+      if (denom > 0) {
+        const u = (b * f - c * e) / denom
+        s = u < 0 ? 0 : Math.min(u, 1)
+      }
       t = (b * s + f) / e
       if (t < 0) {
         t = 0
-        s = clamp01(-c / a)
+        const u = -c / a
+        s = u < 0 ? 0 : Math.min(u, 1)
       } else if (t > 1) {
         t = 1
-        s = clamp01((b - c) / a)
+        const u = (b - c) / a
+        s = u < 0 ? 0 : Math.min(u, 1)
       }
     }
   }
@@ -183,50 +266,43 @@ export function segmentClosest(p1x, p1y, q1x, q1y, p2x, p2y, q2x, q2y, out, o) {
   out[o + 1] = t
   const dx = p2x + t * d2x - (p1x + s * d1x)
   const dy = p2y + t * d2y - (p1y + s * d1y)
-  return dx * dx + dy * dy
+  kb[K_OUT] = dx * dx + dy * dy
 }
 
 /**
- * @param {number} x
- * @returns {number} x clamped to [0, 1]
- */
-function clamp01(x) {
-  return x < 0 ? 0 : Math.min(x, 1)
-}
-
-/**
- * Single contact between a reference vertex p (rounded by r1) and an incident vertex q (rounded
- * by r2), both in a frame F whose world transform is (fx, fy, fc, fs). The normal is (q − p)/|q − p|
- * from reference to incident, negated in the output when `flip` (reference = shape B).
+ * Single contact between a reference vertex p (rounded by r1 = kb[K_R1]) and an incident vertex q
+ * (rounded by r2 = kb[K_R2]), both in a frame F whose world transform (x, y, cos, sin) is the
+ * four block slots from fBase (K_AX: A's pose, K_BX: B's). The normal is (q − p)/|q − p| from
+ * reference to incident, negated in the output when `flip` (reference = shape B). The margin
+ * and the centres of A and B are the block's K_MARGIN, K_AX, K_AY, K_BX, K_BY.
  * @param {Float64Array} out manifold
- * @param {number} margin speculative distance
+ * @param {Float64Array} kb pair block
  * @param {boolean} flip reference shape is B
- * @param {number} fx frame origin (world)
- * @param {number} fy
- * @param {number} fc frame rotation cos
- * @param {number} fs frame rotation sin
- * @param {number} ax A's centre (world)
- * @param {number} ay
- * @param {number} bx B's centre (world)
- * @param {number} by
- * @param {number} px reference vertex (frame F)
- * @param {number} py
- * @param {number} qx incident vertex (frame F)
- * @param {number} qy
- * @param {number} r1 reference radius
- * @param {number} r2 incident radius
+ * @param {number} fBase first slot of frame F's pose in kb
+ * @param {number} pSlot slot of the reference vertex's x (y follows), frame F
+ * @param {number} qSlot slot of the incident vertex's x (y follows), frame F
  * @param {number} id feature key
  * @returns {number} pointCount
  */
-export function vertexContact(out, margin, flip, fx, fy, fc, fs, ax, ay, bx, by, px, py, qx, qy, r1, r2, id) {
+export function vertexContact(out, kb, flip, fBase, pSlot, qSlot, id) {
+  const px = kb[pSlot],
+    py = kb[pSlot + 1],
+    qx = kb[qSlot],
+    qy = kb[qSlot + 1]
+  const r1 = kb[K_R1],
+    r2 = kb[K_R2]
   const dx = qx - px
   const dy = qy - py
   const dist = Math.sqrt(dx * dx + dy * dy)
   const separation = dist - r1 - r2
-  if (!(separation < margin) || !(dist > 0)) {
+  if (!(separation < kb[K_MARGIN]) || !(dist > 0)) {
     out[M_COUNT] = 0
     return 0
   }
+  const fx = kb[fBase],
+    fy = kb[fBase + 1],
+    fc = kb[fBase + 2],
+    fs = kb[fBase + 3]
   const nx = dx / dist
   const ny = dy / dist
   // midpoint of the surface points p + r1·n and q − r2·n
@@ -236,79 +312,68 @@ export function vertexContact(out, margin, flip, fx, fy, fc, fs, ax, ay, bx, by,
   out[M_COUNT] = 1
   out[M_NX] = sign * (fc * nx - fs * ny)
   out[M_NY] = sign * (fs * nx + fc * ny)
-  writePoint(out, 0, fx + fc * mx - fs * my, fy + fs * mx + fc * my, ax, ay, bx, by, separation, id)
+  writePoint(
+    out,
+    0,
+    fx + fc * mx - fs * my,
+    fy + fs * mx + fc * my,
+    kb[K_AX],
+    kb[K_AY],
+    kb[K_BX],
+    kb[K_BY],
+    separation,
+    id,
+  )
   return 1
 }
 
 /**
  * Clip an incident edge v21→v22 against the side planes of a reference edge v11→v12 with outward
- * normal n (Sutherland–Hodgman on a segment, as in Box2D's b2ClipPolygons), all in a frame F with
- * world transform (fx, fy, fc, fs). The reference edge runs along the tangent t = (−n.y, n.x);
- * the incident edge, being the most anti-parallel one, runs against it, so v21 is its "upper" end.
- * Each kept point's separation is measured along n from the reference face; the point written is
- * the midpoint between the (radius-offset) surfaces. Points with separation ≥ margin are dropped.
+ * normal n (Sutherland–Hodgman on a segment, as in Box2D's b2ClipPolygons), all in a frame F whose
+ * world transform is the four block slots from fBase (see vertexContact). The reference edge runs
+ * along the tangent t = (−n.y, n.x); the incident edge, being the most anti-parallel one, runs
+ * against it, so v21 is its "upper" end. Each kept point's separation is measured along n from the
+ * reference face; the point written is the midpoint between the (radius-offset) surfaces. Points
+ * with separation ≥ margin are dropped.
+ *
+ * Inputs in the pair block: n = K_NX, K_NY; the edges K_V11X … K_V22Y; reference radius K_R1
+ * (capsule) or 0 and incident radius K_R2; the margin K_MARGIN; A's and B's centres.
  *
  * Deviation from b2ClipPolygons: if the incident edge lies wholly outside the reference edge's
  * side planes (possible only in degenerate near-miss configurations), Box2D extrapolates the
  * lerp; here the nearest incident vertex alone is kept, so no point ever lies off the incident edge.
  * @param {Float64Array} out manifold
- * @param {number} margin speculative distance
+ * @param {Float64Array} kb pair block
  * @param {boolean} flip reference shape is B (output normal = −n, id halves swapped)
- * @param {number} fx frame origin (world)
- * @param {number} fy
- * @param {number} fc frame rotation cos
- * @param {number} fs frame rotation sin
- * @param {number} ax A's centre (world)
- * @param {number} ay
- * @param {number} bx B's centre (world)
- * @param {number} by
- * @param {number} nx reference normal (frame F)
- * @param {number} ny
- * @param {number} v11x reference edge start (frame F)
- * @param {number} v11y
- * @param {number} v12x reference edge end
- * @param {number} v12y
- * @param {number} v21x incident edge start
- * @param {number} v21y
- * @param {number} v22x incident edge end
- * @param {number} v22y
- * @param {number} r1 reference radius (capsule) or 0
- * @param {number} r2 incident radius or 0
+ * @param {number} fBase first slot of frame F's pose in kb
  * @param {number} i11 reference vertex indices (for ids); i11 is also the reference edge index
  * @param {number} i12
  * @param {number} i21 incident vertex indices; i21 is also the incident edge index
  * @param {number} i22
  * @returns {number} pointCount
  */
-export function clipEdges(
-  out,
-  margin,
-  flip,
-  fx,
-  fy,
-  fc,
-  fs,
-  ax,
-  ay,
-  bx,
-  by,
-  nx,
-  ny,
-  v11x,
-  v11y,
-  v12x,
-  v12y,
-  v21x,
-  v21y,
-  v22x,
-  v22y,
-  r1,
-  r2,
-  i11,
-  i12,
-  i21,
-  i22,
-) {
+export function clipEdges(out, kb, flip, fBase, i11, i12, i21, i22) {
+  const nx = kb[K_NX],
+    ny = kb[K_NY]
+  const v11x = kb[K_V11X],
+    v11y = kb[K_V11Y],
+    v12x = kb[K_V12X],
+    v12y = kb[K_V12Y]
+  const v21x = kb[K_V21X],
+    v21y = kb[K_V21Y],
+    v22x = kb[K_V22X],
+    v22y = kb[K_V22Y]
+  const r1 = kb[K_R1],
+    r2 = kb[K_R2]
+  const margin = kb[K_MARGIN]
+  const fx = kb[fBase],
+    fy = kb[fBase + 1],
+    fc = kb[fBase + 2],
+    fs = kb[fBase + 3]
+  const ax = kb[K_AX],
+    ay = kb[K_AY],
+    bx = kb[K_BX],
+    by = kb[K_BY]
   const tx = -ny
   const ty = nx
   const upper1 = (v12x - v11x) * tx + (v12y - v11y) * ty

@@ -2,8 +2,23 @@
  * Convex polygon (A) against circle (B). Pure kernel, after Box2D's b2CollidePolygonAndCircle:
  * work in the polygon's local frame, find the face of maximum separation, then decide between
  * that face and its two end vertices by the circle centre's position along the face.
+ * The kernel proper, collidePolygonCircleBlock, reads its doubles from a pair block (./manifold.js).
  */
-import { M_COUNT, M_NX, M_NY, writePoint } from './manifold.js'
+import {
+  createPairBlock,
+  K_AC,
+  K_AS,
+  K_AX,
+  K_AY,
+  K_BX,
+  K_BY,
+  K_MARGIN,
+  K_RB,
+  M_COUNT,
+  M_NX,
+  M_NY,
+  writePoint,
+} from './manifold.js'
 
 /**
  * @param {number} ax polygon's centre of mass (world)
@@ -19,9 +34,56 @@ import { M_COUNT, M_NX, M_NY, writePoint } from './manifold.js'
  * @param {number} rb circle radius, ≥ 0
  * @param {number} margin speculative distance: report the point while separation < margin
  * @param {Float64Array} out manifold, overwritten; normal points polygon → circle
+ * @param {Float64Array} [kb] pair block to work in (createPairBlock); a new one per call if omitted
  * @returns {number} pointCount (0 or 1)
  */
-export function collidePolygonCircle(ax, ay, ac, as, verts, norms, off, count, bx, by, rb, margin, out) {
+export function collidePolygonCircle(
+  ax,
+  ay,
+  ac,
+  as,
+  verts,
+  norms,
+  off,
+  count,
+  bx,
+  by,
+  rb,
+  margin,
+  out,
+  kb = createPairBlock(),
+) {
+  kb[K_AX] = ax
+  kb[K_AY] = ay
+  kb[K_AC] = ac
+  kb[K_AS] = as
+  kb[K_BX] = bx
+  kb[K_BY] = by
+  kb[K_RB] = rb
+  kb[K_MARGIN] = margin
+  return collidePolygonCircleBlock(kb, verts, norms, off, count, out)
+}
+
+/**
+ * collidePolygonCircle from a pair block: polygon A's pose K_AX … K_AS, circle B's centre
+ * K_BX, K_BY and radius K_RB, K_MARGIN.
+ * @param {Float64Array} kb pair block
+ * @param {Float64Array} verts vertex pool, local to the centre of mass, positive winding
+ * @param {Float64Array} norms outward unit normal pool, parallel to verts
+ * @param {number} off first vertex index of the polygon in the pools
+ * @param {number} count vertex count (3..16)
+ * @param {Float64Array} out manifold, overwritten; normal points polygon → circle
+ * @returns {number} pointCount (0 or 1)
+ */
+export function collidePolygonCircleBlock(kb, verts, norms, off, count, out) {
+  const ax = kb[K_AX],
+    ay = kb[K_AY],
+    ac = kb[K_AC],
+    as = kb[K_AS]
+  const bx = kb[K_BX],
+    by = kb[K_BY],
+    rb = kb[K_RB]
+  const margin = kb[K_MARGIN]
   // circle centre in the polygon's frame: R(angle)ᵀ·(b − a)
   const dx = bx - ax
   const dy = by - ay

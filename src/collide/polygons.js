@@ -13,9 +13,39 @@
  *    against the reference face's side planes and keep up to 2 points with separation < margin.
  *
  * Feature ids: (A's feature) << 8 | (B's feature), vertex k or edge k | ID_EDGE (see ./manifold.js).
+ *
+ * The kernel proper is collidePolygonsBlock, which reads the poses and margin from a pair block
+ * (./manifold.js) so that no double is boxed on its calls; collidePolygons is the scalar form.
  */
 import {
   clipEdges,
+  createPairBlock,
+  K_AC,
+  K_AS,
+  K_AX,
+  K_AY,
+  K_BC,
+  K_BS,
+  K_BX,
+  K_BY,
+  K_C,
+  K_MARGIN,
+  K_NX,
+  K_NY,
+  K_OUT,
+  K_R1,
+  K_R2,
+  K_S,
+  K_TX,
+  K_TY,
+  K_V11X,
+  K_V11Y,
+  K_V12X,
+  K_V12Y,
+  K_V21X,
+  K_V21Y,
+  K_V22X,
+  K_V22Y,
   M_COUNT,
   M_POINTS,
   REFERENCE_FACE_TOLERANCE,
@@ -42,15 +72,17 @@ import {
  * @param {number} count1
  * @param {number} off2
  * @param {number} count2
- * @param {number} c rotation polygon-1 frame → polygon-2 frame
- * @param {number} s
- * @param {number} tx translation polygon-1 frame → polygon-2 frame
- * @param {number} ty
+ * @param {Float64Array} kb pair block: kb[K_C], kb[K_S] the rotation polygon-1 frame → polygon-2
+ *   frame, kb[K_TX], kb[K_TY] the translation; receives the maximum separation at kb[K_OUT]
  * @param {Float64Array} out receives the best edge index at out[slot]
  * @param {number} slot scratch slot
- * @returns {number} the maximum separation
+ * @returns {void}
  */
-function maxSeparation(verts, norms, off1, count1, off2, count2, c, s, tx, ty, out, slot) {
+function maxSeparation(verts, norms, off1, count1, off2, count2, kb, out, slot) {
+  const c = kb[K_C],
+    s = kb[K_S],
+    tx = kb[K_TX],
+    ty = kb[K_TY]
   const b1 = 2 * off1
   const b2 = 2 * off2
   const end2 = b2 + 2 * count2
@@ -106,7 +138,8 @@ function maxSeparation(verts, norms, off1, count1, off2, count2, c, s, tx, ty, o
       best = 3
     }
     out[slot] = best
-    return sep
+    kb[K_OUT] = sep
+    return
   }
 
   let best = 0
@@ -129,11 +162,12 @@ function maxSeparation(verts, norms, off1, count1, off2, count2, c, s, tx, ty, o
     }
   }
   out[slot] = best
-  return sep
+  kb[K_OUT] = sep
 }
 
 /**
- * Contact manifold between convex polygons A and B (vertex/normal pools shared).
+ * Contact manifold between convex polygons A and B (vertex/normal pools shared): the scalar form
+ * of collidePolygonsBlock, which it calls with the arguments written into a pair block.
  * @param {number} ax A's centre of mass (world)
  * @param {number} ay
  * @param {number} ac cos of A's angle
@@ -150,6 +184,8 @@ function maxSeparation(verts, norms, off1, count1, off2, count2, c, s, tx, ty, o
  * @param {Float64Array} norms outward unit normal pool
  * @param {number} margin speculative distance: points with separation < margin are reported
  * @param {Float64Array} out manifold, overwritten; normal points A → B
+ * @param {Float64Array} [kb] pair block to work in (createPairBlock); a new one per call if omitted,
+ *   so a caller in a loop passes its own
  * @returns {number} pointCount (0, 1 or 2)
  */
 export function collidePolygons(
@@ -169,7 +205,45 @@ export function collidePolygons(
   norms,
   margin,
   out,
+  kb = createPairBlock(),
 ) {
+  kb[K_AX] = ax
+  kb[K_AY] = ay
+  kb[K_AC] = ac
+  kb[K_AS] = as
+  kb[K_BX] = bx
+  kb[K_BY] = by
+  kb[K_BC] = bc
+  kb[K_BS] = bs
+  kb[K_MARGIN] = margin
+  return collidePolygonsBlock(kb, verts, norms, offA, countA, offB, countB, out)
+}
+
+/**
+ * Contact manifold between convex polygons A and B, poses and margin read from the pair block
+ * (K_AX … K_AS: A's centre of mass (world) and cos, sin of its angle; K_BX … K_BS: B's;
+ * K_MARGIN: points with separation < margin are reported). The block's scratch slots are
+ * overwritten.
+ * @param {Float64Array} kb pair block
+ * @param {Float64Array} verts vertex pool (local, positive winding)
+ * @param {Float64Array} norms outward unit normal pool
+ * @param {number} offA A's first vertex index in the pools
+ * @param {number} countA A's vertex count (3..16)
+ * @param {number} offB
+ * @param {number} countB
+ * @param {Float64Array} out manifold, overwritten; normal points A → B
+ * @returns {number} pointCount (0, 1 or 2)
+ */
+export function collidePolygonsBlock(kb, verts, norms, offA, countA, offB, countB, out) {
+  const ax = kb[K_AX],
+    ay = kb[K_AY],
+    ac = kb[K_AC],
+    as = kb[K_AS]
+  const bx = kb[K_BX],
+    by = kb[K_BY],
+    bc = kb[K_BC],
+    bs = kb[K_BS]
+  const margin = kb[K_MARGIN]
   // relative rotation B-frame → A-frame: R_Aᵀ·R_B; its inverse (c, −s) maps A-frame → B-frame
   const c = ac * bc + as * bs
   const s = ac * bs - as * bc
@@ -183,12 +257,21 @@ export function collidePolygons(
 
   const slotA = M_POINTS
   const slotB = M_POINTS + 1
-  const sepA = maxSeparation(verts, norms, offA, countA, offB, countB, c, -s, tAx, tAy, out, slotA)
+  kb[K_C] = c
+  kb[K_S] = -s
+  kb[K_TX] = tAx
+  kb[K_TY] = tAy
+  maxSeparation(verts, norms, offA, countA, offB, countB, kb, out, slotA)
+  const sepA = kb[K_OUT]
   if (!(sepA < margin)) {
     out[M_COUNT] = 0
     return 0
   }
-  const sepB = maxSeparation(verts, norms, offB, countB, offA, countA, c, s, tBx, tBy, out, slotB)
+  kb[K_S] = s
+  kb[K_TX] = tBx
+  kb[K_TY] = tBy
+  maxSeparation(verts, norms, offB, countB, offA, countA, kb, out, slotB)
+  const sepB = kb[K_OUT]
   if (!(sepB < margin)) {
     out[M_COUNT] = 0
     return 0
@@ -228,79 +311,34 @@ export function collidePolygons(
   const i22 = e2 + 1 < countI ? e2 + 1 : 0
   const k21 = 2 * (offI + e2)
   const k22 = 2 * (offI + i22)
-  const v21x = rc * verts[k21] - rs * verts[k21 + 1] + rtx
-  const v21y = rs * verts[k21] + rc * verts[k21 + 1] + rty
-  const v22x = rc * verts[k22] - rs * verts[k22 + 1] + rtx
-  const v22y = rs * verts[k22] + rc * verts[k22 + 1] + rty
-  const v11x = verts[k11]
-  const v11y = verts[k11 + 1]
-  const v12x = verts[k12]
-  const v12y = verts[k12 + 1]
-
-  const fx = flip ? bx : ax
-  const fy = flip ? by : ay
-  const fc = flip ? bc : ac
-  const fs = flip ? bs : as
+  // reference edge (R's frame) and incident edge mapped into it, for the helpers
+  kb[K_NX] = nx
+  kb[K_NY] = ny
+  kb[K_V11X] = verts[k11]
+  kb[K_V11Y] = verts[k11 + 1]
+  kb[K_V12X] = verts[k12]
+  kb[K_V12Y] = verts[k12 + 1]
+  kb[K_V21X] = rc * verts[k21] - rs * verts[k21 + 1] + rtx
+  kb[K_V21Y] = rs * verts[k21] + rc * verts[k21 + 1] + rty
+  kb[K_V22X] = rc * verts[k22] - rs * verts[k22 + 1] + rtx
+  kb[K_V22Y] = rs * verts[k22] + rc * verts[k22 + 1] + rty
+  kb[K_R1] = 0
+  kb[K_R2] = 0
+  // frame F of the reference polygon: its pose's first slot
+  const fBase = flip ? K_BX : K_AX
 
   if (sepA > VERTEX_CONTACT_MIN_SEPARATION || sepB > VERTEX_CONTACT_MIN_SEPARATION) {
     // Apart: the face-projected separation underestimates the distance when two vertices are
     // closest (corner approaching corner); measure that case exactly.
-    segmentClosest(v11x, v11y, v12x, v12y, v21x, v21y, v22x, v22y, out, M_POINTS)
+    segmentClosest(kb, out, M_POINTS)
     const f1 = out[M_POINTS]
     const f2 = out[M_POINTS + 1]
     if ((f1 === 0 || f1 === 1) && (f2 === 0 || f2 === 1)) {
       const refIndex = f1 === 0 ? e1 : i12
       const incIndex = f2 === 0 ? e2 : i22
       const id = flip ? (incIndex << 8) | refIndex : (refIndex << 8) | incIndex
-      return vertexContact(
-        out,
-        margin,
-        flip,
-        fx,
-        fy,
-        fc,
-        fs,
-        ax,
-        ay,
-        bx,
-        by,
-        f1 === 0 ? v11x : v12x,
-        f1 === 0 ? v11y : v12y,
-        f2 === 0 ? v21x : v22x,
-        f2 === 0 ? v21y : v22y,
-        0,
-        0,
-        id,
-      )
+      return vertexContact(out, kb, flip, fBase, f1 === 0 ? K_V11X : K_V12X, f2 === 0 ? K_V21X : K_V22X, id)
     }
   }
-  return clipEdges(
-    out,
-    margin,
-    flip,
-    fx,
-    fy,
-    fc,
-    fs,
-    ax,
-    ay,
-    bx,
-    by,
-    nx,
-    ny,
-    v11x,
-    v11y,
-    v12x,
-    v12y,
-    v21x,
-    v21y,
-    v22x,
-    v22y,
-    0,
-    0,
-    e1,
-    i12,
-    e2,
-    i22,
-  )
+  return clipEdges(out, kb, flip, fBase, e1, i12, e2, i22)
 }

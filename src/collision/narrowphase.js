@@ -5,13 +5,20 @@
  * the manifold layout of src/collide/manifold.js into `out` and return the point count.
  */
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../../components/shape.js'
-import { collideCapsuleCircle, collideCapsulePolygon, collideCapsules } from '../collide/capsules.js'
+import {
+  collideCapsuleCircleBlock,
+  collideCapsulePolygonBlock,
+  collideCapsulesBlock,
+} from '../collide/capsules.js'
 import { collideCircles } from '../collide/circles.js'
-import { collidePolygonCircle } from '../collide/polygon-circle.js'
-import { collidePolygons } from '../collide/polygons.js'
+import { K_AX, K_BX, K_BY, K_MARGIN, K_RA, K_RB } from '../collide/manifold.js'
+import { collidePolygonCircleBlock } from '../collide/polygon-circle.js'
+import { collidePolygonsBlock } from '../collide/polygons.js'
 
 /**
- * What a kernel call reads: poses (cos/sin cached by detection for non-circles) and shapes.
+ * What a kernel call reads: poses (cos/sin cached by detection for non-circles) and shapes, and
+ * the pair block the entries copy them into (src/collide/manifold.js: no double crosses a call
+ * into a kernel, so none is boxed; issue 14).
  * @typedef {object} NarrowContext
  * @property {Float64Array} px @property {Float64Array} py
  * @property {Float64Array} cos @property {Float64Array} sin
@@ -21,127 +28,88 @@ import { collidePolygons } from '../collide/polygons.js'
  * @property {Float64Array} k1x @property {Float64Array} k1y @property {Float64Array} k2x
  * @property {Float64Array} k2y @property {Float64Array} krad  Capsule segment and radius
  * @property {Float64Array} verts @property {Float64Array} norms  the polygon vertex pool
+ * @property {Float64Array} block  pair block (createPairBlock), the margin already in K_MARGIN
  */
 
 /**
- * @typedef {(x: NarrowContext, a: number, b: number, margin: number, out: Float64Array) => number} PairKernel
+ * @typedef {(x: NarrowContext, a: number, b: number, out: Float64Array) => number} PairKernel
  */
 
-/** @type {PairKernel} */
-function circleCircle(x, a, b, margin, out) {
-  return collideCircles(x.px[a], x.py[a], x.radius[a], x.px[b], x.py[b], x.radius[b], margin, out)
+/**
+ * Pose of non-circle e into the block at slot o (x, y, cos, sin).
+ * @param {NarrowContext} x @param {Float64Array} k @param {number} o @param {number} e
+ */
+function writePose(x, k, o, e) {
+  k[o] = x.px[e]
+  k[o + 1] = x.py[e]
+  k[o + 2] = x.cos[e]
+  k[o + 3] = x.sin[e]
+}
+
+/**
+ * Capsule e's core and radius into the block from slot o (radius, p1x, p1y, p2x, p2y).
+ * @param {NarrowContext} x @param {Float64Array} k @param {number} o @param {number} e
+ */
+function writeCapsule(x, k, o, e) {
+  k[o] = x.krad[e]
+  k[o + 1] = x.k1x[e]
+  k[o + 2] = x.k1y[e]
+  k[o + 3] = x.k2x[e]
+  k[o + 4] = x.k2y[e]
 }
 
 /** @type {PairKernel} */
-function polygonCircle(x, a, b, margin, out) {
-  return collidePolygonCircle(
-    x.px[a],
-    x.py[a],
-    x.cos[a],
-    x.sin[a],
-    x.verts,
-    x.norms,
-    x.pstart[a],
-    x.pcount[a],
-    x.px[b],
-    x.py[b],
-    x.radius[b],
-    margin,
-    out,
-  )
+function circleCircle(x, a, b, out) {
+  // small enough for V8 to inline here, so its scalar arguments are never boxed
+  return collideCircles(x.px[a], x.py[a], x.radius[a], x.px[b], x.py[b], x.radius[b], x.block[K_MARGIN], out)
 }
 
 /** @type {PairKernel} */
-function polygonPolygon(x, a, b, margin, out) {
-  return collidePolygons(
-    x.px[a],
-    x.py[a],
-    x.cos[a],
-    x.sin[a],
-    x.pstart[a],
-    x.pcount[a],
-    x.px[b],
-    x.py[b],
-    x.cos[b],
-    x.sin[b],
-    x.pstart[b],
-    x.pcount[b],
-    x.verts,
-    x.norms,
-    margin,
-    out,
-  )
+function polygonCircle(x, a, b, out) {
+  const k = x.block
+  writePose(x, k, K_AX, a)
+  k[K_BX] = x.px[b]
+  k[K_BY] = x.py[b]
+  k[K_RB] = x.radius[b]
+  return collidePolygonCircleBlock(k, x.verts, x.norms, x.pstart[a], x.pcount[a], out)
 }
 
 /** @type {PairKernel} */
-function capsuleCircle(x, a, b, margin, out) {
-  return collideCapsuleCircle(
-    x.px[a],
-    x.py[a],
-    x.cos[a],
-    x.sin[a],
-    x.k1x[a],
-    x.k1y[a],
-    x.k2x[a],
-    x.k2y[a],
-    x.krad[a],
-    x.px[b],
-    x.py[b],
-    x.radius[b],
-    margin,
-    out,
-  )
+function polygonPolygon(x, a, b, out) {
+  const k = x.block
+  writePose(x, k, K_AX, a)
+  writePose(x, k, K_BX, b)
+  return collidePolygonsBlock(k, x.verts, x.norms, x.pstart[a], x.pcount[a], x.pstart[b], x.pcount[b], out)
 }
 
 /** @type {PairKernel} */
-function capsulePolygon(x, a, b, margin, out) {
-  return collideCapsulePolygon(
-    x.px[a],
-    x.py[a],
-    x.cos[a],
-    x.sin[a],
-    x.k1x[a],
-    x.k1y[a],
-    x.k2x[a],
-    x.k2y[a],
-    x.krad[a],
-    x.px[b],
-    x.py[b],
-    x.cos[b],
-    x.sin[b],
-    x.pstart[b],
-    x.pcount[b],
-    x.verts,
-    x.norms,
-    margin,
-    out,
-  )
+function capsuleCircle(x, a, b, out) {
+  const k = x.block
+  writePose(x, k, K_AX, a)
+  writeCapsule(x, k, K_RA, a)
+  k[K_BX] = x.px[b]
+  k[K_BY] = x.py[b]
+  k[K_RB] = x.radius[b]
+  return collideCapsuleCircleBlock(k, out)
 }
 
 /** @type {PairKernel} */
-function capsuleCapsule(x, a, b, margin, out) {
-  return collideCapsules(
-    x.px[a],
-    x.py[a],
-    x.cos[a],
-    x.sin[a],
-    x.k1x[a],
-    x.k1y[a],
-    x.k2x[a],
-    x.k2y[a],
-    x.krad[a],
-    x.px[b],
-    x.py[b],
-    x.cos[b],
-    x.sin[b],
-    x.k1x[b],
-    x.k1y[b],
-    x.k2x[b],
-    x.k2y[b],
-    x.krad[b],
-    margin,
-    out,
-  )
+function capsulePolygon(x, a, b, out) {
+  const k = x.block
+  writePose(x, k, K_AX, a)
+  writeCapsule(x, k, K_RA, a)
+  writePose(x, k, K_BX, b)
+  return collideCapsulePolygonBlock(k, x.verts, x.norms, x.pstart[b], x.pcount[b], out)
+}
+
+/** @type {PairKernel} */
+function capsuleCapsule(x, a, b, out) {
+  const k = x.block
+  writePose(x, k, K_AX, a)
+  writeCapsule(x, k, K_RA, a)
+  writePose(x, k, K_BX, b)
+  writeCapsule(x, k, K_RB, b)
+  return collideCapsulesBlock(k, out)
 }
 
 /** @type {PairKernel} */
@@ -174,5 +142,7 @@ const KERNELS = /** @type {readonly PairKernel[]} */ (
  * @returns {number} point count
  */
 export function collidePair(x, a, b, ta, tb, margin, out) {
-  return KERNELS[4 * ta + tb](x, a, b, margin, out)
+  // small, so inlined into its callers: the margin goes into the block, never boxed
+  x.block[K_MARGIN] = margin
+  return KERNELS[4 * ta + tb](x, a, b, out)
 }
