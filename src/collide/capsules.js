@@ -36,6 +36,9 @@ import {
   K_NX,
   K_NY,
   K_OUT,
+  K_PSEP,
+  K_PX,
+  K_PY,
   K_R1,
   K_R2,
   K_RA,
@@ -177,18 +180,10 @@ export function collideCapsuleCircleBlock(kb, out) {
   out[M_COUNT] = 1
   out[M_NX] = nx
   out[M_NY] = ny
-  writePoint(
-    out,
-    0,
-    0.5 * (qx + ra * nx + bx - rb * nx),
-    0.5 * (qy + ra * ny + by - rb * ny),
-    ax,
-    ay,
-    bx,
-    by,
-    separation,
-    0,
-  )
+  kb[K_PX] = 0.5 * (qx + ra * nx + bx - rb * nx)
+  kb[K_PY] = 0.5 * (qy + ra * ny + by - rb * ny)
+  kb[K_PSEP] = separation
+  writePoint(out, 0, kb, 0)
   return 1
 }
 
@@ -690,13 +685,19 @@ export function collideCapsulesBlock(kb, out) {
         if (sc - radius < margin) {
           const k = 0.5 * (rr - ri - sc)
           const id = flip ? (incC << 8) | refC : (refC << 8) | incC
-          writePoint(out, count, cx + k * nx, cy + k * ny, ax, ay, bx, by, sc - radius, id)
+          kb[K_PX] = cx + k * nx
+          kb[K_PY] = cy + k * ny
+          kb[K_PSEP] = sc - radius
+          writePoint(out, count, kb, id)
           count++
         }
         if (sd - radius < margin) {
           const k = 0.5 * (rr - ri - sd)
           const id = flip ? (incD << 8) | refD : (refD << 8) | incD
-          writePoint(out, count, dx + k * nx, dy + k * ny, ax, ay, bx, by, sd - radius, id)
+          kb[K_PX] = dx + k * nx
+          kb[K_PY] = dy + k * ny
+          kb[K_PSEP] = sd - radius
+          writePoint(out, count, kb, id)
           count++
         }
         if (count > 0) {
@@ -747,17 +748,9 @@ export function collideCapsulesBlock(kb, out) {
   out[M_COUNT] = 1
   out[M_NX] = nx
   out[M_NY] = ny
-  writePoint(
-    out,
-    0,
-    0.5 * (c1x + ra * nx + c2x - rb * nx),
-    0.5 * (c1y + ra * ny + c2y - rb * ny),
-    ax,
-    ay,
-    bx,
-    by,
-    separation,
-    id,
-  )
+  kb[K_PX] = 0.5 * (c1x + ra * nx + c2x - rb * nx)
+  kb[K_PY] = 0.5 * (c1y + ra * ny + c2y - rb * ny)
+  kb[K_PSEP] = separation
+  writePoint(out, 0, kb, id)
   return 1
 }

@@ -31,8 +31,9 @@
  *   K_MARGIN                 speculative distance, m
  *   K_RA, K_A1X … K_A2Y      A's radius (circle, capsule) and capsule core endpoints (local)
  *   K_RB, K_B1X … K_B2Y      the same for B
- *   K_NX … K_TY              scratch of the kernels' helpers (reference normal and edges, radii,
- *                            a returned separation, a transform), overwritten by every call
+ *   K_NX … K_PSEP            scratch of the kernels' helpers (reference normal and edges, radii,
+ *                            a returned separation, a transform, a point to write), overwritten
+ *                            by every call
  */
 
 import { LINEAR_SLOP } from '../math/tolerances.js'
@@ -91,7 +92,11 @@ export const K_C = 32
 export const K_S = 33
 export const K_TX = 34
 export const K_TY = 35
-export const PAIR_BLOCK_SIZE = 36
+/** a contact point (world) and its separation for writePoint */
+export const K_PX = 36
+export const K_PY = 37
+export const K_PSEP = 38
+export const PAIR_BLOCK_SIZE = 39
 
 /**
  * Box2D's linear slop (5 mm, src/math/tolerances.js): the penetration the solver tolerates at
@@ -144,26 +149,25 @@ export function createPairBlock() {
 }
 
 /**
- * Write contact point `i` from its world position.
+ * Write contact point `i` from its world position and separation, read from the pair block
+ * (K_PX, K_PY, K_PSEP), with anchors relative to the block's centres of A (K_AX, K_AY) and B
+ * (K_BX, K_BY). Every double comes through the block, so the call boxes nothing whether or not
+ * V8 inlines it (in a large kernel its inlining budget can run out first).
  * @param {Float64Array} out manifold
  * @param {number} i point index 0 or 1
- * @param {number} px contact point (world)
- * @param {number} py
- * @param {number} ax A's centre of mass (world)
- * @param {number} ay
- * @param {number} bx B's centre of mass (world)
- * @param {number} by
- * @param {number} separation metres
+ * @param {Float64Array} kb pair block
  * @param {number} id feature key
  * @returns {void}
  */
-export function writePoint(out, i, px, py, ax, ay, bx, by, separation, id) {
+export function writePoint(out, i, kb, id) {
+  const px = kb[K_PX],
+    py = kb[K_PY]
   const o = M_POINTS + M_POINT_STRIDE * i
-  out[o + P_AAX] = px - ax
-  out[o + P_AAY] = py - ay
-  out[o + P_ABX] = px - bx
-  out[o + P_ABY] = py - by
-  out[o + P_SEP] = separation
+  out[o + P_AAX] = px - kb[K_AX]
+  out[o + P_AAY] = py - kb[K_AY]
+  out[o + P_ABX] = px - kb[K_BX]
+  out[o + P_ABY] = py - kb[K_BY]
+  out[o + P_SEP] = kb[K_PSEP]
   out[o + P_ID] = id
 }
 
@@ -312,18 +316,10 @@ export function vertexContact(out, kb, flip, fBase, pSlot, qSlot, id) {
   out[M_COUNT] = 1
   out[M_NX] = sign * (fc * nx - fs * ny)
   out[M_NY] = sign * (fs * nx + fc * ny)
-  writePoint(
-    out,
-    0,
-    fx + fc * mx - fs * my,
-    fy + fs * mx + fc * my,
-    kb[K_AX],
-    kb[K_AY],
-    kb[K_BX],
-    kb[K_BY],
-    separation,
-    id,
-  )
+  kb[K_PX] = fx + fc * mx - fs * my
+  kb[K_PY] = fy + fs * mx + fc * my
+  kb[K_PSEP] = separation
+  writePoint(out, 0, kb, id)
   return 1
 }
 
@@ -370,10 +366,6 @@ export function clipEdges(out, kb, flip, fBase, i11, i12, i21, i22) {
     fy = kb[fBase + 1],
     fc = kb[fBase + 2],
     fs = kb[fBase + 3]
-  const ax = kb[K_AX],
-    ay = kb[K_AY],
-    bx = kb[K_BX],
-    by = kb[K_BY]
   const tx = -ny
   const ty = nx
   const upper1 = (v12x - v11x) * tx + (v12y - v11y) * ty
@@ -432,36 +424,20 @@ export function clipEdges(out, kb, flip, fBase, i11, i12, i21, i22) {
     const k = 0.5 * (r1 - r2 - sepL)
     const mx = lx + k * nx
     const my = ly + k * ny
-    writePoint(
-      out,
-      count,
-      fx + fc * mx - fs * my,
-      fy + fs * mx + fc * my,
-      ax,
-      ay,
-      bx,
-      by,
-      sepL - radius,
-      lowerId,
-    )
+    kb[K_PX] = fx + fc * mx - fs * my
+    kb[K_PY] = fy + fs * mx + fc * my
+    kb[K_PSEP] = sepL - radius
+    writePoint(out, count, kb, lowerId)
     count++
   }
   if (!single && sepU - radius < margin) {
     const k = 0.5 * (r1 - r2 - sepU)
     const mx = ux + k * nx
     const my = uy + k * ny
-    writePoint(
-      out,
-      count,
-      fx + fc * mx - fs * my,
-      fy + fs * mx + fc * my,
-      ax,
-      ay,
-      bx,
-      by,
-      sepU - radius,
-      upperId,
-    )
+    kb[K_PX] = fx + fc * mx - fs * my
+    kb[K_PY] = fy + fs * mx + fc * my
+    kb[K_PSEP] = sepU - radius
+    writePoint(out, count, kb, upperId)
     count++
   }
   out[M_COUNT] = count

@@ -13,6 +13,9 @@ import {
   K_BX,
   K_BY,
   K_MARGIN,
+  K_PSEP,
+  K_PX,
+  K_PY,
   K_RB,
   M_COUNT,
   M_NX,
@@ -152,6 +155,9 @@ export function collidePolygonCircleBlock(kb, verts, norms, off, count, out) {
   out[M_COUNT] = 1
   out[M_NX] = ac * nx - as * ny
   out[M_NY] = as * nx + ac * ny
-  writePoint(out, 0, ax + ac * mx - as * my, ay + as * mx + ac * my, ax, ay, bx, by, separation, 0)
+  kb[K_PX] = ax + ac * mx - as * my
+  kb[K_PY] = ay + as * mx + ac * my
+  kb[K_PSEP] = separation
+  writePoint(out, 0, kb, 0)
   return 1
 }
