@@ -24,6 +24,7 @@ import { capsuleAABB, circleAABB, polygonAABB } from '../src/collide/aabb.js'
 import { collideCircles } from '../src/collide/circles.js'
 import {
   createManifold,
+  createPairBlock,
   M_COUNT,
   M_NX,
   M_NY,
@@ -118,6 +119,7 @@ export const detectContacts = defineSystem({
         krad: c.Capsule.radius,
         verts: world.shapes.verts,
         norms: world.shapes.norms,
+        block: createPairBlock(),
       },
       unobserve: [],
     }
