@@ -43,7 +43,8 @@ import { INTEGRATORS } from './integrators/index.js'
  * @property {boolean} enableSleep         islands of slow bodies go to sleep
  * @property {number} sleepTime            s below the sleep speeds before an island sleeps
  * @property {number} sleepLinearSpeed     m/s
- * @property {number} sleepAngularSpeed    rad/s
+ * @property {number} sleepAngularSpeed    rad/s; a body also counts as turning slowly when its farthest point moves
+ *   slower than sleepLinearSpeed by its rotation (|ω| × bounding radius: a small rolling ball)
  * @property {boolean} enableContinuous    sweep fast bodies against static geometry (and bullets against dynamic)
  * @property {boolean} nanGuard            check the state for NaN/Infinity after each step and throw with the culprit
  * @property {boolean} profile             time each system (world.profile), off by default
@@ -64,7 +65,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
   restitutionThreshold: 1,
   linearSlop: LINEAR_SLOP,
   speculativeDistance: 0.02,
-  manifoldReuse: 0.1 * LINEAR_SLOP,
+  manifoldReuse: 0.004 * LINEAR_SLOP,
   lengthUnit: 1,
   broadphase: 'sap',
   gridCellSize: 0,

@@ -18,13 +18,13 @@ import {
   sensorEnds,
   sensorOverlap,
 } from '../src/collision/events.js'
-import { collidePair } from '../src/collision/narrowphase.js'
+import { collidePair, collideShapes } from '../src/collision/narrowphase.js'
 import { createPairTable, pairTableGet, pairTableSet, resetPairTable } from '../src/collision/pair-table.js'
 import { capsuleAABB, circleAABB, polygonAABB } from '../src/collide/aabb.js'
-import { collideCircles } from '../src/collide/circles.js'
 import {
   createManifold,
   createPairBlock,
+  K_MARGIN,
   M_COUNT,
   M_NX,
   M_NY,
@@ -503,9 +503,11 @@ function matchPrevious(world, bp) {
  * needs it).
  * @param {BroadPhase} bp
  * @param {import('../src/collision/contact-store.js').ContactStore} prev
- * @param {number} key
+ * @param {number} a shape A @param {number} b shape B @param {number} cap the world's capacity
  */
-function prevIndex(bp, prev, key) {
+function prevIndex(bp, prev, a, b, cap) {
+  // the key is rebuilt here from the ids (integers): a double argument would be boxed
+  const key = pairKey(a, b, cap)
   if (!bp.tableFilled) {
     const table = (bp.table = resetPairTable(bp.table, prev.count))
     for (let i = 0; i < prev.count; i++) pairTableSet(table, prev.key[i], i)
@@ -604,7 +606,10 @@ function narrowPhase(world, bp, cur, dt) {
     const margin = spec + motion
     // last step's manifold of this pair: while the pair list and what it touches are as last
     // step's, the manifolds come in last step's order, so the one at this index is tried first
-    const pi = count < prev.count && prev.key[count] === key ? count : prevIndex(bp, prev, key)
+    const pi =
+      count < prev.count && prev.shapeA[count] === a && prev.shapeB[count] === b
+        ? count
+        : prevIndex(bp, prev, a, b, cap)
     // Manifold reuse (docs/architecture.md): a pair without a disc keeps its kernel output in
     // the shapes' frames; while B's pose in A's frame stays within `reuse` of the pose the kernel
     // ran at, the manifold is rebuilt from it (the separations corrected for the small motion)
@@ -648,12 +653,10 @@ function narrowPhase(world, bp, cur, dt) {
     }
     const rebuilt = pc >= 0
     if (rebuilt) bp.reused++
-    // circle pairs (the common case in particle-like scenes) skip the dispatch table
-    else
-      pc =
-        type[a] === SHAPE_CIRCLE
-          ? collideCircles(px[a], py[a], rad[a], px[b], py[b], rad[b], margin, out)
-          : collidePair(narrow, a, b, type[a], type[b], margin, out)
+    else {
+      narrow.block[K_MARGIN] = margin
+      pc = collideShapes(narrow, a, b, type[a], type[b], out)
+    }
     if (((fa | fb) & F_SENSOR) !== 0) {
       if (pc > 0 && sweptOverlap(world, bp, a, b, margin, minSeparation(out, pc), dt)) {
         const aIsSensor = (fa & F_SENSOR) !== 0

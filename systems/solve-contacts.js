@@ -526,17 +526,20 @@ function solve(world, h, useBias) {
     }
     for (let j = 0; !blocked && j < pc; j++) {
       const q = o + P0 + PSTRIDE * j
-      let s = j === 0 ? s0 : s1
-      if (pc === 1) {
-        const rAx = rows[q + RAX],
-          rAy = rows[q + RAY],
-          rBx = rows[q + RBX],
-          rBy = rows[q + RBY]
-        s =
-          (ddx + (qBc * rBx - qBs * rBy) - (qAc * rAx - qAs * rAy)) * nx +
-          (ddy + (qBs * rBx + qBc * rBy) - (qAs * rAx + qAc * rAy)) * ny +
-          rows[q + ADJ]
-      }
+      const s =
+        pc === 2
+          ? j === 0
+            ? s0
+            : s1
+          : (ddx +
+              (qBc * rows[q + RBX] - qBs * rows[q + RBY]) -
+              (qAc * rows[q + RAX] - qAs * rows[q + RAY])) *
+              nx +
+            (ddy +
+              (qBs * rows[q + RBX] + qBc * rows[q + RBY]) -
+              (qAs * rows[q + RAX] + qAc * rows[q + RAY])) *
+              ny +
+            rows[q + ADJ]
       let bias = 0
       let massScale = 1
       let impulseScale = 0

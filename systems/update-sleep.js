@@ -6,7 +6,8 @@ import { resetSolverBody } from '../src/world.js'
 /**
  * Sleeping by islands. Bodies linked by touching contacts or joints form an island (union–find
  * over this step's contacts and joints, O(bodies + links)); an island whose every body has been
- * slower than sleepLinearSpeed / sleepAngularSpeed for sleepTime seconds falls asleep together:
+ * slower than sleepLinearSpeed (and turning slower than sleepAngularSpeed, or than sleepLinearSpeed
+ * at its farthest point) for sleepTime seconds falls asleep together:
  * its bodies get the Sleeping tag, so the integrators, the solver and the broad phase skip them
  * (sleeping–sleeping pairs are never tested), and its members are kept on a linked list so that
  * waking one wakes them all, at once. Wakers: a touching awake or kinematic body (detectContacts),
@@ -47,15 +48,25 @@ export const updateSleep = defineSystem({
     const vx = c.Velocity.x,
       vy = c.Velocity.y,
       w = c.AngularVelocity.value
-    const lin2 = S.sleepLinearSpeed * S.sleepLinearSpeed,
+    const lin = S.sleepLinearSpeed,
+      lin2 = lin * lin,
       angMax = S.sleepAngularSpeed
     const { sleepTime, parent, islandMin } = R
     const keep = world.q.keepAwake
     const keeping = keep.dense.length > 0
+    const compounds = world.q.compounds
+    const shapeReach = c.Shape.boundRadius,
+      compoundReach = c.Compound.boundRadius
     for (let i = 0; i < awake.length; i++) {
       const e = awake[i]
+      // Turning counts as slow below sleepAngularSpeed, or when no point of the body moves faster
+      // than sleepLinearSpeed by it (|ω| × its reach, Box2D v3's rule): a small ball rolling at
+      // 1 cm/s turns at 0.05 rad/s, above 2°/s, and without this never slept (rolling has no
+      // resistance), keeping its whole island awake
+      const wa = Math.abs(w[e])
+      const reach = compounds.has(e) ? compoundReach[e] : shapeReach[e]
       const slow =
-        vx[e] * vx[e] + vy[e] * vy[e] < lin2 && Math.abs(w[e]) < angMax && !(keeping && keep.has(e))
+        vx[e] * vx[e] + vy[e] * vy[e] < lin2 && (wa < angMax || wa * reach < lin) && !(keeping && keep.has(e))
       sleepTime[e] = slow ? sleepTime[e] + dt : 0
       parent[e] = e
       islandMin[e] = Infinity

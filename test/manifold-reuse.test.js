@@ -71,7 +71,7 @@ describe('manifold reuse', () => {
       }
       return { d: world.components.Position.x[b] - x0, reused }
     }
-    const on = run(0.0005)
+    const on = run(0.00002)
     const off = run(0)
     const exact = (0.6 * 0.6) / (2 * 0.5 * G)
     // the soft step's own error against the closed form is the same with and without reuse
@@ -125,7 +125,7 @@ describe('manifold reuse', () => {
       }
       return { slip: Math.hypot(P.x[b] - x0, P.y[b] - y0), y: P.y[b], reused }
     }
-    const on = run(0.0005)
+    const on = run(0.00002)
     const off = run(0)
     // 30 s: no creep down the slope, with or without reuse
     expect(off.slip).toBeLessThan(0.001)

@@ -146,3 +146,15 @@ export function collidePair(x, a, b, ta, tb, margin, out) {
   x.block[K_MARGIN] = margin
   return KERNELS[4 * ta + tb](x, a, b, out)
 }
+
+/**
+ * collidePair with the margin already in x.block[K_MARGIN]: only integers and references cross
+ * the call, so nothing is boxed even where a large caller (detection's narrow phase) has run out
+ * of inlining budget (there a circle pair's seven doubles were boxed: 17 KB a step on a pile).
+ * @param {NarrowContext} x @param {number} a @param {number} b @param {number} ta @param {number} tb
+ * @param {Float64Array} out manifold
+ * @returns {number} point count
+ */
+export function collideShapes(x, a, b, ta, tb, out) {
+  return KERNELS[4 * ta + tb](x, a, b, out)
+}
