@@ -92,7 +92,10 @@ describe('settings.lengthUnit', () => {
   })
 
   it('without it, a stack of 1 cm boxes falls over (the defaults are for bodies from ~5 cm up)', () => {
-    expect(stackError(0.01, {}, 10)).toBeGreaterThan(0.5)
+    // sleeping off: it falls (measured 4 box sizes). With sleeping on, the unscaled sleep speed
+    // (5 cm/s: five box sizes a second) puts the leaning stack to sleep half fallen (0.47 box)
+    expect(stackError(0.01, { enableSleep: false }, 10)).toBeGreaterThan(0.5)
+    expect(stackError(0.01, {}, 10)).toBeGreaterThan(0.2)
   })
 
   it('with it, stacks of 1 cm and 1 mm boxes stand for 10 s within 2% of a box', () => {
