@@ -211,16 +211,8 @@ function prepareContacts(world, h) {
         iB *= f
       }
     }
-    C.invMassA[i] = mA
-    C.invIA[i] = iA
-    C.invMassB[i] = mB
-    C.invIB[i] = iB
     // contacts against infinite mass are twice as stiff (Box2D v3's static softness)
     const rigid = mA === 0 || mB === 0
-    C.hertz[i] = rigid ? Math.min(2 * hz, maxHz) : hz
-    C.biasRate[i] = rigid ? sbr : br
-    C.massScale[i] = rigid ? sms : ms
-    C.impulseScale[i] = rigid ? sis : is
     const nx = C.normalX[i],
       ny = C.normalY[i]
     const o = MROW * i
@@ -235,9 +227,9 @@ function prepareContacts(world, h) {
     rows[o + MB] = mB
     rows[o + IA] = iA
     rows[o + IB] = iB
-    rows[o + BR] = C.biasRate[i]
-    rows[o + MS] = C.massScale[i]
-    rows[o + IS] = C.impulseScale[i]
+    rows[o + BR] = rigid ? sbr : br
+    rows[o + MS] = rigid ? sms : ms
+    rows[o + IS] = rigid ? sis : is
     rows[o + MU] = C.friction[i]
     rows[o + PUSH] = maxPush * pushScale[i]
     const tx = ny,
@@ -248,17 +240,13 @@ function prepareContacts(world, h) {
         rAy = C.anchorAy[k],
         rBx = C.anchorBx[k],
         rBy = C.anchorBy[k]
-      C.adjustedSeparation[k] = C.separation[k] - ((rBx - rAx) * nx + (rBy - rAy) * ny)
       const rnA = rAx * ny - rAy * nx,
         rnB = rBx * ny - rBy * nx
       const kN = mA + mB + iA * rnA * rnA + iB * rnB * rnB
-      C.normalMass[k] = kN > 0 ? 1 / kN : 0
       rows[o + K11 + j] = kN
       const rtA = rAx * ty - rAy * tx,
         rtB = rBx * ty - rBy * tx
       const kT = mA + mB + iA * rtA * rtA + iB * rtB * rtB
-      C.tangentMass[k] = kT > 0 ? 1 / kT : 0
-      C.maxNormalImpulse[k] = 0
       if (!warm) {
         C.normalImpulse[k] = 0
         C.tangentImpulse[k] = 0
@@ -268,9 +256,10 @@ function prepareContacts(world, h) {
       rows[q + RAY] = rAy
       rows[q + RBX] = rBx
       rows[q + RBY] = rBy
-      rows[q + ADJ] = C.adjustedSeparation[k]
-      rows[q + NM] = C.normalMass[k]
-      rows[q + TM] = C.tangentMass[k]
+      // the separation less the anchors' gap along n: the substeps add the motion since (solve)
+      rows[q + ADJ] = C.separation[k] - ((rBx - rAx) * nx + (rBy - rAy) * ny)
+      rows[q + NM] = kN > 0 ? 1 / kN : 0
+      rows[q + TM] = kT > 0 ? 1 / kT : 0
       rows[q + NI] = C.normalImpulse[k]
       rows[q + TI] = C.tangentImpulse[k]
       rows[q + MNI] = 0
@@ -608,61 +597,56 @@ function solve(world, h, useBias) {
  * @param {import('../src/world.js').PhysicsWorld} world
  */
 function applyRestitution(world) {
-  storeRows(world)
   const C = world.contacts
   const threshold = C.restitutionThreshold // per manifold: min of the two bodies' (materials)
   const c = world.components
   const vx = c.Velocity.x,
     vy = c.Velocity.y,
     w = c.AngularVelocity.value
-  const ni = C.normalImpulse,
-    nm = C.normalMass,
-    rv = C.relativeVelocity,
-    mni = C.maxNormalImpulse,
-    si = C.stepImpulse
+  const rv = C.relativeVelocity
+  const R = world.resources.contactSolver
+  const rows = R.rows,
+    ints = R.ints
   for (let i = 0; i < C.awakeCount; i++) {
     const e = C.restitution[i]
     if (e === 0) continue
     const vmin = threshold[i]
-    const a = C.bodyA[i],
-      b = C.bodyB[i]
-    const mA = C.invMassA[i],
-      mB = C.invMassB[i],
-      iA = C.invIA[i],
-      iB = C.invIB[i]
-    const nx = C.normalX[i],
-      ny = C.normalY[i]
+    const o = MROW * i
+    const a = ints[4 * i],
+      b = ints[4 * i + 1],
+      pc = ints[4 * i + 2]
+    const mA = rows[o + MA],
+      mB = rows[o + MB],
+      iA = rows[o + IA],
+      iB = rows[o + IB]
+    const nx = rows[o + NX],
+      ny = rows[o + NY]
     let vAx = vx[a],
       vAy = vy[a],
       wA = w[a],
       vBx = vx[b],
       vBy = vy[b],
       wB = w[b]
-    for (let j = 0; j < C.pointCount[i]; j++) {
-      const k = 2 * i + j
-      if (rv[k] > -vmin || mni[k] === 0) continue
-      const rAx = C.anchorAx[k],
-        rAy = C.anchorAy[k],
-        rBx = C.anchorBx[k],
-        rBy = C.anchorBy[k]
-      const dvx = vBx - wB * rBy - vAx + wA * rAy
-      const dvy = vBy + wB * rBx - vAy - wA * rAx
-      const vn = dvx * nx + dvy * ny
-      const old = ni[k]
-      let lambda = -nm[k] * (vn + e * rv[k])
+    for (let j = 0; j < pc; j++) {
+      const k = 2 * i + j,
+        q = o + P0 + PSTRIDE * j
+      if (rv[k] > -vmin || rows[q + MNI] === 0) continue
+      const rnA = rows[q + RNA],
+        rnB = rows[q + RNB]
+      const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * rnB - wA * rnA
+      const old = rows[q + NI]
+      let lambda = -rows[q + NM] * (vn + e * rv[k])
       const acc = old + lambda > 0 ? old + lambda : 0
       lambda = acc - old
-      ni[k] = acc
-      si[k] += lambda // the bounce's share of the step's impulse (begin events report it)
-      if (lambda > mni[k]) mni[k] = lambda
-      const Px = lambda * nx,
-        Py = lambda * ny
-      vAx -= mA * Px
-      vAy -= mA * Py
-      wA -= iA * (rAx * Py - rAy * Px)
-      vBx += mB * Px
-      vBy += mB * Py
-      wB += iB * (rBx * Py - rBy * Px)
+      rows[q + NI] = acc
+      rows[q + SI] += lambda // the bounce's share of the step's impulse (begin events report it)
+      if (lambda > rows[q + MNI]) rows[q + MNI] = lambda
+      vAx -= mA * lambda * nx
+      vAy -= mA * lambda * ny
+      wA -= iA * lambda * rnA
+      vBx += mB * lambda * nx
+      vBy += mB * lambda * ny
+      wB += iB * lambda * rnB
     }
     vx[a] = vAx
     vy[a] = vAy
@@ -671,4 +655,5 @@ function applyRestitution(world) {
     vy[b] = vBy
     w[b] = wB
   }
+  storeRows(world)
 }

@@ -34,9 +34,17 @@ function stateBytes(world) {
   add(bp.cos)
   add(bp.sin)
   const C = world.contacts
-  for (const k of /** @type {const} */ (['bodyA', 'bodyB', 'normalX', 'normalY', 'touching', 'hertz']))
+  for (const k of /** @type {const} */ ([
+    'bodyA',
+    'bodyB',
+    'normalX',
+    'normalY',
+    'touching',
+    'friction',
+    'reuseTx',
+  ]))
     add(C[k].subarray(0, C.count))
-  for (const k of /** @type {const} */ (['normalImpulse', 'tangentImpulse', 'separation']))
+  for (const k of /** @type {const} */ (['normalImpulse', 'tangentImpulse', 'separation', 'reuseSep']))
     add(C[k].subarray(0, 2 * C.count))
   add(world.resources.sleep.sleepTime)
   const total = parts.reduce((s, p) => s + p.length, 0)

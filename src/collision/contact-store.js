@@ -9,9 +9,11 @@
  * detection. Manifolds are keyed by shape pair; the solver, sleep and events use the bodies.
  *
  * Who writes what: detectContacts fills bodies, normal, points, separation, ids, key and copies
- * matched impulses (and marks the matched manifolds of last step's store); solveContacts fills
- * the solver fields (masses, softness) and accumulates normalImpulse / tangentImpulse, which the
- * next step warm-starts from; emitContactEvents (src/collision/events.js) decides `touching`.
+ * matched impulses (and marks the matched manifolds of last step's store) and the kept kernel
+ * output (reuse*); solveContacts keeps its masses and softness in its own rows
+ * (systems/solve-contacts.js) and writes back the accumulated normalImpulse / tangentImpulse,
+ * which the next step warm-starts from; emitContactEvents (src/collision/events.js) decides
+ * `touching`.
  */
 
 /**
@@ -51,16 +53,6 @@ export function createContactStore(capacity) {
     restitution: new Float64Array(m),
     /** approach speed below which the pair does not bounce, m/s: the smaller of the two bodies' */
     restitutionThreshold: new Float64Array(m),
-    /** contact stiffness used this step, Hz (contactHertz, doubled against static bodies) */
-    hertz: new Float64Array(m),
-    /** soft-constraint coefficients for this manifold (static pairs are twice as stiff) */
-    biasRate: new Float64Array(m),
-    massScale: new Float64Array(m),
-    impulseScale: new Float64Array(m),
-    invMassA: new Float64Array(m),
-    invMassB: new Float64Array(m),
-    invIA: new Float64Array(m),
-    invIB: new Float64Array(m),
     // Manifold reuse (detectContacts; docs/architecture.md "Manifold reuse"): the kernel's output
     // in the frames of the two shapes, with B's pose in A's frame when the kernel ran. While that
     // relative pose stays within settings.manifoldReuse, the next steps rebuild the manifold from
@@ -86,9 +78,6 @@ export function createContactStore(capacity) {
     anchorBx: new Float64Array(p),
     anchorBy: new Float64Array(p),
     separation: new Float64Array(p),
-    adjustedSeparation: new Float64Array(p),
-    normalMass: new Float64Array(p),
-    tangentMass: new Float64Array(p),
     normalImpulse: new Float64Array(p),
     tangentImpulse: new Float64Array(p),
     /** largest normal impulse applied in any substep (restitution applies only if > 0) */
@@ -150,14 +139,6 @@ export const MANIFOLD_FIELDS = Object.freeze(
     'friction',
     'restitution',
     'restitutionThreshold',
-    'hertz',
-    'biasRate',
-    'massScale',
-    'impulseScale',
-    'invMassA',
-    'invMassB',
-    'invIA',
-    'invIB',
     'reuseCount',
     'reuseTx',
     'reuseTy',
@@ -178,9 +159,6 @@ export const POINT_FIELDS = Object.freeze(
     'anchorBx',
     'anchorBy',
     'separation',
-    'adjustedSeparation',
-    'normalMass',
-    'tangentMass',
     'normalImpulse',
     'tangentImpulse',
     'maxNormalImpulse',
@@ -217,14 +195,6 @@ export function copyManifold(src, i, dst, j) {
   dst.friction[j] = src.friction[i]
   dst.restitution[j] = src.restitution[i]
   dst.restitutionThreshold[j] = src.restitutionThreshold[i]
-  dst.hertz[j] = src.hertz[i]
-  dst.biasRate[j] = src.biasRate[i]
-  dst.massScale[j] = src.massScale[i]
-  dst.impulseScale[j] = src.impulseScale[i]
-  dst.invMassA[j] = src.invMassA[i]
-  dst.invMassB[j] = src.invMassB[i]
-  dst.invIA[j] = src.invIA[i]
-  dst.invIB[j] = src.invIB[i]
   const p = 2 * i,
     q = 2 * j
   dst.id[q] = src.id[p]
@@ -239,12 +209,6 @@ export function copyManifold(src, i, dst, j) {
   dst.anchorBy[q + 1] = src.anchorBy[p + 1]
   dst.separation[q] = src.separation[p]
   dst.separation[q + 1] = src.separation[p + 1]
-  dst.adjustedSeparation[q] = src.adjustedSeparation[p]
-  dst.adjustedSeparation[q + 1] = src.adjustedSeparation[p + 1]
-  dst.normalMass[q] = src.normalMass[p]
-  dst.normalMass[q + 1] = src.normalMass[p + 1]
-  dst.tangentMass[q] = src.tangentMass[p]
-  dst.tangentMass[q + 1] = src.tangentMass[p + 1]
   dst.normalImpulse[q] = src.normalImpulse[p]
   dst.normalImpulse[q + 1] = src.normalImpulse[p + 1]
   dst.tangentImpulse[q] = src.tangentImpulse[p]
