@@ -536,7 +536,6 @@ function narrowPhase(world, bp, cur, dt) {
     w = c.AngularVelocity.value
   const type = c.Shape.type,
     bound = c.Shape.boundRadius
-  const rad = c.Circle.radius
   const owner = c.Shape.body
   const layer = c.CollisionFilter.layer,
     mask = c.CollisionFilter.mask,
