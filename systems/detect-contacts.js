@@ -18,7 +18,7 @@ import {
   sensorEnds,
   sensorOverlap,
 } from '../src/collision/events.js'
-import { collidePair, collideShapes } from '../src/collision/narrowphase.js'
+import { circleCircle, collidePair, collideShapes } from '../src/collision/narrowphase.js'
 import { createPairTable, pairTableGet, pairTableSet, resetPairTable } from '../src/collision/pair-table.js'
 import { capsuleAABB, circleAABB, polygonAABB } from '../src/collide/aabb.js'
 import {
@@ -654,7 +654,10 @@ function narrowPhase(world, bp, cur, dt) {
     if (rebuilt) bp.reused++
     else {
       narrow.block[K_MARGIN] = margin
-      pc = collideShapes(narrow, a, b, type[a], type[b], out)
+      pc =
+        type[a] === SHAPE_CIRCLE
+          ? circleCircle(narrow, a, b, out)
+          : collideShapes(narrow, a, b, type[a], type[b], out)
     }
     if (((fa | fb) & F_SENSOR) !== 0) {
       if (pc > 0 && sweptOverlap(world, bp, a, b, margin, minSeparation(out, pc), dt)) {

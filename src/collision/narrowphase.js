@@ -58,8 +58,13 @@ function writeCapsule(x, k, o, e) {
   k[o + 4] = x.k2y[e]
 }
 
-/** @type {PairKernel} */
-function circleCircle(x, a, b, out) {
+/**
+ * Circle–circle, the margin in x.block[K_MARGIN]. Exported for detection's direct call (the
+ * common pair of particle-like scenes; a call through the kernel table is polymorphic and never
+ * inlined there).
+ * @type {PairKernel}
+ */
+export function circleCircle(x, a, b, out) {
   // small enough for V8 to inline here, so its scalar arguments are never boxed
   return collideCircles(x.px[a], x.py[a], x.radius[a], x.px[b], x.py[b], x.radius[b], x.block[K_MARGIN], out)
 }
