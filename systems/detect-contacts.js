@@ -498,22 +498,15 @@ function matchPrevious(world, bp) {
 }
 
 /**
- * Index in last step's store of the manifold with pair key `key`, or −1. The key table is filled
- * on the first call of a step (a settled scene, whose manifolds come in last step's order, never
- * needs it).
+ * Index last step's manifolds by pair key (bp.table), on the narrow phase's first miss of a step
+ * (a settled scene, whose manifolds come in last step's order, never needs it).
  * @param {BroadPhase} bp
  * @param {import('../src/collision/contact-store.js').ContactStore} prev
- * @param {number} a shape A @param {number} b shape B @param {number} cap the world's capacity
  */
-function prevIndex(bp, prev, a, b, cap) {
-  // the key is rebuilt here from the ids (integers): a double argument would be boxed
-  const key = pairKey(a, b, cap)
-  if (!bp.tableFilled) {
-    const table = (bp.table = resetPairTable(bp.table, prev.count))
-    for (let i = 0; i < prev.count; i++) pairTableSet(table, prev.key[i], i)
-    bp.tableFilled = true
-  }
-  return pairTableGet(bp.table, key)
+function fillPrevTable(bp, prev) {
+  const table = (bp.table = resetPairTable(bp.table, prev.count))
+  for (let i = 0; i < prev.count; i++) pairTableSet(table, prev.key[i], i)
+  bp.tableFilled = true
 }
 
 /**
@@ -568,6 +561,7 @@ function narrowPhase(world, bp, cur, dt) {
   bp.woke = 0
   bp.reused = 0
   let count = 0
+  let guess = 0
   for (let p = 0; p < np; p++) {
     let a = pairs[2 * p],
       b = pairs[2 * p + 1]
@@ -603,12 +597,14 @@ function narrowPhase(world, bp, cur, dt) {
     if (!fullSweep) motion = Math.min(motion, 0.5 * Math.min(bound[a], bound[b]))
     else if (bp.wallSweep > 0 && (ca < AWAKE || cb < AWAKE)) motion = Math.max(motion, bp.wallSweep)
     const margin = spec + motion
-    // last step's manifold of this pair: while the pair list and what it touches are as last
-    // step's, the manifolds come in last step's order, so the one at this index is tried first
-    const pi =
-      count < prev.count && prev.shapeA[count] === a && prev.shapeB[count] === b
-        ? count
-        : prevIndex(bp, prev, a, b, cap)
+    // last step's manifold of this pair: the pairs come in last step's order (the broad phase
+    // keeps its list), so the one after the last found is tried before the key table
+    let pi = guess
+    if (!(pi < prev.count && prev.shapeA[pi] === a && prev.shapeB[pi] === b)) {
+      if (!bp.tableFilled) fillPrevTable(bp, prev)
+      pi = pairTableGet(bp.table, key)
+    }
+    if (pi >= 0) guess = pi + 1
     // Manifold reuse (docs/architecture.md): a pair without a disc keeps its kernel output in
     // the shapes' frames; while B's pose in A's frame stays within `reuse` of the pose the kernel
     // ran at, the manifold is rebuilt from it (the separations corrected for the small motion)
