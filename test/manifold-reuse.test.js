@@ -4,7 +4,16 @@
 // (settled piles) and not where it must not (sliding, spinning, teleported bodies), and that the
 // physics is the same as colliding every step, to within the tolerance.
 import { describe, expect, it } from 'vitest'
-import { restore, snapshot, spawnBox, spawnCapsule, spawnCircle, step, teleport } from '../src/index.js'
+import {
+  removeBody,
+  restore,
+  snapshot,
+  spawnBox,
+  spawnCapsule,
+  spawnCircle,
+  step,
+  teleport,
+} from '../src/index.js'
 import { rigidBodySystems } from '../systems/index.js'
 import { rigidWorld } from './helpers/rigid.js'
 
@@ -163,6 +172,43 @@ describe('manifold reuse', () => {
     const Q = copy.components.Position
     const b = Array.from(Q.x.subarray(0, 40)).concat(Array.from(Q.y.subarray(0, 40)))
     expect(b).toEqual(a)
+  })
+
+  it('a box removed and a taller one spawned on its recycled id, same place, is collided as itself', () => {
+    const world = rigidWorld({ enableSleep: false })
+    spawnBox(world, { x: 0, y: 1, width: 40, height: 2, type: 'static' })
+    const b = spawnBox(world, { x: 0, y: -0.5, width: 1, height: 1 })
+    for (let s = 0; s < 120; s++) step(world)
+    step(world)
+    expect(reusedOf(world)).toBe(1)
+    removeBody(world, b)
+    // the same centre, twice as tall: its bottom is 0.5 m inside the ground
+    const t = spawnBox(world, { x: 0, y: -0.5, width: 1, height: 2 })
+    expect(t).toBe(b)
+    step(world)
+    expect(reusedOf(world)).toBe(0)
+    for (let s = 0; s < 120; s++) step(world)
+    // pushed out to rest on its own bottom face (centre 1 m above the ground), not the old box's
+    expect(world.components.Position.y[t]).toBeCloseTo(-1, 2)
+  })
+
+  it('a sleeping pile woken by a thrown box goes on rebuilding its kept manifolds and does not jump', () => {
+    const world = rigidWorld()
+    const boxes = pyramid(world, 6)
+    for (let s = 0; s < 600; s++) step(world)
+    expect(world.q.sleeping.dense.length).toBe(boxes.length)
+    const P = world.components.Position
+    const y0 = boxes.map((e) => P.y[e])
+    // a light box dropped gently on the top: the pile wakes, carries it, and stays put
+    const top = spawnBox(world, { x: 0, y: -7, width: 0.5, height: 0.5, density: 0.2 })
+    let reused = 0
+    for (let s = 0; s < 120; s++) {
+      step(world)
+      reused += reusedOf(world)
+    }
+    expect(reused).toBeGreaterThan(0)
+    for (let i = 0; i < boxes.length; i++) expect(Math.abs(P.y[boxes[i]] - y0[i])).toBeLessThan(0.01)
+    expect(P.y[top]).toBeLessThan(-6)
   })
 
   it('rejects a negative tolerance, naming the setting', () => {
