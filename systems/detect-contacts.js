@@ -141,7 +141,7 @@ export const detectContacts = defineSystem({
     updateBoxes(world, bp, dt)
     bp.pairCount = findPairs(world, bp)
     const cur = matchPrevious(world, bp)
-    const filled = narrowPhase(world, bp, cur, dt)
+    const filled = narrowPhase(world, bp, cur)
     sensorEnds(
       bp.sensors,
       /** @type {import('../src/collision/events.js').Events} */ (world.events),
@@ -514,11 +514,10 @@ function fillPrevTable(bp, prev) {
  * impulses, sensor overlaps, waking.
  * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
  * @param {import('../src/collision/contact-store.js').ContactStore} cur
- * @param {number} dt step, s (sensor sweeps)
  * @returns {import('../src/collision/contact-store.js').ContactStore} the filled store (a larger one
  *   when this step has more manifolds than the buffer held)
  */
-function narrowPhase(world, bp, cur, dt) {
+function narrowPhase(world, bp, cur) {
   const c = world.components
   const S = world.settings
   const cap = S.capacity
@@ -597,6 +596,7 @@ function narrowPhase(world, bp, cur, dt) {
     if (!fullSweep) motion = Math.min(motion, 0.5 * Math.min(bound[a], bound[b]))
     else if (bp.wallSweep > 0 && (ca < AWAKE || cb < AWAKE)) motion = Math.max(motion, bp.wallSweep)
     const margin = spec + motion
+    narrow.block[K_MARGIN] = margin // the kernels (and sweptOverlap) read it there
     // last step's manifold of this pair: the pairs come in last step's order (the broad phase
     // keeps its list), so the one after the last found is tried before the key table
     let pi = guess
@@ -649,14 +649,13 @@ function narrowPhase(world, bp, cur, dt) {
     const rebuilt = pc >= 0
     if (rebuilt) bp.reused++
     else {
-      narrow.block[K_MARGIN] = margin
       pc =
         type[a] === SHAPE_CIRCLE
           ? circleCircle(narrow, a, b, out)
           : collideShapes(narrow, a, b, type[a], type[b], out)
     }
     if (((fa | fb) & F_SENSOR) !== 0) {
-      if (pc > 0 && sweptOverlap(world, bp, a, b, margin, minSeparation(out, pc), dt)) {
+      if (pc > 0 && sweptOverlap(world, bp, a, b, pc)) {
         const aIsSensor = (fa & F_SENSOR) !== 0
         sensorOverlap(bp.sensors, ev, key, aIsSensor ? a : b, aIsSensor ? b : a, stepNo, owner)
       }
@@ -690,8 +689,7 @@ function narrowPhase(world, bp, cur, dt) {
     const sbx = bb === b ? 0 : px[b] - px[bb],
       sby = bb === b ? 0 : py[b] - py[bb]
     const shifted = ba !== a || bb !== b
-    cur.friction[i] = mixFriction(frMix, fr[a], fr[b])
-    cur.restitution[i] = mixRestitution(reMix, rest[a], rest[b])
+    writeMixed(cur, i, frMix, reMix, fr, rest, a, b)
     // the more bouncy-prone body decides: a bouncy ground (threshold 0) bounces slow balls
     cur.restitutionThreshold[i] = rthr[a] < rthr[b] ? rthr[a] : rthr[b]
     let minSep = Infinity
@@ -997,9 +995,15 @@ const SWEEP_ITERATIONS = 32
  * step passed through it between two detections and raised no event. The kernels read the
  * positions from Position, so b's position is moved for each probe and restored bit for bit.
  * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
- * @param {number} a @param {number} b @param {number} margin @param {number} s0 @param {number} dt
+ * @param {number} a @param {number} b @param {number} pc the pair's point count in bp.manifold
  */
-function sweptOverlap(world, bp, a, b, margin, s0, dt) {
+function sweptOverlap(world, bp, a, b, pc) {
+  // the pair's margin is in the kernel block, its separations in the manifold (only integers and
+  // references are passed: see writeMixed)
+  const out = bp.manifold
+  const margin = bp.narrow.block[K_MARGIN]
+  const dt = world.settings.dt
+  const s0 = minSeparation(out, pc)
   if (s0 < 0) return true
   const V = world.components.Velocity
   const dx = (V.x[b] - V.x[a]) * dt,
@@ -1011,7 +1015,6 @@ function sweptOverlap(world, bp, a, b, margin, s0, dt) {
   const type = world.components.Shape.type
   const x0 = P.x[b],
     y0 = P.y[b]
-  const out = bp.manifold
   let t = 0
   let s = s0
   let hit = false
@@ -1050,19 +1053,29 @@ function minSeparation(out, pc) {
 }
 
 /**
- * @param {string} rule @param {number} a @param {number} b
+ * Manifold i's friction and restitution from its two shapes' materials, by the world's mixing
+ * rules (friction: sqrt(a·b) by default; restitution: the larger). Written into the store here,
+ * not returned: a double crossing a call V8 does not inline is boxed, and in a large narrow phase
+ * the inlining budget can run out (half the processes allocated 6.5 KB a step on a 300-contact
+ * pile that way).
+ * @param {import('../src/collision/contact-store.js').ContactStore} cur @param {number} i
+ * @param {string} frRule @param {string} reRule
+ * @param {Float64Array} fr Material.friction @param {Float64Array} rest Material.restitution
+ * @param {number} a @param {number} b shapes
  */
-function mixFriction(rule, a, b) {
-  return rule === 'sqrt'
-    ? Math.sqrt(a * b)
-    : rule === 'min'
-      ? Math.min(a, b)
-      : rule === 'max'
-        ? Math.max(a, b)
-        : 0.5 * (a + b)
-}
-
-/** @param {string} rule @param {number} a @param {number} b */
-function mixRestitution(rule, a, b) {
-  return rule === 'max' ? Math.max(a, b) : rule === 'min' ? Math.min(a, b) : 0.5 * (a + b)
+function writeMixed(cur, i, frRule, reRule, fr, rest, a, b) {
+  const fa = fr[a],
+    fb = fr[b]
+  cur.friction[i] =
+    frRule === 'sqrt'
+      ? Math.sqrt(fa * fb)
+      : frRule === 'min'
+        ? Math.min(fa, fb)
+        : frRule === 'max'
+          ? Math.max(fa, fb)
+          : 0.5 * (fa + fb)
+  const ra = rest[a],
+    rb = rest[b]
+  cur.restitution[i] =
+    reRule === 'max' ? Math.max(ra, rb) : reRule === 'min' ? Math.min(ra, rb) : 0.5 * (ra + rb)
 }
