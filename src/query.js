@@ -39,20 +39,10 @@ import { collideCircles } from './collide/circles.js'
 import {
   createManifold,
   createPairBlock,
-  K_A1X,
-  K_A1Y,
-  K_A2X,
-  K_A2Y,
   K_AC,
-  K_AS,
   K_AX,
   K_AY,
-  K_B1X,
-  K_B1Y,
-  K_B2X,
-  K_B2Y,
   K_BC,
-  K_BS,
   K_BX,
   K_BY,
   K_MARGIN,
@@ -946,6 +936,23 @@ function setEntityProxy(world, q, e) {
 }
 
 /**
+ * One side of a proxy pair into the pair block: its rotation (cos, sin) from slot `rot` and its
+ * radius and capsule core from slot `shape` (the block's A and B sides have the same layout:
+ * src/collide/manifold.js). Positions are written by the caller (only references and integers
+ * cross this call: a double argument would be boxed).
+ * @param {Float64Array} k @param {number} rot @param {number} shape @param {Float64Array} P proxy
+ */
+function writeProxySide(k, rot, shape, P) {
+  k[rot] = P[C]
+  k[rot + 1] = P[S]
+  k[shape] = P[R]
+  k[shape + 1] = P[P1X]
+  k[shape + 2] = P[P1Y]
+  k[shape + 3] = P[P2X]
+  k[shape + 4] = P[P2Y]
+}
+
+/**
  * Collide the two proxies with the contact kernels (the one of higher shape type as A, the
  * narrow phase's canonical order), the query proxy shifted by (sx, sy).
  * @param {QueryCache} q @param {number} sx @param {number} sy @param {number} margin
@@ -971,22 +978,10 @@ function collideProxies(q, sx, sy, margin) {
     const k = q.block
     k[K_AX] = ax
     k[K_AY] = ay
-    k[K_AC] = A[C]
-    k[K_AS] = A[S]
-    k[K_RA] = A[R]
-    k[K_A1X] = A[P1X]
-    k[K_A1Y] = A[P1Y]
-    k[K_A2X] = A[P2X]
-    k[K_A2Y] = A[P2Y]
+    writeProxySide(k, K_AC, K_RA, A)
     k[K_BX] = bx
     k[K_BY] = by
-    k[K_BC] = B[C]
-    k[K_BS] = B[S]
-    k[K_RB] = B[R]
-    k[K_B1X] = B[P1X]
-    k[K_B1Y] = B[P1Y]
-    k[K_B2X] = B[P2X]
-    k[K_B2Y] = B[P2Y]
+    writeProxySide(k, K_BC, K_RB, B)
     k[K_MARGIN] = margin
     if (ta === SHAPE_POLYGON && tb === SHAPE_CIRCLE)
       pc = collidePolygonCircleBlock(k, q.verts, q.norms, A[OFF], A[CNT], out)
