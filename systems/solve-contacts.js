@@ -77,28 +77,36 @@ const NX = 0,
   PUSH = 10,
   K11 = 11,
   K22 = 12,
-  K12 = 13
-const P0 = 14,
-  PSTRIDE = 15
-// per point: anchors, adjusted separation, masses, impulses, and the anchors' cross products with
-// the normal and the tangent (r × n, r × t: the lever arms of the point's impulses, fixed for the
-// step as the anchors are), so a row's relative velocity along n is (v_B − v_A)·n + ω_B·(r_B × n)
-// − ω_A·(r_A × n) and its impulse turns each body by ±I⁻¹·λ·(r × n)
-const RAX = 0,
-  RAY = 1,
-  RBX = 2,
-  RBY = 3,
-  ADJ = 4,
-  NM = 5,
-  TM = 6,
-  NI = 7,
-  TI = 8,
-  MNI = 9,
-  SI = 10,
-  RNA = 11,
-  RNB = 12,
-  RTA = 13,
-  RTB = 14
+  K12 = 13,
+  // the inverse of K (K⁻¹ = [[k22, −k12], [−k12, k11]] / det, its entries over det) and whether K
+  // is well conditioned enough for the block solve (1) or not (0): fixed for the step as K is
+  W11 = 14,
+  W22 = 15,
+  W12 = 16,
+  KOK = 17
+const P0 = 18,
+  PSTRIDE = 13
+// per point: the anchors' projections on the normal (n·r), the separation at the start of the step,
+// masses, impulses, and the anchors' cross products with the normal and the tangent (r × n,
+// r × t: the lever arms of the point's impulses, fixed for the step as the anchors are), so a
+// row's relative velocity along n is (v_B − v_A)·n + ω_B·(r_B × n) − ω_A·(r_A × n) and its impulse
+// turns each body by ±I⁻¹·λ·(r × n). The current separation after the bodies moved by Δp and
+// turned by (cos Δθ, sin Δθ) since the step began is
+//   s = s₀ + n·(Δp_B − Δp_A) + (cos Δθ_B − 1)·(n·r_B) + sin Δθ_B·(r_B × n) − (same for A),
+// as n·(R r) = cos Δθ·(n·r) + sin Δθ·(r × n): five products a point instead of two rotations.
+const NRA = 0,
+  NRB = 1,
+  SEP = 2,
+  NM = 3,
+  TM = 4,
+  NI = 5,
+  TI = 6,
+  MNI = 7,
+  SI = 8,
+  RNA = 9,
+  RNB = 10,
+  RTA = 11,
+  RTB = 12
 const MROW = P0 + 2 * PSTRIDE
 
 /**
@@ -252,12 +260,9 @@ function prepareContacts(world, h) {
         C.tangentImpulse[k] = 0
       }
       const q = o + P0 + PSTRIDE * j
-      rows[q + RAX] = rAx
-      rows[q + RAY] = rAy
-      rows[q + RBX] = rBx
-      rows[q + RBY] = rBy
-      // the separation less the anchors' gap along n: the substeps add the motion since (solve)
-      rows[q + ADJ] = C.separation[k] - ((rBx - rAx) * nx + (rBy - rAy) * ny)
+      rows[q + NRA] = rAx * nx + rAy * ny
+      rows[q + NRB] = rBx * nx + rBy * ny
+      rows[q + SEP] = C.separation[k]
       rows[q + NM] = kN > 0 ? 1 / kN : 0
       rows[q + TM] = kT > 0 ? 1 / kT : 0
       rows[q + NI] = C.normalImpulse[k]
@@ -280,7 +285,18 @@ function prepareContacts(world, h) {
     } else if (pc === 2) {
       const q0 = o + P0,
         q1 = q0 + PSTRIDE
-      rows[o + K12] = mA + mB + iA * rows[q0 + RNA] * rows[q1 + RNA] + iB * rows[q0 + RNB] * rows[q1 + RNB]
+      const k11 = rows[o + K11],
+        k22 = rows[o + K22]
+      const k12 = mA + mB + iA * rows[q0 + RNA] * rows[q1 + RNA] + iB * rows[q0 + RNB] * rows[q1 + RNB]
+      rows[o + K12] = k12
+      const det = k11 * k22 - k12 * k12
+      // block-solved only when K is well conditioned (the two points are not nearly the same
+      // constraint); the test is scale-free, so it holds for the soft K/s_m as for K
+      const ok = k11 * k11 < 1000 * det
+      rows[o + KOK] = ok ? 1 : 0
+      rows[o + W11] = ok ? k22 / det : 0
+      rows[o + W22] = ok ? k11 / det : 0
+      rows[o + W12] = ok ? k12 / det : 0
     }
   }
 }
@@ -400,9 +416,9 @@ function solve(world, h, useBias) {
     // A disc's support point along the normal does not turn with the disc, so its anchor is not
     // rotated when measuring the current separation (a fast-spinning ball would otherwise look
     // farther from a wall than it is and sink into it).
-    const qAc = round & 1 ? 1 : dqc[a],
+    const cA = round & 1 ? 0 : dqc[a] - 1,
       qAs = round & 1 ? 0 : dqs[a],
-      qBc = round & 2 ? 1 : dqc[b],
+      cB = round & 2 ? 0 : dqc[b] - 1,
       qBs = round & 2 ? 0 : dqs[b]
     const ddx = dpx[b] - dpx[a],
       ddy = dpy[b] - dpy[a]
@@ -422,23 +438,22 @@ function solve(world, h, useBias) {
     if (pc === 2) {
       const q0 = o + P0,
         q1 = q0 + PSTRIDE
-      const rA0x = rows[q0 + RAX],
-        rA0y = rows[q0 + RAY],
-        rB0x = rows[q0 + RBX],
-        rB0y = rows[q0 + RBY]
-      const rA1x = rows[q1 + RAX],
-        rA1y = rows[q1 + RAY],
-        rB1x = rows[q1 + RBX],
-        rB1y = rows[q1 + RBY]
       // current separation from the motion since the step began
+      const dn = ddx * nx + ddy * ny
       s0 =
-        (ddx + (qBc * rB0x - qBs * rB0y) - (qAc * rA0x - qAs * rA0y)) * nx +
-        (ddy + (qBs * rB0x + qBc * rB0y) - (qAs * rA0x + qAc * rA0y)) * ny +
-        rows[q0 + ADJ]
+        dn +
+        cB * rows[q0 + NRB] +
+        qBs * rows[q0 + RNB] -
+        cA * rows[q0 + NRA] -
+        qAs * rows[q0 + RNA] +
+        rows[q0 + SEP]
       s1 =
-        (ddx + (qBc * rB1x - qBs * rB1y) - (qAc * rA1x - qAs * rA1y)) * nx +
-        (ddy + (qBs * rB1x + qBc * rB1y) - (qAs * rA1x + qAc * rA1y)) * ny +
-        rows[q1 + ADJ]
+        dn +
+        cB * rows[q1 + NRB] +
+        qBs * rows[q1 + RNB] -
+        cA * rows[q1 + NRA] -
+        qAs * rows[q1 + RNA] +
+        rows[q1 + SEP]
       // per point: speculative (close at most the gap, rigid), soft (biased pass), or rigid (relax)
       const soft0 = s0 <= 0 && useBias,
         soft1 = s1 <= 0 && useBias
@@ -456,31 +471,31 @@ function solve(world, h, useBias) {
           const bias0 = s0 > 0 ? s0 * invH : soft0 ? Math.max(biasRate * s0, -maxPushI) : 0
           const bias1 = s1 > 0 ? s1 * invH : soft1 ? Math.max(biasRate * s1, -maxPushI) : 0
           // K/massScale: the soft constraint is the rigid one with a scaled mass matrix
-          // (Δλ = −s_m·K⁻¹(v_n + bias) − s_i·λ  ⇔  (K/s_m)·λ_new = (K/s_m)·λ − (v_n + bias) − (s_i/s_m)·K·λ)
-          const k11 = rows[o + K11] / msc
-          const k22 = rows[o + K22] / msc
-          const k12 = rows[o + K12] / msc
-          const det = k11 * k22 - k12 * k12
-          // and only when K is well conditioned (the two points are not nearly the same constraint)
-          if (k11 * k11 < 1000 * det) {
+          // (Δλ = −s_m·K⁻¹(v_n + bias) − s_i·λ  ⇔  (K/s_m)·λ_new = (K/s_m)·λ − (v_n + bias) − (s_i/s_m)·K·λ),
+          // so (K/s_m)⁻¹ = s_m·K⁻¹; K⁻¹ and its conditioning were computed once for the step
+          if (rows[o + KOK] === 1) {
             blocked = true
+            const ims = soft0 ? 1 / softMass : 1
+            const k11 = rows[o + K11] * ims,
+              k22 = rows[o + K22] * ims,
+              k12 = rows[o + K12] * ims
             const a0 = rows[q0 + NI],
               a1 = rows[q1 + NI]
             // b = v_n + bias − (1 − s_i)·(K/s_m)·a: the velocities with the old impulses taken out
             const keep = 1 - isc
             const b0 = vn0 + bias0 - keep * (k11 * a0 + k12 * a1)
             const b1 = vn1 + bias1 - keep * (k12 * a0 + k22 * a1)
-            // both points push: x = −K⁻¹·b
-            let x0 = -(k22 * b0 - k12 * b1) / det
-            let x1 = -(k11 * b1 - k12 * b0) / det
+            // both points push: x = −(K/s_m)⁻¹·b
+            let x0 = -msc * (rows[o + W11] * b0 - rows[o + W12] * b1)
+            let x1 = -msc * (rows[o + W22] * b1 - rows[o + W12] * b0)
             if (!(x0 >= 0 && x1 >= 0)) {
-              // only the first pushes; the second separates
-              x0 = -b0 / k11
+              // only the first pushes; the second separates (1/k11 of K/s_m is s_m·NM)
+              x0 = -msc * rows[q0 + NM] * b0
               x1 = 0
               if (!(x0 >= 0 && k12 * x0 + b1 >= 0)) {
                 // only the second pushes
                 x0 = 0
-                x1 = -b1 / k22
+                x1 = -msc * rows[q1 + NM] * b1
                 if (!(x1 >= 0 && k12 * x1 + b0 >= 0)) {
                   // neither pushes (both separate), else no solution: keep the old impulses
                   if (b0 >= 0 && b1 >= 0) x0 = x1 = 0
@@ -520,15 +535,13 @@ function solve(world, h, useBias) {
           ? j === 0
             ? s0
             : s1
-          : (ddx +
-              (qBc * rows[q + RBX] - qBs * rows[q + RBY]) -
-              (qAc * rows[q + RAX] - qAs * rows[q + RAY])) *
-              nx +
-            (ddy +
-              (qBs * rows[q + RBX] + qBc * rows[q + RBY]) -
-              (qAs * rows[q + RAX] + qAc * rows[q + RAY])) *
-              ny +
-            rows[q + ADJ]
+          : ddx * nx +
+            ddy * ny +
+            cB * rows[q + NRB] +
+            qBs * rows[q + RNB] -
+            cA * rows[q + NRA] -
+            qAs * rows[q + RNA] +
+            rows[q + SEP]
       let bias = 0
       let massScale = 1
       let impulseScale = 0
