@@ -80,6 +80,9 @@ export const detectContacts = defineSystem({
       statics: new Int32Array(n),
       all: new Int32Array(8192),
       allCount: -1,
+      allMemo: new Int32Array(8192).fill(-1),
+      memoStore: null,
+      memoCount: -1,
       cos: new Float64Array(n).fill(1),
       sin: new Float64Array(n),
       ext: new Float64Array(n),
@@ -90,6 +93,7 @@ export const detectContacts = defineSystem({
       axis: 0,
       dirty: true,
       pairs: new Int32Array(8192),
+      pairSlot: new Int32Array(4096),
       pairCount: 0,
       carry: new Int32Array(256),
       woke: 0,
@@ -142,6 +146,8 @@ export const detectContacts = defineSystem({
     bp.pairCount = findPairs(world, bp)
     const cur = matchPrevious(world, bp)
     const filled = narrowPhase(world, bp, cur)
+    bp.memoStore = filled
+    bp.memoCount = filled.count
     sensorEnds(
       bp.sensors,
       /** @type {import('../src/collision/events.js').Events} */ (world.events),
@@ -173,10 +179,19 @@ export const detectContacts = defineSystem({
  * @property {Int32Array} statics  scratch: the static colliders
  * @property {Int32Array} all      every fat-overlapping pair of the last sweep (a, b), any class
  * @property {number} allCount     pairs in `all`; −1 before the first sweep
+ * @property {Int32Array} allMemo  per pair of `all`, two ints: the index of its manifold in the
+ *   store the narrow phase last wrote (−1: none) and the step it was collided at (−1: not yet).
+ *   Last step's manifold of a pair is then found without a key lookup, and a pair collided last
+ *   step without a manifold is known to have none (a settled pile's fat boxes overlap many
+ *   pairs that never touch: each cost a hash probe, and the first one a fill of the key table)
+ * @property {import('../src/collision/contact-store.js').ContactStore | null} memoStore  the store
+ *   the narrow phase last wrote, and its count then (memoCount): a "none" memo holds only for it
+ * @property {number} memoCount
  * @property {number} count        colliders in `order`
  * @property {number} axis         sweep axis: 0 = x, 1 = y
  * @property {boolean} dirty       the collider set changed: re-sort from scratch
  * @property {Int32Array} pairs    candidate pairs (a, b) of this step
+ * @property {Int32Array} pairSlot each candidate pair's index in `all` (sort and sweep), −1 (grid)
  * @property {number} pairCount
  * @property {Int32Array} carry    scratch: last step's manifolds kept for bodies that sleep this step
  * @property {number} woke         sleeping bodies woken by this step's narrow phase
@@ -355,10 +370,15 @@ function findPairs(world, bp) {
       bp.pairs = new Int32Array(bp.pairs.length * 2)
       np = gridPairs(colliders, aabb, cls, cell, grid, bp.pairs)
     }
+    // the grid keeps no pair list: no memos
+    if (bp.pairSlot.length < np) bp.pairSlot = new Int32Array(bp.pairs.length >> 1)
+    bp.pairSlot.fill(-1, 0, np)
     return np
   }
   chooseSweepAxis(bp, colliders)
   const axis = bp.axis
+  // the pair list may have been replaced by a larger one (a restored snapshot's)
+  if (bp.allMemo.length < bp.all.length) bp.allMemo = new Int32Array(bp.all.length).fill(-1)
   const fat = bp.fat
   if (bp.dirty || bp.count !== colliders.length) {
     const ids = Int32Array.from(colliders).sort((p, q) => fat[4 * p + axis] - fat[4 * q + axis] || p - q)
@@ -379,15 +399,20 @@ function findPairs(world, bp) {
         bp.all = new Int32Array(bp.all.length * 2)
         na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
       }
+      // a new list: no pair has a memo yet
+      if (bp.allMemo.length < bp.all.length) bp.allMemo = new Int32Array(bp.all.length)
+      bp.allMemo.fill(-1, 0, 2 * na)
     }
     bp.allCount = na
   }
   for (let i = 0; i < bp.refits; i++) bp.moved[bp.movedList[i]] = 0
   // no fat box moved: the pair set is last step's; only the motion classes are new
-  np = filterPairs(bp.all, bp.allCount, cls, bp.pairs)
+  if (bp.pairSlot.length < bp.pairs.length >> 1) bp.pairSlot = new Int32Array(bp.pairs.length >> 1)
+  np = filterPairs(bp.all, bp.allCount, cls, bp.pairs, bp.pairSlot)
   while (np < 0) {
     bp.pairs = new Int32Array(bp.pairs.length * 2)
-    np = filterPairs(bp.all, bp.allCount, cls, bp.pairs)
+    bp.pairSlot = new Int32Array(bp.pairs.length >> 1)
+    np = filterPairs(bp.all, bp.allCount, cls, bp.pairs, bp.pairSlot)
   }
   return np
 }
@@ -427,6 +452,7 @@ function repairPairs(bp, axis) {
     ns,
     reach,
     axis,
+    bp.allMemo,
   )
   if (na < 0) bp.all = new Int32Array(bp.all.length * 2)
   return na
@@ -557,6 +583,10 @@ function narrowPhase(world, bp, cur) {
   const cosA = bp.cos,
     sinA = bp.sin
   const T = bp.reusePose
+  const slots = bp.pairSlot,
+    memo = bp.allMemo
+  // a "no manifold" memo from last step holds while the store is the one it was written for
+  const memoOk = bp.memoStore === prev && bp.memoCount === prev.count
   bp.woke = 0
   bp.reused = 0
   let count = 0
@@ -564,6 +594,16 @@ function narrowPhase(world, bp, cur) {
   for (let p = 0; p < np; p++) {
     let a = pairs[2 * p],
       b = pairs[2 * p + 1]
+    // this pair's memo (allMemo): read, then restarted for this step (no manifold until one is made)
+    const slot = slots[p]
+    let memoIndex = -1,
+      memoNone = false
+    if (slot >= 0) {
+      memoIndex = memo[2 * slot]
+      memoNone = memoOk && memoIndex < 0 && memo[2 * slot + 1] === stepNo - 1
+      memo[2 * slot] = -1
+      memo[2 * slot + 1] = stepNo
+    }
     // shapes of one body never collide (a compound's parts; a and b are shapes, ba and bb bodies)
     let ba = owner[a],
       bb = owner[b]
@@ -597,10 +637,12 @@ function narrowPhase(world, bp, cur) {
     else if (bp.wallSweep > 0 && (ca < AWAKE || cb < AWAKE)) motion = Math.max(motion, bp.wallSweep)
     const margin = spec + motion
     narrow.block[K_MARGIN] = margin // the kernels (and sweptOverlap) read it there
-    // last step's manifold of this pair: the pairs come in last step's order (the broad phase
-    // keeps its list), so the one after the last found is tried before the key table
-    let pi = guess
-    if (!(pi < prev.count && prev.shapeA[pi] === a && prev.shapeB[pi] === b)) {
+    // last step's manifold of this pair: the memo's, if it is this pair's; none if the memo says
+    // so; else (the broad phase keeps its list, so the pairs come in last step's order) the one
+    // after the last found, and only then the key table
+    let pi = memoIndex >= 0 && memoIndex < prev.count ? memoIndex : guess
+    if (memoNone) pi = -1
+    else if (!(pi < prev.count && prev.shapeA[pi] === a && prev.shapeB[pi] === b)) {
       if (!bp.tableFilled) fillPrevTable(bp, prev)
       pi = pairTableGet(bp.table, key)
     }
@@ -666,6 +708,7 @@ function narrowPhase(world, bp, cur) {
     if (preSolve.length > 0 && !allowContact(world, preSolve, ba, bb, a, b, out, pc)) continue
     if (count === cur.capacity) cur = growContactStore(cur, 2 * cur.capacity)
     const i = count++
+    if (slot >= 0) memo[2 * slot] = i
     const nx = out[M_NX],
       ny = out[M_NY]
     cur.key[i] = key

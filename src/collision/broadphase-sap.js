@@ -114,12 +114,13 @@ export function sweepAllPairs(order, n, aabb, out, axis) {
 
 /**
  * The pairs of `all` (count n) that can produce motion, by sweepPairs' class rule (at least one
- * awake dynamic body, or a kinematic body against a sleeping one), in their order, into out.
- * Returns the count, or −1 if out is too small.
+ * awake dynamic body, or a kinematic body against a sleeping one), in their order, into out;
+ * slots[k] gets the index in `all` of out's k-th pair. Returns the count, or −1 if out is too small.
  * @param {Int32Array} all @param {number} n @param {Uint8Array} cls @param {Int32Array} out
+ * @param {Int32Array} slots length ≥ out.length / 2
  * @returns {number}
  */
-export function filterPairs(all, n, cls, out) {
+export function filterPairs(all, n, cls, out, slots) {
   const cap = out.length >> 1
   let count = 0
   for (let p = 0; p < n; p++) {
@@ -131,6 +132,7 @@ export function filterPairs(all, n, cls, out) {
     if (count === cap) return -1
     out[2 * count] = a
     out[2 * count + 1] = b
+    slots[count] = p
     count++
   }
   return count
@@ -144,14 +146,17 @@ export function filterPairs(all, n, cls, out) {
  * axis of any non-static collider) of its minimum, and against every static collider in
  * `statics` (static boxes can be long: a 40 m floor would make the backward reach everything).
  * A pair of two moved colliders is added once, by the one with the smaller id. `pos[e]` is e's
- * index in `order`. Returns the new count, or −1 if `all` is too small (the caller grows it and
- * sweeps from scratch).
+ * index in `order`. `memo` holds two ints per pair of `all` (the caller's: its last manifold and
+ * the step it was seen, see detect-contacts); a kept pair's move with it and an added pair's are
+ * −1, −1. Returns the new count, or −1 if `all` is too small (the caller grows it and sweeps from
+ * scratch).
  * @param {Int32Array} all @param {number} nAll
  * @param {Int32Array} order @param {Int32Array} pos @param {number} n
  * @param {Float64Array} aabb @param {Uint8Array} moved @param {Int32Array} movedList @param {number} nMoved
  * @param {Uint8Array} cls 0 = static
  * @param {Int32Array} statics @param {number} nStatics
  * @param {number} reach @param {number} axis
+ * @param {Int32Array} memo length ≥ all.length
  * @returns {number}
  */
 export function updatePairs(
@@ -169,6 +174,7 @@ export function updatePairs(
   nStatics,
   reach,
   axis,
+  memo,
 ) {
   const cap = all.length >> 1
   let count = 0
@@ -178,8 +184,11 @@ export function updatePairs(
     if (moved[a] === 1 || moved[b] === 1) continue
     all[2 * count] = a
     all[2 * count + 1] = b
+    memo[2 * count] = memo[2 * p]
+    memo[2 * count + 1] = memo[2 * p + 1]
     count++
   }
+  const kept = count
   const u = axis,
     v = 1 - axis
   for (let m = 0; m < nMoved; m++) {
@@ -215,5 +224,6 @@ export function updatePairs(
       count++
     }
   }
+  memo.fill(-1, 2 * kept, 2 * count)
   return count
 }
