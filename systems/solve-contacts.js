@@ -407,6 +407,12 @@ function solve(world, h, useBias) {
       iB = rows[o + IB]
     const nx = rows[o + NX],
       ny = rows[o + NY]
+    // the normal weighted by each body's inverse mass, off the chain of dependent operations
+    // that runs through the velocities (every impulse below is λ times a row constant)
+    const mAnx = mA * nx,
+      mAny = mA * ny,
+      mBnx = mB * nx,
+      mBny = mB * ny
     let vAx = vx[a],
       vAy = vy[a],
       wA = w[a],
@@ -518,11 +524,11 @@ function solve(world, h, useBias) {
             if (d0 > rows[q0 + MNI]) rows[q0 + MNI] = d0
             if (d1 > rows[q1 + MNI]) rows[q1 + MNI] = d1
             const d = d0 + d1
-            vAx -= mA * d * nx
-            vAy -= mA * d * ny
+            vAx -= d * mAnx
+            vAy -= d * mAny
             wA -= iA * (d0 * rows[q0 + RNA] + d1 * rows[q1 + RNA])
-            vBx += mB * d * nx
-            vBy += mB * d * ny
+            vBx += d * mBnx
+            vBy += d * mBny
             wB += iB * (d0 * rows[q0 + RNB] + d1 * rows[q1 + RNB])
           }
         }
@@ -554,7 +560,9 @@ function solve(world, h, useBias) {
       }
       const rnA = rows[q + RNA],
         rnB = rows[q + RNB]
-      const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * rnB - wA * rnA
+      const iArnA = iA * rnA,
+        iBrnB = iB * rnB
+      const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + (wB * rnB - wA * rnA)
       const old = rows[q + NI]
       let lambda = -rows[q + NM] * massScale * (vn + bias) - impulseScale * old
       const acc = old + lambda > 0 ? old + lambda : 0
@@ -562,14 +570,12 @@ function solve(world, h, useBias) {
       rows[q + NI] = acc
       if (!useBias) rows[q + SI] += acc // this substep's impulse, once relaxed (events)
       if (lambda > rows[q + MNI]) rows[q + MNI] = lambda
-      const Px = lambda * nx,
-        Py = lambda * ny
-      vAx -= mA * Px
-      vAy -= mA * Py
-      wA -= iA * lambda * rnA
-      vBx += mB * Px
-      vBy += mB * Py
-      wB += iB * lambda * rnB
+      vAx -= lambda * mAnx
+      vAy -= lambda * mAny
+      wA -= lambda * iArnA
+      vBx += lambda * mBnx
+      vBy += lambda * mBny
+      wB += lambda * iBrnB
     }
     const mu = rows[o + MU]
     const tx = ny,
@@ -578,7 +584,9 @@ function solve(world, h, useBias) {
       const q = o + P0 + PSTRIDE * j
       const rtA = rows[q + RTA],
         rtB = rows[q + RTB]
-      const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + wB * rtB - wA * rtA
+      const iArtA = iA * rtA,
+        iBrtB = iB * rtB
+      const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + (wB * rtB - wA * rtA)
       const maxF = mu * rows[q + NI]
       const old = rows[q + TI]
       let acc = old - rows[q + TM] * vt
@@ -586,14 +594,13 @@ function solve(world, h, useBias) {
       else if (acc < -maxF) acc = -maxF
       const lambda = acc - old
       rows[q + TI] = acc
-      const Px = lambda * tx,
-        Py = lambda * ty
-      vAx -= mA * Px
-      vAy -= mA * Py
-      wA -= iA * lambda * rtA
-      vBx += mB * Px
-      vBy += mB * Py
-      wB += iB * lambda * rtB
+      // t = (n_y, −n_x): m·λ·t = λ·(m·n_y, −m·n_x)
+      vAx -= lambda * mAny
+      vAy += lambda * mAnx
+      wA -= lambda * iArtA
+      vBx += lambda * mBny
+      vBy -= lambda * mBnx
+      wB += lambda * iBrtB
     }
     vx[a] = vAx
     vy[a] = vAy
