@@ -64,33 +64,34 @@ export const solveContacts = defineSystem({
 // written once per step by prepareContacts; the substeps read and write nothing else of the
 // store (impulses go back to it after the substeps, storeRows). Manifold fields (K11, K22, K12:
 // the two-point block's normal mass matrix, fixed for the step as the anchors are), then two points.
+// The rows are read by every pass (three sweeps a substep), so they hold nothing that another
+// field or the row's softness class gives: on a 60-base pyramid they are 1.5 MB a sweep. The
+// softness (bias rate, mass and impulse scale) is one of two triples (R.soft), chosen by bit
+// SOFT_RIGID of the row's flags (ints).
 const NX = 0,
   NY = 1,
   MA = 2,
   MB = 3,
   IA = 4,
   IB = 5,
-  BR = 6,
-  MS = 7,
-  IS = 8,
-  MU = 9,
-  PUSH = 10,
-  K11 = 11,
-  K22 = 12,
-  K12 = 13,
-  // the inverse of K (K⁻¹ = [[k22, −k12], [−k12, k11]] / det, its entries over det) and whether K
-  // is well conditioned enough for the block solve (1) or not (0): fixed for the step as K is
-  W11 = 14,
-  W22 = 15,
-  W12 = 16,
-  KOK = 17
-const P0 = 18,
-  PSTRIDE = 13
+  MU = 6,
+  PUSH = 7,
+  K11 = 8,
+  K22 = 9,
+  K12 = 10,
+  // the inverse of K (K⁻¹ = [[k22, −k12], [−k12, k11]] / det, its entries over det), W11 = 0 when
+  // K is too ill-conditioned for the block solve: fixed for the step as K is
+  W11 = 11,
+  W22 = 12,
+  W12 = 13
+const P0 = 14,
+  PSTRIDE = 11
 // per point: the anchors' projections on the normal (n·r), the separation at the start of the step,
-// masses, impulses, and the anchors' cross products with the normal and the tangent (r × n,
-// r × t: the lever arms of the point's impulses, fixed for the step as the anchors are), so a
-// row's relative velocity along n is (v_B − v_A)·n + ω_B·(r_B × n) − ω_A·(r_A × n) and its impulse
-// turns each body by ±I⁻¹·λ·(r × n). The current separation after the bodies moved by Δp and
+// masses, impulses, and the anchors' cross products with the normal (r × n: the lever arms of the
+// point's normal impulse, fixed for the step as the anchors are), so a row's relative velocity
+// along n is (v_B − v_A)·n + ω_B·(r_B × n) − ω_A·(r_A × n) and its impulse turns each body by
+// ±I⁻¹·λ·(r × n). With the tangent t = (n_y, −n_x), r × t = −(n·r): the friction's lever arm is
+// the negated projection. The current separation after the bodies moved by Δp and
 // turned by (cos Δθ, sin Δθ) since the step began is
 //   s = s₀ + n·(Δp_B − Δp_A) + (cos Δθ_B − 1)·(n·r_B) + sin Δθ_B·(r_B × n) − (same for A),
 // as n·(R r) = cos Δθ·(n·r) + sin Δθ·(r × n): five products a point instead of two rotations.
@@ -104,10 +105,11 @@ const NRA = 0,
   MNI = 7,
   SI = 8,
   RNA = 9,
-  RNB = 10,
-  RTA = 11,
-  RTB = 12
+  RNB = 10
 const MROW = P0 + 2 * PSTRIDE
+// row flags (ints[4·r + 3]): bits 0 and 1 the round flags of the store, bit 2 a row against
+// infinite mass (the stiffer softness triple, R.soft[3..5])
+const SOFT_RIGID = 4
 
 /**
  * Stacks and heavy-on-light: mass scaling by supported mass (a bitphys decision, beyond
@@ -142,12 +144,6 @@ function prepareContacts(world, h) {
   const soft = R.soft
   writeSoftness(soft, 0, hz, S.contactDampingRatio, h)
   writeSoftness(soft, 3, Math.min(2 * hz, maxHz), S.contactDampingRatio, h)
-  const br = soft[0],
-    ms = soft[1],
-    is = soft[2],
-    sbr = soft[3],
-    sms = soft[4],
-    sis = soft[5]
   const warm = S.warmStarting
   const gx = world.gravity.x,
     gy = world.gravity.y
@@ -228,16 +224,13 @@ function prepareContacts(world, h) {
     ints[4 * i] = a
     ints[4 * i + 1] = b
     ints[4 * i + 2] = pc
-    ints[4 * i + 3] = C.round[i]
+    ints[4 * i + 3] = C.round[i] | (rigid ? SOFT_RIGID : 0)
     rows[o + NX] = nx
     rows[o + NY] = ny
     rows[o + MA] = mA
     rows[o + MB] = mB
     rows[o + IA] = iA
     rows[o + IB] = iB
-    rows[o + BR] = rigid ? sbr : br
-    rows[o + MS] = rigid ? sms : ms
-    rows[o + IS] = rigid ? sis : is
     rows[o + MU] = C.friction[i]
     rows[o + PUSH] = maxPush * pushScale[i]
     const tx = ny,
@@ -271,8 +264,6 @@ function prepareContacts(world, h) {
       rows[q + SI] = C.stepImpulse[k]
       rows[q + RNA] = rnA
       rows[q + RNB] = rnB
-      rows[q + RTA] = rtA
-      rows[q + RTB] = rtB
     }
     if (pc === 1) {
       // the unused second slot holds zeros, as a restored snapshot's does (snapshots keep only the
@@ -293,7 +284,6 @@ function prepareContacts(world, h) {
       // block-solved only when K is well conditioned (the two points are not nearly the same
       // constraint); the test is scale-free, so it holds for the soft K/s_m as for K
       const ok = k11 * k11 < 1000 * det
-      rows[o + KOK] = ok ? 1 : 0
       rows[o + W11] = ok ? k22 / det : 0
       rows[o + W22] = ok ? k11 / det : 0
       rows[o + W12] = ok ? k12 / det : 0
@@ -362,10 +352,10 @@ function warmStartContacts(world) {
       // P = λn·n + λt·t with t = (n_y, −n_x); r × P = λn·(r × n) + λt·(r × t)
       const Px = ni * nx + ti * ny
       const Py = ni * ny - ti * nx
-      wA -= iA * (ni * rows[q + RNA] + ti * rows[q + RTA])
+      wA -= iA * (ni * rows[q + RNA] - ti * rows[q + NRA])
       vAx -= mA * Px
       vAy -= mA * Py
-      wB += iB * (ni * rows[q + RNB] + ti * rows[q + RTB])
+      wB += iB * (ni * rows[q + RNB] - ti * rows[q + NRB])
       vBx += mB * Px
       vBy += mB * Py
     }
@@ -393,6 +383,7 @@ function solve(world, h, useBias) {
   const R = world.resources.contactSolver
   const rows = R.rows,
     ints = R.ints
+  const soft = R.soft
   const invH = 1 / h
   const maxPush = S.maxPushout
   for (let i = 0; i < C.awakeCount; i++) {
@@ -428,9 +419,10 @@ function solve(world, h, useBias) {
       qBs = round & 2 ? 0 : dqs[b]
     const ddx = dpx[b] - dpx[a],
       ddy = dpy[b] - dpy[a]
-    const biasRate = rows[o + BR],
-      softMass = rows[o + MS],
-      softImpulse = rows[o + IS]
+    const so = round & SOFT_RIGID ? 3 : 0
+    const biasRate = soft[so],
+      softMass = soft[so + 1],
+      softImpulse = soft[so + 2]
     const maxPushI = rows[o + PUSH]
     // Two points that are both rigid in this pass (speculative, or the relax pass) are solved
     // together (Box2D v2's block solver: the 2×2 LCP by enumeration). One after the other, the
@@ -479,7 +471,7 @@ function solve(world, h, useBias) {
           // K/massScale: the soft constraint is the rigid one with a scaled mass matrix
           // (Δλ = −s_m·K⁻¹(v_n + bias) − s_i·λ  ⇔  (K/s_m)·λ_new = (K/s_m)·λ − (v_n + bias) − (s_i/s_m)·K·λ),
           // so (K/s_m)⁻¹ = s_m·K⁻¹; K⁻¹ and its conditioning were computed once for the step
-          if (rows[o + KOK] === 1) {
+          if (rows[o + W11] > 0) {
             blocked = true
             const ims = soft0 ? 1 / softMass : 1
             const k11 = rows[o + K11] * ims,
@@ -582,8 +574,8 @@ function solve(world, h, useBias) {
       ty = -nx
     for (let j = 0; j < pc; j++) {
       const q = o + P0 + PSTRIDE * j
-      const rtA = rows[q + RTA],
-        rtB = rows[q + RTB]
+      const rtA = -rows[q + NRA],
+        rtB = -rows[q + NRB]
       const iArtA = iA * rtA,
         iBrtB = iB * rtB
       const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + (wB * rtB - wA * rtA)
