@@ -41,11 +41,22 @@ function stateBytes(world) {
     'normalY',
     'touching',
     'friction',
-    'reuseTx',
+    'reuseCount',
   ]))
     add(C[k].subarray(0, C.count))
-  for (const k of /** @type {const} */ (['normalImpulse', 'tangentImpulse', 'separation', 'reuseSep']))
+  for (const k of /** @type {const} */ (['normalImpulse', 'tangentImpulse', 'separation']))
     add(C[k].subarray(0, 2 * C.count))
+  // the kept kernel output is state only where something is kept (reuseCount > 0, the points it
+  // counts): elsewhere the buffer holds whatever an earlier manifold left there, which no step
+  // reads (a restored world's spare buffer starts at zero, the original's does not)
+  const keptTx = new Float64Array(C.count),
+    keptSep = new Float64Array(2 * C.count)
+  for (let i = 0; i < C.count; i++) {
+    if (C.reuseCount[i] > 0) keptTx[i] = C.reuseTx[i]
+    for (let j = 0; j < C.reuseCount[i]; j++) keptSep[2 * i + j] = C.reuseSep[2 * i + j]
+  }
+  add(keptTx)
+  add(keptSep)
   add(world.resources.sleep.sleepTime)
   const total = parts.reduce((s, p) => s + p.length, 0)
   const out = new Uint8Array(total)
