@@ -785,16 +785,25 @@ function narrowPhase(world, bp, cur) {
     if (pi >= 0) {
       prev.matched[pi] = 1
       wasTouching = prev.touching[pi]
-      // warm start: carry impulses of points with the same feature id
+      // warm start: carry impulses of points with the same feature id (the same slot first: a
+      // persisting manifold nearly always keeps its points' order)
+      const ppc = prev.pointCount[pi]
       for (let j = 0; j < pc; j++) {
         const k = 2 * i + j
-        for (let q = 0; q < prev.pointCount[pi]; q++) {
-          const kp = 2 * pi + q
-          if (prev.id[kp] === cur.id[k]) {
-            cur.normalImpulse[k] = prev.normalImpulse[kp]
-            cur.tangentImpulse[k] = prev.tangentImpulse[kp]
-            break
+        const id = cur.id[k]
+        let kp = 2 * pi + j
+        if (!(j < ppc && prev.id[kp] === id)) {
+          kp = -1
+          for (let q = 0; q < ppc; q++) {
+            if (prev.id[2 * pi + q] === id) {
+              kp = 2 * pi + q
+              break
+            }
           }
+        }
+        if (kp >= 0) {
+          cur.normalImpulse[k] = prev.normalImpulse[kp]
+          cur.tangentImpulse[k] = prev.tangentImpulse[kp]
         }
       }
     }
