@@ -458,11 +458,12 @@ function solve(world, h, useBias) {
       if (soft0 === soft1) {
         const dvn = (vBx - vAx) * nx + (vBy - vAy) * ny
         const vn0 = dvn + wB * rows[q0 + RNB] - wA * rows[q0 + RNA]
-        const vn1 = dvn + wB * rows[q1 + RNB] - wA * rows[q1 + RNA]
         // Soft points are solved together only when both separate faster than any push-out can
         // make them (the warm start re-applied an impact's impulse); at rest the sequential sweep
         // settles piles better (pyramid 20: 1.9 cm sequential, 3.0 cm as blocks). Tested before
-        // K is built: a resting pile's biased pass never needs it.
+        // K is built, and the second point's speed only when the first's passes: a resting
+        // pile's biased pass never needs either.
+        const vn1 = !soft0 || vn0 > maxPush ? dvn + wB * rows[q1 + RNB] - wA * rows[q1 + RNA] : 0
         if (!soft0 || (vn0 > maxPush && vn1 > maxPush)) {
           const msc = soft0 ? softMass : 1,
             isc = soft0 ? softImpulse : 0
