@@ -3,8 +3,8 @@
  *
  * A step runs the phases in this order; inside a phase, systems run in the order the scene
  * lists them. The Substep phase is split into stages: `prepare` once, then `substeps` times the
- * soft-step sequence (integrate velocities → warm start → solve → integrate positions → relax),
- * then `restitution` and `storeImpulses` once; every stage gets h = dt / substeps. A system that
+ * soft-step sequence (integrate velocities → warm start → solve → integrate positions → finish
+ * velocities → relax), then `restitution` and `storeImpulses` once; every stage gets h = dt / substeps. A system that
  * takes part in several stages (the contact solver) gives a `stages` map instead of a single
  * `run`. buildPipeline turns the list into one schedule (Pipeline.schedule) that step() and
  * the profiled step both walk, and collects the systems' hooks (Hooks).
@@ -33,10 +33,13 @@ export const PHASE_ORDER = Object.freeze([
 
 /**
  * Stages of the Substep phase. `prepare` runs once per step before the substeps (constraint
- * setup from the detected contacts and the current poses), the next five run `substeps` times
+ * setup from the detected contacts and the current poses), the next six run `substeps` times
  * (the soft-step sequence), and `restitution` and `storeImpulses` run once after the last
  * substep (the restitution pass; impulses kept for warm starting, touching decided, events).
- * No system needs to ask which substep it is in.
+ * `finishVelocities` sits between the position integration and the relax pass: the second half
+ * of the substep's gravity kick (velocity Verlet, systems/integrate-velocities.js), at the new
+ * positions, so the relax pass projects it onto the constraints. Every substep runs the same
+ * sequence: no system needs to ask which substep it is in.
  */
 export const Stage = Object.freeze({
   Prepare: 'prepare',
@@ -44,6 +47,7 @@ export const Stage = Object.freeze({
   WarmStart: 'warmStart',
   Solve: 'solve',
   IntegratePositions: 'integratePositions',
+  FinishVelocities: 'finishVelocities',
   Relax: 'relax',
   Restitution: 'restitution',
   StoreImpulses: 'storeImpulses',
@@ -55,6 +59,7 @@ export const STAGE_ORDER = Object.freeze([
   'warmStart',
   'solve',
   'integratePositions',
+  'finishVelocities',
   'relax',
   'restitution',
   'storeImpulses',
@@ -67,6 +72,7 @@ const STAGES_REPEATED = Object.freeze([
   'warmStart',
   'solve',
   'integratePositions',
+  'finishVelocities',
   'relax',
 ])
 const STAGES_AFTER = Object.freeze(['restitution', 'storeImpulses'])

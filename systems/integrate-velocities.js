@@ -1,40 +1,229 @@
-import { defineSystem, Phase, Stage } from '../src/pipeline.js'
+import { defineSystem, Phase } from '../src/pipeline.js'
 
 /**
- * Semi-implicit Euler, velocity half: v += (F/m + g·scale)·h, ω += τ/I·h for every awake
- * dynamic body, then linear and angular drag as an implicit (unconditionally stable) decay
- * v ← v / (1 + h·c/m), the exact backward-Euler step of m·v' = −c·v.
- * Reads Force, Mass, Drag, GravityScale; writes Velocity, AngularVelocity.
+ * Velocity half of the substep, for every awake dynamic body.
+ *
+ * The bodies of a joint group (bodies joined by joints, to each other or to the world) without a
+ * contact manifold this step integrate gravity and the step's force by velocity Verlet
+ * (leapfrog): half the kick, (F/m + g·scale)·h/2, at the start of the substep (stage
+ * integrateVelocities), the other half after integratePositions has moved the bodies (stage
+ * finishVelocities), before the relax pass. Their substep is then kick(h/2) → solve → drift(h) →
+ * kick(h/2) → relax, the shape of RATTLE for constrained motion: the biased solve corrects the
+ * positions the drift reaches, the relax pass projects the end-of-substep velocity (second half
+ * kick included) onto the joints, so a pendulum bob's velocity stays tangent. The energy then no
+ * longer runs half a substep ahead of the position: the rigid pendulum's end-of-step energy swung
+ * by ±0.45 % of its swing energy in every swing at 4 substeps, with the split it stays within
+ * 0.08 % over 60 s (docs/physics.md, "Rigid pendulum energy"). The force is split with gravity
+ * because both are constant over the step (forces are set once per step, before the substeps):
+ * split differently, a force that cancels gravity does not cancel it within the substep (a
+ * character held on a 30° slope crept 1 cm/s).
+ *
+ * Every other body keeps symplectic Euler, v += (F/m + g·scale)·h before the solve. A group with
+ * a contact: a pile carries its weight through the warm-started biased solve, and with half the
+ * kick left to the relax pass (one Gauss–Seidel sweep, nothing warm-started for it) a 20-box
+ * pyramid crept 3.3 cm from 10 s to 30 s (bound 1 cm) and a box on a slope with μ > tan θ slid
+ * 1.9 mm in 5 s (bound 1 mm). A body without joints: with every contact-free body on velocity
+ * Verlet (free flight exact), 2 of 24 seeded rain-1000 piles never slept in 60 s (symplectic
+ * Euler: all asleep by 9.6 s). Symplectic Euler is the same leapfrog with the velocity kept half
+ * a substep earlier, so the rule is chosen once per step (stage prepare, chooseRule) and a body
+ * that changes rule has its velocity shifted by half a kick; either way the velocity a step adds
+ * is (F/m + g·scale)·dt.
+ *
+ * Torque is applied whole in the first stage, then linear and angular drag as an implicit
+ * (unconditionally stable) decay v ← v / (1 + h·c/m), the exact backward-Euler step of
+ * m·v' = −c·v.
+ * Reads Force, Mass, Drag, GravityScale, Joint (a, b), world.contacts and world.contactsPrev (the
+ * bodies of this step's and last step's manifolds); writes Velocity, AngularVelocity.
  */
 export const integrateVelocities = defineSystem({
   name: 'integrateVelocities',
   phase: Phase.Substep,
-  stage: Stage.IntegrateVelocities,
   provides: ['velocityIntegration'],
-  run(world, h) {
-    const { Velocity, AngularVelocity, Force, Mass, Drag, GravityScale } = world.components
-    const vx = Velocity.x,
-      vy = Velocity.y,
-      w = AngularVelocity.value
-    const fx = Force.x,
-      fy = Force.y,
-      tq = Force.torque
-    const im = Mass.invMass,
-      ii = Mass.invInertia,
-      dl = Drag.linear,
-      da = Drag.angular,
-      gs = GravityScale.value
-    const gx = world.gravity.x * h,
-      gy = world.gravity.y * h
-    const ids = world.q.awake.dense
-    for (let i = 0; i < ids.length; i++) {
-      const e = ids[i]
-      const m1 = im[e]
-      const s = gs[e]
-      const lin = 1 / (1 + h * dl[e] * m1)
-      vx[e] = (vx[e] + fx[e] * m1 * h + gx * s) * lin
-      vy[e] = (vy[e] + fy[e] * m1 * h + gy * s) * lin
-      w[e] = (w[e] + tq[e] * ii[e] * h) / (1 + h * da[e] * ii[e])
+  setup(world) {
+    const cap = world.settings.capacity
+    world.resources.velocityIntegration = {
+      /** touched[e] === gen: body e takes the symplectic Euler rule this step */
+      touched: new Uint32Array(cap),
+      /** union-find over the joints of awake bodies: parent of each awake body */
+      parent: new Int32Array(cap),
+      /** per group root: === gen when a body of the group has a manifold now / had one last step */
+      now: new Uint32Array(cap),
+      before: new Uint32Array(cap),
+      /** per group root: === gen when the group has a joint */
+      jointed: new Uint32Array(cap),
+      gen: 0,
     }
   },
+  stages: {
+    prepare: chooseRule,
+    integrateVelocities: kickAndForces,
+    finishVelocities: finishKick,
+  },
 })
+
+/**
+ * @typedef {{ touched: Uint32Array, parent: Int32Array, now: Uint32Array, before: Uint32Array, jointed: Uint32Array, gen: number }} VelocityIntegration
+ * @param {import('../src/world.js').PhysicsWorld} world @returns {VelocityIntegration}
+ */
+function state(world) {
+  return /** @type {VelocityIntegration} */ (world.resources.velocityIntegration)
+}
+
+/**
+ * Once per step, after detection: which rule each awake body takes. The awake bodies are
+ * grouped along their joints (union-find; one rule per group, as a joint between a body whose
+ * velocity is leapfrog's, at the substep's end, and one whose velocity is symplectic Euler's,
+ * half a substep earlier, would couple two instants); a group takes velocity Verlet when it has a
+ * joint and none of its bodies has a contact manifold (speculative and sleeping ones included).
+ * The same is found for last step from world.contactsPrev (the store detectContacts has just
+ * swapped out; after a restore it is the snapshot's, so the rule survives snapshots), and every
+ * body whose group changes rule has its velocity shifted by half a kick. Symplectic Euler's
+ * velocity is leapfrog's at the half substep (after v += a·h, x += v·h the stored v is
+ * v(t − h/2) at the substep's end t; a = F/m + g·scale), so a body that takes symplectic Euler
+ * gives back a·h/2 and one that leaves it takes a·h/2: the two rules are one leapfrog across the
+ * switch. Unshifted, every switch changed the energy by (h/2)·a·v per unit mass, of one sign at
+ * landing and take-off (Newton's cradle, whose end balls leave and rejoin their neighbours,
+ * drifted 0.13 % in 60 s).
+ * @param {import('../src/world.js').PhysicsWorld} world
+ * @param {number} h substep (s)
+ */
+function chooseRule(world, h) {
+  const S = state(world)
+  S.gen = (S.gen + 1) >>> 0 || 1
+  const gen = S.gen,
+    touched = S.touched,
+    parent = S.parent
+  const awake = world.q.awake
+  const ids = awake.dense
+  for (let i = 0; i < ids.length; i++) parent[ids[i]] = ids[i]
+  const J = world.components.Joint
+  const joints = world.q.joints.dense
+  for (let i = 0; i < joints.length; i++) {
+    const a = J.a[joints[i]],
+      b = J.b[joints[i]]
+    if (!awake.has(a) || !awake.has(b)) continue
+    const ra = findRoot(parent, a),
+      rb = findRoot(parent, b)
+    if (ra !== rb) parent[ra < rb ? rb : ra] = ra < rb ? ra : rb
+  }
+  for (let i = 0; i < joints.length; i++) {
+    const a = J.a[joints[i]],
+      b = J.b[joints[i]]
+    if (awake.has(a)) S.jointed[findRoot(parent, a)] = gen
+    if (awake.has(b)) S.jointed[findRoot(parent, b)] = gen
+  }
+  stampGroups(world.contacts, awake, parent, S.now, gen)
+  stampGroups(world.contactsPrev, awake, parent, S.before, gen)
+  const { Velocity, Force, Mass, GravityScale } = world.components
+  const vx = Velocity.x,
+    vy = Velocity.y,
+    fx = Force.x,
+    fy = Force.y,
+    im = Mass.invMass,
+    gs = GravityScale.value
+  const gx = world.gravity.x,
+    gy = world.gravity.y
+  const half = 0.5 * h
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    const r = findRoot(parent, e)
+    const free = S.jointed[r] !== gen
+    const now = free || S.now[r] === gen,
+      was = free || S.before[r] === gen
+    touched[e] = now ? gen : 0
+    if (now === was) continue
+    const k = now ? -half : half
+    vx[e] += (fx[e] * im[e] + gx * gs[e]) * k
+    vy[e] += (fy[e] * im[e] + gy * gs[e]) * k
+  }
+}
+
+/**
+ * Root of e's group, halving the path on the way.
+ * @param {Int32Array} parent @param {number} e
+ */
+function findRoot(parent, e) {
+  while (parent[e] !== e) {
+    parent[e] = parent[parent[e]]
+    e = parent[e]
+  }
+  return e
+}
+
+/**
+ * Stamp the group of every awake body of the store's manifolds.
+ * @param {import('../src/collision/contact-store.js').ContactStore} C
+ * @param {import('../src/world.js').PhysicsWorld['q']['awake']} awake
+ * @param {Int32Array} parent @param {Uint32Array} mark @param {number} gen
+ */
+function stampGroups(C, awake, parent, mark, gen) {
+  const A = C.bodyA,
+    B = C.bodyB
+  for (let i = 0; i < C.count; i++) {
+    if (awake.has(A[i])) mark[findRoot(parent, A[i])] = gen
+    if (awake.has(B[i])) mark[findRoot(parent, B[i])] = gen
+  }
+}
+
+/**
+ * v += (F/m + g·scale)·h (body with a contact) or ·h/2 (without), ω += τ/I·h, then the drag decay.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ * @param {number} h substep (s)
+ */
+function kickAndForces(world, h) {
+  const { Velocity, AngularVelocity, Force, Mass, Drag, GravityScale } = world.components
+  const vx = Velocity.x,
+    vy = Velocity.y,
+    w = AngularVelocity.value
+  const fx = Force.x,
+    fy = Force.y,
+    tq = Force.torque
+  const im = Mass.invMass,
+    ii = Mass.invInertia,
+    dl = Drag.linear,
+    da = Drag.angular,
+    gs = GravityScale.value
+  const { touched, gen } = state(world)
+  const gx = world.gravity.x,
+    gy = world.gravity.y
+  const half = 0.5 * h
+  const ids = world.q.awake.dense
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    const m1 = im[e]
+    const s = gs[e]
+    const k = touched[e] === gen ? h : half
+    const lin = 1 / (1 + h * dl[e] * m1)
+    vx[e] = (vx[e] + (fx[e] * m1 + gx * s) * k) * lin
+    vy[e] = (vy[e] + (fy[e] * m1 + gy * s) * k) * lin
+    w[e] = (w[e] + tq[e] * ii[e] * h) / (1 + h * da[e] * ii[e])
+  }
+}
+
+/**
+ * The second half kick, v += (F/m + g·scale)·h/2, at the positions the drift reached, for the
+ * bodies without a contact manifold.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ * @param {number} h substep (s)
+ */
+function finishKick(world, h) {
+  const vx = world.components.Velocity.x,
+    vy = world.components.Velocity.y,
+    fx = world.components.Force.x,
+    fy = world.components.Force.y,
+    im = world.components.Mass.invMass,
+    gs = world.components.GravityScale.value
+  const { touched, gen } = state(world)
+  const k = 0.5 * h
+  const gx = world.gravity.x,
+    gy = world.gravity.y
+  const ids = world.q.awake.dense
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    if (touched[e] === gen) continue
+    const m1 = im[e],
+      s = gs[e]
+    vx[e] += (fx[e] * m1 + gx * s) * k
+    vy[e] += (fy[e] * m1 + gy * s) * k
+  }
+}
