@@ -52,6 +52,8 @@ export const integrateVelocities = defineSystem({
       /** per group root: === gen when the group has a joint */
       jointed: new Uint32Array(cap),
       gen: 0,
+      /** this step has no joints: every awake body takes symplectic Euler (chooseRule) */
+      allEuler: true,
     }
   },
   stages: {
@@ -62,7 +64,7 @@ export const integrateVelocities = defineSystem({
 })
 
 /**
- * @typedef {{ touched: Uint32Array, parent: Int32Array, now: Uint32Array, before: Uint32Array, jointed: Uint32Array, gen: number }} VelocityIntegration
+ * @typedef {{ touched: Uint32Array, parent: Int32Array, now: Uint32Array, before: Uint32Array, jointed: Uint32Array, gen: number, allEuler: boolean }} VelocityIntegration
  * @param {import('../src/world.js').PhysicsWorld} world @returns {VelocityIntegration}
  */
 function state(world) {
@@ -89,6 +91,10 @@ function state(world) {
  */
 function chooseRule(world, h) {
   const S = state(world)
+  // no joints: every body is free, so every one takes symplectic Euler and none switches (the
+  // grouping below would find exactly that); a scene without joints pays nothing for the rule
+  S.allEuler = world.q.joints.dense.length === 0
+  if (S.allEuler) return
   S.gen = (S.gen + 1) >>> 0 || 1
   const gen = S.gen,
     touched = S.touched,
@@ -183,7 +189,7 @@ function kickAndForces(world, h) {
     dl = Drag.linear,
     da = Drag.angular,
     gs = GravityScale.value
-  const { touched, gen } = state(world)
+  const { touched, gen, allEuler } = state(world)
   const gx = world.gravity.x,
     gy = world.gravity.y
   const half = 0.5 * h
@@ -192,7 +198,7 @@ function kickAndForces(world, h) {
     const e = ids[i]
     const m1 = im[e]
     const s = gs[e]
-    const k = touched[e] === gen ? h : half
+    const k = allEuler || touched[e] === gen ? h : half
     const lin = 1 / (1 + h * dl[e] * m1)
     vx[e] = (vx[e] + (fx[e] * m1 + gx * s) * k) * lin
     vy[e] = (vy[e] + (fy[e] * m1 + gy * s) * k) * lin
@@ -213,7 +219,8 @@ function finishKick(world, h) {
     fy = world.components.Force.y,
     im = world.components.Mass.invMass,
     gs = world.components.GravityScale.value
-  const { touched, gen } = state(world)
+  const { touched, gen, allEuler } = state(world)
+  if (allEuler) return
   const k = 0.5 * h
   const gx = world.gravity.x,
     gy = world.gravity.y
