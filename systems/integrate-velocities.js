@@ -51,6 +51,8 @@ export const integrateVelocities = defineSystem({
       before: new Uint32Array(cap),
       /** per group root: === gen when the group has a joint */
       jointed: new Uint32Array(cap),
+      /** === gen for the bodies awake this step */
+      awake: new Uint32Array(cap),
       gen: 0,
       /** this step has no joints: every awake body takes symplectic Euler (chooseRule) */
       allEuler: true,
@@ -64,7 +66,7 @@ export const integrateVelocities = defineSystem({
 })
 
 /**
- * @typedef {{ touched: Uint32Array, parent: Int32Array, now: Uint32Array, before: Uint32Array, jointed: Uint32Array, gen: number, allEuler: boolean }} VelocityIntegration
+ * @typedef {{ touched: Uint32Array, parent: Int32Array, now: Uint32Array, before: Uint32Array, jointed: Uint32Array, awake: Uint32Array, gen: number, allEuler: boolean }} VelocityIntegration
  * @param {import('../src/world.js').PhysicsWorld} world @returns {VelocityIntegration}
  */
 function state(world) {
@@ -99,15 +101,19 @@ function chooseRule(world, h) {
   const gen = S.gen,
     touched = S.touched,
     parent = S.parent
-  const awake = world.q.awake
-  const ids = awake.dense
-  for (let i = 0; i < ids.length; i++) parent[ids[i]] = ids[i]
+  const ids = world.q.awake.dense
+  // awake[e] === gen: e is awake (a typed-array test in the loops below, not a set lookup)
+  const awake = S.awake
+  for (let i = 0; i < ids.length; i++) {
+    parent[ids[i]] = ids[i]
+    awake[ids[i]] = gen
+  }
   const J = world.components.Joint
   const joints = world.q.joints.dense
   for (let i = 0; i < joints.length; i++) {
     const a = J.a[joints[i]],
       b = J.b[joints[i]]
-    if (!awake.has(a) || !awake.has(b)) continue
+    if (awake[a] !== gen || awake[b] !== gen) continue
     const ra = findRoot(parent, a),
       rb = findRoot(parent, b)
     if (ra !== rb) parent[ra < rb ? rb : ra] = ra < rb ? ra : rb
@@ -115,8 +121,8 @@ function chooseRule(world, h) {
   for (let i = 0; i < joints.length; i++) {
     const a = J.a[joints[i]],
       b = J.b[joints[i]]
-    if (awake.has(a)) S.jointed[findRoot(parent, a)] = gen
-    if (awake.has(b)) S.jointed[findRoot(parent, b)] = gen
+    if (awake[a] === gen) S.jointed[findRoot(parent, a)] = gen
+    if (awake[b] === gen) S.jointed[findRoot(parent, b)] = gen
   }
   stampGroups(world.contacts, awake, parent, S.now, gen)
   stampGroups(world.contactsPrev, awake, parent, S.before, gen)
@@ -159,15 +165,15 @@ function findRoot(parent, e) {
 /**
  * Stamp the group of every awake body of the store's manifolds.
  * @param {import('../src/collision/contact-store.js').ContactStore} C
- * @param {import('../src/world.js').PhysicsWorld['q']['awake']} awake
+ * @param {Uint32Array} awake  === gen for the awake bodies
  * @param {Int32Array} parent @param {Uint32Array} mark @param {number} gen
  */
 function stampGroups(C, awake, parent, mark, gen) {
   const A = C.bodyA,
     B = C.bodyB
   for (let i = 0; i < C.count; i++) {
-    if (awake.has(A[i])) mark[findRoot(parent, A[i])] = gen
-    if (awake.has(B[i])) mark[findRoot(parent, B[i])] = gen
+    if (awake[A[i]] === gen) mark[findRoot(parent, A[i])] = gen
+    if (awake[B[i]] === gen) mark[findRoot(parent, B[i])] = gen
   }
 }
 
