@@ -15,6 +15,11 @@
  * it would need about 20 substeps per step and still not collide with anything. Neighbouring links
  * do not collide (each pin registers its pair as no-collide); links further apart do, so a rope
  * that coils on the floor does not pass through itself (pass a negative `group` to turn that off).
+ * A body pinned to an end does not collide with the second link from that end either: the pins
+ * pull the two into each other while their contact pushes them apart, and the impulses both
+ * accumulate until the pair parts and the warm start releases them (a crate dropped into its slack
+ * rope gained over 1 J after the catch, up to 7 kJ, in 8 of 24 starts 0.7 mm apart; none without
+ * that pair, test/rope.test.js).
  *
  * Every option is validated before the world is touched (including whether the world has room
  * for the links and pins), so a bad call throws naming the function, field and value and leaves
@@ -22,6 +27,7 @@
  */
 import { $internal, entityExists, hasComponent } from 'bitecs'
 import { entityId, finite, removeBody, spawnCapsule } from './body.js'
+import { pairKey } from './collision/contact-store.js'
 import { checkOptions, spawnRevoluteJoint, spawnRopeJoint } from './joints.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -251,6 +257,17 @@ export function spawnRope(world, o) {
     joints.push(spawnRevoluteJoint(world, { a: links[i - 1], b: links[i], x: pts[2 * i], y: pts[2 * i + 1] }))
   if (!B.free)
     joints.push(spawnRevoluteJoint(world, { a: links[n - 1], b: B.body, x: pts[2 * n], y: pts[2 * n + 1] }))
+  // an end body and the link after the one pinned to it never collide (see above); removeBody of
+  // either drops the pair, as it drops every no-collide pair naming a removed body
+  const cap = world.settings.capacity
+  if (n >= 2 && !A.free && A.body !== 0) {
+    world.noCollide.add(pairKey(A.body, links[1], cap))
+    world.noCollide.add(pairKey(links[1], A.body, cap))
+  }
+  if (n >= 2 && !B.free && B.body !== 0) {
+    world.noCollide.add(pairKey(B.body, links[n - 2], cap))
+    world.noCollide.add(pairKey(links[n - 2], B.body, cap))
+  }
   // Long-range tethers (Kim, Chentanez & Müller 2012, "Long range attachments"): a rope joint
   // from the pinned end to the far end of every link, as long as the rope between them. A hanging
   // rope is then at its full length on every tether, so each link's and the load's weight goes

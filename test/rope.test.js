@@ -167,17 +167,14 @@ describe('a crate hanging from a rope', () => {
     expect(late).toBeLessThanOrEqual(early * 1.001)
   })
 
-  // Known failure (contacts between a crate and its own rope's links): the same drop with the
-  // links colliding with the crate, from 24 starts 0.7 mm apart (crate x = 1.5 m ± 8.4 mm). The
-  // crate falls into its rope and the links' contacts with it add energy: after 10 s the total
-  // energy rose by more than 1 J in 8 of the 24 starts (up to +7,052 J), in 3 (up to +701 J)
-  // before gravity was split (symplectic Euler for every body); with the crate and links not
-  // colliding it rises in none (the test above, all 24 starts ≤ 0.0 J). The energy enters in the
-  // warm-start stage (+200 to +600 J in one step), while the crate touches the link before the
-  // one pinned to it and two links one apart touch each other; the test above passed on its
-  // exact start before the split and failed after it (the largest kinetic energy after 25 s
-  // 256 J against 216 J in 5–10 s), i.e. it passed by chance. Not solved here (contact solver).
-  it.fails('a crate that collides with its own rope never gains energy after the catch (24 starts)', () => {
+  // The same drop with the links colliding with the crate, from 24 starts 0.7 mm apart (crate
+  // x = 1.5 m ± 8.4 mm). The crate falls into its rope; while it touched the link before the one
+  // pinned to it, the pins pulled the two together and the contact pushed them apart, both
+  // impulses grew, and the warm start released them when the pair parted: after 10 s the total
+  // energy had risen by more than 1 J in 8 of the 24 starts (up to +7,052 J). spawnRope now makes
+  // an end body and the second link from that end a no-collide pair (src/rope.js); the rest of the
+  // rope still collides with the crate and with itself.
+  it('a crate that collides with its own rope never gains energy after the catch (24 starts)', () => {
     let worst = 0
     for (let i = 0; i < 24; i++) {
       const dx = (i - 12) * 0.0007
