@@ -377,8 +377,7 @@ function findPairs(world, bp) {
   }
   chooseSweepAxis(bp, colliders)
   const axis = bp.axis
-  // the pair list may have been replaced by a larger one (a restored snapshot's)
-  if (bp.allMemo.length < bp.all.length) bp.allMemo = new Int32Array(bp.all.length).fill(-1)
+  fitMemo(bp) // the pair list may have been replaced by a larger one (a restored snapshot's)
   const fat = bp.fat
   if (bp.dirty || bp.count !== colliders.length) {
     const ids = Int32Array.from(colliders).sort((p, q) => fat[4 * p + axis] - fat[4 * q + axis] || p - q)
@@ -400,7 +399,7 @@ function findPairs(world, bp) {
         na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
       }
       // a new list: no pair has a memo yet
-      if (bp.allMemo.length < bp.all.length) bp.allMemo = new Int32Array(bp.all.length)
+      fitMemo(bp)
       bp.allMemo.fill(-1, 0, 2 * na)
     }
     bp.allCount = na
@@ -415,6 +414,14 @@ function findPairs(world, bp) {
     np = filterPairs(bp.all, bp.allCount, cls, bp.pairs, bp.pairSlot)
   }
   return np
+}
+
+/**
+ * Grow the pair memo (BroadPhase.allMemo) to the pair list's length; new entries hold no memo.
+ * @param {BroadPhase} bp
+ */
+function fitMemo(bp) {
+  if (bp.allMemo.length < bp.all.length) bp.allMemo = new Int32Array(bp.all.length).fill(-1)
 }
 
 /**

@@ -430,28 +430,28 @@ function solve(world, h, useBias) {
     // in one sweep: a box falling flat at 1,000 m/s left spinning at 79 rad/s, at 10,000 m/s it
     // bounced back at 644 m/s with e = 0.
     let blocked = false
-    // both points' current separations, measured once for the block test and the sweep
-    let s0 = 0,
-      s1 = 0
+    // the points' current separations from the motion since the step began, measured once for
+    // the block test and the sweep
+    const dn = ddx * nx + ddy * ny
+    const q0 = o + P0,
+      q1 = q0 + PSTRIDE
+    const s0 =
+      dn +
+      cB * rows[q0 + NRB] +
+      qBs * rows[q0 + RNB] -
+      cA * rows[q0 + NRA] -
+      qAs * rows[q0 + RNA] +
+      rows[q0 + SEP]
+    const s1 =
+      pc === 2
+        ? dn +
+          cB * rows[q1 + NRB] +
+          qBs * rows[q1 + RNB] -
+          cA * rows[q1 + NRA] -
+          qAs * rows[q1 + RNA] +
+          rows[q1 + SEP]
+        : 0
     if (pc === 2) {
-      const q0 = o + P0,
-        q1 = q0 + PSTRIDE
-      // current separation from the motion since the step began
-      const dn = ddx * nx + ddy * ny
-      s0 =
-        dn +
-        cB * rows[q0 + NRB] +
-        qBs * rows[q0 + RNB] -
-        cA * rows[q0 + NRA] -
-        qAs * rows[q0 + RNA] +
-        rows[q0 + SEP]
-      s1 =
-        dn +
-        cB * rows[q1 + NRB] +
-        qBs * rows[q1 + RNB] -
-        cA * rows[q1 + NRA] -
-        qAs * rows[q1 + RNA] +
-        rows[q1 + SEP]
       // per point: speculative (close at most the gap, rigid), soft (biased pass), or rigid (relax)
       const soft0 = s0 <= 0 && useBias,
         soft1 = s1 <= 0 && useBias
@@ -529,18 +529,7 @@ function solve(world, h, useBias) {
     }
     for (let j = 0; !blocked && j < pc; j++) {
       const q = o + P0 + PSTRIDE * j
-      const s =
-        pc === 2
-          ? j === 0
-            ? s0
-            : s1
-          : ddx * nx +
-            ddy * ny +
-            cB * rows[q + NRB] +
-            qBs * rows[q + RNB] -
-            cA * rows[q + NRA] -
-            qAs * rows[q + RNA] +
-            rows[q + SEP]
+      const s = j === 0 ? s0 : s1
       let bias = 0
       let massScale = 1
       let impulseScale = 0

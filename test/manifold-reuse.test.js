@@ -24,6 +24,15 @@ const reusedOf = (/** @type {import('../src/world.js').PhysicsWorld} */ w) =>
   /** @type {{ reused: number }} */ (w.broadphase).reused
 
 /** A pyramid of `base` unit boxes on a static ground; returns the boxes. */
+/** A unit box settled on a static ground for 121 steps, sleeping off (its manifold is then kept). */
+function settledBox() {
+  const world = rigidWorld({ enableSleep: false })
+  spawnBox(world, { x: 0, y: 1, width: 40, height: 2, type: 'static' })
+  const b = spawnBox(world, { x: 0, y: -0.5, width: 1, height: 1 })
+  for (let s = 0; s < 121; s++) step(world)
+  return { world, b }
+}
+
 function pyramid(/** @type {any} */ world, /** @type {number} */ base) {
   spawnBox(world, { x: 0, y: 1, width: 4 * base, height: 2, type: 'static' })
   const boxes = []
@@ -144,11 +153,7 @@ describe('manifold reuse', () => {
   })
 
   it('a body teleported by more than the tolerance is collided at its new pose', () => {
-    const world = rigidWorld({ enableSleep: false })
-    spawnBox(world, { x: 0, y: 1, width: 40, height: 2, type: 'static' })
-    const b = spawnBox(world, { x: 0, y: -0.5, width: 1, height: 1 })
-    for (let s = 0; s < 120; s++) step(world)
-    step(world)
+    const { world, b } = settledBox()
     expect(reusedOf(world)).toBe(1)
     // half a box into the ground: a kept manifold must not be rebuilt from there
     teleport(world, b, { x: 0.3, y: 0 })
@@ -175,11 +180,7 @@ describe('manifold reuse', () => {
   })
 
   it('a box removed and a taller one spawned on its recycled id, same place, is collided as itself', () => {
-    const world = rigidWorld({ enableSleep: false })
-    spawnBox(world, { x: 0, y: 1, width: 40, height: 2, type: 'static' })
-    const b = spawnBox(world, { x: 0, y: -0.5, width: 1, height: 1 })
-    for (let s = 0; s < 120; s++) step(world)
-    step(world)
+    const { world, b } = settledBox()
     expect(reusedOf(world)).toBe(1)
     removeBody(world, b)
     // the same centre, twice as tall: its bottom is 0.5 m inside the ground
