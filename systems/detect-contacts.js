@@ -3,7 +3,14 @@ import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { wakeBody } from '../src/body.js'
 import { syncParts } from '../src/compound.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
-import { filterPairs, sortByMin, sweepAllPairs, updatePairs } from '../src/collision/broadphase-sap.js'
+import {
+  filterPairs,
+  sortByMin,
+  sweepAllPairs,
+  sweepVisits,
+  toSweepOrder,
+  updatePairs,
+} from '../src/collision/broadphase-sap.js'
 import {
   copyKept,
   copyManifold,
@@ -78,6 +85,9 @@ export const detectContacts = defineSystem({
       movedList: new Int32Array(n),
       pos: new Int32Array(n),
       statics: new Int32Array(n),
+      sweepBoxes: new Float64Array(4 * n),
+      sweepStarts: new Int32Array(n + 1),
+      allTmp: new Int32Array(0),
       all: new Int32Array(8192),
       allCount: -1,
       allMemo: new Int32Array(8192).fill(-1),
@@ -177,6 +187,9 @@ export const detectContacts = defineSystem({
  * @property {Int32Array} movedList
  * @property {Int32Array} pos      scratch: index of each collider in `order`
  * @property {Int32Array} statics  scratch: the static colliders
+ * @property {Float64Array} sweepBoxes  scratch: the fat boxes in sweep order (sweepAllPairs)
+ * @property {Int32Array} sweepStarts  scratch: per sweep place, where its pairs begin (toSweepOrder)
+ * @property {Int32Array} allTmp   scratch: a grid-built pair list in sweep places (toSweepOrder)
  * @property {Int32Array} all      every fat-overlapping pair of the last sweep (a, b), any class
  * @property {number} allCount     pairs in `all`; −1 before the first sweep
  * @property {Int32Array} allMemo  per pair of `all`, two ints: the index of its manifold in the
@@ -363,7 +376,7 @@ function findPairs(world, bp) {
   const { aabb, cls } = bp
   let np
   if (world.settings.broadphase === 'grid') {
-    const cell = gridCell(world, bp)
+    const cell = gridCell(world, bp.aabb)
     const grid = (bp.grid ??= createGridScratch(world.settings.capacity))
     np = gridPairs(colliders, aabb, cls, cell, grid, bp.pairs)
     while (np < 0) {
@@ -392,12 +405,8 @@ function findPairs(world, bp) {
     let na = -1
     if (bp.allCount >= 0 && 8 * bp.refits < bp.count) na = repairPairs(bp, axis)
     if (na < 0) {
-      // many moved (or the first sweep): sweep everything
-      na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
-      while (na < 0) {
-        bp.all = new Int32Array(bp.all.length * 2)
-        na = sweepAllPairs(bp.order, bp.count, fat, bp.all, axis)
-      }
+      // many moved (or the first sweep): build the list again
+      na = rebuildPairs(world, bp, axis)
       // a new list: no pair has a memo yet
       fitMemo(bp)
       bp.allMemo.fill(-1, 0, 2 * na)
@@ -414,6 +423,46 @@ function findPairs(world, bp) {
     np = filterPairs(bp.all, bp.allCount, cls, bp.pairs, bp.pairSlot)
   }
   return np
+}
+
+/** Colliders from which a full rebuild may use the grid, and the mean sweep visits above which it
+ * does (a grid rebuild costs about as much as 30 visits a collider: binning and the radix sort). */
+const GRID_MIN_COLLIDERS = 1024,
+  GRID_VISITS = 32
+
+/**
+ * Every fat-overlapping pair, from scratch, into bp.all (grown when full): by the sweep, or, when
+ * the sweep would visit more than GRID_VISITS candidates a collider (a square net, a wide pile
+ * swept along its height), on a uniform grid of the fat boxes. Both give the same set of pairs;
+ * the order differs (sweep order or cell order), and the choice depends only on the boxes and
+ * the sweep order, so a restored world chooses alike.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp @param {number} axis
+ * @returns {number}
+ */
+function rebuildPairs(world, bp, axis) {
+  const n = bp.count
+  const fat = bp.fat
+  if (n >= GRID_MIN_COLLIDERS && sweepVisits(bp.order, n, fat, axis, 64) > GRID_VISITS) {
+    const colliders = world.q.colliders.dense
+    const cell = gridCell(world, fat)
+    const grid = (bp.grid ??= createGridScratch(world.settings.capacity))
+    let na = gridPairs(colliders, fat, bp.cls, cell, grid, bp.all, true)
+    while (na < 0) {
+      bp.all = new Int32Array(bp.all.length * 2)
+      na = gridPairs(colliders, fat, bp.cls, cell, grid, bp.all, true)
+    }
+    const { order, pos } = bp
+    for (let i = 0; i < n; i++) pos[order[i]] = i
+    if (bp.allTmp.length < 2 * na) bp.allTmp = new Int32Array(bp.all.length)
+    toSweepOrder(bp.all, na, order, pos, n, bp.sweepStarts, bp.allTmp)
+    return na
+  }
+  let na = sweepAllPairs(bp.order, n, fat, bp.all, axis, bp.sweepBoxes)
+  while (na < 0) {
+    bp.all = new Int32Array(bp.all.length * 2)
+    na = sweepAllPairs(bp.order, n, fat, bp.all, axis, bp.sweepBoxes)
+  }
+  return na
 }
 
 /**
@@ -466,13 +515,12 @@ function repairPairs(bp, axis) {
 }
 
 /**
- * Grid cell size: the setting, or twice the mean box of the dynamic bodies.
- * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
+ * Grid cell size: the setting, or twice the mean box (in `aabb`) of the dynamic bodies.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {Float64Array} aabb
  */
-function gridCell(world, bp) {
+function gridCell(world, aabb) {
   const cell = world.settings.gridCellSize
   if (cell > 0) return cell
-  const aabb = bp.aabb
   const dyn = world.q.dynamic.dense
   let sum = 0
   for (let i = 0; i < dyn.length; i++) {

@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest'
-import { sortByMin, sweepPairs } from '../src/collision/broadphase-sap.js'
+import {
+  sortByMin,
+  sweepAllPairs,
+  sweepPairs,
+  sweepVisits,
+  toSweepOrder,
+} from '../src/collision/broadphase-sap.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
 import { createRng } from '../src/math/random.js'
 import { runScene } from '../src/headless.js'
@@ -109,6 +115,72 @@ describe('broad phase', () => {
         Buffer.from(b.world.components.Position.x.buffer),
       ),
     ).toBe(true)
+  })
+})
+
+/**
+ * A square net of n × n boxes 1 m apart, each `size` wide, jittered: every column shares one
+ * interval along x and every row one along y, so a sweep along either axis visits about n
+ * candidates a box.
+ * @param {number} n @param {number} size @param {number} seed
+ */
+function squareNet(n, size, seed) {
+  const rng = createRng(seed)
+  const aabb = new Float64Array(4 * (n * n + 1))
+  const ids = []
+  for (let k = 0; k < n; k++)
+    for (let i = 0; i < n; i++) {
+      const e = 1 + k * n + i
+      const x = k + rng.range(-0.05, 0.05),
+        y = i + rng.range(-0.05, 0.05)
+      aabb.set([x - size / 2, y - size / 2, x + size / 2, y + size / 2], 4 * e)
+      ids.push(e)
+    }
+  return { aabb, cls: new Uint8Array(n * n + 1).fill(2), ids }
+}
+
+describe('the pair list rebuilt on a grid (detect-contacts rebuildPairs)', () => {
+  const cases = [
+    ['random boxes with walls', () => randomBoxes(5, 800)],
+    ['a square net', () => squareNet(40, 1.2, 6)],
+  ]
+  for (const [name, make] of /** @type {[string, () => ReturnType<typeof randomBoxes>][]} */ (cases)) {
+    it(`${name}: the grid's pairs put in sweep order are the sweep's list, pair for pair`, () => {
+      const boxes = make()
+      for (const axis of [0, 1]) {
+        const n = boxes.ids.length
+        const order = Int32Array.from(boxes.ids)
+        sortByMin(order, n, boxes.aabb, axis)
+        const sweep = new Int32Array(400000)
+        const ns = sweepAllPairs(order, n, boxes.aabb, sweep, axis, new Float64Array(4 * n))
+        expect(ns).toBeGreaterThan(500)
+        for (const cell of [0.7, 2.5]) {
+          const grid = new Int32Array(400000)
+          const ng = gridPairs(boxes.ids, boxes.aabb, boxes.cls, cell, createGridScratch(n + 1), grid, true)
+          expect(ng).toBe(ns)
+          const pos = new Int32Array(n + 1)
+          for (let i = 0; i < n; i++) pos[order[i]] = i
+          toSweepOrder(grid, ng, order, pos, n, new Int32Array(n + 1), new Int32Array(2 * ng))
+          expect(Array.from(grid.subarray(0, 2 * ng))).toEqual(Array.from(sweep.subarray(0, 2 * ns)))
+        }
+      }
+    })
+  }
+
+  it('sweepVisits estimates the candidates a sweep visits: ~n a box in an n × n net, few in a loose scatter', () => {
+    const net = squareNet(60, 1.2, 7)
+    const order = Int32Array.from(net.ids)
+    sortByMin(order, order.length, net.aabb, 0)
+    // a column's 60 boxes, and part of the next column's (1.2 m boxes, 1 m apart), lie ahead of
+    // a box on average by half of that
+    const v = sweepVisits(order, order.length, net.aabb, 0, 1)
+    expect(v).toBeGreaterThan(40)
+    expect(v).toBeLessThan(130)
+    expect(Math.abs(sweepVisits(order, order.length, net.aabb, 0, 16) - v)).toBeLessThan(0.25 * v)
+    const loose = randomBoxes(8, 600)
+    const lo = Int32Array.from(loose.ids)
+    sortByMin(lo, lo.length, loose.aabb, 0)
+    expect(sweepVisits(lo, lo.length, loose.aabb, 0, 1)).toBeLessThan(20)
   })
 })
 

@@ -43,6 +43,8 @@ function cellHash(cx, cy) {
 
 /**
  * All overlapping pairs allowed by `cls` (same rule as sweepPairs), into out; −1 if out is full.
+ * With `every`, all overlapping pairs whatever their classes (the persistent list of the sort and
+ * sweep, rebuilt on a grid when the sweep would visit too many pairs; see detect-contacts).
  * `ids` are the body ids indexing `aabb` (4 per body) and the per-body arrays of the scratch,
  * which must be sized for max id + 1.
  * @param {ArrayLike<number>} ids
@@ -51,9 +53,10 @@ function cellHash(cx, cy) {
  * @param {number} cellSize m
  * @param {GridScratch} g
  * @param {Int32Array} out
+ * @param {boolean} [every]
  * @returns {number}
  */
-export function gridPairs(ids, aabb, cls, cellSize, g, out) {
+export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false) {
   const inv = 1 / cellSize
   const cap = out.length >> 1
   let m = 0
@@ -97,7 +100,7 @@ export function gridPairs(ids, aabb, cls, cellSize, g, out) {
         if (ecx[j] !== ecx[i] || ecy[j] !== ecy[i]) continue // a hash collision, not the same cell
         const b = body[j]
         const cb = cls[b]
-        if (ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+        if (!every && ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
         const ob = 4 * b
         if (
           aabb[ob] > aabb[oa + 2] ||
@@ -130,7 +133,7 @@ export function gridPairs(ids, aabb, cls, cellSize, g, out) {
       if (b === a) continue
       if (isLarge[b] === 1 && b < a) continue
       const cb = cls[b]
-      if (ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+      if (!every && ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
       const ob = 4 * b
       if (
         aabb[ob] > aabb[oa + 2] ||

@@ -85,31 +85,117 @@ export function sweepPairs(order, n, aabb, cls, out, axis) {
 /**
  * Every pair whose boxes overlap, whatever the bodies' motion classes (the persistent list that
  * filterPairs narrows each step). Same order and overflow contract as sweepPairs.
+ *
+ * The boxes are first copied into `sorted` in sweep order (min and max along the sweep axis u,
+ * then along v, 4 doubles per body), so the inner loop streams one array instead of gathering
+ * each candidate's box by id (Terdiman's box pruning). That matters where many boxes share an
+ * interval along u: in a 100 × 100 net every body's column has a hundred such neighbours, and
+ * gathering their boxes from a 10,000-body array by id missed the cache on nearly every visit.
  * @param {Int32Array} order @param {number} n @param {Float64Array} aabb @param {Int32Array} out
  * @param {number} axis
+ * @param {Float64Array} sorted scratch, length ≥ 4·n
  * @returns {number}
  */
-export function sweepAllPairs(order, n, aabb, out, axis) {
+export function sweepAllPairs(order, n, aabb, out, axis, sorted) {
   const cap = out.length >> 1
   const u = axis,
     v = 1 - axis
+  for (let i = 0; i < n; i++) {
+    const o = 4 * order[i]
+    sorted[4 * i] = aabb[o + u]
+    sorted[4 * i + 1] = aabb[o + 2 + u]
+    sorted[4 * i + 2] = aabb[o + v]
+    sorted[4 * i + 3] = aabb[o + 2 + v]
+  }
   let count = 0
   for (let i = 0; i < n; i++) {
-    const a = order[i]
-    const aMaxU = aabb[4 * a + 2 + u],
-      aMinV = aabb[4 * a + v],
-      aMaxV = aabb[4 * a + 2 + v]
+    const aMaxU = sorted[4 * i + 1],
+      aMinV = sorted[4 * i + 2],
+      aMaxV = sorted[4 * i + 3]
     for (let j = i + 1; j < n; j++) {
-      const b = order[j]
-      if (aabb[4 * b + u] > aMaxU) break
-      if (aabb[4 * b + v] > aMaxV || aabb[4 * b + 2 + v] < aMinV) continue
+      if (sorted[4 * j] > aMaxU) break
+      if (sorted[4 * j + 2] > aMaxV || sorted[4 * j + 3] < aMinV) continue
       if (count === cap) return -1
-      out[2 * count] = a
-      out[2 * count + 1] = b
+      out[2 * count] = order[i]
+      out[2 * count + 1] = order[j]
       count++
     }
   }
   return count
+}
+
+/**
+ * Mean number of candidates a full sweep visits per collider (pairs whose intervals overlap along
+ * the sweep axis), estimated from every `stride`-th collider of the sorted order. Where many boxes
+ * share an interval along both axes (a square net of bodies: a column along x is a row along y),
+ * each visits its whole column and finds a handful of overlaps; the caller then builds the pair
+ * list on a grid instead. Depends only on the order and the boxes, so a restored world decides alike.
+ * @param {Int32Array} order @param {number} n @param {Float64Array} aabb @param {number} axis
+ * @param {number} stride
+ * @returns {number}
+ */
+export function sweepVisits(order, n, aabb, axis, stride) {
+  let visits = 0,
+    sampled = 0
+  for (let i = 0; i < n; i += stride) {
+    const maxU = aabb[4 * order[i] + 2 + axis]
+    let j = i + 1
+    while (j < n && aabb[4 * order[j] + axis] <= maxU) j++
+    visits += j - i - 1
+    sampled++
+  }
+  return sampled > 0 ? visits / sampled : 0
+}
+
+/**
+ * Put `count` pairs found in any order (a grid's) into the order sweepAllPairs gives the same
+ * set: each pair as (earlier, later) in the sweep order, pairs sorted by the earlier one's place
+ * and then the later one's. The list is then the sweep's exactly, so which method built it never
+ * changes a result. `pos[e]` is e's index in the sweep order; a counting sort by the first place
+ * (starts: n + 1 ints) and an insertion sort of each first body's few pairs by the second.
+ * @param {Int32Array} pairs 2 ints a pair, reordered in place
+ * @param {number} count
+ * @param {Int32Array} order @param {Int32Array} pos @param {number} n
+ * @param {Int32Array} starts scratch, length ≥ n + 1
+ * @param {Int32Array} tmp scratch, length ≥ 2·count
+ */
+export function toSweepOrder(pairs, count, order, pos, n, starts, tmp) {
+  starts.fill(0, 0, n + 1)
+  for (let p = 0; p < count; p++) {
+    const i = pos[pairs[2 * p]],
+      j = pos[pairs[2 * p + 1]]
+    starts[(i < j ? i : j) + 1]++
+  }
+  for (let i = 0; i < n; i++) starts[i + 1] += starts[i]
+  // tmp holds the pairs as places (first, second), bucketed by first
+  for (let p = 0; p < count; p++) {
+    const i = pos[pairs[2 * p]],
+      j = pos[pairs[2 * p + 1]]
+    const lo = i < j ? i : j,
+      hi = i < j ? j : i
+    const q = starts[lo]++
+    tmp[2 * q] = lo
+    tmp[2 * q + 1] = hi
+  }
+  // starts[i] now ends bucket i; bucket i begins where bucket i − 1 ended
+  let begin = 0
+  for (let i = 0; i < n; i++) {
+    const end = starts[i]
+    for (let q = begin + 1; q < end; q++) {
+      const hi = tmp[2 * q + 1]
+      let r = q - 1
+      while (r >= begin && tmp[2 * r + 1] > hi) {
+        tmp[2 * r + 3] = tmp[2 * r + 1]
+        r--
+      }
+      tmp[2 * r + 3] = hi
+    }
+    begin = end
+  }
+  for (let q = 0; q < count; q++) {
+    pairs[2 * q] = order[tmp[2 * q]]
+    pairs[2 * q + 1] = order[tmp[2 * q + 1]]
+  }
 }
 
 /**
