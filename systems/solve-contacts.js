@@ -333,6 +333,14 @@ function warmStartContacts(world) {
     const a = ints[4 * i],
       b = ints[4 * i + 1],
       pc = ints[4 * i + 2]
+    // a manifold holding no impulse (a speculative one between neighbours) applies nothing
+    const q1 = o + P0 + PSTRIDE
+    if (
+      rows[o + P0 + NI] === 0 &&
+      rows[o + P0 + TI] === 0 &&
+      (pc === 1 || (rows[q1 + NI] === 0 && rows[q1 + TI] === 0))
+    )
+      continue
     const mA = rows[o + MA],
       mB = rows[o + MB],
       iA = rows[o + IA],
@@ -451,6 +459,24 @@ function solve(world, h, useBias) {
           qAs * rows[q1 + RNA] +
           rows[q1 + SEP]
         : 0
+    // A manifold whose points all have a gap (speculative), hold no impulse, and close their gaps
+    // no faster than within this substep gets no impulse from this pass: each point's λ is
+    // clamped to 0, and its friction bound μ·λ is 0 then. Skipped after that test (the velocities
+    // are unchanged either way). A settled pile's neighbours side by side are such manifolds:
+    // about a third of a resting pyramid's.
+    if (
+      s0 > 0 &&
+      rows[q0 + NI] === 0 &&
+      rows[q0 + TI] === 0 &&
+      (pc === 1 || (s1 > 0 && rows[q1 + NI] === 0 && rows[q1 + TI] === 0))
+    ) {
+      const dvn = (vBx - vAx) * nx + (vBy - vAy) * ny
+      if (
+        dvn + wB * rows[q0 + RNB] - wA * rows[q0 + RNA] + s0 * invH >= 0 &&
+        (pc === 1 || dvn + wB * rows[q1 + RNB] - wA * rows[q1 + RNA] + s1 * invH >= 0)
+      )
+        continue
+    }
     if (pc === 2) {
       // per point: speculative (close at most the gap, rigid), soft (biased pass), or rigid (relax)
       const soft0 = s0 <= 0 && useBias,
