@@ -28,6 +28,8 @@ export function createGridScratch(n) {
     isLarge: new Uint8Array(n),
     minCx: new Int32Array(n),
     minCy: new Int32Array(n),
+    /** large bodies listed by the last binning */
+    nl: 0,
   }
 }
 
@@ -57,8 +59,25 @@ function cellHash(cx, cy) {
  * @returns {number}
  */
 export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false) {
-  const inv = 1 / cellSize
-  const cap = out.length >> 1
+  // one loop a function: V8 compiles a long loop on its own (on-stack replacement) while the
+  // code after it has not run yet, and that code then throws the compiled loop away again
+  const m = binCells(ids, aabb, 1 / cellSize, g)
+  radixSort(g, m)
+  let count = cellPairs(g, m, aabb, cls, out, every)
+  if (count >= 0 && g.nl > 0) count = largePairs(g, ids, aabb, cls, out, count, every)
+  const { large, isLarge } = g
+  for (let q = 0; q < g.nl; q++) isLarge[large[q]] = 0
+  return count
+}
+
+/**
+ * Bin each body whose box covers at most 2 × 2 cells into the cells it touches (key, body, cell
+ * per entry); list the larger ones in g.large (g.nl of them, flagged in g.isLarge).
+ * @param {ArrayLike<number>} ids @param {Float64Array} aabb @param {number} inv 1 / cell size
+ * @param {GridScratch} g
+ * @returns {number} entries binned
+ */
+function binCells(ids, aabb, inv, g) {
   let m = 0
   let nl = 0
   const { key, body, cx: ecx, cy: ecy, minCx, minCy, large, isLarge } = g
@@ -86,9 +105,21 @@ export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false) {
       }
     }
   }
-  radixSort(g, m)
+  g.nl = nl
+  return m
+}
+
+/**
+ * Pairs within a cell (entries sorted by key), each reported from the lowest cell both boxes
+ * share; −1 if out is full.
+ * @param {GridScratch} g @param {number} m @param {Float64Array} aabb @param {Uint8Array} cls
+ * @param {Int32Array} out @param {boolean} every
+ * @returns {number}
+ */
+function cellPairs(g, m, aabb, cls, out, every) {
+  const cap = out.length >> 1
+  const { key, body, cx: ecx, cy: ecy, minCx, minCy } = g
   let count = 0
-  // pairs within a cell, reported from the lowest cell the two boxes share
   for (let s = 0; s < m; ) {
     let t = s + 1
     while (t < m && key[t] === key[s]) t++
@@ -112,10 +143,7 @@ export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false) {
         const rx = minCx[a] > minCx[b] ? minCx[a] : minCx[b]
         const ry = minCy[a] > minCy[b] ? minCy[a] : minCy[b]
         if (rx !== ecx[i] || ry !== ecy[i]) continue
-        if (count === cap) {
-          for (let q = 0; q < nl; q++) isLarge[large[q]] = 0
-          return -1
-        }
+        if (count === cap) return -1
         out[2 * count] = a
         out[2 * count + 1] = b
         count++
@@ -123,8 +151,20 @@ export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false) {
     }
     s = t
   }
-  // large bodies against everything (each large–large pair once)
-  for (let q = 0; q < nl; q++) {
+  return count
+}
+
+/**
+ * The large bodies (g.large) against everything, each large–large pair once, appended to the
+ * `count` pairs of out; −1 if out is full.
+ * @param {GridScratch} g @param {ArrayLike<number>} ids @param {Float64Array} aabb @param {Uint8Array} cls
+ * @param {Int32Array} out @param {number} count @param {boolean} every
+ * @returns {number}
+ */
+function largePairs(g, ids, aabb, cls, out, count, every) {
+  const cap = out.length >> 1
+  const { large, isLarge } = g
+  for (let q = 0; q < g.nl; q++) {
     const a = large[q]
     const ca = cls[a]
     const oa = 4 * a
@@ -142,16 +182,12 @@ export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false) {
         aabb[ob + 3] < aabb[oa + 1]
       )
         continue
-      if (count === cap) {
-        for (let r = 0; r < nl; r++) isLarge[large[r]] = 0
-        return -1
-      }
+      if (count === cap) return -1
       out[2 * count] = a
       out[2 * count + 1] = b
       count++
     }
   }
-  for (let q = 0; q < nl; q++) isLarge[large[q]] = 0
   return count
 }
 
