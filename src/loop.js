@@ -43,15 +43,21 @@ function runSchedule(world, schedule, prof) {
   const dt = world.settings.dt
   const n = world.settings.substeps
   const h = dt / n
+  // the lengths the tasks get, boxed once (Pipeline.lengths), re-boxed only when they change
+  const lengths = /** @type {import('./pipeline.js').Pipeline} */ (world.pipeline).lengths
+  if (lengths[0] !== dt || lengths[1] !== h) {
+    lengths[0] = dt
+    lengths[1] = h
+  }
   if (prof) for (const k of Object.keys(prof)) prof[k] = 0
   const guard = world.settings.nanGuard
   for (let s = 0; s < schedule.length; s++) {
     const seg = schedule[s]
     // NaN blame: before detection couples the bodies (contacts, joints), a non-finite body was
     // made so directly (by an input or forces system): remember the first, one sum per step
-    if (guard && seg.name === 'detect' && !Number.isFinite(stateSum(world))) recordOrigin(world)
+    if (guard && seg.name === 'detect' && !stateFinite(world)) recordOrigin(world)
     const tasks = seg.tasks
-    const hh = seg.substep ? h : dt
+    const hh = /** @type {number} */ (seg.substep ? lengths[1] : lengths[0])
     const reps = seg.repeat ? n : 1
     for (let r = 0; r < reps; r++) {
       for (let j = 0; j < tasks.length; j++) {
@@ -118,8 +124,12 @@ function endStep(world) {
   }
 }
 
-/** @param {import('./world.js').PhysicsWorld} world */
-function stateSum(world) {
+/**
+ * Whether every body's state is finite: the sum of all of them is finite (one NaN or ∞ makes it
+ * not). A boolean, not the sum: a double returned by a call V8 does not inline is boxed.
+ * @param {import('./world.js').PhysicsWorld} world
+ */
+function stateFinite(world) {
   const { Position, Velocity, Angle, AngularVelocity } = world.components
   const px = Position.x,
     py = Position.y,
@@ -133,7 +143,7 @@ function stateSum(world) {
     const e = ids[i]
     sum += px[e] + py[e] + vx[e] + vy[e] + a[e] + w[e]
   }
-  return sum
+  return Number.isFinite(sum)
 }
 
 /**
@@ -193,7 +203,7 @@ function recordOrigin(world) {
  * @param {import('./world.js').PhysicsWorld} world
  */
 export function checkFinite(world) {
-  if (Number.isFinite(stateSum(world))) return
+  if (stateFinite(world)) return
   const c = world.components
   const ids = world.q.bodies.dense
   const fields = stateFields(world)

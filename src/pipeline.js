@@ -184,6 +184,10 @@ export function defineSystem(spec) {
  * @property {readonly System[]} systems
  * @property {Record<string, Task[]>} phases   once-per-step phases (render included)
  * @property {Segment[]} schedule              the whole step, in order (render excluded)
+ * @property {(number | null)[]} lengths         the step and substep lengths handed to the tasks,
+ *   [dt, h, null]: a generic array holds its numbers boxed, so passing one allocates nothing (a
+ *   double passed to a call V8 does not inline, as every task call is, is boxed at each call:
+ *   16 B a call, about 50 calls a step); runSchedule refreshes them when the settings change
  * @property {{ wake: NonNullable<Hooks['wake']>[], bodyRemoved: NonNullable<Hooks['bodyRemoved']>[], stickyTouch: NonNullable<Hooks['stickyTouch']>[], sleep: NonNullable<Hooks['sleep']>[], preSolve: NonNullable<Hooks['preSolve']>[] }} hooks
  */
 
@@ -256,7 +260,7 @@ export function buildPipeline(systems) {
     if (s.hooks?.sleep) hooks.sleep.push(s.hooks.sleep)
     if (s.hooks?.preSolve) hooks.preSolve.push(s.hooks.preSolve)
   }
-  return { systems: Object.freeze([...systems]), phases, schedule, hooks }
+  return { systems: Object.freeze([...systems]), phases, schedule, hooks, lengths: [0, 0, null] }
 }
 
 /**

@@ -143,6 +143,13 @@ export function createPhysicsWorld(options = {}) {
     /** live queries (registered once; .dense is the current id list) */
     q: /** @type {Queries} */ (/** @type {unknown} */ (null)),
   })
+  // world.time holds fractions from the first step on. Created as the integer 0, V8 would store
+  // it as a small integer and, at the end of the first step, change the world's layout to hold
+  // a double, throwing away every function already compiled for the old one (in a large scene
+  // the first step's long loops are compiled during that step). A double from the start keeps
+  // the layout (assigning 0 back keeps the field a double).
+  world.time = 0.5
+  world.time = 0
   const c = components
   /** @param {object[]} terms @returns {Query} */
   const live = (terms) => /** @type {Query} */ (registerQuery(world, terms))

@@ -40,6 +40,8 @@ export const solveContacts = defineSystem({
       pushScale: new Float64Array(1024),
       /** this step's softness: [0, 3) between dynamic bodies, [3, 6) against infinite mass */
       soft: new Float64Array(6),
+      /** the inputs \`soft\` was computed for: contact hertz, its cap, damping ratio, substep (NaN: none yet) */
+      softIn: new Float64Array(4).fill(Number.NaN),
       /** MROW doubles per awake manifold (ROW fields below), in solve order */
       rows: new Float64Array(MROW * 64),
       /** bodies a, b, point count and round flags per awake manifold */
@@ -142,12 +144,22 @@ function prepareContacts(world, h) {
   const maxHz = 0.25 / h
   const R = world.resources.contactSolver
   const soft = R.soft
-  writeSoftness(soft, 0, hz, S.contactDampingRatio, h)
-  writeSoftness(soft, 3, Math.min(2 * hz, maxHz), S.contactDampingRatio, h)
+  // recomputed only when its inputs change (a settings change): a step then allocates nothing
+  // for it, even before V8 has optimized the once-a-step code that passes these doubles on
+  const zeta = S.contactDampingRatio
+  const softIn = R.softIn
+  if (softIn[0] !== hz || softIn[1] !== maxHz || softIn[2] !== zeta || softIn[3] !== h) {
+    softIn[0] = hz
+    softIn[1] = maxHz
+    softIn[2] = zeta
+    softIn[3] = h
+    writeSoftness(soft, 0, hz, zeta, h)
+    writeSoftness(soft, 3, Math.min(2 * hz, maxHz), zeta, h)
+  }
   const warm = S.warmStarting
   const gx = world.gravity.x,
     gy = world.gravity.y
-  const gLen = Math.hypot(gx, gy)
+  const gLen = Math.sqrt(gx * gx + gy * gy)
   const scaled = S.massScaling && gLen > 0 && C.awakeCount > 0
   const P = world.components.Position
   const sup = scaled

@@ -1,0 +1,49 @@
+// Run by test/step-allocation.test.js in a plain Node process (the test runner's module transform
+// changes how V8 compiles, see test/helpers/solver-alloc-child.js). Steps a settled scene and
+// reads V8's young generation (where short-lived objects go) around every whole step(): what the
+// step allocated, less the reading's own cost.
+import v8 from 'node:v8'
+import { loadScene, step, stepN } from '../../src/index.js'
+import pyramid from '../../scenes/pyramid.js'
+
+/** Bytes in use in the young generation. */
+function newSpaceUsed() {
+  for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size
+  throw new Error('no new_space in v8.getHeapSpaceStatistics()')
+}
+
+const world = loadScene(pyramid, { params: { base: 20 }, settings: { enableSleep: false } })
+// long enough for V8 to have compiled every function a step calls (the ones called once a step
+// are compiled last: until then their doubles are boxed by the interpreter)
+stepN(world, Number(process.argv[2] ?? 3000))
+/**
+ * Young-generation growth across `f`, per call, over `n` calls (a collection during a call, seen
+ * as negative growth, drops that call), sorted.
+ * @param {() => void} f @param {number} n
+ */
+function growth(f, n) {
+  /** @type {number[]} */
+  const out = []
+  for (let i = 0; i < n; i++) {
+    const a = newSpaceUsed()
+    f()
+    const d = newSpaceUsed() - a
+    if (d >= 0) out.push(d)
+  }
+  return out.sort((x, y) => x - y)
+}
+// the reading's own cost: the same readings around a call that does nothing, warmed up alike
+const noop = () => {}
+growth(noop, 3000)
+const base = growth(noop, 600)
+const overhead = base[base.length >> 1]
+const bytes = growth(() => step(world), 600).map((d) => d - overhead)
+console.log(
+  JSON.stringify({
+    awake: world.q.awake.dense.length,
+    contacts: /** @type {any} */ (world.contacts).count,
+    median: bytes[bytes.length >> 1],
+    steps: bytes.length,
+    overhead,
+  }),
+)

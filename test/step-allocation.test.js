@@ -1,0 +1,35 @@
+// A settled scene's whole step allocates nothing (issue 14), once V8 has compiled the step's code:
+// not only the systems' loops (test/solver-allocation.test.js, test/detect-allocation.test.js)
+// but what runs once a step around them. Two things did, in every step: the schedule handed each
+// task the step or substep length as a double, which V8 boxes at every call to a function it does
+// not inline (16 B a call, about 50 calls: main before the change read ~730 B a step here), and
+// the NaN guard's state sum came back boxed; the contact solver also rebuilt its softness through
+// a call every step. Measured in a plain Node process (test/helpers/step-alloc-child.js): the
+// median bytes one step() adds to the young generation over 600 steps after 3000, the least of
+// up to three processes (V8 compiles the same code differently from one process to the next).
+// The bound, 64 B, is four boxed doubles a step. Not a timed test.
+import { spawnSync } from 'node:child_process'
+import { fileURLToPath } from 'node:url'
+import { describe, expect, it } from 'vitest'
+
+/** @returns {{ awake: number, contacts: number, median: number, steps: number, overhead: number }} */
+function measureOnce() {
+  const child = fileURLToPath(new URL('./helpers/step-alloc-child.js', import.meta.url))
+  const r = spawnSync(process.execPath, [child], { encoding: 'utf8', timeout: 110_000 })
+  if (r.status !== 0) throw new Error(`step-alloc-child failed: ${r.stderr}`)
+  return JSON.parse(r.stdout.trim().split('\n').pop() ?? '{}')
+}
+
+describe('a settled step allocates nothing', () => {
+  it('pyramid base 20 (210 boxes), settled, sleeping off: the whole step() allocates < 64 B (median of 600 steps)', () => {
+    let best = measureOnce()
+    for (let i = 1; i < 3 && !(best.median < 64); i++) {
+      const m = measureOnce()
+      if (m.median < best.median) best = m
+    }
+    expect(best.awake).toBe(210)
+    expect(best.contacts).toBeGreaterThan(500)
+    expect(best.steps).toBeGreaterThan(500)
+    expect(best.median).toBeLessThan(64)
+  }, 120_000)
+})
