@@ -5,8 +5,8 @@
  * is reported only from the lowest cell both boxes share, so no pair is reported twice. Bodies
  * larger than that (floors, walls) are tested against everything directly.
  *
- * Bins are built every step by a stable LSD radix sort of 32-bit cell hashes, so the pair order
- * is deterministic (it depends only on positions and ids, never on hash-table history).
+ * Bins are built every step by a stable counting sort of the cells' hash buckets, so the pair
+ * order is deterministic (it depends only on positions and ids, never on hash-table history).
  * Pure: arrays in, pairs out; no ECS imports.
  */
 
@@ -30,6 +30,11 @@ export function createGridScratch(n) {
     minCy: new Int32Array(n),
     /** large bodies listed by the last binning */
     nl: 0,
+    /** the span of the cells the last binning used (bucketSort numbers them within it) */
+    cx0: 0,
+    cy0: 0,
+    cx1: 0,
+    cy1: 0,
   }
 }
 
@@ -62,7 +67,7 @@ export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false) {
   // one loop a function: V8 compiles a long loop on its own (on-stack replacement) while the
   // code after it has not run yet, and that code then throws the compiled loop away again
   const m = binCells(ids, aabb, 1 / cellSize, g)
-  radixSort(g, m)
+  bucketSort(g, m)
   let count = cellPairs(g, m, aabb, cls, out, every)
   if (count >= 0 && g.nl > 0) count = largePairs(g, ids, aabb, cls, out, count, every)
   const { large, isLarge } = g
@@ -71,8 +76,9 @@ export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false) {
 }
 
 /**
- * Bin each body whose box covers at most 2 × 2 cells into the cells it touches (key, body, cell
- * per entry); list the larger ones in g.large (g.nl of them, flagged in g.isLarge).
+ * Bin each body whose box covers at most 2 × 2 cells into the cells it touches (body and cell per
+ * entry; the span of the cells used in g.cx0..g.cy1); list the larger ones in g.large (g.nl of
+ * them, flagged in g.isLarge).
  * @param {ArrayLike<number>} ids @param {Float64Array} aabb @param {number} inv 1 / cell size
  * @param {GridScratch} g
  * @returns {number} entries binned
@@ -80,7 +86,11 @@ export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false) {
 function binCells(ids, aabb, inv, g) {
   let m = 0
   let nl = 0
-  const { key, body, cx: ecx, cy: ecy, minCx, minCy, large, isLarge } = g
+  let cx0 = 0x7fffffff,
+    cy0 = 0x7fffffff,
+    cx1 = -0x7fffffff,
+    cy1 = -0x7fffffff
+  const { body, cx: ecx, cy: ecy, minCx, minCy, large, isLarge } = g
   for (let i = 0; i < ids.length; i++) {
     const e = ids[i]
     const o = 4 * e
@@ -95,9 +105,12 @@ function binCells(ids, aabb, inv, g) {
       isLarge[e] = 1
       continue
     }
+    if (x0 < cx0) cx0 = x0
+    if (y0 < cy0) cy0 = y0
+    if (x1 > cx1) cx1 = x1
+    if (y1 > cy1) cy1 = y1
     for (let cy = y0; cy <= y1; cy++) {
       for (let cx = x0; cx <= x1; cx++) {
-        key[m] = cellHash(cx, cy)
         body[m] = e
         ecx[m] = cx
         ecy[m] = cy
@@ -106,11 +119,75 @@ function binCells(ids, aabb, inv, g) {
     }
   }
   g.nl = nl
+  g.cx0 = cx0
+  g.cy0 = cy0
+  g.cx1 = cx1
+  g.cy1 = cy1
   return m
 }
 
 /**
- * Pairs within a cell (entries sorted by key), each reported from the lowest cell both boxes
+ * Group the first m entries by bucket (a stable counting sort, one pass), carrying body, cx, cy;
+ * key[i] is then entry i's bucket and the grouped entries are the scratch's primary arrays (the
+ * two sets are swapped). When the cells in use span few enough (at most four per entry and 2^16),
+ * a bucket is a cell, numbered row by row, so no two cells share one and the entries stay in
+ * spatial order; otherwise it is the top bits of the cell's hash, with at least twice as many
+ * buckets as entries (cellPairs tells apart the cells that share one).
+ * @param {GridScratch} g @param {number} m
+ */
+function bucketSort(g, m) {
+  const w = g.cx1 - g.cx0 + 1,
+    h = g.cy1 - g.cy0 + 1
+  const direct = m > 0 && w * h <= 65536 && w * h <= 4 * m
+  let n
+  const k = g.key,
+    b = g.body,
+    x = g.cx,
+    y = g.cy
+  if (direct) {
+    n = w * h
+    const cx0 = g.cx0,
+      cy0 = g.cy0
+    for (let i = 0; i < m; i++) k[i] = (y[i] - cy0) * w + (x[i] - cx0)
+  } else {
+    let bits = 8
+    while (bits < 16 && 1 << bits < 2 * m) bits++
+    n = 1 << bits
+    const shift = 32 - bits
+    for (let i = 0; i < m; i++) k[i] = cellHash(x[i], y[i]) >>> shift
+  }
+  const count = g.count
+  const k2 = g.key2,
+    b2 = g.body2,
+    x2 = g.cx2,
+    y2 = g.cy2
+  count.fill(0, 0, n)
+  for (let i = 0; i < m; i++) count[k[i]]++
+  let sum = 0
+  for (let d = 0; d < n; d++) {
+    const c = count[d]
+    count[d] = sum
+    sum += c
+  }
+  for (let i = 0; i < m; i++) {
+    const p = count[k[i]]++
+    k2[p] = k[i]
+    b2[p] = b[i]
+    x2[p] = x[i]
+    y2[p] = y[i]
+  }
+  g.key = k2
+  g.key2 = k
+  g.body = b2
+  g.body2 = b
+  g.cx = x2
+  g.cx2 = x
+  g.cy = y2
+  g.cy2 = y
+}
+
+/**
+ * Pairs within a cell (entries grouped by hash bucket), each reported from the lowest cell both boxes
  * share; −1 if out is full.
  * @param {GridScratch} g @param {number} m @param {Float64Array} aabb @param {Uint8Array} cls
  * @param {Int32Array} out @param {boolean} every
@@ -189,43 +266,4 @@ function largePairs(g, ids, aabb, cls, out, count, every) {
     }
   }
   return count
-}
-
-/**
- * Stable LSD radix sort of the first m entries by key (two 16-bit passes), carrying body, cx, cy.
- * @param {GridScratch} g @param {number} m
- */
-function radixSort(g, m) {
-  const count = g.count
-  let k = g.key,
-    b = g.body,
-    x = g.cx,
-    y = g.cy
-  let k2 = g.key2,
-    b2 = g.body2,
-    x2 = g.cx2,
-    y2 = g.cy2
-  for (let shift = 0; shift < 32; shift += 16) {
-    count.fill(0)
-    for (let i = 0; i < m; i++) count[(k[i] >>> shift) & 0xffff]++
-    let sum = 0
-    for (let d = 0; d < 65536; d++) {
-      const c = count[d]
-      count[d] = sum
-      sum += c
-    }
-    for (let i = 0; i < m; i++) {
-      const d = (k[i] >>> shift) & 0xffff
-      const p = count[d]++
-      k2[p] = k[i]
-      b2[p] = b[i]
-      x2[p] = x[i]
-      y2[p] = y[i]
-    }
-    ;[k, k2] = [k2, k]
-    ;[b, b2] = [b2, b]
-    ;[x, x2] = [x2, x]
-    ;[y, y2] = [y2, y]
-  }
-  // after two passes the sorted data is back in the primary arrays
 }
