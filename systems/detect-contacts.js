@@ -392,13 +392,7 @@ function findPairs(world, bp) {
   const axis = bp.axis
   fitMemo(bp) // the pair list may have been replaced by a larger one (a restored snapshot's)
   const fat = bp.fat
-  if (bp.dirty || bp.count !== colliders.length) {
-    const ids = Int32Array.from(colliders).sort((p, q) => fat[4 * p + axis] - fat[4 * q + axis] || p - q)
-    bp.order.set(ids)
-    bp.count = ids.length
-    bp.dirty = false
-    bp.allCount = -1
-  }
+  if (bp.dirty || bp.count !== colliders.length) resortColliders(bp, colliders, axis)
   if (bp.allCount < 0 || bp.refits > 0) {
     // insertion sort from last step's order: nearly sorted, so close to linear
     sortByMin(bp.order, bp.count, fat, axis)
@@ -463,6 +457,21 @@ function rebuildPairs(world, bp, axis) {
     na = sweepAllPairs(bp.order, n, fat, bp.all, axis, bp.sweepBoxes)
   }
   return na
+}
+
+/**
+ * The sweep order from scratch (the collider set changed): by the fat boxes' minimum along the
+ * axis, ties by id. On its own, as its comparator closes over the boxes and the axis: in
+ * findPairs that closure's variables would be allocated on every call, taken or not.
+ * @param {BroadPhase} bp @param {readonly number[]} colliders @param {number} axis
+ */
+function resortColliders(bp, colliders, axis) {
+  const fat = bp.fat
+  const ids = Int32Array.from(colliders).sort((p, q) => fat[4 * p + axis] - fat[4 * q + axis] || p - q)
+  bp.order.set(ids)
+  bp.count = ids.length
+  bp.dirty = false
+  bp.allCount = -1
 }
 
 /**
@@ -551,8 +560,10 @@ function chooseSweepAxis(bp, colliders) {
     syy += cy * cy
   }
   const nc = colliders.length || 1
-  const varX = sxx / nc - (sx / nc) ** 2,
-    varY = syy / nc - (sy / nc) ** 2
+  const mx = sx / nc,
+    my = sy / nc
+  const varX = sxx / nc - mx * mx,
+    varY = syy / nc - my * my
   const other = 1 - bp.axis
   if ((other === 1 ? varY : varX) > 1.5 * (other === 1 ? varX : varY)) {
     bp.axis = other

@@ -138,6 +138,9 @@ const SOFT_RIGID = 4
 /** @param {import('../src/world.js').PhysicsWorld} world @param {number} h */
 function prepareContacts(world, h) {
   const C = world.contacts
+  // no awake manifold: nothing to prepare (and no double computed: this once-a-step function may
+  // never be compiled in a scene without contacts, and the interpreter boxes every double)
+  if (C.awakeCount === 0) return
   const S = world.settings
   const { invMass, invInertia, mass } = world.components.Mass
   const hz = Math.min(S.contactHertz, 0.25 / h)
