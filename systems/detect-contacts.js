@@ -420,9 +420,12 @@ function findPairs(world, bp) {
 }
 
 /** Colliders from which a full rebuild may use the grid, and the mean sweep visits above which it
- * does (a grid rebuild costs about as much as 30 visits a collider: binning and the radix sort). */
+ * does. Measured on the joint grid (10,000 bodies, 3.8 pairs a body): the grid and the reordering
+ * cost about 325 ns a body, a sweep visit about 3.8 ns, so the grid pays from about 85 visits a
+ * body (the joint grid: 130); at 32, settled rain 4000 swept along x (about 50 visits) took the
+ * grid and its late steps got slower. */
 const GRID_MIN_COLLIDERS = 1024,
-  GRID_VISITS = 32
+  GRID_VISITS = 96
 
 /**
  * Every fat-overlapping pair, from scratch, into bp.all (grown when full): by the sweep, or, when
