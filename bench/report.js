@@ -39,6 +39,31 @@ const settledMs = (r) => num(r.settled?.median)
 /** Median single step of the last half. @param {any} r */
 const settledMedMs = (r) => num(r.settledMedian?.median)
 
+/**
+ * Ratio of row r's time to row ref's (window `key` of mergeRounds's per-round figures: 'all',
+ * 'settled', 'settledMedian'): the median over the rounds both ran of the same-round ratio, so a
+ * drift of the shared machine between rounds cancels. Results from before the rounds (no
+ * `rounds`) give the ratio of the medians.
+ * @param {any} r @param {any} ref @param {'all' | 'settled' | 'settledMedian'} key
+ */
+export function pairedRatio(r, ref, key) {
+  if (r.rounds && ref.rounds) {
+    /** @type {number[]} */
+    const q = []
+    for (const x of r.rounds) {
+      const y = ref.rounds.find((/** @type {any} */ z) => z.round === x.round)
+      if (y) q.push(num(x[key]) / num(y[key]))
+    }
+    if (q.length > 0) {
+      q.sort((a, b) => a - b)
+      const m = q.length >> 1
+      return q.length % 2 ? q[m] : 0.5 * (q[m - 1] + q[m])
+    }
+  }
+  const pick = key === 'all' ? allMs : key === 'settled' ? settledMs : settledMedMs
+  return pick(r) / pick(ref)
+}
+
 /** Quality figure of a throughput row in words. @param {string} scene @param {Record<string, any>} q */
 function qualityText(scene, q) {
   if (scene.startsWith('pyramid'))
@@ -124,7 +149,7 @@ export function report(o = {}) {
   if (tp) {
     md.push('## Throughput vs peer engines', '', machineLine(tp.machine), '')
     md.push(
-      `Mode ${tp.mode}; dt 1/60 s for every engine, sleeping off; each engine × scene timed in a node process of its own (bench/lib/child.js), after a warm-up, from a freshly built scene. Cells: **all** = median single step over all N steps / settled mean = mean of the last N/2 steps / settled median = their median single step (a pause of the shared machine moves the mean, not the medians), each the median of up to ${tp.scenes[0]?.runs} runs (fewer for a slow engine: the runs are shown), (min–max of "all" over the runs); quality read after the last step.`,
+      `Mode ${tp.mode}; dt 1/60 s for every engine, sleeping off; each engine × scene timed in a node process of its own (bench/lib/child.js), after a warm-up, from a freshly built scene. Cells: **all** = median single step over all N steps / settled mean = mean of the last N/2 steps / settled median = their median single step (a pause of the shared machine moves the mean, not the medians), each the median of up to ${tp.scenes[0]?.runs} ${tp.scenes[0]?.results?.[0]?.rounds ? 'rounds (every engine once per round, each in a fresh process, the order reversed in every other round; fewer for a slow engine: the rounds are shown)' : 'runs (fewer for a slow engine: the runs are shown)'}, (min–max of "all" over them); quality read after the last step.`,
       '',
     )
     md.push('| engine | settings |', '|---|---|')
@@ -157,7 +182,7 @@ export function report(o = {}) {
     }
     md.push('')
     md.push(
-      'Ratios to Rapier (engine ms/step ÷ rapier2d-compat ms/step: all / settled mean / settled median; < 1 means faster than Rapier):',
+      'Ratios to Rapier (engine ms/step ÷ rapier2d-compat ms/step: all / settled mean / settled median, each the median over the rounds of the same-round ratio; < 1 means faster than Rapier):',
       '',
     )
     md.push(`| scene | ${engines.join(' | ')} |`, `|---|${engines.map(() => '---').join('|')}|`)
@@ -166,7 +191,7 @@ export function report(o = {}) {
       const cells = engines.map((/** @type {string} */ name) => {
         const r = s.results.find((/** @type {any} */ x) => x.engine === name)
         return r && ra
-          ? `${sig(allMs(r) / allMs(ra), 2)} / ${sig(settledMs(r) / settledMs(ra), 2)} / ${sig(settledMedMs(r) / settledMedMs(ra), 2)}`
+          ? `${sig(pairedRatio(r, ra, 'all'), 2)} / ${sig(pairedRatio(r, ra, 'settled'), 2)} / ${sig(pairedRatio(r, ra, 'settledMedian'), 2)}`
           : '—'
       })
       md.push(`| ${s.label} | ${cells.join(' | ')} |`)
@@ -200,7 +225,8 @@ export function report(o = {}) {
       const ra = s.results.find((/** @type {any} */ x) => x.engine === 'rapier2d-compat')
       const cells = engines.map((/** @type {string} */ name) => {
         const r = s.results.find((/** @type {any} */ x) => x.engine === name)
-        const vsRapier = ra && name !== ra.engine ? ` (${sig(allMs(r) / allMs(ra), 2)}× Rapier)` : ''
+        const vsRapier =
+          ra && r && name !== ra.engine ? ` (${sig(pairedRatio(r, ra, 'all'), 2)}× Rapier)` : ''
         return r
           ? `${sig(allMs(r))} / ${sig(settledMs(r))} / ${sig(settledMedMs(r))} ms${vsRapier} · ${qualityText(s.scene, r.quality)}${r.truncated ? ` (${r.steps} steps)` : ''}`
           : '—'
@@ -218,11 +244,14 @@ export function report(o = {}) {
       const s = tp.scenes.find((/** @type {any} */ x) => x.scene === id)
       if (!s) continue
       /** @param {string} n */
-      const ms = (n) => allMs(s.results.find((/** @type {any} */ x) => x.engine === n))
-      const b = ms('bitphys')
-      const vsPlanck = ms('planck') / b,
-        vsMatter = ms('matter-js') / b,
-        vsRapier = ms('rapier2d-compat') / b
+      const row = (n) => s.results.find((/** @type {any} */ x) => x.engine === n)
+      const b = allMs(row('bitphys'))
+      // engine time ÷ bitphys time, same-round pairs (pairedRatio)
+      /** @param {string} n */
+      const vs = (n) => (row(n) ? pairedRatio(row(n), row('bitphys'), 'all') : Number.NaN)
+      const vsPlanck = vs('planck'),
+        vsMatter = vs('matter-js'),
+        vsRapier = vs('rapier2d-compat')
       const box2d = id === 'pyramid60' ? 1.0 : id === 'rain4000' ? 1.85 : Number.NaN
       targets.push(
         `- ${s.label}: ${sig(vsPlanck, 2)}× planck, ${sig(vsMatter, 2)}× matter-js (target ≥ 5×: ${vsPlanck >= 5 && vsMatter >= 5 ? 'met' : 'missed'}); ` +
@@ -241,6 +270,23 @@ export function report(o = {}) {
           `  - drift ${sig(mine * 100)} cm vs best peer ${sig(best * 100)} cm (target no worse: ${mine <= best ? 'met' : 'missed'})`,
         )
       }
+    }
+    // issue 14: Rapier ÷ bitphys ≥ 1 in both windows (same-round pairs), within 4× of Box2D v3 C
+    /** @type {Record<string, number>} */
+    const BOX2D_C = { pyramid20: 0.093, pyramid60: 0.74, rain1000: 0.16, rain4000: 1.54 }
+    for (const s of tp.scenes) {
+      const b = s.results.find((/** @type {any} */ x) => x.engine === 'bitphys')
+      const ra = s.results.find((/** @type {any} */ x) => x.engine === 'rapier2d-compat')
+      if (!b || !ra || s.scene.startsWith('pendulums')) continue
+      const all = pairedRatio(ra, b, 'all'),
+        late = pairedRatio(ra, b, 'settled')
+      const c = BOX2D_C[s.scene]
+      targets.push(
+        `- ${s.label} (issue 14): Rapier/bitphys ${sig(all, 3)} all steps, ${sig(late, 3)} last ${s.settledSteps} (target ≥ 1: ${all >= 1 && late >= 1 ? 'met' : 'missed'})` +
+          (c
+            ? `; ${sig(allMs(b) / c, 2)}× Box2D v3 C's ${c} ms/step (target ≤ 4: ${allMs(b) / c <= 4 ? 'met' : 'missed'})`
+            : ''),
+      )
     }
   }
 
@@ -575,7 +621,7 @@ export function report(o = {}) {
     md.push('')
   }
 
-  if (targets.length) md.splice(4, 0, '## Targets (issue 6)', '', ...targets, '')
+  if (targets.length) md.splice(4, 0, '## Targets (issue 6; issue 14 where marked)', '', ...targets, '')
   const summary = `${md.join('\n')}\n`
   writeFileSync(join(dir, 'summary.md'), summary)
   const links = plots

@@ -3,13 +3,22 @@
  * adapter in bench/peers/, stepped at dt = 1/60 with sleeping off, each engine × scene in a node
  * process of its own (bench/lib/child.js explains why one shared process inflated the ratios).
  * Reports, per engine and scene, the median single step over the whole window and the mean of its
- * last half (the settled pile costs more than the free fall), each the median of up to 3 runs after
- * a warm-up, with the scene's quality figure, so a fast engine that collapses the pyramid or lets
- * circles escape shows it in the same row. Pyramid 20 is run a second time with the engines in
- * reverse order, to show that the order no longer matters.
+ * last half (the settled pile costs more than the free fall), each the median of up to 3 rounds
+ * (runRounds: every engine once per round, so two engines' same-round figures make a paired ratio),
+ * with the scene's quality figure, so a fast engine that collapses the pyramid or lets circles
+ * escape shows it in the same row. Pyramid 20 is run a second time with the engines in reverse
+ * order, to show that the order does not matter.
  */
 import os from 'node:os'
-import { machineInfo, mapPool, runInChild, runInChildAsync, writeResult } from './lib/harness.js'
+import {
+  machineInfo,
+  mapPool,
+  medianOfKeys,
+  runInChild,
+  runInChildAsync,
+  spread,
+  writeResult,
+} from './lib/harness.js'
 import { jointGrid, pendulums, pyramid, rain } from './lib/scenes.js'
 import { ENGINES } from './peers/index.js'
 
@@ -74,7 +83,8 @@ export function throughputCases(o) {
 }
 
 /**
- * The child job that times one engine on one case.
+ * The child job that times one engine on one case: one run after one warm-up run, in a fresh
+ * process (the rounds of runRounds give the repeats).
  * @param {string} engine
  * @param {ReturnType<typeof throughputCases>[number]} c
  * @param {{ dt: number, substeps: number, sleep: boolean }} build
@@ -88,11 +98,91 @@ function caseJob(engine, c, build, o) {
     build,
     steps: c.steps,
     settledSteps: c.settledSteps,
-    runs: o.tiny ? 1 : 3,
+    runs: 1,
     warmup: o.tiny ? 0 : 1,
     warmupSteps: Math.min(60, c.steps),
-    // runs are cut (down to one) to fit; steps only past twice the budget (see timeRuns)
-    budgetMs: o.tiny ? null : o.quick ? 12000 : 120000,
+    // steps are cut only past twice the budget (see timeRuns); rounds are cut to fit it (runRounds)
+    budgetMs: o.tiny ? null : budgetMs(o),
+  }
+}
+
+/** Time budget per engine × scene over all its rounds, ms. @param {BenchOptions} o */
+const budgetMs = (o) => (o.quick ? 12000 : 120000)
+
+/** Rounds per engine × scene: each a fresh process, the engines' order alternating. @param {BenchOptions} o */
+const roundCount = (o) => (o.tiny ? 1 : 3)
+
+/**
+ * Time every engine on one case in rounds. Each round runs each engine once, in a process of its
+ * own, the order forward in even rounds and reversed in odd ones. The engines of one round ran
+ * within a minute of each other, so the ratio of two engines' figures in the same round holds
+ * when the shared machine's speed drifts between rounds (it moved one engine's figure by up to 2×
+ * within minutes, runs done back to back by one engine first and then the other read it as a
+ * ratio). An engine whose runs would overrun the time budget runs fewer rounds.
+ * @param {ReturnType<typeof throughputCases>[number]} c
+ * @param {{ dt: number, substeps: number, sleep: boolean }} build
+ * @param {BenchOptions} o
+ * @returns {any[]} one merged row per engine, in ENGINES order (mergeRounds)
+ */
+function runRounds(c, build, o) {
+  const names = ENGINES.map((e) => e.name)
+  /** @type {Record<string, any[]>} */
+  const got = Object.fromEntries(names.map((n) => [n, []]))
+  /** @type {Record<string, number>} */
+  const spent = Object.fromEntries(names.map((n) => [n, 0]))
+  const budget = budgetMs(o)
+  const rounds = roundCount(o)
+  for (let round = 0; round < rounds; round++) {
+    const order = round % 2 === 0 ? names : [...names].reverse()
+    for (const name of order) {
+      const runs = got[name]
+      // another run like the last one would overrun the budget: stop with what was measured
+      if (runs.length > 0) {
+        const last = runs[runs.length - 1]
+        if (spent[name] + last.msPerStep.median * last.steps > budget) continue
+      }
+      const r = runInChild(caseJob(name, c, build, o))
+      spent[name] += r.msPerStep.median * r.steps
+      runs.push({ ...r, round })
+    }
+  }
+  return names.map((n) => mergeRounds(got[n]))
+}
+
+/**
+ * One engine's rounds as one row: each timing the spread over the rounds (median, min, max), the
+ * quality the median of the rounds', and `rounds` the per-round figures (for same-round ratios,
+ * bench/report.js pairedRatio).
+ * @param {any[]} runs child answers, each with its round
+ */
+function mergeRounds(runs) {
+  const last = runs[runs.length - 1]
+  /** @param {string} key */
+  const over = (key) => spread(runs.map((r) => r[key].median))
+  const qualityRuns = runs.flatMap((r) => r.qualityRuns)
+  return {
+    pid: last.pid,
+    pids: runs.map((r) => r.pid),
+    engine: last.engine,
+    version: last.version,
+    settings: last.settings,
+    loadAverage: last.loadAverage,
+    msPerStep: over('msPerStep'),
+    medianStep: over('medianStep'),
+    settled: over('settled'),
+    settledMedian: over('settledMedian'),
+    steps: Math.min(...runs.map((r) => r.steps)),
+    runs: runs.length,
+    settledSteps: last.settledSteps,
+    truncated: runs.some((r) => r.truncated),
+    quality: medianOfKeys(qualityRuns),
+    qualityRuns,
+    rounds: runs.map((r) => ({
+      round: r.round,
+      all: r.medianStep.median,
+      settled: r.settled.median,
+      settledMedian: r.settledMedian.median,
+    })),
   }
 }
 
@@ -129,7 +219,10 @@ export async function run(o = {}) {
   const build = { dt: 1 / 60, substeps: 4, sleep: false }
   const cases = throughputCases(o)
   const first = cases[0]
-  const reverseJobs = [...ENGINES].reverse().map((eng) => caseJob(eng.name, first, build, o))
+  // the order check's pass: up to 3 runs in one process per engine, as the rounds were before
+  const reverseJobs = [...ENGINES]
+    .reverse()
+    .map((eng) => ({ ...caseJob(eng.name, first, build, o), runs: o.tiny ? 1 : 3 }))
   // tiny mode: every job up front (one process per engine); otherwise scene by scene
   const tinyAll = o.tiny
     ? await runJobs(
@@ -140,18 +233,17 @@ export async function run(o = {}) {
   const scenes = []
   for (const [ci, c] of cases.entries()) {
     const rows = o.tiny
-      ? tinyAll.slice(ci * ENGINES.length, (ci + 1) * ENGINES.length)
-      : await runJobs(
-          ENGINES.map((eng) => caseJob(eng.name, c, build, o)),
-          o,
-        )
+      ? tinyAll
+          .slice(ci * ENGINES.length, (ci + 1) * ENGINES.length)
+          .map((r) => mergeRounds([{ ...r, round: 0 }]))
+      : runRounds(c, build, o)
     for (const r of rows) {
       if (!o.tiny) {
         const q = Object.entries(r.quality)
           .map(([k, v]) => `${k} ${Number(Number(v).toPrecision(3))}`)
           .join(', ')
         console.log(
-          `  ${c.label.padEnd(20)} ${r.engine.padEnd(16)} ${r.medianStep.median.toFixed(3).padStart(8)} ms/step, settled mean ${r.settled.median.toFixed(3).padStart(8)} median ${r.settledMedian.median.toFixed(3).padStart(8)}  (${r.runs} runs, load ${r.loadAverage[0]})  ${q}`,
+          `  ${c.label.padEnd(20)} ${r.engine.padEnd(16)} ${r.medianStep.median.toFixed(3).padStart(8)} ms/step, settled mean ${r.settled.median.toFixed(3).padStart(8)} median ${r.settledMedian.median.toFixed(3).padStart(8)}  (${r.runs} rounds, load ${r.loadAverage[0]})  ${q}`,
         )
       }
     }
@@ -163,7 +255,7 @@ export async function run(o = {}) {
       steps: c.steps,
       settledSteps: c.settledSteps,
       simulatedSeconds: c.steps * build.dt,
-      runs: o.tiny ? 1 : 3,
+      runs: roundCount(o),
       results: rows,
     })
     if (o.write !== false && !o.tiny)
@@ -208,7 +300,7 @@ export async function run(o = {}) {
     mode: o.tiny ? 'tiny' : o.quick ? 'quick' : 'full',
     settings: {
       ...build,
-      note: 'same dt for every engine; each engine × scene in its own node --expose-gc process; timing covers only the steps, from a freshly built scene; "all" = median single step over every step, "settled" = mean of the last half of the steps, and its median (a pause of the shared machine moves the mean, not the median); quality read after the last step; a slow engine runs fewer than 3 runs to fit the time budget (full 120 s, quick 12 s per engine × scene), and only past twice the budget fewer steps (marked truncated)',
+      note: 'same dt for every engine; each engine × scene in its own node --expose-gc process; timing covers only the steps, from a freshly built scene; "all" = median single step over every step, "settled" = mean of the last half of the steps, and its median (a pause of the shared machine moves the mean, not the median); quality read after the last step; each engine × scene runs in 3 rounds, a fresh process each (one warm-up run, one timed run), the engines in forward order in rounds 1 and 3 and reversed in round 2; the figures are the medians over the rounds, and a ratio of two engines (bench/report.js) is the median of their same-round ratios; a slow engine runs fewer rounds to fit the time budget (full 120 s, quick 12 s per engine × scene), and only past twice the budget fewer steps (marked truncated)',
     },
     engines: ENGINES.map((e) => ({ name: e.name, version: e.version, settings: e.describe(build) })),
     scenes,

@@ -9,7 +9,7 @@ import os from 'node:os'
 import { join } from 'node:path'
 import { afterAll, describe, expect, it } from 'vitest'
 import { ENGINES, initEngines } from '../bench/peers/index.js'
-import { equalTimeRatio, report } from '../bench/report.js'
+import { equalTimeRatio, pairedRatio, report } from '../bench/report.js'
 import { parseArgs, QUICK_DIR } from '../bench/run.js'
 import { run as runSkip } from '../bench/skip.js'
 import { run as runStability } from '../bench/stability.js'
@@ -192,6 +192,36 @@ describe('bench helpers', () => {
   it('a quick run writes outside the committed results by default', () => {
     expect(QUICK_DIR).not.toBe(RESULTS_DIR)
     expect(QUICK_DIR.startsWith(os.tmpdir())).toBe(true)
+  })
+
+  it('pairedRatio takes the median of same-round ratios, so a machine slowing between rounds cancels', () => {
+    // the host runs at 1×, 2× and 3× slowness in rounds 0, 1, 2; A is 0.8× B's time in every round
+    const a = {
+      rounds: [0, 1, 2].map((round) => ({
+        round,
+        all: 0.8 * (round + 1),
+        settled: 1.6 * (round + 1),
+        settledMedian: 1,
+      })),
+    }
+    const b = {
+      rounds: [2, 0, 1].map((round) => ({
+        round,
+        all: round + 1,
+        settled: 2 * (round + 1),
+        settledMedian: 1,
+      })),
+    }
+    expect(pairedRatio(a, b, 'all')).toBeCloseTo(0.8, 12)
+    expect(pairedRatio(a, b, 'settled')).toBeCloseTo(0.8, 12)
+    // an engine with fewer rounds (a slow peer cut to fit the budget) pairs only the rounds both ran
+    const c = { rounds: [{ round: 1, all: 5, settled: 5, settledMedian: 5 }] }
+    expect(pairedRatio(c, b, 'all')).toBeCloseTo(2.5, 12)
+    // results from before the rounds: the ratio of the medians
+    const old = { medianStep: { median: 3 }, settled: { median: 4 }, settledMedian: { median: 5 } }
+    const ref = { medianStep: { median: 2 }, settled: { median: 2 }, settledMedian: { median: 2 } }
+    expect(pairedRatio(old, ref, 'all')).toBe(1.5)
+    expect(pairedRatio(old, ref, 'settledMedian')).toBe(2.5)
   })
 
   it('parseArgs accepts --quick and --only, rejects the rest', () => {
