@@ -539,7 +539,11 @@ export function restore(snap, options) {
   C.count = count
   C.awakeCount = int(`${W}: contacts.awakeCount`, cr.awakeCount, 0, count)
   const mr = record(`${W}: contacts.manifolds`, cr.manifolds, MANIFOLD_FIELDS)
-  for (const f of MANIFOLD_FIELDS) unpackInto(`${W}: contacts.manifolds.${f}`, mr[f], C[f], count)
+  for (const f of MANIFOLD_FIELDS) {
+    // a snapshot from before reuseStamp: 0 marks its kept outputs as restored (contact-store.js)
+    if (f === 'reuseStamp' && mr[f] === undefined) continue
+    unpackInto(`${W}: contacts.manifolds.${f}`, mr[f], C[f], count)
+  }
   const pr = record(`${W}: contacts.points`, cr.points, POINT_FIELDS)
   for (const f of POINT_FIELDS) unpackInto(`${W}: contacts.points.${f}`, pr[f], C[f], 2 * count)
   for (let i = 0; i < count; i++) {

@@ -780,7 +780,6 @@ function narrowPhase(world, bp, cur) {
     if (slot >= 0) memo[2 * slot] = i
     const nx = out[M_NX],
       ny = out[M_NY]
-    cur.key[i] = key
     cur.bodyA[i] = ba
     cur.bodyB[i] = bb
     cur.shapeA[i] = a
@@ -788,10 +787,15 @@ function narrowPhase(world, bp, cur) {
     cur.normalX[i] = nx
     cur.normalY[i] = ny
     cur.pointCount[i] = pc
-    if (!cacheable) cur.reuseCount[i] = 0
-    else if (rebuilt)
-      copyKept(prev, pi, cur, i) // kept as the kernel gave it, at its pose
-    else keepKernelOutput(cur, i, pc, T, out)
+    if (!cacheable) {
+      cur.reuseCount[i] = 0
+      cur.reuseStamp[i] = -1 // nothing kept (defensive: no kept output carries a negative stamp)
+    } else if (rebuilt) {
+      // kept as the kernel gave it, at its pose; a settled pile's slot in this buffer (written two
+      // steps ago for the same pair) usually holds that very output already (reuseStamp)
+      if (!(cur.reuseStamp[i] === prev.reuseStamp[pi] && cur.key[i] === key)) copyKept(prev, pi, cur, i)
+    } else keepKernelOutput(cur, i, pc, T, out, stepNo + 1)
+    cur.key[i] = key
     // a disc's surface point does not turn with it only when the disc is centred on its body
     cur.round[i] =
       (type[a] === SHAPE_CIRCLE && ba === a ? 1 : 0) | (type[b] === SHAPE_CIRCLE && bb === b ? 2 : 0)
@@ -951,16 +955,19 @@ function rebuildManifold(prev, pi, kept, T, out) {
 
 /**
  * Manifold reuse: keep the kernel output `out` (pc points) in manifold i, in the shapes' frames,
- * with the pose and margin it was found at (T, as rebuildManifold reads it).
+ * with the pose and margin it was found at (T, as rebuildManifold reads it), stamped with the step
+ * (ContactStore.reuseStamp).
  * @param {import('../src/collision/contact-store.js').ContactStore} cur
  * @param {number} i @param {number} pc @param {Float64Array} T @param {Float64Array} out
+ * @param {number} stamp 1 + the step number
  */
-function keepKernelOutput(cur, i, pc, T, out) {
+function keepKernelOutput(cur, i, pc, T, out, stamp) {
   const cA = T[0],
     sA = T[1],
     cB = T[2],
     sB = T[3]
   cur.reuseCount[i] = pc
+  cur.reuseStamp[i] = stamp
   cur.reuseTx[i] = T[4]
   cur.reuseTy[i] = T[5]
   cur.reuseC[i] = T[6]

@@ -179,6 +179,60 @@ describe('manifold reuse', () => {
     expect(b).toEqual(a)
   })
 
+  it('skipping the copy of a kept output the spare buffer already holds (reuseStamp) changes nothing: churn, sleep, reuse toggled', () => {
+    // Twin worlds, the same script; the second's spare buffer has its keys wiped after every step,
+    // so its narrow phase never finds a slot it may skip and copies every kept output afresh.
+    // Both must stay bit for bit the same while bodies are removed and respawned on recycled ids,
+    // a pile falls asleep and wakes, and manifold reuse is switched off and on again.
+    /** @param {boolean} poison */
+    const run = (poison) => {
+      const world = rigidWorld({ enableSleep: true })
+      const boxes = pyramid(world, 6)
+      /** @type {number[]} */
+      const trace = []
+      const P = world.components.Position
+      for (let s = 0; s < 900; s++) {
+        if (s === 200) world.settings.manifoldReuse = 0
+        if (s === 230) world.settings.manifoldReuse = 0.005
+        if (s === 300 || s === 500) {
+          // the top box removed, and a new one (on its recycled id) dropped in its place
+          const top = boxes.pop()
+          if (top !== undefined) removeBody(world, top)
+          boxes.push(spawnBox(world, { x: 0.02, y: -7, width: 1, height: 1 }))
+        }
+        if (s === 700) spawnBox(world, { x: -6, y: -3, width: 0.5, height: 0.5, vx: 12 }) // wakes the pile
+        step(world)
+        if (poison) world.contactsPrev.key.fill(-1)
+        for (const e of boxes) trace.push(P.x[e], P.y[e])
+      }
+      return trace
+    }
+    const a = run(false),
+      b = run(true)
+    expect(a.length).toBe(b.length)
+    let firstDiff = -1
+    for (let i = 0; i < a.length && firstDiff < 0; i++) if (!Object.is(a[i], b[i])) firstDiff = i
+    expect(firstDiff).toBe(-1)
+  })
+
+  it('a snapshot without reuseStamp (taken before it existed) restores and replays bit for bit', () => {
+    const world = rigidWorld({ enableSleep: false })
+    pyramid(world, 6)
+    for (let s = 0; s < 200; s++) step(world)
+    const snap = JSON.parse(JSON.stringify(snapshot(world)))
+    for (let s = 0; s < 100; s++) step(world)
+    const P = world.components.Position
+    const a = Array.from(P.x.subarray(0, 40)).concat(Array.from(P.y.subarray(0, 40)))
+    const manifolds = snap.worlds?.[0]?.contacts?.manifolds ?? snap.contacts?.manifolds
+    expect(manifolds.reuseStamp).toBeDefined()
+    delete manifolds.reuseStamp
+    const copy = restore(snap, { systems: rigidBodySystems })
+    for (let s = 0; s < 100; s++) step(copy)
+    const Q = copy.components.Position
+    const b = Array.from(Q.x.subarray(0, 40)).concat(Array.from(Q.y.subarray(0, 40)))
+    expect(b).toEqual(a)
+  })
+
   it('a box removed and a taller one spawned on its recycled id, same place, is collided as itself', () => {
     const { world, b } = settledBox()
     expect(reusedOf(world)).toBe(1)

@@ -71,6 +71,14 @@ export function createContactStore(capacity) {
     /** the normal in A's frame */
     reuseNx: new Float64Array(m),
     reuseNy: new Float64Array(m),
+    /**
+     * 1 + the step number the kept output was computed at (0: restored from a snapshot that did
+     * not record it; −1: nothing kept).
+     * With the pair key it names one kernel run, whose output is only ever copied verbatim: a slot
+     * of the other buffer holding the same key and stamp already holds the same kept output, and
+     * the narrow phase does not copy it again (docs/architecture.md "Manifold reuse")
+     */
+    reuseStamp: new Float64Array(m),
     // points
     id: new Int32Array(p),
     anchorAx: new Float64Array(p),
@@ -147,6 +155,7 @@ export const MANIFOLD_FIELDS = Object.freeze(
     'reuseMargin',
     'reuseNx',
     'reuseNy',
+    'reuseStamp',
   ]),
 )
 
@@ -236,6 +245,7 @@ export function copyKept(src, i, dst, j) {
   dst.reuseMargin[j] = src.reuseMargin[i]
   dst.reuseNx[j] = src.reuseNx[i]
   dst.reuseNy[j] = src.reuseNy[i]
+  dst.reuseStamp[j] = src.reuseStamp[i]
   const p = 2 * i,
     q = 2 * j
   dst.reuseAx[q] = src.reuseAx[p]
