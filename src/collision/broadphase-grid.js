@@ -9,6 +9,7 @@
  * order is deterministic (it depends only on positions and ids, never on hash-table history).
  * Pure: arrays in, pairs out; no ECS imports.
  */
+import { pairCanMove } from './broadphase-sap.js'
 
 /** @param {number} n bodies the scratch must hold */
 export function createGridScratch(n) {
@@ -208,7 +209,7 @@ function cellPairs(g, m, aabb, cls, out, every) {
         if (ecx[j] !== ecx[i] || ecy[j] !== ecy[i]) continue // a hash collision, not the same cell
         const b = body[j]
         const cb = cls[b]
-        if (!every && ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+        if (!every && !pairCanMove(ca, cb)) continue
         const ob = 4 * b
         if (
           aabb[ob] > aabb[oa + 2] ||
@@ -250,7 +251,7 @@ function largePairs(g, ids, aabb, cls, out, count, every) {
       if (b === a) continue
       if (isLarge[b] === 1 && b < a) continue
       const cb = cls[b]
-      if (!every && ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+      if (!every && !pairCanMove(ca, cb)) continue
       const ob = 4 * b
       if (
         aabb[ob] > aabb[oa + 2] ||

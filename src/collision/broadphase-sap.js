@@ -40,6 +40,16 @@ export function sortByMin(order, n, aabb, axis) {
 }
 
 /**
+ * Whether a pair of motion classes (0 static, 1 kinematic, 2 awake dynamic, 3 sleeping dynamic)
+ * can produce motion: at least one awake dynamic body, or a kinematic body against a sleeping one
+ * (so it can wake it). The rule of sweepPairs, filterPairs and the grid (broadphase-grid.js).
+ * @param {number} ca @param {number} cb
+ */
+export function pairCanMove(ca, cb) {
+  return ca === 2 || cb === 2 || (ca === 1 && cb === 3) || (ca === 3 && cb === 1)
+}
+
+/**
  * Sweep: call for every pair (a, b) of bodies whose AABBs overlap, a before b in sweep order,
  * when `cls` allows it (see below). Writes pairs into out (2 ints each) and returns the count;
  * stops at out.length / 2 and returns −1 if out is too small (the caller grows it and retries).
@@ -71,7 +81,7 @@ export function sweepPairs(order, n, aabb, cls, out, axis) {
       const b = order[j]
       if (aabb[4 * b + u] > aMaxU) break
       const cb = cls[b]
-      if (ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+      if (!pairCanMove(ca, cb)) continue
       if (aabb[4 * b + v] > aMaxV || aabb[4 * b + 2 + v] < aMinV) continue
       if (count === cap) return -1
       out[2 * count] = a
@@ -199,8 +209,7 @@ export function toSweepOrder(pairs, count, order, pos, n, starts, tmp) {
 }
 
 /**
- * The pairs of `all` (count n) that can produce motion, by sweepPairs' class rule (at least one
- * awake dynamic body, or a kinematic body against a sleeping one), in their order, into out;
+ * The pairs of `all` (count n) that can produce motion (pairCanMove), in their order, into out;
  * slots[k] gets the index in `all` of out's k-th pair. Returns the count, or −1 if out is too small.
  * @param {Int32Array} all @param {number} n @param {Uint8Array} cls @param {Int32Array} out
  * @param {Int32Array} slots length ≥ out.length / 2
@@ -214,7 +223,7 @@ export function filterPairs(all, n, cls, out, slots) {
       b = all[2 * p + 1]
     const ca = cls[a],
       cb = cls[b]
-    if (ca !== 2 && cb !== 2 && !((ca === 1 && cb === 3) || (ca === 3 && cb === 1))) continue
+    if (!pairCanMove(ca, cb)) continue
     if (count === cap) return -1
     out[2 * count] = a
     out[2 * count + 1] = b
