@@ -333,6 +333,18 @@ function storeRows(world) {
   }
 }
 
+/**
+ * Whether the manifold row at o (pc points) holds no normal and no friction impulse.
+ * @param {Float64Array} rows @param {number} o @param {number} pc
+ */
+function holdsNoImpulse(rows, o, pc) {
+  const q0 = o + P0,
+    q1 = q0 + PSTRIDE
+  return (
+    rows[q0 + NI] === 0 && rows[q0 + TI] === 0 && (pc === 1 || (rows[q1 + NI] === 0 && rows[q1 + TI] === 0))
+  )
+}
+
 /** @param {import('../src/world.js').PhysicsWorld} world */
 function warmStartContacts(world) {
   const C = world.contacts
@@ -349,13 +361,7 @@ function warmStartContacts(world) {
       b = ints[4 * i + 1],
       pc = ints[4 * i + 2]
     // a manifold holding no impulse (a speculative one between neighbours) applies nothing
-    const q1 = o + P0 + PSTRIDE
-    if (
-      rows[o + P0 + NI] === 0 &&
-      rows[o + P0 + TI] === 0 &&
-      (pc === 1 || (rows[q1 + NI] === 0 && rows[q1 + TI] === 0))
-    )
-      continue
+    if (holdsNoImpulse(rows, o, pc)) continue
     const mA = rows[o + MA],
       mB = rows[o + MB],
       iA = rows[o + IA],
@@ -479,12 +485,7 @@ function solve(world, h, useBias) {
     // clamped to 0, and its friction bound μ·λ is 0 then. Skipped after that test (the velocities
     // are unchanged either way). A settled pile's neighbours side by side are such manifolds:
     // about a third of a resting pyramid's.
-    if (
-      s0 > 0 &&
-      rows[q0 + NI] === 0 &&
-      rows[q0 + TI] === 0 &&
-      (pc === 1 || (s1 > 0 && rows[q1 + NI] === 0 && rows[q1 + TI] === 0))
-    ) {
+    if (s0 > 0 && (pc === 1 || s1 > 0) && holdsNoImpulse(rows, o, pc)) {
       const dvn = (vBx - vAx) * nx + (vBy - vAy) * ny
       if (
         dvn + wB * rows[q0 + RNB] - wA * rows[q0 + RNA] + s0 * invH >= 0 &&
