@@ -648,7 +648,9 @@ export function report(o = {}) {
   const headline = [
     `Measured by \`npm run bench\` on ${m0 ? `${m0.cpu}, ${m0.cores} cores, Node ${m0.node}` : 'an unknown machine'}. Each part names the commit it ran at: ${parts.join('; ')}. Full tables: [bench/results/summary.md](bench/results/summary.md).`,
     '',
-    "ms/step at dt 1/60, sleeping off, each engine × scene in its own process: median single step over all steps / mean of the settled last half / its median, ratio to Rapier (all steps), and each scene's quality figure:",
+    tp?.scenes?.[0]?.results?.[0]?.rounds
+      ? `ms/step at dt 1/60, sleeping off, each engine × scene in its own process, in ${tp.scenes[0].runs} rounds (every engine once per round, the order reversed in every other round): median single step over all steps / mean of the settled last half / its median, each the median over the rounds; ratio to Rapier (all steps, the median of the same-round ratios); and each scene's quality figure:`
+      : "ms/step at dt 1/60, sleeping off, each engine × scene in its own process: median single step over all steps / mean of the settled last half / its median, ratio to Rapier (all steps), and each scene's quality figure:",
     '',
     ...head,
     `Plots: ${links.join(' · ')}`,

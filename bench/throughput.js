@@ -3,7 +3,7 @@
  * adapter in bench/peers/, stepped at dt = 1/60 with sleeping off, each engine × scene in a node
  * process of its own (bench/lib/child.js explains why one shared process inflated the ratios).
  * Reports, per engine and scene, the median single step over the whole window and the mean of its
- * last half (the settled pile costs more than the free fall), each the median of up to 3 rounds
+ * last half (the settled pile costs more than the free fall), each the median of up to 5 rounds
  * (runRounds: every engine once per round, so two engines' same-round figures make a paired ratio),
  * with the scene's quality figure, so a fast engine that collapses the pyramid or lets circles
  * escape shows it in the same row. Pyramid 20 is run a second time with the engines in reverse
@@ -109,8 +109,13 @@ function caseJob(engine, c, build, o) {
 /** Time budget per engine × scene over all its rounds, ms. @param {BenchOptions} o */
 const budgetMs = (o) => (o.quick ? 12000 : 120000)
 
-/** Rounds per engine × scene: each a fresh process, the engines' order alternating. @param {BenchOptions} o */
-const roundCount = (o) => (o.tiny ? 1 : 3)
+/**
+ * Rounds per engine × scene: each a fresh process, the engines' order alternating. Five in a full
+ * run: one process's figure can sit 30% off the others' (Rapier's pyramid 20 read 1.20 ms in one
+ * round of a quick run and 1.80–1.82 in the other two), so the median needs more than three.
+ * @param {BenchOptions} o
+ */
+const roundCount = (o) => (o.tiny ? 1 : o.quick ? 3 : 5)
 
 /**
  * Time every engine on one case in rounds. Each round runs each engine once, in a process of its
@@ -300,7 +305,7 @@ export async function run(o = {}) {
     mode: o.tiny ? 'tiny' : o.quick ? 'quick' : 'full',
     settings: {
       ...build,
-      note: 'same dt for every engine; each engine × scene in its own node --expose-gc process; timing covers only the steps, from a freshly built scene; "all" = median single step over every step, "settled" = mean of the last half of the steps, and its median (a pause of the shared machine moves the mean, not the median); quality read after the last step; each engine × scene runs in 3 rounds, a fresh process each (one warm-up run, one timed run), the engines in forward order in rounds 1 and 3 and reversed in round 2; the figures are the medians over the rounds, and a ratio of two engines (bench/report.js) is the median of their same-round ratios; a slow engine runs fewer rounds to fit the time budget (full 120 s, quick 12 s per engine × scene), and only past twice the budget fewer steps (marked truncated)',
+      note: 'same dt for every engine; each engine × scene in its own node --expose-gc process; timing covers only the steps, from a freshly built scene; "all" = median single step over every step, "settled" = mean of the last half of the steps, and its median (a pause of the shared machine moves the mean, not the median); quality read after the last step; each engine × scene runs in 5 rounds (quick: 3), a fresh process each (one warm-up run, one timed run), the engines in forward order in odd rounds and reversed in even ones; the figures are the medians over the rounds, and a ratio of two engines (bench/report.js) is the median of their same-round ratios; a slow engine runs fewer rounds to fit the time budget (full 120 s, quick 12 s per engine × scene), and only past twice the budget fewer steps (marked truncated)',
     },
     engines: ENGINES.map((e) => ({ name: e.name, version: e.version, settings: e.describe(build) })),
     scenes,
