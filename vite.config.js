@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os'
 import { defineConfig } from 'vitest/config'
 
 // One config for the gallery build and the headless Vitest suite.
@@ -9,6 +10,9 @@ export default defineConfig({
     include: ['test/**/*.test.js'],
     exclude: ['test/e2e/**', 'node_modules/**'],
     testTimeout: 60000,
+    // one worker per core: Vitest's default (cores − 1) ran the suite in a single worker on the
+    // 2-core machines, 322–336 s; with two, 170 s (the main process only waits)
+    maxWorkers: Math.max(1, availableParallelism()),
     // the benchmark's peer engines (bench/package.json) for test/bench-smoke.test.js, installed when missing
     globalSetup: ['test/bench-deps-setup.js'],
     // it.fails tests carry meta.expectedFailure into the JSON report (.ci/run counts them apart)
