@@ -224,7 +224,7 @@ export async function run(o = {}) {
   const build = { dt: 1 / 60, substeps: 4, sleep: false }
   const cases = throughputCases(o)
   const first = cases[0]
-  // the order check's pass: up to 3 runs in one process per engine, as the rounds were before
+  // the order check's pass: up to 3 runs in one process per engine (as throughput ran before the rounds)
   const reverseJobs = [...ENGINES]
     .reverse()
     .map((eng) => ({ ...caseJob(eng.name, first, build, o), runs: o.tiny ? 1 : 3 }))

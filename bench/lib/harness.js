@@ -4,8 +4,10 @@
  *
  * Timing rules (DESIGN §9): only the stepping is inside the timer (building a world and reading
  * state back for the quality figure are outside), every figure is the median of up to 3 runs after
- * a discarded warm-up run, each engine × scene in a process of its own (bench/lib/child.js), and the garbage collector runs between runs when node
- * was started with --expose-gc (bench/run.js restarts itself with it).
+ * a discarded warm-up run (throughput: of up to 5 rounds, one process per engine each, see
+ * bench/throughput.js runRounds), each engine × scene in a process of its own (bench/lib/child.js),
+ * and the garbage collector runs between runs when node was started with --expose-gc (bench/run.js
+ * restarts itself with it).
  */
 import { execFileSync, spawn, spawnSync } from 'node:child_process'
 import { mkdirSync, writeFileSync } from 'node:fs'
