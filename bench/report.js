@@ -5,7 +5,7 @@
  */
 import { existsSync, readFileSync, writeFileSync } from 'node:fs'
 import { join } from 'node:path'
-import { RESULTS_DIR, sig } from './lib/harness.js'
+import { RESULTS_DIR, sig, spread } from './lib/harness.js'
 import { barChart, lineChart } from './lib/plot.js'
 
 /** @param {string} name @param {string} dir @returns {any} */
@@ -54,11 +54,7 @@ export function pairedRatio(r, ref, key) {
       const y = ref.rounds.find((/** @type {any} */ z) => z.round === x.round)
       if (y) q.push(num(x[key]) / num(y[key]))
     }
-    if (q.length > 0) {
-      q.sort((a, b) => a - b)
-      const m = q.length >> 1
-      return q.length % 2 ? q[m] : 0.5 * (q[m - 1] + q[m])
-    }
+    if (q.length > 0) return spread(q).median
   }
   const pick = key === 'all' ? allMs : key === 'settled' ? settledMs : settledMedMs
   return pick(r) / pick(ref)
