@@ -15,33 +15,41 @@ export const integratePositions = defineSystem({
   provides: ['positionIntegration'],
   run(world, h) {
     const { Position, Angle, Velocity, AngularVelocity } = world.components
+    const { dpx, dpy, dqc, dqs } = world.solverBodies
     const px = Position.x,
       py = Position.y,
-      a = Angle.value
-    const vx = Velocity.x,
+      a = Angle.value,
+      vx = Velocity.x,
       vy = Velocity.y,
       w = AngularVelocity.value
-    const { dpx, dpy, dqc, dqs } = world.solverBodies
-    for (let pass = 0; pass < 2; pass++) {
-      const ids = pass === 0 ? world.q.awake.dense : world.q.kinematic.dense
-      for (let i = 0; i < ids.length; i++) {
-        const e = ids[i]
-        const dx = vx[e] * h,
-          dy = vy[e] * h,
-          da = w[e] * h
-        px[e] += dx
-        py[e] += dy
-        a[e] += da
-        dpx[e] += dx
-        dpy[e] += dy
-        const c = dqc[e],
-          s = dqs[e]
-        const c2 = c - da * s,
-          s2 = s + da * c
-        const inv = 1 / Math.sqrt(c2 * c2 + s2 * s2)
-        dqc[e] = c2 * inv
-        dqs[e] = s2 * inv
-      }
-    }
+    drift(world.q.awake.dense, h, px, py, a, vx, vy, w, dpx, dpy, dqc, dqs)
+    drift(world.q.kinematic.dense, h, px, py, a, vx, vy, w, dpx, dpy, dqc, dqs)
   },
 })
+
+/**
+ * x += v·h, θ += ω·h for bodies ids, alone in its function (docs/architecture.md, "Hot loops").
+ * @param {ArrayLike<number>} ids @param {number} h @param {Float64Array} px @param {Float64Array} py
+ * @param {Float64Array} a @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w
+ * @param {Float64Array} dpx @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs
+ */
+function drift(ids, h, px, py, a, vx, vy, w, dpx, dpy, dqc, dqs) {
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    const dx = vx[e] * h,
+      dy = vy[e] * h,
+      da = w[e] * h
+    px[e] += dx
+    py[e] += dy
+    a[e] += da
+    dpx[e] += dx
+    dpy[e] += dy
+    const c = dqc[e],
+      s = dqs[e]
+    const c2 = c - da * s,
+      s2 = s + da * c
+    const inv = 1 / Math.sqrt(c2 * c2 + s2 * s2)
+    dqc[e] = c2 * inv
+    dqs[e] = s2 * inv
+  }
+}

@@ -184,30 +184,44 @@ function stampGroups(C, awake, parent, mark, gen) {
  */
 function kickAndForces(world, h) {
   const { Velocity, AngularVelocity, Force, Mass, Drag, GravityScale } = world.components
-  const vx = Velocity.x,
-    vy = Velocity.y,
-    w = AngularVelocity.value
-  const fx = Force.x,
-    fy = Force.y,
-    tq = Force.torque
-  const im = Mass.invMass,
-    ii = Mass.invInertia,
-    dl = Drag.linear,
-    da = Drag.angular,
-    gs = GravityScale.value
-  const { touched, gen, allEuler } = state(world)
-  const gx = world.gravity.x,
-    gy = world.gravity.y
-  const half = 0.5 * h
-  const ids = world.q.awake.dense
+  kick(
+    world.q.awake.dense,
+    h,
+    world.gravity,
+    state(world),
+    Velocity.x,
+    Velocity.y,
+    AngularVelocity.value,
+    Force.x,
+    Force.y,
+    Force.torque,
+    Mass.invMass,
+    Mass.invInertia,
+    Drag.linear,
+    Drag.angular,
+    GravityScale.value,
+  )
+}
+
+/**
+ * kickAndForces's loop, alone in its function (docs/architecture.md, "Hot loops").
+ * @param {ArrayLike<number>} ids @param {number} h @param {{ x: number, y: number }} g
+ * @param {VelocityIntegration} S @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} w @param {Float64Array} fx @param {Float64Array} fy @param {Float64Array} tq
+ * @param {Float64Array} im @param {Float64Array} ii @param {Float64Array} dl @param {Float64Array} da
+ * @param {Float64Array} gs
+ */
+function kick(ids, h, g, S, vx, vy, w, fx, fy, tq, im, ii, dl, da, gs) {
   for (let i = 0; i < ids.length; i++) {
     const e = ids[i]
     const m1 = im[e]
     const s = gs[e]
-    const k = allEuler || touched[e] === gen ? h : half
+    // the whole kick or half of it, as a product (a choice between h itself and 0.5·h would
+    // box the latter at every body: h arrives boxed)
+    const k = (S.allEuler || S.touched[e] === S.gen ? 1 : 0.5) * h
     const lin = 1 / (1 + h * dl[e] * m1)
-    vx[e] = (vx[e] + (fx[e] * m1 + gx * s) * k) * lin
-    vy[e] = (vy[e] + (fy[e] * m1 + gy * s) * k) * lin
+    vx[e] = (vx[e] + (fx[e] * m1 + g.x * s) * k) * lin
+    vy[e] = (vy[e] + (fy[e] * m1 + g.y * s) * k) * lin
     w[e] = (w[e] + tq[e] * ii[e] * h) / (1 + h * da[e] * ii[e])
   }
 }
@@ -219,24 +233,36 @@ function kickAndForces(world, h) {
  * @param {number} h substep (s)
  */
 function finishKick(world, h) {
-  const vx = world.components.Velocity.x,
-    vy = world.components.Velocity.y,
-    fx = world.components.Force.x,
-    fy = world.components.Force.y,
-    im = world.components.Mass.invMass,
-    gs = world.components.GravityScale.value
-  const { touched, gen, allEuler } = state(world)
-  if (allEuler) return
-  const k = 0.5 * h
-  const gx = world.gravity.x,
-    gy = world.gravity.y
-  const ids = world.q.awake.dense
+  const S = state(world)
+  if (S.allEuler) return
+  const { Velocity, Force, Mass, GravityScale } = world.components
+  halfKick(
+    world.q.awake.dense,
+    h,
+    world.gravity,
+    S,
+    Velocity.x,
+    Velocity.y,
+    Force.x,
+    Force.y,
+    Mass.invMass,
+    GravityScale.value,
+  )
+}
+
+/**
+ * finishKick's loop, alone in its function (docs/architecture.md, "Hot loops").
+ * @param {ArrayLike<number>} ids @param {number} h @param {{ x: number, y: number }} g
+ * @param {VelocityIntegration} S @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} fx @param {Float64Array} fy @param {Float64Array} im @param {Float64Array} gs
+ */
+function halfKick(ids, h, g, S, vx, vy, fx, fy, im, gs) {
   for (let i = 0; i < ids.length; i++) {
     const e = ids[i]
-    if (touched[e] === gen) continue
+    if (S.touched[e] === S.gen) continue
     const m1 = im[e],
       s = gs[e]
-    vx[e] += (fx[e] * m1 + gx * s) * k
-    vy[e] += (fy[e] * m1 + gy * s) * k
+    vx[e] += (fx[e] * m1 + g.x * s) * (0.5 * h)
+    vy[e] += (fy[e] * m1 + g.y * s) * (0.5 * h)
   }
 }

@@ -159,7 +159,6 @@ function prepareContacts(world, h) {
     writeSoftness(soft, 0, hz, zeta, h)
     writeSoftness(soft, 3, Math.min(2 * hz, maxHz), zeta, h)
   }
-  const warm = S.warmStarting
   const gx = world.gravity.x,
     gy = world.gravity.y
   const gLen = Math.sqrt(gx * gx + gy * gy)
@@ -171,16 +170,40 @@ function prepareContacts(world, h) {
   // Push-out shared among deep overlaps: a body pushed out of n deep overlaps at once (bodies
   // spawned on top of each other) gets maxPushout / n from each, so it leaves at about
   // maxPushout in total instead of n times it (1000 coincident circles reached 265 m/s).
-  const deepLimit = -2 * S.linearSlop
   if (R.pushScale.length < C.capacity) R.pushScale = new Float64Array(C.capacity)
-  const deep = R.deep,
-    pushScale = R.pushScale
-  for (let i = 0; i < C.awakeCount; i++) {
-    deep[C.bodyA[i]] = 0
-    deep[C.bodyB[i]] = 0
+  const n = C.awakeCount
+  clearDeep(C.bodyA, C.bodyB, R.deep, n)
+  markDeep(C, R.deep, R.pushScale, S, n)
+  shareDeep(C.bodyA, C.bodyB, R.deep, R.pushScale, invMass, n)
+  if (R.ints.length < 4 * n) {
+    let m = R.ints.length / 4
+    while (m < n) m *= 2
+    R.rows = new Float64Array(MROW * m)
+    R.ints = new Int32Array(4 * m)
   }
-  // pass 1 marks each deep manifold (pushScale 0) and counts them per body; pass 2 shares
-  for (let i = 0; i < C.awakeCount; i++) {
+  writeRows(C, R.rows, R.ints, R.pushScale, S, invMass, invInertia, sup, world.gravity, n)
+}
+
+// prepareContacts's loops, each alone in its function (docs/architecture.md, "Hot loops")
+
+/** @param {Int32Array} A @param {Int32Array} B @param {Int32Array} deep @param {number} n */
+function clearDeep(A, B, deep, n) {
+  for (let i = 0; i < n; i++) {
+    deep[A[i]] = 0
+    deep[B[i]] = 0
+  }
+}
+
+/**
+ * Pass 1 of the push-out sharing: marks each deep manifold (pushScale 0), counts them per body.
+ * @param {import('../src/collision/contact-store.js').ContactStore} C @param {Int32Array} deep
+ * @param {Float64Array} pushScale @param {import('../src/settings.js').WorldSettings} S @param {number} n
+ */
+function markDeep(C, deep, pushScale, S, n) {
+  for (let i = 0; i < n; i++) {
+    // loop-invariant expressions stay in the loop (V8 computes them once, in the loop's peeled
+    // first iteration): computed before it, in code run once a step, the interpreter boxes them
+    const deepLimit = -2 * S.linearSlop
     const sep =
       C.pointCount[i] === 2 ? Math.min(C.separation[2 * i], C.separation[2 * i + 1]) : C.separation[2 * i]
     const isDeep = sep < deepLimit
@@ -190,22 +213,32 @@ function prepareContacts(world, h) {
       deep[C.bodyB[i]]++
     }
   }
-  for (let i = 0; i < C.awakeCount; i++) {
+}
+
+/**
+ * Pass 2: a deep manifold's share of the push-out, 1 / (the most deep overlaps of its bodies).
+ * @param {Int32Array} A @param {Int32Array} B @param {Int32Array} deep @param {Float64Array} pushScale
+ * @param {Float64Array} invMass @param {number} n
+ */
+function shareDeep(A, B, deep, pushScale, invMass, n) {
+  for (let i = 0; i < n; i++) {
     if (pushScale[i] !== 0) continue
-    const a = C.bodyA[i],
-      b = C.bodyB[i]
+    const a = A[i],
+      b = B[i]
     pushScale[i] = 1 / Math.max(invMass[a] > 0 ? deep[a] : 1, invMass[b] > 0 ? deep[b] : 1)
   }
-  if (R.ints.length < 4 * C.awakeCount) {
-    let m = R.ints.length / 4
-    while (m < C.awakeCount) m *= 2
-    R.rows = new Float64Array(MROW * m)
-    R.ints = new Int32Array(4 * m)
-  }
-  const rows = R.rows,
-    ints = R.ints
-  const maxPush = S.maxPushout
-  for (let i = 0; i < C.awakeCount; i++) {
+}
+
+/**
+ * The solver rows of manifolds [0, n) (the ROW fields above).
+ * @param {import('../src/collision/contact-store.js').ContactStore} C @param {Float64Array} rows
+ * @param {Int32Array} ints @param {Float64Array} pushScale @param {import('../src/settings.js').WorldSettings} S
+ * @param {Float64Array} invMass @param {Float64Array} invInertia @param {Float64Array | null} sup
+ * @param {{ x: number, y: number }} g @param {number} n
+ */
+function writeRows(C, rows, ints, pushScale, S, invMass, invInertia, sup, g, n) {
+  for (let i = 0; i < n; i++) {
+    const warm = S.warmStarting
     const a = C.bodyA[i],
       b = C.bodyB[i]
     // [0, awakeCount): every dynamic body here is awake (detection wakes a sleeping body before
@@ -216,7 +249,7 @@ function prepareContacts(world, h) {
       iB = invInertia[b]
     // only support contacts (normal within 60° of gravity): a ball thrown at the side of a stack
     // meets the crates' real masses and knocks them over
-    const cg = sup !== null ? (C.normalX[i] * gx + C.normalY[i] * gy) / gLen : 0
+    const cg = sup !== null ? (C.normalX[i] * g.x + C.normalY[i] * g.y) / Math.sqrt(g.x * g.x + g.y * g.y) : 0
     if (sup !== null && (cg >= 0.5 || cg <= -0.5)) {
       // solved as mass m + M (M: the mass resting on the body): 1/m → 1/(m + M), inertia alike
       if (mA > 0 && sup[a] > 0) {
@@ -247,7 +280,7 @@ function prepareContacts(world, h) {
     rows[o + IA] = iA
     rows[o + IB] = iB
     rows[o + MU] = C.friction[i]
-    rows[o + PUSH] = maxPush * pushScale[i]
+    rows[o + PUSH] = S.maxPushout * pushScale[i]
     const tx = ny,
       ty = -nx
     for (let j = 0; j < C.pointCount[i]; j++) {
@@ -314,13 +347,24 @@ function prepareContacts(world, h) {
 function storeRows(world) {
   const C = world.contacts
   const R = world.resources.contactSolver
-  const rows = R.rows,
-    ints = R.ints
-  const ni = C.normalImpulse,
-    ti = C.tangentImpulse,
-    mni = C.maxNormalImpulse,
-    si = C.stepImpulse
-  for (let i = 0; i < C.awakeCount; i++) {
+  storeRowImpulses(
+    R.rows,
+    R.ints,
+    C.normalImpulse,
+    C.tangentImpulse,
+    C.maxNormalImpulse,
+    C.stepImpulse,
+    C.awakeCount,
+  )
+}
+
+/**
+ * storeRows's loop, alone in its function (docs/architecture.md, "Hot loops").
+ * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} ni @param {Float64Array} ti
+ * @param {Float64Array} mni @param {Float64Array} si @param {number} n
+ */
+function storeRowImpulses(rows, ints, ni, ti, mni, si, n) {
+  for (let i = 0; i < n; i++) {
     const pc = ints[4 * i + 2]
     for (let j = 0; j < pc; j++) {
       const k = 2 * i + j,
@@ -347,15 +391,25 @@ function holdsNoImpulse(rows, o, pc) {
 
 /** @param {import('../src/world.js').PhysicsWorld} world */
 function warmStartContacts(world) {
-  const C = world.contacts
   const c = world.components
-  const vx = c.Velocity.x,
-    vy = c.Velocity.y,
-    w = c.AngularVelocity.value
   const R = world.resources.contactSolver
-  const rows = R.rows,
-    ints = R.ints
-  for (let i = 0; i < C.awakeCount; i++) {
+  warmStartManifolds(
+    R.rows,
+    R.ints,
+    c.Velocity.x,
+    c.Velocity.y,
+    c.AngularVelocity.value,
+    world.contacts.awakeCount,
+  )
+}
+
+/**
+ * warmStartContacts's loop, alone in its function (docs/architecture.md, "Hot loops").
+ * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} w @param {number} n
+ */
+function warmStartManifolds(rows, ints, vx, vy, w, n) {
+  for (let i = 0; i < n; i++) {
     const o = MROW * i
     const a = ints[4 * i],
       b = ints[4 * i + 1],
@@ -402,20 +456,40 @@ function warmStartContacts(world) {
  * @param {import('../src/world.js').PhysicsWorld} world @param {number} h @param {boolean} useBias
  */
 function solve(world, h, useBias) {
-  const C = world.contacts
-  const S = world.settings
   const c = world.components
-  const vx = c.Velocity.x,
-    vy = c.Velocity.y,
-    w = c.AngularVelocity.value
-  const { dpx, dpy, dqc, dqs } = world.solverBodies
+  const sb = world.solverBodies
   const R = world.resources.contactSolver
-  const rows = R.rows,
-    ints = R.ints
-  const soft = R.soft
-  const invH = 1 / h
-  const maxPush = S.maxPushout
-  for (let i = 0; i < C.awakeCount; i++) {
+  sweepRows(
+    R.rows,
+    R.ints,
+    R.soft,
+    world.settings,
+    h,
+    c.Velocity.x,
+    c.Velocity.y,
+    c.AngularVelocity.value,
+    sb.dpx,
+    sb.dpy,
+    sb.dqc,
+    sb.dqs,
+    useBias,
+    world.contacts.awakeCount,
+  )
+}
+
+/**
+ * solve's loop over rows [0, n), alone in its function (docs/architecture.md, "Hot loops").
+ * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} soft
+ * @param {import('../src/settings.js').WorldSettings} S @param {number} h
+ * @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {Float64Array} dpx
+ * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs @param {boolean} useBias
+ * @param {number} n
+ */
+function sweepRows(rows, ints, soft, S, h, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) {
+  for (let i = 0; i < n; i++) {
+    // loop invariants, in the loop: see markDeep
+    const invH = 1 / h,
+      maxPush = S.maxPushout
     const o = MROW * i
     const a = ints[4 * i],
       b = ints[4 * i + 1],
@@ -642,17 +716,32 @@ function solve(world, h, useBias) {
  */
 function applyRestitution(world) {
   const C = world.contacts
-  const threshold = C.restitutionThreshold // per manifold: min of the two bodies' (materials)
   const c = world.components
-  const vx = c.Velocity.x,
-    vy = c.Velocity.y,
-    w = c.AngularVelocity.value
-  const rv = C.relativeVelocity
   const R = world.resources.contactSolver
-  const rows = R.rows,
-    ints = R.ints
-  for (let i = 0; i < C.awakeCount; i++) {
-    const e = C.restitution[i]
+  // the threshold is per manifold: the min of the two bodies' (materials)
+  bounceRows(
+    R.rows,
+    R.ints,
+    C.restitution,
+    C.restitutionThreshold,
+    C.relativeVelocity,
+    c.Velocity.x,
+    c.Velocity.y,
+    c.AngularVelocity.value,
+    C.awakeCount,
+  )
+  storeRows(world)
+}
+
+/**
+ * applyRestitution's loop, alone in its function (docs/architecture.md, "Hot loops").
+ * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} restitution
+ * @param {Float64Array} threshold @param {Float64Array} rv @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} w @param {number} n
+ */
+function bounceRows(rows, ints, restitution, threshold, rv, vx, vy, w, n) {
+  for (let i = 0; i < n; i++) {
+    const e = restitution[i]
     if (e === 0) continue
     const vmin = threshold[i]
     const o = MROW * i
@@ -699,5 +788,4 @@ function applyRestitution(world) {
     vy[b] = vBy
     w[b] = wB
   }
-  storeRows(world)
 }

@@ -189,7 +189,63 @@ function prepareJoints(world, h) {
   // A joint none of whose bodies is awake is not solved (Box2D v3 keeps it in the sleeping
   // set): solving it pushed its sleeping bodies' velocities away from zero (warm start), which
   // they carried when they woke. Its impulses stay for the warm start after waking.
-  const awake = world.q.awake
+  R.segCount = 0
+  const n = writeJointRows(
+    J,
+    ids,
+    world.q.awake,
+    R,
+    rows,
+    ab,
+    ents,
+    segType,
+    segStart,
+    trig,
+    js,
+    px,
+    py,
+    ang,
+    im,
+    ii,
+    warm,
+    h,
+  )
+  segStart[R.segCount] = n
+  R.activeCount = n
+  limitJointStiffness(world, h, n)
+  buildWeldTrees(R, n)
+}
+
+/**
+ * prepareJoints's loop, alone in its function (docs/architecture.md, "Hot loops"): a row per
+ * joint with an awake body, segments by type (their count in R.segCount); returns the rows.
+ * @param {import('../src/world.js').PhysicsWorld['components']['Joint']} J @param {ArrayLike<number>} ids
+ * @param {{ has(e: number): boolean }} awake @param {JointSolver} R @param {Float64Array} rows
+ * @param {Int32Array} ab @param {Int32Array} ents @param {Uint8Array} segType @param {Int32Array} segStart
+ * @param {Float64Array} trig @param {Float64Array} js @param {Float64Array} px @param {Float64Array} py
+ * @param {Float64Array} ang @param {Float64Array} im @param {Float64Array} ii @param {boolean} warm
+ * @param {number} h
+ */
+function writeJointRows(
+  J,
+  ids,
+  awake,
+  R,
+  rows,
+  ab,
+  ents,
+  segType,
+  segStart,
+  trig,
+  js,
+  px,
+  py,
+  ang,
+  im,
+  ii,
+  warm,
+  h,
+) {
   let n = 0
   let segs = 0
   let lastType = -1
@@ -202,6 +258,7 @@ function prepareJoints(world, h) {
     if (type !== lastType) {
       segType[segs] = type
       segStart[segs++] = n
+      R.segCount = segs
       lastType = type
     }
     const o = ROW * n
@@ -259,11 +316,7 @@ function prepareJoints(world, h) {
     rows[o + MAXF] = J.maxForce[e]
     rows[o + TREE] = 0
   }
-  segStart[segs] = n
-  R.segCount = segs
-  R.activeCount = n
-  limitJointStiffness(world, h, n)
-  buildWeldTrees(R, n)
+  return n
 }
 
 /**
@@ -321,10 +374,17 @@ function limitJointStiffness(world, h, n) {
  * @param {import('../src/world.js').PhysicsWorld} world
  */
 function storeJointImpulses(world) {
-  const J = world.components.Joint
   const R = jointSolverShape(world)
-  const { rows, ents } = R
-  for (let r = 0; r < R.activeCount; r++) {
+  storeJointRows(world.components.Joint, R.rows, R.ents, R.activeCount)
+}
+
+/**
+ * storeJointImpulses's loop, alone in its function (docs/architecture.md, "Hot loops").
+ * @param {import('../src/world.js').PhysicsWorld['components']['Joint']} J @param {Float64Array} rows
+ * @param {Int32Array} ents @param {number} n
+ */
+function storeJointRows(J, rows, ents, n) {
+  for (let r = 0; r < n; r++) {
     const e = ents[r],
       o = ROW * r
     J.impulseX[e] = rows[o + PX]
@@ -341,64 +401,78 @@ function warmStartJoints(world) {
   for (let s = 0; s < R.segCount; s++) {
     // a rope joint's impulse is axial, as a distance joint's
     const distance = segType[s] === JOINT_DISTANCE || segType[s] === JOINT_ROPE
-    for (let r = segStart[s]; r < segStart[s + 1]; r++) {
-      const o = ROW * r
-      const a = ab[2 * r],
-        b = ab[2 * r + 1]
-      const rAx = dqc[a] * rows[o + RAX] - dqs[a] * rows[o + RAY],
-        rAy = dqs[a] * rows[o + RAX] + dqc[a] * rows[o + RAY]
-      const rBx = dqc[b] * rows[o + RBX] - dqs[b] * rows[o + RBY],
-        rBy = dqs[b] * rows[o + RBX] + dqc[b] * rows[o + RBY]
-      let Px = rows[o + PX],
-        Py = rows[o + PY]
-      if (distance) {
-        const dx = dpx[b] - dpx[a] + rows[o + DCX] + rBx - rAx,
-          dy = dpy[b] - dpy[a] + rows[o + DCY] + rBy - rAy
-        const len = Math.sqrt(dx * dx + dy * dy)
-        const ax = len > 1e-12 ? dx / len : 1,
-          ay = len > 1e-12 ? dy / len : 0
-        Px = rows[o + PAX] * ax
-        Py = rows[o + PAX] * ay
-      }
-      const L = rows[o + PANG]
-      const mA = rows[o + MA],
-        mB = rows[o + MB],
-        iA = rows[o + IA],
-        iB = rows[o + IB]
-      vx[a] -= mA * Px
-      vy[a] -= mA * Py
-      w[a] -= iA * (rAx * Py - rAy * Px + L)
-      vx[b] += mB * Px
-      vy[b] += mB * Py
-      w[b] += iB * (rBx * Py - rBy * Px + L)
+    warmStartRows(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, segStart[s], segStart[s + 1], distance)
+  }
+}
+
+/**
+ * warmStartJoints's loop over rows [r0, r1) of one segment, alone in its function
+ * (docs/architecture.md, "Hot loops").
+ * @param {Float64Array} rows @param {Int32Array} ab @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} w @param {Float64Array} dpx @param {Float64Array} dpy @param {Float64Array} dqc
+ * @param {Float64Array} dqs @param {number} r0 @param {number} r1 @param {boolean} distance
+ */
+function warmStartRows(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, distance) {
+  for (let r = r0; r < r1; r++) {
+    const o = ROW * r
+    const a = ab[2 * r],
+      b = ab[2 * r + 1]
+    const rAx = dqc[a] * rows[o + RAX] - dqs[a] * rows[o + RAY],
+      rAy = dqs[a] * rows[o + RAX] + dqc[a] * rows[o + RAY]
+    const rBx = dqc[b] * rows[o + RBX] - dqs[b] * rows[o + RBY],
+      rBy = dqs[b] * rows[o + RBX] + dqc[b] * rows[o + RBY]
+    let Px = rows[o + PX],
+      Py = rows[o + PY]
+    if (distance) {
+      const dx = dpx[b] - dpx[a] + rows[o + DCX] + rBx - rAx,
+        dy = dpy[b] - dpy[a] + rows[o + DCY] + rBy - rAy
+      const len = Math.sqrt(dx * dx + dy * dy)
+      const ax = len > 1e-12 ? dx / len : 1,
+        ay = len > 1e-12 ? dy / len : 0
+      Px = rows[o + PAX] * ax
+      Py = rows[o + PAX] * ay
     }
+    const L = rows[o + PANG]
+    const mA = rows[o + MA],
+      mB = rows[o + MB],
+      iA = rows[o + IA],
+      iB = rows[o + IB]
+    vx[a] -= mA * Px
+    vy[a] -= mA * Py
+    w[a] -= iA * (rAx * Py - rAy * Px + L)
+    vx[b] += mB * Px
+    vy[b] += mB * Py
+    w[b] += iB * (rBx * Py - rBy * Px + L)
   }
 }
 
 /** @param {import('../src/world.js').PhysicsWorld} world @param {number} h @param {boolean} useBias */
 function solveAll(world, h, useBias) {
   const R = jointSolverShape(world)
-  const { segType, segStart } = R
+  const { segType, segStart, rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs } = R
   if (R.trees.nodeCount > 0) solveWeldTrees(R, useBias)
+  // each type's loop alone in its function, handed its arrays (docs/architecture.md, "Hot loops")
   for (let s = 0; s < R.segCount; s++) {
     const t = segType[s],
       r0 = segStart[s],
       r1 = segStart[s + 1]
-    if (t === JOINT_DISTANCE) solveDistance(R, r0, r1, useBias)
-    else if (t === JOINT_REVOLUTE) solvePoint(R, r0, r1, useBias, false)
-    else if (t === JOINT_WELD) solvePoint(R, r0, r1, useBias, true)
-    else if (t === JOINT_POINTER) solvePointer(R, r0, r1, h)
-    else if (t === JOINT_ROPE) solveRope(R, r0, r1, h, useBias)
+    if (t === JOINT_DISTANCE) solveDistance(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, useBias)
+    else if (t === JOINT_REVOLUTE)
+      solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, useBias, false)
+    else if (t === JOINT_WELD) solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, useBias, true)
+    else if (t === JOINT_POINTER) solvePointer(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h)
+    else if (t === JOINT_ROPE) solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias)
   }
 }
 
 /**
  * Distance joints of rows [r0, r1), along the current axis u = d/|d|, d = (x_B + r_B) − (x_A + r_A):
  * λ = −m_eff·s_m·(u·Δv + bias) − s_i·λ_acc, m_eff = 1/(m_A⁻¹ + m_B⁻¹ + I_A⁻¹(r_A×u)² + I_B⁻¹(r_B×u)²).
- * @param {JointSolver} R @param {number} r0 @param {number} r1 @param {boolean} useBias
+ * @param {Float64Array} rows @param {Int32Array} ab @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} w @param {Float64Array} dpx @param {Float64Array} dpy @param {Float64Array} dqc
+ * @param {Float64Array} dqs @param {number} r0 @param {number} r1 @param {boolean} useBias
  */
-function solveDistance(R, r0, r1, useBias) {
-  const { rows, ab, vx, vy, w, dpx, dpy, dqc, dqs } = R
+function solveDistance(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, useBias) {
   for (let r = r0; r < r1; r++) {
     const o = ROW * r
     const a = ab[2 * r],
@@ -451,10 +525,11 @@ function solveDistance(R, r0, r1, useBias) {
  * use it as a long-range tether from the rope's anchor to every link (src/rope.js): the load then
  * hangs on one constraint with the anchor instead of on a chain of light links, whose pins alone
  * stretch under a heavy end (mass ratio).
- * @param {JointSolver} R @param {number} r0 @param {number} r1 @param {number} h @param {boolean} useBias
+ * @param {Float64Array} rows @param {Int32Array} ab @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} w @param {Float64Array} dpx @param {Float64Array} dpy @param {Float64Array} dqc
+ * @param {Float64Array} dqs @param {number} r0 @param {number} r1 @param {number} h @param {boolean} useBias
  */
-function solveRope(R, r0, r1, h, useBias) {
-  const { rows, ab, vx, vy, w, dpx, dpy, dqc, dqs } = R
+function solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias) {
   for (let r = r0; r < r1; r++) {
     const o = ROW * r
     const a = ab[2 * r],
@@ -507,10 +582,12 @@ function solveRope(R, r0, r1, h, useBias) {
  * Point constraints of rows [r0, r1) (revolute; with weld = true also the relative angle): solve
  * the 2×2 system K·λ = −(Δv + bias) for the shared point,
  * K = (m_A⁻¹ + m_B⁻¹)·1 + I_A⁻¹·[r_A]ₓ² + I_B⁻¹·[r_B]ₓ².
- * @param {JointSolver} R @param {number} r0 @param {number} r1 @param {boolean} useBias @param {boolean} weld
+ * @param {Float64Array} rows @param {Int32Array} ab @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} w @param {Float64Array} ang @param {Float64Array} dpx @param {Float64Array} dpy
+ * @param {Float64Array} dqc @param {Float64Array} dqs @param {number} r0 @param {number} r1
+ * @param {boolean} useBias @param {boolean} weld
  */
-function solvePoint(R, r0, r1, useBias, weld) {
-  const { rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs } = R
+function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, useBias, weld) {
   for (let r = r0; r < r1; r++) {
     const o = ROW * r
     // a weld of a tree was solved exactly by solveWeldTrees
@@ -567,10 +644,11 @@ function solvePoint(R, r0, r1, useBias, weld) {
 /**
  * Pointer joints of rows [r0, r1): a soft spring (its own hertz/damping) from the grabbed point
  * to the target, with the accumulated impulse clamped to maxForce·h.
- * @param {JointSolver} R @param {number} r0 @param {number} r1 @param {number} h
+ * @param {Float64Array} rows @param {Int32Array} ab @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} w @param {Float64Array} dpx @param {Float64Array} dpy @param {Float64Array} dqc
+ * @param {Float64Array} dqs @param {number} r0 @param {number} r1 @param {number} h
  */
-function solvePointer(R, r0, r1, h) {
-  const { rows, ab, vx, vy, w, dpx, dpy, dqc, dqs } = R
+function solvePointer(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h) {
   for (let r = r0; r < r1; r++) {
     const o = ROW * r
     const b = ab[2 * r + 1]
