@@ -600,8 +600,16 @@ function matchPrevious(world, bp) {
  */
 function fillPrevTable(bp, prev) {
   const table = (bp.table = resetPairTable(bp.table, prev.count))
-  for (let i = 0; i < prev.count; i++) pairTableSet(table, prev.key[i], i)
+  indexKeys(table, prev.key, prev.count)
   bp.tableFilled = true
+}
+
+/**
+ * fillPrevTable's loop, alone in its function (docs/architecture.md, "Hot loops").
+ * @param {import('../src/collision/pair-table.js').PairTable} table @param {Float64Array} keys @param {number} n
+ */
+function indexKeys(table, keys, n) {
+  for (let i = 0; i < n; i++) pairTableSet(table, keys[i], i)
 }
 
 /**

@@ -98,55 +98,94 @@ function chooseRule(world, h) {
   S.allEuler = world.q.joints.dense.length === 0
   if (S.allEuler) return
   S.gen = (S.gen + 1) >>> 0 || 1
-  const gen = S.gen,
-    touched = S.touched,
-    parent = S.parent
+  const gen = S.gen
   const ids = world.q.awake.dense
-  // awake[e] === gen: e is awake (a typed-array test in the loops below, not a set lookup)
-  const awake = S.awake
+  const J = world.components.Joint
+  const joints = world.q.joints.dense
+  // each loop alone in its function (docs/architecture.md, "Hot loops"); awake[e] === gen: e is
+  // awake (a typed-array test in the loops, not a set lookup)
+  markAwake(ids, S.parent, S.awake, gen)
+  joinGroups(J.a, J.b, joints, S.awake, S.parent, gen)
+  markJointed(J.a, J.b, joints, S.awake, S.parent, S.jointed, gen)
+  stampGroups(world.contacts, S.awake, S.parent, S.now, gen)
+  stampGroups(world.contactsPrev, S.awake, S.parent, S.before, gen)
+  const { Velocity, Force, Mass, GravityScale } = world.components
+  shiftRules(
+    ids,
+    S,
+    h,
+    world.gravity,
+    Velocity.x,
+    Velocity.y,
+    Force.x,
+    Force.y,
+    Mass.invMass,
+    GravityScale.value,
+  )
+}
+
+/**
+ * Each awake body its own group, marked awake.
+ * @param {ArrayLike<number>} ids @param {Int32Array} parent @param {Uint32Array} awake @param {number} gen
+ */
+function markAwake(ids, parent, awake, gen) {
   for (let i = 0; i < ids.length; i++) {
     parent[ids[i]] = ids[i]
     awake[ids[i]] = gen
   }
-  const J = world.components.Joint
-  const joints = world.q.joints.dense
+}
+
+/**
+ * Union along the joints between awake bodies (the smaller root id becomes the root).
+ * @param {Int32Array} ja @param {Int32Array} jb
+ * @param {ArrayLike<number>} joints @param {Uint32Array} awake @param {Int32Array} parent @param {number} gen
+ */
+function joinGroups(ja, jb, joints, awake, parent, gen) {
   for (let i = 0; i < joints.length; i++) {
-    const a = J.a[joints[i]],
-      b = J.b[joints[i]]
+    const a = ja[joints[i]],
+      b = jb[joints[i]]
     if (awake[a] !== gen || awake[b] !== gen) continue
     const ra = findRoot(parent, a),
       rb = findRoot(parent, b)
     if (ra !== rb) parent[ra < rb ? rb : ra] = ra < rb ? ra : rb
   }
+}
+
+/**
+ * Stamp the group of every awake body of a joint.
+ * @param {Int32Array} ja @param {Int32Array} jb
+ * @param {ArrayLike<number>} joints @param {Uint32Array} awake @param {Int32Array} parent
+ * @param {Uint32Array} jointed @param {number} gen
+ */
+function markJointed(ja, jb, joints, awake, parent, jointed, gen) {
   for (let i = 0; i < joints.length; i++) {
-    const a = J.a[joints[i]],
-      b = J.b[joints[i]]
-    if (awake[a] === gen) S.jointed[findRoot(parent, a)] = gen
-    if (awake[b] === gen) S.jointed[findRoot(parent, b)] = gen
+    const a = ja[joints[i]],
+      b = jb[joints[i]]
+    if (awake[a] === gen) jointed[findRoot(parent, a)] = gen
+    if (awake[b] === gen) jointed[findRoot(parent, b)] = gen
   }
-  stampGroups(world.contacts, awake, parent, S.now, gen)
-  stampGroups(world.contactsPrev, awake, parent, S.before, gen)
-  const { Velocity, Force, Mass, GravityScale } = world.components
-  const vx = Velocity.x,
-    vy = Velocity.y,
-    fx = Force.x,
-    fy = Force.y,
-    im = Mass.invMass,
-    gs = GravityScale.value
-  const gx = world.gravity.x,
-    gy = world.gravity.y
-  const half = 0.5 * h
+}
+
+/**
+ * Each awake body's rule for this step (touched[e] === gen: symplectic Euler), and the half kick
+ * a body gives back or takes when its rule changed from last step's.
+ * @param {ArrayLike<number>} ids @param {VelocityIntegration} S @param {number} h
+ * @param {{ x: number, y: number }} g @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} fx @param {Float64Array} fy @param {Float64Array} im @param {Float64Array} gs
+ */
+function shiftRules(ids, S, h, g, vx, vy, fx, fy, im, gs) {
   for (let i = 0; i < ids.length; i++) {
+    const gen = S.gen
     const e = ids[i]
-    const r = findRoot(parent, e)
+    const r = findRoot(S.parent, e)
     const free = S.jointed[r] !== gen
     const now = free || S.now[r] === gen,
       was = free || S.before[r] === gen
-    touched[e] = now ? gen : 0
+    S.touched[e] = now ? gen : 0
     if (now === was) continue
-    const k = now ? -half : half
-    vx[e] += (fx[e] * im[e] + gx * gs[e]) * k
-    vy[e] += (fy[e] * im[e] + gy * gs[e]) * k
+    const k = (now ? -0.5 : 0.5) * h
+    vx[e] += (fx[e] * im[e] + g.x * gs[e]) * k
+    vy[e] += (fy[e] * im[e] + g.y * gs[e]) * k
   }
 }
 
@@ -169,9 +208,16 @@ function findRoot(parent, e) {
  * @param {Int32Array} parent @param {Uint32Array} mark @param {number} gen
  */
 function stampGroups(C, awake, parent, mark, gen) {
-  const A = C.bodyA,
-    B = C.bodyB
-  for (let i = 0; i < C.count; i++) {
+  stampBodies(C.bodyA, C.bodyB, C.count, awake, parent, mark, gen)
+}
+
+/**
+ * stampGroups's loop, alone in its function (docs/architecture.md, "Hot loops").
+ * @param {Int32Array} A @param {Int32Array} B @param {number} n @param {Uint32Array} awake
+ * @param {Int32Array} parent @param {Uint32Array} mark @param {number} gen
+ */
+function stampBodies(A, B, n, awake, parent, mark, gen) {
+  for (let i = 0; i < n; i++) {
     if (awake[A[i]] === gen) mark[findRoot(parent, A[i])] = gen
     if (awake[B[i]] === gen) mark[findRoot(parent, B[i])] = gen
   }

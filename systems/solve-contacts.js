@@ -138,40 +138,22 @@ const SOFT_RIGID = 4
 /** @param {import('../src/world.js').PhysicsWorld} world @param {number} h */
 function prepareContacts(world, h) {
   const C = world.contacts
-  // no awake manifold: nothing to prepare (and no double computed: this once-a-step function may
-  // never be compiled in a scene without contacts, and the interpreter boxes every double)
+  // no awake manifold: nothing to prepare
   if (C.awakeCount === 0) return
   const S = world.settings
   const { invMass, invInertia, mass } = world.components.Mass
-  const hz = Math.min(S.contactHertz, 0.25 / h)
-  const maxHz = 0.25 / h
   const R = world.resources.contactSolver
-  const soft = R.soft
-  // recomputed only when its inputs change (a settings change): a step then allocates nothing
-  // for it, even before V8 has optimized the once-a-step code that passes these doubles on
-  const zeta = S.contactDampingRatio
-  const softIn = R.softIn
-  if (softIn[0] !== hz || softIn[1] !== maxHz || softIn[2] !== zeta || softIn[3] !== h) {
-    softIn[0] = hz
-    softIn[1] = maxHz
-    softIn[2] = zeta
-    softIn[3] = h
-    writeSoftness(soft, 0, hz, zeta, h)
-    writeSoftness(soft, 3, Math.min(2 * hz, maxHz), zeta, h)
-  }
-  const gx = world.gravity.x,
-    gy = world.gravity.y
-  const gLen = Math.sqrt(gx * gx + gy * gy)
-  const scaled = S.massScaling && gLen > 0 && C.awakeCount > 0
   const P = world.components.Position
-  const sup = scaled
-    ? computeSupport(R.support, C, C.awakeCount, P.x, P.y, mass, invMass, gx / gLen, gy / gLen).supported
-    : null
+  const n = C.awakeCount
+  // This once-a-step function loads and computes no double (the softness, |g|, the limits are
+  // computed in the loops below): until V8 compiles it, the interpreter would box each one
+  // (docs/architecture.md, "Hot loops").
+  // null without gravity: mass scaling needs a direction
+  const sup = S.massScaling ? computeSupport(R.support, C, n, P.x, P.y, mass, invMass, world.gravity) : null
   // Push-out shared among deep overlaps: a body pushed out of n deep overlaps at once (bodies
   // spawned on top of each other) gets maxPushout / n from each, so it leaves at about
   // maxPushout in total instead of n times it (1000 coincident circles reached 265 m/s).
   if (R.pushScale.length < C.capacity) R.pushScale = new Float64Array(C.capacity)
-  const n = C.awakeCount
   clearDeep(C.bodyA, C.bodyB, R.deep, n)
   markDeep(C, R.deep, R.pushScale, S, n)
   shareDeep(C.bodyA, C.bodyB, R.deep, R.pushScale, invMass, n)
@@ -181,7 +163,21 @@ function prepareContacts(world, h) {
     R.rows = new Float64Array(MROW * m)
     R.ints = new Int32Array(4 * m)
   }
-  writeRows(C, R.rows, R.ints, R.pushScale, S, invMass, invInertia, sup, world.gravity, n)
+  writeRows(
+    C,
+    R.rows,
+    R.ints,
+    R.pushScale,
+    R.soft,
+    R.softIn,
+    S,
+    invMass,
+    invInertia,
+    sup,
+    world.gravity,
+    h,
+    n,
+  )
 }
 
 // prepareContacts's loops, each alone in its function (docs/architecture.md, "Hot loops")
@@ -230,14 +226,29 @@ function shareDeep(A, B, deep, pushScale, invMass, n) {
 }
 
 /**
- * The solver rows of manifolds [0, n) (the ROW fields above).
+ * The solver rows of manifolds [0, n) (the ROW fields above), and this step's softness.
  * @param {import('../src/collision/contact-store.js').ContactStore} C @param {Float64Array} rows
- * @param {Int32Array} ints @param {Float64Array} pushScale @param {import('../src/settings.js').WorldSettings} S
+ * @param {Int32Array} ints @param {Float64Array} pushScale @param {Float64Array} soft @param {Float64Array} softIn
+ * @param {import('../src/settings.js').WorldSettings} S
  * @param {Float64Array} invMass @param {Float64Array} invInertia @param {Float64Array | null} sup
- * @param {{ x: number, y: number }} g @param {number} n
+ * @param {{ x: number, y: number }} g @param {number} h @param {number} n
  */
-function writeRows(C, rows, ints, pushScale, S, invMass, invInertia, sup, g, n) {
+function writeRows(C, rows, ints, pushScale, soft, softIn, S, invMass, invInertia, sup, g, h, n) {
   for (let i = 0; i < n; i++) {
+    // The softness triples, recomputed only when their inputs change (a settings change). Tested
+    // at every manifold: a branch taken at the first one only would have no type feedback when
+    // V8 compiles this loop during its first call, and the next call would leave that code.
+    const hz = Math.min(S.contactHertz, 0.25 / h)
+    const maxHz = 0.25 / h
+    const zeta = S.contactDampingRatio
+    if (softIn[0] !== hz || softIn[1] !== maxHz || softIn[2] !== zeta || softIn[3] !== h) {
+      softIn[0] = hz
+      softIn[1] = maxHz
+      softIn[2] = zeta
+      softIn[3] = h
+      writeSoftness(soft, 0, hz, zeta, h)
+      writeSoftness(soft, 3, Math.min(2 * hz, maxHz), zeta, h)
+    }
     const warm = S.warmStarting
     const a = C.bodyA[i],
       b = C.bodyB[i]

@@ -39,6 +39,8 @@ export const solveJoints = defineSystem({
     world.resources.jointSolver = {
       /** the world's rigid-joint softness this step: biasRate, massScale, impulseScale */
       jointSoft: new Float64Array(3),
+      /** the inputs jointSoft was computed for: hertz (capped), damping ratio, substep (NaN: none yet) */
+      jointSoftIn: new Float64Array(3).fill(Number.NaN),
       /** ROW doubles per active joint, in solve order */
       rows: new Float64Array(ROW * 64),
       /** bodies a, b of each row */
@@ -86,7 +88,7 @@ export const solveJoints = defineSystem({
 })
 
 /**
- * @typedef {{ jointSoft: Float64Array, rows: Float64Array, ab: Int32Array, ents: Int32Array,
+ * @typedef {{ jointSoft: Float64Array, jointSoftIn: Float64Array, rows: Float64Array, ab: Int32Array, ents: Int32Array,
  *   segType: Uint8Array, segStart: Int32Array, segCount: number, activeCount: number,
  *   trig: Float64Array, trigGen: Uint32Array, gen: number, kSum: Float64Array, trees: WeldTrees,
  *   vx: Float64Array, vy: Float64Array, w: Float64Array, ang: Float64Array,
@@ -181,16 +183,19 @@ function prepareJoints(world, h) {
     return
   }
   const js = R.jointSoft
-  writeSoftness(js, 0, Math.min(S.jointHertz, 0.25 / h), S.jointDampingRatio, h)
   reserveRows(R, ids.length)
   const { rows, ab, ents, segType, segStart, trig } = R
   R.gen = (R.gen + 1) >>> 0 || 1
   const warm = S.warmStarting
+  // no double is loaded or computed here: until V8 compiles this once-a-step function, the
+  // interpreter would box each (docs/architecture.md, "Hot loops")
   // A joint none of whose bodies is awake is not solved (Box2D v3 keeps it in the sleeping
   // set): solving it pushed its sleeping bodies' velocities away from zero (warm start), which
   // they carried when they woke. Its impulses stay for the warm start after waking.
   R.segCount = 0
   const n = writeJointRows(
+    S,
+    R.jointSoftIn,
     J,
     ids,
     world.q.awake,
@@ -218,7 +223,9 @@ function prepareJoints(world, h) {
 
 /**
  * prepareJoints's loop, alone in its function (docs/architecture.md, "Hot loops"): a row per
- * joint with an awake body, segments by type (their count in R.segCount); returns the rows.
+ * joint with an awake body, segments by type (their count in R.segCount), and the world's
+ * rigid-joint softness (js); returns the rows.
+ * @param {import('../src/settings.js').WorldSettings} S @param {Float64Array} jsIn js's inputs
  * @param {import('../src/world.js').PhysicsWorld['components']['Joint']} J @param {ArrayLike<number>} ids
  * @param {{ has(e: number): boolean }} awake @param {JointSolver} R @param {Float64Array} rows
  * @param {Int32Array} ab @param {Int32Array} ents @param {Uint8Array} segType @param {Int32Array} segStart
@@ -227,6 +234,8 @@ function prepareJoints(world, h) {
  * @param {number} h
  */
 function writeJointRows(
+  S,
+  jsIn,
   J,
   ids,
   awake,
@@ -250,6 +259,15 @@ function writeJointRows(
   let segs = 0
   let lastType = -1
   for (let i = 0; i < ids.length; i++) {
+    // the world's rigid-joint softness, recomputed when its inputs change (a settings change); in
+    // the loop, not before the call (see prepareJoints), and at every joint, as systems/solve-contacts.js's writeRows
+    const rigidHz = Math.min(S.jointHertz, 0.25 / h)
+    if (jsIn[0] !== rigidHz || jsIn[1] !== S.jointDampingRatio || jsIn[2] !== h) {
+      jsIn[0] = rigidHz
+      jsIn[1] = S.jointDampingRatio
+      jsIn[2] = h
+      writeSoftness(js, 0, rigidHz, S.jointDampingRatio, h)
+    }
     const e = ids[i]
     const a = J.a[e],
       b = J.b[e]
@@ -334,15 +352,31 @@ function limitJointStiffness(world, h, n) {
   const im = world.components.Mass.invMass
   const R = jointSolverShape(world)
   const S = world.settings
-  const { ents, ab, rows, kSum } = R
-  const beta = JOINT_BUDGET
-  const f0 = Math.min(S.jointHertz, 0.25 / h)
+  // each loop alone in its function (docs/architecture.md, "Hot loops")
+  clearStiffness(R.ab, R.kSum, n)
+  if (sumStiffness(J, R.ents, R.ab, im, R.kSum, S, h, n))
+    scaleStiffness(J, R.ents, R.ab, im, R.kSum, R.rows, S, h, n)
+}
+
+/** @param {Int32Array} ab @param {Float64Array} kSum @param {number} n */
+function clearStiffness(ab, kSum, n) {
   for (let r = 0; r < n; r++) {
     kSum[ab[2 * r]] = 0
     kSum[ab[2 * r + 1]] = 0
   }
+}
+
+/**
+ * Each body's sum of its rigid joints' stiffness per unit mass at jointHertz; whether any body
+ * is past that of a single joint (crowded).
+ * @param {import('../src/world.js').PhysicsWorld['components']['Joint']} J @param {Int32Array} ents
+ * @param {Int32Array} ab @param {Float64Array} im @param {Float64Array} kSum
+ * @param {import('../src/settings.js').WorldSettings} S @param {number} h @param {number} n
+ */
+function sumStiffness(J, ents, ab, im, kSum, S, h, n) {
   let crowded = false
   for (let r = 0; r < n; r++) {
+    const f0 = Math.min(S.jointHertz, 0.25 / h)
     const e = ents[r]
     if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER) continue
     const a = ab[2 * r],
@@ -354,9 +388,20 @@ function limitJointStiffness(world, h, n) {
     kSum[b] += k
     if (kSum[a] * im[a] > f0 * f0 || kSum[b] * im[b] > f0 * f0) crowded = true
   }
-  if (!crowded) return
-  const lim = (beta / h) * (beta / h)
+  return crowded
+}
+
+/**
+ * Lower each rigid joint's frequency until, on each of its bodies, √(Σk/m) ≤ JOINT_BUDGET × the
+ * substep rate.
+ * @param {import('../src/world.js').PhysicsWorld['components']['Joint']} J @param {Int32Array} ents
+ * @param {Int32Array} ab @param {Float64Array} im @param {Float64Array} kSum @param {Float64Array} rows
+ * @param {import('../src/settings.js').WorldSettings} S @param {number} h @param {number} n
+ */
+function scaleStiffness(J, ents, ab, im, kSum, rows, S, h, n) {
   for (let r = 0; r < n; r++) {
+    const f0 = Math.min(S.jointHertz, 0.25 / h)
+    const lim = (JOINT_BUDGET / h) * (JOINT_BUDGET / h)
     const e = ents[r]
     if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER) continue
     const a = ab[2 * r],
@@ -779,9 +824,38 @@ function findRoot(T, e) {
 function buildWeldTrees(R, n) {
   const T = R.trees
   T.nodeCount = 0
-  const { rows, ab, ents } = R
-  let any = false
+  const { rows, ab } = R
   T.gen = (T.gen + 1) >>> 0 || 1
+  // the loop every step runs, alone in its function (docs/architecture.md, "Hot loops"); the
+  // rest runs only when welds form trees
+  if (!markTreeWelds(R, T, rows, ab, R.ents, n)) return
+  reserveTrees(T, n)
+  // adjacency: entry 2r + side on its (dynamic) body's list
+  for (let r = 0; r < n; r++) {
+    if (rows[ROW * r + TREE] === 0) continue
+    for (let side = 0; side < 2; side++) {
+      const e = ab[2 * r + side]
+      if (rows[ROW * r + (side ? MB : MA)] === 0) continue
+      T.next[2 * r + side] = T.head[e]
+      T.head[e] = 2 * r + side
+    }
+  }
+  // roots: the fixed attachments first, then any body of the trees left
+  for (let r = 0; r < n; r++) {
+    const o = ROW * r
+    if (rows[o + TREE] === 1 && (rows[o + MA] === 0 || rows[o + MB] === 0)) placeTree(R, -1 - r)
+  }
+  for (let r = 0; r < n; r++) if (rows[ROW * r + TREE] === 1) placeTree(R, ab[2 * r])
+}
+
+/**
+ * buildWeldTrees's first loop: marks each rigid weld that joins a tree (rows[o + TREE] = 1),
+ * grouping bodies by union-find with at most one fixed attachment a tree; whether any did.
+ * @param {JointSolver} R @param {WeldTrees} T @param {Float64Array} rows @param {Int32Array} ab
+ * @param {Int32Array} ents @param {number} n
+ */
+function markTreeWelds(R, T, rows, ab, ents, n) {
+  let any = false
   for (let r = 0; r < n; r++) {
     const o = ROW * r
     if (rows[o + SPRING] !== 0 || rowType(R, ents[r]) !== JOINT_WELD) continue
@@ -804,24 +878,7 @@ function buildWeldTrees(R, n) {
     rows[o + TREE] = 1
     any = true
   }
-  if (!any) return
-  reserveTrees(T, n)
-  // adjacency: entry 2r + side on its (dynamic) body's list
-  for (let r = 0; r < n; r++) {
-    if (rows[ROW * r + TREE] === 0) continue
-    for (let side = 0; side < 2; side++) {
-      const e = ab[2 * r + side]
-      if (rows[ROW * r + (side ? MB : MA)] === 0) continue
-      T.next[2 * r + side] = T.head[e]
-      T.head[e] = 2 * r + side
-    }
-  }
-  // roots: the fixed attachments first, then any body of the trees left
-  for (let r = 0; r < n; r++) {
-    const o = ROW * r
-    if (rows[o + TREE] === 1 && (rows[o + MA] === 0 || rows[o + MB] === 0)) placeTree(R, -1 - r)
-  }
-  for (let r = 0; r < n; r++) if (rows[ROW * r + TREE] === 1) placeTree(R, ab[2 * r])
+  return any
 }
 
 /** @param {JointSolver} R @param {number} e joint entity */

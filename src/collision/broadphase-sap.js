@@ -107,16 +107,28 @@ export function sweepPairs(order, n, aabb, cls, out, axis) {
  * @returns {number}
  */
 export function sweepAllPairs(order, n, aabb, out, axis, sorted) {
-  const cap = out.length >> 1
-  const u = axis,
-    v = 1 - axis
+  copySweepBoxes(order, n, aabb, axis, sorted)
+  return sweepSortedBoxes(order, n, out, sorted)
+}
+
+/**
+ * sweepAllPairs's two loops, each alone in its function (docs/architecture.md, "Hot loops"):
+ * the boxes in sweep order, then the sweep over them.
+ * @param {Int32Array} order @param {number} n @param {Float64Array} aabb @param {number} axis
+ * @param {Float64Array} sorted
+ */
+function copySweepBoxes(order, n, aabb, axis, sorted) {
   for (let i = 0; i < n; i++) {
     const o = 4 * order[i]
-    sorted[4 * i] = aabb[o + u]
-    sorted[4 * i + 1] = aabb[o + 2 + u]
-    sorted[4 * i + 2] = aabb[o + v]
-    sorted[4 * i + 3] = aabb[o + 2 + v]
+    sorted[4 * i] = aabb[o + axis]
+    sorted[4 * i + 1] = aabb[o + 2 + axis]
+    sorted[4 * i + 2] = aabb[o + 1 - axis]
+    sorted[4 * i + 3] = aabb[o + 3 - axis]
   }
+}
+
+/** @param {Int32Array} order @param {number} n @param {Int32Array} out @param {Float64Array} sorted */
+function sweepSortedBoxes(order, n, out, sorted) {
   let count = 0
   for (let i = 0; i < n; i++) {
     const aMaxU = sorted[4 * i + 1],
@@ -125,7 +137,7 @@ export function sweepAllPairs(order, n, aabb, out, axis, sorted) {
     for (let j = i + 1; j < n; j++) {
       if (sorted[4 * j] > aMaxU) break
       if (sorted[4 * j + 2] > aMaxV || sorted[4 * j + 3] < aMinV) continue
-      if (count === cap) return -1
+      if (count === out.length >> 1) return -1
       out[2 * count] = order[i]
       out[2 * count + 1] = order[j]
       count++
@@ -216,7 +228,7 @@ export function toSweepOrder(pairs, count, order, pos, n, starts, tmp) {
  * @returns {number}
  */
 export function filterPairs(all, n, cls, out, slots) {
-  const cap = out.length >> 1
+  // nothing before the loop (docs/architecture.md, "Hot loops")
   let count = 0
   for (let p = 0; p < n; p++) {
     const a = all[2 * p],
@@ -224,7 +236,7 @@ export function filterPairs(all, n, cls, out, slots) {
     const ca = cls[a],
       cb = cls[b]
     if (!pairCanMove(ca, cb)) continue
-    if (count === cap) return -1
+    if (count === out.length >> 1) return -1
     out[2 * count] = a
     out[2 * count + 1] = b
     slots[count] = p
@@ -271,7 +283,34 @@ export function updatePairs(
   axis,
   memo,
 ) {
-  const cap = all.length >> 1
+  const kept = keepUnmovedPairs(all, nAll, moved, memo)
+  const count = addMovedPairs(
+    all,
+    kept,
+    order,
+    pos,
+    n,
+    aabb,
+    moved,
+    movedList,
+    nMoved,
+    cls,
+    statics,
+    nStatics,
+    reach,
+    axis,
+  )
+  if (count >= 0) memo.fill(-1, 2 * kept, 2 * count)
+  return count
+}
+
+// updatePairs's two loops, each alone in its function (docs/architecture.md, "Hot loops")
+
+/**
+ * Drop the pairs of moved colliders from `all`, in place, their memo with them; returns the kept count.
+ * @param {Int32Array} all @param {number} nAll @param {Uint8Array} moved @param {Int32Array} memo
+ */
+function keepUnmovedPairs(all, nAll, moved, memo) {
   let count = 0
   for (let p = 0; p < nAll; p++) {
     const a = all[2 * p],
@@ -283,10 +322,38 @@ export function updatePairs(
     memo[2 * count + 1] = memo[2 * p + 1]
     count++
   }
-  const kept = count
-  const u = axis,
-    v = 1 - axis
+  return count
+}
+
+/**
+ * Append each moved collider's pairs to `all` after its first `kept`; returns the count, or −1.
+ * @param {Int32Array} all @param {number} kept
+ * @param {Int32Array} order @param {Int32Array} pos @param {number} n
+ * @param {Float64Array} aabb @param {Uint8Array} moved @param {Int32Array} movedList @param {number} nMoved
+ * @param {Uint8Array} cls @param {Int32Array} statics @param {number} nStatics
+ * @param {number} reach @param {number} axis
+ */
+function addMovedPairs(
+  all,
+  kept,
+  order,
+  pos,
+  n,
+  aabb,
+  moved,
+  movedList,
+  nMoved,
+  cls,
+  statics,
+  nStatics,
+  reach,
+  axis,
+) {
+  let count = kept
   for (let m = 0; m < nMoved; m++) {
+    const cap = all.length >> 1
+    const u = axis,
+      v = 1 - axis
     const a = movedList[m]
     const aMinU = aabb[4 * a + u],
       aMaxU = aabb[4 * a + 2 + u],
@@ -319,6 +386,5 @@ export function updatePairs(
       count++
     }
   }
-  memo.fill(-1, 2 * kept, 2 * count)
   return count
 }

@@ -199,12 +199,30 @@ export function emitContactEvents(world) {
   const P = world.contactsPrev
   const ev = world.events
   if (!C || !P || !ev) return
-  for (let i = 0; i < P.count; i++) {
+  // each loop alone in its function (docs/architecture.md, "Hot loops")
+  emitEnded(P, ev, P.count)
+  emitChanges(world, C, ev, world.pipeline ? world.pipeline.hooks.stickyTouch : [], C.count)
+}
+
+/**
+ * End events of last step's touching manifolds that were not detected again.
+ * @param {import('./contact-store.js').ContactStore} P @param {Events} ev @param {number} n
+ */
+function emitEnded(P, ev, n) {
+  for (let i = 0; i < n; i++) {
     if (!P.matched[i] && P.touching[i])
       pushEvent(ev, 'end', P.bodyA[i], P.bodyB[i], -1, P.shapeA[i], P.shapeB[i])
   }
-  const sticky = world.pipeline ? world.pipeline.hooks.stickyTouch : []
-  for (let i = 0; i < C.count; i++) {
+}
+
+/**
+ * This step's touching state of manifolds [0, n), with begin and end events where it changed.
+ * @param {import('../world.js').PhysicsWorld} world @param {import('./contact-store.js').ContactStore} C
+ * @param {Events} ev @param {ReadonlyArray<(world: import('../world.js').PhysicsWorld, a: number, b: number, i: number) => void>} sticky
+ * @param {number} n
+ */
+function emitChanges(world, C, ev, sticky, n) {
+  for (let i = 0; i < n; i++) {
     let imp = 0
     let touched = 0
     let speed = 0

@@ -72,84 +72,159 @@ export function createSupport(capacity) {
  * @param {Float64Array} px @param {Float64Array} py positions
  * @param {Float64Array} mass kg (0 or unused for static bodies)
  * @param {Float64Array} invMass 0 for static and kinematic bodies
- * @param {number} ux @param {number} uy unit gravity direction
- * @returns {SupportScratch} S, with the link arrays grown if needed
+ * @param {{ x: number, y: number }} g gravity (its direction is "down")
+ * @returns {Float64Array | null} S.supported, or null when g is zero (no direction to carry loads along)
  */
-export function computeSupport(S, C, count, px, py, mass, invMass, ux, uy) {
+export function computeSupport(S, C, count, px, py, mass, invMass, g) {
   const gen = (S.gen = (S.gen + 1) >>> 0 || 1)
-  const { supported, height, supports, stamp, member, placed, bodies, rank, order } = S
-  const bodyA = C.bodyA,
-    bodyB = C.bodyB
-  let nb = 0
-  for (let i = 0; i < count; i++) {
-    for (let side = 0; side < 2; side++) {
-      const e = side === 0 ? bodyA[i] : bodyB[i]
-      if (stamp[e] === gen) continue
-      stamp[e] = gen
-      supported[e] = 0
-      supports[e] = 0
-      if (invMass[e] === 0) continue
-      height[e] = px[e] * ux + py[e] * uy
-      member[e] = gen
-      bodies[nb++] = e
-    }
-  }
+  // each loop alone in its function, which computes g's direction itself: computed here, in code
+  // run once a step, the interpreter would box it (docs/architecture.md, "Hot loops")
+  const nb = collectBodies(S, C.bodyA, C.bodyB, count, px, py, invMass, g, gen)
+  if (nb < 0) return null
   if (nb === 0) {
     S.orderCount = 0
-    return S
+    return S.supported
   }
   // last step's order without the bodies that left, then the newcomers
-  let n = 0
-  for (let r = 0; r < S.orderCount; r++) {
-    const e = order[r]
-    if (member[e] !== gen || placed[e] === gen) continue
-    placed[e] = gen
-    order[n++] = e
-  }
-  for (let k = 0; k < nb; k++) {
-    const e = bodies[k]
-    if (placed[e] === gen) continue
-    placed[e] = gen
-    order[n++] = e
-  }
+  const kept = keepOrder(S.order, S.orderCount, S.member, S.placed, gen)
+  const n = appendNewcomers(S.order, kept, S.bodies, nb, S.placed, gen)
   S.orderCount = n
-  if (!insertionSort(order, n, height, 8 * n + 64)) mergeSort(order, S.scratch, n, height)
-  for (let r = 0; r < n; r++) rank[order[r]] = r
+  if (!insertionSort(S.order, n, S.height, 8 * n + 64)) mergeSort(S.order, S.scratch, n, S.height)
+  rankOrder(S.order, S.rank, n)
   if (S.upper.length < count) {
     S.linkOrder = new Int32Array(2 * C.capacity)
     S.upper = new Int32Array(2 * C.capacity)
     S.lower = new Int32Array(2 * C.capacity)
   }
-  const { linkOrder, upper, lower, start } = S
-  const nx = C.normalX,
-    ny = C.normalY
-  for (let r = 0; r <= n; r++) start[r] = 0
+  S.start.fill(0, 0, n + 1)
+  const nl = findLinks(S, C.bodyA, C.bodyB, C.normalX, C.normalY, count, invMass, g)
+  // links in order of their upper body's rank, and of discovery within a rank: a body's load is
+  // complete before it is passed on
+  prefixSum(S.start, n)
+  bucketLinks(S.linkOrder, S.start, S.rank, S.upper, nl)
+  passLoads(S.linkOrder, S.upper, S.lower, S.supported, S.supports, mass, nl)
+  return S.supported
+}
+
+/**
+ * The dynamic bodies of manifolds [0, count), once each (into S.bodies; returns how many), with
+ * their support fields reset and their heights along gravity; −1 (before writing anything) when
+ * g is zero.
+ * @param {SupportScratch} S @param {Int32Array} bodyA @param {Int32Array} bodyB @param {number} count
+ * @param {Float64Array} px @param {Float64Array} py @param {Float64Array} invMass
+ * @param {{ x: number, y: number }} g @param {number} gen
+ */
+function collectBodies(S, bodyA, bodyB, count, px, py, invMass, g, gen) {
+  let nb = 0
+  for (let i = 0; i < 2 * count; i++) {
+    const gLen = Math.sqrt(g.x * g.x + g.y * g.y)
+    if (!(gLen > 0)) return -1
+    const ux = g.x / gLen,
+      uy = g.y / gLen
+    const e = (i & 1) === 0 ? bodyA[i >> 1] : bodyB[i >> 1]
+    if (S.stamp[e] === gen) continue
+    S.stamp[e] = gen
+    S.supported[e] = 0
+    S.supports[e] = 0
+    if (invMass[e] === 0) continue
+    S.height[e] = px[e] * ux + py[e] * uy
+    S.member[e] = gen
+    S.bodies[nb++] = e
+  }
+  return nb
+}
+
+/**
+ * Last step's order [0, n) kept in place without the bodies that left; returns its length.
+ * @param {Int32Array} order @param {number} n @param {Uint32Array} member @param {Uint32Array} placed
+ * @param {number} gen
+ */
+function keepOrder(order, n, member, placed, gen) {
+  let m = 0
+  for (let r = 0; r < n; r++) {
+    const e = order[r]
+    if (member[e] !== gen || placed[e] === gen) continue
+    placed[e] = gen
+    order[m++] = e
+  }
+  return m
+}
+
+/**
+ * The bodies not yet placed appended to order[0, n); returns the new length.
+ * @param {Int32Array} order @param {number} n @param {Int32Array} bodies @param {number} nb
+ * @param {Uint32Array} placed @param {number} gen
+ */
+function appendNewcomers(order, n, bodies, nb, placed, gen) {
+  let m = n
+  for (let k = 0; k < nb; k++) {
+    const e = bodies[k]
+    if (placed[e] === gen) continue
+    placed[e] = gen
+    order[m++] = e
+  }
+  return m
+}
+
+/** @param {Int32Array} order @param {Int32Array} rank @param {number} n */
+function rankOrder(order, rank, n) {
+  for (let r = 0; r < n; r++) rank[order[r]] = r
+}
+
+/**
+ * The support links of manifolds [0, count) (into S.upper, S.lower; counted per upper body's
+ * rank in S.start, shifted by one); returns how many.
+ * @param {SupportScratch} S @param {Int32Array} bodyA @param {Int32Array} bodyB
+ * @param {Float64Array} nx @param {Float64Array} ny @param {number} count @param {Float64Array} invMass
+ * @param {{ x: number, y: number }} g
+ */
+function findLinks(S, bodyA, bodyB, nx, ny, count, invMass, g) {
   let nl = 0
   for (let i = 0; i < count; i++) {
+    const gLen = Math.sqrt(g.x * g.x + g.y * g.y)
+    const ux = g.x / gLen,
+      uy = g.y / gLen
     const cg = nx[i] * ux + ny[i] * uy
     if (cg > -0.5 && cg < 0.5) continue
     // the normal points from A to B: along gravity means B is below A
     const up = cg > 0 ? bodyA[i] : bodyB[i]
     const lo = cg > 0 ? bodyB[i] : bodyA[i]
     if (invMass[up] === 0) continue
-    if (invMass[lo] !== 0 && rank[lo] <= rank[up]) continue // not below it after all
-    supports[up]++
+    if (invMass[lo] !== 0 && S.rank[lo] <= S.rank[up]) continue // not below it after all
+    S.supports[up]++
     if (invMass[lo] === 0) continue
-    upper[nl] = up
-    lower[nl] = lo
-    start[rank[up] + 1]++
+    S.upper[nl] = up
+    S.lower[nl] = lo
+    S.start[S.rank[up] + 1]++
     nl++
   }
-  // links in order of their upper body's rank, and of discovery within a rank: a body's load is
-  // complete before it is passed on
+  return nl
+}
+
+/** @param {Int32Array} start @param {number} n */
+function prefixSum(start, n) {
   for (let r = 0; r < n; r++) start[r + 1] += start[r]
+}
+
+/**
+ * @param {Int32Array} linkOrder @param {Int32Array} start @param {Int32Array} rank
+ * @param {Int32Array} upper @param {number} nl
+ */
+function bucketLinks(linkOrder, start, rank, upper, nl) {
   for (let l = 0; l < nl; l++) linkOrder[start[rank[upper[l]]]++] = l
+}
+
+/**
+ * Each upper body passes its mass and load, shared among its supports, to the body below.
+ * @param {Int32Array} linkOrder @param {Int32Array} upper @param {Int32Array} lower
+ * @param {Float64Array} supported @param {Int32Array} supports @param {Float64Array} mass @param {number} nl
+ */
+function passLoads(linkOrder, upper, lower, supported, supports, mass, nl) {
   for (let k = 0; k < nl; k++) {
     const l = linkOrder[k]
     const up = upper[l]
     supported[lower[l]] += (mass[up] + supported[up]) / supports[up]
   }
-  return S
 }
 
 /**
