@@ -12,10 +12,13 @@ import { spawnSync } from 'node:child_process'
 import { fileURLToPath } from 'node:url'
 import { describe, expect, it } from 'vitest'
 
-/** @returns {{ awake: number, contacts: number, median: number, steps: number, overhead: number }} */
-function measureOnce() {
+/**
+ * @param {string} [scene] 'pyramid' (the default) or 'net'
+ * @returns {{ awake: number, contacts: number, median: number, steps: number, overhead: number, mean: number | null }}
+ */
+function measureOnce(scene = 'pyramid') {
   const child = fileURLToPath(new URL('./helpers/step-alloc-child.js', import.meta.url))
-  const r = spawnSync(process.execPath, [child], { encoding: 'utf8', timeout: 110_000 })
+  const r = spawnSync(process.execPath, [child, '3000', scene], { encoding: 'utf8', timeout: 110_000 })
   if (r.status !== 0) throw new Error(`step-alloc-child failed: ${r.stderr}`)
   return JSON.parse(r.stdout.trim().split('\n').pop() ?? '{}')
 }
@@ -32,4 +35,22 @@ describe('a settled step allocates nothing', () => {
     expect(best.steps).toBeGreaterThan(500)
     expect(best.median).toBeLessThan(64)
   }, 120_000)
+
+  // Joints (docs/architecture.md, "Hot loops"): V8 compiled the joint solver's step functions in
+  // the middle of their first call, without feedback for the code around their loops, and in
+  // some processes left them on their loops' on-stack compilation for thousands of steps. Before
+  // each loop had its own function, this net read 71–73 B a step here in every process (one of
+  // three still at 3.8 KB by the per-step median), after it 10–11 B. The mean over 600 steps
+  // read twice, so the readings' 1.4 KB each does not enter; the least of up to three processes.
+  it('a 30 × 30 net of discs on 1,740 revolute joints, 3000 steps in: the whole step() allocates < 32 B (mean of 600 steps)', () => {
+    /** @type {number[]} */
+    const means = []
+    for (let i = 0; i < 3 && !(Math.min(...means) < 32); i++) {
+      const m = measureOnce('net')
+      expect(m.awake).toBe(897)
+      if (m.mean !== null) means.push(m.mean)
+    }
+    expect(means.length).toBeGreaterThan(0)
+    expect(Math.min(...means)).toBeLessThan(32)
+  }, 330_000)
 })

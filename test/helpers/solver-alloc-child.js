@@ -11,7 +11,8 @@
 // needed): under the test runner's module transform V8 compiled the contact solve differently in
 // some runs (one boxed double per manifold per call), which is not how a game runs the engine.
 import v8 from 'node:v8'
-import { loadScene, spawnCircle, spawnRevoluteJoint, stepN } from '../../src/index.js'
+import { loadScene, stepN } from '../../src/index.js'
+import { spawnJointNet } from './joint-net.js'
 import pyramid from '../../scenes/pyramid.js'
 import { rigidWorld } from './rigid.js'
 
@@ -69,24 +70,7 @@ if (which === 'pyramid') {
   console.log(JSON.stringify({ count: world.q.awake.dense.length, bytes: solverBytesPerCall(world, 2000) }))
 } else {
   const world = rigidWorld({ enableSleep: false })
-  const n = 30
-  /** @type {number[]} */
-  const ids = []
-  for (let k = 0; k < n; k++) {
-    for (let i = 0; i < n; i++) {
-      const pinned = i === 0 && k % 10 === 0
-      const e = spawnCircle(world, {
-        x: k,
-        y: i,
-        radius: 0.4,
-        type: pinned ? 'static' : 'dynamic',
-        group: -1,
-      })
-      if (i > 0) spawnRevoluteJoint(world, { a: ids[ids.length - 1], b: e, x: k, y: i - 0.5 })
-      if (k > 0) spawnRevoluteJoint(world, { a: ids[ids.length - n], b: e, x: k - 0.5, y: i })
-      ids.push(e)
-    }
-  }
+  spawnJointNet(world, 30)
   stepN(world, 300)
   console.log(JSON.stringify({ count: world.q.joints.dense.length, bytes: solverBytesPerCall(world, 1000) }))
 }

@@ -5,6 +5,8 @@
 import v8 from 'node:v8'
 import { loadScene, step, stepN } from '../../src/index.js'
 import pyramid from '../../scenes/pyramid.js'
+import { spawnJointNet } from './joint-net.js'
+import { rigidWorld } from './rigid.js'
 
 /** Bytes in use in the young generation. */
 function newSpaceUsed() {
@@ -12,7 +14,12 @@ function newSpaceUsed() {
   throw new Error('no new_space in v8.getHeapSpaceStatistics()')
 }
 
-const world = loadScene(pyramid, { params: { base: 20 }, settings: { enableSleep: false } })
+// argv[3]: 'pyramid' (210 boxes resting) or 'net' (a 30 × 30 net of discs on 1,740 revolute joints)
+const world =
+  process.argv[3] === 'net'
+    ? rigidWorld({ enableSleep: false })
+    : loadScene(pyramid, { params: { base: 20 }, settings: { enableSleep: false } })
+if (process.argv[3] === 'net') spawnJointNet(world, 30)
 // long enough for V8 to have compiled every function a step calls (the ones called once a step
 // are compiled last: until then their doubles are boxed by the interpreter)
 stepN(world, Number(process.argv[2] ?? 3000))
@@ -38,6 +45,12 @@ growth(noop, 3000)
 const base = growth(noop, 600)
 const overhead = base[base.length >> 1]
 const bytes = growth(() => step(world), 600).map((d) => d - overhead)
+// and the whole growth across 600 more steps read only twice (so the readings' own cost, about
+// 1.4 KB a reading and not the same every time, is spread over the steps): the mean a step;
+// null when a collection ran in between (the young generation shrank)
+const before = newSpaceUsed()
+stepN(world, 600)
+const grown = newSpaceUsed() - before
 console.log(
   JSON.stringify({
     awake: world.q.awake.dense.length,
@@ -45,5 +58,6 @@ console.log(
     median: bytes[bytes.length >> 1],
     steps: bytes.length,
     overhead,
+    mean: grown >= 0 ? grown / 600 : null,
   }),
 )
