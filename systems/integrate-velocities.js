@@ -112,9 +112,9 @@ function chooseRule(world, h) {
   const { Velocity, Force, Mass, GravityScale } = world.components
   shiftRules(
     ids,
-    S,
     h,
     world.gravity,
+    S,
     Velocity.x,
     Velocity.y,
     Force.x,
@@ -169,11 +169,11 @@ function markJointed(ja, jb, joints, awake, parent, jointed, gen) {
 /**
  * Each awake body's rule for this step (touched[e] === gen: symplectic Euler), and the half kick
  * a body gives back or takes when its rule changed from last step's.
- * @param {ArrayLike<number>} ids @param {VelocityIntegration} S @param {number} h
- * @param {{ x: number, y: number }} g @param {Float64Array} vx @param {Float64Array} vy
+ * @param {ArrayLike<number>} ids @param {number} h @param {{ x: number, y: number }} g
+ * @param {VelocityIntegration} S @param {Float64Array} vx @param {Float64Array} vy
  * @param {Float64Array} fx @param {Float64Array} fy @param {Float64Array} im @param {Float64Array} gs
  */
-function shiftRules(ids, S, h, g, vx, vy, fx, fy, im, gs) {
+function shiftRules(ids, h, g, S, vx, vy, fx, fy, im, gs) {
   for (let i = 0; i < ids.length; i++) {
     const gen = S.gen
     const e = ids[i]

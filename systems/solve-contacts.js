@@ -38,9 +38,9 @@ export const solveContacts = defineSystem({
       support: createSupport(world.settings.capacity),
       deep: new Int32Array(world.settings.capacity),
       pushScale: new Float64Array(1024),
-      /** this step's softness: [0, 3) between dynamic bodies, [3, 6) against infinite mass */
-      soft: new Float64Array(6),
-      /** the inputs \`soft\` was computed for: contact hertz, its cap, damping ratio, substep (NaN: none yet) */
+      /** this step's softness: [0, 3) between dynamic bodies, [3, 6) against infinite mass; [6] 1/h, [7] maxPushout */
+      soft: new Float64Array(8),
+      /** the inputs \`soft\` was computed for: contact hertz, damping ratio, substep, maxPushout (NaN: none yet) */
       softIn: new Float64Array(4).fill(Number.NaN),
       /** MROW doubles per awake manifold (ROW fields below), in solve order */
       rows: new Float64Array(MROW * 64),
@@ -175,6 +175,7 @@ function prepareContacts(world, h) {
     invInertia,
     sup,
     world.gravity,
+    R.support.dir,
     h,
     n,
   )
@@ -231,23 +232,30 @@ function shareDeep(A, B, deep, pushScale, invMass, n) {
  * @param {Int32Array} ints @param {Float64Array} pushScale @param {Float64Array} soft @param {Float64Array} softIn
  * @param {import('../src/settings.js').WorldSettings} S
  * @param {Float64Array} invMass @param {Float64Array} invInertia @param {Float64Array | null} sup
- * @param {{ x: number, y: number }} g @param {number} h @param {number} n
+ * @param {{ x: number, y: number }} g @param {Float64Array} gDir g, |g| and its direction (SupportScratch.dir)
+ * @param {number} h @param {number} n
  */
-function writeRows(C, rows, ints, pushScale, soft, softIn, S, invMass, invInertia, sup, g, h, n) {
+function writeRows(C, rows, ints, pushScale, soft, softIn, S, invMass, invInertia, sup, g, gDir, h, n) {
   for (let i = 0; i < n; i++) {
-    // The softness triples, recomputed only when their inputs change (a settings change). Tested
-    // at every manifold: a branch taken at the first one only would have no type feedback when
-    // V8 compiles this loop during its first call, and the next call would leave that code.
-    const hz = Math.min(S.contactHertz, 0.25 / h)
-    const maxHz = 0.25 / h
-    const zeta = S.contactDampingRatio
-    if (softIn[0] !== hz || softIn[1] !== maxHz || softIn[2] !== zeta || softIn[3] !== h) {
-      softIn[0] = hz
-      softIn[1] = maxHz
-      softIn[2] = zeta
-      softIn[3] = h
-      writeSoftness(soft, 0, hz, zeta, h)
-      writeSoftness(soft, 3, Math.min(2 * hz, maxHz), zeta, h)
+    // The softness triples (and 1/h), recomputed only when their inputs change (a settings
+    // change). Tested at every manifold: a branch taken at the first one of every call would have
+    // no type feedback when V8 compiles this loop during its first call, and the next call would
+    // leave that code; this one is taken again only when a setting changes.
+    if (
+      softIn[0] !== S.contactHertz ||
+      softIn[1] !== S.contactDampingRatio ||
+      softIn[2] !== h ||
+      softIn[3] !== S.maxPushout
+    ) {
+      softIn[0] = S.contactHertz
+      softIn[1] = S.contactDampingRatio
+      softIn[2] = h
+      softIn[3] = S.maxPushout
+      soft[7] = S.maxPushout
+      const hz = Math.min(S.contactHertz, 0.25 / h)
+      writeSoftness(soft, 0, hz, S.contactDampingRatio, h)
+      writeSoftness(soft, 3, Math.min(2 * hz, 0.25 / h), S.contactDampingRatio, h)
+      soft[6] = 1 / h
     }
     const warm = S.warmStarting
     const a = C.bodyA[i],
@@ -260,7 +268,8 @@ function writeRows(C, rows, ints, pushScale, soft, softIn, S, invMass, invInerti
       iB = invInertia[b]
     // only support contacts (normal within 60° of gravity): a ball thrown at the side of a stack
     // meets the crates' real masses and knocks them over
-    const cg = sup !== null ? (C.normalX[i] * g.x + C.normalY[i] * g.y) / Math.sqrt(g.x * g.x + g.y * g.y) : 0
+    // |g| as computeSupport found it (sup is null without gravity)
+    const cg = sup !== null ? (C.normalX[i] * g.x + C.normalY[i] * g.y) / gDir[2] : 0
     if (sup !== null && (cg >= 0.5 || cg <= -0.5)) {
       // solved as mass m + M (M: the mass resting on the body): 1/m → 1/(m + M), inertia alike
       if (mA > 0 && sup[a] > 0) {
@@ -291,7 +300,7 @@ function writeRows(C, rows, ints, pushScale, soft, softIn, S, invMass, invInerti
     rows[o + IA] = iA
     rows[o + IB] = iB
     rows[o + MU] = C.friction[i]
-    rows[o + PUSH] = S.maxPushout * pushScale[i]
+    rows[o + PUSH] = soft[7] * pushScale[i]
     const tx = ny,
       ty = -nx
     for (let j = 0; j < C.pointCount[i]; j++) {
@@ -464,9 +473,10 @@ function warmStartManifolds(rows, ints, vx, vy, w, n) {
 
 /**
  * One Gauss–Seidel sweep over all contact points: normal constraints, then friction.
- * @param {import('../src/world.js').PhysicsWorld} world @param {number} h @param {boolean} useBias
+ * @param {import('../src/world.js').PhysicsWorld} world @param {number} _h (1/h comes with the softness)
+ * @param {boolean} useBias
  */
-function solve(world, h, useBias) {
+function solve(world, _h, useBias) {
   const c = world.components
   const sb = world.solverBodies
   const R = world.resources.contactSolver
@@ -474,8 +484,6 @@ function solve(world, h, useBias) {
     R.rows,
     R.ints,
     R.soft,
-    world.settings,
-    h,
     c.Velocity.x,
     c.Velocity.y,
     c.AngularVelocity.value,
@@ -491,16 +499,16 @@ function solve(world, h, useBias) {
 /**
  * solve's loop over rows [0, n), alone in its function (docs/architecture.md, "Hot loops").
  * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} soft
- * @param {import('../src/settings.js').WorldSettings} S @param {number} h
  * @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {Float64Array} dpx
  * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs @param {boolean} useBias
  * @param {number} n
  */
-function sweepRows(rows, ints, soft, S, h, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) {
+function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) {
   for (let i = 0; i < n; i++) {
-    // loop invariants, in the loop: see markDeep
-    const invH = 1 / h,
-      maxPush = S.maxPushout
+    // 1/h and maxPushout were copied with the softness (a setting read here, a double field, is
+    // two dependent loads at every row)
+    const invH = soft[6],
+      maxPush = soft[7]
     const o = MROW * i
     const a = ints[4 * i],
       b = ints[4 * i + 1],

@@ -39,7 +39,7 @@ export const solveJoints = defineSystem({
     world.resources.jointSolver = {
       /** the world's rigid-joint softness this step: biasRate, massScale, impulseScale */
       jointSoft: new Float64Array(3),
-      /** the inputs jointSoft was computed for: hertz (capped), damping ratio, substep (NaN: none yet) */
+      /** the inputs jointSoft was computed for: jointHertz, jointDampingRatio, substep (NaN: none yet) */
       jointSoftIn: new Float64Array(3).fill(Number.NaN),
       /** ROW doubles per active joint, in solve order */
       rows: new Float64Array(ROW * 64),
@@ -261,12 +261,11 @@ function writeJointRows(
   for (let i = 0; i < ids.length; i++) {
     // the world's rigid-joint softness, recomputed when its inputs change (a settings change); in
     // the loop, not before the call (see prepareJoints), and at every joint, as systems/solve-contacts.js's writeRows
-    const rigidHz = Math.min(S.jointHertz, 0.25 / h)
-    if (jsIn[0] !== rigidHz || jsIn[1] !== S.jointDampingRatio || jsIn[2] !== h) {
-      jsIn[0] = rigidHz
+    if (jsIn[0] !== S.jointHertz || jsIn[1] !== S.jointDampingRatio || jsIn[2] !== h) {
+      jsIn[0] = S.jointHertz
       jsIn[1] = S.jointDampingRatio
       jsIn[2] = h
-      writeSoftness(js, 0, rigidHz, S.jointDampingRatio, h)
+      writeSoftness(js, 0, Math.min(S.jointHertz, 0.25 / h), S.jointDampingRatio, h)
     }
     const e = ids[i]
     const a = J.a[e],

@@ -32,6 +32,7 @@ export function createSupport(capacity) {
     member: new Uint32Array(capacity),
     placed: new Uint32Array(capacity),
     gen: 0,
+    dir: new Float64Array(5).fill(Number.NaN),
     bodies: new Int32Array(capacity),
     order: new Int32Array(capacity),
     orderCount: 0,
@@ -53,6 +54,7 @@ export function createSupport(capacity) {
  * @property {Uint32Array} member      e is a dynamic body of this step's contacts (generation `gen`)
  * @property {Uint32Array} placed      e is in this step's order (generation `gen`)
  * @property {number} gen
+ * @property {Float64Array} dir        the gravity g the direction was found for (x, y), |g|, and g/|g| (x, y)
  * @property {Int32Array} bodies       the dynamic bodies of this step's contacts
  * @property {Int32Array} order        [0, orderCount): bodies by height along gravity, ties by id
  *                                     (kept from the previous step and repaired)
@@ -79,7 +81,23 @@ export function computeSupport(S, C, count, px, py, mass, invMass, g) {
   const gen = (S.gen = (S.gen + 1) >>> 0 || 1)
   // each loop alone in its function, which computes g's direction itself: computed here, in code
   // run once a step, the interpreter would box it (docs/architecture.md, "Hot loops")
-  const nb = collectBodies(S, C.bodyA, C.bodyB, count, px, py, invMass, g, gen)
+  const nb = collectBodies(
+    S.stamp,
+    S.supported,
+    S.supports,
+    S.height,
+    S.member,
+    S.bodies,
+    S.dir,
+    C.bodyA,
+    C.bodyB,
+    count,
+    px,
+    py,
+    invMass,
+    g,
+    gen,
+  )
   if (nb < 0) return null
   if (nb === 0) {
     S.orderCount = 0
@@ -97,7 +115,20 @@ export function computeSupport(S, C, count, px, py, mass, invMass, g) {
     S.lower = new Int32Array(2 * C.capacity)
   }
   S.start.fill(0, 0, n + 1)
-  const nl = findLinks(S, C.bodyA, C.bodyB, C.normalX, C.normalY, count, invMass, g)
+  const nl = findLinks(
+    S.rank,
+    S.supports,
+    S.upper,
+    S.lower,
+    S.start,
+    S.dir,
+    C.bodyA,
+    C.bodyB,
+    C.normalX,
+    C.normalY,
+    count,
+    invMass,
+  )
   // links in order of their upper body's rank, and of discovery within a rank: a body's load is
   // complete before it is passed on
   prefixSum(S.start, n)
@@ -107,31 +138,68 @@ export function computeSupport(S, C, count, px, py, mass, invMass, g) {
 }
 
 /**
- * The dynamic bodies of manifolds [0, count), once each (into S.bodies; returns how many), with
+ * The dynamic bodies of manifolds [0, count), once each (into bodies; returns how many), with
  * their support fields reset and their heights along gravity; −1 (before writing anything) when
- * g is zero.
- * @param {SupportScratch} S @param {Int32Array} bodyA @param {Int32Array} bodyB @param {number} count
+ * g is zero. The arrays are SupportScratch's, handed in (read from S in the loop, V8 would load
+ * each again at every body: the call to findDirection may change S).
+ * @param {Uint32Array} stamp @param {Float64Array} supported @param {Int32Array} supports
+ * @param {Float64Array} height @param {Uint32Array} member @param {Int32Array} bodies @param {Float64Array} dir
+ * @param {Int32Array} bodyA @param {Int32Array} bodyB @param {number} count
  * @param {Float64Array} px @param {Float64Array} py @param {Float64Array} invMass
  * @param {{ x: number, y: number }} g @param {number} gen
  */
-function collectBodies(S, bodyA, bodyB, count, px, py, invMass, g, gen) {
+function collectBodies(
+  stamp,
+  supported,
+  supports,
+  height,
+  member,
+  bodies,
+  dir,
+  bodyA,
+  bodyB,
+  count,
+  px,
+  py,
+  invMass,
+  g,
+  gen,
+) {
   let nb = 0
-  for (let i = 0; i < 2 * count; i++) {
-    const gLen = Math.sqrt(g.x * g.x + g.y * g.y)
-    if (!(gLen > 0)) return -1
-    const ux = g.x / gLen,
-      uy = g.y / gLen
-    const e = (i & 1) === 0 ? bodyA[i >> 1] : bodyB[i >> 1]
-    if (S.stamp[e] === gen) continue
-    S.stamp[e] = gen
-    S.supported[e] = 0
-    S.supports[e] = 0
-    if (invMass[e] === 0) continue
-    S.height[e] = px[e] * ux + py[e] * uy
-    S.member[e] = gen
-    S.bodies[nb++] = e
+  for (let i = 0; i < count; i++) {
+    // recomputed when g changes, and tested at every manifold: see findDirection
+    if (g.x !== dir[0] || g.y !== dir[1]) findDirection(g, dir)
+    if (!(dir[2] > 0)) return -1
+    for (let side = 0; side < 2; side++) {
+      const e = side === 0 ? bodyA[i] : bodyB[i]
+      if (stamp[e] === gen) continue
+      stamp[e] = gen
+      supported[e] = 0
+      supports[e] = 0
+      if (invMass[e] === 0) continue
+      height[e] = px[e] * dir[3] + py[e] * dir[4]
+      member[e] = gen
+      bodies[nb++] = e
+    }
   }
   return nb
+}
+
+/**
+ * Gravity's length and direction into dir (SupportScratch.dir), for g. Called from inside the loops
+ * when g has changed since (docs/architecture.md, "Hot loops": computed in code run once a step,
+ * the interpreter would box them; a branch taken at the start of every call would have no type
+ * feedback when V8 compiles the loop during its first call; this one is taken again only when g
+ * changes).
+ * @param {{ x: number, y: number }} g @param {Float64Array} dir
+ */
+function findDirection(g, dir) {
+  const gLen = Math.sqrt(g.x * g.x + g.y * g.y)
+  dir[0] = g.x
+  dir[1] = g.y
+  dir[2] = gLen
+  dir[3] = g.x / gLen
+  dir[4] = g.y / gLen
 }
 
 /**
@@ -172,30 +240,27 @@ function rankOrder(order, rank, n) {
 }
 
 /**
- * The support links of manifolds [0, count) (into S.upper, S.lower; counted per upper body's
- * rank in S.start, shifted by one); returns how many.
- * @param {SupportScratch} S @param {Int32Array} bodyA @param {Int32Array} bodyB
+ * The support links of manifolds [0, count) (into upper, lower; counted per upper body's rank in
+ * start, shifted by one); returns how many. dir: SupportScratch.dir, found by collectBodies.
+ * @param {Int32Array} rank @param {Int32Array} supports @param {Int32Array} upper @param {Int32Array} lower
+ * @param {Int32Array} start @param {Float64Array} dir @param {Int32Array} bodyA @param {Int32Array} bodyB
  * @param {Float64Array} nx @param {Float64Array} ny @param {number} count @param {Float64Array} invMass
- * @param {{ x: number, y: number }} g
  */
-function findLinks(S, bodyA, bodyB, nx, ny, count, invMass, g) {
+function findLinks(rank, supports, upper, lower, start, dir, bodyA, bodyB, nx, ny, count, invMass) {
   let nl = 0
   for (let i = 0; i < count; i++) {
-    const gLen = Math.sqrt(g.x * g.x + g.y * g.y)
-    const ux = g.x / gLen,
-      uy = g.y / gLen
-    const cg = nx[i] * ux + ny[i] * uy
+    const cg = nx[i] * dir[3] + ny[i] * dir[4]
     if (cg > -0.5 && cg < 0.5) continue
     // the normal points from A to B: along gravity means B is below A
     const up = cg > 0 ? bodyA[i] : bodyB[i]
     const lo = cg > 0 ? bodyB[i] : bodyA[i]
     if (invMass[up] === 0) continue
-    if (invMass[lo] !== 0 && S.rank[lo] <= S.rank[up]) continue // not below it after all
-    S.supports[up]++
+    if (invMass[lo] !== 0 && rank[lo] <= rank[up]) continue // not below it after all
+    supports[up]++
     if (invMass[lo] === 0) continue
-    S.upper[nl] = up
-    S.lower[nl] = lo
-    S.start[S.rank[up] + 1]++
+    upper[nl] = up
+    lower[nl] = lo
+    start[rank[up] + 1]++
     nl++
   }
   return nl
