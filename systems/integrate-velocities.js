@@ -114,7 +114,12 @@ function chooseRule(world, h) {
     ids,
     h,
     world.gravity,
-    S,
+    S.parent,
+    S.jointed,
+    S.now,
+    S.before,
+    S.touched,
+    gen,
     Velocity.x,
     Velocity.y,
     Force.x,
@@ -170,18 +175,18 @@ function markJointed(ja, jb, joints, awake, parent, jointed, gen) {
  * Each awake body's rule for this step (touched[e] === gen: symplectic Euler), and the half kick
  * a body gives back or takes when its rule changed from last step's.
  * @param {ArrayLike<number>} ids @param {number} h @param {{ x: number, y: number }} g
- * @param {VelocityIntegration} S @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Int32Array} parent @param {Uint32Array} jointed @param {Uint32Array} nowMark @param {Uint32Array} beforeMark (S.now, S.before)
+ * @param {Uint32Array} touched @param {number} gen @param {Float64Array} vx @param {Float64Array} vy
  * @param {Float64Array} fx @param {Float64Array} fy @param {Float64Array} im @param {Float64Array} gs
  */
-function shiftRules(ids, h, g, S, vx, vy, fx, fy, im, gs) {
+function shiftRules(ids, h, g, parent, jointed, nowMark, beforeMark, touched, gen, vx, vy, fx, fy, im, gs) {
   for (let i = 0; i < ids.length; i++) {
-    const gen = S.gen
     const e = ids[i]
-    const r = findRoot(S.parent, e)
-    const free = S.jointed[r] !== gen
-    const now = free || S.now[r] === gen,
-      was = free || S.before[r] === gen
-    S.touched[e] = now ? gen : 0
+    const r = findRoot(parent, e)
+    const free = jointed[r] !== gen
+    const now = free || nowMark[r] === gen,
+      was = free || beforeMark[r] === gen
+    touched[e] = now ? gen : 0
     if (now === was) continue
     const k = (now ? -0.5 : 0.5) * h
     vx[e] += (fx[e] * im[e] + g.x * gs[e]) * k
@@ -230,11 +235,14 @@ function stampBodies(A, B, n, awake, parent, mark, gen) {
  */
 function kickAndForces(world, h) {
   const { Velocity, AngularVelocity, Force, Mass, Drag, GravityScale } = world.components
+  const S = state(world)
   kick(
     world.q.awake.dense,
     h,
     world.gravity,
-    state(world),
+    S.touched,
+    S.gen,
+    S.allEuler,
     Velocity.x,
     Velocity.y,
     AngularVelocity.value,
@@ -252,19 +260,20 @@ function kickAndForces(world, h) {
 /**
  * kickAndForces's loop, alone in its function (docs/architecture.md, "Hot loops").
  * @param {ArrayLike<number>} ids @param {number} h @param {{ x: number, y: number }} g
- * @param {VelocityIntegration} S @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Uint32Array} touched @param {number} gen @param {boolean} allEuler (VelocityIntegration's)
+ * @param {Float64Array} vx @param {Float64Array} vy
  * @param {Float64Array} w @param {Float64Array} fx @param {Float64Array} fy @param {Float64Array} tq
  * @param {Float64Array} im @param {Float64Array} ii @param {Float64Array} dl @param {Float64Array} da
  * @param {Float64Array} gs
  */
-function kick(ids, h, g, S, vx, vy, w, fx, fy, tq, im, ii, dl, da, gs) {
+function kick(ids, h, g, touched, gen, allEuler, vx, vy, w, fx, fy, tq, im, ii, dl, da, gs) {
   for (let i = 0; i < ids.length; i++) {
     const e = ids[i]
     const m1 = im[e]
     const s = gs[e]
     // the whole kick or half of it, as a product (a choice between h itself and 0.5·h would
     // box the latter at every body: h arrives boxed)
-    const k = (S.allEuler || S.touched[e] === S.gen ? 1 : 0.5) * h
+    const k = (allEuler || touched[e] === gen ? 1 : 0.5) * h
     const lin = 1 / (1 + h * dl[e] * m1)
     vx[e] = (vx[e] + (fx[e] * m1 + g.x * s) * k) * lin
     vy[e] = (vy[e] + (fy[e] * m1 + g.y * s) * k) * lin
@@ -286,7 +295,8 @@ function finishKick(world, h) {
     world.q.awake.dense,
     h,
     world.gravity,
-    S,
+    S.touched,
+    S.gen,
     Velocity.x,
     Velocity.y,
     Force.x,
@@ -299,13 +309,14 @@ function finishKick(world, h) {
 /**
  * finishKick's loop, alone in its function (docs/architecture.md, "Hot loops").
  * @param {ArrayLike<number>} ids @param {number} h @param {{ x: number, y: number }} g
- * @param {VelocityIntegration} S @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Uint32Array} touched @param {number} gen (VelocityIntegration's)
+ * @param {Float64Array} vx @param {Float64Array} vy
  * @param {Float64Array} fx @param {Float64Array} fy @param {Float64Array} im @param {Float64Array} gs
  */
-function halfKick(ids, h, g, S, vx, vy, fx, fy, im, gs) {
+function halfKick(ids, h, g, touched, gen, vx, vy, fx, fy, im, gs) {
   for (let i = 0; i < ids.length; i++) {
     const e = ids[i]
-    if (S.touched[e] === S.gen) continue
+    if (touched[e] === gen) continue
     const m1 = im[e],
       s = gs[e]
     vx[e] += (fx[e] * m1 + g.x * s) * (0.5 * h)
