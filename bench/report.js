@@ -463,15 +463,20 @@ export function report(o = {}) {
       )
     md.push(
       '',
-      'Rope (20 links, 0.1 kg, 60 Hz): largest k bounded for the run; theory k < m·(limit/2h)²:',
+      "Rope (20 links of 0.1 kg, 60 Hz, 60 s): the largest k for which the rope hanging at rest, displaced by 1 µm, stays near rest (theory: ω_max·dt below the limit above, ω_max² = λ_max·k/m with λ_max = 3.977 for this chain), and, for information, the largest k the rope released horizontally survives (no linear bound applies to its large swing; a symplectic method's energy error drifts up sooner the stiffer the rope):",
       '',
     )
-    md.push('| integrator | k max (N/m) | theory | ω_max·dt at k max | result |', '|---|---|---|---|---|')
+    md.push(
+      '| integrator | k max, hanging (N/m) | theory | ω_max·dt at k max | result | k max, released (N/m) | ω_max·dt there |',
+      '|---|---|---|---|---|---|---|',
+    )
+    /** @param {any} k */
+    const kCell = (k) => (Number.isFinite(num(k)) ? sig(num(k)) : 'none (unbounded at k = 10)')
+    /** @param {any} y */
+    const yCell = (y) => (Number.isFinite(num(y)) ? sig(num(y)) : '—')
     for (const r of st.ropeLimits)
       md.push(
-        Number.isFinite(num(r.kMax))
-          ? `| ${r.integrator} | ${sig(num(r.kMax))} | ${r.kTheory ? sig(num(r.kTheory)) : 'none'} | ${sig(num(r.omegaMaxDt))} | ${pf(r.pass)} |`
-          : `| ${r.integrator} | none (unbounded already at k = 10) | ${r.kTheory ? sig(num(r.kTheory)) : 'none'} | — | ${pf(r.pass)} |`,
+        `| ${r.integrator} | ${kCell(r.kMax)} | ${r.kTheory ? sig(num(r.kTheory)) : 'none'} | ${yCell(r.omegaMaxDt)} | ${pf(r.pass)} | ${r.kReleased === undefined ? '—' : kCell(r.kReleased)} | ${r.kReleased === undefined ? '—' : yCell(r.omegaMaxDtReleased)} |`,
       )
     md.push('', 'Mass-ratio stacks (heavy box on a light box, 10 s, pass: drift < 2 cm):', '')
     md.push('| ratio | engine | drift | result |', '|---|---|---|---|')
@@ -538,7 +543,7 @@ export function report(o = {}) {
     head.push(
       [
         `Stability (every case; pass/fail): ω·dt limits ${st.springLimits.map((/** @type {any} */ r) => `${r.integrator} ${sig(num(r.limit), 4)} ${v(r.pass)}`).join(', ')} (theory: Euler none, 2, 2, 2.83)`,
-        `rope k max ${st.ropeLimits.map((/** @type {any} */ r) => `${r.integrator} ${Number.isFinite(num(r.kMax)) ? `${sig(num(r.kMax))} N/m` : 'none'} ${v(r.pass)}`).join(', ')} (theory ${st.ropeLimits.map((/** @type {any} */ r) => (r.kTheory ? sig(num(r.kTheory)) : 'none')).join(', ')} N/m)`,
+        `rope k max hanging ${st.ropeLimits.map((/** @type {any} */ r) => `${r.integrator} ${Number.isFinite(num(r.kMax)) ? `${sig(num(r.kMax))} N/m` : 'none'} ${v(r.pass)}`).join(', ')} (theory ${st.ropeLimits.map((/** @type {any} */ r) => (r.kTheory ? sig(num(r.kTheory)) : 'none')).join(', ')} N/m)${st.ropeLimits[0]?.kReleased === undefined ? '' : `, released (reported, no theory) ${st.ropeLimits.map((/** @type {any} */ r) => (Number.isFinite(num(r.kReleased)) ? sig(num(r.kReleased)) : 'none')).join(', ')} N/m`}`,
         `mass-ratio stacks (drift < 2 cm) ${stacks}`,
         `deep overlap ${v(d.pass)}`,
         ...(st.pyramidCreep

@@ -1,6 +1,6 @@
 /**
  * Stability stress (DESIGN §9): the largest stable ω·dt per integrator (bisection on a spring),
- * the stiffest rope that stays bounded, mass-ratio stacks, deep initial overlap, a pyramid far
+ * the stiffest rope that stays bounded (hanging near rest, and released to swing), mass-ratio stacks, deep initial overlap, a pyramid far
  * from the origin, and a long soak of the rain scene. Each case reports pass/fail and its figure.
  */
 import { INTEGRATORS } from '../src/integrators/index.js'
@@ -121,10 +121,86 @@ function ropeEnergy(world, ids, k) {
 }
 
 /**
- * Rope stiffness sweep: the largest k (N/m) for which the 20-link rope of work-precision, released
- * horizontally, stays bounded for 60 s at 60 Hz: finite, and its total energy never above
- * 100 × m_total·g·L (an unstable mode grows exponentially; a soft rope that merely stretches does
- * not). Theory: a chain's top mode ω_max → 2·sqrt(k/m), so ω_max·h < limit gives k < m·(limit/(2h))².
+ * Largest eigenvalue of the stiffness matrix (in units of k) of n equal springs in a chain fixed
+ * at the top and free at the bottom: tridiagonal 2, −1 with a last diagonal of 1, whose
+ * eigenvalues are 4·sin²((2j − 1)·π / (2·(2n + 1))), j = 1 … n (docs/physics.md). So the chain's
+ * top mode is ω_max² = λ_max·k/m, a little below the infinite chain's 4·k/m (3.9766 for n = 20).
+ * @param {number} n
+ */
+export function chainTopEigenvalue(n) {
+  return 4 * Math.sin(((2 * n - 1) * Math.PI) / (2 * (2 * n + 1))) ** 2
+}
+
+/**
+ * The rope of work-precision hanging at rest from its static top (each spring stretched by the
+ * weight below it, docs/physics.md), every particle then displaced by ±eps alternately (x and y),
+ * which excites the top mode. Does the largest displacement from rest (or dt·speed) stay below
+ * 10⁶·eps for `seconds`? The motion stays on the linearised equations, so this measures the
+ * linear stability limit the theory gives.
+ * @param {string} integrator @param {number} dt @param {number} k @param {number} seconds
+ */
+function hangingRopeBounded(integrator, dt, k, seconds) {
+  const eps = 1e-6
+  const world = createPhysicsWorld({
+    dt,
+    substeps: 1,
+    integrator,
+    gravity: { x: 0, y: 9.81 },
+    nanGuard: false,
+    capacity: 1024,
+  })
+  attachPipeline(world, [integrateParticles])
+  const n = ROPE.links
+  let prev = spawnParticle(world, { x: 0, y: 0, type: 'static' })
+  /** @type {number[]} */
+  const ids = []
+  const rest = new Float64Array(n)
+  let y = 0
+  for (let i = 1; i <= n; i++) {
+    y += ROPE.spacing + ((n - i + 1) * ROPE.mass * 9.81) / k
+    rest[i - 1] = y
+    const sign = i % 2 === 0 ? 1 : -1
+    const p = spawnParticle(world, { x: sign * eps, y: y + sign * eps, mass: ROPE.mass })
+    spawnSpring(world, { a: prev, b: p, k, restLength: ROPE.spacing })
+    ids.push(p)
+    prev = p
+  }
+  const { Position: P, Velocity: V } = world.components
+  const bound = 1e6 * eps
+  const small = () => {
+    let d = 0
+    for (let i = 0; i < n; i++) {
+      const e = ids[i]
+      d = Math.max(
+        d,
+        Math.abs(P.x[e]),
+        Math.abs(P.y[e] - rest[i]),
+        dt * Math.abs(V.x[e]),
+        dt * Math.abs(V.y[e]),
+      )
+    }
+    return d < bound // false for NaN too
+  }
+  const steps = Math.round(seconds / dt)
+  for (let i = 0; i < steps; i++) {
+    step(world)
+    if (i % 10 === 0 && !small()) return false
+  }
+  return small()
+}
+
+/**
+ * Rope stiffness limits per integrator, two ways (60 s at 60 Hz each):
+ * - **linear**: the largest k (N/m) for which the hanging rope, displaced by 1 µm, stays near rest
+ *   (hangingRopeBounded). Theory: ω_max·h < limit with ω_max² = λ_max·k/m (chainTopEigenvalue),
+ *   so k < m·(limit/h)²/λ_max: 362.1 N/m for semi-implicit Euler and Verlet, 724.2 for RK4.
+ *   Pass: within 1% (symplectic); RK4 at least 99% and at most 10% above (just past its limit
+ *   RK4's amplification exceeds 1 so little that a 60 s run does not see it grow 10⁶ times).
+ * - **released**: the largest k for which the rope released horizontally (work-precision's) keeps
+ *   its total energy below 100 × m_total·g·L for the run. No linear theory bounds this: the swing
+ *   stretches the springs many times over, and a symplectic method's energy error, bounded for
+ *   exponentially long times only while ω·h is small, drifts up until the rope blows up, sooner
+ *   the stiffer it is (so the figure falls as the run lengthens: it is reported, not judged).
  * @param {import('./throughput.js').BenchOptions} o
  */
 export function ropeLimits(o) {
@@ -132,9 +208,10 @@ export function ropeLimits(o) {
   const dt = 1 / 60
   const iters = o.tiny ? 4 : 14
   const scale = 100 * ROPE.links * ROPE.mass * 9.81 * ROPE.links * ROPE.spacing
+  const lambda = chainTopEigenvalue(ROPE.links)
   return INTEGRATORS.map((name) => {
     /** @param {number} k */
-    const ok = (k) => {
+    const released = (k) => {
       const { world, ropes } = ropeWorld(name, dt, 1, { k })
       const ids = ropes[0]
       const steps = Math.round(seconds / dt)
@@ -144,16 +221,26 @@ export function ropeLimits(o) {
       }
       return Math.abs(ropeEnergy(world, ids, k)) < scale
     }
-    const limit = bisect(ok, 10, 1e5, iters, true)
-    const theoryY = THEORY[/** @type {keyof typeof THEORY} */ (name)]
-    const theory = theoryY > 0 ? ROPE.mass * (theoryY / (2 * dt)) ** 2 : 0
+    const kLinear = bisect((k) => hangingRopeBounded(name, dt, k, seconds), 10, 1e5, o.tiny ? 4 : 20, true)
+    const kReleased = bisect(released, 10, 1e5, iters, true)
+    const limitY = THEORY[/** @type {keyof typeof THEORY} */ (name)]
+    const theory = limitY > 0 ? (ROPE.mass * (limitY / dt) ** 2) / lambda : 0
+    const r = kLinear / theory
     return {
       integrator: name,
       seconds,
-      kMax: limit,
+      kMax: kLinear,
       kTheory: theory,
-      omegaMaxDt: 2 * Math.sqrt(limit / ROPE.mass) * dt,
-      pass: name === 'euler' ? !(limit > 0.5 * theory) || Number.isNaN(limit) : limit >= 0.9 * theory,
+      omegaMaxDt: Math.sqrt((lambda * kLinear) / ROPE.mass) * dt,
+      kReleased,
+      omegaMaxDtReleased: Math.sqrt((lambda * kReleased) / ROPE.mass) * dt,
+      // explicit Euler grows at every k: unbounded already at the sweep's lowest k (NaN)
+      pass:
+        name === 'euler'
+          ? Number.isNaN(kLinear)
+          : name === 'rk4'
+            ? r >= 0.99 && r <= 1.1
+            : Math.abs(r - 1) < 0.01,
     }
   })
 }

@@ -12,7 +12,7 @@ import { ENGINES, initEngines } from '../bench/peers/index.js'
 import { equalTimeRatio, pairedRatio, report } from '../bench/report.js'
 import { parseArgs, QUICK_DIR } from '../bench/run.js'
 import { run as runSkip } from '../bench/skip.js'
-import { run as runStability } from '../bench/stability.js'
+import { chainTopEigenvalue, ropeLimits, run as runStability } from '../bench/stability.js'
 import { run as runThroughput } from '../bench/throughput.js'
 import { provenanceProblems, updateReadme } from '../bench/update-readme.js'
 import { run as runWorkPrecision } from '../bench/work-precision.js'
@@ -115,6 +115,40 @@ describe('bench modules (tiny)', () => {
     const k = await runSkip(tiny)
     expect(k.profile.length).toBeGreaterThan(0)
     expect(k.sleeping.runs.length).toBe(2)
+  })
+
+  it("chainTopEigenvalue is the largest eigenvalue of a fixed–free chain's stiffness matrix (power iteration)", () => {
+    for (const n of [1, 2, 5, 20]) {
+      // K = tridiag(−1, 2, −1) with K[n−1][n−1] = 1; its eigenvalues lie in (0, 4), so power
+      // iteration on 4·I − K converges to 4 − λ_min; on K itself (positive definite) to λ_max
+      let v = Array.from({ length: n }, (_, i) => (i % 2 === 0 ? 1 : -1) * (1 + i / n))
+      let lambda = 0
+      for (let it = 0; it < 20000; it++) {
+        const u = v.map(
+          (x, i) => (i === n - 1 ? 1 : 2) * x - (i > 0 ? v[i - 1] : 0) - (i < n - 1 ? v[i + 1] : 0),
+        )
+        const norm = Math.hypot(...u)
+        lambda = u.reduce((acc, x, i) => acc + x * v[i], 0) / v.reduce((acc, x) => acc + x * x, 0)
+        v = u.map((x) => x / norm)
+      }
+      expect(Math.abs(chainTopEigenvalue(n) - lambda)).toBeLessThan(1e-9)
+    }
+    expect(chainTopEigenvalue(2)).toBeCloseTo((3 + Math.sqrt(5)) / 2, 12)
+  })
+
+  it('the hanging rope goes unstable where linear theory says, per integrator (20 s runs)', () => {
+    const rows = ropeLimits({ quick: true })
+    const by = Object.fromEntries(rows.map((r) => [r.integrator, r]))
+    // explicit Euler grows at every k; symplectic Euler and Verlet stop at ω_max·h = 2
+    // (362.1 N/m); RK4 at 2√2 (724.2 N/m), seen up to a few % late in a finite run
+    expect(Number.isNaN(by.euler.kMax)).toBe(true)
+    for (const name of ['semi-implicit', 'verlet']) {
+      expect(by[name].kTheory).toBeCloseTo(362.12, 1)
+      expect(Math.abs(by[name].kMax / by[name].kTheory - 1)).toBeLessThan(0.01)
+    }
+    expect(by.rk4.kMax / by.rk4.kTheory).toBeGreaterThan(0.99)
+    expect(by.rk4.kMax / by.rk4.kTheory).toBeLessThan(1.1)
+    for (const r of rows) expect(r.pass).toBe(true)
   })
 
   it('the report writes summary, headline and SVG plots; update-readme fills only between the markers', () => {
