@@ -410,11 +410,12 @@ function findPairs(world, bp) {
   for (let i = 0; i < bp.refits; i++) bp.moved[bp.movedList[i]] = 0
   // no fat box moved: the pair set is last step's; only the motion classes are new
   if (bp.pairSlot.length < bp.pairs.length >> 1) bp.pairSlot = new Int32Array(bp.pairs.length >> 1)
-  np = filterPairs(bp.all, bp.allCount, cls, bp.pairs, bp.pairSlot)
+  const S = world.settings
+  np = filterPairs(bp.all, bp.allCount, cls, aabb, S, bp.allMemo, world.stepCount, bp.pairs, bp.pairSlot)
   while (np < 0) {
     bp.pairs = new Int32Array(bp.pairs.length * 2)
     bp.pairSlot = new Int32Array(bp.pairs.length >> 1)
-    np = filterPairs(bp.all, bp.allCount, cls, bp.pairs, bp.pairSlot)
+    np = filterPairs(bp.all, bp.allCount, cls, aabb, S, bp.allMemo, world.stepCount, bp.pairs, bp.pairSlot)
   }
   return np
 }
@@ -649,14 +650,12 @@ function narrowPhase(world, bp, cur) {
   const hasNoCollide = noCollide.size > 0
   const frMix = S.frictionMixing,
     reMix = S.restitutionMixing
-  const spec = S.speculativeDistance
   const out = bp.manifold
   const pairs = bp.pairs
   const np = bp.pairCount
   const stepNo = world.stepCount
   const awake = world.q.awake
   const preSolve = world.pipeline ? world.pipeline.hooks.preSolve : NO_HOOKS
-  const reuse = S.manifoldReuse
   const cosA = bp.cos,
     sinA = bp.sin
   const T = bp.reusePose
@@ -669,6 +668,11 @@ function narrowPhase(world, bp, cur) {
   let count = 0
   let guess = 0
   for (let p = 0; p < np; p++) {
+    // settings that are doubles are read in the loop: read before it, in code that runs once a
+    // step (and, when no pair is left, never reaches the loop that gets it compiled), the
+    // interpreter boxes them (docs/architecture.md, "Hot loops")
+    const spec = S.speculativeDistance,
+      reuse = S.manifoldReuse
     let a = pairs[2 * p],
       b = pairs[2 * p + 1]
     // this pair's memo (allMemo): read, then restarted for this step (no manifold until one is made)

@@ -51,7 +51,8 @@ describe('detection allocates nothing per pair in a settled scene', () => {
   it('mixed pile (boxes, polygons, circles, capsules, compounds, a sensor), settled 15 s, sleeping off: < 4 B per candidate pair per step', () => {
     const m = measure('pile', (r) => 4 * r.pairs)
     expect(m.awake).toBe(160)
-    expect(m.pairs).toBeGreaterThan(500)
+    // candidate pairs: those whose swept boxes overlap (filterPairs), 452 here
+    expect(m.pairs).toBeGreaterThan(400)
     expect(m.calls).toBeGreaterThan(500)
     expect(m.median).toBeLessThan(4 * m.pairs)
   }, 360_000)

@@ -221,13 +221,25 @@ export function toSweepOrder(pairs, count, order, pos, n, starts, tmp) {
 }
 
 /**
- * The pairs of `all` (count n) that can produce motion (pairCanMove), in their order, into out;
- * slots[k] gets the index in `all` of out's k-th pair. Returns the count, or −1 if out is too small.
- * @param {Int32Array} all @param {number} n @param {Uint8Array} cls @param {Int32Array} out
- * @param {Int32Array} slots length ≥ out.length / 2
+ * The pairs of `all` (count n) that can produce motion (pairCanMove) and whose swept boxes
+ * (`aabb`) overlap, in their order, into out; slots[k] gets the index in `all` of out's k-th pair.
+ * Returns the count, or −1 if out is too small.
+ *
+ * The fat boxes `all` was swept on are grown by up to 10 cm, so a settled pile's list holds many
+ * neighbours that cannot touch (rain 1000: 1,316 of 3,602 pairs; a joint net, its every jointed
+ * neighbour). The swept boxes are grown by half the speculative distance plus each body's motion
+ * this step, which together cover the narrow phase's margin (speculative distance plus at most
+ * the two motions), so boxes apart cannot make a manifold: such a pair is left out, its memo
+ * written as the narrow phase would ("no manifold", this step). The test allows a slack of twice
+ * the manifold-reuse tolerance (a kept manifold's separations are exact only to that) plus 1 µm
+ * per length unit for rounding, and leaves the decision near the margin to the kernels.
+ * @param {Int32Array} all @param {number} n @param {Uint8Array} cls @param {Float64Array} aabb
+ * @param {import('../settings.js').WorldSettings} S @param {Int32Array} memo two ints per pair of
+ *   `all` (detect-contacts' allMemo) @param {number} step this step's number
+ * @param {Int32Array} out @param {Int32Array} slots length ≥ out.length / 2
  * @returns {number}
  */
-export function filterPairs(all, n, cls, out, slots) {
+export function filterPairs(all, n, cls, aabb, S, memo, step, out, slots) {
   // nothing before the loop (docs/architecture.md, "Hot loops")
   let count = 0
   for (let p = 0; p < n; p++) {
@@ -236,6 +248,19 @@ export function filterPairs(all, n, cls, out, slots) {
     const ca = cls[a],
       cb = cls[b]
     if (!pairCanMove(ca, cb)) continue
+    const slack = 2 * S.manifoldReuse + 1e-6 * S.lengthUnit
+    const oa = 4 * a,
+      ob = 4 * b
+    if (
+      aabb[oa] > aabb[ob + 2] + slack ||
+      aabb[ob] > aabb[oa + 2] + slack ||
+      aabb[oa + 1] > aabb[ob + 3] + slack ||
+      aabb[ob + 1] > aabb[oa + 3] + slack
+    ) {
+      memo[2 * p] = -1
+      memo[2 * p + 1] = step
+      continue
+    }
     if (count === out.length >> 1) return -1
     out[2 * count] = a
     out[2 * count + 1] = b
