@@ -586,6 +586,57 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
       )
         continue
     }
+    // A one-point row (a disc's contacts, a corner on a face) is solved here, straight through:
+    // the same normal then friction update as the per-point loops below, whose loop form cost a
+    // one-point row about 15% more (rain 1000, 2,006 such rows: sweepRows 0.99 → 0.80 of the
+    // detection and prepare time in the same profile, bit-identical results).
+    if (pc === 1) {
+      let bias = 0
+      let massScale = 1
+      let impulseScale = 0
+      if (s0 > 0) {
+        bias = s0 * invH
+      } else if (useBias) {
+        bias = Math.max(biasRate * s0, -maxPushI)
+        massScale = softMass
+        impulseScale = softImpulse
+      }
+      const rnA = rows[q0 + RNA],
+        rnB = rows[q0 + RNB]
+      const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + (wB * rnB - wA * rnA)
+      const old = rows[q0 + NI]
+      let lambda = -rows[q0 + NM] * massScale * (vn + bias) - impulseScale * old
+      const acc = old + lambda > 0 ? old + lambda : 0
+      lambda = acc - old
+      rows[q0 + NI] = acc
+      if (!useBias) rows[q0 + SI] += acc // this substep's impulse, once relaxed (events)
+      if (lambda > rows[q0 + MNI]) rows[q0 + MNI] = lambda
+      vAx -= lambda * mAnx
+      vAy -= lambda * mAny
+      wA -= lambda * (iA * rnA)
+      vBx += lambda * mBnx
+      vBy += lambda * mBny
+      wB += lambda * (iB * rnB)
+      const mu = rows[o + MU]
+      const rtA = -rows[q0 + NRA],
+        rtB = -rows[q0 + NRB]
+      // friction along t = (n_y, −n_x), bounded by μ times the normal impulse
+      const vt = (vBx - vAx) * ny + (vBy - vAy) * -nx + (wB * rtB - wA * rtA)
+      const maxF = mu * acc
+      const oldT = rows[q0 + TI]
+      let accT = oldT - rows[q0 + TM] * vt
+      if (accT > maxF) accT = maxF
+      else if (accT < -maxF) accT = -maxF
+      const lt = accT - oldT
+      rows[q0 + TI] = accT
+      vx[a] = vAx - lt * mAny
+      vy[a] = vAy + lt * mAnx
+      w[a] = wA - lt * (iA * rtA)
+      vx[b] = vBx + lt * mBny
+      vy[b] = vBy - lt * mBnx
+      w[b] = wB + lt * (iB * rtB)
+      continue
+    }
     if (pc === 2) {
       // per point: speculative (close at most the gap, rigid), soft (biased pass), or rigid (relax)
       const soft0 = s0 <= 0 && useBias,
