@@ -223,21 +223,22 @@ function emitEnded(P, ev, n) {
  */
 function emitChanges(world, C, ev, sticky, n) {
   for (let i = 0; i < n; i++) {
-    let imp = 0
-    let touched = 0
-    let speed = 0
-    for (let j = 0; j < C.pointCount[i]; j++) {
-      // the whole step's impulse, not the largest substep's (that reported 20 N·s for a 30 N·s
-      // momentum change at e = 0.5: the bounce, and an approach stopped over two substeps, were
-      // missing); touching still follows maxNormalImpulse
-      imp += C.stepImpulse[2 * i + j]
-      touched += C.maxNormalImpulse[2 * i + j]
-      speed = Math.max(speed, -C.relativeVelocity[2 * i + j])
-    }
-    const touching = touched > 0 || C.touching[i] === 1 ? 1 : 0
+    const pc = C.pointCount[i]
+    // an impulse was needed at some substep (impulses are ≥ 0), or the shapes overlap
+    const pushed = C.maxNormalImpulse[2 * i] > 0 || (pc === 2 && C.maxNormalImpulse[2 * i + 1] > 0)
+    const touching = pushed || C.touching[i] === 1 ? 1 : 0
     C.touching[i] = touching
     const was = C.wasTouching[i]
     if (touching && !was) {
+      // the whole step's impulse, not the largest substep's (that reported 20 N·s for a 30 N·s
+      // momentum change at e = 0.5: the bounce, and an approach stopped over two substeps, were
+      // missing); read only for a begin event
+      let imp = 0
+      let speed = 0
+      for (let j = 0; j < pc; j++) {
+        imp += C.stepImpulse[2 * i + j]
+        speed = Math.max(speed, -C.relativeVelocity[2 * i + j])
+      }
       const k = pushEvent(ev, 'begin', C.bodyA[i], C.bodyB[i], i, C.shapeA[i], C.shapeB[i])
       ev.begin.impulse[k] = imp
       ev.begin.speed[k] = speed
