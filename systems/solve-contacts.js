@@ -599,57 +599,6 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
       )
         continue
     }
-    // A one-point row (a disc's contacts, a corner on a face) is solved here, straight through:
-    // the same normal then friction update as the per-point loops below, whose loop form cost a
-    // one-point row about 15% more (rain 1000, 2,006 such rows: sweepRows 0.99 → 0.80 of the
-    // detection and prepare time in the same profile, bit-identical results).
-    if (pc === 1) {
-      let bias = 0
-      let massScale = 1
-      let impulseScale = 0
-      if (s0 > 0) {
-        bias = s0 * invH
-      } else if (useBias) {
-        bias = Math.max(biasRate * s0, -maxPushI)
-        massScale = softMass
-        impulseScale = softImpulse
-      }
-      const rnA = rows[q0 + RNA],
-        rnB = rows[q0 + RNB]
-      const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + (wB * rnB - wA * rnA)
-      const old = rows[q0 + NI]
-      let lambda = -rows[q0 + NM] * massScale * (vn + bias) - impulseScale * old
-      const acc = old + lambda > 0 ? old + lambda : 0
-      lambda = acc - old
-      rows[q0 + NI] = acc
-      if (!useBias) rows[q0 + SI] += acc // this substep's impulse, once relaxed (events)
-      if (lambda > rows[q0 + MNI]) rows[q0 + MNI] = lambda
-      vAx -= lambda * mAnx
-      vAy -= lambda * mAny
-      wA -= lambda * (iA * rnA)
-      vBx += lambda * mBnx
-      vBy += lambda * mBny
-      wB += lambda * (iB * rnB)
-      const mu = rows[o + MU]
-      const rtA = -rows[q0 + NRA],
-        rtB = -rows[q0 + NRB]
-      // friction along t = (n_y, −n_x), bounded by μ times the normal impulse
-      const vt = (vBx - vAx) * ny + (vBy - vAy) * -nx + (wB * rtB - wA * rtA)
-      const maxF = mu * acc
-      const oldT = rows[q0 + TI]
-      let accT = oldT - rows[q0 + TM] * vt
-      if (accT > maxF) accT = maxF
-      else if (accT < -maxF) accT = -maxF
-      const lt = accT - oldT
-      rows[q0 + TI] = accT
-      vx[a] = vAx - lt * mAny
-      vy[a] = vAy + lt * mAnx
-      w[a] = wA - lt * (iA * rtA)
-      vx[b] = vBx + lt * mBny
-      vy[b] = vBy - lt * mBnx
-      w[b] = wB + lt * (iB * rtB)
-      continue
-    }
     if (pc === 2) {
       // per point: speculative (close at most the gap, rigid), soft (biased pass), or rigid (relax)
       const soft0 = s0 <= 0 && useBias,
@@ -726,56 +675,111 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
         }
       }
     }
-    for (let j = 0; !blocked && j < pc; j++) {
-      const q = o + P0 + PSTRIDE * j
-      const s = j === 0 ? s0 : s1
-      let bias = 0
-      let massScale = 1
-      let impulseScale = 0
-      if (s > 0) {
-        bias = s * invH // speculative: close at most the gap
-      } else if (useBias) {
-        bias = Math.max(biasRate * s, -maxPushI)
-        massScale = softMass
-        impulseScale = softImpulse
+    // The points one after the other (not blocked): normal impulses, then friction. Written out
+    // point by point, not looped over the points: the loop form took about 15% longer on rain
+    // 1000's one-point rows and 8% on pyramid 20's two-point ones (sweepRows against detection and
+    // prepare in the same profile; bit-identical results).
+    if (!blocked) {
+      // point 0
+      {
+        let bias = 0
+        let massScale = 1
+        let impulseScale = 0
+        if (s0 > 0) {
+          bias = s0 * invH // speculative: close at most the gap
+        } else if (useBias) {
+          bias = Math.max(biasRate * s0, -maxPushI)
+          massScale = softMass
+          impulseScale = softImpulse
+        }
+        const rnA = rows[q0 + RNA],
+          rnB = rows[q0 + RNB]
+        const iArnA = iA * rnA,
+          iBrnB = iB * rnB
+        const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + (wB * rnB - wA * rnA)
+        const old = rows[q0 + NI]
+        let lambda = -rows[q0 + NM] * massScale * (vn + bias) - impulseScale * old
+        const acc = old + lambda > 0 ? old + lambda : 0
+        lambda = acc - old
+        rows[q0 + NI] = acc
+        if (!useBias) rows[q0 + SI] += acc // this substep's impulse, once relaxed (events)
+        if (lambda > rows[q0 + MNI]) rows[q0 + MNI] = lambda
+        vAx -= lambda * mAnx
+        vAy -= lambda * mAny
+        wA -= lambda * iArnA
+        vBx += lambda * mBnx
+        vBy += lambda * mBny
+        wB += lambda * iBrnB
       }
-      const rnA = rows[q + RNA],
-        rnB = rows[q + RNB]
-      const iArnA = iA * rnA,
-        iBrnB = iB * rnB
-      const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + (wB * rnB - wA * rnA)
-      const old = rows[q + NI]
-      let lambda = -rows[q + NM] * massScale * (vn + bias) - impulseScale * old
-      const acc = old + lambda > 0 ? old + lambda : 0
-      lambda = acc - old
-      rows[q + NI] = acc
-      if (!useBias) rows[q + SI] += acc // this substep's impulse, once relaxed (events)
-      if (lambda > rows[q + MNI]) rows[q + MNI] = lambda
-      vAx -= lambda * mAnx
-      vAy -= lambda * mAny
-      wA -= lambda * iArnA
-      vBx += lambda * mBnx
-      vBy += lambda * mBny
-      wB += lambda * iBrnB
+      // point 1
+      if (pc === 2) {
+        let bias = 0
+        let massScale = 1
+        let impulseScale = 0
+        if (s1 > 0) {
+          bias = s1 * invH // speculative: close at most the gap
+        } else if (useBias) {
+          bias = Math.max(biasRate * s1, -maxPushI)
+          massScale = softMass
+          impulseScale = softImpulse
+        }
+        const rnA = rows[q1 + RNA],
+          rnB = rows[q1 + RNB]
+        const iArnA = iA * rnA,
+          iBrnB = iB * rnB
+        const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + (wB * rnB - wA * rnA)
+        const old = rows[q1 + NI]
+        let lambda = -rows[q1 + NM] * massScale * (vn + bias) - impulseScale * old
+        const acc = old + lambda > 0 ? old + lambda : 0
+        lambda = acc - old
+        rows[q1 + NI] = acc
+        if (!useBias) rows[q1 + SI] += acc // this substep's impulse, once relaxed (events)
+        if (lambda > rows[q1 + MNI]) rows[q1 + MNI] = lambda
+        vAx -= lambda * mAnx
+        vAy -= lambda * mAny
+        wA -= lambda * iArnA
+        vBx += lambda * mBnx
+        vBy += lambda * mBny
+        wB += lambda * iBrnB
+      }
     }
     const mu = rows[o + MU]
     const tx = ny,
       ty = -nx
-    for (let j = 0; j < pc; j++) {
-      const q = o + P0 + PSTRIDE * j
-      const rtA = -rows[q + NRA],
-        rtB = -rows[q + NRB]
+    // friction, point 0, then point 1
+    {
+      const rtA = -rows[q0 + NRA],
+        rtB = -rows[q0 + NRB]
       const iArtA = iA * rtA,
         iBrtB = iB * rtB
       const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + (wB * rtB - wA * rtA)
-      const maxF = mu * rows[q + NI]
-      const old = rows[q + TI]
-      let acc = old - rows[q + TM] * vt
+      const maxF = mu * rows[q0 + NI]
+      const old = rows[q0 + TI]
+      let acc = old - rows[q0 + TM] * vt
       if (acc > maxF) acc = maxF
       else if (acc < -maxF) acc = -maxF
       const lambda = acc - old
-      rows[q + TI] = acc
-      // t = (n_y, −n_x): m·λ·t = λ·(m·n_y, −m·n_x)
+      rows[q0 + TI] = acc
+      vAx -= lambda * mAny
+      vAy += lambda * mAnx
+      wA -= lambda * iArtA
+      vBx += lambda * mBny
+      vBy -= lambda * mBnx
+      wB += lambda * iBrtB
+    }
+    if (pc === 2) {
+      const rtA = -rows[q1 + NRA],
+        rtB = -rows[q1 + NRB]
+      const iArtA = iA * rtA,
+        iBrtB = iB * rtB
+      const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + (wB * rtB - wA * rtA)
+      const maxF = mu * rows[q1 + NI]
+      const old = rows[q1 + TI]
+      let acc = old - rows[q1 + TM] * vt
+      if (acc > maxF) acc = maxF
+      else if (acc < -maxF) acc = -maxF
+      const lambda = acc - old
+      rows[q1 + TI] = acc
       vAx -= lambda * mAny
       vAy += lambda * mAnx
       wA -= lambda * iArtA
