@@ -137,6 +137,27 @@ export const detectContacts = defineSystem({
       },
       unobserve: [],
     }
+    // V8 takes a field written only once for a constant and compiles code that relies on it; a
+    // later replacement (a pair list or key table grown, the grid's scratch made) throws that code
+    // away. The narrow phase was then often never compiled again: rain 1000 replaced its key table
+    // at step 72 and a pair list at step 86, and from then on every step ran the narrow phase from
+    // the interpreter into its loop's on-stack code, allocating 0.8 KB a step (docs/architecture.md,
+    // "Hot loops"). So each field that may be replaced is written a second time here, before any
+    // code is compiled.
+    bp.allTmp = bp.allTmp.slice()
+    bp.all = bp.all.slice()
+    bp.allMemo = bp.allMemo.slice()
+    bp.pairs = bp.pairs.slice()
+    bp.pairSlot = bp.pairSlot.slice()
+    bp.carry = bp.carry.slice()
+    bp.table = createPairTable(1024)
+    bp.grid = createGridScratch(0)
+    bp.grid = null
+    const { verts, norms } = bp.narrow
+    bp.narrow.verts = new Float64Array(0)
+    bp.narrow.norms = new Float64Array(0)
+    bp.narrow.verts = verts
+    bp.narrow.norms = norms
     bp.narrow.cos = bp.cos
     bp.narrow.sin = bp.sin
     const markDirty = () => {
