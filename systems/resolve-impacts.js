@@ -1,14 +1,32 @@
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { emitContactEvents } from '../src/collision/events.js'
 import {
-  impactTimeDiscCapsule,
-  impactTimeDiscPolygon,
+  createImpactBlock,
+  I_C,
+  I_OX,
+  I_OY,
+  I_P1X,
+  I_P1Y,
+  I_P2X,
+  I_P2Y,
+  I_R,
+  I_RC,
+  I_S,
+  I_TMAX,
+  I_VX,
+  I_VY,
+  I_X,
+  I_Y,
+  impactTimeDiscCapsuleBlock,
+  impactTimeDiscPolygonBlock,
   impactTimeDiscs,
   TOI_NX,
   TOI_NY,
   TOI_SEP,
   TOI_SNX,
   TOI_SNY,
+  TOI_SIZE,
+  TOI_T,
 } from '../src/collide/impact-time.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { warnOnce } from '../src/world.js'
@@ -89,7 +107,9 @@ export const resolveImpacts = defineSystem({
       heapN: 0,
       /** each body's own clock within the substep, s */
       clock: new Float64Array(cap),
-      out: new Float64Array(5),
+      out: new Float64Array(TOI_SIZE),
+      /** the wall kernels' inputs (impact block) */
+      ib: createImpactBlock(),
     }
   },
   stages: {
@@ -115,7 +135,7 @@ export const resolveImpacts = defineSystem({
  * @property {Int32Array} head @property {Int32Array} next @property {Uint32Array} ver
  * @property {Float64Array} heapT @property {Int32Array} heapP @property {Uint32Array} heapV
  * @property {number} heapN
- * @property {Float64Array} clock @property {Float64Array} out
+ * @property {Float64Array} clock @property {Float64Array} out @property {Float64Array} ib
  * @property {ImpactContext} [ctx]
  */
 
@@ -465,44 +485,30 @@ function pairTime(R, X, p, h) {
     const th = X.ang[a] + X.w[a] * (t0 - ca)
     const c = Math.cos(th),
       s = Math.sin(th)
+    // the wall kernels read their doubles from the impact block (a dozen scalar arguments to a
+    // call V8 does not inline were boxed: 4 KB a step on the circles scene)
+    const ib = R.ib
+    ib[I_OX] = bx
+    ib[I_OY] = by
+    ib[I_VX] = rvx
+    ib[I_VY] = rvy
+    ib[I_R] = X.radius[b]
+    ib[I_TMAX] = tMax
+    ib[I_X] = ax
+    ib[I_Y] = ay
+    ib[I_C] = c
+    ib[I_S] = s
     if (kind === DISC_POLYGON) {
-      t = impactTimeDiscPolygon(
-        bx,
-        by,
-        rvx,
-        rvy,
-        X.radius[b],
-        tMax,
-        ax,
-        ay,
-        c,
-        s,
-        X.verts,
-        X.norms,
-        X.pstart[a],
-        X.pcount[a],
-        out,
-      )
+      impactTimeDiscPolygonBlock(ib, X.verts, X.norms, X.pstart[a], X.pcount[a], out)
     } else {
-      t = impactTimeDiscCapsule(
-        bx,
-        by,
-        rvx,
-        rvy,
-        X.radius[b],
-        tMax,
-        ax,
-        ay,
-        c,
-        s,
-        X.k1x[a],
-        X.k1y[a],
-        X.k2x[a],
-        X.k2y[a],
-        X.krad[a],
-        out,
-      )
+      ib[I_P1X] = X.k1x[a]
+      ib[I_P1Y] = X.k1y[a]
+      ib[I_P2X] = X.k2x[a]
+      ib[I_P2Y] = X.k2y[a]
+      ib[I_RC] = X.krad[a]
+      impactTimeDiscCapsuleBlock(ib, out)
     }
+    t = out[TOI_T]
   }
   if (kind !== DISCS) {
     R.sep[p] = out[TOI_SEP]

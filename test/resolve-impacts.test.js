@@ -1,7 +1,13 @@
 // Issue 11 items 7 and 8: the exact, time-ordered impact resolver (systems/resolve-impacts.js)
 // and its time-of-impact kernels (src/collide/impact-time.js).
 import { describe, expect, it } from 'vitest'
-import { impactTimeDiscPolygon, impactTimeDiscs, TOI_NX, TOI_NY } from '../src/collide/impact-time.js'
+import {
+  impactTimeDiscPolygon,
+  impactTimeDiscs,
+  TOI_NX,
+  TOI_NY,
+  TOI_SIZE,
+} from '../src/collide/impact-time.js'
 import { createRng } from '../src/math/random.js'
 import { attachPipeline, createPhysicsWorld, loadScene, spawnBox, spawnCircle, step } from '../src/index.js'
 import cradle from '../scenes/newtons-cradle.js'
@@ -10,7 +16,7 @@ import { impactSystems } from '../systems/index.js'
 describe('time-of-impact kernels', () => {
   it('two discs meet at the root of |d + v·t| = R, found by bisection on the distance', () => {
     const rng = createRng(11)
-    const out = new Float64Array(5)
+    const out = new Float64Array(TOI_SIZE)
     let hits = 0
     for (let k = 0; k < 500; k++) {
       const dx = rng.range(-3, 3),
@@ -59,7 +65,7 @@ describe('time-of-impact kernels', () => {
       return Math.hypot(qx, qy)
     }
     const rng = createRng(5)
-    const out = new Float64Array(5)
+    const out = new Float64Array(TOI_SIZE)
     let faces = 0
     for (let k = 0; k < 400; k++) {
       const r = rng.range(0.05, 0.5)

@@ -13,7 +13,7 @@ import { fileURLToPath } from 'node:url'
 import { describe, expect, it } from 'vitest'
 
 /**
- * @param {string} [scene] 'pyramid' (the default) or 'net'
+ * @param {string} [scene] 'pyramid' (the default), 'net' or 'circles'
  * @returns {{ awake: number, contacts: number, median: number, steps: number, overhead: number, mean: number | null }}
  */
 function measureOnce(scene = 'pyramid') {
@@ -53,4 +53,20 @@ describe('a settled step allocates nothing', () => {
     expect(means.length).toBeGreaterThan(0)
     expect(Math.min(...means)).toBeLessThan(32)
   }, 330_000)
+
+  // The exact impact resolver (systems/resolve-impacts.js) called its wall kernels with a dozen
+  // scalar arguments each; V8 boxed every one, as the narrow phase's kernels did before they read
+  // a pair block: the circles scene read 3.7 KB a step here in every process (three of three),
+  // after the kernels read an impact block 72-96 B. The bound, 256 B, is sixteen boxed doubles
+  // (a 40-disc scene's once-a-step code still runs partly in the interpreter).
+  it('the circles scene as it loads (40 discs bouncing, exact impacts), 3000 steps in: the whole step() allocates < 256 B (median of 600 steps)', () => {
+    let best = measureOnce('circles')
+    for (let i = 1; i < 3 && !(best.median < 256); i++) {
+      const m = measureOnce('circles')
+      if (m.median < best.median) best = m
+    }
+    expect(best.awake).toBe(40)
+    expect(best.steps).toBeGreaterThan(500)
+    expect(best.median).toBeLessThan(256)
+  }, 120_000)
 })

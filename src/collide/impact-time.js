@@ -14,6 +14,12 @@
  * by discs of radius r at the corners), so the time is the smallest over the pushed-out faces
  * (where the centre lands within the face's extent) and the corner discs: every other way into
  * the grown shape passes through one of those first (docs/physics.md, "Exact impacts").
+ *
+ * The wall kernels proper, impactTimeDiscPolygonBlock and impactTimeDiscCapsuleBlock, read their
+ * doubles from an impact block (createImpactBlock) and write the time to out[TOI_T]: V8 boxes
+ * every double passed to or returned from a function it does not inline, and the resolver's
+ * calls with a dozen scalars each allocated 4 KB a step on the circles scene. The scalar forms
+ * fill a block and call them.
  */
 
 /** out[] slots: the normal at the time of impact; and (wall kernels) the separation and normal now */
@@ -22,6 +28,32 @@ export const TOI_NY = 1
 export const TOI_SEP = 2
 export const TOI_SNX = 3
 export const TOI_SNY = 4
+/** out[] slot of the block kernels' result: the time of impact, or −1 */
+export const TOI_T = 5
+/** the length an out array needs */
+export const TOI_SIZE = 6
+
+/** Impact block slots: the disc (centre, velocity relative to the wall, radius), the window, the wall's pose, and a capsule's segment and radius. */
+export const I_OX = 0,
+  I_OY = 1,
+  I_VX = 2,
+  I_VY = 3,
+  I_R = 4,
+  I_TMAX = 5,
+  I_X = 6,
+  I_Y = 7,
+  I_C = 8,
+  I_S = 9,
+  I_P1X = 10,
+  I_P1Y = 11,
+  I_P2X = 12,
+  I_P2Y = 13,
+  I_RC = 14
+
+/** An impact block: the wall kernels' inputs (I_* slots). */
+export function createImpactBlock() {
+  return new Float64Array(15)
+}
 
 /**
  * Two discs: relative position d = c_B − c_A, relative velocity v = v_B − v_A, radius sum R.
@@ -90,10 +122,58 @@ function cornerTime(ox, oy, vx, vy, qx, qy, r, tMax) {
  * @param {number} tMax
  * @param {number} x @param {number} y @param {number} c @param {number} s
  * @param {Float64Array} verts @param {Float64Array} norms @param {number} off @param {number} count
- * @param {Float64Array} out
+ * @param {Float64Array} out length ≥ TOI_SIZE
+ * @param {Float64Array} [ib] impact block to work in (createImpactBlock); a new one per call if omitted
  * @returns {number}
  */
-export function impactTimeDiscPolygon(ox, oy, vx, vy, r, tMax, x, y, c, s, verts, norms, off, count, out) {
+export function impactTimeDiscPolygon(
+  ox,
+  oy,
+  vx,
+  vy,
+  r,
+  tMax,
+  x,
+  y,
+  c,
+  s,
+  verts,
+  norms,
+  off,
+  count,
+  out,
+  ib = createImpactBlock(),
+) {
+  ib[I_OX] = ox
+  ib[I_OY] = oy
+  ib[I_VX] = vx
+  ib[I_VY] = vy
+  ib[I_R] = r
+  ib[I_TMAX] = tMax
+  ib[I_X] = x
+  ib[I_Y] = y
+  ib[I_C] = c
+  ib[I_S] = s
+  impactTimeDiscPolygonBlock(ib, verts, norms, off, count, out)
+  return out[TOI_T]
+}
+
+/**
+ * impactTimeDiscPolygon on an impact block (I_OX … I_S): the time goes to out[TOI_T].
+ * @param {Float64Array} ib @param {Float64Array} verts @param {Float64Array} norms
+ * @param {number} off @param {number} count @param {Float64Array} out length ≥ TOI_SIZE
+ */
+export function impactTimeDiscPolygonBlock(ib, verts, norms, off, count, out) {
+  const ox = ib[I_OX],
+    oy = ib[I_OY],
+    vx = ib[I_VX],
+    vy = ib[I_VY],
+    r = ib[I_R],
+    tMax = ib[I_TMAX],
+    x = ib[I_X],
+    y = ib[I_Y],
+    c = ib[I_C],
+    s = ib[I_S]
   // to the polygon's frame
   const rx = ox - x,
     ry = oy - y
@@ -155,10 +235,14 @@ export function impactTimeDiscPolygon(ox, oy, vx, vy, r, tMax, x, y, c, s, verts
   out[TOI_SNY] = s * nx + c * ny
   if (dist <= r) {
     // touching or overlapping now: an impact only if the disc moves into the polygon
-    if (nx * lvx + ny * lvy >= 0) return -1
+    if (nx * lvx + ny * lvy >= 0) {
+      out[TOI_T] = -1
+      return
+    }
     out[TOI_NX] = out[TOI_SNX]
     out[TOI_NY] = out[TOI_SNY]
-    return 0
+    out[TOI_T] = 0
+    return
   }
   let tBest = -1
   for (let i = 0; i < count; i++) {
@@ -196,10 +280,13 @@ export function impactTimeDiscPolygon(ox, oy, vx, vy, r, tMax, x, y, c, s, verts
       ny = py / d
     }
   }
-  if (tBest < 0) return -1
+  if (tBest < 0) {
+    out[TOI_T] = -1
+    return
+  }
   out[TOI_NX] = c * nx - s * ny
   out[TOI_NY] = s * nx + c * ny
-  return tBest
+  out[TOI_T] = tBest
 }
 
 /**
@@ -210,10 +297,68 @@ export function impactTimeDiscPolygon(ox, oy, vx, vy, r, tMax, x, y, c, s, verts
  * @param {number} tMax
  * @param {number} x @param {number} y @param {number} c @param {number} s
  * @param {number} p1x @param {number} p1y @param {number} p2x @param {number} p2y @param {number} rc
- * @param {Float64Array} out
+ * @param {Float64Array} out length ≥ TOI_SIZE
+ * @param {Float64Array} [ib] impact block to work in (createImpactBlock); a new one per call if omitted
  * @returns {number}
  */
-export function impactTimeDiscCapsule(ox, oy, vx, vy, r, tMax, x, y, c, s, p1x, p1y, p2x, p2y, rc, out) {
+export function impactTimeDiscCapsule(
+  ox,
+  oy,
+  vx,
+  vy,
+  r,
+  tMax,
+  x,
+  y,
+  c,
+  s,
+  p1x,
+  p1y,
+  p2x,
+  p2y,
+  rc,
+  out,
+  ib = createImpactBlock(),
+) {
+  ib[I_OX] = ox
+  ib[I_OY] = oy
+  ib[I_VX] = vx
+  ib[I_VY] = vy
+  ib[I_R] = r
+  ib[I_TMAX] = tMax
+  ib[I_X] = x
+  ib[I_Y] = y
+  ib[I_C] = c
+  ib[I_S] = s
+  ib[I_P1X] = p1x
+  ib[I_P1Y] = p1y
+  ib[I_P2X] = p2x
+  ib[I_P2Y] = p2y
+  ib[I_RC] = rc
+  impactTimeDiscCapsuleBlock(ib, out)
+  return out[TOI_T]
+}
+
+/**
+ * impactTimeDiscCapsule on an impact block (I_OX … I_RC): the time goes to out[TOI_T].
+ * @param {Float64Array} ib @param {Float64Array} out length ≥ TOI_SIZE
+ */
+export function impactTimeDiscCapsuleBlock(ib, out) {
+  const ox = ib[I_OX],
+    oy = ib[I_OY],
+    vx = ib[I_VX],
+    vy = ib[I_VY],
+    r = ib[I_R],
+    tMax = ib[I_TMAX],
+    x = ib[I_X],
+    y = ib[I_Y],
+    c = ib[I_C],
+    s = ib[I_S],
+    p1x = ib[I_P1X],
+    p1y = ib[I_P1Y],
+    p2x = ib[I_P2X],
+    p2y = ib[I_P2Y],
+    rc = ib[I_RC]
   const R = r + rc
   const rx = ox - x,
     ry = oy - y
@@ -246,10 +391,14 @@ export function impactTimeDiscCapsule(ox, oy, vx, vy, r, tMax, x, y, c, s, p1x, 
   out[TOI_SNX] = c * nx - s * ny
   out[TOI_SNY] = s * nx + c * ny
   if (d <= R) {
-    if (nx * lvx + ny * lvy >= 0) return -1
+    if (nx * lvx + ny * lvy >= 0) {
+      out[TOI_T] = -1
+      return
+    }
     out[TOI_NX] = out[TOI_SNX]
     out[TOI_NY] = out[TOI_SNY]
-    return 0
+    out[TOI_T] = 0
+    return
   }
   let tBest = -1
   if (ee > 0) {
@@ -284,8 +433,11 @@ export function impactTimeDiscCapsule(ox, oy, vx, vy, r, tMax, x, y, c, s, p1x, 
       ny = py / dl
     }
   }
-  if (tBest < 0) return -1
+  if (tBest < 0) {
+    out[TOI_T] = -1
+    return
+  }
   out[TOI_NX] = c * nx - s * ny
   out[TOI_NY] = s * nx + c * ny
-  return tBest
+  out[TOI_T] = tBest
 }

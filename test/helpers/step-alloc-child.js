@@ -4,6 +4,7 @@
 // step allocated, less the reading's own cost.
 import v8 from 'node:v8'
 import { loadScene, step, stepN } from '../../src/index.js'
+import circles from '../../scenes/circles.js'
 import pyramid from '../../scenes/pyramid.js'
 import { spawnJointNet } from './joint-net.js'
 import { rigidWorld } from './rigid.js'
@@ -14,12 +15,17 @@ function newSpaceUsed() {
   throw new Error('no new_space in v8.getHeapSpaceStatistics()')
 }
 
-// argv[3]: 'pyramid' (210 boxes resting) or 'net' (a 30 × 30 net of discs on 1,740 revolute joints)
+// argv[3]: 'pyramid' (210 boxes resting), 'net' (a 30 × 30 net of discs on 1,740 revolute joints)
+// or 'circles' (the gallery's circles scene as it loads: discs bouncing off each other and the
+// screen edges, resolved by the exact impact resolver)
+const mode = process.argv[3]
 const world =
-  process.argv[3] === 'net'
+  mode === 'net'
     ? rigidWorld({ enableSleep: false })
-    : loadScene(pyramid, { params: { base: 20 }, settings: { enableSleep: false } })
-if (process.argv[3] === 'net') spawnJointNet(world, 30)
+    : mode === 'circles'
+      ? loadScene(circles)
+      : loadScene(pyramid, { params: { base: 20 }, settings: { enableSleep: false } })
+if (mode === 'net') spawnJointNet(world, 30)
 // long enough for V8 to have compiled every function a step calls (the ones called once a step
 // are compiled last: until then their doubles are boxed by the interpreter)
 stepN(world, Number(process.argv[2] ?? 3000))
