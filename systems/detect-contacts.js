@@ -91,6 +91,8 @@ export const detectContacts = defineSystem({
       all: new Int32Array(8192),
       allCount: -1,
       allMemo: new Int32Array(8192).fill(-1),
+      dropped: createPairTable(1024),
+      droppedMemo: new Int32Array(8192),
       memoStore: null,
       memoCount: -1,
       cos: new Float64Array(n).fill(1),
@@ -151,6 +153,8 @@ export const detectContacts = defineSystem({
     bp.pairSlot = bp.pairSlot.slice()
     bp.carry = bp.carry.slice()
     bp.table = createPairTable(1024)
+    bp.dropped = createPairTable(1024)
+    bp.droppedMemo = bp.droppedMemo.slice()
     bp.grid = createGridScratch(0)
     bp.grid = null
     const { verts, norms } = bp.narrow
@@ -218,6 +222,9 @@ export const detectContacts = defineSystem({
  *   Last step's manifold of a pair is then found without a key lookup, and a pair collided last
  *   step without a manifold is known to have none (a settled pile's fat boxes overlap many
  *   pairs that never touch: each cost a hash probe, and the first one a fill of the key table)
+ * @property {import('../src/collision/pair-table.js').PairTable} dropped  scratch: the keys of the
+ *   pairs a repair dropped (updatePairs), to give the ones it adds back their memos
+ * @property {Int32Array} droppedMemo  scratch: those pairs' memos, two ints each
  * @property {import('../src/collision/contact-store.js').ContactStore | null} memoStore  the store
  *   the narrow phase last wrote, and its count then (memoCount): a "none" memo holds only for it
  * @property {number} memoCount
@@ -418,7 +425,7 @@ function findPairs(world, bp) {
     // insertion sort from last step's order: nearly sorted, so close to linear
     sortByMin(bp.order, bp.count, fat, axis)
     let na = -1
-    if (bp.allCount >= 0 && 8 * bp.refits < bp.count) na = repairPairs(bp, axis)
+    if (bp.allCount >= 0 && 8 * bp.refits < bp.count) na = repairPairs(bp, axis, world)
     if (na < 0) {
       // many moved (or the first sweep): build the list again
       na = rebuildPairs(world, bp, axis)
@@ -510,11 +517,14 @@ function fitMemo(bp) {
 /**
  * The pair list after a few refits (fewer than 1 in 8 colliders): see updatePairs. Returns −1
  * when the list would overflow (the caller then sweeps from scratch into a grown list).
- * @param {BroadPhase} bp @param {number} axis
+ * @param {BroadPhase} bp @param {number} axis @param {import('../src/world.js').PhysicsWorld} world
  * @returns {number}
  */
-function repairPairs(bp, axis) {
+function repairPairs(bp, axis, world) {
   const { order, pos, fat, cls, statics } = bp
+  // room for every pair's key and memo, should every pair be dropped
+  bp.dropped = resetPairTable(bp.dropped, bp.allCount)
+  if (bp.droppedMemo.length < 2 * bp.allCount) bp.droppedMemo = new Int32Array(bp.allMemo.length)
   const n = bp.count
   let ns = 0,
     reach = 0
@@ -543,6 +553,10 @@ function repairPairs(bp, axis) {
     reach,
     axis,
     bp.allMemo,
+    bp.dropped,
+    bp.droppedMemo,
+    world.settings.capacity,
+    world.stepCount,
   )
   if (na < 0) bp.all = new Int32Array(bp.all.length * 2)
   return na

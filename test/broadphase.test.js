@@ -5,7 +5,9 @@ import {
   sweepPairs,
   sweepVisits,
   toSweepOrder,
+  updatePairs,
 } from '../src/collision/broadphase-sap.js'
+import { createPairTable } from '../src/collision/pair-table.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
 import { createRng } from '../src/math/random.js'
 import { runScene } from '../src/headless.js'
@@ -236,4 +238,81 @@ describe('persistent pairs (fat boxes, refits, incremental repair)', () => {
     expect(repaired).toBeGreaterThan(10)
     expect(kept).toBeGreaterThan(10)
   }, 120_000)
+
+  // A repair drops the pairs of the colliders that moved and adds back the ones that still
+  // overlap. They used to come back without their memo (last step's manifold index), so the narrow
+  // phase looked each one up by key, and filled its key table with every manifold to do so: on
+  // every repair step (this pile: 166 of 166; settled rain 4000: 8,500 keys a step for 156 lookups).
+  it('a repair gives the pairs it adds back their memos, and pairs new to the list "no manifold last step"', () => {
+    // colliders 1..4 along x; 2 moved; pairs (1,2), (2,3), (3,4) listed with memos
+    const order = new Int32Array([1, 2, 3, 4])
+    const pos = new Int32Array([0, 0, 1, 2, 3])
+    const aabb = new Float64Array(4 * 5)
+    // 1: [0,1], 2: [0.5,2.5] (moved, now overlaps 1, 3 and 4), 3: [2,3], 4: [2.4,3.4]
+    aabb.set([0, 0, 1, 1], 4)
+    aabb.set([0.5, 0, 2.5, 1], 8)
+    aabb.set([2, 0, 3, 1], 12)
+    aabb.set([2.4, 0, 3.4, 1], 16)
+    const cls = new Uint8Array([0, 2, 2, 2, 2])
+    const moved = new Uint8Array(5)
+    moved[2] = 1
+    const all = new Int32Array(32)
+    all.set([1, 2, 3, 2, 3, 4])
+    const memo = new Int32Array(32).fill(-7)
+    memo.set([5, 41, 6, 41, 7, 41]) // manifolds 5, 6, 7, collided at step 41
+    const n = updatePairs(
+      all,
+      3,
+      order,
+      pos,
+      4,
+      aabb,
+      moved,
+      new Int32Array([2]),
+      1,
+      cls,
+      new Int32Array(4),
+      0,
+      1,
+      0,
+      memo,
+      createPairTable(16),
+      new Int32Array(32),
+      16,
+      42,
+    )
+    /** @type {Map<string, [number, number]>} */
+    const got = new Map()
+    for (let p = 0; p < n; p++) {
+      const a = all[2 * p],
+        b = all[2 * p + 1]
+      got.set(a < b ? `${a},${b}` : `${b},${a}`, [memo[2 * p], memo[2 * p + 1]])
+    }
+    expect(got).toEqual(
+      new Map([
+        ['3,4', [7, 41]], // kept, with its memo
+        ['1,2', [5, 41]], // dropped and added back: its own memo again (either order)
+        ['2,3', [6, 41]],
+        ['2,4', [-1, 41]], // new to the list: no manifold at step 41
+      ]),
+    )
+  })
+
+  it('on a settling pile the narrow phase never fills its key table on a repair step (sleeping off)', () => {
+    let repaired = 0,
+      filledOnRepair = 0
+    runScene(rain, {
+      seconds: 8,
+      params: { count: 250 },
+      settings: { enableSleep: false },
+      onStep(w) {
+        const bp = /** @type {NonNullable<typeof w.broadphase>} */ (w.broadphase)
+        if (!(bp.refits > 0 && 8 * bp.refits < w.q.colliders.dense.length)) return
+        repaired++
+        if (bp.tableFilled) filledOnRepair++
+      },
+    })
+    expect(repaired).toBeGreaterThan(100)
+    expect(filledOnRepair).toBe(0)
+  }, 60_000)
 })

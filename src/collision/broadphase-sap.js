@@ -18,6 +18,8 @@
  * Pure: arrays in, pairs out; no ECS imports.
  */
 
+import { pairTableGet, pairTableSet } from './pair-table.js'
+
 /**
  * Insertion sort of `order[0..n)` by the box minimum along `axis` (stable, so ties keep their
  * previous order and the result is deterministic).
@@ -279,9 +281,15 @@ export function filterPairs(all, n, cls, aabb, S, memo, step, out, slots) {
  * `statics` (static boxes can be long: a 40 m floor would make the backward reach everything).
  * A pair of two moved colliders is added once, by the one with the smaller id. `pos[e]` is e's
  * index in `order`. `memo` holds two ints per pair of `all` (the caller's: its last manifold and
- * the step it was seen, see detect-contacts); a kept pair's move with it and an added pair's are
- * −1, −1. Returns the new count, or −1 if `all` is too small (the caller grows it and sweeps from
- * scratch).
+ * the step it was collided at, see detect-contacts); a kept pair's move with it. A pair added
+ * back, one that was in the list before its collider moved, gets its memo back (the dropped pairs
+ * are keyed in `dropped`, their memos kept in `droppedMemo`); a pair new to the list gets "no
+ * manifold, step − 1": the collider set is last step's (a changed set re-sorts and rebuilds), so
+ * a pair that was not in last step's list was no candidate then and has no manifold from it.
+ * Before, every pair added back had no memo and sent the narrow phase to its key table, which it
+ * then filled with every manifold, each step: settled rain 4000 refits a few dozen boxes a step
+ * and filled it with 8,500 keys for 156 lookups. Returns the new count, or −1 if `all` is too
+ * small (the caller grows it and sweeps from scratch).
  * @param {Int32Array} all @param {number} nAll
  * @param {Int32Array} order @param {Int32Array} pos @param {number} n
  * @param {Float64Array} aabb @param {Uint8Array} moved @param {Int32Array} movedList @param {number} nMoved
@@ -289,6 +297,10 @@ export function filterPairs(all, n, cls, aabb, S, memo, step, out, slots) {
  * @param {Int32Array} statics @param {number} nStatics
  * @param {number} reach @param {number} axis
  * @param {Int32Array} memo length ≥ all.length
+ * @param {import('./pair-table.js').PairTable} dropped empty, with room for nAll keys
+ * @param {Int32Array} droppedMemo scratch, length ≥ 2·nAll
+ * @param {number} keyBase more than any collider id (pair keys: lo · keyBase + hi)
+ * @param {number} step this step's number
  * @returns {number}
  */
 export function updatePairs(
@@ -307,8 +319,12 @@ export function updatePairs(
   reach,
   axis,
   memo,
+  dropped,
+  droppedMemo,
+  keyBase,
+  step,
 ) {
-  const kept = keepUnmovedPairs(all, nAll, moved, memo)
+  const kept = keepUnmovedPairs(all, nAll, moved, memo, dropped, droppedMemo, keyBase)
   const count = addMovedPairs(
     all,
     kept,
@@ -325,22 +341,32 @@ export function updatePairs(
     reach,
     axis,
   )
-  if (count >= 0) memo.fill(-1, 2 * kept, 2 * count)
+  if (count >= 0) restoreMemos(all, kept, count, memo, dropped, droppedMemo, keyBase, step)
   return count
 }
 
 // updatePairs's two loops, each alone in its function (docs/architecture.md, "Hot loops")
 
 /**
- * Drop the pairs of moved colliders from `all`, in place, their memo with them; returns the kept count.
+ * Drop the pairs of moved colliders from `all`, in place, their memo with them; returns the kept
+ * count. Each dropped pair's memo goes to droppedMemo, its key to `dropped`.
  * @param {Int32Array} all @param {number} nAll @param {Uint8Array} moved @param {Int32Array} memo
+ * @param {import('./pair-table.js').PairTable} dropped @param {Int32Array} droppedMemo
+ * @param {number} keyBase
  */
-function keepUnmovedPairs(all, nAll, moved, memo) {
-  let count = 0
+function keepUnmovedPairs(all, nAll, moved, memo, dropped, droppedMemo, keyBase) {
+  let count = 0,
+    nd = 0
   for (let p = 0; p < nAll; p++) {
     const a = all[2 * p],
       b = all[2 * p + 1]
-    if (moved[a] === 1 || moved[b] === 1) continue
+    if (moved[a] === 1 || moved[b] === 1) {
+      droppedMemo[2 * nd] = memo[2 * p]
+      droppedMemo[2 * nd + 1] = memo[2 * p + 1]
+      pairTableSet(dropped, a < b ? a * keyBase + b : b * keyBase + a, nd)
+      nd++
+      continue
+    }
     all[2 * count] = a
     all[2 * count + 1] = b
     memo[2 * count] = memo[2 * p]
@@ -412,4 +438,21 @@ function addMovedPairs(
     }
   }
   return count
+}
+
+/**
+ * The memos of the pairs updatePairs added, [kept, count): a dropped pair's own, or "no manifold,
+ * step − 1" for a pair new to the list.
+ * @param {Int32Array} all @param {number} kept @param {number} count @param {Int32Array} memo
+ * @param {import('./pair-table.js').PairTable} dropped @param {Int32Array} droppedMemo
+ * @param {number} keyBase @param {number} step
+ */
+function restoreMemos(all, kept, count, memo, dropped, droppedMemo, keyBase, step) {
+  for (let q = kept; q < count; q++) {
+    const a = all[2 * q],
+      b = all[2 * q + 1]
+    const d = pairTableGet(dropped, a < b ? a * keyBase + b : b * keyBase + a)
+    memo[2 * q] = d >= 0 ? droppedMemo[2 * d] : -1
+    memo[2 * q + 1] = d >= 0 ? droppedMemo[2 * d + 1] : step - 1
+  }
 }
