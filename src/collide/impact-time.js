@@ -56,6 +56,25 @@ export function createImpactBlock() {
 }
 
 /**
+ * The inputs both wall kernels share into an impact block (the scalar forms' part; the resolver
+ * writes them in its own loop, where a call with these doubles would box them).
+ * @param {Float64Array} ib @param {number} ox @param {number} oy @param {number} vx @param {number} vy
+ * @param {number} r @param {number} tMax @param {number} x @param {number} y @param {number} c @param {number} s
+ */
+function writeDiscAndWall(ib, ox, oy, vx, vy, r, tMax, x, y, c, s) {
+  ib[I_OX] = ox
+  ib[I_OY] = oy
+  ib[I_VX] = vx
+  ib[I_VY] = vy
+  ib[I_R] = r
+  ib[I_TMAX] = tMax
+  ib[I_X] = x
+  ib[I_Y] = y
+  ib[I_C] = c
+  ib[I_S] = s
+}
+
+/**
  * Two discs: relative position d = c_B − c_A, relative velocity v = v_B − v_A, radius sum R.
  * |d + v·t| = R is (v·v)t² + 2(d·v)t + (d·d − R²) = 0; the first contact is the smaller root.
  * The normal points from A to B.
@@ -144,16 +163,7 @@ export function impactTimeDiscPolygon(
   out,
   ib = createImpactBlock(),
 ) {
-  ib[I_OX] = ox
-  ib[I_OY] = oy
-  ib[I_VX] = vx
-  ib[I_VY] = vy
-  ib[I_R] = r
-  ib[I_TMAX] = tMax
-  ib[I_X] = x
-  ib[I_Y] = y
-  ib[I_C] = c
-  ib[I_S] = s
+  writeDiscAndWall(ib, ox, oy, vx, vy, r, tMax, x, y, c, s)
   impactTimeDiscPolygonBlock(ib, verts, norms, off, count, out)
   return out[TOI_T]
 }
@@ -320,16 +330,7 @@ export function impactTimeDiscCapsule(
   out,
   ib = createImpactBlock(),
 ) {
-  ib[I_OX] = ox
-  ib[I_OY] = oy
-  ib[I_VX] = vx
-  ib[I_VY] = vy
-  ib[I_R] = r
-  ib[I_TMAX] = tMax
-  ib[I_X] = x
-  ib[I_Y] = y
-  ib[I_C] = c
-  ib[I_S] = s
+  writeDiscAndWall(ib, ox, oy, vx, vy, r, tMax, x, y, c, s)
   ib[I_P1X] = p1x
   ib[I_P1Y] = p1y
   ib[I_P2X] = p2x
