@@ -92,6 +92,7 @@ export const detectContacts = defineSystem({
       allCount: -1,
       allMemo: new Int32Array(8192).fill(-1),
       dropped: createPairTable(1024),
+      groupSeen: new Int32Array(n),
       droppedMemo: new Int32Array(8192),
       memoStore: null,
       memoCount: -1,
@@ -225,6 +226,8 @@ export const detectContacts = defineSystem({
  * @property {import('../src/collision/pair-table.js').PairTable} dropped  scratch: the keys of the
  *   pairs a repair dropped (updatePairs), to give the ones it adds back their memos
  * @property {Int32Array} droppedMemo  scratch: those pairs' memos, two ints each
+ * @property {Int32Array} groupSeen  each collider's CollisionFilter.group when the pair list was
+ *   last checked against it (a change rebuilds the list, which leaves out shared negative groups)
  * @property {import('../src/collision/contact-store.js').ContactStore | null} memoStore  the store
  *   the narrow phase last wrote, and its count then (memoCount): a "none" memo holds only for it
  * @property {number} memoCount
@@ -323,7 +326,8 @@ function updateBoxes(world, bp, dt) {
     k2y = c.Capsule.p2y,
     krad = c.Capsule.radius
   const verts = world.shapes.verts
-  const { aabb, fat, cos, sin, ext, cls } = bp
+  const group = c.CollisionFilter.group
+  const { aabb, fat, cos, sin, ext, cls, groupSeen } = bp
   const fatMargin = 0.1 * S.lengthUnit
   let refits = 0
   const colliders = world.q.colliders.dense
@@ -348,6 +352,12 @@ function updateBoxes(world, bp, dt) {
   bp.wallSweep = sweepAllMotion
   for (let i = 0; i < colliders.length; i++) {
     const e = colliders[i]
+    // the pair list leaves out the pairs of a shared negative group (rebuildPairs): a group
+    // written since the list was built (the component array is the game's to write) builds it again
+    if (group[e] !== groupSeen[e]) {
+      groupSeen[e] = group[e]
+      bp.dirty = true
+    }
     const k = cls[e]
     if (k === SLEEPING) {
       ext[e] = 0 // at rest: it does not move this step (unless woken, and then from rest)
@@ -406,10 +416,11 @@ function findPairs(world, bp) {
   if (world.settings.broadphase === 'grid') {
     const cell = gridCell(world, bp.aabb)
     const grid = (bp.grid ??= createGridScratch(world.settings.capacity))
-    np = gridPairs(colliders, aabb, cls, cell, grid, bp.pairs)
+    const group = world.components.CollisionFilter.group
+    np = gridPairs(colliders, aabb, cls, cell, grid, bp.pairs, false, group)
     while (np < 0) {
       bp.pairs = new Int32Array(bp.pairs.length * 2)
-      np = gridPairs(colliders, aabb, cls, cell, grid, bp.pairs)
+      np = gridPairs(colliders, aabb, cls, cell, grid, bp.pairs, false, group)
     }
     // the grid keeps no pair list: no memos
     if (bp.pairSlot.length < np) bp.pairSlot = new Int32Array(bp.pairs.length >> 1)
@@ -468,14 +479,18 @@ const GRID_MIN_COLLIDERS = 1024,
 function rebuildPairs(world, bp, axis) {
   const n = bp.count
   const fat = bp.fat
+  // shapes that share a negative group never collide: their pairs are left out of the list (a
+  // net or a ragdoll whose parts share one would carry every pair of neighbours; updateBoxes
+  // rebuilds the list when a group changes)
+  const group = world.components.CollisionFilter.group
   if (n >= GRID_MIN_COLLIDERS && sweepVisits(bp.order, n, fat, axis, 64) > GRID_VISITS) {
     const colliders = world.q.colliders.dense
     const cell = gridCell(world, fat)
     const grid = (bp.grid ??= createGridScratch(world.settings.capacity))
-    let na = gridPairs(colliders, fat, bp.cls, cell, grid, bp.all, true)
+    let na = gridPairs(colliders, fat, bp.cls, cell, grid, bp.all, true, group)
     while (na < 0) {
       bp.all = new Int32Array(bp.all.length * 2)
-      na = gridPairs(colliders, fat, bp.cls, cell, grid, bp.all, true)
+      na = gridPairs(colliders, fat, bp.cls, cell, grid, bp.all, true, group)
     }
     const { order, pos } = bp
     for (let i = 0; i < n; i++) pos[order[i]] = i
@@ -483,10 +498,10 @@ function rebuildPairs(world, bp, axis) {
     toSweepOrder(bp.all, na, order, pos, n, bp.sweepStarts, bp.allTmp)
     return na
   }
-  let na = sweepAllPairs(bp.order, n, fat, bp.all, axis, bp.sweepBoxes)
+  let na = sweepAllPairs(bp.order, n, fat, bp.all, axis, bp.sweepBoxes, group)
   while (na < 0) {
     bp.all = new Int32Array(bp.all.length * 2)
-    na = sweepAllPairs(bp.order, n, fat, bp.all, axis, bp.sweepBoxes)
+    na = sweepAllPairs(bp.order, n, fat, bp.all, axis, bp.sweepBoxes, group)
   }
   return na
 }
@@ -557,6 +572,7 @@ function repairPairs(bp, axis, world) {
     bp.droppedMemo,
     world.settings.capacity,
     world.stepCount,
+    world.components.CollisionFilter.group,
   )
   if (na < 0) bp.all = new Int32Array(bp.all.length * 2)
   return na

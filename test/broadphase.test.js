@@ -11,6 +11,8 @@ import { createPairTable } from '../src/collision/pair-table.js'
 import { createGridScratch, gridPairs } from '../src/collision/broadphase-grid.js'
 import { createRng } from '../src/math/random.js'
 import { runScene } from '../src/headless.js'
+import { spawnBox, stepN } from '../src/index.js'
+import { rigidWorld } from './helpers/rigid.js'
 import rain from '../scenes/rain.js'
 
 /**
@@ -165,6 +167,33 @@ describe('the pair list rebuilt on a grid (detect-contacts rebuildPairs)', () =>
           toSweepOrder(grid, ng, order, pos, n, new Int32Array(n + 1), new Int32Array(2 * ng))
           expect(Array.from(grid.subarray(0, 2 * ng))).toEqual(Array.from(sweep.subarray(0, 2 * ns)))
         }
+        // with collision groups (ids in three negative groups and group 0): both leave out
+        // exactly the pairs that share a negative group, and still agree pair for pair
+        const group = new Int32Array(n + 1)
+        for (const e of boxes.ids) group[e] = [0, -1, -2, -3][e % 4]
+        const sweepG = new Int32Array(400000)
+        const nsg = sweepAllPairs(order, n, boxes.aabb, sweepG, axis, new Float64Array(4 * n), group)
+        const same = (/** @type {number} */ p) =>
+          group[sweep[2 * p]] < 0 && group[sweep[2 * p]] === group[sweep[2 * p + 1]]
+        const want = []
+        for (let p = 0; p < ns; p++) if (!same(p)) want.push(sweep[2 * p], sweep[2 * p + 1])
+        expect(nsg).toBeLessThan(ns)
+        expect(Array.from(sweepG.subarray(0, 2 * nsg))).toEqual(want)
+        const gridG = new Int32Array(400000)
+        const ngg = gridPairs(
+          boxes.ids,
+          boxes.aabb,
+          boxes.cls,
+          2.5,
+          createGridScratch(n + 1),
+          gridG,
+          true,
+          group,
+        )
+        const pos = new Int32Array(n + 1)
+        for (let i = 0; i < n; i++) pos[order[i]] = i
+        toSweepOrder(gridG, ngg, order, pos, n, new Int32Array(n + 1), new Int32Array(2 * ngg))
+        expect(Array.from(gridG.subarray(0, 2 * ngg))).toEqual(want)
       }
     })
   }
@@ -280,6 +309,7 @@ describe('persistent pairs (fat boxes, refits, incremental repair)', () => {
       new Int32Array(32),
       16,
       42,
+      null,
     )
     /** @type {Map<string, [number, number]>} */
     const got = new Map()
@@ -315,4 +345,36 @@ describe('persistent pairs (fat boxes, refits, incremental repair)', () => {
     expect(repaired).toBeGreaterThan(100)
     expect(filledOnRepair).toBe(0)
   }, 60_000)
+
+  // Two shapes sharing a negative group never collide, so the pair list leaves their pair out
+  // (the 100 × 100 joint grid, whose discs share one: 36,457 listed pairs → none, about 10% of
+  // its step). The group is a component array a game may write at any time: the list is then
+  // built again. Two boxes at rest, one inside the other, are the case where nothing else would
+  // rebuild it (neither leaves its fat box).
+  it('a pair left out for a shared negative group comes back when a group is written: two resting, overlapping boxes push apart', () => {
+    const world = rigidWorld({ enableSleep: false })
+    spawnBox(world, { x: 0, y: 1, width: 20, height: 1, type: 'static' })
+    const a = spawnBox(world, { x: 0, y: 0, width: 1, height: 1, group: -3 })
+    const b = spawnBox(world, { x: 0.3, y: 0, width: 1, height: 1, group: -3 })
+    stepN(world, 120) // settled on the floor, overlapping: they share group −3
+    const bp = /** @type {NonNullable<typeof world.broadphase>} */ (world.broadphase)
+    const listed = () => {
+      for (let p = 0; p < bp.allCount; p++) {
+        const x = bp.all[2 * p],
+          y = bp.all[2 * p + 1]
+        if ((x === a && y === b) || (x === b && y === a)) return true
+      }
+      return false
+    }
+    const { Position } = world.components
+    expect(listed()).toBe(false)
+    expect(Math.abs(Position.x[b] - Position.x[a])).toBeLessThan(0.31)
+    expect(bp.refits).toBe(0) // at rest: only a rebuild can bring the pair back
+    world.components.CollisionFilter.group[b] = 0
+    stepN(world, 1)
+    expect(listed()).toBe(true)
+    stepN(world, 120)
+    // pushed apart until they no longer overlap (1 m wide boxes: centres ≥ 1 m apart, less the slop)
+    expect(Math.abs(Position.x[b] - Position.x[a])).toBeGreaterThan(0.95)
+  })
 })

@@ -62,15 +62,17 @@ function cellHash(cx, cy) {
  * @param {GridScratch} g
  * @param {Int32Array} out
  * @param {boolean} [every]
+ * @param {Int32Array | null} [group] collision groups: a pair of shapes sharing a negative group
+ *   never collides and is left out, as sweepAllPairs leaves it out
  * @returns {number}
  */
-export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false) {
+export function gridPairs(ids, aabb, cls, cellSize, g, out, every = false, group = null) {
   // one loop a function: V8 compiles a long loop on its own (on-stack replacement) while the
   // code after it has not run yet, and that code then throws the compiled loop away again
   const m = binCells(ids, aabb, 1 / cellSize, g)
   bucketSort(g, m)
-  let count = cellPairs(g, m, aabb, cls, out, every)
-  if (count >= 0 && g.nl > 0) count = largePairs(g, ids, aabb, cls, out, count, every)
+  let count = cellPairs(g, m, aabb, cls, out, every, group)
+  if (count >= 0 && g.nl > 0) count = largePairs(g, ids, aabb, cls, out, count, every, group)
   const { large, isLarge } = g
   for (let q = 0; q < g.nl; q++) isLarge[large[q]] = 0
   return count
@@ -191,10 +193,10 @@ function bucketSort(g, m) {
  * Pairs within a cell (entries grouped by hash bucket), each reported from the lowest cell both boxes
  * share; −1 if out is full.
  * @param {GridScratch} g @param {number} m @param {Float64Array} aabb @param {Uint8Array} cls
- * @param {Int32Array} out @param {boolean} every
+ * @param {Int32Array} out @param {boolean} every @param {Int32Array | null} group
  * @returns {number}
  */
-function cellPairs(g, m, aabb, cls, out, every) {
+function cellPairs(g, m, aabb, cls, out, every, group) {
   const cap = out.length >> 1
   const { key, body, cx: ecx, cy: ecy, minCx, minCy } = g
   let count = 0
@@ -221,6 +223,7 @@ function cellPairs(g, m, aabb, cls, out, every) {
         const rx = minCx[a] > minCx[b] ? minCx[a] : minCx[b]
         const ry = minCy[a] > minCy[b] ? minCy[a] : minCy[b]
         if (rx !== ecx[i] || ry !== ecy[i]) continue
+        if (group !== null && group[a] < 0 && group[a] === group[b]) continue
         if (count === cap) return -1
         out[2 * count] = a
         out[2 * count + 1] = b
@@ -236,10 +239,10 @@ function cellPairs(g, m, aabb, cls, out, every) {
  * The large bodies (g.large) against everything, each large–large pair once, appended to the
  * `count` pairs of out; −1 if out is full.
  * @param {GridScratch} g @param {ArrayLike<number>} ids @param {Float64Array} aabb @param {Uint8Array} cls
- * @param {Int32Array} out @param {number} count @param {boolean} every
+ * @param {Int32Array} out @param {number} count @param {boolean} every @param {Int32Array | null} group
  * @returns {number}
  */
-function largePairs(g, ids, aabb, cls, out, count, every) {
+function largePairs(g, ids, aabb, cls, out, count, every, group) {
   const cap = out.length >> 1
   const { large, isLarge } = g
   for (let q = 0; q < g.nl; q++) {
@@ -260,6 +263,7 @@ function largePairs(g, ids, aabb, cls, out, count, every) {
         aabb[ob + 3] < aabb[oa + 1]
       )
         continue
+      if (group !== null && group[a] < 0 && group[a] === group[b]) continue
       if (count === cap) return -1
       out[2 * count] = a
       out[2 * count + 1] = b

@@ -106,11 +106,13 @@ export function sweepPairs(order, n, aabb, cls, out, axis) {
  * @param {Int32Array} order @param {number} n @param {Float64Array} aabb @param {Int32Array} out
  * @param {number} axis
  * @param {Float64Array} sorted scratch, length ≥ 4·n
+ * @param {Int32Array | null} [group] collision groups (CollisionFilter.group): two shapes that share
+ *   a negative group never collide, so their pair is left out (see NEVER in updatePairs)
  * @returns {number}
  */
-export function sweepAllPairs(order, n, aabb, out, axis, sorted) {
+export function sweepAllPairs(order, n, aabb, out, axis, sorted, group = null) {
   copySweepBoxes(order, n, aabb, axis, sorted)
-  return sweepSortedBoxes(order, n, out, sorted)
+  return sweepSortedBoxes(order, n, out, sorted, group)
 }
 
 /**
@@ -129,8 +131,11 @@ function copySweepBoxes(order, n, aabb, axis, sorted) {
   }
 }
 
-/** @param {Int32Array} order @param {number} n @param {Int32Array} out @param {Float64Array} sorted */
-function sweepSortedBoxes(order, n, out, sorted) {
+/**
+ * @param {Int32Array} order @param {number} n @param {Int32Array} out @param {Float64Array} sorted
+ * @param {Int32Array | null} group
+ */
+function sweepSortedBoxes(order, n, out, sorted, group) {
   let count = 0
   for (let i = 0; i < n; i++) {
     const aMaxU = sorted[4 * i + 1],
@@ -139,6 +144,7 @@ function sweepSortedBoxes(order, n, out, sorted) {
     for (let j = i + 1; j < n; j++) {
       if (sorted[4 * j] > aMaxU) break
       if (sorted[4 * j + 2] > aMaxV || sorted[4 * j + 3] < aMinV) continue
+      if (group !== null && group[order[i]] < 0 && group[order[i]] === group[order[j]]) continue
       if (count === out.length >> 1) return -1
       out[2 * count] = order[i]
       out[2 * count + 1] = order[j]
@@ -301,6 +307,8 @@ export function filterPairs(all, n, cls, aabb, S, memo, step, out, slots) {
  * @param {Int32Array} droppedMemo scratch, length ≥ 2·nAll
  * @param {number} keyBase more than any collider id (pair keys: lo · keyBase + hi)
  * @param {number} step this step's number
+ * @param {Int32Array | null} group collision groups: a pair of shapes sharing a negative group is
+ *   never added (sweepAllPairs)
  * @returns {number}
  */
 export function updatePairs(
@@ -323,6 +331,7 @@ export function updatePairs(
   droppedMemo,
   keyBase,
   step,
+  group,
 ) {
   const kept = keepUnmovedPairs(all, nAll, moved, memo, dropped, droppedMemo, keyBase)
   const count = addMovedPairs(
@@ -340,6 +349,7 @@ export function updatePairs(
     nStatics,
     reach,
     axis,
+    group,
   )
   if (count >= 0) restoreMemos(all, kept, count, memo, dropped, droppedMemo, keyBase, step)
   return count
@@ -382,7 +392,7 @@ function keepUnmovedPairs(all, nAll, moved, memo, dropped, droppedMemo, keyBase)
  * @param {Int32Array} order @param {Int32Array} pos @param {number} n
  * @param {Float64Array} aabb @param {Uint8Array} moved @param {Int32Array} movedList @param {number} nMoved
  * @param {Uint8Array} cls @param {Int32Array} statics @param {number} nStatics
- * @param {number} reach @param {number} axis
+ * @param {number} reach @param {number} axis @param {Int32Array | null} group
  */
 function addMovedPairs(
   all,
@@ -399,6 +409,7 @@ function addMovedPairs(
   nStatics,
   reach,
   axis,
+  group,
 ) {
   let count = kept
   for (let m = 0; m < nMoved; m++) {
@@ -420,6 +431,7 @@ function addMovedPairs(
         if (moved[b] === 1 && b < a) continue // that pair is added by b
         if (aabb[4 * b + 2 + u] < aMinU || bMinU > aMaxU) continue
         if (aabb[4 * b + v] > aMaxV || aabb[4 * b + 2 + v] < aMinV) continue
+        if (group !== null && group[a] < 0 && group[a] === group[b]) continue
         if (count === cap) return -1
         all[2 * count] = a
         all[2 * count + 1] = b
@@ -431,6 +443,7 @@ function addMovedPairs(
       const b = statics[s]
       if (aabb[4 * b + u] > aMaxU || aabb[4 * b + 2 + u] < aMinU) continue
       if (aabb[4 * b + v] > aMaxV || aabb[4 * b + 2 + v] < aMinV) continue
+      if (group !== null && group[a] < 0 && group[a] === group[b]) continue
       if (count === cap) return -1
       all[2 * count] = a
       all[2 * count + 1] = b
