@@ -315,6 +315,8 @@ export function snapshot(world) {
           cos: pack(bp.cos, n),
           sin: pack(bp.sin, n),
           ext: pack(bp.ext, n),
+          // the collision groups the kept list was built with (a group written since rebuilds it)
+          groupSeen: pack(bp.groupSeen, n),
           sensorTouching: [...bp.sensors.touching],
           sensorPairs: [...bp.sensors.pairs].map(([k, [s, o]]) => [k, s, o]),
         }
@@ -608,6 +610,7 @@ export function restore(snap, options) {
       'cos',
       'sin',
       'ext',
+      'groupSeen',
       'sensorTouching',
       'sensorPairs',
     ])
@@ -627,6 +630,9 @@ export function restore(snap, options) {
     unpackInto(`${where}.cos`, b.cos, bp.cos, n)
     unpackInto(`${where}.sin`, b.sin, bp.sin, n)
     unpackInto(`${where}.ext`, b.ext, bp.ext, n)
+    // a snapshot from before groupSeen: the groups it holds are the ones its list was built with
+    if (b.groupSeen !== undefined) unpackInto(`${where}.groupSeen`, b.groupSeen, bp.groupSeen, n)
+    else bp.groupSeen.set(world.components.CollisionFilter.group.subarray(0, n))
     const st = list(`${where}.sensorTouching`, b.sensorTouching, MAX_COUNT)
     for (let i = 0; i < st.length; i++) {
       const pair = list(`${where}.sensorTouching[${i}]`, st[i], 2)

@@ -69,7 +69,8 @@ function stateBytes(world) {
 }
 
 /**
- * A seeded pile: 500 circles, boxes and triangles dropped into a box, a few joints, a sensor;
+ * A seeded pile: 500 circles, boxes and triangles dropped into a box (a fifth of them in collision
+ * groups), a few joints, a sensor;
  * bodies removed and spawned during the run so that ids are recycled.
  */
 function build() {
@@ -84,9 +85,12 @@ function build() {
     const x = 1 + (i % 22) + rng.range(-0.1, 0.1)
     const y = -1 - Math.floor(i / 22) * 1.1
     const k = rng.int(3)
+    // every fifth body in one of two negative groups: the broad phase leaves their shared pairs
+    // out of its kept list, and a restored world must keep that list as the original does
+    const group = i % 5 === 0 ? -1 - (i % 2) : 0
     bodies.push(
       k === 0
-        ? spawnCircle(world, { x, y, radius: rng.range(0.2, 0.45), restitution: 0.1 })
+        ? spawnCircle(world, { x, y, radius: rng.range(0.2, 0.45), restitution: 0.1, group })
         : k === 1
           ? spawnBox(world, {
               x,
@@ -94,8 +98,9 @@ function build() {
               width: rng.range(0.4, 0.9),
               height: rng.range(0.4, 0.9),
               angle: rng.range(0, 3),
+              group,
             })
-          : spawnPolygon(world, { x, y, vertices: [0, -0.4, 0.4, 0.3, -0.4, 0.3] }),
+          : spawnPolygon(world, { x, y, vertices: [0, -0.4, 0.4, 0.3, -0.4, 0.3], group }),
     )
   }
   for (let i = 0; i < 10; i++) spawnDistanceJoint(world, { a: bodies[40 * i], b: bodies[40 * i + 1] })
@@ -136,6 +141,27 @@ describe('snapshot and restore', () => {
     expect(Buffer.compare(Buffer.from(stateBytes(restored)), Buffer.from(stateBytes(a.world)))).toBe(0)
     expect([...restored.q.bodies.dense]).toEqual([...a.world.q.bodies.dense])
     expect(restored.stepCount).toBe(600)
+  })
+
+  // Snapshots written before the broad phase kept the groups its list was built with
+  // (broadphase.groupSeen) restore with the snapshot's own groups taken for them.
+  it('a snapshot without broadphase.groupSeen (an older one) restores and continues bit for bit', () => {
+    const a = build()
+    for (let k = 0; k < 200; k++) {
+      script(a.world, k)
+      step(a.world)
+    }
+    const snap = JSON.parse(JSON.stringify(snapshot(a.world)))
+    expect(snap.broadphase.groupSeen).toBeDefined()
+    delete snap.broadphase.groupSeen
+    const restored = restore(snap, { systems: rigidBodySystems })
+    for (let k = 200; k < 320; k++) {
+      script(a.world, k)
+      step(a.world)
+      script(restored, k)
+      step(restored)
+    }
+    expect(Buffer.compare(Buffer.from(stateBytes(restored)), Buffer.from(stateBytes(a.world)))).toBe(0)
   })
 })
 
