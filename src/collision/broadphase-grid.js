@@ -207,9 +207,12 @@ function cellPairs(g, m, aabb, cls, out, every, group) {
       const a = body[i]
       const ca = cls[a]
       const oa = 4 * a
+      // a's group, when negative: a cell of a net whose parts share one has no pair to test
+      const ga = group !== null && group[a] < 0 ? group[a] : 0
       for (let j = i + 1; j < t; j++) {
         if (ecx[j] !== ecx[i] || ecy[j] !== ecy[i]) continue // a hash collision, not the same cell
         const b = body[j]
+        if (ga !== 0 && group !== null && ga === group[b]) continue
         const cb = cls[b]
         if (!every && !pairCanMove(ca, cb)) continue
         const ob = 4 * b
@@ -223,7 +226,6 @@ function cellPairs(g, m, aabb, cls, out, every, group) {
         const rx = minCx[a] > minCx[b] ? minCx[a] : minCx[b]
         const ry = minCy[a] > minCy[b] ? minCy[a] : minCy[b]
         if (rx !== ecx[i] || ry !== ecy[i]) continue
-        if (group !== null && group[a] < 0 && group[a] === group[b]) continue
         if (count === cap) return -1
         out[2 * count] = a
         out[2 * count + 1] = b
