@@ -51,12 +51,8 @@ export const solveContacts = defineSystem({
   stages: {
     prepare: prepareContacts,
     warmStart: warmStartContacts,
-    solve(world, h) {
-      solve(world, h, true)
-    },
-    relax(world, h) {
-      solve(world, h, false)
-    },
+    solve: solveSoft,
+    relax: solveRigid,
     restitution: applyRestitution,
     storeImpulses: emitContactEvents,
   },
@@ -485,15 +481,15 @@ function warmStartManifolds(rows, ints, vx, vy, w, n) {
 }
 
 /**
- * One Gauss–Seidel sweep over all contact points: normal constraints, then friction.
- * @param {import('../src/world.js').PhysicsWorld} world @param {number} _h (1/h comes with the softness)
- * @param {boolean} useBias
+ * The biased pass of a substep: one Gauss–Seidel sweep over all contact points, soft points
+ * pushed out at most maxPushout, speculative points closing at most their gap.
+ * @param {import('../src/world.js').PhysicsWorld} world
  */
-function solve(world, _h, useBias) {
+function solveSoft(world) {
   const c = world.components
   const sb = world.solverBodies
   const R = world.resources.contactSolver
-  sweepRows(
+  sweepSoft(
     R.rows,
     R.ints,
     R.soft,
@@ -504,19 +500,81 @@ function solve(world, _h, useBias) {
     sb.dpy,
     sb.dqc,
     sb.dqs,
-    useBias,
     world.contacts.awakeCount,
   )
 }
 
 /**
- * solve's loop over rows [0, n), alone in its function (docs/architecture.md, "Hot loops").
+ * The relax pass of a substep: the same sweep with every point rigid (no bias, no softness), so
+ * the push-out leaves no velocity behind; it records the substep's impulses (events).
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
+function solveRigid(world) {
+  const c = world.components
+  const sb = world.solverBodies
+  const R = world.resources.contactSolver
+  sweepRigid(
+    R.rows,
+    R.ints,
+    R.soft,
+    c.Velocity.x,
+    c.Velocity.y,
+    c.AngularVelocity.value,
+    sb.dpx,
+    sb.dpy,
+    sb.dqc,
+    sb.dqs,
+    world.contacts.awakeCount,
+  )
+}
+
+// The two passes are two loops, not one loop told which pass it is in: a flag tested in the loop
+// kept both passes' code live in one compiled function, and V8 compiled each pass's loop about 10%
+// faster on its own (its branches on the flag folded away; pyramid 20 and 60 about 5% faster a
+// step, rain 1000 and 4000, whose one-point rows have fewer such branches, about 1%; alternating
+// processes, bit-identical). What the two share and can return as one value (a point's current
+// separation, the row's rest test) is a small function V8 inlines into both; the rest is written
+// out in each, the friction identically.
+
+/**
+ * A point's current separation from the motion since the step began (the ROW comment):
+ * s = s₀ + n·(Δp_B − Δp_A) + (cos Δθ_B − 1)·(n·r_B) + sin Δθ_B·(r_B × n) − (the same for A).
+ * @param {Float64Array} rows @param {number} q the point's first slot @param {number} dn n·(Δp_B − Δp_A)
+ * @param {number} cA cos Δθ_A − 1 @param {number} qAs sin Δθ_A @param {number} cB @param {number} qBs
+ */
+function separationNow(rows, q, dn, cA, qAs, cB, qBs) {
+  return (
+    dn + cB * rows[q + NRB] + qBs * rows[q + RNB] - cA * rows[q + NRA] - qAs * rows[q + RNA] + rows[q + SEP]
+  )
+}
+
+/**
+ * Whether a row gets no impulse from this pass: all its points have a gap (speculative), hold no
+ * impulse, and close their gaps no faster than within this substep, so each point's λ is clamped
+ * to 0 and its friction bound μ·λ is 0 then (the velocities are unchanged either way). A settled
+ * pile's neighbours side by side are such rows: about a third of a resting pyramid's.
+ * @param {Float64Array} rows @param {number} o @param {number} pc @param {number} s0 @param {number} s1
+ * @param {number} nx @param {number} ny @param {number} vAx @param {number} vAy @param {number} wA
+ * @param {number} vBx @param {number} vBy @param {number} wB @param {number} invH
+ */
+function restsApart(rows, o, pc, s0, s1, nx, ny, vAx, vAy, wA, vBx, vBy, wB, invH) {
+  if (!(s0 > 0 && (pc === 1 || s1 > 0) && holdsNoImpulse(rows, o, pc))) return false
+  const q0 = o + P0,
+    q1 = q0 + PSTRIDE
+  const dvn = (vBx - vAx) * nx + (vBy - vAy) * ny
+  return (
+    dvn + wB * rows[q0 + RNB] - wA * rows[q0 + RNA] + s0 * invH >= 0 &&
+    (pc === 1 || dvn + wB * rows[q1 + RNB] - wA * rows[q1 + RNA] + s1 * invH >= 0)
+  )
+}
+
+/**
+ * solveSoft's loop over rows [0, n), alone in its function (docs/architecture.md, "Hot loops").
  * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} soft
  * @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {Float64Array} dpx
- * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs @param {boolean} useBias
- * @param {number} n
+ * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs @param {number} n
  */
-function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) {
+function sweepSoft(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
   for (let i = 0; i < n; i++) {
     // 1/h and maxPushout were copied with the softness (a setting read here, a double field, is
     // two dependent loads at every row)
@@ -559,50 +617,23 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
       softMass = soft[so + 1],
       softImpulse = soft[so + 2]
     const maxPushI = rows[o + PUSH]
-    // Two points that are both rigid in this pass (speculative, or the relax pass) are solved
-    // together (Box2D v2's block solver: the 2×2 LCP by enumeration). One after the other, the
-    // first point's impulse spins a flat box that hits at speed and the second cannot undo it
-    // in one sweep: a box falling flat at 1,000 m/s left spinning at 79 rad/s, at 10,000 m/s it
-    // bounced back at 644 m/s with e = 0.
-    let blocked = false
-    // the points' current separations from the motion since the step began, measured once for
-    // the block test and the sweep
+    // the points' current separations, measured once for the rest test and the sweep
     const dn = ddx * nx + ddy * ny
     const q0 = o + P0,
       q1 = q0 + PSTRIDE
-    const s0 =
-      dn +
-      cB * rows[q0 + NRB] +
-      qBs * rows[q0 + RNB] -
-      cA * rows[q0 + NRA] -
-      qAs * rows[q0 + RNA] +
-      rows[q0 + SEP]
-    const s1 =
-      pc === 2
-        ? dn +
-          cB * rows[q1 + NRB] +
-          qBs * rows[q1 + RNB] -
-          cA * rows[q1 + NRA] -
-          qAs * rows[q1 + RNA] +
-          rows[q1 + SEP]
-        : 0
-    // A manifold whose points all have a gap (speculative), hold no impulse, and close their gaps
-    // no faster than within this substep gets no impulse from this pass: each point's λ is
-    // clamped to 0, and its friction bound μ·λ is 0 then. Skipped after that test (the velocities
-    // are unchanged either way). A settled pile's neighbours side by side are such manifolds:
-    // about a third of a resting pyramid's.
-    if (s0 > 0 && (pc === 1 || s1 > 0) && holdsNoImpulse(rows, o, pc)) {
-      const dvn = (vBx - vAx) * nx + (vBy - vAy) * ny
-      if (
-        dvn + wB * rows[q0 + RNB] - wA * rows[q0 + RNA] + s0 * invH >= 0 &&
-        (pc === 1 || dvn + wB * rows[q1 + RNB] - wA * rows[q1 + RNA] + s1 * invH >= 0)
-      )
-        continue
-    }
+    const s0 = separationNow(rows, q0, dn, cA, qAs, cB, qBs)
+    const s1 = pc === 2 ? separationNow(rows, q1, dn, cA, qAs, cB, qBs) : 0
+    if (restsApart(rows, o, pc, s0, s1, nx, ny, vAx, vAy, wA, vBx, vBy, wB, invH)) continue
+    // Two points that are both rigid in this pass (speculative) are solved together (Box2D v2's
+    // block solver: the 2×2 LCP by enumeration). One after the other, the first point's impulse
+    // spins a flat box that hits at speed and the second cannot undo it in one sweep: a box
+    // falling flat at 1,000 m/s left spinning at 79 rad/s, at 10,000 m/s it bounced back at
+    // 644 m/s with e = 0.
+    let blocked = false
     if (pc === 2) {
-      // per point: speculative (close at most the gap, rigid), soft (biased pass), or rigid (relax)
-      const soft0 = s0 <= 0 && useBias,
-        soft1 = s1 <= 0 && useBias
+      // per point: speculative (close at most the gap, rigid) or soft
+      const soft0 = s0 <= 0,
+        soft1 = s1 <= 0
       if (soft0 === soft1) {
         const dvn = (vBx - vAx) * nx + (vBy - vAy) * ny
         const vn0 = dvn + wB * rows[q0 + RNB] - wA * rows[q0 + RNA]
@@ -657,11 +688,6 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
               d1 = x1 - a1
             rows[q0 + NI] = x0
             rows[q1 + NI] = x1
-            if (!useBias) {
-              // after the relax pass, normalImpulse is what this substep applied (events)
-              rows[q0 + SI] += x0
-              rows[q1 + SI] += x1
-            }
             if (d0 > rows[q0 + MNI]) rows[q0 + MNI] = d0
             if (d1 > rows[q1 + MNI]) rows[q1 + MNI] = d1
             const d = d0 + d1
@@ -677,8 +703,8 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
     }
     // The points one after the other (not blocked): normal impulses, then friction. Written out
     // point by point, not looped over the points: the loop form took about 15% longer on rain
-    // 1000's one-point rows and 8% on pyramid 20's two-point ones (sweepRows against detection and
-    // prepare in the same profile; bit-identical results).
+    // 1000's one-point rows and 8% on pyramid 20's two-point ones (the sweep against detection
+    // and prepare in the same profile; bit-identical results).
     if (!blocked) {
       // point 0
       {
@@ -687,7 +713,7 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
         let impulseScale = 0
         if (s0 > 0) {
           bias = s0 * invH // speculative: close at most the gap
-        } else if (useBias) {
+        } else {
           bias = Math.max(biasRate * s0, -maxPushI)
           massScale = softMass
           impulseScale = softImpulse
@@ -702,7 +728,6 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
         const acc = old + lambda > 0 ? old + lambda : 0
         lambda = acc - old
         rows[q0 + NI] = acc
-        if (!useBias) rows[q0 + SI] += acc // this substep's impulse, once relaxed (events)
         if (lambda > rows[q0 + MNI]) rows[q0 + MNI] = lambda
         vAx -= lambda * mAnx
         vAy -= lambda * mAny
@@ -717,8 +742,8 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
         let massScale = 1
         let impulseScale = 0
         if (s1 > 0) {
-          bias = s1 * invH // speculative: close at most the gap
-        } else if (useBias) {
+          bias = s1 * invH
+        } else {
           bias = Math.max(biasRate * s1, -maxPushI)
           massScale = softMass
           impulseScale = softImpulse
@@ -733,7 +758,6 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
         const acc = old + lambda > 0 ? old + lambda : 0
         lambda = acc - old
         rows[q1 + NI] = acc
-        if (!useBias) rows[q1 + SI] += acc // this substep's impulse, once relaxed (events)
         if (lambda > rows[q1 + MNI]) rows[q1 + MNI] = lambda
         vAx -= lambda * mAnx
         vAy -= lambda * mAny
@@ -747,6 +771,199 @@ function sweepRows(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, useBias, n) 
     const tx = ny,
       ty = -nx
     // friction, point 0, then point 1
+    {
+      const rtA = -rows[q0 + NRA],
+        rtB = -rows[q0 + NRB]
+      const iArtA = iA * rtA,
+        iBrtB = iB * rtB
+      const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + (wB * rtB - wA * rtA)
+      const maxF = mu * rows[q0 + NI]
+      const old = rows[q0 + TI]
+      let acc = old - rows[q0 + TM] * vt
+      if (acc > maxF) acc = maxF
+      else if (acc < -maxF) acc = -maxF
+      const lambda = acc - old
+      rows[q0 + TI] = acc
+      vAx -= lambda * mAny
+      vAy += lambda * mAnx
+      wA -= lambda * iArtA
+      vBx += lambda * mBny
+      vBy -= lambda * mBnx
+      wB += lambda * iBrtB
+    }
+    if (pc === 2) {
+      const rtA = -rows[q1 + NRA],
+        rtB = -rows[q1 + NRB]
+      const iArtA = iA * rtA,
+        iBrtB = iB * rtB
+      const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + (wB * rtB - wA * rtA)
+      const maxF = mu * rows[q1 + NI]
+      const old = rows[q1 + TI]
+      let acc = old - rows[q1 + TM] * vt
+      if (acc > maxF) acc = maxF
+      else if (acc < -maxF) acc = -maxF
+      const lambda = acc - old
+      rows[q1 + TI] = acc
+      vAx -= lambda * mAny
+      vAy += lambda * mAnx
+      wA -= lambda * iArtA
+      vBx += lambda * mBny
+      vBy -= lambda * mBnx
+      wB += lambda * iBrtB
+    }
+    vx[a] = vAx
+    vy[a] = vAy
+    w[a] = wA
+    vx[b] = vBx
+    vy[b] = vBy
+    w[b] = wB
+  }
+}
+
+/**
+ * solveRigid's loop over rows [0, n), alone in its function (docs/architecture.md, "Hot loops").
+ * Every point is rigid: a speculative one closes at most its gap, a touching one takes no bias,
+ * and a two-point row is solved as a block whenever its K is well conditioned.
+ * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} soft
+ * @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {Float64Array} dpx
+ * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs @param {number} n
+ */
+function sweepRigid(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
+  for (let i = 0; i < n; i++) {
+    const invH = soft[6]
+    const o = MROW * i
+    const a = ints[4 * i],
+      b = ints[4 * i + 1],
+      pc = ints[4 * i + 2],
+      round = ints[4 * i + 3]
+    const mA = rows[o + MA],
+      mB = rows[o + MB],
+      iA = rows[o + IA],
+      iB = rows[o + IB]
+    const nx = rows[o + NX],
+      ny = rows[o + NY]
+    const mAnx = mA * nx,
+      mAny = mA * ny,
+      mBnx = mB * nx,
+      mBny = mB * ny
+    let vAx = vx[a],
+      vAy = vy[a],
+      wA = w[a],
+      vBx = vx[b],
+      vBy = vy[b],
+      wB = w[b]
+    const cA = round & 1 ? 0 : dqc[a] - 1,
+      qAs = round & 1 ? 0 : dqs[a],
+      cB = round & 2 ? 0 : dqc[b] - 1,
+      qBs = round & 2 ? 0 : dqs[b]
+    const ddx = dpx[b] - dpx[a],
+      ddy = dpy[b] - dpy[a]
+    const dn = ddx * nx + ddy * ny
+    const q0 = o + P0,
+      q1 = q0 + PSTRIDE
+    const s0 = separationNow(rows, q0, dn, cA, qAs, cB, qBs)
+    const s1 = pc === 2 ? separationNow(rows, q1, dn, cA, qAs, cB, qBs) : 0
+    if (restsApart(rows, o, pc, s0, s1, nx, ny, vAx, vAy, wA, vBx, vBy, wB, invH)) continue
+    let blocked = false
+    // the 2×2 LCP by enumeration (sweepSoft), with K itself: no softness scales it here
+    if (pc === 2 && rows[o + W11] > 0) {
+      blocked = true
+      const dvn = (vBx - vAx) * nx + (vBy - vAy) * ny
+      const vn0 = dvn + wB * rows[q0 + RNB] - wA * rows[q0 + RNA]
+      const vn1 = dvn + wB * rows[q1 + RNB] - wA * rows[q1 + RNA]
+      const bias0 = s0 > 0 ? s0 * invH : 0
+      const bias1 = s1 > 0 ? s1 * invH : 0
+      const k11 = rows[o + K11],
+        k22 = rows[o + K22],
+        k12 = rows[o + K12]
+      const a0 = rows[q0 + NI],
+        a1 = rows[q1 + NI]
+      const b0 = vn0 + bias0 - (k11 * a0 + k12 * a1)
+      const b1 = vn1 + bias1 - (k12 * a0 + k22 * a1)
+      let x0 = -(rows[o + W11] * b0 - rows[o + W12] * b1)
+      let x1 = -(rows[o + W22] * b1 - rows[o + W12] * b0)
+      if (!(x0 >= 0 && x1 >= 0)) {
+        x0 = -rows[q0 + NM] * b0
+        x1 = 0
+        if (!(x0 >= 0 && k12 * x0 + b1 >= 0)) {
+          x0 = 0
+          x1 = -rows[q1 + NM] * b1
+          if (!(x1 >= 0 && k12 * x1 + b0 >= 0)) {
+            if (b0 >= 0 && b1 >= 0) x0 = x1 = 0
+            else {
+              x0 = a0
+              x1 = a1
+            }
+          }
+        }
+      }
+      const d0 = x0 - a0,
+        d1 = x1 - a1
+      rows[q0 + NI] = x0
+      rows[q1 + NI] = x1
+      // after the relax pass, the step impulse holds what the substeps applied (events)
+      rows[q0 + SI] += x0
+      rows[q1 + SI] += x1
+      if (d0 > rows[q0 + MNI]) rows[q0 + MNI] = d0
+      if (d1 > rows[q1 + MNI]) rows[q1 + MNI] = d1
+      const d = d0 + d1
+      vAx -= d * mAnx
+      vAy -= d * mAny
+      wA -= iA * (d0 * rows[q0 + RNA] + d1 * rows[q1 + RNA])
+      vBx += d * mBnx
+      vBy += d * mBny
+      wB += iB * (d0 * rows[q0 + RNB] + d1 * rows[q1 + RNB])
+    }
+    if (!blocked) {
+      // point 0
+      {
+        const bias = s0 > 0 ? s0 * invH : 0
+        const rnA = rows[q0 + RNA],
+          rnB = rows[q0 + RNB]
+        const iArnA = iA * rnA,
+          iBrnB = iB * rnB
+        const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + (wB * rnB - wA * rnA)
+        const old = rows[q0 + NI]
+        let lambda = -rows[q0 + NM] * (vn + bias)
+        const acc = old + lambda > 0 ? old + lambda : 0
+        lambda = acc - old
+        rows[q0 + NI] = acc
+        rows[q0 + SI] += acc
+        if (lambda > rows[q0 + MNI]) rows[q0 + MNI] = lambda
+        vAx -= lambda * mAnx
+        vAy -= lambda * mAny
+        wA -= lambda * iArnA
+        vBx += lambda * mBnx
+        vBy += lambda * mBny
+        wB += lambda * iBrnB
+      }
+      // point 1
+      if (pc === 2) {
+        const bias = s1 > 0 ? s1 * invH : 0
+        const rnA = rows[q1 + RNA],
+          rnB = rows[q1 + RNB]
+        const iArnA = iA * rnA,
+          iBrnB = iB * rnB
+        const vn = (vBx - vAx) * nx + (vBy - vAy) * ny + (wB * rnB - wA * rnA)
+        const old = rows[q1 + NI]
+        let lambda = -rows[q1 + NM] * (vn + bias)
+        const acc = old + lambda > 0 ? old + lambda : 0
+        lambda = acc - old
+        rows[q1 + NI] = acc
+        rows[q1 + SI] += acc
+        if (lambda > rows[q1 + MNI]) rows[q1 + MNI] = lambda
+        vAx -= lambda * mAnx
+        vAy -= lambda * mAny
+        wA -= lambda * iArnA
+        vBx += lambda * mBnx
+        vBy += lambda * mBny
+        wB += lambda * iBrnB
+      }
+    }
+    const mu = rows[o + MU]
+    const tx = ny,
+      ty = -nx
+    // friction, point 0, then point 1 (as in sweepSoft)
     {
       const rtA = -rows[q0 + NRA],
         rtB = -rows[q0 + NRB]
