@@ -501,10 +501,11 @@ function solveAll(world, h, useBias) {
       r0 = segStart[s],
       r1 = segStart[s + 1]
     if (t === JOINT_DISTANCE) solveDistance(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, useBias)
-    else if (t === JOINT_REVOLUTE)
-      solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, useBias, false)
-    else if (t === JOINT_WELD) solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, useBias, true)
-    else if (t === JOINT_POINTER) solvePointer(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h)
+    else if (t === JOINT_REVOLUTE || t === JOINT_WELD) {
+      const weld = t === JOINT_WELD
+      if (useBias) solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld)
+      else relaxPoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld)
+    } else if (t === JOINT_POINTER) solvePointer(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h)
     else if (t === JOINT_ROPE) solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias)
   }
 }
@@ -625,13 +626,16 @@ function solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias) 
 /**
  * Point constraints of rows [r0, r1) (revolute; with weld = true also the relative angle): solve
  * the 2×2 system K·λ = −(Δv + bias) for the shared point,
- * K = (m_A⁻¹ + m_B⁻¹)·1 + I_A⁻¹·[r_A]ₓ² + I_B⁻¹·[r_B]ₓ².
+ * K = (m_A⁻¹ + m_B⁻¹)·1 + I_A⁻¹·[r_A]ₓ² + I_B⁻¹·[r_B]ₓ²; the biased pass (soft, with the
+ * joint's bias rate and mass and impulse scales). The relax pass is relaxPoint: the same solve with
+ * no bias and no softness, a loop of its own so V8 compiles each pass's loop without the other's
+ * branches (the 100 × 100 joint grid 5% faster a step; docs/architecture.md, "Hot loops").
  * @param {Float64Array} rows @param {Int32Array} ab @param {Float64Array} vx @param {Float64Array} vy
  * @param {Float64Array} w @param {Float64Array} ang @param {Float64Array} dpx @param {Float64Array} dpy
  * @param {Float64Array} dqc @param {Float64Array} dqs @param {number} r0 @param {number} r1
- * @param {boolean} useBias @param {boolean} weld
+ * @param {boolean} weld
  */
-function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, useBias, weld) {
+function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld) {
   for (let r = r0; r < r1; r++) {
     const o = ROW * r
     // a weld of a tree was solved exactly by solveWeldTrees
@@ -642,9 +646,9 @@ function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, useBia
       mB = rows[o + MB],
       iA = rows[o + IA],
       iB = rows[o + IB]
-    const br = useBias ? rows[o + BR] : 0
-    const ms = useBias ? rows[o + MS] : 1
-    const is = useBias ? rows[o + IS] : 0
+    const br = rows[o + BR],
+      ms = rows[o + MS],
+      is = rows[o + IS]
     if (weld && iA + iB > 0) {
       // angular part first (Box2D's weld order): C = θ_B − θ_A − θ_ref
       const C = ang[b] - ang[a] - rows[o + REF]
@@ -674,6 +678,58 @@ function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, useBia
     det = 1 / det
     const lx = -ms * det * (k22 * bx - k12 * by) - is * rows[o + PX]
     const ly = -ms * det * (k11 * by - k12 * bx) - is * rows[o + PY]
+    rows[o + PX] += lx
+    rows[o + PY] += ly
+    vx[a] -= mA * lx
+    vy[a] -= mA * ly
+    w[a] = wA - iA * (rAx * ly - rAy * lx)
+    vx[b] += mB * lx
+    vy[b] += mB * ly
+    w[b] = wB + iB * (rBx * ly - rBy * lx)
+  }
+}
+
+/**
+ * Point constraints of rows [r0, r1) in the relax pass (solvePoint's, rigid: no bias, no softness).
+ * @param {Float64Array} rows @param {Int32Array} ab @param {Float64Array} vx @param {Float64Array} vy
+ * @param {Float64Array} w @param {Float64Array} ang @param {Float64Array} dpx @param {Float64Array} dpy
+ * @param {Float64Array} dqc @param {Float64Array} dqs @param {number} r0 @param {number} r1
+ * @param {boolean} weld
+ */
+function relaxPoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld) {
+  for (let r = r0; r < r1; r++) {
+    const o = ROW * r
+    // a weld of a tree was solved exactly by solveWeldTrees
+    if (weld && rows[o + TREE] !== 0) continue
+    const a = ab[2 * r],
+      b = ab[2 * r + 1]
+    const mA = rows[o + MA],
+      mB = rows[o + MB],
+      iA = rows[o + IA],
+      iB = rows[o + IB]
+    if (weld && iA + iB > 0) {
+      // angular part first (Box2D's weld order)
+      const lambda = -(w[b] - w[a]) / (iA + iB)
+      rows[o + PANG] += lambda
+      w[a] -= iA * lambda
+      w[b] += iB * lambda
+    }
+    const rAx = dqc[a] * rows[o + RAX] - dqs[a] * rows[o + RAY],
+      rAy = dqs[a] * rows[o + RAX] + dqc[a] * rows[o + RAY]
+    const rBx = dqc[b] * rows[o + RBX] - dqs[b] * rows[o + RBY],
+      rBy = dqs[b] * rows[o + RBX] + dqc[b] * rows[o + RBY]
+    const wA = w[a],
+      wB = w[b]
+    const cx = vx[b] - wB * rBy - vx[a] + wA * rAy
+    const cy = vy[b] + wB * rBx - vy[a] - wA * rAx
+    const k11 = mA + mB + rAy * rAy * iA + rBy * rBy * iB
+    const k12 = -rAy * rAx * iA - rBy * rBx * iB
+    const k22 = mA + mB + rAx * rAx * iA + rBx * rBx * iB
+    let det = k11 * k22 - k12 * k12
+    if (det === 0) continue
+    det = 1 / det
+    const lx = -det * (k22 * cx - k12 * cy)
+    const ly = -det * (k11 * cy - k12 * cx)
     rows[o + PX] += lx
     rows[o + PY] += ly
     vx[a] -= mA * lx
