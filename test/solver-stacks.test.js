@@ -4,7 +4,7 @@
 // sleeping on, base 40 and 60 fall asleep within 15 s and nothing wakes by itself; a 1000:1
 // stack holds within 2 cm; at 10⁶:1 no box ever passes through the static ground.
 import { describe, expect, it } from 'vitest'
-import { loadScene, spawnBox, step, stepN } from '../src/index.js'
+import { createRng, loadScene, spawnBox, spawnCircle, step, stepN } from '../src/index.js'
 import pyramid from '../scenes/pyramid.js'
 import { rigidWorld } from './helpers/rigid.js'
 
@@ -89,4 +89,49 @@ describe('heavy on light', () => {
     }
     expect(lowest).toBeLessThan(0)
   })
+})
+
+// A deep pile of discs, as games pile balls: 2,000 discs (r 0.2–0.4 m) dropped in rows of 22 into
+// a 20 m box, about 45 layers. At rest from 10 s on, no disc should move faster than 0.5 m/s.
+describe('a deep pile of discs stays at rest', () => {
+  /** @param {Partial<import('../src/settings.js').WorldSettings>} settings @returns {number} m/s */
+  function peakSpeedAfterSettling(settings) {
+    const world = rigidWorld({ capacity: 4096, enableSleep: false, ...settings })
+    const W = 20
+    spawnBox(world, { x: W / 2, y: 1, width: W + 4, height: 2, type: 'static' })
+    spawnBox(world, { x: -1, y: -100, width: 2, height: 200, type: 'static' })
+    spawnBox(world, { x: W + 1, y: -100, width: 2, height: 200, type: 'static' })
+    const rng = createRng(1)
+    const cols = Math.floor(W / 0.9)
+    for (let i = 0; i < 2000; i++)
+      spawnCircle(world, {
+        x: 0.45 + (i % cols) * 0.9 + rng.range(-0.04, 0.04),
+        y: -2 - Math.floor(i / cols) * 0.9,
+        radius: rng.range(0.2, 0.4),
+        friction: 0.4,
+        restitution: 0.1,
+      })
+    const V = world.components.Velocity
+    let peak = 0
+    for (let s = 1; s <= 1200; s++) {
+      step(world)
+      if (s < 600) continue
+      for (const e of world.q.dynamic.dense) peak = Math.max(peak, Math.hypot(V.x[e], V.y[e]))
+    }
+    return peak
+  }
+
+  // Not yet: with mass scaling (the default) the pile erupts now and then, a disc at 5.75 m/s at
+  // 16.5 s here (the bench's rain 4000, 91 layers: 96 m/s at 25 s). The warm start re-applies
+  // last step's impulses, which balance the support rows' scaled masses (a loaded body is
+  // solved as m + M in its support rows, as m in the others); when a body's supported mass M
+  // drops in one step (a support link above it opens), those impulses act on its real mass:
+  // a kick of about (1 + M/m)·g·h a substep (README "Known limits").
+  it.fails('with mass scaling (the default): every disc slower than 0.5 m/s from 10 s to 20 s', () => {
+    expect(peakSpeedAfterSettling({})).toBeLessThan(0.5)
+  }, 120_000)
+
+  it('with mass scaling off: every disc slower than 0.5 m/s from 10 s to 20 s', () => {
+    expect(peakSpeedAfterSettling({ massScaling: false })).toBeLessThan(0.5)
+  }, 120_000)
 })
