@@ -1,7 +1,7 @@
 import { emitContactEvents } from '../src/collision/events.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
-import { computeSupport, createSupport } from '../src/solver/support.js'
+import { computeSupport, createSupport, supportWeight } from '../src/solver/support.js'
 
 /**
  * The soft-step contact solver (Box2D v3 / Solver2D "soft step"; Catto, "Solver2D", 2024).
@@ -116,7 +116,9 @@ const SOFT_RIGID = 4
  * its twin, and Gauss–Seidel needs about as many iterations as the mass ratio to carry the load
  * down (a 1000:1 stack passes through the ground). So in the support contacts (normal within
  * 60° of gravity) of a body that carries weight, that body is solved as if it weighed its own
- * mass plus the mass resting on it
+ * mass plus the mass resting on it, times the contact's support weight (1 within 45° of
+ * gravity, falling to 0 at 60°: src/solver/support.js, supportWeight, which says why the masses
+ * must not jump when a normal crosses an angle)
  * (src/solver/support.js: geometric, from this step's contacts). The lower bodies of a stack then
  * act as heavy spacers: every contact in the column sees an effective mass of the order of the
  * load it carries, so each deflects like a contact of equal boxes (≈ g/ω², sub-millimetre) and
@@ -266,15 +268,18 @@ function writeRows(C, rows, ints, pushScale, soft, softIn, S, invMass, invInerti
     // meets the crates' real masses and knocks them over
     // |g| as computeSupport found it (sup is null without gravity)
     const cg = sup !== null ? (C.normalX[i] * g.x + C.normalY[i] * g.y) / gDir[2] : 0
-    if (sup !== null && (cg >= 0.5 || cg <= -0.5)) {
-      // solved as mass m + M (M: the mass resting on the body): 1/m → 1/(m + M), inertia alike
+    // the contact's weight as a support link (1 within 45° of gravity, 0 from 60°: the masses do
+    // not jump when a normal crosses an angle; src/solver/support.js)
+    const sw = sup !== null ? supportWeight(cg) : 0
+    if (sw > 0 && sup !== null) {
+      // solved as mass m + w·M (M: the mass resting on the body): 1/m → 1/(m + w·M), inertia alike
       if (mA > 0 && sup[a] > 0) {
-        const f = 1 / (1 + sup[a] * mA)
+        const f = 1 / (1 + sw * sup[a] * mA)
         mA *= f
         iA *= f
       }
       if (mB > 0 && sup[b] > 0) {
-        const f = 1 / (1 + sup[b] * mB)
+        const f = 1 / (1 + sw * sup[b] * mB)
         mB *= f
         iB *= f
       }

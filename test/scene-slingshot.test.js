@@ -30,8 +30,15 @@ function shoot(w, px, py) {
   step(w)
 }
 
-/** 2 m back and 6° down: the ball leaves at 22 m/s, 6° up, into the upper crates and the top target */
-const GOOD = [2 * Math.cos((6 * Math.PI) / 180), -2 * Math.sin((6 * Math.PI) / 180)]
+/**
+ * 2 m back and 6.5° down: the ball leaves at 22 m/s, 6.5° up, into the upper crates; the tower
+ * tumbles and throws the top target off (step 129 after the shot). The shot's outcome goes through
+ * the tumble, which is chaotic: of the shots from 5° to 8° in half degrees, 5.5°, 6° and 6.5°
+ * scored, and after the support weights of the mass scaling changed (src/solver/support.js)
+ * 5.5°, 6.5° and 7°. The 6° shot used before lost its target; 6.5° scores at the same step under
+ * both, and its tower is asleep within 0.1 s of the turn's end under both (5.5°: 17 s).
+ */
+const GOOD = [2 * Math.cos((6.5 * Math.PI) / 180), -2 * Math.sin((6.5 * Math.PI) / 180)]
 
 /** @param {any} w */
 function settle(w) {

@@ -121,13 +121,13 @@ describe('a deep pile of discs stays at rest', () => {
     return peak
   }
 
-  // Not yet: with mass scaling (the default) the pile erupts now and then, a disc at 5.75 m/s at
-  // 16.5 s here (the bench's rain 4000, 91 layers: 96 m/s at 25 s). The warm start re-applies
-  // last step's impulses, which balance the support rows' scaled masses (a loaded body is
-  // solved as m + M in its support rows, as m in the others); when a body's supported mass M
-  // drops in one step (a support link above it opens), those impulses act on its real mass:
-  // a kick of about (1 + M/m)·g·h a substep (README "Known limits").
-  it.fails('with mass scaling (the default): every disc slower than 0.5 m/s from 10 s to 20 s', () => {
+  // With mass scaling (the default) this pile erupted now and then before the support links were
+  // weighted: a disc at 5.75 m/s at 16.5 s (the bench's rain 4000, 91 layers: 96 m/s at 25 s).
+  // Discs dropped in columns pack with their diagonal contacts at 60° to gravity, where a hard cut
+  // flipped them in and out of the support graph from step to step; a body whose supported mass
+  // dropped that way was kicked by the warm start, whose impulses balanced its scaled mass, by
+  // about (1 + M/m)·g·h a substep (src/solver/support.js, supportWeight).
+  it('with mass scaling (the default): every disc slower than 0.5 m/s from 10 s to 20 s', () => {
     expect(peakSpeedAfterSettling({})).toBeLessThan(0.5)
   }, 120_000)
 

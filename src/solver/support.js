@@ -3,12 +3,21 @@
  * (systems/solve-contacts.js, "Stacks and heavy-on-light").
  *
  * From this step's contacts: a manifold whose normal is within 60° of gravity is a support
- * link from its upper body (the one the normal leaves, along −g) to its lower body. Bodies are
- * ranked from the top down by their height along gravity, and each body passes its own mass
- * plus everything it carries, split equally between its supports, to the dynamic bodies below
- * it (a static support takes its share out of the system). Geometric, so it needs no history:
- * a freshly built pyramid knows its loads on the first step, and loads cannot feed back
- * through the solver's impulses.
+ * link from its upper body (the one the normal leaves, along −g) to its lower body, with a
+ * weight (supportWeight) that is 1 within 45° of gravity and falls linearly to 0 at 60°. Bodies
+ * are ranked from the top down by their height along gravity, and each body passes its own mass
+ * plus everything it carries to the dynamic bodies below it, to each link its weight's share
+ * (a static support takes its share out of the system); links that weigh less than 1 in all pass
+ * only that fraction. Geometric, so it needs no history: a freshly built pyramid knows its loads
+ * on the first step, and loads cannot feed back through the solver's impulses.
+ *
+ * Why a weight and not the 60° cut alone: the loads must not jump when a contact's normal
+ * crosses the cut. Discs dropped in columns pack with their diagonal contacts at 60° to gravity,
+ * right on it, and a cut flipped them in and out of the support graph from step to step; a body
+ * whose load dropped that way was kicked by the warm start, whose impulses balanced its scaled
+ * mass (systems/solve-contacts.js, "Stacks and heavy-on-light"): a disc of a 45-layer pile reached
+ * 5.75 m/s (test/solver-stacks.test.js). Contacts within 45° of gravity (a box on a box, a disc
+ * on discs packed in rows) weigh 1, as they did under the cut.
  *
  * Cost O(c + b) per step for c manifolds over b bodies once the order has formed: the height
  * order persists from step to step and is repaired by insertion sort (the bodies of a pile move
@@ -27,7 +36,7 @@ export function createSupport(capacity) {
     supported: new Float64Array(capacity),
     height: new Float64Array(capacity),
     rank: new Int32Array(capacity),
-    supports: new Int32Array(capacity),
+    supports: new Float64Array(capacity),
     stamp: new Uint32Array(capacity),
     member: new Uint32Array(capacity),
     placed: new Uint32Array(capacity),
@@ -41,6 +50,7 @@ export function createSupport(capacity) {
     linkOrder: new Int32Array(1024),
     upper: new Int32Array(1024),
     lower: new Int32Array(1024),
+    weight: new Float64Array(1024),
   }
 }
 
@@ -49,7 +59,7 @@ export function createSupport(capacity) {
  * @property {Float64Array} supported  kg resting on body e (valid for the bodies of this step's contacts)
  * @property {Float64Array} height     position along gravity, m (larger = lower)
  * @property {Int32Array} rank         order from the top
- * @property {Int32Array} supports     how many support links hold e up
+ * @property {Float64Array} supports   the summed weight of the support links that hold e up
  * @property {Uint32Array} stamp       e was seen in generation `gen`
  * @property {Uint32Array} member      e is a dynamic body of this step's contacts (generation `gen`)
  * @property {Uint32Array} placed      e is in this step's order (generation `gen`)
@@ -64,6 +74,7 @@ export function createSupport(capacity) {
  * @property {Int32Array} linkOrder    support links in order of their upper body's rank
  * @property {Int32Array} upper        support links
  * @property {Int32Array} lower
+ * @property {Float64Array} weight     each link's weight (supportWeight)
  */
 
 /**
@@ -113,27 +124,15 @@ export function computeSupport(S, C, count, px, py, mass, invMass, g) {
     S.linkOrder = new Int32Array(2 * C.capacity)
     S.upper = new Int32Array(2 * C.capacity)
     S.lower = new Int32Array(2 * C.capacity)
+    S.weight = new Float64Array(2 * C.capacity)
   }
   S.start.fill(0, 0, n + 1)
-  const nl = findLinks(
-    S.rank,
-    S.supports,
-    S.upper,
-    S.lower,
-    S.start,
-    S.dir,
-    C.bodyA,
-    C.bodyB,
-    C.normalX,
-    C.normalY,
-    count,
-    invMass,
-  )
+  const nl = findLinks(S.rank, S.supports, S.upper, S.lower, S.weight, S.start, S.dir, C, count, invMass)
   // links in order of their upper body's rank, and of discovery within a rank: a body's load is
   // complete before it is passed on
   prefixSum(S.start, n)
   bucketLinks(S.linkOrder, S.start, S.rank, S.upper, nl)
-  passLoads(S.linkOrder, S.upper, S.lower, S.supported, S.supports, mass, nl)
+  passLoads(S.linkOrder, S.upper, S.lower, S.weight, S.supported, S.supports, mass, nl)
   return S.supported
 }
 
@@ -142,7 +141,7 @@ export function computeSupport(S, C, count, px, py, mass, invMass, g) {
  * their support fields reset and their heights along gravity; −1 (before writing anything) when
  * g is zero. The arrays are SupportScratch's, handed in (read from S in the loop, V8 would load
  * each again at every body: the call to findDirection may change S).
- * @param {Uint32Array} stamp @param {Float64Array} supported @param {Int32Array} supports
+ * @param {Uint32Array} stamp @param {Float64Array} supported @param {Float64Array} supports
  * @param {Float64Array} height @param {Uint32Array} member @param {Int32Array} bodies @param {Float64Array} dir
  * @param {Int32Array} bodyA @param {Int32Array} bodyB @param {number} count
  * @param {Float64Array} px @param {Float64Array} py @param {Float64Array} invMass
@@ -240,26 +239,48 @@ function rankOrder(order, rank, n) {
 }
 
 /**
- * The support links of manifolds [0, count) (into upper, lower; counted per upper body's rank in
- * start, shifted by one); returns how many. dir: SupportScratch.dir, found by collectBodies.
- * @param {Int32Array} rank @param {Int32Array} supports @param {Int32Array} upper @param {Int32Array} lower
- * @param {Int32Array} start @param {Float64Array} dir @param {Int32Array} bodyA @param {Int32Array} bodyB
- * @param {Float64Array} nx @param {Float64Array} ny @param {number} count @param {Float64Array} invMass
+ * A contact's weight as a support link, from cg = cos of its normal's angle to gravity: 1 within
+ * 45° (|cg| ≥ cos 45°), falling linearly in |cg| to 0 at 60° (|cg| = ½), 0 beyond. Continuous, so
+ * a load never jumps when a normal crosses an angle (see the header). The contact solver scales
+ * a support contact's masses by the same weight (writeRows).
+ * @param {number} cg
  */
-function findLinks(rank, supports, upper, lower, start, dir, bodyA, bodyB, nx, ny, count, invMass) {
+export function supportWeight(cg) {
+  const c = cg < 0 ? -cg : cg
+  return c >= SUPPORT_FULL ? 1 : c > 0.5 ? (c - 0.5) / (SUPPORT_FULL - 0.5) : 0
+}
+
+/** cos 45°: a contact within 45° of gravity is a whole support link */
+const SUPPORT_FULL = Math.SQRT1_2
+
+/**
+ * The support links of manifolds [0, count) (into upper, lower, weight; counted per upper body's
+ * rank in start, shifted by one); returns how many. dir: SupportScratch.dir, found by collectBodies.
+ * @param {Int32Array} rank @param {Float64Array} supports @param {Int32Array} upper @param {Int32Array} lower
+ * @param {Float64Array} weight @param {Int32Array} start @param {Float64Array} dir
+ * @param {import('../collision/contact-store.js').ContactStore} C @param {number} count
+ * @param {Float64Array} invMass
+ */
+function findLinks(rank, supports, upper, lower, weight, start, dir, C, count, invMass) {
+  const bodyA = C.bodyA,
+    bodyB = C.bodyB,
+    nx = C.normalX,
+    ny = C.normalY
   let nl = 0
   for (let i = 0; i < count; i++) {
     const cg = nx[i] * dir[3] + ny[i] * dir[4]
-    if (cg > -0.5 && cg < 0.5) continue
+    const wl = supportWeight(cg)
+    if (wl === 0) continue
     // the normal points from A to B: along gravity means B is below A
     const up = cg > 0 ? bodyA[i] : bodyB[i]
     const lo = cg > 0 ? bodyB[i] : bodyA[i]
     if (invMass[up] === 0) continue
     if (invMass[lo] !== 0 && rank[lo] <= rank[up]) continue // not below it after all
-    supports[up]++
+    supports[up] += wl
     if (invMass[lo] === 0) continue
     upper[nl] = up
     lower[nl] = lo
+    weight[nl] = wl
     start[rank[up] + 1]++
     nl++
   }
@@ -280,15 +301,19 @@ function bucketLinks(linkOrder, start, rank, upper, nl) {
 }
 
 /**
- * Each upper body passes its mass and load, shared among its supports, to the body below.
+ * Each upper body passes its mass and load to the bodies below, to each link its weight over the
+ * body's summed weight, or over 1 when that is less (then only that fraction is passed: a body
+ * on links near 60° leans on its side contacts too, and the load fades out continuously).
  * @param {Int32Array} linkOrder @param {Int32Array} upper @param {Int32Array} lower
- * @param {Float64Array} supported @param {Int32Array} supports @param {Float64Array} mass @param {number} nl
+ * @param {Float64Array} weight @param {Float64Array} supported @param {Float64Array} supports
+ * @param {Float64Array} mass @param {number} nl
  */
-function passLoads(linkOrder, upper, lower, supported, supports, mass, nl) {
+function passLoads(linkOrder, upper, lower, weight, supported, supports, mass, nl) {
   for (let k = 0; k < nl; k++) {
     const l = linkOrder[k]
     const up = upper[l]
-    supported[lower[l]] += (mass[up] + supported[up]) / supports[up]
+    const total = supports[up]
+    supported[lower[l]] += ((mass[up] + supported[up]) * weight[l]) / (total > 1 ? total : 1)
   }
 }
 
