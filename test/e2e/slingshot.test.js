@@ -43,8 +43,8 @@ describe('slingshot in the gallery', () => {
       expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.scenePointer)).toBe(true)
       expect(await hudMetric(page, 'score')).toBe('0')
       expect(await hudMetric(page, 'shots')).toBe('3')
-      // the shot the headless test knows knocks the tower: 2 m back, 6° below the horizontal
-      const a = (6 * Math.PI) / 180
+      // the shot the headless test knows knocks the tower: 2 m back, 6.5° below the horizontal
+      const a = (6.5 * Math.PI) / 180
       const from = await pagePoint(page, SLING.x, SLING.y)
       const to = await pagePoint(page, SLING.x - 2 * Math.cos(a), SLING.y + 2 * Math.sin(a))
       await page.mouse.move(from.x, from.y)
