@@ -127,7 +127,21 @@ export function computeSupport(S, C, count, px, py, mass, invMass, g) {
     S.weight = new Float64Array(2 * C.capacity)
   }
   S.start.fill(0, 0, n + 1)
-  const nl = findLinks(S.rank, S.supports, S.upper, S.lower, S.weight, S.start, S.dir, C, count, invMass)
+  const nl = findLinks(
+    S.rank,
+    S.supports,
+    S.upper,
+    S.lower,
+    S.weight,
+    S.start,
+    S.dir,
+    C.bodyA,
+    C.bodyB,
+    C.normalX,
+    C.normalY,
+    count,
+    invMass,
+  )
   // links in order of their upper body's rank, and of discovery within a rank: a body's load is
   // complete before it is passed on
   prefixSum(S.start, n)
@@ -257,15 +271,11 @@ const SUPPORT_FULL = Math.SQRT1_2
  * The support links of manifolds [0, count) (into upper, lower, weight; counted per upper body's
  * rank in start, shifted by one); returns how many. dir: SupportScratch.dir, found by collectBodies.
  * @param {Int32Array} rank @param {Float64Array} supports @param {Int32Array} upper @param {Int32Array} lower
- * @param {Float64Array} weight @param {Int32Array} start @param {Float64Array} dir
- * @param {import('../collision/contact-store.js').ContactStore} C @param {number} count
+ * @param {Float64Array} weight @param {Int32Array} start @param {Float64Array} dir @param {Int32Array} bodyA
+ * @param {Int32Array} bodyB @param {Float64Array} nx @param {Float64Array} ny @param {number} count
  * @param {Float64Array} invMass
  */
-function findLinks(rank, supports, upper, lower, weight, start, dir, C, count, invMass) {
-  const bodyA = C.bodyA,
-    bodyB = C.bodyB,
-    nx = C.normalX,
-    ny = C.normalY
+function findLinks(rank, supports, upper, lower, weight, start, dir, bodyA, bodyB, nx, ny, count, invMass) {
   let nl = 0
   for (let i = 0; i < count; i++) {
     const cg = nx[i] * dir[3] + ny[i] * dir[4]
