@@ -9,7 +9,7 @@
  * order is deterministic (it depends only on positions and ids, never on hash-table history).
  * Pure: arrays in, pairs out; no ECS imports.
  */
-import { pairCanMove } from './broadphase-sap.js'
+import { pairCanMove, sharesNegativeGroup } from './broadphase-sap.js'
 
 /** @param {number} n bodies the scratch must hold */
 export function createGridScratch(n) {
@@ -265,7 +265,7 @@ function largePairs(g, ids, aabb, cls, out, count, every, group) {
         aabb[ob + 3] < aabb[oa + 1]
       )
         continue
-      if (group !== null && group[a] < 0 && group[a] === group[b]) continue
+      if (sharesNegativeGroup(group, a, b)) continue
       if (count === cap) return -1
       out[2 * count] = a
       out[2 * count + 1] = b

@@ -95,6 +95,25 @@ export function sweepPairs(order, n, aabb, cls, out, axis) {
 }
 
 /**
+ * Whether shapes a and b share a negative collision group: they never collide, so every builder
+ * of the pair list (sweep, grid, repair) leaves their pair out, as Box2D's broad phase applies its
+ * filter (the narrow phase keeps its full layer, mask and group test).
+ * @param {Int32Array | null} group CollisionFilter.group, or null when no shape has a group
+ * @param {number} a @param {number} b
+ */
+export function sharesNegativeGroup(group, a, b) {
+  return group !== null && group[a] < 0 && group[a] === group[b]
+}
+
+/**
+ * The key of the pair {a, b} whatever their order, lo · keyBase + hi (the repair's scratch table).
+ * @param {number} a @param {number} b @param {number} keyBase more than any collider id
+ */
+function unorderedPairKey(a, b, keyBase) {
+  return a < b ? a * keyBase + b : b * keyBase + a
+}
+
+/**
  * Every pair whose boxes overlap, whatever the bodies' motion classes (the persistent list that
  * filterPairs narrows each step). Same order and overflow contract as sweepPairs.
  *
@@ -107,7 +126,7 @@ export function sweepPairs(order, n, aabb, cls, out, axis) {
  * @param {number} axis
  * @param {Float64Array} sorted scratch, length ≥ 4·n
  * @param {Int32Array | null} [group] collision groups (CollisionFilter.group): two shapes that share
- *   a negative group never collide, so their pair is left out (see NEVER in updatePairs)
+ *   a negative group never collide, so their pair is left out (sharesNegativeGroup)
  * @returns {number}
  */
 export function sweepAllPairs(order, n, aabb, out, axis, sorted, group = null) {
@@ -144,7 +163,7 @@ function sweepSortedBoxes(order, n, out, sorted, group) {
     for (let j = i + 1; j < n; j++) {
       if (sorted[4 * j] > aMaxU) break
       if (sorted[4 * j + 2] > aMaxV || sorted[4 * j + 3] < aMinV) continue
-      if (group !== null && group[order[i]] < 0 && group[order[i]] === group[order[j]]) continue
+      if (sharesNegativeGroup(group, order[i], order[j])) continue
       if (count === out.length >> 1) return -1
       out[2 * count] = order[i]
       out[2 * count + 1] = order[j]
@@ -373,7 +392,7 @@ function keepUnmovedPairs(all, nAll, moved, memo, dropped, droppedMemo, keyBase)
     if (moved[a] === 1 || moved[b] === 1) {
       droppedMemo[2 * nd] = memo[2 * p]
       droppedMemo[2 * nd + 1] = memo[2 * p + 1]
-      pairTableSet(dropped, a < b ? a * keyBase + b : b * keyBase + a, nd)
+      pairTableSet(dropped, unorderedPairKey(a, b, keyBase), nd)
       nd++
       continue
     }
@@ -431,7 +450,7 @@ function addMovedPairs(
         if (moved[b] === 1 && b < a) continue // that pair is added by b
         if (aabb[4 * b + 2 + u] < aMinU || bMinU > aMaxU) continue
         if (aabb[4 * b + v] > aMaxV || aabb[4 * b + 2 + v] < aMinV) continue
-        if (group !== null && group[a] < 0 && group[a] === group[b]) continue
+        if (sharesNegativeGroup(group, a, b)) continue
         if (count === cap) return -1
         all[2 * count] = a
         all[2 * count + 1] = b
@@ -443,7 +462,7 @@ function addMovedPairs(
       const b = statics[s]
       if (aabb[4 * b + u] > aMaxU || aabb[4 * b + 2 + u] < aMinU) continue
       if (aabb[4 * b + v] > aMaxV || aabb[4 * b + 2 + v] < aMinV) continue
-      if (group !== null && group[a] < 0 && group[a] === group[b]) continue
+      if (sharesNegativeGroup(group, a, b)) continue
       if (count === cap) return -1
       all[2 * count] = a
       all[2 * count + 1] = b
@@ -464,7 +483,7 @@ function restoreMemos(all, kept, count, memo, dropped, droppedMemo, keyBase, ste
   for (let q = kept; q < count; q++) {
     const a = all[2 * q],
       b = all[2 * q + 1]
-    const d = pairTableGet(dropped, a < b ? a * keyBase + b : b * keyBase + a)
+    const d = pairTableGet(dropped, unorderedPairKey(a, b, keyBase))
     memo[2 * q] = d >= 0 ? droppedMemo[2 * d] : -1
     memo[2 * q + 1] = d >= 0 ? droppedMemo[2 * d + 1] : step - 1
   }
