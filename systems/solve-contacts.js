@@ -270,7 +270,7 @@ function writeRows(C, rows, ints, pushScale, soft, softIn, S, invMass, invInerti
     const cg = sup !== null ? (C.normalX[i] * g.x + C.normalY[i] * g.y) / gDir[2] : 0
     // the contact's weight as a support link (1 within 45° of gravity, 0 from 60°: the masses do
     // not jump when a normal crosses an angle; src/solver/support.js)
-    const sw = sup !== null ? supportWeight(cg) : 0
+    const sw = supportWeight(cg) // 0 without gravity (cg is 0 then)
     if (sw > 0 && sup !== null) {
       // solved as mass m + w·M (M: the mass resting on the body): 1/m → 1/(m + w·M), inertia alike
       if (mA > 0 && sup[a] > 0) {
