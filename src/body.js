@@ -17,8 +17,15 @@ import {
 } from 'bitecs'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { pairKey, removeManifoldsOf } from './collision/contact-store.js'
-import { dropSensorPairs, pushEvent } from './collision/events.js'
+import {
+  cancelPendingEnds,
+  dropSensorPairs,
+  dropStepEventsOf,
+  pushEvent,
+  remapBeginManifolds,
+} from './collision/events.js'
 import { resolveMaterial } from './materials.js'
+import { defer, isLocked, lock, unlock } from './structure.js'
 import { resetSolverBody } from './world.js'
 import {
   makeBox,
@@ -697,28 +704,72 @@ export function spawnSpring(world, o) {
  * removed id), its sensor overlaps (`sensorEnd` likewise), the joints and springs holding it
  * and their no-collide pairs, and its polygon's vertex slots (reused by the next polygon of the
  * same vertex count). The id's generation is bumped: handles to it go stale.
+ *
+ * Called while a step is between its detection and its sleep update (from a preSolve, wake or
+ * sleep hook, or a Detect, Substep or PostSolve system) or from a bodyRemoved hook, the removal
+ * is queued and applied at the end of the PostSolve phase (or of the removal); until then the
+ * body takes part in the step (src/structure.js). A second request meanwhile is a no-op.
  * @param {PhysicsWorld} world
  * @param {number} e
  */
 export function removeBody(world, e) {
   e = entityId(world, 'removeBody', 'e', e)
   const c = world.components
-  if (hasComponent(world, e, c.Joint) && !hasComponent(world, e, c.Body)) {
-    removeJointEntity(world, e)
-    return
-  }
   if (hasComponent(world, e, c.Part))
     throw new Error(
       `removeBody: e ${e} is a shape of compound body ${c.Shape.body[e]}, not a body; remove the body`,
     )
+  if (isLocked(world)) {
+    // inside a step (a hook, a system) or another removal: applied at the lock's end
+    // (src/structure.js); a second request for the same body is a no-op
+    const S = world.structure
+    if (S.removing.has(e)) return
+    S.removing.add(e)
+    const gen = world.generation[e]
+    defer(world, () => {
+      if (world.generation[e] === gen) removeBodyNow(world, e)
+    })
+    return
+  }
+  removeBodyNow(world, e)
+}
+
+/**
+ * Remove a live body, joint or spring now (removeBody's work, under the structure lock so that
+ * what its hooks remove waits until it is done).
+ * @param {PhysicsWorld} world @param {number} e a live id
+ */
+function removeBodyNow(world, e) {
+  lock(world, false)
+  try {
+    removeLocked(world, e)
+  } finally {
+    unlock(world, false)
+  }
+}
+
+/**
+ * @param {PhysicsWorld} world @param {number} e a live id
+ */
+function removeLocked(world, e) {
+  const c = world.components
+  if (hasComponent(world, e, c.Joint) && !hasComponent(world, e, c.Body)) {
+    removeJointEntity(world, e)
+    return
+  }
+  // removed at the end of its step: that step's begin events of the body go (src/structure.js)
+  const dropped = world.structure.endOfStep ? dropStepEventsOf(world.events, e) : null
   const removed = world.pipeline ? world.pipeline.hooks.bodyRemoved : []
   for (let i = 0; i < removed.length; i++) removed[i](world, e)
   const pending = world.pendingEvents
+  // events of this step keep naming their own manifold (or none) across the compaction
+  remapBeginManifolds(world.events, world.contacts, e, false)
   removeManifoldsOf(world.contacts, e, (a, b, sa, sb) => {
     pushEvent(pending, 'end', a, b, -1, sa, sb)
   })
   removeManifoldsOf(world.contactsPrev, e, null)
   if (world.broadphase) dropSensorPairs(world.broadphase.sensors, pending, e, c.Shape.body)
+  if (dropped !== null) cancelPendingEnds(pending, dropped)
   const free = world.shapes.free
   if (hasComponent(world, e, c.Polygon)) {
     const n = c.Polygon.count[e]

@@ -30,10 +30,11 @@ import {
   writeBody,
 } from './body.js'
 import { removeManifoldsOfShape } from './collision/contact-store.js'
-import { dropSensorPairsOfShape, pushEvent } from './collision/events.js'
+import { dropSensorPairsOfShape, pushEvent, remapBeginManifolds } from './collision/events.js'
 import { resolveMaterial } from './materials.js'
 import { decomposePolygon } from './math/decompose.js'
 import { makeBox, polygonArea, polygonInertia, recenterPolygon, validatePolygon } from './math/polygon.js'
+import { defer, isLocked } from './structure.js'
 import { resetSolverBody } from './world.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -612,7 +613,16 @@ export function removeShape(world, shape) {
   // the remaining parts' offsets are about the old centre: the new one is their mass centre
   const mp = massOver(world, rest, null, 0, 0)
   checkMass(world, where, b, mp)
+  if (isLocked(world)) {
+    // inside a step: applied when it ends (src/structure.js), if the part is still there then
+    const gen = world.generation[s]
+    defer(world, () => {
+      if (world.generation[s] === gen && shapesOf(world, b).length > 1) removeShape(world, s)
+    })
+    return
+  }
   const pending = world.pendingEvents
+  remapBeginManifolds(world.events, world.contacts, s, true)
   removeManifoldsOfShape(world.contacts, s, (a, bb, sa, sb) => {
     pushEvent(pending, 'end', a, bb, -1, sa, sb)
   })

@@ -26,7 +26,7 @@ import { entityId } from './body.js'
  * @property {number} ny       (0, 0 for end and sensor events: no manifold)
  * @property {number} speed    approach speed at the start of the step, m/s (begin only, else 0)
  * @property {number} impulse  whole normal impulse of the impact, N·s, restitution included (begin only)
- * @property {number} manifold index into world.contacts (begin), −1 otherwise
+ * @property {number} manifold index into world.contacts (begin), −1 otherwise (and once a removal dropped the manifold)
  * @property {number} shape    e's shape in the event (a compound's part; e itself for a body with its own shape)
  * @property {number} otherShape the other body's shape
  */
@@ -67,7 +67,6 @@ export function contactsOf(world, e, kind, out) {
     throw new Error(`${where}: out must be an array to fill, got ${String(out)}`)
   const res = out ?? []
   const list = world.events[kind]
-  const C = world.contacts
   let n = 0
   for (let k = 0; k < list.count; k++) {
     const a = list.a[k],
@@ -82,8 +81,10 @@ export function contactsOf(world, e, kind, out) {
     r.shape = a === id ? list.shapeA[k] : list.shapeB[k]
     r.otherShape = a === id ? list.shapeB[k] : list.shapeA[k]
     r.manifold = m
-    r.nx = m >= 0 ? sign * C.normalX[m] + 0 : 0
-    r.ny = m >= 0 ? sign * C.normalY[m] + 0 : 0
+    // the event's own copy of the normal (begin; 0 for the others): valid for the whole step,
+    // whatever a consumer removes in between
+    r.nx = sign * list.nx[k] + 0
+    r.ny = sign * list.ny[k] + 0
     r.speed = list.speed[k]
     r.impulse = list.impulse[k]
     n++

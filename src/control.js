@@ -13,6 +13,7 @@ import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'
 import { entityId, finite, wakeBody } from './body.js'
 import { syncBodyParts } from './compound.js'
 import { polygonArea, polygonInertia } from './math/polygon.js'
+import { defer, isLocked } from './structure.js'
 import { resetSolverBody } from './world.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -300,6 +301,14 @@ export function setBodyType(world, e, type) {
     if (!(density > 0)) density = 1
     mass = density * area
     inertia = density * J
+  }
+  if (isLocked(world)) {
+    // inside a step the type queries are being iterated: applied when it ends (src/structure.js)
+    const gen = world.generation[id]
+    defer(world, () => {
+      if (world.generation[id] === gen) setBodyType(world, id, type)
+    })
+    return
   }
   const was = typeOf(world, id)
   // wake first, while the sleep system still sees the old type (it wakes the island)

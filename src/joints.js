@@ -7,6 +7,7 @@ import { addComponent, hasComponent } from 'bitecs'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_ROPE, JOINT_WELD } from '../components/joint.js'
 import { pairKey } from './collision/contact-store.js'
 import { entityId, finite, newEntity, removeJointEntity, wakeBody } from './body.js'
+import { defer, isLocked } from './structure.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -256,6 +257,14 @@ export function spawnPointerJoint(world, o) {
 export function removeJoint(world, e) {
   const id = entityId(world, 'removeJoint', 'e', e)
   if (!hasComponent(world, id, world.components.Joint)) throw new Error(`removeJoint: ${e} is not a joint`)
+  if (isLocked(world)) {
+    // inside a step: applied when it ends (src/structure.js), unless its body went first
+    const gen = world.generation[id]
+    defer(world, () => {
+      if (world.generation[id] === gen) removeJointEntity(world, id)
+    })
+    return
+  }
   removeJointEntity(world, id)
 }
 

@@ -5,6 +5,7 @@
  * all run the same arithmetic: dt fixed, `substeps` solver substeps inside it.
  */
 import { commitRemovals } from 'bitecs'
+import { lock, unlock } from './structure.js'
 
 /**
  * Advance the world by exactly one fixed step (settings.dt).
@@ -15,10 +16,15 @@ export function step(world) {
   if (!pipeline)
     throw new Error('step: the world has no pipeline; load a scene (loadScene) or call attachPipeline first')
   commitRemovals(world)
-  beginStep(world)
-  world.nanOrigin = ''
-  runSchedule(world, pipeline.schedule, world.settings.profile ? world.profile : null)
-  endStep(world)
+  try {
+    beginStep(world)
+    world.nanOrigin = ''
+    runSchedule(world, pipeline.schedule, world.settings.profile ? world.profile : null)
+    endStep(world)
+  } finally {
+    // a step that threw between detection and the sleep update still applies what it queued
+    if (world.structure.steps > 0) unlock(world, true)
+  }
 }
 
 /**
@@ -56,6 +62,9 @@ function runSchedule(world, schedule, prof) {
     // NaN blame: before detection couples the bodies (contacts, joints), a non-finite body was
     // made so directly (by an input or forces system): remember the first, one sum per step
     if (guard && seg.name === 'detect' && !stateFinite(world)) recordOrigin(world)
+    // from detection to the sleep update, loops and hooks hold indices into the contact store
+    // and the queries: structural changes wait for the end of postSolve (src/structure.js)
+    if (seg.name === 'detect') lock(world, true)
     const tasks = seg.tasks
     const hh = /** @type {number} */ (seg.substep ? lengths[1] : lengths[0])
     const reps = seg.repeat ? n : 1
@@ -70,6 +79,7 @@ function runSchedule(world, schedule, prof) {
         }
       }
     }
+    if (seg.name === 'postSolve') unlock(world, true)
   }
 }
 

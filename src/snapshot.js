@@ -193,6 +193,8 @@ function packEvents(ev) {
       a: pack(l.a, l.count),
       b: pack(l.b, l.count),
       manifold: pack(l.manifold, l.count),
+      nx: pack(l.nx, l.count),
+      ny: pack(l.ny, l.count),
       impulse: pack(l.impulse, l.count),
       speed: pack(l.speed, l.count),
       shapeA: pack(l.shapeA, l.count),
@@ -209,7 +211,18 @@ function unpackEvents(where, v, ev) {
   const o = record(where, v, ['begin', 'end', 'sensorBegin', 'sensorEnd'])
   for (const kind of /** @type {const} */ (['begin', 'end', 'sensorBegin', 'sensorEnd'])) {
     const w = `${where}.${kind}`
-    const l = record(w, o[kind], ['count', 'a', 'b', 'manifold', 'impulse', 'speed', 'shapeA', 'shapeB'])
+    const l = record(w, o[kind], [
+      'count',
+      'a',
+      'b',
+      'manifold',
+      'nx',
+      'ny',
+      'impulse',
+      'speed',
+      'shapeA',
+      'shapeB',
+    ])
     const n = int(`${w}.count`, l.count, 0, MAX_COUNT)
     let size = ev[kind].a.length
     while (size < n) size *= 2
@@ -218,12 +231,24 @@ function unpackEvents(where, v, ev) {
       a: new Int32Array(size),
       b: new Int32Array(size),
       manifold: new Int32Array(size),
+      nx: new Float64Array(size),
+      ny: new Float64Array(size),
       impulse: new Float64Array(size),
       speed: new Float64Array(size),
       shapeA: new Int32Array(size),
       shapeB: new Int32Array(size),
     }
-    for (const f of /** @type {const} */ (['a', 'b', 'manifold', 'impulse', 'speed', 'shapeA', 'shapeB']))
+    for (const f of /** @type {const} */ ([
+      'a',
+      'b',
+      'manifold',
+      'nx',
+      'ny',
+      'impulse',
+      'speed',
+      'shapeA',
+      'shapeB',
+    ]))
       unpackInto(`${w}.${f}`, l[f], fresh[f], n)
     ev[kind] = fresh
   }

@@ -17,6 +17,7 @@ import { createRenderComponents } from '../components/render.js'
 import { createShapeComponents } from '../components/shape.js'
 import { createContactStore } from './collision/contact-store.js'
 import { createEvents } from './collision/events.js'
+import { createStructureState } from './structure.js'
 import { resolveSettings } from './settings.js'
 
 /** @param {number} capacity */
@@ -121,6 +122,8 @@ export function createPhysicsWorld(options = {}) {
     generation: new Uint32Array(n),
     /** end / sensorEnd events of removed bodies, raised with the next step's events */
     pendingEvents: createEvents(4),
+    /** the structure lock and the changes waiting for its end (src/structure.js) */
+    structure: createStructureState(),
     /** body pairs (pairKey) that must not collide: bodies joined by a joint */
     noCollide: /** @type {Set<number>} */ (new Set()),
     /** broad-phase state, created by detectContacts (absent in scenes without collision) */

@@ -3,8 +3,10 @@
  *
  * Four lists, rewritten every step (read them after step() returns; no callbacks run inside
  * the solver):
- *   begin       a pair started touching: a, b (the manifold's bodies: the normal points from a
- *               to b), manifold index, impulse (N·s, summed over the points: the normal
+ *   begin       a pair started touching: a, b (the manifold's bodies), its unit normal nx, ny
+ *               (from a to b, as detected this step), manifold index into world.contacts (−1
+ *               once a removal dropped that manifold; a removal that compacts the store
+ *               moves the indices of this step's events with it), impulse (N·s, summed over the points: the normal
  *               impulse applied over the whole step, every substep's and the restitution
  *               pass's, i.e. the impact's momentum change: m·(1 + e)·v for a ball of mass m
  *               hitting a wall at v with restitution e) and speed (approach speed at the start
@@ -29,6 +31,8 @@ function eventList(n) {
     a: new Int32Array(n),
     b: new Int32Array(n),
     manifold: new Int32Array(n),
+    nx: new Float64Array(n),
+    ny: new Float64Array(n),
     impulse: new Float64Array(n),
     speed: new Float64Array(n),
     shapeA: new Int32Array(n),
@@ -82,6 +86,8 @@ export function pushEvent(ev, kind, a, b, i, sa = a, sb = b) {
     bigger.a.set(l.a)
     bigger.b.set(l.b)
     bigger.manifold.set(l.manifold)
+    bigger.nx.set(l.nx)
+    bigger.ny.set(l.ny)
     bigger.impulse.set(l.impulse)
     bigger.speed.set(l.speed)
     bigger.shapeA.set(l.shapeA)
@@ -93,11 +99,119 @@ export function pushEvent(ev, kind, a, b, i, sa = a, sb = b) {
   l.a[k] = a
   l.b[k] = b
   l.manifold[k] = i
+  l.nx[k] = 0
+  l.ny[k] = 0
   l.impulse[k] = 0
   l.speed[k] = 0
   l.shapeA[k] = sa
   l.shapeB[k] = sb
   return k
+}
+
+/**
+ * A removal is about to drop the manifolds of entity e (a body, or with `byShape` a shape) from
+ * store C, compacting it in order (removeManifoldsOf): move this step's begin events' manifold
+ * indices with it, −1 for the dropped ones, so an event never names another pair's manifold.
+ * Begin events are raised in store order (emitChanges walks it upwards), so their indices rise
+ * through the list (−1s aside) and one merge walk over the store and the list does it.
+ * @param {Events} ev @param {import('./contact-store.js').ContactStore} C @param {number} e
+ * @param {boolean} byShape
+ */
+export function remapBeginManifolds(ev, C, e, byShape) {
+  const l = ev.begin
+  const n = l.count
+  if (n === 0) return
+  const A = byShape ? C.shapeA : C.bodyA,
+    B = byShape ? C.shapeB : C.bodyB
+  const m = l.manifold
+  let k = 0,
+    dropped = 0
+  for (let i = 0; i < C.count && k < n; i++) {
+    while (k < n && m[k] < i) k++
+    const gone = A[i] === e || B[i] === e
+    while (k < n && m[k] === i) {
+      m[k] = gone ? -1 : i - dropped
+      k++
+    }
+    if (gone) dropped++
+  }
+}
+
+const EVENT_FIELDS = /** @type {const} */ ([
+  'a',
+  'b',
+  'manifold',
+  'nx',
+  'ny',
+  'impulse',
+  'speed',
+  'shapeA',
+  'shapeB',
+])
+
+/**
+ * Drop the `kind` events that name body e from list l (in order), appending each dropped event's
+ * shape pair to `pairs` (src/structure.js: a body removed at the end of its step leaves no trace
+ * in that step's events).
+ * @param {EventList} l @param {number} e @param {number[]} pairs flat [shapeA, shapeB, ...]
+ */
+function dropNaming(l, e, pairs) {
+  let w = 0
+  for (let k = 0; k < l.count; k++) {
+    if (l.a[k] === e || l.b[k] === e) {
+      pairs.push(l.shapeA[k], l.shapeB[k])
+      continue
+    }
+    if (w !== k) for (const f of EVENT_FIELDS) l[f][w] = l[f][k]
+    w++
+  }
+  l.count = w
+}
+
+/**
+ * Body e is removed at the end of the step its removal was asked in: drop this step's begin and
+ * sensorBegin events that name it. Returns the dropped pairs (flat shape pairs, begin pairs
+ * then, after a −1, sensorBegin pairs) for cancelPendingEnds.
+ * @param {Events} ev @param {number} e
+ * @returns {number[]}
+ */
+export function dropStepEventsOf(ev, e) {
+  /** @type {number[]} */
+  const pairs = []
+  dropNaming(ev.begin, e, pairs)
+  pairs.push(-1)
+  dropNaming(ev.sensorBegin, e, pairs)
+  return pairs
+}
+
+/**
+ * Cancel the pending end / sensorEnd events of the pairs whose begin was dropped by
+ * dropStepEventsOf: a touch that began and ended by removal within one step is not reported.
+ * @param {Events} pending @param {number[]} pairs
+ */
+export function cancelPendingEnds(pending, pairs) {
+  const split = pairs.indexOf(-1)
+  cancelPairs(pending.end, pairs, 0, split)
+  cancelPairs(pending.sensorEnd, pairs, split + 1, pairs.length)
+}
+
+/**
+ * @param {EventList} l @param {number[]} pairs @param {number} from @param {number} to
+ */
+function cancelPairs(l, pairs, from, to) {
+  if (from >= to) return
+  let w = 0
+  for (let k = 0; k < l.count; k++) {
+    const sa = l.shapeA[k],
+      sb = l.shapeB[k]
+    let began = false
+    for (let p = from; p < to && !began; p += 2)
+      began = (pairs[p] === sa && pairs[p + 1] === sb) || (pairs[p] === sb && pairs[p + 1] === sa)
+    if (began) continue
+    if (w !== k) for (const f of EVENT_FIELDS) l[f][w] = l[f][k]
+    w++
+  }
+  l.count = w
 }
 
 const REMOVAL_KINDS = /** @type {const} */ (['end', 'sensorEnd'])
@@ -240,8 +354,13 @@ function emitChanges(world, C, ev, sticky, n) {
         speed = Math.max(speed, -C.relativeVelocity[2 * i + j])
       }
       const k = pushEvent(ev, 'begin', C.bodyA[i], C.bodyB[i], i, C.shapeA[i], C.shapeB[i])
-      ev.begin.impulse[k] = imp
-      ev.begin.speed[k] = speed
+      const bl = ev.begin
+      bl.impulse[k] = imp
+      bl.speed[k] = speed
+      // the event keeps its own copy of the normal: it stays what the step made whatever is
+      // removed (and the store compacted) while a game reads the events
+      bl.nx[k] = C.normalX[i]
+      bl.ny[k] = C.normalY[i]
       if (C.flags[i] === 1)
         for (let h = 0; h < sticky.length; h++) sticky[h](world, C.bodyA[i], C.bodyB[i], i)
     } else if (!touching && was) {
