@@ -1,0 +1,178 @@
+import fc from 'fast-check'
+import { describe, it } from 'vitest'
+import {
+  attachPipeline,
+  contactsOf,
+  createPhysicsWorld,
+  defineSystem,
+  isAlive,
+  Phase,
+  removeBody,
+  removeJoint,
+  restore,
+  setBodyType,
+  snapshot,
+  spawnBox,
+  spawnCircle,
+  spawnDistanceJoint,
+  step,
+} from '../src/index.js'
+import { rigidBodySystems } from '../systems/index.js'
+import { checkWorldInvariants } from './helpers/invariants.js'
+
+/**
+ * Random games that change the world's structure from every place a game can: a preSolve hook,
+ * a system of each phase, a loop over the step's events between steps; with the world's
+ * invariants (test/helpers/invariants.js) checked after every step, and a snapshot taken and
+ * restored in the middle. Seeded, so a failure reproduces (fast-check prints the shrunk plan).
+ *
+ * A plan is a list of actions, each at a step; an action names where it runs and what it does.
+ */
+
+const WHERE = /** @type {const} */ (['preSolve', 'input', 'detect', 'postSolve', 'events', 'eventLoop'])
+const WHAT = /** @type {const} */ ([
+  'remove',
+  'spawn',
+  'removeJoint',
+  'joint',
+  'static',
+  'dynamic',
+  'removeOther',
+])
+
+/** @typedef {{ at: number, where: typeof WHERE[number], what: typeof WHAT[number], pick: number }} Action */
+
+/** @type {fc.Arbitrary<Action>} */
+const action = fc.record({
+  at: fc.integer({ min: 0, max: 89 }),
+  where: fc.constantFrom(...WHERE),
+  what: fc.constantFrom(...WHAT),
+  pick: fc.nat({ max: 1000 }),
+})
+
+/** the static ground of the world being played (never made dynamic: the pile would fall away) */
+let ground = 0
+
+/**
+ * @param {import('../src/world.js').PhysicsWorld} w @param {Action} a @param {number} [touched]
+ *   a body the hook or event loop is looking at (0: none)
+ */
+function act(w, a, touched = 0) {
+  const bodies = w.q.dynamic.dense
+  const pickBody = () =>
+    touched && isAlive(w, touched) && a.what !== 'removeOther' ? touched : bodies[a.pick % bodies.length]
+  switch (a.what) {
+    case 'remove':
+    case 'removeOther': {
+      if (bodies.length <= 2) return
+      const e = pickBody()
+      if (e && isAlive(w, e) && w.components.Shape.body[e] === e) removeBody(w, e)
+      return
+    }
+    case 'spawn':
+      spawnCircle(w, { x: ((a.pick % 9) - 4) * 0.7, y: -3 - (a.pick % 3), radius: 0.2 + (a.pick % 4) * 0.05 })
+      return
+    case 'removeJoint': {
+      const joints = w.q.joints.dense
+      if (joints.length > 0) removeJoint(w, joints[a.pick % joints.length])
+      return
+    }
+    case 'joint': {
+      if (bodies.length < 2) return
+      const p = bodies[a.pick % bodies.length],
+        q = bodies[(a.pick * 7 + 1) % bodies.length]
+      if (p === q) return
+      const P = w.components.Position
+      spawnDistanceJoint(w, {
+        a: p,
+        b: q,
+        anchorA: { x: P.x[p], y: P.y[p] },
+        anchorB: { x: P.x[q], y: P.y[q] },
+      })
+      return
+    }
+    case 'static':
+    case 'dynamic': {
+      const all = w.q.colliders.dense
+      const e = all[a.pick % all.length]
+      if (e && w.components.Shape.body[e] === e && e !== ground) setBodyType(w, e, a.what)
+    }
+  }
+}
+
+/**
+ * @param {Action[]} plan @param {number} restoreAt step at which the world is snapshotted and
+ *   replaced by its restored copy (−1: never)
+ */
+function play(plan, restoreAt) {
+  /** @type {Map<string, Action[]>} */
+  const byWhere = new Map()
+  let now = 0
+  const due = (/** @type {string} */ where) => (byWhere.get(where) ?? []).filter((a) => a.at === now)
+  for (const a of plan) byWhere.set(a.where, [...(byWhere.get(a.where) ?? []), a])
+  /** @param {string} name @param {string} phase @param {string} where */
+  const system = (name, phase, where) =>
+    defineSystem({
+      name,
+      phase: /** @type {any} */ (phase),
+      run(w) {
+        for (const a of due(where)) act(w, a)
+      },
+    })
+  const hook = defineSystem({
+    name: 'gameHook',
+    phase: Phase.Forces,
+    hooks: {
+      preSolve(w, a, b) {
+        for (const x of due('preSolve')) act(w, x, a)
+        return true
+      },
+    },
+    run() {},
+  })
+  const systems = [
+    hook,
+    system('gameInput', Phase.Input, 'input'),
+    system('gameDetect', Phase.Detect, 'detect'),
+    ...rigidBodySystems,
+    system('gamePostSolve', Phase.PostSolve, 'postSolve'),
+    system('gameEvents', Phase.Events, 'events'),
+  ]
+  let world = createPhysicsWorld({ capacity: 1024 })
+  attachPipeline(world, systems)
+  ground = spawnBox(world, { x: 0, y: 1, width: 12, height: 1, type: 'static' })
+  for (let i = 0; i < 12; i++)
+    if (i % 2) spawnBox(world, { x: -2.5 + (i % 6), y: -0.5 - Math.floor(i / 6), width: 0.9, height: 0.9 })
+    else spawnCircle(world, { x: -2.5 + (i % 6), y: -0.5 - Math.floor(i / 6), radius: 0.45 })
+  for (now = 0; now < 90; now++) {
+    if (now === restoreAt) {
+      world = restore(JSON.parse(JSON.stringify(snapshot(world))), { systems })
+    }
+    step(world)
+    checkWorldInvariants(world)
+    // an event consumer: for each body's begin events, act on the other body
+    const loop = due('eventLoop')
+    if (loop.length > 0) {
+      const seen = [...world.q.dynamic.dense]
+      for (const e of seen) {
+        if (!isAlive(world, e)) continue
+        for (const c of contactsOf(world, e, 'begin')) for (const a of loop) act(world, a, c.other)
+      }
+    }
+  }
+}
+
+describe('structural changes from hooks, systems and event loops keep the world whole', () => {
+  it('random plans: no contact, begin event, joint or spring names a dead body; sleeping bodies rest and touch nothing awake', () => {
+    fc.assert(
+      fc.property(
+        fc.array(action, { minLength: 1, maxLength: 25 }),
+        fc.integer({ min: -1, max: 89 }),
+        (plan, at) => {
+          play(plan, at)
+        },
+      ),
+      { numRuns: 60, seed: 28 },
+    )
+  })
+})
