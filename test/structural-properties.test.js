@@ -123,7 +123,7 @@ function play(plan, restoreAt) {
     name: 'gameHook',
     phase: Phase.Forces,
     hooks: {
-      preSolve(w, a, b) {
+      preSolve(w, a) {
         for (const x of due('preSolve')) act(w, x, a)
         return true
       },
