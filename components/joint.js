@@ -29,14 +29,15 @@ export const JOINT_ROPE = 5
  * |--------------------------|------|---------|
  * | type                     |      | JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_WELD, JOINT_POINTER, JOINT_ROPE |
  * | a, b                     |      | entity ids (a = 0: world) |
- * | localAx, localAy         | m    | anchor on a in a's body frame (relative to its centre of mass; world point if a = 0) |
- * | localBx, localBy         | m    | anchor on b in b's body frame |
+ * | localAx, localAy         | m    | anchor on a in a's body frame, from a's origin (not its centre of mass: a change of mass leaves it where it is); world point if a = 0 |
+ * | localBx, localBy         | m    | anchor on b in b's body frame, from b's origin |
  * | length                   | m    | distance joint rest length; rope joint: the largest distance |
  * | hertz, dampingRatio      | Hz, 1 | 0 Hz = rigid (uses the world's jointHertz softness for error correction); > 0 = a soft spring |
  * | referenceAngle           | rad  | weld: angle b − angle a to keep |
  * | targetX, targetY         | m    | pointer joint target (written by dragPointer each step) |
  * | maxForce                 | N    | pointer joint force limit |
- * Solver state (solveJoints only): rAx, rAy, rBx, rBy (world anchors at step start), dcx, dcy
+ * Solver state (solveJoints only): rAx, rAy, rBx, rBy (the anchors from each body's centre of
+ * mass, world frame, at step start: R·(local − LocalCenter), made once a step), dcx, dcy
  * (centre B − centre A at step start), impulseX, impulseY, impulseAxial, impulseAngular
  * (accumulated, warm-started), and the softness coefficients.
  * @param {number} capacity entity ids

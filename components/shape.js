@@ -6,7 +6,10 @@
  *   (Shape.body[e] = e), its geometry relative to its centre of mass (Position), rotated by Angle;
  * - a compound body (spawnCompound, src/compound.js): the body entity carries Compound and no
  *   shape; each part is an entity of its own with Part, Shape, its geometry relative to the part's
- *   centre (Shape.offsetX/Y from the body's centre of mass, in the body frame), its own Material,
+ *   centre, placed at Shape.localX/Y from the body's origin in the body frame (kept: a change of
+ *   mass does not move it) and so at Shape.offsetX/Y = localX/Y − LocalCenter from the body's
+ *   centre of mass (derived, what the kernels and queries read; rewritten by src/compound.js
+ *   whenever the centre moves), its own Material,
  *   CollisionFilter and Sensor tag. A part has no Position / Velocity components, but its slots
  *   of those arrays hold the part's world pose and the velocity of its centre (written by
  *   syncParts, src/compound.js, before detection and queries), so the kernels read parts and
@@ -14,8 +17,8 @@
  *
  * | component | fields                                  | unit | written by | read by |
  * |-----------|-----------------------------------------|------|------------|---------|
- * | Shape     | type (SHAPE_*), boundRadius (m, max distance from the shape's centre to its outline), body (the body it belongs to), offsetX, offsetY (m, part centre from the body's centre of mass, body frame; 0 for a body's own shape), next (the body's next part, 0 = last) | | spawn | detect, CCD, queries, render |
- * | Compound  | first (first part), count (parts), boundRadius (m, farthest outline point from the centre of mass) | | spawnCompound | removeBody, shapesOf, render, drag |
+ * | Shape     | type (SHAPE_*), boundRadius (m, max distance from the shape's centre to its outline), body (the body it belongs to), localX, localY (m, part centre from the body's origin, body frame; 0 for a body's own shape), offsetX, offsetY (m, the same from the body's centre of mass: localX/Y − LocalCenter), next (the body's next part, 0 = last) | | spawn, addShape, removeShape | detect, CCD, queries, render |
+ * | Compound  | first (first part), count (parts), boundRadius (m, farthest outline point from the centre of mass), version (counts changes of parts: addShape, removeShape) | | spawnCompound, addShape, removeShape | removeBody, shapesOf, render (rebuilds on a new version), drag |
  * | Circle    | radius                                  | m    | spawn      | detect, render |
  * | Polygon   | start, count: vertices in world.shapes.verts / norms (local, CCW-in-shoelace sense, see src/math/polygon.js) | | spawn | detect, render |
  * | Capsule   | p1x, p1y, p2x, p2y (local endpoints), radius (0 = segment) | m | spawn | detect, render |
@@ -32,6 +35,8 @@ export function createShapeComponents(capacity) {
       type: new Uint8Array(capacity),
       boundRadius: new Float64Array(capacity),
       body: new Int32Array(capacity),
+      localX: new Float64Array(capacity),
+      localY: new Float64Array(capacity),
       offsetX: new Float64Array(capacity),
       offsetY: new Float64Array(capacity),
       next: new Int32Array(capacity),
@@ -42,6 +47,7 @@ export function createShapeComponents(capacity) {
       first: new Int32Array(capacity),
       count: new Uint16Array(capacity),
       boundRadius: new Float64Array(capacity),
+      version: new Uint32Array(capacity),
     },
     Circle: { radius: new Float64Array(capacity) },
     Polygon: { start: new Uint32Array(capacity), count: new Uint8Array(capacity) },

@@ -311,7 +311,11 @@ export function writeBody(world, where, b, o) {
   // a body is its own shape until spawnCompound says otherwise (components/shape.js)
   c.Shape.body[e] = e
   c.Shape.offsetX[e] = c.Shape.offsetY[e] = 0
+  c.Shape.localX[e] = c.Shape.localY[e] = 0
   c.Shape.next[e] = 0
+  // its origin is its centre of mass until spawnCompound places the centre (components/body.js)
+  c.LocalCenter.x[e] = c.LocalCenter.y[e] = 0
+  c.Compound.version[e] = 0
   c.Renderable.sprite[e] = c.Renderable.label[e] = 0
   c.Renderable.tint[e] = 0xffffff
   resetSolverBody(world, e)

@@ -2,12 +2,19 @@
  * Compound bodies: one rigid body, several shapes (docs/architecture.md, "Bodies and shapes").
  *
  * The body entity carries the motion (Position = the combined centre of mass, Angle, Velocity,
- * Mass, …) and the Compound component; each part is an entity of its own (Part, Shape and one of
- * Circle / Polygon / Capsule, Material, CollisionFilter, Sensor) whose geometry is stored about
- * the part's own centre, placed at Shape.offsetX/Y from the body's centre of mass in the body
- * frame. A part's angle given at spawn is baked into its geometry (polygon vertices and capsule
- * endpoints are turned once), so a part turns with its body and detection needs one rotation
- * per body, not per part.
+ * Mass, …), its origin (the x, y it was spawned at; the centre of mass sits at LocalCenter from
+ * it, components/body.js and src/frame.js) and the Compound component; each part is an entity of
+ * its own (Part, Shape and one of Circle / Polygon / Capsule, Material, CollisionFilter, Sensor)
+ * whose geometry is stored about the part's own centre, placed at Shape.localX/Y from the body's
+ * origin in the body frame. A part's angle given at spawn is baked into its geometry (polygon
+ * vertices and capsule endpoints are turned once), so a part turns with its body and detection
+ * needs one rotation per body, not per part.
+ *
+ * A change of parts (addShape, removeShape) moves the centre of mass, never the origin: the
+ * parts' placements from the origin stay, and their offsets from the centre (Shape.offsetX/Y,
+ * what syncParts and the kernels read) are rewritten from them, offset = local − LocalCenter
+ * (placeParts), so no rounding accumulates over many changes. Joint anchors are stored from the
+ * origin too (src/joints.js), so nothing attached to the body moves either.
  *
  * Mass properties (docs/physics.md, "Compound bodies"): m = Σ ρᵢAᵢ, centre c = Σ mᵢcᵢ / m,
  * I = Σ (ρᵢJᵢ + mᵢ|cᵢ − c|²) (parallel-axis theorem; Jᵢ is part i's second moment of area
@@ -32,6 +39,7 @@ import {
 import { removeManifoldsOfShape } from './collision/contact-store.js'
 import { dropSensorPairsOfShape, pushEvent } from './collision/events.js'
 import { resolveMaterial } from './materials.js'
+import { centreAt, originOf } from './frame.js'
 import { decomposePolygon } from './math/decompose.js'
 import { makeBox, polygonArea, polygonInertia, recenterPolygon, validatePolygon } from './math/polygon.js'
 import { resetSolverBody } from './world.js'
@@ -40,7 +48,8 @@ import { resetSolverBody } from './world.js'
 
 /**
  * One part of a compound body, in the body's frame as the caller places it (x, y from the body
- * origin the caller gives; the body's Position becomes the combined centre of mass).
+ * origin, the x, y given to spawnCompound; the body's Position becomes the combined centre of
+ * mass, at LocalCenter from the origin).
  * @typedef {object} PartOptions
  * @property {'circle' | 'box' | 'polygon' | 'capsule'} type
  * @property {number} [x] - m, part centre (circle centre, box centre, origin of the polygon's or capsule's coordinates)
@@ -282,9 +291,11 @@ function freeIds(world) {
 /**
  * A rigid body made of several shapes (circles, boxes, convex polygons, capsules) at local
  * offsets and angles, with combined mass, centre of mass and inertia from the parts (see the
- * module comment). Returns the body's id; its parts are shapesOf(world, body). The body's
- * Position is the combined centre of mass: (x, y) + the centre turned by `angle`, as spawnPolygon
- * places a polygon given about its origin. Everything is validated before the world is touched.
+ * module comment). Returns the body's id; its parts are shapesOf(world, body). (x, y, angle) is
+ * the body's origin, kept as given (bodyPose, src/frame.js); the centre of mass sits at
+ * centerOfMass(world, e) from it, and Position, the point the solver moves, is (x, y) + that
+ * centre turned by `angle`. vx, vy are the velocity of the origin (the centre moves at
+ * v + ω × R·c, as Box2D's body definition). Everything is validated before the world is touched.
  * @param {PhysicsWorld} world
  * @param {CompoundOptions} o
  * @returns {number} the body's entity id
@@ -375,9 +386,17 @@ function compoundBody(world, where, o) {
   const c = world.components
   addComponent(world, e, c.Compound)
   c.Material.density[e] = A > 0 ? m / A : 0
+  c.LocalCenter.x[e] = cx
+  c.LocalCenter.y[e] = cy
+  // vx, vy were the origin's: the centre, at R·c from it, moves at v + ω × R·c
+  const w = c.AngularVelocity.value[e]
+  if (w !== 0) {
+    c.Velocity.x[e] -= w * (sn * cx + cs * cy)
+    c.Velocity.y[e] += w * (cs * cx - sn * cy)
+  }
   let prev = 0
   for (const p of parts) {
-    const s = writePart(world, where, e, p, p.cx - cx, p.cy - cy, scale, b.group)
+    const s = writePart(world, where, e, p, p.cx, p.cy, scale, b.group)
     if (prev === 0) c.Compound.first[e] = s
     else c.Shape.next[prev] = s
     prev = s
@@ -389,12 +408,13 @@ function compoundBody(world, where, o) {
 }
 
 /**
- * Create part entity for resolved part p of body e at offset (ox, oy) from its centre of mass.
+ * Create part entity for resolved part p of body e at (lx, ly) from its origin (body frame); its
+ * offset from the centre of mass is lx, ly − LocalCenter (the body's LocalCenter must be set).
  * @param {PhysicsWorld} world @param {string} where @param {number} e @param {ResolvedPart} p
- * @param {number} ox @param {number} oy @param {number} scale density factor @param {number} group
+ * @param {number} lx @param {number} ly @param {number} scale density factor @param {number} group
  * @returns {number} the part's entity id
  */
-function writePart(world, where, e, p, ox, oy, scale, group) {
+function writePart(world, where, e, p, lx, ly, scale, group) {
   const c = world.components
   const s = newEntity(world, where)
   addComponent(world, s, c.Part)
@@ -405,9 +425,12 @@ function writePart(world, where, e, p, ox, oy, scale, group) {
   S.type[s] = p.type
   S.boundRadius[s] = p.bound
   S.body[s] = e
-  S.offsetX[s] = ox
-  S.offsetY[s] = oy
+  S.localX[s] = lx
+  S.localY[s] = ly
+  S.offsetX[s] = lx - c.LocalCenter.x[e]
+  S.offsetY[s] = ly - c.LocalCenter.y[e]
   S.next[s] = 0
+  c.LocalCenter.x[s] = c.LocalCenter.y[s] = 0
   if (p.type === SHAPE_CIRCLE) {
     addComponent(world, s, c.Circle)
     c.Circle.radius[s] = p.radius
@@ -482,20 +505,21 @@ function partArea(world, p) {
 }
 
 /**
- * Mass properties of compound e over `parts` (ids; an extra resolved part may join at offset
- * (ex, ey)): the shift δ of the centre of mass (body frame) and mass and inertia about the new
- * centre (docs/physics.md, "Compound bodies"). Pure: the world is not changed.
- * @param {PhysicsWorld} world @param {number[]} parts @param {ResolvedPart | null} extra
+ * Mass properties of compound e over `parts` (ids; an extra resolved part may join at (ex, ey)
+ * from the origin): the centre of mass (cx, cy) from the body's origin (body frame; without mass
+ * the area centroid, without area where it was) and mass and inertia about it (docs/physics.md,
+ * "Compound bodies"). Pure: the world is not changed.
+ * @param {PhysicsWorld} world @param {number} e @param {number[]} parts @param {ResolvedPart | null} extra
  * @param {number} ex @param {number} ey
  */
-function massOver(world, parts, extra, ex, ey) {
+function massOver(world, e, parts, extra, ex, ey) {
   const c = world.components
   /** @type {{ A: number, J: number, rho: number, ox: number, oy: number }[]} */
   const list = parts.map((p) => ({
     ...partArea(world, p),
     rho: c.Material.density[p],
-    ox: c.Shape.offsetX[p],
-    oy: c.Shape.offsetY[p],
+    ox: c.Shape.localX[p],
+    oy: c.Shape.localY[p],
   }))
   if (extra) list.push({ A: extra.area, J: extra.J, rho: extra.density, ox: ex, oy: ey })
   let m = 0,
@@ -512,41 +536,42 @@ function massOver(world, parts, extra, ex, ey) {
     ax += q.A * q.ox
     ay += q.A * q.oy
   }
-  const dx = m > 0 ? mx / m : A > 0 ? ax / A : 0
-  const dy = m > 0 ? my / m : A > 0 ? ay / A : 0
+  const cx = m > 0 ? mx / m : A > 0 ? ax / A : c.LocalCenter.x[e]
+  const cy = m > 0 ? my / m : A > 0 ? ay / A : c.LocalCenter.y[e]
   let I = 0
   for (const q of list) {
-    const rx = q.ox - dx,
-      ry = q.oy - dy
+    const rx = q.ox - cx,
+      ry = q.oy - cy
     I += q.rho * (q.J + q.A * (rx * rx + ry * ry))
   }
-  return { m, I, A, dx, dy }
+  return { m, I, A, cx, cy }
 }
 
 /**
- * Move compound e's centre of mass by δ (body frame) and give it mass m and inertia I: Position
- * (and PrevPosition, so the render does not slide) move by R·δ, the parts' offsets by −δ, and
- * the new centre takes the velocity its material point had, v + ω × R·δ (momentum is kept).
- * @param {PhysicsWorld} world @param {number} e @param {{ m: number, I: number, A: number, dx: number, dy: number }} mp
+ * Put compound e's centre of mass at (cx, cy) from its origin (body frame) and give it mass m and
+ * inertia I. The origin stays where it is: Position becomes origin + R·c (PrevPosition moves as
+ * much, so the render does not slide), the parts' offsets are rewritten from their placements
+ * (placeParts), and the new centre takes the velocity its material point had, v + ω × Δ (Δ the
+ * centre's move in the world; momentum is kept). Joint anchors, the pointer's grip and rope ends
+ * are stored from the origin, so none of them moves.
+ * @param {PhysicsWorld} world @param {number} e @param {{ m: number, I: number, A: number, cx: number, cy: number }} mp
  */
 function applyMass(world, e, mp) {
   const c = world.components
-  const a = c.Angle.value[e]
-  const cs = Math.cos(a),
-    sn = Math.sin(a)
-  const wx = cs * mp.dx - sn * mp.dy,
-    wy = sn * mp.dx + cs * mp.dy
-  c.Position.x[e] += wx
-  c.Position.y[e] += wy
+  const o = originOf(c, e, { x: 0, y: 0 })
+  c.LocalCenter.x[e] = mp.cx
+  c.LocalCenter.y[e] = mp.cy
+  const at = centreAt(c, e, o.x, o.y, c.Angle.value[e], { x: 0, y: 0 })
+  const wx = at.x - c.Position.x[e],
+    wy = at.y - c.Position.y[e]
+  c.Position.x[e] = at.x
+  c.Position.y[e] = at.y
   c.PrevPosition.x[e] += wx
   c.PrevPosition.y[e] += wy
   const w = c.AngularVelocity.value[e]
   c.Velocity.x[e] -= w * wy
   c.Velocity.y[e] += w * wx
-  for (let p = c.Compound.first[e]; p !== 0; p = c.Shape.next[p]) {
-    c.Shape.offsetX[p] -= mp.dx
-    c.Shape.offsetY[p] -= mp.dy
-  }
+  placeParts(world, e)
   if (hasComponent(world, e, c.Dynamic)) {
     const M = c.Mass
     M.mass[e] = mp.m
@@ -562,11 +587,28 @@ function applyMass(world, e, mp) {
 }
 
 /**
+ * Rewrite each part's offset from compound e's centre of mass from its placement from the origin:
+ * offset = local − LocalCenter, in the body frame. The one writer of Shape.offsetX/Y after spawn,
+ * called whenever the centre moves.
+ * @param {PhysicsWorld} world @param {number} e
+ */
+function placeParts(world, e) {
+  const c = world.components
+  const S = c.Shape
+  const lx = c.LocalCenter.x[e],
+    ly = c.LocalCenter.y[e]
+  for (let p = c.Compound.first[e]; p !== 0; p = S.next[p]) {
+    S.offsetX[p] = S.localX[p] - lx
+    S.offsetY[p] = S.localY[p] - ly
+  }
+}
+
+/**
  * Attach a new part to compound body e (a body made by spawnCompound or spawnConcave). The part
  * is given as spawnCompound's parts are, with x, y (and angle) in the body frame from the body's
- * current centre of mass. Mass, centre of mass and inertia are recomputed from the parts (the
- * centre moves: the parts stay where they are in the world); the body wakes. Returns the part's
- * entity id.
+ * origin. Mass, centre of mass and inertia are recomputed from the parts: the centre moves, the
+ * origin, the other parts and everything attached to the body (joint anchors, the pointer's grip)
+ * stay where they are in the world; the body wakes. Returns the part's entity id.
  * @param {PhysicsWorld} world @param {number} e id or handle of a compound body
  * @param {PartOptions} part
  * @returns {number}
@@ -580,11 +622,12 @@ export function addShape(world, e, part) {
   const parts = shapesOf(world, id)
   if (parts.length >= MAX_PARTS)
     throw new Error(`${where}: body ${id} has ${parts.length} parts, the most a compound may have`)
-  const mp = massOver(world, parts, p, p.cx, p.cy)
+  const mp = massOver(world, id, parts, p, p.cx, p.cy)
   checkMass(world, where, id, mp)
   const s = writePart(world, where, id, p, p.cx, p.cy, 1, c.CollisionFilter.group[id])
   c.Shape.next[parts[parts.length - 1]] = s
   c.Compound.count[id] = parts.length + 1
+  c.Compound.version[id]++
   applyMass(world, id, mp)
   wakeBody(world, id)
   return s
@@ -593,8 +636,9 @@ export function addShape(world, e, part) {
 /**
  * Detach part `shape` from its compound body and remove it: its contacts and sensor overlaps end
  * (raised with the next step's events, as for removeBody), its vertex slots are freed, and the
- * body's mass properties are recomputed from the remaining parts (the body wakes). A body's last
- * part cannot be removed (remove the body).
+ * body's mass properties are recomputed from the remaining parts (the body wakes; its origin, its
+ * other parts and what is attached to it stay where they are). A body's last part cannot be
+ * removed (remove the body).
  * @param {PhysicsWorld} world @param {number} shape id or handle of a part
  */
 export function removeShape(world, shape) {
@@ -609,8 +653,8 @@ export function removeShape(world, shape) {
   const rest = shapesOf(world, b).filter((p) => p !== s)
   if (rest.length === 0)
     throw new Error(`${where}: shape ${s} is the last part of body ${b}; remove the body (removeBody)`)
-  // the remaining parts' offsets are about the old centre: the new one is their mass centre
-  const mp = massOver(world, rest, null, 0, 0)
+  // the new centre is the remaining parts' mass centre (their placements from the origin)
+  const mp = massOver(world, b, rest, null, 0, 0)
   checkMass(world, where, b, mp)
   const pending = world.pendingEvents
   removeManifoldsOfShape(world.contacts, s, (a, bb, sa, sb) => {
@@ -630,6 +674,7 @@ export function removeShape(world, shape) {
     c.Shape.next[p] = c.Shape.next[s]
   }
   c.Compound.count[b] = rest.length
+  c.Compound.version[b]++
   world.generation[s]++
   removeEntity(world, s)
   commitRemovals(world)

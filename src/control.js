@@ -12,6 +12,7 @@ import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'
 import { entityId, finite, wakeBody } from './body.js'
 import { syncBodyParts } from './compound.js'
+import { centreAt, originOf } from './frame.js'
 import { polygonArea, polygonInertia } from './math/polygon.js'
 import { resetSolverBody } from './world.js'
 
@@ -81,7 +82,9 @@ export function setAngularVelocity(world, e, omega) {
 }
 
 /**
- * Move a body to a pose at once (any type). PrevPosition / PrevAngle are set too, so rendering
+ * Move a body to a pose at once (any type): the pose of its origin (the x, y it was spawned at,
+ * bodyPose; for a body with its own shape, its centre), turned by `angle` about the origin, so
+ * its centre of mass lands at (x, y) + R(angle)·centerOfMass. PrevPosition / PrevAngle are set too, so rendering
  * does not interpolate across the jump; the body's broad-phase box is recomputed; the
  * warm-start impulses of its contacts are dropped (they belonged to the old place, and the next
  * detection finds its new contacts); the body and everything it touched wake (a pile resting on
@@ -99,13 +102,15 @@ export function teleport(world, e, pose) {
       throw new Error(`${where}: pose: unknown key '${k}'; a pose has x, y, angle`)
   }
   const c = world.components
-  const x = finite(where, 'x', pose.x ?? c.Position.x[id])
-  const y = finite(where, 'y', pose.y ?? c.Position.y[id])
+  const o = originOf(c, id, { x: 0, y: 0 })
+  const x = finite(where, 'x', pose.x ?? o.x)
+  const y = finite(where, 'y', pose.y ?? o.y)
   const angle = finite(where, 'angle', pose.angle ?? c.Angle.value[id])
   wakeBody(world, id)
   wakeTouching(world, id)
-  c.Position.x[id] = c.PrevPosition.x[id] = x
-  c.Position.y[id] = c.PrevPosition.y[id] = y
+  const at = centreAt(c, id, x, y, angle, o)
+  c.Position.x[id] = c.PrevPosition.x[id] = at.x
+  c.Position.y[id] = c.PrevPosition.y[id] = at.y
   c.Angle.value[id] = c.PrevAngle.value[id] = angle
   resetSolverBody(world, id)
   const C = world.contacts
@@ -350,10 +355,14 @@ export function setFixedRotation(world, e, fixed) {
 }
 
 /**
- * Drive a kinematic body to the pose (x, y, angle) at the end of the next step: its velocity is
- * set to (target − pose) / dt (the position integrator moves a kinematic body by v·dt per step,
- * split over the substeps), so the bodies it pushes see a real velocity (friction carries a crate
- * on a moving platform). Call it every step to follow a path; the velocity stays until changed.
+ * Drive a kinematic body to the pose (x, y, angle) of its origin (bodyPose) at the end of the
+ * next step: its centre of mass is sent to where that pose puts it, (x, y) + R(angle)·centerOfMass,
+ * with velocity (target centre − centre) / dt and ω = (angle − θ) / dt (the position integrator
+ * moves a kinematic body by v·dt per step, split over the substeps), so the bodies it pushes see
+ * a real velocity (friction carries a crate on a moving platform). A flipper spawned at its pivot
+ * turns about the pivot: moveKinematic(world, flipper, pivotX, pivotY, angle) each step (the
+ * velocities are the chord of the arc its centre takes, so the pivot is where it was after every
+ * step). Call it every step to follow a path; the velocity stays until changed.
  * @param {PhysicsWorld} world @param {number} e @param {number} x @param {number} y
  * @param {number} [angle] rad (default: keep the current angle)
  */
@@ -367,8 +376,9 @@ export function moveKinematic(world, e, x, y, angle) {
   const c = world.components
   const a = angle === undefined ? c.Angle.value[id] : finite(where, 'angle', angle)
   const dt = world.settings.dt
-  c.Velocity.x[id] = (x - c.Position.x[id]) / dt
-  c.Velocity.y[id] = (y - c.Position.y[id]) / dt
+  const at = centreAt(c, id, x, y, a, { x: 0, y: 0 })
+  c.Velocity.x[id] = (at.x - c.Position.x[id]) / dt
+  c.Velocity.y[id] = (at.y - c.Position.y[id]) / dt
   c.AngularVelocity.value[id] = (a - c.Angle.value[id]) / dt
 }
 

@@ -34,6 +34,7 @@ export {
   jointForce,
 } from './joints.js'
 export { spawnCompound, spawnConcave, shapesOf, addShape, removeShape } from './compound.js'
+export { bodyPose, centerOfMass, worldCenterOfMass, worldPoint, localPoint } from './frame.js'
 export { decomposePolygon } from './math/decompose.js'
 export { spawnRope, removeRope } from './rope.js'
 export { spawnScreenBounds } from './bounds.js'

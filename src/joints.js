@@ -1,12 +1,16 @@
 /**
  * Creating joints. Every function validates first and writes every Joint field, so recycled
  * entity ids carry nothing over. Anchors are given as world points and stored in each body's
- * frame. Body id 0 is the world (a fixed anchor).
+ * frame from its origin (src/frame.js), as Box2D stores them: a change of the body's mass
+ * (addShape, removeShape) moves its centre of mass but not its anchors. An anchor left out is
+ * the body's origin (its centre of mass for a body with its own shape). Body id 0 is the world
+ * (a fixed anchor).
  */
 import { addComponent, hasComponent } from 'bitecs'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_ROPE, JOINT_WELD } from '../components/joint.js'
 import { pairKey } from './collision/contact-store.js'
 import { entityId, finite, newEntity, removeJointEntity, wakeBody } from './body.js'
+import { frameToWorld, originOf, worldToFrame } from './frame.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -48,27 +52,24 @@ function point(where, key, p) {
 }
 
 /**
- * World point → body frame of e (relative to its centre of mass); for the world (0) the point itself.
+ * World point → body frame of e, from its origin; for the world (0) the point itself.
  * @param {PhysicsWorld} world @param {number} e @param {number} x @param {number} y
  * @returns {[number, number]}
  */
 function toLocal(world, e, x, y) {
-  if (e === 0) return [x, y]
-  const c = world.components
-  const dx = x - c.Position.x[e],
-    dy = y - c.Position.y[e]
-  const a = c.Angle.value[e]
-  const cs = Math.cos(a),
-    sn = Math.sin(a)
-  return [cs * dx + sn * dy, -sn * dx + cs * dy]
+  const p = worldToFrame(world.components, e, x, y, { x: 0, y: 0 })
+  return [p.x, p.y]
 }
 
 /**
+ * Body e's origin in the world (the default anchor); (0, 0) for the world.
  * @param {PhysicsWorld} world @param {number} e
  * @returns {[number, number]}
  */
-function centre(world, e) {
-  return e === 0 ? [0, 0] : [world.components.Position.x[e], world.components.Position.y[e]]
+function origin(world, e) {
+  if (e === 0) return [0, 0]
+  const p = originOf(world.components, e, { x: 0, y: 0 })
+  return [p.x, p.y]
 }
 
 /**
@@ -149,8 +150,8 @@ export function spawnDistanceJoint(world, o) {
   ])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
-  const pa = o.anchorA !== undefined ? point(where, 'anchorA', o.anchorA) : centre(world, a)
-  const pb = o.anchorB !== undefined ? point(where, 'anchorB', o.anchorB) : centre(world, b)
+  const pa = o.anchorA !== undefined ? point(where, 'anchorA', o.anchorA) : origin(world, a)
+  const pb = o.anchorB !== undefined ? point(where, 'anchorB', o.anchorB) : origin(world, b)
   return writeJoint(
     world,
     where,
@@ -178,8 +179,8 @@ export function spawnRopeJoint(world, o) {
   checkOptions(where, o, ['a', 'b', 'anchorA', 'anchorB', 'length', 'collideConnected'])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
-  const pa = o.anchorA !== undefined ? point(where, 'anchorA', o.anchorA) : centre(world, a)
-  const pb = o.anchorB !== undefined ? point(where, 'anchorB', o.anchorB) : centre(world, b)
+  const pa = o.anchorA !== undefined ? point(where, 'anchorA', o.anchorA) : origin(world, a)
+  const pb = o.anchorB !== undefined ? point(where, 'anchorB', o.anchorB) : origin(world, b)
   return writeJoint(
     world,
     where,
@@ -218,7 +219,7 @@ export function spawnWeldJoint(world, o) {
   checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected'])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
-  const [bx, by] = centre(world, b)
+  const [bx, by] = origin(world, b)
   const p = /** @type {[number, number]} */ ([finite(where, 'x', o.x ?? bx), finite(where, 'y', o.y ?? by)])
   return writeJoint(world, where, JOINT_WELD, a, b, p, p, o)
 }
@@ -298,15 +299,12 @@ export function jointForce(world, e, out) {
 }
 
 /**
- * A body-frame anchor in world coordinates (for the world, 0, the anchor is a world point).
+ * A body-frame anchor (from the origin) in world coordinates (for the world, 0, the anchor is a
+ * world point).
  * @param {PhysicsWorld} world @param {number} e @param {number} lx @param {number} ly
  * @returns {[number, number]}
  */
 function anchorWorld(world, e, lx, ly) {
-  if (e === 0) return [lx, ly]
-  const c = world.components
-  const a = c.Angle.value[e]
-  const cs = Math.cos(a),
-    sn = Math.sin(a)
-  return [c.Position.x[e] + cs * lx - sn * ly, c.Position.y[e] + sn * lx + cs * ly]
+  const p = frameToWorld(world.components, e, lx, ly, { x: 0, y: 0 })
+  return [p.x, p.y]
 }

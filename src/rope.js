@@ -28,6 +28,7 @@
 import { $internal, entityExists, hasComponent } from 'bitecs'
 import { entityId, finite, removeBody, spawnCapsule } from './body.js'
 import { pairKey } from './collision/contact-store.js'
+import { originOf } from './frame.js'
 import { checkOptions, spawnRevoluteJoint, spawnRopeJoint } from './joints.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -96,8 +97,12 @@ function ropeEnd(world, key, v) {
       throw new Error(
         `${where}: ${key}.body must be the id of a live body, got ${String(o.body)} (not a body)`,
       )
-    const P = world.components.Position
-    if (o.anchor === undefined) return { body: id, x: P.x[id], y: P.y[id], free: false }
+    if (o.anchor === undefined) {
+      // the body's origin (its centre for a body with its own shape); stored from the origin by
+      // the pin (src/joints.js), so a change of the body's mass does not move the rope's end
+      const p = originOf(world.components, id, { x: 0, y: 0 })
+      return { body: id, x: p.x, y: p.y, free: false }
+    }
     const a = o.anchor
     if (a === null || typeof a !== 'object')
       throw new Error(`${where}: ${key}.anchor must be an {x, y} object, got ${String(a)}`)
@@ -177,7 +182,9 @@ function layout(ax, ay, bx, by, length, n, g) {
 /**
  * Spawn a rope of `segments` capsule links pinned end to end, from `from` to `to`. Each end is
  * `{ x, y }` (pinned to the world there), `{ x, y, free: true }` (a loose end placed there) or
- * `{ body, anchor? }` (pinned to that body at the world point `anchor`, default its centre).
+ * `{ body, anchor? }` (pinned to that body at the world point `anchor`, default its origin:
+ * bodyPose; its centre for a body with its own shape). The pin is held in the body's frame from
+ * its origin, so addShape / removeShape on the body leave the rope's end where it is.
  * The links are dynamic capsules of `radius` and `density`; neighbours do not collide, the rest
  * of the world does. Remove it with removeRope (or remove its links one by one: removeBody drops
  * the pins that hold a link).

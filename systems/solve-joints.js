@@ -172,7 +172,9 @@ function prepareJoints(world, h) {
   const c = world.components
   const px = c.Position.x,
     py = c.Position.y,
-    ang = c.Angle.value
+    ang = c.Angle.value,
+    lcx = c.LocalCenter.x,
+    lcy = c.LocalCenter.y
   const im = c.Mass.invMass,
     ii = c.Mass.invInertia
   const S = world.settings
@@ -210,6 +212,8 @@ function prepareJoints(world, h) {
     px,
     py,
     ang,
+    lcx,
+    lcy,
     im,
     ii,
     warm,
@@ -230,8 +234,9 @@ function prepareJoints(world, h) {
  * @param {{ has(e: number): boolean }} awake @param {JointSolver} R @param {Float64Array} rows
  * @param {Int32Array} ab @param {Int32Array} ents @param {Uint8Array} segType @param {Int32Array} segStart
  * @param {Float64Array} trig @param {Float64Array} js @param {Float64Array} px @param {Float64Array} py
- * @param {Float64Array} ang @param {Float64Array} im @param {Float64Array} ii @param {boolean} warm
- * @param {number} h
+ * @param {Float64Array} ang @param {Float64Array} lcx @param {Float64Array} lcy each body's centre
+ * of mass from its origin (LocalCenter) @param {Float64Array} im @param {Float64Array} ii
+ * @param {boolean} warm @param {number} h
  */
 function writeJointRows(
   S,
@@ -250,6 +255,8 @@ function writeJointRows(
   px,
   py,
   ang,
+  lcx,
+  lcy,
   im,
   ii,
   warm,
@@ -289,10 +296,17 @@ function writeJointRows(
       sa = trig[2 * a + 1],
       cb = trig[2 * b],
       sb = trig[2 * b + 1]
-    const rAx = ca * J.localAx[e] - sa * J.localAy[e],
-      rAy = sa * J.localAx[e] + ca * J.localAy[e],
-      rBx = cb * J.localBx[e] - sb * J.localBy[e],
-      rBy = sb * J.localBx[e] + cb * J.localBy[e]
+    // anchors are stored from each body's origin (components/joint.js); the solver's arms run
+    // from the centre of mass: r = R·(local − LocalCenter), made here once a step. The world (0)
+    // and a body with its own shape have LocalCenter 0, and x − 0 is x to the bit.
+    const lax = J.localAx[e] - lcx[a],
+      lay = J.localAy[e] - lcy[a],
+      lbx = J.localBx[e] - lcx[b],
+      lby = J.localBy[e] - lcy[b]
+    const rAx = ca * lax - sa * lay,
+      rAy = sa * lax + ca * lay,
+      rBx = cb * lbx - sb * lby,
+      rBy = sb * lbx + cb * lby
     // the world (a = 0) sits at the origin with its anchor stored as a world point; the pointer
     // measures from its target
     const pointer = type === JOINT_POINTER

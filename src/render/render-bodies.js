@@ -122,6 +122,8 @@ export function createRenderBodies(view) {
         /** Renderable.sprite / label the objects were built for */
         spriteShown: new Uint32Array(n),
         labelShown: new Uint32Array(n),
+        /** Compound.version of the parts the object was built from (a compound's addShape / removeShape rebuilds it) */
+        partsShown: new Uint32Array(n),
         /** 1 when the object is an image sprite (carries the tint alone, no body colour) */
         image: new Uint8Array(n),
         /** @type {(Text | null)[]} labels by entity */
@@ -184,7 +186,10 @@ export function createRenderBodies(view) {
         qx = c.PrevPosition.x,
         qy = c.PrevPosition.y
       const an = c.Angle.value,
-        qa = c.PrevAngle.value
+        qa = c.PrevAngle.value,
+        lcx = c.LocalCenter.x,
+        lcy = c.LocalCenter.y,
+        partsOf = c.Compound.version
       const vis = c.Renderable.visible,
         al = c.Renderable.alpha
       const sa = c.Spring.a,
@@ -202,6 +207,7 @@ export function createRenderBodies(view) {
         tintShown = R.tintShown,
         spriteShown = R.spriteShown,
         labelShown = R.labelShown,
+        partsShown = R.partsShown,
         image = R.image,
         labelObjs = R.labelObjs
       const color = c.Renderable.color,
@@ -236,8 +242,20 @@ export function createRenderBodies(view) {
             if (t !== null) t.visible = false
             if (rods[e] === null) continue // a pendulum's rod may still cross the view
           }
-          g.position.set(x * G, y * G)
-          g.rotation = a0 * qa[e] + a1 * an[e]
+          // the object sits at the body's origin (a compound's parts are drawn from it, so a
+          // change of mass that moves the centre leaves the drawing where it is): the
+          // interpolated centre less the turned LocalCenter (components/body.js)
+          const rot = a0 * qa[e] + a1 * an[e]
+          let gx = x,
+            gy = y
+          if (lcx[e] !== 0 || lcy[e] !== 0) {
+            const cs = Math.cos(rot),
+              sn = Math.sin(rot)
+            gx -= cs * lcx[e] - sn * lcy[e]
+            gy -= sn * lcx[e] + cs * lcy[e]
+          }
+          g.position.set(gx * G, gy * G)
+          g.rotation = rot
           // disc sprites carry the body colour in their tint, image sprites and graphics only the
           // game's tint; the debug toggle darkens sleeping bodies
           const asleep = tintSleeping && hasComponent(world, e, Sleeping)
@@ -248,11 +266,12 @@ export function createRenderBodies(view) {
             tintShown[e] = want
             g.tint = want
           }
-          if (sprite[e] !== spriteShown[e] || label[e] !== labelShown[e]) R.pending.push(e)
+          if (sprite[e] !== spriteShown[e] || label[e] !== labelShown[e] || partsOf[e] !== partsShown[e])
+            R.pending.push(e)
           const t = labelObjs[e]
           if (t !== null) {
             t.visible = g.visible
-            t.position.set(Math.round(sx), Math.round(sy))
+            t.position.set(Math.round(cam.x + cam.scale * gx), Math.round(cam.y + cam.scale * gy))
           }
           const rod = rods[e]
           if (rod !== null) {
@@ -337,10 +356,15 @@ function drawJoints(world, R, ov, a0, a1) {
     qx = c.PrevPosition.x,
     qy = c.PrevPosition.y,
     an = c.Angle.value,
-    qa = c.PrevAngle.value
+    qa = c.PrevAngle.value,
+    lcx = c.LocalCenter.x,
+    lcy = c.LocalCenter.y
   const ids = R.joints.dense
   const P = R.jointScratch
-  /** anchor of joint j on body e (0 = world) from local (lx, ly) → P[o], P[o + 1] in screen px */
+  /**
+   * anchor of joint j on body e (0 = world) from local (lx, ly), stored from the body's origin,
+   * → P[o], P[o + 1] in screen px: the interpolated centre plus the turned arm l − LocalCenter
+   */
   const anchor = (
     /** @type {number} */ e,
     /** @type {number} */ lx,
@@ -355,8 +379,10 @@ function drawJoints(world, R, ov, a0, a1) {
     const t = a0 * qa[e] + a1 * an[e]
     const cs = Math.cos(t),
       sn = Math.sin(t)
-    P[o] = ox + s * (a0 * qx[e] + a1 * px[e] + cs * lx - sn * ly)
-    P[o + 1] = oy + s * (a0 * qy[e] + a1 * py[e] + sn * lx + cs * ly)
+    const rx = lx - lcx[e],
+      ry = ly - lcy[e]
+    P[o] = ox + s * (a0 * qx[e] + a1 * px[e] + cs * rx - sn * ry)
+    P[o + 1] = oy + s * (a0 * qy[e] + a1 * py[e] + sn * rx + cs * ry)
   }
   let pointer = false
   // rods and pins first (one stroke for all), then the pointer lines
@@ -435,6 +461,7 @@ function buildPending(world, R) {
     const layer = c.Renderable.layer[e]
     buildLabel(world, R, e)
     R.spriteShown[e] = c.Renderable.sprite[e]
+    R.partsShown[e] = c.Compound.version[e]
     const tex = c.Renderable.sprite[e] > 0 ? spriteTexture(world, e) : null
     /** @type {Graphics | Sprite} */
     let g
@@ -642,11 +669,12 @@ function makeDiscTexture(renderer) {
 function drawShape(world, e, g, G, color) {
   const c = world.components
   if (hasComponent(world, e, c.Compound)) {
-    // every part at its offset in the body frame (parts turn with the body: src/compound.js)
+    // every part at its place from the body's origin, in the body frame (the object sits at the
+    // origin; parts turn with the body: src/compound.js)
     let any = false
     for (let p = c.Compound.first[e]; p !== 0; p = c.Shape.next[p])
       any =
-        drawPart(world, p, g, G, c.Renderable.color[p], c.Shape.offsetX[p] * G, c.Shape.offsetY[p] * G) || any
+        drawPart(world, p, g, G, c.Renderable.color[p], c.Shape.localX[p] * G, c.Shape.localY[p] * G) || any
     return any
   }
   return drawPart(world, e, g, G, color, 0, 0)
