@@ -70,7 +70,10 @@ export function setVelocity(world, e, vx, vy) {
 
 /**
  * Set a body's angular velocity (rad/s, clockwise on screen) and wake it. A body with fixed
- * rotation keeps spinning at this rate: nothing can change it (its inverse inertia is 0).
+ * rotation keeps spinning at this rate: nothing can change it (its inverse inertia is 0). The
+ * body turns about its centre of mass (Velocity is the centre's), as in Box2D, Rapier and
+ * planck.js; to turn a kinematic compound about its origin (a flipper about its pivot), drive it
+ * with moveKinematic.
  * @param {PhysicsWorld} world @param {number} e @param {number} omega
  */
 export function setAngularVelocity(world, e, omega) {

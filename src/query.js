@@ -27,6 +27,11 @@
  * shape-cast hits also say which `shape` was hit (the body id itself for a body with its own
  * shape). queryPoint, queryAABB and overlapShape list each body once; with `shapes: true` they
  * list the shapes instead (sorted by id).
+ *
+ * Frames (src/frame.js): results hold world points, normals, fractions and ids, never a body's
+ * pose; a hit body's origin is bodyPose(world, entity) and its centre of mass Position. A query
+ * shape's pose places the origin of its own frame (its vertices and endpoints are used as given,
+ * not recentred on their centroid), as a compound's x, y place its origin.
  */
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'

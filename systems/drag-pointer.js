@@ -29,7 +29,9 @@ export const dragPointer = defineSystem({
     if (target === 0) return
     if (D.joint === 0) {
       if (!world.q.dynamic.has(target)) return
-      // grab the body where the pointer is, or by its centre if the pointer is off the body
+      // grab the body where the pointer is, or by its centre if the pointer is off the body; the
+      // joint keeps the grip in the body's frame from its origin (src/joints.js), so a change of
+      // the body's parts (addShape, removeShape), which moves its centre, leaves the grip in place
       const P = world.components.Position
       const dx = input.pointerX - P.x[target],
         dy = input.pointerY - P.y[target]

@@ -6,6 +6,7 @@
  */
 import { hasComponent, query } from 'bitecs'
 import { JOINT_DISTANCE } from '../../components/joint.js'
+import { frameToWorld } from '../frame.js'
 import { step } from '../loop.js'
 import { loadScene, sceneView } from '../scene.js'
 
@@ -147,10 +148,10 @@ export function drawThumbnail(canvas, scene) {
   if (J) {
     for (const j of query(world, [J])) {
       if (J.type[j] !== JOINT_DISTANCE) continue
-      const b = J.b[j]
-      const ax = J.a[j] === 0 ? J.localAx[j] : P.x[J.a[j]] + J.localAx[j]
-      const ay = J.a[j] === 0 ? J.localAy[j] : P.y[J.a[j]] + J.localAy[j]
-      draw.line(ax, ay, P.x[b] + J.localBx[j], P.y[b] + J.localBy[j], 0xb0bec5, 1.5)
+      // anchors are stored in each body's frame from its origin (src/frame.js)
+      const pa = frameToWorld(c, J.a[j], J.localAx[j], J.localAy[j], { x: 0, y: 0 })
+      const pb = frameToWorld(c, J.b[j], J.localBx[j], J.localBy[j], { x: 0, y: 0 })
+      draw.line(pa.x, pa.y, pb.x, pb.y, 0xb0bec5, 1.5)
     }
   }
   world.scene?.draw?.(world, draw)
