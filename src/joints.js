@@ -62,6 +62,28 @@ function toLocal(world, e, x, y) {
 }
 
 /**
+ * The anchor on body e for side 'A' or 'B' of a two-anchor joint: `anchor<side>` (a world point),
+ * `localAnchor<side>` (a point of e's frame from its origin, Box2D's local anchors; for the world,
+ * 0, a world point) or neither (e's origin). Returns the world point and, for a local anchor, the
+ * local point to store as given.
+ * @param {PhysicsWorld} world @param {string} where @param {Record<string, unknown>} o
+ * @param {'A' | 'B'} side @param {number} e
+ * @returns {{ w: [number, number], l: [number, number] | null }}
+ */
+function anchorOption(world, where, o, side, e) {
+  const wk = `anchor${side}`,
+    lk = `localAnchor${side}`
+  if (o[wk] !== undefined && o[lk] !== undefined)
+    throw new Error(`${where}: give ${wk} (a world point) or ${lk} (in the body's frame), not both`)
+  if (o[lk] !== undefined) {
+    const l = point(where, lk, o[lk])
+    const p = frameToWorld(world.components, e, l[0], l[1], { x: 0, y: 0 })
+    return { w: [p.x, p.y], l }
+  }
+  return { w: o[wk] !== undefined ? point(where, wk, o[wk]) : origin(world, e), l: null }
+}
+
+/**
  * Body e's origin in the world (the default anchor); (0, 0) for the world.
  * @param {PhysicsWorld} world @param {number} e
  * @returns {[number, number]}
@@ -81,8 +103,10 @@ function origin(world, e) {
  * @param {[number, number]} pa world anchor on a
  * @param {[number, number]} pb world anchor on b
  * @param {{ length?: number, hertz?: number, dampingRatio?: number, maxForce?: number, collideConnected?: boolean }} o
+ * @param {[number, number] | null} [la] the anchor on a in a's frame, when it was given so (kept exactly)
+ * @param {[number, number] | null} [lb] the same on b
  */
-function writeJoint(world, where, type, a, b, pa, pb, o) {
+function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
   if (a === b) throw new Error(`${where}: a and b must be different bodies, got ${a} twice`)
   if (o.collideConnected !== undefined && typeof o.collideConnected !== 'boolean')
     throw new Error(`${where}: collideConnected must be true or false, got ${String(o.collideConnected)}`)
@@ -100,8 +124,8 @@ function writeJoint(world, where, type, a, b, pa, pb, o) {
   const e = newEntity(world, where)
   addComponent(world, e, c.Joint)
   const J = c.Joint
-  const [lax, lay] = toLocal(world, a, pa[0], pa[1])
-  const [lbx, lby] = toLocal(world, b, pb[0], pb[1])
+  const [lax, lay] = la ?? toLocal(world, a, pa[0], pa[1])
+  const [lbx, lby] = lb ?? toLocal(world, b, pb[0], pb[1])
   J.type[e] = type
   J.a[e] = a
   J.b[e] = b
@@ -131,9 +155,11 @@ function writeJoint(world, where, type, a, b, pa, pb, o) {
 /**
  * Distance joint: keeps the anchors `length` apart (default: their current distance). hertz 0
  * makes it rigid (a rod); hertz > 0 makes it a damped spring solved implicitly on the solver
- * (stable at any stiffness, unlike a force spring).
+ * (stable at any stiffness, unlike a force spring). Each anchor is a world point (anchorA,
+ * anchorB), a point of its body's frame from the body's origin (localAnchorA, localAnchorB), or
+ * left out (the body's origin).
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, length?: number, hertz?: number, dampingRatio?: number, collideConnected?: boolean }} o
+ * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, length?: number, hertz?: number, dampingRatio?: number, collideConnected?: boolean }} o
  * @returns {number} joint entity
  */
 export function spawnDistanceJoint(world, o) {
@@ -143,6 +169,8 @@ export function spawnDistanceJoint(world, o) {
     'b',
     'anchorA',
     'anchorB',
+    'localAnchorA',
+    'localAnchorB',
     'length',
     'hertz',
     'dampingRatio',
@@ -150,18 +178,9 @@ export function spawnDistanceJoint(world, o) {
   ])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
-  const pa = o.anchorA !== undefined ? point(where, 'anchorA', o.anchorA) : origin(world, a)
-  const pb = o.anchorB !== undefined ? point(where, 'anchorB', o.anchorB) : origin(world, b)
-  return writeJoint(
-    world,
-    where,
-    JOINT_DISTANCE,
-    a,
-    b,
-    /** @type {[number, number]} */ (pa),
-    /** @type {[number, number]} */ (pb),
-    o,
-  )
+  const A = anchorOption(world, where, o, 'A', a)
+  const B = anchorOption(world, where, o, 'B', b)
+  return writeJoint(world, where, JOINT_DISTANCE, a, b, A.w, B.w, o, A.l, B.l)
 }
 
 /**
@@ -169,27 +188,39 @@ export function spawnDistanceJoint(world, o) {
  * lets them come closer freely, like a taut string; it only ever pulls (Box2D v2's b2RopeJoint).
  * spawnRope (src/rope.js) tethers every link to the rope's anchor with one, so that a heavy load
  * does not stretch the chain of light links. Bodies it joins still collide unless
- * `collideConnected` is false (default true: a string does not keep things apart).
+ * `collideConnected` is false (default true: a string does not keep things apart). Anchors as for
+ * spawnDistanceJoint (world, local from the body's origin, or the origin).
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, length?: number, collideConnected?: boolean }} o
+ * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, length?: number, collideConnected?: boolean }} o
  * @returns {number} joint entity
  */
 export function spawnRopeJoint(world, o) {
   const where = 'spawnRopeJoint'
-  checkOptions(where, o, ['a', 'b', 'anchorA', 'anchorB', 'length', 'collideConnected'])
+  checkOptions(where, o, [
+    'a',
+    'b',
+    'anchorA',
+    'anchorB',
+    'localAnchorA',
+    'localAnchorB',
+    'length',
+    'collideConnected',
+  ])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
-  const pa = o.anchorA !== undefined ? point(where, 'anchorA', o.anchorA) : origin(world, a)
-  const pb = o.anchorB !== undefined ? point(where, 'anchorB', o.anchorB) : origin(world, b)
+  const A = anchorOption(world, where, o, 'A', a)
+  const B = anchorOption(world, where, o, 'B', b)
   return writeJoint(
     world,
     where,
     JOINT_ROPE,
     a,
     b,
-    /** @type {[number, number]} */ (pa),
-    /** @type {[number, number]} */ (pb),
+    A.w,
+    B.w,
     { length: o.length, collideConnected: o.collideConnected ?? true },
+    A.l,
+    B.l,
   )
 }
 

@@ -330,6 +330,24 @@ describe('defect 6: bodies have an origin apart from their centre of mass', () =
     expect(J.length[d]).toBeCloseTo(Math.hypot(6 - 1, 0), 12)
   })
 
+  it('distance and rope joints take anchors in the body frame from the origin (localAnchorA/B), kept exactly', () => {
+    const world = rigidWorld({ gravity: { x: 0, y: 0 } })
+    const e = spawnCompound(world, { x: 1, y: 1, angle: 0.4, shapes: L })
+    const ball = api.spawnCircle(world, { x: 6, y: 1, radius: 0.2 })
+    const d = spawnDistanceJoint(world, { a: e, b: ball, localAnchorA: { x: 0.3, y: 1.7 } })
+    const J = world.components.Joint
+    expect([J.localAx[d], J.localAy[d]]).toEqual([0.3, 1.7])
+    const w = api.worldPoint(world, e, 0.3, 1.7)
+    expect(J.length[d]).toBeCloseTo(Math.hypot(6 - w.x, 1 - w.y), 12)
+    const r = api.spawnRopeJoint(world, { a: ball, b: e, localAnchorB: { x: 2, y: 0 } })
+    expect([J.localBx[r], J.localBy[r]]).toEqual([2, 0])
+    expect(() =>
+      spawnDistanceJoint(world, { a: e, b: ball, anchorA: { x: 0, y: 0 }, localAnchorA: { x: 0, y: 0 } }),
+    ).toThrow(
+      "spawnDistanceJoint: give anchorA (a world point) or localAnchorA (in the body's frame), not both",
+    )
+  })
+
   it('a rope tied to a compound by its body alone hangs from the origin, and a change of parts does not move it', () => {
     const world = rigidWorld({ gravity: { x: 0, y: 0 }, enableSleep: false })
     const e = spawnCompound(world, { x: 0, y: 0, type: 'static', shapes: L })
