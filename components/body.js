@@ -23,7 +23,7 @@
  *
  * | component        | field(s)                      | written by                                     | read by |
  * |------------------|-------------------------------|------------------------------------------------|---------|
- * | Position         | x, y  (m)                     | spawn, integratePositions, integrateParticles, pendulumMotion | everyone |
+ * | Position         | x, y  (m, the centre of mass) | spawn, integratePositions, integrateParticles, pendulumMotion, teleport, addShape / removeShape (the centre moves, the origin stays) | everyone |
  * | PrevPosition     | x, y  (m)                     | the loop, before each step (interpolation)     | render |
  * | Angle            | value (rad)                   | spawn, integratePositions                      | detect, render |
  * | LocalCenter      | x, y  (m, centre of mass from the origin, body frame; 0 for a body with its own shape) | spawn, addShape, removeShape (src/compound.js) | src/frame.js, prepareJoints, teleport, moveKinematic, render |
