@@ -9,7 +9,9 @@
  *   point is Position[bodyA[i]] + anchorA[k]); a dot per point, the normal (A → B) as a short
  *   line, and when separation < 0 the minimum translation vector of B, −separation·normal,
  *   drawn to scale (and at least 4 px long so that shallow overlaps stay visible).
- * - Velocities: Velocity of awake dynamic bodies, drawn as the displacement over 0.1 s.
+ * - Velocities: Velocity of awake dynamic bodies (the velocity of the centre of mass, drawn from
+ *   Position, the centre; a compound's origin is elsewhere: src/frame.js), as the displacement
+ *   over 0.1 s.
  * - Sleeping bodies are tinted by renderBodies (same flags object).
  * Each overlay is a no-op when its resource is absent (the pendulum has no broad phase).
  * In a dense scene (more than DENSE bodies) everything is drawn only inside a lens around the
