@@ -621,7 +621,7 @@ export function addShape(world, e, part) {
   // of mass moved under the solver's arms would misplace this step's contacts (src/structure.js)
   if (isLocked(world))
     throw new Error(
-      `${where}: body ${id}: called inside a step (a hook, or a Detect, Substep or PostSolve system); add shapes between steps or from an Input, Forces or Events system`,
+      `${where}: body ${id}: called while the world is locked (a step between detection and the sleep update: a hook or a Detect, Substep or PostSolve system; or a bodyRemoved hook); add shapes between steps or from an Input, Forces or Events system`,
     )
   const c = world.components
   const defaults = { friction: c.Material.friction[id], restitution: c.Material.restitution[id] }
