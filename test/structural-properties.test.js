@@ -1,6 +1,8 @@
 import fc from 'fast-check'
-import { describe, it } from 'vitest'
+import { describe, expect, it } from 'vitest'
+import { isLocked } from '../src/structure.js'
 import {
+  addShape,
   attachPipeline,
   contactsOf,
   createPhysicsWorld,
@@ -9,8 +11,13 @@ import {
   Phase,
   removeBody,
   removeJoint,
+  removeShape,
   restore,
   setBodyType,
+  shapesOf,
+  spawnCompound,
+  spawnRevoluteJoint,
+  teleport,
   snapshot,
   spawnBox,
   spawnCircle,
@@ -38,6 +45,9 @@ const WHAT = /** @type {const} */ ([
   'static',
   'dynamic',
   'removeOther',
+  'addShape',
+  'removeShape',
+  'teleport',
 ])
 
 /** @typedef {{ at: number, where: typeof WHERE[number], what: typeof WHAT[number], pick: number }} Action */
@@ -91,6 +101,28 @@ function act(w, a, touched = 0) {
       })
       return
     }
+    case 'addShape': {
+      const cs = w.q.compounds.dense
+      if (cs.length === 0) return
+      const e = cs[a.pick % cs.length]
+      const part = { type: 'box', x: ((a.pick % 5) - 2) * 0.3, y: -0.3, width: 0.3, height: 0.3 }
+      if (!isLocked(w)) addShape(w, e, /** @type {any} */ (part))
+      // refused while the step holds indices (it returns an id, so it cannot wait)
+      else expect(() => addShape(w, e, /** @type {any} */ (part))).toThrow(/addShape: .*locked/)
+      return
+    }
+    case 'removeShape': {
+      const cs = w.q.compounds.dense
+      if (cs.length === 0) return
+      const parts = shapesOf(w, cs[a.pick % cs.length])
+      if (parts.length > 1) removeShape(w, parts[a.pick % parts.length])
+      return
+    }
+    case 'teleport': {
+      const e = pickBody()
+      if (e && isAlive(w, e)) teleport(w, e, { x: ((a.pick % 7) - 3) * 0.8, y: -1 - (a.pick % 3) * 0.6 })
+      return
+    }
     case 'static':
     case 'dynamic': {
       const all = w.q.colliders.dense
@@ -141,6 +173,20 @@ function play(plan, restoreAt) {
   let world = createPhysicsWorld({ capacity: 1024 })
   attachPipeline(world, systems)
   ground = spawnBox(world, { x: 0, y: 1, width: 12, height: 1, type: 'static' })
+  // a compound hinged to the ground and held by the pointer, then a pile of discs and boxes
+  const lever = spawnCompound(world, {
+    x: 3.5,
+    y: -1,
+    shapes: [
+      { type: 'box', x: 0, y: 0, width: 2, height: 0.3 },
+      { type: 'circle', x: 0.9, y: -0.3, radius: 0.25 },
+    ],
+  })
+  spawnRevoluteJoint(world, { a: ground, b: lever, x: 3.5, y: -1 })
+  world.input.pointerX = 4.4
+  world.input.pointerY = -1.3
+  world.input.pointerDown = true
+  world.input.dragTarget = lever
   for (let i = 0; i < 12; i++)
     if (i % 2) spawnBox(world, { x: -2.5 + (i % 6), y: -0.5 - Math.floor(i / 6), width: 0.9, height: 0.9 })
     else spawnCircle(world, { x: -2.5 + (i % 6), y: -0.5 - Math.floor(i / 6), radius: 0.45 })

@@ -330,6 +330,26 @@ function emitEnded(P, ev, n) {
 }
 
 /**
+ * A touch began between a sleeping body and an awake or kinematic one: the sleeper was struck
+ * (the solve pushed it, or they overlap), so its island wakes now, with the velocity the solve
+ * gave it. Detection wakes what an awake body can reach before the solve; this catches the rest
+ * (a speculative contact that acted on a body detection judged out of reach), so no sleeping
+ * body is left moving or touching an awake one. Only begin events come here.
+ * @param {import('../world.js').PhysicsWorld} world @param {number} a @param {number} b
+ */
+function wakeStruck(world, a, b) {
+  const q = world.q
+  const sa = q.sleeping.has(a),
+    sb = q.sleeping.has(b)
+  if (sa === sb) return
+  const sleeper = sa ? a : b,
+    other = sa ? b : a
+  if (!q.awake.has(other) && !q.kinematic.has(other)) return
+  const wake = world.pipeline ? world.pipeline.hooks.wake : []
+  for (let h = 0; h < wake.length; h++) wake[h](world, sleeper)
+}
+
+/**
  * This step's touching state of manifolds [0, n), with begin and end events where it changed.
  * @param {import('../world.js').PhysicsWorld} world @param {import('./contact-store.js').ContactStore} C
  * @param {Events} ev @param {ReadonlyArray<(world: import('../world.js').PhysicsWorld, a: number, b: number, i: number) => void>} sticky
@@ -363,6 +383,7 @@ function emitChanges(world, C, ev, sticky, n) {
       bl.ny[k] = C.normalY[i]
       if (C.flags[i] === 1)
         for (let h = 0; h < sticky.length; h++) sticky[h](world, C.bodyA[i], C.bodyB[i], i)
+      wakeStruck(world, C.bodyA[i], C.bodyB[i])
     } else if (!touching && was) {
       pushEvent(ev, 'end', C.bodyA[i], C.bodyB[i], -1, C.shapeA[i], C.shapeB[i])
     }
