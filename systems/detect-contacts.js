@@ -286,7 +286,7 @@ function classifyBodies(world, bp) {
   }
   markAll(cls, world.q.dynamic.dense, SLEEPING)
   markAll(cls, world.q.awake.dense, AWAKE)
-  markAll(cls, world.q.kinematic.dense, KINEMATIC)
+  markMoving(cls, world.q.kinematic.dense, world.components)
   orAll(flags, world.q.sensors.dense, F_SENSOR)
   orAll(flags, world.q.sticky.dense, F_STICKY)
   orAll(flags, world.q.bullets.dense, F_BULLET)
@@ -1230,6 +1230,26 @@ function sweptOverlap(world, bp, a, b, pc) {
 /** @param {Uint8Array} arr @param {ArrayLike<number>} ids @param {number} v */
 function markAll(arr, ids, v) {
   for (let i = 0; i < ids.length; i++) arr[ids[i]] = v
+}
+
+/**
+ * Kinematic bodies that move this step are KINEMATIC; one standing still (zero velocity and spin)
+ * is, for detection, a static body: its pairs with sleeping bodies are not tested and their
+ * manifolds are kept with the sleeping ones (carrySleepingContacts). A crate resting on a lift
+ * that stands still then sleeps once and stays asleep; tested as a kinematic pair it was woken
+ * by its own resting overlap every time it fell asleep (19 times in 10 s). When the lift moves
+ * again it is KINEMATIC, the pair is tested, and the crate wakes before the lift reaches it.
+ * @param {Uint8Array} cls @param {ArrayLike<number>} ids
+ * @param {import('../src/world.js').PhysicsWorld['components']} c
+ */
+function markMoving(cls, ids, c) {
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    cls[e] = vx[e] !== 0 || vy[e] !== 0 || w[e] !== 0 ? KINEMATIC : STATIC
+  }
 }
 
 /** @param {Uint8Array} arr @param {ArrayLike<number>} ids @param {number} bit */
