@@ -19,6 +19,7 @@ import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.
 import { pairKey, removeManifoldsOf } from './collision/contact-store.js'
 import { dropSensorPairs, pushEvent } from './collision/events.js'
 import { resolveMaterial } from './materials.js'
+import { wakeTouching } from './wake.js'
 import { resetSolverBody } from './world.js'
 import {
   makeBox,
@@ -340,6 +341,7 @@ export function spawnCircle(world, o) {
   c.Circle.radius[e] = r
   c.Shape.type[e] = SHAPE_CIRCLE
   c.Shape.boundRadius[e] = r
+  if (b.type !== 'dynamic') wakeTouching(world, e) // sleeping bodies it was spawned into (src/wake.js)
   return e
 }
 
@@ -463,6 +465,7 @@ function polygonBody(world, where, o, vertices) {
   c.Polygon.count[e] = points.length / 2
   c.Shape.type[e] = SHAPE_POLYGON
   c.Shape.boundRadius[e] = bound
+  if (b.type !== 'dynamic') wakeTouching(world, e) // sleeping bodies it was spawned into (src/wake.js)
   return e
 }
 
@@ -514,6 +517,7 @@ export function spawnCapsule(world, o) {
   c.Capsule.radius[e] = r
   c.Shape.type[e] = SHAPE_CAPSULE
   c.Shape.boundRadius[e] = hl + r
+  if (b.type !== 'dynamic') wakeTouching(world, e) // sleeping bodies it was spawned into (src/wake.js)
   return e
 }
 

@@ -34,6 +34,7 @@ import { dropSensorPairsOfShape, pushEvent } from './collision/events.js'
 import { resolveMaterial } from './materials.js'
 import { decomposePolygon } from './math/decompose.js'
 import { makeBox, polygonArea, polygonInertia, recenterPolygon, validatePolygon } from './math/polygon.js'
+import { wakeTouching } from './wake.js'
 import { resetSolverBody } from './world.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -385,6 +386,7 @@ function compoundBody(world, where, o) {
   c.Compound.count[e] = parts.length
   c.Compound.boundRadius[e] = reachOf(world, e)
   syncBodyParts(world, e)
+  if (type !== 'dynamic') wakeTouching(world, e) // sleeping bodies it was spawned into (src/wake.js)
   return e
 }
 
@@ -586,7 +588,7 @@ export function addShape(world, e, part) {
   c.Shape.next[parts[parts.length - 1]] = s
   c.Compound.count[id] = parts.length + 1
   applyMass(world, id, mp)
-  wakeBody(world, id)
+  wakeTouching(world, id) // and what the new part overlaps (src/wake.js)
   return s
 }
 
@@ -612,6 +614,7 @@ export function removeShape(world, shape) {
   // the remaining parts' offsets are about the old centre: the new one is their mass centre
   const mp = massOver(world, rest, null, 0, 0)
   checkMass(world, where, b, mp)
+  wakeTouching(world, b) // while its manifolds still name what rests on the part (src/wake.js)
   const pending = world.pendingEvents
   removeManifoldsOfShape(world.contacts, s, (a, bb, sa, sb) => {
     pushEvent(pending, 'end', a, bb, -1, sa, sb)

@@ -11,6 +11,7 @@ import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bit
 import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'
 import { entityId, finite, wakeBody } from './body.js'
+import { wakeTouching } from './wake.js'
 import { syncBodyParts } from './compound.js'
 import { polygonArea, polygonInertia } from './math/polygon.js'
 import { resetSolverBody } from './world.js'
@@ -102,8 +103,6 @@ export function teleport(world, e, pose) {
   const x = finite(where, 'x', pose.x ?? c.Position.x[id])
   const y = finite(where, 'y', pose.y ?? c.Position.y[id])
   const angle = finite(where, 'angle', pose.angle ?? c.Angle.value[id])
-  wakeBody(world, id)
-  wakeTouching(world, id)
   c.Position.x[id] = c.PrevPosition.x[id] = x
   c.Position.y[id] = c.PrevPosition.y[id] = y
   c.Angle.value[id] = c.PrevAngle.value[id] = angle
@@ -118,6 +117,7 @@ export function teleport(world, e, pose) {
   }
   updateBox(world, id)
   world.queryVersion++
+  wakeTouching(world, id) // what it touched, and what it overlaps at its new place (src/wake.js)
 }
 
 /**
@@ -158,22 +158,6 @@ function updateBox(world, e) {
   bp.aabb[o + 2] += g
   bp.aabb[o + 3] += g
   bp.ext[e] = 0
-}
-
-/**
- * Wake every dynamic body with a manifold against e (this step's store holds the sleeping
- * contacts too).
- * @param {PhysicsWorld} world @param {number} e
- */
-function wakeTouching(world, e) {
-  const C = world.contacts
-  const dyn = world.q.dynamic
-  for (let i = 0; i < C.count; i++) {
-    const a = C.bodyA[i],
-      b = C.bodyB[i]
-    if (a === e && dyn.has(b)) wakeBody(world, b)
-    else if (b === e && dyn.has(a)) wakeBody(world, a)
-  }
 }
 
 /**
@@ -301,7 +285,6 @@ export function setBodyType(world, e, type) {
     mass = density * area
     inertia = density * J
   }
-  const was = typeOf(world, id)
   // wake first, while the sleep system still sees the old type (it wakes the island)
   wakeBody(world, id)
   wakeTouching(world, id)
@@ -322,7 +305,8 @@ export function setBodyType(world, e, type) {
     c.Velocity.x[id] = c.Velocity.y[id] = c.AngularVelocity.value[id] = 0
   }
   resetSolverBody(world, id)
-  if (type === 'dynamic' && was !== 'dynamic') wakeBody(world, id) // restart its sleep timer
+  // what it overlaps as its new type (src/wake.js); restarts its sleep timer if dynamic now
+  wakeTouching(world, id)
 }
 
 /**
