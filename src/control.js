@@ -303,6 +303,10 @@ export function setBodyType(world, e, type) {
   if (!compound) c.Material.density[id] = type === 'dynamic' ? density : c.Material.density[id]
   if (type === 'static') {
     c.Velocity.x[id] = c.Velocity.y[id] = c.AngularVelocity.value[id] = 0
+    // at rest where it is: the step no longer renews a static body's previous pose (loop.js)
+    c.PrevPosition.x[id] = c.Position.x[id]
+    c.PrevPosition.y[id] = c.Position.y[id]
+    c.PrevAngle.value[id] = c.Angle.value[id]
   }
   resetSolverBody(world, id)
   // what it overlaps as its new type (src/wake.js); restarts its sleep timer if dynamic now

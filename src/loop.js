@@ -75,7 +75,10 @@ function runSchedule(world, schedule, prof) {
 
 /**
  * Store the pose the render system interpolates from, and reset the solver's per-step
- * displacement accumulators for awake bodies.
+ * displacement accumulators, for the bodies that may move: awake and kinematic ones. A sleeping
+ * or static body costs nothing here: its previous pose already is its pose (the sleep system
+ * writes it when the body falls asleep, setBodyType when a body becomes static, teleport and
+ * spawn with the pose).
  * @param {import('./world.js').PhysicsWorld} world
  */
 function beginStep(world) {
@@ -86,13 +89,6 @@ function beginStep(world) {
     qy = PrevPosition.y
   const a = Angle.value,
     qa = PrevAngle.value
-  const bodies = world.q.bodies.dense
-  for (let i = 0; i < bodies.length; i++) {
-    const e = bodies[i]
-    qx[e] = px[e]
-    qy[e] = py[e]
-    qa[e] = a[e]
-  }
   const { dpx, dpy, dqc, dqs } = world.solverBodies
   // kinematic bodies too: integratePositions accumulates their displacement as well, and the
   // contact and joint solvers measure separations from it (left to grow across steps, a joint to
@@ -101,6 +97,9 @@ function beginStep(world) {
     const ids = pass === 0 ? world.q.awake.dense : world.q.kinematic.dense
     for (let i = 0; i < ids.length; i++) {
       const e = ids[i]
+      qx[e] = px[e]
+      qy[e] = py[e]
+      qa[e] = a[e]
       dpx[e] = 0
       dpy[e] = 0
       dqc[e] = 1
@@ -125,8 +124,11 @@ function endStep(world) {
 }
 
 /**
- * Whether every body's state is finite: the sum of all of them is finite (one NaN or ∞ makes it
- * not). A boolean, not the sum: a double returned by a call V8 does not inline is boxed.
+ * Whether every moving body's state is finite: the sum over the awake and kinematic bodies is
+ * finite (one NaN or ∞ makes it not). Sleeping and static bodies are left out: the step does not
+ * change them (a NaN that reaches a static body through a contact or joint came from an awake
+ * one, which the sum holds), and a sleeping world then costs nothing here. A boolean, not the
+ * sum: a double returned by a call V8 does not inline is boxed.
  * @param {import('./world.js').PhysicsWorld} world
  */
 function stateFinite(world) {
@@ -137,11 +139,13 @@ function stateFinite(world) {
     vy = Velocity.y,
     a = Angle.value,
     w = AngularVelocity.value
-  const ids = world.q.bodies.dense
   let sum = 0
-  for (let i = 0; i < ids.length; i++) {
-    const e = ids[i]
-    sum += px[e] + py[e] + vx[e] + vy[e] + a[e] + w[e]
+  for (let pass = 0; pass < 2; pass++) {
+    const ids = pass === 0 ? world.q.awake.dense : world.q.kinematic.dense
+    for (let i = 0; i < ids.length; i++) {
+      const e = ids[i]
+      sum += px[e] + py[e] + vx[e] + vy[e] + a[e] + w[e]
+    }
   }
   return Number.isFinite(sum)
 }
@@ -190,7 +194,7 @@ function recordOrigin(world) {
 }
 
 /**
- * NaN guard: one pass summing the state of moving bodies; only when the sum is not finite do we
+ * NaN guard: one pass summing the state of moving bodies (stateFinite); only when the sum is not finite do we
  * search for the culprit, so the common case costs a few additions per body.
  *
  * Blame: a NaN spreads within a substep to every body coupled to the first one (a contact or a

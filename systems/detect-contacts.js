@@ -177,6 +177,10 @@ export const detectContacts = defineSystem({
   },
   run(world, dt) {
     const bp = /** @type {BroadPhase} */ (world.broadphase)
+    if (atRest(world, bp)) {
+      restStep(world, bp)
+      return
+    }
     classifyBodies(world, bp)
     updateBoxes(world, bp, dt)
     bp.pairCount = findPairs(world, bp)
@@ -195,6 +199,51 @@ export const detectContacts = defineSystem({
     world.contacts = filled
   },
 })
+
+/**
+ * Whether nothing can move this step: no awake body, no kinematic body moving, the collider set
+ * as sorted (no spawn, removal or type change since), and every manifold of the store asleep (the
+ * last detection left none to solve). Then every candidate pair of the broad phase is between
+ * sleeping and static bodies, which are not tested, and the store already holds this step's
+ * manifolds: the sleeping ones, unchanged (restStep). Decided from the world's state alone (the
+ * queries, velocities, the broad phase's dirty flag and the store), all of which a snapshot keeps,
+ * so a restored world takes the same path as the one it was taken from.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
+ */
+function atRest(world, bp) {
+  const C = /** @type {import('../src/collision/contact-store.js').ContactStore} */ (world.contacts)
+  if (world.q.awake.dense.length > 0 || bp.dirty || C.awakeCount !== 0) return false
+  const kin = world.q.kinematic.dense
+  const c = world.components
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  for (let i = 0; i < kin.length; i++) {
+    const e = kin[i]
+    if (vx[e] !== 0 || vy[e] !== 0 || w[e] !== 0) return false
+  }
+  return true
+}
+
+/**
+ * A step at rest (atRest): the sleeping manifolds stay where they are, in this step's store, and
+ * are neither copied nor walked (Box2D v3 keeps a sleeping island's contacts in its solver set,
+ * untouched until it wakes). Only the events are renewed: this step's lists cleared, the ends of
+ * removed bodies' pairs raised. The spare store holds no manifold of last step (its count is 0),
+ * so no end event is raised from it: every pair of last step persists. Sensor pairs are all
+ * between sleeping and static bodies, which keep them (sensorEnds), so they are left as they are.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
+ */
+function restStep(world, bp) {
+  const ev = /** @type {import('../src/collision/events.js').Events} */ (world.events)
+  clearEvents(ev)
+  flushPendingEvents(ev, world.pendingEvents)
+  world.contactsPrev.count = 0
+  bp.pairCount = 0
+  bp.refits = 0
+  bp.woke = 0
+  bp.reused = 0
+}
 
 /**
  * Broad-phase state, per world (world.broadphase).

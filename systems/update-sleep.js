@@ -75,7 +75,9 @@ export const updateSleep = defineSystem({
     const C = world.contacts
     if (C) {
       const kin = world.q.kinematic
-      for (let i = 0; i < C.count; i++) {
+      // the awake manifolds only: the ones after awakeCount join sleeping and static bodies (and
+      // kinematic ones standing still), which no island of this search holds
+      for (let i = 0; i < C.awakeCount; i++) {
         if (!C.touching[i]) continue
         const a = C.bodyA[i],
           b = C.bodyB[i]
@@ -135,6 +137,10 @@ function sleepMember(world, R, e, r) {
   c.Velocity.x[e] = 0
   c.Velocity.y[e] = 0
   c.AngularVelocity.value[e] = 0
+  // the render's previous pose is its pose from now on (the step skips sleeping bodies: loop.js)
+  c.PrevPosition.x[e] = c.Position.x[e]
+  c.PrevPosition.y[e] = c.Position.y[e]
+  c.PrevAngle.value[e] = c.Angle.value[e]
   addComponent(world, e, c.Sleeping)
 }
 

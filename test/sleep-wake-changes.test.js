@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest'
 import {
+  addShape,
   attachPipeline,
   createPhysicsWorld,
   overlapShape,
@@ -193,5 +194,76 @@ describe('a kinematic lift that stands still is slept on (issue 28, defect 4)', 
     expect(P.y[lift]).toBeCloseTo(-2.5, 6)
     // the crate's bottom on the lift's top, within 1 mm
     expect(Math.abs(P.y[crate] + 0.5 - (P.y[lift] - 0.5))).toBeLessThan(1e-3)
+  })
+})
+
+describe('a fully asleep world costs nothing per step (issue 28, the asleep cost)', () => {
+  it('its step copies no manifold, walks no sleeping body and solves nothing; a ball dropped on it wakes it', () => {
+    const world = world0()
+    const boxes = sleepingPile(world)
+    step(world) // the step after the last island fell asleep moves its manifolds to the asleep ones
+    const C = world.contacts
+    const count = C.count
+    expect(count).toBeGreaterThan(16)
+    const keys = C.key.slice(0, count)
+    // the render's previous pose of a sleeping box, marked: a step that renews it walks the box
+    const P = world.components.PrevPosition
+    const b = boxes[5]
+    const mark = P.x[b] + 0.25
+    P.x[b] = mark
+    for (let i = 0; i < 10; i++) {
+      step(world)
+      // the same store, the same manifolds in it: nothing was copied to the spare buffer
+      expect(world.contacts).toBe(C)
+      expect(world.contactsPrev.count).toBe(0)
+      expect(C.count).toBe(count)
+      expect(C.key.slice(0, count)).toEqual(keys)
+      // nothing to solve, nothing awake
+      expect(C.awakeCount).toBe(0)
+      expect(world.q.awake.dense.length).toBe(0)
+      expect(P.x[b]).toBe(mark)
+    }
+    // and it still wakes: a ball dropped on the pile
+    const ball = spawnBox(world, { x: -1.5, y: -6, width: 0.5, height: 0.5, vy: 5 })
+    for (let i = 0; i < 30; i++) step(world)
+    expect(world.q.awake.has(ball)).toBe(true)
+    expect(asleep(world, boxes[12])).toBe(false) // the top left box, struck
+  })
+})
+
+describe('more changes something sleeps against', () => {
+  it('addShape to a static compound: the sleeping box the new part overlaps wakes and is pushed out', () => {
+    const world = world0()
+    spawnBox(world, { x: 0, y: 0.5, width: 40, height: 1, type: 'static' })
+    const post = spawnCompound(world, {
+      x: -3,
+      y: -1,
+      type: 'static',
+      shapes: [{ type: 'box', x: 0, y: 0, width: 1, height: 1 }],
+    })
+    const crate = spawnBox(world, { x: 0, y: -0.5, width: 1, height: 1 })
+    expect(stepUntilAsleep(world, 600)).toBe(true)
+    // a part reaching from the post into the crate's left half
+    addShape(world, post, { type: 'box', x: 2.5, y: 0.5, width: 1, height: 1 })
+    step(world)
+    expect(asleep(world, crate)).toBe(false)
+    for (let i = 0; i < 120; i++) step(world)
+    // pushed right, out of the part (whose right side is at x = 0)
+    expect(world.components.Position.x[crate]).toBeGreaterThan(0.49)
+  })
+
+  it('a still kinematic block teleported or spawned into a sleeping pile wakes the boxes it overlaps', () => {
+    for (const how of ['teleport', 'spawn']) {
+      const world = world0()
+      const boxes = sleepingPile(world)
+      let block
+      if (how === 'spawn') block = spawnBox(world, { ...BLOCK, type: 'kinematic' })
+      else {
+        block = spawnBox(world, { x: 30, y: -0.5, width: 1, height: 1, type: 'kinematic' })
+        step(world)
+        teleport(world, block, { x: BLOCK.x, y: BLOCK.y })
+      }
+      expectPushedOut(world, block, boxes)
+    }
   })
 })
