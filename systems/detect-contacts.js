@@ -997,6 +997,7 @@ function narrowPhase(world, bp, cur) {
     cur.wasTouching[i] = wasTouching
     cur.touching[i] = minSep < 0 ? 1 : 0
     cur.flags[i] = ((fa | fb) & F_STICKY) !== 0 ? 1 : 0
+    cur.asleepSince[i] = 0
     // An awake or kinematic body that may reach a sleeping one this step wakes it (and its
     // island) now, before the solver is prepared: the margin test above already covers this
     // step's motion, so a fast body hitting a sleeping stack meets dynamic boxes, not a wall.
@@ -1147,10 +1148,11 @@ function carrySleepingContacts(world, bp, prev, cur) {
   const carry = bp.carry
   let count = cur.count
   if (count + n > cur.capacity) cur = growContactStore(cur, Math.max(2 * cur.capacity, count + n))
+  const stamp = world.stepCount + 1
   if (bp.woke === 0) {
     // nothing woke this step (the common case): every kept manifold stays asleep, unsolved
     cur.awakeCount = count
-    for (let t = 0; t < n; t++) keepManifold(prev, carry[t], cur, count++)
+    for (let t = 0; t < n; t++) keepAsleep(prev, carry[t], cur, count++, stamp)
     cur.count = count
     return cur
   }
@@ -1177,7 +1179,11 @@ function carrySleepingContacts(world, bp, prev, cur) {
     for (let t = 0; t < n; t++) {
       const i = carry[t]
       const live = awake.has(prev.bodyA[i]) || awake.has(prev.bodyB[i])
-      if (live === (pass === 0)) keepManifold(prev, i, cur, count++)
+      if (live !== (pass === 0)) continue
+      if (live) {
+        keepManifold(prev, i, cur, count)
+        cur.asleepSince[count++] = 0 // solved from now on
+      } else keepAsleep(prev, i, cur, count++, stamp)
     }
   }
   cur.count = count
@@ -1197,6 +1203,26 @@ function keepManifold(prev, i, cur, k) {
   cur.relativeVelocity[2 * k] = cur.relativeVelocity[2 * k + 1] = 0
   cur.maxNormalImpulse[2 * k] = cur.maxNormalImpulse[2 * k + 1] = 0
   cur.stepImpulse[2 * k] = cur.stepImpulse[2 * k + 1] = 0
+}
+
+/**
+ * Keep last step's sleeping manifold i at slot k of this step's store, stamped with the step it
+ * joined the sleeping ones (ContactStore.asleepSince; `stamp` when it joins now). A sleeping
+ * manifold does not change while it sleeps, so when slot k of this buffer (written two steps ago)
+ * already holds it, with the same key and stamp, it is not copied again: a partly sleeping world
+ * whose awake part keeps its manifold count copies none of its sleeping ones.
+ * @param {import('../src/collision/contact-store.js').ContactStore} prev @param {number} i
+ * @param {import('../src/collision/contact-store.js').ContactStore} cur @param {number} k
+ * @param {number} stamp 1 + this step's number
+ */
+function keepAsleep(prev, i, cur, k, stamp) {
+  const since = prev.asleepSince[i]
+  if (since > 0 && cur.asleepSince[k] === since && cur.key[k] === prev.key[i]) {
+    cur.matched[k] = 0 // the one field the slot changed since (matched, when it was last step's)
+    return
+  }
+  keepManifold(prev, i, cur, k)
+  cur.asleepSince[k] = since > 0 ? since : stamp
 }
 
 /** @type {readonly NonNullable<import('../src/pipeline.js').Hooks['preSolve']>[]} */

@@ -49,6 +49,14 @@ export function createContactStore(capacity) {
     matched: new Uint8Array(m),
     /** 1 when either body is Sticky (welded on first touch) */
     flags: new Uint8Array(m),
+    /**
+     * 1 + the step at which this manifold joined the sleeping ones (kept unchanged from step to
+     * step, detectContacts' carrySleepingContacts); 0 for a manifold detected this step. With the
+     * pair key it names one sleeping manifold, whose content does not change until it wakes: a
+     * slot of the spare buffer holding the same key and stamp already holds it, and is not copied
+     * again
+     */
+    asleepSince: new Float64Array(m),
     friction: new Float64Array(m),
     restitution: new Float64Array(m),
     /** approach speed below which the pair does not bounce, m/s: the smaller of the two bodies' */
@@ -144,6 +152,7 @@ export const MANIFOLD_FIELDS = Object.freeze(
     'wasTouching',
     'matched',
     'flags',
+    'asleepSince',
     'friction',
     'restitution',
     'restitutionThreshold',
@@ -201,6 +210,7 @@ export function copyManifold(src, i, dst, j) {
   dst.wasTouching[j] = src.wasTouching[i]
   dst.matched[j] = src.matched[i]
   dst.flags[j] = src.flags[i]
+  dst.asleepSince[j] = src.asleepSince[i]
   dst.friction[j] = src.friction[i]
   dst.restitution[j] = src.restitution[i]
   dst.restitutionThreshold[j] = src.restitutionThreshold[i]
