@@ -11,8 +11,8 @@ import { resetSolverBody } from '../src/world.js'
  * its bodies get the Sleeping tag, so the integrators, the solver and the broad phase skip them
  * (sleeping–sleeping pairs are never tested), and its members are kept on a linked list so that
  * waking one wakes them all, at once. Wakers: a touching awake or kinematic body (detectContacts),
- * applyForce/applyImpulse, a new joint, the pointer, a moving kinematic body it is jointed to, and
- * the removal of a neighbour.
+ * applyForce/applyImpulse, a new joint, the pointer, a moving kinematic body it is jointed to,
+ * the removal of a neighbour, and any change to a body it rests on (src/wake.js).
  * Reads Velocity, AngularVelocity, world.contacts, Joint; writes Sleeping, Velocity (zeroed on sleep).
  */
 export const updateSleep = defineSystem({
