@@ -588,7 +588,7 @@ export function addShape(world, e, part) {
   c.Shape.next[parts[parts.length - 1]] = s
   c.Compound.count[id] = parts.length + 1
   applyMass(world, id, mp)
-  wakeTouching(world, id) // and what the new part overlaps (src/wake.js)
+  wakeTouching(world, id, s) // and what the new part overlaps (src/wake.js)
   return s
 }
 
@@ -614,7 +614,7 @@ export function removeShape(world, shape) {
   // the remaining parts' offsets are about the old centre: the new one is their mass centre
   const mp = massOver(world, rest, null, 0, 0)
   checkMass(world, where, b, mp)
-  wakeTouching(world, b) // while its manifolds still name what rests on the part (src/wake.js)
+  wakeTouching(world, b, s) // while its manifolds still name what rests on the part (src/wake.js)
   const pending = world.pendingEvents
   removeManifoldsOfShape(world.contacts, s, (a, bb, sa, sb) => {
     pushEvent(pending, 'end', a, bb, -1, sa, sb)

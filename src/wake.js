@@ -11,23 +11,27 @@
 import { wakeBody } from './body.js'
 
 /**
- * Wake body e, what rests on it and what its shapes now overlap (see the module comment). Costs
+ * Wake body e, what rests on it and what its shapes now overlap (see the module comment); with
+ * `shape` (a part of e being added or removed), only what rests on or overlaps that part, so a
+ * part cut from a static terrain wakes the piles on that part, not on the whole terrain. Costs
  * nothing beyond waking e while no body sleeps; else one pass over the contacts and one over the
  * sleeping bodies (a game-time call, not a per-step one).
  * @param {import('./world.js').PhysicsWorld} world @param {number} e a body
+ * @param {number} [shape] one of e's parts, or 0: all of e
  */
-export function wakeTouching(world, e) {
+export function wakeTouching(world, e, shape = 0) {
   wakeBody(world, e)
   if (world.q.sleeping.dense.length === 0) return
   const C = world.contacts
   const dyn = world.q.dynamic
   for (let i = 0; i < C.count; i++) {
+    if (shape !== 0 && C.shapeA[i] !== shape && C.shapeB[i] !== shape) continue
     const a = C.bodyA[i],
       b = C.bodyB[i]
     if (a === e && dyn.has(b)) wakeBody(world, b)
     else if (b === e && dyn.has(a)) wakeBody(world, a)
   }
-  wakeOverlapped(world, e)
+  wakeOverlapped(world, e, shape)
 }
 
 /**
@@ -35,9 +39,9 @@ export function wakeTouching(world, e) {
  * asleep: a sleeping body does not move) overlaps a shape of e, each taken as its bounding disc
  * grown by the speculative distance (conservative: a body merely close by wakes too, and sleeps
  * again; none that overlaps is missed).
- * @param {import('./world.js').PhysicsWorld} world @param {number} e
+ * @param {import('./world.js').PhysicsWorld} world @param {number} e @param {number} shape 0: all of e
  */
-function wakeOverlapped(world, e) {
+function wakeOverlapped(world, e, shape) {
   const bp = world.broadphase
   if (!bp) return
   const c = world.components
@@ -52,7 +56,8 @@ function wakeOverlapped(world, e) {
   const sleeping = world.q.sleeping.dense
   /** @type {number[]} */
   const hits = []
-  for (let s = compounds.has(e) ? c.Compound.first[e] : e; s !== 0; s = compounds.has(e) ? next[s] : 0) {
+  const many = shape === 0 && compounds.has(e)
+  for (let s = shape !== 0 ? shape : many ? c.Compound.first[e] : e; s !== 0; s = many ? next[s] : 0) {
     if (!colliders.has(s)) continue
     const r = bound[s] + margin
     const x0 = px[s] - r,

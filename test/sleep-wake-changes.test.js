@@ -101,12 +101,15 @@ describe('a change under a sleeping body wakes it (issue 28, defect 3)', () => {
       ],
     })
     const crate = spawnBox(world, { x: 2, y: -0.5, width: 1, height: 1 })
+    const other = spawnBox(world, { x: -2, y: -0.5, width: 1, height: 1 })
     expect(stepUntilAsleep(world, 600)).toBe(true)
     const y0 = world.components.Position.y[crate]
     const right = shapesOf(world, shelf)[1]
     removeShape(world, right)
     step(world)
     expect(asleep(world, crate)).toBe(false)
+    // what rests on the other part is not disturbed
+    expect(asleep(world, other)).toBe(true)
     for (let i = 0; i < 59; i++) step(world)
     // 1 s of free fall is 4.9 m
     expect(world.components.Position.y[crate] - y0).toBeGreaterThan(4)
