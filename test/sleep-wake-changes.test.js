@@ -6,10 +6,13 @@ import {
   overlapShape,
   removeJoint,
   removeShape,
+  restore,
   setBodyType,
   setVelocity,
   shapesOf,
+  snapshot,
   spawnBox,
+  spawnCircle,
   spawnCompound,
   spawnRevoluteJoint,
   step,
@@ -268,5 +271,23 @@ describe('more changes something sleeps against', () => {
       }
       expectPushedOut(world, block, boxes)
     }
+  })
+})
+
+describe('a step at rest and snapshots', () => {
+  it('a world restored from a snapshot taken at rest continues bit for bit as the original', () => {
+    const world = world0()
+    sleepingPile(world)
+    for (let i = 0; i < 5; i++) step(world) // at rest now
+    const copy = restore(JSON.parse(JSON.stringify(snapshot(world))), { systems: rigidBodySystems })
+    /** @param {import('../src/world.js').PhysicsWorld} w */
+    const go = (w) => {
+      for (let i = 0; i < 200; i++) {
+        if (i === 20) spawnCircle(w, { x: -1.5, y: -8, radius: 0.3, vy: 8 })
+        step(w)
+      }
+      return JSON.stringify(snapshot(w))
+    }
+    expect(go(copy)).toBe(go(world))
   })
 })
