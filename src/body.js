@@ -26,6 +26,7 @@ import {
 } from './collision/events.js'
 import { resolveMaterial } from './materials.js'
 import { defer, isLocked, lock, unlock } from './structure.js'
+import { wakeTouching } from './wake.js'
 import { resetSolverBody } from './world.js'
 import {
   makeBox,
@@ -351,6 +352,7 @@ export function spawnCircle(world, o) {
   c.Circle.radius[e] = r
   c.Shape.type[e] = SHAPE_CIRCLE
   c.Shape.boundRadius[e] = r
+  if (b.type !== 'dynamic') wakeTouching(world, e) // sleeping bodies it was spawned into (src/wake.js)
   return e
 }
 
@@ -474,6 +476,7 @@ function polygonBody(world, where, o, vertices) {
   c.Polygon.count[e] = points.length / 2
   c.Shape.type[e] = SHAPE_POLYGON
   c.Shape.boundRadius[e] = bound
+  if (b.type !== 'dynamic') wakeTouching(world, e) // sleeping bodies it was spawned into (src/wake.js)
   return e
 }
 
@@ -525,6 +528,7 @@ export function spawnCapsule(world, o) {
   c.Capsule.radius[e] = r
   c.Shape.type[e] = SHAPE_CAPSULE
   c.Shape.boundRadius[e] = hl + r
+  if (b.type !== 'dynamic') wakeTouching(world, e) // sleeping bodies it was spawned into (src/wake.js)
   return e
 }
 

@@ -43,6 +43,7 @@ import { centreAt, originOf } from './frame.js'
 import { decomposePolygon } from './math/decompose.js'
 import { makeBox, polygonArea, polygonInertia, recenterPolygon, validatePolygon } from './math/polygon.js'
 import { defer, isLocked } from './structure.js'
+import { wakeTouching } from './wake.js'
 import { resetSolverBody } from './world.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -405,6 +406,7 @@ function compoundBody(world, where, o) {
   c.Compound.count[e] = parts.length
   c.Compound.boundRadius[e] = reachOf(world, e)
   syncBodyParts(world, e)
+  if (type !== 'dynamic') wakeTouching(world, e) // sleeping bodies it was spawned into (src/wake.js)
   return e
 }
 
@@ -636,7 +638,7 @@ export function addShape(world, e, part) {
   c.Compound.count[id] = parts.length + 1
   c.Compound.version[id]++
   applyMass(world, id, mp)
-  wakeBody(world, id)
+  wakeTouching(world, id, s) // and what the new part overlaps (src/wake.js)
   return s
 }
 
@@ -671,6 +673,7 @@ export function removeShape(world, shape) {
     })
     return
   }
+  wakeTouching(world, b, s) // while its manifolds still name what rests on the part (src/wake.js)
   const pending = world.pendingEvents
   remapBeginManifolds(world.events, world.contacts, s, true)
   removeManifoldsOfShape(world.contacts, s, (a, bb, sa, sb) => {

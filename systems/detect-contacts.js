@@ -177,6 +177,10 @@ export const detectContacts = defineSystem({
   },
   run(world, dt) {
     const bp = /** @type {BroadPhase} */ (world.broadphase)
+    if (atRest(world, bp)) {
+      restStep(world, bp)
+      return
+    }
     classifyBodies(world, bp)
     updateBoxes(world, bp, dt)
     bp.pairCount = findPairs(world, bp)
@@ -195,6 +199,51 @@ export const detectContacts = defineSystem({
     world.contacts = filled
   },
 })
+
+/**
+ * Whether nothing can move this step: no awake body, no kinematic body moving, the collider set
+ * as sorted (no spawn, removal or type change since), and every manifold of the store asleep (the
+ * last detection left none to solve). Then every candidate pair of the broad phase is between
+ * sleeping and static bodies, which are not tested, and the store already holds this step's
+ * manifolds: the sleeping ones, unchanged (restStep). Decided from the world's state alone (the
+ * queries, velocities, the broad phase's dirty flag and the store), all of which a snapshot keeps,
+ * so a restored world takes the same path as the one it was taken from.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
+ */
+function atRest(world, bp) {
+  const C = /** @type {import('../src/collision/contact-store.js').ContactStore} */ (world.contacts)
+  if (world.q.awake.dense.length > 0 || bp.dirty || C.awakeCount !== 0) return false
+  const kin = world.q.kinematic.dense
+  const c = world.components
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  for (let i = 0; i < kin.length; i++) {
+    const e = kin[i]
+    if (vx[e] !== 0 || vy[e] !== 0 || w[e] !== 0) return false
+  }
+  return true
+}
+
+/**
+ * A step at rest (atRest): the sleeping manifolds stay where they are, in this step's store, and
+ * are neither copied nor walked (Box2D v3 keeps a sleeping island's contacts in its solver set,
+ * untouched until it wakes). Only the events are renewed: this step's lists cleared, the ends of
+ * removed bodies' pairs raised. The spare store holds no manifold of last step (its count is 0),
+ * so no end event is raised from it: every pair of last step persists. Sensor pairs are all
+ * between sleeping and static bodies, which keep them (sensorEnds), so they are left as they are.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {BroadPhase} bp
+ */
+function restStep(world, bp) {
+  const ev = /** @type {import('../src/collision/events.js').Events} */ (world.events)
+  clearEvents(ev)
+  flushPendingEvents(ev, world.pendingEvents)
+  world.contactsPrev.count = 0
+  bp.pairCount = 0
+  bp.refits = 0
+  bp.woke = 0
+  bp.reused = 0
+}
 
 /**
  * Broad-phase state, per world (world.broadphase).
@@ -286,7 +335,7 @@ function classifyBodies(world, bp) {
   }
   markAll(cls, world.q.dynamic.dense, SLEEPING)
   markAll(cls, world.q.awake.dense, AWAKE)
-  markAll(cls, world.q.kinematic.dense, KINEMATIC)
+  markMoving(cls, world.q.kinematic.dense, world.components)
   orAll(flags, world.q.sensors.dense, F_SENSOR)
   orAll(flags, world.q.sticky.dense, F_STICKY)
   orAll(flags, world.q.bullets.dense, F_BULLET)
@@ -948,6 +997,7 @@ function narrowPhase(world, bp, cur) {
     cur.wasTouching[i] = wasTouching
     cur.touching[i] = minSep < 0 ? 1 : 0
     cur.flags[i] = ((fa | fb) & F_STICKY) !== 0 ? 1 : 0
+    cur.asleepSince[i] = 0
     // An awake or kinematic body that may reach a sleeping one this step wakes it (and its
     // island) now, before the solver is prepared: the margin test above already covers this
     // step's motion, so a fast body hitting a sleeping stack meets dynamic boxes, not a wall.
@@ -1098,10 +1148,11 @@ function carrySleepingContacts(world, bp, prev, cur) {
   const carry = bp.carry
   let count = cur.count
   if (count + n > cur.capacity) cur = growContactStore(cur, Math.max(2 * cur.capacity, count + n))
+  const stamp = world.stepCount + 1
   if (bp.woke === 0) {
     // nothing woke this step (the common case): every kept manifold stays asleep, unsolved
     cur.awakeCount = count
-    for (let t = 0; t < n; t++) keepManifold(prev, carry[t], cur, count++)
+    for (let t = 0; t < n; t++) keepAsleep(prev, carry[t], cur, count++, stamp)
     cur.count = count
     return cur
   }
@@ -1128,7 +1179,11 @@ function carrySleepingContacts(world, bp, prev, cur) {
     for (let t = 0; t < n; t++) {
       const i = carry[t]
       const live = awake.has(prev.bodyA[i]) || awake.has(prev.bodyB[i])
-      if (live === (pass === 0)) keepManifold(prev, i, cur, count++)
+      if (live !== (pass === 0)) continue
+      if (live) {
+        keepManifold(prev, i, cur, count)
+        cur.asleepSince[count++] = 0 // solved from now on
+      } else keepAsleep(prev, i, cur, count++, stamp)
     }
   }
   cur.count = count
@@ -1148,6 +1203,26 @@ function keepManifold(prev, i, cur, k) {
   cur.relativeVelocity[2 * k] = cur.relativeVelocity[2 * k + 1] = 0
   cur.maxNormalImpulse[2 * k] = cur.maxNormalImpulse[2 * k + 1] = 0
   cur.stepImpulse[2 * k] = cur.stepImpulse[2 * k + 1] = 0
+}
+
+/**
+ * Keep last step's sleeping manifold i at slot k of this step's store, stamped with the step it
+ * joined the sleeping ones (ContactStore.asleepSince; `stamp` when it joins now). A sleeping
+ * manifold does not change while it sleeps, so when slot k of this buffer (written two steps ago)
+ * already holds it, with the same key and stamp, it is not copied again: a partly sleeping world
+ * whose awake part keeps its manifold count copies none of its sleeping ones.
+ * @param {import('../src/collision/contact-store.js').ContactStore} prev @param {number} i
+ * @param {import('../src/collision/contact-store.js').ContactStore} cur @param {number} k
+ * @param {number} stamp 1 + this step's number
+ */
+function keepAsleep(prev, i, cur, k, stamp) {
+  const since = prev.asleepSince[i]
+  if (since > 0 && cur.asleepSince[k] === since && cur.key[k] === prev.key[i]) {
+    cur.matched[k] = 0 // the one field the slot changed since (matched, when it was last step's)
+    return
+  }
+  keepManifold(prev, i, cur, k)
+  cur.asleepSince[k] = since > 0 ? since : stamp
 }
 
 /** @type {readonly NonNullable<import('../src/pipeline.js').Hooks['preSolve']>[]} */
@@ -1230,6 +1305,26 @@ function sweptOverlap(world, bp, a, b, pc) {
 /** @param {Uint8Array} arr @param {ArrayLike<number>} ids @param {number} v */
 function markAll(arr, ids, v) {
   for (let i = 0; i < ids.length; i++) arr[ids[i]] = v
+}
+
+/**
+ * Kinematic bodies that move this step are KINEMATIC; one standing still (zero velocity and spin)
+ * is, for detection, a static body: its pairs with sleeping bodies are not tested and their
+ * manifolds are kept with the sleeping ones (carrySleepingContacts). A crate resting on a lift
+ * that stands still then sleeps once and stays asleep; tested as a kinematic pair it was woken
+ * by its own resting overlap every time it fell asleep (19 times in 10 s). When the lift moves
+ * again it is KINEMATIC, the pair is tested, and the crate wakes before the lift reaches it.
+ * @param {Uint8Array} cls @param {ArrayLike<number>} ids
+ * @param {import('../src/world.js').PhysicsWorld['components']} c
+ */
+function markMoving(cls, ids, c) {
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    cls[e] = vx[e] !== 0 || vy[e] !== 0 || w[e] !== 0 ? KINEMATIC : STATIC
+  }
 }
 
 /** @param {Uint8Array} arr @param {ArrayLike<number>} ids @param {number} bit */

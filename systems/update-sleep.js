@@ -11,8 +11,8 @@ import { resetSolverBody } from '../src/world.js'
  * its bodies get the Sleeping tag, so the integrators, the solver and the broad phase skip them
  * (sleeping–sleeping pairs are never tested), and its members are kept on a linked list so that
  * waking one wakes them all, at once. Wakers: a touching awake or kinematic body (detectContacts),
- * applyForce/applyImpulse, a new joint, the pointer, a moving kinematic body it is jointed to, and
- * the removal of a neighbour.
+ * applyForce/applyImpulse, a new joint, the pointer, a moving kinematic body it is jointed to,
+ * the removal of a neighbour, and any change to a body it rests on (src/wake.js).
  * Reads Velocity, AngularVelocity, world.contacts, Joint; writes Sleeping, Velocity (zeroed on sleep).
  */
 export const updateSleep = defineSystem({
@@ -75,7 +75,9 @@ export const updateSleep = defineSystem({
     const C = world.contacts
     if (C) {
       const kin = world.q.kinematic
-      for (let i = 0; i < C.count; i++) {
+      // the awake manifolds only: the ones after awakeCount join sleeping and static bodies (and
+      // kinematic ones standing still), which no island of this search holds
+      for (let i = 0; i < C.awakeCount; i++) {
         if (!C.touching[i]) continue
         const a = C.bodyA[i],
           b = C.bodyB[i]
@@ -135,6 +137,10 @@ function sleepMember(world, R, e, r) {
   c.Velocity.x[e] = 0
   c.Velocity.y[e] = 0
   c.AngularVelocity.value[e] = 0
+  // the render's previous pose is its pose from now on (the step skips sleeping bodies: loop.js)
+  c.PrevPosition.x[e] = c.Position.x[e]
+  c.PrevPosition.y[e] = c.Position.y[e]
+  c.PrevAngle.value[e] = c.Angle.value[e]
   addComponent(world, e, c.Sleeping)
 }
 

@@ -315,7 +315,9 @@ export function emitContactEvents(world) {
   if (!C || !P || !ev) return
   // each loop alone in its function (docs/architecture.md, "Hot loops")
   emitEnded(P, ev, P.count)
-  emitChanges(world, C, ev, world.pipeline ? world.pipeline.hooks.stickyTouch : [], C.count)
+  // the awake manifolds only: a sleeping one is carried unchanged (touching as it was, no impulse
+  // this step), so it can raise no event, and a fully asleep world walks none of them
+  emitChanges(world, C, ev, world.pipeline ? world.pipeline.hooks.stickyTouch : [], C.awakeCount)
 }
 
 /**
