@@ -127,7 +127,7 @@ export function createPhysicsWorld(options = {}) {
     /** body pairs (pairKey) that must not collide: bodies joined by a joint */
     noCollide: /** @type {Set<number>} */ (new Set()),
     /** broad-phase state, created by detectContacts (absent in scenes without collision) */
-    broadphase: /** @type {import('../systems/detect-contacts.js').BroadPhase | undefined} */ (undefined),
+    broadphase: /** @type {import('./collision/broadphase.js').BroadPhase | undefined} */ (undefined),
     /**
      * This step's contact manifolds and last step's (double-buffered; empty until a detection
      * system runs; they grow by doubling as a scene needs more).
