@@ -1050,7 +1050,7 @@ export function overlapShape(world, shape, pose, opts, out) {
  * candidate, from the contact kernels, is a lower bound of the distance, and closes at most
  * |translation| per unit fraction, so advancing by s / |translation| never steps over a touch.
  * It advances to a gap of an eighth of the linear slop and stops below a quarter (the swept
- * sensors' tolerance, systems/detect-contacts.js; Box2D's time of impact likewise aims at a
+ * sensors' tolerance, src/collision/manifolds.js sweptOverlap; Box2D's time of impact likewise aims at a
  * target separation), so the shape ends clear of the surface but within 1.25 mm of it: a near
  * miss closer than that counts as a hit.
  * @param {PhysicsWorld} world

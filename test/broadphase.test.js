@@ -143,7 +143,7 @@ function squareNet(n, size, seed) {
   return { aabb, cls: new Uint8Array(n * n + 1).fill(2), ids }
 }
 
-describe('the pair list rebuilt on a grid (detect-contacts rebuildPairs)', () => {
+describe('the pair list rebuilt on a grid (src/collision/broadphase.js rebuildPairs)', () => {
   const cases = [
     ['random boxes with walls', () => randomBoxes(5, 800)],
     ['a square net', () => squareNet(40, 1.2, 6)],

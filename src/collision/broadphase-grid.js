@@ -52,7 +52,7 @@ function cellHash(cx, cy) {
 /**
  * All overlapping pairs allowed by `cls` (same rule as sweepPairs), into out; −1 if out is full.
  * With `every`, all overlapping pairs whatever their classes (the persistent list of the sort and
- * sweep, rebuilt on a grid when the sweep would visit too many pairs; see detect-contacts).
+ * sweep, rebuilt on a grid when the sweep would visit too many pairs; see src/collision/broadphase.js).
  * `ids` are the body ids indexing `aabb` (4 per body) and the per-body arrays of the scratch,
  * which must be sized for max id + 1.
  * @param {ArrayLike<number>} ids

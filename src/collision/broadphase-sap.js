@@ -262,7 +262,7 @@ export function toSweepOrder(pairs, count, order, pos, n, starts, tmp) {
  * per length unit for rounding, and leaves the decision near the margin to the kernels.
  * @param {Int32Array} all @param {number} n @param {Uint8Array} cls @param {Float64Array} aabb
  * @param {import('../settings.js').WorldSettings} S @param {Int32Array} memo two ints per pair of
- *   `all` (detect-contacts' allMemo) @param {number} step this step's number
+ *   `all` (the broad phase's allMemo) @param {number} step this step's number
  * @param {Int32Array} out @param {Int32Array} slots length ≥ out.length / 2
  * @returns {number}
  */
@@ -306,7 +306,7 @@ export function filterPairs(all, n, cls, aabb, S, memo, step, out, slots) {
  * `statics` (static boxes can be long: a 40 m floor would make the backward reach everything).
  * A pair of two moved colliders is added once, by the one with the smaller id. `pos[e]` is e's
  * index in `order`. `memo` holds two ints per pair of `all` (the caller's: its last manifold and
- * the step it was collided at, see detect-contacts); a kept pair's move with it. A pair added
+ * the step it was collided at, see src/collision/manifolds.js); a kept pair's move with it. A pair added
  * back, one that was in the list before its collider moved, gets its memo back (the dropped pairs
  * are keyed in `dropped`, their memos kept in `droppedMemo`); a pair new to the list gets "no
  * manifold, step − 1": the collider set is last step's (a changed set re-sorts and rebuilds), so
