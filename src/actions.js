@@ -12,10 +12,11 @@
  * is "pressed" in the first of them only; a tap that went down and up between two steps is down
  * and pressed for one step and released in the next.
  *
- * Everything lives in world.resources.actions (no module state). Like every world.resources
- * entry it is not part of snapshots (README, Known limits): a restored world starts with every
- * action up.
+ * Everything lives in world.resources.actions (no module state). Snapshots keep it
+ * (actionsState): the definitions and every action's down / pressed / released, so a key held
+ * across a snapshot is still held after restore, not pressed again.
  */
+import { fullRecord, list } from './snapshot-codec.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -160,3 +161,60 @@ function checkWorld(where, world) {
   if (!w || typeof w !== 'object' || !w.input || !w.resources)
     throw new Error(`${where}: world must be a world made by createPhysicsWorld, got ${String(world)}`)
 }
+
+/**
+ * The actions' state for snapshots (src/snapshot.js): definitions and this step's flags; null
+ * when none are defined.
+ * @type {import('./pipeline.js').SystemState}
+ */
+export const actionsState = Object.freeze({
+  /** @param {PhysicsWorld} world */
+  save(world) {
+    const A = /** @type {ActionState | undefined} */ (world.resources.actions)
+    if (A === undefined) return null
+    return {
+      names: [...A.names],
+      bindings: A.bindings.map((b) => [...b]),
+      down: Array.from(A.down),
+      pressed: Array.from(A.pressed),
+      released: Array.from(A.released),
+    }
+  },
+  /** @param {PhysicsWorld} world @param {unknown} data @param {import('./snapshot-codec.js').RestoreContext} ctx */
+  load(world, data, ctx) {
+    const where = ctx.where
+    if (data === null) {
+      world.resources.actions = undefined
+      return
+    }
+    const o = fullRecord(where, data, ['names', 'bindings', 'down', 'pressed', 'released'])
+    const names = list(`${where}.names`, o.names, 1024)
+    const bindings = list(`${where}.bindings`, o.bindings, 1024)
+    if (bindings.length !== names.length)
+      throw new Error(`${where}.bindings must list ${names.length} actions, got ${bindings.length}`)
+    /** @type {Record<string, string[]>} */
+    const map = {}
+    for (let i = 0; i < names.length; i++) {
+      const name = names[i]
+      if (typeof name !== 'string' || Object.hasOwn(map, name))
+        throw new Error(`${where}.names[${i}] must be a new action name, got ${JSON.stringify(name)}`)
+      map[name] = /** @type {string[]} */ (list(`${where}.bindings[${i}]`, bindings[i], 64))
+    }
+    let A
+    try {
+      A = defineActions(world, map)
+    } catch (err) {
+      throw new Error(`${where}: ${/** @type {Error} */ (err).message}`)
+    }
+    for (const f of /** @type {const} */ (['down', 'pressed', 'released'])) {
+      const v = list(`${where}.${f}`, o[f], names.length)
+      if (v.length !== names.length)
+        throw new Error(`${where}.${f} must list ${names.length} flags, got ${v.length}`)
+      for (let i = 0; i < v.length; i++) {
+        if (v[i] !== 0 && v[i] !== 1)
+          throw new Error(`${where}.${f}[${i}] must be 0 or 1, got ${String(v[i])}`)
+        A[f][i] = /** @type {number} */ (v[i])
+      }
+    }
+  },
+})

@@ -9,9 +9,13 @@
  * setSprite refuses a URL that the world's scene does not list (it would not be loaded); an image
  * that fails to load is drawn as the body's shape instead, and the render system warns once,
  * naming the URL (world.warnings): a visible fallback, never a blank body.
+ *
+ * Snapshots: the Renderable arrays are components (saved with every component); the string
+ * tables they index are this module's state (appearanceState), saved and put back with them.
  */
 import { hasComponent } from 'bitecs'
 import { entityId } from './body.js'
+import { fullRecord, list, str } from './snapshot-codec.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -119,3 +123,57 @@ function renderable(where, world, e) {
     throw new Error(`${where}: e must be a drawn entity (a body or spring), got ${String(e)}`)
   return id
 }
+
+const SPRITE_URL = /^[\w./-]+$/
+
+/**
+ * The appearance's state for snapshots (src/snapshot.js): the interned sprite URLs and label
+ * texts that Renderable.sprite / .label index; null before any was set.
+ * @type {import('./pipeline.js').SystemState}
+ */
+export const appearanceState = Object.freeze({
+  /** @param {PhysicsWorld} world */
+  save(world) {
+    const A = world.resources.appearance
+    return A === undefined ? null : { sprites: [...A.sprites], labels: [...A.labels] }
+  },
+  /** @param {PhysicsWorld} world @param {unknown} data @param {import('./snapshot-codec.js').RestoreContext} ctx */
+  load(world, data, ctx) {
+    const where = ctx.where
+    /** @type {AppearanceTable} */
+    const A = { sprites: [], labels: [], spriteIndex: new Map(), labelIndex: new Map() }
+    if (data !== null) {
+      const o = fullRecord(where, data, ['sprites', 'labels'])
+      for (const [k, v] of list(`${where}.sprites`, o.sprites, 1 << 16).entries()) {
+        const url = str(`${where}.sprites[${k}]`, v)
+        if (!SPRITE_URL.test(url) || url.startsWith('/') || url.includes('..') || A.spriteIndex.has(url))
+          throw new Error(
+            `${where}.sprites[${k}] must be a new path under public/, got ${JSON.stringify(url)}`,
+          )
+        intern(A, 'sprites', 'spriteIndex', url)
+      }
+      for (const [k, v] of list(`${where}.labels`, o.labels, 1 << 16).entries()) {
+        const text = str(`${where}.labels[${k}]`, v)
+        if (text === '' || text.length > 200 || A.labelIndex.has(text))
+          throw new Error(
+            `${where}.labels[${k}] must be a new text of 1..200 characters, got ${JSON.stringify(text).slice(0, 40)}`,
+          )
+        intern(A, 'labels', 'labelIndex', text)
+      }
+    }
+    // the components came first: every index they hold must name an entry
+    const R = world.components.Renderable
+    for (let e = 0; e < ctx.n; e++) {
+      if (R.sprite[e] > A.sprites.length)
+        throw new Error(
+          `${where}: components.Renderable.sprite of entity ${e} is ${R.sprite[e]}, but ${A.sprites.length} sprites are saved`,
+        )
+      if (R.label[e] > A.labels.length)
+        throw new Error(
+          `${where}: components.Renderable.label of entity ${e} is ${R.label[e]}, but ${A.labels.length} labels are saved`,
+        )
+    }
+    if (data === null) world.resources.appearance = undefined
+    else world.resources.appearance = A
+  },
+})

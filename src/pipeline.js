@@ -121,7 +121,21 @@ const HOOK_NAMES = Object.freeze(['wake', 'bodyRemoved', 'stickyTouch', 'sleep',
  * @property {Hooks} [hooks]       library events this system reacts to (see Hooks)
  * @property {(world: import('./world.js').PhysicsWorld) => void} [setup]     called once when the pipeline is attached to a world
  * @property {(world: import('./world.js').PhysicsWorld) => void} [teardown]  called once when the scene is unloaded
+ * @property {SystemState} [state]  what the system keeps from step to step, for snapshots (see SystemState)
  * @typedef {Readonly<Omit<SystemSpec, 'provides' | 'requires'>> & { readonly provides: readonly string[], readonly requires: readonly string[] }} System
+ */
+
+/**
+ * What a system keeps from one step to the next, declared with the system so that snapshots need
+ * no knowledge of its layout (src/snapshot.js saves every listed system's state under its name
+ * and gives it back to the same system on restore). save(world, ctx) returns plain JSON (typed arrays
+ * through src/snapshot-codec.js pack); load(world, data, ctx) runs after the restored world's
+ * setup, with the components, contacts and the other world state already in place, and must
+ * check what it reads (the codec's readers throw naming the field; ctx.liveId checks an id).
+ * A system whose state is rebuilt from the components every step (scratch) declares none.
+ * @typedef {object} SystemState
+ * @property {(world: import('./world.js').PhysicsWorld, ctx: import('./snapshot-codec.js').SaveContext) => unknown} save
+ * @property {(world: import('./world.js').PhysicsWorld, data: unknown, ctx: import('./snapshot-codec.js').RestoreContext) => void} load
  */
 
 const PHASES = new Set(Object.values(Phase))
@@ -164,6 +178,16 @@ export function defineSystem(spec) {
         throw new Error(`${where}: unknown hook '${k}'; hooks are ${HOOK_NAMES.join(', ')}`)
       if (typeof fn !== 'function') throw new Error(`${where}: hook ${k} must be a function`)
     }
+  }
+  if (spec.state !== undefined) {
+    const st = spec.state
+    if (
+      st === null ||
+      typeof st !== 'object' ||
+      typeof st.save !== 'function' ||
+      typeof st.load !== 'function'
+    )
+      throw new Error(`${where}: state must be { save(world), load(world, data, ctx) }, got ${String(st)}`)
   }
   const provides = [spec.name, ...(spec.provides ?? [])]
   return Object.freeze({

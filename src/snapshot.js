@@ -26,159 +26,67 @@
  * a bad snapshot throws an Error naming the field before any world is built.
  */
 import { $internal, addComponent, commitRemovals } from 'bitecs'
+import { actionsState } from './actions.js'
+import { appearanceState } from './appearance.js'
 import { createContactStore, MANIFOLD_FIELDS, POINT_FIELDS } from './collision/contact-store.js'
 import { attachPipeline } from './pipeline.js'
+import { resolveParams } from './scene.js'
 import { resolveSettings } from './settings.js'
+import {
+  bool,
+  decodeValue,
+  encodeValue,
+  int,
+  list,
+  MAX_COUNT,
+  num,
+  pack,
+  record,
+  str,
+  unpackInto,
+} from './snapshot-codec.js'
 import { createPhysicsWorld } from './world.js'
 
 export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 2: compound parts and shapes in manifolds and events, the persistent broad-phase pairs, input taps
-export const SNAPSHOT_VERSION = 3
-/** Largest manifold / event / free-list count a snapshot may declare. */
-const MAX_COUNT = 1 << 24
+// 3: kernel output kept in the contacts (manifold reuse)
+// 4: systems own their state (under systems.<name>), the appearance and actions modules, the scene
+export const SNAPSHOT_VERSION = 4
 
-/** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
-/** @typedef {{ type: string, length: number, data: string }} PackedArray */
-
-const TYPED = /** @type {const} */ ({
-  Float64Array,
-  Float32Array,
-  Int32Array,
-  Uint32Array,
-  Int16Array,
-  Uint16Array,
-  Uint8Array,
-  Int8Array,
+/** Why each older version is refused (restore's error names it). */
+const OLD_VERSIONS = Object.freeze({
+  1: 'a snapshot from bitphys before compound bodies',
+  2: 'a snapshot from bitphys before manifold reuse kept kernel output in the contacts',
+  3: 'a snapshot from bitphys before systems owned their state: it keeps the broad phase, sleep and drag in a layout of its own and has no sprites, labels, actions or scene',
 })
 
-const B64 = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/'
-/** @param {Uint8Array} u @returns {string} */
-function toBase64(u) {
-  let out = ''
-  let i = 0
-  for (; i + 2 < u.length; i += 3) {
-    const n = (u[i] << 16) | (u[i + 1] << 8) | u[i + 2]
-    out += B64[n >> 18] + B64[(n >> 12) & 63] + B64[(n >> 6) & 63] + B64[n & 63]
-  }
-  const rest = u.length - i
-  if (rest === 1) {
-    const n = u[i] << 16
-    out += `${B64[n >> 18]}${B64[(n >> 12) & 63]}==`
-  } else if (rest === 2) {
-    const n = (u[i] << 16) | (u[i + 1] << 8)
-    out += `${B64[n >> 18]}${B64[(n >> 12) & 63]}${B64[(n >> 6) & 63]}=`
-  }
-  return out
-}
-
-/** @param {string} where @param {string} s @param {number} bytes expected length @returns {Uint8Array} */
-function fromBase64(where, s, bytes) {
-  if (typeof s !== 'string' || s.length !== 4 * Math.ceil(bytes / 3))
-    throw new Error(`${where}: data must be base64 of ${bytes} bytes`)
-  const out = new Uint8Array(bytes)
-  let o = 0
-  for (let i = 0; i < s.length; i += 4) {
-    let n = 0
-    for (let j = 0; j < 4; j++) {
-      const ch = s[i + j]
-      const v = ch === '=' ? 0 : B64.indexOf(ch)
-      if (v < 0 || (ch === '=' && i + 4 < s.length)) throw new Error(`${where}: data is not base64`)
-      n = (n << 6) | v
-    }
-    if (o < bytes) out[o++] = (n >> 16) & 255
-    if (o < bytes) out[o++] = (n >> 8) & 255
-    if (o < bytes) out[o++] = n & 255
-  }
-  return out
-}
+/** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
+/** @typedef {import('./snapshot-codec.js').PackedArray} PackedArray */
+/** @typedef {import('./pipeline.js').SystemState} SystemState */
 
 /**
- * @param {ArrayBufferView & ArrayLike<number>} arr @param {number} n elements to keep
- * @returns {PackedArray}
+ * Modules with world state of their own (not systems: they are there whether or not a system
+ * is listed), saved under modules.<name> by the same save/load shape systems declare.
+ * @type {Readonly<Record<string, SystemState>>}
  */
-function pack(arr, n) {
-  const bytes = new Uint8Array(arr.buffer, arr.byteOffset, n * /** @type {any} */ (arr).BYTES_PER_ELEMENT)
-  return { type: arr.constructor.name, length: n, data: toBase64(bytes) }
-}
+const MODULES = Object.freeze({ appearance: appearanceState, actions: actionsState })
+
+/** @param {PhysicsWorld} world @returns {(keyof PhysicsWorld['q'])[]} the live queries, in registration order */
+const queryNames = (world) => /** @type {any} */ (Object.keys(world.q))
 
 /**
- * Decode a packed array into `into` (its type must match), n elements, checked.
- * @param {string} where @param {unknown} p @param {ArrayBufferView & ArrayLike<number>} into @param {number} n
+ * Elements per entity of a component array: every component store's typed arrays are per
+ * entity id, `stride` numbers each (a new field is saved and restored without a change here).
+ * @param {string} where @param {ArrayLike<number>} arr @param {number} capacity
  */
-function unpackInto(where, p, into, n) {
-  const o = record(where, p, ['type', 'length', 'data'])
-  if (o.type !== into.constructor.name)
-    throw new Error(`${where}: type must be ${into.constructor.name}, got ${String(o.type)}`)
-  if (o.length !== n) throw new Error(`${where}: length must be ${n}, got ${String(o.length)}`)
-  if (n > into.length) throw new Error(`${where}: length ${n} exceeds the store's ${into.length}`)
-  const per = /** @type {any} */ (into).BYTES_PER_ELEMENT
-  const bytes = fromBase64(where, /** @type {string} */ (o.data), n * per)
-  const Ctor = /** @type {any} */ (TYPED)[/** @type {string} */ (o.type)]
-  const typed = new Ctor(bytes.buffer, 0, n)
-  const dst = /** @type {any} */ (into)
-  dst.set(typed)
+function strideOf(where, arr, capacity) {
+  const k = arr.length / capacity
+  if (!Number.isInteger(k) || k < 1)
+    throw new Error(
+      `${where}: a component array must hold a whole number of slots per entity id, got ${arr.length} for capacity ${capacity}`,
+    )
+  return k
 }
-
-/**
- * A plain object with exactly (a subset of) the known keys; read only through them.
- * @param {string} where @param {unknown} v @param {readonly string[]} keys
- * @returns {Record<string, unknown>}
- */
-function record(where, v, keys) {
-  if (v === null || typeof v !== 'object' || Array.isArray(v))
-    throw new Error(`${where} must be an object, got ${String(v)}`)
-  for (const k of Object.keys(v)) {
-    if (!keys.includes(k)) throw new Error(`${where}: unknown key '${k}'`)
-  }
-  /** @type {Record<string, unknown>} */
-  const out = {}
-  for (const k of keys) if (Object.hasOwn(v, k)) out[k] = /** @type {any} */ (v)[k]
-  return out
-}
-
-/** @param {string} where @param {unknown} v @param {number} lo @param {number} hi @returns {number} */
-function int(where, v, lo, hi) {
-  if (typeof v !== 'number' || !Number.isInteger(v) || v < lo || v > hi)
-    throw new Error(`${where} must be an integer in ${lo}..${hi}, got ${String(v)}`)
-  return v
-}
-
-/** @param {string} where @param {unknown} v @param {number} max @returns {unknown[]} */
-function list(where, v, max) {
-  if (!Array.isArray(v)) throw new Error(`${where} must be an array, got ${String(v)}`)
-  if (v.length > max) throw new Error(`${where}: at most ${max} entries, got ${v.length}`)
-  return v
-}
-
-/** @param {string} where @param {unknown} v @returns {number} */
-function num(where, v) {
-  if (typeof v !== 'number' || !Number.isFinite(v))
-    throw new Error(`${where} must be a finite number, got ${String(v)}`)
-  return v
-}
-
-/** @param {string} where @param {unknown} v @returns {boolean} */
-function bool(where, v) {
-  if (typeof v !== 'boolean') throw new Error(`${where} must be true or false, got ${String(v)}`)
-  return v
-}
-
-const QUERY_NAMES = /** @type {const} */ ([
-  'bodies',
-  'dynamic',
-  'awake',
-  'kinematic',
-  'colliders',
-  'pendulums',
-  'springs',
-  'joints',
-  'sensors',
-  'sticky',
-  'bullets',
-  'sleeping',
-  'parts',
-  'compounds',
-])
 
 /**
  * @param {import('./collision/events.js').Events} ev
@@ -240,6 +148,7 @@ export function snapshot(world) {
   const idx = /** @type {any} */ (world)[$internal].entityIndex
   const maxId = idx.maxId
   const n = maxId + 1
+  const cap = world.settings.capacity
   const alive = idx.dense.slice(0, idx.aliveCount)
   /** @type {Record<string, unknown>} */
   const components = {}
@@ -252,12 +161,15 @@ export function snapshot(world) {
     }
     /** @type {Record<string, PackedArray>} */
     const fields = {}
-    for (const [f, arr] of Object.entries(comp)) fields[f] = pack(/** @type {any} */ (arr), n)
+    for (const [f, arr] of Object.entries(comp)) {
+      const a = /** @type {any} */ (arr)
+      fields[f] = pack(a, strideOf(`snapshot: components.${name}.${f}`, a, cap) * n)
+    }
     components[name] = { members, fields }
   }
   /** @type {Record<string, number[]>} */
   const queries = {}
-  for (const q of QUERY_NAMES) queries[q] = [...world.q[q].dense]
+  for (const q of queryNames(world)) queries[q] = [...world.q[q].dense]
   const C = world.contacts
   /** @type {Record<string, PackedArray>} */
   const mf = {}
@@ -267,9 +179,13 @@ export function snapshot(world) {
   for (const f of POINT_FIELDS) pf[f] = pack(C[f], 2 * C.count)
   const sb = world.solverBodies
   const pool = world.shapes
-  const bp = world.broadphase
-  const R = world.resources.sleep
-  const D = world.resources.drag
+  const saveCtx = { maxId, n }
+  /** @type {Record<string, unknown>} */
+  const modules = {}
+  for (const [name, m] of Object.entries(MODULES)) modules[name] = m.save(world, saveCtx)
+  /** @type {Record<string, unknown>} */
+  const systems = {}
+  for (const s of world.pipeline?.systems ?? []) if (s.state) systems[s.name] = s.state.save(world, saveCtx)
   return {
     format: SNAPSHOT_FORMAT,
     version: SNAPSHOT_VERSION,
@@ -298,38 +214,6 @@ export function snapshot(world) {
     },
     events: packEvents(world.events),
     pendingEvents: packEvents(world.pendingEvents),
-    broadphase: bp
-      ? {
-          // a dirty order (the collider set changed since the last sort) is rebuilt from scratch
-          // by the next step: it may name removed ids, so it is not kept
-          order: pack(bp.order, bp.dirty ? 0 : bp.count),
-          count: bp.dirty ? 0 : bp.count,
-          axis: bp.axis,
-          dirty: bp.dirty,
-          aabb: pack(bp.aabb, 4 * n),
-          fat: pack(bp.fat, 4 * n),
-          // the persistent pair list (its order decides the manifolds' order): kept unless the
-          // next step rebuilds it anyway
-          allCount: bp.dirty ? -1 : bp.allCount,
-          all: pack(bp.all, bp.dirty || bp.allCount < 0 ? 0 : 2 * bp.allCount),
-          cos: pack(bp.cos, n),
-          sin: pack(bp.sin, n),
-          ext: pack(bp.ext, n),
-          // the collision groups the kept list was built with (a group written since rebuilds it)
-          groupSeen: pack(bp.groupSeen, n),
-          sensorTouching: [...bp.sensors.touching],
-          sensorPairs: [...bp.sensors.pairs].map(([k, [s, o]]) => [k, s, o]),
-        }
-      : null,
-    sleep: R
-      ? {
-          sleepTime: pack(R.sleepTime, n),
-          first: pack(R.first, n),
-          next: pack(R.next, n),
-          root: pack(R.root, n),
-        }
-      : null,
-    drag: D ? { joint: D.joint, body: D.body } : null,
     input: {
       pointerX: world.input.pointerX,
       pointerY: world.input.pointerY,
@@ -340,6 +224,9 @@ export function snapshot(world) {
       keys: [...world.input.keys],
       taps: [...world.input.taps],
     },
+    scene: world.scene ? { id: world.scene.id, params: encodeValue('snapshot: params', world.params) } : null,
+    modules,
+    systems,
   }
 }
 
@@ -359,20 +246,29 @@ const TOP_KEYS = [
   'contacts',
   'events',
   'pendingEvents',
-  'broadphase',
-  'sleep',
-  'drag',
   'input',
+  'scene',
+  'modules',
+  'systems',
 ]
 
 /**
+ * @typedef {object} RestoreOptions
+ * @property {readonly import('./pipeline.js').System[]} [systems]  the systems the original world
+ *   ran (default: the scene's)
+ * @property {import('./scene.js').Scene} [scene]  the scene the snapshot was taken of (required
+ *   when it names one): world.scene, its params and hooks (draw, metrics) come back with it
+ */
+
+/**
  * Build a world from a snapshot, with the given systems (the same list the original world ran:
- * their setup runs, then their saved state is put back). The new world continues bit for bit as
- * the snapshotted one would have. Throws, naming the field, on a malformed or tampered snapshot.
- * To reset a level in place of the running one: snapshot once after building it and restore
- * that snapshot whenever the level restarts.
+ * their setup runs, then each puts its saved state back) and, for a scene's world, the scene. The
+ * new world continues bit for bit as the snapshotted one would have: bodies, sprites and labels,
+ * actions (held keys stay held), the scene and its params, every listed system's state. Throws,
+ * naming the field, on a malformed or tampered snapshot. To reset a level: snapshot once after
+ * building it and restore that snapshot whenever the level restarts.
  * @param {unknown} snap
- * @param {{ systems: readonly import('./pipeline.js').System[] }} options
+ * @param {RestoreOptions} options
  * @returns {PhysicsWorld}
  */
 export function restore(snap, options) {
@@ -380,25 +276,58 @@ export function restore(snap, options) {
   const o = record(`${W}: snapshot`, snap, TOP_KEYS)
   if (o.format !== SNAPSHOT_FORMAT)
     throw new Error(`${W}: format must be '${SNAPSHOT_FORMAT}', got ${String(o.format)}`)
-  if (o.version !== SNAPSHOT_VERSION)
+  if (o.version !== SNAPSHOT_VERSION) {
+    const why = /** @type {Record<string, string>} */ (OLD_VERSIONS)[String(o.version)]
     throw new Error(
       `${W}: version must be ${SNAPSHOT_VERSION}, got ${String(o.version)}` +
-        (o.version === 1
-          ? ' (a snapshot from bitphys before compound bodies: take it again with this version)'
-          : o.version === 2
-            ? ' (a snapshot from bitphys before manifold reuse kept kernel output in the contacts: take it again with this version)'
-            : ''),
+        (why ? ` (${why}: take it again with this version)` : ''),
     )
+  }
   for (const k of TOP_KEYS)
     if (!Object.hasOwn(o, k)) throw new Error(`${W}: snapshot is missing '${k}' (truncated?)`)
-  const opt = record(`${W}: options`, options, ['systems'])
-  if (!Array.isArray(opt.systems))
-    throw new Error(`${W}: options.systems must be the array of systems the world ran`)
+  const opt = record(`${W}: options`, options, ['systems', 'scene'])
+  const scene = /** @type {import('./scene.js').Scene | undefined} */ (opt.scene)
+  if (scene !== undefined && (scene === null || typeof scene !== 'object' || typeof scene.id !== 'string'))
+    throw new Error(`${W}: options.scene must be a scene made by defineScene, got ${String(scene)}`)
+  const systems = opt.systems ?? scene?.systems
+  if (!Array.isArray(systems))
+    throw new Error(
+      `${W}: options.systems must be the array of systems the world ran (or give options.scene)`,
+    )
   const settings = resolveSettings(/** @type {any} */ (o.settings), W)
-  const cap = settings.capacity
+  const ids = readEntities(W, o.entities, settings.capacity)
+  const world = createPhysicsWorld(settings)
+  restoreEntities(world, ids)
+  restoreComponents(W, world, o, ids)
+  restoreShapes(W, world, o.shapes, ids)
+  restoreContacts(W, world, o, ids)
   const clock = record(`${W}: clock`, o.clock, ['time', 'stepCount'])
   const flags = record(`${W}: flags`, o.flags, ['failed', 'forcesDirty'])
-  const ent = record(`${W}: entities`, o.entities, ['maxId', 'aliveCount', 'dense'])
+  world.time = num(`${W}: clock.time`, clock.time)
+  world.stepCount = int(`${W}: clock.stepCount`, clock.stepCount, 0, Number.MAX_SAFE_INTEGER)
+  world.failed = bool(`${W}: flags.failed`, flags.failed)
+  world.forcesDirty = bool(`${W}: flags.forcesDirty`, flags.forcesDirty)
+  restoreInput(W, world, o.input, ids)
+  restoreScene(W, world, o.scene, scene)
+  restoreOwners(W, world, o, systems, ids)
+  return world
+}
+
+/**
+ * @typedef {object} EntityIds  the snapshot's entity index, checked
+ * @property {number} maxId
+ * @property {number} n            maxId + 1
+ * @property {number} aliveCount
+ * @property {number[]} dense
+ * @property {(where: string, v: unknown, zeroOk?: boolean) => number} liveId
+ */
+
+/**
+ * @param {string} W @param {unknown} v @param {number} cap
+ * @returns {EntityIds}
+ */
+function readEntities(W, v, cap) {
+  const ent = record(`${W}: entities`, v, ['maxId', 'aliveCount', 'dense'])
   const maxId = int(`${W}: entities.maxId`, ent.maxId, 0, cap - 1)
   const dense = list(`${W}: entities.dense`, ent.dense, maxId)
   if (dense.length !== maxId)
@@ -418,18 +347,28 @@ export function restore(snap, options) {
     if (e !== 0 && !isAliveId[e]) throw new Error(`${where}: entity ${e} is not alive in the snapshot`)
     return e
   }
-  const n = maxId + 1
+  return { maxId, n: maxId + 1, aliveCount, dense: /** @type {number[]} */ (dense), liveId }
+}
 
-  const world = createPhysicsWorld(settings)
+/** @param {PhysicsWorld} world @param {EntityIds} ids */
+function restoreEntities(world, ids) {
   const ctx = /** @type {any} */ (world)[$internal]
   const idx = ctx.entityIndex
-  idx.dense = dense.slice()
+  idx.dense = ids.dense.slice()
   idx.sparse = []
-  for (let i = 0; i < dense.length; i++) idx.sparse[/** @type {number} */ (dense[i])] = i
-  idx.aliveCount = aliveCount
-  idx.maxId = maxId
-  for (let i = 0; i < aliveCount; i++) ctx.entityComponents.set(dense[i], new Set())
+  for (let i = 0; i < ids.dense.length; i++) idx.sparse[ids.dense[i]] = i
+  idx.aliveCount = ids.aliveCount
+  idx.maxId = ids.maxId
+  for (let i = 0; i < ids.aliveCount; i++) ctx.entityComponents.set(ids.dense[i], new Set())
+}
 
+/**
+ * Components (membership and every typed array), the live queries' order, the generations.
+ * @param {string} W @param {PhysicsWorld} world @param {Record<string, unknown>} o @param {EntityIds} ids
+ */
+function restoreComponents(W, world, o, ids) {
+  const { maxId, n, liveId } = ids
+  const cap = world.settings.capacity
   const comps = record(`${W}: components`, o.components, Object.keys(world.components))
   for (const [name, comp] of Object.entries(world.components)) {
     const where = `${W}: components.${name}`
@@ -441,12 +380,14 @@ export function restore(snap, options) {
     const fr = record(`${where}.fields`, cr.fields, Object.keys(comp))
     for (const [f, arr] of Object.entries(comp)) {
       if (!Object.hasOwn(fr, f)) throw new Error(`${where}.fields.${f} is missing`)
-      unpackInto(`${where}.fields.${f}`, fr[f], /** @type {any} */ (arr), n)
+      const a = /** @type {any} */ (arr)
+      unpackInto(`${where}.fields.${f}`, fr[f], a, strideOf(`${where}.fields.${f}`, a, cap) * n)
     }
   }
   commitRemovals(world) // tags added after Dynamic (Sleeping) leave the Not(...) queries now
-  const qr = record(`${W}: queries`, o.queries, QUERY_NAMES)
-  for (const q of QUERY_NAMES) {
+  const names = queryNames(world)
+  const qr = record(`${W}: queries`, o.queries, names)
+  for (const q of names) {
     const where = `${W}: queries.${q}`
     const ids = list(where, qr[q], maxId)
     const query = /** @type {any} */ (world.q[q])
@@ -463,8 +404,16 @@ export function restore(snap, options) {
     }
   }
   unpackInto(`${W}: generation`, o.generation, world.generation, n)
+}
 
-  const sh = record(`${W}: shapes`, o.shapes, ['used', 'verts', 'norms', 'free'])
+/**
+ * The polygon vertex pool, and the links between entities the components hold (a tampered
+ * link would send detection or removal to another entity).
+ * @param {string} W @param {PhysicsWorld} world @param {unknown} v @param {EntityIds} ids
+ */
+function restoreShapes(W, world, v, { liveId }) {
+  const cap = world.settings.capacity
+  const sh = record(`${W}: shapes`, v, ['used', 'verts', 'norms', 'free'])
   const used = int(`${W}: shapes.used`, sh.used, 0, 255 * cap)
   let size = world.shapes.verts.length
   while (size < 2 * used) size *= 2
@@ -486,8 +435,7 @@ export function restore(snap, options) {
         `${W}: components.Polygon of entity ${e} points past the vertex pool (${used} vertices)`,
       )
   }
-  // shapes name their bodies, compounds list their parts (src/compound.js): a tampered link would
-  // send detection or removal to another entity
+  // shapes name their bodies, compounds list their parts (src/compound.js)
   const Sh = world.components.Shape,
     Cp = world.components.Compound
   for (const e of world.q.colliders.dense) {
@@ -519,14 +467,20 @@ export function restore(snap, options) {
     liveId(`${W}: components.Spring.a of spring ${s}`, Sp.a[s])
     liveId(`${W}: components.Spring.b of spring ${s}`, Sp.b[s])
   }
+}
 
+/**
+ * The solver's per-body accumulators, no-collide pairs, the contact store and the events.
+ * @param {string} W @param {PhysicsWorld} world @param {Record<string, unknown>} o @param {EntityIds} ids
+ */
+function restoreContacts(W, world, o, { n, liveId }) {
+  const cap = world.settings.capacity
   const sbr = record(`${W}: solverBodies`, o.solverBodies, ['dpx', 'dpy', 'dqc', 'dqs'])
   for (const f of /** @type {const} */ (['dpx', 'dpy', 'dqc', 'dqs']))
     unpackInto(`${W}: solverBodies.${f}`, sbr[f], world.solverBodies[f], n)
   const nc = list(`${W}: noCollide`, o.noCollide, MAX_COUNT)
   for (let i = 0; i < nc.length; i++)
     world.noCollide.add(int(`${W}: noCollide[${i}]`, nc[i], 0, cap * cap - 1))
-
   const cr = record(`${W}: contacts`, o.contacts, [
     'capacity',
     'count',
@@ -542,7 +496,7 @@ export function restore(snap, options) {
   C.awakeCount = int(`${W}: contacts.awakeCount`, cr.awakeCount, 0, count)
   const mr = record(`${W}: contacts.manifolds`, cr.manifolds, MANIFOLD_FIELDS)
   for (const f of MANIFOLD_FIELDS) {
-    // a snapshot from before reuseStamp: 0 marks its kept outputs as restored (contact-store.js)
+    // without reuseStamp, 0 marks the kept outputs as restored (contact-store.js)
     if (f === 'reuseStamp' && mr[f] === undefined) continue
     unpackInto(`${W}: contacts.manifolds.${f}`, mr[f], C[f], count)
   }
@@ -558,12 +512,11 @@ export function restore(snap, options) {
   world.contactsPrev = createContactStore(int(`${W}: contacts.prevCapacity`, cr.prevCapacity, 1, MAX_COUNT))
   unpackEvents(`${W}: events`, o.events, world.events)
   unpackEvents(`${W}: pendingEvents`, o.pendingEvents, world.pendingEvents)
+}
 
-  world.time = num(`${W}: clock.time`, clock.time)
-  world.stepCount = int(`${W}: clock.stepCount`, clock.stepCount, 0, Number.MAX_SAFE_INTEGER)
-  world.failed = bool(`${W}: flags.failed`, flags.failed)
-  world.forcesDirty = bool(`${W}: flags.forcesDirty`, flags.forcesDirty)
-  const inp = record(`${W}: input`, o.input, [
+/** @param {string} W @param {PhysicsWorld} world @param {unknown} v @param {EntityIds} ids */
+function restoreInput(W, world, v, { liveId }) {
+  const inp = record(`${W}: input`, v, [
     'pointerX',
     'pointerY',
     'pointerPx',
@@ -579,98 +532,73 @@ export function restore(snap, options) {
   world.input.pointerPy = num(`${W}: input.pointerPy`, inp.pointerPy)
   world.input.pointerDown = bool(`${W}: input.pointerDown`, inp.pointerDown)
   world.input.dragTarget = liveId(`${W}: input.dragTarget`, inp.dragTarget, true)
-  for (const k of list(`${W}: input.keys`, inp.keys, 1024)) {
-    if (typeof k !== 'string') throw new Error(`${W}: input.keys must be strings`)
-    world.input.keys.add(k)
-  }
-  // taps came with the input module; older snapshots have none
-  for (const k of inp.taps === undefined ? [] : list(`${W}: input.taps`, inp.taps, 1024)) {
-    if (typeof k !== 'string') throw new Error(`${W}: input.taps must be strings`)
-    world.input.taps.add(k)
-  }
+  for (const k of list(`${W}: input.keys`, inp.keys, 1024)) world.input.keys.add(str(`${W}: input.keys[]`, k))
+  for (const k of list(`${W}: input.taps`, inp.taps, 1024)) world.input.taps.add(str(`${W}: input.taps[]`, k))
+}
 
-  // the systems: their setup, then their saved state
-  attachPipeline(world, /** @type {any} */ (opt.systems))
-  const bp = world.broadphase
-  if (o.broadphase !== null) {
-    const where = `${W}: broadphase`
-    if (!bp)
+/**
+ * world.scene and world.params: the snapshot names the scene by id, the caller gives the scene
+ * object (a scene is code: its systems and hooks cannot be saved); the params are checked
+ * against the scene's specs.
+ * @param {string} W @param {PhysicsWorld} world @param {unknown} v
+ * @param {import('./scene.js').Scene | undefined} scene
+ */
+function restoreScene(W, world, v, scene) {
+  if (v === null) {
+    if (scene !== undefined)
       throw new Error(
-        `${where}: the snapshot has broad-phase state but no listed system keeps one (detectContacts)`,
+        `${W}: options.scene is '${scene.id}', but the snapshot was taken of a world without a scene`,
       )
-    const b = record(where, o.broadphase, [
-      'order',
-      'count',
-      'axis',
-      'dirty',
-      'aabb',
-      'fat',
-      'allCount',
-      'all',
-      'cos',
-      'sin',
-      'ext',
-      'groupSeen',
-      'sensorTouching',
-      'sensorPairs',
-    ])
-    bp.count = int(`${where}.count`, b.count, 0, maxId)
-    unpackInto(`${where}.order`, b.order, bp.order, bp.count)
-    for (let i = 0; i < bp.count; i++) liveId(`${where}.order[${i}]`, bp.order[i])
-    bp.axis = int(`${where}.axis`, b.axis, 0, 1)
-    bp.dirty = bool(`${where}.dirty`, b.dirty)
-    unpackInto(`${where}.aabb`, b.aabb, bp.aabb, 4 * n)
-    unpackInto(`${where}.fat`, b.fat, bp.fat, 4 * n)
-    bp.allCount = int(`${where}.allCount`, b.allCount, -1, maxId * maxId)
-    if (bp.allCount > 0) {
-      if (bp.all.length < 2 * bp.allCount) bp.all = new Int32Array(2 * bp.allCount)
-      unpackInto(`${where}.all`, b.all, bp.all, 2 * bp.allCount)
-      for (let i = 0; i < 2 * bp.allCount; i++) liveId(`${where}.all[${i}]`, bp.all[i])
-    }
-    unpackInto(`${where}.cos`, b.cos, bp.cos, n)
-    unpackInto(`${where}.sin`, b.sin, bp.sin, n)
-    unpackInto(`${where}.ext`, b.ext, bp.ext, n)
-    // a snapshot from before groupSeen: the groups it holds are the ones its list was built with
-    if (b.groupSeen !== undefined) unpackInto(`${where}.groupSeen`, b.groupSeen, bp.groupSeen, n)
-    else bp.groupSeen.set(world.components.CollisionFilter.group.subarray(0, n))
-    const st = list(`${where}.sensorTouching`, b.sensorTouching, MAX_COUNT)
-    for (let i = 0; i < st.length; i++) {
-      const pair = list(`${where}.sensorTouching[${i}]`, st[i], 2)
-      bp.sensors.touching.set(
-        int(`${where}.sensorTouching[${i}][0]`, pair[0], 0, cap * cap - 1),
-        int(`${where}.sensorTouching[${i}][1]`, pair[1], -1, Number.MAX_SAFE_INTEGER),
+    return
+  }
+  const s = record(`${W}: scene`, v, ['id', 'params'])
+  const id = str(`${W}: scene.id`, s.id)
+  if (scene === undefined)
+    throw new Error(
+      `${W}: the snapshot is of scene '${id}': give options.scene (its scene object) so world.scene, its params and its draw hooks come back`,
+    )
+  if (scene.id !== id)
+    throw new Error(`${W}: options.scene is '${scene.id}', but the snapshot is of scene '${id}'`)
+  const params = decodeValue(`${W}: scene.params`, s.params)
+  if (params === null || typeof params !== 'object' || Array.isArray(params))
+    throw new Error(`${W}: scene.params must be an object, got ${String(params)}`)
+  world.scene = scene
+  world.params = resolveParams(scene, /** @type {Record<string, unknown>} */ (params))
+}
+
+/**
+ * The modules' state, then the systems: their setup, then each one's saved state (every listed
+ * system that declares a state must find its own in the snapshot, and every saved state must
+ * belong to a listed system).
+ * @param {string} W @param {PhysicsWorld} world @param {Record<string, unknown>} o
+ * @param {readonly import('./pipeline.js').System[]} systems @param {EntityIds} ids
+ */
+function restoreOwners(W, world, o, systems, { maxId, n, liveId }) {
+  /** @param {string} where @returns {import('./snapshot-codec.js').RestoreContext} */
+  const ctxAt = (where) => ({ where, maxId, n, liveId })
+  const mods = record(`${W}: modules`, o.modules, Object.keys(MODULES))
+  for (const [name, m] of Object.entries(MODULES)) {
+    if (!Object.hasOwn(mods, name)) throw new Error(`${W}: modules.${name} is missing`)
+    m.load(world, mods[name], ctxAt(`${W}: modules.${name}`))
+  }
+  const saved = o.systems
+  if (saved === null || typeof saved !== 'object' || Array.isArray(saved))
+    throw new Error(`${W}: systems must be an object, got ${String(saved)}`)
+  attachPipeline(world, systems)
+  const keeping = (world.pipeline?.systems ?? []).filter((s) => s.state)
+  const names = keeping.map((s) => s.name)
+  for (const k of Object.keys(saved)) {
+    if (!names.includes(k))
+      throw new Error(
+        `${W}: systems.${k}: the snapshot has state of system '${k}', but no listed system of that name keeps state (list the systems the world ran)`,
       )
-    }
-    const sp = list(`${where}.sensorPairs`, b.sensorPairs, MAX_COUNT)
-    for (let i = 0; i < sp.length; i++) {
-      const t = list(`${where}.sensorPairs[${i}]`, sp[i], 3)
-      bp.sensors.pairs.set(int(`${where}.sensorPairs[${i}][0]`, t[0], 0, cap * cap - 1), [
-        liveId(`${where}.sensorPairs[${i}][1]`, t[1]),
-        liveId(`${where}.sensorPairs[${i}][2]`, t[2]),
-      ])
-    }
   }
-  const R = world.resources.sleep
-  if (o.sleep !== null) {
-    const where = `${W}: sleep`
-    if (!R)
-      throw new Error(`${where}: the snapshot has sleep state but no listed system keeps one (updateSleep)`)
-    const s = record(where, o.sleep, ['sleepTime', 'first', 'next', 'root'])
-    unpackInto(`${where}.sleepTime`, s.sleepTime, R.sleepTime, n)
-    for (const f of /** @type {const} */ (['first', 'next', 'root'])) {
-      unpackInto(`${where}.${f}`, s[f], R[f], n)
-      for (let e = 0; e < n; e++)
-        if (R[f][e] < 0 || R[f][e] > maxId) throw new Error(`${where}.${f}[${e}] is not an id`)
-    }
+  const sr = record(`${W}: systems`, saved, names)
+  for (const s of keeping) {
+    const where = `${W}: systems.${s.name}`
+    if (!Object.hasOwn(sr, s.name))
+      throw new Error(`${where} is missing: the snapshot was taken of a world that did not run '${s.name}'`)
+    const state = /** @type {SystemState} */ (s.state)
+    state.load(world, sr[s.name], ctxAt(where))
   }
-  const D = world.resources.drag
-  if (o.drag !== null) {
-    const where = `${W}: drag`
-    if (!D)
-      throw new Error(`${where}: the snapshot has drag state but no listed system keeps one (dragPointer)`)
-    const d = record(where, o.drag, ['joint', 'body'])
-    D.joint = liveId(`${where}.joint`, d.joint, true)
-    D.body = liveId(`${where}.body`, d.body, true)
-  }
-  return world
 }

@@ -44,6 +44,7 @@ import {
   P_ID,
   P_SEP,
 } from '../src/collide/manifold.js'
+import { broadPhaseState } from '../src/collision/broadphase-state.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 
 /**
@@ -73,6 +74,7 @@ export const detectContacts = defineSystem({
   name: 'detectContacts',
   phase: Phase.Detect,
   provides: ['contacts', 'events'],
+  state: broadPhaseState, // what snapshots keep of the broad phase (src/collision/broadphase-state.js)
   setup(world) {
     const n = world.settings.capacity
     const c = world.components

@@ -2,6 +2,7 @@ import { hasComponent } from 'bitecs'
 import { wakeBody } from '../src/body.js'
 import { removeJoint, spawnPointerJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
+import { fullRecord } from '../src/snapshot-codec.js'
 
 /**
  * Drag a body with the pointer: while world.input.dragTarget names a dynamic body, a pointer
@@ -14,6 +15,19 @@ export const dragPointer = defineSystem({
   phase: Phase.Input,
   requires: ['joints'],
   hooks: { bodyRemoved: releaseRemoved },
+  // snapshot state: the drag's joint and the body it holds
+  state: {
+    save(world) {
+      const D = world.resources.drag
+      return { joint: D.joint, body: D.body }
+    },
+    load(world, data, { where, liveId }) {
+      const d = fullRecord(where, data, ['joint', 'body'])
+      const D = world.resources.drag
+      D.joint = liveId(`${where}.joint`, d.joint, true)
+      D.body = liveId(`${where}.body`, d.body, true)
+    },
+  },
   setup(world) {
     world.resources.drag = { joint: 0, body: 0 }
   },

@@ -1,6 +1,7 @@
 import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bitecs'
 import { JOINT_POINTER } from '../components/joint.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
+import { pack, record, unpackInto } from '../src/snapshot-codec.js'
 import { resetSolverBody } from '../src/world.js'
 
 /**
@@ -20,6 +21,7 @@ export const updateSleep = defineSystem({
   phase: Phase.PostSolve,
   provides: ['sleep'],
   hooks: { wake: wakeIsland, bodyRemoved: onRemoveBody, sleep: sleepIsland },
+  state: { save: saveSleep, load: loadSleep },
   setup(world) {
     const n = world.settings.capacity
     const R = {
@@ -264,5 +266,39 @@ function onRemoveBody(world, e) {
   for (let i = 0; i < C.count; i++) {
     if (C.bodyA[i] === e && C.bodyB[i] !== 0) wakeIsland(world, C.bodyB[i])
     else if (C.bodyB[i] === e && C.bodyA[i] !== 0) wakeIsland(world, C.bodyA[i])
+  }
+}
+
+// ---- snapshot state (src/pipeline.js SystemState): what the sleep system keeps between steps --
+// the timers and the sleeping islands' member lists; parent, islandMin, toSleep and toWake are
+// rebuilt by every run.
+const SLEEP_LISTS = /** @type {const} */ (['first', 'next', 'root'])
+
+/**
+ * @param {import('../src/world.js').PhysicsWorld} world
+ * @param {import('../src/snapshot-codec.js').SaveContext} ctx
+ */
+function saveSleep(world, { n }) {
+  const R = world.resources.sleep
+  return {
+    sleepTime: pack(R.sleepTime, n),
+    first: pack(R.first, n),
+    next: pack(R.next, n),
+    root: pack(R.root, n),
+  }
+}
+
+/**
+ * @param {import('../src/world.js').PhysicsWorld} world @param {unknown} data
+ * @param {import('../src/snapshot-codec.js').RestoreContext} ctx
+ */
+function loadSleep(world, data, { where, n, maxId }) {
+  const R = world.resources.sleep
+  const s = record(where, data, ['sleepTime', ...SLEEP_LISTS])
+  unpackInto(`${where}.sleepTime`, s.sleepTime, R.sleepTime, n)
+  for (const f of SLEEP_LISTS) {
+    unpackInto(`${where}.${f}`, s[f], R[f], n)
+    for (let e = 0; e < n; e++)
+      if (R[f][e] < 0 || R[f][e] > maxId) throw new Error(`${where}.${f}[${e}] is not an id`)
   }
 }

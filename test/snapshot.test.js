@@ -144,7 +144,7 @@ describe('snapshot and restore', () => {
   })
 
   // Snapshots written before the broad phase kept the groups its list was built with
-  // (broadphase.groupSeen) restore with the snapshot's own groups taken for them.
+  // (systems.detectContacts.groupSeen) restore with the snapshot's own groups taken for them.
   it('a snapshot without broadphase.groupSeen (an older one) restores and continues bit for bit', () => {
     const a = build()
     for (let k = 0; k < 200; k++) {
@@ -152,8 +152,8 @@ describe('snapshot and restore', () => {
       step(a.world)
     }
     const snap = JSON.parse(JSON.stringify(snapshot(a.world)))
-    expect(snap.broadphase.groupSeen).toBeDefined()
-    delete snap.broadphase.groupSeen
+    expect(snap.systems.detectContacts.groupSeen).toBeDefined()
+    delete snap.systems.detectContacts.groupSeen
     const restored = restore(snap, { systems: rigidBodySystems })
     for (let k = 200; k < 320; k++) {
       script(a.world, k)
@@ -180,16 +180,21 @@ describe('restore rejects malformed snapshots, naming the field', () => {
   const cases = [
     ['not an object', () => 'x', /restore: snapshot must be an object/],
     ['wrong format', (s) => ({ ...s, format: 'other' }), /restore: format must be 'bitphys-snapshot'/],
-    ['future version', (s) => ({ ...s, version: 4 }), /restore: version must be 3, got 4/],
+    ['future version', (s) => ({ ...s, version: 5 }), /restore: version must be 4, got 5/],
     [
       'old version',
       (s) => ({ ...s, version: 1 }),
-      /restore: version must be 3, got 1 \(a snapshot from bitphys before compound bodies/,
+      /restore: version must be 4, got 1 \(a snapshot from bitphys before compound bodies/,
     ],
     [
       'version 2',
       (s) => ({ ...s, version: 2 }),
-      /restore: version must be 3, got 2 \(a snapshot from bitphys before manifold reuse/,
+      /restore: version must be 4, got 2 \(a snapshot from bitphys before manifold reuse/,
+    ],
+    [
+      'version 3',
+      (s) => ({ ...s, version: 3 }),
+      /restore: version must be 4, got 3 \(a snapshot from bitphys before systems owned their state/,
     ],
     [
       'truncated',
