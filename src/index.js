@@ -9,6 +9,7 @@ export { step, stepN, createLoop, checkFinite } from './loop.js'
 export { defineScene, loadScene, unloadScene, resolveParams } from './scene.js'
 export { runScene } from './headless.js'
 export { snapshot, restore } from './snapshot.js'
+export { resourceState, encodeValue, decodeValue } from './snapshot-codec.js'
 export {
   spawnCircle,
   spawnBox,
@@ -82,6 +83,9 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.
 /** @typedef {import('./settings.js').WorldSettings} WorldSettings */
 /** @typedef {import('./pipeline.js').System} System */
 /** @typedef {import('./pipeline.js').SystemSpec} SystemSpec */
+/** @typedef {import('./pipeline.js').SystemState} SystemState */
+/** @typedef {import('./snapshot-codec.js').RestoreContext} RestoreContext */
+/** @typedef {import('./snapshot-codec.js').SaveContext} SaveContext */
 /** @typedef {import('./scene.js').Scene} Scene */
 /** @typedef {import('./scene.js').SceneSpec} SceneSpec */
 /** @typedef {import('./scene.js').ParamSpec} ParamSpec */

@@ -21,6 +21,7 @@ import {
   moveKinematic,
   Phase,
   removeBody,
+  resourceState,
   setCharacterInput,
   setLabel,
   setSprite,
@@ -176,6 +177,8 @@ const oneWayPlatform = defineSystem({
 const platformerRules = defineSystem({
   name: 'platformerRules',
   phase: Phase.Events,
+  // the level's state (score, lives, coins taken, the platform's clock) is saved in snapshots
+  state: resourceState('platformer'),
   run(world) {
     const L = world.resources.platformer
     const p = L.player

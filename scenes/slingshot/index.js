@@ -1,4 +1,3 @@
-import { addComponent } from 'bitecs'
 import { defineScene, restore, snapshot } from 'bitphys'
 import { rigidBodySystems } from 'bitphys/systems'
 import { aimSling } from './aim-sling.js'
@@ -12,8 +11,8 @@ import { scoreHits } from './score-hits.js'
  * it flies at a speed proportional to the pull (capped); crates topple; a target hit harder than
  * its strength is destroyed and scores. Three shots per level. The game's data are its own bitECS
  * components (Target, Projectile in level.js) and world.resources.slingshot; its rules are two
- * systems (aimSling: input; scoreHits: events). restartLevel() returns the level as it started:
- * the engine state from a snapshot taken when the level was built, the game's state rebuilt.
+ * systems (aimSling: input; scoreHits: events, and the game's snapshot state). restartLevel()
+ * returns the level as it started: one restore of the snapshot taken when it was built.
  */
 const scene = defineScene({
   id: 'slingshot',
@@ -109,42 +108,17 @@ const scene = defineScene({
 export default scene
 
 /**
- * The level as it started, as a new world (swap your reference to it): the engine state is
- * restored from the snapshot taken when the level was built, and the game's own state (score,
- * shots, its components on the targets and the projectile) is rebuilt, since snapshots hold only
- * the engine's state (README, "Snapshots").
+ * The level as it started, as a new world (swap your reference to it): one restore of the
+ * snapshot taken when the level was built. The game's own state (score, shots, its components on
+ * the targets and the projectile) is in that snapshot too: scoreHits declares it (its `state`).
  * @param {import('bitphys').PhysicsWorld} world a world of this scene
  * @returns {import('bitphys').PhysicsWorld}
  */
 export function restartLevel(world) {
   const L = world.resources.slingshotLevel
   if (!L) throw new Error('restartLevel: world is not a slingshot level (no world.resources.slingshotLevel)')
-  const w = restore(L.snapshot, { systems: world.pipeline?.systems ?? scene.systems })
-  w.scene = world.scene
-  w.params = world.params
-  /** @type {GameState} */
-  const G = {
-    C: createGameComponents(w.settings.capacity),
-    score: 0,
-    shots: L.shots,
-    phase: 'ready',
-    projectile: L.projectile,
-    pullX: 0,
-    pullY: 0,
-    flightTime: 0,
-    restTime: 0,
-    targetsLeft: L.targets.length,
-    targets: L.targets.map((/** @type {{ e: number }} */ t) => t.e),
-    wasDown: false,
-    rules: { ...L.rules },
-  }
-  for (const t of L.targets) {
-    addComponent(w, t.e, G.C.Target)
-    G.C.Target.value[t.e] = t.value
-    G.C.Target.strength[t.e] = t.strength
-  }
-  addComponent(w, L.projectile, G.C.Projectile)
-  w.resources.slingshot = G
+  const w = restore(L.snapshot, { scene, systems: world.pipeline?.systems ?? scene.systems })
+  // the snapshot was taken before the level kept it: hand the record on
   w.resources.slingshotLevel = L
   return w
 }

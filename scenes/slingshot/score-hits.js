@@ -1,6 +1,6 @@
-import { hasComponent, query } from 'bitecs'
-import { contactsOf, defineSystem, Phase, removeBody } from 'bitphys'
-import { loadProjectile } from './level.js'
+import { addComponent, hasComponent, query } from 'bitecs'
+import { contactsOf, decodeValue, defineSystem, encodeValue, Phase, removeBody } from 'bitphys'
+import { createGameComponents, loadProjectile } from './level.js'
 
 /** a projectile slower than this (m/s) for REST_TIME s, or flying for MAX_FLIGHT s, ends the turn */
 const REST_SPEED = 0.05
@@ -19,6 +19,7 @@ const MAX_FLIGHT = 10
 export const scoreHits = defineSystem({
   name: 'scoreHits',
   phase: Phase.Events,
+  state: { save: saveGame, load: loadGame },
   setup(world) {
     world.resources.slingshotHits = { hits: /** @type {any[]} */ ([]), doomed: /** @type {number[]} */ ([]) }
   },
@@ -63,3 +64,58 @@ export const scoreHits = defineSystem({
     }
   },
 })
+
+// ---- snapshot state (a SystemState): the game's state and its own components, so that a
+// restored world plays on as the original would (and restartLevel is one restore) ------------
+
+/**
+ * @param {import('bitphys').PhysicsWorld} world
+ */
+function saveGame(world) {
+  /** @type {import('./level.js').GameState | undefined} */
+  const G = world.resources.slingshot
+  if (!G) return null
+  const { C, ...plain } = G
+  const targets = []
+  const projectiles = []
+  for (const e of world.q.bodies.dense) {
+    if (hasComponent(world, e, C.Target)) targets.push([e, C.Target.value[e], C.Target.strength[e]])
+    if (hasComponent(world, e, C.Projectile)) projectiles.push(e)
+  }
+  return {
+    game: encodeValue('slingshot', plain),
+    targets: encodeValue('slingshot.targets', targets),
+    projectiles,
+    level: encodeValue('slingshotLevel', world.resources.slingshotLevel),
+  }
+}
+
+/**
+ * @param {import('bitphys').PhysicsWorld} world @param {unknown} data
+ * @param {import('bitphys').RestoreContext} ctx
+ */
+function loadGame(world, data, { where, liveId }) {
+  if (data === null) return
+  const o = /** @type {Record<string, unknown>} */ (data)
+  if (typeof o !== 'object' || Array.isArray(o)) throw new Error(`${where} must be an object`)
+  const plain = /** @type {any} */ (decodeValue(`${where}.game`, o.game))
+  if (plain === null || typeof plain !== 'object') throw new Error(`${where}.game must be the game state`)
+  const C = createGameComponents(world.settings.capacity)
+  const targets = decodeValue(`${where}.targets`, o.targets)
+  const projectiles = o.projectiles
+  if (!Array.isArray(targets) || !Array.isArray(projectiles))
+    throw new Error(`${where}: targets and projectiles must be lists`)
+  for (let i = 0; i < targets.length; i++) {
+    const t = targets[i]
+    if (!Array.isArray(t) || t.length !== 3 || typeof t[1] !== 'number' || typeof t[2] !== 'number')
+      throw new Error(`${where}.targets[${i}] must be [entity, value, strength]`)
+    const e = liveId(`${where}.targets[${i}][0]`, t[0])
+    addComponent(world, e, C.Target)
+    C.Target.value[e] = t[1]
+    C.Target.strength[e] = t[2]
+  }
+  for (let i = 0; i < projectiles.length; i++)
+    addComponent(world, liveId(`${where}.projectiles[${i}]`, projectiles[i]), C.Projectile)
+  world.resources.slingshot = { ...plain, C }
+  world.resources.slingshotLevel = decodeValue(`${where}.level`, o.level)
+}
