@@ -238,12 +238,14 @@ describe('a game snapshotted mid-play and restored continues bit for bit', () =>
         world.resources.countSteps = { n: 0 }
       },
       run(world) {
-        /** @type {any} */ ;(world.resources.countSteps).n++
+        /** @type {any} */
+        world.resources.countSteps.n++
       },
       state: {
         save: (world) => ({ n: /** @type {any} */ (world.resources.countSteps).n }),
         load(world, data) {
-          /** @type {any} */ ;(world.resources.countSteps).n = /** @type {any} */ (data).n
+          /** @type {any} */
+          world.resources.countSteps.n = /** @type {any} */ (data).n
         },
       },
     })
