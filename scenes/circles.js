@@ -2,6 +2,7 @@ import { spawnScreenBounds } from '../src/bounds.js'
 import { createRng } from '../src/math/random.js'
 import { warnOnce } from '../src/world.js'
 import { defineScene } from '../src/scene.js'
+import { resourceState } from '../src/snapshot-codec.js'
 import { spawnCircle } from '../src/body.js'
 import { impactSystems } from '../systems/index.js'
 
@@ -16,6 +17,8 @@ const PALETTE = [0x4fc3f7, 0x81c784, 0xffb74d, 0xe57373, 0xba68c8, 0xfff176]
  */
 export default defineScene({
   id: 'circles',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('circles', 'sceneBounds'),
   title: 'Bouncing balls',
   description: 'Circle–circle elastic collisions inside the screen edges; mass proportional to area.',
   hint: 'Drag a ball to throw it; change the count, sizes and restitution in the panel.',

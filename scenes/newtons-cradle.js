@@ -1,5 +1,6 @@
 import { spawnDistanceJoint } from '../src/joints.js'
 import { defineScene } from '../src/scene.js'
+import { resourceState } from '../src/snapshot-codec.js'
 import { spawnCircle } from '../src/body.js'
 import { impactSystems } from '../systems/index.js'
 
@@ -10,6 +11,8 @@ import { impactSystems } from '../systems/index.js'
  */
 export default defineScene({
   id: 'newtons-cradle',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('cradle'),
   title: "Newton's cradle",
   description: 'Five elastic balls on rods: momentum and energy pass down the line.',
   hint: 'Drag a ball sideways and let go.',

@@ -1,5 +1,6 @@
 import { pendulumPeriod, pendulumTheta } from '../src/math/elliptic.js'
 import { defineScene } from '../src/scene.js'
+import { resourceState } from '../src/snapshot-codec.js'
 import { spawnPendulum } from '../src/body.js'
 import { pendulumMotion } from '../systems/pendulum-motion.js'
 import { measuredPeriod, trackPendulumPeriod } from '../systems/track-pendulum-period.js'
@@ -119,6 +120,8 @@ export function pendulumView(p) {
  */
 export default defineScene({
   id: 'pendulum',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('pendulum'),
   title: 'Simple pendulum',
   description:
     "θ'' = −(g/L)·sin θ integrated in angle space; the ghost is the exact elliptic solution (Jacobi sn).",

@@ -1,4 +1,5 @@
 import { defineScene } from '../src/scene.js'
+import { resourceState } from '../src/snapshot-codec.js'
 import { spawnBox } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
 
@@ -9,6 +10,8 @@ import { rigidBodySystems } from '../systems/index.js'
  */
 export default defineScene({
   id: 'pyramid',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('pyramid', 'sceneBounds'),
   title: 'Box pyramid',
   description: 'Stacking stress test: a pyramid of boxes resting exactly on each other.',
   hint: 'Drag boxes with the pointer. Turn on “tint sleeping” under Debug draw to see settled boxes fall asleep.',

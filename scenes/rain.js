@@ -1,6 +1,7 @@
 import { spawnScreenBounds } from '../src/bounds.js'
 import { createRng } from '../src/math/random.js'
 import { defineScene } from '../src/scene.js'
+import { resourceState } from '../src/snapshot-codec.js'
 import { spawnCircle } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
 
@@ -13,6 +14,8 @@ const PALETTE = [0x4fc3f7, 0x81c784, 0xffb74d, 0xe57373, 0xba68c8]
  */
 export default defineScene({
   id: 'rain',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('rain'),
   title: 'Circle rain',
   description: 'Throughput test: many circles falling into a box and piling up.',
   hint: 'Drag circles; change the count in the panel.',

@@ -4,6 +4,7 @@ import { decomposePolygon } from '../src/math/decompose.js'
 import { convexHull, makeRegularPolygon } from '../src/math/polygon.js'
 import { createRng } from '../src/math/random.js'
 import { defineScene } from '../src/scene.js'
+import { resourceState } from '../src/snapshot-codec.js'
 import { spawnPolygon } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
 
@@ -142,6 +143,8 @@ export function worldVertices(world, e) {
  */
 export default defineScene({
   id: 'sat',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('sat', 'sceneBounds'),
   title: 'SAT polygons',
   description:
     'Convex and decomposed concave polygons; the overlay shows the separating axes, projections and MTV.',

@@ -46,6 +46,10 @@ import { attachPipeline } from './pipeline.js'
  *   touch screens; each holds its key in world.input while pressed
  * @property {readonly string[]} [assets]  images under public/ the render system uses as sprites
  *   ('sprites/coin.png'); the gallery loads them before the scene's first frame
+ * @property {import('./pipeline.js').SystemState} [state]  what setup() builds besides bodies and
+ *   the scene's systems keep (world.resources entries: level data, trackers), for snapshots: saved
+ *   with the scene and put back by restore after the systems' setup (src/snapshot-codec.js
+ *   resourceState(...names) for plain data)
  * @typedef {Readonly<SceneSpec>} Scene
  */
 
@@ -119,6 +123,16 @@ export function defineScene(spec) {
       throw new Error(
         `${where}: assets must be paths under public/ ('sprites/coin.png'), got ${JSON.stringify(spec.assets)}`,
       )
+  }
+  if (spec.state !== undefined) {
+    const st = spec.state
+    if (
+      st === null ||
+      typeof st !== 'object' ||
+      typeof st.save !== 'function' ||
+      typeof st.load !== 'function'
+    )
+      throw new Error(`${where}: state must be { save(world), load(world, data, ctx) }, got ${String(st)}`)
   }
   if (spec.bounds !== undefined) checkRegion(`${where}: bounds`, spec.bounds)
   if (spec.view !== undefined && typeof spec.view !== 'function') checkRegion(`${where}: view`, spec.view)

@@ -224,7 +224,13 @@ export function snapshot(world) {
       keys: [...world.input.keys],
       taps: [...world.input.taps],
     },
-    scene: world.scene ? { id: world.scene.id, params: encodeValue('snapshot: params', world.params) } : null,
+    scene: world.scene
+      ? {
+          id: world.scene.id,
+          params: encodeValue('snapshot: params', world.params),
+          state: world.scene.state ? world.scene.state.save(world, saveCtx) : null,
+        }
+      : null,
     modules,
     systems,
   }
@@ -551,7 +557,7 @@ function restoreScene(W, world, v, scene) {
       )
     return
   }
-  const s = record(`${W}: scene`, v, ['id', 'params'])
+  const s = record(`${W}: scene`, v, ['id', 'params', 'state'])
   const id = str(`${W}: scene.id`, s.id)
   if (scene === undefined)
     throw new Error(
@@ -585,6 +591,17 @@ function restoreOwners(W, world, o, systems, { maxId, n, liveId }) {
   if (saved === null || typeof saved !== 'object' || Array.isArray(saved))
     throw new Error(`${W}: systems must be an object, got ${String(saved)}`)
   attachPipeline(world, systems)
+  // the scene's own state, where loadScene would run its setup: after the systems' setup
+  const sceneState = world.scene?.state
+  const sceneData = o.scene === null ? null : /** @type {any} */ (o.scene).state
+  if (sceneState) {
+    if (sceneData === undefined || sceneData === null)
+      throw new Error(`${W}: scene.state is missing: scene '${world.scene?.id}' keeps state`)
+    sceneState.load(world, sceneData, ctxAt(`${W}: scene.state`))
+  } else if (sceneData !== undefined && sceneData !== null)
+    throw new Error(
+      `${W}: scene.state: scene '${world.scene?.id}' declares no state, but the snapshot has some`,
+    )
   const keeping = (world.pipeline?.systems ?? []).filter((s) => s.state)
   const names = keeping.map((s) => s.name)
   for (const k of Object.keys(saved)) {

@@ -1,4 +1,5 @@
 import { defineSystem, Phase, Stage } from '../src/pipeline.js'
+import { fullRecord, int } from '../src/snapshot-codec.js'
 import { createIntegratorScratch, getIntegrator } from '../src/integrators/index.js'
 
 /**
@@ -18,6 +19,19 @@ export const integrateParticles = defineSystem({
   phase: Phase.Substep,
   stage: Stage.IntegratePositions,
   provides: ['velocityIntegration', 'positionIntegration'],
+  // snapshot state: the integrator's evaluation count (everything else is refilled each run)
+  state: {
+    save: (world) => ({ evaluations: world.resources.particles.evaluations }),
+    load(world, data, { where }) {
+      const o = fullRecord(where, data, ['evaluations'])
+      world.resources.particles.evaluations = int(
+        `${where}.evaluations`,
+        o.evaluations,
+        0,
+        Number.MAX_SAFE_INTEGER,
+      )
+    },
+  },
   setup(world) {
     const n = world.settings.capacity
     world.resources.particles = {

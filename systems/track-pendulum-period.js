@@ -1,4 +1,5 @@
 import { defineSystem, Phase } from '../src/pipeline.js'
+import { pack, record, unpackInto } from '../src/snapshot-codec.js'
 
 /**
  * Measures pendulum periods the way an experimenter would: the times at which θ crosses zero
@@ -10,6 +11,7 @@ export const trackPendulumPeriod = defineSystem({
   name: 'trackPendulumPeriod',
   phase: Phase.PostSolve,
   requires: ['pendulumMotion'],
+  state: { save: savePeriods, load: loadPeriods },
   setup(world) {
     const n = world.settings.capacity
     world.resources.periods = {
@@ -50,4 +52,29 @@ export function measuredPeriod(world, e) {
   const R = world.resources.periods
   const n = R.crossings[e]
   return n >= 2 ? (R.last[e] - R.first[e]) / (n - 1) : Number.NaN
+}
+
+// ---- snapshot state (src/pipeline.js SystemState): the crossing log, per entity ----------------
+const PERIOD_FIELDS = /** @type {const} */ (['prevTheta', 'first', 'last', 'crossings'])
+
+/**
+ * @param {import('../src/world.js').PhysicsWorld} world
+ * @param {import('../src/snapshot-codec.js').SaveContext} ctx
+ */
+function savePeriods(world, { n }) {
+  const R = world.resources.periods
+  /** @type {Record<string, unknown>} */
+  const out = {}
+  for (const f of PERIOD_FIELDS) out[f] = pack(R[f], n)
+  return out
+}
+
+/**
+ * @param {import('../src/world.js').PhysicsWorld} world @param {unknown} data
+ * @param {import('../src/snapshot-codec.js').RestoreContext} ctx
+ */
+function loadPeriods(world, data, { where, n }) {
+  const R = world.resources.periods
+  const o = record(where, data, PERIOD_FIELDS)
+  for (const f of PERIOD_FIELDS) unpackInto(`${where}.${f}`, o[f], R[f], n)
 }

@@ -24,6 +24,7 @@ import {
   wasActionPressed,
   wasActionReleased,
 } from '../src/index.js'
+import { SCENES } from '../scenes/index.js'
 import { rigidBodySystems, updateActions } from '../systems/index.js'
 import platformer from '../scenes/platformer/index.js'
 import slingshot, { restartLevel } from '../scenes/slingshot/index.js'
@@ -258,4 +259,23 @@ describe('a game snapshotted mid-play and restored continues bit for bit', () =>
     step(r)
     expect(/** @type {any} */ (r.resources.countSteps).n).toBe(8)
   })
+})
+
+describe('every registered scene restored mid-run continues as the original', () => {
+  for (const entry of SCENES) {
+    it(entry.id, async () => {
+      const scene = (await entry.load()).default
+      const a = loadScene(scene)
+      for (let i = 0; i < 90; i++) step(a)
+      const r = restore(throughJson(snapshot(a)), { scene })
+      expect(scene.metrics?.(r)).toEqual(scene.metrics?.(a))
+      for (let i = 0; i < 90; i++) {
+        step(a)
+        step(r)
+      }
+      expect(scene.metrics?.(r)).toEqual(scene.metrics?.(a))
+      expect(Buffer.compare(bodyBytes(r), bodyBytes(a))).toBe(0)
+      expect(throughJson(snapshot(r))).toEqual(throughJson(snapshot(a)))
+    })
+  }
 })

@@ -1,5 +1,6 @@
 import { spawnDistanceJoint } from '../../src/joints.js'
 import { defineScene } from '../../src/scene.js'
+import { resourceState } from '../../src/snapshot-codec.js'
 import { spawnBox, spawnCapsule, spawnCircle } from '../../src/body.js'
 import { rigidBodySystems } from '../../systems/index.js'
 import { createImpactLog, recordFirstImpacts } from './record-first-impacts.js'
@@ -52,6 +53,8 @@ const COLORS = [0x4fc3f7, 0xffb74d, 0xe57373]
  */
 export default defineScene({
   id: 'collisions',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('impacts', 'rise', 'collisions'),
   title: 'Collision types',
   description:
     'Elastic, inelastic and sticky collisions on frictionless tracks, with momentum and energy before/after; a ballistic pendulum below.',

@@ -1,4 +1,5 @@
 import { defineScene } from '../../src/scene.js'
+import { resourceState } from '../../src/snapshot-codec.js'
 import { spawnCapsule, spawnCircle } from '../../src/body.js'
 import { detectContacts } from '../../systems/detect-contacts.js'
 import { integratePositions } from '../../systems/integrate-positions.js'
@@ -53,6 +54,8 @@ const BORDER = [
  */
 export default defineScene({
   id: 'maze',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('maze', 'tilt', 'sceneBounds'),
   title: 'Tilting maze',
   description:
     'A ball on a tilting board: joystick or arrow keys tilt it, g·sin(angle) per axis; reach the green goal.',

@@ -1,5 +1,6 @@
 import { spawnDistanceJoint } from '../../src/joints.js'
 import { defineScene } from '../../src/scene.js'
+import { resourceState } from '../../src/snapshot-codec.js'
 import { spawnCircle } from '../../src/body.js'
 import { integratePositions } from '../../systems/integrate-positions.js'
 import { integrateVelocities } from '../../systems/integrate-velocities.js'
@@ -36,6 +37,8 @@ export function rigidPivotX(L) {
  */
 export default defineScene({
   id: 'pendulum-rigid',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('pendulum', 'rigidPendulum'),
   title: 'Pendulum: angle space vs rigid body',
   description:
     'The angle-space pendulum, the exact solution (ghost) and a rigid body on a distance joint, side by side with their errors.',

@@ -1,4 +1,5 @@
 import { defineScene } from '../../src/scene.js'
+import { resourceState } from '../../src/snapshot-codec.js'
 import { spawnBox, spawnCircle } from '../../src/body.js'
 import { jointForce } from '../../src/joints.js'
 import { spawnRope } from '../../src/rope.js'
@@ -13,6 +14,8 @@ import { rigidBodySystems } from '../../systems/index.js'
  */
 export default defineScene({
   id: 'rope-crate',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('crateRope'),
   title: 'Rope and crate',
   description:
     'A crate hangs from a rope of rigid links pinned end to end; a ball lands on a rope bridge. The ropes collide with bodies and carry their weight.',

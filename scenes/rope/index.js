@@ -1,4 +1,5 @@
 import { defineScene } from '../../src/scene.js'
+import { resourceState } from '../../src/snapshot-codec.js'
 import { spawnParticle, spawnSpring } from '../../src/body.js'
 import { groundPlane } from './ground-plane.js'
 import { holdRopeEnd } from './hold-rope-end.js'
@@ -42,6 +43,8 @@ export function ropeMinSubsteps(p, settings) {
  */
 export default defineScene({
   id: 'rope',
+  // what setup() builds besides the bodies, kept by snapshots (restore puts it back)
+  state: resourceState('rope', 'ground', 'ropeHold', 'sceneBounds'),
   title: 'Spring rope',
   description:
     'Particles on springs with inner and air friction, gravity and a ground plane; the pointer holds one end.',

@@ -1,5 +1,6 @@
 import { warnOnce } from '../../src/world.js'
 import { defineSystem, Phase } from '../../src/pipeline.js'
+import { decodeValue, encodeValue, fullRecord, str } from '../../src/snapshot-codec.js'
 
 /**
  * Estimates the largest stable step for the world's force springs and warns (once, through
@@ -20,6 +21,24 @@ import { defineSystem, Phase } from '../../src/pipeline.js'
 export const warnUnstableSprings = defineSystem({
   name: 'warnUnstableSprings',
   phase: Phase.Input,
+  // snapshot state: the estimate and the key it was made for (sum is scratch)
+  state: {
+    save(world) {
+      const { limit, step, ratio, omegaMax, key } = world.resources.springStability
+      return encodeValue('springStability', { limit, step, ratio, omegaMax, key })
+    },
+    load(world, data, { where }) {
+      const o = fullRecord(where, decodeValue(where, data), ['limit', 'step', 'ratio', 'omegaMax', 'key'])
+      const R = world.resources.springStability
+      for (const k of ['limit', 'step', 'ratio', 'omegaMax'])
+        if (typeof o[k] !== 'number') throw new Error(`${where}.${k} must be a number, got ${String(o[k])}`)
+      R.limit = o.limit
+      R.step = o.step
+      R.ratio = o.ratio
+      R.omegaMax = o.omegaMax
+      R.key = str(`${where}.key`, o.key)
+    },
+  },
   setup(world) {
     world.resources.springStability = {
       limit: Infinity,
