@@ -2,28 +2,28 @@
  * Snapshots: the whole state of a world as a plain, JSON-serialisable object, and a world
  * rebuilt from one that continues bit for bit as the original would have.
  *
- * What a snapshot holds (format 'bitphys-snapshot', version 3):
- * - the resolved settings, the clock (time, stepCount) and the world's flags;
- * - the entity index (bitECS's dense list, alive count and largest id), which fixes the order in
- *   which removed ids are recycled, and the id generations (handles stay valid across a restore);
- * - for every component, which entities have it, and every typed array over the used id range;
- * - the order of every live query (the systems walk them in that order; the contact solver is
- *   Gauss–Seidel, so order is arithmetic);
- * - the polygon vertex pool with its free lists, the solver's per-body accumulators, no-collide
- *   pairs, the contact store (manifolds, warm-start impulses, load-aware hertz, touching state),
- *   the last step's events and the pending removal events;
- * - the bundled systems' state: broad phase (sweep order, axis, boxes and cached rotations,
- *   which sleeping bodies keep), sensor overlaps, sleep islands and timers, the pointer drag;
- * - world.input.
- * The world keeps no PRNG (scenes own theirs), and world.resources of other systems (scene
- * state, the particle and pendulum integrators) are not captured: a scene that needs them saves
- * them itself. Typed arrays are stored as base64 of their bytes, so every bit survives JSON
- * (−0, subnormals; JSON numbers would lose −0).
+ * A snapshot (format 'bitphys-snapshot', version 4) is the world's own state plus the sum of its
+ * owners' declared states (docs/architecture.md, "State and snapshots"); this module knows no
+ * system's layout.
+ * - The world's own: the resolved settings, the clock and flags; the entity index (bitECS's
+ *   dense list, alive count and largest id: it fixes the order removed ids are recycled in) and
+ *   the id generations; every component store's typed arrays over the used id range and which
+ *   entities have it (generic: a new field needs no change here); the order of every live query
+ *   (the contact solver is Gauss–Seidel, so order is arithmetic); the polygon vertex pool, the
+ *   solver's per-body accumulators, no-collide pairs, the contact store, this step's and the
+ *   pending events; world.input.
+ * - systems.<name>: what every listed system with a `state` declaration saves
+ *   (src/pipeline.js SystemState).
+ * - modules.<name>: the appearance's string tables and the input actions (src/appearance.js,
+ *   src/actions.js), whether or not a system is listed.
+ * - scene: the scene's id, its resolved params and its own declared state.
+ * The world keeps no PRNG (scenes own theirs, in their state). Typed arrays are stored as base64
+ * of their bytes (src/snapshot-codec.js), so every bit survives JSON.
  *
  * restore() trusts nothing: format and version, every key (objects are read through known
  * names only, so '__proto__' or 'constructor' keys are never honoured), types, array lengths
  * against the capacity, counts in range, and ids that must name live entities are checked, and
- * a bad snapshot throws an Error naming the field before any world is built.
+ * a bad snapshot throws an Error naming the field; each owner's load checks its own part.
  */
 import { $internal, addComponent, commitRemovals } from 'bitecs'
 import { actionsState } from './actions.js'
