@@ -84,6 +84,11 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.
 /** @typedef {import('./pipeline.js').System} System */
 /** @typedef {import('./pipeline.js').SystemSpec} SystemSpec */
 /** @typedef {import('./pipeline.js').SystemState} SystemState */
+/** @typedef {import('./resources.js').Resources} Resources */
+/**
+ * @template {Record<string, unknown>} R
+ * @typedef {import('./resources.js').WorldWith<R>} WorldWith
+ */
 /** @typedef {import('./snapshot-codec.js').RestoreContext} RestoreContext */
 /** @typedef {import('./snapshot-codec.js').SaveContext} SaveContext */
 /** @typedef {import('./scene.js').Scene} Scene */

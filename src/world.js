@@ -95,8 +95,8 @@ export function createPhysicsWorld(options = {}) {
     warnings: /** @type {string[]} */ ([]),
     /** pipeline built by loadScene / setPipeline */
     pipeline: /** @type {import('./pipeline.js').Pipeline | null} */ (null),
-    /** free-form scene and app resources (render state, scene level data, input) */
-    resources: /** @type {Record<string, any>} */ ({}),
+    /** per-world state that is not per entity, by owner (typed in src/resources.js) */
+    resources: /** @type {import('./resources.js').Resources} */ (/** @type {unknown} */ ({})),
     /** pointer/keyboard state written by the app (or by tests, headless) */
     input: {
       pointerX: 0,
