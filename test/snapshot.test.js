@@ -272,6 +272,56 @@ describe('restore rejects malformed snapshots, naming the field', () => {
       },
       /restore: components\.Body\.members/,
     ],
+    [
+      "tampered system state (the owner's load names the field)",
+      (s) => {
+        s.systems.updateSleep.root.type = 'Float64Array'
+        return s
+      },
+      /restore: systems\.updateSleep\.root: type must be Int32Array/,
+    ],
+    [
+      'state of a system that is not listed',
+      (s) => {
+        s.systems.ghost = {}
+        return s
+      },
+      /restore: systems\.ghost: the snapshot has state of system 'ghost'/,
+    ],
+    [
+      "a listed system's state missing",
+      (s) => {
+        delete s.systems.dragPointer
+        return s
+      },
+      /restore: systems\.dragPointer is missing/,
+    ],
+    [
+      'tampered actions',
+      (s) => {
+        s.modules.actions = {
+          names: ['jump'],
+          bindings: [['space bar']],
+          down: [0],
+          pressed: [0],
+          released: [0],
+        }
+        return s
+      },
+      /restore: modules\.actions: defineActions: action 'jump': a binding must be a KeyboardEvent.code/,
+    ],
+    [
+      'tampered sprite index',
+      (s) => {
+        s.modules.appearance = { sprites: [], labels: ['A'] }
+        const R = s.components.Renderable.fields.label
+        const bytes = Buffer.from(R.data, 'base64')
+        bytes[bytes.length - 1] = 7
+        R.data = bytes.toString('base64')
+        return s
+      },
+      /restore: modules\.appearance: components\.Renderable\.label of entity \d+ is \d+, but 1 labels are saved/,
+    ],
     ['missing options', (s) => s, /options must be an object/],
   ]
   for (const [name, mutate, msg] of cases) {
