@@ -41,6 +41,18 @@
  */
 
 /**
+ * The angle-space pendulum integrator's buffers (systems/pendulum-motion.js).
+ * @typedef {object} PendulumIntegration
+ * @property {ReturnType<typeof import('./integrators/index.js').getIntegrator>} stepper
+ * @property {string} integrator  the settings.integrator the stepper was taken for
+ * @property {Float64Array} x
+ * @property {Float64Array} v
+ * @property {{ n: number, gOverL: Float64Array }} ctx
+ * @property {ReturnType<typeof import('./integrators/index.js').createIntegratorScratch>} scratch
+ * @property {number} evaluations  right-hand-side evaluations so far
+ */
+
+/**
  * The engine's own resources, by owner; other keys are a scene's or the app's (untyped: see the
  * module comment for WorldWith).
  * @typedef {{
@@ -51,6 +63,7 @@
  *   velocityIntegration: import('../systems/integrate-velocities.js').VelocityIntegration,
  *   impactResolver: import('../systems/resolve-impacts.js').ImpactResolver,
  *   periods: PeriodLog,
+ *   pendulums: PendulumIntegration,
  *   appearance?: import('./appearance.js').AppearanceTable,
  *   actions?: import('./actions.js').ActionState,
  *   [name: string]: any,
