@@ -3,11 +3,13 @@
  *
  * A resource is per-world state that is not per entity: created by its owner's setup (a system)
  * or on first use (a module), and saved by its owner's `state` declaration when it outlives a step
- * (docs/architecture.md, "State and snapshots"). The engine's own resources are typed here, each
- * with the type its owner defines. A scene or game registers its own by naming its world's type,
- * WorldWith<{ level: Level }> (exported by 'bitphys' as a type): a world cast to it has
- * resources.level typed as Level, next to the engine's own. Other keys are still accepted untyped (the bundled scenes' and the browser render's own entries;
- * a game should prefer WorldWith).
+ * (docs/architecture.md, "State and snapshots"). Every key has a type: the engine's own here
+ * (EngineResources, each with the type its owner defines), the bundled scenes' in
+ * scenes/resources.js (SceneResources), and any other key is `unknown` until its owner names it.
+ * A game names its own with WorldWith<{ level: Level }> (exported by 'bitphys' as a type): a
+ * world cast to it has resources.level typed as Level, next to the engine's own. The browser
+ * render's entries are `unknown` here (their types are PixiJS's, which headless users need not
+ * install); the render modules give them their types.
  */
 
 /**
@@ -53,8 +55,42 @@
  */
 
 /**
+ * The particle integrator's buffers (systems/integrate-particles.js).
+ * @typedef {object} ParticleIntegration
+ * @property {ReturnType<typeof import('./integrators/index.js').getIntegrator>} stepper
+ * @property {string} integrator
+ * @property {Int32Array} slot
+ * @property {Float64Array} x
+ * @property {Float64Array} v
+ * @property {ReturnType<typeof import('./integrators/index.js').createIntegratorScratch>} scratch
+ * @property {{ count: number, nSprings: number, im: Float64Array, gx: Float64Array, gy: Float64Array,
+ *   fx: Float64Array, fy: Float64Array, drag: Float64Array, ia: Int32Array, ib: Int32Array,
+ *   k: Float64Array, rest: Float64Array, damp: Float64Array }} ctx  the acceleration's context
+ * @property {number} evaluations
+ */
+
+/**
+ * The character controller's per-world cast scratch (systems/control-characters.js).
+ * @typedef {object} CharacterScratch
+ * @property {number} self
+ * @property {import('./query.js').QueryShape} shape
+ * @property {Point} pose
+ * @property {Point} tr
+ * @property {{ entity: number, x: number, y: number, nx: number, ny: number, fraction: number }} hit
+ * @property {import('./contacts.js').Ground} ground
+ * @property {Point} to
+ * @property {{ filter: (o: number) => boolean }} opts
+ */
+
+/** @typedef {{ x: number, y: number }} Point */
+
+/**
  * The engine's own resources, by owner; other keys are a scene's or the app's (untyped: see the
  * module comment for WorldWith).
+ * @typedef {EngineResources & import('../scenes/resources.js').SceneResources & { [name: string]: unknown }} Resources
+ */
+
+/**
  * @typedef {{
  *   sleep: SleepState,
  *   drag: { joint: number, body: number },
@@ -66,8 +102,13 @@
  *   pendulums: PendulumIntegration,
  *   appearance?: import('./appearance.js').AppearanceTable,
  *   actions?: import('./actions.js').ActionState,
- *   [name: string]: any,
- * }} Resources
+ *   characterControl: CharacterScratch,
+ *   particles: ParticleIntegration,
+ *   render?: unknown,
+ *   renderGrid?: unknown,
+ *   renderDebug?: unknown,
+ *   jointDraw?: { count: number, ax: ArrayLike<number>, ay: ArrayLike<number>, bx: ArrayLike<number>, by: ArrayLike<number> },
+ * }} EngineResources
  */
 
 /**

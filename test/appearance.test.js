@@ -52,8 +52,9 @@ describe('appearance', () => {
       },
     })
     const w = loadScene(scene)
-    setSprite(w, w.resources.e, 'sprites/coin.png')
-    expect(() => setSprite(w, w.resources.e, 'sprites/player.png')).toThrow(
+    const e = /** @type {number} */ (w.resources.e)
+    setSprite(w, e, 'sprites/coin.png')
+    expect(() => setSprite(w, e, 'sprites/player.png')).toThrow(
       /setSprite: url 'sprites\/player.png' is not in scene 'sprites' assets \(sprites\/coin.png\); list it in defineScene/,
     )
   })

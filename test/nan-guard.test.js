@@ -21,7 +21,8 @@ describe('NaN guard', () => {
       name: 'poison',
       phase: Phase.Forces,
       run(w) {
-        if (w.stepCount === 3) w.components.Velocity.x[w.resources.victim] = Number.NaN
+        if (w.stepCount === 3)
+          w.components.Velocity.x[/** @type {number} */ (w.resources.victim)] = Number.NaN
       },
     })
     attachPipeline(world, [poison, integrateVelocities, integratePositions])
@@ -48,7 +49,7 @@ describe('NaN blame (issue 10, item 10)', () => {
       name: 'poison',
       phase: Phase.Forces,
       run(w) {
-        if (w.stepCount === 2) poison(w, w.resources.victim)
+        if (w.stepCount === 2) poison(w, /** @type {number} */ (w.resources.victim))
       },
     })
     attachPipeline(world, [sys, ...rigidBodySystems])

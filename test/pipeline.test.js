@@ -23,7 +23,9 @@ const logger = (name, phase, extra = {}) =>
     phase,
     ...extra,
     run(world) {
-      ;(world.resources.log ??= []).push(name)
+      const R = /** @type {{ log?: string[] }} */ (world.resources)
+      R.log ??= []
+      R.log.push(name)
     },
   })
 
@@ -64,9 +66,9 @@ describe('pipeline', () => {
       name: 'solver',
       phase: Phase.Substep,
       stages: {
-        warmStart: (w) => w.resources.log.push('warm'),
-        solve: (w) => w.resources.log.push('solve'),
-        relax: (w) => w.resources.log.push('relax'),
+        warmStart: (w) => /** @type {string[]} */ (w.resources.log).push('warm'),
+        solve: (w) => /** @type {string[]} */ (w.resources.log).push('solve'),
+        relax: (w) => /** @type {string[]} */ (w.resources.log).push('relax'),
       },
     })
     world.resources.log = []
@@ -94,7 +96,7 @@ describe('pipeline', () => {
     const world = loadScene(scene)
     for (let i = 0; i < 10; i++) step(world)
     expect(ran).toBe(0)
-    expect(world.resources.log.length).toBe(10)
+    expect(/** @type {string[]} */ (world.resources.log).length).toBe(10)
     void unlisted
   })
 

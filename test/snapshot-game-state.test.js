@@ -232,6 +232,11 @@ describe('a game snapshotted mid-play and restored continues bit for bit', () =>
   })
 
   it("a scene system's own state is saved under its name (systems.<name>), not by snapshot.js", () => {
+    // a game's own resource, typed through WorldWith
+    /** @param {import('../src/index.js').PhysicsWorld} world */
+    const counts = (world) =>
+      /** @type {import('../src/index.js').WorldWith<{ countSteps: { n: number } }>} */ (world).resources
+        .countSteps
     const counter = defineSystem({
       name: 'countSteps',
       phase: Phase.Events,
@@ -239,14 +244,12 @@ describe('a game snapshotted mid-play and restored continues bit for bit', () =>
         world.resources.countSteps = { n: 0 }
       },
       run(world) {
-        /** @type {any} */
-        world.resources.countSteps.n++
+        counts(world).n++
       },
       state: {
-        save: (world) => ({ n: /** @type {any} */ (world.resources.countSteps).n }),
+        save: (world) => ({ n: counts(world).n }),
         load(world, data) {
-          /** @type {any} */
-          world.resources.countSteps.n = /** @type {any} */ (data).n
+          counts(world).n = /** @type {{ n: number }} */ (data).n
         },
       },
     })
@@ -257,7 +260,7 @@ describe('a game snapshotted mid-play and restored continues bit for bit', () =>
     expect(s.systems.countSteps).toEqual({ n: 7 })
     const r = restore(s, { systems: [counter] })
     step(r)
-    expect(/** @type {any} */ (r.resources.countSteps).n).toBe(8)
+    expect(counts(r).n).toBe(8)
   })
 })
 

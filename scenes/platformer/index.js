@@ -245,7 +245,10 @@ export default defineScene({
       jump: ['Space', 'ArrowUp', 'KeyW'],
       restart: ['KeyR'],
     })
-    world.resources.platformer = { restarts: 0, scratch: [] }
+    // build() writes the rest of the level
+    world.resources.platformer = /** @type {import('../resources.js').PlatformerLevel} */ (
+      /** @type {unknown} */ ({ restarts: 0, scratch: [] })
+    )
     build(world)
   },
   metrics(world) {

@@ -32,10 +32,11 @@ export const warnUnstableSprings = defineSystem({
       const R = world.resources.springStability
       for (const k of ['limit', 'step', 'ratio', 'omegaMax'])
         if (typeof o[k] !== 'number') throw new Error(`${where}.${k} must be a number, got ${String(o[k])}`)
-      R.limit = o.limit
-      R.step = o.step
-      R.ratio = o.ratio
-      R.omegaMax = o.omegaMax
+      const num = /** @type {Record<string, number>} */ (o)
+      R.limit = num.limit
+      R.step = num.step
+      R.ratio = num.ratio
+      R.omegaMax = num.omegaMax
       R.key = str(`${where}.key`, o.key)
     },
   },

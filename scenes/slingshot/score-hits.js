@@ -117,5 +117,7 @@ function loadGame(world, data, { where, liveId }) {
   for (let i = 0; i < projectiles.length; i++)
     addComponent(world, liveId(`${where}.projectiles[${i}]`, projectiles[i]), C.Projectile)
   world.resources.slingshot = { ...plain, C }
-  world.resources.slingshotLevel = decodeValue(`${where}.level`, o.level)
+  world.resources.slingshotLevel = /** @type {import('../resources.js').SlingshotLevel} */ (
+    decodeValue(`${where}.level`, o.level)
+  )
 }

@@ -156,7 +156,7 @@ export function createRenderBodies(view) {
       world.resources.render = R
     },
     teardown(world) {
-      const R = world.resources.render
+      const R = /** @type {any} */ (world.resources.render) // this module's own state (see destroyObject)
       if (!R) return
       for (const off of R.unobserve) off()
       R.layer.destroy({ children: true })
@@ -164,7 +164,7 @@ export function createRenderBodies(view) {
       world.resources.render = undefined
     },
     run(world, alpha) {
-      const R = world.resources.render
+      const R = /** @type {any} */ (world.resources.render) // this module's own state (see destroyObject)
       const cam = view.camera
       const c = world.components
       // Re-tessellate everything when the zoom moved far from the scale the geometry was built at.

@@ -54,13 +54,13 @@ export function createRenderDebug(view) {
       world.resources.renderDebug = { g }
     },
     teardown(world) {
-      const R = world.resources.renderDebug
+      const R = /** @type {{ g: Graphics } | undefined} */ (world.resources.renderDebug)
       if (!R) return
       R.g.destroy()
       world.resources.renderDebug = undefined
     },
     run(world) {
-      const g = /** @type {Graphics} */ (world.resources.renderDebug.g)
+      const g = /** @type {{ g: Graphics }} */ (world.resources.renderDebug).g
       g.clear()
       const flags = view.flags
       if (!flags) return

@@ -10,6 +10,8 @@ import { Container, Graphics, Text } from 'pixi.js'
 import { defineSystem, Phase } from '../pipeline.js'
 import { lengthLabel, niceLength } from './camera.js'
 
+/** @typedef {{ layer: Container, grid: Graphics, bar: Graphics, label: Text, key: string }} GridState  world.resources.renderGrid */
+
 export { lengthLabel, niceLength }
 
 /** target grid pitch and scale bar length, CSS px */
@@ -40,13 +42,13 @@ export function createRenderGrid(view) {
       world.resources.renderGrid = { layer, grid, bar, label, key: '' }
     },
     teardown(world) {
-      const R = world.resources.renderGrid
+      const R = /** @type {GridState | undefined} */ (world.resources.renderGrid)
       if (!R) return
       R.layer.destroy({ children: true })
       world.resources.renderGrid = undefined
     },
     run(world) {
-      const R = world.resources.renderGrid
+      const R = /** @type {GridState} */ (world.resources.renderGrid) // made by setup
       const cam = view.camera
       const key = `${cam.scale}|${cam.x}|${cam.y}|${cam.width}|${cam.height}`
       if (key === R.key) return

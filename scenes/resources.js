@@ -1,0 +1,79 @@
+/**
+ * The bundled scenes' world.resources entries, registered by type (types only: nothing is
+ * exported at run time). Each is built by its scene's setup and is there while that scene is
+ * loaded (and is put back by restore: every scene declares it in its `state`). src/resources.js
+ * joins these to the engine's own; a game outside this repository registers its own with
+ * WorldWith<{ ... }> instead.
+ */
+
+/** @typedef {{ x: number, y: number }} Point */
+/** @typedef {{ links: number[], joints: number[], tethers: number[], length: number }} RopeParts */
+
+/**
+ * The platformer's level (scenes/platformer/index.js).
+ * @typedef {object} PlatformerLevel
+ * @property {number} restarts
+ * @property {import('../src/contacts.js').ContactOf[]} scratch  contactsOf's reused events
+ * @property {number[]} bodies
+ * @property {number} platform
+ * @property {number} oneWay
+ * @property {number[]} coins
+ * @property {number} goal
+ * @property {number} player
+ * @property {boolean[]} taken
+ * @property {number} score
+ * @property {number} lives
+ * @property {boolean} won
+ * @property {number} time  s, the moving platform's clock
+ * @property {number} falls
+ */
+
+/**
+ * The slingshot's level as built, for restartLevel (scenes/slingshot/index.js).
+ * @typedef {object} SlingshotLevel
+ * @property {Record<string, unknown>} snapshot
+ * @property {number} shots
+ * @property {import('./slingshot/level.js').GameState['rules']} rules
+ * @property {{ e: number, value: number, strength: number }[]} targets
+ * @property {number} projectile
+ */
+
+/**
+ * The maze's ball, holes and walls (scenes/maze/index.js) and its tilt (the joystick and keys).
+ * @typedef {{ ball: number, startX: number, startY: number, holes: Float64Array, goal: number,
+ *   won: boolean, winTime: number, resets: number, walls: Float64Array, wallRadius: number }} MazeState
+ * @typedef {{ angleX: number, angleY: number, maxAngle: number, sensitivity: number, keyRate: number,
+ *   rolling: boolean, g: number, locked: boolean, wasDown: boolean, startPx: number, startPy: number,
+ *   startX: number, startY: number, startMx: number, startMy: number }} TiltState
+ */
+
+/**
+ * @typedef {{
+ *   pendulum: { bob: number, L: number, theta0: number, g: number },
+ *   rigidPendulum: ReturnType<typeof import('./pendulum-rigid/track-rigid-pendulum.js').createRigidPendulumTracker>,
+ *   pyramid: { boxes: number[], x0: number[], y0: number[] },
+ *   sceneBounds: import('../src/scene.js').Region,
+ *   rain: { circles: number[], width: number, top: number },
+ *   cradle: { balls: number[], r: number, L: number, gap: number },
+ *   impacts: ReturnType<typeof import('./collisions/record-first-impacts.js').createImpactLog>,
+ *   rise: ReturnType<typeof import('./collisions/track-max-rise.js').createRiseTracker>,
+ *   collisions: { pairs: [number, number][], before: number[], block: number, bullet: number, L: number,
+ *     half: number, pivot: Point, bulletMass: number, blockMass: number, bulletSpeed: number },
+ *   circles: { balls: number[], width: number, height: number, requested: number },
+ *   rope: { ids: number[], springs: number[], m: number, k: number, d: number },
+ *   ground: { y: number, friction: number, absorption: number },
+ *   ropeHold: { end: number, members: Uint8Array, grabRadius: number, maxSpeed: number, holding: boolean, wasDown: boolean },
+ *   springStability: { limit: number, step: number, ratio: number, omegaMax: number, key: string, sum: Float64Array },
+ *   crateRope: { crate: number, rope: RopeParts, bridge: RopeParts, ropeMass: number, length: number,
+ *     force: { x: number, y: number, torque: number } },
+ *   maze: MazeState,
+ *   tilt: TiltState,
+ *   sat: { bodies: number[], compounds: number[], shapes: number, wanted: number },
+ *   platformer: PlatformerLevel,
+ *   slingshot: import('./slingshot/level.js').GameState,
+ *   slingshotHits: { hits: import('../src/contacts.js').ContactOf[], doomed: number[] },
+ *   slingshotLevel: SlingshotLevel,
+ * }} SceneResources
+ */
+
+export {}
