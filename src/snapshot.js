@@ -192,6 +192,8 @@ export function snapshot(world) {
     settings: { ...world.settings, gravity: { x: world.gravity.x, y: world.gravity.y } },
     clock: { time: world.time, stepCount: world.stepCount },
     flags: { failed: world.failed, forcesDirty: world.forcesDirty },
+    // warnings already issued (a restored world does not issue them again; the HUD lists them)
+    warnings: { issued: [...world.warnings], keys: [...world.warned] },
     entities: { maxId, aliveCount: idx.aliveCount, dense: [...idx.dense] },
     generation: pack(world.generation, n),
     components,
@@ -242,6 +244,7 @@ const TOP_KEYS = [
   'settings',
   'clock',
   'flags',
+  'warnings',
   'entities',
   'generation',
   'components',
@@ -313,6 +316,11 @@ export function restore(snap, options) {
   world.stepCount = int(`${W}: clock.stepCount`, clock.stepCount, 0, Number.MAX_SAFE_INTEGER)
   world.failed = bool(`${W}: flags.failed`, flags.failed)
   world.forcesDirty = bool(`${W}: flags.forcesDirty`, flags.forcesDirty)
+  const wr = record(`${W}: warnings`, o.warnings, ['issued', 'keys'])
+  for (const m of list(`${W}: warnings.issued`, wr.issued, 4096))
+    world.warnings.push(str(`${W}: warnings.issued[]`, m))
+  for (const k of list(`${W}: warnings.keys`, wr.keys, 4096))
+    world.warned.add(str(`${W}: warnings.keys[]`, k))
   restoreInput(W, world, o.input, ids)
   restoreScene(W, world, o.scene, scene)
   restoreOwners(W, world, o, systems, ids)

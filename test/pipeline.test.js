@@ -114,6 +114,21 @@ describe('pipeline', () => {
     )
   })
 
+  it('a state declaration must be { save, load } (systems and scenes), named in the error', () => {
+    const base = { name: 'keeper', phase: Phase.Events, run() {} }
+    expect(() => defineSystem(/** @type {any} */ ({ ...base, state: { save() {} } }))).toThrow(
+      /defineSystem\(keeper\): state must be \{ save\(world\), load\(world, data, ctx\) \}/,
+    )
+    expect(() => defineSystem(/** @type {any} */ ({ ...base, state: null }))).toThrow(
+      /defineSystem\(keeper\): state must be/,
+    )
+    expect(defineSystem({ ...base, state: { save: () => null, load() {} } }).state).toBeDefined()
+    const scene = { id: 'kept', title: 'k', systems: [logger('s', Phase.Forces)], setup() {} }
+    expect(() => defineScene(/** @type {any} */ ({ ...scene, state: { load() {} } }))).toThrow(
+      /defineScene\(kept\): state must be \{ save\(world\), load\(world, data, ctx\) \}/,
+    )
+  })
+
   it('stepping without a pipeline is an error', () => {
     expect(() => step(createPhysicsWorld())).toThrow(/no pipeline/)
   })

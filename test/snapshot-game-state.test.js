@@ -23,6 +23,7 @@ import {
   teleport,
   wasActionPressed,
   wasActionReleased,
+  warnOnce,
 } from '../src/index.js'
 import { SCENES } from '../scenes/index.js'
 import { rigidBodySystems, updateActions } from '../systems/index.js'
@@ -128,6 +129,22 @@ describe('restore keeps the game-facing state', () => {
     expect(drawn(r)).toEqual(drawn(w))
     expect(drawn(r).length).toBeGreaterThan(0)
     expect(slingshot.metrics?.(r)).toEqual(slingshot.metrics?.(w))
+  })
+
+  it('warnings already issued stay issued: listed, and not issued again', () => {
+    const w = createPhysicsWorld({ capacity: 16 })
+    attachPipeline(w, rigidBodySystems)
+    const warn = console.warn
+    console.warn = () => {}
+    try {
+      warnOnce(w, 'springs-unstable', 'springs are unstable at this step')
+      const r = restore(throughJson(snapshot(w)), { systems: rigidBodySystems })
+      expect(r.warnings).toEqual(['springs are unstable at this step'])
+      warnOnce(r, 'springs-unstable', 'springs are unstable at this step')
+      expect(r.warnings.length).toBe(1)
+    } finally {
+      console.warn = warn
+    }
   })
 
   it('a restore of a scene needs the scene, and the scene must be the one snapshotted', () => {
@@ -278,6 +295,7 @@ describe('every registered scene restored mid-run continues as the original', ()
       }
       expect(scene.metrics?.(r)).toEqual(scene.metrics?.(a))
       expect(Buffer.compare(bodyBytes(r), bodyBytes(a))).toBe(0)
+      expect(r.warnings).toEqual(a.warnings) // issued once, not again after the restore
       expect(throughJson(snapshot(r))).toEqual(throughJson(snapshot(a)))
     })
   }
