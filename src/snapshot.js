@@ -5,7 +5,7 @@
  * A snapshot (format 'bitphys-snapshot', version 4) is the world's own state plus the sum of its
  * owners' declared states (docs/architecture.md, "State and snapshots"); this module knows no
  * system's layout.
- * - The world's own: the resolved settings, the clock and flags; the entity index (bitECS's
+ * - The world's own: the resolved settings, the clock and flags, the warnings already issued; the entity index (bitECS's
  *   dense list, alive count and largest id: it fixes the order removed ids are recycled in) and
  *   the id generations; every component store's typed arrays over the used id range and which
  *   entities have it (generic: a new field needs no change here); the order of every live query
