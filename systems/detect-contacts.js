@@ -1,4 +1,5 @@
 import { clearEvents, flushPendingEvents, sensorEnds } from '../src/collision/events.js'
+import { broadPhaseState } from '../src/collision/broadphase-state.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { createBroadPhase, classifyBodies, findPairs, updateBoxes } from '../src/collision/broadphase.js'
 import { matchPrevious, narrowPhase } from '../src/collision/manifolds.js'
@@ -31,6 +32,7 @@ export const detectContacts = defineSystem({
   name: 'detectContacts',
   phase: Phase.Detect,
   provides: ['contacts', 'events'],
+  state: broadPhaseState, // what snapshots keep of the broad phase (src/collision/broadphase-state.js)
   setup(world) {
     world.broadphase = createBroadPhase(world)
   },

@@ -26,12 +26,12 @@ describe('appearance', () => {
     setLabel(w, a, 'score 1')
     setTint(w, b, 0xff0000)
     expect(R.sprite[a]).toBe(R.sprite[b])
-    expect(w.resources.appearance.sprites[R.sprite[a] - 1]).toBe('sprites/coin.png')
-    expect(w.resources.appearance.labels[R.label[a] - 1]).toBe('score 1')
+    expect(w.resources.appearance?.sprites[R.sprite[a] - 1]).toBe('sprites/coin.png')
+    expect(w.resources.appearance?.labels[R.label[a] - 1]).toBe('score 1')
     expect(R.tint[b]).toBe(0xff0000)
     // the same text again is the same entry: a score label does not grow the table per frame
     setLabel(w, b, 'score 1')
-    expect(w.resources.appearance.labels.length).toBe(1)
+    expect(w.resources.appearance?.labels.length).toBe(1)
     setSprite(w, a, null)
     setLabel(w, a, '')
     expect([R.sprite[a], R.label[a]]).toEqual([0, 0])
@@ -52,8 +52,9 @@ describe('appearance', () => {
       },
     })
     const w = loadScene(scene)
-    setSprite(w, w.resources.e, 'sprites/coin.png')
-    expect(() => setSprite(w, w.resources.e, 'sprites/player.png')).toThrow(
+    const e = /** @type {number} */ (w.resources.e)
+    setSprite(w, e, 'sprites/coin.png')
+    expect(() => setSprite(w, e, 'sprites/player.png')).toThrow(
       /setSprite: url 'sprites\/player.png' is not in scene 'sprites' assets \(sprites\/coin.png\); list it in defineScene/,
     )
   })

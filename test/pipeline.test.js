@@ -23,7 +23,9 @@ const logger = (name, phase, extra = {}) =>
     phase,
     ...extra,
     run(world) {
-      ;(world.resources.log ??= []).push(name)
+      const R = /** @type {{ log?: string[] }} */ (world.resources)
+      R.log ??= []
+      R.log.push(name)
     },
   })
 
@@ -64,9 +66,9 @@ describe('pipeline', () => {
       name: 'solver',
       phase: Phase.Substep,
       stages: {
-        warmStart: (w) => w.resources.log.push('warm'),
-        solve: (w) => w.resources.log.push('solve'),
-        relax: (w) => w.resources.log.push('relax'),
+        warmStart: (w) => /** @type {string[]} */ (w.resources.log).push('warm'),
+        solve: (w) => /** @type {string[]} */ (w.resources.log).push('solve'),
+        relax: (w) => /** @type {string[]} */ (w.resources.log).push('relax'),
       },
     })
     world.resources.log = []
@@ -94,7 +96,7 @@ describe('pipeline', () => {
     const world = loadScene(scene)
     for (let i = 0; i < 10; i++) step(world)
     expect(ran).toBe(0)
-    expect(world.resources.log.length).toBe(10)
+    expect(/** @type {string[]} */ (world.resources.log).length).toBe(10)
     void unlisted
   })
 
@@ -109,6 +111,21 @@ describe('pipeline', () => {
     expect(() => buildPipeline([a, a])).toThrow("buildPipeline: system 'dup' is listed twice")
     expect(() => buildPipeline(/** @type {any} */ ([{ name: 'fake' }]))).toThrow(
       'systems[0] is not a system made by defineSystem',
+    )
+  })
+
+  it('a state declaration must be { save, load } (systems and scenes), named in the error', () => {
+    const base = { name: 'keeper', phase: Phase.Events, run() {} }
+    expect(() => defineSystem(/** @type {any} */ ({ ...base, state: { save() {} } }))).toThrow(
+      /defineSystem\(keeper\): state must be \{ save\(world\), load\(world, data, ctx\) \}/,
+    )
+    expect(() => defineSystem(/** @type {any} */ ({ ...base, state: null }))).toThrow(
+      /defineSystem\(keeper\): state must be/,
+    )
+    expect(defineSystem({ ...base, state: { save: () => null, load() {} } }).state).toBeDefined()
+    const scene = { id: 'kept', title: 'k', systems: [logger('s', Phase.Forces)], setup() {} }
+    expect(() => defineScene(/** @type {any} */ ({ ...scene, state: { load() {} } }))).toThrow(
+      /defineScene\(kept\): state must be \{ save\(world\), load\(world, data, ctx\) \}/,
     )
   })
 

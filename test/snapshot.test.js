@@ -144,7 +144,7 @@ describe('snapshot and restore', () => {
   })
 
   // Snapshots written before the broad phase kept the groups its list was built with
-  // (broadphase.groupSeen) restore with the snapshot's own groups taken for them.
+  // (systems.detectContacts.groupSeen) restore with the snapshot's own groups taken for them.
   it('a snapshot without broadphase.groupSeen (an older one) restores and continues bit for bit', () => {
     const a = build()
     for (let k = 0; k < 200; k++) {
@@ -152,8 +152,8 @@ describe('snapshot and restore', () => {
       step(a.world)
     }
     const snap = JSON.parse(JSON.stringify(snapshot(a.world)))
-    expect(snap.broadphase.groupSeen).toBeDefined()
-    delete snap.broadphase.groupSeen
+    expect(snap.systems.detectContacts.groupSeen).toBeDefined()
+    delete snap.systems.detectContacts.groupSeen
     const restored = restore(snap, { systems: rigidBodySystems })
     for (let k = 200; k < 320; k++) {
       script(a.world, k)
@@ -180,16 +180,21 @@ describe('restore rejects malformed snapshots, naming the field', () => {
   const cases = [
     ['not an object', () => 'x', /restore: snapshot must be an object/],
     ['wrong format', (s) => ({ ...s, format: 'other' }), /restore: format must be 'bitphys-snapshot'/],
-    ['future version', (s) => ({ ...s, version: 4 }), /restore: version must be 3, got 4/],
+    ['future version', (s) => ({ ...s, version: 5 }), /restore: version must be 4, got 5/],
     [
       'old version',
       (s) => ({ ...s, version: 1 }),
-      /restore: version must be 3, got 1 \(a snapshot from bitphys before compound bodies/,
+      /restore: version must be 4, got 1 \(a snapshot from bitphys before compound bodies/,
     ],
     [
       'version 2',
       (s) => ({ ...s, version: 2 }),
-      /restore: version must be 3, got 2 \(a snapshot from bitphys before manifold reuse/,
+      /restore: version must be 4, got 2 \(a snapshot from bitphys before manifold reuse/,
+    ],
+    [
+      'version 3',
+      (s) => ({ ...s, version: 3 }),
+      /restore: version must be 4, got 3 \(a snapshot from bitphys before systems owned their state/,
     ],
     [
       'truncated',
@@ -266,6 +271,56 @@ describe('restore rejects malformed snapshots, naming the field', () => {
         return s
       },
       /restore: components\.Body\.members/,
+    ],
+    [
+      "tampered system state (the owner's load names the field)",
+      (s) => {
+        s.systems.updateSleep.root.type = 'Float64Array'
+        return s
+      },
+      /restore: systems\.updateSleep\.root: type must be Int32Array/,
+    ],
+    [
+      'state of a system that is not listed',
+      (s) => {
+        s.systems.ghost = {}
+        return s
+      },
+      /restore: systems\.ghost: the snapshot has state of system 'ghost'/,
+    ],
+    [
+      "a listed system's state missing",
+      (s) => {
+        delete s.systems.dragPointer
+        return s
+      },
+      /restore: systems\.dragPointer is missing/,
+    ],
+    [
+      'tampered actions',
+      (s) => {
+        s.modules.actions = {
+          names: ['jump'],
+          bindings: [['space bar']],
+          down: [0],
+          pressed: [0],
+          released: [0],
+        }
+        return s
+      },
+      /restore: modules\.actions: defineActions: action 'jump': a binding must be a KeyboardEvent.code/,
+    ],
+    [
+      'tampered sprite index',
+      (s) => {
+        s.modules.appearance = { sprites: [], labels: ['A'] }
+        const R = s.components.Renderable.fields.label
+        const bytes = Buffer.from(R.data, 'base64')
+        bytes[bytes.length - 1] = 7
+        R.data = bytes.toString('base64')
+        return s
+      },
+      /restore: modules\.appearance: components\.Renderable\.label of entity \d+ is \d+, but 1 labels are saved/,
     ],
     ['missing options', (s) => s, /options must be an object/],
   ]

@@ -21,6 +21,7 @@ import {
   moveKinematic,
   Phase,
   removeBody,
+  resourceState,
   setCharacterInput,
   setLabel,
   setSprite,
@@ -176,6 +177,8 @@ const oneWayPlatform = defineSystem({
 const platformerRules = defineSystem({
   name: 'platformerRules',
   phase: Phase.Events,
+  // the level's state (score, lives, coins taken, the platform's clock) is saved in snapshots
+  state: resourceState('platformer'),
   run(world) {
     const L = world.resources.platformer
     const p = L.player
@@ -242,7 +245,10 @@ export default defineScene({
       jump: ['Space', 'ArrowUp', 'KeyW'],
       restart: ['KeyR'],
     })
-    world.resources.platformer = { restarts: 0, scratch: [] }
+    // build() writes the rest of the level
+    world.resources.platformer = /** @type {import('../resources.js').PlatformerLevel} */ (
+      /** @type {unknown} */ ({ restarts: 0, scratch: [] })
+    )
     build(world)
   },
   metrics(world) {

@@ -1,5 +1,6 @@
 import { warnOnce } from '../../src/world.js'
 import { defineSystem, Phase } from '../../src/pipeline.js'
+import { decodeValue, encodeValue, fullRecord, str } from '../../src/snapshot-codec.js'
 
 /**
  * Estimates the largest stable step for the world's force springs and warns (once, through
@@ -20,6 +21,25 @@ import { defineSystem, Phase } from '../../src/pipeline.js'
 export const warnUnstableSprings = defineSystem({
   name: 'warnUnstableSprings',
   phase: Phase.Input,
+  // snapshot state: the estimate and the key it was made for (sum is scratch)
+  state: {
+    save(world) {
+      const { limit, step, ratio, omegaMax, key } = world.resources.springStability
+      return encodeValue('springStability', { limit, step, ratio, omegaMax, key })
+    },
+    load(world, data, { where }) {
+      const o = fullRecord(where, decodeValue(where, data), ['limit', 'step', 'ratio', 'omegaMax', 'key'])
+      const R = world.resources.springStability
+      for (const k of ['limit', 'step', 'ratio', 'omegaMax'])
+        if (typeof o[k] !== 'number') throw new Error(`${where}.${k} must be a number, got ${String(o[k])}`)
+      const num = /** @type {Record<string, number>} */ (o)
+      R.limit = num.limit
+      R.step = num.step
+      R.ratio = num.ratio
+      R.omegaMax = num.omegaMax
+      R.key = str(`${where}.key`, o.key)
+    },
+  },
   setup(world) {
     world.resources.springStability = {
       limit: Infinity,
