@@ -29,6 +29,7 @@ import { $internal, addComponent, commitRemovals } from 'bitecs'
 import { actionsState } from './actions.js'
 import { appearanceState } from './appearance.js'
 import { createContactStore, MANIFOLD_FIELDS, POINT_FIELDS } from './collision/contact-store.js'
+import { EVENT_FIELDS, eventList } from './collision/events.js'
 import { attachPipeline } from './pipeline.js'
 import { resolveParams } from './scene.js'
 import { resolveSettings } from './settings.js'
@@ -94,20 +95,12 @@ function strideOf(where, arr, capacity) {
 function packEvents(ev) {
   /** @type {Record<string, unknown>} */
   const out = {}
-  for (const kind of /** @type {const} */ (['begin', 'end', 'sensorBegin', 'sensorEnd'])) {
+  for (const kind of EVENT_KINDS) {
     const l = ev[kind]
-    out[kind] = {
-      count: l.count,
-      a: pack(l.a, l.count),
-      b: pack(l.b, l.count),
-      manifold: pack(l.manifold, l.count),
-      nx: pack(l.nx, l.count),
-      ny: pack(l.ny, l.count),
-      impulse: pack(l.impulse, l.count),
-      speed: pack(l.speed, l.count),
-      shapeA: pack(l.shapeA, l.count),
-      shapeB: pack(l.shapeB, l.count),
-    }
+    /** @type {Record<string, unknown>} */
+    const o = { count: l.count }
+    for (const f of EVENT_FIELDS) o[f] = pack(l[f], l.count)
+    out[kind] = o
   }
   return out
 }
@@ -116,51 +109,21 @@ function packEvents(ev) {
  * @param {string} where @param {unknown} v @param {import('./collision/events.js').Events} ev
  */
 function unpackEvents(where, v, ev) {
-  const o = record(where, v, ['begin', 'end', 'sensorBegin', 'sensorEnd'])
-  for (const kind of /** @type {const} */ (['begin', 'end', 'sensorBegin', 'sensorEnd'])) {
+  const o = record(where, v, EVENT_KINDS)
+  for (const kind of EVENT_KINDS) {
     const w = `${where}.${kind}`
-    const l = record(w, o[kind], [
-      'count',
-      'a',
-      'b',
-      'manifold',
-      'nx',
-      'ny',
-      'impulse',
-      'speed',
-      'shapeA',
-      'shapeB',
-    ])
+    const l = record(w, o[kind], ['count', ...EVENT_FIELDS])
     const n = int(`${w}.count`, l.count, 0, MAX_COUNT)
     let size = ev[kind].a.length
     while (size < n) size *= 2
-    const fresh = {
-      count: n,
-      a: new Int32Array(size),
-      b: new Int32Array(size),
-      manifold: new Int32Array(size),
-      nx: new Float64Array(size),
-      ny: new Float64Array(size),
-      impulse: new Float64Array(size),
-      speed: new Float64Array(size),
-      shapeA: new Int32Array(size),
-      shapeB: new Int32Array(size),
-    }
-    for (const f of /** @type {const} */ ([
-      'a',
-      'b',
-      'manifold',
-      'nx',
-      'ny',
-      'impulse',
-      'speed',
-      'shapeA',
-      'shapeB',
-    ]))
-      unpackInto(`${w}.${f}`, l[f], fresh[f], n)
+    const fresh = eventList(size)
+    fresh.count = n
+    for (const f of EVENT_FIELDS) unpackInto(`${w}.${f}`, l[f], fresh[f], n)
     ev[kind] = fresh
   }
 }
+
+const EVENT_KINDS = /** @type {const} */ (['begin', 'end', 'sensorBegin', 'sensorEnd'])
 
 /**
  * The state of `world` as a plain JSON-serialisable object (see the module comment).

@@ -24,8 +24,11 @@
  */
 /** @typedef {'begin' | 'end' | 'sensorBegin' | 'sensorEnd'} EventKind */
 
-/** @param {number} n */
-function eventList(n) {
+/**
+ * An empty event list of capacity n.
+ * @param {number} n
+ */
+export function eventList(n) {
   return {
     count: 0,
     a: new Int32Array(n),
@@ -83,15 +86,7 @@ export function pushEvent(ev, kind, a, b, i, sa = a, sb = b) {
   let l = ev[kind]
   if (l.count === l.a.length) {
     const bigger = eventList(l.a.length * 2)
-    bigger.a.set(l.a)
-    bigger.b.set(l.b)
-    bigger.manifold.set(l.manifold)
-    bigger.nx.set(l.nx)
-    bigger.ny.set(l.ny)
-    bigger.impulse.set(l.impulse)
-    bigger.speed.set(l.speed)
-    bigger.shapeA.set(l.shapeA)
-    bigger.shapeB.set(l.shapeB)
+    for (const f of EVENT_FIELDS) /** @type {any} */ (bigger[f]).set(l[f])
     bigger.count = l.count
     l = ev[kind] = bigger
   }
@@ -137,7 +132,8 @@ export function remapBeginManifolds(ev, C, e, byShape) {
   }
 }
 
-const EVENT_FIELDS = /** @type {const} */ ([
+/** Every per-event array of an EventList (snapshots and the lists' own compaction walk them). */
+export const EVENT_FIELDS = /** @type {const} */ ([
   'a',
   'b',
   'manifold',
