@@ -5,6 +5,7 @@ import { defineScene } from '../src/scene.js'
 import { resourceState } from '../src/snapshot-codec.js'
 import { spawnCircle } from '../src/body.js'
 import { impactSystems } from '../systems/index.js'
+import { sceneResources } from './resources.js'
 
 const PALETTE = [0x4fc3f7, 0x81c784, 0xffb74d, 0xe57373, 0xba68c8, 0xfff176]
 
@@ -108,11 +109,11 @@ export default defineScene({
         }),
       )
     }
-    world.resources.circles = { balls, width: W, height: H, requested: p.count }
-    world.resources.sceneBounds = { minX: 0, minY: 0, maxX: W, maxY: H }
+    sceneResources(world).circles = { balls, width: W, height: H, requested: p.count }
+    sceneResources(world).sceneBounds = { minX: 0, minY: 0, maxX: W, maxY: H }
   },
   metrics(world) {
-    const { balls, width, height, requested } = world.resources.circles
+    const { balls, width, height, requested } = sceneResources(world).circles
     const P = world.components.Position,
       V = world.components.Velocity,
       M = world.components.Mass,

@@ -3,6 +3,7 @@ import { defineScene } from '../src/scene.js'
 import { resourceState } from '../src/snapshot-codec.js'
 import { spawnCircle } from '../src/body.js'
 import { impactSystems } from '../systems/index.js'
+import { sceneResources } from './resources.js'
 
 /**
  * Newton's cradle: five equal balls on rigid rods (distance joints to fixed pivots), elastic
@@ -58,11 +59,11 @@ export default defineScene({
       spawnDistanceJoint(world, { a: 0, b: e, anchorA: { x: px, y: 0 }, length: L })
       balls.push(e)
     }
-    world.resources.cradle = { balls, r, L, gap }
+    sceneResources(world).cradle = { balls, r, L, gap }
   },
   // the frame the rods hang from: a top beam on two posts, and a base
   drawUnder(world, d) {
-    const { balls, L } = world.resources.cradle
+    const { balls, L } = sceneResources(world).cradle
     const half = ((balls.length - 1) / 2) * 0.54 + 0.9
     const beam = -0.12
     d.line(-half, beam, half, beam, 0x78909c, 6)
@@ -71,7 +72,7 @@ export default defineScene({
     d.line(-half - 0.4, L + 0.6, half + 0.4, L + 0.6, 0x546e7a, 8)
   },
   metrics(world) {
-    const { balls } = world.resources.cradle
+    const { balls } = sceneResources(world).cradle
     const V = world.components.Velocity,
       P = world.components.Position,
       M = world.components.Mass

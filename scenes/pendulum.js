@@ -4,6 +4,7 @@ import { resourceState } from '../src/snapshot-codec.js'
 import { spawnPendulum } from '../src/body.js'
 import { pendulumMotion } from '../systems/pendulum-motion.js'
 import { measuredPeriod, trackPendulumPeriod } from '../systems/track-pendulum-period.js'
+import { sceneResources } from './resources.js'
 
 const DEG = Math.PI / 180
 const GHOST = 0xb0bec5
@@ -21,7 +22,7 @@ export function setupPendulum(world, p) {
     theta: p.theta0 * DEG,
     radius: 0.15,
   })
-  world.resources.pendulum = {
+  sceneResources(world).pendulum = {
     bob: e,
     L: p.length,
     theta0: p.theta0 * DEG,
@@ -37,7 +38,7 @@ export function setupPendulum(world, p) {
  * @returns {Record<string, number>}
  */
 export function pendulumMetrics(world) {
-  const { bob, L, theta0, g } = world.resources.pendulum
+  const { bob, L, theta0, g } = sceneResources(world).pendulum
   const P = world.components.Pendulum
   const th = P.theta[bob],
     om = P.omega[bob]
@@ -69,7 +70,7 @@ export function pendulumMetrics(world) {
  * @param {import('../src/scene.js').DrawApi} d
  */
 export function drawPendulumGhost(world, d) {
-  const { L, theta0, g } = world.resources.pendulum
+  const { L, theta0, g } = sceneResources(world).pendulum
   const th = pendulumTheta(L, g, theta0, world.time)
   const x = L * Math.sin(th),
     y = L * Math.cos(th)

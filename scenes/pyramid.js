@@ -2,6 +2,7 @@ import { defineScene } from '../src/scene.js'
 import { resourceState } from '../src/snapshot-codec.js'
 import { spawnBox } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
+import { sceneResources } from './resources.js'
 
 /**
  * Box pyramid stress test: `base` 1 m boxes in the bottom row, each row half a box in, boxes
@@ -59,11 +60,16 @@ export default defineScene({
       }
     }
     const P = world.components.Position
-    world.resources.pyramid = { boxes, x0: boxes.map((e) => P.x[e]), y0: boxes.map((e) => P.y[e]) }
-    world.resources.sceneBounds = { minX: -p.base - 60, minY: -p.base - 60, maxX: p.base + 60, maxY: 2.5 }
+    sceneResources(world).pyramid = { boxes, x0: boxes.map((e) => P.x[e]), y0: boxes.map((e) => P.y[e]) }
+    sceneResources(world).sceneBounds = {
+      minX: -p.base - 60,
+      minY: -p.base - 60,
+      maxX: p.base + 60,
+      maxY: 2.5,
+    }
   },
   metrics(world) {
-    const { boxes, x0, y0 } = world.resources.pyramid
+    const { boxes, x0, y0 } = sceneResources(world).pyramid
     const P = world.components.Position
     let drift = 0
     let fallen = 0

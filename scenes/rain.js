@@ -4,6 +4,7 @@ import { defineScene } from '../src/scene.js'
 import { resourceState } from '../src/snapshot-codec.js'
 import { spawnCircle } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
+import { sceneResources } from './resources.js'
 
 const WIDTH = 40
 const PALETTE = [0x4fc3f7, 0x81c784, 0xffb74d, 0xe57373, 0xba68c8]
@@ -66,10 +67,10 @@ export default defineScene({
         }),
       )
     }
-    world.resources.rain = { circles, width: WIDTH, top: -height * 4 }
+    sceneResources(world).rain = { circles, width: WIDTH, top: -height * 4 }
   },
   metrics(world) {
-    const { circles, width, top } = world.resources.rain
+    const { circles, width, top } = sceneResources(world).rain
     const P = world.components.Position,
       V = world.components.Velocity,
       M = world.components.Mass

@@ -1,9 +1,9 @@
 /**
- * The bundled scenes' world.resources entries, registered by type (types only: nothing is
- * exported at run time). Each is built by its scene's setup and is there while that scene is
- * loaded (and is put back by restore: every scene declares it in its `state`). src/resources.js
- * joins these to the engine's own; a game outside this repository registers its own with
- * WorldWith<{ ... }> instead.
+ * The bundled scenes' world.resources entries, by type. Each is built by its scene's setup and is
+ * there while that scene is loaded (and is put back by restore: every scene declares it in its
+ * `state`). The library does not know them (it never imports a scene): a scene reads its own
+ * through sceneResources(world), typed with them, as a game outside this repository names its own
+ * with WorldWith<{ ... }>.
  */
 
 /** @typedef {{ x: number, y: number }} Point */
@@ -76,4 +76,11 @@
  * }} SceneResources
  */
 
-export {}
+/**
+ * world.resources, typed with the engine's entries and the bundled scenes' (the same object).
+ * @param {import('../src/world.js').PhysicsWorld} world
+ * @returns {import('../src/resources.js').EngineResources & SceneResources}
+ */
+export function sceneResources(world) {
+  return /** @type {any} */ (world.resources)
+}

@@ -7,6 +7,7 @@ import { defineScene } from '../src/scene.js'
 import { resourceState } from '../src/snapshot-codec.js'
 import { spawnPolygon } from '../src/body.js'
 import { rigidBodySystems } from '../systems/index.js'
+import { sceneResources } from './resources.js'
 
 const W = 16,
   H = 10
@@ -235,15 +236,15 @@ export default defineScene({
         bodies.push(e)
       }
     }
-    world.resources.sat = { bodies, compounds, shapes: slot, wanted }
-    world.resources.sceneBounds = { minX: 0, minY: 0, maxX: W, maxY: H }
+    sceneResources(world).sat = { bodies, compounds, shapes: slot, wanted }
+    sceneResources(world).sceneBounds = { minX: 0, minY: 0, maxX: W, maxY: H }
   },
   metrics(world) {
-    const { bodies } = world.resources.sat
+    const { bodies } = sceneResources(world).sat
     const P = world.components.Position
     let escaped = 0
     for (const e of bodies) if (!(P.x[e] > 0 && P.x[e] < W && P.y[e] > 0 && P.y[e] < H)) escaped++
-    const { shapes, wanted, compounds } = world.resources.sat
+    const { shapes, wanted, compounds } = sceneResources(world).sat
     let parts = 0
     for (const e of compounds) parts += world.components.Compound.count[e]
     return { bodies: bodies.length, parts, shapes, wanted, contacts: world.contacts?.count ?? 0, escaped }

@@ -4,8 +4,8 @@
  * A resource is per-world state that is not per entity: created by its owner's setup (a system)
  * or on first use (a module), and saved by its owner's `state` declaration when it outlives a step
  * (docs/architecture.md, "State and snapshots"). Every key has a type: the engine's own here
- * (EngineResources, each with the type its owner defines), the bundled scenes' in
- * scenes/resources.js (SceneResources), and any other key is `unknown` until its owner names it.
+ * (EngineResources, each with the type its owner defines); any other key is `unknown` until its
+ * owner names it (the bundled scenes through scenes/resources.js sceneResources).
  * A game names its own with WorldWith<{ level: Level }> (exported by 'bitphys' as a type): a
  * world cast to it has resources.level typed as Level, next to the engine's own. The browser
  * render's entries are `unknown` here (their types are PixiJS's, which headless users need not
@@ -87,7 +87,7 @@
 /**
  * The engine's own resources, by owner; other keys are a scene's or the app's (untyped: see the
  * module comment for WorldWith).
- * @typedef {EngineResources & import('../scenes/resources.js').SceneResources & { [name: string]: unknown }} Resources
+ * @typedef {EngineResources & { [name: string]: unknown }} Resources
  */
 
 /**

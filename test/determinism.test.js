@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest'
 import { runInChildAsync } from '../bench/lib/harness.js'
 import { runScene } from '../src/headless.js'
 import pendulum from '../scenes/pendulum.js'
+import { sceneResources } from '../scenes/resources.js'
 
 /**
  * Bytes of every Float64 store of the world, concatenated.
@@ -36,7 +37,7 @@ describe('determinism', () => {
   it('the comparison detects a one-ulp difference', () => {
     const a = runScene(pendulum, { steps: 10, settings: { capacity: 64 } })
     const b = runScene(pendulum, { steps: 10, settings: { capacity: 64 } })
-    const e = a.world.resources.pendulum.bob
+    const e = sceneResources(a.world).pendulum.bob
     const th = a.world.components.Pendulum.theta
     th[e] = th[e] + Math.abs(th[e]) * Number.EPSILON
     expect(Buffer.compare(stateBytes(a.world), stateBytes(b.world))).not.toBe(0)

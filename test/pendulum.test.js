@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest'
 import { runScene } from '../src/headless.js'
 import pendulum from '../scenes/pendulum.js'
+import { sceneResources } from '../scenes/resources.js'
 
 // Independent reference: T = 4·sqrt(L/g)·K(k), K by the arithmetic–geometric mean (docs/physics.md).
 /**
@@ -53,7 +54,7 @@ describe('pendulum scene (angle space, dt = 1/60)', () => {
         settings: { integrator: 'verlet' },
         onStep(world) {
           const P = world.components.Pendulum
-          const e = world.resources.pendulum.bob
+          const e = sceneResources(world).pendulum.bob
           const E = 0.5 * L * L * P.omega[e] ** 2 + g * L * (1 - Math.cos(P.theta[e]))
           worst = Math.max(worst, Math.abs(E - e0) / e0)
         },
@@ -73,7 +74,7 @@ describe('pendulum scene (angle space, dt = 1/60)', () => {
 
   it('places the bob at pivot + L·(sin θ, cos θ) with +y down', () => {
     const { world } = runScene(pendulum, { steps: 37, params: { length: 1.5, theta0: 45 } })
-    const e = world.resources.pendulum.bob
+    const e = sceneResources(world).pendulum.bob
     const th = world.components.Pendulum.theta[e]
     expect(world.components.Position.x[e]).toBeCloseTo(1.5 * Math.sin(th), 12)
     expect(world.components.Position.y[e]).toBeCloseTo(1.5 * Math.cos(th), 12)

@@ -12,6 +12,7 @@ import { createRng } from '../src/math/random.js'
 import { attachPipeline, createPhysicsWorld, loadScene, spawnBox, spawnCircle, step } from '../src/index.js'
 import cradle from '../scenes/newtons-cradle.js'
 import { impactSystems } from '../systems/index.js'
+import { sceneResources } from '../scenes/resources.js'
 
 describe('time-of-impact kernels', () => {
   it('two discs meet at the root of |d + v·t| = R, found by bisection on the distance', () => {
@@ -104,7 +105,7 @@ describe('time-of-impact kernels', () => {
 describe('resolveImpacts', () => {
   it("Newton's cradle: the far ball leaves at >= 95% of the incoming speed, the middle balls move < 1 cm in 30 s, energy within 0.1% over 60 s", () => {
     const world = loadScene(cradle)
-    const { balls } = world.resources.cradle
+    const { balls } = sceneResources(world).cradle
     const P = world.components.Position,
       V = world.components.Velocity
     const n = balls.length

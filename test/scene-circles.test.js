@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest'
 import { attachPipeline, createPhysicsWorld, runScene, spawnCircle, step } from '../src/index.js'
 import circles from '../scenes/circles.js'
 import { impactSystems, rigidBodySystems } from '../systems/index.js'
+import { sceneResources } from '../scenes/resources.js'
 
 /**
  * Total kinetic energy of the scene's balls, computed here from the state.
@@ -11,7 +12,7 @@ function kinetic(world) {
   const V = world.components.Velocity,
     M = world.components.Mass
   let ke = 0
-  for (const e of world.resources.circles.balls) ke += 0.5 * M.mass[e] * (V.x[e] ** 2 + V.y[e] ** 2)
+  for (const e of sceneResources(world).circles.balls) ke += 0.5 * M.mass[e] * (V.x[e] ** 2 + V.y[e] ** 2)
   return ke
 }
 
@@ -28,7 +29,7 @@ function soak(params) {
     params,
     onStep(w, i) {
       if (i === 0) ke0 = kinetic(w) // the first step: after it, nothing has collided yet (no contacts at t = 0)
-      const { balls, width, height } = w.resources.circles
+      const { balls, width, height } = sceneResources(w).circles
       const P = w.components.Position,
         R = w.components.Circle.radius
       for (const e of balls) {
@@ -57,7 +58,7 @@ describe('circles scene (e = 1, no friction, restitution threshold 0, no gravity
     expect(world.settings.restitutionThreshold).toBe(0)
     const M = world.components.Mass.mass,
       R = world.components.Circle.radius
-    for (const e of world.resources.circles.balls) {
+    for (const e of sceneResources(world).circles.balls) {
       expect(world.components.Material.restitution[e]).toBe(1)
       expect(world.components.Material.friction[e]).toBe(0)
       expect(M[e] / (Math.PI * R[e] * R[e])).toBeCloseTo(1, 12)
@@ -143,7 +144,7 @@ describe('circles scene (e = 1, no friction, restitution threshold 0, no gravity
         params,
         onStep(w, i) {
           if (i === 0) ke0 = kinetic(w)
-          const { balls, width, height } = w.resources.circles
+          const { balls, width, height } = sceneResources(w).circles
           const P = w.components.Position
           for (const e of balls)
             if (!(P.x[e] > 0 && P.x[e] < width && P.y[e] > 0 && P.y[e] < height)) outside++

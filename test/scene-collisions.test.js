@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest'
 import { runScene } from '../src/headless.js'
 import collisions from '../scenes/collisions/index.js'
+import { sceneResources } from '../scenes/resources.js'
 
 // Independent references (docs/physics.md "Collisions"): 1D impact with restitution e.
 /**
@@ -25,7 +26,7 @@ describe('collisions scene: the three tracks against the closed forms', () => {
   for (const c of CASES) {
     it(`m1 = ${c.m1}, m2 = ${c.m2}, v1 = ${c.v1}, v2 = ${c.v2}, e = ${c.restitution}`, () => {
       const { world, metrics } = runScene(collisions, { seconds: 4, params: c })
-      const log = world.resources.impacts
+      const log = sceneResources(world).impacts
       const kinds = [
         ['elastic', 1],
         ['inelastic', c.restitution],
@@ -53,10 +54,10 @@ describe('collisions scene: the three tracks against the closed forms', () => {
   it('the sticky pair stays together afterwards (welded), with the common velocity', () => {
     const c = CASES[0]
     const { world } = runScene(collisions, { seconds: 1.5, params: c })
-    const [a, b] = world.resources.collisions.pairs[2]
+    const [a, b] = sceneResources(world).collisions.pairs[2]
     const V = world.components.Velocity
     const common = (c.m1 * c.v1 + c.m2 * c.v2) / (c.m1 + c.m2)
-    expect(world.resources.impacts.done[2]).toBe(1)
+    expect(sceneResources(world).impacts.done[2]).toBe(1)
     expect(Math.abs(V.x[a] - common)).toBeLessThan(1e-6)
     expect(Math.abs(V.x[b] - common)).toBeLessThan(1e-6)
   })

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest'
 import { createRng, loadScene, spawnCapsule, step } from '../src/index.js'
 import maze from '../scenes/maze/index.js'
+import { sceneResources } from '../scenes/resources.js'
 
 const DEG = Math.PI / 180
 const g = 9.81
@@ -28,7 +29,7 @@ function segDist(x, y, ax, ay, bx, by) {
  * @param {number} degY
  */
 function holdTilt(world, degX, degY) {
-  const s = world.resources.tilt.sensitivity
+  const s = sceneResources(world).tilt.sensitivity
   world.input.pointerPx = 0
   world.input.pointerPy = 0
   world.input.pointerDown = true
@@ -42,7 +43,7 @@ describe('maze: constant tilt, no walls in the way', () => {
     it(`${rolling ? 'rolling' : 'sliding'} ball: discrete closed form to 1e-9 and ${rolling ? '5/14' : '1/2'}·g·sin α·t² within 2% at 2 s`, () => {
       const alpha = 5
       const world = loadScene(maze, { params: { level: 'open', rolling } })
-      const e = world.resources.maze.ball
+      const e = sceneResources(world).maze.ball
       const P = world.components.Position
       holdTilt(world, alpha, 0)
       const x0 = P.x[e],
@@ -64,7 +65,7 @@ describe('maze: constant tilt, no walls in the way', () => {
 
   it('the joystick maps 1 px to 1° × sensitivity on each axis and clamps at the maximum tilt', () => {
     const world = loadScene(maze, { params: { sensitivity: 0.5, maxTilt: 10 } })
-    const T = world.resources.tilt
+    const T = sceneResources(world).tilt
     holdTilt(world, 4, -3)
     step(world)
     expect(T.angleX).toBeCloseTo(4 * DEG, 12)
@@ -89,7 +90,7 @@ describe('maze: constant tilt, no walls in the way', () => {
     const world = loadScene(maze, { params: { keyRate: 30 } })
     world.input.keys.add('ArrowDown')
     for (let i = 0; i < 12; i++) step(world)
-    expect(world.resources.tilt.angleY).toBeCloseTo(30 * DEG * 12 * world.settings.dt, 12)
+    expect(sceneResources(world).tilt.angleY).toBeCloseTo(30 * DEG * 12 * world.settings.dt, 12)
   })
 })
 
@@ -99,7 +100,7 @@ describe('maze: walls and caps', () => {
       const world = loadScene(maze, {
         params: { level: 'open', wallMode: 'restitution', wallRestitution: e },
       })
-      const b = world.resources.maze.ball
+      const b = sceneResources(world).maze.ball
       const V = world.components.Velocity
       V.x[b] = 3 // towards the right border wall (normal −x)
       V.y[b] = 1.2
@@ -111,7 +112,7 @@ describe('maze: walls and caps', () => {
 
   it("'friction' walls remove the normal component: the ball rolls along the wall", () => {
     const world = loadScene(maze, { params: { level: 'open', wallMode: 'friction' } })
-    const b = world.resources.maze.ball
+    const b = sceneResources(world).maze.ball
     const V = world.components.Velocity,
       P = world.components.Position
     V.x[b] = 3
@@ -134,7 +135,7 @@ describe('maze: walls and caps', () => {
       restitution: 1,
       friction: 0,
     })
-    const b = world.resources.maze.ball
+    const b = sceneResources(world).maze.ball
     const V = world.components.Velocity,
       P = world.components.Position
     V.x[b] = 2 // the ball (centre y = 4) hits the cap at (8, 4.25) off centre
@@ -152,7 +153,7 @@ describe('maze: walls and caps', () => {
   it('at maximum tilt for 60 s with a seeded random joystick the ball never ends up inside a wall or cap', () => {
     const world = loadScene(maze, { params: { maxTilt: 12 } })
     const rng = createRng(2024)
-    const M = world.resources.maze
+    const M = sceneResources(world).maze
     const P = world.components.Position
     const walls = M.walls
     let worst = Infinity
@@ -170,7 +171,7 @@ describe('maze: walls and caps', () => {
         worst = Math.min(worst, gap)
       }
     }
-    const T = world.resources.tilt
+    const T = sceneResources(world).tilt
     expect(Math.max(Math.abs(T.angleX), Math.abs(T.angleY))).toBeLessThanOrEqual(12 * DEG + 1e-15)
     // allowed: the soft contact's resting overlap (linear slop), never more
     expect(worst).toBeGreaterThan(-world.settings.linearSlop - 1e-3)
@@ -180,7 +181,7 @@ describe('maze: walls and caps', () => {
 describe('maze: holes and the goal', () => {
   it('a hole sends the ball back to the start', () => {
     const world = loadScene(maze)
-    const M = world.resources.maze
+    const M = sceneResources(world).maze
     const P = world.components.Position,
       V = world.components.Velocity
     P.x[M.ball] = M.holes[0] - 0.6
@@ -195,7 +196,7 @@ describe('maze: holes and the goal', () => {
 
   it('reaching the goal fires the win state with the time, and locks the board', () => {
     const world = loadScene(maze)
-    const M = world.resources.maze
+    const M = sceneResources(world).maze
     const P = world.components.Position
     const gx = M.holes[3 * M.goal],
       gy = M.holes[3 * M.goal + 1]
@@ -212,9 +213,9 @@ describe('maze: holes and the goal', () => {
     const m = maze.metrics?.(world) ?? {}
     expect(m.won).toBe(true)
     expect(Math.hypot(P.x[M.ball] - gx, P.y[M.ball] - gy)).toBeLessThan(1e-12)
-    const before = world.resources.tilt.angleY
+    const before = sceneResources(world).tilt.angleY
     for (let i = 0; i < 30; i++) step(world)
-    expect(world.resources.tilt.angleY).toBe(before)
+    expect(sceneResources(world).tilt.angleY).toBe(before)
     expect(Math.hypot(P.x[M.ball] - gx, P.y[M.ball] - gy)).toBeLessThan(1e-12)
   })
 })

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest'
 import { runScene } from '../src/headless.js'
 import pendulum from '../scenes/pendulum.js'
 import pendulumRigid from '../scenes/pendulum-rigid/index.js'
+import { sceneResources } from '../scenes/resources.js'
 
 const L = 2,
   g = 9.81,
@@ -87,7 +88,7 @@ describe('pendulum scene (angle space, dt = 1/60)', () => {
         params: { length: L, theta0: deg },
         settings: { integrator: 'rk4' },
         onStep(world) {
-          const th = world.components.Pendulum.theta[world.resources.pendulum.bob]
+          const th = world.components.Pendulum.theta[sceneResources(world).pendulum.bob]
           worst = Math.max(worst, Math.abs(th - exactTheta(deg * DEG, world.time)))
         },
       })
@@ -102,7 +103,7 @@ describe('pendulum scene (angle space, dt = 1/60)', () => {
       params: { theta0: 60 },
       settings: { integrator: 'euler' },
       onStep(world) {
-        const th = world.components.Pendulum.theta[world.resources.pendulum.bob]
+        const th = world.components.Pendulum.theta[sceneResources(world).pendulum.bob]
         worst = Math.max(worst, Math.abs(th - exactTheta(60 * DEG, world.time)))
       },
     })
@@ -128,7 +129,7 @@ describe('pendulum scene (angle space, dt = 1/60)', () => {
     expect(rings[0][1]).toBeCloseTo(L * Math.cos(th), 9)
     expect(/** @type {number} */ (metrics.exactTheta)).toBeCloseTo(th, 9)
     const P = world.components.Pendulum
-    const bob = world.resources.pendulum.bob
+    const bob = sceneResources(world).pendulum.bob
     expect(metrics.kinetic).toBeCloseTo(0.5 * L * L * P.omega[bob] ** 2, 12)
     expect(metrics.potential).toBeCloseTo(g * L * (1 - Math.cos(P.theta[bob])), 12)
   })
@@ -140,7 +141,7 @@ describe('rigid-body pendulum on a distance joint (θ0 = 60°, L = 2 m, dt = 1/6
 
   it('keeps its rod length to 1e-3·L and its period within 0.05% of exact', () => {
     const { world, metrics } = run()
-    const R = world.resources.rigidPendulum
+    const R = sceneResources(world).rigidPendulum
     expect(Math.abs(R.maxRodError)).toBeLessThan(1e-3 * L)
     const T = (R.last - R.first) / (R.crossings - 1)
     expect(R.crossings).toBeGreaterThan(15)
@@ -159,7 +160,7 @@ describe('rigid-body pendulum on a distance joint (θ0 = 60°, L = 2 m, dt = 1/6
       substeps: 4,
       params: { length: L, theta0: 60 },
       onStep(world) {
-        const e = world.resources.rigidPendulum.bob
+        const e = sceneResources(world).rigidPendulum.bob
         const P = world.components.Position,
           V = world.components.Velocity
         const E = 0.5 * (V.x[e] ** 2 + V.y[e] ** 2) + g * (L - P.y[e])
@@ -178,7 +179,7 @@ describe('rigid-body pendulum on a distance joint (θ0 = 60°, L = 2 m, dt = 1/6
       substeps: 8,
       params: { length: L, theta0: 60 },
       onStep(world) {
-        const e = world.resources.rigidPendulum.bob
+        const e = sceneResources(world).rigidPendulum.bob
         const P = world.components.Position,
           V = world.components.Velocity
         const E = 0.5 * (V.x[e] ** 2 + V.y[e] ** 2) + g * (L - P.y[e])

@@ -5,6 +5,7 @@
 import { describe, expect, it } from 'vitest'
 import { loadScene, setVelocity, step, teleport } from '../src/index.js'
 import platformer from '../scenes/platformer/index.js'
+import { sceneResources } from '../scenes/resources.js'
 
 /** @param {any} w @param {string[]} keys @param {number} n */
 function hold(w, keys, n) {
@@ -22,7 +23,7 @@ const game = (w) => /** @type {Record<string, any>} */ (platformer.metrics?.(w))
 describe('platformer scene', () => {
   it('collecting a coin raises the score by one and takes the coin away', () => {
     const w = loadScene(platformer)
-    const L = w.resources.platformer
+    const L = sceneResources(w).platformer
     const first = L.coins[0]
     hold(w, [], 30)
     expect(game(w).score).toBe(0)
@@ -38,7 +39,7 @@ describe('platformer scene', () => {
 
   it('the one-way ledge: jumping from below passes up through it, and the player lands on it', () => {
     const w = loadScene(platformer)
-    const L = w.resources.platformer
+    const L = sceneResources(w).platformer
     const P = w.components.Position
     teleport(w, L.player, { x: 23.5, y: -0.75 }) // on the ground under the ledge (top at y = -2.3)
     hold(w, [], 30)
@@ -62,7 +63,7 @@ describe('platformer scene', () => {
 
   it('reaching the goal wins, and the player stops', () => {
     const w = loadScene(platformer)
-    const L = w.resources.platformer
+    const L = sceneResources(w).platformer
     teleport(w, L.player, { x: 29, y: -0.75 })
     hold(w, [], 10)
     expect(game(w).won).toBe(false)
@@ -74,7 +75,7 @@ describe('platformer scene', () => {
 
   it('falling off costs a life and puts the player back at the start; the last life restarts the level', () => {
     const w = loadScene(platformer)
-    const L = w.resources.platformer
+    const L = sceneResources(w).platformer
     const P = w.components.Position
     hold(w, ['ArrowRight'], 60) // one coin
     for (let life = 2; life >= 1; life--) {
@@ -85,7 +86,7 @@ describe('platformer scene', () => {
       expect(P.x[L.player]).toBeCloseTo(-2, 1)
     }
     expect(game(w).score).toBe(1)
-    teleport(w, w.resources.platformer.player, { x: 15, y: 4 })
+    teleport(w, sceneResources(w).platformer.player, { x: 15, y: 4 })
     hold(w, [], 90)
     expect(game(w)).toMatchObject({ lives: 3, score: 0, coinsLeft: 6, restarts: 1 })
   })
@@ -102,7 +103,7 @@ describe('platformer scene', () => {
     }
     /** @param {any} w */
     const state = (w) => {
-      const L = w.resources.platformer
+      const L = sceneResources(w).platformer
       const c = w.components
       const bodies = [L.player, L.platform, ...L.coins].map((/** @type {number} */ e) => [
         e,
@@ -131,7 +132,7 @@ describe('platformer scene', () => {
     // a different game first: collect coins, fall once, stand around
     hold(w, ['ArrowRight'], 100)
     hold(w, ['ArrowRight', 'Space'], 20)
-    teleport(w, w.resources.platformer.player, { x: 15, y: 4 })
+    teleport(w, sceneResources(w).platformer.player, { x: 15, y: 4 })
     hold(w, [], 120)
     expect(game(w).lives).toBe(2)
     expect(game(w).score).toBeGreaterThan(0)

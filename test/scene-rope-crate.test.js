@@ -2,6 +2,7 @@
 import { describe, expect, it } from 'vitest'
 import { loadScene, stepN } from '../src/index.js'
 import scene from '../scenes/rope/crate.js'
+import { sceneResources } from '../scenes/resources.js'
 
 describe('rope-crate scene', () => {
   for (const params of [{}, { crateMass: 40, segments: 40 }]) {
@@ -17,7 +18,7 @@ describe('rope-crate scene', () => {
 
   it('the ball lands on the bridge and stays on it; the bridge sags under it and everything comes to rest', () => {
     const world = loadScene(scene)
-    const R = world.resources.crateRope
+    const R = sceneResources(world).crateRope
     const P = world.components.Position
     stepN(world, 60)
     const sag0 = /** @type {number} */ (scene.metrics?.(world).bridgeSag)

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest'
 import { createRng } from '../src/math/random.js'
 import { loadScene, runScene, step } from '../src/index.js'
 import rope from '../scenes/rope/index.js'
+import { sceneResources } from '../scenes/resources.js'
 
 const g = 9.81
 
@@ -13,7 +14,7 @@ function stretches(world) {
   const P = world.components.Position,
     S = world.components.Spring
   /** @type {{ springs: number[], m: number, k: number }} */
-  const { springs, m, k } = world.resources.rope
+  const { springs, m, k } = sceneResources(world).rope
   return springs.map((s, i) => {
     const ext = Math.hypot(P.x[S.a[s]] - P.x[S.b[s]], P.y[S.a[s]] - P.y[S.b[s]]) - S.restLength[s]
     return [ext, ((springs.length - i) * m * g) / k]
@@ -27,11 +28,11 @@ function stretches(world) {
 function energy(world) {
   const { Position: P, Velocity: V, Mass: M, Spring: S } = world.components
   let E = 0
-  for (const e of world.resources.rope.ids) {
+  for (const e of sceneResources(world).rope.ids) {
     if (M.invMass[e] === 0) continue
     E += 0.5 * M.mass[e] * (V.x[e] ** 2 + V.y[e] ** 2) - M.mass[e] * g * P.y[e]
   }
-  for (const s of world.resources.rope.springs) {
+  for (const s of sceneResources(world).rope.springs) {
     const x = Math.hypot(P.x[S.a[s]] - P.x[S.b[s]], P.y[S.a[s]] - P.y[S.b[s]]) - S.restLength[s]
     E += 0.5 * S.k[s] * x * x
   }
@@ -141,13 +142,13 @@ describe('rope scene', () => {
 
   it('the pointer holds the end: it follows the pointer while held and stays when let go', () => {
     const world = loadScene(rope)
-    const end = world.resources.ropeHold.end
+    const end = sceneResources(world).ropeHold.end
     const P = world.components.Position
     world.input.pointerX = 0.1
     world.input.pointerY = 0.1
     world.input.pointerDown = true
     step(world)
-    expect(world.resources.ropeHold.holding).toBe(true)
+    expect(sceneResources(world).ropeHold.holding).toBe(true)
     // 0.3 m per step (18 m/s): within the end's speed cap, so it lands on the pointer each step
     for (let i = 1; i <= 5; i++) {
       world.input.pointerX = 0.3 * i
@@ -169,13 +170,13 @@ describe('rope scene', () => {
       params: { groundY: 3 },
       onStep(w) {
         const P = w.components.Position
-        for (const e of w.resources.rope.ids)
+        for (const e of sceneResources(w).rope.ids)
           lowest = Math.max(lowest, P.y[e] + w.components.Circle.radius[e])
       },
     })
     expect(lowest).toBeLessThanOrEqual(3 + 1e-12)
     const V = world.components.Velocity
-    for (const e of world.resources.rope.ids) expect(Math.hypot(V.x[e], V.y[e])).toBeLessThan(0.05)
+    for (const e of sceneResources(world).rope.ids) expect(Math.hypot(V.x[e], V.y[e])).toBeLessThan(0.05)
   })
 
   it('two runs with the same scripted pointer are bit-identical', () => {

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest'
 import { loadScene, step } from '../src/index.js'
 import { pairKey } from '../src/collision/contact-store.js'
 import sat, { convexParts, satQuery, worldVertices } from '../scenes/sat.js'
+import { sceneResources } from '../scenes/resources.js'
 
 /**
  * Brute force: penetration depth of two convex polygons = least projection overlap over all edge normals.
@@ -176,7 +177,7 @@ describe('sat scene', () => {
   it('the concave outlines are one rigid compound body each and come to rest like the convex ones (10 s, 4 substeps)', () => {
     const world = loadScene(sat, { settings: { enableSleep: false } })
     const c = world.components
-    const { compounds, bodies } = world.resources.sat
+    const { compounds, bodies } = sceneResources(world).sat
     expect(compounds.length).toBe(3)
     for (const e of compounds) {
       expect(world.q.compounds.has(e)).toBe(true)
@@ -196,7 +197,7 @@ describe('sat scene', () => {
 
   it('the pointer drags a polygon (pointer joint via dragPointer)', () => {
     const world = loadScene(sat, { params: { gravity: 0 } })
-    const e = world.resources.sat.bodies[0]
+    const e = sceneResources(world).sat.bodies[0]
     const P = world.components.Position
     world.input.dragTarget = e
     world.input.pointerX = 8

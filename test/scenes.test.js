@@ -1,13 +1,14 @@
 /**
  * Every registered scene as a fixture: loads headless with its default parameters, runs 600
  * steps, keeps every Float64 store finite, keeps its moving (dynamic and kinematic) bodies inside its declared bounds
- * (world.resources.sceneBounds when the scene sets one, else scene.bounds) and its metrics
+ * (sceneResources(world).sceneBounds when the scene sets one, else scene.bounds) and its metrics
  * finite, and holds its own invariants (the table below). A scene is tested the moment it is
  * registered; one without an entry in INVARIANTS still gets the generic checks.
  */
 import { describe, expect, it } from 'vitest'
 import { loadScene, step } from '../src/index.js'
 import { SCENES } from '../scenes/index.js'
+import { sceneResources } from '../scenes/resources.js'
 
 /** @typedef {(world: any, metrics: Record<string, any>, start: Record<string, any>, track: Record<string, any>) => void} Invariant */
 
@@ -19,7 +20,7 @@ import { SCENES } from '../scenes/index.js'
 const TRACKERS = {
   'newtons-cradle'(w, t) {
     // the last ball's peak speed, and how fast the others move at that moment
-    const { balls } = w.resources.cradle
+    const { balls } = sceneResources(w).cradle
     const V = w.components.Velocity
     const last = balls[balls.length - 1]
     const v = Math.hypot(V.x[last], V.y[last])
@@ -44,7 +45,7 @@ function cradleSwingEnergy(w, L) {
     P = w.components.Position,
     M = w.components.Mass
   let e = 0
-  for (const b of w.resources.cradle.balls)
+  for (const b of sceneResources(w).cradle.balls)
     e += M.mass[b] * (0.5 * (V.x[b] ** 2 + V.y[b] ** 2) + w.gravity.y * (L - P.y[b]))
   return e
 }
@@ -61,7 +62,7 @@ const INVARIANTS = {
     // the rigid body itself (circle on a distance joint, semi-implicit Euler substeps h): the
     // energy budget of test/solver-joints-events.test.js, 0.5% net plus the bounded oscillation
     // of the symplectic step, about ωh/2 with ω = sqrt(g/L), at every step and at the end
-    const { L, g } = w.resources.pendulum
+    const { L, g } = sceneResources(w).pendulum
     const h = w.settings.dt / w.settings.substeps
     const bound = 5e-3 + (Math.sqrt(g / L) * h) / 2
     expect(Math.abs(m.rigidMaxEnergyError)).toBeGreaterThanOrEqual(Math.abs(m.rigidEnergyError))
@@ -109,7 +110,7 @@ const INVARIANTS = {
     expect(w.warnings).toEqual([])
   },
   maze(w, m) {
-    const T = w.resources.tilt
+    const T = sceneResources(w).tilt
     expect(Math.abs(T.angleX)).toBeLessThanOrEqual(T.maxAngle)
     expect(Math.abs(T.angleY)).toBeLessThanOrEqual(T.maxAngle)
     expect(m.insideWall).toBe(false)
@@ -161,11 +162,11 @@ describe('every registered scene runs headless (600 steps, default parameters)',
       const track = {}
       if (entry.id === 'newtons-cradle') {
         // ball 1 starts at rest, hanging its rod length below its pivot at y = 0
-        track.L = world.components.Position.y[world.resources.cradle.balls[1]]
+        track.L = world.components.Position.y[sceneResources(world).cradle.balls[1]]
         track.swing0 = cradleSwingEnergy(world, track.L)
       }
       const probe = TRACKERS[entry.id]
-      const box = world.resources.sceneBounds ?? scene.bounds
+      const box = sceneResources(world).sceneBounds ?? scene.bounds
       const P = world.components.Position
       let outside = ''
       for (let i = 0; i < 600; i++) {

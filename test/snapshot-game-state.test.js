@@ -30,6 +30,7 @@ import { rigidBodySystems, updateActions } from '../systems/index.js'
 import platformer from '../scenes/platformer/index.js'
 import slingshot, { restartLevel } from '../scenes/slingshot/index.js'
 import { SLING } from '../scenes/slingshot/level.js'
+import { sceneResources } from '../scenes/resources.js'
 
 /** @param {any} s @returns {any} */
 const throughJson = (s) => JSON.parse(JSON.stringify(s))
@@ -37,7 +38,7 @@ const throughJson = (s) => JSON.parse(JSON.stringify(s))
 /** @param {any} w @param {number} e what the render system draws for e (src/render/render-bodies.js) */
 function looks(w, e) {
   const R = w.components.Renderable
-  const A = w.resources.appearance
+  const A = sceneResources(w).appearance
   return {
     sprite: R.sprite[e] > 0 ? A?.sprites[R.sprite[e] - 1] : null,
     label: R.label[e] > 0 ? A?.labels[R.label[e] - 1] : null,
@@ -178,7 +179,7 @@ function platformerKeys(k) {
 /** @param {any} w @param {number} k */
 function playPlatformer(w, k) {
   // into the gap under the moving platform: a fall, a life lost, back to the start
-  if (k === 450) teleport(w, w.resources.platformer.player, { x: 16, y: 2 })
+  if (k === 450) teleport(w, sceneResources(w).platformer.player, { x: 16, y: 2 })
   w.input.keys.clear()
   for (const key of platformerKeys(k)) w.input.keys.add(key)
   step(w)
@@ -232,16 +233,16 @@ describe('a game snapshotted mid-play and restored continues bit for bit', () =>
   it('slingshot: mid-flight restore gives the same score, shots, phase and tower', () => {
     const a = loadScene(slingshot)
     for (let k = 0; k < 130; k++) playSlingshot(a, k) // the ball is in flight
-    expect(a.resources.slingshot.phase).toBe('flying')
-    expect(a.resources.slingshot.score).toBe(0) // the hit comes after the cut
+    expect(sceneResources(a).slingshot.phase).toBe('flying')
+    expect(sceneResources(a).slingshot.score).toBe(0) // the hit comes after the cut
     const r = restore(throughJson(snapshot(a)), { scene: slingshot })
     for (let k = 130; k < 900; k++) {
       playSlingshot(a, k)
       playSlingshot(r, k)
       expect(slingshot.metrics?.(r)).toEqual(slingshot.metrics?.(a))
     }
-    expect(a.resources.slingshot.score).toBeGreaterThan(0)
-    expect(a.resources.slingshot.shots).toBeLessThan(2)
+    expect(sceneResources(a).slingshot.score).toBeGreaterThan(0)
+    expect(sceneResources(a).slingshot.shots).toBeLessThan(2)
     expect(Buffer.compare(bodyBytes(r), bodyBytes(a))).toBe(0)
     // and the restored world's level restart is still the level as built
     const again = restartLevel(r)

@@ -3,6 +3,7 @@ import { removeBody, runScene, spawnBox, spawnCircle, stepN } from '../src/index
 import pyramid from '../scenes/pyramid.js'
 import rain from '../scenes/rain.js'
 import { rigidWorld } from './helpers/rigid.js'
+import { sceneResources } from '../scenes/resources.js'
 
 describe('continuous collision (no tunnelling)', () => {
   it('a 0.05 m circle at 500 m/s never passes a 0.1 m thick static wall', () => {
@@ -74,7 +75,7 @@ describe('sleeping', () => {
   it('a settled pyramid sleeps; a dropped ball wakes it; removing a bottom box wakes the ones above', () => {
     const { world } = runScene(pyramid, { seconds: 6, params: { base: 6 } })
     /** @type {number[]} */
-    const boxes = world.resources.pyramid.boxes
+    const boxes = sceneResources(world).pyramid.boxes
     const sleeping = () => boxes.filter((e) => world.q.sleeping.has(e)).length
     expect(sleeping()).toBe(boxes.length)
     // asleep costs nothing: no contact between sleeping bodies is tested or solved (they are kept,
@@ -95,7 +96,7 @@ describe('sleeping', () => {
 
   it('a 20-box-base pyramid (210 boxes) settles and falls asleep within 10 s', () => {
     const { world } = runScene(pyramid, { seconds: 10, params: { base: 20 } })
-    expect(world.q.sleeping.dense.length).toBe(world.resources.pyramid.boxes.length)
+    expect(world.q.sleeping.dense.length).toBe(sceneResources(world).pyramid.boxes.length)
   })
 
   it('sleeping can be turned off per world', () => {

@@ -5,6 +5,7 @@ import { spawnBox, spawnCapsule, spawnCircle } from '../../src/body.js'
 import { rigidBodySystems } from '../../systems/index.js'
 import { createImpactLog, recordFirstImpacts } from './record-first-impacts.js'
 import { createRiseTracker, trackMaxRise } from './track-max-rise.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * Labels and units for the metrics: one group per track, one for the ballistic pendulum.
@@ -161,9 +162,9 @@ export default defineScene({
       sticky: true,
       color: 0xfff176,
     })
-    world.resources.impacts = createImpactLog(pairs)
-    world.resources.rise = createRiseTracker(world, [block, bullet])
-    world.resources.collisions = {
+    sceneResources(world).impacts = createImpactLog(pairs)
+    sceneResources(world).rise = createRiseTracker(world, [block, bullet])
+    sceneResources(world).collisions = {
       pairs,
       before,
       block,
@@ -177,8 +178,8 @@ export default defineScene({
     }
   },
   metrics(world) {
-    const R = world.resources.collisions
-    const log = world.resources.impacts
+    const R = sceneResources(world).collisions
+    const log = sceneResources(world).impacts
     const M = world.components.Mass.mass
     /** @type {Record<string, number | boolean>} */
     const out = {}
@@ -203,7 +204,7 @@ export default defineScene({
       Mb = R.blockMass,
       g = Math.hypot(world.gravity.x, world.gravity.y)
     const V = (m * R.bulletSpeed) / (m + Mb)
-    out.ballisticRise = world.resources.rise.maxRise
+    out.ballisticRise = sceneResources(world).rise.maxRise
     out.ballisticRiseExact = (V * V) / (2 * g)
     return out
   },
@@ -214,7 +215,7 @@ export default defineScene({
       d.line(-TRACK_HALF, y, TRACK_HALF, y, 0x5c6370, 2)
       d.text(-TRACK_HALF + 0.3, TRACK_Y[t] - 0.9, KINDS[t], COLORS[t])
     }
-    const R = world.resources.collisions
+    const R = sceneResources(world).collisions
     // the height the ballistic pendulum should reach
     const V = (R.bulletMass * R.bulletSpeed) / (R.bulletMass + R.blockMass)
     const h = (V * V) / (2 * Math.hypot(world.gravity.x, world.gravity.y))

@@ -1,11 +1,12 @@
 import { defineSystem, Phase } from '../../src/pipeline.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * Records the outcome of the first collision of each watched pair: at the end of the first step
  * in which a manifold between the two bodies carried a normal impulse, the velocities of both
  * bodies are copied (the restitution pass has run by then, so they are the "after" velocities).
  *
- * A scene fills world.resources.impacts = createImpactLog(pairs) in setup; pairs are
+ * A scene fills sceneResources(world).impacts = createImpactLog(pairs) in setup; pairs are
  * [a, b] entity ids. Reads world.contacts, Velocity; writes the log.
  */
 export const recordFirstImpacts = defineSystem({
@@ -13,7 +14,7 @@ export const recordFirstImpacts = defineSystem({
   phase: Phase.PostSolve,
   requires: ['contacts'],
   run(world) {
-    const log = world.resources.impacts
+    const log = sceneResources(world).impacts
     if (!log || log.pending === 0) return
     const C = world.contacts
     const V = world.components.Velocity

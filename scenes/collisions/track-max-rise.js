@@ -1,18 +1,19 @@
 import { defineSystem, Phase } from '../../src/pipeline.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * Tracks how high the combined centre of mass of a group of bodies has risen above where it
  * started (+y down, so "rise" is y0 − y). Used by the ballistic pendulum: the block and the
  * bullet embedded in it swing up together to h = V²/(2g).
  *
- * A scene sets world.resources.rise = createRiseTracker(world, bodies) in setup.
- * Reads Position, Mass; writes world.resources.rise.maxRise.
+ * A scene sets sceneResources(world).rise = createRiseTracker(world, bodies) in setup.
+ * Reads Position, Mass; writes sceneResources(world).rise.maxRise.
  */
 export const trackMaxRise = defineSystem({
   name: 'trackMaxRise',
   phase: Phase.PostSolve,
   run(world) {
-    const R = world.resources.rise
+    const R = sceneResources(world).rise
     if (!R) return
     const y = world.components.Position.y,
       m = world.components.Mass.mass

@@ -8,6 +8,7 @@ import { mazeRules } from './maze-rules.js'
 import { solveContacts } from '../../systems/solve-contacts.js'
 import { tiltGravity } from './tilt-gravity.js'
 import { tiltJoystick } from './tilt-joystick.js'
+import { sceneResources } from '../resources.js'
 
 const DEG = Math.PI / 180
 const W = 12,
@@ -110,7 +111,7 @@ export default defineScene({
       color: 0xeceff1,
     })
     const holes = p.level === 'classic' ? CLASSIC_HOLES : []
-    world.resources.maze = {
+    sceneResources(world).maze = {
       ball,
       startX: start.x,
       startY: start.y,
@@ -122,7 +123,7 @@ export default defineScene({
       walls: segs,
       wallRadius: WALL_R,
     }
-    world.resources.tilt = {
+    sceneResources(world).tilt = {
       angleX: 0,
       angleY: 0,
       maxAngle: p.maxTilt * DEG,
@@ -139,11 +140,11 @@ export default defineScene({
       startMx: 0,
       startMy: 0,
     }
-    world.resources.sceneBounds = { minX: 0, minY: 0, maxX: W, maxY: H }
+    sceneResources(world).sceneBounds = { minX: 0, minY: 0, maxX: W, maxY: H }
   },
   metrics(world) {
-    const M = world.resources.maze,
-      T = world.resources.tilt
+    const M = sceneResources(world).maze,
+      T = sceneResources(world).tilt
     const P = world.components.Position,
       V = world.components.Velocity
     const e = M.ball
@@ -173,7 +174,7 @@ export default defineScene({
   // physics is a top view, so the walls do not move with the tilt); the tilt shows as shading
   // that darkens the board towards its low edge, clipped to the board, and a downhill arrow.
   drawUnder(world, d) {
-    const T = world.resources.tilt
+    const T = sceneResources(world).tilt
     d.polygon([0, 0, W, 0, W, H, 0, H], 0x2e3b43, 1)
     const sx = Math.sin(T.angleX),
       sy = Math.sin(T.angleY)
@@ -191,7 +192,7 @@ export default defineScene({
         if (poly.length >= 6) d.polygon(poly, 0x000000, Math.min(0.45, 2.2 * tilt) * ((k + 0.5) / BANDS))
       }
     }
-    const M = world.resources.maze
+    const M = sceneResources(world).maze
     const h = M.holes
     for (let i = 0; i < h.length; i += 3) {
       const goal = i / 3 === M.goal
@@ -201,8 +202,8 @@ export default defineScene({
     d.ring(M.startX, M.startY, 0.35, 0x90a4ae, 1, 0.5)
   },
   draw(world, d) {
-    const T = world.resources.tilt,
-      M = world.resources.maze
+    const T = sceneResources(world).tilt,
+      M = sceneResources(world).maze
     const sx = Math.sin(T.angleX),
       sy = Math.sin(T.angleY)
     const cx = W / 2,

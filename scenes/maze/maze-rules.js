@@ -1,4 +1,5 @@
 import { defineSystem, Phase } from '../../src/pipeline.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * The maze's rules, after the solve: the ball falls into a hole when its centre is over it
@@ -6,15 +7,15 @@ import { defineSystem, Phase } from '../../src/pipeline.js'
  * the ball is parked in the goal and the board locks. Any other hole sends the ball back to the
  * start, at rest.
  *
- * A scene sets world.resources.maze = { ball, startX, startY, holes: Float64Array [x, y, r, ...],
- * goal (index of the goal hole), won, winTime, resets }, and world.resources.tilt (locked on a win).
- * Reads Position; writes Position, PrevPosition, Velocity of the ball, world.resources.maze.
+ * A scene sets sceneResources(world).maze = { ball, startX, startY, holes: Float64Array [x, y, r, ...],
+ * goal (index of the goal hole), won, winTime, resets }, and sceneResources(world).tilt (locked on a win).
+ * Reads Position; writes Position, PrevPosition, Velocity of the ball, sceneResources(world).maze.
  */
 export const mazeRules = defineSystem({
   name: 'mazeRules',
   phase: Phase.PostSolve,
   run(world, dt) {
-    const M = world.resources.maze
+    const M = sceneResources(world).maze
     if (!M || M.won) return
     const { Position: P, PrevPosition: Q, Velocity: V } = world.components
     const e = M.ball
@@ -31,7 +32,7 @@ export const mazeRules = defineSystem({
         M.winTime = world.time + dt // PostSolve runs before the clock advances
         P.x[e] = Q.x[e] = holes[i]
         P.y[e] = Q.y[e] = holes[i + 1]
-        world.resources.tilt.locked = true
+        sceneResources(world).tilt.locked = true
       } else {
         P.x[e] = Q.x[e] = M.startX
         P.y[e] = Q.y[e] = M.startY

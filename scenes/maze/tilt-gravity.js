@@ -1,4 +1,5 @@
 import { defineSystem, Phase } from '../../src/pipeline.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * Gravity on a tilted board seen from above: the in-plane acceleration per axis is g·sin(angle)
@@ -6,13 +7,13 @@ import { defineSystem, Phase } from '../../src/pipeline.js'
  * slipping (the "rolling ball" option: I = 2/5·m·r² takes 2/7 of the work into spin). The world's
  * gravity is set from the tilt once per step, so integrateVelocities applies it like any gravity.
  *
- * Reads world.resources.tilt (angleX, angleY in rad, g, rolling, locked); writes world.gravity.
+ * Reads sceneResources(world).tilt (angleX, angleY in rad, g, rolling, locked); writes world.gravity.
  */
 export const tiltGravity = defineSystem({
   name: 'tiltGravity',
   phase: Phase.Forces,
   run(world) {
-    const T = world.resources.tilt
+    const T = sceneResources(world).tilt
     if (!T) return
     if (T.locked) {
       world.gravity.x = 0

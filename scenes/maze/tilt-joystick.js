@@ -1,4 +1,5 @@
 import { defineSystem, Phase } from '../../src/pipeline.js'
+import { sceneResources } from '../resources.js'
 
 const DEG = Math.PI / 180
 
@@ -9,7 +10,7 @@ const DEG = Math.PI / 180
  * vertical axis (angleX: the ball runs along ±x), vertical movement about its horizontal axis
  * (angleY: along ±y). Arrow keys tilt at keyRate °/s. Both angles are clamped to ±maxAngle.
  *
- * Reads world.input (pointerPx/pointerPy in CSS px, pointerDown, keys); writes world.resources.tilt.
+ * Reads world.input (pointerPx/pointerPy in CSS px, pointerDown, keys); writes sceneResources(world).tilt.
  */
 export const tiltJoystick = defineSystem({
   name: 'tiltJoystick',
@@ -17,7 +18,7 @@ export const tiltJoystick = defineSystem({
   // the scene takes primary presses on empty space (the gallery does not pan the camera)
   provides: ['pointer'],
   run(world, dt) {
-    const T = world.resources.tilt
+    const T = sceneResources(world).tilt
     if (!T || T.locked) return
     const input = world.input
     const px = input.pointerPx ?? 0,

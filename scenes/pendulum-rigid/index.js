@@ -15,6 +15,7 @@ import {
   pendulumView,
   setupPendulum,
 } from '../pendulum.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * Where the rigid pendulum's pivot sits: beside the angle-space one, far enough that the two
@@ -90,7 +91,7 @@ export default defineScene({
   ],
   setup(world, p) {
     setupPendulum(world, p)
-    const { L, theta0, g } = world.resources.pendulum
+    const { L, theta0, g } = sceneResources(world).pendulum
     const pivotX = rigidPivotX(L)
     const bob = spawnCircle(world, {
       x: pivotX + L * Math.sin(theta0),
@@ -100,11 +101,11 @@ export default defineScene({
       color: 0x4fc3f7,
     })
     spawnDistanceJoint(world, { a: 0, b: bob, anchorA: { x: pivotX, y: 0 }, length: L })
-    world.resources.rigidPendulum = createRigidPendulumTracker({ bob, pivotX, pivotY: 0, L, g, theta0 })
+    sceneResources(world).rigidPendulum = createRigidPendulumTracker({ bob, pivotX, pivotY: 0, L, g, theta0 })
   },
   metrics(world) {
     const m = pendulumMetrics(world)
-    const R = world.resources.rigidPendulum
+    const R = sceneResources(world).rigidPendulum
     const T = rigidPeriod(R)
     return {
       ...m,
@@ -117,8 +118,8 @@ export default defineScene({
   },
   draw(world, d) {
     drawPendulumGhost(world, d)
-    const R = world.resources.rigidPendulum
-    const L = world.resources.pendulum.L
+    const R = sceneResources(world).rigidPendulum
+    const L = sceneResources(world).pendulum.L
     d.line(R.pivotX, 0, R.pivotX, L + 0.3, 0x5c6370, 1, 0.5)
     d.text(-0.6, -0.55 - 0.05 * L, 'angle space', 0xffb74d)
     d.text(R.pivotX - 0.55, -0.55 - 0.05 * L, 'rigid body', 0x4fc3f7)

@@ -1,4 +1,5 @@
 import { defineSystem, Phase } from '../../src/pipeline.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * Measures a rigid-body pendulum (a dynamic bob on a distance joint to a fixed pivot) the way
@@ -7,14 +8,14 @@ import { defineSystem, Phase } from '../../src/pipeline.js'
  * plus the worst rod-length error |bob − pivot| − L and the worst relative energy error, energy
  * per unit mass ½|v|² + g·(L − (y − pivotY)) against its start g·L·(1 − cos θ0).
  *
- * A scene sets world.resources.rigidPendulum = createRigidPendulumTracker(...) in setup.
- * Reads Position, Velocity; writes world.resources.rigidPendulum.
+ * A scene sets sceneResources(world).rigidPendulum = createRigidPendulumTracker(...) in setup.
+ * Reads Position, Velocity; writes sceneResources(world).rigidPendulum.
  */
 export const trackRigidPendulum = defineSystem({
   name: 'trackRigidPendulum',
   phase: Phase.PostSolve,
   run(world, dt) {
-    const R = world.resources.rigidPendulum
+    const R = sceneResources(world).rigidPendulum
     if (!R) return
     const P = world.components.Position,
       V = world.components.Velocity

@@ -34,6 +34,7 @@ import {
   wasActionPressed,
 } from 'bitphys'
 import { controlCharacters, rigidBodySystems, updateActions } from 'bitphys/systems'
+import { sceneResources } from '../resources.js'
 
 const START = { x: -2, y: -0.8 }
 /** below this the player has fallen off the level, m (+y down) */
@@ -53,11 +54,11 @@ const ONE_WAY = { x: 23.5, y: -2.2, width: 3.4 }
 /** @typedef {import('bitphys').PhysicsWorld} PhysicsWorld */
 
 /**
- * Build (or rebuild) the level into world.resources.platformer.
+ * Build (or rebuild) the level into sceneResources(world).platformer.
  * @param {PhysicsWorld} world
  */
 function build(world) {
-  const L = world.resources.platformer
+  const L = sceneResources(world).platformer
   const ground = { type: /** @type {const} */ ('static'), color: 0x5d6b7a, material: 'normalGround' }
   L.bodies = [
     spawnBox(world, { ...ground, x: 4, y: 0.5, width: 16, height: 1 }), // x −4 … 12, top at 0
@@ -120,7 +121,7 @@ function build(world) {
 
 /** @param {PhysicsWorld} world */
 function restart(world) {
-  const L = world.resources.platformer
+  const L = sceneResources(world).platformer
   const all = [...L.bodies, ...L.coins].sort((a, b) => b - a)
   for (const e of all) removeBody(world, e)
   L.restarts++
@@ -133,7 +134,7 @@ const platformerInput = defineSystem({
   phase: Phase.Input,
   requires: ['actions'],
   run(world) {
-    const L = world.resources.platformer
+    const L = sceneResources(world).platformer
     if (wasActionPressed(world, 'restart')) restart(world)
     const move = L.won ? 0 : (isActionDown(world, 'right') ? 1 : 0) - (isActionDown(world, 'left') ? 1 : 0)
     setCharacterInput(world, L.player, move, !L.won && wasActionPressed(world, 'jump'))
@@ -145,7 +146,7 @@ const movePlatform = defineSystem({
   name: 'movePlatform',
   phase: Phase.Forces,
   run(world, dt) {
-    const L = world.resources.platformer
+    const L = sceneResources(world).platformer
     L.time += dt
     const x = PLATFORM.mid + PLATFORM.amp * Math.sin((2 * Math.PI * L.time) / PLATFORM.period)
     moveKinematic(world, L.platform, x, PLATFORM.y)
@@ -162,7 +163,7 @@ const oneWayPlatform = defineSystem({
   run() {},
   hooks: {
     preSolve(world, a, b) {
-      const L = world.resources.platformer
+      const L = sceneResources(world).platformer
       if (a !== L.oneWay && b !== L.oneWay) return true
       const other = a === L.oneWay ? b : a
       const c = world.components
@@ -180,7 +181,7 @@ const platformerRules = defineSystem({
   // the level's state (score, lives, coins taken, the platform's clock) is saved in snapshots
   state: resourceState('platformer'),
   run(world) {
-    const L = world.resources.platformer
+    const L = sceneResources(world).platformer
     const p = L.player
     for (const ev of contactsOf(world, p, 'sensorBegin', L.scratch)) {
       const k = L.coins.indexOf(ev.other)
@@ -246,13 +247,13 @@ export default defineScene({
       restart: ['KeyR'],
     })
     // build() writes the rest of the level
-    world.resources.platformer = /** @type {import('../resources.js').PlatformerLevel} */ (
+    sceneResources(world).platformer = /** @type {import('../resources.js').PlatformerLevel} */ (
       /** @type {unknown} */ ({ restarts: 0, scratch: [] })
     )
     build(world)
   },
   metrics(world) {
-    const L = world.resources.platformer
+    const L = sceneResources(world).platformer
     return {
       score: L.score,
       coinsLeft: L.taken.filter((/** @type {boolean} */ t) => !t).length,

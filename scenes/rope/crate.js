@@ -4,6 +4,7 @@ import { spawnBox, spawnCircle } from '../../src/body.js'
 import { jointForce } from '../../src/joints.js'
 import { spawnRope } from '../../src/rope.js'
 import { rigidBodySystems } from '../../systems/index.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * The rigid rope (src/rope.js) beside the spring rope: a crate hanging from a beam on a rope of
@@ -69,7 +70,7 @@ export default defineScene({
     spawnCircle(world, { x: 2.6, y: -0.6, radius: 0.2, density: p.ballDensity, color: 0xef5350 })
     let ropeMass = 0
     for (const l of crateRope.links) ropeMass += world.components.Mass.mass[l]
-    world.resources.crateRope = {
+    sceneResources(world).crateRope = {
       crate,
       rope: crateRope,
       bridge,
@@ -79,7 +80,7 @@ export default defineScene({
     }
   },
   metrics(world) {
-    const R = world.resources.crateRope
+    const R = sceneResources(world).crateRope
     const { Position: P, Angle: A, Velocity: V, AngularVelocity: W, Mass: M } = world.components
     // the pin and the tethers at the top all act on the rope from the world point (-2, 0)
     let fy = 0
@@ -105,7 +106,7 @@ export default defineScene({
     // the hook from the beam to the top pin, and the rope as one cord over its links
     d.line(-2, -0.1, -2, 0, 0x8a8f98, 3)
     const P = world.components.Position
-    const R = world.resources.crateRope
+    const R = sceneResources(world).crateRope
     for (const rope of [R.rope, R.bridge]) {
       for (let i = 1; i < rope.links.length; i++) {
         const a = rope.links[i - 1],

@@ -1,4 +1,5 @@
 import { defineSystem, Phase, Stage } from '../../src/pipeline.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * The ground plane for particles: a horizontal floor at y = groundY (+y down). After
@@ -8,7 +9,7 @@ import { defineSystem, Phase, Stage } from '../../src/pipeline.js'
  * changes by at most μ times the normal speed change, so a particle resting on the floor (which
  * gains g·h downwards each substep) feels exactly μ·m·g.
  *
- * A scene sets world.resources.ground = { y, friction, absorption }.
+ * A scene sets sceneResources(world).ground = { y, friction, absorption }.
  * Reads Position, Velocity, Circle (radius, drawn size); writes Position, Velocity.
  */
 export const groundPlane = defineSystem({
@@ -16,7 +17,7 @@ export const groundPlane = defineSystem({
   phase: Phase.Substep,
   stage: Stage.Relax,
   run(world) {
-    const G = world.resources.ground
+    const G = sceneResources(world).ground
     if (!G) return
     const { Position, Velocity, Circle } = world.components
     const py = Position.y,

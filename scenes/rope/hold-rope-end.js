@@ -1,4 +1,5 @@
 import { defineSystem, Phase } from '../../src/pipeline.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * The pointer holds one end of a particle rope (the "planar force" that drags it). The
@@ -8,7 +9,7 @@ import { defineSystem, Phase } from '../../src/pipeline.js'
  * set so that it reaches the pointer in one step, capped at maxSpeed; otherwise it stays where
  * it is (velocity 0).
  *
- * A scene sets world.resources.ropeHold = { end, members: Uint8Array (1 for rope particles),
+ * A scene sets sceneResources(world).ropeHold = { end, members: Uint8Array (1 for rope particles),
  * grabRadius, maxSpeed, holding: false, wasDown: false }.
  * Reads world.input, Position; writes the end's Velocity.
  */
@@ -18,7 +19,7 @@ export const holdRopeEnd = defineSystem({
   // the scene takes primary presses on empty space (the gallery does not pan the camera)
   provides: ['pointer'],
   run(world, dt) {
-    const H = world.resources.ropeHold
+    const H = sceneResources(world).ropeHold
     if (!H) return
     const input = world.input
     const P = world.components.Position,

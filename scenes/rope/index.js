@@ -5,6 +5,7 @@ import { groundPlane } from './ground-plane.js'
 import { holdRopeEnd } from './hold-rope-end.js'
 import { integrateParticles } from '../../systems/integrate-particles.js'
 import { warnUnstableSprings } from './warn-unstable-springs.js'
+import { sceneResources } from '../resources.js'
 
 const DEG = Math.PI / 180
 /** fraction of the stability limit the gallery's automatic substeps aim for */
@@ -121,9 +122,9 @@ export default defineScene({
     }
     const members = new Uint8Array(world.settings.capacity)
     for (const e of ids) members[e] = 1
-    world.resources.rope = { ids, springs, m: p.mass, k: p.k, d: p.segment }
-    world.resources.ground = { y: p.groundY, friction: p.groundFriction, absorption: p.absorption }
-    world.resources.ropeHold = {
+    sceneResources(world).rope = { ids, springs, m: p.mass, k: p.k, d: p.segment }
+    sceneResources(world).ground = { y: p.groundY, friction: p.groundFriction, absorption: p.absorption }
+    sceneResources(world).ropeHold = {
       end: ids[0],
       members,
       grabRadius: 0.4,
@@ -131,10 +132,10 @@ export default defineScene({
       holding: false,
       wasDown: false,
     }
-    world.resources.sceneBounds = { minX: -1e3, minY: -1e3, maxX: 1e3, maxY: p.groundY }
+    sceneResources(world).sceneBounds = { minX: -1e3, minY: -1e3, maxX: 1e3, maxY: p.groundY }
   },
   metrics(world) {
-    const { ids, springs, k, d } = world.resources.rope
+    const { ids, springs, k, d } = sceneResources(world).rope
     const { Position: P, Velocity: V, Mass: M, Spring: S } = world.components
     const g = world.gravity.y
     let kinetic = 0,
@@ -153,7 +154,7 @@ export default defineScene({
       elastic += 0.5 * S.k[s] * x * x
       maxStretch = Math.max(maxStretch, x / d)
     }
-    const st = world.resources.springStability
+    const st = sceneResources(world).springStability
     return {
       particles: ids.length,
       kinetic,
@@ -161,26 +162,26 @@ export default defineScene({
       energy: kinetic + gravity + elastic,
       maxStretch,
       stableStep: st.limit,
-      sqrtMOverK: Math.sqrt(world.resources.rope.m / k),
+      sqrtMOverK: Math.sqrt(sceneResources(world).rope.m / k),
       substep: world.settings.dt / world.settings.substeps,
       stepRatio: st.ratio,
-      holding: world.resources.ropeHold.holding,
+      holding: sceneResources(world).ropeHold.holding,
     }
   },
   drawUnder(world, d) {
     // the ground, and a soft band along the rope so it reads as one cord, not loose beads
-    const G = world.resources.ground
+    const G = sceneResources(world).ground
     d.polygon([-1e3, G.y, 1e3, G.y, 1e3, G.y + 1e3, -1e3, G.y + 1e3], 0x2b2f36, 1)
-    const { ids } = world.resources.rope
+    const { ids } = sceneResources(world).rope
     const P = world.components.Position
     for (let i = 1; i < ids.length; i++) {
       d.line(P.x[ids[i - 1]], P.y[ids[i - 1]], P.x[ids[i]], P.y[ids[i]], 0x4fc3f7, 7, 0.18)
     }
   },
   draw(world, d) {
-    const G = world.resources.ground
+    const G = sceneResources(world).ground
     d.line(-1e3, G.y, 1e3, G.y, 0x8a8f98, 3)
-    const H = world.resources.ropeHold
+    const H = sceneResources(world).ropeHold
     if (H.holding) {
       const P = world.components.Position
       d.ring(P.x[H.end], P.y[H.end], 0.15, 0xffb74d, 2, 0.8)

@@ -1,6 +1,7 @@
 import { warnOnce } from '../../src/world.js'
 import { defineSystem, Phase } from '../../src/pipeline.js'
 import { decodeValue, encodeValue, fullRecord, str } from '../../src/snapshot-codec.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * Estimates the largest stable step for the world's force springs and warns (once, through
@@ -15,8 +16,8 @@ import { decodeValue, encodeValue, fullRecord, str } from '../../src/snapshot-co
  * gets its own warning. Spring damping is ignored (it only narrows the limit by O(p·h/m)).
  *
  * The estimate is refreshed when springs, dt, substeps or the integrator change, and is kept in
- * world.resources.springStability = { limit, step, ratio, omegaMax } for HUDs and tests.
- * Reads Spring, Mass, settings; writes world.resources.springStability, world.warnings.
+ * sceneResources(world).springStability = { limit, step, ratio, omegaMax } for HUDs and tests.
+ * Reads Spring, Mass, settings; writes sceneResources(world).springStability, world.warnings.
  */
 export const warnUnstableSprings = defineSystem({
   name: 'warnUnstableSprings',
@@ -24,12 +25,12 @@ export const warnUnstableSprings = defineSystem({
   // snapshot state: the estimate and the key it was made for (sum is scratch)
   state: {
     save(world) {
-      const { limit, step, ratio, omegaMax, key } = world.resources.springStability
+      const { limit, step, ratio, omegaMax, key } = sceneResources(world).springStability
       return encodeValue('springStability', { limit, step, ratio, omegaMax, key })
     },
     load(world, data, { where }) {
       const o = fullRecord(where, decodeValue(where, data), ['limit', 'step', 'ratio', 'omegaMax', 'key'])
-      const R = world.resources.springStability
+      const R = sceneResources(world).springStability
       for (const k of ['limit', 'step', 'ratio', 'omegaMax'])
         if (typeof o[k] !== 'number') throw new Error(`${where}.${k} must be a number, got ${String(o[k])}`)
       const num = /** @type {Record<string, number>} */ (o)
@@ -41,7 +42,7 @@ export const warnUnstableSprings = defineSystem({
     },
   },
   setup(world) {
-    world.resources.springStability = {
+    sceneResources(world).springStability = {
       limit: Infinity,
       step: 0,
       ratio: 0,
@@ -51,7 +52,7 @@ export const warnUnstableSprings = defineSystem({
     }
   },
   run(world) {
-    const R = world.resources.springStability
+    const R = sceneResources(world).springStability
     const S = world.settings
     const springs = world.q.springs.dense
     const key = `${springs.length}|${S.dt}|${S.substeps}|${S.integrator}`

@@ -1,12 +1,13 @@
 import { setBodyType, setVelocity, teleport, defineSystem, Phase } from 'bitphys'
 import { SLING } from './level.js'
+import { sceneResources } from '../resources.js'
 
 /**
  * Aim and launch (the game's input rule). A press within grabRadius of the projectile in the
  * sling grabs it; while held, the projectile follows the pointer, its pull (sling − projectile)
  * capped at maxPull; releasing launches it at launchGain × pull (m/s per m of pull), towards the
  * sling and beyond, and spends a shot. A release with a pull under minPull puts it back: no shot.
- * Reads world.input and world.resources.slingshot; moves the projectile through the public API.
+ * Reads world.input and sceneResources(world).slingshot; moves the projectile through the public API.
  */
 export const aimSling = defineSystem({
   name: 'aimSling',
@@ -15,7 +16,7 @@ export const aimSling = defineSystem({
   provides: ['pointer'],
   run(world) {
     /** @type {import('./level.js').GameState} */
-    const G = world.resources.slingshot
+    const G = sceneResources(world).slingshot
     if (!G) return
     const input = world.input
     const e = G.projectile

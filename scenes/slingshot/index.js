@@ -3,6 +3,7 @@ import { rigidBodySystems } from 'bitphys/systems'
 import { aimSling } from './aim-sling.js'
 import { buildLevel, createGameComponents, loadProjectile, SLING } from './level.js'
 import { scoreHits } from './score-hits.js'
+import { sceneResources } from '../resources.js'
 
 /** @typedef {import('./level.js').GameState} GameState */
 
@@ -10,7 +11,7 @@ import { scoreHits } from './score-hits.js'
  * Slingshot: a game built only on the public API. Drag the ball back from the sling and let go:
  * it flies at a speed proportional to the pull (capped); crates topple; a target hit harder than
  * its strength is destroyed and scores. Three shots per level. The game's data are its own bitECS
- * components (Target, Projectile in level.js) and world.resources.slingshot; its rules are two
+ * components (Target, Projectile in level.js) and sceneResources(world).slingshot; its rules are two
  * systems (aimSling: input; scoreHits: events, and the game's snapshot state). restartLevel()
  * returns the level as it started: one restore of the snapshot taken when it was built.
  */
@@ -63,12 +64,12 @@ const scene = defineScene({
         value: 100,
       },
     }
-    world.resources.slingshot = G
+    sceneResources(world).slingshot = G
     buildLevel(world, G)
     loadProjectile(world, G)
     // the level as built: what restartLevel goes back to (the engine's state; the game's own
     // state is rebuilt from `shots`, the targets and the projectile listed here)
-    world.resources.slingshotLevel = {
+    sceneResources(world).slingshotLevel = {
       snapshot: snapshot(world),
       shots: p.shots,
       rules: { ...G.rules },
@@ -78,7 +79,7 @@ const scene = defineScene({
   },
   metrics(world) {
     /** @type {GameState} */
-    const G = world.resources.slingshot
+    const G = sceneResources(world).slingshot
     const pull = Math.hypot(G.pullX, G.pullY)
     return {
       score: G.score,
@@ -91,7 +92,7 @@ const scene = defineScene({
   },
   draw(world, d) {
     /** @type {GameState} */
-    const G = world.resources.slingshot
+    const G = sceneResources(world).slingshot
     // the two bands from the fork to the ball while it is in the sling
     const P = world.components.Position
     const e = G.projectile
@@ -115,10 +116,11 @@ export default scene
  * @returns {import('bitphys').PhysicsWorld}
  */
 export function restartLevel(world) {
-  const L = world.resources.slingshotLevel
-  if (!L) throw new Error('restartLevel: world is not a slingshot level (no world.resources.slingshotLevel)')
+  const L = sceneResources(world).slingshotLevel
+  if (!L)
+    throw new Error('restartLevel: world is not a slingshot level (no sceneResources(world).slingshotLevel)')
   const w = restore(L.snapshot, { scene, systems: world.pipeline?.systems ?? scene.systems })
   // the snapshot was taken before the level kept it: hand the record on
-  w.resources.slingshotLevel = L
+  sceneResources(w).slingshotLevel = L
   return w
 }

@@ -1,6 +1,7 @@
 import { addComponent, hasComponent, query } from 'bitecs'
 import { contactsOf, decodeValue, defineSystem, encodeValue, Phase, removeBody } from 'bitphys'
 import { createGameComponents, loadProjectile } from './level.js'
+import { sceneResources } from '../resources.js'
 
 /** a projectile slower than this (m/s) for REST_TIME s, or flying for MAX_FLIGHT s, ends the turn */
 const REST_SPEED = 0.05
@@ -14,20 +15,23 @@ const MAX_FLIGHT = 10
  * turn ends when the projectile comes to rest, leaves the level or has flown MAX_FLIGHT s: with
  * no target left the level is won, with no shot left it is over, else the next projectile is
  * loaded.
- * Reads world.events (contactsOf), Velocity; writes world.resources.slingshot, removes targets.
+ * Reads world.events (contactsOf), Velocity; writes sceneResources(world).slingshot, removes targets.
  */
 export const scoreHits = defineSystem({
   name: 'scoreHits',
   phase: Phase.Events,
   state: { save: saveGame, load: loadGame },
   setup(world) {
-    world.resources.slingshotHits = { hits: /** @type {any[]} */ ([]), doomed: /** @type {number[]} */ ([]) }
+    sceneResources(world).slingshotHits = {
+      hits: /** @type {any[]} */ ([]),
+      doomed: /** @type {number[]} */ ([]),
+    }
   },
   run(world, dt) {
     /** @type {import('./level.js').GameState} */
-    const G = world.resources.slingshot
+    const G = sceneResources(world).slingshot
     if (!G) return
-    const S = world.resources.slingshotHits
+    const S = sceneResources(world).slingshotHits
     const { Target } = G.C
     S.doomed.length = 0
     for (const t of query(world, [Target])) {
@@ -73,7 +77,7 @@ export const scoreHits = defineSystem({
  */
 function saveGame(world) {
   /** @type {import('./level.js').GameState | undefined} */
-  const G = world.resources.slingshot
+  const G = sceneResources(world).slingshot
   if (!G) return null
   const { C, ...plain } = G
   const targets = []
@@ -86,7 +90,7 @@ function saveGame(world) {
     game: encodeValue('slingshot', plain),
     targets: encodeValue('slingshot.targets', targets),
     projectiles,
-    level: encodeValue('slingshotLevel', world.resources.slingshotLevel),
+    level: encodeValue('slingshotLevel', sceneResources(world).slingshotLevel),
   }
 }
 
@@ -116,8 +120,8 @@ function loadGame(world, data, { where, liveId }) {
   }
   for (let i = 0; i < projectiles.length; i++)
     addComponent(world, liveId(`${where}.projectiles[${i}]`, projectiles[i]), C.Projectile)
-  world.resources.slingshot = { ...plain, C }
-  world.resources.slingshotLevel = /** @type {import('../resources.js').SlingshotLevel} */ (
+  sceneResources(world).slingshot = { ...plain, C }
+  sceneResources(world).slingshotLevel = /** @type {import('../resources.js').SlingshotLevel} */ (
     decodeValue(`${where}.level`, o.level)
   )
 }

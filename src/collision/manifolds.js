@@ -186,7 +186,7 @@ export function narrowPhase(world, bp, cur) {
     // ran at, the manifold is rebuilt from it (the separations corrected for the small motion)
     const cacheable = reuse > 0 && type[b] !== SHAPE_CIRCLE
     let pc = -1
-    if (cacheable) pc = rebuildKept(prev, pi, a, b, margin, reuse, px, py, cosA, sinA, bound, T, out)
+    if (cacheable) pc = rebuildKept(prev, pi, a, b, S, narrow.block, px, py, cosA, sinA, bound, T, out)
     const rebuilt = pc >= 0
     if (rebuilt) bp.reused++
     else {
@@ -217,7 +217,7 @@ export function narrowPhase(world, bp, cur) {
     cur.normalX[i] = nx
     cur.normalY[i] = ny
     cur.pointCount[i] = pc
-    keepOutput(cur, i, prev, pi, cacheable, rebuilt, key, pc, T, out, stepNo)
+    keepOutput(cur, i, prev, pi, cacheable, rebuilt, a, b, cap, pc, T, out, stepNo)
     cur.key[i] = key
     // a disc's surface point does not turn with it only when the disc is centred on its body
     cur.round[i] =
@@ -225,7 +225,11 @@ export function narrowPhase(world, bp, cur) {
     writeMixed(cur, i, frMix, reMix, fr, rest, a, b)
     // the more bouncy-prone body decides: a bouncy ground (threshold 0) bounces slow balls
     cur.restitutionThreshold[i] = rthr[a] < rthr[b] ? rthr[a] : rthr[b]
-    const minSep = writePoints(cur, i, pc, out, nx, ny, a, b, ba, bb, px, py, vx, vy, w)
+    writePoints(cur, i, pc, out, a, b, ba, bb, px, py, vx, vy, w)
+    // read back from the store, not returned: a double returned (or passed) by a call V8 does not
+    // inline is boxed, 16 B a manifold (docs/architecture.md, "Hot loops")
+    const s0 = cur.separation[2 * i]
+    const minSep = pc === 2 && cur.separation[2 * i + 1] < s0 ? cur.separation[2 * i + 1] : s0
     let wasTouching = 0
     if (pi >= 0) {
       prev.matched[pi] = 1
@@ -238,7 +242,7 @@ export function narrowPhase(world, bp, cur) {
     cur.touching[i] = minSep < 0 ? 1 : 0
     cur.flags[i] = ((fa | fb) & F_STICKY) !== 0 ? 1 : 0
     cur.asleepSince[i] = 0
-    if (ca === SLEEPING || cb === SLEEPING) wakeReached(world, bp, ca, cb, ba, bb, minSep, ext[a], ext[b])
+    if (ca === SLEEPING || cb === SLEEPING) wakeReached(world, bp, cur, i, a, b, ba, bb)
   }
   cur.count = count
   return carrySleepingContacts(world, bp, prev, cur)
@@ -254,12 +258,17 @@ export function narrowPhase(world, bp, cur) {
  * a settled pile whose islands fell asleep one after the other woke each other for ever,
  * and rain 1000 never slept).
  * @param {import('../world.js').PhysicsWorld} world @param {BroadPhase} bp
- * @param {number} ca @param {number} cb motion classes of the shapes @param {number} ba
- * @param {number} bb their bodies @param {number} minSep @param {number} extA @param {number} extB
- *   each shape's motion this step
+ * @param {import('./contact-store.js').ContactStore} cur @param {number} i the manifold
+ * @param {number} a @param {number} b its shapes @param {number} ba @param {number} bb their bodies
  */
-function wakeReached(world, bp, ca, cb, ba, bb, minSep, extA, extB) {
+function wakeReached(world, bp, cur, i, a, b, ba, bb) {
   const awake = world.q.awake
+  const ca = bp.cls[a],
+    cb = bp.cls[b]
+  const extA = bp.ext[a],
+    extB = bp.ext[b]
+  const s0 = cur.separation[2 * i]
+  const minSep = cur.pointCount[i] === 2 && cur.separation[2 * i + 1] < s0 ? cur.separation[2 * i + 1] : s0
   if (ca === SLEEPING && cb !== STATIC && !awake.has(ba) && minSep < extB) {
     wakeBody(world, ba)
     bp.woke++
@@ -275,10 +284,12 @@ function wakeReached(world, bp, ca, cb, ba, bb, minSep, extA, extB) {
  * same pair, does not hold that very output already: reuseStamp); else this kernel run's.
  * @param {import('./contact-store.js').ContactStore} cur @param {number} i
  * @param {import('./contact-store.js').ContactStore} prev @param {number} pi
- * @param {boolean} cacheable @param {boolean} rebuilt @param {number} key @param {number} pc
+ * @param {boolean} cacheable @param {boolean} rebuilt @param {number} a @param {number} b the
+ * kernel's shapes @param {number} cap the world's capacity (their pair key) @param {number} pc
  * @param {Float64Array} T @param {Float64Array} out @param {number} stepNo
  */
-function keepOutput(cur, i, prev, pi, cacheable, rebuilt, key, pc, T, out, stepNo) {
+function keepOutput(cur, i, prev, pi, cacheable, rebuilt, a, b, cap, pc, T, out, stepNo) {
+  const key = pairKey(a, b, cap)
   if (!cacheable) {
     cur.reuseCount[i] = 0
     cur.reuseStamp[i] = -1 // nothing kept (defensive: no kept output carries a negative stamp)
@@ -292,20 +303,20 @@ function keepOutput(cur, i, prev, pi, cacheable, rebuilt, key, pc, T, out, stepN
  * of mass (a part's shifted by its offset s), separation, feature id, impulses zeroed (warm
  * starting fills them), and the relative normal velocity at the start of the step.
  * @param {import('./contact-store.js').ContactStore} cur @param {number} i @param {number} pc
- * @param {Float64Array} out @param {number} nx @param {number} ny
+ * @param {Float64Array} out (its normal is already in cur.normalX/Y[i])
  * @param {number} a @param {number} b the kernel's shapes (their slots hold their centres' velocity)
  * @param {number} ba @param {number} bb their bodies @param {Float64Array} px @param {Float64Array} py
  * @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w
- * @returns {number} the smallest separation
  */
-function writePoints(cur, i, pc, out, nx, ny, a, b, ba, bb, px, py, vx, vy, w) {
+function writePoints(cur, i, pc, out, a, b, ba, bb, px, py, vx, vy, w) {
+  const nx = cur.normalX[i],
+    ny = cur.normalY[i]
   // a part's anchors are shifted from its centre to its body's centre of mass (0 for own shapes)
   const sax = ba === a ? 0 : px[a] - px[ba],
     say = ba === a ? 0 : py[a] - py[ba]
   const sbx = bb === b ? 0 : px[b] - px[bb],
     sby = bb === b ? 0 : py[b] - py[bb]
   const shifted = ba !== a || bb !== b
-  let minSep = Infinity
   for (let j = 0; j < pc; j++) {
     const base = M_POINTS + M_POINT_STRIDE * j
     const k = 2 * i + j
@@ -331,7 +342,6 @@ function writePoints(cur, i, pc, out, nx, ny, a, b, ba, bb, px, py, vx, vy, w) {
       cur.anchorBy[k] = rby
     }
     cur.separation[k] = s
-    if (s < minSep) minSep = s
     cur.id[k] = out[base + P_ID]
     cur.normalImpulse[k] = 0
     cur.tangentImpulse[k] = 0
@@ -351,7 +361,6 @@ function writePoints(cur, i, pc, out, nx, ny, a, b, ba, bb, px, py, vx, vy, w) {
     cur.relativeVelocity[k] = 0
     cur.id[k] = 0
   }
-  return minSep
 }
 
 /**
@@ -389,12 +398,16 @@ function carryImpulses(prev, pi, cur, i, pc) {
  * keepKernelOutput), and last step's manifold pi rebuilt from its kept kernel output when B's
  * points have moved less than `reuse` in A's frame since the kernel ran (rebuildManifold).
  * @param {import('./contact-store.js').ContactStore} prev @param {number} pi −1: none
- * @param {number} a @param {number} b the kernel's shapes @param {number} margin @param {number} reuse
+ * @param {number} a @param {number} b the kernel's shapes
+ * @param {import('../settings.js').WorldSettings} S (manifoldReuse) @param {Float64Array} block the
+ *   pair block (its K_MARGIN: this pair's margin; doubles are not passed, see writePoints' caller)
  * @param {Float64Array} px @param {Float64Array} py @param {Float64Array} cosA @param {Float64Array} sinA
  * @param {Float64Array} bound @param {Float64Array} T @param {Float64Array} out
  * @returns {number} point count of the rebuilt manifold, or −1 (run the kernel)
  */
-function rebuildKept(prev, pi, a, b, margin, reuse, px, py, cosA, sinA, bound, T, out) {
+function rebuildKept(prev, pi, a, b, S, block, px, py, cosA, sinA, bound, T, out) {
+  const margin = block[K_MARGIN],
+    reuse = S.manifoldReuse
   const ca_ = cosA[a],
     sa_ = sinA[a],
     cb_ = cosA[b],
