@@ -217,7 +217,14 @@ export function narrowPhase(world, bp, cur) {
     cur.normalX[i] = nx
     cur.normalY[i] = ny
     cur.pointCount[i] = pc
-    keepOutput(cur, i, prev, pi, cacheable, rebuilt, a, b, cap, pc, T, out, stepNo)
+    if (!cacheable) {
+      cur.reuseCount[i] = 0
+      cur.reuseStamp[i] = -1 // nothing kept (defensive: no kept output carries a negative stamp)
+    } else if (rebuilt) {
+      // kept as the kernel gave it, at its pose; a settled pile's slot in this buffer (written two
+      // steps ago for the same pair) usually holds that very output already (reuseStamp)
+      if (!(cur.reuseStamp[i] === prev.reuseStamp[pi] && cur.key[i] === key)) copyKept(prev, pi, cur, i)
+    } else keepKernelOutput(cur, i, pc, T, out, stepNo + 1)
     cur.key[i] = key
     // a disc's surface point does not turn with it only when the disc is centred on its body
     cur.round[i] =
@@ -234,7 +241,27 @@ export function narrowPhase(world, bp, cur) {
     if (pi >= 0) {
       prev.matched[pi] = 1
       wasTouching = prev.touching[pi]
-      carryImpulses(prev, pi, cur, i, pc)
+      // warm start: carry impulses of points with the same feature id (the same slot first: a
+      // persisting manifold nearly always keeps its points' order)
+      const ppc = prev.pointCount[pi]
+      for (let j = 0; j < pc; j++) {
+        const k = 2 * i + j
+        const id = cur.id[k]
+        let kp = 2 * pi + j
+        if (!(j < ppc && prev.id[kp] === id)) {
+          kp = -1
+          for (let q = 0; q < ppc; q++) {
+            if (prev.id[2 * pi + q] === id) {
+              kp = 2 * pi + q
+              break
+            }
+          }
+        }
+        if (kp >= 0) {
+          cur.normalImpulse[k] = prev.normalImpulse[kp]
+          cur.tangentImpulse[k] = prev.tangentImpulse[kp]
+        }
+      }
     }
     // touching is decided after the solve (emitContactEvents: an impulse was needed, or the
     // shapes overlap); until then it holds this step's overlap test
@@ -276,26 +303,6 @@ function wakeReached(world, bp, cur, i, a, b, ba, bb) {
     wakeBody(world, bb)
     bp.woke++
   }
-}
-
-/**
- * The kept kernel output of manifold i (docs/architecture.md, "Manifold reuse"): none for a pair
- * with a disc; when rebuilt, last step's (copied only when the slot, written two steps ago for the
- * same pair, does not hold that very output already: reuseStamp); else this kernel run's.
- * @param {import('./contact-store.js').ContactStore} cur @param {number} i
- * @param {import('./contact-store.js').ContactStore} prev @param {number} pi
- * @param {boolean} cacheable @param {boolean} rebuilt @param {number} a @param {number} b the
- * kernel's shapes @param {number} cap the world's capacity (their pair key) @param {number} pc
- * @param {Float64Array} T @param {Float64Array} out @param {number} stepNo
- */
-function keepOutput(cur, i, prev, pi, cacheable, rebuilt, a, b, cap, pc, T, out, stepNo) {
-  const key = pairKey(a, b, cap)
-  if (!cacheable) {
-    cur.reuseCount[i] = 0
-    cur.reuseStamp[i] = -1 // nothing kept (defensive: no kept output carries a negative stamp)
-  } else if (rebuilt) {
-    if (!(cur.reuseStamp[i] === prev.reuseStamp[pi] && cur.key[i] === key)) copyKept(prev, pi, cur, i)
-  } else keepKernelOutput(cur, i, pc, T, out, stepNo + 1)
 }
 
 /**
@@ -360,36 +367,6 @@ function writePoints(cur, i, pc, out, a, b, ba, bb, px, py, vx, vy, w) {
     cur.separation[k] = cur.normalImpulse[k] = cur.tangentImpulse[k] = cur.stepImpulse[k] = 0
     cur.relativeVelocity[k] = 0
     cur.id[k] = 0
-  }
-}
-
-/**
- * Warm start: manifold i of this step takes the impulses of last step's manifold pi point by
- * point, matched by feature id.
- * @param {import('./contact-store.js').ContactStore} prev @param {number} pi
- * @param {import('./contact-store.js').ContactStore} cur @param {number} i @param {number} pc
- */
-function carryImpulses(prev, pi, cur, i, pc) {
-  // warm start: carry impulses of points with the same feature id (the same slot first: a
-  // persisting manifold nearly always keeps its points' order)
-  const ppc = prev.pointCount[pi]
-  for (let j = 0; j < pc; j++) {
-    const k = 2 * i + j
-    const id = cur.id[k]
-    let kp = 2 * pi + j
-    if (!(j < ppc && prev.id[kp] === id)) {
-      kp = -1
-      for (let q = 0; q < ppc; q++) {
-        if (prev.id[2 * pi + q] === id) {
-          kp = 2 * pi + q
-          break
-        }
-      }
-    }
-    if (kp >= 0) {
-      cur.normalImpulse[k] = prev.normalImpulse[kp]
-      cur.tangentImpulse[k] = prev.tangentImpulse[kp]
-    }
   }
 }
 
