@@ -133,6 +133,30 @@ function act(w, a, touched = 0) {
 }
 
 /**
+ * Right after detection (listed after it in the Detect phase): what the solver will solve is
+ * exactly the awake set. The contact store's solved range [0, awakeCount) holds the manifolds
+ * with an awake body and only those; a sleeping body is on no solved manifold (Box2D's awake
+ * contact set).
+ */
+const solvedSetProbe = defineSystem({
+  name: 'solvedSetProbe',
+  phase: Phase.Detect,
+  run(w) {
+    const C = w.contacts
+    const awake = w.q.awake
+    for (let i = 0; i < C.count; i++) {
+      const a = C.bodyA[i],
+        b = C.bodyB[i]
+      const anyAwake = awake.has(a) || awake.has(b)
+      if (i < C.awakeCount && !anyAwake)
+        throw new Error(`solved manifold ${i} (${a}, ${b}) has no awake body at step ${w.stepCount}`)
+      if (i >= C.awakeCount && anyAwake)
+        throw new Error(`unsolved manifold ${i} (${a}, ${b}) has an awake body at step ${w.stepCount}`)
+    }
+  },
+})
+
+/**
  * @param {Action[]} plan @param {number} restoreAt step at which the world is snapshotted and
  *   replaced by its restored copy (−1: never)
  */
@@ -167,6 +191,7 @@ function play(plan, restoreAt) {
     system('gameInput', Phase.Input, 'input'),
     system('gameDetect', Phase.Detect, 'detect'),
     ...rigidBodySystems,
+    solvedSetProbe,
     system('gamePostSolve', Phase.PostSolve, 'postSolve'),
     system('gameEvents', Phase.Events, 'events'),
   ]

@@ -65,6 +65,8 @@ import { createManifold, createPairBlock } from '../collide/manifold.js'
  * @property {number} pairCount
  * @property {Int32Array} carry    scratch: last step's manifolds kept for bodies that sleep this step
  * @property {number} woke         sleeping bodies woken by this step's narrow phase
+ * @property {number} sleepingAtStart how many bodies slept when the narrow phase began (a wake
+ *                                 from a preSolve hook shows as fewer at its end)
  * @property {number} reused       manifolds rebuilt from kept kernel output this step (manifold reuse)
  * @property {Float64Array} reusePose  scratch: cos, sin of A and B, B's pose in A's frame (x, y, cos,
  *   sin) and the margin of the pair being collided (passed in an array: doubles passed as
@@ -136,6 +138,7 @@ export function createBroadPhase(world) {
     pairCount: 0,
     carry: new Int32Array(256),
     woke: 0,
+    sleepingAtStart: 0,
     reused: 0,
     reusePose: new Float64Array(9),
     // an exact impact resolver in the pipeline takes every pair that may meet this step as a

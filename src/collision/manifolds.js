@@ -117,6 +117,8 @@ export function narrowPhase(world, bp, cur) {
   // a "no manifold" memo from last step holds while the store is the one it was written for
   const memoOk = bp.memoStore === prev && bp.memoCount === prev.count
   bp.woke = 0
+  // a preSolve hook may wake bodies too (a teleport, an impulse): counted by the sleeping set's size
+  bp.sleepingAtStart = world.q.sleeping.dense.length
   bp.reused = 0
   let count = 0
   let guess = 0
@@ -553,7 +555,7 @@ function carrySleepingContacts(world, bp, prev, cur) {
   let count = cur.count
   if (count + n > cur.capacity) cur = growContactStore(cur, Math.max(2 * cur.capacity, count + n))
   const stamp = world.stepCount + 1
-  if (bp.woke === 0) {
+  if (bp.woke === 0 && world.q.sleeping.dense.length === bp.sleepingAtStart) {
     // nothing woke this step (the common case): every kept manifold stays asleep, unsolved
     cur.awakeCount = count
     for (let t = 0; t < n; t++) keepAsleep(prev, carry[t], cur, count++, stamp)
