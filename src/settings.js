@@ -46,7 +46,7 @@ import { INTEGRATORS } from './integrators/index.js'
  * @property {number} sleepAngularSpeed    rad/s; a body also counts as turning slowly when its farthest point moves
  *   slower than sleepLinearSpeed by its rotation (|ω| × bounding radius: a small rolling ball)
  * @property {boolean} enableContinuous    sweep fast bodies against static geometry (and bullets against dynamic)
- * @property {boolean} nanGuard            check the state for NaN/Infinity after each step and throw with the culprit
+ * @property {boolean} nanGuard            check the moving (awake and kinematic) bodies for NaN/Infinity after each step and throw with the culprit
  * @property {boolean} profile             time each system (world.profile), off by default
  */
 
