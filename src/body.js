@@ -772,8 +772,8 @@ function removeLocked(world, e) {
   const pending = world.pendingEvents
   // events of this step keep naming their own manifold (or none) across the compaction
   remapBeginManifolds(world.events, world.contacts, e, false)
-  removeManifoldsOf(world.contacts, e, (a, b, sa, sb) => {
-    pushEvent(pending, 'end', a, b, -1, sa, sb)
+  removeManifoldsOf(world.contacts, e, (a, b, sa, sb, cid) => {
+    pushEvent(pending, 'end', a, b, -1, sa, sb, cid)
   })
   removeManifoldsOf(world.contactsPrev, e, null)
   if (world.broadphase) dropSensorPairs(world.broadphase.sensors, pending, e, c.Shape.body)

@@ -676,8 +676,8 @@ export function removeShape(world, shape) {
   wakeTouching(world, b, s) // while its manifolds still name what rests on the part (src/wake.js)
   const pending = world.pendingEvents
   remapBeginManifolds(world.events, world.contacts, s, true)
-  removeManifoldsOfShape(world.contacts, s, (a, bb, sa, sb) => {
-    pushEvent(pending, 'end', a, bb, -1, sa, sb)
+  removeManifoldsOfShape(world.contacts, s, (a, bb, sa, sb, cid) => {
+    pushEvent(pending, 'end', a, bb, -1, sa, sb, cid)
   })
   removeManifoldsOfShape(world.contactsPrev, s, null)
   if (world.broadphase) dropSensorPairsOfShape(world.broadphase.sensors, pending, s, c.Shape.body)

@@ -26,6 +26,8 @@ import { entityId } from './body.js'
  * @property {number} ny       (0, 0 for end and sensor events: no manifold)
  * @property {number} speed    approach speed at the start of the step, m/s (begin only, else 0)
  * @property {number} impulse  whole normal impulse of the impact, N·s, restitution included (begin only)
+ * @property {number} contact  the contact's id: the same in its begin and its end event, never
+ *   reused in a world (0 for sensor events)
  * @property {number} manifold index into world.contacts (begin), −1 otherwise (and once a removal dropped the manifold)
  * @property {number} shape    e's shape in the event (a compound's part; e itself for a body with its own shape)
  * @property {number} otherShape the other body's shape
@@ -74,13 +76,24 @@ export function contactsOf(world, e, kind, out) {
     if (a !== id && b !== id) continue
     let r = res[n]
     if (r === undefined || r === null || typeof r !== 'object')
-      r = res[n] = { other: 0, nx: 0, ny: 0, speed: 0, impulse: 0, manifold: -1, shape: 0, otherShape: 0 }
+      r = res[n] = {
+        other: 0,
+        nx: 0,
+        ny: 0,
+        speed: 0,
+        impulse: 0,
+        contact: 0,
+        manifold: -1,
+        shape: 0,
+        otherShape: 0,
+      }
     const sign = a === id ? 1 : -1
     const m = list.manifold[k]
     r.other = a === id ? b : a
     r.shape = a === id ? list.shapeA[k] : list.shapeB[k]
     r.otherShape = a === id ? list.shapeB[k] : list.shapeA[k]
     r.manifold = m
+    r.contact = list.contact[k]
     // the event's own copy of the normal (begin; 0 for the others): valid for the whole step,
     // whatever a consumer removes in between
     r.nx = sign * list.nx[k] + 0

@@ -24,13 +24,14 @@ const KEYS = /** @type {const} */ ([
   'groupSeen',
   'sensorTouching',
   'sensorPairs',
+  'contactSerial',
 ])
 
 /**
  * @param {PhysicsWorld} world @param {import('../snapshot-codec.js').SaveContext} ctx
  */
 function save(world, { n }) {
-  const bp = /** @type {import('../../systems/detect-contacts.js').BroadPhase} */ (world.broadphase)
+  const bp = /** @type {import('./broadphase.js').BroadPhase} */ (world.broadphase)
   return {
     // a dirty order (the collider set changed since the last sort) is rebuilt from scratch by the
     // next step: it may name removed ids, so it is not kept
@@ -49,6 +50,7 @@ function save(world, { n }) {
     groupSeen: pack(bp.groupSeen, n),
     sensorTouching: [...bp.sensors.touching],
     sensorPairs: [...bp.sensors.pairs].map(([k, [s, o]]) => [k, s, o]),
+    contactSerial: bp.contactSerial[0],
   }
 }
 
@@ -57,7 +59,7 @@ function save(world, { n }) {
  * @param {import('../snapshot-codec.js').RestoreContext} ctx
  */
 function load(world, data, { where, n, maxId, liveId }) {
-  const bp = /** @type {import('../../systems/detect-contacts.js').BroadPhase} */ (world.broadphase)
+  const bp = /** @type {import('./broadphase.js').BroadPhase} */ (world.broadphase)
   const cap = world.settings.capacity
   const b = record(where, data, KEYS)
   for (const k of KEYS)
@@ -75,6 +77,7 @@ function load(world, data, { where, n, maxId, liveId }) {
     unpackInto(`${where}.all`, b.all, bp.all, 2 * bp.allCount)
     for (let i = 0; i < 2 * bp.allCount; i++) liveId(`${where}.all[${i}]`, bp.all[i])
   }
+  bp.contactSerial[0] = int(`${where}.contactSerial`, b.contactSerial, 0, Number.MAX_SAFE_INTEGER)
   unpackInto(`${where}.cos`, b.cos, bp.cos, n)
   unpackInto(`${where}.sin`, b.sin, bp.sin, n)
   unpackInto(`${where}.ext`, b.ext, bp.ext, n)

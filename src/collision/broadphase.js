@@ -64,6 +64,7 @@ import { createManifold, createPairBlock } from '../collide/manifold.js'
  * @property {Int32Array} pairSlot each candidate pair's index in `all` (sort and sweep), −1 (grid)
  * @property {number} pairCount
  * @property {Int32Array} carry    scratch: last step's manifolds kept for bodies that sleep this step
+ * @property {Float64Array} contactSerial [0]: the last contact id given (ContactStore.cid)
  * @property {number} woke         sleeping bodies woken by this step's narrow phase
  * @property {number} sleepingAtStart how many bodies slept when the narrow phase began (a wake
  *                                 from a preSolve hook shows as fewer at its end)
@@ -137,6 +138,7 @@ export function createBroadPhase(world) {
     pairSlot: new Int32Array(4096),
     pairCount: 0,
     carry: new Int32Array(256),
+    contactSerial: new Float64Array(1),
     woke: 0,
     sleepingAtStart: 0,
     reused: 0,

@@ -57,6 +57,13 @@ export function createContactStore(capacity) {
      * again
      */
     asleepSince: new Float64Array(m),
+    /**
+     * The contact's id: a serial number (1, 2, …; never reused in a world) given when the pair's
+     * manifold first appears and carried with it while detection finds it again step after step,
+     * asleep or awake, until it is lost (its end event carries it too). Events name a contact by
+     * it; it does not change when the store is swapped, compacted or restored.
+     */
+    cid: new Float64Array(m),
     friction: new Float64Array(m),
     restitution: new Float64Array(m),
     /** approach speed below which the pair does not bounce, m/s: the smaller of the two bodies' */
@@ -153,6 +160,7 @@ export const MANIFOLD_FIELDS = Object.freeze(
     'matched',
     'flags',
     'asleepSince',
+    'cid',
     'friction',
     'restitution',
     'restitutionThreshold',
@@ -211,6 +219,7 @@ export function copyManifold(src, i, dst, j) {
   dst.matched[j] = src.matched[i]
   dst.flags[j] = src.flags[i]
   dst.asleepSince[j] = src.asleepSince[i]
+  dst.cid[j] = src.cid[i]
   dst.friction[j] = src.friction[i]
   dst.restitution[j] = src.restitution[i]
   dst.restitutionThreshold[j] = src.restitutionThreshold[i]
@@ -272,9 +281,10 @@ export function copyKept(src, i, dst, j) {
 
 /**
  * Drop every manifold of body e, keeping the others in order (the store is compacted in place).
- * Calls onTouching(a, b, shapeA, shapeB) for each dropped manifold that was touching (its end event).
+ * Calls onTouching(a, b, shapeA, shapeB, contact id) for each dropped manifold that was touching
+ * (its end event).
  * @param {ContactStore} s @param {number} e
- * @param {((a: number, b: number, sa: number, sb: number) => void) | null} onTouching
+ * @param {((a: number, b: number, sa: number, sb: number, cid: number) => void) | null} onTouching
  * @returns {number} manifolds dropped
  */
 export function removeManifoldsOf(s, e, onTouching) {
@@ -283,7 +293,7 @@ export function removeManifoldsOf(s, e, onTouching) {
   const n = s.count
   for (let i = 0; i < n; i++) {
     if (s.bodyA[i] === e || s.bodyB[i] === e) {
-      if (onTouching && s.touching[i]) onTouching(s.bodyA[i], s.bodyB[i], s.shapeA[i], s.shapeB[i])
+      if (onTouching && s.touching[i]) onTouching(s.bodyA[i], s.bodyB[i], s.shapeA[i], s.shapeB[i], s.cid[i])
       if (i < s.awakeCount) awake--
       continue
     }
@@ -299,7 +309,7 @@ export function removeManifoldsOf(s, e, onTouching) {
  * Drop every manifold of shape e (a compound's part being removed), as removeManifoldsOf does for
  * a body.
  * @param {ContactStore} s @param {number} e
- * @param {((a: number, b: number, sa: number, sb: number) => void) | null} onTouching
+ * @param {((a: number, b: number, sa: number, sb: number, cid: number) => void) | null} onTouching
  * @returns {number} manifolds dropped
  */
 export function removeManifoldsOfShape(s, e, onTouching) {
@@ -308,7 +318,7 @@ export function removeManifoldsOfShape(s, e, onTouching) {
   const n = s.count
   for (let i = 0; i < n; i++) {
     if (s.shapeA[i] === e || s.shapeB[i] === e) {
-      if (onTouching && s.touching[i]) onTouching(s.bodyA[i], s.bodyB[i], s.shapeA[i], s.shapeB[i])
+      if (onTouching && s.touching[i]) onTouching(s.bodyA[i], s.bodyB[i], s.shapeA[i], s.shapeB[i], s.cid[i])
       if (i < s.awakeCount) awake--
       continue
     }

@@ -3,6 +3,8 @@
  *
  * Four lists, rewritten every step (read them after step() returns; no callbacks run inside
  * the solver):
+ * Every event carries `contact`, the contact's id (ContactStore.cid: the same in a touch's begin
+ * and end, never reused; 0 for sensor events).
  *   begin       a pair started touching: a, b (the manifold's bodies), its unit normal nx, ny
  *               (from a to b, as detected this step), manifold index into world.contacts (−1
  *               once a removal dropped that manifold; a removal that compacts the store
@@ -34,6 +36,7 @@ export function eventList(n) {
     a: new Int32Array(n),
     b: new Int32Array(n),
     manifold: new Int32Array(n),
+    contact: new Float64Array(n),
     nx: new Float64Array(n),
     ny: new Float64Array(n),
     impulse: new Float64Array(n),
@@ -80,9 +83,10 @@ export function clearEvents(ev) {
  * @param {Events} ev @param {EventKind} kind
  * @param {number} a @param {number} b @param {number} i manifold index (−1 if none)
  * @param {number} [sa] shape of a (default a: a body with its own shape) @param {number} [sb]
+ * @param {number} [cid] the contact's id (ContactStore.cid; 0 for sensor events)
  * @returns {number} the event's index in its list
  */
-export function pushEvent(ev, kind, a, b, i, sa = a, sb = b) {
+export function pushEvent(ev, kind, a, b, i, sa = a, sb = b, cid = 0) {
   let l = ev[kind]
   if (l.count === l.a.length) {
     const bigger = eventList(l.a.length * 2)
@@ -94,6 +98,7 @@ export function pushEvent(ev, kind, a, b, i, sa = a, sb = b) {
   l.a[k] = a
   l.b[k] = b
   l.manifold[k] = i
+  l.contact[k] = cid
   l.nx[k] = 0
   l.ny[k] = 0
   l.impulse[k] = 0
@@ -137,6 +142,7 @@ export const EVENT_FIELDS = /** @type {const} */ ([
   'a',
   'b',
   'manifold',
+  'contact',
   'nx',
   'ny',
   'impulse',
@@ -221,7 +227,8 @@ export function flushPendingEvents(ev, pending) {
   if (pending.end.count === 0 && pending.sensorEnd.count === 0) return
   for (const kind of REMOVAL_KINDS) {
     const l = pending[kind]
-    for (let k = 0; k < l.count; k++) pushEvent(ev, kind, l.a[k], l.b[k], -1, l.shapeA[k], l.shapeB[k])
+    for (let k = 0; k < l.count; k++)
+      pushEvent(ev, kind, l.a[k], l.b[k], -1, l.shapeA[k], l.shapeB[k], l.contact[k])
     l.count = 0
   }
 }
@@ -323,7 +330,7 @@ export function emitContactEvents(world) {
 function emitEnded(P, ev, n) {
   for (let i = 0; i < n; i++) {
     if (!P.matched[i] && P.touching[i])
-      pushEvent(ev, 'end', P.bodyA[i], P.bodyB[i], -1, P.shapeA[i], P.shapeB[i])
+      pushEvent(ev, 'end', P.bodyA[i], P.bodyB[i], -1, P.shapeA[i], P.shapeB[i], P.cid[i])
   }
 }
 
@@ -371,7 +378,7 @@ function emitChanges(world, C, ev, sticky, n) {
         imp += C.stepImpulse[2 * i + j]
         speed = Math.max(speed, -C.relativeVelocity[2 * i + j])
       }
-      const k = pushEvent(ev, 'begin', C.bodyA[i], C.bodyB[i], i, C.shapeA[i], C.shapeB[i])
+      const k = pushEvent(ev, 'begin', C.bodyA[i], C.bodyB[i], i, C.shapeA[i], C.shapeB[i], C.cid[i])
       const bl = ev.begin
       bl.impulse[k] = imp
       bl.speed[k] = speed
@@ -383,7 +390,7 @@ function emitChanges(world, C, ev, sticky, n) {
         for (let h = 0; h < sticky.length; h++) sticky[h](world, C.bodyA[i], C.bodyB[i], i)
       wakeStruck(world, C.bodyA[i], C.bodyB[i])
     } else if (!touching && was) {
-      pushEvent(ev, 'end', C.bodyA[i], C.bodyB[i], -1, C.shapeA[i], C.shapeB[i])
+      pushEvent(ev, 'end', C.bodyA[i], C.bodyB[i], -1, C.shapeA[i], C.shapeB[i], C.cid[i])
     }
   }
 }

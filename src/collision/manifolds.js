@@ -116,6 +116,7 @@ export function narrowPhase(world, bp, cur) {
     memo = bp.allMemo
   // a "no manifold" memo from last step holds while the store is the one it was written for
   const memoOk = bp.memoStore === prev && bp.memoCount === prev.count
+  const serial = bp.contactSerial
   bp.woke = 0
   // a preSolve hook may wake bodies too (a teleport, an impulse): counted by the sleeping set's size
   bp.sleepingAtStart = world.q.sleeping.dense.length
@@ -228,6 +229,8 @@ export function narrowPhase(world, bp, cur) {
       if (!(cur.reuseStamp[i] === prev.reuseStamp[pi] && cur.key[i] === key)) copyKept(prev, pi, cur, i)
     } else keepKernelOutput(cur, i, pc, T, out, stepNo + 1)
     cur.key[i] = key
+    // the contact keeps its id while its pair is found again; a new one takes the next serial
+    cur.cid[i] = pi >= 0 ? prev.cid[pi] : ++serial[0]
     // a disc's surface point does not turn with it only when the disc is centred on its body
     cur.round[i] =
       (type[a] === SHAPE_CIRCLE && ba === a ? 1 : 0) | (type[b] === SHAPE_CIRCLE && bb === b ? 2 : 0)
