@@ -36,6 +36,12 @@ import { checkWorldInvariants } from './helpers/invariants.js'
  * A plan is a list of actions, each at a step; an action names where it runs and what it does.
  */
 
+/**
+ * Steps a plan runs: 3 s, so that the pile falls asleep (in about 1 s) and the later actions
+ * change, remove, teleport and re-type bodies of sleeping islands too.
+ */
+const STEPS = 180
+
 const WHERE = /** @type {const} */ (['preSolve', 'input', 'detect', 'postSolve', 'events', 'eventLoop'])
 const WHAT = /** @type {const} */ ([
   'remove',
@@ -54,7 +60,7 @@ const WHAT = /** @type {const} */ ([
 
 /** @type {fc.Arbitrary<Action>} */
 const action = fc.record({
-  at: fc.integer({ min: 0, max: 89 }),
+  at: fc.integer({ min: 0, max: STEPS - 1 }),
   where: fc.constantFrom(...WHERE),
   what: fc.constantFrom(...WHAT),
   pick: fc.nat({ max: 1000 }),
@@ -159,6 +165,7 @@ const solvedSetProbe = defineSystem({
 /**
  * @param {Action[]} plan @param {number} restoreAt step at which the world is snapshotted and
  *   replaced by its restored copy (−1: never)
+ * @returns {number} the most bodies asleep at once
  */
 function play(plan, restoreAt) {
   /** @type {Map<string, Action[]>} */
@@ -215,12 +222,14 @@ function play(plan, restoreAt) {
   for (let i = 0; i < 12; i++)
     if (i % 2) spawnBox(world, { x: -2.5 + (i % 6), y: -0.5 - Math.floor(i / 6), width: 0.9, height: 0.9 })
     else spawnCircle(world, { x: -2.5 + (i % 6), y: -0.5 - Math.floor(i / 6), radius: 0.45 })
-  for (now = 0; now < 90; now++) {
+  let slept = 0
+  for (now = 0; now < STEPS; now++) {
     if (now === restoreAt) {
       world = restore(JSON.parse(JSON.stringify(snapshot(world))), { systems })
     }
     step(world)
     checkWorldInvariants(world)
+    if (world.q.sleeping.dense.length > slept) slept = world.q.sleeping.dense.length
     // an event consumer: for each body's begin events, act on the other body
     const loop = due('eventLoop')
     if (loop.length > 0) {
@@ -231,14 +240,19 @@ function play(plan, restoreAt) {
       }
     }
   }
+  return slept
 }
 
 describe('structural changes from hooks, systems and event loops keep the world whole', () => {
+  it("positive control: left alone, the pile falls asleep within the plans' window", () => {
+    expect(play([], -1)).toBeGreaterThan(6)
+  })
+
   it('random plans: no contact, begin event, joint or spring names a dead body; sleeping bodies rest and touch nothing awake', () => {
     fc.assert(
       fc.property(
         fc.array(action, { minLength: 1, maxLength: 25 }),
-        fc.integer({ min: -1, max: 89 }),
+        fc.integer({ min: -1, max: STEPS - 1 }),
         (plan, at) => {
           play(plan, at)
         },
