@@ -649,6 +649,18 @@ export function entityId(world, where, key, v, what = 'entity') {
 }
 
 /**
+ * The live body behind an id or handle, for a public function `where` taking it as `e`: the world
+ * must be one createPhysicsWorld made, and e a live body (not a joint, a part or a dead id).
+ * @param {PhysicsWorld} world @param {string} where @param {unknown} e
+ * @returns {number}
+ */
+export function liveBody(world, where, e) {
+  if (!world || typeof world !== 'object' || !(/** @type {any} */ (world).components))
+    throw new Error(`${where}: world must be a world made by createPhysicsWorld, got ${String(world)}`)
+  return aliveBody(world, where, 'e', /** @type {number} */ (e))
+}
+
+/**
  * @param {PhysicsWorld} world @param {string} where @param {string} key @param {unknown} e
  * @returns {number}
  */

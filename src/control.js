@@ -10,7 +10,7 @@
 import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bitecs'
 import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'
-import { entityId, finite, wakeBody } from './body.js'
+import { finite, liveBody, wakeBody } from './body.js'
 import { wakeTouching } from './wake.js'
 import { syncBodyParts } from './compound.js'
 import { centreAt, originOf } from './frame.js'
@@ -19,19 +19,6 @@ import { defer, isLocked } from './structure.js'
 import { resetSolverBody } from './world.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
-
-/**
- * The live body behind an id or handle.
- * @param {PhysicsWorld} world @param {string} where @param {unknown} e
- */
-function body(world, where, e) {
-  if (!world || typeof world !== 'object' || !(/** @type {any} */ (world).components))
-    throw new Error(`${where}: world must be a world made by createPhysicsWorld, got ${String(world)}`)
-  const id = entityId(world, where, 'e', e, 'body')
-  if (!hasComponent(world, id, world.components.Body))
-    throw new Error(`${where}: e must be the entity id of a live body, got ${String(e)} (not a body)`)
-  return id
-}
 
 /** @param {PhysicsWorld} world @param {number} e */
 function typeOf(world, e) {
@@ -48,7 +35,7 @@ function typeOf(world, e) {
  * @param {PhysicsWorld} world @param {string} where @param {unknown} e
  */
 function movable(world, where, e) {
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   if (typeOf(world, id) === 'static')
     throw new Error(
       `${where}: e ${id} is a static body, which cannot move; make it kinematic or dynamic first (setBodyType)`,
@@ -99,7 +86,7 @@ export function setAngularVelocity(world, e, omega) {
  */
 export function teleport(world, e, pose) {
   const where = 'teleport'
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   if (pose === null || typeof pose !== 'object')
     throw new Error(`${where}: pose must be an object { x?, y?, angle? }, got ${String(pose)}`)
   for (const k of Object.keys(pose)) {
@@ -174,7 +161,7 @@ function updateBox(world, e) {
  * @param {PhysicsWorld} world @param {number} e
  */
 export function wake(world, e) {
-  wakeBody(world, body(world, 'wake', e))
+  wakeBody(world, liveBody(world, 'wake', e))
 }
 
 /**
@@ -187,7 +174,7 @@ export function wake(world, e) {
  */
 export function putToSleep(world, e) {
   const where = 'putToSleep'
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   if (typeOf(world, id) !== 'dynamic')
     throw new Error(`${where}: e ${id} is a ${typeOf(world, id)} body; only dynamic bodies sleep`)
   const hooks = world.pipeline ? world.pipeline.hooks.sleep : []
@@ -206,7 +193,7 @@ export function putToSleep(world, e) {
  */
 export function keepAwake(world, e, on) {
   const where = 'keepAwake'
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   if (typeof on !== 'boolean') throw new Error(`${where}: on must be true or false, got ${String(on)}`)
   const tag = world.components.KeepAwake
   if (on) {
@@ -259,7 +246,7 @@ function shapeMass(world, e) {
  */
 export function setBodyType(world, e, type) {
   const where = 'setBodyType'
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   if (type !== 'dynamic' && type !== 'static' && type !== 'kinematic')
     throw new Error(`${where}: type must be 'dynamic', 'static' or 'kinematic', got '${String(type)}'`)
   const c = world.components
@@ -338,7 +325,7 @@ export function setBodyType(world, e, type) {
  */
 export function setFixedRotation(world, e, fixed) {
   const where = 'setFixedRotation'
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   if (typeof fixed !== 'boolean')
     throw new Error(`${where}: fixed must be true or false, got ${String(fixed)}`)
   const c = world.components
@@ -368,7 +355,7 @@ export function setFixedRotation(world, e, fixed) {
  */
 export function moveKinematic(world, e, x, y, angle) {
   const where = 'moveKinematic'
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   if (typeOf(world, id) !== 'kinematic')
     throw new Error(`${where}: e ${id} is a ${typeOf(world, id)} body; moveKinematic drives kinematic bodies`)
   finite(where, 'x', x)
@@ -389,7 +376,7 @@ export function moveKinematic(world, e, x, y, angle) {
  */
 export function applyForceAtPoint(world, e, fx, fy, px, py) {
   const where = 'applyForceAtPoint'
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   finite(where, 'fx', fx)
   finite(where, 'fy', fy)
   finite(where, 'px', px)
@@ -409,7 +396,7 @@ export function applyForceAtPoint(world, e, fx, fy, px, py) {
  */
 export function applyImpulseAtPoint(world, e, jx, jy, px, py) {
   const where = 'applyImpulseAtPoint'
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   finite(where, 'jx', jx)
   finite(where, 'jy', jy)
   finite(where, 'px', px)
@@ -428,7 +415,7 @@ export function applyImpulseAtPoint(world, e, jx, jy, px, py) {
  */
 export function applyTorque(world, e, torque) {
   const where = 'applyTorque'
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   finite(where, 'torque', torque)
   world.components.Force.torque[id] += torque
   world.forcesDirty = true
@@ -441,7 +428,7 @@ export function applyTorque(world, e, torque) {
  */
 export function applyAngularImpulse(world, e, impulse) {
   const where = 'applyAngularImpulse'
-  const id = body(world, where, e)
+  const id = liveBody(world, where, e)
   finite(where, 'impulse', impulse)
   wakeBody(world, id)
   world.components.AngularVelocity.value[id] += impulse * world.components.Mass.invInertia[id]

@@ -9,25 +9,10 @@
  * place that arithmetic lives. A body whose LocalCenter is zero (every body with its own shape)
  * takes the branch that returns Position unchanged, so its origin is its centre to the bit.
  */
-import { hasComponent } from 'bitecs'
-import { entityId, finite } from './body.js'
+import { finite, liveBody } from './body.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 /** @typedef {PhysicsWorld['components']} Components */
-
-/**
- * The live body behind an id or handle.
- * @param {PhysicsWorld} world @param {string} where @param {unknown} e
- * @returns {number}
- */
-function liveBody(world, where, e) {
-  if (!world || typeof world !== 'object' || !(/** @type {any} */ (world).components))
-    throw new Error(`${where}: world must be a world made by createPhysicsWorld, got ${String(world)}`)
-  const id = entityId(world, where, 'e', e, 'body')
-  if (!hasComponent(world, id, world.components.Body))
-    throw new Error(`${where}: e must be the entity id of a live body, got ${String(e)} (not a body)`)
-  return id
-}
 
 /**
  * @template T @param {string} where @param {T | undefined} out @param {T} fresh

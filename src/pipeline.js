@@ -142,6 +142,16 @@ const PHASES = new Set(Object.values(Phase))
 const STAGES = new Set(STAGE_ORDER)
 
 /**
+ * A state declaration (a system's or a scene's): { save(world, ctx), load(world, data, ctx) }.
+ * @param {string} where @param {unknown} st
+ */
+export function checkState(where, st) {
+  const o = /** @type {any} */ (st)
+  if (o === null || typeof o !== 'object' || typeof o.save !== 'function' || typeof o.load !== 'function')
+    throw new Error(`${where}: state must be { save(world), load(world, data, ctx) }, got ${String(st)}`)
+}
+
+/**
  * Validate and freeze a system definition.
  * @param {SystemSpec} spec
  * @returns {System}
@@ -179,16 +189,7 @@ export function defineSystem(spec) {
       if (typeof fn !== 'function') throw new Error(`${where}: hook ${k} must be a function`)
     }
   }
-  if (spec.state !== undefined) {
-    const st = spec.state
-    if (
-      st === null ||
-      typeof st !== 'object' ||
-      typeof st.save !== 'function' ||
-      typeof st.load !== 'function'
-    )
-      throw new Error(`${where}: state must be { save(world), load(world, data, ctx) }, got ${String(st)}`)
-  }
+  if (spec.state !== undefined) checkState(where, spec.state)
   const provides = [spec.name, ...(spec.provides ?? [])]
   return Object.freeze({
     ...spec,

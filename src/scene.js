@@ -4,7 +4,7 @@
  * the `sim` CLI and the benchmarks.
  */
 import { createPhysicsWorld } from './world.js'
-import { attachPipeline } from './pipeline.js'
+import { attachPipeline, checkState } from './pipeline.js'
 
 /**
  * @typedef {object} ParamSpec
@@ -124,16 +124,7 @@ export function defineScene(spec) {
         `${where}: assets must be paths under public/ ('sprites/coin.png'), got ${JSON.stringify(spec.assets)}`,
       )
   }
-  if (spec.state !== undefined) {
-    const st = spec.state
-    if (
-      st === null ||
-      typeof st !== 'object' ||
-      typeof st.save !== 'function' ||
-      typeof st.load !== 'function'
-    )
-      throw new Error(`${where}: state must be { save(world), load(world, data, ctx) }, got ${String(st)}`)
-  }
+  if (spec.state !== undefined) checkState(where, spec.state)
   if (spec.bounds !== undefined) checkRegion(`${where}: bounds`, spec.bounds)
   if (spec.view !== undefined && typeof spec.view !== 'function') checkRegion(`${where}: view`, spec.view)
   for (const plot of spec.plots ?? []) {
