@@ -75,7 +75,7 @@ import {
   raycastCircle,
   raycastPolygon,
 } from './collide/raycast.js'
-import { syncParts } from './compound.js'
+import { syncParts } from './compound-mass.js'
 import { MAX_POLYGON_VERTICES, makeBox, polygonNormals, validatePolygon } from './math/polygon.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -213,7 +213,7 @@ function cacheOf(world) {
  * @param {PhysicsWorld} world @param {QueryCache} q
  */
 function build(world, q) {
-  syncParts(world) // parts where their bodies are now (src/compound.js)
+  syncParts(world) // parts where their bodies are now (src/compound-mass.js)
   q.step = world.stepCount
   q.version = world.queryVersion
   const c = world.components

@@ -9,7 +9,6 @@ import {
   createPhysicsWorld,
   createRng,
   defineSystem,
-  isAlive,
   Phase,
   removeBody,
   restore,
@@ -95,7 +94,14 @@ function soak(sleep) {
   }
   // the discs named in the game's set are exactly the live dynamic bodies
   expect(world.q.dynamic.dense.length).toBe(discs.size)
-  return { removedByHook, removedByLoop, spawned, fastest, asleep: world.q.sleeping.dense.length, left: discs.size }
+  return {
+    removedByHook,
+    removedByLoop,
+    spawned,
+    fastest,
+    asleep: world.q.sleeping.dense.length,
+    left: discs.size,
+  }
 }
 
 describe('30 s of churn: removal from a hook and an event loop, respawn from a system, a restore halfway', () => {

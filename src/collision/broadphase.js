@@ -7,7 +7,7 @@
  */
 import { observe, onAdd, onRemove } from 'bitecs'
 import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../../components/shape.js'
-import { syncParts } from '../compound.js'
+import { syncParts } from '../compound-mass.js'
 import { createGridScratch, gridPairs } from './broadphase-grid.js'
 import {
   filterPairs,
@@ -244,7 +244,7 @@ export function classifyBodies(world, bp) {
  * @param {import('../world.js').PhysicsWorld} world @param {BroadPhase} bp @param {number} dt
  */
 export function updateBoxes(world, bp, dt) {
-  syncParts(world) // parts' poses and velocities from their bodies (src/compound.js)
+  syncParts(world) // parts' poses and velocities from their bodies (src/compound-mass.js)
   const c = world.components
   const S = world.settings
   const px = c.Position.x,
