@@ -19,12 +19,12 @@ export {
   spawnParticle,
   spawnPendulum,
   spawnSpring,
-  removeBody,
   bodyHandle,
   isAlive,
   applyForce,
   applyImpulse,
 } from './body.js'
+export { removeBody } from './remove.js'
 export {
   spawnDistanceJoint,
   spawnRevoluteJoint,

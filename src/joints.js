@@ -9,7 +9,8 @@
 import { addComponent, hasComponent } from 'bitecs'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_ROPE, JOINT_WELD } from '../components/joint.js'
 import { pairKey } from './collision/contact-store.js'
-import { entityId, finite, newEntity, removeJointEntity, wakeBody } from './body.js'
+import { entityId, finite, newEntity, wakeBody } from './body.js'
+import { removeJointEntity } from './remove.js'
 import { frameToWorld, originOf, worldToFrame } from './frame.js'
 import { defer, isLocked } from './structure.js'
 

@@ -26,7 +26,8 @@
  * the world unchanged.
  */
 import { $internal, entityExists, hasComponent } from 'bitecs'
-import { entityId, finite, removeBody, spawnCapsule } from './body.js'
+import { entityId, finite, spawnCapsule } from './body.js'
+import { removeBody } from './remove.js'
 import { pairKey } from './collision/contact-store.js'
 import { originOf } from './frame.js'
 import { checkOptions, spawnRevoluteJoint, spawnRopeJoint } from './joints.js'
