@@ -4,7 +4,8 @@
  * combined mass, centre and inertia (parallel-axis theorem, docs/physics.md "Compound bodies"),
  * the centre written back as LocalCenter with every part's offset from it (a part's placement
  * from the origin is what stays), and the parts' world poses and velocities (syncParts, before
- * detection and queries read them through the same arrays as single-shape bodies).
+ * detection and queries read them through the same arrays as single-shape bodies; syncMovedParts
+ * at the end of every step, so a part's pose is its body's after step()).
  */
 import { hasComponent } from 'bitecs'
 import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
@@ -205,7 +206,8 @@ export function syncParts(world) {
 }
 
 /**
- * syncParts for the parts of one compound body e (after a spawn, a teleport, a change of parts).
+ * syncParts for the parts of one compound body e (after a spawn, a teleport, a change of parts,
+ * a step that moved it, falling asleep).
  * @param {PhysicsWorld} world @param {number} e
  */
 export function syncBodyParts(world, e) {
@@ -216,19 +218,44 @@ export function syncBodyParts(world, e) {
   const vx = c.Velocity.x,
     vy = c.Velocity.y,
     w = c.AngularVelocity.value
+  const next = c.Shape.next,
+    ox = c.Shape.offsetX,
+    oy = c.Shape.offsetY
   const a = ang[e]
   const cs = Math.cos(a),
     sn = Math.sin(a)
-  for (let p = c.Compound.first[e]; p !== 0; p = c.Shape.next[p]) {
+  for (let p = c.Compound.first[e]; p !== 0; p = next[p]) {
     // the same arithmetic as syncParts, so both write the same bits
-    const rx = cs * c.Shape.offsetX[p] - sn * c.Shape.offsetY[p],
-      ry = sn * c.Shape.offsetX[p] + cs * c.Shape.offsetY[p]
+    const rx = cs * ox[p] - sn * oy[p],
+      ry = sn * ox[p] + cs * oy[p]
     px[p] = px[e] + rx
     py[p] = py[e] + ry
     ang[p] = a
     vx[p] = vx[e] - w[e] * ry
     vy[p] = vy[e] + w[e] * rx
     w[p] = w[e]
+  }
+}
+
+/**
+ * At the end of every step (src/loop.js): the parts of every compound body the step may have
+ * moved (awake dynamic and kinematic ones) are put where their body is now, so that a game
+ * reading a part's Position or Angle after step() (to draw it, to aim from it) gets the body's
+ * pose ∘ the part's offset, not the pose detection saw at the start of the step. Static and
+ * sleeping compounds did not move (one that fell asleep this step was synced by the sleep system
+ * as it did). Costs one membership test per compound and one rotation per moving compound;
+ * detection and queries still sync every part themselves (a system or the game may have written
+ * a body's Position or Velocity since), so the physics reads exactly the bits it read before.
+ * @param {PhysicsWorld} world
+ */
+export function syncMovedParts(world) {
+  const compounds = world.q.compounds.dense
+  if (compounds.length === 0) return
+  const awake = world.q.awake,
+    kinematic = world.q.kinematic
+  for (let i = 0; i < compounds.length; i++) {
+    const e = compounds[i]
+    if (awake.has(e) || kinematic.has(e)) syncBodyParts(world, e)
   }
 }
 

@@ -39,7 +39,7 @@ import {
 import { applyMass, checkMass, massOver, reachOf, syncBodyParts } from './compound-mass.js'
 import { removeManifoldsOfShape } from './collision/contact-store.js'
 import { dropSensorPairsOfShape, pushEvent, remapBeginManifolds } from './collision/events.js'
-import { resolveMaterial } from './materials.js'
+import { MATERIALS, resolveMaterial } from './materials.js'
 import { decomposePolygon } from './math/decompose.js'
 import { makeBox, polygonArea, polygonInertia, recenterPolygon, validatePolygon } from './math/polygon.js'
 import { defer, isLocked } from './structure.js'
@@ -64,14 +64,20 @@ import { wakeTouching } from './wake.js'
  * @property {number} [y1]
  * @property {number} [x2]
  * @property {number} [y2]
- * @property {number} [density] - kg/m² (default: the body's, else 1; sensors 0)
- * @property {number} [friction]
- * @property {number} [restitution]
- * @property {number} [restitutionThreshold]
- * @property {string | Partial<import('./materials.js').Material>} [material]
- * @property {boolean} [sensor] - report overlaps, no contact response (and no mass unless a density is given)
- * @property {number} [layer]
- * @property {number} [mask]
+ * @property {number} [density] - kg/m². Default in spawnCompound: the body's `density` option,
+ *   else the material's (the part's, else the body's), else 1. Default in addShape: the density
+ *   the body's parts share (sensor parts aside), else the body's mean density (its mass over its
+ *   parts' area); a part with a `material` of its own takes the material's. Sensor parts: 0.
+ * @property {number} [friction] - default: the body's (spawnCompound: its `friction` option, else
+ *   the material's, else 0.6; addShape: the body's friction unless the part has a `material`)
+ * @property {number} [restitution] - 0..1, default as friction (0 where spawnCompound has none)
+ * @property {number} [restitutionThreshold] - m/s, default as friction (the world's setting where
+ *   neither the body nor the material gives one)
+ * @property {string | Partial<import('./materials.js').Material>} [material] - default: the body's (spawnCompound)
+ * @property {boolean} [sensor] - report overlaps, no contact response (and no mass unless a
+ *   density is given); default: the body's `sensor` option (spawnCompound), else false
+ * @property {number} [layer] - collision layer bits (default: the body's, else 1)
+ * @property {number} [mask] - collides with these layer bits (default: the body's, else all)
  * @property {number} [color] - 0xRRGGBB (default: the body's)
  */
 
@@ -465,7 +471,9 @@ function writePart(world, where, e, p, lx, ly, scale, group) {
 /**
  * Attach a new part to compound body e (a body made by spawnCompound or spawnConcave). The part
  * is given as spawnCompound's parts are, with x, y (and angle) in the body frame from the body's
- * origin. Mass, centre of mass and inertia are recomputed from the parts: the centre moves, the
+ * origin; what it leaves out it takes from the body: the density its parts share, its friction,
+ * restitution and restitution threshold (unless the part has a material of its own), its layer,
+ * mask and colour (PartOptions). Mass, centre of mass and inertia are recomputed from the parts: the centre moves, the
  * origin, the other parts and everything attached to the body (joint anchors, the pointer's grip)
  * stay where they are in the world; the body wakes. Returns the part's entity id.
  * @param {PhysicsWorld} world @param {number} e id or handle of a compound body
@@ -482,8 +490,22 @@ export function addShape(world, e, part) {
       `${where}: body ${id}: called while the world is locked (a step between detection and the sleep update: a hook or a Detect, Substep or PostSolve system; or a bodyRemoved hook); add shapes between steps or from an Input, Forces or Events system`,
     )
   const c = world.components
-  const defaults = { friction: c.Material.friction[id], restitution: c.Material.restitution[id] }
-  const p = resolvePart(where, 'part', /** @type {Record<string, any>} */ (part), defaults)
+  const given = /** @type {Record<string, any>} */ (part)
+  // the body's values are the part's defaults, as spawnCompound's body options are its parts'
+  // (PartOptions): its collision filter, and its surface and the density its parts share
+  // (partsDensity) for each field the part's own material, if it has one, does not give
+  const m = given !== null && typeof given === 'object' ? given.material : undefined
+  /** @type {Record<string, unknown> | undefined} */
+  const own =
+    typeof m === 'string' ? (Object.hasOwn(MATERIALS, m) ? MATERIALS[m] : undefined) : (m ?? undefined)
+  /** @type {Record<string, any>} */
+  const defaults = { layer: c.CollisionFilter.layer[id], mask: c.CollisionFilter.mask[id] }
+  if (own?.friction === undefined) defaults.friction = c.Material.friction[id]
+  if (own?.restitution === undefined) defaults.restitution = c.Material.restitution[id]
+  if (own?.restitutionThreshold === undefined)
+    defaults.restitutionThreshold = c.Material.restitutionThreshold[id]
+  if (own?.density === undefined) defaults.density = partsDensity(world, id)
+  const p = resolvePart(where, 'part', given, defaults)
   const parts = shapesOf(world, id)
   if (parts.length >= MAX_PARTS)
     throw new Error(`${where}: body ${id} has ${parts.length} parts, the most a compound may have`)
@@ -496,6 +518,24 @@ export function addShape(world, e, part) {
   applyMass(world, id, mp)
   wakeTouching(world, id, s) // and what the new part overlaps (src/wake.js)
   return s
+}
+
+/**
+ * The density a part added to compound e takes when it gives none (addShape): the density of
+ * e's parts when they all share one (sensor parts aside: they weigh nothing by default), else
+ * e's mean density, its mass over its parts' area (Material.density of the body).
+ * @param {PhysicsWorld} world @param {number} e
+ */
+function partsDensity(world, e) {
+  const c = world.components
+  let rho = -1
+  for (let p = c.Compound.first[e]; p !== 0; p = c.Shape.next[p]) {
+    if (hasComponent(world, p, c.Sensor)) continue
+    const d = c.Material.density[p]
+    if (rho < 0) rho = d
+    else if (d !== rho) return c.Material.density[e]
+  }
+  return rho < 0 ? c.Material.density[e] : rho
 }
 
 /**

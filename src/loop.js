@@ -5,6 +5,7 @@
  * all run the same arithmetic: dt fixed, `substeps` solver substeps inside it.
  */
 import { commitRemovals } from 'bitecs'
+import { syncMovedParts } from './compound-mass.js'
 import { lock, unlock } from './structure.js'
 
 /**
@@ -122,6 +123,8 @@ function beginStep(world) {
 function endStep(world) {
   world.time += world.settings.dt
   world.stepCount++
+  // a compound's parts where the step left their body, for the game reading them after step()
+  syncMovedParts(world)
   // checked before the forces are cleared: a non-finite force names its body
   if (world.settings.nanGuard) checkFinite(world)
   if (world.forcesDirty) {

@@ -1,5 +1,6 @@
 import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bitecs'
 import { JOINT_POINTER } from '../components/joint.js'
+import { syncBodyParts } from '../src/compound-mass.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { pack, record, unpackInto } from '../src/snapshot-codec.js'
 import { resetSolverBody } from '../src/world.js'
@@ -144,6 +145,8 @@ function sleepMember(world, R, e, r) {
   c.PrevPosition.y[e] = c.Position.y[e]
   c.PrevAngle.value[e] = c.Angle.value[e]
   addComponent(world, e, c.Sleeping)
+  // its parts at its final pose, at rest (the end-of-step sync, src/loop.js, skips sleepers)
+  if (world.q.compounds.has(e)) syncBodyParts(world, e)
 }
 
 /**
