@@ -12,7 +12,7 @@ const GHOST = 0xb0bec5
 /**
  * Spawn the angle-space pendulum (pivot at the origin) and its bookkeeping.
  * @param {import('../src/world.js').PhysicsWorld} world
- * @param {Record<string, any>} p params: length (m), theta0 (°)
+ * @param {{ length: number, theta0: number }} p params: length (m), theta0 (°)
  */
 export function setupPendulum(world, p) {
   const e = spawnPendulum(world, {
@@ -101,7 +101,7 @@ export const PENDULUM_METRICS = {
 /**
  * The region the pendulum sweeps: the pivot at the origin, the bob on a circle of radius L
  * between ±θ0 (above the pivot when θ0 > 90°), plus room for the bob and the ghost's label.
- * @param {Record<string, any>} p
+ * @param {{ length: number, theta0: number }} p
  * @returns {import('../src/scene.js').Region}
  */
 export function pendulumView(p) {

@@ -24,17 +24,19 @@ import {
 /**
  * Options every body accepts.
  * @typedef {object} BodyOptions
- * @property {number} [x] - m (centre of mass)
- * @property {number} [y] - m
- * @property {number} [angle] - rad, clockwise on screen
- * @property {number} [vx] - m/s
- * @property {number} [vy] - m/s
- * @property {number} [omega] - rad/s
+ * @property {number} [x] - m, the body's origin (default 0): a circle's or box's centre, the
+ *   origin of a polygon's vertices (its centre of mass is placed at (x, y) + their centroid, turned
+ *   by `angle`), the origin a compound's parts are placed from (bodyPose)
+ * @property {number} [y] - m (default 0)
+ * @property {number} [angle] - rad, clockwise on screen (default 0)
+ * @property {number} [vx] - m/s (default 0)
+ * @property {number} [vy] - m/s (default 0)
+ * @property {number} [omega] - rad/s (default 0)
  * @property {'dynamic' | 'static' | 'kinematic'} [type] - default 'dynamic'
- * @property {number} [density] - kg/m² (default 1); ignored when mass is given
- * @property {number} [mass] - kg, overrides density
- * @property {number} [restitution] - 0..1 (default 0)
- * @property {number} [friction] - ≥ 0 (default 0.6)
+ * @property {number} [density] - kg/m² (default: the material's, else 1); ignored when mass is given
+ * @property {number} [mass] - kg, overrides density (a static or kinematic body has no mass)
+ * @property {number} [restitution] - 0..1 (default: the material's, else 0)
+ * @property {number} [friction] - ≥ 0 (default: the material's, else 0.6)
  * @property {string | Partial<import('./materials.js').Material>} [material] - a preset name of
  *   MATERIALS (src/materials.js) or its fields; the options given beside it win
  * @property {number} [restitutionThreshold] - m/s, approach speed below which this body does not
@@ -42,15 +44,15 @@ import {
  * @property {number} [linearDrag] - N·s/m, air friction force −c·v (default 0)
  * @property {number} [angularDrag] - N·m·s (default 0)
  * @property {number} [gravityScale] - default 1
- * @property {boolean} [bullet] - continuous collision against dynamic bodies too
- * @property {boolean} [sensor] - report overlaps, no contact response
- * @property {boolean} [sticky] - weld to whatever it first touches (perfectly inelastic)
+ * @property {boolean} [bullet] - continuous collision against dynamic bodies too (default false)
+ * @property {boolean} [sensor] - report overlaps, no contact response (default false)
+ * @property {boolean} [sticky] - weld to whatever it first touches (perfectly inelastic; default false)
  * @property {number} [layer] - collision layer bits (default 1)
  * @property {number} [mask] - collides with these layer bits (default all)
- * @property {number} [group] - same positive group always collides, same negative never
- * @property {number} [color] - 0xRRGGBB
- * @property {number} [renderLayer] - draw order
- * @property {number} [alpha] - 0..1
+ * @property {number} [group] - same positive group always collides, same negative never (default 0: no group)
+ * @property {number} [color] - 0xRRGGBB (default 0x4fc3f7 for a dynamic body, 0x8a8f98 for a static or kinematic one)
+ * @property {number} [renderLayer] - draw order, an integer in -32768..32767 (default 0)
+ * @property {number} [alpha] - 0..1 (default 1)
  * @property {boolean} [visible] - default true
  */
 
@@ -339,8 +341,9 @@ export function spawnCircle(world, o) {
 }
 
 /**
- * A point mass (no collision shape, no rotation); `radius` only sets how big it is drawn.
- * Used by particle systems such as the rope.
+ * A point mass (no collision shape, no rotation); `radius` (default 0.05 m) only sets how big it
+ * is drawn. A dynamic particle weighs `mass` (default 1 kg; it has no area, so `density` does not
+ * give it one). Used by particle systems.
  * @param {PhysicsWorld} world
  * @param {BodyOptions & { radius?: number }} o
  * @returns {number}
@@ -515,7 +518,8 @@ export function spawnCapsule(world, o) {
 }
 
 /**
- * A segment wall (capsule of radius 0 unless given).
+ * A segment wall: spawnCapsule with `type` 'static' and `radius` 0 unless given (a dynamic
+ * segment needs a radius).
  * @param {PhysicsWorld} world
  * @param {BodyOptions & { x1: number, y1: number, x2: number, y2: number, radius?: number }} o
  * @returns {number}
@@ -528,7 +532,8 @@ export function spawnSegment(world, o) {
  * The angle-space pendulum: a bob of `radius` at the end of a massless rod of `length`
  * hinged at (pivotX, pivotY), released at angle `theta` (rad, from the downward vertical,
  * positive towards +x) with angular velocity `omega`. The bob is a kinematic body: its motion
- * is prescribed by pendulumMotion, and contacts see it as infinitely heavy.
+ * is prescribed by pendulumMotion, and contacts see it as infinitely heavy. Defaults: pivot
+ * (0, 0), omega 0, radius 0.1 m, mass 1 kg (kept for the energy metrics), color 0xffb74d.
  * @param {PhysicsWorld} world
  * @param {{ pivotX?: number, pivotY?: number, length: number, theta: number, omega?: number, radius?: number, mass?: number, color?: number }} o
  * @returns {number}
@@ -655,7 +660,8 @@ function aliveBody(world, where, key, e) {
 
 /**
  * A Hooke spring between bodies a and b: stiffness k (N/m), rest length (m, default: the
- * current distance), damping along the spring on the relative velocity (N·s/m).
+ * current distance between their centres of mass), damping along the spring on the relative
+ * velocity (N·s/m, default 0), color 0xRRGGBB (default 0xcfd8dc).
  * @param {PhysicsWorld} world
  * @param {{ a: number, b: number, k: number, restLength?: number, damping?: number, color?: number }} o
  * @returns {number}

@@ -28,19 +28,19 @@ const DEG = Math.PI / 180
  * @property {number} y
  * @property {number} [width]      box, m (default 0.8)
  * @property {number} [height]     (default 1.6)
- * @property {number} [density]    kg/m² (default 1)
+ * @property {number} [density]    kg/m² (default 1; its friction and restitution are 0: the controller does the walking)
  * @property {number} [maxSpeed]   walking speed, m/s (default 6)
  * @property {number} [accel]      ground acceleration, m/s² (default 60)
  * @property {number} [airAccel]   air control, m/s² (default 25)
  * @property {number} [jumpHeight] apex above the take-off point, m (default 2.5)
  * @property {number} [maxSlope]   steepest walkable ground, rad (default 50°; 0 < maxSlope < 90°)
- * @property {number} [maxStep]    highest step climbed, m (default 0.3; 0 turns climbing off)
+ * @property {number} [maxStep]    highest step climbed, m (default 0.3; 0 turns climbing off; at most height / 2)
  * @property {number} [coyoteTime] s (default 0.1)
  * @property {number} [jumpBuffer] s (default 0.1)
  * @property {number} [layer]      collision filter, as for every body
  * @property {number} [mask]
  * @property {number} [group]
- * @property {number} [color]      render, as for every body
+ * @property {number} [color]      render, as for every body (default 0x4fc3f7)
  * @property {number} [renderLayer]
  * @property {number} [alpha]
  * @property {boolean} [visible]

@@ -96,5 +96,37 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.
 /** @typedef {import('./scene.js').SceneSpec} SceneSpec */
 /** @typedef {import('./scene.js').ParamSpec} ParamSpec */
 /** @typedef {import('./headless.js').RunOptions} RunOptions */
+/** @typedef {import('./scene.js').ParamValue} ParamValue */
+/** @typedef {import('./scene.js').Params} Params */
+/**
+ * @template {Record<string, import('./scene.js').ParamSpec>} S
+ * @typedef {import('./scene.js').ParamValues<S>} ParamValues
+ */
+/** @typedef {import('./scene.js').Region} Region */
+/** @typedef {import('./scene.js').MetricSpec} MetricSpec */
+/** @typedef {import('./scene.js').PlotSpec} PlotSpec */
+/** @typedef {import('./scene.js').DrawApi} DrawApi */
+/** @typedef {import('./scene.js').TouchControl} TouchControl */
+/** @typedef {import('./pipeline.js').Hooks} Hooks */
 /** @typedef {import('./body.js').BodyOptions} BodyOptions */
+/** @typedef {import('./compound.js').PartOptions} PartOptions */
+/** @typedef {import('./compound.js').CompoundOptions} CompoundOptions */
+/** @typedef {import('./rope.js').RopeOptions} RopeOptions */
+/** @typedef {import('./rope.js').RopeEnd} RopeEnd */
+/** @typedef {import('./materials.js').Material} Material */
 /** @typedef {import('./character.js').CharacterOptions} CharacterOptions */
+/** @typedef {import('./query.js').QueryOptions} QueryOptions */
+/** @typedef {import('./query.js').QueryShape} QueryShape */
+/** @typedef {import('./query.js').Ray} Ray */
+/** @typedef {import('./query.js').RayHit} RayHit */
+/** @typedef {import('./query.js').ShapeCastHit} ShapeCastHit */
+/** @typedef {import('./query.js').Pose} Pose */
+/** @typedef {import('./contacts.js').ContactOf} ContactOf */
+/** @typedef {import('./contacts.js').Ground} Ground */
+/** @typedef {import('./actions.js').ActionState} ActionState */
+/**
+ * @template [C=unknown]
+ * @typedef {import('./integrators/index.js').AccelFn<C>} AccelFn
+ */
+/** @typedef {import('./integrators/index.js').Stepper} Stepper */
+/** @typedef {import('./integrators/index.js').IntegratorScratch} IntegratorScratch */

@@ -156,10 +156,11 @@ function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
 
 /**
  * Distance joint: keeps the anchors `length` apart (default: their current distance). hertz 0
- * makes it rigid (a rod); hertz > 0 makes it a damped spring solved implicitly on the solver
- * (stable at any stiffness, unlike a force spring). Each anchor is a world point (anchorA,
- * anchorB), a point of its body's frame from the body's origin (localAnchorA, localAnchorB), or
- * left out (the body's origin).
+ * (the default) makes it rigid (a rod); hertz > 0 makes it a damped spring solved implicitly on
+ * the solver (stable at any stiffness, unlike a force spring), with dampingRatio ζ (default 0.7).
+ * Each anchor is a world point (anchorA, anchorB), a point of its body's frame from the body's
+ * origin (localAnchorA, localAnchorB), or left out (the body's origin). a or b may be 0, the
+ * world. The two bodies do not collide unless `collideConnected` is true (default false).
  * @param {PhysicsWorld} world
  * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, length?: number, hertz?: number, dampingRatio?: number, collideConnected?: boolean }} o
  * @returns {number} joint entity
@@ -227,7 +228,9 @@ export function spawnRopeJoint(world, o) {
 }
 
 /**
- * Revolute (pin) joint: bodies a and b share the world point (x, y) and rotate freely about it.
+ * Revolute (pin) joint: bodies a and b share the world point (x, y) and rotate freely about it
+ * (a or b may be 0, the world). They do not collide unless `collideConnected` is true (default
+ * false).
  * @param {PhysicsWorld} world
  * @param {{ a: number, b: number, x: number, y: number, collideConnected?: boolean }} o
  * @returns {number}
@@ -242,7 +245,9 @@ export function spawnRevoluteJoint(world, o) {
 }
 
 /**
- * Weld joint: a and b keep their relative position and angle (a perfectly inelastic bond).
+ * Weld joint: a and b keep their relative position and angle (a perfectly inelastic bond), held
+ * at the world point (x, y) (default: b's origin, bodyPose; a or b may be 0, the world). They do
+ * not collide unless `collideConnected` is true (default false).
  * @param {PhysicsWorld} world
  * @param {{ a: number, b: number, x?: number, y?: number, collideConnected?: boolean }} o
  * @returns {number}
@@ -260,7 +265,8 @@ export function spawnWeldJoint(world, o) {
 /**
  * Pointer (mouse) joint: pulls the grabbed point of body b (default: the target point, i.e.
  * where the pointer pressed) towards the target (x, y) with a soft spring (default 5 Hz, ζ 0.7)
- * and a force limit (default 1000·m·g, as in Box2D's samples).
+ * and a force limit (default 1000·m·g, as in Box2D's samples; g is |gravity|, 9.81 m/s² in a
+ * world without gravity). It never stops b colliding with anything.
  * @param {PhysicsWorld} world
  * @param {{ b: number, x: number, y: number, anchor?: {x: number, y: number}, hertz?: number, dampingRatio?: number, maxForce?: number }} o
  * @returns {number}

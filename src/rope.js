@@ -53,8 +53,8 @@ import { checkOptions, spawnRevoluteJoint, spawnRopeJoint } from './joints.js'
  * @property {number} [angularDrag] N·m·s per link (default 0.001: damps the links' spin, not the swing)
  * @property {number} [layer]    collision layer bits of the links (default 1)
  * @property {number} [mask]     layers the links collide with (default all)
- * @property {number} [group]    collision group of the links (negative: the rope never collides with itself)
- * @property {number} [color]    colour as 0xRRGGBB
+ * @property {number} [group]    collision group of the links (default 0; negative: the rope never collides with itself)
+ * @property {number} [color]    colour as 0xRRGGBB (default 0xd7b98e)
  * @property {boolean} [tethers] tie every link to the pinned end with a rope joint of its arc
  *   length (default true): the rope then does not stretch under a heavy load (see spawnRope)
  */

@@ -18,6 +18,25 @@ import { attachPipeline, checkState } from './pipeline.js'
  */
 
 /**
+ * A resolved parameter's value: a number, a boolean or one of a choice's strings.
+ * @typedef {number | boolean | string} ParamValue
+ */
+
+/**
+ * A scene's resolved parameters, by name (what setup, view and minSubsteps get).
+ * @typedef {Record<string, ParamValue>} Params
+ */
+
+/**
+ * The resolved values of parameters specified by S, each typed as its default is: a number, a
+ * boolean, or a string (a choice). defineScene types a scene's setup, view and minSubsteps
+ * with it, from the scene's own `params`.
+ * @template {Record<string, ParamSpec>} S
+ * @typedef {{ [K in keyof S]: S[K]['value'] extends number ? number : S[K]['value'] extends boolean ? boolean : string }} ParamValues
+ */
+
+/**
+ * @template {Params} [P=Params]  the resolved parameters setup, view and minSubsteps get
  * @typedef {object} SceneSpec
  * @property {string} id                 url-safe id ('pendulum')
  * @property {string} title
@@ -26,14 +45,14 @@ import { attachPipeline, checkState } from './pipeline.js'
  * @property {readonly import('./pipeline.js').System[]} systems   exactly what runs
  * @property {Partial<import('./settings.js').WorldSettings>} [settings]
  * @property {Record<string, ParamSpec>} [params]
- * @property {(world: import('./world.js').PhysicsWorld, params: Record<string, any>) => void} setup
+ * @property {(world: import('./world.js').PhysicsWorld, params: P) => void} setup
  * @property {(world: import('./world.js').PhysicsWorld) => Record<string, number | string | boolean>} [metrics]  HUD, tests, benchmarks
  * @property {Region} [bounds]  the box every moving body must stay inside (headless tests), m
- * @property {Region | ((params: Record<string, any>) => Region)} [view]  the region the scene lives
+ * @property {Region | ((params: P) => Region)} [view]  the region the scene lives
  *   in, m: the gallery's camera frames it on load, resize, R and fit-view (default: bounds)
  * @property {Record<string, MetricSpec>} [metricsSpec]  how the gallery shows each metric
  * @property {readonly PlotSpec[]} [plots]  live plots of metrics over simulated time (gallery)
- * @property {(params: Record<string, any>, settings: import('./settings.js').WorldSettings) => number} [minSubsteps]
+ * @property {(params: P, settings: import('./settings.js').WorldSettings) => number} [minSubsteps]
  *   fewest substeps the scene runs stably with at these params (the gallery, runScene and the
  *   `sim` CLI raise the substeps to it; loadScene alone, or runScene with minSubsteps: false, keeps
  *   the settings it is given, so a test can still step past the limit)
@@ -50,7 +69,7 @@ import { attachPipeline, checkState } from './pipeline.js'
  *   the scene's systems keep (world.resources entries: level data, trackers), for snapshots: saved
  *   with the scene and put back by restore after the systems' setup (src/snapshot-codec.js
  *   resourceState(...names) for plain data)
- * @typedef {Readonly<SceneSpec>} Scene
+ * @typedef {Readonly<SceneSpec>} Scene  a defined scene (defineScene), its parameters by name
  */
 
 /**
@@ -93,7 +112,10 @@ import { attachPipeline, checkState } from './pipeline.js'
  */
 
 /**
- * @param {SceneSpec} spec
+ * Check a scene's specification and freeze it. setup, view and minSubsteps get the scene's
+ * parameters typed from `params` (ParamValues: a number where the default is a number, …).
+ * @template {Record<string, ParamSpec>} [S={}]
+ * @param {SceneSpec<ParamValues<S>> & { params?: S }} spec
  * @returns {Scene}
  */
 export function defineScene(spec) {
@@ -131,7 +153,9 @@ export function defineScene(spec) {
     if (!plot || typeof plot.title !== 'string' || !Array.isArray(plot.series) || plot.series.length === 0)
       throw new Error(`${where}: a plot needs a title and a non-empty series list`)
   }
-  return Object.freeze({ ...spec })
+  // resolveParams gives setup exactly the names and types of `params` (ParamValues<S>), so the
+  // scene is one of every scene's type, Scene (its parameters by name)
+  return /** @type {Scene} */ (/** @type {unknown} */ (Object.freeze({ ...spec })))
 }
 
 /**
@@ -165,7 +189,7 @@ function checkRegion(where, r) {
 /**
  * The region a scene lives in for these parameters (scene.view, else scene.bounds), validated.
  * @param {Scene} scene
- * @param {Record<string, any>} [params] resolved parameters (defaults when absent)
+ * @param {Params} [params] resolved parameters (defaults when absent)
  * @returns {Region | undefined}
  */
 export function sceneView(scene, params) {
@@ -179,12 +203,12 @@ export function sceneView(scene, params) {
  * Defaults merged with overrides, each checked against its spec.
  * @param {Scene} scene
  * @param {Record<string, unknown>} [overrides]
- * @returns {Record<string, any>}
+ * @returns {Params}
  */
 export function resolveParams(scene, overrides = {}) {
   const specs = scene.params ?? {}
   const names = Object.keys(specs)
-  /** @type {Record<string, any>} */
+  /** @type {Params} */
   const out = {}
   for (const [k, p] of Object.entries(specs)) out[k] = p.value
   for (const [k, raw] of Object.entries(overrides)) {
@@ -201,6 +225,7 @@ export function resolveParams(scene, overrides = {}) {
 
 /**
  * @param {string} id @param {string} k @param {ParamSpec} p @param {unknown} raw
+ * @returns {ParamValue}
  */
 function checkParam(id, k, p, raw) {
   const where = `scene '${id}': parameter ${k}`

@@ -113,7 +113,7 @@ export function createPhysicsWorld(options = {}) {
     },
     /** the scene this world was loaded from, and its resolved parameters */
     scene: /** @type {import('./scene.js').Scene | null} */ (null),
-    params: /** @type {Record<string, any>} */ ({}),
+    params: /** @type {import('./scene.js').Params} */ ({}),
     /**
      * Generation of every entity id, bumped when the id is removed: a handle (src/body.js
      * bodyHandle) carries the generation it was made at, so a handle kept past its body's
@@ -183,7 +183,9 @@ export function createPhysicsWorld(options = {}) {
  *   pendulums: Query, springs: Query, joints: Query, sensors: Query, sticky: Query, bullets: Query,
  *   sleeping: Query, keepAwake: Query, parts: Query, compounds: Query }} Queries
  * bitECS's default sparse set keeps `dense` as a plain array (the typed-array variant is opt-in).
- * @typedef {ReturnType<typeof registerQuery> & { dense: number[] }} Query
+ * The engine's view of a bitECS query (what it reads; the query's bookkeeping stays bitECS's):
+ * `dense` the matching ids (read only: bitECS keeps it), `sparse` each id's index in it, `has`.
+ * @typedef {{ readonly dense: number[], readonly sparse: number[], has(e: number): boolean }} Query
  */
 
 /** @typedef {ReturnType<typeof createPhysicsWorld>} PhysicsWorld */

@@ -126,7 +126,7 @@ function createCtx(n) {
 
 /**
  * Accelerations of all particles at state (x, v); interleaved x/y per particle.
- * @param {ReturnType<typeof createCtx>} c
+ * @param {import('../src/resources.js').ParticleIntegration['ctx']} c
  * @param {Float64Array} x
  * @param {Float64Array} v
  * @param {Float64Array} out

@@ -1,3 +1,4 @@
+import { readFileSync } from 'node:fs'
 import { describe, expect, it } from 'vitest'
 import * as api from '../src/index.js'
 
@@ -115,8 +116,55 @@ const EXPECTED = [
   'warnOnce',
 ].sort()
 
+// bitphys/render, read from its index (importing it needs a browser: PixiJS reads navigator)
+const EXPECTED_RENDER = [
+  'createRenderBodies',
+  'mulColor',
+  'shade',
+  'loadSceneAssets',
+  'createRenderDebug',
+  'createAudioState',
+  'createPlayContactSounds',
+  'impulseGain',
+  'setMuted',
+  // the camera (src/render/camera.js)
+  'MIN_SCALE',
+  'MAX_SCALE',
+  'createCamera',
+  'fitCamera',
+  'resizeCamera',
+  'clampScale',
+  'toScreenX',
+  'toScreenY',
+  'toWorldX',
+  'toWorldY',
+  'panCamera',
+  'zoomCameraAt',
+  'wheelZoomFactor',
+].sort()
+
 describe('public API', () => {
   it('exports exactly the pinned names', () => {
     expect(Object.keys(api).sort()).toEqual(EXPECTED)
+  })
+
+  it('bitphys/render exports exactly the pinned names, each from a module that defines it', () => {
+    const src = readFileSync(new URL('../src/render/index.js', import.meta.url), 'utf8')
+    /** @type {string[]} */
+    const names = []
+    for (const m of src.matchAll(/export \{([^}]*)\} from '(\.\/[\w-]+\.js)'/g)) {
+      const from = readFileSync(new URL(`../src/render/${m[2].slice(2)}`, import.meta.url), 'utf8')
+      for (const name of m[1]
+        .split(',')
+        .map((s) => s.trim())
+        .filter(Boolean)) {
+        names.push(name)
+        expect(from, `${name} in ${m[2]}`).toMatch(
+          new RegExp(`export (async function|function|const) ${name}\\b`),
+        )
+      }
+    }
+    expect(src).not.toMatch(/export \*/)
+    expect(names.sort()).toEqual(EXPECTED_RENDER)
   })
 })

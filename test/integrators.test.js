@@ -115,7 +115,7 @@ describe('index', () => {
   ])('%s returns its accel evaluation count (%i) and makes exactly that many calls', (name, count) => {
     const scratch = createIntegratorScratch(1)
     const ctx = { calls: 0 }
-    /** @type {import('../src/integrators/index.js').AccelFn} */
+    /** @type {import('../src/integrators/index.js').AccelFn<{ calls: number }>} */
     const counting = (c, x, _v, out) => {
       c.calls++
       out[0] = -x[0]

@@ -268,7 +268,7 @@ export function clipBand(cx, cy, nx, ny, s0, s1) {
 
 /**
  * Smallest gap between the ball and any wall capsule (negative: overlapping), m.
- * @param {any} M maze resource
+ * @param {Pick<import('../resources.js').MazeState, 'walls' | 'wallRadius'>} M the maze resource (its walls)
  * @param {number} x @param {number} y @param {number} r
  */
 export function wallClearance(M, x, y, r) {

@@ -113,7 +113,7 @@ function build(world) {
   L.bodies.push(L.player)
   L.taken = L.coins.map(() => false)
   L.score = 0
-  L.lives = world.params.lives
+  L.lives = /** @type {number} */ (world.params.lives) // the scene's `lives` parameter
   L.won = false
   L.time = 0
   L.falls = 0

@@ -19,7 +19,7 @@ const MAX_SUBSTEPS = 4096
  * 2×2 step matrix: det = 1 − hγ, trace = 2 − hγ − h²ω²); for the chain ω² ≤ 4k/m (Gershgorin,
  * scenes/rope/warn-unstable-springs.js) and, by the same bound, γ ≤ (a + 4p)/m. The substep is
  * then h = dt / n with h ≤ SAFETY · h_max. Verlet and RK4 reach at least as far.
- * @param {Record<string, any>} p resolved rope parameters
+ * @param {{ k: number, mass: number, airFriction: number, innerFriction: number }} p resolved rope parameters
  * @param {{ dt: number }} settings
  * @returns {number}
  */

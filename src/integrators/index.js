@@ -28,7 +28,8 @@ import { stepVerlet } from './verlet.js'
  * Must not modify `x` or `v` (the steppers pass their own temporaries), must not depend on time,
  * and should be defined once at module level (not a closure created per tick). `ctx` is passed
  * through unchanged: put the force parameters (ω², damping, masses, ...) there.
- * @typedef {(ctx: any, x: Float64Array, v: Float64Array, out: Float64Array) => void} AccelFn
+ * @template [C=unknown] the type of ctx
+ * @typedef {(ctx: C, x: Float64Array, v: Float64Array, out: Float64Array) => void} AccelFn
  */
 
 /**
@@ -48,7 +49,8 @@ import { stepVerlet } from './verlet.js'
  */
 
 /**
- * @typedef {(n: number, x: Float64Array, v: Float64Array, h: number, accel: AccelFn, ctx: any,
+ * A stepper: ctx is whatever its accel takes.
+ * @typedef {<C>(n: number, x: Float64Array, v: Float64Array, h: number, accel: AccelFn<C>, ctx: C,
  *   scratch: IntegratorScratch) => number} Stepper
  */
 

@@ -25,8 +25,9 @@
  * @param {Float64Array} x positions, advanced in place
  * @param {Float64Array} v velocities, advanced in place
  * @param {number} h step (s)
- * @param {import('./index.js').AccelFn} accel writes a(x, v) into its `out`
- * @param {any} ctx passed to accel unchanged
+ * @template C
+ * @param {import('./index.js').AccelFn<C>} accel writes a(x, v) into its `out`
+ * @param {C} ctx passed to accel unchanged
  * @param {import('./index.js').IntegratorScratch} scratch from createIntegratorScratch(≥ n)
  * @returns {number} accel evaluations made (2)
  */

@@ -11,3 +11,25 @@ export { createRenderBodies, mulColor, shade } from './render-bodies.js'
 export { loadSceneAssets } from './assets.js'
 export { createRenderDebug } from './render-debug.js'
 export { createAudioState, createPlayContactSounds, impulseGain, setMuted } from './play-contact-sounds.js'
+// the camera: world metres ↔ canvas CSS pixels (RenderView.camera; pure math, no PixiJS)
+export {
+  MIN_SCALE,
+  MAX_SCALE,
+  createCamera,
+  fitCamera,
+  resizeCamera,
+  clampScale,
+  toScreenX,
+  toScreenY,
+  toWorldX,
+  toWorldY,
+  panCamera,
+  zoomCameraAt,
+  wheelZoomFactor,
+} from './camera.js'
+
+// Types (declarations only): import type { Camera, RenderView } from 'bitphys/render'
+/** @typedef {import('./camera.js').Camera} Camera */
+/** @typedef {import('./camera.js').Bounds} Bounds */
+/** @typedef {import('./camera.js').Insets} Insets */
+/** @typedef {import('./render-bodies.js').RenderView} RenderView */

@@ -1,12 +1,57 @@
 // A strict TypeScript (NodeNext) consumer: the declarations shipped in the tarball type every
-// export path it uses; `tsc --noEmit` must pass.
-import { type PhysicsWorld, createPhysicsWorld, runScene, spawnCircle, step } from 'bitphys'
+// export path it uses; `tsc --noEmit` must pass. It imports every export path but the render one
+// (render.ts, with pixi.js installed) and every type 'bitphys' exports, and checks that none of
+// them is, or holds, `any` (no-any.ts). test/package/run.js checks that this file names every
+// export path of package.json and every type src/index.js exports, so a new one is checked too.
+import type * as bitphys from 'bitphys'
+import {
+  type ActionState,
+  type CompoundOptions,
+  type ContactOf,
+  type Ground,
+  type PartOptions,
+  type PhysicsWorld,
+  type QueryOptions,
+  type QueryShape,
+  type RayHit,
+  type Scene,
+  addShape,
+  contactsOf,
+  createPhysicsWorld,
+  defineScene,
+  groundOf,
+  raycast,
+  runScene,
+  spawnCircle,
+  spawnCompound,
+  step,
+} from 'bitphys'
+import type * as T from 'bitphys'
+import type * as bounds from 'bitphys/bounds'
 import { spawnScreenBounds } from 'bitphys/bounds'
+import type * as headless from 'bitphys/headless'
 import { runScene as runHeadless } from 'bitphys/headless'
+import type * as joints from 'bitphys/joints'
 import { removeJoint } from 'bitphys/joints'
+import type * as scenes from 'bitphys/scenes'
 import { SCENES, getScene } from 'bitphys/scenes'
+import type * as circles from 'bitphys/scenes/circles'
+import type * as collisions from 'bitphys/scenes/collisions'
+import type * as maze from 'bitphys/scenes/maze'
+import type * as newtonsCradle from 'bitphys/scenes/newtons-cradle'
+import type * as pendulum from 'bitphys/scenes/pendulum'
+import type * as pendulumRigid from 'bitphys/scenes/pendulum-rigid'
+import type * as platformer from 'bitphys/scenes/platformer'
+import type * as pyramid from 'bitphys/scenes/pyramid'
+import type * as rain from 'bitphys/scenes/rain'
 import rope from 'bitphys/scenes/rope'
+import type * as ropeScene from 'bitphys/scenes/rope'
+import type * as ropeCrate from 'bitphys/scenes/rope-crate'
+import type * as sat from 'bitphys/scenes/sat'
+import type * as slingshot from 'bitphys/scenes/slingshot'
+import type * as systemsModule from 'bitphys/systems'
 import { rigidBodySystems } from 'bitphys/systems'
+import type { Expect, AnyMembers, IsAny } from './no-any.js'
 
 const world: PhysicsWorld = createPhysicsWorld({ dt: 1 / 120, substeps: 8, gravity: { x: 0, y: 9.81 } })
 const ball: number = spawnCircle(world, { x: 0, y: 0, radius: 0.25 })
@@ -16,3 +61,102 @@ const ids: string[] = SCENES.map((s) => s.id)
 const result = runScene(rope, { steps: 1, settings: { enableSleep: false } })
 const metrics: Record<string, number | string | boolean> = result.metrics
 void [x, ids, metrics, runHeadless, removeJoint, spawnScreenBounds, rigidBodySystems.length, getScene]
+
+// the types a game names
+const part: PartOptions = { type: 'circle', x: 1, radius: 0.2, density: 2 }
+const body: CompoundOptions = { x: 0, y: -2, shapes: [{ type: 'box', width: 1, height: 0.5 }, part] }
+const crate = spawnCompound(world, body)
+addShape(world, crate, { type: 'box', x: -1, width: 0.5, height: 0.5 })
+const opts: QueryOptions = { includeSensors: false, filter: (e: number) => e !== crate }
+const hit: RayHit | null = raycast(world, { x: 0, y: -10, dx: 0, dy: 20, ...opts })
+const probe: QueryShape = { type: 'capsule', x1: 0, y1: 0, x2: 1, y2: 0, radius: 0.1 }
+const begins: ContactOf[] = contactsOf(world, ball, 'begin')
+const ground: Ground | null = groundOf(world, ball)
+const actions: ActionState | undefined = world.resources.actions
+void [hit?.fraction, probe, begins.length, ground?.slope, actions?.names]
+
+// a scene's setup gets its parameters typed from their specs
+const scene: Scene = defineScene({
+  id: 'consumer',
+  title: 'a consumer scene',
+  systems: rigidBodySystems,
+  params: { count: { value: 3, min: 1, integer: true }, shape: { value: 'disc', options: ['disc', 'box'] } },
+  setup(w, p) {
+    const n: number = p.count
+    const s: string = p.shape
+    for (let i = 0; i < n; i++) spawnCircle(w, { x: i, y: 0, radius: s === 'disc' ? 0.2 : 0.3 })
+  },
+})
+void scene
+
+// no export of any entry point, scene or type is, or holds, any
+const worldIsNotAny: IsAny<PhysicsWorld['resources']> = false
+const paramsAreNotAny: IsAny<PhysicsWorld['params'][string]> = false
+void [worldIsNotAny, paramsAreNotAny]
+export type NoAny = [
+  Expect<AnyMembers<typeof bitphys>>,
+  Expect<AnyMembers<typeof systemsModule>>,
+  Expect<AnyMembers<typeof joints>>,
+  Expect<AnyMembers<typeof bounds>>,
+  Expect<AnyMembers<typeof headless>>,
+  Expect<AnyMembers<typeof scenes>>,
+  Expect<AnyMembers<typeof circles>>,
+  Expect<AnyMembers<typeof collisions>>,
+  Expect<AnyMembers<typeof maze>>,
+  Expect<AnyMembers<typeof newtonsCradle>>,
+  Expect<AnyMembers<typeof pendulum>>,
+  Expect<AnyMembers<typeof pendulumRigid>>,
+  Expect<AnyMembers<typeof platformer>>,
+  Expect<AnyMembers<typeof pyramid>>,
+  Expect<AnyMembers<typeof rain>>,
+  Expect<AnyMembers<typeof ropeScene>>,
+  Expect<AnyMembers<typeof ropeCrate>>,
+  Expect<AnyMembers<typeof sat>>,
+  Expect<AnyMembers<typeof slingshot>>,
+  Expect<
+    AnyMembers<{
+      PhysicsWorld: T.PhysicsWorld
+      Components: T.Components
+      WorldSettings: T.WorldSettings
+      System: T.System
+      SystemSpec: T.SystemSpec
+      SystemState: T.SystemState
+      Resources: T.Resources
+      WorldWith: T.WorldWith<{ level: { score: number } }>
+      RestoreContext: T.RestoreContext
+      SaveContext: T.SaveContext
+      Scene: T.Scene
+      SceneSpec: T.SceneSpec
+      ParamSpec: T.ParamSpec
+      RunOptions: T.RunOptions
+      ParamValue: T.ParamValue
+      Params: T.Params
+      ParamValues: T.ParamValues<{ n: { value: 1 } }>
+      Region: T.Region
+      MetricSpec: T.MetricSpec
+      PlotSpec: T.PlotSpec
+      DrawApi: T.DrawApi
+      TouchControl: T.TouchControl
+      Hooks: T.Hooks
+      BodyOptions: T.BodyOptions
+      PartOptions: T.PartOptions
+      CompoundOptions: T.CompoundOptions
+      RopeOptions: T.RopeOptions
+      RopeEnd: T.RopeEnd
+      Material: T.Material
+      CharacterOptions: T.CharacterOptions
+      QueryOptions: T.QueryOptions
+      QueryShape: T.QueryShape
+      Ray: T.Ray
+      RayHit: T.RayHit
+      ShapeCastHit: T.ShapeCastHit
+      Pose: T.Pose
+      ContactOf: T.ContactOf
+      Ground: T.Ground
+      ActionState: T.ActionState
+      AccelFn: T.AccelFn<{ k: number }>
+      Stepper: T.Stepper
+      IntegratorScratch: T.IntegratorScratch
+    }>
+  >,
+]

@@ -5,10 +5,14 @@
  *   1. runs a JavaScript consumer (consumer.mjs: every export path, a world stepped, a scene run,
  *      and bitphys/render failing for want of the optional peer pixi.js),
  *   2. runs the `bitphys-sim` bin the package declares,
- *   3. compiles a strict NodeNext TypeScript consumer (consumer.ts) that must pass, and
+ *   3. compiles a strict NodeNext TypeScript consumer (consumer.ts: skipLibCheck off, so the
+ *      declarations are checked too) that must pass: it imports every export path but the render
+ *      one, every scene, and every type src/index.js exports, and checks that none of them is or
+ *      holds `any` (no-any.ts); this script first checks that consumer.ts names them all, and
  *   4. one with a misspelt setting (misspelt.ts) that must fail, naming the key, then
  *   5. installs the optional peer pixi.js (this repository's devDependencies version) and compiles
- *      render.ts, the render entry point's types against pixi's own.
+ *      render.ts, the render entry point's types against pixi's own (every type and camera
+ *      function src/render/index.js exports, none of them `any`).
  * tsc is this repository's own (devDependencies); the consumer installs only the tarball, its
  * dependencies and, last, pixi.js. Prints the tarball's file count and size and the consumer's
  * install size without and with pixi.js.
@@ -30,12 +34,50 @@ function fail(msg) {
   throw new Error(`test:package: ${msg}`)
 }
 
+/**
+ * The type names an entry point's index exports (its `@typedef {…} Name` lines).
+ * @param {string} file @returns {string[]}
+ */
+function typedefNames(file) {
+  return [...readFileSync(join(root, file), 'utf8').matchAll(/@typedef\s+\{.*\}\s+(\w+)/g)].map((m) => m[1])
+}
+
+/**
+ * The consumers must name everything they check: consumer.ts every export path but the render
+ * one (as an import) and every type of src/index.js (as T.Name), render.ts every type and every
+ * export of src/render/index.js. A new export path, scene or type is then checked or this fails.
+ */
+function checkConsumersComplete() {
+  const consumer = readFileSync(join(here, 'consumer.ts'), 'utf8')
+  const render = readFileSync(join(here, 'render.ts'), 'utf8')
+  const missing = []
+  for (const path of Object.keys(pkg.exports)) {
+    if (path === './package.json' || path === './render') continue
+    const spec = path === '.' ? 'bitphys' : `bitphys/${path.slice(2)}`
+    if (!consumer.includes(`from '${spec}'`)) missing.push(`consumer.ts: an import from '${spec}'`)
+  }
+  for (const name of typedefNames('src/index.js'))
+    if (!consumer.includes(`T.${name}`)) missing.push(`consumer.ts: the type T.${name}`)
+  for (const name of typedefNames('src/render/index.js'))
+    if (!render.includes(`R.${name}`)) missing.push(`render.ts: the type R.${name}`)
+  const renderIndex = readFileSync(join(root, 'src/render/index.js'), 'utf8')
+  for (const block of renderIndex.matchAll(/export \{([^}]*)\}/g))
+    for (const name of block[1]
+      .split(',')
+      .map((s) => s.trim())
+      .filter(Boolean))
+      if (!new RegExp(`\\b${name}\\b`).test(render)) missing.push(`render.ts: the export ${name}`)
+  if (missing.length)
+    fail(`the TypeScript consumers do not check everything exported:\n  ${missing.join('\n  ')}`)
+}
+
 /** @param {string} dir @returns {number} bytes under dir (files only, not following links) */
 function du(dir) {
   const out = execFileSync('du', ['-sk', dir], { encoding: 'utf8' })
   return Number(out.split(/\s+/)[0]) * 1024
 }
 
+checkConsumersComplete()
 const tmp = mkdtempSync(join(os.tmpdir(), 'bitphys-package-'))
 const t0 = performance.now()
 try {
@@ -87,7 +129,7 @@ try {
   )
 
   // 3. the JavaScript consumer
-  for (const f of ['consumer.mjs', 'consumer.ts', 'misspelt.ts', 'render.ts'])
+  for (const f of ['consumer.mjs', 'consumer.ts', 'misspelt.ts', 'render.ts', 'no-any.ts'])
     copyFileSync(join(here, f), join(consumer, f))
   execFileSync(process.execPath, ['consumer.mjs'], { cwd: consumer, stdio: 'inherit' })
 
