@@ -67,9 +67,10 @@ import { wakeTouching } from './wake.js'
  * @property {number} [density] - kg/m². Default in spawnCompound: the body's `density` option,
  *   else the material's (the part's, else the body's), else 1. Default in addShape: the density
  *   the body's parts share (sensor parts aside), else the body's mean density (its mass over its
- *   parts' area); a part with a `material` of its own takes the material's. Sensor parts: 0.
+ *   parts' area), unless the part's own `material` gives one. Sensor parts: 0.
  * @property {number} [friction] - default: the body's (spawnCompound: its `friction` option, else
- *   the material's, else 0.6; addShape: the body's friction unless the part has a `material`)
+ *   the material's, else 0.6; addShape: the body's friction, unless the part's own `material`
+ *   gives one)
  * @property {number} [restitution] - 0..1, default as friction (0 where spawnCompound has none)
  * @property {number} [restitutionThreshold] - m/s, default as friction (the world's setting where
  *   neither the body nor the material gives one)
