@@ -25,7 +25,7 @@ type Builtin =
   | Promise<unknown>
 
 /** true when T is any, or holds an any within D levels of parameters, returns, properties and elements */
-export type HasAny<T, D extends number = 4> =
+export type HasAny<T, D extends number = 6> =
   IsAny<T> extends true
     ? true
     : [D] extends [never]
