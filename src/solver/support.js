@@ -40,6 +40,9 @@ export function createSupport(capacity) {
     stamp: new Uint32Array(capacity),
     member: new Uint32Array(capacity),
     placed: new Uint32Array(capacity),
+    uf: new Int32Array(capacity),
+    ufStamp: new Uint32Array(capacity),
+    grounded: new Uint32Array(capacity),
     gen: 0,
     dir: new Float64Array(5).fill(Number.NaN),
     bodies: new Int32Array(capacity),
@@ -63,6 +66,11 @@ export function createSupport(capacity) {
  * @property {Uint32Array} stamp       e was seen in generation `gen`
  * @property {Uint32Array} member      e is a dynamic body of this step's contacts (generation `gen`)
  * @property {Uint32Array} placed      e is in this step's order (generation `gen`)
+ * @property {Int32Array} uf           union-find parent of e over this step's contacts (valid where
+ *                                     ufStamp[e] is `gen`)
+ * @property {Uint32Array} ufStamp
+ * @property {Uint32Array} grounded    a union-find root whose bodies touch a static or kinematic body,
+ *                                     through contacts (generation `gen`)
  * @property {number} gen
  * @property {Float64Array} dir        the gravity g the direction was found for (x, y), |g|, and g/|g| (x, y)
  * @property {Int32Array} bodies       the dynamic bodies of this step's contacts
@@ -147,6 +155,8 @@ export function computeSupport(S, C, count, px, py, mass, invMass, g) {
   prefixSum(S.start, n)
   bucketLinks(S.linkOrder, S.start, S.rank, S.upper, nl)
   passLoads(S.linkOrder, S.upper, S.lower, S.weight, S.supported, S.supports, mass, nl)
+  groundContacts(S.uf, S.ufStamp, S.grounded, gen, C.bodyA, C.bodyB, count, invMass)
+  dropUngrounded(S.order, S.supported, S.uf, S.ufStamp, S.grounded, gen, n)
   return S.supported
 }
 
@@ -324,6 +334,68 @@ function passLoads(linkOrder, upper, lower, weight, supported, supports, mass, n
     const up = upper[l]
     const total = supports[up]
     supported[lower[l]] += ((mass[up] + supported[up]) * weight[l]) / (total > 1 ? total : 1)
+  }
+}
+
+/**
+ * Union-find root of body e (entries stamped by gen), with path halving.
+ * @param {Int32Array} uf @param {Uint32Array} stamp @param {number} gen @param {number} e
+ */
+function findRoot(uf, stamp, gen, e) {
+  if (stamp[e] !== gen) {
+    stamp[e] = gen
+    uf[e] = e
+    return e
+  }
+  while (uf[e] !== e) {
+    const up = uf[uf[e]]
+    uf[e] = up
+    e = up
+  }
+  return e
+}
+
+/**
+ * Groups the dynamic bodies of manifolds [0, count) that touch each other (through any chain of
+ * contacts, at any angle, speculative ones included) and marks the groups that touch a static or
+ * kinematic body: those are grounded (see dropUngrounded).
+ * @param {Int32Array} uf @param {Uint32Array} stamp @param {Uint32Array} grounded @param {number} gen
+ * @param {Int32Array} bodyA @param {Int32Array} bodyB @param {number} count @param {Float64Array} invMass
+ */
+function groundContacts(uf, stamp, grounded, gen, bodyA, bodyB, count, invMass) {
+  for (let i = 0; i < count; i++) {
+    const a = bodyA[i],
+      b = bodyB[i]
+    const fa = invMass[a] === 0,
+      fb = invMass[b] === 0
+    if (fa && fb) continue
+    if (fa || fb) {
+      grounded[findRoot(uf, stamp, gen, fa ? b : a)] = gen
+      continue
+    }
+    const ra = findRoot(uf, stamp, gen, a),
+      rb = findRoot(uf, stamp, gen, b)
+    if (ra === rb) continue
+    uf[rb] = ra
+    if (grounded[rb] === gen) grounded[ra] = gen
+  }
+}
+
+/**
+ * Mass scaling is shock propagation: a body solved as m + M in its support contacts moves as if
+ * heavier, and the momentum its real mass would have taken goes down the pile to the ground. A
+ * body whose contacts reach nothing fixed has no ground to take it: a rope's link under a crate,
+ * held by its pins and tethers, solved as the crate's mass pushed the crate off with impulses its
+ * own mass could not answer, and a swinging crate gained more than its swing energy. Such a body
+ * is solved with its own mass: its load is dropped. A pile on the ground touches it through
+ * its contacts, whatever their angles, so its loads do not flicker as its normals turn.
+ * @param {Int32Array} order @param {Float64Array} supported @param {Int32Array} uf
+ * @param {Uint32Array} stamp @param {Uint32Array} grounded @param {number} gen @param {number} n
+ */
+function dropUngrounded(order, supported, uf, stamp, grounded, gen, n) {
+  for (let r = 0; r < n; r++) {
+    const e = order[r]
+    if (supported[e] > 0 && grounded[findRoot(uf, stamp, gen, e)] !== gen) supported[e] = 0
   }
 }
 
