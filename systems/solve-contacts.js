@@ -147,7 +147,10 @@ function prepareContacts(world, h) {
   // computed in the loops below): until V8 compiles it, the interpreter would box each one
   // (docs/architecture.md, "Hot loops").
   // null without gravity: mass scaling needs a direction
-  const sup = S.massScaling ? computeSupport(R.support, C, n, P.x, P.y, mass, invMass, world.gravity) : null
+  const J = world.components.Joint
+  const sup = S.massScaling
+    ? computeSupport(R.support, C, n, P.x, P.y, mass, invMass, world.gravity, J.a, J.b, world.q.joints.dense)
+    : null
   // Push-out shared among deep overlaps: a body pushed out of n deep overlaps at once (bodies
   // spawned on top of each other) gets maxPushout / n from each, so it leaves at about
   // maxPushout in total instead of n times it (1000 coincident circles reached 265 m/s).

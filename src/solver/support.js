@@ -40,6 +40,8 @@ export function createSupport(capacity) {
     stamp: new Uint32Array(capacity),
     member: new Uint32Array(capacity),
     placed: new Uint32Array(capacity),
+    jf: new Int32Array(capacity),
+    jfStamp: new Uint32Array(capacity),
     uf: new Int32Array(capacity),
     ufStamp: new Uint32Array(capacity),
     grounded: new Uint32Array(capacity),
@@ -66,6 +68,9 @@ export function createSupport(capacity) {
  * @property {Uint32Array} stamp       e was seen in generation `gen`
  * @property {Uint32Array} member      e is a dynamic body of this step's contacts (generation `gen`)
  * @property {Uint32Array} placed      e is in this step's order (generation `gen`)
+ * @property {Int32Array} jf           union-find parent of e over the joints between dynamic bodies
+ *                                     (valid where jfStamp[e] is `gen`)
+ * @property {Uint32Array} jfStamp
  * @property {Int32Array} uf           union-find parent of e over this step's contacts (valid where
  *                                     ufStamp[e] is `gen`)
  * @property {Uint32Array} ufStamp
@@ -94,9 +99,11 @@ export function createSupport(capacity) {
  * @param {Float64Array} mass kg (0 or unused for static bodies)
  * @param {Float64Array} invMass 0 for static and kinematic bodies
  * @param {{ x: number, y: number }} g gravity (its direction is "down")
+ * @param {Int32Array} [ja] @param {Int32Array} [jb] the joints' bodies (Joint.a, Joint.b)
+ * @param {ArrayLike<number>} [jointIds] the joints (none: no body is joined to another)
  * @returns {Float64Array | null} S.supported, or null when g is zero (no direction to carry loads along)
  */
-export function computeSupport(S, C, count, px, py, mass, invMass, g) {
+export function computeSupport(S, C, count, px, py, mass, invMass, g, ja, jb, jointIds) {
   const gen = (S.gen = (S.gen + 1) >>> 0 || 1)
   // each loop alone in its function, which computes g's direction itself: computed here, in code
   // run once a step, the interpreter would box it (docs/architecture.md, "Hot loops")
@@ -135,7 +142,17 @@ export function computeSupport(S, C, count, px, py, mass, invMass, g) {
     S.weight = new Float64Array(2 * C.capacity)
   }
   S.start.fill(0, 0, n + 1)
+  // links between two bodies of one joint group resting on nothing fixed carry no load (see
+  // joinedApart); a scene without joints pays nothing for it
+  const joined = jointIds !== undefined && jointIds.length > 0 && ja !== undefined && jb !== undefined
+  if (joined) {
+    groundContacts(S.uf, S.ufStamp, S.grounded, gen, C.bodyA, C.bodyB, count, invMass)
+    joinGroups(S.jf, S.jfStamp, gen, ja, jb, jointIds, invMass)
+  }
   const nl = findLinks(
+    S,
+    joined,
+    gen,
     S.rank,
     S.supports,
     S.upper,
@@ -155,8 +172,6 @@ export function computeSupport(S, C, count, px, py, mass, invMass, g) {
   prefixSum(S.start, n)
   bucketLinks(S.linkOrder, S.start, S.rank, S.upper, nl)
   passLoads(S.linkOrder, S.upper, S.lower, S.weight, S.supported, S.supports, mass, nl)
-  groundContacts(S.uf, S.ufStamp, S.grounded, gen, C.bodyA, C.bodyB, count, invMass)
-  dropUngrounded(S.order, S.supported, S.uf, S.ufStamp, S.grounded, gen, n)
   return S.supported
 }
 
@@ -280,12 +295,31 @@ const SUPPORT_FULL = Math.SQRT1_2
 /**
  * The support links of manifolds [0, count) (into upper, lower, weight; counted per upper body's
  * rank in start, shifted by one); returns how many. dir: SupportScratch.dir, found by collectBodies.
+ * Links that joinedApart rules out are left out (only when `joined`: the step has joints).
+ * @param {SupportScratch} S @param {boolean} joined @param {number} gen
  * @param {Int32Array} rank @param {Float64Array} supports @param {Int32Array} upper @param {Int32Array} lower
  * @param {Float64Array} weight @param {Int32Array} start @param {Float64Array} dir @param {Int32Array} bodyA
  * @param {Int32Array} bodyB @param {Float64Array} nx @param {Float64Array} ny @param {number} count
  * @param {Float64Array} invMass
  */
-function findLinks(rank, supports, upper, lower, weight, start, dir, bodyA, bodyB, nx, ny, count, invMass) {
+function findLinks(
+  S,
+  joined,
+  gen,
+  rank,
+  supports,
+  upper,
+  lower,
+  weight,
+  start,
+  dir,
+  bodyA,
+  bodyB,
+  nx,
+  ny,
+  count,
+  invMass,
+) {
   let nl = 0
   for (let i = 0; i < count; i++) {
     const cg = nx[i] * dir[3] + ny[i] * dir[4]
@@ -296,6 +330,7 @@ function findLinks(rank, supports, upper, lower, weight, start, dir, bodyA, body
     const lo = cg > 0 ? bodyB[i] : bodyA[i]
     if (invMass[up] === 0) continue
     if (invMass[lo] !== 0 && rank[lo] <= rank[up]) continue // not below it after all
+    if (joined && invMass[lo] !== 0 && joinedApart(S, gen, up, lo)) continue
     supports[up] += wl
     if (invMass[lo] === 0) continue
     upper[nl] = up
@@ -358,7 +393,7 @@ function findRoot(uf, stamp, gen, e) {
 /**
  * Groups the dynamic bodies of manifolds [0, count) that touch each other (through any chain of
  * contacts, at any angle, speculative ones included) and marks the groups that touch a static or
- * kinematic body: those are grounded (see dropUngrounded).
+ * kinematic body: those are grounded (see joinedApart).
  * @param {Int32Array} uf @param {Uint32Array} stamp @param {Uint32Array} grounded @param {number} gen
  * @param {Int32Array} bodyA @param {Int32Array} bodyB @param {number} count @param {Float64Array} invMass
  */
@@ -382,21 +417,38 @@ function groundContacts(uf, stamp, grounded, gen, bodyA, bodyB, count, invMass) 
 }
 
 /**
- * Mass scaling is shock propagation: a body solved as m + M in its support contacts moves as if
- * heavier, and the momentum its real mass would have taken goes down the pile to the ground. A
- * body whose contacts reach nothing fixed has no ground to take it: a rope's link under a crate,
- * held by its pins and tethers, solved as the crate's mass pushed the crate off with impulses its
- * own mass could not answer, and a swinging crate gained more than its swing energy. Such a body
- * is solved with its own mass: its load is dropped. A pile on the ground touches it through
- * its contacts, whatever their angles, so its loads do not flicker as its normals turn.
- * @param {Int32Array} order @param {Float64Array} supported @param {Int32Array} uf
- * @param {Uint32Array} stamp @param {Uint32Array} grounded @param {number} gen @param {number} n
+ * Union along the joints between two dynamic bodies (a joint to the world or to a static or
+ * kinematic body joins nothing: two ropes hanging from one beam are two groups).
+ * @param {Int32Array} uf @param {Uint32Array} stamp @param {number} gen @param {Int32Array} ja
+ * @param {Int32Array} jb @param {ArrayLike<number>} ids @param {Float64Array} invMass
  */
-function dropUngrounded(order, supported, uf, stamp, grounded, gen, n) {
-  for (let r = 0; r < n; r++) {
-    const e = order[r]
-    if (supported[e] > 0 && grounded[findRoot(uf, stamp, gen, e)] !== gen) supported[e] = 0
+function joinGroups(uf, stamp, gen, ja, jb, ids, invMass) {
+  for (let i = 0; i < ids.length; i++) {
+    const a = ja[ids[i]],
+      b = jb[ids[i]]
+    if (invMass[a] === 0 || invMass[b] === 0) continue
+    const ra = findRoot(uf, stamp, gen, a),
+      rb = findRoot(uf, stamp, gen, b)
+    if (ra !== rb) uf[rb] = ra
   }
+}
+
+/**
+ * Whether the support link from `up` down to the dynamic body `lo` must carry no load: the two are
+ * joined (through any chain of joints) and `lo` rests on nothing fixed. Mass scaling is shock
+ * propagation: `lo` solved as its mass plus the load pushes what rests on it as if heavier, and
+ * the ground takes the momentum its real mass would have. When `lo` is a link of the rope or
+ * chain `up` hangs from, nothing fixed is under it; only its pins and tethers hold it, and they
+ * pull `up` back onto it: the contact pushed a swinging crate off its rope with momentum nothing
+ * paid for, and the pins returned it (a 50 kg crate on a 30-link rope released sideways gained
+ * 119% of m·g·L; test/rope-swing-energy.test.js). A rope lying on the ground, or a crate resting
+ * on a rope it is not tied to (a hammock), keeps the scaling: without it a 50 kg crate sank
+ * through a rope on the floor, and a 10 kg crate through a rope bridge.
+ * @param {SupportScratch} S @param {number} gen @param {number} up @param {number} lo
+ */
+function joinedApart(S, gen, up, lo) {
+  if (findRoot(S.jf, S.jfStamp, gen, up) !== findRoot(S.jf, S.jfStamp, gen, lo)) return false
+  return S.grounded[findRoot(S.uf, S.ufStamp, gen, lo)] !== gen
 }
 
 /**
