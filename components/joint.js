@@ -36,6 +36,8 @@ export const JOINT_ROPE = 5
  * | referenceAngle           | rad  | weld: angle b − angle a to keep |
  * | targetX, targetY         | m    | pointer joint target (written by dragPointer each step) |
  * | maxForce                 | N    | pointer joint force limit |
+ * | rope                     |      | spawnRope's key of the rope this pin or tether belongs to (0: none) |
+ * | ropeLo, ropeHi           |      | the rope's pin points it spans: a pin its own point (lo = hi), a tether the pins between its two ends; removing a pin removes the rope's tethers that span its point (src/remove.js) |
  * Solver state (solveJoints only): rAx, rAy, rBx, rBy (the anchors from each body's centre of
  * mass, world frame, at step start: R·(local − LocalCenter), made once a step), dcx, dcy
  * (centre B − centre A at step start), impulseX, impulseY, impulseAxial, impulseAngular
@@ -59,6 +61,9 @@ export function createJointStore(capacity) {
     targetX: f(),
     targetY: f(),
     maxForce: f(),
+    rope: f(),
+    ropeLo: new Int32Array(capacity),
+    ropeHi: new Int32Array(capacity),
     rAx: f(),
     rAy: f(),
     rBx: f(),

@@ -142,6 +142,8 @@ function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
   J.targetX[e] = type === JOINT_POINTER ? pa[0] : pb[0]
   J.targetY[e] = type === JOINT_POINTER ? pa[1] : pb[1]
   J.maxForce[e] = maxForce
+  J.rope[e] = 0 // spawnRope marks its pins and tethers
+  J.ropeLo[e] = J.ropeHi[e] = 0
   J.rAx[e] = J.rAy[e] = J.rBx[e] = J.rBy[e] = J.dcx[e] = J.dcy[e] = 0
   J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
   if (!o.collideConnected && a !== 0 && b !== 0) {

@@ -7,6 +7,7 @@
  * removeShape.
  */
 import { commitRemovals, hasComponent, removeEntity } from 'bitecs'
+import { JOINT_REVOLUTE, JOINT_ROPE } from '../components/joint.js'
 import { entityId, wakeBody } from './body.js'
 import { pairKey, removeManifoldsOf } from './collision/contact-store.js'
 import {
@@ -118,6 +119,8 @@ function removeLocked(world, e) {
   const attached = []
   for (const s of world.q.springs.dense) if (c.Spring.a[s] === e || c.Spring.b[s] === e) attached.push(s)
   for (const j of world.q.joints.dense) if (c.Joint.a[j] === e || c.Joint.b[j] === e) attached.push(j)
+  // a rope cut here frees what hangs below: its tethers across the removed pins go too
+  for (let k = 0, n = attached.length; k < n; k++) cutTethers(world, attached[k], attached)
   for (const x of attached) {
     for (let i = 0; i < removed.length; i++) removed[i](world, x)
     world.generation[x]++
@@ -145,6 +148,10 @@ export function removeJointEntity(world, e) {
   const J = world.components.Joint
   const a = J.a[e],
     b = J.b[e]
+  /** @type {number[]} */
+  const cut = []
+  cutTethers(world, e, cut)
+  const gens = cut.map((t) => world.generation[t])
   const removed = world.pipeline ? world.pipeline.hooks.bodyRemoved : []
   for (let i = 0; i < removed.length; i++) removed[i](world, e)
   world.generation[e]++
@@ -163,4 +170,29 @@ export function removeJointEntity(world, e) {
   }
   if (a !== 0) wakeBody(world, a)
   if (b !== 0) wakeBody(world, b)
+  // the rope's tethers across a removed pin (cutTethers); each is a rope joint, which cuts nothing
+  // (unless a bodyRemoved hook removed one meanwhile)
+  for (let k = 0; k < cut.length; k++)
+    if (world.generation[cut[k]] === gens[k]) removeJointEntity(world, cut[k])
+}
+
+/**
+ * A rope's tethers (src/rope.js) tie each link to the rope's pinned end past the pins between
+ * them, so a rope whose pin goes (removeJoint, or removeBody of a link, which drops its pins)
+ * would still hang everything below the cut from the tethers that span it. Those tethers go
+ * with the pin: appended to `out` (once) when j is a pin of a rope (Joint.rope, ropeLo: the
+ * pin's point), every live tether of the same rope whose span [ropeLo, ropeHi] holds that point.
+ * @param {PhysicsWorld} world @param {number} j a live joint id @param {number[]} out
+ */
+function cutTethers(world, j, out) {
+  const J = world.components.Joint
+  // (an id of the attached list may be a spring's, whose Joint slots are stale)
+  if (!hasComponent(world, j, world.components.Joint)) return
+  const key = J.rope[j]
+  if (key === 0 || J.type[j] !== JOINT_REVOLUTE) return
+  const p = J.ropeLo[j]
+  for (const t of world.q.joints.dense) {
+    if (J.rope[t] !== key || J.type[t] !== JOINT_ROPE || J.ropeLo[t] > p || J.ropeHi[t] < p) continue
+    if (!out.includes(t)) out.push(t)
+  }
 }

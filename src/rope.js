@@ -15,11 +15,14 @@
  * it would need about 20 substeps per step and still not collide with anything. Neighbouring links
  * do not collide (each pin registers its pair as no-collide); links further apart do, so a rope
  * that coils on the floor does not pass through itself (pass a negative `group` to turn that off).
- * A body pinned to an end does not collide with the second link from that end either: the pins
- * pull the two into each other while their contact pushes them apart, and the impulses both
- * accumulate until the pair parts and the warm start releases them (a crate dropped into its slack
- * rope gained over 1 J after the catch, up to 7 kJ, in 8 of 24 starts 0.7 mm apart; none without
- * that pair, test/rope.test.js).
+ * A body pinned to an end does not collide with the second link from that end either. That pair
+ * was added when a crate dropped into its slack rope gained up to 7 kJ after the catch; the cause
+ * was the contact solver's mass scaling, which solved the link as if it carried the crate while
+ * only its pins held it (src/solver/support.js, joinedApart). With that fixed the pair is no longer
+ * needed for energy (the 24 drops of test/rope.test.js gain at most 0.44 J without it, a swing of
+ * the crate, not a growth), but it keeps the crate off the link its own pin folds against it.
+ * A rope is cut by removing any of its links or pins: the tethers that span the cut go with them
+ * (src/remove.js), so what hung below falls.
  *
  * Every option is validated before the world is touched (including whether the world has room
  * for the links and pins), so a bad call throws naming the function, field and value and leaves
@@ -188,7 +191,7 @@ function layout(ax, ay, bx, by, length, n, g) {
  * its origin, so addShape / removeShape on the body leave the rope's end where it is.
  * The links are dynamic capsules of `radius` and `density`; neighbours do not collide, the rest
  * of the world does. Remove it with removeRope (or remove its links one by one: removeBody drops
- * the pins that hold a link).
+ * the pins that hold a link, and the tethers across them).
  * @param {PhysicsWorld} world
  * @param {RopeOptions} o
  * @returns {{ links: number[], joints: number[], tethers: number[], length: number }} the link
@@ -304,7 +307,38 @@ export function spawnRope(world, o) {
       )
     }
   }
+  markRope(world, joints, tetherJoints, !A.free, !B.free, n)
   return { links, joints, tethers: tetherJoints, length }
+}
+
+/**
+ * Marks the rope's pins and tethers (Joint.rope, ropeLo, ropeHi), so that a cut frees what hangs
+ * below it (src/remove.js, cutTethers). The rope's key is its first pin's id and generation (no
+ * other rope's can equal it: an id is reused only with its generation bumped). A pin spans its
+ * own point (0 … n along the rope); a tether spans the pins between the pinned end and the link
+ * (or end body) it ties: from `from`, the tether to link i − 1 spans pins 0 … i − 1 (and the one
+ * to the end body all n + 1); from `to` (when `from` is free), the one to link n − i spans
+ * pins n − i + 1 … n.
+ * @param {PhysicsWorld} world @param {number[]} joints @param {number[]} tethers
+ * @param {boolean} pinA `from` is pinned (the tethers run from it) @param {boolean} pinB `to` is pinned
+ * @param {number} n links
+ */
+function markRope(world, joints, tethers, pinA, pinB, n) {
+  const J = world.components.Joint
+  const key = joints[0] + world.settings.capacity * world.generation[joints[0]]
+  for (let k = 0; k < joints.length; k++) {
+    const j = joints[k]
+    J.rope[j] = key
+    // joints[0] is the pin at point 0 when `from` is pinned, else the one at point 1
+    J.ropeLo[j] = J.ropeHi[j] = pinA ? k : k + 1
+  }
+  for (let k = 0; k < tethers.length; k++) {
+    const t = tethers[k]
+    const i = k + 1 // the tether to the end of the i-th link from the root
+    J.rope[t] = key
+    J.ropeLo[t] = pinA ? 0 : n - i + 1
+    J.ropeHi[t] = pinA ? (i === n && pinB ? n : i - 1) : n
+  }
 }
 
 /**

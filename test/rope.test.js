@@ -295,10 +295,11 @@ describe('rope lifecycle', () => {
     for (const j of w.q.joints.dense) expect(J.a[j] !== crate && J.b[j] !== crate).toBe(true)
     stepN(w, 120) // the rope swings free and hangs
     for (const l of rope.links) expect(Number.isFinite(w.components.Position.y[l])).toBe(true)
-    // the removed link takes its two pins and its tether with it
+    // the removed link takes its two pins with it, and the tethers across them (to links 3 … 6;
+    // the crate's went with the crate): what hung below the cut falls (test/rope-cut.test.js)
     const before = w.q.joints.dense.length
     removeBody(w, rope.links[3])
-    expect(w.q.joints.dense.length).toBe(before - 3)
+    expect(w.q.joints.dense.length).toBe(before - 6)
     stepN(w, 60)
     removeRope(w, rope) // links already gone are skipped
     expect(w.q.joints.dense.length).toBe(0)
