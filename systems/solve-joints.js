@@ -37,10 +37,11 @@ export const solveJoints = defineSystem({
     const c = world.components
     const sb = world.solverBodies
     world.resources.jointSolver = {
-      /** the world's rigid-joint softness this step: biasRate, massScale, impulseScale */
-      jointSoft: new Float64Array(3),
-      /** the inputs jointSoft was computed for: jointHertz, jointDampingRatio, substep (NaN: none yet) */
-      jointSoftIn: new Float64Array(3).fill(Number.NaN),
+      /** the world's rigid-joint softness this step: biasRate, massScale, impulseScale, and the
+       * fastest a pin to a fixed body corrects its error (m/s, FIXED_PIN_PUSH) */
+      jointSoft: new Float64Array(4),
+      /** the inputs jointSoft was computed for: jointHertz, jointDampingRatio, substep, lengthUnit (NaN: none yet) */
+      jointSoftIn: new Float64Array(4).fill(Number.NaN),
       /** ROW doubles per active joint, in solve order */
       rows: new Float64Array(ROW * 64),
       /** bodies a, b of each row */
@@ -134,6 +135,21 @@ function weldOnTouch(world, a, b, i) {
   const y = world.components.Position.y[a] + C.anchorAy[2 * i]
   spawnWeldJoint(world, { a, b, x, y })
 }
+
+/**
+ * The fastest a revolute or weld joint between a body and a fixed one (the world, a static or a
+ * kinematic body) corrects its position error, m/s per length unit (the contacts' push-out limit,
+ * settings.maxPushout, has the same default). The soft bias is biasRate·C, about 105/s × C at
+ * jointHertz 60. A rope pulled past its length by a kinematic hand cannot be satisfied (no pin
+ * can move the hand or the anchor): its pins asked for up to 200 m/s, moved the end links by more
+ * than their length in one substep, and threw the links about at up to 35 m/s for as long as the
+ * hand held still. Capped, the pin to the hand gives way instead (README, "Known limits"; it
+ * stays stretched between the hand and the end link) and the rope hangs on at its length. Errors
+ * under 3 cm are untouched, and so are pins between two dynamic bodies: capped, they could not
+ * hold a load much heavier than their links (a 1 kg crate left on the last two pins of its rope
+ * crept down at 0.14 m/s), nor could the rope joints and distance joints that carry loads.
+ */
+const FIXED_PIN_PUSH = 3
 
 /** Largest frequency, as a fraction of the substep rate, at which rigid joints may hold one body. */
 const JOINT_BUDGET = 0.25
@@ -268,11 +284,18 @@ function writeJointRows(
   for (let i = 0; i < ids.length; i++) {
     // the world's rigid-joint softness, recomputed when its inputs change (a settings change); in
     // the loop, not before the call (see prepareJoints), and at every joint, as systems/solve-contacts.js's writeRows
-    if (jsIn[0] !== S.jointHertz || jsIn[1] !== S.jointDampingRatio || jsIn[2] !== h) {
+    if (
+      jsIn[0] !== S.jointHertz ||
+      jsIn[1] !== S.jointDampingRatio ||
+      jsIn[2] !== h ||
+      jsIn[3] !== S.lengthUnit
+    ) {
       jsIn[0] = S.jointHertz
       jsIn[1] = S.jointDampingRatio
       jsIn[2] = h
+      jsIn[3] = S.lengthUnit
       writeSoftness(js, 0, Math.min(S.jointHertz, 0.25 / h), S.jointDampingRatio, h)
+      js[3] = FIXED_PIN_PUSH * S.lengthUnit
     }
     const e = ids[i]
     const a = J.a[e],
@@ -508,6 +531,7 @@ function warmStartRows(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, distance
 function solveAll(world, h, useBias) {
   const R = jointSolverShape(world)
   const { segType, segStart, rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs } = R
+  const maxPush = R.jointSoft[3]
   if (R.trees.nodeCount > 0) solveWeldTrees(R, useBias)
   // each type's loop alone in its function, handed its arrays (docs/architecture.md, "Hot loops")
   for (let s = 0; s < R.segCount; s++) {
@@ -517,7 +541,7 @@ function solveAll(world, h, useBias) {
     if (t === JOINT_DISTANCE) solveDistance(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, useBias)
     else if (t === JOINT_REVOLUTE || t === JOINT_WELD) {
       const weld = t === JOINT_WELD
-      if (useBias) solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld)
+      if (useBias) solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld, maxPush)
       else relaxPoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld)
     } else if (t === JOINT_POINTER) solvePointer(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h)
     else if (t === JOINT_ROPE) solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias)
@@ -647,9 +671,10 @@ function solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias) 
  * @param {Float64Array} rows @param {Int32Array} ab @param {Float64Array} vx @param {Float64Array} vy
  * @param {Float64Array} w @param {Float64Array} ang @param {Float64Array} dpx @param {Float64Array} dpy
  * @param {Float64Array} dqc @param {Float64Array} dqs @param {number} r0 @param {number} r1
- * @param {boolean} weld
+ * @param {boolean} weld @param {number} maxPush the largest bias of a point pinned to a fixed body,
+ * m/s (FIXED_PIN_PUSH)
  */
-function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld) {
+function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld, maxPush) {
   for (let r = r0; r < r1; r++) {
     const o = ROW * r
     // a weld of a tree was solved exactly by solveWeldTrees
@@ -682,8 +707,18 @@ function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld) 
     const cy = vy[b] + wB * rBx - vy[a] - wA * rAx
     const sx = dpx[b] - dpx[a] + rows[o + DCX] + rBx - rAx
     const sy = dpy[b] - dpy[a] + rows[o + DCY] + rBy - rAy
-    const bx = cx + br * sx,
-      by = cy + br * sy
+    // the bias br·s; to a fixed body, its length capped at maxPush (tested squared: no root unless
+    // it is past it)
+    let ex = br * sx,
+      ey = br * sy
+    const e2 = ex * ex + ey * ey
+    if (e2 > maxPush * maxPush && (mA === 0 || mB === 0)) {
+      const f = maxPush / Math.sqrt(e2)
+      ex *= f
+      ey *= f
+    }
+    const bx = cx + ex,
+      by = cy + ey
     const k11 = mA + mB + rAy * rAy * iA + rBy * rBy * iB
     const k12 = -rAy * rAx * iA - rBy * rBx * iB
     const k22 = mA + mB + rAx * rAx * iA + rBx * rBx * iB
