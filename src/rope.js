@@ -307,13 +307,16 @@ export function spawnRope(world, o) {
       )
     }
   }
-  markRope(world, joints, tetherJoints, !A.free, !B.free, n)
+  // a rope without tethers has nothing to cut and its pins carry its load (FIXED_PIN_PUSH in
+  // systems/solve-joints.js): left unmarked
+  if (tethers) markRope(world, joints, tetherJoints, !A.free, !B.free, n)
   return { links, joints, tethers: tetherJoints, length }
 }
 
 /**
- * Marks the rope's pins and tethers (Joint.rope, ropeLo, ropeHi), so that a cut frees what hangs
- * below it (src/remove.js, cutTethers). The rope's key is its first pin's id and generation (no
+ * Marks a tethered rope's pins and tethers (Joint.rope, ropeLo, ropeHi), so that a cut frees what
+ * hangs below it (src/remove.js, cutTethers) and the joint solver knows the pins that carry no
+ * load (systems/solve-joints.js, FIXED_PIN_PUSH). The rope's key is its first pin's id and generation (no
  * other rope's can equal it: an id is reused only with its generation bumped). A pin spans its
  * own point (0 … n along the rope); a tether spans the pins between the pinned end and the link
  * (or end body) it ties: from `from`, the tether to link i − 1 spans pins 0 … i − 1 (and the one

@@ -102,7 +102,7 @@ function jointSolverShape(world) {
 /** @typedef {import('../src/world.js').PhysicsWorld} PW */
 
 // Row fields (doubles per joint). Anchors and the centre offset are world-frame at step start.
-const ROW = 22
+const ROW = 23
 const RAX = 0,
   RAY = 1,
   RBX = 2,
@@ -124,7 +124,10 @@ const RAX = 0,
   SPRING = 18,
   REF = 19,
   MAXF = 20,
-  TREE = 21
+  TREE = 21,
+  // the largest bias of a point joint (m/s; Infinity: none): FIXED_PIN_PUSH for a tethered rope's
+  // pin to a fixed body
+  PUSHCAP = 22
 
 /**
  * @param {import('../src/world.js').PhysicsWorld} world @param {number} a @param {number} b @param {number} i manifold index
@@ -137,17 +140,19 @@ function weldOnTouch(world, a, b, i) {
 }
 
 /**
- * The fastest a revolute or weld joint between a body and a fixed one (the world, a static or a
- * kinematic body) corrects its position error, m/s per length unit (the contacts' push-out limit,
+ * The fastest a tethered rope's pin to a fixed body (the world, a static or a kinematic body)
+ * corrects its position error, m/s per length unit (the contacts' push-out limit,
  * settings.maxPushout, has the same default). The soft bias is biasRate·C, about 105/s × C at
  * jointHertz 60. A rope pulled past its length by a kinematic hand cannot be satisfied (no pin
  * can move the hand or the anchor): its pins asked for up to 200 m/s, moved the end links by more
  * than their length in one substep, and threw the links about at up to 35 m/s for as long as the
  * hand held still. Capped, the pin to the hand gives way instead (README, "Known limits"; it
  * stays stretched between the hand and the end link) and the rope hangs on at its length. Errors
- * under 3 cm are untouched, and so are pins between two dynamic bodies: capped, they could not
- * hold a load much heavier than their links (a 1 kg crate left on the last two pins of its rope
- * crept down at 0.14 m/s), nor could the rope joints and distance joints that carry loads.
+ * under 3 cm are untouched. Only a tethered rope's pins: its tethers carry its load, its pins only
+ * keep the links together. A pin that carries a load must not be capped: capped, the pins of a
+ * hand-built chain (or of a rope without tethers) could not hold a load much heavier than their
+ * links (2 m of 7 g links under a 3 kg crate crept on, 9 m in 10 s, where uncapped they stretch
+ * about 2 m), nor a crate left on the last two pins of its rope (0.14 m/s).
  */
 const FIXED_PIN_PUSH = 3
 
@@ -368,6 +373,8 @@ function writeJointRows(
     rows[o + SPRING] = hz > 0 ? 1 : 0
     rows[o + REF] = J.referenceAngle[e]
     rows[o + MAXF] = J.maxForce[e]
+    // a tethered rope's pin (Joint.rope: spawnRope marks them) to a fixed body: see FIXED_PIN_PUSH
+    rows[o + PUSHCAP] = J.rope[e] !== 0 && (im[a] === 0 || im[b] === 0) ? js[3] : Number.POSITIVE_INFINITY
     rows[o + TREE] = 0
   }
   return n
@@ -531,7 +538,6 @@ function warmStartRows(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, distance
 function solveAll(world, h, useBias) {
   const R = jointSolverShape(world)
   const { segType, segStart, rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs } = R
-  const maxPush = R.jointSoft[3]
   if (R.trees.nodeCount > 0) solveWeldTrees(R, useBias)
   // each type's loop alone in its function, handed its arrays (docs/architecture.md, "Hot loops")
   for (let s = 0; s < R.segCount; s++) {
@@ -541,7 +547,7 @@ function solveAll(world, h, useBias) {
     if (t === JOINT_DISTANCE) solveDistance(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, useBias)
     else if (t === JOINT_REVOLUTE || t === JOINT_WELD) {
       const weld = t === JOINT_WELD
-      if (useBias) solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld, maxPush)
+      if (useBias) solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld)
       else relaxPoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld)
     } else if (t === JOINT_POINTER) solvePointer(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h)
     else if (t === JOINT_ROPE) solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias)
@@ -671,10 +677,9 @@ function solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias) 
  * @param {Float64Array} rows @param {Int32Array} ab @param {Float64Array} vx @param {Float64Array} vy
  * @param {Float64Array} w @param {Float64Array} ang @param {Float64Array} dpx @param {Float64Array} dpy
  * @param {Float64Array} dqc @param {Float64Array} dqs @param {number} r0 @param {number} r1
- * @param {boolean} weld @param {number} maxPush the largest bias of a point pinned to a fixed body,
- * m/s (FIXED_PIN_PUSH)
+ * @param {boolean} weld
  */
-function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld, maxPush) {
+function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld) {
   for (let r = r0; r < r1; r++) {
     const o = ROW * r
     // a weld of a tree was solved exactly by solveWeldTrees
@@ -707,13 +712,14 @@ function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld, 
     const cy = vy[b] + wB * rBx - vy[a] - wA * rAx
     const sx = dpx[b] - dpx[a] + rows[o + DCX] + rBx - rAx
     const sy = dpy[b] - dpy[a] + rows[o + DCY] + rBy - rAy
-    // the bias br·s; to a fixed body, its length capped at maxPush (tested squared: no root unless
-    // it is past it)
+    // the bias br·s, its length capped at the row's PUSHCAP (tested squared: no root unless it is
+    // past it; Infinity for every joint but a tethered rope's pin to a fixed body)
     let ex = br * sx,
       ey = br * sy
     const e2 = ex * ex + ey * ey
-    if (e2 > maxPush * maxPush && (mA === 0 || mB === 0)) {
-      const f = maxPush / Math.sqrt(e2)
+    const cap = rows[o + PUSHCAP]
+    if (e2 > cap * cap) {
+      const f = cap / Math.sqrt(e2)
       ex *= f
       ey *= f
     }

@@ -3,9 +3,9 @@
 // and none can move the anchor, so the pins and tethers cannot all hold: the rope must give way
 // somewhere. Before, each pin asked for its whole error at once (biasRate·C, about 200 m/s for a
 // 2 m gap) and the links were thrown about at up to 30 m/s for as long as the hand stayed, the
-// end link 0.4 m off the hand. Now a pin to a fixed body corrects its error at most 3 m/s
-// (systems/solve-joints.js, FIXED_PIN_PUSH) and the rope gives way as the README states: at the
-// hand. Its pin stays stretched between the hand and the end link, and the rope hangs on at its
+// end link 0.4 m off the hand. Now a tethered rope's pin to a fixed body corrects its error at
+// most 3 m/s (systems/solve-joints.js, FIXED_PIN_PUSH) and the rope gives way as the README
+// states: at the hand. Its pin stays stretched between the hand and the end link, and the rope hangs on at its
 // length from its tethers.
 import { describe, expect, it } from 'vitest'
 import {
