@@ -102,7 +102,7 @@ function jointSolverShape(world) {
 /** @typedef {import('../src/world.js').PhysicsWorld} PW */
 
 // Row fields (doubles per joint). Anchors and the centre offset are world-frame at step start.
-const ROW = 23
+const ROW = 22
 const RAX = 0,
   RAY = 1,
   RBX = 2,
@@ -123,11 +123,11 @@ const RAX = 0,
   LEN = 17,
   SPRING = 18,
   REF = 19,
+  // the pointer joint's force limit (N); for a revolute or weld joint, the largest bias of its
+  // point (m/s; Infinity: none), FIXED_PIN_PUSH for a tethered rope's pin to a fixed body (the
+  // field is free there, and a row of its own cost the joint grid its stride)
   MAXF = 20,
-  TREE = 21,
-  // the largest bias of a point joint (m/s; Infinity: none): FIXED_PIN_PUSH for a tethered rope's
-  // pin to a fixed body
-  PUSHCAP = 22
+  TREE = 21
 
 /**
  * @param {import('../src/world.js').PhysicsWorld} world @param {number} a @param {number} b @param {number} i manifold index
@@ -372,9 +372,12 @@ function writeJointRows(
     rows[o + LEN] = J.length[e]
     rows[o + SPRING] = hz > 0 ? 1 : 0
     rows[o + REF] = J.referenceAngle[e]
-    rows[o + MAXF] = J.maxForce[e]
     // a tethered rope's pin (Joint.rope: spawnRope marks them) to a fixed body: see FIXED_PIN_PUSH
-    rows[o + PUSHCAP] = J.rope[e] !== 0 && (im[a] === 0 || im[b] === 0) ? js[3] : Number.POSITIVE_INFINITY
+    rows[o + MAXF] = pointer
+      ? J.maxForce[e]
+      : J.rope[e] !== 0 && (im[a] === 0 || im[b] === 0)
+        ? js[3]
+        : Number.POSITIVE_INFINITY
     rows[o + TREE] = 0
   }
   return n
@@ -712,12 +715,12 @@ function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld) 
     const cy = vy[b] + wB * rBx - vy[a] - wA * rAx
     const sx = dpx[b] - dpx[a] + rows[o + DCX] + rBx - rAx
     const sy = dpy[b] - dpy[a] + rows[o + DCY] + rBy - rAy
-    // the bias br·s, its length capped at the row's PUSHCAP (tested squared: no root unless it is
+    // the bias br·s, its length capped at the row's MAXF (tested squared: no root unless it is
     // past it; Infinity for every joint but a tethered rope's pin to a fixed body)
     let ex = br * sx,
       ey = br * sy
     const e2 = ex * ex + ey * ey
-    const cap = rows[o + PUSHCAP]
+    const cap = rows[o + MAXF]
     if (e2 > cap * cap) {
       const f = cap / Math.sqrt(e2)
       ex *= f
