@@ -37,10 +37,11 @@ export const solveJoints = defineSystem({
     const c = world.components
     const sb = world.solverBodies
     world.resources.jointSolver = {
-      /** the world's rigid-joint softness this step: biasRate, massScale, impulseScale */
-      jointSoft: new Float64Array(3),
-      /** the inputs jointSoft was computed for: jointHertz, jointDampingRatio, substep (NaN: none yet) */
-      jointSoftIn: new Float64Array(3).fill(Number.NaN),
+      /** the world's rigid-joint softness this step: biasRate, massScale, impulseScale, and the
+       * fastest a pin to a fixed body corrects its error (m/s, FIXED_PIN_PUSH) */
+      jointSoft: new Float64Array(4),
+      /** the inputs jointSoft was computed for: jointHertz, jointDampingRatio, substep, lengthUnit (NaN: none yet) */
+      jointSoftIn: new Float64Array(4).fill(Number.NaN),
       /** ROW doubles per active joint, in solve order */
       rows: new Float64Array(ROW * 64),
       /** bodies a, b of each row */
@@ -122,6 +123,9 @@ const RAX = 0,
   LEN = 17,
   SPRING = 18,
   REF = 19,
+  // the pointer joint's force limit (N); for a revolute or weld joint, the largest bias of its
+  // point (m/s; Infinity: none), FIXED_PIN_PUSH for a tethered rope's pin to a fixed body (the
+  // field is free there, and a row of its own cost the joint grid its stride)
   MAXF = 20,
   TREE = 21
 
@@ -134,6 +138,23 @@ function weldOnTouch(world, a, b, i) {
   const y = world.components.Position.y[a] + C.anchorAy[2 * i]
   spawnWeldJoint(world, { a, b, x, y })
 }
+
+/**
+ * The fastest a tethered rope's pin to a fixed body (the world, a static or a kinematic body)
+ * corrects its position error, m/s per length unit (the contacts' push-out limit,
+ * settings.maxPushout, has the same default). The soft bias is biasRate·C, about 105/s × C at
+ * jointHertz 60. A rope pulled past its length by a kinematic hand cannot be satisfied (no pin
+ * can move the hand or the anchor): its pins asked for up to 200 m/s, moved the end links by more
+ * than their length in one substep, and threw the links about at up to 35 m/s for as long as the
+ * hand held still. Capped, the pin to the hand gives way instead (README, "Known limits"; it
+ * stays stretched between the hand and the end link) and the rope hangs on at its length. Errors
+ * under 3 cm are untouched. Only a tethered rope's pins: its tethers carry its load, its pins only
+ * keep the links together. A pin that carries a load must not be capped: capped, the pins of a
+ * hand-built chain (or of a rope without tethers) could not hold a load much heavier than their
+ * links (2 m of 7 g links under a 3 kg crate crept on, 9 m in 10 s, where uncapped they stretch
+ * about 2 m), nor a crate left on the last two pins of its rope (0.14 m/s).
+ */
+const FIXED_PIN_PUSH = 3
 
 /** Largest frequency, as a fraction of the substep rate, at which rigid joints may hold one body. */
 const JOINT_BUDGET = 0.25
@@ -268,11 +289,18 @@ function writeJointRows(
   for (let i = 0; i < ids.length; i++) {
     // the world's rigid-joint softness, recomputed when its inputs change (a settings change); in
     // the loop, not before the call (see prepareJoints), and at every joint, as systems/solve-contacts.js's writeRows
-    if (jsIn[0] !== S.jointHertz || jsIn[1] !== S.jointDampingRatio || jsIn[2] !== h) {
+    if (
+      jsIn[0] !== S.jointHertz ||
+      jsIn[1] !== S.jointDampingRatio ||
+      jsIn[2] !== h ||
+      jsIn[3] !== S.lengthUnit
+    ) {
       jsIn[0] = S.jointHertz
       jsIn[1] = S.jointDampingRatio
       jsIn[2] = h
+      jsIn[3] = S.lengthUnit
       writeSoftness(js, 0, Math.min(S.jointHertz, 0.25 / h), S.jointDampingRatio, h)
+      js[3] = FIXED_PIN_PUSH * S.lengthUnit
     }
     const e = ids[i]
     const a = J.a[e],
@@ -344,7 +372,12 @@ function writeJointRows(
     rows[o + LEN] = J.length[e]
     rows[o + SPRING] = hz > 0 ? 1 : 0
     rows[o + REF] = J.referenceAngle[e]
-    rows[o + MAXF] = J.maxForce[e]
+    // a tethered rope's pin (Joint.rope: spawnRope marks them) to a fixed body: see FIXED_PIN_PUSH
+    rows[o + MAXF] = pointer
+      ? J.maxForce[e]
+      : J.rope[e] !== 0 && (im[a] === 0 || im[b] === 0)
+        ? js[3]
+        : Number.POSITIVE_INFINITY
     rows[o + TREE] = 0
   }
   return n
@@ -682,8 +715,19 @@ function solvePoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld) 
     const cy = vy[b] + wB * rBx - vy[a] - wA * rAx
     const sx = dpx[b] - dpx[a] + rows[o + DCX] + rBx - rAx
     const sy = dpy[b] - dpy[a] + rows[o + DCY] + rBy - rAy
-    const bx = cx + br * sx,
-      by = cy + br * sy
+    // the bias br·s, its length capped at the row's MAXF (tested squared: no root unless it is
+    // past it; Infinity for every joint but a tethered rope's pin to a fixed body)
+    let ex = br * sx,
+      ey = br * sy
+    const e2 = ex * ex + ey * ey
+    const cap = rows[o + MAXF]
+    if (e2 > cap * cap) {
+      const f = cap / Math.sqrt(e2)
+      ex *= f
+      ey *= f
+    }
+    const bx = cx + ex,
+      by = cy + ey
     const k11 = mA + mB + rAy * rAy * iA + rBy * rBy * iB
     const k12 = -rAy * rAx * iA - rBy * rBx * iB
     const k22 = mA + mB + rAx * rAx * iA + rBx * rBx * iB
