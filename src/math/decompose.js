@@ -68,8 +68,19 @@ export function decomposePolygon(vertices, where = 'decomposePolygon') {
       throw new Error(`${where}: vertices[${i}] must be a finite number, got ${String(v)}`)
   }
   let pts = Array.from(vertices)
-  let scale = 0
-  for (const v of pts) scale = Math.max(scale, Math.abs(v))
+  // Length scale of the outline: half its bounding box, so the tolerances below are relative to
+  // the outline's size and not to where it lies (an outline at x = 1e4 keeps a 0.1 m notch).
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity
+  for (let i = 0; i < pts.length; i += 2) {
+    minX = Math.min(minX, pts[i])
+    maxX = Math.max(maxX, pts[i])
+    minY = Math.min(minY, pts[i + 1])
+    maxY = Math.max(maxY, pts[i + 1])
+  }
+  const scale = 0.5 * Math.max(maxX - minX, maxY - minY)
   const area = polygonArea(pts)
   if (!(Math.abs(area) > 1e-12 * scale * scale))
     throw new Error(`${where}: vertices have no area (degenerate outline), got area ${area}`)
