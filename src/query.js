@@ -136,7 +136,7 @@ const X = 0,
   P2X = 9,
   P2Y = 10,
   TYPE = 11
-/** Conservative-advancement iterations per shape-cast candidate. */
+/** Root-finding iterations per shape-cast candidate: advancement steps, then bisection steps. */
 const CAST_ITERATIONS = 64
 
 /**
@@ -1043,12 +1043,42 @@ export function overlapShape(world, shape, pose, opts, out) {
 }
 
 /**
+ * Bisection for shapeCast between a fraction `lo` where the shapes are clear and `over` where
+ * they overlap (an advancement step that landed past the surface: the kernels' gap was not
+ * exactly convex there): a fraction where the gap is in [0, tol), its manifold left in q.manifold,
+ * or −1 if none was found (the candidate is then dropped, as a miss).
+ * @param {QueryCache} q @param {number} tx @param {number} ty @param {number} margin
+ * @param {number} tol @param {number} lo @param {number} over
+ * @returns {number}
+ */
+function castBisect(q, tx, ty, margin, tol, lo, over) {
+  let a = lo,
+    b = over
+  for (let it = 0; it < CAST_ITERATIONS; it++) {
+    const t = 0.5 * (a + b)
+    const pc = collideProxies(q, t * tx, t * ty, margin)
+    const s = pc === 0 ? Infinity : minSeparation(q.manifold, pc)
+    if (s < 0) b = t
+    else if (s >= tol) a = t
+    else return t
+  }
+  // the band is narrower than round-off here: the last clear fraction, with its manifold
+  const pc = collideProxies(q, a * tx, a * ty, margin)
+  return pc > 0 ? a : -1
+}
+
+/**
  * Sweep the query shape from `pose` along `translation` (no rotation) and return the first body
  * it touches, with the fraction of the translation at which it does, the contact point and the
  * normal (out of the body hit), or null. A body already overlapping the shape at the start is
- * hit at fraction 0. Time of impact by conservative advancement (Mirtich): the gap s to each
- * candidate, from the contact kernels, is a lower bound of the distance, and closes at most
- * |translation| per unit fraction, so advancing by s / |translation| never steps over a touch.
+ * hit at fraction 0. Time of impact by advancement along the closest features' normal n: the gap
+ * s(t) to each candidate, from the contact kernels, is the distance of two convex shapes, a
+ * convex function of the fraction t under a translation d, so its tangent s + t·(n·d) lies below
+ * it and the tangent's root never steps over a touch (Newton's method from the clear side; a
+ * gap that stops closing, n·d ≥ 0, never closes). A grazing sweep, where the gap closes at
+ * |d|·sin θ, then takes a step or two, not |d| / s of them (conservative advancement by
+ * s / |d|, the bound of the gap's rate, stalled there: a 100 m sweep at 0.9° found no hit). A
+ * step that lands past the surface (a kernel's gap not quite convex) is taken back by bisection.
  * It advances to a gap of an eighth of the linear slop and stops below a quarter (the swept
  * sensors' tolerance, src/collision/manifolds.js sweptOverlap; Box2D's time of impact likewise aims at a
  * target separation), so the shape ends clear of the surface but within 1.25 mm of it: a near
@@ -1102,15 +1132,33 @@ export function shapeCast(world, shape, pose, translation, opts, out) {
     if (pc === 0) continue
     let s = minSeparation(m, pc)
     let hit = s < tol
+    // clear at `lo`; overlapping at `over` once a step lands past the surface (then bisection)
+    let lo = 0,
+      over = -1
     for (let it = 0; !hit && it < CAST_ITERATIONS; it++) {
+      // the gap closes at the rate −n·d along the normal of the closest features; it is convex in
+      // t, so this tangent's root never passes the touch, and moving apart it never closes
+      const rate = -(m[M_NX] * tx + m[M_NY] * ty)
+      if (!(rate > 0)) continue candidates
+      lo = t
       // aim at half the stopping gap: landing exactly on the surface would leave the shape
       // touching, or overlapping by round-off, where it stops
-      t += (s - 0.5 * tol) / len
+      t += (s - 0.5 * tol) / rate
       if (t > 1 || t > bestT) continue candidates
       pc = collideProxies(q, t * tx, t * ty, margin)
       if (pc === 0) continue candidates
       s = minSeparation(m, pc)
+      if (s < 0) {
+        over = t
+        break
+      }
       hit = s < tol
+    }
+    if (over >= 0) {
+      const cut = castBisect(q, tx, ty, margin, tol, lo, over)
+      if (cut < 0) continue
+      t = cut
+      hit = true
     }
     if (!hit || t > bestT || (t === bestT && e > best)) continue
     best = e
