@@ -58,11 +58,14 @@ const DISC_CAPSULE = 3
  * against a static or kinematic polygon or capsule (walls, platforms: they do not turn within the
  * substep), each a single-shape body. Other pairs (two dynamic boxes, a compound's parts) are not
  * resolved: a one-time warning names them; such
- * scenes use solveContacts. Resting contact (a ball on the floor under gravity) is a train of
- * impacts of the speed gravity adds per substep; e below restitutionThreshold counts as 0, which
- * stops the approach. A body wedged between two others can ask for impacts without end at one
- * instant: after 8 impacts per pair per substep the remaining approaching contacts are stopped
- * (e = 0) instead. Deep overlaps of discs (a body spawned or dragged into another) are separated
+ * scenes use solveContacts. Resting contact (a pile under gravity: touching pairs approaching
+ * slower than 2·g·h) is held by a projected Gauss–Seidel solve at e = 0 (selectResting). A pair
+ * struck a third time in a substep joins that solve; an impact passes its blow on to the struck
+ * bodies' resting pairs as further impacts where it makes them approach faster than 2·g·h and as
+ * a local resting solve elsewhere (afterImpact), and only the pairs of bodies whose velocity
+ * changed are retimed, so the work of a substep grows with the contacts, not with contacts times
+ * impacts. Past 8 impacts per pair per substep the remaining approaching contacts are stopped
+ * (e = 0). Deep overlaps of discs (a body spawned or dragged into another) are separated
  * by moving the bodies apart at most maxPushout·h per substep, without adding velocity.
  *
  * Reads world.contacts (the awake manifolds), Mass, shapes; writes Position, Angle, Velocity,
@@ -95,6 +98,16 @@ export const resolveImpacts = defineSystem({
       mu: new Float64Array(1024),
       accN: new Float64Array(1024),
       accT: new Float64Array(1024),
+      /** the local resting solves: a ring of pairs to solve, in-ring flags, updates per pair this substep */
+      ring: new Int32Array(1024),
+      inRing: new Uint8Array(1024),
+      solves: new Uint8Array(1024),
+      /** bodies whose velocity the local resting solve changed (1; 2 once their pairs are retimed) */
+      dirty: new Uint8Array(cap),
+      dirtyList: new Int32Array(cap),
+      dirtyN: 0,
+      /** work done since setup: pair visits (times of impact computed, resting-solve pair updates) */
+      visits: 0,
       slop: world.settings.linearSlop,
       /** pairs of each body: head[e] → slot (2p: as a, 2p + 1: as b) → next[slot] → … → −1 */
       head: new Int32Array(cap).fill(-1),
@@ -131,6 +144,9 @@ export const resolveImpacts = defineSystem({
  * @property {Float64Array} sep @property {Float64Array} snx @property {Float64Array} sny
  * @property {Uint8Array} rest @property {Uint8Array} hits @property {Float64Array} mu
  * @property {Float64Array} accN @property {Float64Array} accT
+ * @property {Int32Array} ring @property {Uint8Array} inRing @property {Uint8Array} solves
+ * @property {Uint8Array} dirty @property {Int32Array} dirtyList
+ * @property {number} dirtyN @property {number} visits
  * @property {number} slop
  * @property {Int32Array} head @property {Int32Array} next @property {Uint32Array} ver
  * @property {Float64Array} heapT @property {Int32Array} heapP @property {Uint32Array} heapV
@@ -243,6 +259,9 @@ function grow(R, need) {
   R.mu = new Float64Array(m)
   R.accN = new Float64Array(m)
   R.accT = new Float64Array(m)
+  R.ring = new Int32Array(m)
+  R.inRing = new Uint8Array(m)
+  R.solves = new Uint8Array(m)
 }
 
 /**
@@ -311,6 +330,7 @@ function resolveSubstep(world, h) {
     toi = R.toi
   R.rest.fill(0, 0, n)
   R.hits.fill(0, 0, n)
+  R.solves.fill(0, 0, n)
   for (let p = 0; p < n; p++) pairTime(R, X, p, h)
   if (n > 0 && separateOverlaps(world, R, X, h)) for (let p = 0; p < n; p++) pairTime(R, X, p, h)
   // resting contacts first: touching pairs that approach no faster than gravity makes them in a
@@ -325,8 +345,11 @@ function resolveSubstep(world, h) {
   // Bodies pressed together can ask for impacts without end at one instant (a ball dropped on
   // one that rests on the floor: at e < 1 the three bounce back and forth in a geometric series).
   // A pair struck a third time in one substep joins the resting solve instead; past `limit`
-  // impacts in all, the rest are stopped (e = 0); past twice that, the substep gives up.
+  // impacts in all, the rest are stopped (e = 0); past twice that, the substep gives up. After
+  // each impact only what it reaches is solved and retimed (afterImpact): a pile's impacts cost
+  // their neighbourhoods, not the whole pile each.
   const limit = 8 * n + 8
+  const tolV = PASS_ON * vRest
   let impacts = 0
   for (;;) {
     const best = popImpact(R)
@@ -340,27 +363,14 @@ function resolveSubstep(world, h) {
     applyImpact(X, C, a, b, R.nx[best], R.ny[best], impacts < limit, m)
     impacts++
     if (impacts > 2 * limit) break // even stopping every contact did not end it: give up here
-    if (++R.hits[best] > 2) {
+    const third = ++R.hits[best] > 2
+    if (third) {
       R.rest[best] = 1
       R.snx[best] = R.nx[best]
       R.sny[best] = R.ny[best]
       R.accN[best] = R.accT[best] = 0
-      solveResting(R, X)
-      for (let p = 0; p < n; p++) pairTime(R, X, p, h)
-      queueAll(R)
-      continue
     }
-    // only the pairs of the two bodies just struck change their times
-    for (let k = 0; k < 2; k++) {
-      for (let slot = R.head[k === 0 ? a : b]; slot >= 0; slot = R.next[slot]) {
-        const p = slot >> 1
-        // a resting contact of a body just struck carries the blow on as an impact (a ball
-        // dropped on one lying on the floor drives it into the floor)
-        R.rest[p] = 0
-        pairTime(R, X, p, h)
-        queue(R, p)
-      }
-    }
+    afterImpact(R, X, best, third ? -1 : vRest, tolV, h)
   }
   // every body on to the end of the substep
   for (let pass = 0; pass < 2; pass++) {
@@ -373,6 +383,46 @@ function resolveSubstep(world, h) {
   }
   // static bodies are in no list above: their clocks, moved by impacts, go back to 0 here
   for (let p = 0; p < n; p++) clock[pa[p]] = clock[pb[p]] = 0
+}
+
+/**
+ * After the impact of pair p: the resting pairs of its two bodies that the blow makes approach
+ * faster than vRest carry it on as impacts (a ball dropped on one lying on the floor drives it
+ * into the floor; a Newton's cradle passes it down the row), unless vRest < 0 (p was struck a
+ * third time and has joined the resting solve: the blow is then absorbed); the others, with p if
+ * it rests, are solved again from there outwards (solveRing). Then only the pairs of the bodies
+ * whose velocity changed are retimed: the cost is that of the neighbourhood the impact reaches,
+ * not of every pair.
+ * @param {ImpactResolver} R @param {ImpactContext} X @param {number} p
+ * @param {number} vRest m/s, or −1 @param {number} tolV m/s @param {number} h
+ */
+function afterImpact(R, X, p, vRest, tolV, h) {
+  const { vx, vy } = X
+  const ring = R.ring,
+    inRing = R.inRing
+  let size = 0
+  if (R.rest[p] === 1) {
+    ring[size++] = p
+    inRing[p] = 1
+  }
+  for (let k = 0; k < 2; k++) {
+    const e = k === 0 ? R.a[p] : R.b[p]
+    markDirty(R, X, e)
+    for (let slot = R.head[e]; slot >= 0; slot = R.next[slot]) {
+      const q = slot >> 1
+      if (R.rest[q] === 0 || inRing[q] === 1) continue
+      const a = R.a[q],
+        b = R.b[q]
+      const vn = (vx[b] - vx[a]) * R.snx[q] + (vy[b] - vy[a]) * R.sny[q]
+      if (vRest >= 0 && vn < -vRest) R.rest[q] = 0
+      else {
+        ring[size++] = q
+        inRing[q] = 1
+      }
+    }
+  }
+  if (size > 0) solveRing(R, X, size, tolV)
+  retimeDirty(R, X, h)
 }
 
 /** @param {ImpactResolver} R  every pair with an impact ahead, into a fresh queue */
@@ -462,6 +512,7 @@ function popImpact(R) {
  * @param {ImpactResolver} R @param {ImpactContext} X @param {number} p @param {number} h
  */
 function pairTime(R, X, p, h) {
+  R.visits++
   const a = R.a[p],
     b = R.b[p]
   const ca = X.clock[a],
@@ -577,6 +628,17 @@ function applyImpact(X, C, a, b, nx, ny, bounce, m) {
 
 /** Gauss–Seidel sweeps of the resting-contact solve */
 const RESTING_SWEEPS = 8
+/**
+ * Updates of one resting pair by the local solves after impacts (solveRing), per substep: a
+ * budget of twice the sweeps, so those solves cost at most what two resting solves do, however
+ * many impacts a pile takes in a substep.
+ */
+const LOCAL_SOLVES = 2 * RESTING_SWEEPS
+/**
+ * A local solve passes a change on while it moves a pair's relative velocity by more than this
+ * fraction of vRest (what the resting contacts tolerate as approach: selectResting).
+ */
+const PASS_ON = 0.1
 
 /**
  * Resting contact (a pile under gravity): an exact impact per contact would have to be repeated
@@ -660,50 +722,138 @@ function selectResting(R, X, vRest) {
  * @param {ImpactResolver} R @param {ImpactContext} X
  */
 function solveResting(R, X) {
-  const { vx, vy, w, im, ii, radius } = X
   const n = R.count
   for (let it = 0; it < RESTING_SWEEPS; it++) {
-    for (let p = 0; p < n; p++) {
-      if (R.rest[p] === 0) continue
-      const a = R.a[p],
-        b = R.b[p]
-      const nx = R.snx[p],
-        ny = R.sny[p]
-      const ma = im[a],
-        mb = im[b],
-        ia = ii[a],
-        ib = ii[b]
-      const ra = ma > 0 ? radius[a] : 0,
-        rb = radius[b]
-      const rAx = ra * nx,
-        rAy = ra * ny,
-        rBx = -rb * nx,
-        rBy = -rb * ny
-      const dvx = vx[b] - w[b] * rBy - vx[a] + w[a] * rAy
-      const dvy = vy[b] + w[b] * rBx - vy[a] - w[a] * rAx
-      const kn = ma + mb
-      if (kn === 0) continue
-      const old = R.accN[p]
-      let acc = old - (dvx * nx + dvy * ny) / kn
-      acc = acc > 0 ? acc : 0
-      const jn = acc - old
-      R.accN[p] = acc
-      const tx = ny,
-        ty = -nx
-      const rtA = rAx * ty - rAy * tx,
-        rtB = rBx * ty - rBy * tx
-      const kt = ma + mb + ia * rtA * rtA + ib * rtB * rtB
-      const oldT = R.accT[p]
-      const maxT = R.mu[p] * acc
-      let accT = kt > 0 ? oldT - (dvx * tx + dvy * ty) / kt : 0
-      accT = accT > maxT ? maxT : accT < -maxT ? -maxT : accT
-      const jt = accT - oldT
-      R.accT[p] = accT
-      const Px = jn * nx + jt * tx,
-        Py = jn * ny + jt * ty
-      pushPair(X, a, b, Px, Py, rAx, rAy, rBx, rBy)
+    for (let p = 0; p < n; p++) if (R.rest[p] === 1) solvePair(R, X, p)
+  }
+  R.visits += RESTING_SWEEPS * n
+}
+
+/**
+ * One projected Gauss–Seidel update of resting pair p (normal from a to b in snx/sny): its
+ * accumulated normal impulse to zero approach, λ_n ≥ 0, then friction, |λ_t| ≤ μ·λ_n.
+ * @param {ImpactResolver} R @param {ImpactContext} X @param {number} p
+ * @returns {number} the change of the pair's relative velocity it made, |Δλ_n|·k_n + |Δλ_t|·k_t (m/s)
+ */
+function solvePair(R, X, p) {
+  const { vx, vy, w, im, ii, radius } = X
+  const a = R.a[p],
+    b = R.b[p]
+  const nx = R.snx[p],
+    ny = R.sny[p]
+  const ma = im[a],
+    mb = im[b],
+    ia = ii[a],
+    ib = ii[b]
+  const ra = ma > 0 ? radius[a] : 0,
+    rb = radius[b]
+  const rAx = ra * nx,
+    rAy = ra * ny,
+    rBx = -rb * nx,
+    rBy = -rb * ny
+  const dvx = vx[b] - w[b] * rBy - vx[a] + w[a] * rAy
+  const dvy = vy[b] + w[b] * rBx - vy[a] - w[a] * rAx
+  const kn = ma + mb
+  if (kn === 0) return 0
+  const old = R.accN[p]
+  let acc = old - (dvx * nx + dvy * ny) / kn
+  acc = acc > 0 ? acc : 0
+  const jn = acc - old
+  R.accN[p] = acc
+  const tx = ny,
+    ty = -nx
+  const rtA = rAx * ty - rAy * tx,
+    rtB = rBx * ty - rBy * tx
+  const kt = ma + mb + ia * rtA * rtA + ib * rtB * rtB
+  const oldT = R.accT[p]
+  const maxT = R.mu[p] * acc
+  let accT = kt > 0 ? oldT - (dvx * tx + dvy * ty) / kt : 0
+  accT = accT > maxT ? maxT : accT < -maxT ? -maxT : accT
+  const jt = accT - oldT
+  R.accT[p] = accT
+  const Px = jn * nx + jt * tx,
+    Py = jn * ny + jt * ty
+  pushPair(X, a, b, Px, Py, rAx, rAy, rBx, rBy)
+  return (jn > 0 ? jn : -jn) * kn + (jt > 0 ? jt : -jt) * kt
+}
+
+/**
+ * The resting solve from the pairs in R.ring[0, seeds) outwards (the resting pairs of bodies an
+ * impact has just changed): Gauss–Seidel on a work list, not sweeps over the whole pile. A pair
+ * updated passes the change on to the resting pairs of its two bodies (not through a static or
+ * kinematic one, whose velocity it does not change) while the change of its relative velocity
+ * exceeds tolV, and no pair is updated more than LOCAL_SOLVES times a substep. The rest of the
+ * pile is left as the last solve left it, so the cost is that of the pairs the change reaches;
+ * bodies whose velocity changed are marked dirty (retimeDirty).
+ * @param {ImpactResolver} R @param {ImpactContext} X @param {number} seeds @param {number} tolV m/s
+ */
+function solveRing(R, X, seeds, tolV) {
+  const n = R.count
+  const ring = R.ring,
+    inRing = R.inRing,
+    solves = R.solves,
+    im = X.im
+  let first = 0,
+    size = seeds
+  while (size > 0) {
+    const p = ring[first]
+    first = first + 1 === n ? 0 : first + 1
+    size--
+    inRing[p] = 0
+    solves[p]++
+    const dv = solvePair(R, X, p)
+    R.visits++
+    if (dv === 0) continue
+    const a = R.a[p],
+      b = R.b[p]
+    markDirty(R, X, a)
+    markDirty(R, X, b)
+    if (!(dv > tolV)) continue
+    for (let k = 0; k < 2; k++) {
+      const e = k === 0 ? a : b
+      if (im[e] === 0) continue
+      for (let slot = R.head[e]; slot >= 0; slot = R.next[slot]) {
+        const q = slot >> 1
+        if (R.rest[q] === 0 || inRing[q] === 1 || solves[q] >= LOCAL_SOLVES) continue
+        let at = first + size
+        if (at >= n) at -= n
+        ring[at] = q
+        inRing[q] = 1
+        size++
+      }
     }
   }
+}
+
+/** @param {ImpactResolver} R @param {ImpactContext} X @param {number} e */
+function markDirty(R, X, e) {
+  if (R.dirty[e] !== 0 || X.im[e] === 0) return
+  R.dirty[e] = 1
+  R.dirtyList[R.dirtyN++] = e
+}
+
+/**
+ * The times of impact of the pairs of the dirty bodies (their velocities changed), queued anew;
+ * the other pairs' queued times still hold. Clears the marks.
+ * @param {ImpactResolver} R @param {ImpactContext} X @param {number} h
+ */
+function retimeDirty(R, X, h) {
+  const list = R.dirtyList,
+    dirty = R.dirty
+  for (let i = 0; i < R.dirtyN; i++) {
+    const e = list[i]
+    for (let slot = R.head[e]; slot >= 0; slot = R.next[slot]) {
+      const p = slot >> 1
+      // a pair of two dirty bodies once, by the first of them in the list
+      const other = (slot & 1) === 0 ? R.b[p] : R.a[p]
+      if (dirty[other] === 2 || R.rest[p] === 1) continue
+      pairTime(R, X, p, h)
+      queue(R, p)
+    }
+    dirty[e] = 2
+  }
+  for (let i = 0; i < R.dirtyN; i++) dirty[list[i]] = 0
+  R.dirtyN = 0
 }
 
 /**
