@@ -106,6 +106,11 @@ export const resolveImpacts = defineSystem({
       dirty: new Uint8Array(cap),
       dirtyList: new Int32Array(cap),
       dirtyN: 0,
+      /**
+       * doubles the impact loop hands to its helpers (a double passed to or returned from a call
+       * V8 does not inline is boxed): [0] the last pair update's change, [1] vRest, [2] tolV
+       */
+      scratch: new Float64Array(3),
       /** work done since setup: pair visits (times of impact computed, resting-solve pair updates) */
       visits: 0,
       slop: world.settings.linearSlop,
@@ -146,7 +151,7 @@ export const resolveImpacts = defineSystem({
  * @property {Float64Array} accN @property {Float64Array} accT
  * @property {Int32Array} ring @property {Uint8Array} inRing @property {Uint8Array} solves
  * @property {Uint8Array} dirty @property {Int32Array} dirtyList
- * @property {number} dirtyN @property {number} visits
+ * @property {number} dirtyN @property {Float64Array} scratch @property {number} visits
  * @property {number} slop
  * @property {Int32Array} head @property {Int32Array} next @property {Uint32Array} ver
  * @property {Float64Array} heapT @property {Int32Array} heapP @property {Uint32Array} heapV
@@ -349,7 +354,8 @@ function resolveSubstep(world, h) {
   // each impact only what it reaches is solved and retimed (afterImpact): a pile's impacts cost
   // their neighbourhoods, not the whole pile each.
   const limit = 8 * n + 8
-  const tolV = PASS_ON * vRest
+  R.scratch[1] = vRest
+  R.scratch[2] = PASS_ON * vRest
   let impacts = 0
   for (;;) {
     const best = popImpact(R)
@@ -370,7 +376,7 @@ function resolveSubstep(world, h) {
       R.sny[best] = R.ny[best]
       R.accN[best] = R.accT[best] = 0
     }
-    afterImpact(R, X, best, third ? -1 : vRest, tolV, h)
+    afterImpact(R, X, best, third ? 1 : 0, h)
   }
   // every body on to the end of the substep
   for (let pass = 0; pass < 2; pass++) {
@@ -387,17 +393,18 @@ function resolveSubstep(world, h) {
 
 /**
  * After the impact of pair p: the resting pairs of its two bodies that the blow makes approach
- * faster than vRest carry it on as impacts (a ball dropped on one lying on the floor drives it
- * into the floor; a Newton's cradle passes it down the row), unless vRest < 0 (p was struck a
- * third time and has joined the resting solve: the blow is then absorbed); the others, with p if
- * it rests, are solved again from there outwards (solveRing). Then only the pairs of the bodies
- * whose velocity changed are retimed: the cost is that of the neighbourhood the impact reaches,
- * not of every pair.
+ * faster than vRest (R.scratch[1]) carry it on as impacts (a ball dropped on one lying on the
+ * floor drives it into the floor; a Newton's cradle passes it down the row), unless `absorb` (p
+ * was struck a third time and has joined the resting solve: the blow is then absorbed); the
+ * others, with p if it rests, are solved again from there outwards (solveRing). Then only the
+ * pairs of the bodies whose velocity changed are retimed: the cost is that of the neighbourhood
+ * the impact reaches, not of every pair.
  * @param {ImpactResolver} R @param {ImpactContext} X @param {number} p
- * @param {number} vRest m/s, or −1 @param {number} tolV m/s @param {number} h
+ * @param {number} absorb 1 or 0 @param {number} h
  */
-function afterImpact(R, X, p, vRest, tolV, h) {
+function afterImpact(R, X, p, absorb, h) {
   const { vx, vy } = X
+  const vRest = R.scratch[1]
   const ring = R.ring,
     inRing = R.inRing
   let size = 0
@@ -414,14 +421,14 @@ function afterImpact(R, X, p, vRest, tolV, h) {
       const a = R.a[q],
         b = R.b[q]
       const vn = (vx[b] - vx[a]) * R.snx[q] + (vy[b] - vy[a]) * R.sny[q]
-      if (vRest >= 0 && vn < -vRest) R.rest[q] = 0
+      if (absorb === 0 && vn < -vRest) R.rest[q] = 0
       else {
         ring[size++] = q
         inRing[q] = 1
       }
     }
   }
-  if (size > 0) solveRing(R, X, size, tolV)
+  if (size > 0) solveRing(R, X, size)
   retimeDirty(R, X, h)
 }
 
@@ -733,7 +740,8 @@ function solveResting(R, X) {
  * One projected Gauss–Seidel update of resting pair p (normal from a to b in snx/sny): its
  * accumulated normal impulse to zero approach, λ_n ≥ 0, then friction, |λ_t| ≤ μ·λ_n.
  * @param {ImpactResolver} R @param {ImpactContext} X @param {number} p
- * @returns {number} the change of the pair's relative velocity it made, |Δλ_n|·k_n + |Δλ_t|·k_t (m/s)
+ * The change of the pair's relative velocity it made, |Δλ_n|·k_n + |Δλ_t|·k_t (m/s), goes to
+ * R.scratch[0].
  */
 function solvePair(R, X, p) {
   const { vx, vy, w, im, ii, radius } = X
@@ -754,7 +762,8 @@ function solvePair(R, X, p) {
   const dvx = vx[b] - w[b] * rBy - vx[a] + w[a] * rAy
   const dvy = vy[b] + w[b] * rBx - vy[a] - w[a] * rAx
   const kn = ma + mb
-  if (kn === 0) return 0
+  R.scratch[0] = 0
+  if (kn === 0) return
   const old = R.accN[p]
   let acc = old - (dvx * nx + dvy * ny) / kn
   acc = acc > 0 ? acc : 0
@@ -774,7 +783,7 @@ function solvePair(R, X, p) {
   const Px = jn * nx + jt * tx,
     Py = jn * ny + jt * ty
   pushPair(X, a, b, Px, Py, rAx, rAy, rBx, rBy)
-  return (jn > 0 ? jn : -jn) * kn + (jt > 0 ? jt : -jt) * kt
+  R.scratch[0] = (jn > 0 ? jn : -jn) * kn + (jt > 0 ? jt : -jt) * kt
 }
 
 /**
@@ -782,12 +791,13 @@ function solvePair(R, X, p) {
  * impact has just changed): Gauss–Seidel on a work list, not sweeps over the whole pile. A pair
  * updated passes the change on to the resting pairs of its two bodies (not through a static or
  * kinematic one, whose velocity it does not change) while the change of its relative velocity
- * exceeds tolV, and no pair is updated more than LOCAL_SOLVES times a substep. The rest of the
+ * exceeds tolV (R.scratch[2]), and no pair is updated more than LOCAL_SOLVES times a substep. The rest of the
  * pile is left as the last solve left it, so the cost is that of the pairs the change reaches;
  * bodies whose velocity changed are marked dirty (retimeDirty).
- * @param {ImpactResolver} R @param {ImpactContext} X @param {number} seeds @param {number} tolV m/s
+ * @param {ImpactResolver} R @param {ImpactContext} X @param {number} seeds
  */
-function solveRing(R, X, seeds, tolV) {
+function solveRing(R, X, seeds) {
+  const tolV = R.scratch[2]
   const n = R.count
   const ring = R.ring,
     inRing = R.inRing,
@@ -801,7 +811,8 @@ function solveRing(R, X, seeds, tolV) {
     size--
     inRing[p] = 0
     solves[p]++
-    const dv = solvePair(R, X, p)
+    solvePair(R, X, p)
+    const dv = R.scratch[0]
     R.visits++
     if (dv === 0) continue
     const a = R.a[p],
