@@ -662,7 +662,7 @@ const PASS_ON = 0.1
  * @returns {boolean}
  */
 function selectResting(R, X, vRest) {
-  const { vx, vy, im, radius } = X
+  const { vx, vy, w, im, ii, radius } = X
   const n = R.count
   let m = 0
   // select: touching now and approaching slowly; the normal from a to b goes to snx/sny
@@ -718,8 +718,19 @@ function selectResting(R, X, vRest) {
       ty = -nx
     const Px = jn * nx + jt * tx,
       Py = jn * ny + jt * ty
-    // lever arms along n: only the tangential part turns the discs (r × P = ±r·jt)
-    pushPair(X, a, b, Px, Py, ra * nx, ra * ny, -rb * nx, -rb * ny)
+    // lever arms along n: only the tangential part turns the discs (r × P = ±r·jt); pushPair
+    // written out (its doubles were boxed here, where V8 does not inline it: 150 KB a step in a
+    // 192-ball pile)
+    const rAx = ra * nx,
+      rAy = ra * ny,
+      rBx = -rb * nx,
+      rBy = -rb * ny
+    vx[a] -= im[a] * Px
+    vy[a] -= im[a] * Py
+    w[a] -= ii[a] * (rAx * Py - rAy * Px)
+    vx[b] += im[b] * Px
+    vy[b] += im[b] * Py
+    w[b] += ii[b] * (rBx * Py - rBy * Px)
   }
   return m > 0
 }
