@@ -18,6 +18,22 @@ import {
   recenterPolygon,
   validatePolygon,
 } from './math/polygon.js'
+import {
+  MAX_COORD,
+  MAX_LENGTH,
+  MAX_STIFFNESS,
+  bool,
+  checkOptions,
+  checkWorld,
+  color,
+  coord,
+  finite,
+  integer,
+  nonNegative,
+  positive,
+  show,
+  size,
+} from './validate.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -87,45 +103,16 @@ export const BODY_KEYS = [
   'visible',
 ]
 
-/**
- * @param {string} where @param {string} key @param {unknown} v
- * @returns {number}
- */
-export function finite(where, key, v) {
-  if (typeof v !== 'number' || !Number.isFinite(v))
-    throw new Error(`${where}: ${key} must be a finite number, got ${String(v)}`)
-  return v
-}
-
-/** @param {string} where @param {string} key @param {unknown} v @returns {number} */
-export function positive(where, key, v) {
-  const x = finite(where, key, v)
-  if (!(x > 0)) throw new Error(`${where}: ${key} must be > 0, got ${x}`)
-  return x
-}
-
-/** @param {string} where @param {string} key @param {unknown} v @returns {number} */
-export function nonNegative(where, key, v) {
-  const x = finite(where, key, v)
-  if (x < 0) throw new Error(`${where}: ${key} must be >= 0, got ${x}`)
-  return x
-}
+export { finite, positive, nonNegative } from './validate.js'
 
 /**
+ * The options object of a body spawn: an object with only BODY_KEYS and the shape's own keys.
  * @param {string} where
- * @param {Record<string, any>} o
+ * @param {unknown} o
  * @param {readonly string[]} extra keys specific to the shape
  */
 function checkKeys(where, o, extra) {
-  if (o === null || typeof o !== 'object')
-    throw new Error(`${where}: options must be an object, got ${String(o)}`)
-  for (const k of Object.keys(o)) {
-    if (!BODY_KEYS.includes(k) && !extra.includes(k)) {
-      throw new Error(
-        `${where}: unknown option '${k}'; valid options are ${[...extra, ...BODY_KEYS].join(', ')}`,
-      )
-    }
-  }
+  checkOptions(where, /** @type {object} */ (o), [...extra, ...BODY_KEYS])
 }
 
 /**
@@ -139,14 +126,14 @@ function checkKeys(where, o, extra) {
 export function resolveBody(where, o, area, J) {
   const type = o.type ?? 'dynamic'
   if (type !== 'dynamic' && type !== 'static' && type !== 'kinematic') {
-    throw new Error(`${where}: type must be 'dynamic', 'static' or 'kinematic', got '${type}'`)
+    throw new Error(`${where}: type must be 'dynamic', 'static' or 'kinematic', got ${show(type)}`)
   }
   const mat = resolveMaterial(where, o.material)
   const thr = o.restitutionThreshold ?? mat.restitutionThreshold
   const b = {
     type,
-    x: finite(where, 'x', o.x ?? 0),
-    y: finite(where, 'y', o.y ?? 0),
+    x: coord(where, 'x', o.x ?? 0),
+    y: coord(where, 'y', o.y ?? 0),
     angle: finite(where, 'angle', o.angle ?? 0),
     vx: finite(where, 'vx', o.vx ?? 0),
     vy: finite(where, 'vy', o.vy ?? 0),
@@ -170,10 +157,8 @@ export function resolveBody(where, o, area, J) {
     visible: o.visible ?? true,
   }
   if (b.restitution > 1) throw new Error(`${where}: restitution must be in 0..1, got ${b.restitution}`)
-  for (const k of /** @type {const} */ (['bullet', 'sensor', 'sticky', 'visible'])) {
-    if (o[k] !== undefined && typeof o[k] !== 'boolean')
-      throw new Error(`${where}: ${k} must be true or false, got ${String(o[k])}`)
-  }
+  for (const k of /** @type {const} */ (['bullet', 'sensor', 'sticky', 'visible']))
+    if (o[k] !== undefined) bool(where, k, o[k])
   if (type !== 'dynamic' && o.mass !== undefined) positive(where, 'mass', o.mass)
   if (type === 'dynamic') {
     if (o.mass !== undefined) {
@@ -199,29 +184,16 @@ export function resolveBody(where, o, area, J) {
   }
   for (const k of /** @type {const} */ (['layer', 'mask'])) {
     const v = b[k]
-    if (!Number.isInteger(v) || v < 0 || v > 0xffffffff)
-      throw new Error(`${where}: ${k} must be a 32-bit unsigned integer, got ${v}`)
+    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff)
+      throw new Error(`${where}: ${k} must be a 32-bit unsigned integer, got ${show(v)}`)
   }
   // CollisionFilter.group is an Int32Array: a larger value would wrap silently into another group
-  if (
-    typeof b.group !== 'number' ||
-    !Number.isInteger(b.group) ||
-    b.group < -0x80000000 ||
-    b.group > 0x7fffffff
-  )
-    throw new Error(`${where}: group must be an integer in -2147483648..2147483647, got ${b.group}`)
+  integer(where, 'group', b.group, -0x80000000, 0x7fffffff)
   // Renderable.layer is an Int16Array
-  if (
-    typeof b.renderLayer !== 'number' ||
-    !Number.isInteger(b.renderLayer) ||
-    b.renderLayer < -32768 ||
-    b.renderLayer > 32767
-  )
-    throw new Error(`${where}: renderLayer must be an integer in -32768..32767, got ${b.renderLayer}`)
-  if (!Number.isInteger(b.color) || b.color < 0 || b.color > 0xffffff)
-    throw new Error(`${where}: color must be 0xRRGGBB, got ${b.color}`)
+  integer(where, 'renderLayer', b.renderLayer, -32768, 32767)
+  color(where, 'color', b.color)
   if (typeof b.alpha !== 'number' || !(b.alpha >= 0 && b.alpha <= 1))
-    throw new Error(`${where}: alpha must be in 0..1, got ${b.alpha}`)
+    throw new Error(`${where}: alpha must be in 0..1, got ${show(b.alpha)}`)
   return b
 }
 
@@ -323,8 +295,9 @@ export function writeBody(world, where, b, o) {
  */
 export function spawnCircle(world, o) {
   const where = 'spawnCircle'
+  checkWorld(where, world)
   checkKeys(where, o, ['radius'])
-  const r = positive(where, 'radius', o.radius)
+  const r = size(where, 'radius', o.radius)
   const area = Math.PI * r * r
   const b = resolveBody(where, o, area, 0.5 * area * r * r) // disc: I = ½·m·r²
   const e = writeBody(world, where, b, o)
@@ -347,8 +320,9 @@ export function spawnCircle(world, o) {
  */
 export function spawnParticle(world, o) {
   const where = 'spawnParticle'
+  checkWorld(where, world)
   checkKeys(where, o, ['radius'])
-  const r = positive(where, 'radius', o.radius ?? 0.05)
+  const r = size(where, 'radius', o.radius ?? 0.05)
   const b = resolveBody(
     where,
     { ...o, mass: o.mass ?? (o.type && o.type !== 'dynamic' ? undefined : 1) },
@@ -412,6 +386,7 @@ function writePolygon(pool, start, local) {
  */
 export function spawnPolygon(world, o) {
   const where = 'spawnPolygon'
+  checkWorld(where, world)
   checkKeys(where, o, ['vertices'])
   return polygonBody(world, where, o, o.vertices)
 }
@@ -423,10 +398,20 @@ export function spawnPolygon(world, o) {
  * @returns {number}
  */
 export function spawnBox(world, o) {
-  const where = 'spawnBox'
+  return boxBody(world, 'spawnBox', o)
+}
+
+/**
+ * spawnBox for a public function `where` (spawnBox, spawnCharacter: errors name the caller).
+ * @param {PhysicsWorld} world @param {string} where
+ * @param {BodyOptions & { width: number, height: number }} o
+ * @returns {number}
+ */
+export function boxBody(world, where, o) {
+  checkWorld(where, world)
   checkKeys(where, o, ['width', 'height'])
-  const w = positive(where, 'width', o.width)
-  const h = positive(where, 'height', o.height)
+  const w = size(where, 'width', o.width)
+  const h = size(where, 'height', o.height)
   const { width: _w, height: _h, ...rest } = o
   return polygonBody(world, where, rest, makeBox(w / 2, h / 2))
 }
@@ -435,16 +420,28 @@ export function spawnBox(world, o) {
  * @param {PhysicsWorld} world @param {string} where @param {BodyOptions} o @param {ArrayLike<number>} vertices
  */
 function polygonBody(world, where, o, vertices) {
+  // the pose first: the centroid is added to it (a string x would concatenate, "1" + 0 = "10")
+  const ox = coord(where, 'x', o.x ?? 0),
+    oy = coord(where, 'y', o.y ?? 0)
+  const angle = finite(where, 'angle', o.angle ?? 0)
+  if (vertices != null && typeof vertices === 'object' && typeof vertices.length === 'number') {
+    for (let i = 0; i < vertices.length; i++) {
+      const v = vertices[i]
+      if (typeof v === 'number' && Math.abs(v) > MAX_LENGTH)
+        throw new Error(
+          `${where}: vertices[${i}] must be within ${MAX_LENGTH} m of the body's origin, got ${v}`,
+        )
+    }
+  }
   const pts = validatePolygon(vertices, where)
   const { points, centroid } = recenterPolygon(pts)
   const area = polygonArea(points)
   const J = polygonInertia(points)
-  const angle = o.angle ?? 0
   // The centroid was given in body coordinates: rotate it into the world with the body.
   const ca = Math.cos(angle),
     sa = Math.sin(angle)
-  const x = (o.x ?? 0) + ca * centroid.x - sa * centroid.y
-  const y = (o.y ?? 0) + sa * centroid.x + ca * centroid.y
+  const x = ox + ca * centroid.x - sa * centroid.y
+  const y = oy + sa * centroid.x + ca * centroid.y
   const b = resolveBody(where, { ...o, x, y }, area, J)
   let bound = 0
   for (let i = 0; i < points.length; i += 2) bound = Math.max(bound, Math.hypot(points[i], points[i + 1]))
@@ -465,21 +462,37 @@ function polygonBody(world, where, o, vertices) {
 /**
  * A capsule: the segment (x1, y1)–(x2, y2) swept by a disc of `radius` (radius 0: a thin
  * segment). Walls with rounded ends (the walls and wall caps) are static capsules.
- * The body sits at the segment's midpoint.
+ * The endpoints are in body coordinates, as spawnPolygon's vertices: the body is placed at
+ * (x, y) (default 0, 0) turned by `angle`, so endpoints given with neither are world points,
+ * and the body sits at the segment's midpoint.
  * @param {PhysicsWorld} world
  * @param {BodyOptions & { x1: number, y1: number, x2: number, y2: number, radius?: number }} o
  * @returns {number}
  */
 export function spawnCapsule(world, o) {
-  const where = o.radius ? 'spawnCapsule' : 'spawnSegment'
+  return capsuleBody(world, 'spawnCapsule', o)
+}
+
+/**
+ * @param {PhysicsWorld} world @param {string} where
+ * @param {BodyOptions & { x1: number, y1: number, x2: number, y2: number, radius?: number }} o
+ * @returns {number}
+ */
+function capsuleBody(world, where, o) {
+  checkWorld(where, world)
   checkKeys(where, o, ['x1', 'y1', 'x2', 'y2', 'radius'])
-  const x1 = finite(where, 'x1', o.x1),
-    y1 = finite(where, 'y1', o.y1)
-  const x2 = finite(where, 'x2', o.x2),
-    y2 = finite(where, 'y2', o.y2)
-  const r = nonNegative(where, 'radius', o.radius ?? 0)
+  const ox = coord(where, 'x', o.x ?? 0),
+    oy = coord(where, 'y', o.y ?? 0)
+  const angle = finite(where, 'angle', o.angle ?? 0)
+  const x1 = coord(where, 'x1', o.x1),
+    y1 = coord(where, 'y1', o.y1)
+  const x2 = coord(where, 'x2', o.x2),
+    y2 = coord(where, 'y2', o.y2)
+  const r = nonNegative(where, 'radius', o.radius ?? 0, MAX_LENGTH)
   const len = Math.hypot(x2 - x1, y2 - y1)
   if (!(len > 1e-9)) throw new Error(`${where}: endpoints must differ, got (${x1}, ${y1}) and (${x2}, ${y2})`)
+  if (len > 2 * MAX_LENGTH)
+    throw new Error(`${where}: the endpoints must be at most ${2 * MAX_LENGTH} m apart, got ${len}`)
   if ((o.type ?? 'dynamic') === 'dynamic' && r === 0) {
     throw new Error(`${where}: a dynamic segment needs radius > 0 (it has no area), got radius 0`)
   }
@@ -491,20 +504,23 @@ export function spawnCapsule(world, o) {
   const lc = (4 * r) / (3 * Math.PI)
   const hl = 0.5 * len
   const J = circleArea * (0.5 * rr + hl * hl + 2 * hl * lc) + (boxArea * (4 * rr + len * len)) / 12
-  const cx = 0.5 * (x1 + x2),
-    cy = 0.5 * (y1 + y2)
-  const b = resolveBody(where, { ...o, x: cx, y: cy, angle: o.angle ?? 0 }, circleArea + boxArea, J)
+  // the midpoint in body coordinates, then in the world (turned by the body's angle)
+  const mx = 0.5 * (x1 + x2),
+    my = 0.5 * (y1 + y2)
+  const ca = Math.cos(angle),
+    sa = Math.sin(angle)
+  // (untouched without a pose: the midpoint exactly as given, −0 included)
+  const posed = ox !== 0 || oy !== 0 || angle !== 0
+  const cx = posed ? ox + ca * mx - sa * my : mx,
+    cy = posed ? oy + sa * mx + ca * my : my
+  const b = resolveBody(where, { ...o, x: cx, y: cy, angle }, circleArea + boxArea, J)
   const e = writeBody(world, where, b, o)
   const c = world.components
   addComponent(world, e, c.Capsule)
   addComponent(world, e, c.Shape)
-  // Endpoints relative to the centre, in the body frame (undo the body's initial angle).
-  const ca = Math.cos(b.angle),
-    sa = Math.sin(b.angle)
-  const lx1 = x1 - cx,
-    ly1 = y1 - cy
-  c.Capsule.p1x[e] = ca * lx1 + sa * ly1
-  c.Capsule.p1y[e] = -sa * lx1 + ca * ly1
+  // Endpoints relative to the centre, in the body frame.
+  c.Capsule.p1x[e] = x1 - mx
+  c.Capsule.p1y[e] = y1 - my
   c.Capsule.p2x[e] = -c.Capsule.p1x[e]
   c.Capsule.p2y[e] = -c.Capsule.p1y[e]
   c.Capsule.radius[e] = r
@@ -515,13 +531,17 @@ export function spawnCapsule(world, o) {
 }
 
 /**
- * A segment wall (capsule of radius 0 unless given).
+ * A segment wall: a static capsule of radius 0 unless given (type and radius may be given, as
+ * for spawnCapsule).
  * @param {PhysicsWorld} world
  * @param {BodyOptions & { x1: number, y1: number, x2: number, y2: number, radius?: number }} o
  * @returns {number}
  */
 export function spawnSegment(world, o) {
-  return spawnCapsule(world, { type: 'static', ...o })
+  const where = 'spawnSegment'
+  checkWorld(where, world)
+  checkKeys(where, o, ['x1', 'y1', 'x2', 'y2', 'radius'])
+  return capsuleBody(world, where, { type: 'static', ...o })
 }
 
 /**
@@ -535,20 +555,15 @@ export function spawnSegment(world, o) {
  */
 export function spawnPendulum(world, o) {
   const where = 'spawnPendulum'
-  const known = ['pivotX', 'pivotY', 'length', 'theta', 'omega', 'radius', 'mass', 'color']
-  if (o === null || typeof o !== 'object')
-    throw new Error(`${where}: options must be an object, got ${String(o)}`)
-  for (const k of Object.keys(o)) {
-    if (!known.includes(k))
-      throw new Error(`${where}: unknown option '${k}'; valid options are ${known.join(', ')}`)
-  }
-  const px = finite(where, 'pivotX', o.pivotX ?? 0)
-  const py = finite(where, 'pivotY', o.pivotY ?? 0)
-  const L = positive(where, 'length', o.length)
+  checkWorld(where, world)
+  checkOptions(where, o, ['pivotX', 'pivotY', 'length', 'theta', 'omega', 'radius', 'mass', 'color'])
+  const px = coord(where, 'pivotX', o.pivotX ?? 0)
+  const py = coord(where, 'pivotY', o.pivotY ?? 0)
+  const L = size(where, 'length', o.length)
   const th = finite(where, 'theta', o.theta)
   const om = finite(where, 'omega', o.omega ?? 0)
-  const r = positive(where, 'radius', o.radius ?? 0.1)
-  const m = positive(where, 'mass', o.mass ?? 1)
+  const r = size(where, 'radius', o.radius ?? 0.1)
+  const m = positive(where, 'mass', o.mass ?? 1, MAX_MASS)
   const b = resolveBody(
     where,
     { type: 'kinematic', x: px + L * Math.sin(th), y: py + L * Math.cos(th), color: o.color ?? 0xffb74d },
@@ -593,10 +608,12 @@ export function bodyHandle(world, e) {
 }
 
 /**
- * True when v is a live id or a handle of a still-live entity (never throws).
+ * True when v is a live id or a handle of a still-live entity (throws only for a world that
+ * createPhysicsWorld did not make).
  * @param {PhysicsWorld} world @param {unknown} v
  */
 export function isAlive(world, v) {
+  checkWorld('isAlive', world)
   if (typeof v !== 'number' || !Number.isSafeInteger(v) || v <= 0) return false
   const cap = world.settings.capacity
   if (v < cap) return entityExists(world, v)
@@ -612,9 +629,10 @@ export function isAlive(world, v) {
  * @returns {number}
  */
 export function entityId(world, where, key, v, what = 'entity') {
+  checkWorld(where, world)
   if (typeof v !== 'number' || !Number.isSafeInteger(v) || v <= 0)
     throw new Error(
-      `${where}: ${key} must be the id or handle of a live ${what} (a positive integer), got ${String(v)}`,
+      `${where}: ${key} must be the id or handle of a live ${what} (a positive integer), got ${show(v)}`,
     )
   const cap = world.settings.capacity
   if (v < cap) {
@@ -637,8 +655,7 @@ export function entityId(world, where, key, v, what = 'entity') {
  * @returns {number}
  */
 export function liveBody(world, where, e) {
-  if (!world || typeof world !== 'object' || !(/** @type {any} */ (world).components))
-    throw new Error(`${where}: world must be a world made by createPhysicsWorld, got ${String(world)}`)
+  checkWorld(where, world)
   return aliveBody(world, where, 'e', /** @type {number} */ (e))
 }
 
@@ -649,7 +666,7 @@ export function liveBody(world, where, e) {
 function aliveBody(world, where, key, e) {
   const id = entityId(world, where, key, e, 'body')
   if (!hasComponent(world, id, world.components.Body))
-    throw new Error(`${where}: ${key} must be the entity id of a live body, got ${String(e)} (not a body)`)
+    throw new Error(`${where}: ${key} must be the entity id of a live body, got ${show(e)} (not a body)`)
   return id
 }
 
@@ -662,24 +679,17 @@ function aliveBody(world, where, key, e) {
  */
 export function spawnSpring(world, o) {
   const where = 'spawnSpring'
-  if (o === null || typeof o !== 'object')
-    throw new Error(`${where}: options must be an object, got ${String(o)}`)
-  const known = ['a', 'b', 'k', 'restLength', 'damping', 'color']
-  for (const key of Object.keys(o)) {
-    if (!known.includes(key))
-      throw new Error(`${where}: unknown option '${key}'; valid options are ${known.join(', ')}`)
-  }
+  checkWorld(where, world)
+  checkOptions(where, o, ['a', 'b', 'k', 'restLength', 'damping', 'color'])
   const c = world.components
   const a = aliveBody(world, where, 'a', o.a)
   const b = aliveBody(world, where, 'b', o.b)
   if (a === b) throw new Error(`${where}: a and b must be different bodies, got ${a} twice`)
-  const k = positive(where, 'k', o.k)
+  const k = positive(where, 'k', o.k, MAX_STIFFNESS)
   const d0 = Math.hypot(c.Position.x[a] - c.Position.x[b], c.Position.y[a] - c.Position.y[b])
-  const rest = nonNegative(where, 'restLength', o.restLength ?? d0)
-  const damping = nonNegative(where, 'damping', o.damping ?? 0)
-  const color = o.color ?? 0xcfd8dc
-  if (!Number.isInteger(color) || color < 0 || color > 0xffffff)
-    throw new Error(`${where}: color must be 0xRRGGBB, got ${color}`)
+  const rest = nonNegative(where, 'restLength', o.restLength ?? d0, 3 * MAX_COORD)
+  const damping = nonNegative(where, 'damping', o.damping ?? 0, MAX_STIFFNESS)
+  const tint = color(where, 'color', o.color ?? 0xcfd8dc)
   const e = newEntity(world, where)
   addComponent(world, e, c.Spring)
   addComponent(world, e, c.Renderable)
@@ -688,7 +698,7 @@ export function spawnSpring(world, o) {
   c.Spring.k[e] = k
   c.Spring.restLength[e] = rest
   c.Spring.damping[e] = damping
-  c.Renderable.color[e] = color
+  c.Renderable.color[e] = tint
   c.Renderable.layer[e] = -1
   c.Renderable.alpha[e] = 1
   c.Renderable.visible[e] = 1
@@ -709,6 +719,7 @@ export function spawnSpring(world, o) {
  */
 export function applyForce(world, e, fx, fy, px, py) {
   const where = 'applyForce'
+  checkWorld(where, world)
   e = aliveBody(world, where, 'entity', e)
   finite(where, 'fx', fx)
   finite(where, 'fy', fy)
@@ -738,6 +749,7 @@ export function applyForce(world, e, fx, fy, px, py) {
  * @param {number} jy
  */
 export function applyImpulse(world, e, jx, jy) {
+  checkWorld('applyImpulse', world)
   e = aliveBody(world, 'applyImpulse', 'entity', e)
   finite('applyImpulse', 'jx', jx)
   finite('applyImpulse', 'jy', jy)

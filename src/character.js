@@ -15,7 +15,8 @@
  * and shape casts (src/contacts.js, src/query.js).
  */
 import { addComponent, hasComponent } from 'bitecs'
-import { entityId, finite, spawnBox } from './body.js'
+import { boxBody, entityId } from './body.js'
+import { bool, checkOptions, checkWorld, finite, nonNegative, num, positive, show, size } from './validate.js'
 import { keepAwake, setFixedRotation } from './control.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -70,34 +71,29 @@ const CONTROL = [
  */
 export function spawnCharacter(world, o) {
   const where = 'spawnCharacter'
-  if (o === null || typeof o !== 'object')
-    throw new Error(`${where}: options must be an object, got ${String(o)}`)
-  for (const k of Object.keys(o)) {
-    if (!BODY_PASS.includes(k) && !CONTROL.includes(k))
-      throw new Error(
-        `${where}: unknown option '${k}'; valid options are ${[...BODY_PASS, ...CONTROL].join(', ')}`,
-      )
-  }
-  const width = positive(where, 'width', o.width ?? 0.8)
-  const height = positive(where, 'height', o.height ?? 1.6)
-  const maxSpeed = nonNegative(where, 'maxSpeed', o.maxSpeed ?? 6)
-  const accel = positive(where, 'accel', o.accel ?? 60)
-  const airAccel = nonNegative(where, 'airAccel', o.airAccel ?? 25)
-  const jumpHeight = nonNegative(where, 'jumpHeight', o.jumpHeight ?? 2.5)
+  checkWorld(where, world)
+  checkOptions(where, o, [...BODY_PASS, ...CONTROL])
+  const width = size(where, 'width', o.width ?? 0.8)
+  const height = size(where, 'height', o.height ?? 1.6)
+  // speeds and accelerations past these are no walk a solver step can follow (1e6 m/s, 1e9 m/s²)
+  const maxSpeed = nonNegative(where, 'maxSpeed', o.maxSpeed ?? 6, 1e6)
+  const accel = positive(where, 'accel', o.accel ?? 60, 1e9)
+  const airAccel = nonNegative(where, 'airAccel', o.airAccel ?? 25, 1e9)
+  const jumpHeight = nonNegative(where, 'jumpHeight', o.jumpHeight ?? 2.5, 1e6)
   const maxSlope = finite(where, 'maxSlope', o.maxSlope ?? 50 * DEG)
   if (!(maxSlope > 0 && maxSlope < 90 * DEG))
     throw new Error(`${where}: maxSlope must be an angle in (0, π/2) rad, got ${maxSlope}`)
   const maxStep = nonNegative(where, 'maxStep', o.maxStep ?? 0.3)
   if (maxStep > height / 2)
     throw new Error(`${where}: maxStep must be at most half the height (${height / 2} m), got ${maxStep}`)
-  const coyoteTime = nonNegative(where, 'coyoteTime', o.coyoteTime ?? 0.1)
-  const jumpBuffer = nonNegative(where, 'jumpBuffer', o.jumpBuffer ?? 0.1)
+  const coyoteTime = nonNegative(where, 'coyoteTime', o.coyoteTime ?? 0.1, 1e6)
+  const jumpBuffer = nonNegative(where, 'jumpBuffer', o.jumpBuffer ?? 0.1, 1e6)
   /** @type {Record<string, any>} */
   const body = { width, height, friction: 0, restitution: 0, restitutionThreshold: 0 }
   for (const k of BODY_PASS) if (/** @type {any} */ (o)[k] !== undefined) body[k] = /** @type {any} */ (o)[k]
   if (body.x === undefined || body.y === undefined)
-    throw new Error(`${where}: x and y are required, got x = ${String(o.x)}, y = ${String(o.y)}`)
-  const e = spawnBox(world, /** @type {any} */ (body))
+    throw new Error(`${where}: x and y are required, got x = ${show(o.x)}, y = ${show(o.y)}`)
+  const e = boxBody(world, where, /** @type {any} */ (body))
   setFixedRotation(world, e, true)
   keepAwake(world, e, true)
   const C = world.components.Character
@@ -135,9 +131,8 @@ export function spawnCharacter(world, o) {
 export function setCharacterInput(world, e, move, jump = false) {
   const where = 'setCharacterInput'
   const id = characterId(where, world, e)
-  const m = finite(where, 'move', move)
-  if (m < -1 || m > 1) throw new Error(`${where}: move must be in -1..1, got ${m}`)
-  if (typeof jump !== 'boolean') throw new Error(`${where}: jump must be true or false, got ${String(jump)}`)
+  const m = num(where, 'move', move, -1, 1)
+  bool(where, 'jump', jump)
   const C = world.components.Character
   C.move[id] = m
   if (jump) C.jumpPending[id] = Math.max(C.jumpBuffer[id], world.settings.dt * 0.5)
@@ -158,24 +153,9 @@ export function isGrounded(world, e) {
  * @returns {number}
  */
 function characterId(where, world, e) {
-  if (!world || typeof world !== 'object' || !(/** @type {any} */ (world).components))
-    throw new Error(`${where}: world must be a world made by createPhysicsWorld, got ${String(world)}`)
+  checkWorld(where, world)
   const id = entityId(world, where, 'e', e, 'character')
   if (!hasComponent(world, id, world.components.Character))
-    throw new Error(`${where}: e must be a character made by spawnCharacter, got ${String(e)}`)
+    throw new Error(`${where}: e must be a character made by spawnCharacter, got ${show(e)}`)
   return id
-}
-
-/** @param {string} where @param {string} key @param {unknown} v */
-function positive(where, key, v) {
-  const x = finite(where, key, v)
-  if (!(x > 0)) throw new Error(`${where}: ${key} must be > 0, got ${x}`)
-  return x
-}
-
-/** @param {string} where @param {string} key @param {unknown} v */
-function nonNegative(where, key, v) {
-  const x = finite(where, key, v)
-  if (!(x >= 0)) throw new Error(`${where}: ${key} must be >= 0, got ${x}`)
-  return x
 }

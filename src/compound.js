@@ -43,6 +43,18 @@ import { resolveMaterial } from './materials.js'
 import { decomposePolygon } from './math/decompose.js'
 import { makeBox, polygonArea, polygonInertia, recenterPolygon, validatePolygon } from './math/polygon.js'
 import { defer, isLocked } from './structure.js'
+import {
+  MAX_COORD,
+  MAX_LENGTH,
+  bool,
+  checkOptions,
+  checkWorld,
+  color as checkColor,
+  coord,
+  num,
+  show,
+  size,
+} from './validate.js'
 import { wakeTouching } from './wake.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -147,11 +159,11 @@ const MAX_PARTS = 4096
  */
 function resolvePart(where, f, p, body) {
   if (p === null || typeof p !== 'object' || Array.isArray(p))
-    throw new Error(`${where}: ${f} must be an object { type, … }, got ${String(p)}`)
+    throw new Error(`${where}: ${f} must be an object { type, … }, got ${show(p)}`)
   const type = p.type
   if (typeof type !== 'string' || !Object.hasOwn(TYPE_KEYS, type))
     throw new Error(
-      `${where}: ${f}.type must be 'circle', 'box', 'polygon' or 'capsule', got ${String(type)}`,
+      `${where}: ${f}.type must be 'circle', 'box', 'polygon' or 'capsule', got ${show(type)}`,
     )
   for (const k of Object.keys(p)) {
     if (!PART_KEYS.includes(k))
@@ -159,8 +171,8 @@ function resolvePart(where, f, p, body) {
     if (GEOMETRY_KEYS.includes(k) && !TYPE_KEYS[type].includes(k))
       throw new Error(`${where}: ${f}: a ${type} part takes ${TYPE_KEYS[type].join(', ')}, not '${k}'`)
   }
-  const x = finite(where, `${f}.x`, p.x ?? 0)
-  const y = finite(where, `${f}.y`, p.y ?? 0)
+  const x = num(where, `${f}.x`, p.x ?? 0, -MAX_LENGTH, MAX_LENGTH)
+  const y = num(where, `${f}.y`, p.y ?? 0, -MAX_LENGTH, MAX_LENGTH)
   const angle = finite(where, `${f}.angle`, p.angle ?? 0)
   const ca = Math.cos(angle),
     sa = Math.sin(angle)
@@ -180,22 +192,27 @@ function resolvePart(where, f, p, body) {
   let local = []
   if (type === 'circle') {
     shape = SHAPE_CIRCLE
-    radius = positive(where, `${f}.radius`, p.radius)
+    radius = size(where, `${f}.radius`, p.radius)
     area = Math.PI * radius * radius
     J = 0.5 * area * radius * radius
     bound = radius
   } else if (type === 'box' || type === 'polygon') {
     shape = SHAPE_POLYGON
     if (type === 'box') {
-      const hw = 0.5 * positive(where, `${f}.width`, p.width)
-      const hh = 0.5 * positive(where, `${f}.height`, p.height)
+      const hw = 0.5 * size(where, `${f}.width`, p.width)
+      const hh = 0.5 * size(where, `${f}.height`, p.height)
       const b = makeBox(hw, hh)
       // the box's centre is (x, y) exactly; turned, its vertices turn about it
       local = angle === 0 ? b : []
       if (angle !== 0)
         for (let i = 0; i < b.length; i += 2) local.push(ca * b[i] - sa * b[i + 1], sa * b[i] + ca * b[i + 1])
     } else {
-      const pts = validatePolygon(p.vertices, `${where}: ${f}.vertices`)
+      const v = p.vertices
+      if (v != null && typeof v === 'object' && typeof v.length === 'number')
+        for (let i = 0; i < v.length; i++)
+          if (typeof v[i] === 'number' && Math.abs(v[i]) > MAX_LENGTH)
+            throw new Error(`${where}: ${f}.vertices[${i}] must be within ${MAX_LENGTH} m of the part's origin, got ${v[i]}`)
+      const pts = validatePolygon(v, `${where}: ${f}.vertices`)
       const world = []
       for (let i = 0; i < pts.length; i += 2) world.push(...toBody(pts[i], pts[i + 1]))
       const r = recenterPolygon(world)
@@ -208,9 +225,10 @@ function resolvePart(where, f, p, body) {
     for (let i = 0; i < local.length; i += 2) bound = Math.max(bound, Math.hypot(local[i], local[i + 1]))
   } else {
     shape = SHAPE_CAPSULE
-    const [x1, y1] = toBody(finite(where, `${f}.x1`, p.x1), finite(where, `${f}.y1`, p.y1))
-    const [x2, y2] = toBody(finite(where, `${f}.x2`, p.x2), finite(where, `${f}.y2`, p.y2))
-    radius = nonNegative(where, `${f}.radius`, p.radius ?? 0)
+    const end = (/** @type {string} */ k, /** @type {unknown} */ v) => num(where, `${f}.${k}`, v, -MAX_LENGTH, MAX_LENGTH)
+    const [x1, y1] = toBody(end('x1', p.x1), end('y1', p.y1))
+    const [x2, y2] = toBody(end('x2', p.x2), end('y2', p.y2))
+    radius = nonNegative(where, `${f}.radius`, p.radius ?? 0, MAX_LENGTH)
     const len = Math.hypot(x2 - x1, y2 - y1)
     if (!(len > 1e-9))
       throw new Error(
@@ -230,8 +248,7 @@ function resolvePart(where, f, p, body) {
     bound = hl + radius
   }
   const mat = resolveMaterial(`${where}: ${f}`, p.material ?? body.material)
-  if (p.sensor !== undefined && typeof p.sensor !== 'boolean')
-    throw new Error(`${where}: ${f}.sensor must be true or false, got ${String(p.sensor)}`)
+  if (p.sensor !== undefined) bool(where, `${f}.sensor`, p.sensor)
   const sensor = p.sensor ?? body.sensor ?? false
   // a sensor part (a foot probe, a trigger zone) weighs nothing unless it is given a density
   const density = nonNegative(
@@ -253,12 +270,10 @@ function resolvePart(where, f, p, body) {
     ['layer', layer],
     ['mask', mask],
   ])) {
-    if (!Number.isInteger(v) || v < 0 || v > 0xffffffff)
-      throw new Error(`${where}: ${f}.${k} must be a 32-bit unsigned integer, got ${v}`)
+    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff)
+      throw new Error(`${where}: ${f}.${k} must be a 32-bit unsigned integer, got ${show(v)}`)
   }
-  const color = p.color
-  if (color !== undefined && (!Number.isInteger(color) || color < 0 || color > 0xffffff))
-    throw new Error(`${where}: ${f}.color must be 0xRRGGBB, got ${color}`)
+  const color = p.color === undefined ? undefined : checkColor(where, `${f}.color`, p.color)
   return {
     color,
     type: shape,
@@ -310,21 +325,16 @@ export function spawnCompound(world, o) {
  * @returns {number}
  */
 function compoundBody(world, where, o) {
-  if (o === null || typeof o !== 'object')
-    throw new Error(`${where}: options must be an object, got ${String(o)}`)
-  for (const k of Object.keys(o)) {
-    if (k !== 'shapes' && !BODY_KEYS.includes(k))
-      throw new Error(`${where}: unknown option '${k}'; valid options are shapes, ${BODY_KEYS.join(', ')}`)
-  }
+  checkWorld(where, world)
+  checkOptions(where, o, ['shapes', ...BODY_KEYS])
   const list = o.shapes
   if (!Array.isArray(list) || list.length === 0)
     throw new Error(
-      `${where}: shapes must be a non-empty array of parts { type, … }, got ${Array.isArray(list) ? '[]' : String(list)}`,
+      `${where}: shapes must be a non-empty array of parts { type, … }, got ${show(list)}`,
     )
   if (list.length > MAX_PARTS)
     throw new Error(`${where}: shapes may hold at most ${MAX_PARTS} parts, got ${list.length}`)
-  if (o.sensor !== undefined && typeof o.sensor !== 'boolean')
-    throw new Error(`${where}: sensor must be true or false, got ${String(o.sensor)}`)
+  if (o.sensor !== undefined) bool(where, 'sensor', o.sensor)
   const parts = list.map((p, i) => resolvePart(where, `shapes[${i}]`, p, o))
   const type = o.type ?? 'dynamic'
   // combined mass and centre; without mass (a static compound of densities 0) the area centroid
@@ -370,10 +380,12 @@ function compoundBody(world, where, o) {
       throw new Error(`${where}: rotational inertia must be at most ${MAX_INERTIA} kg·m², got ${I}`)
   }
   const angle = finite(where, 'angle', o.angle ?? 0)
+  const ox = coord(where, 'x', o.x ?? 0),
+    oy = coord(where, 'y', o.y ?? 0)
   const cs = Math.cos(angle),
     sn = Math.sin(angle)
-  const bx = finite(where, 'x', o.x ?? 0) + cs * cx - sn * cy
-  const by = finite(where, 'y', o.y ?? 0) + sn * cx + cs * cy
+  const bx = ox + cs * cx - sn * cy
+  const by = oy + sn * cx + cs * cy
   // resolveBody's mass from "area" m at density 1 is m, its inertia I
   const { shapes: _s, density: _d, mass: _m, sensor: _sensor, ...rest } = o
   const b = resolveBody(where, { ...rest, x: bx, y: by, angle, density: 1 }, type === 'dynamic' ? m : 0, I)
@@ -583,10 +595,10 @@ export function shapesOf(world, e, out) {
   const c = world.components
   if (!hasComponent(world, id, c.Body))
     throw new Error(
-      `${where}: e must be the entity id of a live body, got ${String(e)} (${hasComponent(world, id, c.Part) ? `a shape of body ${c.Shape.body[id]}` : 'not a body'})`,
+      `${where}: e must be the entity id of a live body, got ${show(e)} (${hasComponent(world, id, c.Part) ? `a shape of body ${c.Shape.body[id]}` : 'not a body'})`,
     )
   if (out !== undefined && !Array.isArray(out))
-    throw new Error(`${where}: out must be an array to fill, got ${String(out)}`)
+    throw new Error(`${where}: out must be an array to fill, got ${show(out)}`)
   const res = out ?? []
   res.length = 0
   if (hasComponent(world, id, c.Compound)) {
@@ -607,9 +619,13 @@ export function shapesOf(world, e, out) {
  */
 export function spawnConcave(world, o) {
   const where = 'spawnConcave'
-  if (o === null || typeof o !== 'object')
-    throw new Error(`${where}: options must be an object, got ${String(o)}`)
+  checkWorld(where, world)
+  checkOptions(where, o, ['vertices', ...BODY_KEYS])
   const { vertices, ...rest } = o
+  if (vertices != null && typeof vertices === 'object' && typeof vertices.length === 'number')
+    for (let i = 0; i < vertices.length; i++)
+      if (typeof vertices[i] === 'number' && Math.abs(vertices[i]) > MAX_COORD)
+        throw new Error(`${where}: vertices[${i}] must be within ${MAX_COORD} m, got ${vertices[i]}`)
   const pieces = decomposePolygon(vertices, where)
   return compoundBody(
     world,

@@ -9,7 +9,20 @@
 import { addComponent, hasComponent } from 'bitecs'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_ROPE, JOINT_WELD } from '../components/joint.js'
 import { pairKey } from './collision/contact-store.js'
-import { entityId, finite, newEntity, wakeBody } from './body.js'
+import { entityId, newEntity, wakeBody } from './body.js'
+import {
+  MAX_COORD,
+  MAX_FORCE,
+  MAX_HERTZ,
+  bool,
+  checkOptions,
+  checkOut,
+  checkWorld,
+  coord,
+  nonNegative,
+  point,
+  show,
+} from './validate.js'
 import { removeJointEntity } from './remove.js'
 import { frameToWorld, originOf, worldToFrame } from './frame.js'
 import { defer, isLocked } from './structure.js'
@@ -24,34 +37,12 @@ function bodyOrWorld(world, where, key, e) {
   if (e === 0) return 0
   const id = entityId(world, where, key, e)
   if (!hasComponent(world, id, world.components.Body))
-    throw new Error(`${where}: ${key} must be a live body id or 0 (the world), got ${String(e)} (not a body)`)
+    throw new Error(`${where}: ${key} must be a live body id or 0 (the world), got ${show(e)} (not a body)`)
   return id
 }
 
-/**
- * Options must be an object with only the known keys (a typo must not fall back to a default).
- * @param {string} where @param {unknown} o @param {readonly string[]} known
- */
-export function checkOptions(where, o, known) {
-  if (o === null || typeof o !== 'object')
-    throw new Error(`${where}: options must be an object, got ${String(o)}`)
-  for (const k of Object.keys(o)) {
-    if (!known.includes(k))
-      throw new Error(`${where}: unknown option '${k}'; valid options are ${known.join(', ')}`)
-  }
-}
-
-/**
- * An anchor option: an {x, y} object of finite numbers.
- * @param {string} where @param {string} key @param {unknown} p
- * @returns {[number, number]}
- */
-function point(where, key, p) {
-  if (p === null || typeof p !== 'object')
-    throw new Error(`${where}: ${key} must be an {x, y} object, got ${String(p)}`)
-  const q = /** @type {{x: unknown, y: unknown}} */ (p)
-  return [finite(where, `${key}.x`, q.x), finite(where, `${key}.y`, q.y)]
-}
+// the shared checks (src/validate.js); checkOptions stays exported here for its callers
+export { checkOptions }
 
 /**
  * World point → body frame of e, from its origin; for the world (0) the point itself.
@@ -110,18 +101,16 @@ function origin(world, e) {
  */
 function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
   if (a === b) throw new Error(`${where}: a and b must be different bodies, got ${a} twice`)
-  if (o.collideConnected !== undefined && typeof o.collideConnected !== 'boolean')
-    throw new Error(`${where}: collideConnected must be true or false, got ${String(o.collideConnected)}`)
-  const hertz = finite(where, 'hertz', o.hertz ?? 0)
-  const zeta = finite(where, 'dampingRatio', o.dampingRatio ?? 0.7)
-  if (hertz < 0) throw new Error(`${where}: hertz must be >= 0, got ${hertz}`)
-  if (zeta < 0) throw new Error(`${where}: dampingRatio must be >= 0, got ${zeta}`)
-  const length = o.length ?? Math.hypot(pb[0] - pa[0], pb[1] - pa[1])
-  finite(where, 'length', length)
+  if (o.collideConnected !== undefined) bool(where, 'collideConnected', o.collideConnected)
+  const hertz = nonNegative(where, 'hertz', o.hertz ?? 0, MAX_HERTZ)
+  const zeta = nonNegative(where, 'dampingRatio', o.dampingRatio ?? 0.7, 1e6)
+  const length =
+    o.length === undefined
+      ? Math.hypot(pb[0] - pa[0], pb[1] - pa[1])
+      : nonNegative(where, 'length', o.length, 3 * MAX_COORD)
   if ((type === JOINT_DISTANCE || type === JOINT_ROPE) && !(length > 0))
     throw new Error(`${where}: length must be > 0, got ${length}`)
-  const maxForce = o.maxForce === undefined ? 0 : finite(where, 'maxForce', o.maxForce)
-  if (maxForce < 0) throw new Error(`${where}: maxForce must be >= 0, got ${maxForce}`)
+  const maxForce = o.maxForce === undefined ? 0 : nonNegative(where, 'maxForce', o.maxForce, MAX_FORCE)
   const c = world.components
   const e = newEntity(world, where)
   addComponent(world, e, c.Joint)
@@ -166,6 +155,7 @@ function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
  */
 export function spawnDistanceJoint(world, o) {
   const where = 'spawnDistanceJoint'
+  checkWorld(where, world)
   checkOptions(where, o, [
     'a',
     'b',
@@ -198,6 +188,7 @@ export function spawnDistanceJoint(world, o) {
  */
 export function spawnRopeJoint(world, o) {
   const where = 'spawnRopeJoint'
+  checkWorld(where, world)
   checkOptions(where, o, [
     'a',
     'b',
@@ -234,10 +225,11 @@ export function spawnRopeJoint(world, o) {
  */
 export function spawnRevoluteJoint(world, o) {
   const where = 'spawnRevoluteJoint'
+  checkWorld(where, world)
   checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected'])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
-  const p = /** @type {[number, number]} */ ([finite(where, 'x', o.x), finite(where, 'y', o.y)])
+  const p = /** @type {[number, number]} */ ([coord(where, 'x', o.x), coord(where, 'y', o.y)])
   return writeJoint(world, where, JOINT_REVOLUTE, a, b, p, p, o)
 }
 
@@ -249,11 +241,12 @@ export function spawnRevoluteJoint(world, o) {
  */
 export function spawnWeldJoint(world, o) {
   const where = 'spawnWeldJoint'
+  checkWorld(where, world)
   checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected'])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
   const [bx, by] = origin(world, b)
-  const p = /** @type {[number, number]} */ ([finite(where, 'x', o.x ?? bx), finite(where, 'y', o.y ?? by)])
+  const p = /** @type {[number, number]} */ ([coord(where, 'x', o.x ?? bx), coord(where, 'y', o.y ?? by)])
   return writeJoint(world, where, JOINT_WELD, a, b, p, p, o)
 }
 
@@ -267,10 +260,11 @@ export function spawnWeldJoint(world, o) {
  */
 export function spawnPointerJoint(world, o) {
   const where = 'spawnPointerJoint'
+  checkWorld(where, world)
   checkOptions(where, o, ['b', 'x', 'y', 'anchor', 'hertz', 'dampingRatio', 'maxForce'])
   const b = bodyOrWorld(world, where, 'b', o.b)
   if (b === 0) throw new Error(`${where}: b must be a body, got 0`)
-  const p = /** @type {[number, number]} */ ([finite(where, 'x', o.x), finite(where, 'y', o.y)])
+  const p = /** @type {[number, number]} */ ([coord(where, 'x', o.x), coord(where, 'y', o.y)])
   const q = o.anchor !== undefined ? point(where, 'anchor', o.anchor) : p
   const g = Math.hypot(world.gravity.x, world.gravity.y) || 9.81
   const m = world.components.Mass.mass[b]
@@ -289,7 +283,7 @@ export function spawnPointerJoint(world, o) {
  */
 export function removeJoint(world, e) {
   const id = entityId(world, 'removeJoint', 'e', e)
-  if (!hasComponent(world, id, world.components.Joint)) throw new Error(`removeJoint: ${e} is not a joint`)
+  if (!hasComponent(world, id, world.components.Joint)) throw new Error(`removeJoint: e must be a joint entity, got ${show(e)} (not a joint)`)
   if (isLocked(world)) {
     // inside a step: applied when it ends (src/structure.js), unless its body went first
     const gen = world.generation[id]
@@ -316,10 +310,10 @@ export function jointForce(world, e, out) {
   const id = entityId(world, 'jointForce', 'e', e, 'joint')
   const c = world.components
   if (!hasComponent(world, id, c.Joint))
-    throw new Error(`jointForce: e must be a joint entity, got ${String(e)} (not a joint)`)
+    throw new Error(`jointForce: e must be a joint entity, got ${show(e)} (not a joint)`)
   const J = c.Joint
   const invH = world.settings.substeps / world.settings.dt
-  const r = out ?? { x: 0, y: 0, torque: 0 }
+  const r = checkOut('jointForce', out) ?? { x: 0, y: 0, torque: 0 }
   if (J.type[id] === JOINT_DISTANCE || J.type[id] === JOINT_ROPE) {
     // current axis between the anchors, from a to b
     const a = J.a[id],

@@ -26,7 +26,8 @@
  * the world unchanged.
  */
 import { $internal, entityExists, hasComponent } from 'bitecs'
-import { entityId, finite, spawnCapsule } from './body.js'
+import { entityId, finite, resolveBody, spawnCapsule } from './body.js'
+import { MAX_COORD, MAX_LENGTH, bool, checkWorld, coord, nonNegative, point, show } from './validate.js'
 import { removeBody } from './remove.js'
 import { pairKey } from './collision/contact-store.js'
 import { originOf } from './frame.js'
@@ -88,7 +89,7 @@ function ropeEnd(world, key, v) {
   const where = 'spawnRope'
   if (v === null || typeof v !== 'object')
     throw new Error(
-      `${where}: ${key} must be {x, y}, {x, y, free: true} or {body, anchor?}, got ${String(v)}`,
+      `${where}: ${key} must be {x, y}, {x, y, free: true} or {body, anchor?}, got ${show(v)}`,
     )
   const o = /** @type {Record<string, any>} */ (v)
   if ('body' in o) {
@@ -96,7 +97,7 @@ function ropeEnd(world, key, v) {
     const id = entityId(world, where, `${key}.body`, o.body, 'body')
     if (!hasComponent(world, id, world.components.Body))
       throw new Error(
-        `${where}: ${key}.body must be the id of a live body, got ${String(o.body)} (not a body)`,
+        `${where}: ${key}.body must be the id of a live body, got ${show(o.body)} (not a body)`,
       )
     if (o.anchor === undefined) {
       // the body's origin (its centre for a body with its own shape); stored from the origin by
@@ -104,25 +105,12 @@ function ropeEnd(world, key, v) {
       const p = originOf(world.components, id, { x: 0, y: 0 })
       return { body: id, x: p.x, y: p.y, free: false }
     }
-    const a = o.anchor
-    if (a === null || typeof a !== 'object')
-      throw new Error(`${where}: ${key}.anchor must be an {x, y} object, got ${String(a)}`)
-    return {
-      body: id,
-      x: finite(where, `${key}.anchor.x`, a.x),
-      y: finite(where, `${key}.anchor.y`, a.y),
-      free: false,
-    }
+    const [x, y] = point(where, `${key}.anchor`, o.anchor)
+    return { body: id, x, y, free: false }
   }
   checkOptions(`${where}: ${key}`, o, ['x', 'y', 'free'])
-  if (o.free !== undefined && typeof o.free !== 'boolean')
-    throw new Error(`${where}: ${key}.free must be true or false, got ${String(o.free)}`)
-  return {
-    body: 0,
-    x: finite(where, `${key}.x`, o.x),
-    y: finite(where, `${key}.y`, o.y),
-    free: o.free === true,
-  }
+  if (o.free !== undefined) bool(where, `${key}.free`, o.free)
+  return { body: 0, x: coord(where, `${key}.x`, o.x), y: coord(where, `${key}.y`, o.y), free: o.free === true }
 }
 
 /** @param {PhysicsWorld} world @returns {number} entity ids that can still be created */
@@ -199,6 +187,7 @@ function layout(ax, ay, bx, by, length, n, g) {
  */
 export function spawnRope(world, o) {
   const where = 'spawnRope'
+  checkWorld(where, world)
   checkOptions(where, o, KEYS)
   if (o.from === undefined) throw new Error(`${where}: from is required ({x, y} or {body, anchor?})`)
   if (o.to === undefined) throw new Error(`${where}: to is required ({x, y} or {body, anchor?})`)
@@ -209,9 +198,9 @@ export function spawnRope(world, o) {
     throw new Error(`${where}: from and to are the same point of body ${A.body}`)
   const n = o.segments ?? 10
   if (!Number.isInteger(n) || n < 1 || n > MAX_SEGMENTS)
-    throw new Error(`${where}: segments must be an integer in 1..${MAX_SEGMENTS}, got ${String(n)}`)
+    throw new Error(`${where}: segments must be an integer in 1..${MAX_SEGMENTS}, got ${show(n)}`)
   const d = Math.hypot(B.x - A.x, B.y - A.y)
-  const length = o.length === undefined ? d : finite(where, 'length', o.length)
+  const length = o.length === undefined ? d : nonNegative(where, 'length', o.length, 3 * MAX_COORD)
   if (!(length > 0)) throw new Error(`${where}: length must be > 0, got ${length}`)
   // a rope shorter than the gap between its ends would start stretched (and snap): refuse it
   if (length < d * (1 - 1e-9))
@@ -219,7 +208,7 @@ export function spawnRope(world, o) {
       `${where}: length must be at least the distance between from and to (${d} m), got ${length}`,
     )
   const seg = length / n
-  const radius = o.radius === undefined ? Math.min(0.05, 0.25 * seg) : finite(where, 'radius', o.radius)
+  const radius = o.radius === undefined ? Math.min(0.05, 0.25 * seg) : nonNegative(where, 'radius', o.radius, MAX_LENGTH)
   // caps wider than half a link would make links two apart overlap while the rope is straight
   if (!(radius > 0) || radius >= 0.5 * seg)
     throw new Error(
@@ -227,8 +216,7 @@ export function spawnRope(world, o) {
     )
   const density = finite(where, 'density', o.density ?? 1)
   if (!(density > 0)) throw new Error(`${where}: density must be > 0, got ${density}`)
-  if (o.tethers !== undefined && typeof o.tethers !== 'boolean')
-    throw new Error(`${where}: tethers must be true or false, got ${String(o.tethers)}`)
+  if (o.tethers !== undefined) bool(where, 'tethers', o.tethers)
   const tethers = o.tethers ?? true
   const need = 2 * n + 1 + (tethers ? n : 0)
   if (freeIds(world) < need)
@@ -249,8 +237,9 @@ export function spawnRope(world, o) {
     group: o.group ?? 0,
     color: o.color ?? 0xd7b98e,
   }
-  // the first link validates the body options (spawnCapsule throws before it writes anything),
-  // so a bad friction or colour leaves the world as it was
+  // the links' body options and mass, checked here so an error names spawnRope and nothing is
+  // made (the first link would check them too, under spawnCapsule's name)
+  resolveBody(where, body, Math.PI * radius * radius + 2 * radius * seg, 0)
   const links = []
   for (let i = 0; i < n; i++) {
     const x1 = pts[2 * i],
@@ -314,13 +303,14 @@ export function spawnRope(world, o) {
  * @param {{ links: number[] }} rope what spawnRope returned
  */
 export function removeRope(world, rope) {
+  checkWorld('removeRope', world)
   if (rope === null || typeof rope !== 'object' || !Array.isArray(rope.links))
     throw new Error(
-      `removeRope: rope must be what spawnRope returned ({ links, joints }), got ${String(rope)}`,
+      `removeRope: rope must be what spawnRope returned ({ links, joints }), got ${show(rope)}`,
     )
   for (const e of rope.links) {
     if (typeof e !== 'number' || !Number.isSafeInteger(e) || e <= 0)
-      throw new Error(`removeRope: rope.links must hold entity ids, got ${String(e)}`)
+      throw new Error(`removeRope: rope.links must hold entity ids, got ${show(e)}`)
   }
   for (const e of rope.links) {
     if (

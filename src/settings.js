@@ -5,6 +5,7 @@
  */
 import { LINEAR_SLOP } from './math/tolerances.js'
 import { INTEGRATORS } from './integrators/index.js'
+import { bool, callerName, num as checkNum, positive as checkPositive } from './validate.js'
 
 /** @typedef {'sqrt' | 'min' | 'max' | 'mean'} MixRule */
 
@@ -136,15 +137,8 @@ function scaledDefaults(L, given, where) {
  * @param {boolean} [positive] require > 0
  */
 function num(where, key, v, min, positive) {
-  if (typeof v !== 'number' || !Number.isFinite(v))
-    throw new Error(`${where}: ${key} must be a finite number, got ${String(v)}`)
-  if (positive && !(v > 0)) throw new Error(`${where}: ${key} must be > 0, got ${v}`)
-  if (min !== undefined && v < min) throw new Error(`${where}: ${key} must be >= ${min}, got ${v}`)
-}
-
-/** @param {string} where @param {string} key @param {unknown} v */
-function bool(where, key, v) {
-  if (typeof v !== 'boolean') throw new Error(`${where}: ${key} must be true or false, got ${String(v)}`)
+  if (positive) checkPositive(where, key, v)
+  else checkNum(where, key, v, min)
 }
 
 /**
@@ -154,7 +148,8 @@ function bool(where, key, v) {
  * @param {string} [where] name used in error messages
  * @returns {WorldSettings}
  */
-export function resolveSettings(overrides = {}, where = 'createPhysicsWorld') {
+export function resolveSettings(overrides = {}, where = 'resolveSettings') {
+  where = callerName('resolveSettings', where)
   if (overrides === null || typeof overrides !== 'object')
     throw new Error(`${where}: settings must be an object, got ${String(overrides)}`)
   for (const key of Object.keys(overrides)) {
@@ -186,7 +181,9 @@ export function resolveSettings(overrides = {}, where = 'createPhysicsWorld') {
     ...overrides,
     gravity: g === undefined ? { ...DEFAULT_SETTINGS.gravity } : { x: g.x, y: g.y },
   }
-  num(where, 'dt', s.dt, undefined, true)
+  // a step of more than 1 s is no longer a simulation step; one below 1 µs would make every
+  // duration given in seconds (runScene's, a loop's) billions of steps
+  checkNum(where, 'dt', s.dt, 1e-6, 1)
   if (!Number.isInteger(s.substeps) || s.substeps < 1 || s.substeps > 64) {
     throw new Error(`${where}: substeps must be an integer in 1..64, got ${s.substeps}`)
   }

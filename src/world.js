@@ -19,6 +19,7 @@ import { createContactStore } from './collision/contact-store.js'
 import { createEvents } from './collision/events.js'
 import { createStructureState } from './structure.js'
 import { resolveSettings } from './settings.js'
+import { WORLDS, checkWorld, show } from './validate.js'
 
 /** @param {number} capacity */
 export function createComponents(capacity) {
@@ -56,7 +57,7 @@ function createShapePool() {
  * @param {Partial<import('./settings.js').WorldSettings>} [options] settings overrides (see src/settings.js)
  */
 export function createPhysicsWorld(options = {}) {
-  const settings = resolveSettings(options)
+  const settings = resolveSettings(options, 'createPhysicsWorld')
   const n = settings.capacity
   const components = createComponents(n)
   const world = createWorld({
@@ -173,6 +174,7 @@ export function createPhysicsWorld(options = {}) {
     parts: live([c.Part]),
     compounds: live([c.Compound]),
   }
+  WORLDS.add(world) // the public functions' world check (src/validate.js checkWorld)
   return world
 }
 
@@ -207,6 +209,9 @@ export function resetSolverBody(world, eid) {
  * @param {string} message
  */
 export function warnOnce(world, key, message) {
+  checkWorld('warnOnce', world)
+  if (typeof key !== 'string') throw new Error(`warnOnce: key must be a string, got ${show(key)}`)
+  if (typeof message !== 'string') throw new Error(`warnOnce: message must be a string, got ${show(message)}`)
   if (world.warned.has(key)) return
   world.warned.add(key)
   world.warnings.push(message)
