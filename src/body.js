@@ -126,7 +126,9 @@ function checkKeys(where, o, extra) {
 export function resolveBody(where, o, area, J) {
   const type = o.type ?? 'dynamic'
   if (type !== 'dynamic' && type !== 'static' && type !== 'kinematic') {
-    throw new Error(`${where}: type must be 'dynamic', 'static' or 'kinematic', got ${show(type)}`)
+    throw new Error(
+      `${where}: type must be 'dynamic', 'static' or 'kinematic', got ${typeof type === 'string' ? `'${type}'` : show(type)}`,
+    )
   }
   const mat = resolveMaterial(where, o.material)
   const thr = o.restitutionThreshold ?? mat.restitutionThreshold
@@ -297,9 +299,10 @@ export function spawnCircle(world, o) {
   const where = 'spawnCircle'
   checkWorld(where, world)
   checkKeys(where, o, ['radius'])
-  const r = size(where, 'radius', o.radius)
+  const r = positive(where, 'radius', o.radius)
   const area = Math.PI * r * r
   const b = resolveBody(where, o, area, 0.5 * area * r * r) // disc: I = ½·m·r²
+  size(where, 'radius', r) // after the mass check, which names the mass a huge dynamic disc has
   const e = writeBody(world, where, b, o)
   const c = world.components
   addComponent(world, e, c.Circle)

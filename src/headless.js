@@ -1,8 +1,11 @@
 /**
  * Run a scene without a browser: for tests, benchmarks and the `sim` CLI.
  */
-import { applyMinSubsteps, loadScene } from './scene.js'
+import { applyMinSubsteps, loadSceneAs } from './scene.js'
 import { step } from './loop.js'
+import { checkOptions, integer, num, show } from './validate.js'
+
+const RUN_KEYS = ['steps', 'seconds', 'dt', 'substeps', 'params', 'settings', 'minSubsteps', 'onStep']
 
 /**
  * @typedef {object} RunOptions
@@ -34,10 +37,22 @@ import { step } from './loop.js'
  * @returns {RunResult}
  */
 export function runScene(scene, options = {}) {
+  const where = 'runScene'
+  if (scene === null || typeof scene !== 'object' || typeof (/** @type {any} */ (scene).id) !== 'string')
+    throw new Error(`${where}: scene must be a scene made by defineScene, got ${show(scene)}`)
+  checkOptions(where, options, RUN_KEYS)
+  if (options.steps !== undefined) integer(where, 'steps', options.steps, 0, Number.MAX_SAFE_INTEGER)
+  else if (options.seconds !== undefined) num(where, 'seconds', options.seconds, 0, 1e9)
+  if (options.minSubsteps !== undefined && typeof options.minSubsteps !== 'boolean')
+    throw new Error(`${where}: minSubsteps must be true or false, got ${show(options.minSubsteps)}`)
+  if (options.onStep !== undefined && typeof options.onStep !== 'function')
+    throw new Error(`${where}: onStep must be a function, got ${show(options.onStep)}`)
+  if (options.settings !== undefined && (options.settings === null || typeof options.settings !== 'object'))
+    throw new Error(`${where}: settings must be an object, got ${show(options.settings)}`)
   const settings = { ...(options.settings ?? {}) }
   if (options.dt !== undefined) settings.dt = options.dt
   if (options.substeps !== undefined) settings.substeps = options.substeps
-  const world = loadScene(scene, { params: options.params, settings })
+  const world = loadSceneAs(where, scene, { params: options.params, settings })
   // the same substep floor the gallery applies (src/scene.js applyMinSubsteps): a stiff rope
   // (k = 1e7) at the default 4 substeps is past its stability limit and ends in NaN
   const asked = world.settings.substeps

@@ -6,12 +6,14 @@
  */
 import { commitRemovals } from 'bitecs'
 import { lock, unlock } from './structure.js'
+import { checkOptions, checkWorld, integer, positive } from './validate.js'
 
 /**
  * Advance the world by exactly one fixed step (settings.dt).
  * @param {import('./world.js').PhysicsWorld} world
  */
 export function step(world) {
+  checkWorld('step', world)
   const pipeline = world.pipeline
   if (!pipeline)
     throw new Error('step: the world has no pipeline; load a scene (loadScene) or call attachPipeline first')
@@ -33,6 +35,10 @@ export function step(world) {
  * @param {number} count
  */
 export function stepN(world, count) {
+  checkWorld('stepN', world)
+  integer('stepN', 'count', count, 0, Number.MAX_SAFE_INTEGER)
+  if (count > 0 && !world.pipeline)
+    throw new Error('stepN: the world has no pipeline; load a scene (loadScene) or call attachPipeline first')
   for (let i = 0; i < count; i++) step(world)
 }
 
@@ -123,7 +129,7 @@ function endStep(world) {
   world.time += world.settings.dt
   world.stepCount++
   // checked before the forces are cleared: a non-finite force names its body
-  if (world.settings.nanGuard) checkFinite(world)
+  if (world.settings.nanGuard) guardFinite(world)
   if (world.forcesDirty) {
     const F = world.components.Force
     F.x.fill(0)
@@ -217,6 +223,12 @@ function recordOrigin(world) {
  * @param {import('./world.js').PhysicsWorld} world
  */
 export function checkFinite(world) {
+  checkWorld('checkFinite', world)
+  guardFinite(world)
+}
+
+/** checkFinite for the step (its world is known). @param {import('./world.js').PhysicsWorld} world */
+function guardFinite(world) {
   if (stateFinite(world)) return
   const c = world.components
   const ids = world.q.bodies.dense
@@ -275,8 +287,11 @@ export function checkFinite(world) {
  * @param {{ maxFrame?: number, maxStepsPerFrame?: number }} [options] maxFrame in s (default 0.25)
  */
 export function createLoop(world, options = {}) {
-  const maxFrame = options.maxFrame ?? 0.25
-  const maxSteps = options.maxStepsPerFrame ?? 64
+  const where = 'createLoop'
+  checkWorld(where, world)
+  checkOptions(where, options, ['maxFrame', 'maxStepsPerFrame'])
+  const maxFrame = positive(where, 'maxFrame', options.maxFrame ?? 0.25, 60)
+  const maxSteps = integer(where, 'maxStepsPerFrame', options.maxStepsPerFrame ?? 64, 1, 1 << 16)
   const loop = {
     world,
     paused: false,

@@ -4,6 +4,8 @@
  * the `sim` CLI and the benchmarks.
  */
 import { createPhysicsWorld } from './world.js'
+import { resolveSettings } from './settings.js'
+import { checkOptions, checkWorld, show } from './validate.js'
 import { attachPipeline, checkState } from './pipeline.js'
 
 /**
@@ -182,6 +184,19 @@ export function sceneView(scene, params) {
  * @returns {Record<string, any>}
  */
 export function resolveParams(scene, overrides = {}) {
+  return paramsOf('resolveParams', scene, overrides)
+}
+
+/**
+ * resolveParams for a public function `where` (resolveParams, loadScene, runScene, restore).
+ * @param {string} where @param {Scene} scene @param {Record<string, unknown>} [overrides]
+ * @returns {Record<string, any>}
+ */
+export function paramsOf(where, scene, overrides = {}) {
+  if (!scene || typeof scene !== 'object' || typeof scene.id !== 'string')
+    throw new Error(`${where}: scene must be a scene made by defineScene, got ${show(scene)}`)
+  if (overrides === null || typeof overrides !== 'object' || Array.isArray(overrides))
+    throw new Error(`${where}: params must be an object, got ${show(overrides)}`)
   const specs = scene.params ?? {}
   const names = Object.keys(specs)
   /** @type {Record<string, any>} */
@@ -191,32 +206,31 @@ export function resolveParams(scene, overrides = {}) {
     const p = specs[k]
     if (!p) {
       throw new Error(
-        `scene '${scene.id}': unknown parameter '${k}'; valid parameters are ${names.length ? names.join(', ') : '(none)'}`,
+        `${where}: scene '${scene.id}': unknown parameter '${k}'; valid parameters are ${names.length ? names.join(', ') : '(none)'}`,
       )
     }
-    out[k] = checkParam(scene.id, k, p, raw)
+    out[k] = checkParam(`${where}: scene '${scene.id}': parameter ${k}`, p, raw)
   }
   return out
 }
 
 /**
- * @param {string} id @param {string} k @param {ParamSpec} p @param {unknown} raw
+ * @param {string} where @param {ParamSpec} p @param {unknown} raw
  */
-function checkParam(id, k, p, raw) {
-  const where = `scene '${id}': parameter ${k}`
+function checkParam(where, p, raw) {
   if (p.options) {
-    const v = String(raw)
+    const v = typeof raw === 'string' || typeof raw === 'number' || typeof raw === 'boolean' ? String(raw) : show(raw)
     if (!p.options.includes(v)) throw new Error(`${where} must be one of ${p.options.join(', ')}, got '${v}'`)
     return v
   }
   if (typeof p.value === 'boolean') {
     if (raw === true || raw === 'true' || raw === 1 || raw === '1') return true
     if (raw === false || raw === 'false' || raw === 0 || raw === '0') return false
-    throw new Error(`${where} must be true or false, got ${String(raw)}`)
+    throw new Error(`${where} must be true or false, got ${show(raw)}`)
   }
   const v = typeof raw === 'string' && raw.trim() !== '' ? Number(raw) : raw
   if (typeof v !== 'number' || !Number.isFinite(v))
-    throw new Error(`${where} must be a finite number, got ${String(raw)}`)
+    throw new Error(`${where} must be a finite number, got ${show(raw)}`)
   if (p.min !== undefined && v < p.min) throw new Error(`${where} must be >= ${p.min}, got ${v}`)
   if (p.max !== undefined && v > p.max) throw new Error(`${where} must be <= ${p.max}, got ${v}`)
   if (p.integer && !Number.isInteger(v)) throw new Error(`${where} must be an integer, got ${v}`)
@@ -232,9 +246,27 @@ function checkParam(id, k, p, raw) {
  * @param {{ params?: Record<string, unknown>, settings?: Partial<import('./settings.js').WorldSettings>, extraSystems?: readonly import('./pipeline.js').System[] }} [options]
  */
 export function loadScene(scene, options = {}) {
-  if (!scene || typeof scene.setup !== 'function') throw new Error(`loadScene: not a scene: ${String(scene)}`)
-  const params = resolveParams(scene, options.params)
-  const world = createPhysicsWorld({ ...(scene.settings ?? {}), ...(options.settings ?? {}) })
+  return loadSceneAs('loadScene', scene, options)
+}
+
+/**
+ * loadScene for a public function `where` (loadScene, runScene): what it checks before the
+ * scene's setup runs throws naming `where`.
+ * @param {string} where @param {Scene} scene
+ * @param {{ params?: Record<string, unknown>, settings?: Partial<import('./settings.js').WorldSettings>, extraSystems?: readonly import('./pipeline.js').System[] }} [options]
+ */
+export function loadSceneAs(where, scene, options = {}) {
+  if (!scene || typeof scene !== 'object' || typeof scene.setup !== 'function' || !Array.isArray(scene.systems))
+    throw new Error(`${where}: not a scene: ${show(scene)}`)
+  checkOptions(where, options, ['params', 'settings', 'extraSystems'])
+  if (options.settings !== undefined && (options.settings === null || typeof options.settings !== 'object'))
+    throw new Error(`${where}: settings must be an object, got ${show(options.settings)}`)
+  if (options.extraSystems !== undefined && !Array.isArray(options.extraSystems))
+    throw new Error(`${where}: extraSystems must be an array of systems, got ${show(options.extraSystems)}`)
+  const merged = { ...(scene.settings ?? {}), ...(options.settings ?? {}) }
+  const params = paramsOf(where, scene, options.params)
+  resolveSettings(merged, where)
+  const world = createPhysicsWorld(merged)
   world.scene = scene
   world.params = params
   attachPipeline(world, [...scene.systems, ...(options.extraSystems ?? [])])
@@ -247,6 +279,7 @@ export function loadScene(scene, options = {}) {
  * @param {import('./world.js').PhysicsWorld} world
  */
 export function unloadScene(world) {
+  checkWorld('unloadScene', world)
   for (const s of world.pipeline?.systems ?? []) s.teardown?.(world)
   world.pipeline = null
 }

@@ -183,7 +183,8 @@ export function resolveSettings(overrides = {}, where = 'resolveSettings') {
   }
   // a step of more than 1 s is no longer a simulation step; one below 1 µs would make every
   // duration given in seconds (runScene's, a loop's) billions of steps
-  checkNum(where, 'dt', s.dt, 1e-6, 1)
+  checkPositive(where, 'dt', s.dt, 1)
+  if (s.dt < 1e-6) throw new Error(`${where}: dt must be at least 1e-6 s, got ${s.dt}`)
   if (!Number.isInteger(s.substeps) || s.substeps < 1 || s.substeps > 64) {
     throw new Error(`${where}: substeps must be an integer in 1..64, got ${s.substeps}`)
   }

@@ -31,7 +31,7 @@ import { appearanceState } from './appearance.js'
 import { createContactStore, MANIFOLD_FIELDS, POINT_FIELDS } from './collision/contact-store.js'
 import { EVENT_FIELDS, eventList } from './collision/events.js'
 import { attachPipeline } from './pipeline.js'
-import { resolveParams } from './scene.js'
+import { paramsOf } from './scene.js'
 import { resolveSettings } from './settings.js'
 import {
   bool,
@@ -47,6 +47,10 @@ import {
   unpackInto,
 } from './snapshot-codec.js'
 import { createPhysicsWorld } from './world.js'
+import { checkWorld } from './validate.js'
+import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
+import { JOINT_DISTANCE, JOINT_ROPE } from '../components/joint.js'
+import { MAX_POLYGON_VERTICES } from './math/polygon.js'
 
 export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 2: compound parts and shapes in manifolds and events, the persistent broad-phase pairs, input taps
@@ -132,6 +136,7 @@ const EVENT_KINDS = /** @type {const} */ (['begin', 'end', 'sensorBegin', 'senso
  * @returns {Record<string, unknown>}
  */
 export function snapshot(world) {
+  checkWorld('snapshot', world)
   commitRemovals(world)
   const idx = /** @type {any} */ (world)[$internal].entityIndex
   const maxId = idx.maxId
@@ -297,7 +302,9 @@ export function restore(snap, options) {
   restoreEntities(world, ids)
   restoreComponents(W, world, o, ids)
   restoreShapes(W, world, o.shapes, ids)
+  checkRunnable(W, world)
   restoreContacts(W, world, o, ids)
+  checkContacts(W, world)
   const clock = record(`${W}: clock`, o.clock, ['time', 'stepCount'])
   const flags = record(`${W}: flags`, o.flags, ['failed', 'forcesDirty'])
   world.time = num(`${W}: clock.time`, clock.time)
@@ -472,6 +479,135 @@ function restoreShapes(W, world, v, { liveId }) {
 }
 
 /**
+ * What the engine can run (a tampered snapshot must not restore into a world whose next step
+ * throws or lets a body fall through the floor): every floating-point field of every component an
+ * entity has is finite, as are the polygon pool's vertices and normals; every shape's type is one
+ * the narrow phase knows and matches the geometry component it has; sizes and masses are in
+ * range; joints are of a known type. Throws naming the field, the entity and the value.
+ * @param {string} W @param {PhysicsWorld} world
+ */
+function checkRunnable(W, world) {
+  const ctx = /** @type {any} */ (world)[$internal]
+  const cap = world.settings.capacity
+  const alive = ctx.entityIndex.dense.slice(0, ctx.entityIndex.aliveCount)
+  for (const [name, comp] of Object.entries(world.components)) {
+    const data = ctx.componentMap.get(comp)
+    if (!data) continue
+    const fields = Object.entries(comp).filter(
+      ([, a]) => a instanceof Float64Array || a instanceof Float32Array,
+    )
+    if (fields.length === 0) continue
+    for (const e of alive) {
+      if ((ctx.entityMasks[data.generationId][e] & data.bitflag) === 0) continue
+      for (const [f, arr] of fields) {
+        const a = /** @type {Float64Array} */ (arr)
+        const k = a.length / cap
+        for (let j = 0; j < k; j++) {
+          const v = a[e * k + j]
+          if (!Number.isFinite(v))
+            throw new Error(`${W}: components.${name}.fields.${f} of entity ${e} must be a finite number, got ${v}`)
+        }
+      }
+    }
+  }
+  const pool = world.shapes
+  for (let i = 0; i < 2 * pool.used; i++) {
+    if (!Number.isFinite(pool.verts[i]) || !Number.isFinite(pool.norms[i]))
+      throw new Error(
+        `${W}: shapes.${Number.isFinite(pool.verts[i]) ? 'norms' : 'verts'}[${i}] must be a finite number, got ${Number.isFinite(pool.verts[i]) ? pool.norms[i] : pool.verts[i]}`,
+      )
+  }
+  const c = world.components
+  const S = c.Shape
+  for (const e of world.q.colliders.dense) {
+    const t = S.type[e]
+    const has =
+      t === SHAPE_CIRCLE
+        ? hasIn(ctx, c.Circle, e)
+        : t === SHAPE_POLYGON
+          ? hasIn(ctx, c.Polygon, e)
+          : t === SHAPE_CAPSULE
+            ? hasIn(ctx, c.Capsule, e)
+            : null
+    if (has === null)
+      throw new Error(
+        `${W}: components.Shape.type of entity ${e} must be ${SHAPE_CIRCLE} (circle), ${SHAPE_POLYGON} (polygon) or ${SHAPE_CAPSULE} (capsule), got ${t}`,
+      )
+    if (!has)
+      throw new Error(`${W}: components.Shape.type of entity ${e} is ${t}, but the entity lacks that shape's component`)
+    if (!(S.boundRadius[e] > 0))
+      throw new Error(`${W}: components.Shape.boundRadius of entity ${e} must be > 0, got ${S.boundRadius[e]}`)
+    if (t === SHAPE_CIRCLE && !(c.Circle.radius[e] > 0))
+      throw new Error(`${W}: components.Circle.radius of entity ${e} must be > 0, got ${c.Circle.radius[e]}`)
+    if (t === SHAPE_CAPSULE && !(c.Capsule.radius[e] >= 0))
+      throw new Error(`${W}: components.Capsule.radius of entity ${e} must be >= 0, got ${c.Capsule.radius[e]}`)
+    if (t === SHAPE_POLYGON) {
+      const n = c.Polygon.count[e]
+      if (n < 3 || n > MAX_POLYGON_VERTICES)
+        throw new Error(
+          `${W}: components.Polygon.count of entity ${e} must be in 3..${MAX_POLYGON_VERTICES} (vertices), got ${n}`,
+        )
+    }
+  }
+  const M = c.Mass
+  for (const e of world.q.bodies.dense) {
+    for (const f of /** @type {const} */ (['mass', 'invMass', 'inertia', 'invInertia']))
+      if (!(M[f][e] >= 0)) throw new Error(`${W}: components.Mass.fields.${f} of body ${e} must be >= 0, got ${M[f][e]}`)
+    if (world.q.dynamic.has(e) && !(M.invMass[e] > 0))
+      throw new Error(`${W}: components.Mass.fields.invMass of dynamic body ${e} must be > 0, got ${M.invMass[e]}`)
+    const mat = c.Material
+    if (!(mat.friction[e] >= 0) || !(mat.restitution[e] >= 0))
+      throw new Error(
+        `${W}: components.Material of body ${e}: friction and restitution must be >= 0, got ${mat.friction[e]} and ${mat.restitution[e]}`,
+      )
+  }
+  const J = c.Joint
+  for (const j of world.q.joints.dense) {
+    const t = J.type[j]
+    if (t < JOINT_DISTANCE || t > JOINT_ROPE)
+      throw new Error(`${W}: components.Joint.type of joint ${j} must be in ${JOINT_DISTANCE}..${JOINT_ROPE}, got ${t}`)
+    if (!(J.hertz[j] >= 0) || !(J.dampingRatio[j] >= 0) || !(J.maxForce[j] >= 0) || !(J.length[j] >= 0))
+      throw new Error(`${W}: components.Joint of joint ${j}: length, hertz, dampingRatio and maxForce must be >= 0`)
+  }
+  const Sp = c.Spring
+  for (const s of world.q.springs.dense)
+    if (!(Sp.k[s] >= 0) || !(Sp.restLength[s] >= 0) || !(Sp.damping[s] >= 0))
+      throw new Error(`${W}: components.Spring of spring ${s}: k, restLength and damping must be >= 0, got ${Sp.k[s]}, ${Sp.restLength[s]}, ${Sp.damping[s]}`)
+}
+
+/** @param {any} ctx bitECS's world internals @param {object} comp @param {number} e */
+function hasIn(ctx, comp, e) {
+  const data = ctx.componentMap.get(comp)
+  return data !== undefined && (ctx.entityMasks[data.generationId][e] & data.bitflag) !== 0
+}
+
+/**
+ * The contact store's numbers and the solver accumulators are finite (a NaN impulse or
+ * separation would spread to every body the solver touches).
+ * @param {string} W @param {PhysicsWorld} world
+ */
+function checkContacts(W, world) {
+  const C = /** @type {any} */ (world.contacts)
+  for (const [group, fields, per] of /** @type {const} */ ([
+    ['manifolds', MANIFOLD_FIELDS, 1],
+    ['points', POINT_FIELDS, 2],
+  ])) {
+    for (const f of fields) {
+      const a = C[f]
+      if (!(a instanceof Float64Array || a instanceof Float32Array)) continue
+      for (let i = 0; i < per * C.count; i++)
+        if (!Number.isFinite(a[i]))
+          throw new Error(`${W}: contacts.${group}.${f}[${i}] must be a finite number, got ${a[i]}`)
+    }
+  }
+  const sb = world.solverBodies
+  for (const f of /** @type {const} */ (['dpx', 'dpy', 'dqc', 'dqs']))
+    for (const e of world.q.bodies.dense)
+      if (!Number.isFinite(sb[f][e]))
+        throw new Error(`${W}: solverBodies.${f} of body ${e} must be a finite number, got ${sb[f][e]}`)
+}
+
+/**
  * The solver's per-body accumulators, no-collide pairs, the contact store and the events.
  * @param {string} W @param {PhysicsWorld} world @param {Record<string, unknown>} o @param {EntityIds} ids
  */
@@ -565,7 +701,7 @@ function restoreScene(W, world, v, scene) {
   if (params === null || typeof params !== 'object' || Array.isArray(params))
     throw new Error(`${W}: scene.params must be an object, got ${String(params)}`)
   world.scene = scene
-  world.params = resolveParams(scene, /** @type {Record<string, unknown>} */ (params))
+  world.params = paramsOf(W, scene, /** @type {Record<string, unknown>} */ (params))
 }
 
 /**

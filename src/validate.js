@@ -38,7 +38,7 @@ export const WORLDS = new WeakSet()
  * @returns {string}
  */
 export function show(v) {
-  if (typeof v === 'string') return JSON.stringify(v.length > 40 ? `${v.slice(0, 40)}…` : v)
+  if (typeof v === 'string') return v.length > 40 ? `${v.slice(0, 40)}…` : v
   if (typeof v === 'bigint') return `${v}n`
   if (typeof v === 'symbol') return v.toString()
   if (typeof v === 'function') return 'a function'
