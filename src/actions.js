@@ -17,6 +17,7 @@
  * across a snapshot is still held after restore, not pressed again.
  */
 import { fullRecord, list } from './snapshot-codec.js'
+import { quoted } from './validate.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -55,12 +56,12 @@ export function defineActions(world, map) {
     const keys = map[name]
     if (!Array.isArray(keys) || keys.length === 0)
       throw new Error(
-        `${where}: action '${name}' must list at least one key (KeyboardEvent.code) or 'pointer', got ${JSON.stringify(keys)}`,
+        `${where}: action '${name}' must list at least one key (KeyboardEvent.code) or 'pointer', got ${quoted(keys)}`,
       )
     for (const k of keys) {
       if (typeof k !== 'string' || !CODE.test(k))
         throw new Error(
-          `${where}: action '${name}': a binding must be a KeyboardEvent.code ('Space', 'KeyW', 'ArrowUp') or 'pointer', got ${JSON.stringify(k)}`,
+          `${where}: action '${name}': a binding must be a KeyboardEvent.code ('Space', 'KeyW', 'ArrowUp') or 'pointer', got ${quoted(k)}`,
         )
     }
     bindings.push([...keys])
@@ -150,7 +151,7 @@ function stateOf(where, world, name) {
   if (A === undefined) throw new Error(`${where}: no actions defined; call defineActions(world, { … }) first`)
   if (!A.index.has(name))
     throw new Error(
-      `${where}: unknown action ${JSON.stringify(name)}; defined actions are ${A.names.join(', ')}`,
+      `${where}: unknown action ${quoted(name)}; defined actions are ${A.names.join(', ')}`,
     )
   return A
 }
@@ -197,7 +198,7 @@ export const actionsState = Object.freeze({
     for (let i = 0; i < names.length; i++) {
       const name = names[i]
       if (typeof name !== 'string' || Object.hasOwn(map, name))
-        throw new Error(`${where}.names[${i}] must be a new action name, got ${JSON.stringify(name)}`)
+        throw new Error(`${where}.names[${i}] must be a new action name, got ${quoted(name)}`)
       map[name] = /** @type {string[]} */ (list(`${where}.bindings[${i}]`, bindings[i], 64))
     }
     let A

@@ -16,6 +16,7 @@
 import { hasComponent } from 'bitecs'
 import { entityId } from './body.js'
 import { fullRecord, list, str } from './snapshot-codec.js'
+import { quoted } from './validate.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -56,7 +57,7 @@ export function setSprite(world, e, url) {
   }
   if (typeof url !== 'string' || !/^[\w./-]+$/.test(url) || url.startsWith('/') || url.includes('..'))
     throw new Error(
-      `${where}: url must be a path under public/ ('sprites/coin.png') or null, got ${JSON.stringify(url)}`,
+      `${where}: url must be a path under public/ ('sprites/coin.png') or null, got ${quoted(url)}`,
     )
   const assets = world.scene?.assets
   if (world.scene && !assets?.includes(url))
@@ -79,7 +80,7 @@ export function setLabel(world, e, text) {
   }
   if (typeof text !== 'string' || text.length > 200)
     throw new Error(
-      `${where}: text must be a string of at most 200 characters or null, got ${JSON.stringify(text)?.slice(0, 40)}`,
+      `${where}: text must be a string of at most 200 characters or null, got ${quoted(text)?.slice(0, 40)}`,
     )
   world.components.Renderable.label[id] = intern(appearanceOf(world), 'labels', 'labelIndex', text)
 }
@@ -148,7 +149,7 @@ export const appearanceState = Object.freeze({
         const url = str(`${where}.sprites[${k}]`, v)
         if (!SPRITE_URL.test(url) || url.startsWith('/') || url.includes('..') || A.spriteIndex.has(url))
           throw new Error(
-            `${where}.sprites[${k}] must be a new path under public/, got ${JSON.stringify(url)}`,
+            `${where}.sprites[${k}] must be a new path under public/, got ${quoted(url)}`,
           )
         intern(A, 'sprites', 'spriteIndex', url)
       }
@@ -156,7 +157,7 @@ export const appearanceState = Object.freeze({
         const text = str(`${where}.labels[${k}]`, v)
         if (text === '' || text.length > 200 || A.labelIndex.has(text))
           throw new Error(
-            `${where}.labels[${k}] must be a new text of 1..200 characters, got ${JSON.stringify(text).slice(0, 40)}`,
+            `${where}.labels[${k}] must be a new text of 1..200 characters, got ${quoted(text).slice(0, 40)}`,
           )
         intern(A, 'labels', 'labelIndex', text)
       }

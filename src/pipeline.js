@@ -9,6 +9,7 @@
  * `run`. buildPipeline turns the list into one schedule (Pipeline.schedule) that step() and
  * the profiled step both walk, and collects the systems' hooks (Hooks).
  */
+import { checkWorld, num, show } from './validate.js'
 
 export const Phase = Object.freeze({
   Input: 'input',
@@ -223,15 +224,25 @@ export function defineSystem(spec) {
  * @returns {Pipeline}
  */
 export function buildPipeline(systems) {
+  return pipelineAs('buildPipeline', systems)
+}
+
+/**
+ * buildPipeline for a public function `where` (buildPipeline, attachPipeline, loadScene,
+ * restore): its errors name `where`.
+ * @param {string} where @param {readonly System[]} systems
+ * @returns {Pipeline}
+ */
+function pipelineAs(where, systems) {
   if (!Array.isArray(systems))
-    throw new Error(`buildPipeline: systems must be an array, got ${String(systems)}`)
+    throw new Error(`${where}: systems must be an array, got ${show(systems)}`)
   const provided = new Map()
   const names = new Set()
   systems.forEach((s, i) => {
     if (!s || !Array.isArray(s.provides) || !Object.isFrozen(s)) {
-      throw new Error(`buildPipeline: systems[${i}] is not a system made by defineSystem`)
+      throw new Error(`${where}: systems[${i}] is not a system made by defineSystem`)
     }
-    if (names.has(s.name)) throw new Error(`buildPipeline: system '${s.name}' is listed twice`)
+    if (names.has(s.name)) throw new Error(`${where}: system '${s.name}' is listed twice`)
     names.add(s.name)
     for (const p of s.provides) provided.set(p, s.name)
   })
@@ -239,7 +250,7 @@ export function buildPipeline(systems) {
     for (const r of s.requires) {
       if (!provided.has(r)) {
         throw new Error(
-          `buildPipeline: system '${s.name}' requires '${r}', which no listed system provides; add the system that provides '${r}' to the scene's systems`,
+          `${where}: system '${s.name}' requires '${r}', which no listed system provides; add the system that provides '${r}' to the scene's systems`,
         )
       }
     }
@@ -295,7 +306,18 @@ export function buildPipeline(systems) {
  * @returns {Pipeline}
  */
 export function attachPipeline(world, systems) {
-  const pipeline = buildPipeline(systems)
+  return attachPipelineAs('attachPipeline', world, systems)
+}
+
+/**
+ * attachPipeline for a public function `where` (attachPipeline, loadScene, restore).
+ * @param {string} where @param {import('./world.js').PhysicsWorld} world
+ * @param {readonly System[]} systems
+ * @returns {Pipeline}
+ */
+export function attachPipelineAs(where, world, systems) {
+  checkWorld(where, world)
+  const pipeline = pipelineAs(where, systems)
   world.pipeline = pipeline
   for (const s of pipeline.systems) s.setup?.(world)
   return pipeline
@@ -307,6 +329,8 @@ export function attachPipeline(world, systems) {
  * @param {number} alpha 0..1 between the previous and the current step
  */
 export function renderFrame(world, alpha) {
+  checkWorld('renderFrame', world)
+  num('renderFrame', 'alpha', alpha, 0, 1)
   const list = world.pipeline?.phases.render ?? []
   for (let i = 0; i < list.length; i++) list[i].fn(world, alpha)
 }

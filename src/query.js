@@ -77,6 +77,7 @@ import {
 } from './collide/raycast.js'
 import { syncParts } from './compound-mass.js'
 import { MAX_POLYGON_VERTICES, makeBox, polygonNormals, validatePolygon } from './math/polygon.js'
+import { checkWorld as isWorld } from './validate.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -193,6 +194,7 @@ function createQueryCache(n) {
  * @param {PhysicsWorld} world
  */
 export function refreshQueries(world) {
+  checkWorld('refreshQueries', world)
   world.queryVersion++
 }
 
@@ -202,9 +204,14 @@ export function refreshQueries(world) {
  * @returns {QueryCache}
  */
 function cacheOf(world) {
-  const q = (world.queryCache ??= createQueryCache(world.settings.capacity))
+  const q = scratchOf(world)
   if (q.step !== world.stepCount || q.version !== world.queryVersion) build(world, q)
   return q
+}
+
+/** The world's query cache, as it is (not rebuilt). @param {PhysicsWorld} world @returns {QueryCache} */
+function scratchOf(world) {
+  return (world.queryCache ??= createQueryCache(world.settings.capacity))
 }
 
 /**
@@ -424,9 +431,7 @@ function finite(where, key, v) {
 
 /** @param {string} where @param {unknown} world */
 function checkWorld(where, world) {
-  const w = /** @type {any} */ (world)
-  if (!w || typeof w !== 'object' || !w.components || !w.q)
-    throw new Error(`${where}: world must be a world made by createPhysicsWorld, got ${String(world)}`)
+  isWorld(where, world) // the shared check (src/validate.js)
 }
 
 /**
@@ -830,6 +835,21 @@ export function queryAABB(world, minX, minY, maxX, maxY, opts, out) {
 // ---------------------------------------------------------------- shape queries
 
 /**
+ * The cache, up to date, with the query shape set. The shape is checked before the cache is
+ * brought up to date (a rebuild syncs compound parts' poses into the world), so a bad call
+ * changes nothing; a rebuild overwrites the vertices after the pool, so the shape is set again.
+ * @param {string} where @param {PhysicsWorld} world @param {QueryShape} shape @param {Pose} pose
+ * @returns {QueryCache}
+ */
+function shapeQuery(where, world, shape, pose) {
+  const q = scratchOf(world)
+  const stale = q.step !== world.stepCount || q.version !== world.queryVersion
+  setQueryShape(where, q, shape, pose)
+  if (stale) setQueryShape(where, cacheOf(world), shape, pose)
+  return q
+}
+
+/**
  * Validate a query shape and pose and write them into the cache's query proxy (q.pq) and box
  * (q.qbox); a polygon's vertices go after the copied vertex pool.
  * @param {string} where @param {QueryCache} q @param {QueryShape} shape @param {Pose} pose
@@ -1027,8 +1047,7 @@ export function overlapShape(world, shape, pose, opts, out) {
   checkWorld(where, world)
   const f = filterOptions(where, opts, LIST_KEYS)
   checkOut(where, out)
-  const q = cacheOf(world)
-  setQueryShape(where, q, shape, pose)
+  const q = shapeQuery(where, world, shape, pose)
   const res = out ?? []
   res.length = 0
   const b = q.qbox
@@ -1073,8 +1092,7 @@ export function shapeCast(world, shape, pose, translation, opts, out) {
   if (!(len > 0)) throw new Error(`${where}: translation must not be zero, got (${tx}, ${ty})`)
   if (out !== undefined && (out === null || typeof out !== 'object'))
     throw new Error(`${where}: out must be an object to fill, got ${String(out)}`)
-  const q = cacheOf(world)
-  setQueryShape(where, q, shape, pose)
+  const q = shapeQuery(where, world, shape, pose)
   const tol = 0.25 * world.settings.linearSlop
   const b = q.qbox
   let best = -1,

@@ -6,7 +6,7 @@
 import { createPhysicsWorld } from './world.js'
 import { resolveSettings } from './settings.js'
 import { checkOptions, checkWorld, show } from './validate.js'
-import { attachPipeline, checkState } from './pipeline.js'
+import { attachPipelineAs, checkState } from './pipeline.js'
 
 /**
  * @typedef {object} ParamSpec
@@ -269,7 +269,7 @@ export function loadSceneAs(where, scene, options = {}) {
   const world = createPhysicsWorld(merged)
   world.scene = scene
   world.params = params
-  attachPipeline(world, [...scene.systems, ...(options.extraSystems ?? [])])
+  attachPipelineAs(where, world, [...scene.systems, ...(options.extraSystems ?? [])])
   scene.setup(world, params)
   return world
 }

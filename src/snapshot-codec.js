@@ -14,6 +14,8 @@
  * Every reader throws an Error that names the field (`restore: systems.updateSleep.first ...`).
  */
 
+import { callerName, quoted } from './validate.js'
+
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 /** @typedef {{ type: string, length: number, data: string }} PackedArray */
 
@@ -208,6 +210,7 @@ const MAX_DEPTH = 64
  * @returns {unknown}
  */
 export function encodeValue(where, v, depth = 0) {
+  if (depth === 0) callerName('encodeValue', where)
   if (depth > MAX_DEPTH) throw new Error(`${where}: nested more than ${MAX_DEPTH} deep (a cycle?)`)
   if (v === null || typeof v === 'string' || typeof v === 'boolean') return v
   if (v === undefined) return { $: 'undefined' }
@@ -248,6 +251,7 @@ const FORBIDDEN_KEYS = ['__proto__', 'constructor', 'prototype']
  * @returns {unknown}
  */
 export function decodeValue(where, v, depth = 0) {
+  if (depth === 0) callerName('decodeValue', where)
   if (depth > MAX_DEPTH) throw new Error(`${where}: nested more than ${MAX_DEPTH} deep`)
   if (v === null || typeof v === 'string' || typeof v === 'boolean') return v
   if (typeof v === 'number') return num(where, v)
@@ -316,7 +320,7 @@ export function resourceState(...names) {
     names.length === 0 ||
     !names.every((k) => typeof k === 'string' && k !== '' && !FORBIDDEN_KEYS.includes(k))
   )
-    throw new Error(`resourceState: names must be world.resources keys, got ${JSON.stringify(names)}`)
+    throw new Error(`resourceState: names must be world.resources keys, got ${quoted(names)}`)
   return Object.freeze({
     /** @param {PhysicsWorld} world */
     save(world) {

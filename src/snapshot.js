@@ -30,7 +30,7 @@ import { actionsState } from './actions.js'
 import { appearanceState } from './appearance.js'
 import { createContactStore, MANIFOLD_FIELDS, POINT_FIELDS } from './collision/contact-store.js'
 import { EVENT_FIELDS, eventList } from './collision/events.js'
-import { attachPipeline } from './pipeline.js'
+import { attachPipelineAs } from './pipeline.js'
 import { paramsOf } from './scene.js'
 import { resolveSettings } from './settings.js'
 import {
@@ -722,7 +722,7 @@ function restoreOwners(W, world, o, systems, { maxId, n, liveId }) {
   const saved = o.systems
   if (saved === null || typeof saved !== 'object' || Array.isArray(saved))
     throw new Error(`${W}: systems must be an object, got ${String(saved)}`)
-  attachPipeline(world, systems)
+  attachPipelineAs(W, world, systems)
   // the scene's own state, where loadScene would run its setup: after the systems' setup
   const sceneState = world.scene?.state
   const sceneData = o.scene === null ? null : /** @type {any} */ (o.scene).state

@@ -57,6 +57,18 @@ export function show(v) {
 }
 
 /**
+ * show() with strings quoted (JSON), for messages about names and paths.
+ * @param {unknown} v
+ * @returns {string}
+ */
+export function quoted(v) {
+  if (typeof v === 'string') return JSON.stringify(v.length > 200 ? `${v.slice(0, 200)}…` : v)
+  if (Array.isArray(v) && v.length <= 8 && v.every((x) => typeof x === 'string' || typeof x === 'number'))
+    return `[${v.map((x) => quoted(x)).join(',')}]`
+  return show(v)
+}
+
+/**
  * The world argument of `where`: a world createPhysicsWorld or restore made.
  * @param {string} where @param {unknown} world
  * @returns {import('./world.js').PhysicsWorld}
@@ -76,6 +88,8 @@ export function checkWorld(where, world) {
  * @returns {T}
  */
 export function checkOptions(where, o, known, what = 'options') {
+  callerName('checkOptions', where)
+  if (!Array.isArray(known)) throw new Error(`checkOptions: known must be an array of option names, got ${show(known)}`)
   if (o === null || typeof o !== 'object' || Array.isArray(o) || WORLDS.has(o))
     throw new Error(`${where}: ${what} must be an object, got ${show(o)}`)
   for (const k of Object.keys(o)) {

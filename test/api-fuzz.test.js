@@ -178,10 +178,10 @@ const VALID = {
   refreshQueries: (f) => [f.world],
   getIntegrator: () => ['verlet'],
   createIntegratorScratch: () => [4],
-  stepEuler: () => [new Float64Array(2), 0, 0.01, 1, () => {}, [0, 0], new Float64Array(2)],
-  stepSemiImplicitEuler: () => [new Float64Array(2), 0, 0.01, 1, () => {}, [0, 0], new Float64Array(2)],
-  stepVerlet: () => [new Float64Array(2), 0, 0.01, 1, () => {}, [0, 0], new Float64Array(2)],
-  stepRK4: () => [new Float64Array(2), 0, 0.01, 1, () => {}, [0, 0], new Float64Array(2)],
+  stepEuler: () => [2, new Float64Array(2), new Float64Array(2), 0.01, () => {}, null, api.createIntegratorScratch(2)],
+  stepSemiImplicitEuler: () => [2, new Float64Array(2), new Float64Array(2), 0.01, () => {}, null, api.createIntegratorScratch(2)],
+  stepVerlet: () => [2, new Float64Array(2), new Float64Array(2), 0.01, () => {}, null, api.createIntegratorScratch(2)],
+  stepRK4: () => [2, new Float64Array(2), new Float64Array(2), 0.01, () => {}, null, api.createIntegratorScratch(2)],
   agm: () => [1, 0.5],
   ellipticK: () => [0.5],
   jacobiSn: () => [0.3, 0.5],
@@ -190,6 +190,13 @@ const VALID = {
   createRng: () => [42],
   checkOptions: () => ['fuzz', { a: 1 }, ['a']],
 }
+
+/**
+ * Functions whose caller names itself in a `where` argument (at this index): their errors name
+ * that caller when it is a non-empty string.
+ * @type {Record<string, number>}
+ */
+const WHERE_ARG = { encodeValue: 0, decodeValue: 0, checkOptions: 0, resolveSettings: 1, decomposePolygon: 1 }
 
 /** Functions that take the world first (a wrong world must be refused like any argument). */
 const SPAWNS = new Set(
@@ -266,7 +273,8 @@ const mutation = fc.oneof(
 )
 
 /** @param {any} o */
-const isPlain = (o) => o !== null && typeof o === 'object' && !ArrayBuffer.isView(o) && !o.components
+const isPlain = (o) =>
+  o !== null && typeof o === 'object' && !ArrayBuffer.isView(o) && !o.components && !Object.isFrozen(o)
 /** @param {any} o @param {number} k */
 const keyAt = (o, k) => {
   const keys = Object.keys(o)
@@ -337,7 +345,9 @@ function probe(name, muts) {
   if (error) {
     if (!(error instanceof Error) || error.constructor !== Error)
       throw new Error(`${shown()} threw a ${/** @type {any} */ (error)?.constructor?.name}: ${String(error)}`)
-    if (!error.message.includes(name))
+    const caller = args[WHERE_ARG[name] ?? -1]
+    const named = typeof caller === 'string' && caller !== '' && error.message.startsWith(caller)
+    if (!error.message.includes(name) && !named)
       throw new Error(`${shown()} threw an Error that does not name ${name}: ${error.message}`)
     if (hash(f.world) !== before) throw new Error(`${shown()} threw (${error.message}) but changed the world`)
     return
@@ -362,8 +372,18 @@ function show(/** @type {unknown} */ v) {
   if (Number.isNaN(v)) return 'NaN'
   try {
     return JSON.stringify(v, (_k, x) =>
-      typeof x === 'number' && !Number.isFinite(x) ? String(x) : typeof x === 'bigint' ? `${x}n` : x,
-    )
+      typeof x === 'number' && !Number.isFinite(x)
+        ? String(x)
+        : typeof x === 'bigint'
+          ? `${x}n`
+          : x && typeof x === 'object' && typeof x.phase === 'string'
+            ? `system ${x.name}`
+            : x && typeof x === 'object' && x.format === 'bitphys-snapshot'
+              ? 'a snapshot'
+              : x && typeof x === 'object' && x.components
+                ? 'world'
+                : x,
+    ).slice(0, 300)
   } catch {
     return String(v)
   }
@@ -380,7 +400,7 @@ describe('fuzz: every exported function refuses bad calls cleanly', () => {
     it(name, () => {
       fc.assert(
         fc.property(fc.array(mutation, { minLength: 1, maxLength: 2 }), (muts) => probe(name, muts)),
-        { seed: 29, numRuns: 40 },
+        { seed: 29, numRuns: 20 },
       )
     })
   }

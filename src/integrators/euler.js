@@ -8,6 +8,7 @@
  * step is sqrt(1 + ω²h²) times a rotation, so the energy grows by exactly (1 + ω²h²) per step:
  * E_n = E_0·(1 + ω²h²)^n. Kept as the textbook baseline, not for production scenes.
  */
+import { checkStep } from './check.js'
 
 /**
  * @param {number} n number of DOFs to advance
@@ -20,6 +21,7 @@
  * @returns {number} accel evaluations made (1)
  */
 export function stepEuler(n, x, v, h, accel, ctx, scratch) {
+  checkStep('stepEuler', n, x, v, h, accel, scratch)
   const a = scratch.a
   accel(ctx, x, v, a)
   for (let i = 0; i < n; i++) {

@@ -22,6 +22,7 @@ import { stepEuler } from './euler.js'
 import { stepRK4 } from './rk4.js'
 import { stepSemiImplicitEuler } from './semi-implicit-euler.js'
 import { stepVerlet } from './verlet.js'
+import { show } from '../validate.js'
 
 /**
  * Writes the accelerations of all n DOFs into `out`, given positions `x` and velocities `v`.
@@ -70,8 +71,8 @@ const STEPPERS = Object.freeze({
  */
 export function getIntegrator(name) {
   if (typeof name !== 'string' || !Object.hasOwn(STEPPERS, name)) {
-    const shown = typeof name === 'string' ? `'${name}'` : String(name)
-    throw new Error(`integrator: unknown ${shown}; expected one of ${INTEGRATORS.join(', ')}`)
+    const shown = typeof name === 'string' ? `'${name}'` : show(name)
+    throw new Error(`getIntegrator: integrator: unknown ${shown}; expected one of ${INTEGRATORS.join(', ')}`)
   }
   return STEPPERS[name]
 }
@@ -82,8 +83,8 @@ export function getIntegrator(name) {
  * @returns {IntegratorScratch}
  */
 export function createIntegratorScratch(n) {
-  if (!Number.isInteger(n) || n < 1) {
-    throw new Error(`createIntegratorScratch: n must be an integer >= 1, got ${n}`)
+  if (typeof n !== 'number' || !Number.isInteger(n) || n < 1 || n > 1 << 24) {
+    throw new Error(`createIntegratorScratch: n must be an integer in 1..${1 << 24}, got ${show(n)}`)
   }
   return {
     n,

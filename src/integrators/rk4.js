@@ -15,6 +15,7 @@
  * The x-slopes are stage velocities: k1x ≡ v0 and k4x ≡ the stage-4 velocity, so only k2x, k3x
  * are copied into scratch.
  */
+import { checkStep } from './check.js'
 
 /**
  * @param {number} n number of DOFs to advance
@@ -27,6 +28,7 @@
  * @returns {number} accel evaluations made (4)
  */
 export function stepRK4(n, x, v, h, accel, ctx, scratch) {
+  checkStep('stepRK4', n, x, v, h, accel, scratch)
   const { xt, vt, k1v, k2x, k2v, k3x, k3v, k4v } = scratch
   const hh = 0.5 * h
 

@@ -10,6 +10,7 @@
  * For free fall (constant a) it gives x_n = ½·a·h²·n(n+1), v_n = a·h·n: the position leads ½at² by
  * ½·a·h·t.
  */
+import { checkStep } from './check.js'
 
 /**
  * @param {number} n number of DOFs to advance
@@ -22,6 +23,7 @@
  * @returns {number} accel evaluations made (1)
  */
 export function stepSemiImplicitEuler(n, x, v, h, accel, ctx, scratch) {
+  checkStep('stepSemiImplicitEuler', n, x, v, h, accel, scratch)
   const a = scratch.a
   accel(ctx, x, v, a)
   for (let i = 0; i < n; i++) {

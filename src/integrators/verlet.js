@@ -19,6 +19,7 @@
  * not cache it (that would need state between calls, and the caller may edit x between steps), so
  * this costs two evaluations per step.
  */
+import { checkStep } from './check.js'
 
 /**
  * @param {number} n number of DOFs to advance
@@ -31,6 +32,7 @@
  * @returns {number} accel evaluations made (2)
  */
 export function stepVerlet(n, x, v, h, accel, ctx, scratch) {
+  checkStep('stepVerlet', n, x, v, h, accel, scratch)
   const a = scratch.a
   const hh = 0.5 * h
   accel(ctx, x, v, a)

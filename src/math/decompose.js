@@ -12,6 +12,7 @@
  * Winding as src/math/polygon.js: positive shoelace area.
  */
 import { MAX_POLYGON_VERTICES, polygonArea } from './polygon.js'
+import { callerName } from '../validate.js'
 
 /**
  * @param {number[]} p flat points @param {number} i @param {number} j @param {number} k vertex indices
@@ -56,6 +57,7 @@ function segmentsMeet(p, a, b, c, d) {
  * @returns {number[][]} convex pieces, flat points in the engine's winding, each 3..MAX_POLYGON_VERTICES vertices
  */
 export function decomposePolygon(vertices, where = 'decomposePolygon') {
+  where = callerName('decomposePolygon', where)
   if (vertices === null || typeof vertices !== 'object' || typeof vertices.length !== 'number')
     throw new Error(`${where}: vertices must be a flat array [x0, y0, x1, y1, …], got ${String(vertices)}`)
   if (vertices.length % 2 !== 0 || vertices.length < 6)

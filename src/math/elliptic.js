@@ -4,6 +4,7 @@
  * and 16.4 (descending Landen / AGM scheme for sn). Nothing here allocates, so the pendulum
  * "ghost" can call pendulumTheta every frame.
  */
+import { num } from '../validate.js'
 
 // Stop the AGM when |a − b| ≤ AGM_TOL·a. Convergence is quadratic (c(n+1) = c(n)²/(4a(n+1))), so
 // once the gap is 1e-8 the next step takes it to ~1e-17; the tolerance just has to sit a few ulps
@@ -19,6 +20,8 @@ const MAX_AGM_STEPS = 40
  * @returns {number} agm(a, b); 0 if either argument is 0
  */
 export function agm(a, b) {
+  num('agm', 'a', a)
+  num('agm', 'b', b)
   if (!(a >= 0) || !(b >= 0)) throw new Error(`agm: a and b must be >= 0, got a = ${a}, b = ${b}`)
   if (a === 0 || b === 0) return 0 // the limit; the iteration would only halve a forever
   for (let i = 0; i < MAX_AGM_STEPS && Math.abs(a - b) > AGM_TOL * a; i++) {
@@ -36,6 +39,7 @@ export function agm(a, b) {
  * @returns {number}
  */
 export function ellipticK(k) {
+  num('ellipticK', 'k', k)
   if (!(Math.abs(k) <= 1)) throw new Error(`ellipticK: modulus k must satisfy |k| <= 1, got ${k}`)
   // 1 − k² as (1 − k)(1 + k): no cancellation when k is close to 1
   return Math.PI / (2 * agm(1, Math.sqrt((1 - k) * (1 + k))))
@@ -77,6 +81,8 @@ function landenPhi(a, b, u, pow2) {
  * @returns {number}
  */
 export function jacobiSn(u, m) {
+  num('jacobiSn', 'u', u)
+  num('jacobiSn', 'm', m)
   if (!(m >= 0 && m <= 1)) throw new Error(`jacobiSn: parameter m must be in [0, 1], got ${m}`)
   if (m === 0) return Math.sin(u)
   if (m === 1) return Math.tanh(u)
@@ -90,6 +96,9 @@ export function jacobiSn(u, m) {
  * @param {number} theta0
  */
 function validatePendulum(fn, L, g, theta0) {
+  num(fn, 'L', L)
+  num(fn, 'g', g)
+  num(fn, 'theta0', theta0)
   if (!(L > 0 && L < Infinity)) throw new Error(`${fn}: L must be a finite length > 0 (m), got ${L}`)
   if (!(g > 0 && g < Infinity)) throw new Error(`${fn}: g must be a finite acceleration > 0 (m/s²), got ${g}`)
   if (!(Math.abs(theta0) < Math.PI)) {
@@ -121,7 +130,7 @@ export function pendulumPeriod(L, g, theta0) {
  */
 export function pendulumTheta(L, g, theta0, t) {
   validatePendulum('pendulumTheta', L, g, theta0)
-  if (!Number.isFinite(t)) throw new Error(`pendulumTheta: t must be a finite time (s), got ${t}`)
+  if (typeof t !== 'number' || !Number.isFinite(t)) throw new Error(`pendulumTheta: t must be a finite time (s), got ${t}`)
   const k = Math.sin(0.5 * theta0)
   const K = ellipticK(k)
   return 2 * Math.asin(k * jacobiSn(K - t * Math.sqrt(g / L), k * k))
