@@ -150,9 +150,7 @@ function stateOf(where, world, name) {
   const A = /** @type {ActionState | undefined} */ (world.resources.actions)
   if (A === undefined) throw new Error(`${where}: no actions defined; call defineActions(world, { … }) first`)
   if (!A.index.has(name))
-    throw new Error(
-      `${where}: unknown action ${quoted(name)}; defined actions are ${A.names.join(', ')}`,
-    )
+    throw new Error(`${where}: unknown action ${quoted(name)}; defined actions are ${A.names.join(', ')}`)
   return A
 }
 

@@ -148,9 +148,7 @@ export const appearanceState = Object.freeze({
       for (const [k, v] of list(`${where}.sprites`, o.sprites, 1 << 16).entries()) {
         const url = str(`${where}.sprites[${k}]`, v)
         if (!SPRITE_URL.test(url) || url.startsWith('/') || url.includes('..') || A.spriteIndex.has(url))
-          throw new Error(
-            `${where}.sprites[${k}] must be a new path under public/, got ${quoted(url)}`,
-          )
+          throw new Error(`${where}.sprites[${k}] must be a new path under public/, got ${quoted(url)}`)
         intern(A, 'sprites', 'spriteIndex', url)
       }
       for (const [k, v] of list(`${where}.labels`, o.labels, 1 << 16).entries()) {

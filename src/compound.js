@@ -162,9 +162,7 @@ function resolvePart(where, f, p, body) {
     throw new Error(`${where}: ${f} must be an object { type, … }, got ${show(p)}`)
   const type = p.type
   if (typeof type !== 'string' || !Object.hasOwn(TYPE_KEYS, type))
-    throw new Error(
-      `${where}: ${f}.type must be 'circle', 'box', 'polygon' or 'capsule', got ${show(type)}`,
-    )
+    throw new Error(`${where}: ${f}.type must be 'circle', 'box', 'polygon' or 'capsule', got ${show(type)}`)
   for (const k of Object.keys(p)) {
     if (!PART_KEYS.includes(k))
       throw new Error(`${where}: ${f}: unknown option '${k}'; valid options are ${PART_KEYS.join(', ')}`)
@@ -211,7 +209,9 @@ function resolvePart(where, f, p, body) {
       if (v != null && typeof v === 'object' && typeof v.length === 'number')
         for (let i = 0; i < v.length; i++)
           if (typeof v[i] === 'number' && Math.abs(v[i]) > MAX_LENGTH)
-            throw new Error(`${where}: ${f}.vertices[${i}] must be within ${MAX_LENGTH} m of the part's origin, got ${v[i]}`)
+            throw new Error(
+              `${where}: ${f}.vertices[${i}] must be within ${MAX_LENGTH} m of the part's origin, got ${v[i]}`,
+            )
       const pts = validatePolygon(v, `${where}: ${f}.vertices`)
       const world = []
       for (let i = 0; i < pts.length; i += 2) world.push(...toBody(pts[i], pts[i + 1]))
@@ -225,7 +225,8 @@ function resolvePart(where, f, p, body) {
     for (let i = 0; i < local.length; i += 2) bound = Math.max(bound, Math.hypot(local[i], local[i + 1]))
   } else {
     shape = SHAPE_CAPSULE
-    const end = (/** @type {string} */ k, /** @type {unknown} */ v) => num(where, `${f}.${k}`, v, -MAX_LENGTH, MAX_LENGTH)
+    const end = (/** @type {string} */ k, /** @type {unknown} */ v) =>
+      num(where, `${f}.${k}`, v, -MAX_LENGTH, MAX_LENGTH)
     const [x1, y1] = toBody(end('x1', p.x1), end('y1', p.y1))
     const [x2, y2] = toBody(end('x2', p.x2), end('y2', p.y2))
     radius = nonNegative(where, `${f}.radius`, p.radius ?? 0, MAX_LENGTH)
@@ -329,9 +330,7 @@ function compoundBody(world, where, o) {
   checkOptions(where, o, ['shapes', ...BODY_KEYS])
   const list = o.shapes
   if (!Array.isArray(list) || list.length === 0)
-    throw new Error(
-      `${where}: shapes must be a non-empty array of parts { type, … }, got ${show(list)}`,
-    )
+    throw new Error(`${where}: shapes must be a non-empty array of parts { type, … }, got ${show(list)}`)
   if (list.length > MAX_PARTS)
     throw new Error(`${where}: shapes may hold at most ${MAX_PARTS} parts, got ${list.length}`)
   if (o.sensor !== undefined) bool(where, 'sensor', o.sensor)

@@ -283,7 +283,8 @@ export function spawnPointerJoint(world, o) {
  */
 export function removeJoint(world, e) {
   const id = entityId(world, 'removeJoint', 'e', e)
-  if (!hasComponent(world, id, world.components.Joint)) throw new Error(`removeJoint: e must be a joint entity, got ${show(e)} (not a joint)`)
+  if (!hasComponent(world, id, world.components.Joint))
+    throw new Error(`removeJoint: e must be a joint entity, got ${show(e)} (not a joint)`)
   if (isLocked(world)) {
     // inside a step: applied when it ends (src/structure.js), unless its body went first
     const gen = world.generation[id]

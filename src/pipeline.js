@@ -234,8 +234,7 @@ export function buildPipeline(systems) {
  * @returns {Pipeline}
  */
 function pipelineAs(where, systems) {
-  if (!Array.isArray(systems))
-    throw new Error(`${where}: systems must be an array, got ${show(systems)}`)
+  if (!Array.isArray(systems)) throw new Error(`${where}: systems must be an array, got ${show(systems)}`)
   const provided = new Map()
   const names = new Set()
   systems.forEach((s, i) => {

@@ -88,17 +88,13 @@ const MAX_SEGMENTS = 4096
 function ropeEnd(world, key, v) {
   const where = 'spawnRope'
   if (v === null || typeof v !== 'object')
-    throw new Error(
-      `${where}: ${key} must be {x, y}, {x, y, free: true} or {body, anchor?}, got ${show(v)}`,
-    )
+    throw new Error(`${where}: ${key} must be {x, y}, {x, y, free: true} or {body, anchor?}, got ${show(v)}`)
   const o = /** @type {Record<string, any>} */ (v)
   if ('body' in o) {
     checkOptions(`${where}: ${key}`, o, ['body', 'anchor'])
     const id = entityId(world, where, `${key}.body`, o.body, 'body')
     if (!hasComponent(world, id, world.components.Body))
-      throw new Error(
-        `${where}: ${key}.body must be the id of a live body, got ${show(o.body)} (not a body)`,
-      )
+      throw new Error(`${where}: ${key}.body must be the id of a live body, got ${show(o.body)} (not a body)`)
     if (o.anchor === undefined) {
       // the body's origin (its centre for a body with its own shape); stored from the origin by
       // the pin (src/joints.js), so a change of the body's mass does not move the rope's end
@@ -110,7 +106,12 @@ function ropeEnd(world, key, v) {
   }
   checkOptions(`${where}: ${key}`, o, ['x', 'y', 'free'])
   if (o.free !== undefined) bool(where, `${key}.free`, o.free)
-  return { body: 0, x: coord(where, `${key}.x`, o.x), y: coord(where, `${key}.y`, o.y), free: o.free === true }
+  return {
+    body: 0,
+    x: coord(where, `${key}.x`, o.x),
+    y: coord(where, `${key}.y`, o.y),
+    free: o.free === true,
+  }
 }
 
 /** @param {PhysicsWorld} world @returns {number} entity ids that can still be created */
@@ -208,7 +209,8 @@ export function spawnRope(world, o) {
       `${where}: length must be at least the distance between from and to (${d} m), got ${length}`,
     )
   const seg = length / n
-  const radius = o.radius === undefined ? Math.min(0.05, 0.25 * seg) : nonNegative(where, 'radius', o.radius, MAX_LENGTH)
+  const radius =
+    o.radius === undefined ? Math.min(0.05, 0.25 * seg) : nonNegative(where, 'radius', o.radius, MAX_LENGTH)
   // caps wider than half a link would make links two apart overlap while the rope is straight
   if (!(radius > 0) || radius >= 0.5 * seg)
     throw new Error(
@@ -305,9 +307,7 @@ export function spawnRope(world, o) {
 export function removeRope(world, rope) {
   checkWorld('removeRope', world)
   if (rope === null || typeof rope !== 'object' || !Array.isArray(rope.links))
-    throw new Error(
-      `removeRope: rope must be what spawnRope returned ({ links, joints }), got ${show(rope)}`,
-    )
+    throw new Error(`removeRope: rope must be what spawnRope returned ({ links, joints }), got ${show(rope)}`)
   for (const e of rope.links) {
     if (typeof e !== 'number' || !Number.isSafeInteger(e) || e <= 0)
       throw new Error(`removeRope: rope.links must hold entity ids, got ${show(e)}`)

@@ -219,7 +219,8 @@ export function paramsOf(where, scene, overrides = {}) {
  */
 function checkParam(where, p, raw) {
   if (p.options) {
-    const v = typeof raw === 'string' || typeof raw === 'number' || typeof raw === 'boolean' ? String(raw) : show(raw)
+    const v =
+      typeof raw === 'string' || typeof raw === 'number' || typeof raw === 'boolean' ? String(raw) : show(raw)
     if (!p.options.includes(v)) throw new Error(`${where} must be one of ${p.options.join(', ')}, got '${v}'`)
     return v
   }
@@ -256,7 +257,12 @@ export function loadScene(scene, options = {}) {
  * @param {{ params?: Record<string, unknown>, settings?: Partial<import('./settings.js').WorldSettings>, extraSystems?: readonly import('./pipeline.js').System[] }} [options]
  */
 export function loadSceneAs(where, scene, options = {}) {
-  if (!scene || typeof scene !== 'object' || typeof scene.setup !== 'function' || !Array.isArray(scene.systems))
+  if (
+    !scene ||
+    typeof scene !== 'object' ||
+    typeof scene.setup !== 'function' ||
+    !Array.isArray(scene.systems)
+  )
     throw new Error(`${where}: not a scene: ${show(scene)}`)
   checkOptions(where, options, ['params', 'settings', 'extraSystems'])
   if (options.settings !== undefined && (options.settings === null || typeof options.settings !== 'object'))

@@ -505,7 +505,9 @@ function checkRunnable(W, world) {
         for (let j = 0; j < k; j++) {
           const v = a[e * k + j]
           if (!Number.isFinite(v))
-            throw new Error(`${W}: components.${name}.fields.${f} of entity ${e} must be a finite number, got ${v}`)
+            throw new Error(
+              `${W}: components.${name}.fields.${f} of entity ${e} must be a finite number, got ${v}`,
+            )
         }
       }
     }
@@ -534,13 +536,19 @@ function checkRunnable(W, world) {
         `${W}: components.Shape.type of entity ${e} must be ${SHAPE_CIRCLE} (circle), ${SHAPE_POLYGON} (polygon) or ${SHAPE_CAPSULE} (capsule), got ${t}`,
       )
     if (!has)
-      throw new Error(`${W}: components.Shape.type of entity ${e} is ${t}, but the entity lacks that shape's component`)
+      throw new Error(
+        `${W}: components.Shape.type of entity ${e} is ${t}, but the entity lacks that shape's component`,
+      )
     if (!(S.boundRadius[e] > 0))
-      throw new Error(`${W}: components.Shape.boundRadius of entity ${e} must be > 0, got ${S.boundRadius[e]}`)
+      throw new Error(
+        `${W}: components.Shape.boundRadius of entity ${e} must be > 0, got ${S.boundRadius[e]}`,
+      )
     if (t === SHAPE_CIRCLE && !(c.Circle.radius[e] > 0))
       throw new Error(`${W}: components.Circle.radius of entity ${e} must be > 0, got ${c.Circle.radius[e]}`)
     if (t === SHAPE_CAPSULE && !(c.Capsule.radius[e] >= 0))
-      throw new Error(`${W}: components.Capsule.radius of entity ${e} must be >= 0, got ${c.Capsule.radius[e]}`)
+      throw new Error(
+        `${W}: components.Capsule.radius of entity ${e} must be >= 0, got ${c.Capsule.radius[e]}`,
+      )
     if (t === SHAPE_POLYGON) {
       const n = c.Polygon.count[e]
       if (n < 3 || n > MAX_POLYGON_VERTICES)
@@ -552,9 +560,12 @@ function checkRunnable(W, world) {
   const M = c.Mass
   for (const e of world.q.bodies.dense) {
     for (const f of /** @type {const} */ (['mass', 'invMass', 'inertia', 'invInertia']))
-      if (!(M[f][e] >= 0)) throw new Error(`${W}: components.Mass.fields.${f} of body ${e} must be >= 0, got ${M[f][e]}`)
+      if (!(M[f][e] >= 0))
+        throw new Error(`${W}: components.Mass.fields.${f} of body ${e} must be >= 0, got ${M[f][e]}`)
     if (world.q.dynamic.has(e) && !(M.invMass[e] > 0))
-      throw new Error(`${W}: components.Mass.fields.invMass of dynamic body ${e} must be > 0, got ${M.invMass[e]}`)
+      throw new Error(
+        `${W}: components.Mass.fields.invMass of dynamic body ${e} must be > 0, got ${M.invMass[e]}`,
+      )
     const mat = c.Material
     if (!(mat.friction[e] >= 0) || !(mat.restitution[e] >= 0))
       throw new Error(
@@ -565,14 +576,20 @@ function checkRunnable(W, world) {
   for (const j of world.q.joints.dense) {
     const t = J.type[j]
     if (t < JOINT_DISTANCE || t > JOINT_ROPE)
-      throw new Error(`${W}: components.Joint.type of joint ${j} must be in ${JOINT_DISTANCE}..${JOINT_ROPE}, got ${t}`)
+      throw new Error(
+        `${W}: components.Joint.type of joint ${j} must be in ${JOINT_DISTANCE}..${JOINT_ROPE}, got ${t}`,
+      )
     if (!(J.hertz[j] >= 0) || !(J.dampingRatio[j] >= 0) || !(J.maxForce[j] >= 0) || !(J.length[j] >= 0))
-      throw new Error(`${W}: components.Joint of joint ${j}: length, hertz, dampingRatio and maxForce must be >= 0`)
+      throw new Error(
+        `${W}: components.Joint of joint ${j}: length, hertz, dampingRatio and maxForce must be >= 0`,
+      )
   }
   const Sp = c.Spring
   for (const s of world.q.springs.dense)
     if (!(Sp.k[s] >= 0) || !(Sp.restLength[s] >= 0) || !(Sp.damping[s] >= 0))
-      throw new Error(`${W}: components.Spring of spring ${s}: k, restLength and damping must be >= 0, got ${Sp.k[s]}, ${Sp.restLength[s]}, ${Sp.damping[s]}`)
+      throw new Error(
+        `${W}: components.Spring of spring ${s}: k, restLength and damping must be >= 0, got ${Sp.k[s]}, ${Sp.restLength[s]}, ${Sp.damping[s]}`,
+      )
 }
 
 /** @param {any} ctx bitECS's world internals @param {object} comp @param {number} e */

@@ -48,7 +48,9 @@ export function show(v) {
     if (ArrayBuffer.isView(v)) return `a ${v.constructor.name}`
     try {
       const keys = Object.keys(v)
-      return keys.length ? `an object { ${keys.slice(0, 6).join(', ')}${keys.length > 6 ? ', …' : ''} }` : '{}'
+      return keys.length
+        ? `an object { ${keys.slice(0, 6).join(', ')}${keys.length > 6 ? ', …' : ''} }`
+        : '{}'
     } catch {
       return 'an object'
     }
@@ -89,12 +91,15 @@ export function checkWorld(where, world) {
  */
 export function checkOptions(where, o, known, what = 'options') {
   callerName('checkOptions', where)
-  if (!Array.isArray(known)) throw new Error(`checkOptions: known must be an array of option names, got ${show(known)}`)
+  if (!Array.isArray(known))
+    throw new Error(`checkOptions: known must be an array of option names, got ${show(known)}`)
   if (o === null || typeof o !== 'object' || Array.isArray(o) || WORLDS.has(o))
     throw new Error(`${where}: ${what} must be an object, got ${show(o)}`)
   for (const k of Object.keys(o)) {
     if (!known.includes(k))
-      throw new Error(`${where}: unknown ${what === 'options' ? 'option' : `key of ${what}`} '${k}'; valid ones are ${known.join(', ')}`)
+      throw new Error(
+        `${where}: unknown ${what === 'options' ? 'option' : `key of ${what}`} '${k}'; valid ones are ${known.join(', ')}`,
+      )
   }
   return o
 }
@@ -204,6 +209,8 @@ export function callerName(self, where) {
 export function checkOut(where, out, array = false) {
   if (out === undefined) return out
   if (array ? !Array.isArray(out) : out === null || typeof out !== 'object' || Object.isFrozen(out))
-    throw new Error(`${where}: out must be ${array ? 'an array' : 'an object to fill'} (or left out), got ${show(out)}`)
+    throw new Error(
+      `${where}: out must be ${array ? 'an array' : 'an object to fill'} (or left out), got ${show(out)}`,
+    )
   return out
 }

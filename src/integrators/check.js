@@ -18,9 +18,17 @@ export function checkStep(where, n, x, v, h, accel, scratch) {
     throw new Error(`${where}: x must be a Float64Array of at least n = ${n} numbers, got ${show(x)}`)
   if (!(v instanceof Float64Array) || v.length < n)
     throw new Error(`${where}: v must be a Float64Array of at least n = ${n} numbers, got ${show(v)}`)
-  if (typeof h !== 'number' || !Number.isFinite(h)) throw new Error(`${where}: h must be a finite number, got ${show(h)}`)
+  if (typeof h !== 'number' || !Number.isFinite(h))
+    throw new Error(`${where}: h must be a finite number, got ${show(h)}`)
   if (typeof accel !== 'function') throw new Error(`${where}: accel must be a function, got ${show(accel)}`)
   const s = /** @type {any} */ (scratch)
-  if (s === null || typeof s !== 'object' || !(s.n >= n) || !SCRATCH.every((k) => s[k] instanceof Float64Array && s[k].length >= n))
-    throw new Error(`${where}: scratch must come from createIntegratorScratch(>= n = ${n}), got ${show(scratch)}`)
+  if (
+    s === null ||
+    typeof s !== 'object' ||
+    !(s.n >= n) ||
+    !SCRATCH.every((k) => s[k] instanceof Float64Array && s[k].length >= n)
+  )
+    throw new Error(
+      `${where}: scratch must come from createIntegratorScratch(>= n = ${n}), got ${show(scratch)}`,
+    )
 }

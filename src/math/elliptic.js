@@ -130,7 +130,8 @@ export function pendulumPeriod(L, g, theta0) {
  */
 export function pendulumTheta(L, g, theta0, t) {
   validatePendulum('pendulumTheta', L, g, theta0)
-  if (typeof t !== 'number' || !Number.isFinite(t)) throw new Error(`pendulumTheta: t must be a finite time (s), got ${t}`)
+  if (typeof t !== 'number' || !Number.isFinite(t))
+    throw new Error(`pendulumTheta: t must be a finite time (s), got ${t}`)
   const k = Math.sin(0.5 * theta0)
   const K = ellipticK(k)
   return 2 * Math.asin(k * jacobiSn(K - t * Math.sqrt(g / L), k * k))

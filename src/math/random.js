@@ -19,7 +19,9 @@
  */
 export function createRng(seed) {
   if (typeof seed !== 'number' || !Number.isFinite(seed))
-    throw new Error(`createRng: seed must be a finite number, got ${typeof seed === 'bigint' ? `${seed}n` : String(seed)}`)
+    throw new Error(
+      `createRng: seed must be a finite number, got ${typeof seed === 'bigint' ? `${seed}n` : String(seed)}`,
+    )
   let a = seed >>> 0
   const next = () => {
     a = (a + 0x6d2b79f5) >>> 0
