@@ -110,7 +110,7 @@ function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
       : nonNegative(where, 'length', o.length, 3 * MAX_COORD)
   if ((type === JOINT_DISTANCE || type === JOINT_ROPE) && !(length > 0))
     throw new Error(`${where}: length must be > 0, got ${length}`)
-  const maxForce = o.maxForce === undefined ? 0 : nonNegative(where, 'maxForce', o.maxForce, MAX_FORCE)
+  const maxForce = o.maxForce === undefined ? 0 : nonNegative(where, 'maxForce', o.maxForce)
   const c = world.components
   const e = newEntity(world, where)
   addComponent(world, e, c.Joint)
@@ -268,6 +268,8 @@ export function spawnPointerJoint(world, o) {
   const q = o.anchor !== undefined ? point(where, 'anchor', o.anchor) : p
   const g = Math.hypot(world.gravity.x, world.gravity.y) || 9.81
   const m = world.components.Mass.mass[b]
+  // a given limit is bounded; the default (1000 m·g) scales with the body, up to the mass limit
+  if (o.maxForce !== undefined) nonNegative(where, 'maxForce', o.maxForce, MAX_FORCE)
   return writeJoint(world, where, JOINT_POINTER, 0, b, p, q, {
     hertz: o.hertz ?? 5,
     dampingRatio: o.dampingRatio ?? 0.7,

@@ -1,5 +1,5 @@
 /**
- * The one validation layer of the public API (docs/architecture.md, "Validation"). Every public
+ * The one validation layer of the public API (docs/architecture.md, "House rules"). Every public
  * function checks its arguments here before it touches the world, and a bad one throws an Error
  * naming the function (`where`), the field and the value, so the world is left exactly as it
  * was. Checks run at the API boundary only (spawn, joint, apply*, control and query calls),
@@ -15,7 +15,7 @@
  *   stable only while k·dt²/m stays below about 4: at the default step that is 1.4e4 N/m per kg,
  *   so 1e12 is already unstable for any body under 7e7 kg; a larger value can only be a mistake
  *   (k = 1e200 makes the force overflow to Infinity).
- * - MAX_HERTZ (1e6 Hz) for soft joints, MAX_FORCE (1e15 N) for force limits.
+ * - MAX_HERTZ (1e6 Hz) for soft joints, MAX_FORCE (1e15 N) for a pointer joint's given force limit.
  */
 
 export const MAX_LENGTH = 1e6
