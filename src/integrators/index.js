@@ -83,8 +83,11 @@ export function getIntegrator(name) {
  * @returns {IntegratorScratch}
  */
 export function createIntegratorScratch(n) {
-  if (typeof n !== 'number' || !Number.isInteger(n) || n < 1 || n > 1 << 24) {
-    throw new Error(`createIntegratorScratch: n must be an integer in 1..${1 << 24}, got ${show(n)}`)
+  if (typeof n !== 'number' || !Number.isInteger(n) || n < 1) {
+    throw new Error(`createIntegratorScratch: n must be an integer >= 1, got ${show(n)}`)
+  }
+  if (n > 1 << 24) {
+    throw new Error(`createIntegratorScratch: n must be at most ${1 << 24}, got ${n}`)
   }
   return {
     n,
