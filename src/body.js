@@ -22,6 +22,7 @@ import {
   MAX_COORD,
   MAX_LENGTH,
   MAX_STIFFNESS,
+  applied,
   bool,
   checkOptions,
   checkWorld,
@@ -33,6 +34,8 @@ import {
   positive,
   show,
   size,
+  speed,
+  speedAfter,
 } from './validate.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -137,9 +140,9 @@ export function resolveBody(where, o, area, J) {
     x: coord(where, 'x', o.x ?? 0),
     y: coord(where, 'y', o.y ?? 0),
     angle: finite(where, 'angle', o.angle ?? 0),
-    vx: finite(where, 'vx', o.vx ?? 0),
-    vy: finite(where, 'vy', o.vy ?? 0),
-    omega: finite(where, 'omega', o.omega ?? 0),
+    vx: speed(where, 'vx', o.vx ?? 0),
+    vy: speed(where, 'vy', o.vy ?? 0),
+    omega: speed(where, 'omega', o.omega ?? 0),
     restitution: nonNegative(where, 'restitution', o.restitution ?? mat.restitution ?? 0),
     friction: nonNegative(where, 'friction', o.friction ?? mat.friction ?? 0.6),
     /** undefined: the world's setting (writeBody) */
@@ -724,13 +727,13 @@ export function applyForce(world, e, fx, fy, px, py) {
   const where = 'applyForce'
   checkWorld(where, world)
   e = aliveBody(world, where, 'entity', e)
-  finite(where, 'fx', fx)
-  finite(where, 'fy', fy)
+  applied(where, 'fx', fx)
+  applied(where, 'fy', fy)
   const atPoint = px !== undefined || py !== undefined
   if (atPoint) {
     // a point needs both coordinates: px alone used to be ignored silently (no torque)
-    finite(where, 'px', px)
-    finite(where, 'py', py)
+    coord(where, 'px', px)
+    coord(where, 'py', py)
   }
   const c = world.components
   c.Force.x[e] += fx
@@ -757,6 +760,8 @@ export function applyImpulse(world, e, jx, jy) {
   finite('applyImpulse', 'jx', jx)
   finite('applyImpulse', 'jy', jy)
   const c = world.components
+  speedAfter('applyImpulse', 'jx', c.Velocity.x[e] + jx * c.Mass.invMass[e])
+  speedAfter('applyImpulse', 'jy', c.Velocity.y[e] + jy * c.Mass.invMass[e])
   c.Velocity.x[e] += jx * c.Mass.invMass[e]
   c.Velocity.y[e] += jy * c.Mass.invMass[e]
   wakeBody(world, e)

@@ -11,6 +11,7 @@ import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bit
 import { SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'
 import { finite, liveBody, wakeBody } from './body.js'
+import { applied, coord, speed, speedAfter } from './validate.js'
 import { wakeTouching } from './wake.js'
 import { syncBodyParts } from './compound-mass.js'
 import { centreAt, originOf } from './frame.js'
@@ -50,8 +51,8 @@ function movable(world, where, e) {
 export function setVelocity(world, e, vx, vy) {
   const where = 'setVelocity'
   const id = movable(world, where, e)
-  finite(where, 'vx', vx)
-  finite(where, 'vy', vy)
+  speed(where, 'vx', vx)
+  speed(where, 'vy', vy)
   wakeBody(world, id)
   world.components.Velocity.x[id] = vx
   world.components.Velocity.y[id] = vy
@@ -68,7 +69,7 @@ export function setVelocity(world, e, vx, vy) {
 export function setAngularVelocity(world, e, omega) {
   const where = 'setAngularVelocity'
   const id = movable(world, where, e)
-  finite(where, 'omega', omega)
+  speed(where, 'omega', omega)
   wakeBody(world, id)
   world.components.AngularVelocity.value[id] = omega
 }
@@ -95,8 +96,8 @@ export function teleport(world, e, pose) {
   }
   const c = world.components
   const o = originOf(c, id, { x: 0, y: 0 })
-  const x = finite(where, 'x', pose.x ?? o.x)
-  const y = finite(where, 'y', pose.y ?? o.y)
+  const x = coord(where, 'x', pose.x ?? o.x)
+  const y = coord(where, 'y', pose.y ?? o.y)
   const angle = finite(where, 'angle', pose.angle ?? c.Angle.value[id])
   const at = centreAt(c, id, x, y, angle, o)
   c.Position.x[id] = c.PrevPosition.x[id] = at.x
@@ -358,12 +359,15 @@ export function moveKinematic(world, e, x, y, angle) {
   const id = liveBody(world, where, e)
   if (typeOf(world, id) !== 'kinematic')
     throw new Error(`${where}: e ${id} is a ${typeOf(world, id)} body; moveKinematic drives kinematic bodies`)
-  finite(where, 'x', x)
-  finite(where, 'y', y)
+  coord(where, 'x', x)
+  coord(where, 'y', y)
   const c = world.components
   const a = angle === undefined ? c.Angle.value[id] : finite(where, 'angle', angle)
   const dt = world.settings.dt
   const at = centreAt(c, id, x, y, a, { x: 0, y: 0 })
+  speedAfter(where, 'x', (at.x - c.Position.x[id]) / dt)
+  speedAfter(where, 'y', (at.y - c.Position.y[id]) / dt)
+  speedAfter(where, 'angle', (a - c.Angle.value[id]) / dt)
   c.Velocity.x[id] = (at.x - c.Position.x[id]) / dt
   c.Velocity.y[id] = (at.y - c.Position.y[id]) / dt
   c.AngularVelocity.value[id] = (a - c.Angle.value[id]) / dt
@@ -377,10 +381,10 @@ export function moveKinematic(world, e, x, y, angle) {
 export function applyForceAtPoint(world, e, fx, fy, px, py) {
   const where = 'applyForceAtPoint'
   const id = liveBody(world, where, e)
-  finite(where, 'fx', fx)
-  finite(where, 'fy', fy)
-  finite(where, 'px', px)
-  finite(where, 'py', py)
+  applied(where, 'fx', fx)
+  applied(where, 'fy', fy)
+  coord(where, 'px', px)
+  coord(where, 'py', py)
   const c = world.components
   c.Force.x[id] += fx
   c.Force.y[id] += fy
@@ -399,13 +403,16 @@ export function applyImpulseAtPoint(world, e, jx, jy, px, py) {
   const id = liveBody(world, where, e)
   finite(where, 'jx', jx)
   finite(where, 'jy', jy)
-  finite(where, 'px', px)
-  finite(where, 'py', py)
+  coord(where, 'px', px)
+  coord(where, 'py', py)
   const c = world.components
+  const r = (px - c.Position.x[id]) * jy - (py - c.Position.y[id]) * jx
+  speedAfter(where, 'jx', c.Velocity.x[id] + jx * c.Mass.invMass[id])
+  speedAfter(where, 'jy', c.Velocity.y[id] + jy * c.Mass.invMass[id])
+  speedAfter(where, 'the impulse', c.AngularVelocity.value[id] + r * c.Mass.invInertia[id])
   wakeBody(world, id)
   c.Velocity.x[id] += jx * c.Mass.invMass[id]
   c.Velocity.y[id] += jy * c.Mass.invMass[id]
-  const r = (px - c.Position.x[id]) * jy - (py - c.Position.y[id]) * jx
   c.AngularVelocity.value[id] += r * c.Mass.invInertia[id]
 }
 
@@ -416,7 +423,7 @@ export function applyImpulseAtPoint(world, e, jx, jy, px, py) {
 export function applyTorque(world, e, torque) {
   const where = 'applyTorque'
   const id = liveBody(world, where, e)
-  finite(where, 'torque', torque)
+  applied(where, 'torque', torque)
   world.components.Force.torque[id] += torque
   world.forcesDirty = true
   wakeBody(world, id)
@@ -430,6 +437,11 @@ export function applyAngularImpulse(world, e, impulse) {
   const where = 'applyAngularImpulse'
   const id = liveBody(world, where, e)
   finite(where, 'impulse', impulse)
+  speedAfter(
+    where,
+    'impulse',
+    world.components.AngularVelocity.value[id] + impulse * world.components.Mass.invInertia[id],
+  )
   wakeBody(world, id)
   world.components.AngularVelocity.value[id] += impulse * world.components.Mass.invInertia[id]
 }

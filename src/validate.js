@@ -15,6 +15,10 @@
  *   stable only while k·dt²/m stays below about 4: at the default step that is 1.4e4 N/m per kg,
  *   so 1e12 is already unstable for any body under 7e7 kg; a larger value can only be a mistake
  *   (k = 1e200 makes the force overflow to Infinity).
+ * - MAX_SPEED (1e6 m/s, and rad/s for spins): velocities given, and the velocity an impulse
+ *   leaves (a body that crosses 1.7e4 m in one step outruns every continuous-collision margin).
+ * - MAX_APPLIED (1e24 N, N·m): forces and torques applied (the mass limit, 1e15 kg, at 1e9 m/s²);
+ *   1e200 overflows the solver's sums to NaN in one step.
  * - MAX_HERTZ (1e6 Hz) for soft joints, MAX_FORCE (1e15 N) for a pointer joint's given force limit.
  */
 
@@ -22,6 +26,8 @@ export const MAX_LENGTH = 1e6
 export const MAX_COORD = 1e9
 export const MAX_STIFFNESS = 1e12
 export const MAX_HERTZ = 1e6
+export const MAX_SPEED = 1e6
+export const MAX_APPLIED = 1e24
 export const MAX_FORCE = 1e15
 
 /**
@@ -213,4 +219,25 @@ export function checkOut(where, out, array = false) {
       `${where}: out must be ${array ? 'an array' : 'an object to fill'} (or left out), got ${show(out)}`,
     )
   return out
+}
+
+/** A velocity (m/s) or spin (rad/s): finite, |v| ≤ MAX_SPEED. @param {string} where @param {string} key @param {unknown} v */
+export function speed(where, key, v) {
+  return num(where, key, v, -MAX_SPEED, MAX_SPEED)
+}
+
+/** A force (N) or torque (N·m) applied: finite, |v| ≤ MAX_APPLIED. @param {string} where @param {string} key @param {unknown} v */
+export function applied(where, key, v) {
+  return num(where, key, v, -MAX_APPLIED, MAX_APPLIED)
+}
+
+/**
+ * The speed an impulse would leave: refused above MAX_SPEED (nothing is written yet).
+ * @param {string} where @param {string} key the impulse's field @param {number} after the velocity it would give
+ */
+export function speedAfter(where, key, after) {
+  if (!(Math.abs(after) <= MAX_SPEED))
+    throw new Error(
+      `${where}: ${key} would give the body a speed of ${after} (m/s or rad/s), above ${MAX_SPEED}`,
+    )
 }

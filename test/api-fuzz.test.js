@@ -438,7 +438,7 @@ describe('fuzz: every exported function refuses bad calls cleanly', () => {
     it(name, () => {
       fc.assert(
         fc.property(fc.array(mutation, { minLength: 1, maxLength: 2 }), (muts) => probe(name, muts)),
-        { seed: 29, numRuns: 20 },
+        { seed: 29, numRuns: 50 },
       )
     })
   }

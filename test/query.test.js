@@ -59,7 +59,8 @@ function randomWorld(seed, n, steps) {
     else if (k === 1) spawnBox(world, { ...common, width: u(0.2, 1.5), height: u(0.2, 1.5) })
     else if (k === 2) spawnPolygon(world, { ...common, vertices: makeRegularPolygon(5, u(0.2, 0.8)) })
     else if (k === 3) {
-      const { x, y, ...rest } = common
+      // endpoints as world points: no pose (spawnCapsule takes them in body coordinates)
+      const { x, y, angle: _a, ...rest } = common
       const a = u(-3, 3),
         h = u(0.2, 1)
       spawnCapsule(world, {
@@ -354,15 +355,8 @@ describe('queries equal brute force on random worlds (property)', () => {
                 ? spawnBox(world, { ...o, width: 1.6, height: 0.6 })
                 : k === 2
                   ? spawnPolygon(world, { ...o, vertices: makeRegularPolygon(6, 0.8) })
-                  : spawnCapsule(world, {
-                      ...o,
-                      x1: x - 0.6 * Math.cos(angle),
-                      y1: y - 0.6 * Math.sin(angle),
-                      x2: x + 0.6 * Math.cos(angle),
-                      y2: y + 0.6 * Math.sin(angle),
-                      radius: 0.3,
-                      angle,
-                    })
+                  : // endpoints in body coordinates, placed at (x, y) turned by angle
+                    spawnCapsule(world, { ...o, x1: -0.6, y1: 0, x2: 0.6, y2: 0, radius: 0.3 })
           const c = world.components
           const n = world.settings.capacity
           const cos = new Float64Array(n),
