@@ -44,7 +44,8 @@ export const WORLDS = new WeakSet()
  * @returns {string}
  */
 export function show(v) {
-  if (typeof v === 'string') return v.length > 40 ? `${v.slice(0, 40)}…` : v
+  // a string is marked as one: "got 1" for x: "1" would read as a number
+  if (typeof v === 'string') return `${v.length > 40 ? `${v.slice(0, 40)}…` : v} (a string)`
   if (typeof v === 'bigint') return `${v}n`
   if (typeof v === 'symbol') return v.toString()
   if (typeof v === 'function') return 'a function'
