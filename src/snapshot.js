@@ -56,13 +56,14 @@ export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 2: compound parts and shapes in manifolds and events, the persistent broad-phase pairs, input taps
 // 3: kernel output kept in the contacts (manifold reuse)
 // 4: systems own their state (under systems.<name>), the appearance and actions modules, the scene
-export const SNAPSHOT_VERSION = 4
+export const SNAPSHOT_VERSION = 5
 
 /** Why each older version is refused (restore's error names it). */
 const OLD_VERSIONS = Object.freeze({
   1: 'a snapshot from bitphys before compound bodies',
   2: 'a snapshot from bitphys before manifold reuse kept kernel output in the contacts',
   3: 'a snapshot from bitphys before systems owned their state: it keeps the broad phase, sleep and drag in a layout of its own and has no sprites, labels, actions or scene',
+  4: 'a snapshot from bitphys before ropes marked their pins and tethers (Joint.rope, ropeLo, ropeHi: cutting a rope removes the tethers across the cut)',
 })
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
