@@ -36,6 +36,7 @@ import {
   size,
   speed,
   speedAfter,
+  vertexList,
 } from './validate.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -433,15 +434,7 @@ function polygonBody(world, where, o, vertices) {
   const ox = coord(where, 'x', o.x ?? 0),
     oy = coord(where, 'y', o.y ?? 0)
   const angle = finite(where, 'angle', o.angle ?? 0)
-  if (vertices != null && typeof vertices === 'object' && typeof vertices.length === 'number') {
-    for (let i = 0; i < vertices.length; i++) {
-      const v = vertices[i]
-      if (typeof v === 'number' && Math.abs(v) > MAX_LENGTH)
-        throw new Error(
-          `${where}: vertices[${i}] must be within ${MAX_LENGTH} m of the body's origin, got ${v}`,
-        )
-    }
-  }
+  vertexList(where, 'vertices', vertices, "the body's origin")
   const pts = validatePolygon(vertices, where)
   const { points, centroid } = recenterPolygon(pts)
   const area = polygonArea(points)

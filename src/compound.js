@@ -54,6 +54,7 @@ import {
   num,
   show,
   size,
+  vertexList,
 } from './validate.js'
 import { wakeTouching } from './wake.js'
 
@@ -213,12 +214,7 @@ function resolvePart(where, f, p, body) {
         for (let i = 0; i < b.length; i += 2) local.push(ca * b[i] - sa * b[i + 1], sa * b[i] + ca * b[i + 1])
     } else {
       const v = p.vertices
-      if (v != null && typeof v === 'object' && typeof v.length === 'number')
-        for (let i = 0; i < v.length; i++)
-          if (typeof v[i] === 'number' && Math.abs(v[i]) > MAX_LENGTH)
-            throw new Error(
-              `${where}: ${f}.vertices[${i}] must be within ${MAX_LENGTH} m of the part's origin, got ${v[i]}`,
-            )
+      vertexList(where, `${f}.vertices`, v, "the part's origin")
       const pts = validatePolygon(v, `${where}: ${f}.vertices`)
       const world = []
       for (let i = 0; i < pts.length; i += 2) world.push(...toBody(pts[i], pts[i + 1]))

@@ -6,10 +6,11 @@
  * never per step.
  *
  * Bounds where the physics breaks down, not only where arithmetic overflows:
- * - MAX_LENGTH (1e6 m): sizes (radius, width, height, length, vertices from the shape's origin).
+ * - MAX_LENGTH (1e6 m): sizes (radius, width, height, length, an outline's extent).
  *   Past it a shape's area or inertia overflow the mass limits, and the slop (5 mm) is below
  *   the double precision of its coordinates' sums.
- * - MAX_COORD (1e9 m): positions and anchors; a body further out has no precision left for
+ * - MAX_COORD (1e9 m): positions, anchors and vertices (an outline may be given in level
+ *   coordinates, far from its body's origin; decomposition is relative to its size); a body further out has no precision left for
  *   its contacts (an ulp of 1e9 is 1.2e-7 m, and squared distances overflow past 1e154).
  * - MAX_STIFFNESS (1e12 N/m): spring stiffness and damping (N·s/m). An explicit spring is
  *   stable only while k·dt²/m stays below about 4: at the default step that is 1.4e4 N/m per kg,
@@ -241,4 +242,35 @@ export function speedAfter(where, key, after) {
     throw new Error(
       `${where}: ${key} would give the body a speed of ${after} (m/s or rad/s), above ${MAX_SPEED}`,
     )
+}
+
+/**
+ * A polygon's or outline's flat vertex list, before validatePolygon: each coordinate within
+ * MAX_COORD of the origin it is given in (`from`), and the outline no larger than MAX_LENGTH
+ * across (a size, like a box's width). Entries that are not numbers are left to
+ * validatePolygon, which names them.
+ * @param {string} where @param {string} key @param {unknown} v @param {string} from
+ */
+export function vertexList(where, key, v, from) {
+  if (v == null || typeof v !== 'object' || typeof (/** @type {any} */ (v).length) !== 'number') return
+  const a = /** @type {ArrayLike<unknown>} */ (v)
+  let x0 = Infinity,
+    x1 = -Infinity,
+    y0 = Infinity,
+    y1 = -Infinity
+  for (let i = 0; i < a.length; i++) {
+    const c = a[i]
+    if (typeof c !== 'number' || !Number.isFinite(c)) continue
+    if (Math.abs(c) > MAX_COORD)
+      throw new Error(`${where}: ${key}[${i}] must be within ${MAX_COORD} m of ${from}, got ${c}`)
+    if (i % 2 === 0) {
+      if (c < x0) x0 = c
+      if (c > x1) x1 = c
+    } else {
+      if (c < y0) y0 = c
+      if (c > y1) y1 = c
+    }
+  }
+  const span = Math.max(x1 - x0, y1 - y0)
+  if (span > MAX_LENGTH) throw new Error(`${where}: ${key} must span at most ${MAX_LENGTH} m, got ${span}`)
 }

@@ -12,6 +12,7 @@ import {
   spawnCapsule,
   spawnCharacter,
   spawnCircle,
+  spawnCompound,
   spawnPolygon,
   spawnScreenBounds,
   spawnSegment,
@@ -131,6 +132,28 @@ describe('item 8: errors name the right function and field', () => {
       w,
       () => spawnBox(w, { width: 1, height: 1e200, type: 'static' }),
       /^spawnBox: height must be at most/,
+    )
+  })
+  it('an outline is bounded as coordinates (1e9 m) and as a size across (1e6 m), not as a size from its origin', () => {
+    const w = world()
+    // level coordinates 1e6 m out are fine: the outline is 1 m across
+    const far = 1e6
+    const e = spawnPolygon(w, { vertices: [far, far, far + 1, far, far + 1, far + 1, far, far + 1] })
+    expect(w.components.Position.x[e]).toBeCloseTo(far + 0.5, 6)
+    refused(
+      w,
+      () => spawnPolygon(w, { vertices: [0, 0, 1e200, 0, 0, 1] }),
+      /^spawnPolygon: vertices\[2\] must be within 1000000000 m of the body's origin, got 1e\+200/,
+    )
+    refused(
+      w,
+      () => spawnPolygon(w, { vertices: [0, 0, 3e6, 0, 0, 1] }),
+      /^spawnPolygon: vertices must span at most 1000000 m, got 3000000/,
+    )
+    refused(
+      w,
+      () => spawnCompound(w, { shapes: [{ type: 'polygon', vertices: [0, 0, 1, 0, 0, 2e9] }] }),
+      /^spawnCompound: shapes\[0\]\.vertices\[5\] must be within 1000000000 m of the part's origin/,
     )
   })
 })
