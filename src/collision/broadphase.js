@@ -78,6 +78,8 @@ import { createManifold, createPairBlock } from '../collide/manifold.js'
  *   the fastest speed × dt), the margin of its pairs with static and kinematic bodies, m
  * @property {ReturnType<typeof createGridScratch> | null} grid  grid scratch (broadphase 'grid')
  * @property {Float64Array} manifold  kernel output scratch
+ * @property {Float64Array} probe  kernel output scratch of the speculative contacts' sweep
+ *   (src/collision/speculative.js), which keeps the pair's own output in `manifold`
  * @property {import('./pair-table.js').PairTable} table  last step's pair key → manifold
  * @property {boolean} tableFilled  `table` holds this step's previous store (filled on first need)
  * @property {import('./events.js').SensorState} sensors
@@ -149,6 +151,7 @@ export function createBroadPhase(world) {
     wallSweep: 0,
     grid: null,
     manifold: createManifold(),
+    probe: createManifold(),
     table: createPairTable(1024),
     tableFilled: false,
     sensors: createSensorState(),

@@ -26,6 +26,7 @@ import {
   P_SEP,
 } from '../collide/manifold.js'
 import { AWAKE, F_BULLET, F_SENSOR, F_STICKY, SLEEPING, STATIC } from './broadphase.js'
+import { speculativeMeets } from './speculative.js'
 
 /** @typedef {import('./broadphase.js').BroadPhase} BroadPhase */
 
@@ -206,6 +207,8 @@ export function narrowPhase(world, bp, cur) {
       continue
     }
     if (pc === 0) continue
+    // a speculative contact only where the shapes meet within the step (src/collision/speculative.js)
+    if (!bp.sweepAll && !speculativeMeets(world, bp, a, b, pc)) continue
     // the game's pre-solve filters (one-way platforms): a disabled contact does not exist this step
     if (preSolve.length > 0 && !allowContact(world, preSolve, ba, bb, a, b, out, pc)) continue
     if (count === cur.capacity) cur = growContactStore(cur, 2 * cur.capacity)

@@ -1,0 +1,147 @@
+/**
+ * Which speculative contacts the narrow phase keeps (docs/physics.md, "Speculative contacts").
+ *
+ * A pair's contact margin covers the speculative distance plus the step's motion (against static
+ * and kinematic bodies and for bullets the whole motion: that is how a fast body is stopped at a
+ * wall instead of passing through it). A speculative point (a gap s > 0) lets the solver close at
+ * most s along the manifold's normal in the step. That normal is the one of the closest features
+ * at the start of the step, so a body that only passes near a shape, and would never touch it,
+ * met a wall across its path: a ball passing 7 cm beside the end of a wall at 40 m/s was turned
+ * aside by 28 m/s. So a manifold whose shapes are apart by more than MEET_TOLERANCE × linearSlop
+ * is kept only if the shapes meet within the step, each moving on along its path:
+ *
+ *   - they cannot come closer than they are (the relative motion bound |d| + R is below the gap):
+ *     kept while the gap is within the speculative distance (an ordinary speculative contact, as
+ *     with continuous collision off: it acts only if the velocities change within the step),
+ *     dropped beyond it (the margin was widened by motion the pair does not have);
+ *   - else the translation is swept: the separation s(t) of the two shapes, B moved along the
+ *     relative path t·d, t ∈ [0, 1], is a convex function of t (the distance between convex
+ *     shapes along a line is; the kernels' separations of shapes apart are that distance, or a
+ *     maximum of face separations, linear in t, which is convex too). Newton's method on
+ *     s(t) − h from t = 0 then never steps past the first t where s = h (a convex function lies
+ *     above its tangents), and once s stops decreasing it never decreases again. So the shapes
+ *     come within h in the step if and only if the iteration reaches s ≤ h before t = 1; a
+ *     tangent that leaves the window, or a normal the path no longer approaches, is a miss.
+ *
+ * The path: each body's start velocity plus gravity's change of it over the step's substeps, so
+ * the straight path ends where symplectic Euler ends the free motion (d = v·dt + g·dt²·(n+1)/2n);
+ * h = the tolerance, plus what the shapes' turning can add (R = Σ |ω|·boundRadius·dt; a disc's
+ * turning moves none of its surface), plus the parabola's largest distance from that chord
+ * (|Δg|·dt²/8). A pair that turns by more than its gap, or that the iteration does not decide
+ * within MEET_ITERATIONS, keeps its manifold (as before: never a missed wall). Only the contacts
+ * kept are solved, so a body passing near a shape is not deflected at all, and a pile of bodies
+ * falling together carries no manifold between neighbours that do not move towards each other.
+ *
+ * Scenes with exact impacts (sweepAll) keep every manifold: their resolver takes each one as a
+ * candidate and times its impacts itself (a body struck within the step may reach a wall its
+ * start velocity misses).
+ */
+import { SHAPE_CIRCLE } from '../../components/shape.js'
+import { K_MARGIN, M_NX, M_NY, M_POINT_STRIDE, M_POINTS, P_SEP } from '../collide/manifold.js'
+import { circleCircle, collideShapes } from './narrowphase.js'
+import { AWAKE } from './broadphase.js'
+
+/** A gap up to this many linear slops is a contact without a sweep (resting contacts sit there). */
+export const MEET_TOLERANCE = 0.25
+
+/** Newton iterations of the sweep; an undecided pair keeps its manifold. */
+export const MEET_ITERATIONS = 16
+
+/**
+ * Whether the pair (a, b) whose manifold (pc points) is in bp.manifold keeps it this step: its
+ * shapes touch, or meet within the step along their paths (see the module's header).
+ * Only integers and references cross the call (doubles passed to a function V8 does not inline
+ * are boxed: docs/architecture.md, "Hot loops").
+ * @param {import('../world.js').PhysicsWorld} world
+ * @param {import('./broadphase.js').BroadPhase} bp
+ * @param {number} a @param {number} b the kernel's shapes (a has the higher type)
+ * @param {number} pc the manifold's point count (> 0)
+ * @returns {boolean}
+ */
+export function speculativeMeets(world, bp, a, b, pc) {
+  const out = bp.manifold
+  const S = world.settings
+  const tol = MEET_TOLERANCE * S.linearSlop
+  const s0 =
+    pc === 2 ? Math.min(out[M_POINTS + P_SEP], out[M_POINTS + M_POINT_STRIDE + P_SEP]) : out[M_POINTS + P_SEP]
+  if (!(s0 > tol)) return true
+  const c = world.components
+  const dt = S.dt
+  const vx = c.Velocity.x,
+    vy = c.Velocity.y,
+    w = c.AngularVelocity.value
+  const type = c.Shape.type,
+    bound = c.Shape.boundRadius,
+    owner = c.Shape.body
+  const gs = c.GravityScale.value
+  const cls = bp.cls
+  // gravity's share of each awake dynamic body's displacement over the n substeps (symplectic
+  // Euler: v·dt + g·dt²·(n + 1)/2n), relative: B's minus A's
+  const ga = cls[a] === AWAKE ? gs[owner[a]] : 0,
+    gb = cls[b] === AWAKE ? gs[owner[b]] : 0
+  const n = S.substeps
+  const gk = (dt * dt * (n + 1)) / (2 * n)
+  const agx = (gb - ga) * world.gravity.x,
+    agy = (gb - ga) * world.gravity.y
+  const dx = (vx[b] - vx[a]) * dt + agx * gk,
+    dy = (vy[b] - vy[a]) * dt + agy * gk
+  const len = Math.sqrt(dx * dx + dy * dy)
+  // how far turning can move a surface point in the step (a disc's turning moves none)
+  const R =
+    ((type[a] === SHAPE_CIRCLE ? 0 : Math.abs(w[a]) * bound[a]) +
+      (type[b] === SHAPE_CIRCLE ? 0 : Math.abs(w[b]) * bound[b])) *
+    dt
+  const h = tol + R + 0.125 * Math.sqrt(agx * agx + agy * agy) * dt * dt
+  // cannot come within h: an ordinary speculative contact inside the speculative distance, else none
+  if (len + h <= s0) return s0 <= S.speculativeDistance
+  if (!(s0 > h)) return true // turning alone may close the gap: keep (never a missed wall)
+  const P = c.Position
+  const x0 = P.x[b],
+    y0 = P.y[b]
+  const narrow = bp.narrow
+  const block = narrow.block
+  const margin = block[K_MARGIN]
+  // a probe farther apart than the whole path can close is a miss
+  block[K_MARGIN] = len + h + S.speculativeDistance
+  const probe = bp.probe
+  const ta = type[a],
+    tb = type[b]
+  let nx = out[M_NX],
+    ny = out[M_NY]
+  let s = s0
+  let t = 0
+  let meets = true // undecided after the iterations: keep the manifold
+  for (let it = 0; it < MEET_ITERATIONS; it++) {
+    // s(t) convex: s(t') ≥ s + (t' − t)·(d·n), so a path that does not approach n never comes closer
+    const closing = -(dx * nx + dy * ny)
+    if (!(closing > 0)) {
+      meets = false
+      break
+    }
+    t += (s - h) / closing
+    if (!(t < 1)) {
+      meets = false
+      break
+    }
+    P.x[b] = x0 + t * dx
+    P.y[b] = y0 + t * dy
+    const k =
+      ta === SHAPE_CIRCLE ? circleCircle(narrow, a, b, probe) : collideShapes(narrow, a, b, ta, tb, probe)
+    if (k === 0) {
+      meets = false
+      break
+    }
+    s =
+      k === 2
+        ? Math.min(probe[M_POINTS + P_SEP], probe[M_POINTS + M_POINT_STRIDE + P_SEP])
+        : probe[M_POINTS + P_SEP]
+    if (!(s > h)) break // met (meets stays true)
+    nx = probe[M_NX]
+    ny = probe[M_NY]
+  }
+  // the kernels read Position: restored bit for bit, and the pair's margin with it
+  P.x[b] = x0
+  P.y[b] = y0
+  block[K_MARGIN] = margin
+  return meets
+}
