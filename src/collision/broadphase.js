@@ -80,6 +80,8 @@ import { createManifold, createPairBlock } from '../collide/manifold.js'
  * @property {Float64Array} manifold  kernel output scratch
  * @property {Float64Array} probe  kernel output scratch of the speculative contacts' sweep
  *   (src/collision/speculative.js), which keeps the pair's own output in `manifold`
+ * @property {boolean} swept  the last manifold that sweep kept was found where its shapes meet
+ *   within the step, not at the start pose (so it is not kept for manifold reuse)
  * @property {import('./pair-table.js').PairTable} table  last step's pair key → manifold
  * @property {boolean} tableFilled  `table` holds this step's previous store (filled on first need)
  * @property {import('./events.js').SensorState} sensors
@@ -152,6 +154,7 @@ export function createBroadPhase(world) {
     grid: null,
     manifold: createManifold(),
     probe: createManifold(),
+    swept: false,
     table: createPairTable(1024),
     tableFilled: false,
     sensors: createSensorState(),

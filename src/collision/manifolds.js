@@ -26,7 +26,7 @@ import {
   P_SEP,
 } from '../collide/manifold.js'
 import { AWAKE, F_BULLET, F_SENSOR, F_STICKY, SLEEPING, STATIC } from './broadphase.js'
-import { speculativeMeets } from './speculative.js'
+import { speculativeContact } from './speculative.js'
 
 /** @typedef {import('./broadphase.js').BroadPhase} BroadPhase */
 
@@ -207,8 +207,12 @@ export function narrowPhase(world, bp, cur) {
       continue
     }
     if (pc === 0) continue
-    // a speculative contact only where the shapes meet within the step (src/collision/speculative.js)
-    if (!bp.sweepAll && !speculativeMeets(world, bp, a, b, pc)) continue
+    // a speculative contact only where the shapes meet within the step, found where they meet
+    // (src/collision/speculative.js)
+    if (!bp.sweepAll) {
+      pc = speculativeContact(world, bp, a, b, pc)
+      if (pc === 0) continue
+    }
     // the game's pre-solve filters (one-way platforms): a disabled contact does not exist this step
     if (preSolve.length > 0 && !allowContact(world, preSolve, ba, bb, a, b, out, pc)) continue
     if (count === cur.capacity) cur = growContactStore(cur, 2 * cur.capacity)
@@ -223,7 +227,7 @@ export function narrowPhase(world, bp, cur) {
     cur.normalX[i] = nx
     cur.normalY[i] = ny
     cur.pointCount[i] = pc
-    if (!cacheable) {
+    if (!cacheable || bp.swept) {
       cur.reuseCount[i] = 0
       cur.reuseStamp[i] = -1 // nothing kept (defensive: no kept output carries a negative stamp)
     } else if (rebuilt) {

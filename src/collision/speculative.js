@@ -37,7 +37,20 @@
  * start velocity misses).
  */
 import { SHAPE_CIRCLE } from '../../components/shape.js'
-import { K_MARGIN, M_NX, M_NY, M_POINT_STRIDE, M_POINTS, P_SEP } from '../collide/manifold.js'
+import {
+  K_MARGIN,
+  M_COUNT,
+  M_NX,
+  M_NY,
+  M_POINT_STRIDE,
+  M_POINTS,
+  P_AAX,
+  P_AAY,
+  P_ABX,
+  P_ABY,
+  P_ID,
+  P_SEP,
+} from '../collide/manifold.js'
 import { circleCircle, collideShapes } from './narrowphase.js'
 import { AWAKE } from './broadphase.js'
 
@@ -48,23 +61,30 @@ export const MEET_TOLERANCE = 0.25
 export const MEET_ITERATIONS = 16
 
 /**
- * Whether the pair (a, b) whose manifold (pc points) is in bp.manifold keeps it this step: its
- * shapes touch, or meet within the step along their paths (see the module's header).
+ * The manifold the pair (a, b) keeps this step, its kernel output (pc points) in bp.manifold: as
+ * it is (its shapes touch, or the sweep is undecided), none (they do not meet within the step),
+ * or, when the sweep finds them meeting at t, the manifold of the shapes met, written back into
+ * bp.manifold at the start of the step: its normal and points are the ones at the meeting, each
+ * separation the gap the path closes to reach it, s₀ = s(t) + t·(−d·n). So a grazing touch is
+ * solved as a graze (the start-of-step normal of a ball meeting a wall's end made the end a wall
+ * across its path) and a head-on one as before. bp.swept tells the narrow phase which it was (a
+ * swept manifold is not kept for manifold reuse: it was not found at the start pose).
  * Only integers and references cross the call (doubles passed to a function V8 does not inline
  * are boxed: docs/architecture.md, "Hot loops").
  * @param {import('../world.js').PhysicsWorld} world
  * @param {import('./broadphase.js').BroadPhase} bp
  * @param {number} a @param {number} b the kernel's shapes (a has the higher type)
  * @param {number} pc the manifold's point count (> 0)
- * @returns {boolean}
+ * @returns {number} the point count kept: 0 drops the manifold
  */
-export function speculativeMeets(world, bp, a, b, pc) {
+export function speculativeContact(world, bp, a, b, pc) {
+  bp.swept = false
   const out = bp.manifold
   const S = world.settings
   const tol = MEET_TOLERANCE * S.linearSlop
   const s0 =
     pc === 2 ? Math.min(out[M_POINTS + P_SEP], out[M_POINTS + M_POINT_STRIDE + P_SEP]) : out[M_POINTS + P_SEP]
-  if (!(s0 > tol)) return true
+  if (!(s0 > tol)) return pc
   const c = world.components
   const dt = S.dt
   const vx = c.Velocity.x,
@@ -93,8 +113,8 @@ export function speculativeMeets(world, bp, a, b, pc) {
     dt
   const h = tol + R + 0.125 * Math.sqrt(agx * agx + agy * agy) * dt * dt
   // cannot come within h: an ordinary speculative contact inside the speculative distance, else none
-  if (len + h <= s0) return s0 <= S.speculativeDistance
-  if (!(s0 > h)) return true // turning alone may close the gap: keep (never a missed wall)
+  if (len + h <= s0) return s0 <= S.speculativeDistance ? pc : 0
+  if (!(s0 > h)) return pc // turning alone may close the gap: keep (never a missed wall)
   const P = c.Position
   const x0 = P.x[b],
     y0 = P.y[b]
@@ -110,38 +130,65 @@ export function speculativeMeets(world, bp, a, b, pc) {
     ny = out[M_NY]
   let s = s0
   let t = 0
-  let meets = true // undecided after the iterations: keep the manifold
+  let k = pc // undecided after the iterations: keep the manifold as it is
   for (let it = 0; it < MEET_ITERATIONS; it++) {
     // s(t) convex: s(t') ≥ s + (t' − t)·(d·n), so a path that does not approach n never comes closer
     const closing = -(dx * nx + dy * ny)
     if (!(closing > 0)) {
-      meets = false
+      k = 0
       break
     }
-    t += (s - h) / closing
+    // aimed a quarter of the tolerance below h, so that a path that crosses h reaches it in a
+    // few steps (Newton's iterates only approach a root from one side)
+    t += (s - h + 0.25 * tol) / closing
     if (!(t < 1)) {
-      meets = false
+      k = 0
       break
     }
     P.x[b] = x0 + t * dx
     P.y[b] = y0 + t * dy
-    const k =
+    const m =
       ta === SHAPE_CIRCLE ? circleCircle(narrow, a, b, probe) : collideShapes(narrow, a, b, ta, tb, probe)
-    if (k === 0) {
-      meets = false
+    if (m === 0) {
+      k = 0
       break
     }
     s =
-      k === 2
+      m === 2
         ? Math.min(probe[M_POINTS + P_SEP], probe[M_POINTS + M_POINT_STRIDE + P_SEP])
         : probe[M_POINTS + P_SEP]
-    if (!(s > h)) break // met (meets stays true)
     nx = probe[M_NX]
     ny = probe[M_NY]
+    if (!(s > h)) {
+      k = -m // met at t
+      break
+    }
   }
   // the kernels read Position: restored bit for bit, and the pair's margin with it
   P.x[b] = x0
   P.y[b] = y0
   block[K_MARGIN] = margin
-  return meets
+  if (k >= 0) return k
+  // met at t: the probe's manifold, moved back along the path to the start of the step
+  k = -k
+  const closing = -(dx * nx + dy * ny)
+  for (let j = 0; j < k; j++) {
+    const o = M_POINTS + M_POINT_STRIDE * j
+    const st = probe[o + P_SEP]
+    const ss = st + t * closing
+    // each body's own surface point (B's relative to its centre is the same at the start: the
+    // probe only translated it), then the midpoint convention of the kernels at gap ss
+    const e = 0.5 * (ss - st)
+    out[o + P_AAX] = probe[o + P_AAX] + e * nx
+    out[o + P_AAY] = probe[o + P_AAY] + e * ny
+    out[o + P_ABX] = probe[o + P_ABX] - e * nx
+    out[o + P_ABY] = probe[o + P_ABY] - e * ny
+    out[o + P_SEP] = ss
+    out[o + P_ID] = probe[o + P_ID]
+  }
+  out[M_NX] = nx
+  out[M_NY] = ny
+  out[M_COUNT] = k
+  bp.swept = true
+  return k
 }
