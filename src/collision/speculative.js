@@ -112,9 +112,13 @@ export function speculativeContact(world, bp, a, b, pc) {
       (type[b] === SHAPE_CIRCLE ? 0 : Math.abs(w[b]) * bound[b])) *
     dt
   const h = tol + R + 0.125 * Math.sqrt(agx * agx + agy * agy) * dt * dt
-  // cannot come within h: an ordinary speculative contact inside the speculative distance, else none
-  if (len + h <= s0) return s0 <= S.speculativeDistance ? pc : 0
   if (!(s0 > h)) return pc // turning alone may close the gap: keep (never a missed wall)
+  // The path does not close the manifold's gap along its normal: then the manifold cannot act this
+  // step (its points move by at most R besides), and the shapes cannot meet (s is convex: s(t) ≥
+  // s0 − t·closing). An ordinary speculative contact within the speculative distance (kept as with
+  // continuous collision off: it acts only if the velocities change within the step), none beyond
+  // it (the margin was widened for motion the pair does not have).
+  if (!(-(dx * out[M_NX] + dy * out[M_NY]) > s0 - h)) return s0 <= S.speculativeDistance ? pc : 0
   const P = c.Position
   const x0 = P.x[b],
     y0 = P.y[b]
@@ -168,27 +172,34 @@ export function speculativeContact(world, bp, a, b, pc) {
   P.x[b] = x0
   P.y[b] = y0
   block[K_MARGIN] = margin
-  if (k >= 0) return k
-  // met at t: the probe's manifold, moved back along the path to the start of the step
-  k = -k
+  // kept as it is: undecided, or met after a motion too short for the normal to turn
+  if (k >= 0 || len <= S.speculativeDistance) return k >= 0 ? k : pc
+  // met at t: the probe's manifold, moved back along the path to the start of the step; a point
+  // the pair's margin would not have reported is left out (by convexity the nearest one's gap is
+  // at most s0, within it)
+  const m = -k
   const closing = -(dx * nx + dy * ny)
-  for (let j = 0; j < k; j++) {
+  let q = 0
+  for (let j = 0; j < m; j++) {
     const o = M_POINTS + M_POINT_STRIDE * j
     const st = probe[o + P_SEP]
     const ss = st + t * closing
+    if (!(ss < margin)) continue
     // each body's own surface point (B's relative to its centre is the same at the start: the
     // probe only translated it), then the midpoint convention of the kernels at gap ss
     const e = 0.5 * (ss - st)
-    out[o + P_AAX] = probe[o + P_AAX] + e * nx
-    out[o + P_AAY] = probe[o + P_AAY] + e * ny
-    out[o + P_ABX] = probe[o + P_ABX] - e * nx
-    out[o + P_ABY] = probe[o + P_ABY] - e * ny
-    out[o + P_SEP] = ss
-    out[o + P_ID] = probe[o + P_ID]
+    const r = M_POINTS + M_POINT_STRIDE * q++
+    out[r + P_AAX] = probe[o + P_AAX] + e * nx
+    out[r + P_AAY] = probe[o + P_AAY] + e * ny
+    out[r + P_ABX] = probe[o + P_ABX] - e * nx
+    out[r + P_ABY] = probe[o + P_ABY] - e * ny
+    out[r + P_SEP] = ss
+    out[r + P_ID] = probe[o + P_ID]
   }
+  if (q === 0) return pc // (not convex after all: the start manifold, as it is)
   out[M_NX] = nx
   out[M_NY] = ny
-  out[M_COUNT] = k
+  out[M_COUNT] = q
   bp.swept = true
-  return k
+  return q
 }
