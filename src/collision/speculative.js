@@ -111,7 +111,11 @@ export function speculativeContact(world, bp, a, b, pc) {
     ((type[a] === SHAPE_CIRCLE ? 0 : Math.abs(w[a]) * bound[a]) +
       (type[b] === SHAPE_CIRCLE ? 0 : Math.abs(w[b]) * bound[b])) *
     dt
-  const h = tol + R + 0.125 * Math.sqrt(agx * agx + agy * agy) * dt * dt
+  // two dynamic bodies: either may be held up by its other contacts while the other falls, so
+  // their relative path may bend by a free fall's share either way
+  const g = Math.sqrt(world.gravity.x * world.gravity.x + world.gravity.y * world.gravity.y)
+  const held = ga !== 0 && gb !== 0 ? g * gk * Math.max(Math.abs(ga), Math.abs(gb)) : 0
+  const h = tol + R + held + 0.125 * Math.sqrt(agx * agx + agy * agy) * dt * dt
   if (!(s0 > h)) return pc // turning alone may close the gap: keep (never a missed wall)
   // The path does not close the manifold's gap along its normal: then the manifold cannot act this
   // step (its points move by at most R besides), and the shapes cannot meet (s is convex: s(t) ≥
