@@ -7,7 +7,7 @@ import { spawnBox, spawnCapsule, spawnCircle, spawnSegment, step } from '../src/
 import { rigidWorld } from './helpers/rigid.js'
 
 const R_BALL = 0.08
-const SPEEDS = [5, 8, 12, 15, 20, 27, 40, 55, 70, 85, 100]
+const SPEEDS = [1, 2.5, 5, 8, 12, 15, 20, 27, 40, 55, 70, 85, 100]
 const WALLS = /** @type {const} */ (['capsule', 'segment', 'box'])
 
 /**
@@ -88,7 +88,7 @@ describe('a body passing near a static shape is not deflected (ghost contacts)',
   const slop = rigidWorld().settings.linearSlop
   const GAPS = [1.2 * slop, 0.01, 0.03, 0.07, 0.15]
   it.each(WALLS)(
-    'a disc passing the end of a %s wall: |Δv| ≤ 1e-9 m/s at 5–100 m/s, gaps from 1.2 slop to 15 cm, three angles',
+    'a disc passing the end of a %s wall: |Δv| ≤ 1e-9 m/s at 1–100 m/s, gaps from 1.2 slop to 15 cm, three angles',
     (kind) => {
       const bad = []
       for (const theta of [0, Math.PI / 6, -Math.PI / 6])
@@ -102,7 +102,7 @@ describe('a body passing near a static shape is not deflected (ghost contacts)',
     },
   )
 
-  it.each(WALLS)('a square ball passing the end of a %s wall: |Δv| ≤ 1e-9 m/s at 5–100 m/s', (kind) => {
+  it.each(WALLS)('a square ball passing the end of a %s wall: |Δv| ≤ 1e-9 m/s at 1–100 m/s', (kind) => {
     const bad = []
     for (const gap of GAPS)
       for (const v of SPEEDS) {
@@ -167,6 +167,34 @@ function clearance(x, y, vx, vy, g, h, n) {
   return best
 }
 
+describe('a body passing near a dynamic body', () => {
+  // between two dynamic bodies a contact within the speculative distance (2 cm) is kept as it is
+  // (src/collision/speculative.js: what keeps a deep pile still); beyond it the margin the step's
+  // motion adds makes no contact where the bodies do not meet
+  it.each([false, true])(
+    'a disc (bullet %s) passing a free box at rest by 3–15 cm moves neither',
+    (bullet) => {
+      const bad = []
+      for (const gap of [0.03, 0.07, 0.15])
+        for (const v of [2.5, 8, 20, 40, 100]) {
+          const world = rigidWorld({ gravity: { x: 0, y: 0 }, enableSleep: false })
+          // a 1 m box centred at (−0.5, 0): its right face at x = 0; the disc passes beside it
+          const box = spawnBox(world, { x: -0.5, y: 0, width: 1, height: 1 })
+          const e = spawnCircle(world, { x: R_BALL + gap, y: -3, vy: v, radius: R_BALL, bullet })
+          const V = world.components.Velocity
+          let dv = 0
+          for (let s = 0; s < Math.ceil(6 / v / world.settings.dt) + 2; s++) {
+            step(world)
+            dv = Math.max(dv, Math.hypot(V.x[e], V.y[e] - v), Math.hypot(V.x[box], V.y[box]))
+          }
+          if (!(dv <= 1e-9)) bad.push(`gap ${gap} m, ${v} m/s: |Δv| ${dv.toPrecision(3)}`)
+        }
+      expect(bad).toEqual([])
+    },
+  )
+})
+
+// guards: what the fix must keep (these hold on edc9daa too)
 describe('contacts that do happen', () => {
   it.each(WALLS)('a disc sent at the middle of a %s wall at 5–500 m/s never passes it', (kind) => {
     for (const v of [...SPEEDS, 200, 500]) {

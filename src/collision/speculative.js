@@ -52,7 +52,7 @@ import {
   P_SEP,
 } from '../collide/manifold.js'
 import { circleCircle, collideShapes } from './narrowphase.js'
-import { AWAKE } from './broadphase.js'
+import { AWAKE, F_BULLET } from './broadphase.js'
 
 /** A gap up to this many linear slops is a contact without a sweep (resting contacts sit there). */
 export const MEET_TOLERANCE = 0.25
@@ -85,6 +85,11 @@ export function speculativeContact(world, bp, a, b, pc) {
   const s0 =
     pc === 2 ? Math.min(out[M_POINTS + P_SEP], out[M_POINTS + M_POINT_STRIDE + P_SEP]) : out[M_POINTS + P_SEP]
   if (!(s0 > tol)) return pc
+  const cls = bp.cls
+  // between two dynamic bodies a contact within the speculative distance is kept as it is (as
+  // Box2D keeps them): in a pile the velocities change within the step by more than the start
+  // motion tells, and those contacts are what keeps a deep pile still
+  if (cls[a] >= AWAKE && cls[b] >= AWAKE && s0 <= S.speculativeDistance) return pc
   const c = world.components
   const dt = S.dt
   const vx = c.Velocity.x,
@@ -94,7 +99,6 @@ export function speculativeContact(world, bp, a, b, pc) {
     bound = c.Shape.boundRadius,
     owner = c.Shape.body
   const gs = c.GravityScale.value
-  const cls = bp.cls
   // gravity's share of each awake dynamic body's displacement over the n substeps (symplectic
   // Euler: v·dt + g·dt²·(n + 1)/2n), relative: B's minus A's
   const ga = cls[a] === AWAKE ? gs[owner[a]] : 0,
@@ -111,18 +115,21 @@ export function speculativeContact(world, bp, a, b, pc) {
     ((type[a] === SHAPE_CIRCLE ? 0 : Math.abs(w[a]) * bound[a]) +
       (type[b] === SHAPE_CIRCLE ? 0 : Math.abs(w[b]) * bound[b])) *
     dt
-  // two dynamic bodies: either may be held up by its other contacts while the other falls, so
-  // their relative path may bend by a free fall's share either way
+  // a dynamic body may be held up by its other contacts instead of falling, so the path may bend
+  // by a free fall's share either way
   const g = Math.sqrt(world.gravity.x * world.gravity.x + world.gravity.y * world.gravity.y)
-  const held = ga !== 0 && gb !== 0 ? g * gk * Math.max(Math.abs(ga), Math.abs(gb)) : 0
+  const held = g * gk * Math.max(Math.abs(ga), Math.abs(gb))
   const h = tol + R + held + 0.125 * Math.sqrt(agx * agx + agy * agy) * dt * dt
   if (!(s0 > h)) return pc // turning alone may close the gap: keep (never a missed wall)
-  // The path does not close the manifold's gap along its normal: then the manifold cannot act this
-  // step (its points move by at most R besides), and the shapes cannot meet (s is convex: s(t) ≥
-  // s0 − t·closing). An ordinary speculative contact within the speculative distance (kept as with
-  // continuous collision off: it acts only if the velocities change within the step), none beyond
-  // it (the margin was widened for motion the pair does not have).
-  if (!(-(dx * out[M_NX] + dy * out[M_NY]) > s0 - h)) return s0 <= S.speculativeDistance ? pc : 0
+  // The path does not close the manifold's gap along its normal, not even one substep past the
+  // step (the solver's relax pass, after the last substep's positions, keeps the next substep's
+  // motion within the gap too): then the manifold cannot act (its points move by at most R
+  // besides), and the shapes cannot meet within the step (s is convex: s(t) ≥ s0 − t·closing). An
+  // ordinary speculative contact within the speculative distance (kept as with continuous
+  // collision off: it acts only if the velocities change within the step), none beyond it (the
+  // margin was widened for motion the pair does not have).
+  const ahead = (n + 1) / n
+  if (!(ahead * (h - (dx * out[M_NX] + dy * out[M_NY])) > s0)) return s0 <= S.speculativeDistance ? pc : 0
   const P = c.Position
   const x0 = P.x[b],
     y0 = P.y[b]
@@ -176,8 +183,12 @@ export function speculativeContact(world, bp, a, b, pc) {
   P.x[b] = x0
   P.y[b] = y0
   block[K_MARGIN] = margin
-  // kept as it is: undecided, or met after a motion too short for the normal to turn
-  if (k >= 0 || len <= S.speculativeDistance) return k >= 0 ? k : pc
+  // kept as it is: undecided, or met after a motion too short for the normal to turn, or met by
+  // two dynamic bodies (not bullets), whose start velocities tell less of where they meet than
+  // of whether they can (both change within the step; the pile tests settle as before)
+  if (k >= 0) return k
+  if (len <= S.speculativeDistance) return pc
+  if (cls[a] >= AWAKE && cls[b] >= AWAKE && ((bp.flags[a] | bp.flags[b]) & F_BULLET) === 0) return pc
   // met at t: the probe's manifold, moved back along the path to the start of the step; a point
   // the pair's margin would not have reported is left out (by convexity the nearest one's gap is
   // at most s0, within it)
