@@ -172,27 +172,24 @@ describe('a body passing near a dynamic body', () => {
   // (src/collision/speculative.js: what keeps a deep pile still); beyond it the margin the step's
   // motion adds makes no contact where the bodies do not meet (a bullet's margin covers its whole
   // motion; an ordinary pair's is capped at half the smaller body, and did not deflect here)
-  it.each([false, true])(
-    'a disc (bullet %s) passing a free box at rest by 3–15 cm moves neither',
-    (bullet) => {
-      const bad = []
-      for (const gap of [0.03, 0.07, 0.15])
-        for (const v of [2.5, 8, 20, 40, 100]) {
-          const world = rigidWorld({ gravity: { x: 0, y: 0 }, enableSleep: false })
-          // a 1 m box centred at (−0.5, 0): its right face at x = 0; the disc passes beside it
-          const box = spawnBox(world, { x: -0.5, y: 0, width: 1, height: 1 })
-          const e = spawnCircle(world, { x: R_BALL + gap, y: -3, vy: v, radius: R_BALL, bullet: true })
-          const V = world.components.Velocity
-          let dv = 0
-          for (let s = 0; s < Math.ceil(6 / v / world.settings.dt) + 2; s++) {
-            step(world)
-            dv = Math.max(dv, Math.hypot(V.x[e], V.y[e] - v), Math.hypot(V.x[box], V.y[box]))
-          }
-          if (!(dv <= 1e-9)) bad.push(`gap ${gap} m, ${v} m/s: |Δv| ${dv.toPrecision(3)}`)
+  it('a bullet disc passing a free box at rest by 3–15 cm moves neither', () => {
+    const bad = []
+    for (const gap of [0.03, 0.07, 0.15])
+      for (const v of [2.5, 8, 20, 40, 100]) {
+        const world = rigidWorld({ gravity: { x: 0, y: 0 }, enableSleep: false })
+        // a 1 m box centred at (−0.5, 0): its right face at x = 0; the disc passes beside it
+        const box = spawnBox(world, { x: -0.5, y: 0, width: 1, height: 1 })
+        const e = spawnCircle(world, { x: R_BALL + gap, y: -3, vy: v, radius: R_BALL, bullet: true })
+        const V = world.components.Velocity
+        let dv = 0
+        for (let s = 0; s < Math.ceil(6 / v / world.settings.dt) + 2; s++) {
+          step(world)
+          dv = Math.max(dv, Math.hypot(V.x[e], V.y[e] - v), Math.hypot(V.x[box], V.y[box]))
         }
-      expect(bad).toEqual([])
-    },
-  )
+        if (!(dv <= 1e-9)) bad.push(`gap ${gap} m, ${v} m/s: |Δv| ${dv.toPrecision(3)}`)
+      }
+    expect(bad).toEqual([])
+  })
 })
 
 // guards: what the fix must keep (these hold on edc9daa too)
