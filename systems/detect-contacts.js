@@ -21,8 +21,11 @@ import { matchPrevious, narrowPhase } from '../src/collision/manifolds.js'
  * speculative distance plus that motion. A speculative point (separation s > 0) lets the solver
  * close at most s in the step, so a fast body stops at the surface instead of tunnelling.
  * Against static and kinematic geometry, and for Bullet bodies, the whole motion is covered;
- * between two ordinary dynamic bodies it is capped at half the smaller body's size, which
- * bounds "ghost" contacts between fast neighbours (Box2D's rule: bullets pay for full CCD).
+ * between two ordinary dynamic bodies it is capped at half the smaller body's size (Box2D's rule:
+ * bullets pay for full CCD). A manifold whose shapes are apart is kept only where they meet
+ * within the step along their paths, and then as found where they meet
+ * (src/collision/speculative.js, docs/physics.md "Speculative contacts"): the start-of-step
+ * normal of a pair that only passes close would stand across the path as a wall.
  *
  * Reads Position, Angle, Velocity, AngularVelocity, Shape, Circle, Polygon, Capsule, Material,
  * CollisionFilter, Sensor, Sticky, Sleeping; writes world.contacts, world.events (sensor lists),
