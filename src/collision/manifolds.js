@@ -26,7 +26,7 @@ import {
   P_SEP,
 } from '../collide/manifold.js'
 import { AWAKE, F_BULLET, F_SENSOR, F_STICKY, SLEEPING, STATIC } from './broadphase.js'
-import { speculativeContact } from './speculative.js'
+import { MEET_TOLERANCE, speculativeContact } from './speculative.js'
 
 /** @typedef {import('./broadphase.js').BroadPhase} BroadPhase */
 
@@ -130,6 +130,7 @@ export function narrowPhase(world, bp, cur) {
     // interpreter boxes them (docs/architecture.md, "Hot loops")
     const spec = S.speculativeDistance,
       reuse = S.manifoldReuse
+    const meetTol = MEET_TOLERANCE * S.linearSlop
     let a = pairs[2 * p],
       b = pairs[2 * p + 1]
     // this pair's memo (allMemo): read, then restarted for this step (no manifold until one is made)
@@ -207,11 +208,18 @@ export function narrowPhase(world, bp, cur) {
       continue
     }
     if (pc === 0) continue
-    // a speculative contact only where the shapes meet within the step, found where they meet
-    // (src/collision/speculative.js)
-    if (!bp.sweepAll) {
+    // a speculative contact (every point apart by more than the sweep's tolerance) only where the
+    // shapes meet within the step, found where they meet (src/collision/speculative.js)
+    let swept = false
+    // (exact-impact scenes keep every manifold: their resolver times the impacts)
+    if (
+      !bp.sweepAll &&
+      out[M_POINTS + P_SEP] > meetTol &&
+      (pc === 1 || out[M_POINTS + M_POINT_STRIDE + P_SEP] > meetTol)
+    ) {
       pc = speculativeContact(world, bp, a, b, pc)
       if (pc === 0) continue
+      swept = bp.swept
     }
     // the game's pre-solve filters (one-way platforms): a disabled contact does not exist this step
     if (preSolve.length > 0 && !allowContact(world, preSolve, ba, bb, a, b, out, pc)) continue
@@ -227,7 +235,7 @@ export function narrowPhase(world, bp, cur) {
     cur.normalX[i] = nx
     cur.normalY[i] = ny
     cur.pointCount[i] = pc
-    if (!cacheable || bp.swept) {
+    if (!cacheable || swept) {
       cur.reuseCount[i] = 0
       cur.reuseStamp[i] = -1 // nothing kept (defensive: no kept output carries a negative stamp)
     } else if (rebuilt) {
