@@ -1,40 +1,35 @@
 /**
- * Which speculative contacts the narrow phase keeps (docs/physics.md, "Speculative contacts").
+ * Which speculative contacts the narrow phase keeps, and as what (docs/physics.md, "Speculative
+ * contacts", has the derivation and the figures).
  *
  * A pair's contact margin covers the speculative distance plus the step's motion (against static
  * and kinematic bodies and for bullets the whole motion: that is how a fast body is stopped at a
  * wall instead of passing through it). A speculative point (a gap s > 0) lets the solver close at
- * most s along the manifold's normal in the step. That normal is the one of the closest features
- * at the start of the step, so a body that only passes near a shape, and would never touch it,
- * met a wall across its path: a ball passing 7 cm beside the end of a wall at 40 m/s was turned
- * aside by 28 m/s. So a manifold whose shapes are apart by more than MEET_TOLERANCE × linearSlop
- * is kept only if the shapes meet within the step, each moving on along its path:
+ * most s along the manifold's normal, the closest features' at the start of the step, so a body
+ * that only passes near a shape met a wall across its path (a ball passing 7 cm beside the end of
+ * a wall at 40 m/s was turned aside by 28 m/s). A manifold whose every point is apart by more
+ * than MEET_TOLERANCE × linearSlop is therefore kept only where the shapes meet within the step:
  *
- *   - they cannot come closer than they are (the relative motion bound |d| + R is below the gap):
- *     kept while the gap is within the speculative distance (an ordinary speculative contact, as
- *     with continuous collision off: it acts only if the velocities change within the step),
- *     dropped beyond it (the margin was widened by motion the pair does not have);
- *   - else the translation is swept: the separation s(t) of the two shapes, B moved along the
- *     relative path t·d, t ∈ [0, 1], is a convex function of t (the distance between convex
- *     shapes along a line is; the kernels' separations of shapes apart are that distance, or a
- *     maximum of face separations, linear in t, which is convex too). Newton's method on
- *     s(t) − h from t = 0 then never steps past the first t where s = h (a convex function lies
- *     above its tangents), and once s stops decreasing it never decreases again. So the shapes
- *     come within h in the step if and only if the iteration reaches s ≤ h before t = 1; a
- *     tangent that leaves the window, or a normal the path no longer approaches, is a miss.
+ *   - path d: the relative translation over the step, start velocities plus gravity's share over
+ *     the substeps; threshold h: the tolerance, what turning can move a surface point, a free
+ *     fall's share for a dynamic body (it may be held up instead), the parabola's distance from
+ *     its chord;
+ *   - inert (the path closes less than the gap along the normal, one substep past the step
+ *     included: the relax pass looks that far): kept within the speculative distance, as with
+ *     continuous collision off, dropped beyond it (the margin was widened for motion the pair
+ *     does not have); the shapes cannot meet (s(t) is convex);
+ *   - else Newton's method on s(t) − h with B moved along t·d (convex: the iterates never pass
+ *     the first meeting, and a normal the path stops approaching is a miss): a miss is dropped; a
+ *     meeting at t is solved with the manifold found there, moved back along the path
+ *     (s₀ = s(t) + t·(−d·n)), so a graze is solved as a graze;
+ *   - kept as they are: a pair that turns by more than its gap, one left undecided, a meeting after
+ *     a motion shorter than the speculative distance, and between two dynamic bodies (bullets
+ *     aside) every contact within the speculative distance and the start manifold of one that
+ *     meets (their velocities change within the step by more than the start motion tells; those
+ *     contacts keep a deep pile still, as Box2D keeps them).
  *
- * The path: each body's start velocity plus gravity's change of it over the step's substeps, so
- * the straight path ends where symplectic Euler ends the free motion (d = v·dt + g·dt²·(n+1)/2n);
- * h = the tolerance, plus what the shapes' turning can add (R = Σ |ω|·boundRadius·dt; a disc's
- * turning moves none of its surface), plus the parabola's largest distance from that chord
- * (|Δg|·dt²/8). A pair that turns by more than its gap, or that the iteration does not decide
- * within MEET_ITERATIONS, keeps its manifold (as before: never a missed wall). Only the contacts
- * kept are solved, so a body passing near a shape is not deflected at all, and a pile of bodies
- * falling together carries no manifold between neighbours that do not move towards each other.
- *
- * Scenes with exact impacts (sweepAll) keep every manifold: their resolver takes each one as a
- * candidate and times its impacts itself (a body struck within the step may reach a wall its
- * start velocity misses).
+ * Scenes with exact impacts (sweepAll) keep every manifold, untouched by this (the narrow phase
+ * does not call it): their resolver takes each one as a candidate and times its impacts itself.
  */
 import { SHAPE_CIRCLE } from '../../components/shape.js'
 import {
