@@ -26,6 +26,7 @@ import {
   P_SEP,
 } from '../collide/manifold.js'
 import { AWAKE, F_BULLET, F_SENSOR, F_STICKY, SLEEPING, STATIC } from './broadphase.js'
+import { MEET_TOLERANCE, speculativeContact } from './speculative.js'
 
 /** @typedef {import('./broadphase.js').BroadPhase} BroadPhase */
 
@@ -129,6 +130,7 @@ export function narrowPhase(world, bp, cur) {
     // interpreter boxes them (docs/architecture.md, "Hot loops")
     const spec = S.speculativeDistance,
       reuse = S.manifoldReuse
+    const meetTol = MEET_TOLERANCE * S.linearSlop
     let a = pairs[2 * p],
       b = pairs[2 * p + 1]
     // this pair's memo (allMemo): read, then restarted for this step (no manifold until one is made)
@@ -206,6 +208,19 @@ export function narrowPhase(world, bp, cur) {
       continue
     }
     if (pc === 0) continue
+    // a speculative contact (every point apart by more than the sweep's tolerance) only where the
+    // shapes meet within the step, found where they meet (src/collision/speculative.js)
+    let swept = false
+    // (exact-impact scenes keep every manifold: their resolver times the impacts)
+    if (
+      !bp.sweepAll &&
+      out[M_POINTS + P_SEP] > meetTol &&
+      (pc === 1 || out[M_POINTS + M_POINT_STRIDE + P_SEP] > meetTol)
+    ) {
+      pc = speculativeContact(world, bp, a, b, pc)
+      if (pc === 0) continue
+      swept = bp.swept
+    }
     // the game's pre-solve filters (one-way platforms): a disabled contact does not exist this step
     if (preSolve.length > 0 && !allowContact(world, preSolve, ba, bb, a, b, out, pc)) continue
     if (count === cur.capacity) cur = growContactStore(cur, 2 * cur.capacity)
@@ -220,7 +235,7 @@ export function narrowPhase(world, bp, cur) {
     cur.normalX[i] = nx
     cur.normalY[i] = ny
     cur.pointCount[i] = pc
-    if (!cacheable) {
+    if (!cacheable || swept) {
       cur.reuseCount[i] = 0
       cur.reuseStamp[i] = -1 // nothing kept (defensive: no kept output carries a negative stamp)
     } else if (rebuilt) {
