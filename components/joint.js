@@ -20,6 +20,11 @@ export const JOINT_POINTER = 4
 /** a distance joint that only pulls: keeps its anchors at most `length` apart (Box2D v2's rope joint) */
 export const JOINT_ROPE = 5
 
+/** Joint.revolute bits: the motor, the limits and the spring of a revolute joint */
+export const REVOLUTE_MOTOR = 1
+export const REVOLUTE_LIMIT = 2
+export const REVOLUTE_SPRING = 4
+
 /**
  * Joint (constraint on the contact solver, warm-started; src/joints.js creates them, solveJoints
  * solves them). Body id 0 means "the world": a fixed point (entity 0 is never a body, so its
@@ -38,6 +43,12 @@ export const JOINT_ROPE = 5
  * | maxForce                 | N    | pointer joint force limit |
  * | rope                     |      | spawnRope's key of the rope this pin or tether belongs to (0: none) |
  * | ropeLo, ropeHi           |      | the rope's pin points it spans: a pin its own point (lo = hi), a tether the pins between its two ends; removing a pin removes the rope's tethers that span its point (src/remove.js) |
+ * | revolute                 |      | a revolute joint's options: REVOLUTE_MOTOR, REVOLUTE_LIMIT, REVOLUTE_SPRING bits (0: a free pin, solved as before) |
+ * | motorSpeed               | rad/s | the motor's target for ω_b − ω_a |
+ * | maxMotorTorque           | N·m  | the most torque the motor applies |
+ * | lowerAngle, upperAngle   | rad  | the limits of the joint angle θ_b − θ_a − referenceAngle |
+ * | springHertz, springDampingRatio | Hz, 1 | the angular spring towards joint angle 0 (a revolute's `hertz`/`dampingRatio` options; its `hertz` field stays 0: the pin itself is rigid) |
+ * | motorImpulse, springImpulse, lowerImpulse, upperImpulse | N·m·s | their accumulated impulses (warm-started; impulseAngular is their sum, lower − upper) |
  * Solver state (solveJoints only): rAx, rAy, rBx, rBy (the anchors from each body's centre of
  * mass, world frame, at step start: R·(local − LocalCenter), made once a step), dcx, dcy
  * (centre B − centre A at step start), impulseX, impulseY, impulseAxial, impulseAngular
@@ -64,6 +75,17 @@ export function createJointStore(capacity) {
     rope: f(),
     ropeLo: new Int32Array(capacity),
     ropeHi: new Int32Array(capacity),
+    revolute: new Uint8Array(capacity),
+    motorSpeed: f(),
+    maxMotorTorque: f(),
+    lowerAngle: f(),
+    upperAngle: f(),
+    springHertz: f(),
+    springDampingRatio: f(),
+    motorImpulse: f(),
+    springImpulse: f(),
+    lowerImpulse: f(),
+    upperImpulse: f(),
     rAx: f(),
     rAy: f(),
     rBx: f(),

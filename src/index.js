@@ -33,6 +33,8 @@ export {
   spawnRopeJoint,
   removeJoint,
   jointForce,
+  setRevoluteJoint,
+  jointMotorTorque,
 } from './joints.js'
 export { spawnCompound, spawnConcave, shapesOf, addShape, removeShape } from './compound.js'
 export { bodyPose, centerOfMass, worldCenterOfMass, worldPoint, localPoint } from './frame.js'

@@ -7,10 +7,21 @@
  * (a fixed anchor).
  */
 import { addComponent, hasComponent } from 'bitecs'
-import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_ROPE, JOINT_WELD } from '../components/joint.js'
+import {
+  JOINT_DISTANCE,
+  JOINT_POINTER,
+  JOINT_REVOLUTE,
+  JOINT_ROPE,
+  JOINT_WELD,
+  REVOLUTE_LIMIT,
+  REVOLUTE_MOTOR,
+  REVOLUTE_SPRING,
+} from '../components/joint.js'
 import { pairKey } from './collision/contact-store.js'
 import { entityId, newEntity, wakeBody } from './body.js'
 import {
+  MAX_ANGLE,
+  MAX_APPLIED,
   MAX_COORD,
   MAX_FORCE,
   MAX_HERTZ,
@@ -20,8 +31,10 @@ import {
   checkWorld,
   coord,
   nonNegative,
+  num,
   point,
   show,
+  speed,
 } from './validate.js'
 import { removeJointEntity } from './remove.js'
 import { frameToWorld, originOf, worldToFrame } from './frame.js'
@@ -133,6 +146,10 @@ function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
   J.maxForce[e] = maxForce
   J.rope[e] = 0 // spawnRope marks its pins and tethers
   J.ropeLo[e] = J.ropeHi[e] = 0
+  J.revolute[e] = 0 // spawnRevoluteJoint writes its options after
+  J.motorSpeed[e] = J.maxMotorTorque[e] = J.lowerAngle[e] = J.upperAngle[e] = 0
+  J.springHertz[e] = J.springDampingRatio[e] = 0
+  J.motorImpulse[e] = J.springImpulse[e] = J.lowerImpulse[e] = J.upperImpulse[e] = 0
   J.rAx[e] = J.rAy[e] = J.rBx[e] = J.rBy[e] = J.dcx[e] = J.dcy[e] = 0
   J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
   if (!o.collideConnected && a !== 0 && b !== 0) {
@@ -220,22 +237,148 @@ export function spawnRopeJoint(world, o) {
   )
 }
 
+/** A revolute joint's motor, limit and spring options (spawnRevoluteJoint, setRevoluteJoint). */
+const REVOLUTE_OPTIONS = /** @type {const} */ ([
+  'enableMotor',
+  'motorSpeed',
+  'maxMotorTorque',
+  'enableLimit',
+  'lowerAngle',
+  'upperAngle',
+  'enableSpring',
+  'hertz',
+  'dampingRatio',
+])
+
+/**
+ * @typedef {{ enableMotor?: boolean, motorSpeed?: number, maxMotorTorque?: number,
+ *   enableLimit?: boolean, lowerAngle?: number, upperAngle?: number,
+ *   enableSpring?: boolean, hertz?: number, dampingRatio?: number }} RevoluteOptions
+ */
+
+/**
+ * The revolute options o over joint e's current ones, validated, nothing written yet (e = 0: the
+ * defaults). Returns the fields to write.
+ * @param {PhysicsWorld} world @param {string} where @param {RevoluteOptions} o @param {number} e
+ */
+function revoluteOptions(world, where, o, e) {
+  const J = world.components.Joint
+  const was = e === 0 ? 0 : J.revolute[e]
+  /** @param {'enableMotor' | 'enableLimit' | 'enableSpring'} k @param {number} bit */
+  const flag = (k, bit) => (o[k] === undefined ? (was & bit) !== 0 : bool(where, k, o[k]))
+  const motor = flag('enableMotor', REVOLUTE_MOTOR)
+  const limit = flag('enableLimit', REVOLUTE_LIMIT)
+  const spring = flag('enableSpring', REVOLUTE_SPRING)
+  const motorSpeed = o.motorSpeed === undefined ? J.motorSpeed[e] : speed(where, 'motorSpeed', o.motorSpeed)
+  const maxMotorTorque =
+    o.maxMotorTorque === undefined
+      ? J.maxMotorTorque[e]
+      : nonNegative(where, 'maxMotorTorque', o.maxMotorTorque, MAX_APPLIED)
+  const lowerAngle =
+    o.lowerAngle === undefined
+      ? J.lowerAngle[e]
+      : num(where, 'lowerAngle', o.lowerAngle, -MAX_ANGLE, MAX_ANGLE)
+  const upperAngle =
+    o.upperAngle === undefined
+      ? J.upperAngle[e]
+      : num(where, 'upperAngle', o.upperAngle, -MAX_ANGLE, MAX_ANGLE)
+  if (lowerAngle > upperAngle)
+    throw new Error(`${where}: lowerAngle must be <= upperAngle, got ${lowerAngle} and ${upperAngle}`)
+  const hertz = o.hertz === undefined ? J.springHertz[e] : nonNegative(where, 'hertz', o.hertz, MAX_HERTZ)
+  const dampingRatio =
+    o.dampingRatio === undefined
+      ? e === 0
+        ? 0.7
+        : J.springDampingRatio[e]
+      : nonNegative(where, 'dampingRatio', o.dampingRatio, 1e6)
+  const bits = (motor ? REVOLUTE_MOTOR : 0) | (limit ? REVOLUTE_LIMIT : 0) | (spring ? REVOLUTE_SPRING : 0)
+  return { bits, motorSpeed, maxMotorTorque, lowerAngle, upperAngle, hertz, dampingRatio }
+}
+
+/**
+ * Writes revoluteOptions' result to joint e. An option turned off drops its accumulated impulse,
+ * changed limits drop theirs (Box2D does the same), and impulseAngular stays their sum.
+ * @param {PhysicsWorld} world @param {number} e @param {ReturnType<typeof revoluteOptions>} v
+ */
+function writeRevolute(world, e, v) {
+  const J = world.components.Joint
+  if (!(v.bits & REVOLUTE_MOTOR)) J.motorImpulse[e] = 0
+  if (!(v.bits & REVOLUTE_SPRING)) J.springImpulse[e] = 0
+  if (!(v.bits & REVOLUTE_LIMIT) || v.lowerAngle !== J.lowerAngle[e] || v.upperAngle !== J.upperAngle[e])
+    J.lowerImpulse[e] = J.upperImpulse[e] = 0
+  J.revolute[e] = v.bits
+  J.motorSpeed[e] = v.motorSpeed
+  J.maxMotorTorque[e] = v.maxMotorTorque
+  J.lowerAngle[e] = v.lowerAngle
+  J.upperAngle[e] = v.upperAngle
+  J.springHertz[e] = v.hertz
+  J.springDampingRatio[e] = v.dampingRatio
+  J.impulseAngular[e] = J.motorImpulse[e] + J.springImpulse[e] + J.lowerImpulse[e] - J.upperImpulse[e]
+}
+
 /**
  * Revolute (pin) joint: bodies a and b share the world point (x, y) and rotate freely about it
  * (a or b may be 0, the world). They do not collide unless `collideConnected` is true (default
- * false).
+ * false). Its joint angle is θ_b − θ_a minus the angle it had when made (radians, not wrapped:
+ * a wheel that turned twice is at 4π), and it may have, as in Box2D v3 and planck.js:
+ * - a motor (`enableMotor`): drives ω_b − ω_a to `motorSpeed` (rad/s) with at most
+ *   `maxMotorTorque` (N·m, default 0); a motor at speed 0 is a friction brake;
+ * - limits (`enableLimit`): keeps the joint angle in [`lowerAngle`, `upperAngle`] (rad, default
+ *   0 and 0), as rigid as the pin and speculative (it stops a fast swing at the limit, not past it);
+ * - a spring (`enableSpring`): pulls the joint angle towards 0 at `hertz` (Hz, default 0: none)
+ *   with `dampingRatio` (default 0.7), the distance joint's soft spring.
+ * setRevoluteJoint changes them while it runs; jointMotorTorque reads the motor's torque.
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, x: number, y: number, collideConnected?: boolean }} o
+ * @param {{ a: number, b: number, x: number, y: number, collideConnected?: boolean } & RevoluteOptions} o
  * @returns {number}
  */
 export function spawnRevoluteJoint(world, o) {
   const where = 'spawnRevoluteJoint'
   checkWorld(where, world)
-  checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected'])
+  checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected', ...REVOLUTE_OPTIONS])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
   const p = /** @type {[number, number]} */ ([coord(where, 'x', o.x), coord(where, 'y', o.y)])
-  return writeJoint(world, where, JOINT_REVOLUTE, a, b, p, p, o)
+  const v = revoluteOptions(world, where, o, 0)
+  // the pin itself stays rigid: its hertz and dampingRatio are the spring's (Joint.springHertz)
+  const e = writeJoint(world, where, JOINT_REVOLUTE, a, b, p, p, { collideConnected: o.collideConnected })
+  writeRevolute(world, e, v)
+  return e
+}
+
+/**
+ * Change a revolute joint's motor, limits or spring (the options of spawnRevoluteJoint; those
+ * left out keep their values), e.g. `setRevoluteJoint(world, hinge, { motorSpeed: -2 })` each
+ * step a key is held. Wakes its bodies. Between steps or from a hook inside one; it takes
+ * effect from the next step.
+ * @param {PhysicsWorld} world @param {number} e revolute joint entity @param {RevoluteOptions} o
+ */
+export function setRevoluteJoint(world, e, o) {
+  const where = 'setRevoluteJoint'
+  checkWorld(where, world)
+  const id = entityId(world, where, 'e', e, 'joint')
+  const J = world.components.Joint
+  if (!hasComponent(world, id, world.components.Joint) || J.type[id] !== JOINT_REVOLUTE)
+    throw new Error(`${where}: e must be a revolute joint entity, got ${show(e)} (not a revolute joint)`)
+  checkOptions(where, o, REVOLUTE_OPTIONS)
+  writeRevolute(world, id, revoluteOptions(world, where, o, id))
+  if (J.a[id] !== 0) wakeBody(world, J.a[id])
+  if (J.b[id] !== 0) wakeBody(world, J.b[id])
+}
+
+/**
+ * The torque (N·m) a revolute joint's motor applied to its body b during the last substep of
+ * the last step (on a it is the opposite): its accumulated impulse over the substep, as
+ * jointForce. 0 for a joint without a motor.
+ * @param {PhysicsWorld} world @param {number} e joint entity
+ * @returns {number}
+ */
+export function jointMotorTorque(world, e) {
+  const where = 'jointMotorTorque'
+  const id = entityId(world, where, 'e', e, 'joint')
+  if (!hasComponent(world, id, world.components.Joint))
+    throw new Error(`${where}: e must be a joint entity, got ${show(e)} (not a joint)`)
+  return (world.components.Joint.motorImpulse[id] * world.settings.substeps) / world.settings.dt
 }
 
 /**
@@ -311,7 +454,8 @@ export function removeJoint(world, e) {
  * is the opposite): the accumulated impulse of that substep over the substep h = dt / substeps
  * (Box2D v3's joint reaction force). For a distance joint it acts along the axis between its
  * anchors; for a revolute, weld or pointer joint it is the pin force. A weld's torque is
- * `torque`, N·m. A joint asleep keeps the force it had when it fell asleep.
+ * `torque`, N·m; a revolute joint's is that of its motor, spring and limits together (the
+ * motor's alone: jointMotorTorque). A joint asleep keeps the force it had when it fell asleep.
  * @param {PhysicsWorld} world
  * @param {number} e joint entity
  * @param {{ x: number, y: number, torque: number }} [out] object to fill and return

@@ -49,14 +49,16 @@ import {
 import { createPhysicsWorld } from './world.js'
 import { checkWorld } from './validate.js'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
-import { JOINT_DISTANCE, JOINT_ROPE } from '../components/joint.js'
+import { JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_ROPE } from '../components/joint.js'
 import { MAX_POLYGON_VERTICES } from './math/polygon.js'
 
 export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 2: compound parts and shapes in manifolds and events, the persistent broad-phase pairs, input taps
 // 3: kernel output kept in the contacts (manifold reuse)
 // 4: systems own their state (under systems.<name>), the appearance and actions modules, the scene
-export const SNAPSHOT_VERSION = 5
+// 5: ropes mark their pins and tethers
+// 6: revolute joints' motors, limits and springs (Joint.revolute, motorSpeed, … upperImpulse)
+export const SNAPSHOT_VERSION = 6
 
 /** Why each older version is refused (restore's error names it). */
 const OLD_VERSIONS = Object.freeze({
@@ -64,6 +66,7 @@ const OLD_VERSIONS = Object.freeze({
   2: 'a snapshot from bitphys before manifold reuse kept kernel output in the contacts',
   3: 'a snapshot from bitphys before systems owned their state: it keeps the broad phase, sleep and drag in a layout of its own and has no sprites, labels, actions or scene',
   4: 'a snapshot from bitphys before ropes marked their pins and tethers (Joint.rope, ropeLo, ropeHi: cutting a rope removes the tethers across the cut)',
+  5: 'a snapshot from bitphys before revolute joints had motors, limits and springs (Joint.revolute, motorSpeed, maxMotorTorque, lowerAngle, upperAngle, springHertz, springDampingRatio and their impulses)',
 })
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -584,6 +587,7 @@ function checkRunnable(W, world) {
       throw new Error(
         `${W}: components.Joint of joint ${j}: length, hertz, dampingRatio and maxForce must be >= 0`,
       )
+    checkRevolute(W, J, j)
   }
   const Sp = c.Spring
   for (const s of world.q.springs.dense)
@@ -591,6 +595,31 @@ function checkRunnable(W, world) {
       throw new Error(
         `${W}: components.Spring of spring ${s}: k, restLength and damping must be >= 0, got ${Sp.k[s]}, ${Sp.restLength[s]}, ${Sp.damping[s]}`,
       )
+}
+
+/**
+ * A revolute joint's options as spawnRevoluteJoint takes them; any other joint has none.
+ * @param {string} W @param {PhysicsWorld['components']['Joint']} J @param {number} j
+ */
+function checkRevolute(W, J, j) {
+  const bits = J.revolute[j]
+  if (bits !== 0 && (J.type[j] !== JOINT_REVOLUTE || bits > 7))
+    throw new Error(
+      `${W}: components.Joint.revolute of joint ${j} must be 0..7 on a revolute joint and 0 on any other, got ${bits} on type ${J.type[j]}`,
+    )
+  if (
+    !(J.maxMotorTorque[j] >= 0) ||
+    !(J.springHertz[j] >= 0) ||
+    !(J.springDampingRatio[j] >= 0) ||
+    !(J.lowerAngle[j] <= J.upperAngle[j])
+  )
+    throw new Error(
+      `${W}: components.Joint of joint ${j}: maxMotorTorque, springHertz and springDampingRatio must be >= 0 and lowerAngle <= upperAngle, got ${J.maxMotorTorque[j]}, ${J.springHertz[j]}, ${J.springDampingRatio[j]}, ${J.lowerAngle[j]} and ${J.upperAngle[j]}`,
+    )
+  if (!(J.lowerImpulse[j] >= 0) || !(J.upperImpulse[j] >= 0))
+    throw new Error(
+      `${W}: components.Joint of joint ${j}: lowerImpulse and upperImpulse must be >= 0, got ${J.lowerImpulse[j]} and ${J.upperImpulse[j]}`,
+    )
 }
 
 /** @param {any} ctx bitECS's world internals @param {object} comp @param {number} e */

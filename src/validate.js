@@ -21,6 +21,8 @@
  * - MAX_APPLIED (1e24 N, N·m): forces and torques applied (the mass limit, 1e15 kg, at 1e9 m/s²);
  *   1e200 overflows the solver's sums to NaN in one step.
  * - MAX_HERTZ (1e6 Hz) for soft joints, MAX_FORCE (1e15 N) for a pointer joint's given force limit.
+ * - MAX_ANGLE (1e6 rad) for joint angles (a revolute joint's limits): its angle is not wrapped,
+ *   and an ulp of 1e6 rad is 1.2e-10 rad.
  */
 
 export const MAX_LENGTH = 1e6
@@ -30,6 +32,7 @@ export const MAX_HERTZ = 1e6
 export const MAX_SPEED = 1e6
 export const MAX_APPLIED = 1e24
 export const MAX_FORCE = 1e15
+export const MAX_ANGLE = 1e6
 
 /**
  * Worlds made by createPhysicsWorld (or restore): the world argument of every public function

@@ -1,4 +1,13 @@
-import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_ROPE, JOINT_WELD } from '../components/joint.js'
+import {
+  JOINT_DISTANCE,
+  JOINT_POINTER,
+  JOINT_REVOLUTE,
+  JOINT_ROPE,
+  JOINT_WELD,
+  REVOLUTE_LIMIT,
+  REVOLUTE_MOTOR,
+  REVOLUTE_SPRING,
+} from '../components/joint.js'
 import { spawnWeldJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
@@ -48,6 +57,11 @@ export const solveJoints = defineSystem({
       ab: new Int32Array(2 * 64),
       /** joint entity of each row */
       ents: new Int32Array(64),
+      /** XROW doubles per revolute joint with a motor, limits or a spring (angular rows), and the
+       * row each one belongs to; xCount of them this step */
+      xrows: new Float64Array(XROW * 64),
+      xList: new Int32Array(64),
+      xCount: 0,
       /** segments: rows [segStart[s], segStart[s + 1]) are all of type segType[s] */
       segType: new Uint8Array(64),
       segStart: new Int32Array(65),
@@ -90,6 +104,7 @@ export const solveJoints = defineSystem({
 
 /**
  * @typedef {{ jointSoft: Float64Array, jointSoftIn: Float64Array, rows: Float64Array, ab: Int32Array, ents: Int32Array,
+ *   xrows: Float64Array, xList: Int32Array, xCount: number,
  *   segType: Uint8Array, segStart: Int32Array, segCount: number, activeCount: number,
  *   trig: Float64Array, trigGen: Uint32Array, gen: number, kSum: Float64Array, trees: WeldTrees,
  *   vx: Float64Array, vy: Float64Array, w: Float64Array, ang: Float64Array,
@@ -128,6 +143,24 @@ const RAX = 0,
   // field is free there, and a row of its own cost the joint grid its stride)
   MAXF = 20,
   TREE = 21
+
+// Angular row fields (R.xrows, doubles per revolute joint with a motor, limits or a spring; a
+// joint without them has none, so the joint grid's rows and loops are as they were)
+const XROW = 14
+const XBITS = 0, // REVOLUTE_* bits in effect (a spring of 0 Hz is none)
+  XAXM = 1, // axial mass 1/(I_A⁻¹ + I_B⁻¹)
+  XSPD = 2, // motor speed, rad/s
+  XMAXI = 3, // the motor's largest impulse per substep, maxMotorTorque·h
+  XLO = 4,
+  XHI = 5,
+  XSBR = 6, // spring softness: bias rate, mass scale, impulse scale
+  XSMS = 7,
+  XSIS = 8,
+  XPMOT = 9, // accumulated impulses: motor, spring, lower, upper
+  XPSPR = 10,
+  XPLO = 11,
+  XPHI = 12,
+  XINVH = 13 // 1/h, the speculative limits' bias
 
 /**
  * @param {import('../src/world.js').PhysicsWorld} world @param {number} a @param {number} b @param {number} i manifold index
@@ -170,6 +203,8 @@ function reserveRows(R, n) {
   R.rows = new Float64Array(ROW * m)
   R.ab = new Int32Array(2 * m)
   R.ents = new Int32Array(m)
+  R.xrows = new Float64Array(XROW * m)
+  R.xList = new Int32Array(m)
   R.segType = new Uint8Array(m)
   R.segStart = new Int32Array(m + 1)
 }
@@ -216,6 +251,7 @@ function prepareJoints(world, h) {
   // set): solving it pushed its sleeping bodies' velocities away from zero (warm start), which
   // they carried when they woke. Its impulses stay for the warm start after waking.
   R.segCount = 0
+  R.xCount = 0
   const n = writeJointRows(
     S,
     R.jointSoftIn,
@@ -379,8 +415,40 @@ function writeJointRows(
         ? js[3]
         : Number.POSITIVE_INFINITY
     rows[o + TREE] = 0
+    if (type === JOINT_REVOLUTE && J.revolute[e] !== 0) writeAngularRow(R, J, e, n - 1, warm, h)
   }
   return n
+}
+
+/**
+ * The angular row of revolute joint e (row r) with a motor, limits or a spring, and its
+ * accumulated impulses; the row's PANG is their sum (the warm start applies it).
+ * @param {JointSolver} R @param {import('../src/world.js').PhysicsWorld['components']['Joint']} J
+ * @param {number} e @param {number} r @param {boolean} warm @param {number} h
+ */
+function writeAngularRow(R, J, e, r, warm, h) {
+  const k = R.xCount++
+  R.xList[k] = r
+  const x = XROW * k,
+    xr = R.xrows,
+    o = ROW * r
+  const iSum = R.rows[o + IA] + R.rows[o + IB]
+  let bits = J.revolute[e]
+  if (J.springHertz[e] === 0) bits &= ~REVOLUTE_SPRING
+  if (!warm) J.motorImpulse[e] = J.springImpulse[e] = J.lowerImpulse[e] = J.upperImpulse[e] = 0
+  xr[x + XBITS] = bits
+  xr[x + XAXM] = iSum > 0 ? 1 / iSum : 0
+  xr[x + XSPD] = J.motorSpeed[e]
+  xr[x + XMAXI] = J.maxMotorTorque[e] * h
+  xr[x + XLO] = J.lowerAngle[e]
+  xr[x + XHI] = J.upperAngle[e]
+  writeSoftness(xr, x + XSBR, J.springHertz[e], J.springDampingRatio[e], h)
+  xr[x + XPMOT] = bits & REVOLUTE_MOTOR ? J.motorImpulse[e] : 0
+  xr[x + XPSPR] = bits & REVOLUTE_SPRING ? J.springImpulse[e] : 0
+  xr[x + XPLO] = bits & REVOLUTE_LIMIT ? J.lowerImpulse[e] : 0
+  xr[x + XPHI] = bits & REVOLUTE_LIMIT ? J.upperImpulse[e] : 0
+  xr[x + XINVH] = 1 / h
+  R.rows[o + PANG] = xr[x + XPMOT] + xr[x + XPSPR] + xr[x + XPLO] - xr[x + XPHI]
 }
 
 /**
@@ -467,6 +535,23 @@ function scaleStiffness(J, ents, ab, im, kSum, rows, S, h, n) {
 function storeJointImpulses(world) {
   const R = jointSolverShape(world)
   storeJointRows(world.components.Joint, R.rows, R.ents, R.activeCount)
+  if (R.xCount > 0) storeAngularRows(world.components.Joint, R.xrows, R.xList, R.ents, R.xCount)
+}
+
+/**
+ * The angular rows' impulses back to the Joint store.
+ * @param {import('../src/world.js').PhysicsWorld['components']['Joint']} J @param {Float64Array} xr
+ * @param {Int32Array} xList @param {Int32Array} ents @param {number} n
+ */
+function storeAngularRows(J, xr, xList, ents, n) {
+  for (let k = 0; k < n; k++) {
+    const e = ents[xList[k]],
+      x = XROW * k
+    J.motorImpulse[e] = xr[x + XPMOT]
+    J.springImpulse[e] = xr[x + XPSPR]
+    J.lowerImpulse[e] = xr[x + XPLO]
+    J.upperImpulse[e] = xr[x + XPHI]
+  }
 }
 
 /**
@@ -542,6 +627,7 @@ function solveAll(world, h, useBias) {
   const R = jointSolverShape(world)
   const { segType, segStart, rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs } = R
   if (R.trees.nodeCount > 0) solveWeldTrees(R, useBias)
+  if (R.xCount > 0) solveAngular(R.xrows, R.xList, R.xCount, rows, ab, w, ang, useBias)
   // each type's loop alone in its function, handed its arrays (docs/architecture.md, "Hot loops")
   for (let s = 0; s < R.segCount; s++) {
     const t = segType[s],
@@ -554,6 +640,80 @@ function solveAll(world, h, useBias) {
       else relaxPoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld)
     } else if (t === JOINT_POINTER) solvePointer(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h)
     else if (t === JOINT_ROPE) solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias)
+  }
+}
+
+/**
+ * The revolute joints' motors, springs and limits (their angular rows), before the point
+ * constraints, in Box2D v3's order: spring, motor, lower limit, upper limit, each a 1-D
+ * constraint on ω_b − ω_a with the axial mass 1/(I_A⁻¹ + I_B⁻¹), accumulated and warm-started
+ * (their sum is the row's PANG). With θ = θ_b − θ_a − θ_ref:
+ * - spring: the soft constraint θ = 0 at its own hertz and ζ, in both passes (a force);
+ * - motor: ω_b − ω_a = motorSpeed, the accumulated impulse clamped to ±maxMotorTorque·h, in both
+ *   passes;
+ * - limits, one-sided (lower: θ − lo ≥ 0, the impulse ≥ 0; upper: hi − θ ≥ 0): short of the
+ *   limit speculative (bias C/h: it may close the gap in this substep, not more); past it, the
+ *   pin's soft correction in the biased pass and rigid in the relax pass.
+ * @param {Float64Array} xr @param {Int32Array} xList @param {number} n @param {Float64Array} rows
+ * @param {Int32Array} ab @param {Float64Array} w @param {Float64Array} ang @param {boolean} useBias
+ */
+function solveAngular(xr, xList, n, rows, ab, w, ang, useBias) {
+  for (let k = 0; k < n; k++) {
+    const x = XROW * k,
+      r = xList[k],
+      o = ROW * r
+    const axm = xr[x + XAXM]
+    if (axm === 0) continue
+    const a = ab[2 * r],
+      b = ab[2 * r + 1]
+    const iA = rows[o + IA],
+      iB = rows[o + IB]
+    const bits = xr[x + XBITS]
+    let sum = 0
+    if (bits & REVOLUTE_SPRING) {
+      const C = ang[b] - ang[a] - rows[o + REF]
+      const imp = -axm * xr[x + XSMS] * (w[b] - w[a] + xr[x + XSBR] * C) - xr[x + XSIS] * xr[x + XPSPR]
+      xr[x + XPSPR] += imp
+      w[a] -= iA * imp
+      w[b] += iB * imp
+      sum += imp
+    }
+    if (bits & REVOLUTE_MOTOR) {
+      const old = xr[x + XPMOT],
+        max = xr[x + XMAXI]
+      const acc = Math.max(-max, Math.min(max, old - axm * (w[b] - w[a] - xr[x + XSPD])))
+      const imp = acc - old
+      xr[x + XPMOT] = acc
+      w[a] -= iA * imp
+      w[b] += iB * imp
+      sum += imp
+    }
+    if (bits & REVOLUTE_LIMIT) {
+      const th = ang[b] - ang[a] - rows[o + REF]
+      for (let side = 0; side < 2; side++) {
+        // lower: C = θ − lo, Ċ = ω_b − ω_a; upper: C = hi − θ, Ċ = ω_a − ω_b
+        const sg = side === 0 ? 1 : -1
+        const C = side === 0 ? th - xr[x + XLO] : xr[x + XHI] - th
+        let bias = 0,
+          ms = 1,
+          is = 0
+        if (C > 0) bias = C * xr[x + XINVH]
+        else if (useBias) {
+          bias = rows[o + BR] * C
+          ms = rows[o + MS]
+          is = rows[o + IS]
+        }
+        const f = x + XPLO + side
+        const old = xr[f]
+        const acc = Math.max(0, old - axm * ms * (sg * (w[b] - w[a]) + bias) - is * old)
+        const imp = sg * (acc - old)
+        xr[f] = acc
+        w[a] -= iA * imp
+        w[b] += iB * imp
+        sum += imp
+      }
+    }
+    rows[o + PANG] += sum
   }
 }
 

@@ -130,6 +130,12 @@ const VALID = {
   spawnRopeJoint: (f) => [{ a: f.box, b: f.ball, length: 3 }],
   removeJoint: (f) => [f.world, f.joint],
   jointForce: (f) => [f.world, f.joint],
+  setRevoluteJoint: (f) => [
+    f.world,
+    f.rope.joints[0],
+    { enableMotor: true, motorSpeed: 1, maxMotorTorque: 2, enableLimit: true, lowerAngle: -1, upperAngle: 1 },
+  ],
+  jointMotorTorque: (f) => [f.world, f.joint],
   spawnCompound: () => [{ x: 1, y: 1, shapes: [{ type: 'circle', radius: 0.2 }] }],
   spawnConcave: () => [{ x: 1, y: 1, vertices: [0, 0, 2, 0, 2, 2, 1, 1, 0, 2] }],
   shapesOf: (f) => [f.world, f.compound],

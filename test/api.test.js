@@ -101,6 +101,8 @@ const EXPECTED = [
   'spawnRopeJoint',
   'removeRope',
   'jointForce',
+  'setRevoluteJoint',
+  'jointMotorTorque',
   'spawnScreenBounds',
   'spawnSegment',
   'spawnSpring',

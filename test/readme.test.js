@@ -74,7 +74,7 @@ async function runExample(name) {
 describe('README: the "Build your own game" examples of queries, body control and contact hooks', () => {
   it('every marked example has a test here', () => {
     const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
-    expect(names.sort()).toEqual(['character', 'compound', 'control', 'hooks', 'queries', 'rope'])
+    expect(names.sort()).toEqual(['character', 'compound', 'control', 'hooks', 'queries', 'revolute', 'rope'])
   })
 
   it('character: walks at maxSpeed, climbs the 25 cm step, jumps v0²/2g = 2 m (within 1%), lands', async () => {
@@ -157,6 +157,15 @@ describe('README: the "Build your own game" examples of queries, body control an
     expect(Number(impulse)).toBeCloseTo(Math.PI * 0.09 * 8 * 12, 0)
     // through the platform on the way up, then on its top (y = −2.25) with its 0.2 m radius
     expect(Number(y)).toBeCloseTo(-2.25 - 0.2, 1)
+  })
+
+  it('revolute: the flipper flips up to its lower limit and rests there, its motor at its torque limit', async () => {
+    const line = await runExample('revolute')
+    const m = /flipper at (-?[\d.]+)° \(its limit −28.6°\), motor torque (-?[\d.]+) N·m/.exec(line)
+    expect(m, line).not.toBeNull()
+    const [, deg, torque] = /** @type {RegExpExecArray} */ (m).map(Number)
+    expect(Math.abs(deg - (-0.5 * 180) / Math.PI)).toBeLessThan(1)
+    expect(torque).toBeCloseTo(-200, 3)
   })
 
   it('rope: the hook carries the crate and the rope, (M + m_rope)·g, and the rope stretches under 1% of its 3 m', async () => {
