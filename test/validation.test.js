@@ -97,8 +97,9 @@ describe('joints, springs and forces', () => {
     expect(() => spawnDistanceJoint(world, /** @type {any} */ ({ a, b, lenght: 2 }))).toThrow(
       /spawnDistanceJoint: unknown option 'lenght'/,
     )
-    expect(() => spawnRevoluteJoint(world, /** @type {any} */ ({ a, b, x: 1, y: 0, hertz: 3 }))).toThrow(
-      /spawnRevoluteJoint: unknown option 'hertz'/,
+    // hertz is a revolute option since its spring (issue 30); length is not one
+    expect(() => spawnRevoluteJoint(world, /** @type {any} */ ({ a, b, x: 1, y: 0, length: 3 }))).toThrow(
+      /spawnRevoluteJoint: unknown option 'length'/,
     )
     expect(() => spawnWeldJoint(world, /** @type {any} */ ({ a, b, angle: 1 }))).toThrow(
       /spawnWeldJoint: unknown option 'angle'/,
