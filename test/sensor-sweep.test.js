@@ -79,3 +79,61 @@ describe('sleep inside a sensor (issue 10, item 6)', () => {
     expect(zone).toBeGreaterThan(0)
   })
 })
+
+/**
+ * A disc (r 0.05) from (0, 0) at `speed` along `deg` below +x (+y is down, no gravity) over a
+ * thin static sensor slab (top at y = 0.2, 0.02 thick) spanning x in [x0, x1]; the sensor
+ * events it raised in 10 steps.
+ * @param {number} speed m/s @param {number} deg @param {number} x0 @param {number} x1
+ */
+function graze(speed, deg, x0, x1) {
+  const world = createPhysicsWorld({ capacity: 32, gravity: { x: 0, y: 0 } })
+  attachPipeline(world, rigidBodySystems)
+  const th = (deg * Math.PI) / 180
+  const sensor = spawnBox(world, {
+    x: 0.5 * (x0 + x1),
+    y: 0.21,
+    width: x1 - x0,
+    height: 0.02,
+    type: 'static',
+    sensor: true,
+  })
+  const body = spawnCircle(world, {
+    x: 0,
+    y: 0,
+    radius: 0.05,
+    vx: speed * Math.cos(th),
+    vy: speed * Math.sin(th),
+  })
+  let begins = 0
+  let ends = 0
+  for (let i = 0; i < 10; i++) {
+    step(world)
+    const { sensorBegin, sensorEnd } = world.events
+    for (let k = 0; k < sensorBegin.count; k++)
+      if (sensorBegin.a[k] === sensor && sensorBegin.b[k] === body) begins++
+    for (let k = 0; k < sensorEnd.count; k++) if (sensorEnd.a[k] === sensor && sensorEnd.b[k] === body) ends++
+  }
+  return { begins, ends }
+}
+
+describe('sensors see bodies that cross them at a grazing angle within one step', () => {
+  // at 0.9° the disc's lowest point reaches the slab's top (0.15 m below it) after
+  // 0.15 / tan(0.9°) = 9.55 m and has left its underside by 17.2 m: at 1500 m/s (25 m a step)
+  // and 3000 m/s (50 m a step) both happen inside the first step, and no step ends with the disc
+  // inside the 0.02 m slab. Advancing by gap / |d| closed 1.6% of the gap a
+  // probe and gave up before the touch.
+  for (const speed of [1500, 3000]) {
+    it(`at ${speed} m/s, 0.9° onto a slab it passes through: one begin, one end`, () => {
+      const r = graze(speed, 0.9, -10, 40)
+      expect(r.begins).toBe(1)
+      expect(r.ends).toBe(1)
+    })
+  }
+  it('a disc on the same path over a slab that ends before the touch raises nothing', () => {
+    // the slab ends at x = 9 (its corner 0.14 m above the disc's lowest point there)
+    const r = graze(3000, 0.9, -10, 9)
+    expect(r.begins).toBe(0)
+    expect(r.ends).toBe(0)
+  })
+})

@@ -672,15 +672,15 @@ function allowContact(world, hooks, a, b, sa, sb, out, pc) {
   return true
 }
 
-/** Sensor sweep: at most this many conservative-advancement iterations per pair and step. */
+/** Sensor sweep: at most this many Newton steps per pair and step. */
 const SWEEP_ITERATIONS = 32
 
 /**
  * Does body b (or a) overlap the other at some time of this step? Overlap now (s0 < 0), or
- * else conservative advancement along the relative translation d = (v_b − v_a)·dt, the same
- * motion the swept boxes and contact margins use: the gap s can close at most |d| per unit of
- * step time, so advancing t by s/|d| never steps over a touch (Mirtich's conservative
- * advancement, translation only: rotation during the step is not swept). A gap below a quarter
+ * else a sweep along the relative translation d = (v_b − v_a)·dt, the same motion the swept
+ * boxes and contact margins use, by Newton steps on the gap along the kernel's normal (the gap
+ * is convex in t, so a step never passes a touch; translation only: rotation during the step is
+ * not swept). A gap below a quarter
  * of the linear slop counts as touching. Without this a body faster than the sensor's width per
  * step passed through it between two detections and raised no event. The kernels read the
  * positions from Position, so b's position is moved for each probe and restored bit for bit.
@@ -709,7 +709,13 @@ function sweptOverlap(world, bp, a, b, pc) {
   let s = s0
   let hit = false
   for (let it = 0; it < SWEEP_ITERATIONS; it++) {
-    t += s / len
+    // Newton's step on the gap along the kernel's normal n (A to B): the gap closes at −n·d per
+    // unit of step time, and as a function of t it is convex for convex shapes, so the tangent's
+    // root never passes the first touch. (Advancing by s/|d|, the bound for any direction, stalled
+    // at a grazing approach: at 0.9° each step closed 1.6% of the gap.) Not closing: never meets.
+    const closing = -(out[M_NX] * dx + out[M_NY] * dy)
+    if (!(closing > 0)) break
+    t += s / closing
     if (t > 1) break
     P.x[b] = x0 + t * dx
     P.y[b] = y0 + t * dy
