@@ -2,16 +2,10 @@
 // transform changes how V8 compiles, see test/helpers/solver-alloc-child.js). Steps a settled
 // scene and reads V8's young generation (where short-lived objects go) around every
 // detectContacts call: what the call allocated, less the reading's own cost.
-import v8 from 'node:v8'
 import { loadScene, stepN } from '../../src/index.js'
 import pyramid from '../../scenes/pyramid.js'
 import { mixedPile } from './mixed-pile.js'
-
-/** Bytes in use in the young generation. */
-function newSpaceUsed() {
-  for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size
-  throw new Error('no new_space in v8.getHeapSpaceStatistics()')
-}
+import { newSpaceUsed } from './young-growth.js'
 
 /**
  * Median bytes allocated per detectContacts call over `steps` ordinary steps (a call during

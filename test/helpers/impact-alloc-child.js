@@ -3,37 +3,15 @@
 // gravity 9.8 and e = 0.5 in a 30 m box, 192 balls landed in a pile held by the exact-impact
 // resolver's resting solve; what one whole step() adds to the young generation, less the
 // reading's own cost.
-import v8 from 'node:v8'
 import { loadScene, step, stepN } from '../../src/index.js'
 import circles from '../../scenes/circles.js'
-
-/** Bytes in use in the young generation. */
-function newSpaceUsed() {
-  for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size
-  throw new Error('no new_space in v8.getHeapSpaceStatistics()')
-}
+import { growth } from './young-growth.js'
 
 const world = loadScene(circles, {
   params: { count: 192, width: 30, height: 10, gravity: 9.8, restitution: 0.5 },
 })
 // landed (6 s) and compiled
 stepN(world, Number(process.argv[2] ?? 360))
-/**
- * Young-generation growth across `f`, per call, over `n` calls (a collection during a call, seen
- * as negative growth, drops that call), sorted.
- * @param {() => void} f @param {number} n
- */
-function growth(f, n) {
-  /** @type {number[]} */
-  const out = []
-  for (let i = 0; i < n; i++) {
-    const a = newSpaceUsed()
-    f()
-    const d = newSpaceUsed() - a
-    if (d >= 0) out.push(d)
-  }
-  return out.sort((x, y) => x - y)
-}
 const noop = () => {}
 growth(noop, 3000)
 const base = growth(noop, 300)

@@ -10,17 +10,11 @@
 // Run by test/solver-allocation.test.js in a plain Node process (node --expose-gc is not
 // needed): under the test runner's module transform V8 compiled the contact solve differently in
 // some runs (one boxed double per manifold per call), which is not how a game runs the engine.
-import v8 from 'node:v8'
 import { loadScene, stepN } from '../../src/index.js'
 import { spawnJointNet } from './joint-net.js'
 import pyramid from '../../scenes/pyramid.js'
 import { rigidWorld } from './rigid.js'
-
-/** Bytes in use in the young generation. */
-function newSpaceUsed() {
-  for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size
-  throw new Error('no new_space in v8.getHeapSpaceStatistics()')
-}
+import { newSpaceUsed } from './young-growth.js'
 
 /**
  * Bytes allocated per call of each solver task (not detection), the least of five rounds of

@@ -2,18 +2,12 @@
 // changes how V8 compiles, see test/helpers/solver-alloc-child.js). Steps a settled scene and
 // reads V8's young generation (where short-lived objects go) around every whole step(): what the
 // step allocated, less the reading's own cost.
-import v8 from 'node:v8'
 import { loadScene, step, stepN } from '../../src/index.js'
 import circles from '../../scenes/circles.js'
 import pyramid from '../../scenes/pyramid.js'
 import { spawnJointNet } from './joint-net.js'
 import { rigidWorld } from './rigid.js'
-
-/** Bytes in use in the young generation. */
-function newSpaceUsed() {
-  for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size
-  throw new Error('no new_space in v8.getHeapSpaceStatistics()')
-}
+import { growth, newSpaceUsed } from './young-growth.js'
 
 // argv[3]: 'pyramid' (210 boxes resting), 'net' (a 30 × 30 net of discs on 1,740 revolute joints)
 // or 'circles' (the gallery's circles scene as it loads: discs bouncing off each other and the
@@ -29,22 +23,6 @@ if (mode === 'net') spawnJointNet(world, 30)
 // long enough for V8 to have compiled every function a step calls (the ones called once a step
 // are compiled last: until then their doubles are boxed by the interpreter)
 stepN(world, Number(process.argv[2] ?? 3000))
-/**
- * Young-generation growth across `f`, per call, over `n` calls (a collection during a call, seen
- * as negative growth, drops that call), sorted.
- * @param {() => void} f @param {number} n
- */
-function growth(f, n) {
-  /** @type {number[]} */
-  const out = []
-  for (let i = 0; i < n; i++) {
-    const a = newSpaceUsed()
-    f()
-    const d = newSpaceUsed() - a
-    if (d >= 0) out.push(d)
-  }
-  return out.sort((x, y) => x - y)
-}
 // the reading's own cost: the same readings around a call that does nothing, warmed up alike
 const noop = () => {}
 growth(noop, 3000)
