@@ -53,6 +53,12 @@ export const SCENES = Object.freeze([
     file: 'scenes/slingshot/index.js',
     load: () => import('./slingshot/index.js'),
   },
+  {
+    id: 'ragdolls',
+    title: 'Ragdolls on stairs',
+    file: 'scenes/ragdolls/index.js',
+    load: () => import('./ragdolls/index.js'),
+  },
 ])
 
 /** @returns {string[]} */

@@ -73,6 +73,7 @@
  *   slingshot: import('./slingshot/level.js').GameState,
  *   slingshotHits: { hits: import('../src/contacts.js').ContactOf[], doomed: number[] },
  *   slingshotLevel: SlingshotLevel,
+ *   ragdolls: { dolls: import('./ragdolls/ragdoll.js').Ragdoll[], overshoot: number, worst: number, time: number },
  * }} SceneResources
  */
 

@@ -95,6 +95,10 @@ export const solveJoints = defineSystem({
     solve(world, h) {
       solveAll(world, h, true)
     },
+    finishVelocities(world) {
+      const R = jointSolverShape(world)
+      if (R.xCount > 0) projectLimits(R.xrows, R.xList, R.xCount, R.rows, R.ab, R.ang, R.dqc, R.dqs)
+    },
     relax(world, h) {
       solveAll(world, h, false)
     },
@@ -620,6 +624,67 @@ function warmStartRows(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, distance
     vy[b] += mB * Py
     w[b] += iB * (rBx * Py - rBy * Px + L)
   }
+}
+
+/** Angle a limit may be past before projectLimits turns it back, rad (¼°). */
+const LIMIT_SLOP = Math.PI / 720
+/** Largest correction projectLimits makes to one joint in one substep, rad (8°: Box2D v2's maxAngularCorrection). */
+const MAX_LIMIT_CORRECTION = (30 * Math.PI) / 180
+
+/**
+ * Limits at the position level, after each substep's positions (a bitphys decision, Box2D v2's
+ * position pass for the revolute limit). The velocity rows keep a limit from being approached
+ * too fast, but a light limb between a heavy body and a contact (a ragdoll's shin landing under
+ * its torso, a head hitting a step) is pushed past its limit by what the other rows do after
+ * its own (the soft step solves each row once per substep, in turn): 8–20° on a ragdoll
+ * tumbling down stairs. So a joint past its limit by more than LIMIT_SLOP is turned back to
+ * within it: the error C (rad) is split between the two bodies by their inverse inertias
+ * (θ_a −= C·I_a⁻¹/(I_a⁻¹ + I_b⁻¹), θ_b += C·I_b⁻¹/(I_a⁻¹ + I_b⁻¹)), each about its centre of
+ * mass, at most MAX_LIMIT_CORRECTION a substep. Only positions move, not velocities, so it adds
+ * no kinetic energy; the rotation since the step began (dqc, dqs) moves with the angle, so the
+ * other rows measure their errors from the corrected pose.
+ * @param {Float64Array} xr @param {Int32Array} xList @param {number} n @param {Float64Array} rows
+ * @param {Int32Array} ab @param {Float64Array} ang @param {Float64Array} dqc @param {Float64Array} dqs
+ */
+function projectLimits(xr, xList, n, rows, ab, ang, dqc, dqs) {
+  for (let k = 0; k < n; k++) {
+    const x = XROW * k
+    if (!(xr[x + XBITS] & REVOLUTE_LIMIT) || xr[x + XAXM] === 0) continue
+    const r = xList[k],
+      o = ROW * r
+    const a = ab[2 * r],
+      b = ab[2 * r + 1]
+    const th = ang[b] - ang[a] - rows[o + REF]
+    // the turn of θ_b − θ_a that brings the joint back to its slop inside the limit
+    let C = 0
+    if (th < xr[x + XLO] - LIMIT_SLOP) C = xr[x + XLO] - LIMIT_SLOP - th
+    else if (th > xr[x + XHI] + LIMIT_SLOP) C = xr[x + XHI] + LIMIT_SLOP - th
+    if (C === 0) continue
+    if (C > MAX_LIMIT_CORRECTION) C = MAX_LIMIT_CORRECTION
+    else if (C < -MAX_LIMIT_CORRECTION) C = -MAX_LIMIT_CORRECTION
+    const iA = rows[o + IA],
+      iB = rows[o + IB]
+    const f = C / (iA + iB)
+    turn(ang, dqc, dqs, a, -iA * f)
+    turn(ang, dqc, dqs, b, iB * f)
+  }
+}
+
+/**
+ * Turns body e by da (rad) about its centre of mass: its angle and its rotation since the step
+ * began (a unit complex number, integratePositions' update).
+ * @param {Float64Array} ang @param {Float64Array} dqc @param {Float64Array} dqs @param {number} e @param {number} da
+ */
+function turn(ang, dqc, dqs, e, da) {
+  if (da === 0) return
+  ang[e] += da
+  const c = dqc[e],
+    s = dqs[e]
+  const c2 = c - da * s,
+    s2 = s + da * c
+  const inv = 1 / Math.sqrt(c2 * c2 + s2 * s2)
+  dqc[e] = c2 * inv
+  dqs[e] = s2 * inv
 }
 
 /** @param {import('../src/world.js').PhysicsWorld} world @param {number} h @param {boolean} useBias */

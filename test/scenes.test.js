@@ -118,6 +118,10 @@ const INVARIANTS = {
   sat(_w, m) {
     expect(m.escaped).toBe(0)
   },
+  ragdolls(_w, m) {
+    // the issue's bar for the ragdolls' limits (test/scene-ragdolls.test.js runs every slider's ends)
+    expect(m.worst).toBeLessThan(2)
+  },
 }
 
 /**
