@@ -19,11 +19,20 @@ export const JOINT_WELD = 3
 export const JOINT_POINTER = 4
 /** a distance joint that only pulls: keeps its anchors at most `length` apart (Box2D v2's rope joint) */
 export const JOINT_ROPE = 5
+/** a body slides along an axis fixed in another, without turning relative to it (Box2D's prismatic joint) */
+export const JOINT_PRISMATIC = 6
+/** a wheel on a suspension: slides along an axis fixed in a (sprung), turns freely (Box2D's wheel joint) */
+export const JOINT_WHEEL = 7
 
 /** Joint.revolute bits: the motor, the limits and the spring of a revolute joint */
 export const REVOLUTE_MOTOR = 1
 export const REVOLUTE_LIMIT = 2
 export const REVOLUTE_SPRING = 4
+
+/** Joint.slider bits: the motor, the limits and the spring of a prismatic or wheel joint */
+export const SLIDER_MOTOR = 1
+export const SLIDER_LIMIT = 2
+export const SLIDER_SPRING = 4
 
 /**
  * Joint (constraint on the contact solver, warm-started; src/joints.js creates them, solveJoints
@@ -32,7 +41,7 @@ export const REVOLUTE_SPRING = 4
  *
  * | field                    | unit | meaning |
  * |--------------------------|------|---------|
- * | type                     |      | JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_WELD, JOINT_POINTER, JOINT_ROPE |
+ * | type                     |      | JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_WELD, JOINT_POINTER, JOINT_ROPE, JOINT_PRISMATIC, JOINT_WHEEL |
  * | a, b                     |      | entity ids (a = 0: world) |
  * | localAx, localAy         | m    | anchor on a in a's body frame, from a's origin (not its centre of mass: a change of mass leaves it where it is); world point if a = 0 |
  * | localBx, localBy         | m    | anchor on b in b's body frame, from b's origin |
@@ -48,7 +57,12 @@ export const REVOLUTE_SPRING = 4
  * | maxMotorTorque           | N·m  | the most torque the motor applies |
  * | lowerAngle, upperAngle   | rad  | the limits of the joint angle θ_b − θ_a − referenceAngle |
  * | springHertz, springDampingRatio | Hz, 1 | the angular spring towards joint angle 0 (a revolute's `hertz`/`dampingRatio` options; its `hertz` field stays 0: the pin itself is rigid) |
- * | motorImpulse, springImpulse, lowerImpulse, upperImpulse | N·m·s | their accumulated impulses (warm-started; impulseAngular is their sum, lower − upper) |
+ * | motorImpulse, springImpulse, lowerImpulse, upperImpulse | N·m·s | their accumulated impulses (warm-started; impulseAngular is their sum, lower − upper); on a prismatic joint N·s along its axis, on a wheel joint the motor's is angular (N·m·s) and the others N·s along the axis |
+ * | slider                   |      | a prismatic or wheel joint's options: SLIDER_MOTOR, SLIDER_LIMIT, SLIDER_SPRING bits |
+ * | axisX, axisY             | 1    | a prismatic or wheel joint's axis, a unit vector in a's frame (the world's for a = 0) |
+ * | maxMotorForce            | N    | the most force a prismatic joint's motor applies (its motorSpeed is m/s; a wheel joint's motor uses motorSpeed, rad/s, and maxMotorTorque) |
+ * | lowerTranslation, upperTranslation | m | the limits of the translation along the axis (0: the pose it was made in) |
+ * | perpImpulse              | N·s  | a prismatic or wheel joint's accumulated impulse across the axis (impulseX, impulseY: its linear impulse in the world frame, for jointForce; impulseAngular: the prismatic's angular lock, the wheel's motor) |
  * Solver state (solveJoints only): rAx, rAy, rBx, rBy (the anchors from each body's centre of
  * mass, world frame, at step start: R·(local − LocalCenter), made once a step), dcx, dcy
  * (centre B − centre A at step start), impulseX, impulseY, impulseAxial, impulseAngular
@@ -86,6 +100,13 @@ export function createJointStore(capacity) {
     springImpulse: f(),
     lowerImpulse: f(),
     upperImpulse: f(),
+    slider: new Uint8Array(capacity),
+    axisX: f(),
+    axisY: f(),
+    maxMotorForce: f(),
+    lowerTranslation: f(),
+    upperTranslation: f(),
+    perpImpulse: f(),
     rAx: f(),
     rAy: f(),
     rBx: f(),

@@ -35,6 +35,13 @@ export {
   jointForce,
   setRevoluteJoint,
   jointMotorTorque,
+  spawnPrismaticJoint,
+  setPrismaticJoint,
+  jointMotorForce,
+  jointTranslation,
+  jointAngle,
+  spawnWheelJoint,
+  setWheelJoint,
 } from './joints.js'
 export { spawnCompound, spawnConcave, shapesOf, addShape, removeShape } from './compound.js'
 export { bodyPose, centerOfMass, worldCenterOfMass, worldPoint, localPoint } from './frame.js'

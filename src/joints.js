@@ -10,12 +10,17 @@ import { addComponent, hasComponent } from 'bitecs'
 import {
   JOINT_DISTANCE,
   JOINT_POINTER,
+  JOINT_PRISMATIC,
   JOINT_REVOLUTE,
   JOINT_ROPE,
   JOINT_WELD,
+  JOINT_WHEEL,
   REVOLUTE_LIMIT,
   REVOLUTE_MOTOR,
   REVOLUTE_SPRING,
+  SLIDER_LIMIT,
+  SLIDER_MOTOR,
+  SLIDER_SPRING,
 } from '../components/joint.js'
 import { pairKey } from './collision/contact-store.js'
 import { entityId, newEntity, wakeBody } from './body.js'
@@ -150,6 +155,9 @@ function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
   J.motorSpeed[e] = J.maxMotorTorque[e] = J.lowerAngle[e] = J.upperAngle[e] = 0
   J.springHertz[e] = J.springDampingRatio[e] = 0
   J.motorImpulse[e] = J.springImpulse[e] = J.lowerImpulse[e] = J.upperImpulse[e] = 0
+  J.slider[e] = 0 // spawnPrismaticJoint and spawnWheelJoint write theirs after
+  J.axisX[e] = J.axisY[e] = J.maxMotorForce[e] = J.lowerTranslation[e] = J.upperTranslation[e] = 0
+  J.perpImpulse[e] = 0
   J.rAx[e] = J.rAy[e] = J.rBx[e] = J.rBy[e] = J.dcx[e] = J.dcy[e] = 0
   J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
   if (!o.collideConnected && a !== 0 && b !== 0) {
@@ -375,10 +383,325 @@ export function setRevoluteJoint(world, e, o) {
  */
 export function jointMotorTorque(world, e) {
   const where = 'jointMotorTorque'
+  const id = jointId(world, where, e)
+  // a prismatic joint's motor pushes (jointMotorForce)
+  if (world.components.Joint.type[id] === JOINT_PRISMATIC) return 0
+  return (world.components.Joint.motorImpulse[id] * world.settings.substeps) / world.settings.dt
+}
+
+/**
+ * @param {PhysicsWorld} world @param {string} where @param {unknown} e
+ * @returns {number} the live joint's id
+ */
+function jointId(world, where, e) {
+  checkWorld(where, world)
   const id = entityId(world, where, 'e', e, 'joint')
   if (!hasComponent(world, id, world.components.Joint))
     throw new Error(`${where}: e must be a joint entity, got ${show(e)} (not a joint)`)
-  return (world.components.Joint.motorImpulse[id] * world.settings.substeps) / world.settings.dt
+  return id
+}
+
+/** A prismatic joint's motor, limit and spring options (spawnPrismaticJoint, setPrismaticJoint). */
+const PRISMATIC_OPTIONS = /** @type {const} */ ([
+  'enableMotor',
+  'motorSpeed',
+  'maxMotorForce',
+  'enableLimit',
+  'lowerTranslation',
+  'upperTranslation',
+  'enableSpring',
+  'hertz',
+  'dampingRatio',
+])
+
+/** A wheel joint's options (spawnWheelJoint, setWheelJoint): its motor turns the wheel. */
+const WHEEL_OPTIONS = /** @type {const} */ ([
+  'enableMotor',
+  'motorSpeed',
+  'maxMotorTorque',
+  'enableLimit',
+  'lowerTranslation',
+  'upperTranslation',
+  'enableSpring',
+  'hertz',
+  'dampingRatio',
+])
+
+/**
+ * @typedef {{ enableMotor?: boolean, motorSpeed?: number, maxMotorForce?: number,
+ *   enableLimit?: boolean, lowerTranslation?: number, upperTranslation?: number,
+ *   enableSpring?: boolean, hertz?: number, dampingRatio?: number }} PrismaticOptions
+ */
+/**
+ * @typedef {{ enableMotor?: boolean, motorSpeed?: number, maxMotorTorque?: number,
+ *   enableLimit?: boolean, lowerTranslation?: number, upperTranslation?: number,
+ *   enableSpring?: boolean, hertz?: number, dampingRatio?: number }} WheelOptions
+ */
+
+/**
+ * The prismatic or wheel options o over joint e's current ones, validated, nothing written yet
+ * (e = 0: the type's defaults; a wheel's spring is on at 1 Hz by default). Returns the fields to
+ * write.
+ * @param {PhysicsWorld} world @param {string} where @param {Record<string, unknown>} o
+ * @param {number} e @param {boolean} wheel
+ */
+function sliderOptions(world, where, o, e, wheel) {
+  const J = world.components.Joint
+  const fresh = e === 0
+  const was = fresh ? (wheel ? SLIDER_SPRING : 0) : J.slider[e]
+  /** @param {'enableMotor' | 'enableLimit' | 'enableSpring'} k @param {number} bit */
+  const flag = (k, bit) => (o[k] === undefined ? (was & bit) !== 0 : bool(where, k, o[k]))
+  const motor = flag('enableMotor', SLIDER_MOTOR)
+  const limit = flag('enableLimit', SLIDER_LIMIT)
+  const spring = flag('enableSpring', SLIDER_SPRING)
+  const motorSpeed = o.motorSpeed === undefined ? J.motorSpeed[e] : speed(where, 'motorSpeed', o.motorSpeed)
+  const mk = wheel ? 'maxMotorTorque' : 'maxMotorForce'
+  const maxMotor =
+    o[mk] === undefined
+      ? wheel
+        ? J.maxMotorTorque[e]
+        : J.maxMotorForce[e]
+      : nonNegative(where, mk, o[mk], MAX_APPLIED)
+  const lower =
+    o.lowerTranslation === undefined
+      ? J.lowerTranslation[e]
+      : num(where, 'lowerTranslation', o.lowerTranslation, -3 * MAX_COORD, 3 * MAX_COORD)
+  const upper =
+    o.upperTranslation === undefined
+      ? J.upperTranslation[e]
+      : num(where, 'upperTranslation', o.upperTranslation, -3 * MAX_COORD, 3 * MAX_COORD)
+  if (lower > upper)
+    throw new Error(`${where}: lowerTranslation must be <= upperTranslation, got ${lower} and ${upper}`)
+  const hertz =
+    o.hertz === undefined
+      ? fresh
+        ? wheel
+          ? 1
+          : 0
+        : J.springHertz[e]
+      : nonNegative(where, 'hertz', o.hertz, MAX_HERTZ)
+  const dampingRatio =
+    o.dampingRatio === undefined
+      ? fresh
+        ? 0.7
+        : J.springDampingRatio[e]
+      : nonNegative(where, 'dampingRatio', o.dampingRatio, 1e6)
+  const bits = (motor ? SLIDER_MOTOR : 0) | (limit ? SLIDER_LIMIT : 0) | (spring ? SLIDER_SPRING : 0)
+  return { bits, motorSpeed, maxMotor, lower, upper, hertz, dampingRatio }
+}
+
+/**
+ * Writes sliderOptions' result to joint e. An option turned off drops its accumulated impulse,
+ * changed limits drop theirs (as writeRevolute).
+ * @param {PhysicsWorld} world @param {number} e @param {ReturnType<typeof sliderOptions>} v
+ * @param {boolean} wheel
+ */
+function writeSlider(world, e, v, wheel) {
+  const J = world.components.Joint
+  if (!(v.bits & SLIDER_MOTOR)) J.motorImpulse[e] = 0
+  if (!(v.bits & SLIDER_SPRING)) J.springImpulse[e] = 0
+  if (!(v.bits & SLIDER_LIMIT) || v.lower !== J.lowerTranslation[e] || v.upper !== J.upperTranslation[e])
+    J.lowerImpulse[e] = J.upperImpulse[e] = 0
+  J.slider[e] = v.bits
+  J.motorSpeed[e] = v.motorSpeed
+  if (wheel) J.maxMotorTorque[e] = v.maxMotor
+  else J.maxMotorForce[e] = v.maxMotor
+  J.lowerTranslation[e] = v.lower
+  J.upperTranslation[e] = v.upper
+  J.springHertz[e] = v.hertz
+  J.springDampingRatio[e] = v.dampingRatio
+}
+
+/**
+ * The shared part of spawnPrismaticJoint and spawnWheelJoint: anchor (x, y) (default b's
+ * origin) on both bodies, the axis (a world direction now, normalised, stored in a's frame).
+ * @param {PhysicsWorld} world @param {string} where @param {Record<string, unknown>} o
+ * @param {number} type @param {{ x: number, y: number }} axisDefault
+ */
+function spawnSlider(world, where, o, type, axisDefault) {
+  const wheel = type === JOINT_WHEEL
+  checkOptions(where, o, [
+    'a',
+    'b',
+    'x',
+    'y',
+    'axis',
+    'collideConnected',
+    ...(wheel ? WHEEL_OPTIONS : PRISMATIC_OPTIONS),
+  ])
+  const a = bodyOrWorld(world, where, 'a', o.a)
+  const b = bodyOrWorld(world, where, 'b', o.b)
+  const [bx, by] = origin(world, b)
+  const p = /** @type {[number, number]} */ ([coord(where, 'x', o.x ?? bx), coord(where, 'y', o.y ?? by)])
+  const [ax, ay] = o.axis === undefined ? [axisDefault.x, axisDefault.y] : point(where, 'axis', o.axis)
+  const len = Math.hypot(ax, ay)
+  if (!(len > 1e-9))
+    throw new Error(`${where}: axis must be a direction (a non-zero vector), got ${show(o.axis)}`)
+  const v = sliderOptions(world, where, o, 0, wheel)
+  // the joint itself is rigid: its hertz and dampingRatio are the spring's (Joint.springHertz)
+  const e = writeJoint(world, where, type, a, b, p, p, {
+    collideConnected: /** @type {any} */ (o.collideConnected),
+  })
+  const c = world.components
+  const th = a === 0 ? 0 : c.Angle.value[a]
+  const cs = Math.cos(th),
+    sn = Math.sin(th)
+  const ux = ax / len,
+    uy = ay / len
+  c.Joint.axisX[e] = cs * ux + sn * uy
+  c.Joint.axisY[e] = -sn * ux + cs * uy
+  writeSlider(world, e, v, wheel)
+  return e
+}
+
+/**
+ * Prismatic (slider) joint: body b slides along `axis` (a world direction now, default
+ * {x: 1, y: 0}; it is fixed in a and turns with it) through the world point (x, y) (default b's
+ * origin), and does not turn relative to a. a or b may be 0, the world. They do not collide
+ * unless `collideConnected` is true (default false). Its translation (jointTranslation) is b's
+ * anchor's distance along the axis from a's, 0 in the pose it was made in, and it may have, as
+ * in Box2D v3 and planck.js:
+ * - a motor (`enableMotor`): drives the relative speed along the axis to `motorSpeed` (m/s) with
+ *   at most `maxMotorForce` (N, default 0);
+ * - limits (`enableLimit`): keeps the translation in [`lowerTranslation`, `upperTranslation`] (m,
+ *   default 0 and 0), rigid and speculative like the revolute's;
+ * - a spring (`enableSpring`): pulls the translation towards 0 at `hertz` (Hz, default 0: none)
+ *   with `dampingRatio` (default 0.7), stiffness k = m_u·(2π·hertz)² on the axis's effective
+ *   mass m_u (docs/physics.md, "Prismatic and wheel joints").
+ * setPrismaticJoint changes them while it runs; jointMotorForce reads the motor's force.
+ * @param {PhysicsWorld} world
+ * @param {{ a: number, b: number, x?: number, y?: number, axis?: {x: number, y: number}, collideConnected?: boolean } & PrismaticOptions} o
+ * @returns {number} joint entity
+ */
+export function spawnPrismaticJoint(world, o) {
+  const where = 'spawnPrismaticJoint'
+  checkWorld(where, world)
+  return spawnSlider(world, where, /** @type {Record<string, unknown>} */ (o), JOINT_PRISMATIC, {
+    x: 1,
+    y: 0,
+  })
+}
+
+/**
+ * Wheel joint: a is the chassis, b the wheel. b's anchor (x, y) (default b's origin, the wheel's
+ * centre) slides along `axis` (the suspension's direction, a world direction now, default
+ * {x: 0, y: 1}; fixed in a) on a spring, and b turns freely. a or b may be 0, the world. It may
+ * have, as in Box2D v3 and planck.js:
+ * - the suspension spring (`enableSpring`, default true): pulls the translation towards 0 at
+ *   `hertz` (Hz, default 1) with `dampingRatio` (default 0.7), on the axis's effective mass;
+ * - limits on the suspension travel (`enableLimit`, `lowerTranslation`, `upperTranslation`, m);
+ * - a motor (`enableMotor`): drives ω_b − ω_a to `motorSpeed` (rad/s) with at most
+ *   `maxMotorTorque` (N·m): it turns the wheel, as a car's engine.
+ * The two bodies do not collide unless `collideConnected` is true (default false).
+ * setWheelJoint changes them; jointMotorTorque reads the motor's torque.
+ * @param {PhysicsWorld} world
+ * @param {{ a: number, b: number, x?: number, y?: number, axis?: {x: number, y: number}, collideConnected?: boolean } & WheelOptions} o
+ * @returns {number} joint entity
+ */
+export function spawnWheelJoint(world, o) {
+  const where = 'spawnWheelJoint'
+  checkWorld(where, world)
+  return spawnSlider(world, where, /** @type {Record<string, unknown>} */ (o), JOINT_WHEEL, { x: 0, y: 1 })
+}
+
+/**
+ * @param {PhysicsWorld} world @param {string} where @param {unknown} e @param {number} type
+ * @param {Record<string, unknown>} o @param {readonly string[]} known
+ */
+function setSlider(world, where, e, type, o, known) {
+  checkWorld(where, world)
+  const id = entityId(world, where, 'e', e, 'joint')
+  const J = world.components.Joint
+  const what = type === JOINT_WHEEL ? 'wheel' : 'prismatic'
+  if (!hasComponent(world, id, world.components.Joint) || J.type[id] !== type)
+    throw new Error(`${where}: e must be a ${what} joint entity, got ${show(e)} (not a ${what} joint)`)
+  checkOptions(where, o, known)
+  writeSlider(world, id, sliderOptions(world, where, o, id, type === JOINT_WHEEL), type === JOINT_WHEEL)
+  if (J.a[id] !== 0) wakeBody(world, J.a[id])
+  if (J.b[id] !== 0) wakeBody(world, J.b[id])
+}
+
+/**
+ * Change a prismatic joint's motor, limits or spring (the options of spawnPrismaticJoint; those
+ * left out keep their values). Wakes its bodies; takes effect from the next step.
+ * @param {PhysicsWorld} world @param {number} e prismatic joint entity @param {PrismaticOptions} o
+ */
+export function setPrismaticJoint(world, e, o) {
+  setSlider(
+    world,
+    'setPrismaticJoint',
+    e,
+    JOINT_PRISMATIC,
+    /** @type {Record<string, unknown>} */ (o),
+    PRISMATIC_OPTIONS,
+  )
+}
+
+/**
+ * Change a wheel joint's motor, limits or suspension spring (the options of spawnWheelJoint;
+ * those left out keep their values), e.g. `setWheelJoint(world, rear, { motorSpeed: -20 })`
+ * while a key is held. Wakes its bodies; takes effect from the next step.
+ * @param {PhysicsWorld} world @param {number} e wheel joint entity @param {WheelOptions} o
+ */
+export function setWheelJoint(world, e, o) {
+  setSlider(world, 'setWheelJoint', e, JOINT_WHEEL, /** @type {Record<string, unknown>} */ (o), WHEEL_OPTIONS)
+}
+
+/**
+ * The force (N) a prismatic joint's motor applied to its body b along the axis during the last
+ * substep of the last step (on a the opposite), as jointMotorTorque. 0 for any other joint.
+ * @param {PhysicsWorld} world @param {number} e joint entity
+ * @returns {number}
+ */
+export function jointMotorForce(world, e) {
+  const id = jointId(world, 'jointMotorForce', e)
+  const J = world.components.Joint
+  if (J.type[id] !== JOINT_PRISMATIC) return 0
+  return (J.motorImpulse[id] * world.settings.substeps) / world.settings.dt
+}
+
+/**
+ * A prismatic or wheel joint's translation (m): b's anchor's distance from a's along the axis
+ * (as it is turned by a now), 0 in the pose the joint was made in.
+ * @param {PhysicsWorld} world @param {number} e prismatic or wheel joint entity
+ * @returns {number}
+ */
+export function jointTranslation(world, e) {
+  const where = 'jointTranslation'
+  const id = jointId(world, where, e)
+  const J = world.components.Joint
+  if (J.type[id] !== JOINT_PRISMATIC && J.type[id] !== JOINT_WHEEL)
+    throw new Error(`${where}: e must be a prismatic or wheel joint, got ${show(e)} (type ${J.type[id]})`)
+  const a = J.a[id]
+  const [ax, ay] = anchorWorld(world, a, J.localAx[id], J.localAy[id])
+  const [bx, by] = anchorWorld(world, J.b[id], J.localBx[id], J.localBy[id])
+  const th = a === 0 ? 0 : world.components.Angle.value[a]
+  const cs = Math.cos(th),
+    sn = Math.sin(th)
+  const ux = cs * J.axisX[id] - sn * J.axisY[id],
+    uy = sn * J.axisX[id] + cs * J.axisY[id]
+  return ux * (bx - ax) + uy * (by - ay)
+}
+
+/**
+ * A revolute, weld, prismatic or wheel joint's angle (rad): θ_b − θ_a minus the angle it was
+ * made at, not wrapped (a wheel that turned twice is at 4π).
+ * @param {PhysicsWorld} world @param {number} e joint entity
+ * @returns {number}
+ */
+export function jointAngle(world, e) {
+  const where = 'jointAngle'
+  const id = jointId(world, where, e)
+  const J = world.components.Joint
+  const t = J.type[id]
+  if (t !== JOINT_REVOLUTE && t !== JOINT_WELD && t !== JOINT_PRISMATIC && t !== JOINT_WHEEL)
+    throw new Error(
+      `${where}: e must be a revolute, weld, prismatic or wheel joint, got ${show(e)} (type ${t})`,
+    )
+  const ang = world.components.Angle.value
+  const a = J.a[id],
+    b = J.b[id]
+  return (b === 0 ? 0 : ang[b]) - (a === 0 ? 0 : ang[a]) - J.referenceAngle[id]
 }
 
 /**

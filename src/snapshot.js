@@ -49,7 +49,7 @@ import {
 import { createPhysicsWorld } from './world.js'
 import { checkWorld } from './validate.js'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
-import { JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_ROPE } from '../components/joint.js'
+import { JOINT_DISTANCE, JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_WHEEL } from '../components/joint.js'
 import { MAX_POLYGON_VERTICES } from './math/polygon.js'
 
 export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
@@ -58,7 +58,8 @@ export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 4: systems own their state (under systems.<name>), the appearance and actions modules, the scene
 // 5: ropes mark their pins and tethers
 // 6: revolute joints' motors, limits and springs (Joint.revolute, motorSpeed, … upperImpulse)
-export const SNAPSHOT_VERSION = 6
+// 7: prismatic and wheel joints (Joint.slider, axisX, axisY, maxMotorForce, lowerTranslation, upperTranslation, perpImpulse)
+export const SNAPSHOT_VERSION = 7
 
 /** Why each older version is refused (restore's error names it). */
 const OLD_VERSIONS = Object.freeze({
@@ -67,6 +68,7 @@ const OLD_VERSIONS = Object.freeze({
   3: 'a snapshot from bitphys before systems owned their state: it keeps the broad phase, sleep and drag in a layout of its own and has no sprites, labels, actions or scene',
   4: 'a snapshot from bitphys before ropes marked their pins and tethers (Joint.rope, ropeLo, ropeHi: cutting a rope removes the tethers across the cut)',
   5: 'a snapshot from bitphys before revolute joints had motors, limits and springs (Joint.revolute, motorSpeed, maxMotorTorque, lowerAngle, upperAngle, springHertz, springDampingRatio and their impulses)',
+  6: 'before issue 30 items 2–7 (prismatic, wheel, motor joints, breakable joints, chains, per-part filters)',
 })
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -579,15 +581,16 @@ function checkRunnable(W, world) {
   const J = c.Joint
   for (const j of world.q.joints.dense) {
     const t = J.type[j]
-    if (t < JOINT_DISTANCE || t > JOINT_ROPE)
+    if (t < JOINT_DISTANCE || t > JOINT_WHEEL)
       throw new Error(
-        `${W}: components.Joint.type of joint ${j} must be in ${JOINT_DISTANCE}..${JOINT_ROPE}, got ${t}`,
+        `${W}: components.Joint.type of joint ${j} must be in ${JOINT_DISTANCE}..${JOINT_WHEEL}, got ${t}`,
       )
     if (!(J.hertz[j] >= 0) || !(J.dampingRatio[j] >= 0) || !(J.maxForce[j] >= 0) || !(J.length[j] >= 0))
       throw new Error(
         `${W}: components.Joint of joint ${j}: length, hertz, dampingRatio and maxForce must be >= 0`,
       )
     checkRevolute(W, J, j)
+    checkSlider(W, J, j)
   }
   const Sp = c.Spring
   for (const s of world.q.springs.dense)
@@ -619,6 +622,33 @@ function checkRevolute(W, J, j) {
   if (!(J.lowerImpulse[j] >= 0) || !(J.upperImpulse[j] >= 0))
     throw new Error(
       `${W}: components.Joint of joint ${j}: lowerImpulse and upperImpulse must be >= 0, got ${J.lowerImpulse[j]} and ${J.upperImpulse[j]}`,
+    )
+}
+
+/**
+ * A prismatic or wheel joint's options and axis as spawnPrismaticJoint and spawnWheelJoint make
+ * them; any other joint has none.
+ * @param {string} W @param {PhysicsWorld['components']['Joint']} J @param {number} j
+ */
+function checkSlider(W, J, j) {
+  const t = J.type[j]
+  const slider = t === JOINT_PRISMATIC || t === JOINT_WHEEL
+  const bits = J.slider[j]
+  if (bits !== 0 && (!slider || bits > 7))
+    throw new Error(
+      `${W}: components.Joint.slider of joint ${j} must be 0..7 on a prismatic or wheel joint and 0 on any other, got ${bits} on type ${t}`,
+    )
+  if (slider && !(Math.abs(Math.hypot(J.axisX[j], J.axisY[j]) - 1) < 1e-9))
+    throw new Error(
+      `${W}: components.Joint.axisX, axisY of joint ${j} must be a unit vector, got (${J.axisX[j]}, ${J.axisY[j]})`,
+    )
+  if (
+    !(J.maxMotorForce[j] >= 0) ||
+    !(J.lowerTranslation[j] <= J.upperTranslation[j]) ||
+    !Number.isFinite(J.perpImpulse[j])
+  )
+    throw new Error(
+      `${W}: components.Joint of joint ${j}: maxMotorForce must be >= 0, lowerTranslation <= upperTranslation and perpImpulse finite, got ${J.maxMotorForce[j]}, ${J.lowerTranslation[j]}, ${J.upperTranslation[j]} and ${J.perpImpulse[j]}`,
     )
 }
 

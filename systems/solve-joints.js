@@ -1,9 +1,11 @@
 import {
   JOINT_DISTANCE,
   JOINT_POINTER,
+  JOINT_PRISMATIC,
   JOINT_REVOLUTE,
   JOINT_ROPE,
   JOINT_WELD,
+  JOINT_WHEEL,
   REVOLUTE_LIMIT,
   REVOLUTE_MOTOR,
   REVOLUTE_SPRING,
@@ -11,6 +13,13 @@ import {
 import { spawnWeldJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
+import {
+  createSliderRows,
+  solveSliders,
+  storeSliders,
+  warmStartSliders,
+  writeSliderRow,
+} from '../src/solver/prismatic.js'
 
 /**
  * Joints on the soft-step solver (Box2D v3's joint solver): distance (rigid rod or implicit
@@ -62,6 +71,8 @@ export const solveJoints = defineSystem({
       xrows: new Float64Array(XROW * 64),
       xList: new Int32Array(64),
       xCount: 0,
+      /** the prismatic and wheel joints' own rows (src/solver/prismatic.js) */
+      sliders: createSliderRows(),
       /** segments: rows [segStart[s], segStart[s + 1]) are all of type segType[s] */
       segType: new Uint8Array(64),
       segStart: new Int32Array(65),
@@ -105,6 +116,7 @@ export const solveJoints = defineSystem({
 /**
  * @typedef {{ jointSoft: Float64Array, jointSoftIn: Float64Array, rows: Float64Array, ab: Int32Array, ents: Int32Array,
  *   xrows: Float64Array, xList: Int32Array, xCount: number,
+ *   sliders: import('../src/solver/prismatic.js').SliderRows,
  *   segType: Uint8Array, segStart: Int32Array, segCount: number, activeCount: number,
  *   trig: Float64Array, trigGen: Uint32Array, gen: number, kSum: Float64Array, trees: WeldTrees,
  *   vx: Float64Array, vy: Float64Array, w: Float64Array, ang: Float64Array,
@@ -161,6 +173,9 @@ const XBITS = 0, // REVOLUTE_* bits in effect (a spring of 0 Hz is none)
   XPLO = 11,
   XPHI = 12,
   XINVH = 13 // 1/h, the speculative limits' bias
+
+/** the row fields the prismatic and wheel joints' loops read (src/solver/prismatic.js) */
+const SLIDER_FIELDS = { ROW, RAX, RAY, RBX, RBY, DCX, DCY, MA, MB, IA, IB, BR, MS, IS, REF }
 
 /**
  * @param {import('../src/world.js').PhysicsWorld} world @param {number} a @param {number} b @param {number} i manifold index
@@ -236,6 +251,7 @@ function prepareJoints(world, h) {
   const S = world.settings
   const R = jointSolverShape(world)
   const ids = world.q.joints.dense
+  R.sliders.count = 0
   if (ids.length === 0) {
     R.activeCount = R.segCount = 0
     return
@@ -416,6 +432,8 @@ function writeJointRows(
         : Number.POSITIVE_INFINITY
     rows[o + TREE] = 0
     if (type === JOINT_REVOLUTE && J.revolute[e] !== 0) writeAngularRow(R, J, e, n - 1, warm, h)
+    else if (type === JOINT_PRISMATIC || type === JOINT_WHEEL)
+      writeSliderRow(R.sliders, J, e, n - 1, rows, SLIDER_FIELDS, ca, sa, type === JOINT_WHEEL, warm, h)
   }
   return n
 }
@@ -536,6 +554,8 @@ function storeJointImpulses(world) {
   const R = jointSolverShape(world)
   storeJointRows(world.components.Joint, R.rows, R.ents, R.activeCount)
   if (R.xCount > 0) storeAngularRows(world.components.Joint, R.xrows, R.xList, R.ents, R.xCount)
+  const S = R.sliders
+  if (S.count > 0) storeSliders(world.components.Joint, S.rows, S.list, R.ents, R.ab, S.count, R.dqc, R.dqs)
 }
 
 /**
@@ -575,10 +595,15 @@ function warmStartJoints(world) {
   const R = jointSolverShape(world)
   const { rows, ab, segType, segStart, vx, vy, w, dpx, dpy, dqc, dqs } = R
   for (let s = 0; s < R.segCount; s++) {
+    // prismatic and wheel joints: warmStartSliders below
+    if (segType[s] === JOINT_PRISMATIC || segType[s] === JOINT_WHEEL) continue
     // a rope joint's impulse is axial, as a distance joint's
     const distance = segType[s] === JOINT_DISTANCE || segType[s] === JOINT_ROPE
     warmStartRows(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, segStart[s], segStart[s + 1], distance)
   }
+  const S = R.sliders
+  if (S.count > 0)
+    warmStartSliders(S.rows, S.list, S.count, rows, ab, SLIDER_FIELDS, vx, vy, w, dpx, dpy, dqc, dqs)
 }
 
 /**
@@ -628,6 +653,25 @@ function solveAll(world, h, useBias) {
   const { segType, segStart, rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs } = R
   if (R.trees.nodeCount > 0) solveWeldTrees(R, useBias)
   if (R.xCount > 0) solveAngular(R.xrows, R.xList, R.xCount, rows, ab, w, ang, useBias)
+  const S = R.sliders
+  if (S.count > 0)
+    solveSliders(
+      S.rows,
+      S.list,
+      S.count,
+      rows,
+      ab,
+      SLIDER_FIELDS,
+      vx,
+      vy,
+      w,
+      ang,
+      dpx,
+      dpy,
+      dqc,
+      dqs,
+      useBias,
+    )
   // each type's loop alone in its function, handed its arrays (docs/architecture.md, "Hot loops")
   for (let s = 0; s < R.segCount; s++) {
     const t = segType[s],
