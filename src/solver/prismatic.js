@@ -8,8 +8,15 @@
  *   2×2 block; the wheel joint turns freely, its motor drives ω_B − ω_A;
  * - along the axis (Jacobian (−u, −(d + r_A)×u, u, r_B×u), the axial mass m_u at step start):
  *   the prismatic joint's motor (relative speed to motorSpeed, m/s, impulse within
- *   ±maxMotorForce·h), the spring (soft t = 0 at its hertz and ζ on m_u, in both passes) and the
+ *   ±maxMotorForce·h, in both passes), the spring (soft t = 0 at its hertz and ζ on m_u) and the
  *   limits (one-sided, speculative short of the limit, as the revolute's).
+ * The spring acts in the biased pass only (a bitphys decision; Box2D, and this engine's distance
+ * and revolute springs, apply it in the relax pass too). Applied again in the relax pass, after
+ * the positions moved and the second half of the gravity kick, its static sag came out short by
+ * the factor a2/(2(1 + a2)), a2 = hω(2ζ + hω) (1.8 % at 1 Hz, ζ 0.7, 4 substeps; 5.2 % at 3 Hz),
+ * and its free oscillation lost amplitude twice over (44 % left after five periods at 1 Hz,
+ * against 66 % in the biased pass alone). In the biased pass alone the sag is m·g/k exactly and
+ * the period is closer (docs/physics.md, "Prismatic and wheel joints").
  * Rigid parts (line, angle, limits past them) use the world's jointHertz softness from the
  * joint's row in the biased pass and no bias in the relax pass.
  *
@@ -219,7 +226,8 @@ export function solveSliders(x, list, n, rows, ab, F, vx, vy, w, ang, dpx, dpy, 
         applyAxial(vx, vy, w, a, b, mA, mB, iA, iB, ux, uy, a1, a2, imp)
       }
     }
-    if (bits & SLIDER_SPRING) {
+    // the spring acts in the biased pass only, whose velocities move the positions (see the top)
+    if (bits & SLIDER_SPRING && useBias) {
       const cd = ux * (vx[b] - vx[a]) + uy * (vy[b] - vy[a]) + a2 * w[b] - a1 * w[a]
       const imp = -axm * x[s + SSMS] * (cd + x[s + SSBR] * tr) - x[s + SSIS] * x[s + SPSPR]
       x[s + SPSPR] += imp
