@@ -138,13 +138,11 @@ export function warmStartSliders(x, list, n, rows, ab, F, vx, vy, w, dpx, dpy, d
       o = ROW * r
     const a = ab[2 * r],
       b = ab[2 * r + 1]
-    const rAx = dqc[a] * rows[o + F.RAX] - dqs[a] * rows[o + F.RAY],
-      rAy = dqs[a] * rows[o + F.RAX] + dqc[a] * rows[o + F.RAY]
     const rBx = dqc[b] * rows[o + F.RBX] - dqs[b] * rows[o + F.RBY],
       rBy = dqs[b] * rows[o + F.RBX] + dqc[b] * rows[o + F.RBY]
     const ux = dqc[a] * x[s + SAXX] - dqs[a] * x[s + SAXY],
       uy = dqs[a] * x[s + SAXX] + dqc[a] * x[s + SAXY]
-    // d + r_A
+    // d + r_A = (x_B − x_A) + r_B (a's arm cancels)
     const ex = dpx[b] - dpx[a] + rows[o + F.DCX] + rBx,
       ey = dpy[b] - dpy[a] + rows[o + F.DCY] + rBy
     const a1 = ex * uy - ey * ux,

@@ -20,10 +20,12 @@ import {
   createPhysicsWorld,
   defineScene,
   groundOf,
+  jointTranslation,
   raycast,
   runScene,
   spawnCircle,
   spawnCompound,
+  spawnWheelJoint,
   step,
 } from 'bitphys'
 import type * as T from 'bitphys'
@@ -60,7 +62,15 @@ const x: number = world.components.Position.x[ball]
 const ids: string[] = SCENES.map((s) => s.id)
 const result = runScene(rope, { steps: 1, settings: { enableSleep: false } })
 const metrics: Record<string, number | string | boolean> = result.metrics
-void [x, ids, metrics, runHeadless, removeJoint, spawnScreenBounds, rigidBodySystems.length, getScene]
+const wheel: number = spawnWheelJoint(world, {
+  a: 0,
+  b: ball,
+  hertz: 4,
+  enableMotor: true,
+  maxMotorTorque: 2,
+})
+const travel: number = jointTranslation(world, wheel)
+void [x, ids, metrics, travel, runHeadless, removeJoint, spawnScreenBounds, rigidBodySystems.length, getScene]
 
 // the types a game names
 const part: PartOptions = { type: 'circle', x: 1, radius: 0.2, density: 2 }
