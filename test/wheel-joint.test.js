@@ -156,10 +156,23 @@ function climb(deg, friction, sinLimit) {
       maxMotorTorque: tau,
     })
   })
-  for (let n = 0; n < 300; n++) step(world)
+  const V = world.components.Velocity
+  /** @type {number[]} */
+  const v = []
+  for (let n = 1; n <= 300; n++) {
+    step(world)
+    if (n === 60 || n === 180) v.push(V.x[ch] * ux + V.y[ch] * uy)
+  }
   const p = world.components.Position
+  const Iw = world.components.Mass.inertia[world.components.Joint.b[joints[0]]]
   return {
     up: (p.x[ch] - c0.x) * ux + (p.y[ch] - c0.y) * uy,
+    // the acceleration up the slope from 1 s to 3 s (the motors saturated, not yet at 4 m/s)
+    acc: (v[1] - v[0]) / 2,
+    // its closed forms: the motors at their limit (each wheel's friction τ/r less what spins it
+    // up, I_w·a/r²), or the wheels slipping (friction μ·M·g·cos θ)
+    torqueAcc: ((2 * tau) / r - M * G * Math.sin(th)) / (M + (2 * Iw) / (r * r)),
+    slipAcc: G * (friction * Math.cos(th) - Math.sin(th)),
     torque: A.jointMotorTorque(world, joints[0]),
     tau,
   }
@@ -170,21 +183,28 @@ describe('a driven car on a slope', () => {
   // pulled back by M·g·sin θ; each wheel turns at a steady rate only if its motor's torque τ is
   // matched by that friction times r, so the most it can push is 2τ/r (τ ≤ maxMotorTorque), and
   // the most friction can give is μ·N = μ·M·g·cos θ. It climbs iff sin θ < 2τ/(M·g·r) and
-  // tan θ < μ.
+  // tan θ < μ. Measured: it climbs 19.5° and rolls back on 20.5° (torque), climbs 16° and slides
+  // back on 17.5° (friction, tan⁻¹ 0.3 = 16.7°).
   it('torque-limited (2τ/(M·g·r) = sin 20°, μ = 1): climbs 14°, rolls back on 26°', () => {
     const s = Math.sin(20 * DEG)
     const up = climb(14, 1, s)
     expect(up.up).toBeGreaterThan(5)
+    expect(Math.abs(up.acc / up.torqueAcc - 1)).toBeLessThan(0.01)
     const down = climb(26, 1, s)
     expect(down.up).toBeLessThan(-5)
+    expect(Math.abs(down.acc / down.torqueAcc - 1)).toBeLessThan(0.01)
     // rolling back the motors are at their limit
     expect(Math.abs(down.torque)).toBeCloseTo(down.tau, 6)
   })
 
   it('friction-limited (μ = 0.3: tan θ < 0.3 below 16.7°; torque for 64°): climbs 11°, slides back on 22°', () => {
     const s = Math.sin(64 * DEG)
-    expect(climb(11, 0.3, s).up).toBeGreaterThan(5)
-    expect(climb(22, 0.3, s).up).toBeLessThan(-5)
+    const up = climb(11, 0.3, s)
+    expect(up.up).toBeGreaterThan(5)
+    expect(Math.abs(up.acc / up.slipAcc - 1)).toBeLessThan(0.01)
+    const down = climb(22, 0.3, s)
+    expect(down.up).toBeLessThan(-5)
+    expect(Math.abs(down.acc / down.slipAcc - 1)).toBeLessThan(0.01)
   })
 })
 
