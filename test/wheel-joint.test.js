@@ -357,7 +357,7 @@ describe('prismatic and wheel joints never gain energy with their motors off', (
           if (live) e += 0.5 * k * A.jointTranslation(world, j) ** 2
           return e
         }
-        const E0 = E()
+        let E0 = E()
         const scale = Math.max(
           E0 - bodyPotential(world, a) - bodyPotential(world, b),
           (o.ma + o.mb) * G * 0.1,
@@ -366,12 +366,16 @@ describe('prismatic and wheel joints never gain energy with their motors off', (
         for (let n = 1; n <= 240; n++) {
           step(world)
           if (n === o.at && o.remove !== 'none') {
+            // the removed body takes its energy (and the spring's) with it: the baseline drops by it
+            const before = E()
             removeBody(world, o.remove === 'a' ? a : b)
             live = false
+            E0 -= before - E()
           }
           rise = Math.max(rise, E() - E0)
         }
-        expect(rise).toBeLessThan(0.005 * scale)
+        // measured: at most 8e-15 of the scale over 300 runs (the soft springs and limits only take)
+        expect(rise).toBeLessThan(1e-6 * scale)
       }),
       { numRuns: 60, seed: 30 },
     )
