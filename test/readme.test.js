@@ -74,7 +74,17 @@ async function runExample(name) {
 describe('README: the "Build your own game" examples of queries, body control and contact hooks', () => {
   it('every marked example has a test here', () => {
     const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
-    expect(names.sort()).toEqual(['character', 'compound', 'control', 'hooks', 'queries', 'revolute', 'rope'])
+    expect(names.sort()).toEqual([
+      'character',
+      'compound',
+      'control',
+      'hooks',
+      'prismatic',
+      'queries',
+      'revolute',
+      'rope',
+      'wheel',
+    ])
   })
 
   it('character: walks at maxSpeed, climbs the 25 cm step, jumps v0²/2g = 2 m (within 1%), lands', async () => {
@@ -166,6 +176,29 @@ describe('README: the "Build your own game" examples of queries, body control an
     const [, deg, torque] = /** @type {RegExpExecArray} */ (m).map(Number)
     expect(Math.abs(deg - (-0.5 * 180) / Math.PI)).toBeLessThan(1)
     expect(torque).toBeCloseTo(-200, 3)
+  })
+
+  it('prismatic: the lift rises at its motor speed on m·g of force and stops on its limit', async () => {
+    const line = await runExample('prismatic')
+    const m = /rose at ([\d.]+) m\/s on ([\d.]+) N \(m·g = 588.6\), stopped ([\d.]+) m up/.exec(line)
+    expect(m, line).not.toBeNull()
+    const [, v, force, up] = /** @type {RegExpExecArray} */ (m).map(Number)
+    expect(v).toBeCloseTo(0.5, 3)
+    expect(force / (60 * 9.81)).toBeCloseTo(1, 3)
+    expect(Math.abs(up - 2)).toBeLessThan(0.005)
+  })
+
+  it('wheel: the car drives at motorSpeed × r, its suspension sagging about M·g/(2k)', async () => {
+    const line = await runExample('wheel')
+    const m = /car at ([\d.]+) m\/s \(12 rad\/s × 0.4 m = 4.8\), suspension sag ([\d.]+) mm/.exec(line)
+    expect(m, line).not.toBeNull()
+    const [, v, sag] = /** @type {RegExpExecArray} */ (m).map(Number)
+    expect(Math.abs(v / 4.8 - 1)).toBeLessThan(0.01)
+    // at rest M·g/(2k) = 97.3 mm, k = m_u·(2π·4)², m_u = 1/(1/20 + 1/2 + 0.8²/I), I = 20·(2.2² + 0.4²)/12;
+    // driven, the motors' reaction on the chassis shifts the load a little
+    const I = (20 * (2.2 ** 2 + 0.4 ** 2)) / 12
+    const k = (1 / (1 / 20 + 1 / 2 + 0.64 / I)) * (2 * Math.PI * 4) ** 2
+    expect(Math.abs(sag / ((1000 * 20 * 9.81) / (2 * k)) - 1)).toBeLessThan(0.05)
   })
 
   it('rope: the hook carries the crate and the rope, (M + m_rope)·g, and the rope stretches under 1% of its 3 m', async () => {
