@@ -260,5 +260,17 @@ describe('prismatic joint', () => {
       /jointTranslation: e must be a prismatic or wheel joint/,
     )
     expect(A.jointAngle(world, r)).toBe(0)
+    expect(() => A.jointAngle(world, api.spawnDistanceJoint(world, { a: 0, b, length: 1 }))).toThrow(
+      /jointAngle: e must be a revolute, weld, prismatic or wheel joint/,
+    )
+  })
+
+  it("jointAngle reads a revolute joint's angle θ_b − θ_a − θ_ref, not wrapped", () => {
+    const world = world0({ x: 0, y: 0 })
+    const disc = api.spawnCircle(world, { x: 0, y: 0, radius: 0.5, angle: 0.3, omega: 2 })
+    const pin = api.spawnRevoluteJoint(world, { a: 0, b: disc, x: 0, y: 0 })
+    for (let n = 0; n < 240; n++) step(world)
+    // 4 s at 2 rad/s: 8 rad, past 2π
+    expect(A.jointAngle(world, pin)).toBeCloseTo(8, 9)
   })
 })

@@ -54,8 +54,13 @@ describe('wheel joint suspension', () => {
     const I = world.components.Mass.inertia[ch]
     const mu = 1 / (1 / M + 1 / mw + (L * L) / I)
     const k = mu * (2 * Math.PI * hz) ** 2
-    for (const j of joints)
+    for (const j of joints) {
       expect(Math.abs(A.jointTranslation(world, j) / (-(M * G) / (2 * k)) - 1)).toBeLessThan(0.01)
+      // each joint carries half the chassis's weight: it pushes its wheel down (+y) by M·g/2
+      const f = A.jointForce(world, j)
+      expect(Math.abs(f.y / ((M * G) / 2) - 1)).toBeLessThan(0.01)
+      expect(Math.abs(f.x)).toBeLessThan(1e-6 * M * G)
+    }
   })
 
   it('oscillates at its hertz (dampingRatio 0, within 1 %), hung from the world and between two free bodies', () => {
