@@ -778,7 +778,10 @@ export function removeJoint(world, e) {
  * (Box2D v3's joint reaction force). For a distance joint it acts along the axis between its
  * anchors; for a revolute, weld or pointer joint it is the pin force. A weld's torque is
  * `torque`, N·m; a revolute joint's is that of its motor, spring and limits together (the
- * motor's alone: jointMotorTorque). A joint asleep keeps the force it had when it fell asleep.
+ * motor's alone: jointMotorTorque). For a prismatic or wheel joint it is the force across and
+ * along its axis together (its motor, spring and limits; the motor's alone: jointMotorForce), and
+ * its torque the prismatic's angle lock or the wheel's motor. A joint asleep keeps the force it
+ * had when it fell asleep.
  * @param {PhysicsWorld} world
  * @param {number} e joint entity
  * @param {{ x: number, y: number, torque: number }} [out] object to fill and return

@@ -23,7 +23,8 @@ import {
 
 /**
  * Joints on the soft-step solver (Box2D v3's joint solver): distance (rigid rod or implicit
- * spring), revolute (shared point), weld (shared point and angle) and pointer (soft drag).
+ * spring), revolute (shared point), weld (shared point and angle) and pointer (soft drag); the
+ * prismatic and wheel joints' own rows and loops are src/solver/prismatic.js's.
  *
  * Same sequence as the contacts: prepare once per step, then each substep warm start →
  * biased solve → [positions] → relax. The position error is measured from the displacement and
