@@ -4,20 +4,10 @@
  * largest this step and the largest since the start (degrees), which the issue's bar (2°) and
  * test/scene-ragdolls.test.js hold it to.
  */
-import { defineSystem, Phase } from 'bitphys'
+import { defineSystem, jointAngle, Phase } from 'bitphys'
 import { sceneResources } from '../resources.js'
 
 const DEG = 180 / Math.PI
-
-/**
- * A revolute joint's angle, θ_b − θ_a minus the angle it was made at (rad, not wrapped).
- * @param {import('bitphys').PhysicsWorld} world @param {number} j
- */
-function jointAngle(world, j) {
-  const J = world.components.Joint
-  const ang = world.components.Angle.value
-  return ang[J.b[j]] - ang[J.a[j]] - J.referenceAngle[j]
-}
 
 export const trackLimits = defineSystem({
   name: 'trackLimits',
