@@ -19,6 +19,12 @@ export const JOINT_WELD = 3
 export const JOINT_POINTER = 4
 /** a distance joint that only pulls: keeps its anchors at most `length` apart (Box2D v2's rope joint) */
 export const JOINT_ROPE = 5
+/**
+ * drives b's pose relative to a's (offsets in a's frame) with a force and a torque limit: top-down
+ * friction, a body that follows a target (Box2D v3's motor joint). 6 and 7 are the prismatic and
+ * wheel joints'.
+ */
+export const JOINT_MOTOR = 8
 
 /** Joint.revolute bits: the motor, the limits and the spring of a revolute joint */
 export const REVOLUTE_MOTOR = 1
@@ -49,6 +55,8 @@ export const REVOLUTE_SPRING = 4
  * | lowerAngle, upperAngle   | rad  | the limits of the joint angle θ_b − θ_a − referenceAngle |
  * | springHertz, springDampingRatio | Hz, 1 | the angular spring towards joint angle 0 (a revolute's `hertz`/`dampingRatio` options; its `hertz` field stays 0: the pin itself is rigid) |
  * | motorImpulse, springImpulse, lowerImpulse, upperImpulse | N·m·s | their accumulated impulses (warm-started; impulseAngular is their sum, lower − upper) |
+ * | correctionFactor         | 1    | motor joint: the fraction of its pose error it corrects per substep (0..1; its linear offset is localA, b's origin is localB, its angular offset referenceAngle, its force limit maxForce, its torque limit maxMotorTorque) |
+ * | breakForce, breakTorque  | N, N·m | any joint: the reaction (jointForce) past which it breaks (Infinity: never); a joint with either finite carries the JointBreakable tag (src/solver/joint-break.js reads them) |
  * Solver state (solveJoints only): rAx, rAy, rBx, rBy (the anchors from each body's centre of
  * mass, world frame, at step start: R·(local − LocalCenter), made once a step), dcx, dcy
  * (centre B − centre A at step start), impulseX, impulseY, impulseAxial, impulseAngular
@@ -86,6 +94,9 @@ export function createJointStore(capacity) {
     springImpulse: f(),
     lowerImpulse: f(),
     upperImpulse: f(),
+    correctionFactor: f(),
+    breakForce: f(),
+    breakTorque: f(),
     rAx: f(),
     rAy: f(),
     rBx: f(),
@@ -103,6 +114,8 @@ export function createJointStore(capacity) {
 export function createJointComponents(capacity) {
   return {
     Joint: createJointStore(capacity),
+    /** tag: a joint with a finite breakForce or breakTorque (the break check walks only these) */
+    JointBreakable: {},
     Spring: {
       a: new Int32Array(capacity),
       b: new Int32Array(capacity),

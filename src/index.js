@@ -35,6 +35,9 @@ export {
   jointForce,
   setRevoluteJoint,
   jointMotorTorque,
+  spawnMotorJoint,
+  setMotorJoint,
+  setJointBreak,
 } from './joints.js'
 export { spawnCompound, spawnConcave, shapesOf, addShape, removeShape } from './compound.js'
 export { bodyPose, centerOfMass, worldCenterOfMass, worldPoint, localPoint } from './frame.js'
@@ -114,6 +117,9 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.
 /** @typedef {import('./compound.js').PartOptions} PartOptions */
 /** @typedef {import('./compound.js').CompoundOptions} CompoundOptions */
 /** @typedef {import('./rope.js').RopeOptions} RopeOptions */
+/** @typedef {import('./joints.js').MotorOptions} MotorOptions */
+/** @typedef {import('./joints.js').BreakOptions} BreakOptions */
+/** @typedef {import('./collision/events.js').JointBreakList} JointBreakList */
 /** @typedef {import('./rope.js').RopeEnd} RopeEnd */
 /** @typedef {import('./materials.js').Material} Material */
 /** @typedef {import('./character.js').CharacterOptions} CharacterOptions */

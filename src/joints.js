@@ -6,9 +6,10 @@
  * the body's origin (its centre of mass for a body with its own shape). Body id 0 is the world
  * (a fixed anchor).
  */
-import { addComponent, hasComponent } from 'bitecs'
+import { addComponent, hasComponent, removeComponent } from 'bitecs'
 import {
   JOINT_DISTANCE,
+  JOINT_MOTOR,
   JOINT_POINTER,
   JOINT_REVOLUTE,
   JOINT_ROPE,
@@ -108,13 +109,15 @@ function origin(world, e) {
  * @param {number} b
  * @param {[number, number]} pa world anchor on a
  * @param {[number, number]} pb world anchor on b
- * @param {{ length?: number, hertz?: number, dampingRatio?: number, maxForce?: number, collideConnected?: boolean }} o
+ * @param {{ length?: number, hertz?: number, dampingRatio?: number, maxForce?: number, collideConnected?: boolean } & BreakOptions} o
+ *   breakForce and breakTorque are read here for every joint type (BREAK_OPTIONS)
  * @param {[number, number] | null} [la] the anchor on a in a's frame, when it was given so (kept exactly)
  * @param {[number, number] | null} [lb] the same on b
  */
 function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
   if (a === b) throw new Error(`${where}: a and b must be different bodies, got ${a} twice`)
   if (o.collideConnected !== undefined) bool(where, 'collideConnected', o.collideConnected)
+  const brk = breakLimits(where, o, Number.POSITIVE_INFINITY, Number.POSITIVE_INFINITY)
   const hertz = nonNegative(where, 'hertz', o.hertz ?? 0, MAX_HERTZ)
   const zeta = nonNegative(where, 'dampingRatio', o.dampingRatio ?? 0.7, 1e6)
   const length =
@@ -150,6 +153,8 @@ function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
   J.motorSpeed[e] = J.maxMotorTorque[e] = J.lowerAngle[e] = J.upperAngle[e] = 0
   J.springHertz[e] = J.springDampingRatio[e] = 0
   J.motorImpulse[e] = J.springImpulse[e] = J.lowerImpulse[e] = J.upperImpulse[e] = 0
+  J.correctionFactor[e] = 0 // spawnMotorJoint writes its options after
+  writeBreak(world, e, brk)
   J.rAx[e] = J.rAy[e] = J.rBx[e] = J.rBy[e] = J.dcx[e] = J.dcy[e] = 0
   J.impulseX[e] = J.impulseY[e] = J.impulseAxial[e] = J.impulseAngular[e] = 0
   if (!o.collideConnected && a !== 0 && b !== 0) {
@@ -163,6 +168,67 @@ function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
 }
 
 /**
+ * The options every spawn function takes (its checkOptions list spreads them) and writeJoint
+ * reads from its options object: a joint breaks (src/solver/joint-break.js) when its reaction
+ * passes breakForce (N, |jointForce|) or breakTorque (N·m, |jointForce.torque|). A new joint type
+ * takes them with `...BREAK_OPTIONS` in its checkOptions list and `breakForce: o.breakForce,
+ * breakTorque: o.breakTorque` in the options it hands writeJoint (or o itself).
+ */
+export const BREAK_OPTIONS = /** @type {const} */ (['breakForce', 'breakTorque'])
+
+/** @typedef {{ breakForce?: number, breakTorque?: number }} BreakOptions */
+
+/**
+ * breakForce and breakTorque of o, validated (>= 0, Infinity allowed: never), over the given
+ * current values.
+ * @param {string} where @param {BreakOptions} o @param {number} force @param {number} torque
+ * @returns {[number, number]}
+ */
+function breakLimits(where, o, force, torque) {
+  /** @param {'breakForce' | 'breakTorque'} k @param {number} was */
+  const one = (k, was) => {
+    const v = o[k]
+    if (v === undefined) return was
+    if (v === Number.POSITIVE_INFINITY) return v
+    if (typeof v !== 'number' || Number.isNaN(v))
+      throw new Error(`${where}: ${k} must be a number >= 0 or Infinity (never breaks), got ${show(v)}`)
+    return nonNegative(where, k, v)
+  }
+  return [one('breakForce', force), one('breakTorque', torque)]
+}
+
+/**
+ * Joint e's break limits, and its JointBreakable tag (the joints the break check walks) when
+ * either is finite.
+ * @param {PhysicsWorld} world @param {number} e @param {[number, number]} v
+ */
+function writeBreak(world, e, v) {
+  const c = world.components
+  c.Joint.breakForce[e] = v[0]
+  c.Joint.breakTorque[e] = v[1]
+  const breakable = v[0] < Number.POSITIVE_INFINITY || v[1] < Number.POSITIVE_INFINITY
+  if (breakable && !hasComponent(world, e, c.JointBreakable)) addComponent(world, e, c.JointBreakable)
+  else if (!breakable && hasComponent(world, e, c.JointBreakable)) removeComponent(world, e, c.JointBreakable)
+}
+
+/**
+ * Change when joint e (any type) breaks: `breakForce` (N) and `breakTorque` (N·m), those left
+ * out keeping their values, Infinity for never. Between steps or from a hook inside one (the
+ * step's break check then uses the new limits if it has not run yet).
+ * @param {PhysicsWorld} world @param {number} e joint entity @param {BreakOptions} o
+ */
+export function setJointBreak(world, e, o) {
+  const where = 'setJointBreak'
+  checkWorld(where, world)
+  const id = entityId(world, where, 'e', e, 'joint')
+  const J = world.components.Joint
+  if (!hasComponent(world, id, J))
+    throw new Error(`${where}: e must be a joint entity, got ${show(e)} (not a joint)`)
+  checkOptions(where, o, BREAK_OPTIONS)
+  writeBreak(world, id, breakLimits(where, o, J.breakForce[id], J.breakTorque[id]))
+}
+
+/**
  * Distance joint: keeps the anchors `length` apart (default: their current distance). hertz 0
  * (the default) makes it rigid (a rod); hertz > 0 makes it a damped spring solved implicitly on
  * the solver (stable at any stiffness, unlike a force spring), with dampingRatio ζ (default 0.7).
@@ -170,7 +236,7 @@ function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
  * origin (localAnchorA, localAnchorB), or left out (the body's origin). a or b may be 0, the
  * world. The two bodies do not collide unless `collideConnected` is true (default false).
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, length?: number, hertz?: number, dampingRatio?: number, collideConnected?: boolean }} o
+ * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, length?: number, hertz?: number, dampingRatio?: number, collideConnected?: boolean } & BreakOptions} o
  * @returns {number} joint entity
  */
 export function spawnDistanceJoint(world, o) {
@@ -187,6 +253,7 @@ export function spawnDistanceJoint(world, o) {
     'hertz',
     'dampingRatio',
     'collideConnected',
+    ...BREAK_OPTIONS,
   ])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
@@ -203,7 +270,7 @@ export function spawnDistanceJoint(world, o) {
  * `collideConnected` is false (default true: a string does not keep things apart). Anchors as for
  * spawnDistanceJoint (world, local from the body's origin, or the origin).
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, length?: number, collideConnected?: boolean }} o
+ * @param {{ a: number, b: number, anchorA?: {x: number, y: number}, anchorB?: {x: number, y: number}, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, length?: number, collideConnected?: boolean } & BreakOptions} o
  * @returns {number} joint entity
  */
 export function spawnRopeJoint(world, o) {
@@ -218,6 +285,7 @@ export function spawnRopeJoint(world, o) {
     'localAnchorB',
     'length',
     'collideConnected',
+    ...BREAK_OPTIONS,
   ])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
@@ -231,7 +299,12 @@ export function spawnRopeJoint(world, o) {
     b,
     A.w,
     B.w,
-    { length: o.length, collideConnected: o.collideConnected ?? true },
+    {
+      length: o.length,
+      collideConnected: o.collideConnected ?? true,
+      breakForce: o.breakForce,
+      breakTorque: o.breakTorque,
+    },
     A.l,
     B.l,
   )
@@ -329,19 +402,23 @@ function writeRevolute(world, e, v) {
  *   with `dampingRatio` (default 0.7), the distance joint's soft spring.
  * setRevoluteJoint changes them while it runs; jointMotorTorque reads the motor's torque.
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, x: number, y: number, collideConnected?: boolean } & RevoluteOptions} o
+ * @param {{ a: number, b: number, x: number, y: number, collideConnected?: boolean } & RevoluteOptions & BreakOptions} o
  * @returns {number}
  */
 export function spawnRevoluteJoint(world, o) {
   const where = 'spawnRevoluteJoint'
   checkWorld(where, world)
-  checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected', ...REVOLUTE_OPTIONS])
+  checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected', ...REVOLUTE_OPTIONS, ...BREAK_OPTIONS])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
   const p = /** @type {[number, number]} */ ([coord(where, 'x', o.x), coord(where, 'y', o.y)])
   const v = revoluteOptions(world, where, o, 0)
   // the pin itself stays rigid: its hertz and dampingRatio are the spring's (Joint.springHertz)
-  const e = writeJoint(world, where, JOINT_REVOLUTE, a, b, p, p, { collideConnected: o.collideConnected })
+  const e = writeJoint(world, where, JOINT_REVOLUTE, a, b, p, p, {
+    collideConnected: o.collideConnected,
+    breakForce: o.breakForce,
+    breakTorque: o.breakTorque,
+  })
   writeRevolute(world, e, v)
   return e
 }
@@ -386,13 +463,13 @@ export function jointMotorTorque(world, e) {
  * at the world point (x, y) (default: b's origin, bodyPose; a or b may be 0, the world). They do
  * not collide unless `collideConnected` is true (default false).
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, x?: number, y?: number, collideConnected?: boolean }} o
+ * @param {{ a: number, b: number, x?: number, y?: number, collideConnected?: boolean } & BreakOptions} o
  * @returns {number}
  */
 export function spawnWeldJoint(world, o) {
   const where = 'spawnWeldJoint'
   checkWorld(where, world)
-  checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected'])
+  checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected', ...BREAK_OPTIONS])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
   const [bx, by] = origin(world, b)
@@ -406,13 +483,13 @@ export function spawnWeldJoint(world, o) {
  * and a force limit (default 1000·m·g, as in Box2D's samples; g is |gravity|, 9.81 m/s² in a
  * world without gravity). It never stops b colliding with anything.
  * @param {PhysicsWorld} world
- * @param {{ b: number, x: number, y: number, anchor?: {x: number, y: number}, hertz?: number, dampingRatio?: number, maxForce?: number }} o
+ * @param {{ b: number, x: number, y: number, anchor?: {x: number, y: number}, hertz?: number, dampingRatio?: number, maxForce?: number } & BreakOptions} o
  * @returns {number}
  */
 export function spawnPointerJoint(world, o) {
   const where = 'spawnPointerJoint'
   checkWorld(where, world)
-  checkOptions(where, o, ['b', 'x', 'y', 'anchor', 'hertz', 'dampingRatio', 'maxForce'])
+  checkOptions(where, o, ['b', 'x', 'y', 'anchor', 'hertz', 'dampingRatio', 'maxForce', ...BREAK_OPTIONS])
   const b = bodyOrWorld(world, where, 'b', o.b)
   if (b === 0) throw new Error(`${where}: b must be a body, got 0`)
   const p = /** @type {[number, number]} */ ([coord(where, 'x', o.x), coord(where, 'y', o.y)])
@@ -426,7 +503,141 @@ export function spawnPointerJoint(world, o) {
     dampingRatio: o.dampingRatio ?? 0.7,
     maxForce: o.maxForce ?? 1000 * m * g,
     collideConnected: true,
+    breakForce: o.breakForce,
+    breakTorque: o.breakTorque,
   })
+}
+
+/** A motor joint's options that setMotorJoint changes. */
+const MOTOR_OPTIONS = /** @type {const} */ ([
+  'linearOffset',
+  'angularOffset',
+  'maxForce',
+  'maxTorque',
+  'correctionFactor',
+])
+
+/**
+ * @typedef {{ linearOffset?: {x: number, y: number}, angularOffset?: number, maxForce?: number,
+ *   maxTorque?: number, correctionFactor?: number }} MotorOptions
+ */
+
+/**
+ * The motor options o over motor joint e's current ones (e = 0: spawning, with the defaults
+ * given), validated, nothing written yet.
+ * @param {string} where @param {MotorOptions} o @param {{ lx: number, ly: number, angle: number,
+ *   maxForce: number, maxTorque: number, correctionFactor: number }} was
+ */
+function motorOptions(where, o, was) {
+  const [lx, ly] =
+    o.linearOffset === undefined ? [was.lx, was.ly] : point(where, 'linearOffset', o.linearOffset)
+  return {
+    lx,
+    ly,
+    angle:
+      o.angularOffset === undefined
+        ? was.angle
+        : num(where, 'angularOffset', o.angularOffset, -MAX_ANGLE, MAX_ANGLE),
+    maxForce:
+      o.maxForce === undefined ? was.maxForce : nonNegative(where, 'maxForce', o.maxForce, MAX_APPLIED),
+    maxTorque:
+      o.maxTorque === undefined ? was.maxTorque : nonNegative(where, 'maxTorque', o.maxTorque, MAX_APPLIED),
+    correctionFactor:
+      o.correctionFactor === undefined
+        ? was.correctionFactor
+        : nonNegative(where, 'correctionFactor', o.correctionFactor, 1),
+  }
+}
+
+/**
+ * @param {PhysicsWorld} world @param {number} e @param {ReturnType<typeof motorOptions>} v
+ */
+function writeMotor(world, e, v) {
+  const J = world.components.Joint
+  J.localAx[e] = v.lx
+  J.localAy[e] = v.ly
+  J.referenceAngle[e] = v.angle
+  J.maxForce[e] = v.maxForce
+  J.maxMotorTorque[e] = v.maxTorque
+  J.correctionFactor[e] = v.correctionFactor
+}
+
+/**
+ * Motor joint (Box2D v3's): drives body b's pose relative to body a (or the world, a = 0)
+ * towards `linearOffset` (b's origin in a's frame, from a's origin; default where it is now)
+ * and `angularOffset` (θ_b − θ_a, rad, default the current one; the error is taken the short
+ * way round, in (−π, π]), with at most `maxForce` (N) and `maxTorque` (N·m), both default 0:
+ * give them. Each substep it asks for the relative velocity that closes `correctionFactor`
+ * (0..1, default 0.3) of the pose error, and gets it as far as the limits allow
+ * (src/solver/motor-joint.js). With correctionFactor 0 it only resists relative motion: to the
+ * world, top-down friction (a body sliding at v slows at maxForce/m until it stops, and spins
+ * down at maxTorque/I). setMotorJoint moves the target while it runs (a body that follows a
+ * point: set linearOffset each step). They do not collide unless `collideConnected` is true.
+ * @param {PhysicsWorld} world
+ * @param {{ a: number, b: number, collideConnected?: boolean } & MotorOptions & BreakOptions} o
+ * @returns {number} joint entity
+ */
+export function spawnMotorJoint(world, o) {
+  const where = 'spawnMotorJoint'
+  checkWorld(where, world)
+  checkOptions(where, o, ['a', 'b', 'collideConnected', ...MOTOR_OPTIONS, ...BREAK_OPTIONS])
+  const a = bodyOrWorld(world, where, 'a', o.a)
+  const b = bodyOrWorld(world, where, 'b', o.b)
+  if (b === 0) throw new Error(`${where}: b must be a body, got 0`)
+  const pb = origin(world, b)
+  const [lx, ly] = toLocal(world, a, pb[0], pb[1])
+  const ang = world.components.Angle.value
+  const v = motorOptions(where, o, {
+    lx,
+    ly,
+    angle: ang[b] - (a === 0 ? 0 : ang[a]),
+    maxForce: 0,
+    maxTorque: 0,
+    correctionFactor: 0.3,
+  })
+  const pa = frameToWorld(world.components, a, v.lx, v.ly, { x: 0, y: 0 })
+  const e = writeJoint(
+    world,
+    where,
+    JOINT_MOTOR,
+    a,
+    b,
+    [pa.x, pa.y],
+    pb,
+    { collideConnected: o.collideConnected, breakForce: o.breakForce, breakTorque: o.breakTorque },
+    [v.lx, v.ly],
+    [0, 0],
+  )
+  writeMotor(world, e, v)
+  return e
+}
+
+/**
+ * Change a motor joint's target or limits (the options of spawnMotorJoint; those left out keep
+ * their values), e.g. `setMotorJoint(world, j, { linearOffset: target })` each step to make b
+ * follow a moving point. Wakes its bodies; the accumulated impulses stay (warm start). Between
+ * steps or from a hook inside one; it takes effect from the next step.
+ * @param {PhysicsWorld} world @param {number} e motor joint entity @param {MotorOptions} o
+ */
+export function setMotorJoint(world, e, o) {
+  const where = 'setMotorJoint'
+  checkWorld(where, world)
+  const id = entityId(world, where, 'e', e, 'joint')
+  const J = world.components.Joint
+  if (!hasComponent(world, id, J) || J.type[id] !== JOINT_MOTOR)
+    throw new Error(`${where}: e must be a motor joint entity, got ${show(e)} (not a motor joint)`)
+  checkOptions(where, o, MOTOR_OPTIONS)
+  const v = motorOptions(where, o, {
+    lx: J.localAx[id],
+    ly: J.localAy[id],
+    angle: J.referenceAngle[id],
+    maxForce: J.maxForce[id],
+    maxTorque: J.maxMotorTorque[id],
+    correctionFactor: J.correctionFactor[id],
+  })
+  writeMotor(world, id, v)
+  if (J.a[id] !== 0) wakeBody(world, J.a[id])
+  if (J.b[id] !== 0) wakeBody(world, J.b[id])
 }
 
 /**
@@ -455,7 +666,8 @@ export function removeJoint(world, e) {
  * (Box2D v3's joint reaction force). For a distance joint it acts along the axis between its
  * anchors; for a revolute, weld or pointer joint it is the pin force. A weld's torque is
  * `torque`, N·m; a revolute joint's is that of its motor, spring and limits together (the
- * motor's alone: jointMotorTorque). A joint asleep keeps the force it had when it fell asleep.
+ * motor's alone: jointMotorTorque); a motor joint's are its linear force (at b's origin) and its
+ * torque. A joint asleep keeps the force it had when it fell asleep.
  * @param {PhysicsWorld} world
  * @param {number} e joint entity
  * @param {{ x: number, y: number, torque: number }} [out] object to fill and return

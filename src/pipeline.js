@@ -100,14 +100,20 @@ const STAGES_AFTER = Object.freeze(['restitution', 'storeImpulses'])
  *   return false while the other body is below the platform's top or moving up.
  * - sleep(world, eid): the game asked for body eid to sleep now (src/control.js putToSleep; the
  *   sleep system puts its whole island to sleep).
+ * - jointBreak(world, joint, a, b, force, torque): joint (between bodies a and b, 0 the world)
+ *   broke this step: its reaction, force N and torque N·m, passed its breakForce or breakTorque
+ *   (src/solver/joint-break.js). Called after the substeps, with the step locked: the joint is
+ *   removed at the step's end, as is whatever the hook removes (src/structure.js). The same
+ *   breaks are listed in world.events.jointBreak after the step.
  * @typedef {object} Hooks
  * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [wake]
  * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [bodyRemoved]
  * @property {(world: import('./world.js').PhysicsWorld, a: number, b: number, manifold: number) => void} [stickyTouch]
  * @property {(world: import('./world.js').PhysicsWorld, eid: number) => void} [sleep]
  * @property {(world: import('./world.js').PhysicsWorld, a: number, b: number, nx: number, ny: number, separation: number, shapeA: number, shapeB: number) => boolean} [preSolve]
+ * @property {(world: import('./world.js').PhysicsWorld, joint: number, a: number, b: number, force: number, torque: number) => void} [jointBreak]
  */
-const HOOK_NAMES = Object.freeze(['wake', 'bodyRemoved', 'stickyTouch', 'sleep', 'preSolve'])
+const HOOK_NAMES = Object.freeze(['wake', 'bodyRemoved', 'stickyTouch', 'sleep', 'preSolve', 'jointBreak'])
 
 /**
  * @typedef {(world: import('./world.js').PhysicsWorld, h: number) => void} RunFn  h = dt for once-per-step phases, dt/substeps for every Substep stage
@@ -214,7 +220,7 @@ export function defineSystem(spec) {
  *   [dt, h, null]: a generic array holds its numbers boxed, so passing one allocates nothing (a
  *   double passed to a call V8 does not inline, as every task call is, is boxed at each call:
  *   16 B a call, about 50 calls a step); runSchedule refreshes them when the settings change
- * @property {{ wake: NonNullable<Hooks['wake']>[], bodyRemoved: NonNullable<Hooks['bodyRemoved']>[], stickyTouch: NonNullable<Hooks['stickyTouch']>[], sleep: NonNullable<Hooks['sleep']>[], preSolve: NonNullable<Hooks['preSolve']>[] }} hooks
+ * @property {{ wake: NonNullable<Hooks['wake']>[], bodyRemoved: NonNullable<Hooks['bodyRemoved']>[], stickyTouch: NonNullable<Hooks['stickyTouch']>[], sleep: NonNullable<Hooks['sleep']>[], preSolve: NonNullable<Hooks['preSolve']>[], jointBreak: NonNullable<Hooks['jointBreak']>[] }} hooks
  */
 
 /**
@@ -287,13 +293,14 @@ function pipelineAs(where, systems) {
     once('events', phases.events),
   ].filter((seg) => seg.tasks.length > 0)
   /** @type {Pipeline['hooks']} */
-  const hooks = { wake: [], bodyRemoved: [], stickyTouch: [], sleep: [], preSolve: [] }
+  const hooks = { wake: [], bodyRemoved: [], stickyTouch: [], sleep: [], preSolve: [], jointBreak: [] }
   for (const s of systems) {
     if (s.hooks?.wake) hooks.wake.push(s.hooks.wake)
     if (s.hooks?.bodyRemoved) hooks.bodyRemoved.push(s.hooks.bodyRemoved)
     if (s.hooks?.stickyTouch) hooks.stickyTouch.push(s.hooks.stickyTouch)
     if (s.hooks?.sleep) hooks.sleep.push(s.hooks.sleep)
     if (s.hooks?.preSolve) hooks.preSolve.push(s.hooks.preSolve)
+    if (s.hooks?.jointBreak) hooks.jointBreak.push(s.hooks.jointBreak)
   }
   return { systems: Object.freeze([...systems]), phases, schedule, hooks, lengths: [0, 0, null] }
 }

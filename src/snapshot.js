@@ -29,7 +29,7 @@ import { $internal, addComponent, commitRemovals } from 'bitecs'
 import { actionsState } from './actions.js'
 import { appearanceState } from './appearance.js'
 import { createContactStore, MANIFOLD_FIELDS, POINT_FIELDS } from './collision/contact-store.js'
-import { EVENT_FIELDS, eventList } from './collision/events.js'
+import { EVENT_FIELDS, JOINT_BREAK_FIELDS, eventList, jointBreakList } from './collision/events.js'
 import { attachPipelineAs } from './pipeline.js'
 import { paramsOf } from './scene.js'
 import { resolveSettings } from './settings.js'
@@ -49,7 +49,7 @@ import {
 import { createPhysicsWorld } from './world.js'
 import { checkWorld } from './validate.js'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
-import { JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_ROPE } from '../components/joint.js'
+import { JOINT_DISTANCE, JOINT_MOTOR, JOINT_REVOLUTE, JOINT_ROPE } from '../components/joint.js'
 import { MAX_POLYGON_VERTICES } from './math/polygon.js'
 
 export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
@@ -58,7 +58,9 @@ export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 4: systems own their state (under systems.<name>), the appearance and actions modules, the scene
 // 5: ropes mark their pins and tethers
 // 6: revolute joints' motors, limits and springs (Joint.revolute, motorSpeed, … upperImpulse)
-export const SNAPSHOT_VERSION = 6
+// 7: motor joints (Joint.correctionFactor), breakable joints (Joint.breakForce, breakTorque, the
+//    JointBreakable tag, the breakable query, events.jointBreak)
+export const SNAPSHOT_VERSION = 7
 
 /** Why each older version is refused (restore's error names it). */
 const OLD_VERSIONS = Object.freeze({
@@ -67,6 +69,7 @@ const OLD_VERSIONS = Object.freeze({
   3: 'a snapshot from bitphys before systems owned their state: it keeps the broad phase, sleep and drag in a layout of its own and has no sprites, labels, actions or scene',
   4: 'a snapshot from bitphys before ropes marked their pins and tethers (Joint.rope, ropeLo, ropeHi: cutting a rope removes the tethers across the cut)',
   5: 'a snapshot from bitphys before revolute joints had motors, limits and springs (Joint.revolute, motorSpeed, maxMotorTorque, lowerAngle, upperAngle, springHertz, springDampingRatio and their impulses)',
+  6: 'before issue 30 items 2–7 (prismatic, wheel, motor joints, breakable joints, chains, per-part filters)',
 })
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -110,6 +113,11 @@ function packEvents(ev) {
     for (const f of EVENT_FIELDS) o[f] = pack(l[f], l.count)
     out[kind] = o
   }
+  const l = ev.jointBreak
+  /** @type {Record<string, unknown>} */
+  const jb = { count: l.count }
+  for (const f of JOINT_BREAK_FIELDS) jb[f] = pack(l[f], l.count)
+  out.jointBreak = jb
   return out
 }
 
@@ -117,7 +125,16 @@ function packEvents(ev) {
  * @param {string} where @param {unknown} v @param {import('./collision/events.js').Events} ev
  */
 function unpackEvents(where, v, ev) {
-  const o = record(where, v, EVENT_KINDS)
+  const o = record(where, v, [...EVENT_KINDS, 'jointBreak'])
+  const w = `${where}.jointBreak`
+  const l = record(w, o.jointBreak, ['count', ...JOINT_BREAK_FIELDS])
+  const n = int(`${w}.count`, l.count, 0, MAX_COUNT)
+  let size = ev.jointBreak.joint.length
+  while (size < n) size *= 2
+  const fresh = jointBreakList(size)
+  fresh.count = n
+  for (const f of JOINT_BREAK_FIELDS) unpackInto(`${w}.${f}`, l[f], fresh[f], n)
+  ev.jointBreak = fresh
   for (const kind of EVENT_KINDS) {
     const w = `${where}.${kind}`
     const l = record(w, o[kind], ['count', ...EVENT_FIELDS])
@@ -490,6 +507,9 @@ function restoreShapes(W, world, v, { liveId }) {
  * range; joints are of a known type. Throws naming the field, the entity and the value.
  * @param {string} W @param {PhysicsWorld} world
  */
+/** Fields where +Infinity is a value (a joint that never breaks); checkBreak checks them. */
+const UNBOUNDED = new Set(['Joint.breakForce', 'Joint.breakTorque'])
+
 function checkRunnable(W, world) {
   const ctx = /** @type {any} */ (world)[$internal]
   const cap = world.settings.capacity
@@ -508,7 +528,7 @@ function checkRunnable(W, world) {
         const k = a.length / cap
         for (let j = 0; j < k; j++) {
           const v = a[e * k + j]
-          if (!Number.isFinite(v))
+          if (!Number.isFinite(v) && !(v === Number.POSITIVE_INFINITY && UNBOUNDED.has(`${name}.${f}`)))
             throw new Error(
               `${W}: components.${name}.fields.${f} of entity ${e} must be a finite number, got ${v}`,
             )
@@ -579,15 +599,16 @@ function checkRunnable(W, world) {
   const J = c.Joint
   for (const j of world.q.joints.dense) {
     const t = J.type[j]
-    if (t < JOINT_DISTANCE || t > JOINT_ROPE)
+    if ((t < JOINT_DISTANCE || t > JOINT_ROPE) && t !== JOINT_MOTOR)
       throw new Error(
-        `${W}: components.Joint.type of joint ${j} must be in ${JOINT_DISTANCE}..${JOINT_ROPE}, got ${t}`,
+        `${W}: components.Joint.type of joint ${j} must be in ${JOINT_DISTANCE}..${JOINT_ROPE} or ${JOINT_MOTOR}, got ${t}`,
       )
     if (!(J.hertz[j] >= 0) || !(J.dampingRatio[j] >= 0) || !(J.maxForce[j] >= 0) || !(J.length[j] >= 0))
       throw new Error(
         `${W}: components.Joint of joint ${j}: length, hertz, dampingRatio and maxForce must be >= 0`,
       )
     checkRevolute(W, J, j)
+    checkBreak(W, world, J, j)
   }
   const Sp = c.Spring
   for (const s of world.q.springs.dense)
@@ -619,6 +640,30 @@ function checkRevolute(W, J, j) {
   if (!(J.lowerImpulse[j] >= 0) || !(J.upperImpulse[j] >= 0))
     throw new Error(
       `${W}: components.Joint of joint ${j}: lowerImpulse and upperImpulse must be >= 0, got ${J.lowerImpulse[j]} and ${J.upperImpulse[j]}`,
+    )
+}
+
+/**
+ * A joint's break limits (>= 0, Infinity: never) agree with its JointBreakable tag, and a motor
+ * joint's correctionFactor is in 0..1 (0 on any other joint).
+ * @param {string} W @param {PhysicsWorld} world @param {PhysicsWorld['components']['Joint']} J @param {number} j
+ */
+function checkBreak(W, world, J, j) {
+  const f = J.breakForce[j],
+    t = J.breakTorque[j]
+  if (!(f >= 0) || !(t >= 0))
+    throw new Error(
+      `${W}: components.Joint of joint ${j}: breakForce and breakTorque must be >= 0 (Infinity: never), got ${f} and ${t}`,
+    )
+  const finite = f < Number.POSITIVE_INFINITY || t < Number.POSITIVE_INFINITY
+  if (finite !== world.q.breakable.has(j))
+    throw new Error(
+      `${W}: components.JointBreakable must list joint ${j} exactly when its breakForce or breakTorque is finite, got ${f} and ${t} ${finite ? 'without' : 'with'} the tag`,
+    )
+  const cf = J.correctionFactor[j]
+  if (!(cf >= 0 && cf <= 1) || (J.type[j] !== JOINT_MOTOR && cf !== 0))
+    throw new Error(
+      `${W}: components.Joint.correctionFactor of joint ${j} must be in 0..1 on a motor joint and 0 on any other, got ${cf} on type ${J.type[j]}`,
     )
 }
 

@@ -166,6 +166,7 @@ export function createPhysicsWorld(options = {}) {
     pendulums: live([c.Pendulum]),
     springs: live([c.Spring]),
     joints: live([c.Joint]),
+    breakable: live([c.Joint, c.JointBreakable]),
     sensors: live([c.Sensor]),
     sticky: live([c.Sticky]),
     bullets: live([c.Bullet]),
@@ -182,7 +183,7 @@ export function createPhysicsWorld(options = {}) {
  * The live queries every world registers (bitECS 0.4 queries: .dense is the current id list,
  * .has(e) a membership test).
  * @typedef {{ bodies: Query, dynamic: Query, awake: Query, kinematic: Query, colliders: Query,
- *   pendulums: Query, springs: Query, joints: Query, sensors: Query, sticky: Query, bullets: Query,
+ *   pendulums: Query, springs: Query, joints: Query, breakable: Query, sensors: Query, sticky: Query, bullets: Query,
  *   sleeping: Query, keepAwake: Query, parts: Query, compounds: Query }} Queries
  * bitECS's default sparse set keeps `dense` as a plain array (the typed-array variant is opt-in).
  * The engine's view of a bitECS query (what it reads; the query's bookkeeping stays bitECS's):

@@ -1,5 +1,6 @@
 import {
   JOINT_DISTANCE,
+  JOINT_MOTOR,
   JOINT_POINTER,
   JOINT_REVOLUTE,
   JOINT_ROPE,
@@ -11,6 +12,8 @@ import {
 import { spawnWeldJoint } from '../src/joints.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
+import { solveMotor, writeMotorRow } from '../src/solver/motor-joint.js'
+import { breakJoints, clearJointBreaks } from '../src/solver/joint-break.js'
 
 /**
  * Joints on the soft-step solver (Box2D v3's joint solver): distance (rigid rod or implicit
@@ -117,8 +120,9 @@ function jointSolverShape(world) {
 /** @typedef {import('../src/world.js').PhysicsWorld} PW */
 
 // Row fields (doubles per joint). Anchors and the centre offset are world-frame at step start.
-const ROW = 22
-const RAX = 0,
+// (exported for the joint types solved in files of their own: src/solver/motor-joint.js)
+export const ROW = 22
+export const RAX = 0,
   RAY = 1,
   RBX = 2,
   RBY = 3,
@@ -416,6 +420,8 @@ function writeJointRows(
         : Number.POSITIVE_INFINITY
     rows[o + TREE] = 0
     if (type === JOINT_REVOLUTE && J.revolute[e] !== 0) writeAngularRow(R, J, e, n - 1, warm, h)
+    else if (type === JOINT_MOTOR)
+      writeMotorRow(rows, o, J.correctionFactor[e], J.maxForce[e], J.maxMotorTorque[e], h)
   }
   return n
 }
@@ -492,7 +498,8 @@ function sumStiffness(J, ents, ab, im, kSum, S, h, n) {
   for (let r = 0; r < n; r++) {
     const f0 = Math.min(S.jointHertz, 0.25 / h)
     const e = ents[r]
-    if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER) continue
+    // the pointer and motor joints are bounded forces, not rigid constraints
+    if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER || J.type[e] === JOINT_MOTOR) continue
     const a = ab[2 * r],
       b = ab[2 * r + 1]
     const mSum = im[a] + im[b]
@@ -517,7 +524,8 @@ function scaleStiffness(J, ents, ab, im, kSum, rows, S, h, n) {
     const f0 = Math.min(S.jointHertz, 0.25 / h)
     const lim = (JOINT_BUDGET / h) * (JOINT_BUDGET / h)
     const e = ents[r]
-    if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER) continue
+    // the pointer and motor joints are bounded forces, not rigid constraints
+    if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER || J.type[e] === JOINT_MOTOR) continue
     const a = ab[2 * r],
       b = ab[2 * r + 1]
     let sc = 1
@@ -529,13 +537,16 @@ function scaleStiffness(J, ents, ab, im, kSum, rows, S, h, n) {
 
 /**
  * After the substeps: the accumulated impulses back to the Joint store (next step's warm start,
- * snapshots).
+ * snapshots), then the break check on them (src/solver/joint-break.js: the breakable joints
+ * whose reaction passed their limit raise jointBreak and are removed at the step's end).
  * @param {import('../src/world.js').PhysicsWorld} world
  */
 function storeJointImpulses(world) {
   const R = jointSolverShape(world)
   storeJointRows(world.components.Joint, R.rows, R.ents, R.activeCount)
   if (R.xCount > 0) storeAngularRows(world.components.Joint, R.xrows, R.xList, R.ents, R.xCount)
+  clearJointBreaks(world)
+  if (world.q.breakable.dense.length > 0) breakJoints(world)
 }
 
 /**
@@ -640,6 +651,7 @@ function solveAll(world, h, useBias) {
       else relaxPoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld)
     } else if (t === JOINT_POINTER) solvePointer(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h)
     else if (t === JOINT_ROPE) solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias)
+    else if (t === JOINT_MOTOR) solveMotor(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1)
   }
 }
 

@@ -67,6 +67,7 @@ function fixture() {
   })
   const joint = spawnDistanceJoint(world, { a: box, b: ball })
   const spring = spawnSpring(world, { a: ball, b: cap, k: 10 })
+  const motor = api.spawnMotorJoint(world, { a: 0, b: cap, maxForce: 5, maxTorque: 1 })
   const rope = spawnRope(world, { from: { x: 6, y: 0 }, to: { x: 7, y: 0 }, segments: 2 })
   const character = spawnCharacter(world, { x: -5, y: 3 })
   const gone = spawnCircle(world, { x: 9, y: 0, radius: 0.1 })
@@ -74,7 +75,22 @@ function fixture() {
   removeBody(world, gone)
   step(world)
   const part = api.shapesOf(world, compound)[0]
-  return { world, ground, box, ball, cap, compound, joint, spring, rope, character, gone, goneHandle, part }
+  return {
+    world,
+    ground,
+    box,
+    ball,
+    cap,
+    compound,
+    joint,
+    motor,
+    spring,
+    rope,
+    character,
+    gone,
+    goneHandle,
+    part,
+  }
 }
 
 /** @typedef {ReturnType<typeof fixture>} Fix */
@@ -136,6 +152,15 @@ const VALID = {
     { enableMotor: true, motorSpeed: 1, maxMotorTorque: 2, enableLimit: true, lowerAngle: -1, upperAngle: 1 },
   ],
   jointMotorTorque: (f) => [f.world, f.joint],
+  spawnMotorJoint: (f) => [
+    { a: f.box, b: f.ball, linearOffset: { x: 1, y: 0 }, angularOffset: 0.5, maxForce: 20, maxTorque: 5 },
+  ],
+  setMotorJoint: (f) => [
+    f.world,
+    f.motor,
+    { linearOffset: { x: 0.5, y: 1 }, maxForce: 10, correctionFactor: 0.5 },
+  ],
+  setJointBreak: (f) => [f.world, f.joint, { breakForce: 50, breakTorque: 20 }],
   spawnCompound: () => [{ x: 1, y: 1, shapes: [{ type: 'circle', radius: 0.2 }] }],
   spawnConcave: () => [{ x: 1, y: 1, vertices: [0, 0, 2, 0, 2, 2, 1, 1, 0, 2] }],
   shapesOf: (f) => [f.world, f.compound],

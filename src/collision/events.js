@@ -53,10 +53,63 @@ export function eventList(n) {
  * @returns {Events}
  */
 export function createEvents(n) {
-  return { begin: eventList(n), end: eventList(n), sensorBegin: eventList(n), sensorEnd: eventList(n) }
+  return {
+    begin: eventList(n),
+    end: eventList(n),
+    sensorBegin: eventList(n),
+    sensorEnd: eventList(n),
+    jointBreak: jointBreakList(n),
+  }
 }
 
-/** @typedef {{ begin: EventList, end: EventList, sensorBegin: EventList, sensorEnd: EventList }} Events */
+/**
+ * @typedef {{ begin: EventList, end: EventList, sensorBegin: EventList, sensorEnd: EventList,
+ *   jointBreak: JointBreakList }} Events
+ */
+
+/**
+ * The joints that broke in the last step (src/solver/joint-break.js writes it after the
+ * substeps; the same list is rewritten every step the joint solver runs): joint (its id, already
+ * removed when step() returns), a, b (its bodies, 0 for the world), force (N) and torque (N·m),
+ * the magnitudes of the reaction (jointForce) that passed its breakForce or breakTorque.
+ * @param {number} n capacity
+ */
+export function jointBreakList(n) {
+  return {
+    count: 0,
+    joint: new Int32Array(n),
+    a: new Int32Array(n),
+    b: new Int32Array(n),
+    force: new Float64Array(n),
+    torque: new Float64Array(n),
+  }
+}
+
+/** @typedef {ReturnType<typeof jointBreakList>} JointBreakList */
+
+/** The jointBreak list's arrays (snapshots). */
+export const JOINT_BREAK_FIELDS = /** @type {const} */ (['joint', 'a', 'b', 'force', 'torque'])
+
+/**
+ * Append a jointBreak event, doubling the list when full.
+ * @param {Events} ev @param {number} joint @param {number} a @param {number} b
+ * @param {number} force N @param {number} torque N·m
+ */
+export function pushJointBreak(ev, joint, a, b, force, torque) {
+  let l = ev.jointBreak
+  if (l.count === l.joint.length) {
+    const bigger = jointBreakList(2 * l.joint.length)
+    for (const f of JOINT_BREAK_FIELDS) /** @type {any} */ (bigger[f]).set(l[f])
+    bigger.count = l.count
+    l = ev.jointBreak = bigger
+  }
+  const k = l.count++
+  l.joint[k] = joint
+  l.a[k] = a
+  l.b[k] = b
+  l.force[k] = force
+  l.torque[k] = torque
+}
 
 /**
  * Sensor overlap bookkeeping kept between steps: pair key → last step seen overlapping, and

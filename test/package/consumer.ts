@@ -143,6 +143,9 @@ export type NoAny = [
       CompoundOptions: T.CompoundOptions
       RopeOptions: T.RopeOptions
       RopeEnd: T.RopeEnd
+      MotorOptions: T.MotorOptions
+      BreakOptions: T.BreakOptions
+      JointBreakList: T.JointBreakList
       Material: T.Material
       CharacterOptions: T.CharacterOptions
       QueryOptions: T.QueryOptions
