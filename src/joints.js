@@ -6,7 +6,7 @@
  * the body's origin (its centre of mass for a body with its own shape). Body id 0 is the world
  * (a fixed anchor).
  */
-import { addComponent, hasComponent, removeComponent } from 'bitecs'
+import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bitecs'
 import {
   JOINT_DISTANCE,
   JOINT_MOTOR,
@@ -208,7 +208,12 @@ function writeBreak(world, e, v) {
   c.Joint.breakTorque[e] = v[1]
   const breakable = v[0] < Number.POSITIVE_INFINITY || v[1] < Number.POSITIVE_INFINITY
   if (breakable && !hasComponent(world, e, c.JointBreakable)) addComponent(world, e, c.JointBreakable)
-  else if (!breakable && hasComponent(world, e, c.JointBreakable)) removeComponent(world, e, c.JointBreakable)
+  else if (!breakable && hasComponent(world, e, c.JointBreakable)) {
+    removeComponent(world, e, c.JointBreakable)
+    // the breakable query drops it now between steps; inside one at the next step's start (a
+    // joint left in it meanwhile has infinite limits and does not break)
+    if (!isLocked(world)) commitRemovals(world)
+  }
 }
 
 /**

@@ -241,7 +241,8 @@ function prepareJoints(world, h) {
   const R = jointSolverShape(world)
   const ids = world.q.joints.dense
   if (ids.length === 0) {
-    R.activeCount = R.segCount = 0
+    // the last joint gone: nothing of last step's may be solved (its weld tree, angular rows)
+    R.activeCount = R.segCount = R.xCount = R.trees.nodeCount = 0
     return
   }
   const js = R.jointSoft
