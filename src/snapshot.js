@@ -499,17 +499,17 @@ function restoreShapes(W, world, v, { liveId }) {
   }
 }
 
+/** Fields where +Infinity is a value (a joint that never breaks); checkBreak checks them. */
+const UNBOUNDED = new Set(['Joint.breakForce', 'Joint.breakTorque'])
+
 /**
  * What the engine can run (a tampered snapshot must not restore into a world whose next step
  * throws or lets a body fall through the floor): every floating-point field of every component an
  * entity has is finite, as are the polygon pool's vertices and normals; every shape's type is one
- * the narrow phase knows and matches the geometry component it has; sizes and masses are in
- * range; joints are of a known type. Throws naming the field, the entity and the value.
+ * the narrow phase knows and matches the geometry component it has (a break limit may also be
+ * +Infinity: never); sizes and masses are in range; joints are of a known type. Throws naming the field, the entity and the value.
  * @param {string} W @param {PhysicsWorld} world
  */
-/** Fields where +Infinity is a value (a joint that never breaks); checkBreak checks them. */
-const UNBOUNDED = new Set(['Joint.breakForce', 'Joint.breakTorque'])
-
 function checkRunnable(W, world) {
   const ctx = /** @type {any} */ (world)[$internal]
   const cap = world.settings.capacity

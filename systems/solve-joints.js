@@ -120,9 +120,8 @@ function jointSolverShape(world) {
 /** @typedef {import('../src/world.js').PhysicsWorld} PW */
 
 // Row fields (doubles per joint). Anchors and the centre offset are world-frame at step start.
-// (exported for the joint types solved in files of their own: src/solver/motor-joint.js)
-export const ROW = 22
-export const RAX = 0,
+const ROW = 22
+const RAX = 0,
   RAY = 1,
   RBX = 2,
   RBY = 3,
@@ -147,6 +146,31 @@ export const RAX = 0,
   // field is free there, and a row of its own cost the joint grid its stride)
   MAXF = 20,
   TREE = 21
+
+/**
+ * The row layout, for the joint types solved in files of their own (src/solver/motor-joint.js
+ * reads it once a call; the loops here keep their module constants).
+ */
+export const ROW_FIELDS = Object.freeze({
+  ROW,
+  RAX,
+  RAY,
+  RBX,
+  RBY,
+  DCX,
+  DCY,
+  MA,
+  MB,
+  IA,
+  IB,
+  BR,
+  PX,
+  PY,
+  PANG,
+  LEN,
+  REF,
+  MAXF,
+})
 
 // Angular row fields (R.xrows, doubles per revolute joint with a motor, limits or a spring; a
 // joint without them has none, so the joint grid's rows and loops are as they were)
@@ -421,8 +445,7 @@ function writeJointRows(
         : Number.POSITIVE_INFINITY
     rows[o + TREE] = 0
     if (type === JOINT_REVOLUTE && J.revolute[e] !== 0) writeAngularRow(R, J, e, n - 1, warm, h)
-    else if (type === JOINT_MOTOR)
-      writeMotorRow(rows, o, J.correctionFactor[e], J.maxForce[e], J.maxMotorTorque[e], h)
+    else if (type === JOINT_MOTOR) writeMotorRow(rows, o, J, e, h)
   }
   return n
 }

@@ -386,7 +386,7 @@ describe('breakable joints', () => {
     expect(() => spawnRevoluteJoint(world, { a: 0, b, x: 0, y: 0, breakTorque: Number.NaN })).toThrow(
       /spawnRevoluteJoint: breakTorque must be a number >= 0 or Infinity \(never breaks\), got NaN/,
     )
-    expect(() => spawnDistanceJoint(world, { a: 0, b, breakForce: '5' })).toThrow(
+    expect(() => spawnDistanceJoint(world, /** @type {any} */ ({ a: 0, b, breakForce: '5' }))).toThrow(
       /spawnDistanceJoint: breakForce must be/,
     )
     expect(() => spawnRopeJoint(world, { a: 0, b, breakTorque: Number.NEGATIVE_INFINITY })).toThrow(

@@ -17,38 +17,21 @@
  * c/h in BR, maxForce·h in MAXF and maxTorque·h in LEN, fields the motor joint does not use
  * otherwise.
  */
-import {
-  BR,
-  DCX,
-  DCY,
-  IA,
-  IB,
-  LEN,
-  MA,
-  MAXF,
-  MB,
-  PANG,
-  PX,
-  PY,
-  RAX,
-  RAY,
-  RBX,
-  RBY,
-  REF,
-  ROW,
-} from '../../systems/solve-joints.js'
+import { ROW_FIELDS } from '../../systems/solve-joints.js'
 
 const TWO_PI = 2 * Math.PI
 
 /**
- * A motor joint's row fields after the common ones (systems/solve-joints.js writeJointRows).
- * @param {Float64Array} rows @param {number} o the row's offset @param {number} correction
- * @param {number} maxForce N @param {number} maxTorque N·m @param {number} h substep, s
+ * Motor joint e's row fields after the common ones (systems/solve-joints.js writeJointRows).
+ * @param {Float64Array} rows @param {number} o the row's offset
+ * @param {import('../world.js').PhysicsWorld['components']['Joint']} J @param {number} e
+ * @param {number} h substep, s
  */
-export function writeMotorRow(rows, o, correction, maxForce, maxTorque, h) {
-  rows[o + BR] = correction / h
-  rows[o + MAXF] = maxForce * h
-  rows[o + LEN] = maxTorque * h
+export function writeMotorRow(rows, o, J, e, h) {
+  const { BR, MAXF, LEN } = ROW_FIELDS
+  rows[o + BR] = J.correctionFactor[e] / h
+  rows[o + MAXF] = J.maxForce[e] * h
+  rows[o + LEN] = J.maxMotorTorque[e] * h
 }
 
 /**
@@ -58,6 +41,7 @@ export function writeMotorRow(rows, o, correction, maxForce, maxTorque, h) {
  * @param {Float64Array} dqc @param {Float64Array} dqs @param {number} r0 @param {number} r1
  */
 export function solveMotor(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1) {
+  const { ROW, RAX, RAY, RBX, RBY, DCX, DCY, MA, MB, IA, IB, BR, PX, PY, PANG, LEN, REF, MAXF } = ROW_FIELDS
   for (let r = r0; r < r1; r++) {
     const o = ROW * r
     const a = ab[2 * r],
