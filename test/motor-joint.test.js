@@ -109,7 +109,7 @@ describe('motor joint', () => {
       expect(d).toBeLessThanOrEqual(2 * R * Math.sin(th / 2) + 1e-12)
       if (i > 60) worst = Math.max(worst, Math.abs(d - lag) / lag)
     }
-    expect(lag).toBeGreaterThan(0.009) // 10.5 mm at these settings
+    expect(lag).toBeGreaterThan(0.015) // 15.8 mm at these settings
     expect(worst).toBeLessThan(0.01)
     // the angle is held at its offset (0)
     expect(Math.abs(c.Angle.value[b])).toBeLessThan(1e-9)

@@ -74,7 +74,17 @@ async function runExample(name) {
 describe('README: the "Build your own game" examples of queries, body control and contact hooks', () => {
   it('every marked example has a test here', () => {
     const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
-    expect(names.sort()).toEqual(['character', 'compound', 'control', 'hooks', 'queries', 'revolute', 'rope'])
+    expect(names.sort()).toEqual([
+      'break',
+      'character',
+      'compound',
+      'control',
+      'hooks',
+      'motor',
+      'queries',
+      'revolute',
+      'rope',
+    ])
   })
 
   it('character: walks at maxSpeed, climbs the 25 cm step, jumps v0²/2g = 2 m (within 1%), lands', async () => {
@@ -166,6 +176,32 @@ describe('README: the "Build your own game" examples of queries, body control an
     const [, deg, torque] = /** @type {RegExpExecArray} */ (m).map(Number)
     expect(Math.abs(deg - (-0.5 * 180) / Math.PI)).toBeLessThan(1)
     expect(torque).toBeCloseTo(-200, 3)
+  })
+
+  it('motor joint: the crate slides v²/(2μg) within 1 %, the cursor lags its target by the closed form within 1 %', async () => {
+    const line = await runExample('motor')
+    const m = /crate slid ([\d.]+) m \(v²\/2μg = ([\d.]+) m\), cursor ([\d.]+) mm behind its target/.exec(
+      line,
+    )
+    expect(m, line).not.toBeNull()
+    const [, slid, want, mm] = /** @type {RegExpExecArray} */ (m).map(Number)
+    expect(want).toBeCloseTo(16 / 9.81, 3)
+    expect(Math.abs(slid / want - 1)).toBeLessThan(0.01)
+    // R·q·2 sin(Ωdt/2)/|1 − q·e^(−iΩdt)|, q = 0.7⁴ (docs/physics.md, "Motor joint"): 5.27 mm
+    const q = 0.7 ** 4,
+      th = 1 / 60
+    const lag = (1000 * q * 2 * Math.sin(th / 2)) / Math.hypot(1 - q * Math.cos(th), q * Math.sin(th))
+    expect(Math.abs(mm / lag - 1)).toBeLessThan(0.01)
+  })
+
+  it('breakable joint: the chain past its 50 N breaks on the first step of the 58.9 N load and is gone', async () => {
+    const line = await runExample('break')
+    const m = /the chain broke at ([\d.]+) N in step (\d+) after the grab; alive: (true|false)/.exec(line)
+    expect(m, line).not.toBeNull()
+    const [, force, stepNo] = /** @type {RegExpExecArray} */ (m).map(Number)
+    expect(force).toBeGreaterThan(50)
+    expect(stepNo).toBe(1)
+    expect(/** @type {RegExpExecArray} */ (m)[3]).toBe('false')
   })
 
   it('rope: the hook carries the crate and the rope, (M + m_rope)·g, and the rope stretches under 1% of its 3 m', async () => {
