@@ -38,7 +38,13 @@
  */
 import { hasComponent, observe, onAdd, onRemove, registerQuery } from 'bitecs'
 import { Assets, Container, Graphics, Sprite, Text } from 'pixi.js'
-import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../../components/joint.js'
+import {
+  JOINT_DISTANCE,
+  JOINT_MOTOR,
+  JOINT_POINTER,
+  JOINT_REVOLUTE,
+  JOINT_WELD,
+} from '../../components/joint.js'
 import { defineSystem, Phase } from '../pipeline.js'
 import { warnOnce } from '../world.js'
 
@@ -402,6 +408,10 @@ function drawJoints(world, R, ov, a0, a1) {
       ov.circle(P[0], P[1], 4)
     } else if (type === JOINT_WELD) {
       ov.rect(P[0] - 3, P[1] - 3, 6, 6)
+    } else if (type === JOINT_MOTOR) {
+      // the target (b's origin's goal, a point of a's frame) and b's origin
+      ov.moveTo(P[0], P[1]).lineTo(P[2], P[3])
+      ov.rect(P[0] - 2.5, P[1] - 2.5, 5, 5)
     }
   }
   ov.stroke({ width: ROD_WIDTH, color: 0xb0bec5, alpha: 0.95 })
