@@ -26,6 +26,13 @@ export const JOINT_ROPE = 5
  */
 export const JOINT_MOTOR = 8
 
+/**
+ * Joint.breakForce / breakTorque of a joint that never breaks (the options' Infinity): the
+ * largest double, so that every float of the stores stays finite; a reaction is finite and
+ * never passes it.
+ */
+export const BREAK_NEVER = Number.MAX_VALUE
+
 /** Joint.revolute bits: the motor, the limits and the spring of a revolute joint */
 export const REVOLUTE_MOTOR = 1
 export const REVOLUTE_LIMIT = 2
@@ -38,25 +45,25 @@ export const REVOLUTE_SPRING = 4
  *
  * | field                    | unit | meaning |
  * |--------------------------|------|---------|
- * | type                     |      | JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_WELD, JOINT_POINTER, JOINT_ROPE |
+ * | type                     |      | JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_WELD, JOINT_POINTER, JOINT_ROPE, JOINT_MOTOR |
  * | a, b                     |      | entity ids (a = 0: world) |
- * | localAx, localAy         | m    | anchor on a in a's body frame, from a's origin (not its centre of mass: a change of mass leaves it where it is); world point if a = 0 |
+ * | localAx, localAy         | m    | anchor on a in a's body frame, from a's origin (not its centre of mass: a change of mass leaves it where it is); world point if a = 0; a motor joint's linearOffset (its anchor on b is b's origin) |
  * | localBx, localBy         | m    | anchor on b in b's body frame, from b's origin |
  * | length                   | m    | distance joint rest length; rope joint: the largest distance |
  * | hertz, dampingRatio      | Hz, 1 | 0 Hz = rigid (uses the world's jointHertz softness for error correction); > 0 = a soft spring |
- * | referenceAngle           | rad  | weld: angle b − angle a to keep |
+ * | referenceAngle           | rad  | weld: angle b − angle a to keep; revolute: the joint angle's zero; motor: its angularOffset |
  * | targetX, targetY         | m    | pointer joint target (written by dragPointer each step) |
- * | maxForce                 | N    | pointer joint force limit |
+ * | maxForce                 | N    | pointer and motor joints' force limit |
  * | rope                     |      | spawnRope's key of the rope this pin or tether belongs to (0: none) |
  * | ropeLo, ropeHi           |      | the rope's pin points it spans: a pin its own point (lo = hi), a tether the pins between its two ends; removing a pin removes the rope's tethers that span its point (src/remove.js) |
  * | revolute                 |      | a revolute joint's options: REVOLUTE_MOTOR, REVOLUTE_LIMIT, REVOLUTE_SPRING bits (0: a free pin, solved as before) |
  * | motorSpeed               | rad/s | the motor's target for ω_b − ω_a |
- * | maxMotorTorque           | N·m  | the most torque the motor applies |
+ * | maxMotorTorque           | N·m  | the most torque the motor applies (a motor joint's maxTorque) |
  * | lowerAngle, upperAngle   | rad  | the limits of the joint angle θ_b − θ_a − referenceAngle |
  * | springHertz, springDampingRatio | Hz, 1 | the angular spring towards joint angle 0 (a revolute's `hertz`/`dampingRatio` options; its `hertz` field stays 0: the pin itself is rigid) |
  * | motorImpulse, springImpulse, lowerImpulse, upperImpulse | N·m·s | their accumulated impulses (warm-started; impulseAngular is their sum, lower − upper) |
  * | correctionFactor         | 1    | motor joint: the fraction of its pose error it corrects per substep (0..1; its linear offset is localA, b's origin is localB, its angular offset referenceAngle, its force limit maxForce, its torque limit maxMotorTorque) |
- * | breakForce, breakTorque  | N, N·m | any joint: the reaction (jointForce) past which it breaks (Infinity: never); a joint with either finite carries the JointBreakable tag (src/solver/joint-break.js reads them) |
+ * | breakForce, breakTorque  | N, N·m | any joint: the reaction (jointForce) past which it breaks (BREAK_NEVER: never, the options' Infinity); a joint with either below BREAK_NEVER carries the JointBreakable tag (src/solver/joint-break.js reads them) |
  * Solver state (solveJoints only): rAx, rAy, rBx, rBy (the anchors from each body's centre of
  * mass, world frame, at step start: R·(local − LocalCenter), made once a step), dcx, dcy
  * (centre B − centre A at step start), impulseX, impulseY, impulseAxial, impulseAngular

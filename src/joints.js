@@ -8,6 +8,7 @@
  */
 import { addComponent, commitRemovals, hasComponent, removeComponent } from 'bitecs'
 import {
+  BREAK_NEVER,
   JOINT_DISTANCE,
   JOINT_MOTOR,
   JOINT_POINTER,
@@ -117,7 +118,7 @@ function origin(world, e) {
 function writeJoint(world, where, type, a, b, pa, pb, o, la = null, lb = null) {
   if (a === b) throw new Error(`${where}: a and b must be different bodies, got ${a} twice`)
   if (o.collideConnected !== undefined) bool(where, 'collideConnected', o.collideConnected)
-  const brk = breakLimits(where, o, Number.POSITIVE_INFINITY, Number.POSITIVE_INFINITY)
+  const brk = breakLimits(where, o, BREAK_NEVER, BREAK_NEVER)
   const hertz = nonNegative(where, 'hertz', o.hertz ?? 0, MAX_HERTZ)
   const zeta = nonNegative(where, 'dampingRatio', o.dampingRatio ?? 0.7, 1e6)
   const length =
@@ -179,8 +180,8 @@ export const BREAK_OPTIONS = /** @type {const} */ (['breakForce', 'breakTorque']
 /** @typedef {{ breakForce?: number, breakTorque?: number }} BreakOptions */
 
 /**
- * breakForce and breakTorque of o, validated (>= 0, Infinity allowed: never), over the given
- * current values.
+ * breakForce and breakTorque of o, validated (>= 0; Infinity: never, stored as BREAK_NEVER), over
+ * the given current values.
  * @param {string} where @param {BreakOptions} o @param {number} force @param {number} torque
  * @returns {[number, number]}
  */
@@ -189,7 +190,7 @@ function breakLimits(where, o, force, torque) {
   const one = (k, was) => {
     const v = o[k]
     if (v === undefined) return was
-    if (v === Number.POSITIVE_INFINITY) return v
+    if (v === Number.POSITIVE_INFINITY) return BREAK_NEVER
     if (typeof v !== 'number' || Number.isNaN(v))
       throw new Error(`${where}: ${k} must be a number >= 0 or Infinity (never breaks), got ${show(v)}`)
     return nonNegative(where, k, v)
@@ -206,7 +207,7 @@ function writeBreak(world, e, v) {
   const c = world.components
   c.Joint.breakForce[e] = v[0]
   c.Joint.breakTorque[e] = v[1]
-  const breakable = v[0] < Number.POSITIVE_INFINITY || v[1] < Number.POSITIVE_INFINITY
+  const breakable = v[0] < BREAK_NEVER || v[1] < BREAK_NEVER
   if (breakable && !hasComponent(world, e, c.JointBreakable)) addComponent(world, e, c.JointBreakable)
   else if (!breakable && hasComponent(world, e, c.JointBreakable)) {
     removeComponent(world, e, c.JointBreakable)

@@ -49,7 +49,7 @@ import {
 import { createPhysicsWorld } from './world.js'
 import { checkWorld } from './validate.js'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
-import { JOINT_DISTANCE, JOINT_MOTOR, JOINT_REVOLUTE, JOINT_ROPE } from '../components/joint.js'
+import { BREAK_NEVER, JOINT_DISTANCE, JOINT_MOTOR, JOINT_REVOLUTE, JOINT_ROPE } from '../components/joint.js'
 import { MAX_POLYGON_VERTICES } from './math/polygon.js'
 
 export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
@@ -499,15 +499,11 @@ function restoreShapes(W, world, v, { liveId }) {
   }
 }
 
-/** Fields where +Infinity is a value (a joint that never breaks); checkBreak checks them. */
-const UNBOUNDED = new Set(['Joint.breakForce', 'Joint.breakTorque'])
-
 /**
  * What the engine can run (a tampered snapshot must not restore into a world whose next step
  * throws or lets a body fall through the floor): every floating-point field of every component an
  * entity has is finite, as are the polygon pool's vertices and normals; every shape's type is one
- * the narrow phase knows and matches the geometry component it has (a break limit may also be
- * +Infinity: never); sizes and masses are in range; joints are of a known type. Throws naming the field, the entity and the value.
+ * the narrow phase knows and matches the geometry component it has; sizes and masses are in range; joints are of a known type. Throws naming the field, the entity and the value.
  * @param {string} W @param {PhysicsWorld} world
  */
 function checkRunnable(W, world) {
@@ -528,7 +524,7 @@ function checkRunnable(W, world) {
         const k = a.length / cap
         for (let j = 0; j < k; j++) {
           const v = a[e * k + j]
-          if (!Number.isFinite(v) && !(v === Number.POSITIVE_INFINITY && UNBOUNDED.has(`${name}.${f}`)))
+          if (!Number.isFinite(v))
             throw new Error(
               `${W}: components.${name}.fields.${f} of entity ${e} must be a finite number, got ${v}`,
             )
@@ -644,7 +640,7 @@ function checkRevolute(W, J, j) {
 }
 
 /**
- * A joint's break limits (>= 0, Infinity: never) agree with its JointBreakable tag, and a motor
+ * A joint's break limits (>= 0, BREAK_NEVER: never) agree with its JointBreakable tag, and a motor
  * joint's correctionFactor is in 0..1 (0 on any other joint).
  * @param {string} W @param {PhysicsWorld} world @param {PhysicsWorld['components']['Joint']} J @param {number} j
  */
@@ -653,9 +649,9 @@ function checkBreak(W, world, J, j) {
     t = J.breakTorque[j]
   if (!(f >= 0) || !(t >= 0))
     throw new Error(
-      `${W}: components.Joint of joint ${j}: breakForce and breakTorque must be >= 0 (Infinity: never), got ${f} and ${t}`,
+      `${W}: components.Joint of joint ${j}: breakForce and breakTorque must be >= 0 (${BREAK_NEVER}: never), got ${f} and ${t}`,
     )
-  const finite = f < Number.POSITIVE_INFINITY || t < Number.POSITIVE_INFINITY
+  const finite = f < BREAK_NEVER || t < BREAK_NEVER
   if (finite !== world.q.breakable.has(j))
     throw new Error(
       `${W}: components.JointBreakable must list joint ${j} exactly when its breakForce or breakTorque is finite, got ${f} and ${t} ${finite ? 'without' : 'with'} the tag`,

@@ -215,15 +215,10 @@ describe('breakable joints', () => {
     ]
     const J = world.components.Joint
     for (const j of made)
-      expect(J.breakForce[j] < Number.POSITIVE_INFINITY || J.breakTorque[j] < Number.POSITIVE_INFINITY).toBe(
-        true,
-      )
-    // the defaults: never
+      expect(J.breakForce[j] < Number.MAX_VALUE || J.breakTorque[j] < Number.MAX_VALUE).toBe(true)
+    // the defaults: never (stored as the largest double: every float of the stores is finite)
     const plain = spawnWeldJoint(world, { a, b: bodies[0] })
-    expect([J.breakForce[plain], J.breakTorque[plain]]).toEqual([
-      Number.POSITIVE_INFINITY,
-      Number.POSITIVE_INFINITY,
-    ])
+    expect([J.breakForce[plain], J.breakTorque[plain]]).toEqual([Number.MAX_VALUE, Number.MAX_VALUE])
     expect(world.q.breakable.dense.includes(plain)).toBe(false)
     // a ball welded inside a falling box breaks loose when the box lands, and then collides with it
     const w2 = world0()
