@@ -78,6 +78,8 @@ export const solveJoints = defineSystem({
       /** per-body sum of the rigid joints' stiffness (limitJointStiffness scratch) */
       kSum: new Float64Array(cap),
       trees: createWeldTrees(cap),
+      /** the break check's jointForce scratch (src/solver/joint-break.js) */
+      breakOut: { x: 0, y: 0, torque: 0 },
       // every body array the solvers touch, hoisted once (component stores never reallocate)
       vx: c.Velocity.x,
       vy: c.Velocity.y,
@@ -110,6 +112,7 @@ export const solveJoints = defineSystem({
  *   xrows: Float64Array, xList: Int32Array, xCount: number,
  *   segType: Uint8Array, segStart: Int32Array, segCount: number, activeCount: number,
  *   trig: Float64Array, trigGen: Uint32Array, gen: number, kSum: Float64Array, trees: WeldTrees,
+ *   breakOut: { x: number, y: number, torque: number },
  *   vx: Float64Array, vy: Float64Array, w: Float64Array, ang: Float64Array,
  *   jointType: Uint8Array, im: Float64Array, ii: Float64Array, dpx: Float64Array, dpy: Float64Array, dqc: Float64Array, dqs: Float64Array }} JointSolver
  */
@@ -570,7 +573,7 @@ function storeJointImpulses(world) {
   storeJointRows(world.components.Joint, R.rows, R.ents, R.activeCount)
   if (R.xCount > 0) storeAngularRows(world.components.Joint, R.xrows, R.xList, R.ents, R.xCount)
   clearJointBreaks(world)
-  if (world.q.breakable.dense.length > 0) breakJoints(world)
+  if (world.q.breakable.dense.length > 0) breakJoints(world, R.breakOut)
 }
 
 /**

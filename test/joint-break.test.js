@@ -404,7 +404,7 @@ describe('breakable joints', () => {
     )
   })
 
-  it('property: random chains with random limits, loads and removals of either body never leave a dead id', () => {
+  it('property: random chains (pins, welds, rods, motor joints) with random limits, loads and removals of either body never leave a dead id', () => {
     fc.assert(
       fc.property(
         fc.array(fc.double({ min: 5, max: 200, noNaN: true }), { minLength: 2, maxLength: 6 }),
@@ -436,18 +436,27 @@ describe('breakable joints', () => {
           let prev = 0
           limits.forEach((lim, i) => {
             const b = spawnBox(world, { x: i + 0.5, y: 0, width: 1, height: 0.2, mass: 1 })
-            const kind = i % 3
+            const kind = i % 4
             joints.push(
               kind === 0
                 ? spawnRevoluteJoint(world, { a: prev, b, x: i, y: 0, breakForce: lim })
                 : kind === 1
                   ? spawnWeldJoint(world, { a: prev, b, x: i, y: 0, breakForce: lim, breakTorque: lim / 2 })
-                  : spawnDistanceJoint(world, {
-                      a: prev,
-                      b,
-                      localAnchorB: { x: -0.5, y: 0 },
-                      breakForce: lim,
-                    }),
+                  : kind === 2
+                    ? spawnDistanceJoint(world, {
+                        a: prev,
+                        b,
+                        localAnchorB: { x: -0.5, y: 0 },
+                        breakForce: lim,
+                      })
+                    : spawnMotorJoint(world, {
+                        a: prev,
+                        b,
+                        maxForce: 2 * lim,
+                        maxTorque: lim,
+                        breakForce: lim,
+                        breakTorque: lim / 4,
+                      }),
             )
             bodies.push(b)
             prev = b

@@ -17,9 +17,8 @@
  * solved again; a hook that removes one of its bodies, or the joint itself, is applied at the
  * same point, in call order, and whichever comes second finds nothing left to do.
  */
-import { JOINT_DISTANCE, JOINT_ROPE } from '../../components/joint.js'
 import { pushJointBreak } from '../collision/events.js'
-import { removeJoint } from '../joints.js'
+import { jointForce, removeJoint } from '../joints.js'
 
 /** @typedef {import('../world.js').PhysicsWorld} PhysicsWorld */
 
@@ -33,25 +32,22 @@ export function clearJointBreaks(world) {
 
 /**
  * After the substeps: list the breakable joints past their limits, then run the jointBreak
- * hooks and remove each (see the module comment).
- * @param {PhysicsWorld} world
+ * hooks and remove each (see the module comment). The reaction is jointForce's own, so any
+ * joint type it knows breaks on what it reports.
+ * @param {PhysicsWorld} world @param {{ x: number, y: number, torque: number }} out scratch
  */
-export function breakJoints(world) {
+export function breakJoints(world, out) {
   const J = world.components.Joint
   const ids = world.q.breakable.dense
   const awake = world.q.awake
-  const invH = world.settings.substeps / world.settings.dt
   for (let i = 0; i < ids.length; i++) {
     const e = ids[i]
     const a = J.a[e],
       b = J.b[e]
     if (!awake.has(a) && !awake.has(b)) continue
-    const t = J.type[e]
-    const force =
-      (t === JOINT_DISTANCE || t === JOINT_ROPE
-        ? Math.abs(J.impulseAxial[e])
-        : Math.sqrt(J.impulseX[e] * J.impulseX[e] + J.impulseY[e] * J.impulseY[e])) * invH
-    const torque = Math.abs(J.impulseAngular[e]) * invH
+    jointForce(world, e, out)
+    const force = Math.sqrt(out.x * out.x + out.y * out.y),
+      torque = Math.abs(out.torque)
     if (force > J.breakForce[e] || torque > J.breakTorque[e])
       pushJointBreak(world.events, e, a, b, force, torque)
   }
