@@ -29,7 +29,7 @@ import { $internal, addComponent, commitRemovals } from 'bitecs'
 import { actionsState } from './actions.js'
 import { appearanceState } from './appearance.js'
 import { createContactStore, MANIFOLD_FIELDS, POINT_FIELDS } from './collision/contact-store.js'
-import { EVENT_FIELDS, eventList } from './collision/events.js'
+import { EVENT_FIELDS, JOINT_BREAK_FIELDS, eventList, jointBreakList } from './collision/events.js'
 import { attachPipelineAs } from './pipeline.js'
 import { paramsOf } from './scene.js'
 import { resolveSettings } from './settings.js'
@@ -49,7 +49,7 @@ import {
 import { createPhysicsWorld } from './world.js'
 import { checkWorld } from './validate.js'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
-import { JOINT_DISTANCE, JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_WHEEL } from '../components/joint.js'
+import { BREAK_NEVER, JOINT_DISTANCE, JOINT_MOTOR, JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_WHEEL } from '../components/joint.js'
 import { MAX_POLYGON_VERTICES } from './math/polygon.js'
 
 export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
@@ -58,7 +58,9 @@ export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 4: systems own their state (under systems.<name>), the appearance and actions modules, the scene
 // 5: ropes mark their pins and tethers
 // 6: revolute joints' motors, limits and springs (Joint.revolute, motorSpeed, … upperImpulse)
-// 7: prismatic and wheel joints (Joint.slider, axisX, axisY, maxMotorForce, lowerTranslation, upperTranslation, perpImpulse)
+// 7: prismatic and wheel joints (Joint.slider, axisX, axisY, maxMotorForce, lowerTranslation, upperTranslation, perpImpulse),
+//    motor joints (Joint.correctionFactor), breakable joints (Joint.breakForce, breakTorque, the
+//    JointBreakable tag, the breakable query, events.jointBreak)
 export const SNAPSHOT_VERSION = 7
 
 /** Why each older version is refused (restore's error names it). */
@@ -112,6 +114,11 @@ function packEvents(ev) {
     for (const f of EVENT_FIELDS) o[f] = pack(l[f], l.count)
     out[kind] = o
   }
+  const l = ev.jointBreak
+  /** @type {Record<string, unknown>} */
+  const jb = { count: l.count }
+  for (const f of JOINT_BREAK_FIELDS) jb[f] = pack(l[f], l.count)
+  out.jointBreak = jb
   return out
 }
 
@@ -119,7 +126,16 @@ function packEvents(ev) {
  * @param {string} where @param {unknown} v @param {import('./collision/events.js').Events} ev
  */
 function unpackEvents(where, v, ev) {
-  const o = record(where, v, EVENT_KINDS)
+  const o = record(where, v, [...EVENT_KINDS, 'jointBreak'])
+  const w = `${where}.jointBreak`
+  const l = record(w, o.jointBreak, ['count', ...JOINT_BREAK_FIELDS])
+  const n = int(`${w}.count`, l.count, 0, MAX_COUNT)
+  let size = ev.jointBreak.joint.length
+  while (size < n) size *= 2
+  const fresh = jointBreakList(size)
+  fresh.count = n
+  for (const f of JOINT_BREAK_FIELDS) unpackInto(`${w}.${f}`, l[f], fresh[f], n)
+  ev.jointBreak = fresh
   for (const kind of EVENT_KINDS) {
     const w = `${where}.${kind}`
     const l = record(w, o[kind], ['count', ...EVENT_FIELDS])
@@ -488,8 +504,7 @@ function restoreShapes(W, world, v, { liveId }) {
  * What the engine can run (a tampered snapshot must not restore into a world whose next step
  * throws or lets a body fall through the floor): every floating-point field of every component an
  * entity has is finite, as are the polygon pool's vertices and normals; every shape's type is one
- * the narrow phase knows and matches the geometry component it has; sizes and masses are in
- * range; joints are of a known type. Throws naming the field, the entity and the value.
+ * the narrow phase knows and matches the geometry component it has; sizes and masses are in range; joints are of a known type. Throws naming the field, the entity and the value.
  * @param {string} W @param {PhysicsWorld} world
  */
 function checkRunnable(W, world) {
@@ -581,9 +596,9 @@ function checkRunnable(W, world) {
   const J = c.Joint
   for (const j of world.q.joints.dense) {
     const t = J.type[j]
-    if (t < JOINT_DISTANCE || t > JOINT_WHEEL)
+    if (t < JOINT_DISTANCE || t > JOINT_MOTOR)
       throw new Error(
-        `${W}: components.Joint.type of joint ${j} must be in ${JOINT_DISTANCE}..${JOINT_WHEEL}, got ${t}`,
+        `${W}: components.Joint.type of joint ${j} must be in ${JOINT_DISTANCE}..${JOINT_MOTOR}, got ${t}`,
       )
     if (!(J.hertz[j] >= 0) || !(J.dampingRatio[j] >= 0) || !(J.maxForce[j] >= 0) || !(J.length[j] >= 0))
       throw new Error(
@@ -591,6 +606,7 @@ function checkRunnable(W, world) {
       )
     checkRevolute(W, J, j)
     checkSlider(W, J, j)
+    checkBreak(W, world, J, j)
   }
   const Sp = c.Spring
   for (const s of world.q.springs.dense)
@@ -649,6 +665,30 @@ function checkSlider(W, J, j) {
   )
     throw new Error(
       `${W}: components.Joint of joint ${j}: maxMotorForce must be >= 0, lowerTranslation <= upperTranslation and perpImpulse finite, got ${J.maxMotorForce[j]}, ${J.lowerTranslation[j]}, ${J.upperTranslation[j]} and ${J.perpImpulse[j]}`,
+    )
+}
+
+/**
+ * A joint's break limits (>= 0, BREAK_NEVER: never) agree with its JointBreakable tag, and a motor
+ * joint's correctionFactor is in 0..1 (0 on any other joint).
+ * @param {string} W @param {PhysicsWorld} world @param {PhysicsWorld['components']['Joint']} J @param {number} j
+ */
+function checkBreak(W, world, J, j) {
+  const f = J.breakForce[j],
+    t = J.breakTorque[j]
+  if (!(f >= 0) || !(t >= 0))
+    throw new Error(
+      `${W}: components.Joint of joint ${j}: breakForce and breakTorque must be >= 0 (${BREAK_NEVER}: never), got ${f} and ${t}`,
+    )
+  const finite = f < BREAK_NEVER || t < BREAK_NEVER
+  if (finite !== world.q.breakable.has(j))
+    throw new Error(
+      `${W}: components.JointBreakable must list joint ${j} exactly when its breakForce or breakTorque is finite, got ${f} and ${t} ${finite ? 'without' : 'with'} the tag`,
+    )
+  const cf = J.correctionFactor[j]
+  if (!(cf >= 0 && cf <= 1) || (J.type[j] !== JOINT_MOTOR && cf !== 0))
+    throw new Error(
+      `${W}: components.Joint.correctionFactor of joint ${j} must be in 0..1 on a motor joint and 0 on any other, got ${cf} on type ${J.type[j]}`,
     )
 }
 

@@ -1,5 +1,6 @@
 import {
   JOINT_DISTANCE,
+  JOINT_MOTOR,
   JOINT_POINTER,
   JOINT_PRISMATIC,
   JOINT_REVOLUTE,
@@ -20,6 +21,8 @@ import {
   warmStartSliders,
   writeSliderRow,
 } from '../src/solver/prismatic.js'
+import { solveMotor, writeMotorRow } from '../src/solver/motor-joint.js'
+import { breakJoints, clearJointBreaks } from '../src/solver/joint-break.js'
 
 /**
  * Joints on the soft-step solver (Box2D v3's joint solver): distance (rigid rod or implicit
@@ -87,6 +90,8 @@ export const solveJoints = defineSystem({
       /** per-body sum of the rigid joints' stiffness (limitJointStiffness scratch) */
       kSum: new Float64Array(cap),
       trees: createWeldTrees(cap),
+      /** the break check's jointForce scratch (src/solver/joint-break.js) */
+      breakOut: { x: 0, y: 0, torque: 0 },
       // every body array the solvers touch, hoisted once (component stores never reallocate)
       vx: c.Velocity.x,
       vy: c.Velocity.y,
@@ -124,6 +129,7 @@ export const solveJoints = defineSystem({
  *   sliders: import('../src/solver/prismatic.js').SliderRows,
  *   segType: Uint8Array, segStart: Int32Array, segCount: number, activeCount: number,
  *   trig: Float64Array, trigGen: Uint32Array, gen: number, kSum: Float64Array, trees: WeldTrees,
+ *   breakOut: { x: number, y: number, torque: number },
  *   vx: Float64Array, vy: Float64Array, w: Float64Array, ang: Float64Array,
  *   jointType: Uint8Array, im: Float64Array, ii: Float64Array, dpx: Float64Array, dpy: Float64Array, dqc: Float64Array, dqs: Float64Array }} JointSolver
  */
@@ -160,6 +166,31 @@ const RAX = 0,
   // field is free there, and a row of its own cost the joint grid its stride)
   MAXF = 20,
   TREE = 21
+
+/**
+ * The row layout, for the joint types solved in files of their own (src/solver/motor-joint.js
+ * reads it once a call; the loops here keep their module constants).
+ */
+export const ROW_FIELDS = Object.freeze({
+  ROW,
+  RAX,
+  RAY,
+  RBX,
+  RBY,
+  DCX,
+  DCY,
+  MA,
+  MB,
+  IA,
+  IB,
+  BR,
+  PX,
+  PY,
+  PANG,
+  LEN,
+  REF,
+  MAXF,
+})
 
 // Angular row fields (R.xrows, doubles per revolute joint with a motor, limits or a spring; a
 // joint without them has none, so the joint grid's rows and loops are as they were)
@@ -258,7 +289,8 @@ function prepareJoints(world, h) {
   const ids = world.q.joints.dense
   R.sliders.count = 0
   if (ids.length === 0) {
-    R.activeCount = R.segCount = 0
+    // the last joint gone: nothing of last step's may be solved (its weld tree, angular rows)
+    R.activeCount = R.segCount = R.xCount = R.trees.nodeCount = 0
     return
   }
   const js = R.jointSoft
@@ -439,6 +471,7 @@ function writeJointRows(
     if (type === JOINT_REVOLUTE && J.revolute[e] !== 0) writeAngularRow(R, J, e, n - 1, warm, h)
     else if (type === JOINT_PRISMATIC || type === JOINT_WHEEL)
       writeSliderRow(R.sliders, J, e, n - 1, rows, SLIDER_FIELDS, ca, sa, type === JOINT_WHEEL, warm, h)
+    else if (type === JOINT_MOTOR) writeMotorRow(rows, o, J, e, h)
   }
   return n
 }
@@ -515,7 +548,8 @@ function sumStiffness(J, ents, ab, im, kSum, S, h, n) {
   for (let r = 0; r < n; r++) {
     const f0 = Math.min(S.jointHertz, 0.25 / h)
     const e = ents[r]
-    if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER) continue
+    // the pointer and motor joints are bounded forces, not rigid constraints
+    if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER || J.type[e] === JOINT_MOTOR) continue
     const a = ab[2 * r],
       b = ab[2 * r + 1]
     const mSum = im[a] + im[b]
@@ -540,7 +574,8 @@ function scaleStiffness(J, ents, ab, im, kSum, rows, S, h, n) {
     const f0 = Math.min(S.jointHertz, 0.25 / h)
     const lim = (JOINT_BUDGET / h) * (JOINT_BUDGET / h)
     const e = ents[r]
-    if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER) continue
+    // the pointer and motor joints are bounded forces, not rigid constraints
+    if (J.hertz[e] > 0 || J.type[e] === JOINT_POINTER || J.type[e] === JOINT_MOTOR) continue
     const a = ab[2 * r],
       b = ab[2 * r + 1]
     let sc = 1
@@ -552,7 +587,8 @@ function scaleStiffness(J, ents, ab, im, kSum, rows, S, h, n) {
 
 /**
  * After the substeps: the accumulated impulses back to the Joint store (next step's warm start,
- * snapshots).
+ * snapshots), then the break check on them (src/solver/joint-break.js: the breakable joints
+ * whose reaction passed their limit raise jointBreak and are removed at the step's end).
  * @param {import('../src/world.js').PhysicsWorld} world
  */
 function storeJointImpulses(world) {
@@ -561,6 +597,8 @@ function storeJointImpulses(world) {
   if (R.xCount > 0) storeAngularRows(world.components.Joint, R.xrows, R.xList, R.ents, R.xCount)
   const S = R.sliders
   if (S.count > 0) storeSliders(world.components.Joint, S.rows, S.list, R.ents, R.ab, S.count, R.dqc, R.dqs)
+  clearJointBreaks(world)
+  if (world.q.breakable.dense.length > 0) breakJoints(world, R.breakOut)
 }
 
 /**
@@ -750,6 +788,7 @@ function solveAll(world, h, useBias) {
       else relaxPoint(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1, weld)
     } else if (t === JOINT_POINTER) solvePointer(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h)
     else if (t === JOINT_ROPE) solveRope(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, h, useBias)
+    else if (t === JOINT_MOTOR) solveMotor(rows, ab, vx, vy, w, ang, dpx, dpy, dqc, dqs, r0, r1)
   }
 }
 

@@ -209,7 +209,7 @@ describe('restore rejects malformed snapshots, naming the field', () => {
     [
       'version 6',
       (s) => ({ ...s, version: 6 }),
-      /restore: version must be 7, got 6 \(before issue 30 items 2–7 \(prismatic, wheel, motor joints/,
+      /restore: version must be 7, got 6 \(before issue 30 items 2–7 \(prismatic, wheel, motor joints, breakable joints, chains, per-part filters\)/,
     ],
     [
       'truncated',
