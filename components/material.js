@@ -8,6 +8,7 @@
  * | friction    | 1       | Coulomb friction coefficient μ ≥ 0                        | spawn      | contact solver (mixing: sqrt(μa·μb)) |
  * | density     | kg/m²   | areal density (2D); mass = density × area                 | spawn      | spawn (mass properties) |
  * | restitutionThreshold | m/s | approach speed below which the body does not bounce (default: the world's setting) | spawn | detect (mixing: min), restitution pass |
+ * | tangentSpeed | m/s | surface speed along the shape, clockwise on screen (a conveyor belt; 0 = still) | spawn | detect (a contact's is the sum of its two shapes'), contact solver's friction |
  *
  * Named presets of these fields: MATERIALS in src/materials.js.
  */
@@ -20,6 +21,7 @@ export function createMaterialComponents(capacity) {
       friction: new Float64Array(capacity),
       density: new Float64Array(capacity),
       restitutionThreshold: new Float64Array(capacity),
+      tangentSpeed: new Float64Array(capacity),
     },
   }
 }

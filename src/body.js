@@ -61,6 +61,10 @@ import {
  *   MATERIALS (src/materials.js) or its fields; the options given beside it win
  * @property {number} [restitutionThreshold] - m/s, approach speed below which this body does not
  *   bounce (default: the world's setting; a contact uses the smaller of its two bodies')
+ * @property {number} [tangentSpeed] - m/s, the speed of the shape's surface along itself, clockwise
+ *   on screen (a conveyor belt: a static box with tangentSpeed 2 carries what lies on its top to
+ *   +x at 2 m/s; friction drives the sliding toward it; default 0; docs/physics.md, "Contact
+ *   modification")
  * @property {number} [linearDrag] - N·s/m, air friction force −c·v (default 0)
  * @property {number} [angularDrag] - N·m·s (default 0)
  * @property {number} [gravityScale] - default 1
@@ -94,6 +98,7 @@ export const BODY_KEYS = [
   'friction',
   'material',
   'restitutionThreshold',
+  'tangentSpeed',
   'linearDrag',
   'angularDrag',
   'gravityScale',
@@ -150,6 +155,7 @@ export function resolveBody(where, o, area, J) {
     friction: nonNegative(where, 'friction', o.friction ?? mat.friction ?? 0.6),
     /** undefined: the world's setting (writeBody) */
     restitutionThreshold: thr === undefined ? undefined : nonNegative(where, 'restitutionThreshold', thr),
+    tangentSpeed: speed(where, 'tangentSpeed', o.tangentSpeed ?? 0),
     linearDrag: nonNegative(where, 'linearDrag', o.linearDrag ?? 0),
     angularDrag: nonNegative(where, 'angularDrag', o.angularDrag ?? 0),
     gravityScale: finite(where, 'gravityScale', o.gravityScale ?? 1),
@@ -271,6 +277,7 @@ export function writeBody(world, where, b, o) {
   c.Material.friction[e] = b.friction
   c.Material.density[e] = b.density
   c.Material.restitutionThreshold[e] = b.restitutionThreshold ?? world.settings.restitutionThreshold
+  c.Material.tangentSpeed[e] = b.tangentSpeed
   c.CollisionFilter.layer[e] = b.layer
   c.CollisionFilter.mask[e] = b.mask
   c.CollisionFilter.group[e] = b.group

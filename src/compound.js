@@ -51,9 +51,11 @@ import {
   checkWorld,
   color as checkColor,
   coord,
+  integer,
   num,
   show,
   size,
+  speed,
   vertexList,
 } from './validate.js'
 import { wakeTouching } from './wake.js'
@@ -92,6 +94,10 @@ import { wakeTouching } from './wake.js'
  *   density is given); default: the body's `sensor` option (spawnCompound), else false
  * @property {number} [layer] - collision layer bits (default: the body's, else 1)
  * @property {number} [mask] - collides with these layer bits (default: the body's, else all)
+ * @property {number} [group] - collision group of this part (the rule of BodyOptions.group, per
+ *   part pair; default: the body's)
+ * @property {number} [tangentSpeed] - m/s, surface speed along the part, clockwise on screen
+ *   (BodyOptions.tangentSpeed; default: the body's, else 0)
  * @property {number} [color] - 0xRRGGBB (default: the body's)
  */
 
@@ -124,6 +130,8 @@ const PART_KEYS = [
   'sensor',
   'layer',
   'mask',
+  'group',
+  'tangentSpeed',
   'color',
 ]
 /** keys each part type takes besides the common ones */
@@ -156,6 +164,8 @@ const MAX_PARTS = 4096
  * @property {number | undefined} restitutionThreshold
  * @property {number} layer
  * @property {number} mask
+ * @property {number | undefined} group undefined: the body's
+ * @property {number} tangentSpeed
  * @property {boolean} sensor
  * @property {number | undefined} color 0xRRGGBB, undefined: the body's
  */
@@ -277,6 +287,8 @@ function resolvePart(where, f, p, body) {
     if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff)
       throw new Error(`${where}: ${f}.${k} must be a 32-bit unsigned integer, got ${show(v)}`)
   }
+  const group = p.group === undefined ? undefined : integer(where, `${f}.group`, p.group, -0x80000000, 0x7fffffff)
+  const tangentSpeed = speed(where, `${f}.tangentSpeed`, p.tangentSpeed ?? body.tangentSpeed ?? 0)
   const color = p.color === undefined ? undefined : checkColor(where, `${f}.color`, p.color)
   return {
     color,
@@ -295,6 +307,8 @@ function resolvePart(where, f, p, body) {
       thr === undefined ? undefined : nonNegative(where, `${f}.restitutionThreshold`, thr),
     layer,
     mask,
+    group,
+    tangentSpeed,
     sensor,
   }
 }
@@ -467,9 +481,10 @@ function writePart(world, where, e, p, lx, ly, scale, group) {
   c.Material.friction[s] = p.friction
   c.Material.restitution[s] = p.restitution
   c.Material.restitutionThreshold[s] = p.restitutionThreshold ?? world.settings.restitutionThreshold
+  c.Material.tangentSpeed[s] = p.tangentSpeed
   c.CollisionFilter.layer[s] = p.layer
   c.CollisionFilter.mask[s] = p.mask
-  c.CollisionFilter.group[s] = group
+  c.CollisionFilter.group[s] = p.group ?? group
   if (p.sensor) addComponent(world, s, c.Sensor)
   // the part's colour, drawn inside its body's display object (a part has no Renderable of its own)
   c.Renderable.color[s] = p.color ?? c.Renderable.color[e]
@@ -507,7 +522,11 @@ export function addShape(world, e, part) {
   const own =
     typeof m === 'string' ? (Object.hasOwn(MATERIALS, m) ? MATERIALS[m] : undefined) : (m ?? undefined)
   /** @type {Record<string, any>} */
-  const defaults = { layer: c.CollisionFilter.layer[id], mask: c.CollisionFilter.mask[id] }
+  const defaults = {
+    layer: c.CollisionFilter.layer[id],
+    mask: c.CollisionFilter.mask[id],
+    tangentSpeed: c.Material.tangentSpeed[id],
+  }
   if (own?.friction === undefined) defaults.friction = c.Material.friction[id]
   if (own?.restitution === undefined) defaults.restitution = c.Material.restitution[id]
   if (own?.restitutionThreshold === undefined)

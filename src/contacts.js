@@ -11,10 +11,22 @@
  * own game").
  *
  * To disable contacts before the solver sees them (one-way platforms), a system declares a
- * preSolve hook (src/pipeline.js Hooks).
+ * preSolve hook (src/pipeline.js Hooks); inside it, setContactFriction, setContactRestitution and
+ * setContactTangentSpeed change the contact for that step (a conveyor belt, an icy patch).
  */
 import { hasComponent } from 'bitecs'
 import { entityId } from './body.js'
+import {
+  EDIT_ACTIVE,
+  EDIT_FRICTION,
+  EDIT_FRICTION_VALUE,
+  EDIT_MASK,
+  EDIT_RESTITUTION,
+  EDIT_RESTITUTION_VALUE,
+  EDIT_TANGENT_SPEED,
+  EDIT_TANGENT_SPEED_VALUE,
+} from './collision/contact-edit.js'
+import { checkWorld, nonNegative, num, speed } from './validate.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -201,4 +213,64 @@ export function findGround(world, id, maxSlope, out) {
   r.vx = c.Velocity.x[ground] - w * ry
   r.vy = c.Velocity.y[ground] + w * rx
   return r
+}
+
+// ---------------------------------------------------------------- contact modification
+
+/**
+ * The world's contact edit, checked: `where` may be called only from a preSolve hook, for the
+ * contact it is being asked about.
+ * @param {string} where @param {unknown} world
+ * @returns {Float64Array}
+ */
+function editOf(where, world) {
+  const edit = checkWorld(where, world).contactEdit
+  if (edit[EDIT_ACTIVE] !== 1)
+    throw new Error(
+      `${where}: may be called only inside a preSolve hook, for the contact the hook is asked about (src/pipeline.js Hooks); to change a body's own friction or surface speed for good, spawn it with friction / tangentSpeed`,
+    )
+  return edit
+}
+
+/**
+ * Inside a preSolve hook: this contact's friction coefficient μ ≥ 0 for this step, instead of
+ * the mixed value of its two materials (src/settings.js frictionMixing). It holds for this step
+ * only: the next step starts again from the materials, so a hook that stops calling it gets the
+ * mixed value back (docs/physics.md, "Contact modification").
+ * @param {PhysicsWorld} world @param {number} friction
+ */
+export function setContactFriction(world, friction) {
+  const where = 'setContactFriction'
+  const edit = editOf(where, world)
+  edit[EDIT_FRICTION_VALUE] = nonNegative(where, 'friction', friction)
+  edit[EDIT_MASK] = edit[EDIT_MASK] | EDIT_FRICTION
+}
+
+/**
+ * Inside a preSolve hook: this contact's coefficient of restitution e in 0..1 for this step,
+ * instead of the mixed value of its two materials (the restitution threshold still applies).
+ * @param {PhysicsWorld} world @param {number} restitution
+ */
+export function setContactRestitution(world, restitution) {
+  const where = 'setContactRestitution'
+  const edit = editOf(where, world)
+  edit[EDIT_RESTITUTION_VALUE] = num(where, 'restitution', restitution, 0, 1)
+  edit[EDIT_MASK] = edit[EDIT_MASK] | EDIT_RESTITUTION
+}
+
+/**
+ * Inside a preSolve hook: this contact's tangent speed for this step (m/s), instead of the sum of
+ * its two shapes' `tangentSpeed`. With the hook's normal n = (nx, ny) from body a to body b and
+ * the tangent t = (n_y, −n_x), friction drives the sliding velocity of a's surface relative to
+ * b's toward it: (v_a − v_b)·t → tangentSpeed at each point (within the friction bound μ·λ).
+ * Swapping a and b turns both n and the relative velocity, so the value means the same for
+ * either order, and it is the sum a shape's own tangentSpeed gives (a surface running clockwise
+ * on screen round its shape): a box lying on a belt at 2 is carried to +x at 2 m/s.
+ * @param {PhysicsWorld} world @param {number} tangentSpeed
+ */
+export function setContactTangentSpeed(world, tangentSpeed) {
+  const where = 'setContactTangentSpeed'
+  const edit = editOf(where, world)
+  edit[EDIT_TANGENT_SPEED_VALUE] = speed(where, 'tangentSpeed', tangentSpeed)
+  edit[EDIT_MASK] = edit[EDIT_MASK] | EDIT_TANGENT_SPEED
 }

@@ -15,6 +15,7 @@ import { createMaterialComponents } from '../components/material.js'
 import { createPendulumComponents } from '../components/pendulum.js'
 import { createRenderComponents } from '../components/render.js'
 import { createShapeComponents } from '../components/shape.js'
+import { createContactEdit } from './collision/contact-edit.js'
 import { createContactStore } from './collision/contact-store.js'
 import { createEvents } from './collision/events.js'
 import { createStructureState } from './structure.js'
@@ -135,6 +136,8 @@ export function createPhysicsWorld(options = {}) {
      */
     contacts: createContactStore(64),
     contactsPrev: createContactStore(64),
+    /** what a preSolve hook changes of the contact it is asked about (src/collision/contact-edit.js) */
+    contactEdit: createContactEdit(),
     /** contact and sensor events of the last step (src/collision/events.js) */
     events: createEvents(16),
     /**

@@ -108,6 +108,8 @@ const MROW = P0 + 2 * PSTRIDE
 // row flags (ints[4·r + 3]): bits 0 and 1 the round flags of the store, bit 2 a row against
 // infinite mass (the stiffer softness triple, R.soft[3..5])
 const SOFT_RIGID = 4
+// bit 3: a row whose friction drives a tangent speed (a conveyor; ContactStore.tangentSpeed ≠ 0)
+const TANGENT_SPEED = 8
 
 /**
  * Stacks and heavy-on-light: mass scaling by supported mass (a bitphys decision, beyond
@@ -296,7 +298,7 @@ function writeRows(C, rows, ints, pushScale, soft, softIn, S, invMass, invInerti
     ints[4 * i] = a
     ints[4 * i + 1] = b
     ints[4 * i + 2] = pc
-    ints[4 * i + 3] = C.round[i] | (rigid ? SOFT_RIGID : 0)
+    ints[4 * i + 3] = C.round[i] | (rigid ? SOFT_RIGID : 0) | (C.tangentSpeed[i] !== 0 ? TANGENT_SPEED : 0)
     rows[o + NX] = nx
     rows[o + NY] = ny
     rows[o + MA] = mA
@@ -508,6 +510,7 @@ function solveSoft(world) {
     sb.dpy,
     sb.dqc,
     sb.dqs,
+    world.contacts.tangentSpeed,
     world.contacts.awakeCount,
   )
 }
@@ -532,6 +535,7 @@ function solveRigid(world) {
     sb.dpy,
     sb.dqc,
     sb.dqs,
+    world.contacts.tangentSpeed,
     world.contacts.awakeCount,
   )
 }
@@ -580,9 +584,11 @@ function restsApart(rows, o, pc, s0, s1, nx, ny, vAx, vAy, wA, vBx, vBy, wB, inv
  * solveSoft's loop over rows [0, n), alone in its function (docs/architecture.md, "Hot loops").
  * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} soft
  * @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {Float64Array} dpx
- * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs @param {number} n
+ * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs
+ * @param {Float64Array} tsp the store's tangentSpeed (read only for rows flagged TANGENT_SPEED)
+ * @param {number} n
  */
-function sweepSoft(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
+function sweepSoft(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, tsp, n) {
   for (let i = 0; i < n; i++) {
     // 1/h and maxPushout were copied with the softness (a setting read here, a double field, is
     // two dependent loads at every row)
@@ -776,6 +782,9 @@ function sweepSoft(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
       }
     }
     const mu = rows[o + MU]
+    // a conveyor's friction drives (v_B − v_A)·t toward −tangentSpeed (ContactStore.tangentSpeed);
+    // other rows subtract +0, which leaves every bit of vt as it was
+    const drive = round & TANGENT_SPEED ? -tsp[i] : 0
     const tx = ny,
       ty = -nx
     // friction, point 0, then point 1
@@ -787,7 +796,7 @@ function sweepSoft(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
       const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + (wB * rtB - wA * rtA)
       const maxF = mu * rows[q0 + NI]
       const old = rows[q0 + TI]
-      let acc = old - rows[q0 + TM] * vt
+      let acc = old - rows[q0 + TM] * (vt - drive)
       if (acc > maxF) acc = maxF
       else if (acc < -maxF) acc = -maxF
       const lambda = acc - old
@@ -807,7 +816,7 @@ function sweepSoft(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
       const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + (wB * rtB - wA * rtA)
       const maxF = mu * rows[q1 + NI]
       const old = rows[q1 + TI]
-      let acc = old - rows[q1 + TM] * vt
+      let acc = old - rows[q1 + TM] * (vt - drive)
       if (acc > maxF) acc = maxF
       else if (acc < -maxF) acc = -maxF
       const lambda = acc - old
@@ -834,9 +843,11 @@ function sweepSoft(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
  * and a two-point row is solved as a block whenever its K is well conditioned.
  * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} soft
  * @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {Float64Array} dpx
- * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs @param {number} n
+ * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs
+ * @param {Float64Array} tsp the store's tangentSpeed (read only for rows flagged TANGENT_SPEED)
+ * @param {number} n
  */
-function sweepRigid(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
+function sweepRigid(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, tsp, n) {
   for (let i = 0; i < n; i++) {
     const invH = soft[6]
     const o = MROW * i
@@ -969,6 +980,9 @@ function sweepRigid(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
       }
     }
     const mu = rows[o + MU]
+    // a conveyor's friction drives (v_B − v_A)·t toward −tangentSpeed (ContactStore.tangentSpeed);
+    // other rows subtract +0, which leaves every bit of vt as it was
+    const drive = round & TANGENT_SPEED ? -tsp[i] : 0
     const tx = ny,
       ty = -nx
     // friction, point 0, then point 1 (as in sweepSoft)
@@ -980,7 +994,7 @@ function sweepRigid(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
       const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + (wB * rtB - wA * rtA)
       const maxF = mu * rows[q0 + NI]
       const old = rows[q0 + TI]
-      let acc = old - rows[q0 + TM] * vt
+      let acc = old - rows[q0 + TM] * (vt - drive)
       if (acc > maxF) acc = maxF
       else if (acc < -maxF) acc = -maxF
       const lambda = acc - old
@@ -1000,7 +1014,7 @@ function sweepRigid(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, n) {
       const vt = (vBx - vAx) * tx + (vBy - vAy) * ty + (wB * rtB - wA * rtA)
       const maxF = mu * rows[q1 + NI]
       const old = rows[q1 + TI]
-      let acc = old - rows[q1 + TM] * vt
+      let acc = old - rows[q1 + TM] * (vt - drive)
       if (acc > maxF) acc = maxF
       else if (acc < -maxF) acc = -maxF
       const lambda = acc - old

@@ -68,6 +68,13 @@ export function createContactStore(capacity) {
     restitution: new Float64Array(m),
     /** approach speed below which the pair does not bounce, m/s: the smaller of the two bodies' */
     restitutionThreshold: new Float64Array(m),
+    /**
+     * surface speed, m/s: the tangential velocity of A's surface relative to B's along
+     * t = (n_y, −n_x) that friction drives toward, (v_A − v_B)·t → tangentSpeed at each point
+     * (the sum of the two shapes' Material.tangentSpeed, or what a preSolve hook set:
+     * setContactTangentSpeed, src/contacts.js); 0: friction drives the sliding to rest
+     */
+    tangentSpeed: new Float64Array(m),
     // Manifold reuse (detectContacts; docs/architecture.md "Manifold reuse"): the kernel's output
     // in the frames of the two shapes, with B's pose in A's frame when the kernel ran. While that
     // relative pose stays within settings.manifoldReuse, the next steps rebuild the manifold from
@@ -164,6 +171,7 @@ export const MANIFOLD_FIELDS = Object.freeze(
     'friction',
     'restitution',
     'restitutionThreshold',
+    'tangentSpeed',
     'reuseCount',
     'reuseTx',
     'reuseTy',
@@ -223,6 +231,7 @@ export function copyManifold(src, i, dst, j) {
   dst.friction[j] = src.friction[i]
   dst.restitution[j] = src.restitution[i]
   dst.restitutionThreshold[j] = src.restitutionThreshold[i]
+  dst.tangentSpeed[j] = src.tangentSpeed[i]
   const p = 2 * i,
     q = 2 * j
   dst.id[q] = src.id[p]

@@ -27,6 +27,17 @@ import {
 } from '../collide/manifold.js'
 import { AWAKE, F_BULLET, F_SENSOR, F_STICKY, SLEEPING, STATIC } from './broadphase.js'
 import { MEET_TOLERANCE, speculativeContact } from './speculative.js'
+import {
+  clearContactEdit,
+  EDIT_ACTIVE,
+  EDIT_FRICTION,
+  EDIT_FRICTION_VALUE,
+  EDIT_MASK,
+  EDIT_RESTITUTION,
+  EDIT_RESTITUTION_VALUE,
+  EDIT_TANGENT_SPEED,
+  EDIT_TANGENT_SPEED_VALUE,
+} from './contact-edit.js'
 
 /** @typedef {import('./broadphase.js').BroadPhase} BroadPhase */
 
@@ -93,7 +104,10 @@ export function narrowPhase(world, bp, cur) {
     group = c.CollisionFilter.group
   const fr = c.Material.friction,
     rest = c.Material.restitution,
-    rthr = c.Material.restitutionThreshold
+    rthr = c.Material.restitutionThreshold,
+    tsp = c.Material.tangentSpeed
+  // what this step's preSolve hooks changed of the contact (setContactFriction, …; src/contacts.js)
+  const edit = world.contactEdit
   const { cls, flags, ext } = bp
   const narrow = bp.narrow
   // the vertex pool may have been replaced by a larger one at spawn time
@@ -252,6 +266,10 @@ export function narrowPhase(world, bp, cur) {
     writeMixed(cur, i, frMix, reMix, fr, rest, a, b)
     // the more bouncy-prone body decides: a bouncy ground (threshold 0) bounces slow balls
     cur.restitutionThreshold[i] = rthr[a] < rthr[b] ? rthr[a] : rthr[b]
+    // conveyor surfaces: each shape's surface speed (clockwise on screen) adds (src/contacts.js)
+    cur.tangentSpeed[i] = tsp[a] + tsp[b]
+    // a hook's changes hold for this step only: every step writes the materials' values first
+    if (edit[EDIT_MASK] !== 0) applyContactEdit(cur, i, edit)
     writePoints(cur, i, pc, out, a, b, ba, bb, px, py, vx, vy, w)
     // read back from the store, not returned: a double returned (or passed) by a call V8 does not
     // inline is boxed, 16 B a manifold (docs/architecture.md, "Hot loops")
@@ -661,15 +679,42 @@ const NO_HOOKS = Object.freeze([])
  */
 function allowContact(world, hooks, a, b, sa, sb, out, pc) {
   const s = minSeparation(out, pc)
+  const edit = world.contactEdit
+  edit[EDIT_ACTIVE] = 1 // setContactFriction and the others may be called now
   for (let h = 0; h < hooks.length; h++) {
-    const keep = hooks[h](world, a, b, out[M_NX], out[M_NY], s, sa, sb)
-    if (keep === false) return false
-    if (keep !== true)
+    let keep
+    try {
+      keep = hooks[h](world, a, b, out[M_NX], out[M_NY], s, sa, sb)
+    } catch (err) {
+      clearContactEdit(edit)
+      throw err
+    }
+    if (keep === false) {
+      clearContactEdit(edit)
+      return false
+    }
+    if (keep !== true) {
+      clearContactEdit(edit)
       throw new Error(
         `detectContacts: a preSolve hook must return true (keep the contact) or false (disable it), got ${String(keep)} for bodies ${a} and ${b}`,
       )
+    }
   }
+  edit[EDIT_ACTIVE] = 0
   return true
+}
+
+/**
+ * Manifold i takes the friction, restitution and tangent speed its preSolve hooks set (the
+ * fields of `edit` whose bit is set in its mask, src/contacts.js), and the edit is cleared.
+ * @param {import('./contact-store.js').ContactStore} cur @param {number} i @param {Float64Array} edit
+ */
+function applyContactEdit(cur, i, edit) {
+  const m = edit[EDIT_MASK]
+  if ((m & EDIT_FRICTION) !== 0) cur.friction[i] = edit[EDIT_FRICTION_VALUE]
+  if ((m & EDIT_RESTITUTION) !== 0) cur.restitution[i] = edit[EDIT_RESTITUTION_VALUE]
+  if ((m & EDIT_TANGENT_SPEED) !== 0) cur.tangentSpeed[i] = edit[EDIT_TANGENT_SPEED_VALUE]
+  clearContactEdit(edit)
 }
 
 /** Sensor sweep: at most this many Newton steps per pair and step. */
