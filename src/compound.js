@@ -287,7 +287,8 @@ function resolvePart(where, f, p, body) {
     if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff)
       throw new Error(`${where}: ${f}.${k} must be a 32-bit unsigned integer, got ${show(v)}`)
   }
-  const group = p.group === undefined ? undefined : integer(where, `${f}.group`, p.group, -0x80000000, 0x7fffffff)
+  const group =
+    p.group === undefined ? undefined : integer(where, `${f}.group`, p.group, -0x80000000, 0x7fffffff)
   const tangentSpeed = speed(where, `${f}.tangentSpeed`, p.tangentSpeed ?? body.tangentSpeed ?? 0)
   const color = p.color === undefined ? undefined : checkColor(where, `${f}.color`, p.color)
   return {

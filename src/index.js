@@ -41,7 +41,14 @@ export { bodyPose, centerOfMass, worldCenterOfMass, worldPoint, localPoint } fro
 export { decomposePolygon } from './math/decompose.js'
 export { spawnRope, removeRope } from './rope.js'
 export { spawnScreenBounds } from './bounds.js'
-export { contactsOf, groundOf } from './contacts.js'
+export {
+  contactsOf,
+  groundOf,
+  setContactFriction,
+  setContactRestitution,
+  setContactTangentSpeed,
+} from './contacts.js'
+export { explode } from './explode.js'
 export { MATERIALS } from './materials.js'
 export { setSprite, setLabel, setTint } from './appearance.js'
 export { spawnCharacter, setCharacterInput, isGrounded } from './character.js'
@@ -125,6 +132,7 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.
 /** @typedef {import('./query.js').Pose} Pose */
 /** @typedef {import('./contacts.js').ContactOf} ContactOf */
 /** @typedef {import('./contacts.js').Ground} Ground */
+/** @typedef {import('./explode.js').ExplosionOptions} ExplosionOptions */
 /** @typedef {import('./actions.js').ActionState} ActionState */
 /**
  * @template [C=unknown]

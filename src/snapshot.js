@@ -47,7 +47,7 @@ import {
   unpackInto,
 } from './snapshot-codec.js'
 import { createPhysicsWorld } from './world.js'
-import { checkWorld } from './validate.js'
+import { MAX_SPEED, checkWorld } from './validate.js'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_ROPE } from '../components/joint.js'
 import { MAX_POLYGON_VERTICES } from './math/polygon.js'
@@ -58,7 +58,8 @@ export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 4: systems own their state (under systems.<name>), the appearance and actions modules, the scene
 // 5: ropes mark their pins and tethers
 // 6: revolute joints' motors, limits and springs (Joint.revolute, motorSpeed, … upperImpulse)
-export const SNAPSHOT_VERSION = 6
+// 7: issue 30 items 2–7 (here: Material.tangentSpeed and the contacts' tangentSpeed)
+export const SNAPSHOT_VERSION = 7
 
 /** Why each older version is refused (restore's error names it). */
 const OLD_VERSIONS = Object.freeze({
@@ -67,6 +68,7 @@ const OLD_VERSIONS = Object.freeze({
   3: 'a snapshot from bitphys before systems owned their state: it keeps the broad phase, sleep and drag in a layout of its own and has no sprites, labels, actions or scene',
   4: 'a snapshot from bitphys before ropes marked their pins and tethers (Joint.rope, ropeLo, ropeHi: cutting a rope removes the tethers across the cut)',
   5: 'a snapshot from bitphys before revolute joints had motors, limits and springs (Joint.revolute, motorSpeed, maxMotorTorque, lowerAngle, upperAngle, springHertz, springDampingRatio and their impulses)',
+  6: 'before issue 30 items 2–7 (prismatic, wheel, motor joints, breakable joints, chains, per-part filters)',
 })
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -576,6 +578,13 @@ function checkRunnable(W, world) {
         `${W}: components.Material of body ${e}: friction and restitution must be >= 0, got ${mat.friction[e]} and ${mat.restitution[e]}`,
       )
   }
+  // a surface speed reaches the solver's friction rows (a NaN would spread to every body it touches)
+  for (const list of [world.q.bodies.dense, world.q.parts.dense])
+    for (const e of list)
+      if (!(Math.abs(c.Material.tangentSpeed[e]) <= MAX_SPEED))
+        throw new Error(
+          `${W}: components.Material.fields.tangentSpeed of shape ${e} must be a finite speed (|v| <= ${MAX_SPEED} m/s), got ${c.Material.tangentSpeed[e]}`,
+        )
   const J = c.Joint
   for (const j of world.q.joints.dense) {
     const t = J.type[j]
@@ -692,6 +701,10 @@ function restoreContacts(W, world, o, { n, liveId }) {
     liveId(`${W}: contacts.manifolds.bodyB[${i}]`, C.bodyB[i])
     if (C.pointCount[i] < 1 || C.pointCount[i] > 2)
       throw new Error(`${W}: contacts.manifolds.pointCount[${i}] must be 1 or 2`)
+    if (!(Math.abs(C.tangentSpeed[i]) <= MAX_SPEED))
+      throw new Error(
+        `${W}: contacts.manifolds.tangentSpeed[${i}] must be a finite speed (|v| <= ${MAX_SPEED} m/s), got ${C.tangentSpeed[i]}`,
+      )
   }
   world.contacts = C
   world.contactsPrev = createContactStore(int(`${W}: contacts.prevCapacity`, cr.prevCapacity, 1, MAX_COUNT))

@@ -152,6 +152,12 @@ const VALID = {
   spawnScreenBounds: () => [{ width: 10, height: 8, x: 0, y: 0, thickness: 1 }],
   contactsOf: (f) => [f.world, f.box, 'touching'],
   groundOf: (f) => [f.world, f.character, { maxSlope: 0.8 }],
+  // outside a preSolve hook they throw, naming themselves (test/contact-modification.test.js
+  // calls them inside one)
+  setContactFriction: (f) => [f.world, 0.2],
+  setContactRestitution: (f) => [f.world, 0.5],
+  setContactTangentSpeed: (f) => [f.world, 2],
+  explode: (f) => [f.world, { x: 0, y: 3, radius: 2, falloff: 1, impulsePerLength: 0.5, mask: 1 }],
   setSprite: (f) => [f.world, f.box, 'sprites/coin.png'],
   setLabel: (f) => [f.world, f.box, 'box'],
   setTint: (f) => [f.world, f.box, 0xff0000],

@@ -8,6 +8,7 @@ import {
   type ActionState,
   type CompoundOptions,
   type ContactOf,
+  type ExplosionOptions,
   type Ground,
   type PartOptions,
   type PhysicsWorld,
@@ -19,6 +20,7 @@ import {
   contactsOf,
   createPhysicsWorld,
   defineScene,
+  explode,
   groundOf,
   raycast,
   runScene,
@@ -73,7 +75,9 @@ const probe: QueryShape = { type: 'capsule', x1: 0, y1: 0, x2: 1, y2: 0, radius:
 const begins: ContactOf[] = contactsOf(world, ball, 'begin')
 const ground: Ground | null = groundOf(world, ball)
 const actions: ActionState | undefined = world.resources.actions
-void [hit?.fraction, probe, begins.length, ground?.slope, actions?.names]
+const blast: ExplosionOptions = { x: 0, y: 0, radius: 2, falloff: 1, impulsePerLength: 3 }
+const reached: number = explode(world, blast)
+void [hit?.fraction, probe, begins.length, ground?.slope, actions?.names, reached]
 
 // a scene's setup gets its parameters typed from their specs
 const scene: Scene = defineScene({
@@ -153,6 +157,7 @@ export type NoAny = [
       Pose: T.Pose
       ContactOf: T.ContactOf
       Ground: T.Ground
+      ExplosionOptions: T.ExplosionOptions
       ActionState: T.ActionState
       AccelFn: T.AccelFn<{ k: number }>
       Stepper: T.Stepper
