@@ -343,7 +343,7 @@ describe('contact modification: validation', () => {
       'setContactFriction: friction must be a finite number, got NaN',
     ],
     [
-      (/** @type {any} */ w) => setContactFriction(w, '0.5'),
+      (/** @type {any} */ w) => setContactFriction(w, /** @type {any} */ ('0.5')),
       'setContactFriction: friction must be a finite number, got 0.5 (a string)',
     ],
     [
