@@ -74,7 +74,17 @@ async function runExample(name) {
 describe('README: the "Build your own game" examples of queries, body control and contact hooks', () => {
   it('every marked example has a test here', () => {
     const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
-    expect(names.sort()).toEqual(['character', 'compound', 'control', 'hooks', 'queries', 'revolute', 'rope'])
+    expect(names.sort()).toEqual([
+      'character',
+      'compound',
+      'control',
+      'conveyor',
+      'explode',
+      'hooks',
+      'queries',
+      'revolute',
+      'rope',
+    ])
   })
 
   it('character: walks at maxSpeed, climbs the 25 cm step, jumps v0²/2g = 2 m (within 1%), lands', async () => {
@@ -157,6 +167,30 @@ describe('README: the "Build your own game" examples of queries, body control an
     expect(Number(impulse)).toBeCloseTo(Math.PI * 0.09 * 8 * 12, 0)
     // through the platform on the way up, then on its top (y = −2.25) with its 0.2 m radius
     expect(Number(y)).toBeCloseTo(-2.25 - 0.2, 1)
+  })
+
+  it('conveyor: the crate reaches the belt speed in v/(μ·g) = 0.41 s, rides at it, and follows the reversed belt', async () => {
+    const line = await runExample('conveyor')
+    const m =
+      /crate up to belt speed in ([\d.]+) s, rides at (-?[\d.]+) m\/s; reversed: (-?[\d.]+) m\/s/.exec(line)
+    expect(m, line).not.toBeNull()
+    const [, t, riding, reversed] = /** @type {RegExpExecArray} */ (m).map(Number)
+    expect(Math.abs(t - 2 / (0.5 * 9.81))).toBeLessThan(2 / 60)
+    expect(Math.abs(riding - 2)).toBeLessThan(1e-3)
+    expect(Math.abs(reversed + 1)).toBeLessThan(1e-3)
+  })
+
+  it('explode: 4 N·s/m on 1 m crates of 1 kg: 4 m/s within the radius, 4·(5 − d)/3 beyond', async () => {
+    const line = await runExample('explode')
+    const m = /crate over the bomb: ([\d.]+) m\/s up; then ([\d.]+), ([\d.]+), ([\d.]+) m\/s/.exec(line)
+    expect(m, line).not.toBeNull()
+    const [, over, next, third, last] = /** @type {RegExpExecArray} */ (m).map(Number)
+    // the bomb inside the first crate's bottom face: pushed from its centre, up; the others' near
+    // faces at d = 1, 2.5 and 4 m
+    expect(over).toBeCloseTo(4, 1)
+    expect(next).toBeCloseTo(4, 1)
+    expect(third).toBeCloseTo((4 * (5 - 2.5)) / 3, 1)
+    expect(last).toBeCloseTo((4 * (5 - 4)) / 3, 1)
   })
 
   it('revolute: the flipper flips up to its lower limit and rests there, its motor at its torque limit', async () => {
