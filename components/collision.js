@@ -1,6 +1,7 @@
 /**
  * Who collides with whom, and how. Per shape: a body with its own shape, or each part of a
- * compound body (its layer, mask and Sensor tag are its own; group is the body's).
+ * compound body (its layer, mask, group and Sensor tag are its own; a part given none takes the
+ * body's).
  *
  * | component       | fields | meaning | written by | read by |
  * |-----------------|--------|---------|------------|---------|

@@ -97,7 +97,10 @@ const STAGES_AFTER = Object.freeze(['restitution', 'storeImpulses'])
  *   separation the closest point's gap (m, < 0 overlapping). Returning false disables the
  *   contact for this step: no impulse, no waking, and it counts as not touching (a pair that
  *   touched last step raises `end`, and `begin` when it is next let through). One-way platforms
- *   return false while the other body is below the platform's top or moving up.
+ *   return false while the other body is below the platform's top or moving up. While it runs,
+ *   setContactFriction, setContactRestitution and setContactTangentSpeed (src/contacts.js) change
+ *   this contact for this step only (a conveyor belt, an icy patch; docs/physics.md, "Contact
+ *   modification"); a disabled contact drops them.
  * - sleep(world, eid): the game asked for body eid to sleep now (src/control.js putToSleep; the
  *   sleep system puts its whole island to sleep).
  * @typedef {object} Hooks

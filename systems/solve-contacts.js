@@ -23,7 +23,8 @@ import { computeSupport, createSupport, supportWeight } from '../src/solver/supp
  * (world.solverBodies), s = n·(Δp_B − Δp_A + q_B·r_B − q_A·r_A) + (s0 − n·(r_B − r_A)), so the
  * contacts stay correct through the substeps without re-running collision.
  * A speculative point (s > 0) lets the bodies approach by at most s during the substep.
- * Coulomb friction: |λ_t| ≤ μ·λ_n per point, tangent t = (n_y, −n_x).
+ * Coulomb friction: |λ_t| ≤ μ·λ_n per point, tangent t = (n_y, −n_x); a manifold with a tangent
+ * speed s (a conveyor: ContactStore.tangentSpeed) drives (v_A − v_B)·t toward s instead of 0.
  *
  * Reads world.contacts (the awake manifolds, [0, awakeCount)), Mass; writes Velocity, AngularVelocity, contact impulses,
  * world.events (begin/end, through src/collision/events.js).
