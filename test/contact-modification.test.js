@@ -425,6 +425,8 @@ describe('per-part collision filters on compounds', () => {
     return { world, body, postL }
   }
 
+  // the group case is new (a part's own group); the layer case held before it (a part's layer
+  // and mask were already its own) and is here as the issue's check of per-part filters
   for (const filter of /** @type {const} */ (['group', 'layer'])) {
     it(`${filter}: the filtered part passes through the left post while the other part lands on the right one`, () => {
       const { world, body } = dropOnPosts(filter)
