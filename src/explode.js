@@ -33,7 +33,8 @@ import {
  *   distance (default 0: nothing beyond the radius)
  * @property {number} impulsePerLength N·s/m: impulse per metre of the shape's width seen from the
  *   centre (negative: an implosion, the shapes are pulled in)
- * @property {number} [mask] layer bits of the shapes it reaches (default every bit)
+ * @property {number} [mask] layer bits of the shapes it reaches (default every bit; as for the
+ *   queries, a shape whose own mask is 0, one that collides with nothing, is not reached either)
  */
 
 const KEYS = ['x', 'y', 'radius', 'falloff', 'impulsePerLength', 'mask']
