@@ -26,7 +26,7 @@ import {
   EDIT_TANGENT_SPEED,
   EDIT_TANGENT_SPEED_VALUE,
 } from './collision/contact-edit.js'
-import { checkWorld, nonNegative, num, speed } from './validate.js'
+import { MAX_SPEED, checkWorld, nonNegative, num } from './validate.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -218,18 +218,34 @@ export function findGround(world, id, maxSlope, out) {
 // ---------------------------------------------------------------- contact modification
 
 /**
- * The world's contact edit, checked: `where` may be called only from a preSolve hook, for the
- * contact it is being asked about.
- * @param {string} where @param {unknown} world
- * @returns {Float64Array}
+ * The world's contact edit while a preSolve hook runs, else null (then `refuse` says why). Small,
+ * as the setters are, so that V8 inlines them into a game's hook: a hook it does not inline gets
+ * its double arguments boxed, 16 B each for every contact.
+ * @param {unknown} world
+ * @returns {Float64Array | null}
  */
-function editOf(where, world) {
-  const edit = checkWorld(where, world).contactEdit
-  if (edit[EDIT_ACTIVE] !== 1)
+function openEdit(world) {
+  const edit =
+    world !== null && typeof world === 'object' ? /** @type {any} */ (world).contactEdit : undefined
+  return edit instanceof Float64Array && edit[EDIT_ACTIVE] === 1 ? edit : null
+}
+
+/**
+ * Throw the error a setter's bad call deserves: not a world, not inside a preSolve hook, or the
+ * value `v` of `key` outside `lo`..`hi`.
+ * @param {string} where @param {unknown} world @param {string} key @param {unknown} v
+ * @param {number} lo @param {number} hi
+ * @returns {never}
+ */
+function refuse(where, world, key, v, lo, hi) {
+  checkWorld(where, world)
+  if (openEdit(world) === null)
     throw new Error(
       `${where}: may be called only inside a preSolve hook, for the contact the hook is asked about (src/pipeline.js Hooks); to change a body's own friction or surface speed for good, spawn it with friction / tangentSpeed`,
     )
-  return edit
+  if (hi === Number.POSITIVE_INFINITY) nonNegative(where, key, v)
+  else num(where, key, v, lo, hi)
+  throw new Error(`${where}: ${key} must be in ${lo}..${hi}, got ${String(v)}`)
 }
 
 /**
@@ -240,9 +256,15 @@ function editOf(where, world) {
  * @param {PhysicsWorld} world @param {number} friction
  */
 export function setContactFriction(world, friction) {
-  const where = 'setContactFriction'
-  const edit = editOf(where, world)
-  edit[EDIT_FRICTION_VALUE] = nonNegative(where, 'friction', friction)
+  const edit = openEdit(world)
+  // checked in place and written as given (a double returned by a validator V8 does not inline
+  // is boxed: 16 B for every contact a hook changes)
+  if (
+    edit === null ||
+    !(typeof friction === 'number' && friction >= 0 && friction < Number.POSITIVE_INFINITY)
+  )
+    refuse('setContactFriction', world, 'friction', friction, 0, Number.POSITIVE_INFINITY)
+  edit[EDIT_FRICTION_VALUE] = friction
   edit[EDIT_MASK] = edit[EDIT_MASK] | EDIT_FRICTION
 }
 
@@ -252,9 +274,10 @@ export function setContactFriction(world, friction) {
  * @param {PhysicsWorld} world @param {number} restitution
  */
 export function setContactRestitution(world, restitution) {
-  const where = 'setContactRestitution'
-  const edit = editOf(where, world)
-  edit[EDIT_RESTITUTION_VALUE] = num(where, 'restitution', restitution, 0, 1)
+  const edit = openEdit(world)
+  if (edit === null || !(typeof restitution === 'number' && restitution >= 0 && restitution <= 1))
+    refuse('setContactRestitution', world, 'restitution', restitution, 0, 1)
+  edit[EDIT_RESTITUTION_VALUE] = restitution
   edit[EDIT_MASK] = edit[EDIT_MASK] | EDIT_RESTITUTION
 }
 
@@ -269,8 +292,12 @@ export function setContactRestitution(world, restitution) {
  * @param {PhysicsWorld} world @param {number} tangentSpeed
  */
 export function setContactTangentSpeed(world, tangentSpeed) {
-  const where = 'setContactTangentSpeed'
-  const edit = editOf(where, world)
-  edit[EDIT_TANGENT_SPEED_VALUE] = speed(where, 'tangentSpeed', tangentSpeed)
+  const edit = openEdit(world)
+  if (
+    edit === null ||
+    !(typeof tangentSpeed === 'number' && tangentSpeed >= -MAX_SPEED && tangentSpeed <= MAX_SPEED)
+  )
+    refuse('setContactTangentSpeed', world, 'tangentSpeed', tangentSpeed, -MAX_SPEED, MAX_SPEED)
+  edit[EDIT_TANGENT_SPEED_VALUE] = tangentSpeed
   edit[EDIT_MASK] = edit[EDIT_MASK] | EDIT_TANGENT_SPEED
 }

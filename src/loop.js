@@ -5,6 +5,7 @@
  * all run the same arithmetic: dt fixed, `substeps` solver substeps inside it.
  */
 import { commitRemovals } from 'bitecs'
+import { EDIT_ACTIVE, clearContactEdit } from './collision/contact-edit.js'
 import { syncMovedParts } from './compound-mass.js'
 import { lock, unlock } from './structure.js'
 import { checkOptions, checkWorld, integer, positive } from './validate.js'
@@ -27,6 +28,8 @@ export function step(world) {
   } finally {
     // a step that threw between detection and the sleep update still applies what it queued
     if (world.structure.steps > 0) unlock(world, true)
+    // and a preSolve hook that threw leaves no contact edit open (src/collision/contact-edit.js)
+    if (world.contactEdit[EDIT_ACTIVE] !== 0) clearContactEdit(world.contactEdit)
   }
 }
 

@@ -27,7 +27,15 @@ export function createContactEdit() {
   return new Float64Array(EDIT_SLOTS)
 }
 
-/** Forget the edit (all slots 0, as a fresh world's). @param {Float64Array} edit */
+/**
+ * Forget the edit (all slots 0, as a fresh world's). Slot by slot: TypedArray fill is a builtin
+ * call that allocated here, about 47 B for every contact a hook changed (a 210-box pyramid).
+ * @param {Float64Array} edit
+ */
 export function clearContactEdit(edit) {
-  edit.fill(0)
+  edit[EDIT_MASK] = 0
+  edit[EDIT_ACTIVE] = 0
+  edit[EDIT_FRICTION_VALUE] = 0
+  edit[EDIT_RESTITUTION_VALUE] = 0
+  edit[EDIT_TANGENT_SPEED_VALUE] = 0
 }

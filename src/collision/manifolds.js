@@ -680,15 +680,11 @@ const NO_HOOKS = Object.freeze([])
 function allowContact(world, hooks, a, b, sa, sb, out, pc) {
   const s = minSeparation(out, pc)
   const edit = world.contactEdit
-  edit[EDIT_ACTIVE] = 1 // setContactFriction and the others may be called now
+  // setContactFriction and the others may be called now (a hook that throws leaves this set:
+  // step() clears the edit as the error leaves it, src/loop.js)
+  edit[EDIT_ACTIVE] = 1
   for (let h = 0; h < hooks.length; h++) {
-    let keep
-    try {
-      keep = hooks[h](world, a, b, out[M_NX], out[M_NY], s, sa, sb)
-    } catch (err) {
-      clearContactEdit(edit)
-      throw err
-    }
+    const keep = hooks[h](world, a, b, out[M_NX], out[M_NY], s, sa, sb)
     if (keep === false) {
       clearContactEdit(edit)
       return false
