@@ -11,10 +11,22 @@
  * own game").
  *
  * To disable contacts before the solver sees them (one-way platforms), a system declares a
- * preSolve hook (src/pipeline.js Hooks).
+ * preSolve hook (src/pipeline.js Hooks); inside it, setContactFriction, setContactRestitution and
+ * setContactTangentSpeed change the contact for that step (a conveyor belt, an icy patch).
  */
 import { hasComponent } from 'bitecs'
 import { entityId } from './body.js'
+import {
+  EDIT_ACTIVE,
+  EDIT_FRICTION,
+  EDIT_FRICTION_VALUE,
+  EDIT_MASK,
+  EDIT_RESTITUTION,
+  EDIT_RESTITUTION_VALUE,
+  EDIT_TANGENT_SPEED,
+  EDIT_TANGENT_SPEED_VALUE,
+} from './collision/contact-edit.js'
+import { MAX_SPEED, checkWorld, nonNegative, num } from './validate.js'
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 
@@ -201,4 +213,91 @@ export function findGround(world, id, maxSlope, out) {
   r.vx = c.Velocity.x[ground] - w * ry
   r.vy = c.Velocity.y[ground] + w * rx
   return r
+}
+
+// ---------------------------------------------------------------- contact modification
+
+/**
+ * The world's contact edit while a preSolve hook runs, else null (then `refuse` says why). Small,
+ * as the setters are, so that V8 inlines them into a game's hook: a hook it does not inline gets
+ * its double arguments boxed, 16 B each for every contact.
+ * @param {unknown} world
+ * @returns {Float64Array | null}
+ */
+function openEdit(world) {
+  const edit =
+    world !== null && typeof world === 'object' ? /** @type {any} */ (world).contactEdit : undefined
+  return edit instanceof Float64Array && edit[EDIT_ACTIVE] === 1 ? edit : null
+}
+
+/**
+ * Throw the error a setter's bad call deserves: not a world, not inside a preSolve hook, or the
+ * value `v` of `key` outside `lo`..`hi`.
+ * @param {string} where @param {unknown} world @param {string} key @param {unknown} v
+ * @param {number} lo @param {number} hi
+ * @returns {never}
+ */
+function refuse(where, world, key, v, lo, hi) {
+  checkWorld(where, world)
+  if (openEdit(world) === null)
+    throw new Error(
+      `${where}: may be called only inside a preSolve hook, for the contact the hook is asked about (src/pipeline.js Hooks); to change a body's own friction or surface speed for good, spawn it with friction / tangentSpeed`,
+    )
+  if (hi === Number.POSITIVE_INFINITY) nonNegative(where, key, v)
+  else num(where, key, v, lo, hi)
+  throw new Error(`${where}: ${key} must be in ${lo}..${hi}, got ${String(v)}`)
+}
+
+/**
+ * Inside a preSolve hook: this contact's friction coefficient μ ≥ 0 for this step, instead of
+ * the mixed value of its two materials (src/settings.js frictionMixing). It holds for this step
+ * only: the next step starts again from the materials, so a hook that stops calling it gets the
+ * mixed value back (docs/physics.md, "Contact modification").
+ * @param {PhysicsWorld} world @param {number} friction
+ */
+export function setContactFriction(world, friction) {
+  const edit = openEdit(world)
+  // checked in place and written as given (a double returned by a validator V8 does not inline
+  // is boxed: 16 B for every contact a hook changes)
+  if (
+    edit === null ||
+    !(typeof friction === 'number' && friction >= 0 && friction < Number.POSITIVE_INFINITY)
+  )
+    refuse('setContactFriction', world, 'friction', friction, 0, Number.POSITIVE_INFINITY)
+  edit[EDIT_FRICTION_VALUE] = friction
+  edit[EDIT_MASK] = edit[EDIT_MASK] | EDIT_FRICTION
+}
+
+/**
+ * Inside a preSolve hook: this contact's coefficient of restitution e in 0..1 for this step,
+ * instead of the mixed value of its two materials (the restitution threshold still applies).
+ * @param {PhysicsWorld} world @param {number} restitution
+ */
+export function setContactRestitution(world, restitution) {
+  const edit = openEdit(world)
+  if (edit === null || !(typeof restitution === 'number' && restitution >= 0 && restitution <= 1))
+    refuse('setContactRestitution', world, 'restitution', restitution, 0, 1)
+  edit[EDIT_RESTITUTION_VALUE] = restitution
+  edit[EDIT_MASK] = edit[EDIT_MASK] | EDIT_RESTITUTION
+}
+
+/**
+ * Inside a preSolve hook: this contact's tangent speed for this step (m/s), instead of the sum of
+ * its two shapes' `tangentSpeed`. With the hook's normal n = (nx, ny) from body a to body b and
+ * the tangent t = (n_y, −n_x), friction drives the sliding velocity of a's surface relative to
+ * b's toward it: (v_a − v_b)·t → tangentSpeed at each point (within the friction bound μ·λ).
+ * Swapping a and b turns both n and the relative velocity, so the value means the same for
+ * either order, and it is the sum a shape's own tangentSpeed gives (a surface running clockwise
+ * on screen round its shape): a box lying on a belt at 2 is carried to +x at 2 m/s.
+ * @param {PhysicsWorld} world @param {number} tangentSpeed
+ */
+export function setContactTangentSpeed(world, tangentSpeed) {
+  const edit = openEdit(world)
+  if (
+    edit === null ||
+    !(typeof tangentSpeed === 'number' && tangentSpeed >= -MAX_SPEED && tangentSpeed <= MAX_SPEED)
+  )
+    refuse('setContactTangentSpeed', world, 'tangentSpeed', tangentSpeed, -MAX_SPEED, MAX_SPEED)
+  edit[EDIT_TANGENT_SPEED_VALUE] = tangentSpeed
+  edit[EDIT_MASK] = edit[EDIT_MASK] | EDIT_TANGENT_SPEED
 }

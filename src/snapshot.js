@@ -47,7 +47,7 @@ import {
   unpackInto,
 } from './snapshot-codec.js'
 import { createPhysicsWorld } from './world.js'
-import { checkWorld } from './validate.js'
+import { MAX_SPEED, checkWorld } from './validate.js'
 import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { BREAK_NEVER, JOINT_DISTANCE, JOINT_MOTOR, JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_WHEEL } from '../components/joint.js'
 import { MAX_POLYGON_VERTICES } from './math/polygon.js'
@@ -60,7 +60,8 @@ export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 6: revolute joints' motors, limits and springs (Joint.revolute, motorSpeed, … upperImpulse)
 // 7: prismatic and wheel joints (Joint.slider, axisX, axisY, maxMotorForce, lowerTranslation, upperTranslation, perpImpulse),
 //    motor joints (Joint.correctionFactor), breakable joints (Joint.breakForce, breakTorque, the
-//    JointBreakable tag, the breakable query, events.jointBreak)
+//    JointBreakable tag, the breakable query, events.jointBreak), contact modification
+//    (Material.tangentSpeed and the contacts' tangentSpeed, per-part groups)
 export const SNAPSHOT_VERSION = 7
 
 /** Why each older version is refused (restore's error names it). */
@@ -593,6 +594,13 @@ function checkRunnable(W, world) {
         `${W}: components.Material of body ${e}: friction and restitution must be >= 0, got ${mat.friction[e]} and ${mat.restitution[e]}`,
       )
   }
+  // a surface speed reaches the solver's friction rows (a NaN would spread to every body it touches)
+  for (const list of [world.q.bodies.dense, world.q.parts.dense])
+    for (const e of list)
+      if (!(Math.abs(c.Material.tangentSpeed[e]) <= MAX_SPEED))
+        throw new Error(
+          `${W}: components.Material.fields.tangentSpeed of shape ${e} must be a finite speed (|v| <= ${MAX_SPEED} m/s), got ${c.Material.tangentSpeed[e]}`,
+        )
   const J = c.Joint
   for (const j of world.q.joints.dense) {
     const t = J.type[j]
@@ -762,6 +770,10 @@ function restoreContacts(W, world, o, { n, liveId }) {
     liveId(`${W}: contacts.manifolds.bodyB[${i}]`, C.bodyB[i])
     if (C.pointCount[i] < 1 || C.pointCount[i] > 2)
       throw new Error(`${W}: contacts.manifolds.pointCount[${i}] must be 1 or 2`)
+    if (!(Math.abs(C.tangentSpeed[i]) <= MAX_SPEED))
+      throw new Error(
+        `${W}: contacts.manifolds.tangentSpeed[${i}] must be a finite speed (|v| <= ${MAX_SPEED} m/s), got ${C.tangentSpeed[i]}`,
+      )
   }
   world.contacts = C
   world.contactsPrev = createContactStore(int(`${W}: contacts.prevCapacity`, cr.prevCapacity, 1, MAX_COUNT))
