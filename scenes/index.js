@@ -54,6 +54,12 @@ export const SCENES = Object.freeze([
     load: () => import('./slingshot/index.js'),
   },
   {
+    id: 'mechanisms',
+    title: 'Mechanisms',
+    file: 'scenes/mechanisms/index.js',
+    load: () => import('./mechanisms/index.js'),
+  },
+  {
     id: 'ragdolls',
     title: 'Ragdolls on stairs',
     file: 'scenes/ragdolls/index.js',

@@ -48,6 +48,27 @@
  */
 
 /**
+ * The mechanisms board (scenes/mechanisms/index.js).
+ * @typedef {object} MechanismsBoard
+ * @property {import('./mechanisms/crank.js').Crank} crank
+ * @property {{ flap: number, hinge: number }} door
+ * @property {import('./mechanisms/bridge.js').Bridge} bridge  its joints; a broken one is −1
+ * @property {number[]} crates  alive, oldest first
+ * @property {Point} spawn  where a crate is made
+ * @property {number} interval  s between crates
+ * @property {number} crateDensity  kg/m²
+ * @property {number} clock  s since the last crate
+ * @property {number} made
+ * @property {number} removed
+ * @property {number} drops  weights dropped (B)
+ * @property {number} broken  the first bridge joint to break, from the left (−1: none yet)
+ * @property {number} brokenForce  N, its force when it broke
+ * @property {number} breaks  bridge joints broken
+ * @property {number} mostLoaded  N, the largest force a bridge joint carries now
+ * @property {{ x: number, y: number, torque: number }} force  jointForce's reused output
+ */
+
+/**
  * @typedef {{
  *   pendulum: { bob: number, L: number, theta0: number, g: number },
  *   rigidPendulum: ReturnType<typeof import('./pendulum-rigid/track-rigid-pendulum.js').createRigidPendulumTracker>,
@@ -73,6 +94,9 @@
  *   slingshot: import('./slingshot/level.js').GameState,
  *   slingshotHits: { hits: import('../src/contacts.js').ContactOf[], doomed: number[] },
  *   slingshotLevel: SlingshotLevel,
+ *   car: { car: import('./car/build-car.js').Car, hills: number, torque: number, topSpeed: number,
+ *     motorSpeed: number, motorTorque: number, resets: number },
+ *   mechanisms: MechanismsBoard,
  *   ragdolls: { dolls: import('./ragdolls/ragdoll.js').Ragdoll[], overshoot: number, worst: number, time: number },
  * }} SceneResources
  */
