@@ -22,6 +22,11 @@ import {
   spawnBox,
   spawnCircle,
   spawnDistanceJoint,
+  spawnMotorJoint,
+  spawnPrismaticJoint,
+  spawnRopeJoint,
+  spawnWeldJoint,
+  spawnWheelJoint,
   step,
 } from '../src/index.js'
 import { rigidBodySystems } from '../systems/index.js'
@@ -42,7 +47,15 @@ import { checkWorldInvariants } from './helpers/invariants.js'
  */
 const STEPS = 180
 
-const WHERE = /** @type {const} */ (['preSolve', 'input', 'detect', 'postSolve', 'events', 'eventLoop'])
+const WHERE = /** @type {const} */ ([
+  'preSolve',
+  'input',
+  'detect',
+  'postSolve',
+  'events',
+  'eventLoop',
+  'jointBreak',
+])
 const WHAT = /** @type {const} */ ([
   'remove',
   'spawn',
@@ -66,6 +79,17 @@ const action = fc.record({
   pick: fc.nat({ max: 1000 }),
 })
 
+/**
+ * Bodies and shapes removed by an Events-phase system in the step being played. The Events phase
+ * runs unlocked, so a removal there is immediate and, by design, leaves the step's events as the
+ * game is reading them (README, docs/architecture.md "Structural changes"): those events may
+ * name them after the step, and only those.
+ * @type {Set<number>}
+ */
+const removedInEvents = new Set()
+/** where the action being run was planned ('' outside a system) */
+let acting = ''
+
 /** the static ground of the world being played (never made dynamic: the pile would fall away) */
 let ground = 0
 
@@ -82,7 +106,10 @@ function act(w, a, touched = 0) {
     case 'removeOther': {
       if (bodies.length <= 2) return
       const e = pickBody()
-      if (e && isAlive(w, e) && w.components.Shape.body[e] === e) removeBody(w, e)
+      if (e && isAlive(w, e) && w.components.Shape.body[e] === e) {
+        removeBody(w, e)
+        if (acting === 'events') removedInEvents.add(e)
+      }
       return
     }
     case 'spawn':
@@ -98,13 +125,7 @@ function act(w, a, touched = 0) {
       const p = bodies[a.pick % bodies.length],
         q = bodies[(a.pick * 7 + 1) % bodies.length]
       if (p === q) return
-      const P = w.components.Position
-      spawnDistanceJoint(w, {
-        a: p,
-        b: q,
-        anchorA: { x: P.x[p], y: P.y[p] },
-        anchorB: { x: P.x[q], y: P.y[q] },
-      })
+      spawnAnyJoint(w, a.pick, p, q)
       return
     }
     case 'addShape': {
@@ -121,7 +142,11 @@ function act(w, a, touched = 0) {
       const cs = w.q.compounds.dense
       if (cs.length === 0) return
       const parts = shapesOf(w, cs[a.pick % cs.length])
-      if (parts.length > 1) removeShape(w, parts[a.pick % parts.length])
+      if (parts.length > 1) {
+        const s = parts[a.pick % parts.length]
+        removeShape(w, s)
+        if (acting === 'events') removedInEvents.add(s)
+      }
       return
     }
     case 'teleport': {
@@ -135,6 +160,91 @@ function act(w, a, touched = 0) {
       const e = all[a.pick % all.length]
       if (e && w.components.Shape.body[e] === e && e !== ground) setBodyType(w, e, a.what)
     }
+  }
+}
+
+/**
+ * A joint of any kind between p and q (or q and the world), its options and break limits picked
+ * by `pick`: every kind, motors, limits and springs on and off, and about one in three breakable
+ * at a force the pile's own weight can reach (so joints break, and hooks act from their breaks).
+ * @param {import('../src/world.js').PhysicsWorld} w @param {number} pick @param {number} p @param {number} q
+ */
+function spawnAnyJoint(w, pick, p, q) {
+  const P = w.components.Position
+  const at = { x: P.x[q], y: P.y[q] }
+  const brk = pick % 3 === 0 ? { breakForce: 5 + (pick % 7) * 20, breakTorque: 2 + (pick % 5) * 5 } : {}
+  const on = (/** @type {number} */ bit) => (pick & bit) !== 0
+  const a = pick % 11 === 0 ? 0 : p // sometimes to the world
+  switch ((pick >> 2) % 8) {
+    case 0:
+      spawnDistanceJoint(w, { a, b: q, anchorA: { x: P.x[p], y: P.y[p] }, anchorB: at, ...brk })
+      return
+    case 1:
+      spawnRopeJoint(w, { a, b: q, anchorA: { x: P.x[p], y: P.y[p] }, anchorB: at, ...brk })
+      return
+    case 2:
+      spawnRevoluteJoint(w, {
+        a,
+        b: q,
+        ...at,
+        ...brk,
+        enableMotor: on(32),
+        motorSpeed: (pick % 5) - 2,
+        maxMotorTorque: pick % 40,
+        enableLimit: on(64),
+        lowerAngle: -0.5,
+        upperAngle: 0.5,
+        enableSpring: on(128),
+        hertz: 1 + (pick % 4),
+      })
+      return
+    case 3:
+      spawnPrismaticJoint(w, {
+        a,
+        b: q,
+        ...at,
+        ...brk,
+        axis: { x: 1, y: (pick % 3) - 1 },
+        enableMotor: on(32),
+        motorSpeed: (pick % 5) - 2,
+        maxMotorForce: pick % 60,
+        enableLimit: on(64),
+        lowerTranslation: -0.5,
+        upperTranslation: 0.5,
+        enableSpring: on(128),
+        hertz: 1 + (pick % 4),
+      })
+      return
+    case 4:
+      spawnWheelJoint(w, {
+        a,
+        b: q,
+        ...at,
+        ...brk,
+        enableMotor: on(32),
+        motorSpeed: (pick % 9) - 4,
+        maxMotorTorque: pick % 30,
+        enableLimit: on(64),
+        lowerTranslation: -0.3,
+        upperTranslation: 0.3,
+        hertz: 2 + (pick % 3),
+      })
+      return
+    case 5:
+      spawnWeldJoint(w, { a, b: q, ...brk })
+      return
+    case 6:
+      spawnMotorJoint(w, {
+        a,
+        b: q,
+        maxForce: pick % 50,
+        maxTorque: pick % 10,
+        correctionFactor: (pick % 4) / 4,
+        ...brk,
+      })
+      return
+    default:
+      spawnRevoluteJoint(w, { a, b: q, ...at, ...brk })
   }
 }
 
@@ -179,7 +289,9 @@ function play(plan, restoreAt) {
       name,
       phase: /** @type {any} */ (phase),
       run(w) {
+        acting = where
         for (const a of due(where)) act(w, a)
+        acting = ''
       },
     })
   const hook = defineSystem({
@@ -189,6 +301,10 @@ function play(plan, restoreAt) {
       preSolve(w, a) {
         for (const x of due('preSolve')) act(w, x, a)
         return true
+      },
+      // a game reacting to a joint breaking (removing the body it held, spawning debris, …)
+      jointBreak(w, _joint, _a, b) {
+        for (const x of due('jointBreak')) act(w, x, b)
       },
     },
     run() {},
@@ -228,7 +344,8 @@ function play(plan, restoreAt) {
       world = restore(JSON.parse(JSON.stringify(snapshot(world))), { systems })
     }
     step(world)
-    checkWorldInvariants(world)
+    checkWorldInvariants(world, removedInEvents)
+    removedInEvents.clear()
     if (world.q.sleeping.dense.length > slept) slept = world.q.sleeping.dense.length
     // an event consumer: for each body's begin events, act on the other body
     const loop = due('eventLoop')

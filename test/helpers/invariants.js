@@ -7,8 +7,11 @@ import { isAlive } from '../../src/index.js'
  * shapes belong to its bodies; a sleeping body is at rest and touches nothing awake.
  * Throws an Error naming the first broken invariant.
  * @param {import('../../src/world.js').PhysicsWorld} world
+ * @param {ReadonlySet<number>} [removedInEvents] entities an Events-phase system removed this
+ *   step: that step's events may still name them (the Events phase runs unlocked and a removal
+ *   there leaves the events the game is reading, docs/architecture.md "Structural changes")
  */
-export function checkWorldInvariants(world) {
+export function checkWorldInvariants(world, removedInEvents) {
   const c = world.components
   const live = (/** @type {number} */ e) => e === 0 || isAlive(world, e)
   const awake = world.q.awake
@@ -46,7 +49,8 @@ export function checkWorldInvariants(world) {
         ['shapeA', l.shapeA[k]],
         ['shapeB', l.shapeB[k]],
       ]))
-        if (!live(e)) throw new Error(`events.${kind}[${k}].${f} names dead entity ${e}`)
+        if (!live(e) && !removedInEvents?.has(e))
+          throw new Error(`events.${kind}[${k}].${f} names dead entity ${e}`)
     }
   }
   for (const j of world.q.joints.dense) {
