@@ -22,11 +22,22 @@
  * | Circle    | radius                                  | m    | spawn      | detect, render |
  * | Polygon   | start, count: vertices in world.shapes.verts / norms (local, CCW-in-shoelace sense, see src/math/polygon.js) | | spawn | detect, render |
  * | Capsule   | p1x, p1y, p2x, p2y (local endpoints), radius (0 = segment) | m | spawn | detect, render |
+ * | ChainSegment | g1x, g1y (the vertex before p1), g2x, g2y (the vertex after p2): the neighbours' far ends, local like p1, p2 (ghost vertices) | m | spawnChain (src/chain.js) | detect, queries |
+ *
+ * A chain segment (SHAPE_CHAIN_SEGMENT, a part of a static chain body: src/chain.js) has Capsule
+ * (its endpoints p1 → p2, radius 0) and ChainSegment. It is one-sided: it collides only on the
+ * side its normal n = (d.y, −d.x)/|d| points to, d = p2 − p1 (with +y down, to the left of the
+ * direction of travel as seen on screen: a chain drawn left to right is solid below, free above).
+ * The ghost vertices tell its kernels (src/collide/chain.js) where its neighbours go, so a body
+ * sliding across an inner vertex meets one smooth surface; an open chain's end segment has a
+ * ghost that turns 90° into the solid side (g2 = p2 − |d|·n), so its end is rounded over the
+ * free side's quarter, as a lone one-sided segment's.
  */
 
 export const SHAPE_CIRCLE = 1
 export const SHAPE_POLYGON = 2
 export const SHAPE_CAPSULE = 3
+export const SHAPE_CHAIN_SEGMENT = 4
 
 /** @param {number} capacity */
 export function createShapeComponents(capacity) {
@@ -57,6 +68,12 @@ export function createShapeComponents(capacity) {
       p2x: new Float64Array(capacity),
       p2y: new Float64Array(capacity),
       radius: new Float64Array(capacity),
+    },
+    ChainSegment: {
+      g1x: new Float64Array(capacity),
+      g1y: new Float64Array(capacity),
+      g2x: new Float64Array(capacity),
+      g2y: new Float64Array(capacity),
     },
   }
 }

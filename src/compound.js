@@ -328,7 +328,7 @@ export function spawnCompound(world, o) {
  * @param {PhysicsWorld} world @param {string} where @param {CompoundOptions} o
  * @returns {number}
  */
-function compoundBody(world, where, o) {
+export function compoundBody(world, where, o) {
   checkWorld(where, world)
   checkOptions(where, o, ['shapes', ...BODY_KEYS])
   const list = o.shapes

@@ -37,6 +37,7 @@ export {
   jointMotorTorque,
 } from './joints.js'
 export { spawnCompound, spawnConcave, shapesOf, addShape, removeShape } from './compound.js'
+export { spawnChain } from './chain.js'
 export { bodyPose, centerOfMass, worldCenterOfMass, worldPoint, localPoint } from './frame.js'
 export { decomposePolygon } from './math/decompose.js'
 export { spawnRope, removeRope } from './rope.js'
@@ -77,7 +78,7 @@ export { stepVerlet } from './integrators/verlet.js'
 export { stepRK4 } from './integrators/rk4.js'
 export { agm, ellipticK, jacobiSn, pendulumPeriod, pendulumTheta } from './math/elliptic.js'
 export { createRng } from './math/random.js'
-export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.js'
+export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE, SHAPE_CHAIN_SEGMENT } from '../components/shape.js'
 
 // Types for TypeScript and JSDoc users (declarations only; no runtime export, so the list that
 // test/api.test.js pins is unchanged): import type { PhysicsWorld, Scene } from 'bitphys'
@@ -113,6 +114,7 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE } from '../components/shape.
 /** @typedef {import('./body.js').BodyOptions} BodyOptions */
 /** @typedef {import('./compound.js').PartOptions} PartOptions */
 /** @typedef {import('./compound.js').CompoundOptions} CompoundOptions */
+/** @typedef {import('./chain.js').ChainOptions} ChainOptions */
 /** @typedef {import('./rope.js').RopeOptions} RopeOptions */
 /** @typedef {import('./rope.js').RopeEnd} RopeEnd */
 /** @typedef {import('./materials.js').Material} Material */

@@ -33,13 +33,18 @@
  * shape's pose places the origin of its own frame (its vertices and endpoints are used as given,
  * not recentred on their centroid), as a compound's x, y place its origin.
  */
-import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
+import { SHAPE_CAPSULE, SHAPE_CHAIN_SEGMENT, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { capsuleAABB, circleAABB, polygonAABB } from './collide/aabb.js'
 import {
   collideCapsuleCircleBlock,
   collideCapsulePolygonBlock,
   collideCapsulesBlock,
 } from './collide/capsules.js'
+import {
+  collideChainCapsuleBlock,
+  collideChainCircleBlock,
+  collideChainPolygonBlock,
+} from './collide/chain.js'
 import { collideCircles } from './collide/circles.js'
 import {
   createManifold,
@@ -50,6 +55,7 @@ import {
   K_BC,
   K_BX,
   K_BY,
+  K_G1X,
   K_MARGIN,
   K_RA,
   K_RB,
@@ -136,7 +142,8 @@ const X = 0,
   P1Y = 8,
   P2X = 9,
   P2Y = 10,
-  TYPE = 11
+  TYPE = 11,
+  G1X = 12 // a chain segment's ghost vertices, G1X … G1X + 3
 /** Root-finding iterations per shape-cast candidate: advancement steps, then bisection steps. */
 const CAST_ITERATIONS = 64
 
@@ -174,8 +181,8 @@ function createQueryCache(n) {
     verts: new Float64Array(0),
     norms: new Float64Array(0),
     qoff: 0,
-    pe: new Float64Array(12),
-    pq: new Float64Array(12),
+    pe: new Float64Array(16),
+    pq: new Float64Array(16),
     manifold: createManifold(),
     /** the kernels' pair block (src/collide/manifold.js) */
     block: createPairBlock(),
@@ -552,6 +559,17 @@ function rayEntity(world, q, e, ox, oy, dx, dy, maxF) {
       q.ray,
     )
   const K = c.Capsule
+  if (t === SHAPE_CHAIN_SEGMENT) {
+    // one-sided: a ray travelling along the segment's normal n = (d.y, −d.x) (d = p2 − p1, turned
+    // with the body) comes from the back side and passes
+    const ddx = K.p2x[e] - K.p1x[e],
+      ddy = K.p2y[e] - K.p1y[e]
+    const cs = q.cos[e],
+      sn = q.sin[e]
+    const wx = cs * ddx - sn * ddy,
+      wy = sn * ddx + cs * ddy
+    if (dx * wy - dy * wx >= 0) return false
+  }
   return raycastCapsule(
     ox,
     oy,
@@ -957,6 +975,13 @@ function setEntityProxy(world, q, e) {
     p[P1Y] = K.p1y[e]
     p[P2X] = K.p2x[e]
     p[P2Y] = K.p2y[e]
+    if (t === SHAPE_CHAIN_SEGMENT) {
+      const G = c.ChainSegment
+      p[G1X] = G.g1x[e]
+      p[G1X + 1] = G.g1y[e]
+      p[G1X + 2] = G.g2x[e]
+      p[G1X + 3] = G.g2y[e]
+    }
   }
 }
 
@@ -1008,7 +1033,13 @@ function collideProxies(q, sx, sy, margin) {
     k[K_BY] = by
     writeProxySide(k, K_BC, K_RB, B)
     k[K_MARGIN] = margin
-    if (ta === SHAPE_POLYGON && tb === SHAPE_CIRCLE)
+    if (ta === SHAPE_CHAIN_SEGMENT) {
+      // a chain segment is always the body (query shapes are circles, polygons and capsules)
+      for (let g = 0; g < 4; g++) k[K_G1X + g] = A[G1X + g]
+      if (tb === SHAPE_CIRCLE) pc = collideChainCircleBlock(k, out)
+      else if (tb === SHAPE_POLYGON) pc = collideChainPolygonBlock(k, q.verts, q.norms, B[OFF], B[CNT], out)
+      else pc = collideChainCapsuleBlock(k, out)
+    } else if (ta === SHAPE_POLYGON && tb === SHAPE_CIRCLE)
       pc = collidePolygonCircleBlock(k, q.verts, q.norms, A[OFF], A[CNT], out)
     else if (ta === SHAPE_POLYGON)
       pc = collidePolygonsBlock(k, q.verts, q.norms, A[OFF], A[CNT], B[OFF], B[CNT], out)

@@ -48,7 +48,7 @@ import {
 } from './snapshot-codec.js'
 import { createPhysicsWorld } from './world.js'
 import { checkWorld } from './validate.js'
-import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
+import { SHAPE_CAPSULE, SHAPE_CHAIN_SEGMENT, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { JOINT_DISTANCE, JOINT_REVOLUTE, JOINT_ROPE } from '../components/joint.js'
 import { MAX_POLYGON_VERTICES } from './math/polygon.js'
 
@@ -58,7 +58,8 @@ export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 4: systems own their state (under systems.<name>), the appearance and actions modules, the scene
 // 5: ropes mark their pins and tethers
 // 6: revolute joints' motors, limits and springs (Joint.revolute, motorSpeed, … upperImpulse)
-export const SNAPSHOT_VERSION = 6
+// 7: chain segments (Shape.type 4, the ChainSegment component's ghost vertices)
+export const SNAPSHOT_VERSION = 7
 
 /** Why each older version is refused (restore's error names it). */
 const OLD_VERSIONS = Object.freeze({
@@ -67,6 +68,7 @@ const OLD_VERSIONS = Object.freeze({
   3: 'a snapshot from bitphys before systems owned their state: it keeps the broad phase, sleep and drag in a layout of its own and has no sprites, labels, actions or scene',
   4: 'a snapshot from bitphys before ropes marked their pins and tethers (Joint.rope, ropeLo, ropeHi: cutting a rope removes the tethers across the cut)',
   5: 'a snapshot from bitphys before revolute joints had motors, limits and springs (Joint.revolute, motorSpeed, maxMotorTorque, lowerAngle, upperAngle, springHertz, springDampingRatio and their impulses)',
+  6: 'before issue 30 items 2–7 (prismatic, wheel, motor joints, breakable joints, chains, per-part filters)',
 })
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
@@ -534,10 +536,12 @@ function checkRunnable(W, world) {
           ? hasIn(ctx, c.Polygon, e)
           : t === SHAPE_CAPSULE
             ? hasIn(ctx, c.Capsule, e)
-            : null
+            : t === SHAPE_CHAIN_SEGMENT
+              ? hasIn(ctx, c.Capsule, e) && hasIn(ctx, c.ChainSegment, e)
+              : null
     if (has === null)
       throw new Error(
-        `${W}: components.Shape.type of entity ${e} must be ${SHAPE_CIRCLE} (circle), ${SHAPE_POLYGON} (polygon) or ${SHAPE_CAPSULE} (capsule), got ${t}`,
+        `${W}: components.Shape.type of entity ${e} must be ${SHAPE_CIRCLE} (circle), ${SHAPE_POLYGON} (polygon), ${SHAPE_CAPSULE} (capsule) or ${SHAPE_CHAIN_SEGMENT} (chain segment), got ${t}`,
       )
     if (!has)
       throw new Error(
@@ -553,6 +557,7 @@ function checkRunnable(W, world) {
       throw new Error(
         `${W}: components.Capsule.radius of entity ${e} must be >= 0, got ${c.Capsule.radius[e]}`,
       )
+    if (t === SHAPE_CHAIN_SEGMENT) checkChainSegment(W, c, e)
     if (t === SHAPE_POLYGON) {
       const n = c.Polygon.count[e]
       if (n < 3 || n > MAX_POLYGON_VERTICES)
@@ -797,4 +802,21 @@ function restoreOwners(W, world, o, systems, { maxId, n, liveId }) {
     const state = /** @type {SystemState} */ (s.state)
     state.load(world, sr[s.name], ctxAt(where))
   }
+}
+
+/**
+ * A chain segment's geometry is what its kernels can run (src/collide/chain.js): radius 0, its
+ * endpoints apart, and each ghost vertex apart from the endpoint it continues.
+ * @param {string} W @param {PhysicsWorld['components']} c @param {number} e
+ */
+function checkChainSegment(W, c, e) {
+  const K = c.Capsule,
+    G = c.ChainSegment
+  const d = Math.hypot(K.p2x[e] - K.p1x[e], K.p2y[e] - K.p1y[e])
+  const d1 = Math.hypot(K.p1x[e] - G.g1x[e], K.p1y[e] - G.g1y[e])
+  const d2 = Math.hypot(G.g2x[e] - K.p2x[e], G.g2y[e] - K.p2y[e])
+  if (K.radius[e] !== 0 || !(d > 0) || !(d1 > 0) || !(d2 > 0))
+    throw new Error(
+      `${W}: components.Capsule and ChainSegment of chain segment ${e}: radius must be 0 and its points and ghost vertices apart, got radius ${K.radius[e]}, lengths ${d1}, ${d}, ${d2}`,
+    )
 }

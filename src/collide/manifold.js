@@ -34,6 +34,8 @@
  *   K_NX … K_PSEP            scratch of the kernels' helpers (reference normal and edges, radii,
  *                            a returned separation, a transform, a point to write), overwritten
  *                            by every call
+ *   K_G1X … K_G2Y            a chain segment's ghost vertices (A's frame); K_E1X … K_CN the chain
+ *                            kernels' scratch (src/collide/chain.js)
  */
 
 import { LINEAR_SLOP } from '../math/tolerances.js'
@@ -96,7 +98,24 @@ export const K_TY = 35
 export const K_PX = 36
 export const K_PY = 37
 export const K_PSEP = 38
-export const PAIR_BLOCK_SIZE = 39
+/** a chain segment's ghost vertices (A's frame, local like K_A1X … K_A2Y: src/collide/chain.js) */
+export const K_G1X = 39
+export const K_G1Y = 40
+export const K_G2X = 41
+export const K_G2Y = 42
+/** the chain kernels' scratch: the segment's unit edge and its neighbours' normals, a normal to
+ * classify, then shape B's vertices and normals in A's frame (16 of each at most) */
+export const K_E1X = 43
+export const K_E1Y = 44
+export const K_N0X = 45
+export const K_N0Y = 46
+export const K_N2X = 47
+export const K_N2Y = 48
+export const K_UX = 49
+export const K_UY = 50
+export const K_CV = 51
+export const K_CN = 83
+export const PAIR_BLOCK_SIZE = 115
 
 /**
  * Box2D's linear slop (5 mm, src/math/tolerances.js): the penetration the solver tolerates at
