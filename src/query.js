@@ -55,6 +55,7 @@ import {
   K_BC,
   K_BX,
   K_BY,
+  K_FAR,
   K_G1X,
   K_MARGIN,
   K_RA,
@@ -864,6 +865,8 @@ function shapeQuery(where, world, shape, pose) {
   const stale = q.step !== world.stepCount || q.version !== world.queryVersion
   setQueryShape(where, q, shape, pose)
   if (stale) setQueryShape(where, cacheOf(world), shape, pose)
+  // a chain segment's far gap, as in the narrow phase (src/collide/chain.js)
+  q.block[K_FAR] = world.settings.speculativeDistance
   return q
 }
 

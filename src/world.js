@@ -173,6 +173,7 @@ export function createPhysicsWorld(options = {}) {
     keepAwake: live([c.KeepAwake]),
     parts: live([c.Part]),
     compounds: live([c.Compound]),
+    chainSegments: live([c.ChainSegment]),
   }
   WORLDS.add(world) // the public functions' world check (src/validate.js checkWorld)
   return world
@@ -183,7 +184,7 @@ export function createPhysicsWorld(options = {}) {
  * .has(e) a membership test).
  * @typedef {{ bodies: Query, dynamic: Query, awake: Query, kinematic: Query, colliders: Query,
  *   pendulums: Query, springs: Query, joints: Query, sensors: Query, sticky: Query, bullets: Query,
- *   sleeping: Query, keepAwake: Query, parts: Query, compounds: Query }} Queries
+ *   sleeping: Query, keepAwake: Query, parts: Query, compounds: Query, chainSegments: Query }} Queries
  * bitECS's default sparse set keeps `dense` as a plain array (the typed-array variant is opt-in).
  * The engine's view of a bitECS query (what it reads; the query's bookkeeping stays bitECS's):
  * `dense` the matching ids (read only: bitECS keeps it), `sparse` each id's index in it, `has`.

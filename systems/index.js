@@ -2,6 +2,7 @@
  * Every bundled system, and the standard rigid-body list in its canonical order.
  */
 import { applySpringForces } from './apply-spring-forces.js'
+import { clampChainCrossings } from './clamp-chain-crossings.js'
 import { controlCharacters } from './control-characters.js'
 import { detectContacts } from './detect-contacts.js'
 import { dragPointer } from './drag-pointer.js'
@@ -18,6 +19,7 @@ import { updateSleep } from './update-sleep.js'
 
 export {
   applySpringForces,
+  clampChainCrossings,
   controlCharacters,
   detectContacts,
   dragPointer,
@@ -45,6 +47,7 @@ export const rigidBodySystems = Object.freeze([
   solveContacts,
   solveJoints,
   integratePositions,
+  clampChainCrossings,
   updateSleep,
 ])
 

@@ -29,6 +29,15 @@
  * Circles: the segment's closest point, with the neighbours' Voronoi regions left to them
  * (b2CollideChainSegmentAndCircle's rule).
  *
+ * Far from the segment (a gap beyond K_FAR, the speculative distance) the neighbours' rules are
+ * not applied: there the segment reports the contact a plain one-sided segment would (B's centre
+ * in front). A fast body is then swept against every segment along its path, not only against
+ * the one its start lies over (src/collision/speculative.js probes the pair along the path, and
+ * near the meeting the neighbours' rules decide again): with the rules applied at every gap, a
+ * disc at 125 m/s slanting down onto a chain met no segment whose region it started in and went
+ * through. A far contact off the smooth surface cannot act as a ghost: the sweep keeps a
+ * speculative contact beyond the speculative distance only where the shapes meet.
+ *
  * One-sided: a body whose centre is behind the segment and behind each convex neighbour's line
  * (for a circle: behind the segment's line) is not collided at all; from the back a chain lets
  * everything through.
@@ -38,6 +47,7 @@
  * K_G1X … K_G2Y, B's pose K_BX … K_BS and radius K_RB (and capsule core K_B1X … K_B2Y), the
  * margin K_MARGIN. The normal written points from A (the chain) to B.
  */
+import { collideCapsulePolygonBlock, collideCapsulesBlock } from './capsules.js'
 import {
   clipEdges,
   K_A1X,
@@ -60,6 +70,7 @@ import {
   K_CV,
   K_E1X,
   K_E1Y,
+  K_FAR,
   K_G1X,
   K_G1Y,
   K_G2X,
@@ -77,6 +88,7 @@ import {
   K_R1,
   K_R2,
   K_RB,
+  K_SKIP,
   K_UX,
   K_UY,
   K_V11X,
@@ -150,9 +162,19 @@ export function collideChainCircleBlock(kb, out) {
   if (ey * (bx - p1x) - ex * (by - p1y) < 0) return 0
   const u = ex * (p2x - bx) + ey * (p2y - by)
   const v = ex * (bx - p1x) + ey * (by - p1y)
+  const ee = ex * ex + ey * ey
+  // the closest point of the plain segment, and whether the gap to it is beyond K_FAR
+  const f = v <= 0 ? 0 : u <= 0 ? 1 : v / ee
+  const fx = bx - p1x - f * ex,
+    fy = by - p1y - f * ey
+  const r = kb[K_RB]
+  const far = fx * fx + fy * fy > (r + kb[K_FAR]) * (r + kb[K_FAR])
   let qx = 0,
     qy = 0
-  if (v <= 0) {
+  if (far) {
+    qx = p1x + f * ex
+    qy = p1y + f * ey
+  } else if (v <= 0) {
     // before p1: the previous segment's, unless the centre is outside its span too
     if ((p1x - kb[K_G1X]) * (bx - p1x) + (p1y - kb[K_G1Y]) * (by - p1y) <= 0) return 0
     qx = p1x
@@ -162,14 +184,12 @@ export function collideChainCircleBlock(kb, out) {
     qx = p2x
     qy = p2y
   } else {
-    const ee = ex * ex + ey * ey
     qx = (u * p1x + v * p2x) / ee
     qy = (u * p1y + v * p2y) / ee
   }
   const dx = bx - qx,
     dy = by - qy
   const d = Math.sqrt(dx * dx + dy * dy)
-  const r = kb[K_RB]
   const sep = d - r
   if (!(sep < kb[K_MARGIN])) return 0
   // the normal (A's frame): towards the centre, or the segment's own at a centre on the segment
@@ -179,7 +199,7 @@ export function collideChainCircleBlock(kb, out) {
     nx = dx / d
     ny = dy / d
   } else {
-    const L = Math.sqrt(ex * ex + ey * ey)
+    const L = Math.sqrt(ee)
     nx = ey / L
     ny = -ex / L
   }
@@ -229,7 +249,10 @@ export function collideChainPolygonBlock(kb, verts, norms, start, count, out) {
     kb[K_CN + 2 * i + 1] = rs * nx + rc * ny
   }
   kb[K_RB] = 0
-  return chainHull(kb, count, out)
+  const pc = chainHull(kb, count, out)
+  // far, and left to a neighbour by its rules: the plain one-sided segment's contact
+  if (pc > 0 || !(kb[K_SKIP] > kb[K_FAR])) return pc
+  return collideCapsulePolygonBlock(kb, verts, norms, start, count, out)
 }
 
 /**
@@ -266,7 +289,9 @@ export function collideChainCapsuleBlock(kb, out) {
   kb[K_CN + 1] = -dx / L
   kb[K_CN + 2] = -dy / L
   kb[K_CN + 3] = dx / L
-  return chainHull(kb, 2, out)
+  const pc = chainHull(kb, 2, out)
+  if (pc > 0 || !(kb[K_SKIP] > kb[K_FAR])) return pc
+  return collideCapsulesBlock(kb, out)
 }
 
 /**
@@ -276,6 +301,7 @@ export function collideChainCapsuleBlock(kb, out) {
  */
 function chainHull(kb, n, out) {
   out[M_COUNT] = 0
+  kb[K_SKIP] = -Infinity
   const p1x = kb[K_A1X],
     p1y = kb[K_A1Y],
     p2x = kb[K_A2X],
@@ -421,7 +447,10 @@ function chainHull(kb, n, out) {
     best = sv
     kind = vSkip ? 1 : 3
   }
-  if (!(best < margin) || kind === 1) return 0
+  if (!(best < margin)) return 0
+  // from here a pair that reports nothing was left to a neighbour (by one of its rules below)
+  kb[K_SKIP] = best
+  if (kind === 1) return 0
   if (kind === 3) {
     kb[K_R1] = 0
     kb[K_R2] = rB

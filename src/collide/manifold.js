@@ -34,8 +34,8 @@
  *   K_NX … K_PSEP            scratch of the kernels' helpers (reference normal and edges, radii,
  *                            a returned separation, a transform, a point to write), overwritten
  *                            by every call
- *   K_G1X … K_G2Y            a chain segment's ghost vertices (A's frame); K_E1X … K_CN the chain
- *                            kernels' scratch (src/collide/chain.js)
+ *   K_G1X … K_G2Y            a chain segment's ghost vertices (A's frame); K_E1X … K_CN, K_SKIP the
+ *                            chain kernels' scratch, K_FAR their far gap (src/collide/chain.js)
  */
 
 import { LINEAR_SLOP } from '../math/tolerances.js'
@@ -115,7 +115,12 @@ export const K_UX = 49
 export const K_UY = 50
 export const K_CV = 51
 export const K_CN = 83
-export const PAIR_BLOCK_SIZE = 115
+/** beyond this gap a chain segment collides as a plain one-sided segment (the world's
+ * speculative distance, written by the narrow phase and the queries; default 4 linear slops) */
+export const K_FAR = 115
+/** a chain kernel's best separation when its neighbour's rules left the pair to the neighbour */
+export const K_SKIP = 116
+export const PAIR_BLOCK_SIZE = 117
 
 /**
  * Box2D's linear slop (5 mm, src/math/tolerances.js): the penetration the solver tolerates at
@@ -161,10 +166,12 @@ export function createManifold() {
 }
 
 /**
- * @returns {Float64Array} zeroed pair block of PAIR_BLOCK_SIZE slots (layout in the module comment)
+ * @returns {Float64Array} pair block of PAIR_BLOCK_SIZE slots, zeroed but for K_FAR (layout in the module comment)
  */
 export function createPairBlock() {
-  return new Float64Array(PAIR_BLOCK_SIZE)
+  const b = new Float64Array(PAIR_BLOCK_SIZE)
+  b[K_FAR] = 4 * LINEAR_SLOP
+  return b
 }
 
 /**

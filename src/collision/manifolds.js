@@ -12,6 +12,7 @@ import { clearEvents, flushPendingEvents, sensorOverlap } from './events.js'
 import { circleCircle, collidePair, collideShapes } from './narrowphase.js'
 import { pairTableGet, pairTableSet, resetPairTable } from './pair-table.js'
 import {
+  K_FAR,
   K_MARGIN,
   M_COUNT,
   M_NX,
@@ -176,6 +177,7 @@ export function narrowPhase(world, bp, cur) {
     else if (bp.wallSweep > 0 && (ca < AWAKE || cb < AWAKE)) motion = Math.max(motion, bp.wallSweep)
     const margin = spec + motion
     narrow.block[K_MARGIN] = margin // the kernels (and sweptOverlap) read it there
+    narrow.block[K_FAR] = spec // a chain segment's far gap (src/collide/chain.js)
     // last step's manifold of this pair: the memo's, if it is this pair's; none if the memo says
     // so; else (the broad phase keeps its list, so the pairs come in last step's order) the one
     // after the last found, and only then the key table

@@ -33,6 +33,7 @@
  */
 import { SHAPE_CIRCLE } from '../../components/shape.js'
 import {
+  K_FAR,
   K_MARGIN,
   M_COUNT,
   M_NX,
@@ -133,6 +134,11 @@ export function speculativeContact(world, bp, a, b, pc) {
   const margin = block[K_MARGIN]
   // a probe farther apart than the whole path can close is a miss
   block[K_MARGIN] = len + h + S.speculativeDistance
+  // the probes meet a chain segment as a plain one-sided segment: its neighbours' rules would
+  // leave a probe that lands over a neighbour to the neighbour, whose own probes may land over
+  // this one, and a fast body slanting onto a chain went through (src/collide/chain.js)
+  const far = block[K_FAR]
+  block[K_FAR] = 0
   const probe = bp.probe
   const ta = type[a],
     tb = type[b]
@@ -178,6 +184,7 @@ export function speculativeContact(world, bp, a, b, pc) {
   P.x[b] = x0
   P.y[b] = y0
   block[K_MARGIN] = margin
+  block[K_FAR] = far
   // kept as it is: undecided, or met after a motion too short for the normal to turn, or met by
   // two dynamic bodies (not bullets), whose start velocities tell less of where they meet than
   // of whether they can (both change within the step; the pile tests settle as before)
