@@ -69,12 +69,35 @@ function fixture() {
   const spring = spawnSpring(world, { a: ball, b: cap, k: 10 })
   const rope = spawnRope(world, { from: { x: 6, y: 0 }, to: { x: 7, y: 0 }, segments: 2 })
   const character = spawnCharacter(world, { x: -5, y: 3 })
+  // a chain under the ground's right end: smooth terrain in the fixture's queries and steps
+  const chain = api.spawnChain(world, {
+    points: [
+      { x: 8, y: 4 },
+      { x: 10, y: 4.5 },
+      { x: 12, y: 4 },
+    ],
+  })
   const gone = spawnCircle(world, { x: 9, y: 0, radius: 0.1 })
   const goneHandle = bodyHandle(world, gone)
   removeBody(world, gone)
   step(world)
   const part = api.shapesOf(world, compound)[0]
-  return { world, ground, box, ball, cap, compound, joint, spring, rope, character, gone, goneHandle, part }
+  return {
+    world,
+    ground,
+    box,
+    ball,
+    cap,
+    compound,
+    chain,
+    joint,
+    spring,
+    rope,
+    character,
+    gone,
+    goneHandle,
+    part,
+  }
 }
 
 /** @typedef {ReturnType<typeof fixture>} Fix */
@@ -138,6 +161,17 @@ const VALID = {
   jointMotorTorque: (f) => [f.world, f.joint],
   spawnCompound: () => [{ x: 1, y: 1, shapes: [{ type: 'circle', radius: 0.2 }] }],
   spawnConcave: () => [{ x: 1, y: 1, vertices: [0, 0, 2, 0, 2, 2, 1, 1, 0, 2] }],
+  spawnChain: () => [
+    {
+      points: [
+        { x: -2, y: 1 },
+        { x: 0, y: 1.5 },
+        { x: 2, y: 1 },
+      ],
+      loop: false,
+      friction: 0.5,
+    },
+  ],
   shapesOf: (f) => [f.world, f.compound],
   addShape: (f) => [f.world, f.compound, { type: 'circle', x: -0.6, radius: 0.2 }],
   removeShape: (f) => [f.world, f.part],

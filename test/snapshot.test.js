@@ -180,31 +180,36 @@ describe('restore rejects malformed snapshots, naming the field', () => {
   const cases = [
     ['not an object', () => 'x', /restore: snapshot must be an object/],
     ['wrong format', (s) => ({ ...s, format: 'other' }), /restore: format must be 'bitphys-snapshot'/],
-    ['future version', (s) => ({ ...s, version: 7 }), /restore: version must be 6, got 7/],
+    ['future version', (s) => ({ ...s, version: 8 }), /restore: version must be 7, got 8/],
     [
       'old version',
       (s) => ({ ...s, version: 1 }),
-      /restore: version must be 6, got 1 \(a snapshot from bitphys before compound bodies/,
+      /restore: version must be 7, got 1 \(a snapshot from bitphys before compound bodies/,
     ],
     [
       'version 2',
       (s) => ({ ...s, version: 2 }),
-      /restore: version must be 6, got 2 \(a snapshot from bitphys before manifold reuse/,
+      /restore: version must be 7, got 2 \(a snapshot from bitphys before manifold reuse/,
     ],
     [
       'version 3',
       (s) => ({ ...s, version: 3 }),
-      /restore: version must be 6, got 3 \(a snapshot from bitphys before systems owned their state/,
+      /restore: version must be 7, got 3 \(a snapshot from bitphys before systems owned their state/,
     ],
     [
       'version 4',
       (s) => ({ ...s, version: 4 }),
-      /restore: version must be 6, got 4 \(a snapshot from bitphys before ropes marked their pins and tethers/,
+      /restore: version must be 7, got 4 \(a snapshot from bitphys before ropes marked their pins and tethers/,
     ],
     [
       'version 5',
       (s) => ({ ...s, version: 5 }),
-      /restore: version must be 6, got 5 \(a snapshot from bitphys before revolute joints had motors, limits and springs/,
+      /restore: version must be 7, got 5 \(a snapshot from bitphys before revolute joints had motors, limits and springs/,
+    ],
+    [
+      'version 6',
+      (s) => ({ ...s, version: 6 }),
+      /restore: version must be 7, got 6 \(before issue 30 items 2–7 \(prismatic, wheel, motor joints, breakable joints, chains, per-part filters\)/,
     ],
     [
       'truncated',

@@ -6,6 +6,7 @@
 import type * as bitphys from 'bitphys'
 import {
   type ActionState,
+  type ChainOptions,
   type CompoundOptions,
   type ContactOf,
   type Ground,
@@ -22,6 +23,7 @@ import {
   groundOf,
   raycast,
   runScene,
+  spawnChain,
   spawnCircle,
   spawnCompound,
   step,
@@ -67,13 +69,22 @@ const part: PartOptions = { type: 'circle', x: 1, radius: 0.2, density: 2 }
 const body: CompoundOptions = { x: 0, y: -2, shapes: [{ type: 'box', width: 1, height: 0.5 }, part] }
 const crate = spawnCompound(world, body)
 addShape(world, crate, { type: 'box', x: -1, width: 0.5, height: 0.5 })
+const hills: ChainOptions = {
+  points: [
+    { x: -5, y: 2 },
+    { x: 0, y: 1.5 },
+    { x: 5, y: 2 },
+  ],
+  friction: 0.7,
+}
+const terrain: number = spawnChain(world, hills)
 const opts: QueryOptions = { includeSensors: false, filter: (e: number) => e !== crate }
 const hit: RayHit | null = raycast(world, { x: 0, y: -10, dx: 0, dy: 20, ...opts })
 const probe: QueryShape = { type: 'capsule', x1: 0, y1: 0, x2: 1, y2: 0, radius: 0.1 }
 const begins: ContactOf[] = contactsOf(world, ball, 'begin')
 const ground: Ground | null = groundOf(world, ball)
 const actions: ActionState | undefined = world.resources.actions
-void [hit?.fraction, probe, begins.length, ground?.slope, actions?.names]
+void [hit?.fraction, probe, begins.length, ground?.slope, actions?.names, terrain]
 
 // a scene's setup gets its parameters typed from their specs
 const scene: Scene = defineScene({
@@ -141,6 +152,7 @@ export type NoAny = [
       BodyOptions: T.BodyOptions
       PartOptions: T.PartOptions
       CompoundOptions: T.CompoundOptions
+      ChainOptions: T.ChainOptions
       RopeOptions: T.RopeOptions
       RopeEnd: T.RopeEnd
       Material: T.Material
