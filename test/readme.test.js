@@ -74,7 +74,7 @@ async function runExample(name) {
 describe('README: the "Build your own game" examples of queries, body control and contact hooks', () => {
   it('every marked example has a test here', () => {
     const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
-    expect(names.sort()).toEqual(['character', 'compound', 'control', 'hooks', 'queries', 'revolute', 'rope'])
+    expect(names.sort()).toEqual(['chain', 'character', 'compound', 'control', 'hooks', 'queries', 'revolute', 'rope'])
   })
 
   it('character: walks at maxSpeed, climbs the 25 cm step, jumps v0²/2g = 2 m (within 1%), lands', async () => {
@@ -90,6 +90,21 @@ describe('README: the "Build your own game" examples of queries, body control an
     expect(Math.abs(Number(standY) - (-0.25 - 0.8))).toBeLessThan(0.006)
     expect(Math.abs(Number(apex) - 2) / 2).toBeLessThan(0.01)
     expect(grounded).toBe('true')
+  })
+
+  it('chain: the box slides across the vertices at its speed, the wheel rolls, the back side lets a ray through', async () => {
+    const line = await runExample('chain')
+    const m =
+      /box at (-?[\d.]+) m\/s after (-?[\d.]+) m, \|v_y\| below 1 mm\/s; wheel rolling at v \/ \(ω·r\) = (-?[\d.]+); ray from below: (\w+), from above: (the ground|none)/.exec(
+        line,
+      )
+    expect(m, line).not.toBeNull()
+    const [, speed, dist, ratio, below, above] = /** @type {RegExpExecArray} */ (m)
+    expect(Number(speed)).toBeCloseTo(6, 3) // frictionless: 6 m/s kept over 2 s, 60 vertices
+    expect(Number(dist)).toBeCloseTo(12, 1)
+    expect(Math.abs(Number(ratio) - 1)).toBeLessThan(0.01)
+    expect(below).toBe('none')
+    expect(above).toBe('the ground')
   })
 
   it('queries: the ray meets the crate face, the pointer picks it, a dropped box lands on the ground', async () => {
