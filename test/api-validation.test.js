@@ -302,7 +302,7 @@ describe('item 9: restore checks what the engine can run', () => {
     const { snap, box } = build()
     expect(() => restore(tamper(snap, 'Shape', 'type', box, 7), { systems })).toThrow(
       new RegExp(
-        `^restore: components\\.Shape\\.type of entity ${box} must be 1 \\(circle\\), 2 \\(polygon\\) or 3 \\(capsule\\), got 7`,
+        `^restore: components\\.Shape\\.type of entity ${box} must be 1 \\(circle\\), 2 \\(polygon\\), 3 \\(capsule\\) or 4 \\(chain segment\\), got 7`,
       ),
     )
   })

@@ -39,6 +39,7 @@
 import { hasComponent, observe, onAdd, onRemove, registerQuery } from 'bitecs'
 import { Assets, Container, Graphics, Sprite, Text } from 'pixi.js'
 import { JOINT_DISTANCE, JOINT_POINTER, JOINT_REVOLUTE, JOINT_WELD } from '../../components/joint.js'
+import { SHAPE_CHAIN_SEGMENT } from '../../components/shape.js'
 import { defineSystem, Phase } from '../pipeline.js'
 import { warnOnce } from '../world.js'
 
@@ -669,6 +670,7 @@ function makeDiscTexture(renderer) {
 function drawShape(world, e, g, G, color) {
   const c = world.components
   if (hasComponent(world, e, c.Compound)) {
+    if (c.Shape.type[c.Compound.first[e]] === SHAPE_CHAIN_SEGMENT) return drawChain(world, e, g, G)
     // every part at its place from the body's origin, in the body frame (the object sits at the
     // origin; parts turn with the body: src/compound.js)
     let any = false
@@ -678,6 +680,30 @@ function drawShape(world, e, g, G, color) {
     return any
   }
   return drawPart(world, e, g, G, color, 0, 0)
+}
+
+/**
+ * A chain (src/chain.js) as one polyline through its segments' ends, 2 px wide whatever the zoom
+ * (a segment that does not start where the previous one ended starts a new line).
+ * @param {import('../world.js').PhysicsWorld} world @param {number} e @param {Graphics} g @param {number} G
+ * @returns {boolean}
+ */
+function drawChain(world, e, g, G) {
+  const c = world.components
+  const K = c.Capsule,
+    S = c.Shape
+  let lx = Number.NaN,
+    ly = Number.NaN
+  for (let p = c.Compound.first[e]; p !== 0; p = S.next[p]) {
+    const x1 = (S.localX[p] + K.p1x[p]) * G,
+      y1 = (S.localY[p] + K.p1y[p]) * G
+    if (!(Math.abs(x1 - lx) < 1e-6 && Math.abs(y1 - ly) < 1e-6)) g.moveTo(x1, y1)
+    lx = (S.localX[p] + K.p2x[p]) * G
+    ly = (S.localY[p] + K.p2y[p]) * G
+    g.lineTo(lx, ly)
+  }
+  g.stroke({ width: 2, color: shade(c.Renderable.color[e], 0.2), cap: 'round', join: 'round' })
+  return true
 }
 
 /**
