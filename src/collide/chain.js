@@ -82,6 +82,7 @@ import {
   K_N2Y,
   K_NX,
   K_NY,
+  K_OUT,
   K_PSEP,
   K_PX,
   K_PY,
@@ -396,41 +397,12 @@ function chainHull(kb, n, out) {
       face = j
     }
   }
-  // vertex to vertex: each segment end to each vertex of B
-  let sv = -Infinity,
-    vEnd = 0,
-    vIdx = -1,
-    vSkip = false
-  for (let k = 0; k < 2; k++) {
-    const px = k === 0 ? p1x : p2x,
-      py = k === 0 ? p1y : p2y
-    for (let i = 0; i < n; i++) {
-      let ux = kb[K_CV + 2 * i] - px,
-        uy = kb[K_CV + 2 * i + 1] - py
-      const d = Math.sqrt(ux * ux + uy * uy)
-      if (!(d > 1e-9)) continue
-      ux /= d
-      uy /= d
-      kb[K_UX] = ux
-      kb[K_UY] = uy
-      const cls = classify(kb, convex1, convex2)
-      if (cls === SNAP) continue
-      let lo = Infinity
-      for (let q = 0; q < n; q++) {
-        const t = ux * kb[K_CV + 2 * q] + uy * kb[K_CV + 2 * q + 1]
-        if (t < lo) lo = t
-      }
-      const a1 = ux * p1x + uy * p1y,
-        a2 = ux * p2x + uy * p2y
-      const sep = lo - (a1 > a2 ? a1 : a2) - rB
-      if (sep > sv) {
-        sv = sep
-        vEnd = k
-        vIdx = i
-        vSkip = cls === SKIP
-      }
-    }
-  }
+  // vertex to vertex: each segment end to each vertex of B (its separation in K_OUT)
+  const va = vertexAxes(kb, n, convex1, convex2)
+  const sv = kb[K_OUT],
+    vIdx = va < 0 ? -1 : (va >> 1) & 31,
+    vEnd = va >> 6,
+    vSkip = (va & 1) === 1
   // the axis that separates most: the segment's, unless another beats it (B's face and the
   // vertex axes by the reference-face tolerance, so near ties keep the same features)
   let best = s1,
@@ -493,6 +465,54 @@ function chainHull(kb, n, out) {
   kb[K_R1] = 0
   kb[K_R2] = rB
   return clipEdges(out, kb, false, K_AX, 0, 1, i21, i22)
+}
+
+/**
+ * The axes from each segment end to each vertex of B's hull that the segment does not snap to its
+ * own normal (chainHull's vertex-to-vertex candidates): the one that separates most, encoded as
+ * (end << 6) | (vertex << 1) | skipped (its normal is a neighbour's), or −1 when there is none;
+ * its separation in kb[K_OUT].
+ * @param {Float64Array} kb @param {number} n @param {boolean} convex1 @param {boolean} convex2
+ * @returns {number}
+ */
+function vertexAxes(kb, n, convex1, convex2) {
+  const p1x = kb[K_A1X],
+    p1y = kb[K_A1Y],
+    p2x = kb[K_A2X],
+    p2y = kb[K_A2Y]
+  const rB = kb[K_RB]
+  let sv = -Infinity,
+    code = -1
+  for (let k = 0; k < 2; k++) {
+    const px = k === 0 ? p1x : p2x,
+      py = k === 0 ? p1y : p2y
+    for (let i = 0; i < n; i++) {
+      let ux = kb[K_CV + 2 * i] - px,
+        uy = kb[K_CV + 2 * i + 1] - py
+      const d = Math.sqrt(ux * ux + uy * uy)
+      if (!(d > 1e-9)) continue
+      ux /= d
+      uy /= d
+      kb[K_UX] = ux
+      kb[K_UY] = uy
+      const cls = classify(kb, convex1, convex2)
+      if (cls === SNAP) continue
+      let lo = Infinity
+      for (let q = 0; q < n; q++) {
+        const t = ux * kb[K_CV + 2 * q] + uy * kb[K_CV + 2 * q + 1]
+        if (t < lo) lo = t
+      }
+      const a1 = ux * p1x + uy * p1y,
+        a2 = ux * p2x + uy * p2y
+      const sep = lo - (a1 > a2 ? a1 : a2) - rB
+      if (sep > sv) {
+        sv = sep
+        code = (k << 6) | (i << 1) | (cls === SKIP ? 1 : 0)
+      }
+    }
+  }
+  kb[K_OUT] = sv
+  return code
 }
 
 /**
