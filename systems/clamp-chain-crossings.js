@@ -26,23 +26,28 @@ export const clampChainCrossings = defineSystem({
     if (bp === undefined || world.q.chainSegments.dense.length === 0 || world.q.awake.dense.length === 0)
       return
     const c = world.components
-    clampCrossings(
-      bp.pairs,
-      bp.pairCount,
-      bp.cls,
-      bp.cos,
-      bp.sin,
-      c.Shape.type,
-      c.Shape.body,
-      c.Shape.boundRadius,
-      c.Compound.boundRadius,
-      c.Position.x,
-      c.Position.y,
-      c.PrevPosition.x,
-      c.PrevPosition.y,
-      c.Capsule,
-      world.q.compounds,
-    )
+    // a body moved back may now cross another segment on its shorter path (in a valley the point
+    // in front of one side can be behind the other): again, until a pass moves nothing
+    for (let pass = 0; pass < 4; pass++) {
+      const moved = clampCrossings(
+        bp.pairs,
+        bp.pairCount,
+        bp.cls,
+        bp.cos,
+        bp.sin,
+        c.Shape.type,
+        c.Shape.body,
+        c.Shape.boundRadius,
+        c.Compound.boundRadius,
+        c.Position.x,
+        c.Position.y,
+        c.PrevPosition.x,
+        c.PrevPosition.y,
+        c.Capsule,
+        world.q.compounds,
+      )
+      if (moved === 0) break
+    }
   },
 })
 
@@ -54,8 +59,10 @@ export const clampChainCrossings = defineSystem({
  * @param {Float64Array} px @param {Float64Array} py @param {Float64Array} qx @param {Float64Array} qy
  * @param {{ p1x: Float64Array, p1y: Float64Array, p2x: Float64Array, p2y: Float64Array }} K
  * @param {import('../src/world.js').Query} compounds
+ * @returns {number} how many times a body was moved back
  */
 function clampCrossings(pairs, np, cls, cos, sin, type, owner, bound, reach, px, py, qx, qy, K, compounds) {
+  let moved = 0
   for (let p = 0; p < np; p++) {
     let s = pairs[2 * p],
       o = pairs[2 * p + 1]
@@ -93,5 +100,7 @@ function clampCrossings(pairs, np, cls, cos, sin, type, owner, bound, reach, px,
     const g = (d0 - keep) / (d0 - d1)
     px[b] = x0 + g * (x1 - x0)
     py[b] = y0 + g * (y1 - y0)
+    moved++
   }
+  return moved
 }

@@ -134,11 +134,13 @@ export function speculativeContact(world, bp, a, b, pc) {
   const margin = block[K_MARGIN]
   // a probe farther apart than the whole path can close is a miss
   block[K_MARGIN] = len + h + S.speculativeDistance
-  // the probes meet a chain segment as a plain one-sided segment: its neighbours' rules would
-  // leave a probe that lands over a neighbour to the neighbour, whose own probes may land over
-  // this one, and a fast body slanting onto a chain went through (src/collide/chain.js)
+  // a fast body's probes (its path longer than half its reach) meet a chain segment as a plain
+  // one-sided segment: the neighbours' rules would leave a probe that lands over a neighbour to
+  // the neighbour, whose own probes may land over this one, and a fast body slanting onto a chain
+  // went through; a slow one keeps the rules (a disc rolling over a convex vertex met the next
+  // segment's end as a corner and slipped by 0.5 %: src/collide/chain.js)
   const far = block[K_FAR]
-  block[K_FAR] = 0
+  block[K_FAR] = len > 0.5 * bound[b] ? 0 : far
   const probe = bp.probe
   const ta = type[a],
     tb = type[b]
