@@ -74,7 +74,16 @@ async function runExample(name) {
 describe('README: the "Build your own game" examples of queries, body control and contact hooks', () => {
   it('every marked example has a test here', () => {
     const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
-    expect(names.sort()).toEqual(['chain', 'character', 'compound', 'control', 'hooks', 'queries', 'revolute', 'rope'])
+    expect(names.sort()).toEqual([
+      'chain',
+      'character',
+      'compound',
+      'control',
+      'hooks',
+      'queries',
+      'revolute',
+      'rope',
+    ])
   })
 
   it('character: walks at maxSpeed, climbs the 25 cm step, jumps v0²/2g = 2 m (within 1%), lands', async () => {
