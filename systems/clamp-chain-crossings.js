@@ -1,5 +1,5 @@
 import { SHAPE_CHAIN_SEGMENT } from '../components/shape.js'
-import { AWAKE } from '../src/collision/broadphase.js'
+import { AWAKE, STATIC } from '../src/collision/broadphase.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 
 /**
@@ -71,7 +71,8 @@ function clampCrossings(pairs, np, cls, cos, sin, type, owner, bound, reach, px,
       s = o
       o = t
     }
-    if (type[s] !== SHAPE_CHAIN_SEGMENT || cls[o] !== AWAKE) continue
+    // (a chain made kinematic with setBodyType moves: its lines are not where the step began)
+    if (type[s] !== SHAPE_CHAIN_SEGMENT || cls[s] !== STATIC || cls[o] !== AWAKE) continue
     const b = owner[o]
     // the segment in the world (a static part: its slots hold its world pose)
     const cs = cos[s],
