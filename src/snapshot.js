@@ -48,7 +48,7 @@ import {
 } from './snapshot-codec.js'
 import { createPhysicsWorld } from './world.js'
 import { MAX_SPEED, checkWorld } from './validate.js'
-import { SHAPE_CAPSULE, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
+import { SHAPE_CAPSULE, SHAPE_CHAIN_SEGMENT, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
 import { BREAK_NEVER, JOINT_DISTANCE, JOINT_MOTOR, JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_WHEEL } from '../components/joint.js'
 import { MAX_POLYGON_VERTICES } from './math/polygon.js'
 
@@ -61,7 +61,8 @@ export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
 // 7: prismatic and wheel joints (Joint.slider, axisX, axisY, maxMotorForce, lowerTranslation, upperTranslation, perpImpulse),
 //    motor joints (Joint.correctionFactor), breakable joints (Joint.breakForce, breakTorque, the
 //    JointBreakable tag, the breakable query, events.jointBreak), contact modification
-//    (Material.tangentSpeed and the contacts' tangentSpeed, per-part groups)
+//    (Material.tangentSpeed and the contacts' tangentSpeed, per-part groups), chain segments (Shape.type 4, the ChainSegment
+//    component's ghost vertices)
 export const SNAPSHOT_VERSION = 7
 
 /** Why each older version is refused (restore's error names it). */
@@ -552,10 +553,12 @@ function checkRunnable(W, world) {
           ? hasIn(ctx, c.Polygon, e)
           : t === SHAPE_CAPSULE
             ? hasIn(ctx, c.Capsule, e)
-            : null
+            : t === SHAPE_CHAIN_SEGMENT
+              ? hasIn(ctx, c.Capsule, e) && hasIn(ctx, c.ChainSegment, e)
+              : null
     if (has === null)
       throw new Error(
-        `${W}: components.Shape.type of entity ${e} must be ${SHAPE_CIRCLE} (circle), ${SHAPE_POLYGON} (polygon) or ${SHAPE_CAPSULE} (capsule), got ${t}`,
+        `${W}: components.Shape.type of entity ${e} must be ${SHAPE_CIRCLE} (circle), ${SHAPE_POLYGON} (polygon), ${SHAPE_CAPSULE} (capsule) or ${SHAPE_CHAIN_SEGMENT} (chain segment), got ${t}`,
       )
     if (!has)
       throw new Error(
@@ -571,6 +574,7 @@ function checkRunnable(W, world) {
       throw new Error(
         `${W}: components.Capsule.radius of entity ${e} must be >= 0, got ${c.Capsule.radius[e]}`,
       )
+    if (t === SHAPE_CHAIN_SEGMENT) checkChainSegment(W, c, e)
     if (t === SHAPE_POLYGON) {
       const n = c.Polygon.count[e]
       if (n < 3 || n > MAX_POLYGON_VERTICES)
@@ -879,4 +883,21 @@ function restoreOwners(W, world, o, systems, { maxId, n, liveId }) {
     const state = /** @type {SystemState} */ (s.state)
     state.load(world, sr[s.name], ctxAt(where))
   }
+}
+
+/**
+ * A chain segment's geometry is what its kernels can run (src/collide/chain.js): radius 0, its
+ * endpoints apart, and each ghost vertex apart from the endpoint it continues.
+ * @param {string} W @param {PhysicsWorld['components']} c @param {number} e
+ */
+function checkChainSegment(W, c, e) {
+  const K = c.Capsule,
+    G = c.ChainSegment
+  const d = Math.hypot(K.p2x[e] - K.p1x[e], K.p2y[e] - K.p1y[e])
+  const d1 = Math.hypot(K.p1x[e] - G.g1x[e], K.p1y[e] - G.g1y[e])
+  const d2 = Math.hypot(G.g2x[e] - K.p2x[e], G.g2y[e] - K.p2y[e])
+  if (K.radius[e] !== 0 || !(d > 0) || !(d1 > 0) || !(d2 > 0))
+    throw new Error(
+      `${W}: components.Capsule and ChainSegment of chain segment ${e}: radius must be 0 and its points and ghost vertices apart, got radius ${K.radius[e]}, lengths ${d1}, ${d}, ${d2}`,
+    )
 }

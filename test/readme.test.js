@@ -76,6 +76,7 @@ describe('README: the "Build your own game" examples of queries, body control an
     const names = [...readme.matchAll(/<!-- example:([\w-]+):start -->/g)].map((m) => m[1])
     expect(names.sort()).toEqual([
       'break',
+      'chain',
       'character',
       'compound',
       'control',
@@ -104,6 +105,21 @@ describe('README: the "Build your own game" examples of queries, body control an
     expect(Math.abs(Number(standY) - (-0.25 - 0.8))).toBeLessThan(0.006)
     expect(Math.abs(Number(apex) - 2) / 2).toBeLessThan(0.01)
     expect(grounded).toBe('true')
+  })
+
+  it('chain: the box slides across the vertices at its speed, the wheel rolls, the back side lets a ray through', async () => {
+    const line = await runExample('chain')
+    const m =
+      /box at (-?[\d.]+) m\/s after (-?[\d.]+) m, \|v_y\| below 1 mm\/s; wheel rolling at v \/ \(ω·r\) = (-?[\d.]+); ray from below: (\w+), from above: (the ground|none)/.exec(
+        line,
+      )
+    expect(m, line).not.toBeNull()
+    const [, speed, dist, ratio, below, above] = /** @type {RegExpExecArray} */ (m)
+    expect(Number(speed)).toBeCloseTo(6, 3) // frictionless: 6 m/s kept over 2 s, 60 vertices
+    expect(Number(dist)).toBeCloseTo(12, 1)
+    expect(Math.abs(Number(ratio) - 1)).toBeLessThan(0.01)
+    expect(below).toBe('none')
+    expect(above).toBe('the ground')
   })
 
   it('queries: the ray meets the crate face, the pointer picks it, a dropped box lands on the ground', async () => {

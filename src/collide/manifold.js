@@ -34,6 +34,8 @@
  *   K_NX … K_PSEP            scratch of the kernels' helpers (reference normal and edges, radii,
  *                            a returned separation, a transform, a point to write), overwritten
  *                            by every call
+ *   K_G1X … K_G2Y            a chain segment's ghost vertices (A's frame); K_E1X … K_CN, K_SKIP the
+ *                            chain kernels' scratch, K_FAR their far gap (src/collide/chain.js)
  */
 
 import { LINEAR_SLOP } from '../math/tolerances.js'
@@ -96,7 +98,29 @@ export const K_TY = 35
 export const K_PX = 36
 export const K_PY = 37
 export const K_PSEP = 38
-export const PAIR_BLOCK_SIZE = 39
+/** a chain segment's ghost vertices (A's frame, local like K_A1X … K_A2Y: src/collide/chain.js) */
+export const K_G1X = 39
+export const K_G1Y = 40
+export const K_G2X = 41
+export const K_G2Y = 42
+/** the chain kernels' scratch: the segment's unit edge and its neighbours' normals, a normal to
+ * classify, then shape B's vertices and normals in A's frame (16 of each at most) */
+export const K_E1X = 43
+export const K_E1Y = 44
+export const K_N0X = 45
+export const K_N0Y = 46
+export const K_N2X = 47
+export const K_N2Y = 48
+export const K_UX = 49
+export const K_UY = 50
+export const K_CV = 51
+export const K_CN = 83
+/** beyond this gap a chain segment collides as a plain one-sided segment (the world's
+ * speculative distance, written by the narrow phase and the queries; default 4 linear slops) */
+export const K_FAR = 115
+/** a chain kernel's best separation when its neighbour's rules left the pair to the neighbour */
+export const K_SKIP = 116
+export const PAIR_BLOCK_SIZE = 117
 
 /**
  * Box2D's linear slop (5 mm, src/math/tolerances.js): the penetration the solver tolerates at
@@ -142,10 +166,12 @@ export function createManifold() {
 }
 
 /**
- * @returns {Float64Array} zeroed pair block of PAIR_BLOCK_SIZE slots (layout in the module comment)
+ * @returns {Float64Array} pair block of PAIR_BLOCK_SIZE slots, zeroed but for K_FAR (layout in the module comment)
  */
 export function createPairBlock() {
-  return new Float64Array(PAIR_BLOCK_SIZE)
+  const b = new Float64Array(PAIR_BLOCK_SIZE)
+  b[K_FAR] = 4 * LINEAR_SLOP
+  return b
 }
 
 /**
