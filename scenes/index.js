@@ -53,6 +53,7 @@ export const SCENES = Object.freeze([
     file: 'scenes/slingshot/index.js',
     load: () => import('./slingshot/index.js'),
   },
+  { id: 'car', title: 'Car on hills', file: 'scenes/car/index.js', load: () => import('./car/index.js') },
   {
     id: 'mechanisms',
     title: 'Mechanisms',
