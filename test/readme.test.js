@@ -81,6 +81,7 @@ describe('README: the "Build your own game" examples of queries, body control an
       'compound',
       'control',
       'conveyor',
+      'distance',
       'explode',
       'hooks',
       'motor',
@@ -243,6 +244,21 @@ describe('README: the "Build your own game" examples of queries, body control an
     const I = (20 * (2.2 ** 2 + 0.4 ** 2)) / 12
     const k = (1 / (1 / 20 + 1 / 2 + 0.64 / I)) * (2 * Math.PI * 4) ** 2
     expect(Math.abs(sag / ((1000 * 20 * 9.81) / (2 * k)) - 1)).toBeLessThan(0.05)
+  })
+
+  it('distance, rope and weld: the spring turns at half its period, the rope never passes its length, the weld holds', async () => {
+    const line = await runExample('distance')
+    const m =
+      /spring turned back at t = ([\d.]+) s \(1\/\(2·2 Hz\) = 0.250\), rope stretched to ([\d.]+) m \(of 1\), weld moved ([\d.]+) mm/.exec(
+        line,
+      )
+    expect(m, line).not.toBeNull()
+    const [, turned, farthest, moved] = /** @type {RegExpExecArray} */ (m).map(Number)
+    // the half period within 1 % (the soft step's spring at ζ = 0 keeps its period, docs/physics.md)
+    expect(Math.abs(turned / 0.25 - 1)).toBeLessThan(0.01)
+    expect(farthest).toBeLessThan(1.01)
+    expect(farthest).toBeGreaterThan(0.99) // it did go taut
+    expect(moved).toBeLessThan(5)
   })
 
   it('motor joint: the crate slides v²/(2μg) within 1 %, the cursor lags its target by the closed form within 1 %', async () => {
