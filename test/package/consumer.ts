@@ -55,6 +55,9 @@ import type * as ropeScene from 'bitphys/scenes/rope'
 import type * as ropeCrate from 'bitphys/scenes/rope-crate'
 import type * as sat from 'bitphys/scenes/sat'
 import type * as slingshot from 'bitphys/scenes/slingshot'
+import type * as ragdolls from 'bitphys/scenes/ragdolls'
+import type * as mechanisms from 'bitphys/scenes/mechanisms'
+import type * as carScene from 'bitphys/scenes/car'
 import type * as systemsModule from 'bitphys/systems'
 import { rigidBodySystems } from 'bitphys/systems'
 import type { Expect, AnyMembers, IsAny } from './no-any.js'
@@ -138,6 +141,9 @@ export type NoAny = [
   Expect<AnyMembers<typeof ropeCrate>>,
   Expect<AnyMembers<typeof sat>>,
   Expect<AnyMembers<typeof slingshot>>,
+  Expect<AnyMembers<typeof ragdolls>>,
+  Expect<AnyMembers<typeof mechanisms>>,
+  Expect<AnyMembers<typeof carScene>>,
   Expect<
     AnyMembers<{
       PhysicsWorld: T.PhysicsWorld
