@@ -151,6 +151,14 @@ export function defineScene(spec) {
   if (spec.state !== undefined) checkState(where, spec.state)
   if (spec.bounds !== undefined) checkRegion(`${where}: bounds`, spec.bounds)
   if (spec.view !== undefined && typeof spec.view !== 'function') checkRegion(`${where}: view`, spec.view)
+  for (const [name, m] of Object.entries(spec.metricsSpec ?? {})) {
+    // significant digits, as Number.prototype.toPrecision takes them (0 made the gallery's HUD throw)
+    const d = m?.digits
+    if (d !== undefined && !(Number.isInteger(d) && d >= 1 && d <= 17))
+      throw new Error(
+        `${where}: metricsSpec.${name}.digits must be an integer 1..17 (significant digits), got ${String(d)}`,
+      )
+  }
   for (const plot of spec.plots ?? []) {
     if (!plot || typeof plot.title !== 'string' || !Array.isArray(plot.series) || plot.series.length === 0)
       throw new Error(`${where}: a plot needs a title and a non-empty series list`)

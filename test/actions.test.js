@@ -175,6 +175,12 @@ describe('scenes claim gallery keys', () => {
     expect(() => defineScene({ ...base, assets: ['../secret.png'] })).toThrow(
       /defineScene\(x\): assets must be paths under public/,
     )
+    // digits are significant digits (toPrecision): 0 threw in the gallery's HUD on the first frame
+    for (const digits of [0, 1.5, 18, Number.NaN])
+      expect(() => defineScene({ ...base, metricsSpec: { f: { label: 'force', digits } } })).toThrow(
+        /defineScene\(x\): metricsSpec.f.digits must be an integer 1..17 \(significant digits\), got/,
+      )
+    expect(defineScene({ ...base, metricsSpec: { f: { label: 'force', digits: 1 } } }).id).toBe('x')
     expect(
       defineScene({
         ...base,

@@ -106,7 +106,7 @@ describe('mechanisms board', () => {
   })
 
   it('churn: with the bridge broken, crates fall to the pit and are removed, 120 s, every body finite', () => {
-    const w = loadScene(mechanisms, { params: { breakForce: 100, interval: 0.3 } })
+    const w = loadScene(mechanisms, { params: { breakForce: 500, interval: 0.3 } })
     const M = sceneResources(w).mechanisms
     for (let i = 0; i < 120 * 60; i++) step(w)
     expect(M.broken).toBeGreaterThanOrEqual(0)
@@ -117,7 +117,7 @@ describe('mechanisms board', () => {
   })
 
   it('a snapshot taken after the break replays bit for bit', () => {
-    const w = loadScene(mechanisms, { params: { breakForce: 300 } })
+    const w = loadScene(mechanisms, { params: { breakForce: 500 } })
     w.input.keys.add('KeyB')
     step(w)
     w.input.keys.clear()

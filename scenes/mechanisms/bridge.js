@@ -31,7 +31,7 @@ export function spawnBridge(world, o) {
         y: o.y,
         width: w * 0.98,
         height: 0.16,
-        density: 4,
+        density: 30,
         friction: 0.8,
         color: i % 2 ? 0xbcaaa4 : 0xa1887f,
       }),

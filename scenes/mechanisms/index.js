@@ -34,7 +34,7 @@ const watchBridge = defineSystem({
   run(world) {
     const M = sceneResources(world).mechanisms
     if (wasActionPressed(world, 'drop')) {
-      spawnCircle(world, { x: 4.5, y: -6, radius: 0.35, mass: 40, color: 0x546e7a })
+      spawnCircle(world, { x: 6.3, y: -6, radius: 0.4, mass: 40, color: 0x546e7a })
       M.drops++
     }
     const ev = world.events.jointBreak
@@ -75,7 +75,7 @@ export default defineScene({
     beltSpeed: { value: 2, min: -4, max: 6, step: 0.5, label: 'belt speed (m/s)' },
     interval: { value: 1.5, min: 0.3, max: 5, step: 0.1, label: 'a crate every (s)' },
     crateDensity: { value: 10, min: 1, max: 200, step: 1, label: 'crate density (kg/m²)' },
-    breakForce: { value: 700, min: 100, max: 20000, step: 100, label: 'bridge break force (N)' },
+    breakForce: { value: 4000, min: 500, max: 20000, step: 100, label: 'bridge break force (N)' },
   },
   view: { minX: -11, minY: -7, maxX: 12, maxY: 3 },
   bounds: { minX: -20, minY: -40, maxX: 24, maxY: 10 },
@@ -84,10 +84,10 @@ export default defineScene({
     pistonError: { label: 'piston from its closed form', unit: 'm', digits: 4, group: 'Crank and piston' },
     flapAngle: { label: 'door open', unit: '°', digits: 1, group: 'Door' },
     crates: { label: 'crates on the board', integer: true, group: 'Belt' },
-    mostLoaded: { label: 'most-loaded bridge joint', unit: 'N', digits: 0, group: 'Bridge' },
-    breakForce: { label: 'break force', unit: 'N', digits: 0, group: 'Bridge' },
+    mostLoaded: { label: 'most-loaded bridge joint', unit: 'N', group: 'Bridge' },
+    breakForce: { label: 'break force', unit: 'N', group: 'Bridge' },
     broken: { label: 'first joint to break (from the left)', group: 'Bridge' },
-    brokenForce: { label: 'its force when it broke', unit: 'N', digits: 0, group: 'Bridge' },
+    brokenForce: { label: 'its force when it broke', unit: 'N', group: 'Bridge' },
   },
   plots: [{ title: 'Bridge load', unit: 'N', series: ['mostLoaded', 'breakForce'] }],
   setup(world, p) {
