@@ -85,6 +85,7 @@ describe('README: the "Build your own game" examples of queries, body control an
       'explode',
       'hooks',
       'motor',
+      'pointer',
       'prismatic',
       'queries',
       'revolute',
@@ -259,6 +260,16 @@ describe('README: the "Build your own game" examples of queries, body control an
     expect(farthest).toBeLessThan(1.01)
     expect(farthest).toBeGreaterThan(0.99) // it did go taut
     expect(moved).toBeLessThan(5)
+  })
+
+  it('pointer: dragged for 2 s, the crate sits at the pointer; released, its joint is gone', async () => {
+    const line = await runExample('pointer')
+    const m = /crate ([\d.]+) mm from the pointer after 2 s; joints left: (\d+)/.exec(line)
+    expect(m, line).not.toBeNull()
+    const [, mm, left] = /** @type {RegExpExecArray} */ (m).map(Number)
+    // 5 Hz, ζ 0.7: the error decays as e^(−ζωt), about e^(−44) of the 3.6 m start after 2 s
+    expect(mm).toBeLessThan(1)
+    expect(left).toBe(0)
   })
 
   it('motor joint: the crate slides v²/(2μg) within 1 %, the cursor lags its target by the closed form within 1 %', async () => {
