@@ -49,7 +49,14 @@ import {
 import { createPhysicsWorld } from './world.js'
 import { MAX_SPEED, checkWorld } from './validate.js'
 import { SHAPE_CAPSULE, SHAPE_CHAIN_SEGMENT, SHAPE_CIRCLE, SHAPE_POLYGON } from '../components/shape.js'
-import { BREAK_NEVER, JOINT_DISTANCE, JOINT_MOTOR, JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_WHEEL } from '../components/joint.js'
+import {
+  BREAK_NEVER,
+  JOINT_DISTANCE,
+  JOINT_MOTOR,
+  JOINT_PRISMATIC,
+  JOINT_REVOLUTE,
+  JOINT_WHEEL,
+} from '../components/joint.js'
 import { MAX_POLYGON_VERTICES } from './math/polygon.js'
 
 export const SNAPSHOT_FORMAT = 'bitphys-snapshot'
