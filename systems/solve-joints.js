@@ -33,8 +33,10 @@ import { breakJoints, clearJointBreaks } from '../src/solver/joint-break.js'
  * biased solve → [positions] → relax. The position error is measured from the displacement and
  * rotation since the step began (world.solverBodies), so a rigid joint's error correction is a
  * soft constraint at the world's jointHertz (clamped to ¼ of the substep rate) that the relax
- * pass strips of its velocity. Springs (hertz > 0) and the pointer joint are physical forces and
- * act in both passes.
+ * pass strips of its velocity. Springs (hertz > 0) and the pointer joint are physical forces: the
+ * pointer and the revolute joint's angular spring act in both passes, the distance joint's spring
+ * (like the prismatic and wheel joints') in the biased pass only (docs/physics.md, "Soft
+ * constraints": applied again in the relax pass it sagged short and lost amplitude twice over).
  *
  * Also welds Sticky bodies on first touch (the stickyTouch hook), which makes a perfectly inelastic
  * collision that stays together: the weld's impulses are equal and opposite, so momentum is
@@ -876,6 +878,8 @@ function solveAngular(xr, xList, n, rows, ab, w, ang, useBias) {
 function solveDistance(rows, ab, vx, vy, w, dpx, dpy, dqc, dqs, r0, r1, useBias) {
   for (let r = r0; r < r1; r++) {
     const o = ROW * r
+    // a spring acts in the biased pass only (see the header)
+    if (!useBias && rows[o + SPRING] !== 0) continue
     const a = ab[2 * r],
       b = ab[2 * r + 1]
     const mA = rows[o + MA],
