@@ -1,4 +1,4 @@
-// Ragdolls tumbling down stairs (scenes/ragdolls): eleven revolute joints with limits per doll.
+// Ragdolls tumbling down stairs (scenes/ragdolls): nine revolute joints with limits per doll.
 // The limits must hold however the ragdolls land: no joint is ever more than 2° past its limit
 // (issue 30's bar), over 30 s, at every end of every slider. Before the limits' position pass
 // (systems/solve-joints.js projectLimits) the defaults reached 3.6°, a hard push 11° and a hard

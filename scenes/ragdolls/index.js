@@ -1,5 +1,5 @@
 /**
- * Ragdolls tumbling down a flight of stairs: each is twelve bodies on eleven revolute joints with
+ * Ragdolls tumbling down a flight of stairs: each is ten bodies on nine revolute joints with
  * limits (scenes/ragdolls/ragdoll.js), pushed off the top landing. The panel shows how far any
  * joint has gone past its limit (trackLimits): the limits are solved as rigidly as the pins, so
  * it stays under 2° however they land (test/scene-ragdolls.test.js).

@@ -1,5 +1,5 @@
 /**
- * A ragdoll of eleven capsules and a head, pinned by revolute joints with limits (the range a
+ * A ragdoll of nine capsules and a head, pinned by nine revolute joints with limits (the range a
  * person's joints have, roughly) and a little joint friction (a motor at speed 0 with a small
  * torque, the way Box2D's sample ragdoll is made stiff without springs).
  *
