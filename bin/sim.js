@@ -1,17 +1,20 @@
 #!/usr/bin/env node
 /**
- * npm run sim -- <scene> [--seconds N | --steps N] [--json] [--<param> value ...] [--<setting> value ...]
+ * npm run sim -- <scene | level.json> [--seconds N | --steps N] [--json] [--<param> value ...] [--<setting> value ...]
  * (installed from the package: bitphys-sim <scene> ...; --help lists everything)
  *
  * Runs a scene headless and prints its metrics. No flag is ever ignored: an unknown, repeated,
  * malformed or contradictory flag is an error that names it, before anything runs.
  */
-import { realpathSync } from 'node:fs'
+import { readFileSync, realpathSync } from 'node:fs'
+import { basename } from 'node:path'
 import { fileURLToPath } from 'node:url'
 import { runScene } from '../src/headless.js'
 import { INTEGRATORS } from '../src/integrators/index.js'
 import { DEFAULT_SETTINGS } from '../src/settings.js'
 import { getScene, sceneIds } from '../scenes/index.js'
+import { parseDocument, sceneFromDocument } from '../src/document.js'
+import { rigidBodySystems } from '../systems/index.js'
 
 /** Run options: not scene parameters, not world settings. */
 const RUN_HELP = [
@@ -189,6 +192,27 @@ export function helpText(scene) {
 }
 
 /**
+ * A saved scene document (the editor's JSON, src/document.js) as a scene on the rigid-body
+ * systems; its id is the file's name.
+ * @param {string} file
+ */
+function documentScene(file) {
+  /** @type {string} */
+  let text
+  try {
+    text = readFileSync(file, 'utf8')
+  } catch (err) {
+    throw new Error(`sim: cannot read ${file}: ${err instanceof Error ? err.message : String(err)}`)
+  }
+  const doc = parseDocument(text)
+  const id =
+    basename(file, '.json')
+      .toLowerCase()
+      .replace(/[^a-z0-9-]+/g, '-') || 'document'
+  return sceneFromDocument(doc, { systems: rigidBodySystems, id })
+}
+
+/**
  * @param {string[]} argv
  * @param {Io} [io]
  * @returns {Promise<Record<string, any>>} what was printed: { help } or the run's summary
@@ -197,7 +221,7 @@ export async function main(argv, io = CONSOLE) {
   const args = [...argv]
   const id = args[0] !== undefined && !args[0].startsWith('-') ? /** @type {string} */ (args.shift()) : null
   const { help, json, flags } = splitFlags(args)
-  const scene = id === null ? null : await getScene(id)
+  const scene = id === null ? null : id.endsWith('.json') ? documentScene(id) : await getScene(id)
   if (help) {
     const text = helpText(scene)
     io.out(text)

@@ -51,6 +51,19 @@ export { spawnChain } from './chain.js'
 export { bodyPose, centerOfMass, worldCenterOfMass, worldPoint, localPoint } from './frame.js'
 export { decomposePolygon } from './math/decompose.js'
 export { spawnRope, removeRope } from './rope.js'
+export {
+  DOCUMENT_FORMAT,
+  DOCUMENT_VERSION,
+  createDocument,
+  validateDocument,
+  checkDocument,
+  buildDocument,
+  serializeDocument,
+  parseDocument,
+  applyEdit,
+  createHistory,
+  sceneFromDocument,
+} from './document.js'
 export { spawnScreenBounds } from './bounds.js'
 export {
   contactsOf,
@@ -148,6 +161,10 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE, SHAPE_CHAIN_SEGMENT } from 
 /** @typedef {import('./contacts.js').ContactOf} ContactOf */
 /** @typedef {import('./contacts.js').Ground} Ground */
 /** @typedef {import('./explode.js').ExplosionOptions} ExplosionOptions */
+/** @typedef {import('./document.js').SceneDocument} SceneDocument */
+/** @typedef {import('./document.js').DocumentBody} DocumentBody */
+/** @typedef {import('./document.js').DocumentJoint} DocumentJoint */
+/** @typedef {import('./document.js').DocumentEdit} DocumentEdit */
 /** @typedef {import('./actions.js').ActionState} ActionState */
 /**
  * @template [C=unknown]

@@ -104,6 +104,22 @@ function fixture() {
 
 /** @typedef {ReturnType<typeof fixture>} Fix */
 
+/** a small scene document: a floor, a ball, a box pinned to the ball */
+function fuzzDoc() {
+  return {
+    format: 'bitphys-scene',
+    version: 1,
+    settings: { substeps: 4 },
+    bodies: [
+      { id: 'floor', shape: 'box', type: 'static', x: 0, y: 3, width: 8, height: 0.5 },
+      { id: 'ball', shape: 'circle', x: 0, y: 0, radius: 0.3, label: 'b' },
+      { id: 'crate', shape: 'box', x: 1, y: 0, width: 0.4, height: 0.4 },
+    ],
+    joints: [{ id: 'pin', kind: 'revolute', a: 'ball', b: 'crate', x: 0.5, y: 0 }],
+    properties: {},
+  }
+}
+
 /** The world's whole state (restore rebuilds a world from it bit for bit). */
 const hash = (/** @type {any} */ world) => JSON.stringify(snapshot(world))
 
@@ -223,6 +239,15 @@ const VALID = {
   decomposePolygon: () => [[0, 0, 2, 0, 2, 2, 1, 1, 0, 2]],
   spawnRope: () => [{ from: { x: 0, y: -2 }, to: { x: 1, y: -2 }, segments: 2 }],
   removeRope: (f) => [f.world, f.rope],
+  createDocument: () => [{ settings: { substeps: 4 }, properties: { title: 't' } }],
+  validateDocument: () => [fuzzDoc()],
+  checkDocument: () => [fuzzDoc()],
+  buildDocument: (f) => [f.world, fuzzDoc()],
+  serializeDocument: () => [fuzzDoc()],
+  parseDocument: () => [JSON.stringify(fuzzDoc())],
+  applyEdit: () => [fuzzDoc(), { op: 'setBody', id: 'ball', changes: { x: 1 } }],
+  createHistory: () => [fuzzDoc(), { check: true }],
+  sceneFromDocument: () => [fuzzDoc(), { systems: rigidBodySystems, id: 'doc' }],
   spawnScreenBounds: () => [{ width: 10, height: 8, x: 0, y: 0, thickness: 1 }],
   contactsOf: (f) => [f.world, f.box, 'touching'],
   groundOf: (f) => [f.world, f.character, { maxSlope: 0.8 }],

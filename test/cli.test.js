@@ -1,4 +1,8 @@
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs'
+import { tmpdir } from 'node:os'
+import { join } from 'node:path'
 import { describe, expect, it } from 'vitest'
+import { createDocument, createHistory, serializeDocument } from '../src/document.js'
 import { fmt, main, SETTING_KINDS } from '../bin/sim.js'
 import { DEFAULT_SETTINGS, resolveSettings } from '../src/settings.js'
 import { getScene } from '../scenes/index.js'
@@ -26,6 +30,31 @@ function io(tick = 0) {
 }
 
 describe('sim CLI', () => {
+  it('runs a saved scene document (a ball rolls down a static ramp) and names a bad one', async () => {
+    const h = createHistory(createDocument({ settings: { substeps: 4 } }))
+    h.apply({
+      op: 'addBody',
+      body: { id: 'ramp', shape: 'box', type: 'static', x: 0, y: 2, width: 12, height: 0.5, angle: 0.3 },
+    })
+    h.apply({ op: 'addBody', body: { id: 'ball', name: 'ball', shape: 'circle', x: -4, y: -2, radius: 0.3 } })
+    const dir = mkdtempSync(join(tmpdir(), 'bitphys-sim-'))
+    try {
+      const file = join(dir, 'level.json')
+      writeFileSync(file, serializeDocument(h.doc))
+      const out = await main([file, '--seconds', '3', '--json'], io().io)
+      expect(out.scene).toBe('level')
+      expect(out.metrics.bodies).toBe(2)
+      expect(out.metrics['ball.x']).toBeGreaterThan(-3) // it rolled right, down the slope
+      const bad = join(dir, 'bad.json')
+      writeFileSync(bad, serializeDocument(h.doc).replace('"radius": 0.3', '"radius": -1'))
+      await expect(main([bad], io().io)).rejects.toThrow(
+        /parseDocument: bodies\[1\] \(ball\): spawnCircle: radius must be > 0/,
+      )
+    } finally {
+      rmSync(dir, { recursive: true, force: true })
+    }
+  })
+
   it('prints metrics as JSON', async () => {
     const c = io()
     const out = await main(['pendulum', '--seconds', '10', '--length', '3', '--theta0', '30', '--json'], c.io)

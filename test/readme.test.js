@@ -82,6 +82,7 @@ describe('README: the "Build your own game" examples of queries, body control an
       'control',
       'conveyor',
       'distance',
+      'document',
       'explode',
       'hooks',
       'motor',
@@ -270,6 +271,16 @@ describe('README: the "Build your own game" examples of queries, body control an
     // 5 Hz, ζ 0.7: the error decays as e^(−ζωt), about e^(−44) of the 3.6 m start after 2 s
     expect(mm).toBeLessThan(1)
     expect(left).toBe(0)
+  })
+
+  it('document: the level built by edits plays (the ball rolls down the ramp); undo works; a refused value names the item', async () => {
+    const line = await runExample('document')
+    const m = /ball rolled from x = -4 to (-?[\d.]+) m; refused: (.*)$/.exec(line)
+    expect(m, line).not.toBeNull()
+    expect(Number(/** @type {RegExpExecArray} */ (m)[1])).toBeGreaterThan(-2)
+    expect(/** @type {RegExpExecArray} */ (m)[2]).toMatch(
+      /createHistory: bodies\[1\] \(ball\): spawnCircle: radius must be > 0/,
+    )
   })
 
   it('motor joint: the crate slides v²/(2μg) within 1 %, the cursor lags its target by the closed form within 1 %', async () => {

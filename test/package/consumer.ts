@@ -189,6 +189,10 @@ export type NoAny = [
       ContactOf: T.ContactOf
       Ground: T.Ground
       ExplosionOptions: T.ExplosionOptions
+      SceneDocument: T.SceneDocument
+      DocumentBody: T.DocumentBody
+      DocumentJoint: T.DocumentJoint
+      DocumentEdit: T.DocumentEdit
       ActionState: T.ActionState
       AccelFn: T.AccelFn<{ k: number }>
       Stepper: T.Stepper
