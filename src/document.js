@@ -613,3 +613,105 @@ export function sceneFromDocument(doc, o) {
     }),
   )
 }
+
+/** spawn function names, for exported modules */
+const SPAWN_NAME = Object.freeze({
+  circle: 'spawnCircle',
+  box: 'spawnBox',
+  capsule: 'spawnCapsule',
+  polygon: 'spawnPolygon',
+  chain: 'spawnChain',
+})
+const JOINT_SPAWN_NAME = Object.freeze({
+  distance: 'spawnDistanceJoint',
+  rope: 'spawnRopeJoint',
+  revolute: 'spawnRevoluteJoint',
+  weld: 'spawnWeldJoint',
+  prismatic: 'spawnPrismaticJoint',
+  wheel: 'spawnWheelJoint',
+  motor: 'spawnMotorJoint',
+})
+
+/** names an exported module may not give a variable */
+const RESERVED = new Set(
+  'world break case catch class const continue debugger default delete do else export extends false finally for function if import in instanceof new null return super switch this throw true try typeof var void while with yield let static await enum implements interface package private protected public arguments eval rigidBodySystems defineScene setLabel setSprite setTint'.split(
+    ' ',
+  ),
+)
+
+/**
+ * The document as the source of a scene module (`defineScene`) to drop into `scenes/`: one spawn
+ * call per body and joint, in document order, with the document's options written out, so the
+ * scene builds the same world as buildDocument to the bit and reads as code a game can grow
+ * from. It imports from 'bitphys' and runs rigidBodySystems.
+ * @param {SceneDocument} doc @param {{ id: string, title?: string }} o
+ * @returns {string}
+ */
+export function exportSceneModule(doc, o) {
+  const where = 'exportSceneModule'
+  const d = checkAs(where, doc)
+  if (!isRecord(o) || typeof o.id !== 'string' || !/^[a-z0-9-]+$/.test(o.id))
+    throw new Error(`${where}: id must match [a-z0-9-]+, got ${show(isRecord(o) ? o.id : o)}`)
+  if (o.title !== undefined && typeof o.title !== 'string')
+    throw new Error(`${where}: title must be a string, got ${show(o.title)}`)
+  const title = o.title ?? (typeof d.properties.title === 'string' ? d.properties.title : o.id)
+  /** @type {Set<string>} */
+  const used = new Set()
+  /** @type {Map<string, string>} */
+  const names = new Map()
+  for (const b of d.bodies) {
+    let base = b.id.replace(/[^\w]/g, '_')
+    if (!/^[A-Za-z_]/.test(base)) base = `_${base}`
+    let v = base
+    for (let k = 2; used.has(v) || RESERVED.has(v) || v.startsWith('spawn'); k++) v = `${base}${k}`
+    used.add(v)
+    names.set(b.id, v)
+  }
+  const lines = []
+  /** @type {Set<string>} */
+  const calls = new Set()
+  for (const b of d.bodies) {
+    const fn = SPAWN_NAME[b.shape]
+    const v = names.get(b.id)
+    calls.add(fn)
+    lines.push(`    const ${v} = ${fn}(world, ${JSON.stringify(options(b, BODY_META))})`)
+    for (const [k, setter] of /** @type {const} */ ([
+      ['label', 'setLabel'],
+      ['sprite', 'setSprite'],
+      ['tint', 'setTint'],
+    ]))
+      if (b[k] !== undefined) {
+        calls.add(setter)
+        lines.push(`    ${setter}(world, ${v}, ${JSON.stringify(b[k])})`)
+      }
+  }
+  for (const j of d.joints) {
+    const fn = JOINT_SPAWN_NAME[j.kind]
+    calls.add(fn)
+    const opts = JSON.stringify(options(j, JOINT_META)).slice(1, -1)
+    const a = j.a === null ? '0' : names.get(j.a),
+      b = j.b === null ? '0' : names.get(j.b)
+    lines.push(`    ${fn}(world, { a: ${a}, b: ${b}${opts ? `, ${opts}` : ''} })`)
+  }
+  const settings = JSON.stringify({
+    ...d.settings,
+    capacity: Math.max(
+      resolveSettings(/** @type {any} */ (d.settings)).capacity,
+      2 * (d.bodies.length + d.joints.length) + 64,
+    ),
+  })
+  return `// Exported from a scene document (bitphys-scene version ${d.version}); edit freely.
+import { ${['defineScene', ...[...calls].sort()].join(', ')} } from 'bitphys'
+import { rigidBodySystems } from 'bitphys/systems'
+
+export default defineScene({
+  id: ${JSON.stringify(o.id)},
+  title: ${JSON.stringify(title)},
+  systems: rigidBodySystems,
+  settings: ${settings},
+  setup(world) {
+${lines.join('\n')}
+  },
+})
+`
+}

@@ -63,6 +63,7 @@ export {
   applyEdit,
   createHistory,
   sceneFromDocument,
+  exportSceneModule,
 } from './document.js'
 export { spawnScreenBounds } from './bounds.js'
 export {

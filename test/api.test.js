@@ -115,6 +115,7 @@ const EXPECTED = [
   'applyEdit',
   'createHistory',
   'sceneFromDocument',
+  'exportSceneModule',
   'spawnRopeJoint',
   'removeRope',
   'jointForce',

@@ -3,6 +3,9 @@
 // document; the world built from a document equals the world built by the same API calls, bit for
 // bit, and steps the same; a loader given damaged files names the first bad field and builds
 // nothing.
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs'
+import { join } from 'node:path'
+import { pathToFileURL } from 'node:url'
 import fc from 'fast-check'
 import { describe, expect, it } from 'vitest'
 import {
@@ -13,6 +16,8 @@ import {
   createDocument,
   createHistory,
   createPhysicsWorld,
+  exportSceneModule,
+  loadScene,
   parseDocument,
   runScene,
   sceneFromDocument,
@@ -274,5 +279,38 @@ describe('scene documents', () => {
     ]))
       expect(() => applyEdit(doc, e)).toThrow(msg)
     expect(serializeDocument(doc)).toBe(before)
+  })
+})
+
+describe('export to a scene module', () => {
+  it('the exported defineScene module builds the world the document builds, bit for bit, and is refused by name when the id is bad', async () => {
+    const h = level()
+    h.apply({ op: 'setBody', id: 'box', changes: { label: 'crate', tint: 0xff8800 } })
+    h.apply({
+      op: 'addBody',
+      body: { id: '3-odd.id', shape: 'capsule', x: 1, y: -1, x1: -0.3, y1: 0, x2: 0.3, y2: 0, radius: 0.1 },
+    })
+    h.apply({ op: 'addJoint', joint: { id: 'rod', kind: 'distance', a: 'box', b: '3-odd.id' } })
+    const source = exportSceneModule(h.doc, { id: 'ramp-level' })
+    expect(source).toContain('export default defineScene({')
+    // written inside the repository so that 'bitphys' resolves to this package
+    const dir = mkdtempSync(join(new URL('.', import.meta.url).pathname, '.export-'))
+    try {
+      const file = join(dir, 'ramp-level.js')
+      writeFileSync(file, source)
+      const scene = (await import(pathToFileURL(file).href)).default
+      expect(scene.id).toBe('ramp-level')
+      const a = loadScene(scene)
+      const b = loadScene(sceneFromDocument(h.doc, { systems: rigidBodySystems }))
+      expect(stores(a)).toEqual(stores(b))
+      for (let i = 0; i < 120; i++) {
+        step(a)
+        step(b)
+      }
+      expect(stores(a)).toEqual(stores(b))
+    } finally {
+      rmSync(dir, { recursive: true, force: true })
+    }
+    expect(() => exportSceneModule(h.doc, { id: 'Bad Id' })).toThrow(/exportSceneModule: id must match/)
   })
 })
