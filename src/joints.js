@@ -61,6 +61,31 @@ function bodyOrWorld(world, where, key, e) {
   return id
 }
 
+/**
+ * The joint entity e for a set…Joint function: the world and e checked, and for a type other
+ * than 0 that e is a joint of that type ('a revolute joint entity'); returns its id.
+ * @param {PhysicsWorld} world @param {string} where @param {unknown} e
+ * @param {number} [type] a JOINT_* kind, 0: any joint @param {string} [what] its name in errors
+ * @returns {number}
+ */
+function jointEntity(world, where, e, type = 0, what = '') {
+  checkWorld(where, world)
+  const id = entityId(world, where, 'e', e, 'joint')
+  const J = world.components.Joint
+  if (!hasComponent(world, id, J) || (type !== 0 && J.type[id] !== type)) {
+    const kind = type === 0 ? '' : `${what} `
+    throw new Error(`${where}: e must be a ${kind}joint entity, got ${show(e)} (not a ${kind}joint)`)
+  }
+  return id
+}
+
+/** Wakes joint id's bodies (a changed option takes effect on them). @param {PhysicsWorld} world @param {number} id */
+function wakeJoint(world, id) {
+  const J = world.components.Joint
+  if (J.a[id] !== 0) wakeBody(world, J.a[id])
+  if (J.b[id] !== 0) wakeBody(world, J.b[id])
+}
+
 // the shared checks (src/validate.js); checkOptions stays exported here for its callers
 export { checkOptions }
 
@@ -233,11 +258,8 @@ function writeBreak(world, e, v) {
  */
 export function setJointBreak(world, e, o) {
   const where = 'setJointBreak'
-  checkWorld(where, world)
-  const id = entityId(world, where, 'e', e, 'joint')
+  const id = jointEntity(world, where, e)
   const J = world.components.Joint
-  if (!hasComponent(world, id, J))
-    throw new Error(`${where}: e must be a joint entity, got ${show(e)} (not a joint)`)
   checkOptions(where, o, BREAK_OPTIONS)
   writeBreak(world, id, breakLimits(where, o, J.breakForce[id], J.breakTorque[id]))
 }
@@ -446,15 +468,10 @@ export function spawnRevoluteJoint(world, o) {
  */
 export function setRevoluteJoint(world, e, o) {
   const where = 'setRevoluteJoint'
-  checkWorld(where, world)
-  const id = entityId(world, where, 'e', e, 'joint')
-  const J = world.components.Joint
-  if (!hasComponent(world, id, world.components.Joint) || J.type[id] !== JOINT_REVOLUTE)
-    throw new Error(`${where}: e must be a revolute joint entity, got ${show(e)} (not a revolute joint)`)
+  const id = jointEntity(world, where, e, JOINT_REVOLUTE, 'revolute')
   checkOptions(where, o, REVOLUTE_OPTIONS)
   writeRevolute(world, id, revoluteOptions(world, where, o, id))
-  if (J.a[id] !== 0) wakeBody(world, J.a[id])
-  if (J.b[id] !== 0) wakeBody(world, J.b[id])
+  wakeJoint(world, id)
 }
 
 /**
@@ -695,16 +712,10 @@ export function spawnWheelJoint(world, o) {
  * @param {Record<string, unknown>} o @param {readonly string[]} known
  */
 function setSlider(world, where, e, type, o, known) {
-  checkWorld(where, world)
-  const id = entityId(world, where, 'e', e, 'joint')
-  const J = world.components.Joint
-  const what = type === JOINT_WHEEL ? 'wheel' : 'prismatic'
-  if (!hasComponent(world, id, world.components.Joint) || J.type[id] !== type)
-    throw new Error(`${where}: e must be a ${what} joint entity, got ${show(e)} (not a ${what} joint)`)
+  const id = jointEntity(world, where, e, type, type === JOINT_WHEEL ? 'wheel' : 'prismatic')
   checkOptions(where, o, known)
   writeSlider(world, id, sliderOptions(world, where, o, id, type === JOINT_WHEEL), type === JOINT_WHEEL)
-  if (J.a[id] !== 0) wakeBody(world, J.a[id])
-  if (J.b[id] !== 0) wakeBody(world, J.b[id])
+  wakeJoint(world, id)
 }
 
 /**
@@ -953,11 +964,8 @@ export function spawnMotorJoint(world, o) {
  */
 export function setMotorJoint(world, e, o) {
   const where = 'setMotorJoint'
-  checkWorld(where, world)
-  const id = entityId(world, where, 'e', e, 'joint')
+  const id = jointEntity(world, where, e, JOINT_MOTOR, 'motor')
   const J = world.components.Joint
-  if (!hasComponent(world, id, J) || J.type[id] !== JOINT_MOTOR)
-    throw new Error(`${where}: e must be a motor joint entity, got ${show(e)} (not a motor joint)`)
   checkOptions(where, o, MOTOR_OPTIONS)
   const v = motorOptions(where, o, {
     lx: J.localAx[id],
@@ -968,8 +976,7 @@ export function setMotorJoint(world, e, o) {
     correctionFactor: J.correctionFactor[id],
   })
   writeMotor(world, id, v)
-  if (J.a[id] !== 0) wakeBody(world, J.a[id])
-  if (J.b[id] !== 0) wakeBody(world, J.b[id])
+  wakeJoint(world, id)
 }
 
 /**
