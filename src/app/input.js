@@ -33,6 +33,9 @@ const STEERING = new Set(['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Sp
  * @property {() => boolean} scenePointer  the scene takes the pointer (joystick, held rope end):
  *   a primary press on empty space then does not pan (middle button, wheel and pinch still do)
  * @property {() => readonly string[] | undefined} [claims]  the keys the current scene claims
+ * @property {() => boolean} [editing]  the scene editor has the canvas (src/app/editor/editor.js):
+ *   single primary presses are its own (select, move, draw), the middle and right buttons pan,
+ *   and two fingers pan and zoom
  */
 
 /** input types that take typed text (the shortcuts pause while one has the keyboard) */
@@ -142,12 +145,17 @@ export function attachInput(canvas, target) {
     }
     if (pointers.size > 2) return
     writePointer(p.x, p.y, true)
-    if (ev.button === 1) {
+    const editing = target.editing?.() ?? false
+    if (ev.button === 1 || (editing && ev.button === 2)) {
       mode = 'pan'
       ev.preventDefault()
       return
     }
     if (ev.button !== 0) return
+    if (editing) {
+      mode = 'none'
+      return
+    }
     if (world) world.input.taps.add('pointer')
     const tol = (ev.pointerType === 'touch' ? PICK_PX_TOUCH : PICK_PX_MOUSE) / cam.scale
     const hit = world ? pickBody(world, world.input.pointerX, world.input.pointerY, tol) : 0

@@ -8,7 +8,10 @@
  *
  * Routes: #/<scene-id> (shareable; the back button works); #/ is the landing page of scene cards
  * (thumbnails drawn from the scenes); an unknown id opens the first scene with a notice.
- * For tests: window.__bitphys = { world, loop, app, sceneId, frames, ready, camera, plots, ... }.
+ * For tests: window.__bitphys = { world, loop, app, sceneId, frames, ready, camera, plots, editor, ... }.
+ *
+ * Edit mode (E or the toolbar's Edit; #/editor opens a new level): the scene editor
+ * (src/app/editor/editor.js) takes the canvas, with the scene captured as a document.
  *
  * The camera frames the scene's declared view region (src/scene.js sceneView) on load, on
  * resize (until the user pans or zooms), on R and on fit-view (F or the toolbar), leaving out the
@@ -33,6 +36,8 @@ import { createPlots } from './plots.js'
 import { hashForScene, resolveRoute, sceneIdFromHash } from './router.js'
 import { drawThumbnail } from './thumbnail.js'
 import { createTouchPad } from './touch-pad.js'
+import { createEditor, emptyDoc } from './editor/editor.js'
+import { captureScene } from './editor/capture.js'
 
 /**
  * Does the scene take the pointer itself (a virtual joystick, a held rope end)? Then a press on
@@ -65,6 +70,8 @@ const sourceEl = el('source')
 const toolbarEl = el('toolbar')
 const pauseBtn = el('tb-pause')
 const cardsEl = el('cards')
+const editorBarEl = el('editor-bar')
+const inspectorEl = el('inspector')
 /** phones and narrow windows: the panel starts collapsed, the sidebar is a drawer */
 const narrow = window.matchMedia('(max-width: 700px)')
 
@@ -140,6 +147,8 @@ const T = {
   landing: false,
   /** thumbnails drawn on the landing page */
   thumbnails: 0,
+  /** @type {any} the scene editor (src/app/editor/editor.js) */
+  editor: null,
   /** world metres → canvas CSS px (tests aim the pointer with it) */
   toScreen: (/** @type {number} */ x, /** @type {number} */ y) => [
     toScreenX(camera, x),
@@ -471,7 +480,83 @@ function guarded(fn) {
   }
 }
 
+/**
+ * Load a scene for the editor (the document's world, paused, or Play), into the same view.
+ * @param {import('../scene.js').Scene} scene @param {boolean} paused
+ */
+function runForEditor(scene, paused) {
+  if (T.world) unloadScene(T.world)
+  T.world = null
+  T.loop = null
+  try {
+    const world = loadScene(scene, { extraSystems })
+    applyMinSubsteps(world)
+    const loop = createLoop(world)
+    loop.paused = paused
+    T.world = world
+    T.loop = loop
+    T.scenePointer = false
+    T.error = null
+    T.plots?.dispose()
+    T.plots = createPlots(plotsEl, scene)
+    return world
+  } catch (err) {
+    T.error = errorText(err, scene.id)
+    notice(`Could not build the level: ${T.error}`)
+    return null
+  }
+}
+
+const editor = createEditor({
+  canvas: app.canvas,
+  stage: app.stage,
+  camera,
+  bar: editorBarEl,
+  panel: inspectorEl,
+  inspector: el('inspector-body'),
+  host: {
+    run: runForEditor,
+    loop: () => T.loop,
+    notice,
+    leave: () => leaveEditor(),
+    toggle: () => (editor.state.active ? leaveEditor() : enterEditor()),
+  },
+})
+T.editor = editor
+
+/**
+ * Edit mode over the current scene: its world now, captured as a document (what a document
+ * cannot hold is named in the notice), or a new level on the landing page.
+ */
+function enterEditor() {
+  if (editor.state.active) return
+  if (!T.world || !T.scene) {
+    location.hash = '#/editor'
+    return
+  }
+  const { doc, note } = captureScene(T.world, T.scene)
+  panel?.dispose()
+  panel = null
+  touchPad.show(undefined)
+  editor.enter(doc, T.sceneId)
+  notice(note, 'info')
+}
+
+/** Leave Edit mode: the gallery's scene again, from its start (or the landing page). */
+function leaveEditor() {
+  if (!editor.state.active) return
+  editor.exit()
+  notice('')
+  if (T.scene && T.sceneId) {
+    const scene = T.scene
+    panel = createPanel(panelEl, scene, model, actions, { expanded: !narrow.matches })
+    touchPad.show(scene.touchControls)
+    start(scene)
+  } else location.hash = '#/'
+}
+
 attachInput(app.canvas, {
+  editing: () => editor.editing(),
   world: () => T.world,
   camera,
   actions: { pause: actions.togglePause, step: actions.step, reset: actions.reset, fit: actions.fit },
@@ -496,10 +581,12 @@ el('tb-pause').addEventListener('click', () => actions.togglePause())
 el('tb-step').addEventListener('click', () => actions.step())
 el('tb-reset').addEventListener('click', () => actions.reset())
 el('tb-fit').addEventListener('click', () => actions.fit())
+el('tb-edit').addEventListener('click', () => (editor.state.active ? leaveEditor() : enterEditor()))
+el('inspector-toggle').addEventListener('click', () => inspectorEl.classList.toggle('open'))
 
 // Buttons and checkboxes never keep the keyboard after a pointer click (Space would press them
 // again instead of pausing); text fields keep it until Enter, Escape or blur (src/app/input.js).
-for (const box of [panelEl, toolbarEl]) {
+for (const box of [panelEl, toolbarEl, editorBarEl]) {
   box.addEventListener('pointerup', () => {
     setTimeout(() => {
       const a = document.activeElement
@@ -555,6 +642,7 @@ app.ticker.add((ticker) => {
   guarded(() => loop.advance(ticker.deltaMS / 1000))
   // paused: show the current state exactly (alpha 1), so a single step is visible at once
   renderFrame(world, loop.paused ? 1 : loop.alpha)
+  editor.frame()
   T.frames++
   const refreshed = hud.frame(performance.now(), world, loop, T.error ? 'stopped: see the notice' : '')
   // the plots sample every frame (they keep one point per 1/20 s of simulated time)
@@ -571,6 +659,12 @@ window.addEventListener('hashchange', () => {
   route().catch(routeFailed)
 })
 
+/** Leave Edit mode because the page navigates elsewhere (the route then opens what it names). */
+function leaveEditorQuietly() {
+  editor.exit()
+  notice('')
+}
+
 /** @param {unknown} err */
 function routeFailed(err) {
   notice(`Could not open the scene: ${String(/** @type {any} */ (err)?.message ?? err)}`)
@@ -578,6 +672,34 @@ function routeFailed(err) {
 }
 
 async function route() {
+  if (editor.state.active) leaveEditorQuietly()
+  // #/editor: the scene editor on a new level
+  if (location.hash === '#/editor') {
+    generation++
+    showLanding(false)
+    T.scene = null
+    T.sceneId = ''
+    document.title = 'Scene editor · bitphys'
+    titleEl.textContent = 'Scene editor'
+    el('topbar-title').textContent = 'Scene editor'
+    descEl.textContent =
+      'Build a level: pick a tool, click and drag on the canvas. Play runs it; Save keeps it as a file.'
+    hintEl.textContent =
+      'Drag to move, corners resize, the knob rotates; Ctrl/Cmd+Z undoes. Space plays and stops.'
+    sourceEl.textContent = ''
+    panel?.dispose()
+    panel = null
+    editor.enter(emptyDoc(), 'new')
+    fitCamera(
+      camera,
+      { minX: -11, minY: -6, maxX: 11, maxY: 6 },
+      host.clientWidth,
+      host.clientHeight,
+      0.03,
+      insets(),
+    )
+    return
+  }
   // #/ (or no hash): the landing page of scene cards
   if (sceneIdFromHash(location.hash) === null) {
     if (location.hash !== '#/') history.replaceState(null, '', '#/')
