@@ -174,6 +174,16 @@ function insets() {
   const panel = panelEl.getBoundingClientRect()
   const hudBox = hudEl.getBoundingClientRect()
   const wide = host.clientWidth >= 900
+  if (editor?.state.active) {
+    const bar = editorBarEl.getBoundingClientRect()
+    const insp = inspectorEl.getBoundingClientRect()
+    const phone = host.clientWidth < 700
+    return {
+      right: phone ? 0 : insp.width + 16,
+      top: bar.bottom - host_.top + 6,
+      bottom: phone ? host_.bottom - insp.top + 6 : bottom,
+    }
+  }
   return {
     right: wide ? panel.width + 16 : 0,
     // on narrow screens the collapsed panel and the HUD sit in a strip along the top
@@ -184,6 +194,10 @@ function insets() {
 
 /** Frame the scene's view region (load, R, F, the toolbar, a resize before any pan). */
 function fitView() {
+  if (editor?.state.active) {
+    fitCamera(camera, editor.bounds(), host.clientWidth, host.clientHeight, 0.03, insets())
+    return
+  }
   const region = T.scene ? sceneView(T.scene, T.world?.params ?? undefined) : undefined
   fitCamera(camera, region, host.clientWidth, host.clientHeight, 0.03, insets())
 }
@@ -519,7 +533,7 @@ const editor = createEditor({
     loop: () => T.loop,
     notice,
     leave: () => leaveEditor(),
-    toggle: () => (editor.state.active ? leaveEditor() : enterEditor()),
+    toggle: (fromStart) => (editor.state.active ? leaveEditor() : enterEditor(fromStart)),
   },
 })
 T.editor = editor
@@ -528,12 +542,15 @@ T.editor = editor
  * Edit mode over the current scene: its world now, captured as a document (what a document
  * cannot hold is named in the notice), or a new level on the landing page.
  */
-function enterEditor() {
+function enterEditor(fromStart = false) {
   if (editor.state.active) return
   if (!T.world || !T.scene) {
     location.hash = '#/editor'
     return
   }
+  // at its start: the scene loaded afresh with the panel's parameters
+  if (fromStart) start(T.scene)
+  if (!T.world) return
   const { doc, note } = captureScene(T.world, T.scene)
   panel?.dispose()
   panel = null

@@ -81,7 +81,8 @@ const CLICK_PX = 4
  * @property {() => import('../../loop.js').createLoop extends (...a: any) => infer L ? L | null : never} loop
  * @property {(msg: string, kind?: 'error' | 'info') => void} notice
  * @property {() => void} leave  back to the gallery's scene
- * @property {() => void} toggle  enter Edit mode, or leave it (E)
+ * @property {(fromStart?: boolean) => void} toggle  enter Edit mode (the scene as it is now, or
+ *   fromStart: as it starts), or leave it (E, Shift+E)
  */
 
 /**
@@ -862,7 +863,8 @@ export function createEditor(o) {
     if (ev.code === 'KeyE' && !mod && !ev.altKey) {
       if (ev.repeat) return done(ev)
       done(ev)
-      return host.toggle()
+      // E edits the scene as it is now, Shift+E as it starts
+      return host.toggle(ev.shiftKey)
     }
     if (!state.active) return
     if (mod && (k === 'z' || k === 'Z')) return done(ev, ev.shiftKey ? redo() : undo())
@@ -884,7 +886,7 @@ export function createEditor(o) {
     if (k === 'Enter' && draft.length > 0) return done(ev, finishOutline(false))
     if ((k === 'Delete' || k === 'Backspace') && draft.length > 0) return done(ev, draft.pop())
     if (k === 'Delete' || k === 'Backspace') return done(ev, removeSelection())
-    if (k === 'Tab' && t === canvas && state.history.doc.bodies.length > 0)
+    if (k === 'Tab' && t === canvas && state.history.doc.bodies.length + state.history.doc.joints.length > 0)
       return done(ev, cycle(ev.shiftKey ? -1 : 1))
     if (k.startsWith('Arrow') && selectedBodies().length > 0 && (t === canvas || t === document.body)) {
       const step = (ev.altKey ? 0.01 : state.grid > 0 ? state.grid : 0.1) * (ev.shiftKey ? 10 : 1)
@@ -928,12 +930,18 @@ export function createEditor(o) {
     if (changes) tryApply({ op: 'setBody', id, changes }, 'Resize')
   }
 
-  /** Tab through the bodies (the keyboard's way to reach each one's handles). @param {number} dir */
+  /** Tab through the bodies and joints (the keyboard's way to each one's handles and fields). @param {number} dir */
   function cycle(dir) {
-    const bodies = state.history.doc.bodies
-    const i = bodies.findIndex((b) => b.id === state.selection[0])
-    const next = bodies[(i + dir + bodies.length) % bodies.length]
-    select([next.id])
+    const items = [...state.history.doc.bodies, ...state.history.doc.joints]
+    const i = items.findIndex((b) => b.id === state.selection[0])
+    const j = i < 0 ? (dir > 0 ? 0 : items.length - 1) : i + dir
+    // past the last item (or before the first) the keyboard leaves the canvas: no trap
+    if (j < 0 || j >= items.length) {
+      select([])
+      return false
+    }
+    select([items[j].id])
+    return true
   }
 
   /** @param {KeyboardEvent} ev @param {unknown} [_] */
@@ -992,6 +1000,31 @@ export function createEditor(o) {
       o.bar.hidden = true
       o.panel.hidden = true
       document.body.classList.remove('editing')
+    },
+    /**
+     * The region the level's bodies cover (world m), for fitting the view; undefined when empty.
+     * @returns {{ minX: number, minY: number, maxX: number, maxY: number } | undefined}
+     */
+    bounds() {
+      const world = state.world
+      if (!world) return undefined
+      let minX = Number.POSITIVE_INFINITY,
+        minY = Number.POSITIVE_INFINITY,
+        maxX = Number.NEGATIVE_INFINITY,
+        maxY = Number.NEGATIVE_INFINITY
+      for (const e of state.byEntity.keys()) {
+        if (!state.history.doc.bodies.some((b) => state.ids.get(b.id) === e)) continue
+        const x = bodyExtent(world, e)
+        const r = Math.hypot(Math.max(-x.minX, x.maxX), Math.max(-x.minY, x.maxY))
+        minX = Math.min(minX, x.cx - r)
+        minY = Math.min(minY, x.cy - r)
+        maxX = Math.max(maxX, x.cx + r)
+        maxY = Math.max(maxY, x.cy + r)
+      }
+      if (!Number.isFinite(minX)) return undefined
+      // room around the level to build in
+      const pad = Math.max(2, 0.15 * Math.max(maxX - minX, maxY - minY))
+      return { minX: minX - pad, minY: minY - pad, maxX: maxX + pad, maxY: maxY + pad }
     },
     play,
     stop,
