@@ -121,7 +121,7 @@ const BODY_DEFS = {
   layer: { label: 'Layer bits', kind: 'number', group: G_FILTER, def: '1' },
   mask: { label: 'Mask bits', kind: 'number', group: G_FILTER, def: '0xffffffff (all)' },
   group: { label: 'Group', kind: 'number', group: G_FILTER, def: '0 (none)' },
-  color: { label: 'Colour', kind: 'color', group: G_DRAW, def: 'by type' },
+  color: { label: 'Colour', kind: 'color', group: G_DRAW },
   renderLayer: { label: 'Draw order', kind: 'number', group: G_DRAW, def: '0' },
   alpha: { label: 'Opacity (0..1)', kind: 'number', group: G_DRAW, def: '1' },
   visible: { label: 'Visible', kind: 'bool', group: G_DRAW, def: 'true' },
@@ -534,8 +534,13 @@ function itemFields(doc, found) {
     const b = found.item
     const keys = SHAPE_KEYS[b.shape] ?? COMMON
     const out = []
-    for (const [k, d] of Object.entries(BODY_DEFS))
-      if (BODY_META.includes(k) || keys.includes(k)) out.push(field(k, k, d, b[k]))
+    for (const [k, d] of Object.entries(BODY_DEFS)) {
+      if (!BODY_META.includes(k) && !keys.includes(k)) continue
+      // a body's default colour is its type's (src/body.js resolveBody)
+      const def =
+        k === 'color' ? { ...d, def: (b.type ?? 'dynamic') === 'dynamic' ? '#4fc3f7' : '#8a8f98' } : d
+      out.push(field(k, k, def, b[k]))
+    }
     return out
   }
   const j = found.item
