@@ -356,6 +356,13 @@ describe('inspector fields (src/app/editor/fields.js)', () => {
     expect(h.doc.bodies.map((b) => b.friction)).toEqual([0.25, 0.25, 0.25])
     h.undo()
     expect(h.doc).toEqual(before)
+    // a body's default colour is its type's
+    expect(fieldsFor(before, ['p']).find((f) => f.key === 'color')?.placeholder).toBe('#4fc3f7')
+    expect(fieldsFor(before, ['p', 'b2']).find((f) => f.key === 'x')).toMatchObject({ mixed: true })
+    // bodies with joints: only the name is common
+    h.apply({ op: 'addJoint', joint: { id: 'j', kind: 'weld', a: 'p', b: 'b2', name: 'glue' } })
+    expect(fieldsFor(h.doc, ['p', 'j']).map((f) => f.key)).toEqual(['name'])
+    h.undo()
     // a value one item refuses changes none of them
     const msg = refusal(() => h.apply(editFor(h.doc, ['p', 'b2'], 'y', 'abc')))
     expect(msg).toMatch(/y must be a finite number, got abc \(a string\)/)

@@ -198,9 +198,10 @@ const J_ANCHOR = 'Anchors',
   J_BODIES = 'Bodies'
 
 /** a joint's options by kind, in order; the defs differ by kind (units of motorSpeed) */
+/** @type {Record<string, Def>} */
 const BREAK = {
-  breakForce: { label: 'Break force', unit: 'N', kind: /** @type {const} */ ('number'), group: J_BREAK },
-  breakTorque: { label: 'Break torque', unit: 'N·m', kind: /** @type {const} */ ('number'), group: J_BREAK },
+  breakForce: { label: 'Break force', unit: 'N', kind: 'number', group: J_BREAK, def: 'never' },
+  breakTorque: { label: 'Break torque', unit: 'N·m', kind: 'number', group: J_BREAK, def: 'never' },
 }
 /** @param {string} def @returns {Def} */
 const collide = (def) => ({ label: 'Bodies collide', kind: 'bool', group: J_BODIES, def })
@@ -320,7 +321,6 @@ const JOINT_DEFS = {
     ...BREAK,
   },
 }
-for (const k of Object.values(JOINT_DEFS)) for (const d of Object.values(k)) d.def ??= 'never'
 
 /** @type {Record<string, Def>} */
 const SETTING_DEFS = {
@@ -600,20 +600,22 @@ function sceneFields(doc) {
  * The inspector's fields for a selection of the document: nothing selected, the world settings
  * and the document's properties (title, custom properties); one body or joint, every option its
  * spawn function takes, its name (and label, sprite, tint for a body), bodies a and b of a joint,
- * its custom properties; several, the fields all of them have, a value the items differ in shown
- * empty with placeholder 'mixed' (custom properties are edited one item at a time).
+ * its custom properties; several, the fields all of them have (bodies with joints: the name), a
+ * value the items differ in shown empty with placeholder 'mixed' (custom properties are edited
+ * one item at a time).
  * @param {SceneDocument} doc @param {readonly string[]} selection body and joint ids
  * @returns {Field[]}
  */
 export function fieldsFor(doc, selection) {
   if (selection.length === 0) return sceneFields(doc)
-  const lists = selection.map((id) => itemFields(doc, find(doc, id)))
-  if (lists.length === 1) {
-    const f = find(doc, selection[0])
-    return [...lists[0], ...propertyFields(f.item.properties)]
-  }
+  const found = selection.map((id) => find(doc, id))
+  const lists = found.map((f) => itemFields(doc, f))
+  if (lists.length === 1) return [...lists[0], ...propertyFields(found[0].item.properties)]
+  // bodies and joints together share their names only (a body's x is not a joint anchor's)
+  const both = found.some((f) => f.what === 'body') && found.some((f) => f.what === 'joint')
   const out = []
   for (const f of lists[0]) {
+    if (both && f.key !== 'name') continue
     const same = lists.map((l) => l.find((g) => g.key === f.key && g.kind === f.kind && g.unit === f.unit))
     if (same.some((g) => g === undefined)) continue
     const mixed = same.some((g) => /** @type {Field} */ (g).value !== f.value)
@@ -751,7 +753,6 @@ export function editFor(doc, selection, key, value) {
     throw new Error(
       `editFor: ${selection.length === 0 ? 'the scene' : `the selection ${selection.join(', ')}`} has no field '${key}'`,
     )
-  if (key === 'properties.title' && selection.length === 0) f = { ...f, kind: 'text' }
   const v = parseValue(f, value)
   if (selection.length === 0) {
     if (key.startsWith('properties.')) return { op: 'setProperties', changes: { [key.slice(11)]: v } }

@@ -3,8 +3,7 @@
  * fields.js) drawn as plain accessible DOM, a `<label>` and an `<input>` or `<select>` per field
  * with an `<output role="alert">` beside it for the library's message when a value is refused.
  *
- * A text field commits on Enter or when it loses focus (its 'change'), a checkbox or select at
- * once; Escape puts the field's value back. Numbers are typed in text inputs, not
+ * A text field commits on Enter or when it loses focus, a checkbox or select at once; Escape puts the field's value back. Numbers are typed in text inputs, not
  * `type="number"` ones, because a number input empties itself on text it cannot read, and the
  * inspector keeps what was typed so that it can be fixed: the text goes to the library, whose
  * message is shown beside the field (aria-invalid="true") while the document stays as it was.
@@ -150,7 +149,9 @@ export function createInspector(container, host) {
       host.commit(edit)
     } catch (err) {
       row.tried = text
-      fail(row, err instanceof Error ? err.message : String(err))
+      const msg = err instanceof Error ? err.message : String(err)
+      // the library's values are radians; this field shows degrees
+      fail(row, row.field?.kind === 'angle' ? `${msg} (in radians; this field is in degrees)` : msg)
       return
     } finally {
       ctx.busy = false
@@ -168,7 +169,9 @@ export function createInspector(container, host) {
       return
     }
     const text = input.value
-    if (text === MIXED_OPTION || text === row.tried || (text === row.shown && row.tried === null)) return
+    if (text === MIXED_OPTION || text === row.tried) return
+    // typed back to the document's value: nothing to commit, nothing wrong
+    if (text === row.shown) return clear(row)
     commit(row, () => editFor(/** @type {SceneDocument} */ (doc), selection, row.key, text), text)
   }
 
@@ -382,7 +385,13 @@ function fieldRow(ctx, f) {
  */
 function listen(ctx, row) {
   const input = row.input
-  input.addEventListener('change', () => ctx.commitRow(row))
+  if (input instanceof HTMLInputElement && input.type === 'text')
+    // blur, not 'change': that fires only when the text differs from what it was on focus, and a
+    // refused text typed back to the document's value must still clear its error
+    input.addEventListener('blur', () => {
+      if (ctx.rows.get(row.key) === row) ctx.commitRow(row) // (not a row a rebuild dropped)
+    })
+  else input.addEventListener('change', () => ctx.commitRow(row))
   input.addEventListener('keydown', (ev) => {
     const e = /** @type {KeyboardEvent} */ (ev)
     if (e.key === 'Escape') {
@@ -420,10 +429,12 @@ function propertyRow(ctx, f, getDoc, getSel) {
   label.replaceWith(keyInput)
   row.input.setAttribute('aria-label', `Value of ${name} (JSON)`)
   const rename = () => {
-    if (keyInput.value === name) return
+    if (keyInput.value === name) return ctx.clear(row)
     ctx.commit(row, () => renamePropertyEdit(getDoc(), getSel(), name, keyInput.value), row.input.value)
   }
-  keyInput.addEventListener('change', rename)
+  keyInput.addEventListener('blur', () => {
+    if (ctx.rows.get(row.key) === row) rename()
+  })
   keyInput.addEventListener('keydown', (e) => {
     if (e.key === 'Enter') rename()
     if (e.key === 'Escape') {
