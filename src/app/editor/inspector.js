@@ -193,7 +193,9 @@ export function createInspector(container, host) {
       }
       return
     }
-    const focused = d.activeElement instanceof HTMLElement ? d.activeElement.dataset.field : undefined
+    // a field of the inspector that had focus keeps it (the same field of the new selection)
+    const active = d.activeElement
+    const focused = active instanceof HTMLElement && root.contains(active) ? active.dataset.field : undefined
     signature = sig
     rows.clear()
     root.replaceChildren(heading(d, next, selection))
