@@ -55,7 +55,8 @@ async function openEditor(size = DESKTOP) {
 /** the document being edited @param {import('playwright-core').Page} page */
 const doc = (page) => page.evaluate(() => /** @type {any} */ (window).__bitphys.editor.state.history.doc)
 /** @param {import('playwright-core').Page} page */
-const selection = (page) => page.evaluate(() => /** @type {string[]} */ ((/** @type {any} */ (window)).__bitphys.editor.state.selection))
+const selection = (page) =>
+  page.evaluate(() => /** @type {string[]} */ (/** @type {any} */ (window).__bitphys.editor.state.selection))
 
 /**
  * Page coordinates (CSS px) of the world point (x, y) m.
@@ -107,7 +108,14 @@ const state = (page) =>
     const out = {}
     for (const [id, e] of b.editor.state.ids) {
       if (!c.Position.x[e] && c.Position.x[e] !== 0) continue
-      out[id] = [c.Position.x[e], c.Position.y[e], c.Angle.value[e], c.Velocity.x[e], c.Velocity.y[e], c.AngularVelocity.value[e]]
+      out[id] = [
+        c.Position.x[e],
+        c.Position.y[e],
+        c.Angle.value[e],
+        c.Velocity.x[e],
+        c.Velocity.y[e],
+        c.AngularVelocity.value[e],
+      ]
     }
     return out
   })
@@ -207,7 +215,9 @@ describe('scene editor', () => {
       expect(m['ball.y'] - -1.5, 'and down').toBeGreaterThan(0.2)
       await page.locator('#ed-play').click()
       await waitFrames(page, 2)
-      expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.editor.state.playing)).toBe(false)
+      expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.editor.state.playing)).toBe(
+        false,
+      )
       expect(await state(page)).toEqual(edited)
       // save → a file; open it again → the same document
       const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#ed-save').click()])
@@ -217,7 +227,9 @@ describe('scene editor', () => {
       expect(saved).toEqual(d)
       await page.keyboard.press('Delete') // nothing selected: nothing changes
       await page.locator('#ed-file').setInputFiles(file)
-      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.editor.state.source === 'level.json')
+      await page.waitForFunction(
+        () => /** @type {any} */ (window).__bitphys.editor.state.source === 'level.json',
+      )
       expect(await doc(page)).toEqual(d)
       // the saved level runs headless
       const out = execFileSync(process.execPath, ['bin/sim.js', file, '--seconds', '2', '--json'], {
@@ -248,7 +260,18 @@ describe('scene editor', () => {
       await click(page, [-4, -2])
       const canvas = page.locator('#canvas-host canvas')
       await canvas.focus()
-      for (const key of ['ArrowRight', 'ArrowRight', 'ArrowDown', 'Shift+ArrowLeft', 'ArrowUp', ']', ']', '[', '+', '-']) {
+      for (const key of [
+        'ArrowRight',
+        'ArrowRight',
+        'ArrowDown',
+        'Shift+ArrowLeft',
+        'ArrowUp',
+        ']',
+        ']',
+        '[',
+        '+',
+        '-',
+      ]) {
         await page.keyboard.press(key)
         await record()
       }
@@ -265,9 +288,9 @@ describe('scene editor', () => {
       await record()
       await setField(page, 'restitution', '0.5')
       await record()
-      const unique = new Set(docs)
       expect(docs).toHaveLength(21)
-      expect(unique.size, 'every step changed the document').toBe(21)
+      for (let i = 1; i < docs.length; i++)
+        expect(docs[i], `edit ${i} changed the document`).not.toBe(docs[i - 1])
       for (let i = 20; i > 0; i--) {
         await page.keyboard.press('Control+z')
         expect(JSON.stringify(await doc(page)), `undo to step ${i - 1}`).toBe(docs[i - 1])
@@ -294,7 +317,7 @@ describe('scene editor', () => {
       expect(JSON.stringify(await doc(page))).toBe(before)
       const field = page.locator('#inspector [data-field="radius"]').first()
       expect(await field.getAttribute('aria-invalid')).toBe('true')
-      const msg = await page.locator('#inspector [role="alert"]').first().textContent()
+      const msg = await page.locator(`#${await field.getAttribute('aria-describedby')}`).textContent()
       expect(msg).toMatch(/radius/)
       expect(msg).toMatch(/-1/)
       // and a good value is taken

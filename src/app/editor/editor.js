@@ -464,7 +464,10 @@ export function createEditor(o) {
   const sn = (v) => (snapping() ? snap(v, state.grid) : v)
   /** @param {PointerEvent} ev */
   const tolOf = (ev) => (ev.pointerType === 'touch' ? 14 : 6) / cam.scale
-  const handlePx = () => (matchMedia('(pointer: coarse)').matches ? HANDLE_PX.touch : HANDLE_PX.mouse)
+  const coarse = () => matchMedia('(pointer: coarse)').matches
+  const handlePx = () => (coarse() ? HANDLE_PX.touch : HANDLE_PX.mouse)
+  /** px: a finger needs room to press a small body without landing on its handles */
+  const minHandlePx = () => (coarse() ? 34 : 12)
 
   /** pointers down on the canvas (a second one turns the gesture into the camera's pinch) */
   const down = new Set()
@@ -504,7 +507,7 @@ export function createEditor(o) {
     // the single selection's handles come first
     const one = state.selection.length === 1 ? extentOf(state.selection[0]) : null
     if (one) {
-      const h = handlesOf(cam, one)
+      const h = handlesOf(cam, one, minHandlePx())
       const r = handlePx() + 4
       if (Math.hypot(s.x - h.knob[0], s.y - h.knob[1]) <= r) {
         gesture = {
@@ -519,7 +522,16 @@ export function createEditor(o) {
       }
       for (let k = 0; k < 4; k++) {
         if (Math.abs(s.x - h.corners[k][0]) <= r && Math.abs(s.y - h.corners[k][1]) <= r) {
-          gesture = { kind: 'resize', id: state.selection[0], extent: one, corner: k, sx: s.x, sy: s.y }
+          gesture = {
+            kind: 'resize',
+            id: state.selection[0],
+            extent: one,
+            corner: k,
+            sx: s.x,
+            sy: s.y,
+            hx: h.hx,
+            hy: h.hy,
+          }
           return
         }
       }
@@ -607,18 +619,23 @@ export function createEditor(o) {
         if (!body) return
         // scale about the centre so the dragged corner follows the pointer (in the body's frame)
         const [lx, ly] = toExtentFrame(x, wx, wy)
-        const hx = (x.maxX - x.minX) / 2,
-          hy = (x.maxY - x.minY) / 2
+        // scaled by the pointer's distance from the middle over the handle's (which may sit
+        // further out than the body's edge: handlesOf's minPx)
+        const hx = gesture.hx,
+          hy = gesture.hy
         const mx = (x.maxX + x.minX) / 2,
           my = (x.maxY + x.minY) / 2
-        let w = Math.abs(lx - mx),
-          h = Math.abs(ly - my)
+        // the body's new half-sizes, snapped to half a grid step
+        const bx = (x.maxX - x.minX) / 2,
+          by = (x.maxY - x.minY) / 2
+        let w = (bx * Math.abs(lx - mx)) / hx,
+          h = (by * Math.abs(ly - my)) / hy
         if (snapping()) {
           w = Math.max(state.grid / 2, snap(w, state.grid / 2))
           h = Math.max(state.grid / 2, snap(h, state.grid / 2))
         }
-        const sx = hx > 0 ? Math.max(w, 1e-3) / hx : 1,
-          sy = hy > 0 ? Math.max(h, 1e-3) / hy : 1
+        const sx = bx > 0 ? Math.max(w, 1e-3) / bx : 1,
+          sy = by > 0 ? Math.max(h, 1e-3) / by : 1
         // the centre in the body's own frame (from its origin): the built world knows it
         const c0 = centreInFrame(body, x)
         const changes = resizeChanges(body, sx, sy, c0[0], c0[1])
@@ -859,6 +876,8 @@ export function createEditor(o) {
           )))
     if (typing || (t instanceof HTMLElement && t.tagName === 'SELECT')) return
     const mod = ev.ctrlKey || ev.metaKey
+    // the inspector's controls keep their keys (Space on a checkbox, arrows), but undo/redo/save work there too
+    if (t instanceof HTMLElement && t.closest('.insp') && !(mod && 'zZyYsS'.includes(ev.key))) return
     const k = ev.key
     if (ev.code === 'KeyE' && !mod && !ev.altKey) {
       if (ev.repeat) return done(ev)
@@ -1072,6 +1091,7 @@ export function createEditor(o) {
         cursor: state.tool === 'select' ? null : cursor,
         grid: snapping() ? state.grid : 0,
         handlePx: handlePx(),
+        minPx: minHandlePx(),
       })
     },
   }

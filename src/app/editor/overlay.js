@@ -92,27 +92,34 @@ export function toExtentFrame(x, px, py) {
 
 /**
  * The handles of one selected body, screen px: four resize corners (index 0..3: −−, +−, ++, −+
- * in its frame) and the rotate knob above the top edge.
- * @param {import('../../render/camera.js').Camera} cam @param {Extent} x
- * @returns {{ corners: [number, number][], knob: [number, number], top: [number, number] }}
+ * in its frame) and the rotate knob above the top edge. A body smaller than minPx on screen gets
+ * its handles on a box minPx from its middle, so a finger pressing the body moves it instead of
+ * landing on a handle; hx, hy are the half-sizes (m) the corners sit at (a resize scales by the
+ * pointer's distance over them).
+ * @param {import('../../render/camera.js').Camera} cam @param {Extent} x @param {number} [minPx]
+ * @returns {{ corners: [number, number][], knob: [number, number], top: [number, number], hx: number, hy: number }}
  */
-export function handlesOf(cam, x) {
+export function handlesOf(cam, x, minPx = 0) {
+  const mx = (x.minX + x.maxX) / 2,
+    my = (x.minY + x.maxY) / 2
+  const hx = Math.max((x.maxX - x.minX) / 2, minPx / cam.scale),
+    hy = Math.max((x.maxY - x.minY) / 2, minPx / cam.scale)
   /** @type {[number, number][]} */
   const corners = [
-    [x.minX, x.minY],
-    [x.maxX, x.minY],
-    [x.maxX, x.maxY],
-    [x.minX, x.maxY],
+    [mx - hx, my - hy],
+    [mx + hx, my - hy],
+    [mx + hx, my + hy],
+    [mx - hx, my + hy],
   ].map(([lx, ly]) => {
     const [wx, wy] = extentPoint(x, lx, ly)
     return [toScreenX(cam, wx), toScreenY(cam, wy)]
   })
-  const [tx, ty] = extentPoint(x, (x.minX + x.maxX) / 2, x.minY)
+  const [tx, ty] = extentPoint(x, mx, my - hy)
   const top = /** @type {[number, number]} */ ([toScreenX(cam, tx), toScreenY(cam, ty)])
   // "up" in the body's frame is −y; the knob sits KNOB_PX beyond the top edge on screen
   const ux = Math.sin(x.angle),
     uy = -Math.cos(x.angle)
-  return { corners, knob: [top[0] + KNOB_PX * ux, top[1] + KNOB_PX * uy], top }
+  return { corners, knob: [top[0] + KNOB_PX * ux, top[1] + KNOB_PX * uy], top, hx, hy }
 }
 
 /**
@@ -145,6 +152,7 @@ const DRAFT = 0xffd54f
  * @property {[number, number] | null} cursor  the snapped pointer, world m (create tools)
  * @property {number} grid               grid step (m) drawn under, 0: none
  * @property {number} handlePx
+ * @property {number} minPx  the handles' box is at least this far from a body's middle (px)
  */
 
 /**
@@ -167,7 +175,7 @@ export function drawOverlay(g, cam, s) {
     g.circle(toScreenX(cam, x.cx), toScreenY(cam, x.cy), 2.5).fill({ color: SELECT })
   }
   if (s.handles && s.selected.length === 1) {
-    const h = handlesOf(cam, s.selected[0])
+    const h = handlesOf(cam, s.selected[0], s.minPx)
     const r = s.handlePx
     g.moveTo(h.top[0], h.top[1]).lineTo(h.knob[0], h.knob[1]).stroke({ width: 1.5, color: SELECT })
     g.circle(h.knob[0], h.knob[1], r).fill({ color: HANDLE }).stroke({ width: 1.5, color: SELECT })
