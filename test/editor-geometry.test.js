@@ -27,15 +27,24 @@ function built(doc) {
 /** a level: static ground, a box, a capsule, a polygon, a ball pinned to the box */
 function level() {
   const h = createHistory(createDocument())
-  h.apply({ op: 'addBody', body: { id: 'ground', shape: 'box', type: 'static', x: 0, y: 5, width: 20, height: 0.5 } })
+  h.apply({
+    op: 'addBody',
+    body: { id: 'ground', shape: 'box', type: 'static', x: 0, y: 5, width: 20, height: 0.5 },
+  })
   h.apply({ op: 'addBody', body: { id: 'box', shape: 'box', x: 1, y: 0, width: 2, height: 1, angle: 0.2 } })
-  h.apply({ op: 'addBody', body: { id: 'cap', shape: 'capsule', x1: -2, y1: -3, x2: 0, y2: -2, radius: 0.3 } })
+  h.apply({
+    op: 'addBody',
+    body: { id: 'cap', shape: 'capsule', x1: -2, y1: -3, x2: 0, y2: -2, radius: 0.3 },
+  })
   h.apply({
     op: 'addBody',
     body: { id: 'tri', shape: 'polygon', x: 4, y: 1, vertices: [0, 0, 2, 0, 0, 1.5] },
   })
   h.apply({ op: 'addBody', body: { id: 'ball', shape: 'circle', x: 3, y: 0, radius: 0.4 } })
-  h.apply({ op: 'addJoint', joint: newJoint('pin', 'revolute', 'box', 'ball', { x: 0, y: 0 }, { x: 2, y: 0 }) })
+  h.apply({
+    op: 'addJoint',
+    joint: newJoint('pin', 'revolute', 'box', 'ball', { x: 0, y: 0 }, { x: 2, y: 0 }),
+  })
   h.apply({
     op: 'addJoint',
     joint: newJoint('rod', 'distance', 'ground', 'tri', { x: 4, y: 4.75 }, { x: 4.5, y: 1.5 }),
@@ -95,8 +104,14 @@ describe('gestures are edits the library builds', () => {
     // and the bodies moved by exactly that much
     const c0 = before.world.components,
       c1 = after.world.components
-    expect(c1.Position.x[/** @type {number} */ (after.ids.get('ball'))] - c0.Position.x[ball]).toBeCloseTo(1.5, 12)
-    expect(c1.Position.y[/** @type {number} */ (after.ids.get('box'))] - c0.Position.y[box]).toBeCloseTo(-2.25, 12)
+    expect(c1.Position.x[/** @type {number} */ (after.ids.get('ball'))] - c0.Position.x[ball]).toBeCloseTo(
+      1.5,
+      12,
+    )
+    expect(c1.Position.y[/** @type {number} */ (after.ids.get('box'))] - c0.Position.y[box]).toBeCloseTo(
+      -2.25,
+      12,
+    )
   })
 
   it('moving one body of a joint to the world keeps the world anchor where it was', () => {
@@ -113,10 +128,18 @@ describe('gestures are edits the library builds', () => {
     const h = level()
     const before = built(h.doc)
     const pin = /** @type {number} */ (before.ids.get('pin'))
-    const lb = localPoint(before.world, /** @type {number} */ (before.ids.get('ball')), ...jointAnchors(before.world, pin).b)
+    const lb = localPoint(
+      before.world,
+      /** @type {number} */ (before.ids.get('ball')),
+      ...jointAnchors(before.world, pin).b,
+    )
     const after = built(h.apply(rotateEdit(h.doc, ['box', 'ball'], 2, 0, 1.1)))
     const pin2 = /** @type {number} */ (after.ids.get('pin'))
-    const lb2 = localPoint(after.world, /** @type {number} */ (after.ids.get('ball')), ...jointAnchors(after.world, pin2).b)
+    const lb2 = localPoint(
+      after.world,
+      /** @type {number} */ (after.ids.get('ball')),
+      ...jointAnchors(after.world, pin2).b,
+    )
     expect(Math.abs(lb.x - lb2.x) + Math.abs(lb.y - lb2.y)).toBeLessThan(1e-12)
   })
 
