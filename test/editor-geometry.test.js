@@ -11,6 +11,7 @@ import {
   freshId,
   moveEdit,
   newJoint,
+  replaceEdit,
   resizeChanges,
   rotateEdit,
   snap,
@@ -224,5 +225,16 @@ describe('gestures are edits the library builds', () => {
     h.apply({ op: 'addBody', body: { id: 'box1', shape: 'circle', radius: 1 } })
     expect(freshId(h.doc, 'box')).toBe('box2')
     expect(freshId(h.doc, 'pin')).toBe('pin1')
+  })
+
+  it('New and Open replace the level in one undoable edit', () => {
+    const h = level()
+    const before = JSON.stringify(h.doc)
+    const next = createHistory(createDocument({ settings: { substeps: 8 }, properties: { title: 'other' } }))
+    next.apply({ op: 'addBody', body: { id: 'ball', shape: 'circle', x: 1, y: 2, radius: 0.5 } })
+    h.apply(replaceEdit(h.doc, next.doc))
+    expect(h.doc).toEqual(next.doc)
+    h.undo()
+    expect(JSON.stringify(h.doc)).toBe(before)
   })
 })

@@ -36,7 +36,7 @@ import { createPlots } from './plots.js'
 import { hashForScene, resolveRoute, sceneIdFromHash } from './router.js'
 import { drawThumbnail } from './thumbnail.js'
 import { createTouchPad } from './touch-pad.js'
-import { createEditor, emptyDoc } from './editor/editor.js'
+import { createEditor, emptyDoc, restoreLevel } from './editor/editor.js'
 import { captureScene } from './editor/capture.js'
 
 /**

@@ -29,6 +29,7 @@ import {
   deleteEdit,
   duplicateEdit,
   groupEdit,
+  replaceEdit,
   moveEdit,
   resizeChanges,
   rotateEdit,
@@ -134,6 +135,10 @@ export function createEditor(o) {
     open: (file) => openFile(file),
     exportModule: () => exportModule(),
     exit: () => host.leave(),
+    fresh: () => {
+      // one edit like any other: Undo brings the old level back
+      if (tryApply(replaceEdit(state.history.doc, emptyDoc()), 'New')) state.source = 'new'
+    },
   })
 
   /** The document's world, rebuilt (paused); the ids map follows it. */
@@ -179,6 +184,7 @@ export function createEditor(o) {
     state.selection = state.selection.filter((id) => has(doc, id))
     rebuild()
     refreshPanels()
+    autosave(doc)
   }
 
   function refreshPanels() {
@@ -323,7 +329,12 @@ export function createEditor(o) {
   function openText(text, name) {
     try {
       const doc = parseDocument(text)
-      load(doc, name)
+      // opening is one edit too: Undo returns to the level that was open
+      state.history.apply(replaceEdit(state.history.doc, doc))
+      state.edits++
+      state.selection = []
+      state.source = name
+      afterChange()
       host.notice(`Opened ${name}`, 'info')
     } catch (err) {
       // nothing is built and the document being edited stays as it was
@@ -613,6 +624,35 @@ export function emptyDoc() {
     bodies: [{ id: 'ground', shape: 'box', type: 'static', x: 0, y: 5, width: 20, height: 0.5 }],
     joints: [],
     properties: { title: 'New level' },
+  }
+}
+
+/** where the level being edited is kept between visits (this browser only) */
+const AUTOSAVE_KEY = 'bitphys.editor.level'
+
+/**
+ * Keep the level in the browser's storage, so a reload or a visit to another scene does not
+ * lose it (#/editor opens it again). Storage may be full or off: the editor works without it.
+ * @param {SceneDocument} doc
+ */
+function autosave(doc) {
+  try {
+    localStorage.setItem(AUTOSAVE_KEY, serializeDocument(doc))
+  } catch {
+    /* no storage: nothing kept */
+  }
+}
+
+/**
+ * The level kept by autosave, if there is one that still loads.
+ * @returns {SceneDocument | null}
+ */
+export function restoreLevel() {
+  try {
+    const text = localStorage.getItem(AUTOSAVE_KEY)
+    return text === null ? null : parseDocument(text)
+  } catch {
+    return null
   }
 }
 

@@ -419,3 +419,29 @@ export function newJoint(id, kind, a, b, p, q) {
       return { id, kind: /** @type {any} */ (kind), a, b, x: q.x, y: q.y }
   }
 }
+
+/**
+ * The edit that turns doc into next (another level: New, Open), as one undoable step: every
+ * joint and body removed, the settings and properties swapped, next's bodies and joints added.
+ * @param {SceneDocument} doc @param {SceneDocument} next
+ * @returns {DocumentEdit}
+ */
+export function replaceEdit(doc, next) {
+  /** @type {DocumentEdit[]} */
+  const edits = []
+  for (const j of doc.joints) edits.push({ op: 'removeJoint', id: j.id })
+  for (const b of doc.bodies) edits.push({ op: 'removeBody', id: b.id })
+  /** @param {Record<string, unknown>} from @param {Record<string, unknown>} to */
+  const swap = (from, to) => {
+    /** @type {Record<string, unknown>} */
+    const changes = {}
+    for (const k of Object.keys(from)) if (!(k in to)) changes[k] = null
+    for (const [k, v] of Object.entries(to)) changes[k] = structuredClone(v)
+    return changes
+  }
+  edits.push({ op: 'setSettings', changes: swap(doc.settings, next.settings) })
+  edits.push({ op: 'setProperties', changes: swap(doc.properties, next.properties) })
+  for (const b of next.bodies) edits.push({ op: 'addBody', body: structuredClone(b) })
+  for (const j of next.joints) edits.push({ op: 'addJoint', joint: structuredClone(j) })
+  return { op: 'batch', edits }
+}

@@ -22,6 +22,7 @@
  * @property {(file: File) => void} open
  * @property {() => void} exportModule
  * @property {() => void} exit
+ * @property {() => void} fresh  a new level
  */
 
 /** [tool, label, key] */
@@ -115,6 +116,7 @@ export function buildEditorBar(root, act) {
   button('play', 'Play', 'play the level / stop and return to the edited state (Space)', act.play, run)
 
   const files = group()
+  button('new', 'New', 'a new level (Undo brings this one back)', act.fresh, files)
   button('save', 'Save', 'save the level as a JSON document (Ctrl/Cmd+S)', act.save, files)
   const input = document.createElement('input')
   input.type = 'file'
