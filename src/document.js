@@ -5,7 +5,9 @@
  * properties }`. Each body is one spawn call's options plus what the editor keeps about it:
  * `{ id, shape, ...options, name?, label?, sprite?, tint?, properties? }`, `shape` naming the
  * spawn function (circle → spawnCircle, box → spawnBox, capsule → spawnCapsule, polygon →
- * spawnPolygon with flat `vertices`, chain → spawnChain); each joint is `{ id, kind, a, b,
+ * spawnPolygon with flat `vertices`, chain → spawnChain, compound → spawnCompound with its `shapes`
+ * list of parts, concave → spawnConcave with a simple outline in flat `vertices`, split into
+ * convex parts); each joint is `{ id, kind, a, b,
  * ...options }` with `a` and `b` body ids (null: the world) and `kind` naming spawn<Kind>Joint.
  * Ids are strings unique in the document. The option values are the library's: buildDocument
  * hands them to the spawn functions unchanged, so the library's own validation judges them and
@@ -16,6 +18,7 @@
  */
 import { spawnBox, spawnCapsule, spawnCircle, spawnPolygon } from './body.js'
 import { spawnChain } from './chain.js'
+import { spawnCompound, spawnConcave } from './compound.js'
 import {
   spawnDistanceJoint,
   spawnMotorJoint,
@@ -37,7 +40,8 @@ export const DOCUMENT_VERSION = 1
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 /**
- * @typedef {{ id: string, shape: 'circle' | 'box' | 'capsule' | 'polygon' | 'chain', name?: string,
+ * @typedef {{ id: string, shape: 'circle' | 'box' | 'capsule' | 'polygon' | 'chain' | 'compound' | 'concave',
+ *   name?: string,
  *   label?: string, sprite?: string, tint?: number, properties?: Record<string, unknown>,
  *   [option: string]: unknown }} DocumentBody
  * @typedef {{ id: string, kind: 'distance' | 'rope' | 'revolute' | 'weld' | 'prismatic' | 'wheel' | 'motor',
@@ -63,6 +67,8 @@ const SPAWN = Object.freeze({
   capsule: spawnCapsule,
   polygon: spawnPolygon,
   chain: spawnChain,
+  compound: spawnCompound,
+  concave: spawnConcave,
 })
 /** spawn function by joint kind */
 const JOINT_SPAWN = Object.freeze({
@@ -621,6 +627,8 @@ const SPAWN_NAME = Object.freeze({
   capsule: 'spawnCapsule',
   polygon: 'spawnPolygon',
   chain: 'spawnChain',
+  compound: 'spawnCompound',
+  concave: 'spawnConcave',
 })
 const JOINT_SPAWN_NAME = Object.freeze({
   distance: 'spawnDistanceJoint',

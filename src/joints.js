@@ -122,6 +122,39 @@ function anchorOption(world, where, o, side, e) {
 }
 
 /**
+ * The two anchors of a one-point joint (revolute, weld, prismatic, wheel): each side's
+ * `localAnchor<side>` (a point of its body's frame from its origin, kept exactly as given: Box2D's
+ * joint definitions, what documentFromWorld writes back) or else the world point p. Returns the
+ * world points and the local points to keep.
+ * @param {PhysicsWorld} world @param {string} where @param {Record<string, unknown>} o
+ * @param {number} a @param {number} b @param {() => [number, number]} p the world point (read only when needed)
+ */
+function pinAnchors(world, where, o, a, b, p) {
+  const la = o.localAnchorA === undefined ? null : point(where, 'localAnchorA', o.localAnchorA)
+  const lb = o.localAnchorB === undefined ? null : point(where, 'localAnchorB', o.localAnchorB)
+  if (la !== null && lb !== null && (o.x !== undefined || o.y !== undefined))
+    throw new Error(`${where}: give x, y (a world point) or localAnchorA and localAnchorB, not both`)
+  const w = la !== null && lb !== null ? null : p()
+  /** @param {number} e @param {[number, number] | null} l @returns {[number, number]} */
+  const at = (e, l) => {
+    if (l === null) return /** @type {[number, number]} */ (w)
+    const q = frameToWorld(world.components, e, l[0], l[1], { x: 0, y: 0 })
+    return [q.x, q.y]
+  }
+  return { pa: at(a, la), pb: at(b, lb), la, lb }
+}
+
+/**
+ * A joint's `referenceAngle` option (rad, θ_b − θ_a at which its angle is 0), written over the
+ * one writeJoint took from the bodies' current angles; left out, that one stays.
+ * @param {PhysicsWorld} world @param {string} where @param {number} e @param {unknown} v
+ */
+function writeReferenceAngle(world, where, e, v) {
+  if (v !== undefined)
+    world.components.Joint.referenceAngle[e] = num(where, 'referenceAngle', v, -MAX_ANGLE, MAX_ANGLE)
+}
+
+/**
  * Body e's origin in the world (the default anchor); (0, 0) for the world.
  * @param {PhysicsWorld} world @param {number} e
  * @returns {[number, number]}
@@ -438,23 +471,48 @@ function writeRevolute(world, e, v) {
  *   with `dampingRatio` (default 0.7), the distance joint's soft spring.
  * setRevoluteJoint changes them while it runs; jointMotorTorque reads the motor's torque.
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, x: number, y: number, collideConnected?: boolean } & RevoluteOptions & BreakOptions} o
+ * The pin may be given as two local anchors instead (`localAnchorA`, `localAnchorB`: points of each
+ * body's frame from its origin, kept exactly; Box2D's joint definition) and its zero angle as
+ * `referenceAngle` (rad, θ_b − θ_a; default the current one), as documentFromWorld captures a
+ * joint that has moved.
+ * @param {{ a: number, b: number, x?: number, y?: number, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, referenceAngle?: number, collideConnected?: boolean } & RevoluteOptions & BreakOptions} o
  * @returns {number}
  */
 export function spawnRevoluteJoint(world, o) {
   const where = 'spawnRevoluteJoint'
   checkWorld(where, world)
-  checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected', ...REVOLUTE_OPTIONS, ...BREAK_OPTIONS])
+  checkOptions(where, o, [
+    'a',
+    'b',
+    'x',
+    'y',
+    'localAnchorA',
+    'localAnchorB',
+    'referenceAngle',
+    'collideConnected',
+    ...REVOLUTE_OPTIONS,
+    ...BREAK_OPTIONS,
+  ])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
-  const p = /** @type {[number, number]} */ ([coord(where, 'x', o.x), coord(where, 'y', o.y)])
+  const P = pinAnchors(world, where, o, a, b, () => [coord(where, 'x', o.x), coord(where, 'y', o.y)])
   const v = revoluteOptions(world, where, o, 0)
+  if (o.referenceAngle !== undefined) num(where, 'referenceAngle', o.referenceAngle, -MAX_ANGLE, MAX_ANGLE)
   // the pin itself stays rigid: its hertz and dampingRatio are the spring's (Joint.springHertz)
-  const e = writeJoint(world, where, JOINT_REVOLUTE, a, b, p, p, {
-    collideConnected: o.collideConnected,
-    breakForce: o.breakForce,
-    breakTorque: o.breakTorque,
-  })
+  const e = writeJoint(
+    world,
+    where,
+    JOINT_REVOLUTE,
+    a,
+    b,
+    P.pa,
+    P.pb,
+    // one point: length 0, as when both anchors were the same world point
+    { length: 0, collideConnected: o.collideConnected, breakForce: o.breakForce, breakTorque: o.breakTorque },
+    P.la,
+    P.lb,
+  )
+  writeReferenceAngle(world, where, e, o.referenceAngle)
   writeRevolute(world, e, v)
   return e
 }
@@ -626,33 +684,69 @@ function spawnSlider(world, where, o, type, axisDefault) {
     'x',
     'y',
     'axis',
+    'localAnchorA',
+    'localAnchorB',
+    'localAxisA',
+    'referenceAngle',
     'collideConnected',
     ...(wheel ? WHEEL_OPTIONS : PRISMATIC_OPTIONS),
     ...BREAK_OPTIONS,
   ])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
-  const [bx, by] = origin(world, b)
-  const p = /** @type {[number, number]} */ ([coord(where, 'x', o.x ?? bx), coord(where, 'y', o.y ?? by)])
-  const [ax, ay] = o.axis === undefined ? [axisDefault.x, axisDefault.y] : point(where, 'axis', o.axis)
+  const P = pinAnchors(world, where, o, a, b, () => {
+    const [bx, by] = origin(world, b)
+    return [coord(where, 'x', o.x ?? bx), coord(where, 'y', o.y ?? by)]
+  })
+  if (o.axis !== undefined && o.localAxisA !== undefined)
+    throw new Error(`${where}: give axis (a world direction) or localAxisA (in a's frame), not both`)
+  const local = o.localAxisA !== undefined
+  const [ax, ay] = local
+    ? point(where, 'localAxisA', o.localAxisA)
+    : o.axis === undefined
+      ? [axisDefault.x, axisDefault.y]
+      : point(where, 'axis', o.axis)
   const len = Math.hypot(ax, ay)
   if (!(len > 1e-9))
-    throw new Error(`${where}: axis must be a direction (a non-zero vector), got ${show(o.axis)}`)
+    throw new Error(
+      `${where}: ${local ? 'localAxisA' : 'axis'} must be a direction (a non-zero vector), got ${show(local ? o.localAxisA : o.axis)}`,
+    )
   const v = sliderOptions(world, where, o, 0, wheel)
+  if (o.referenceAngle !== undefined) num(where, 'referenceAngle', o.referenceAngle, -MAX_ANGLE, MAX_ANGLE)
   // the joint itself is rigid: its hertz and dampingRatio are the spring's (Joint.springHertz)
-  const e = writeJoint(world, where, type, a, b, p, p, {
-    collideConnected: /** @type {any} */ (o.collideConnected),
-    breakForce: /** @type {any} */ (o.breakForce),
-    breakTorque: /** @type {any} */ (o.breakTorque),
-  })
+  const e = writeJoint(
+    world,
+    where,
+    type,
+    a,
+    b,
+    P.pa,
+    P.pb,
+    {
+      length: 0, // one point, as when both anchors were the same world point
+      collideConnected: /** @type {any} */ (o.collideConnected),
+      breakForce: /** @type {any} */ (o.breakForce),
+      breakTorque: /** @type {any} */ (o.breakTorque),
+    },
+    P.la,
+    P.lb,
+  )
+  writeReferenceAngle(world, where, e, o.referenceAngle)
   const c = world.components
-  const th = a === 0 ? 0 : c.Angle.value[a]
-  const cs = Math.cos(th),
-    sn = Math.sin(th)
-  const ux = ax / len,
-    uy = ay / len
-  c.Joint.axisX[e] = cs * ux + sn * uy
-  c.Joint.axisY[e] = -sn * ux + cs * uy
+  if (local) {
+    // a unit axis read back from a joint is kept to the bit (dividing by a hypot of 1 − ulp would not)
+    const unit = Math.abs(len - 1) <= 4 * Number.EPSILON
+    c.Joint.axisX[e] = unit ? ax : ax / len
+    c.Joint.axisY[e] = unit ? ay : ay / len
+  } else {
+    const th = a === 0 ? 0 : c.Angle.value[a]
+    const cs = Math.cos(th),
+      sn = Math.sin(th)
+    const ux = ax / len,
+      uy = ay / len
+    c.Joint.axisX[e] = cs * ux + sn * uy
+    c.Joint.axisY[e] = -sn * ux + cs * uy
+  }
   writeSlider(world, e, v, wheel)
   return e
 }
@@ -673,7 +767,10 @@ function spawnSlider(world, where, o, type, axisDefault) {
  *   mass m_u (docs/physics.md, "Prismatic and wheel joints").
  * setPrismaticJoint changes them while it runs; jointMotorForce reads the motor's force.
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, x?: number, y?: number, axis?: {x: number, y: number}, collideConnected?: boolean } & PrismaticOptions & BreakOptions} o
+ * As Box2D's definition, the anchors may be given as `localAnchorA`, `localAnchorB` (each body's
+ * frame, from its origin), the axis as `localAxisA` (a's frame) and the zero pose's angle as
+ * `referenceAngle` (θ_b − θ_a), all kept as given (documentFromWorld writes them).
+ * @param {{ a: number, b: number, x?: number, y?: number, axis?: {x: number, y: number}, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, localAxisA?: {x: number, y: number}, referenceAngle?: number, collideConnected?: boolean } & PrismaticOptions & BreakOptions} o
  * @returns {number} joint entity
  */
 export function spawnPrismaticJoint(world, o) {
@@ -698,7 +795,8 @@ export function spawnPrismaticJoint(world, o) {
  * The two bodies do not collide unless `collideConnected` is true (default false).
  * setWheelJoint changes them; jointMotorTorque reads the motor's torque.
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, x?: number, y?: number, axis?: {x: number, y: number}, collideConnected?: boolean } & WheelOptions & BreakOptions} o
+ * Local anchors, `localAxisA` and `referenceAngle` as spawnPrismaticJoint.
+ * @param {{ a: number, b: number, x?: number, y?: number, axis?: {x: number, y: number}, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, localAxisA?: {x: number, y: number}, referenceAngle?: number, collideConnected?: boolean } & WheelOptions & BreakOptions} o
  * @returns {number} joint entity
  */
 export function spawnWheelJoint(world, o) {
@@ -806,18 +904,46 @@ export function jointAngle(world, e) {
  * at the world point (x, y) (default: b's origin, bodyPose; a or b may be 0, the world). They do
  * not collide unless `collideConnected` is true (default false).
  * @param {PhysicsWorld} world
- * @param {{ a: number, b: number, x?: number, y?: number, collideConnected?: boolean } & BreakOptions} o
+ * Local anchors and `referenceAngle` (the relative angle to keep) as spawnRevoluteJoint.
+ * @param {{ a: number, b: number, x?: number, y?: number, localAnchorA?: {x: number, y: number}, localAnchorB?: {x: number, y: number}, referenceAngle?: number, collideConnected?: boolean } & BreakOptions} o
  * @returns {number}
  */
 export function spawnWeldJoint(world, o) {
   const where = 'spawnWeldJoint'
   checkWorld(where, world)
-  checkOptions(where, o, ['a', 'b', 'x', 'y', 'collideConnected', ...BREAK_OPTIONS])
+  checkOptions(where, o, [
+    'a',
+    'b',
+    'x',
+    'y',
+    'localAnchorA',
+    'localAnchorB',
+    'referenceAngle',
+    'collideConnected',
+    ...BREAK_OPTIONS,
+  ])
   const a = bodyOrWorld(world, where, 'a', o.a)
   const b = bodyOrWorld(world, where, 'b', o.b)
-  const [bx, by] = origin(world, b)
-  const p = /** @type {[number, number]} */ ([coord(where, 'x', o.x ?? bx), coord(where, 'y', o.y ?? by)])
-  return writeJoint(world, where, JOINT_WELD, a, b, p, p, o)
+  const P = pinAnchors(world, where, o, a, b, () => {
+    const [bx, by] = origin(world, b)
+    return [coord(where, 'x', o.x ?? bx), coord(where, 'y', o.y ?? by)]
+  })
+  if (o.referenceAngle !== undefined) num(where, 'referenceAngle', o.referenceAngle, -MAX_ANGLE, MAX_ANGLE)
+  const e = writeJoint(
+    world,
+    where,
+    JOINT_WELD,
+    a,
+    b,
+    P.pa,
+    P.pb,
+    // one point: length 0, as when both anchors were the same world point
+    { length: 0, collideConnected: o.collideConnected, breakForce: o.breakForce, breakTorque: o.breakTorque },
+    P.la,
+    P.lb,
+  )
+  writeReferenceAngle(world, where, e, o.referenceAngle)
+  return e
 }
 
 /**
