@@ -3,7 +3,8 @@
  *
  * A document is plain JSON: `{ format: 'bitphys-scene', version: 1, settings, bodies, joints,
  * properties }`. Each body is one spawn call's options plus what the editor keeps about it:
- * `{ id, shape, ...options, name?, label?, sprite?, tint?, properties? }`, `shape` naming the
+ * `{ id, shape, ...options, name?, label?, sprite?, tint?, fixedRotation?, keepAwake?, properties? }`
+ * (fixedRotation and keepAwake: setFixedRotation and keepAwake after the spawn), `shape` naming the
  * spawn function (circle → spawnCircle, box → spawnBox, capsule → spawnCapsule, polygon →
  * spawnPolygon with flat `vertices`, chain → spawnChain, compound → spawnCompound with its `shapes`
  * list of parts, concave → spawnConcave with a simple outline in flat `vertices`, split into
@@ -29,6 +30,7 @@ import {
   spawnWheelJoint,
 } from './joints.js'
 import { setLabel, setSprite, setTint } from './appearance.js'
+import { keepAwake, setFixedRotation } from './control.js'
 import { createPhysicsWorld } from './world.js'
 import { resolveSettings } from './settings.js'
 import { defineScene } from './scene.js'
@@ -41,8 +43,8 @@ export const DOCUMENT_VERSION = 1
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 /**
  * @typedef {{ id: string, shape: 'circle' | 'box' | 'capsule' | 'polygon' | 'chain' | 'compound' | 'concave',
- *   name?: string,
- *   label?: string, sprite?: string, tint?: number, properties?: Record<string, unknown>,
+ *   name?: string, label?: string, sprite?: string, tint?: number, fixedRotation?: boolean,
+ *   keepAwake?: boolean, properties?: Record<string, unknown>,
  *   [option: string]: unknown }} DocumentBody
  * @typedef {{ id: string, kind: 'distance' | 'rope' | 'revolute' | 'weld' | 'prismatic' | 'wheel' | 'motor',
  *   a: string | null, b: string | null, name?: string, properties?: Record<string, unknown>,
@@ -81,7 +83,17 @@ const JOINT_SPAWN = Object.freeze({
   motor: spawnMotorJoint,
 })
 /** body fields the document keeps for the editor, not passed to the spawn function */
-const BODY_META = Object.freeze(['id', 'shape', 'name', 'label', 'sprite', 'tint', 'properties'])
+const BODY_META = Object.freeze([
+  'id',
+  'shape',
+  'name',
+  'label',
+  'sprite',
+  'tint',
+  'fixedRotation',
+  'keepAwake',
+  'properties',
+])
 const JOINT_META = Object.freeze(['id', 'kind', 'a', 'b', 'name', 'properties'])
 /** the most bodies or joints a document may hold (a world's ids are bounded by its capacity) */
 export const MAX_DOCUMENT_ITEMS = 100000
@@ -247,6 +259,9 @@ function checkMeta(where, path, item) {
     !(Number.isInteger(item.tint) && Number(item.tint) >= 0 && Number(item.tint) <= 0xffffff)
   )
     throw new Error(`${where}: ${path}.tint must be a colour 0x000000..0xffffff, got ${show(item.tint)}`)
+  for (const k of ['fixedRotation', 'keepAwake'])
+    if (item[k] !== undefined && typeof item[k] !== 'boolean')
+      throw new Error(`${where}: ${path}.${k} must be true or false, got ${show(item[k])}`)
   if (item.properties !== undefined && !isRecord(item.properties))
     throw new Error(`${where}: ${path}.properties must be an object, got ${show(item.properties)}`)
 }
@@ -285,6 +300,8 @@ function buildInto(world, doc, where) {
     if (b.sprite !== undefined)
       blame(`${path}.sprite`, () => setSprite(world, e, /** @type {string} */ (b.sprite)))
     if (b.tint !== undefined) blame(`${path}.tint`, () => setTint(world, e, /** @type {number} */ (b.tint)))
+    if (b.fixedRotation) blame(`${path}.fixedRotation`, () => setFixedRotation(world, e, true))
+    if (b.keepAwake) blame(`${path}.keepAwake`, () => keepAwake(world, e, true))
     ids.set(b.id, e)
   })
   doc.joints.forEach((j, i) => {
@@ -642,7 +659,7 @@ const JOINT_SPAWN_NAME = Object.freeze({
 
 /** names an exported module may not give a variable */
 const RESERVED = new Set(
-  'world break case catch class const continue debugger default delete do else export extends false finally for function if import in instanceof new null return super switch this throw true try typeof var void while with yield let static await enum implements interface package private protected public arguments eval rigidBodySystems defineScene setLabel setSprite setTint'.split(
+  'world break case catch class const continue debugger default delete do else export extends false finally for function if import in instanceof new null return super switch this throw true try typeof var void while with yield let static await enum implements interface package private protected public arguments eval rigidBodySystems defineScene setLabel setSprite setTint setFixedRotation keepAwake'.split(
     ' ',
   ),
 )
@@ -687,8 +704,10 @@ export function exportSceneModule(doc, o) {
       ['label', 'setLabel'],
       ['sprite', 'setSprite'],
       ['tint', 'setTint'],
+      ['fixedRotation', 'setFixedRotation'],
+      ['keepAwake', 'keepAwake'],
     ]))
-      if (b[k] !== undefined) {
+      if (b[k] !== undefined && b[k] !== false) {
         calls.add(setter)
         lines.push(`    ${setter}(world, ${v}, ${JSON.stringify(b[k])})`)
       }

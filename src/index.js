@@ -65,6 +65,7 @@ export {
   sceneFromDocument,
   exportSceneModule,
 } from './document.js'
+export { documentFromWorld } from './document-capture.js'
 export { spawnScreenBounds } from './bounds.js'
 export {
   contactsOf,
@@ -166,6 +167,7 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE, SHAPE_CHAIN_SEGMENT } from 
 /** @typedef {import('./document.js').DocumentBody} DocumentBody */
 /** @typedef {import('./document.js').DocumentJoint} DocumentJoint */
 /** @typedef {import('./document.js').DocumentEdit} DocumentEdit */
+/** @typedef {import('./document-capture.js').SkippedEntity} SkippedEntity */
 /** @typedef {import('./actions.js').ActionState} ActionState */
 /**
  * @template [C=unknown]

@@ -249,6 +249,7 @@ const VALID = {
   createHistory: () => [fuzzDoc(), { check: true }],
   sceneFromDocument: () => [fuzzDoc(), { systems: rigidBodySystems, id: 'doc' }],
   exportSceneModule: () => [fuzzDoc(), { id: 'doc', title: 'Doc' }],
+  documentFromWorld: (f) => [f.world],
   spawnScreenBounds: () => [{ width: 10, height: 8, x: 0, y: 0, thickness: 1 }],
   contactsOf: (f) => [f.world, f.box, 'touching'],
   groundOf: (f) => [f.world, f.character, { maxSlope: 0.8 }],

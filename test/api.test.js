@@ -116,6 +116,7 @@ const EXPECTED = [
   'createHistory',
   'sceneFromDocument',
   'exportSceneModule',
+  'documentFromWorld',
   'spawnRopeJoint',
   'removeRope',
   'jointForce',

@@ -21,6 +21,7 @@ import {
   contactsOf,
   createPhysicsWorld,
   defineScene,
+  documentFromWorld,
   explode,
   groundOf,
   jointTranslation,
@@ -101,7 +102,11 @@ const ground: Ground | null = groundOf(world, ball)
 const actions: ActionState | undefined = world.resources.actions
 const blast: ExplosionOptions = { x: 0, y: 0, radius: 2, falloff: 1, impulsePerLength: 3 }
 const reached: number = explode(world, blast)
-void [hit?.fraction, probe, begins.length, ground?.slope, actions?.names, reached, terrain]
+const captured = documentFromWorld(world)
+const skippedWhy: string[] = captured.skipped.map((s: T.SkippedEntity) => s.reason)
+const ballId: string | undefined = [...captured.entities].find(([, e]) => e === ball)?.[0]
+void [hit?.fraction, probe, begins.length, ground?.slope, actions?.names, reached, terrain, skippedWhy, ballId]
+void captured.doc.bodies.length
 
 // a scene's setup gets its parameters typed from their specs
 const scene: Scene = defineScene({
@@ -193,6 +198,7 @@ export type NoAny = [
       DocumentBody: T.DocumentBody
       DocumentJoint: T.DocumentJoint
       DocumentEdit: T.DocumentEdit
+      SkippedEntity: T.SkippedEntity
       ActionState: T.ActionState
       AccelFn: T.AccelFn<{ k: number }>
       Stepper: T.Stepper
