@@ -22,9 +22,14 @@ import {
   runScene,
   sceneFromDocument,
   serializeDocument,
+  keepAwake,
+  setFixedRotation,
   spawnBox,
   spawnCircle,
+  spawnCompound,
+  spawnConcave,
   spawnRevoluteJoint,
+  spawnWeldJoint,
   step,
 } from '../src/index.js'
 import { rigidBodySystems } from '../systems/index.js'
@@ -48,6 +53,33 @@ function level() {
   h.apply({ op: 'addJoint', joint: { id: 'pin', kind: 'revolute', a: null, b: 'bob', x: 2, y: -3 } })
   return h
 }
+
+/** a hammer: a compound of a box handle and a disc head, its rotation fixed */
+const COMPOUND = /** @type {const} */ ({
+  id: 'hammer',
+  shape: 'compound',
+  x: -1,
+  y: -3,
+  angle: 0.2,
+  vx: 0.5,
+  omega: 1,
+  fixedRotation: true,
+  shapes: [
+    { type: 'box', x: 0, y: 0, width: 1.2, height: 0.2, friction: 0.3 },
+    { type: 'circle', x: 0.7, y: 0, radius: 0.25, density: 3 },
+    { type: 'polygon', x: -0.6, y: 0, vertices: [0, -0.2, 0.3, 0, 0, 0.2], layer: 2 },
+  ],
+})
+/** an L-shaped concave outline, split into convex parts, kept awake */
+const CONCAVE = /** @type {const} */ ({
+  id: 'ell',
+  shape: 'concave',
+  x: 1,
+  y: -4,
+  keepAwake: true,
+  vertices: [0, 0, 1, 0, 1, 0.3, 0.3, 0.3, 0.3, 1, 0, 1],
+  density: 2,
+})
 
 /** every Float64Array and Int32Array of the component stores, as arrays @param {any} w */
 function stores(w) {
@@ -78,6 +110,46 @@ describe('scene documents', () => {
       step(b)
     }
     expect(stores(a)).toEqual(stores(b))
+  })
+
+  it('compound and concave bodies (and fixed rotation, keep-awake) build the world spawnCompound and spawnConcave build, bit for bit, and step the same', () => {
+    const h = level()
+    h.apply({ op: 'addBody', body: COMPOUND })
+    h.apply({ op: 'addBody', body: CONCAVE })
+    h.apply({ op: 'addJoint', joint: { id: 'weld', kind: 'weld', a: 'hammer', b: 'ell', x: 0, y: -1 } })
+    const a = createPhysicsWorld({ substeps: 4 })
+    attachPipeline(a, rigidBodySystems)
+    buildDocument(a, h.doc)
+    const b = createPhysicsWorld({ substeps: 4 })
+    attachPipeline(b, rigidBodySystems)
+    spawnBox(b, { type: 'static', x: 0, y: 2, width: 12, height: 0.5, angle: 0.3 })
+    spawnBox(b, { x: -3, y: -1, width: 0.8, height: 0.8, friction: 0.4 })
+    spawnCircle(b, { x: -4, y: -2, radius: 0.3, density: 2 })
+    const bob = spawnCircle(b, { x: 3, y: -2, radius: 0.2 })
+    const { id: _h, shape: _s, fixedRotation: _f, ...hammer } = COMPOUND
+    const ham = spawnCompound(b, /** @type {any} */ (hammer))
+    setFixedRotation(b, ham, true)
+    const { id: _c, shape: _t, keepAwake: _k, ...ell } = CONCAVE
+    const el = spawnConcave(b, /** @type {any} */ (ell))
+    keepAwake(b, el, true)
+    spawnRevoluteJoint(b, { a: 0, b: bob, x: 2, y: -3 })
+    spawnWeldJoint(b, { a: ham, b: el, x: 0, y: -1 })
+    expect(stores(a)).toEqual(stores(b))
+    for (let i = 0; i < 200; i++) {
+      step(a)
+      step(b)
+    }
+    expect(stores(a)).toEqual(stores(b))
+    // the document's own messages for the new shapes name the part
+    expect(() =>
+      h.apply({ op: 'setBody', id: 'hammer', changes: { shapes: [{ type: 'hexagon', radius: 1 }] } }),
+    ).toThrow(/bodies\[4\] \(hammer\): spawnCompound: shapes\[0\]\.type must be/)
+    expect(() =>
+      h.apply({ op: 'setBody', id: 'ell', changes: { vertices: [0, 0, 1, 1, 1, 0, 0, 1] } }),
+    ).toThrow(/bodies\[5\] \(ell\): spawnConcave: /)
+    expect(() => h.apply({ op: 'setBody', id: 'ell', changes: { fixedRotation: 1 } })).toThrow(
+      /bodies\[5\]\.fixedRotation must be true or false, got 1/,
+    )
   })
 
   it('played as a scene, the ball rolls down the ramp (runScene reads its position)', () => {
@@ -114,7 +186,7 @@ describe('scene documents', () => {
     fc.record({
       op: fc.constant('addBody'),
       n: fc.nat(1000),
-      shape: fc.constantFrom('circle', 'box', 'capsule', 'polygon'),
+      shape: fc.constantFrom('circle', 'box', 'capsule', 'polygon', 'compound', 'concave'),
     }),
     fc.record({
       op: fc.constant('setBody'),
@@ -148,6 +220,13 @@ describe('scene documents', () => {
           box: { width: 0.6, height: 0.4 },
           capsule: { x1: -0.3, y1: 0, x2: 0.3, y2: 0, radius: 0.1 },
           polygon: { vertices: [0, 0, 0.6, 0, 0.3, 0.5] },
+          compound: {
+            shapes: [
+              { type: 'circle', radius: 0.2 },
+              { type: 'box', x: 0.4, width: 0.4, height: 0.2 },
+            ],
+          },
+          concave: { vertices: [0, 0, 0.6, 0, 0.6, 0.6, 0.3, 0.3, 0, 0.6] },
         }[/** @type {'circle'} */ (r.shape)]
         return {
           op: 'addBody',
@@ -249,6 +328,52 @@ describe('scene documents', () => {
     expect(() => parseDocument(JSON.stringify(huge))).toThrow(
       /bodies may hold at most 100000 items, got 100001/,
     )
+    // a compound's and a concave body's damaged fields are named through the library's own checks
+    const h2 = level()
+    h2.apply({ op: 'addBody', body: COMPOUND })
+    h2.apply({ op: 'addBody', body: CONCAVE })
+    const good2 = serializeDocument(h2.doc)
+    /** @type {[string, RegExp][]} */
+    const compoundCases = [
+      [
+        good2.replace('"type": "circle"', '"type": "star"'),
+        /bodies\[4\] \(hammer\): spawnCompound: shapes\[1\]\.type/,
+      ],
+      [
+        good2.replace('"radius": 0.25', '"radius": -1'),
+        /bodies\[4\] \(hammer\): spawnCompound: shapes\[1\]\.radius/,
+      ],
+      [
+        good2.replace('"shape": "concave"', '"shape": "concav"'),
+        /bodies\[5\]\.shape must be one of .*compound, concave/,
+      ],
+      [
+        good2.replace('"keepAwake": true', '"keepAwake": "yes"'),
+        /bodies\[5\]\.keepAwake must be true or false/,
+      ],
+      [
+        JSON.stringify({
+          ...JSON.parse(good2),
+          bodies: JSON.parse(good2).bodies.map((/** @type {any} */ b) =>
+            b.id === 'ell' ? { ...b, vertices: [0, 0, 1, 1, 1, 0, 0, 1] } : b,
+          ),
+        }),
+        /bodies\[5\] \(ell\): spawnConcave: vertices have no area/,
+      ],
+    ]
+    for (const [text, msg] of compoundCases) expect(() => parseDocument(text), String(msg)).toThrow(msg)
+    fc.assert(
+      fc.property(fc.nat(good2.length - 1), fc.string({ maxLength: 3 }), (at, junk) => {
+        const text = good2.slice(0, at) + junk + good2.slice(at + 1)
+        try {
+          checkDocument(parseDocument(text))
+        } catch (err) {
+          expect(err).toBeInstanceOf(Error)
+          expect(String(/** @type {Error} */ (err).message)).toMatch(/^[\w]+|^(bodies|joints|settings)/)
+        }
+      }),
+      { numRuns: 200, seed: 31 },
+    )
     // fuzz: any byte-level damage gives an Error with a message, or a document that checks
     fc.assert(
       fc.property(fc.nat(good.length - 1), fc.string({ maxLength: 3 }), (at, junk) => {
@@ -291,7 +416,24 @@ describe('export to a scene module', () => {
       body: { id: '3-odd.id', shape: 'capsule', x: 1, y: -1, x1: -0.3, y1: 0, x2: 0.3, y2: 0, radius: 0.1 },
     })
     h.apply({ op: 'addJoint', joint: { id: 'rod', kind: 'distance', a: 'box', b: '3-odd.id' } })
+    h.apply({ op: 'addBody', body: COMPOUND })
+    h.apply({ op: 'addBody', body: CONCAVE })
+    h.apply({
+      op: 'addJoint',
+      joint: {
+        id: 'hinge',
+        kind: 'revolute',
+        a: 'hammer',
+        b: 'ell',
+        localAnchorA: { x: 0.5, y: 0 },
+        localAnchorB: { x: 0, y: 0 },
+        referenceAngle: 0.1,
+      },
+    })
     const source = exportSceneModule(h.doc, { id: 'ramp-level' })
+    expect(source).toContain('spawnCompound(world, ')
+    expect(source).toContain('spawnConcave(world, ')
+    expect(source).toContain('setFixedRotation(world, hammer, true)')
     expect(source).toContain('export default defineScene({')
     // written inside the repository so that 'bitphys' resolves to this package
     const dir = mkdtempSync(join(new URL('.', import.meta.url).pathname, '.export-'))

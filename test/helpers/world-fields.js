@@ -2,7 +2,7 @@
 // capture tests (test/document-capture.test.js): every value the spawn functions write that
 // the step reads, read straight from the component stores.
 import { hasComponent } from 'bitecs'
-import { JOINT_DISTANCE, JOINT_ROPE } from '../../components/joint.js'
+import { JOINT_DISTANCE, JOINT_MOTOR, JOINT_ROPE } from '../../components/joint.js'
 import { shapesOf } from '../../src/index.js'
 
 const TAGS = ['Dynamic', 'Static', 'Kinematic', 'Bullet', 'Sensor', 'Sticky', 'FixedRotation', 'KeepAwake']
@@ -119,6 +119,8 @@ export function jointFields(w, j, name) {
   // a distance or rope joint has no reference angle (no option, nothing reads it): spawning
   // leaves the bodies' angle difference there
   if (f.type === JOINT_DISTANCE || f.type === JOINT_ROPE) delete f.referenceAngle
+  // nor has a motor joint a length (its solver row holds maxTorque·h there: src/solver/motor-joint.js)
+  if (f.type === JOINT_MOTOR) delete f.length
   f.a = J.a[j] === 0 ? 'world' : name(J.a[j])
   f.b = J.b[j] === 0 ? 'world' : name(J.b[j])
   f.breakable = hasComponent(w, j, w.components.JointBreakable) ? 1 : 0
@@ -128,7 +130,7 @@ export function jointFields(w, j, name) {
 }
 
 /**
- * Compares two field records: the fields that differ in any bit, and the worst difference
+ * Compares two field records: the fields that differ in any bit (a zero's sign aside), and the worst difference
  * relative to max(|a|, |b|, 1) (metres, seconds, kilograms: a value near 0 is compared absolutely).
  * @param {Record<string, number | string>} a @param {Record<string, number | string>} b
  */
@@ -141,7 +143,9 @@ export function compareFields(a, b) {
   for (const k of keys) {
     const x = a[k],
       y = b[k]
-    if (Object.is(x, y)) continue
+    // −0 and 0 count as the same: a document is JSON, which has no −0 (and they differ in no
+    // sum or product but the sign of a zero result)
+    if (x === y) continue
     inexact.push(k)
     const d =
       typeof x === 'number' && typeof y === 'number'

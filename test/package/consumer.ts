@@ -105,7 +105,17 @@ const reached: number = explode(world, blast)
 const captured = documentFromWorld(world)
 const skippedWhy: string[] = captured.skipped.map((s: T.SkippedEntity) => s.reason)
 const ballId: string | undefined = [...captured.entities].find(([, e]) => e === ball)?.[0]
-void [hit?.fraction, probe, begins.length, ground?.slope, actions?.names, reached, terrain, skippedWhy, ballId]
+void [
+  hit?.fraction,
+  probe,
+  begins.length,
+  ground?.slope,
+  actions?.names,
+  reached,
+  terrain,
+  skippedWhy,
+  ballId,
+]
 void captured.doc.bodies.length
 
 // a scene's setup gets its parameters typed from their specs
