@@ -16,8 +16,8 @@
  * by spawning the body into a scratch world (checkMass). A compound's parts keep their densities.
  */
 import { getAllEntities, hasComponent } from 'bitecs'
-import { BREAK_NEVER } from '../components/joint.js'
 import {
+  BREAK_NEVER,
   JOINT_DISTANCE,
   JOINT_MOTOR,
   JOINT_POINTER,

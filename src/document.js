@@ -584,8 +584,8 @@ export function createHistory(doc, o = {}) {
 /**
  * A scene (defineScene) that builds the document: its settings are the document's, its setup
  * buildDocument, so the gallery, runScene, the `sim` CLI and snapshots take a document like any
- * scene. systems: what the scene runs (usually rigidBodySystems from 'bitphys/systems'). Its
- * metrics: the number of bodies, their kinetic energy (J), and the position (m) of every body
+ * scene; its assets are the sprites its bodies show. systems: what the scene runs (usually
+ * rigidBodySystems from 'bitphys/systems'). Its metrics: the number of bodies, their kinetic energy (J), and the position (m) of every body
  * the document names (`<name>.x`, `<name>.y`).
  * @param {SceneDocument} doc
  * @param {{ systems: readonly import('./pipeline.js').System[], id?: string, title?: string }} o
@@ -609,6 +609,8 @@ export function sceneFromDocument(doc, o) {
       title: o.title ?? (typeof d.properties.title === 'string' ? d.properties.title : 'Scene document'),
       systems: o.systems,
       settings: { ...d.settings, capacity: Math.max(settings.capacity, 2 * n + 64) },
+      // the sprites its bodies show are the scene's images (setSprite takes only those)
+      ...spriteAssets(d),
       // the document's ids → entities, kept by snapshots
       state: resourceState('document'),
       setup(world) {
@@ -635,6 +637,16 @@ export function sceneFromDocument(doc, o) {
       },
     }),
   )
+}
+
+/**
+ * `{ assets }`: the sprites the document's bodies show, each once, in document order ({} if none).
+ * @param {SceneDocument} d
+ * @returns {{ assets?: string[] }}
+ */
+function spriteAssets(d) {
+  const assets = [...new Set(d.bodies.flatMap((b) => (typeof b.sprite === 'string' ? [b.sprite] : [])))]
+  return assets.length > 0 ? { assets } : {}
 }
 
 /** spawn function names, for exported modules */
@@ -727,6 +739,8 @@ export function exportSceneModule(doc, o) {
       2 * (d.bodies.length + d.joints.length) + 64,
     ),
   })
+  const sprites = spriteAssets(d).assets
+  const assets = sprites ? `\n  assets: ${JSON.stringify(sprites)},` : ''
   return `// Exported from a scene document (bitphys-scene version ${d.version}); edit freely.
 import { ${['defineScene', ...[...calls].sort()].join(', ')} } from 'bitphys'
 import { rigidBodySystems } from 'bitphys/systems'
@@ -735,7 +749,7 @@ export default defineScene({
   id: ${JSON.stringify(o.id)},
   title: ${JSON.stringify(title)},
   systems: rigidBodySystems,
-  settings: ${settings},
+  settings: ${settings},${assets}
   setup(world) {
 ${lines.join('\n')}
   },

@@ -137,12 +137,21 @@ function expectSameWorld(r, what) {
 }
 
 describe('documentFromWorld: the bundled scenes that are pure layouts', () => {
-  it('the list of pure layouts is the scenes whose systems are rigidBodySystems (the others run systems of their own)', async () => {
+  it('every bundled scene is captured as a valid document, naming what it leaves out; the pure layouts are the scenes whose systems are rigidBodySystems', async () => {
     const rb = rigidBodySystems.map((s) => s.name).join(',')
     /** @type {string[]} */
     const pure = []
+    /** @type {Record<string, string[]>} */
+    const left = {}
     for (const entry of SCENES) {
       const scene = (await entry.load()).default
+      const world = loadScene(scene)
+      const cap = documentFromWorld(world)
+      checkDocument(cap.doc)
+      // what it holds is the scene's layout as loaded, to the bit or within 1e-12 (RECOMPUTED)
+      const { w: b, ids } = rebuild(cap.doc)
+      expectSameWorld(compareWorlds(world, cap, b, ids), `${entry.id} at load`)
+      left[entry.id] = [...new Set(cap.skipped.map((s) => s.reason.replace(/ [(:].*/, '')))]
       const names = scene.systems.map((/** @type {any} */ s) => s.name)
       if (names.join(',') === rb) pure.push(entry.id)
       else {
@@ -154,6 +163,12 @@ describe('documentFromWorld: the bundled scenes that are pure layouts', () => {
     }
     expect(pure).toEqual(PURE)
     expect(pure.length + Object.keys(NOT_PURE).length).toBe(SCENES.length)
+    // the angle-space bobs, the spring rope's particles and springs, the platformer's controller
+    expect(left.pendulum).toEqual(['pendulum bob'])
+    expect(left['pendulum-rigid']).toEqual(['pendulum bob'])
+    expect(left.rope.sort()).toEqual(['particle', 'spring'])
+    expect(left.platformer).toEqual(['character controller'])
+    expect(left.pyramid).toEqual([])
   })
 
   for (const id of PURE)

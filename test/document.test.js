@@ -410,7 +410,11 @@ describe('scene documents', () => {
 describe('export to a scene module', () => {
   it('the exported defineScene module builds the world the document builds, bit for bit, and is refused by name when the id is bad', async () => {
     const h = level()
-    h.apply({ op: 'setBody', id: 'box', changes: { label: 'crate', tint: 0xff8800 } })
+    h.apply({
+      op: 'setBody',
+      id: 'box',
+      changes: { label: 'crate', tint: 0xff8800, sprite: 'sprites/coin.png' },
+    })
     h.apply({
       op: 'addBody',
       body: { id: '3-odd.id', shape: 'capsule', x: 1, y: -1, x1: -0.3, y1: 0, x2: 0.3, y2: 0, radius: 0.1 },
@@ -434,6 +438,8 @@ describe('export to a scene module', () => {
     expect(source).toContain('spawnCompound(world, ')
     expect(source).toContain('spawnConcave(world, ')
     expect(source).toContain('setFixedRotation(world, hammer, true)')
+    // the sprites the bodies show are the scene's assets (setSprite takes no other)
+    expect(source).toContain('assets: ["sprites/coin.png"]')
     expect(source).toContain('export default defineScene({')
     // written inside the repository so that 'bitphys' resolves to this package
     const dir = mkdtempSync(join(new URL('.', import.meta.url).pathname, '.export-'))
