@@ -69,15 +69,16 @@ const KIND = /** @type {Record<number, DocumentJoint['kind']>} */ ({
  *
  * A document has no run-time state, so what the step accumulates is not kept: sleeping bodies
  * are captured awake, contacts and the joints' accumulated impulses start cold, forces not yet
- * applied are dropped; a rope made by spawnRope is captured as its links and joints (the rope's
- * bookkeeping, which removes its tethers with a pin, is not). What a document cannot express is
- * listed in `skipped` (never dropped silently): particles, pendulum bodies (spawnPendulum),
- * springs (spawnSpring), pointer joints, character controllers (their body is captured, the
- * controller not), joints to a skipped body, and any other entity. The scene's systems, hooks
- * and resources are its code, not its data: they are not captured.
+ * applied are dropped. What a document cannot express is listed in `skipped` (never dropped
+ * silently): particles, pendulum bodies (spawnPendulum), springs (spawnSpring), pointer joints,
+ * joints to a skipped body and any other entity; and, for what is captured without it, a
+ * character's controller (spawnCharacter: its body is captured) and a spawnRope rope's
+ * bookkeeping (its links and joints are captured as plain ones; the rope key, which limits a pin's
+ * push on a fixed body and makes a cut remove the tethers spanning it, is not). The scene's
+ * systems, hooks and resources are its code, not its data: they are not captured. `entities`
+ * maps each document body and joint id to the world's entity it was read from (what the editor
+ * selected in the running world is the same item in the document).
  * @param {PhysicsWorld} world
- * `entities` maps each document body and joint id to the world's entity it was read from (what
- * the editor selected in the running world is the same item in the document).
  * @returns {{ doc: SceneDocument, skipped: SkippedEntity[], entities: Map<string, number> }}
  */
 export function documentFromWorld(world) {
@@ -331,6 +332,8 @@ function captureCompound(world, e, o) {
   const c = world.components
   /** @type {Record<string, unknown>[]} */
   const shapes = []
+  let weightless = true
+  for (let s = c.Compound.first[e]; s !== 0; s = c.Shape.next[s]) weightless &&= !(c.Material.density[s] > 0)
   for (let s = c.Compound.first[e]; s !== 0; s = c.Shape.next[s]) {
     /** @type {Record<string, unknown>} */
     const p = {}
@@ -348,7 +351,8 @@ function captureCompound(world, e, o) {
       Object.assign(p, { type: 'capsule', x, y, x1: K.p1x[s], y1: K.p1y[s], x2: K.p2x[s], y2: K.p2y[s] })
       if (K.radius[s] !== 0) p.radius = K.radius[s]
     } else throw new Error(`documentFromWorld: internal: part ${s} of body ${e} has shape type ${t}`)
-    p.density = c.Material.density[s]
+    // a compound made dynamic (setBodyType) whose parts all weigh nothing counts them at 1 kg/m²
+    p.density = weightless && hasComponent(world, e, c.Dynamic) ? 1 : c.Material.density[s]
     const M = c.Material
     if (M.friction[s] !== M.friction[e]) p.friction = M.friction[s]
     if (M.restitution[s] !== M.restitution[e]) p.restitution = M.restitution[s]

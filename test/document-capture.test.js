@@ -33,8 +33,12 @@ import {
   spawnWheelJoint,
   attachPipeline,
   putToSleep,
+  setBodyType,
   setFixedRotation,
   setLabel,
+  setVelocity,
+  spawnCompound,
+  teleport,
   setTint,
   keepAwake,
   step,
@@ -558,6 +562,46 @@ describe('documentFromWorld: what a document cannot express', () => {
     expectSameWorld(compareWorlds(w, cap, b, ids), 'skips')
     // the sleeping crate is captured awake (a document has no sleep state)
     expect(hasComponent(b, /** @type {number} */ (ids.get(c.id)), b.components.Sleeping)).toBe(false)
+  })
+
+  it('bodies changed while the world ran (setBodyType, teleport, setVelocity) are captured as they are now', () => {
+    const w = createPhysicsWorld()
+    attachPipeline(w, rigidBodySystems)
+    // a static compound whose parts weigh nothing, made dynamic: its parts count at 1 kg/m²
+    const gate = spawnCompound(w, {
+      type: 'static',
+      x: 1,
+      y: 1,
+      shapes: [
+        { type: 'box', width: 1, height: 0.2, density: 0 },
+        { type: 'circle', x: 0.6, radius: 0.2, density: 0 },
+      ],
+    })
+    const crate = spawnBox(w, { type: 'static', x: -2, y: 0, width: 0.5, height: 0.5, density: 3 })
+    const ball = spawnCircle(w, { x: 4, y: 0, radius: 0.3 })
+    setBodyType(w, gate, 'dynamic')
+    setBodyType(w, crate, 'dynamic')
+    teleport(w, ball, { x: 5, y: -1, angle: 0.4 })
+    setVelocity(w, ball, 2, -3)
+    step(w)
+    const cap = documentFromWorld(w)
+    checkDocument(cap.doc)
+    expect(cap.doc.bodies.map((b) => b.type ?? 'dynamic')).toEqual(['dynamic', 'dynamic', 'dynamic'])
+    const { w: b, ids } = rebuild(cap.doc)
+    const r = compareWorlds(w, cap, b, ids)
+    // the gate's parts are written at 1 kg/m² (their Material.density in the world stays 0)
+    const gateRow = /** @type {any} */ (r.bodies[0])
+    expect(
+      gateRow.inexact.filter(
+        (/** @type {string} */ f) => !/^(shape\d\.density|pose\.|velocity\.|mass\.)/.test(f),
+      ),
+    ).toEqual([])
+    const g = /** @type {number} */ (ids.get('body1'))
+    for (const k of /** @type {const} */ (['mass', 'inertia'])) {
+      const want = w.components.Mass[k][gate]
+      expect(Math.abs(b.components.Mass[k][g] - want) / want, k).toBeLessThanOrEqual(1e-12)
+    }
+    expectSameWorld({ ...r, bodies: r.bodies.slice(1) }, 'changed')
   })
 
   it('a value that is not a world is refused, naming the function and the value', () => {
