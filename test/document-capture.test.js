@@ -528,6 +528,52 @@ describe('documentFromWorld: joints', () => {
   })
 })
 
+describe('the joint options a capture writes (localAnchorA/B, referenceAngle, localAxisA)', () => {
+  it('are kept as given, and refused by name when they contradict the world point or axis', () => {
+    const w = createPhysicsWorld()
+    const a = spawnBox(w, { x: 0, y: 0, width: 1, height: 1, angle: 0.3 })
+    const b = spawnCircle(w, { x: 2, y: 0, radius: 0.3 })
+    const local = {
+      localAnchorA: { x: 0.1, y: -0.2 },
+      localAnchorB: { x: 0.3, y: 0.4 },
+      referenceAngle: 1.25,
+    }
+    const J = w.components.Joint
+    for (const spawn of [spawnRevoluteJoint, spawnWeldJoint, spawnPrismaticJoint, spawnWheelJoint]) {
+      const j = spawn(w, /** @type {any} */ ({ a, b, ...local }))
+      expect(
+        [J.localAx[j], J.localAy[j], J.localBx[j], J.localBy[j], J.referenceAngle[j]],
+        spawn.name,
+      ).toEqual([0.1, -0.2, 0.3, 0.4, 1.25])
+      expect(() => spawn(w, /** @type {any} */ ({ a, b, x: 1, y: 0, ...local })), spawn.name).toThrow(
+        new RegExp(
+          `^${spawn.name}: give x, y \\(a world point\\) or localAnchorA and localAnchorB, not both`,
+        ),
+      )
+      expect(
+        () => spawn(w, /** @type {any} */ ({ a, b, ...local, referenceAngle: 'up' })),
+        spawn.name,
+      ).toThrow(new RegExp(`^${spawn.name}: referenceAngle`))
+    }
+    // one local anchor: the other side is the world point (x, y)
+    const half = spawnRevoluteJoint(w, { a, b, x: 1, y: 0, localAnchorB: { x: 0, y: 0 } })
+    expect([J.localBx[half], J.localBy[half]]).toEqual([0, 0])
+    expect(J.referenceAngle[half]).toBe(-0.3) // the bodies' angle difference, as before
+    // the axis in a's frame, kept to the bit when it is a unit vector, else normalised
+    const u = { x: Math.cos(0.7), y: Math.sin(0.7) }
+    const p = spawnPrismaticJoint(w, { a, b, localAxisA: u })
+    expect([J.axisX[p], J.axisY[p]]).toEqual([u.x, u.y])
+    const q = spawnWheelJoint(w, { a, b, localAxisA: { x: 0, y: 2 } })
+    expect([J.axisX[q], J.axisY[q]]).toEqual([0, 1])
+    expect(() => spawnPrismaticJoint(w, { a, b, axis: { x: 1, y: 0 }, localAxisA: u })).toThrow(
+      /^spawnPrismaticJoint: give axis \(a world direction\) or localAxisA \(in a's frame\), not both/,
+    )
+    expect(() => spawnWheelJoint(w, { a, b, localAxisA: { x: 0, y: 0 } })).toThrow(
+      /^spawnWheelJoint: localAxisA must be a direction \(a non-zero vector\), got/,
+    )
+  })
+})
+
 describe('documentFromWorld: what a document cannot express', () => {
   it('particles, springs, pendulum bobs, pointer joints and joints to them are named in skipped; sleeping bodies come back awake; labels, tints, fixed rotation and keep-awake are kept', () => {
     const w = createPhysicsWorld()
