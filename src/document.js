@@ -3,9 +3,12 @@
  *
  * A document is plain JSON: `{ format: 'bitphys-scene', version: 1, settings, bodies, joints,
  * properties }`. Each body is one spawn call's options plus what the editor keeps about it:
- * `{ id, shape, ...options, name?, label?, sprite?, tint?, properties? }`, `shape` naming the
+ * `{ id, shape, ...options, name?, label?, sprite?, tint?, fixedRotation?, keepAwake?, properties? }`
+ * (fixedRotation and keepAwake: setFixedRotation and keepAwake after the spawn), `shape` naming the
  * spawn function (circle → spawnCircle, box → spawnBox, capsule → spawnCapsule, polygon →
- * spawnPolygon with flat `vertices`, chain → spawnChain); each joint is `{ id, kind, a, b,
+ * spawnPolygon with flat `vertices`, chain → spawnChain, compound → spawnCompound with its `shapes`
+ * list of parts, concave → spawnConcave with a simple outline in flat `vertices`, split into
+ * convex parts); each joint is `{ id, kind, a, b,
  * ...options }` with `a` and `b` body ids (null: the world) and `kind` naming spawn<Kind>Joint.
  * Ids are strings unique in the document. The option values are the library's: buildDocument
  * hands them to the spawn functions unchanged, so the library's own validation judges them and
@@ -16,6 +19,7 @@
  */
 import { spawnBox, spawnCapsule, spawnCircle, spawnPolygon } from './body.js'
 import { spawnChain } from './chain.js'
+import { spawnCompound, spawnConcave } from './compound.js'
 import {
   spawnDistanceJoint,
   spawnMotorJoint,
@@ -26,6 +30,7 @@ import {
   spawnWheelJoint,
 } from './joints.js'
 import { setLabel, setSprite, setTint } from './appearance.js'
+import { keepAwake, setFixedRotation } from './control.js'
 import { createPhysicsWorld } from './world.js'
 import { resolveSettings } from './settings.js'
 import { defineScene } from './scene.js'
@@ -37,8 +42,9 @@ export const DOCUMENT_VERSION = 1
 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 /**
- * @typedef {{ id: string, shape: 'circle' | 'box' | 'capsule' | 'polygon' | 'chain', name?: string,
- *   label?: string, sprite?: string, tint?: number, properties?: Record<string, unknown>,
+ * @typedef {{ id: string, shape: 'circle' | 'box' | 'capsule' | 'polygon' | 'chain' | 'compound' | 'concave',
+ *   name?: string, label?: string, sprite?: string, tint?: number, fixedRotation?: boolean,
+ *   keepAwake?: boolean, properties?: Record<string, unknown>,
  *   [option: string]: unknown }} DocumentBody
  * @typedef {{ id: string, kind: 'distance' | 'rope' | 'revolute' | 'weld' | 'prismatic' | 'wheel' | 'motor',
  *   a: string | null, b: string | null, name?: string, properties?: Record<string, unknown>,
@@ -63,6 +69,8 @@ const SPAWN = Object.freeze({
   capsule: spawnCapsule,
   polygon: spawnPolygon,
   chain: spawnChain,
+  compound: spawnCompound,
+  concave: spawnConcave,
 })
 /** spawn function by joint kind */
 const JOINT_SPAWN = Object.freeze({
@@ -75,7 +83,17 @@ const JOINT_SPAWN = Object.freeze({
   motor: spawnMotorJoint,
 })
 /** body fields the document keeps for the editor, not passed to the spawn function */
-const BODY_META = Object.freeze(['id', 'shape', 'name', 'label', 'sprite', 'tint', 'properties'])
+const BODY_META = Object.freeze([
+  'id',
+  'shape',
+  'name',
+  'label',
+  'sprite',
+  'tint',
+  'fixedRotation',
+  'keepAwake',
+  'properties',
+])
 const JOINT_META = Object.freeze(['id', 'kind', 'a', 'b', 'name', 'properties'])
 /** the most bodies or joints a document may hold (a world's ids are bounded by its capacity) */
 export const MAX_DOCUMENT_ITEMS = 100000
@@ -241,6 +259,9 @@ function checkMeta(where, path, item) {
     !(Number.isInteger(item.tint) && Number(item.tint) >= 0 && Number(item.tint) <= 0xffffff)
   )
     throw new Error(`${where}: ${path}.tint must be a colour 0x000000..0xffffff, got ${show(item.tint)}`)
+  for (const k of ['fixedRotation', 'keepAwake'])
+    if (item[k] !== undefined && typeof item[k] !== 'boolean')
+      throw new Error(`${where}: ${path}.${k} must be true or false, got ${show(item[k])}`)
   if (item.properties !== undefined && !isRecord(item.properties))
     throw new Error(`${where}: ${path}.properties must be an object, got ${show(item.properties)}`)
 }
@@ -279,6 +300,8 @@ function buildInto(world, doc, where) {
     if (b.sprite !== undefined)
       blame(`${path}.sprite`, () => setSprite(world, e, /** @type {string} */ (b.sprite)))
     if (b.tint !== undefined) blame(`${path}.tint`, () => setTint(world, e, /** @type {number} */ (b.tint)))
+    if (b.fixedRotation) blame(`${path}.fixedRotation`, () => setFixedRotation(world, e, true))
+    if (b.keepAwake) blame(`${path}.keepAwake`, () => keepAwake(world, e, true))
     ids.set(b.id, e)
   })
   doc.joints.forEach((j, i) => {
@@ -561,8 +584,8 @@ export function createHistory(doc, o = {}) {
 /**
  * A scene (defineScene) that builds the document: its settings are the document's, its setup
  * buildDocument, so the gallery, runScene, the `sim` CLI and snapshots take a document like any
- * scene. systems: what the scene runs (usually rigidBodySystems from 'bitphys/systems'). Its
- * metrics: the number of bodies, their kinetic energy (J), and the position (m) of every body
+ * scene; its assets are the sprites its bodies show. systems: what the scene runs (usually
+ * rigidBodySystems from 'bitphys/systems'). Its metrics: the number of bodies, their kinetic energy (J), and the position (m) of every body
  * the document names (`<name>.x`, `<name>.y`).
  * @param {SceneDocument} doc
  * @param {{ systems: readonly import('./pipeline.js').System[], id?: string, title?: string }} o
@@ -586,6 +609,8 @@ export function sceneFromDocument(doc, o) {
       title: o.title ?? (typeof d.properties.title === 'string' ? d.properties.title : 'Scene document'),
       systems: o.systems,
       settings: { ...d.settings, capacity: Math.max(settings.capacity, 2 * n + 64) },
+      // the sprites its bodies show are the scene's images (setSprite takes only those)
+      ...spriteAssets(d),
       // the document's ids → entities, kept by snapshots
       state: resourceState('document'),
       setup(world) {
@@ -614,6 +639,16 @@ export function sceneFromDocument(doc, o) {
   )
 }
 
+/**
+ * `{ assets }`: the sprites the document's bodies show, each once, in document order ({} if none).
+ * @param {SceneDocument} d
+ * @returns {{ assets?: string[] }}
+ */
+function spriteAssets(d) {
+  const assets = [...new Set(d.bodies.flatMap((b) => (typeof b.sprite === 'string' ? [b.sprite] : [])))]
+  return assets.length > 0 ? { assets } : {}
+}
+
 /** spawn function names, for exported modules */
 const SPAWN_NAME = Object.freeze({
   circle: 'spawnCircle',
@@ -621,6 +656,8 @@ const SPAWN_NAME = Object.freeze({
   capsule: 'spawnCapsule',
   polygon: 'spawnPolygon',
   chain: 'spawnChain',
+  compound: 'spawnCompound',
+  concave: 'spawnConcave',
 })
 const JOINT_SPAWN_NAME = Object.freeze({
   distance: 'spawnDistanceJoint',
@@ -634,7 +671,7 @@ const JOINT_SPAWN_NAME = Object.freeze({
 
 /** names an exported module may not give a variable */
 const RESERVED = new Set(
-  'world break case catch class const continue debugger default delete do else export extends false finally for function if import in instanceof new null return super switch this throw true try typeof var void while with yield let static await enum implements interface package private protected public arguments eval rigidBodySystems defineScene setLabel setSprite setTint'.split(
+  'world break case catch class const continue debugger default delete do else export extends false finally for function if import in instanceof new null return super switch this throw true try typeof var void while with yield let static await enum implements interface package private protected public arguments eval rigidBodySystems defineScene setLabel setSprite setTint setFixedRotation keepAwake'.split(
     ' ',
   ),
 )
@@ -679,8 +716,10 @@ export function exportSceneModule(doc, o) {
       ['label', 'setLabel'],
       ['sprite', 'setSprite'],
       ['tint', 'setTint'],
+      ['fixedRotation', 'setFixedRotation'],
+      ['keepAwake', 'keepAwake'],
     ]))
-      if (b[k] !== undefined) {
+      if (b[k] !== undefined && b[k] !== false) {
         calls.add(setter)
         lines.push(`    ${setter}(world, ${v}, ${JSON.stringify(b[k])})`)
       }
@@ -700,6 +739,8 @@ export function exportSceneModule(doc, o) {
       2 * (d.bodies.length + d.joints.length) + 64,
     ),
   })
+  const sprites = spriteAssets(d).assets
+  const assets = sprites ? `\n  assets: ${JSON.stringify(sprites)},` : ''
   return `// Exported from a scene document (bitphys-scene version ${d.version}); edit freely.
 import { ${['defineScene', ...[...calls].sort()].join(', ')} } from 'bitphys'
 import { rigidBodySystems } from 'bitphys/systems'
@@ -708,7 +749,7 @@ export default defineScene({
   id: ${JSON.stringify(o.id)},
   title: ${JSON.stringify(title)},
   systems: rigidBodySystems,
-  settings: ${settings},
+  settings: ${settings},${assets}
   setup(world) {
 ${lines.join('\n')}
   },
