@@ -122,6 +122,10 @@ const VALID = /** @type {Record<string, [unknown, unknown]>} */ ({
   bullet: [true, true],
   sensor: [true, true],
   sticky: [true, true],
+  fixedRotation: [true, true],
+  keepAwake: [true, true],
+  referenceAngle: ['30', Math.PI / 6],
+  localAxisA: ['0, 1', { x: 0, y: 1 }],
   layer: ['0x2', 2],
   mask: ['6', 6],
   group: ['-3', -3],
@@ -219,7 +223,8 @@ describe('inspector fields (src/app/editor/fields.js)', () => {
       const lib = validKeys(() => createHistory(doc).apply({ op: 'setBody', id: 'p', changes: { zzz: 1 } }))
       expect(optionsOf('body', shape).sort()).toEqual(lib)
       const keys = fieldsFor(doc, ['p']).map((f) => f.option)
-      for (const k of [...lib, 'name', 'label', 'sprite', 'tint']) expect(keys, k).toContain(k)
+      for (const k of [...lib, 'name', 'label', 'sprite', 'tint', 'fixedRotation', 'keepAwake'])
+        expect(keys, k).toContain(k)
       checkEveryField(doc, 'p')
     })
 
@@ -270,7 +275,11 @@ describe('inspector fields (src/app/editor/fields.js)', () => {
       const body = doc.bodies.find((/** @type {any} */ b) => b.id === id)
       const { id: _i, shape: _s, ...base } = body
       for (const f of fieldsFor(doc, [id])) {
-        if (f.readOnly || ['name', 'label', 'sprite', 'tint'].includes(f.option)) continue
+        if (
+          f.readOnly ||
+          ['name', 'label', 'sprite', 'tint', 'fixedRotation', 'keepAwake'].includes(f.option)
+        )
+          continue
         const bad = wrong(f)
         const msg = refusal(() => {
           const e = /** @type {any} */ (editFor(doc, [id], f.key, bad))

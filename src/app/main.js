@@ -706,15 +706,12 @@ async function route() {
     sourceEl.textContent = ''
     panel?.dispose()
     panel = null
-    editor.enter(emptyDoc(), 'new')
-    fitCamera(
-      camera,
-      { minX: -11, minY: -6, maxX: 11, maxY: 6 },
-      host.clientWidth,
-      host.clientHeight,
-      0.03,
-      insets(),
-    )
+    // the level this browser was editing last, else a new one
+    const kept = restoreLevel()
+    editor.enter(kept ?? emptyDoc(), kept ? 'kept' : 'new')
+    if (kept)
+      notice('Your last level, as you left it (New starts another; Undo after New brings it back)', 'info')
+    fitView()
     return
   }
   // #/ (or no hash): the landing page of scene cards

@@ -118,6 +118,8 @@ const BODY_DEFS = {
   bullet: { label: 'Bullet (continuous vs dynamic)', kind: 'bool', group: G_FLAGS, def: 'false' },
   sensor: { label: 'Sensor (no contact response)', kind: 'bool', group: G_FLAGS, def: 'false' },
   sticky: { label: 'Sticky (welds on first touch)', kind: 'bool', group: G_FLAGS, def: 'false' },
+  fixedRotation: { label: 'Fixed rotation (never turns)', kind: 'bool', group: G_FLAGS, def: 'false' },
+  keepAwake: { label: 'Keep awake (never sleeps)', kind: 'bool', group: G_FLAGS, def: 'false' },
   layer: { label: 'Layer bits', kind: 'number', group: G_FILTER, def: '1' },
   mask: { label: 'Mask bits', kind: 'number', group: G_FILTER, def: '0xffffffff (all)' },
   group: { label: 'Group', kind: 'number', group: G_FILTER, def: '0 (none)' },
@@ -187,8 +189,11 @@ const SHAPE_KEYS = /** @type {Record<string, string[]>} */ ({
     ],
   ],
 })
-/** the document's own fields of a body (src/document.js BODY_META, less id, shape, properties) */
-const BODY_META = ['name', 'label', 'sprite', 'tint']
+/**
+ * the document's own fields of a body (src/document.js BODY_META, less id, shape, properties):
+ * fixedRotation and keepAwake are applied after the spawn (setFixedRotation, keepAwake)
+ */
+const BODY_META = ['name', 'label', 'sprite', 'tint', 'fixedRotation', 'keepAwake']
 
 const J_ANCHOR = 'Anchors',
   J_SPRING = 'Spring',
@@ -212,10 +217,42 @@ const anchors = (def) => ({
   localAnchorA: { label: "Anchor on a (a's frame)", unit: 'm', kind: 'point', group: J_ANCHOR, def },
   localAnchorB: { label: "Anchor on b (b's frame)", unit: 'm', kind: 'point', group: J_ANCHOR, def },
 })
-/** @param {string} def @returns {Record<string, Def>} */
+/**
+ * A joint placed at one world point (x, y), or by its anchors in each body's frame and the angle
+ * between the bodies it holds (as Box2D's joint definitions; what documentFromWorld writes).
+ * @param {string} def @returns {Record<string, Def>}
+ */
 const pin = (def) => ({
   x: { label: 'Anchor x', unit: 'm', kind: 'number', group: J_ANCHOR, def },
   y: { label: 'Anchor y', unit: 'm', kind: 'number', group: J_ANCHOR, def },
+  localAnchorA: {
+    label: "Anchor on a (a's frame)",
+    unit: 'm',
+    kind: 'point',
+    group: J_ANCHOR,
+    def: 'from x, y',
+  },
+  localAnchorB: {
+    label: "Anchor on b (b's frame)",
+    unit: 'm',
+    kind: 'point',
+    group: J_ANCHOR,
+    def: 'from x, y',
+  },
+  referenceAngle: {
+    label: 'Reference angle θb − θa',
+    unit: '°',
+    kind: 'angle',
+    group: J_ANCHOR,
+    def: 'the current one',
+  },
+})
+/** a slider's axis as a direction in a's frame */
+const LOCAL_AXIS = /** @type {Def} */ ({
+  label: "Axis (a's frame)",
+  kind: 'point',
+  group: J_ANCHOR,
+  def: 'from axis',
 })
 /**
  * @param {'m/s' | 'rad/s'} speedUnit @param {string} maxKey @param {string} maxUnit
@@ -282,6 +319,7 @@ const JOINT_DEFS = {
   prismatic: {
     ...pin("b's origin"),
     axis: { label: 'Axis (world direction)', kind: 'point', group: J_ANCHOR, def: '1, 0' },
+    localAxisA: LOCAL_AXIS,
     ...motorLimitSpring('m/s', 'maxMotorForce', 'N', 'lowerTranslation', 'upperTranslation', 'number', {
       spring: 'false',
       hertz: '0',
@@ -292,6 +330,7 @@ const JOINT_DEFS = {
   wheel: {
     ...pin("b's origin"),
     axis: { label: 'Suspension axis (world direction)', kind: 'point', group: J_ANCHOR, def: '0, 1' },
+    localAxisA: LOCAL_AXIS,
     ...motorLimitSpring('rad/s', 'maxMotorTorque', 'N·m', 'lowerTranslation', 'upperTranslation', 'number', {
       spring: 'true',
       hertz: '1',
