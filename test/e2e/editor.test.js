@@ -329,20 +329,40 @@ describe('scene editor', () => {
     }
   })
 
-  it('a bundled scene that is a pure layout opens as a document that plays the same scene', async () => {
+  it('a bundled scene that is a pure layout opens as a document that builds the same world', async () => {
     const { page, errors } = await openScene(browser, baseUrl, 'pyramid')
     try {
-      await page.keyboard.press('Shift+KeyE')
+      await waitFrames(page, 30)
+      // paused where it is, the scene's bodies; E captures exactly that state
+      await page.keyboard.press('Space')
+      /** every dynamic body's pose and velocity, sorted (the ids differ between the worlds) */
+      const poses = () =>
+        page.evaluate(() => {
+          const w = /** @type {any} */ (window).__bitphys.world
+          const c = w.components
+          return [...w.q.dynamic.dense]
+            .map((/** @type {number} */ e) => [
+              c.Position.x[e],
+              c.Position.y[e],
+              c.Angle.value[e],
+              c.Velocity.x[e],
+              c.Velocity.y[e],
+            ])
+            .sort((/** @type {number[]} */ p, /** @type {number[]} */ q) => p[0] - q[0] || p[1] - q[1])
+        })
+      const before = await poses()
+      expect(before.length).toBeGreaterThan(10)
+      await page.keyboard.press('KeyE')
       await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.editor?.state.active)
       const d = await doc(page)
-      const n = await page.evaluate(() => {
-        const b = /** @type {any} */ (window).__bitphys
-        return b.world.q.dynamic.dense.length
-      })
-      expect(d.bodies.length).toBeGreaterThan(10)
-      expect(d.bodies.filter((/** @type {any} */ b) => (b.type ?? 'dynamic') === 'dynamic').length).toBe(n)
+      expect(d.bodies.filter((/** @type {any} */ b) => (b.type ?? 'dynamic') === 'dynamic')).toHaveLength(
+        before.length,
+      )
+      // pyramid is circles and boxes: the document rebuilds its world to the bit
+      expect(await poses()).toEqual(before)
       await page.keyboard.press('KeyE')
       await page.waitForFunction(() => !(/** @type {any} */ (window).__bitphys.editor.state.active))
+      expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.sceneId)).toBe('pyramid')
       expect(errors).toEqual([])
     } finally {
       await page.close()

@@ -25,6 +25,7 @@ import {
   serializeDocument,
 } from '../../document.js'
 import { rigidBodySystems } from '../../../systems/index.js'
+import { teleport } from '../../control.js'
 import {
   deleteEdit,
   duplicateEdit,
@@ -357,6 +358,36 @@ export function createEditor(o) {
     refreshPanels()
   }
 
+  /** the pending edit last previewed (a frame without pointer motion previews nothing new) */
+  /** @type {DocumentEdit | null} */
+  let previewed = null
+
+  /**
+   * Preview an edit that only moves and turns bodies by teleporting them in the world built from
+   * the document as it was before the gesture; false when the edit is another kind.
+   * @param {DocumentEdit} edit
+   * @returns {boolean}
+   */
+  function teleportPreview(edit) {
+    const world = state.world
+    if (!world || edit.op !== 'batch') return false
+    const sets = edit.edits.filter((e) => e.op === 'setBody')
+    for (const e of sets) {
+      if (e.op !== 'setBody') return false
+      for (const k of Object.keys(e.changes)) if (k !== 'x' && k !== 'y' && k !== 'angle') return false
+    }
+    const bodies = new Map(state.history.doc.bodies.map((b) => [b.id, b]))
+    for (const e of sets) {
+      if (e.op !== 'setBody') continue
+      const b = bodies.get(e.id)
+      const ent = state.ids.get(e.id)
+      if (!b || ent === undefined) continue
+      const pose = { x: Number(b.x ?? 0), y: Number(b.y ?? 0), angle: Number(b.angle ?? 0), ...e.changes }
+      teleport(world, ent, /** @type {{ x: number, y: number, angle: number }} */ (pose))
+    }
+    return true
+  }
+
   const gestures = createGestures({ state, ui, cam, canvas, host, select, tryApply, rebuild, selectedBodies })
   const { onDown, onMove, onUp, finishOutline, extentOf, centreInFrame, snapping, handlePx, minHandlePx } =
     gestures
@@ -560,13 +591,17 @@ export function createEditor(o) {
     /** The overlay, drawn once per frame after the world (src/app/main.js's ticker). */
     frame() {
       if (!state.active) return
-      if (ui.pending && ui.gesture) {
-        // preview the drag: the document with the edit, built (refused values keep the last preview)
-        try {
-          rebuild(applyEdit(state.history.doc, ui.pending).doc)
-        } catch {
-          /* an intermediate shape the library refuses: keep the last good preview */
-        }
+      if (ui.pending && ui.gesture && ui.pending !== previewed) {
+        previewed = ui.pending
+        // preview the drag: a move or turn places the bodies where the edit puts them (teleport,
+        // no rebuild: a level of a thousand bodies drags at the frame rate); a resize or an anchor
+        // builds the edited document (a value the library refuses keeps the last good preview)
+        if (!teleportPreview(ui.pending))
+          try {
+            rebuild(applyEdit(state.history.doc, ui.pending).doc)
+          } catch {
+            /* an intermediate shape the library refuses */
+          }
       }
       if (state.playing || !state.world) {
         overlay.clear()
