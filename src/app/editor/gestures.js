@@ -336,7 +336,13 @@ export function createGestures(ed) {
           const key = ui.gesture.side === 'a' ? 'anchorA' : 'anchorB'
           const local = ui.gesture.side === 'a' ? 'localAnchorA' : 'localAnchorB'
           ui.pending = { op: 'setJoint', id: j.id, changes: { [key]: p, [local]: null } }
-        } else if (j.kind !== 'motor') ui.pending = { op: 'setJoint', id: j.id, changes: { x: p.x, y: p.y } }
+        } else if (j.kind !== 'motor')
+          // a pin dragged is a world point again (a captured joint's local anchors give way to it)
+          ui.pending = {
+            op: 'setJoint',
+            id: j.id,
+            changes: { x: p.x, y: p.y, localAnchorA: null, localAnchorB: null },
+          }
         break
       }
       case 'box':
