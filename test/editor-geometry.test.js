@@ -9,12 +9,14 @@ import {
   deleteEdit,
   duplicateEdit,
   freshId,
+  groupEdit,
   moveEdit,
   newJoint,
   replaceEdit,
   resizeChanges,
   rotateEdit,
   snap,
+  ungroupEdit,
 } from '../src/app/editor/geometry.js'
 import { bodyExtent, jointAnchors } from '../src/app/editor/overlay.js'
 
@@ -236,5 +238,48 @@ describe('gestures are edits the library builds', () => {
     expect(h.doc).toEqual(next.doc)
     h.undo()
     expect(JSON.stringify(h.doc)).toBe(before)
+  })
+
+  it('grouping bodies makes one compound of the same mass and centre; ungrouping gives them back', () => {
+    const h = level()
+    const before = built(h.doc)
+    const c0 = before.world.components
+    const ids = ['box', 'tri']
+    const mass = ids.reduce((m, id) => m + c0.Mass.mass[/** @type {number} */ (before.ids.get(id))], 0)
+    // the centre of mass of the two, weighted
+    let cx = 0,
+      cy = 0
+    for (const id of ids) {
+      const e = /** @type {number} */ (before.ids.get(id))
+      cx += (c0.Mass.mass[e] * c0.Position.x[e]) / mass
+      cy += (c0.Mass.mass[e] * c0.Position.y[e]) / mass
+    }
+    const { edit, id } = groupEdit(h.doc, ids, 1, 0)
+    h.apply(edit)
+    const g = built(h.doc)
+    const e = /** @type {number} */ (g.ids.get(id))
+    const c1 = g.world.components
+    expect(c1.Mass.mass[e]).toBeCloseTo(mass, 12)
+    expect(c1.Position.x[e]).toBeCloseTo(cx, 12)
+    expect(c1.Position.y[e]).toBeCloseTo(cy, 12)
+    // the pin that held the box now holds the compound
+    expect(h.doc.joints.find((j) => j.id === 'pin')?.a).toBe(id)
+    const back = ungroupEdit(h.doc, id)
+    h.apply(back.edit)
+    const u = built(h.doc)
+    const c2 = u.world.components
+    // each part is a body again, where it was and as heavy
+    for (const [k, nid] of back.ids.entries()) {
+      const orig = /** @type {number} */ (before.ids.get(ids[k]))
+      const f = /** @type {number} */ (u.ids.get(nid))
+      expect(c2.Mass.mass[f]).toBeCloseTo(c0.Mass.mass[orig], 12)
+      expect(c2.Position.x[f]).toBeCloseTo(c0.Position.x[orig], 12)
+      expect(c2.Position.y[f]).toBeCloseTo(c0.Position.y[orig], 12)
+      expect(c2.Angle.value[f]).toBeCloseTo(c0.Angle.value[orig], 12)
+    }
+    // one undo step each
+    h.undo()
+    h.undo()
+    expect(h.doc.bodies.map((b) => b.id)).toEqual(level().doc.bodies.map((b) => b.id))
   })
 })

@@ -307,6 +307,65 @@ describe('scene editor', () => {
     }
   })
 
+  it('a concave outline and a chain by clicking points, grouped and ungrouped from the toolbar', async () => {
+    const { page, errors } = await openEditor()
+    try {
+      // an L-shaped outline, closed by a click on its first point
+      await page.click('#ed-concave')
+      for (const p of /** @type {[number, number][]} */ ([
+        [-6, -3],
+        [-4, -3],
+        [-4, -2],
+        [-5, -2],
+        [-5, 0],
+        [-6, 0],
+        [-6, -3],
+      ]))
+        await click(page, p)
+      let d = await doc(page)
+      const l = d.bodies.at(-1)
+      expect(l.shape).toBe('concave')
+      expect(l.vertices).toHaveLength(12)
+      // terrain: an open chain of three points, ended with Enter
+      await page.click('#ed-chain')
+      for (const p of /** @type {[number, number][]} */ ([
+        [0, 3],
+        [3, 2],
+        [6, 3],
+      ]))
+        await click(page, p)
+      await page.keyboard.press('Enter')
+      d = await doc(page)
+      expect(d.bodies.at(-1)).toMatchObject({ shape: 'chain' })
+      expect(d.bodies.at(-1).points).toHaveLength(3)
+      // two circles grouped into one compound, then split again
+      await page.click('#ed-circle')
+      await drag(page, [2, -3], [2.5, -3])
+      await drag(page, [3.5, -3], [4, -3])
+      await page.click('#ed-select')
+      await click(page, [2, -3])
+      const [sx, sy] = await at(page, 3.5, -3)
+      await page.keyboard.down('Shift')
+      await page.mouse.click(sx, sy)
+      await page.keyboard.up('Shift')
+      expect(await selection(page)).toHaveLength(2)
+      await page.click('#ed-group')
+      d = await doc(page)
+      expect(d.bodies.at(-1)).toMatchObject({ shape: 'compound' })
+      expect(d.bodies.at(-1).shapes).toHaveLength(2)
+      await page.click('#ed-ungroup')
+      d = await doc(page)
+      expect(d.bodies.slice(-2).map((/** @type {any} */ b) => b.shape)).toEqual(['circle', 'circle'])
+      // Play: the L and the circles fall onto the ground and the chain; nothing is refused
+      await page.click('#ed-play')
+      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.world.time > 0.5)
+      await page.click('#ed-play')
+      expect(errors).toEqual([])
+    } finally {
+      await page.close()
+    }
+  })
+
   it('a value the library refuses shows its message beside the field and changes nothing', async () => {
     const { page, errors } = await openEditor()
     try {
