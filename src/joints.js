@@ -155,6 +155,32 @@ function writeReferenceAngle(world, where, e, v) {
 }
 
 /**
+ * A joint held at one point (revolute, weld, prismatic, wheel): written with length 0 (both
+ * anchors at the same world point) and its `referenceAngle` option, validated first.
+ * @param {PhysicsWorld} world @param {string} where @param {number} type JOINT_*
+ * @param {number} a @param {number} b @param {ReturnType<typeof pinAnchors>} P
+ * @param {Record<string, any>} o the spawn options (collideConnected, breakForce, breakTorque, referenceAngle)
+ * @returns {number}
+ */
+function writePinJoint(world, where, type, a, b, P, o) {
+  if (o.referenceAngle !== undefined) num(where, 'referenceAngle', o.referenceAngle, -MAX_ANGLE, MAX_ANGLE)
+  const e = writeJoint(
+    world,
+    where,
+    type,
+    a,
+    b,
+    P.pa,
+    P.pb,
+    { length: 0, collideConnected: o.collideConnected, breakForce: o.breakForce, breakTorque: o.breakTorque },
+    P.la,
+    P.lb,
+  )
+  writeReferenceAngle(world, where, e, o.referenceAngle)
+  return e
+}
+
+/**
  * Body e's origin in the world (the default anchor); (0, 0) for the world.
  * @param {PhysicsWorld} world @param {number} e
  * @returns {[number, number]}
@@ -497,22 +523,8 @@ export function spawnRevoluteJoint(world, o) {
   const b = bodyOrWorld(world, where, 'b', o.b)
   const P = pinAnchors(world, where, o, a, b, () => [coord(where, 'x', o.x), coord(where, 'y', o.y)])
   const v = revoluteOptions(world, where, o, 0)
-  if (o.referenceAngle !== undefined) num(where, 'referenceAngle', o.referenceAngle, -MAX_ANGLE, MAX_ANGLE)
   // the pin itself stays rigid: its hertz and dampingRatio are the spring's (Joint.springHertz)
-  const e = writeJoint(
-    world,
-    where,
-    JOINT_REVOLUTE,
-    a,
-    b,
-    P.pa,
-    P.pb,
-    // one point: length 0, as when both anchors were the same world point
-    { length: 0, collideConnected: o.collideConnected, breakForce: o.breakForce, breakTorque: o.breakTorque },
-    P.la,
-    P.lb,
-  )
-  writeReferenceAngle(world, where, e, o.referenceAngle)
+  const e = writePinJoint(world, where, JOINT_REVOLUTE, a, b, P, o)
   writeRevolute(world, e, v)
   return e
 }
@@ -712,26 +724,8 @@ function spawnSlider(world, where, o, type, axisDefault) {
       `${where}: ${local ? 'localAxisA' : 'axis'} must be a direction (a non-zero vector), got ${show(local ? o.localAxisA : o.axis)}`,
     )
   const v = sliderOptions(world, where, o, 0, wheel)
-  if (o.referenceAngle !== undefined) num(where, 'referenceAngle', o.referenceAngle, -MAX_ANGLE, MAX_ANGLE)
   // the joint itself is rigid: its hertz and dampingRatio are the spring's (Joint.springHertz)
-  const e = writeJoint(
-    world,
-    where,
-    type,
-    a,
-    b,
-    P.pa,
-    P.pb,
-    {
-      length: 0, // one point, as when both anchors were the same world point
-      collideConnected: /** @type {any} */ (o.collideConnected),
-      breakForce: /** @type {any} */ (o.breakForce),
-      breakTorque: /** @type {any} */ (o.breakTorque),
-    },
-    P.la,
-    P.lb,
-  )
-  writeReferenceAngle(world, where, e, o.referenceAngle)
+  const e = writePinJoint(world, where, type, a, b, P, o)
   const c = world.components
   if (local) {
     // a unit axis read back from a joint is kept to the bit (dividing by a hypot of 1 − ulp would not)
@@ -928,22 +922,7 @@ export function spawnWeldJoint(world, o) {
     const [bx, by] = origin(world, b)
     return [coord(where, 'x', o.x ?? bx), coord(where, 'y', o.y ?? by)]
   })
-  if (o.referenceAngle !== undefined) num(where, 'referenceAngle', o.referenceAngle, -MAX_ANGLE, MAX_ANGLE)
-  const e = writeJoint(
-    world,
-    where,
-    JOINT_WELD,
-    a,
-    b,
-    P.pa,
-    P.pb,
-    // one point: length 0, as when both anchors were the same world point
-    { length: 0, collideConnected: o.collideConnected, breakForce: o.breakForce, breakTorque: o.breakTorque },
-    P.la,
-    P.lb,
-  )
-  writeReferenceAngle(world, where, e, o.referenceAngle)
-  return e
+  return writePinJoint(world, where, JOINT_WELD, a, b, P, o)
 }
 
 /**
