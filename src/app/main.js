@@ -7,7 +7,8 @@
  * fixed-step loop (src/loop.js) and then the Render phase with the loop's alpha.
  *
  * Routes: #/<scene-id> (shareable; the back button works); #/ is the landing page of scene cards
- * (thumbnails drawn from the scenes); an unknown id opens the first scene with a notice.
+ * (src/app/landing.js: grouped, searchable; src/app/entry.js shows it before this module loads);
+ * an unknown id opens the first scene with a notice.
  * For tests: window.__bitphys = { world, loop, app, sceneId, frames, ready, camera, plots, editor, ... }.
  *
  * Edit mode (E or the toolbar's Edit; #/editor opens a new level): the scene editor
@@ -34,7 +35,7 @@ import { createPanel } from './panel.js'
 import { cleanParam } from './params.js'
 import { createPlots } from './plots.js'
 import { hashForScene, resolveRoute, sceneIdFromHash } from './router.js'
-import { drawThumbnail } from './thumbnail.js'
+import { setupLanding } from './landing.js'
 import { createTouchPad } from './touch-pad.js'
 import { createEditor, emptyDoc, restoreLevel } from './editor/editor.js'
 import { captureScene } from './editor/capture.js'
@@ -69,7 +70,6 @@ const plotsEl = el('plots')
 const sourceEl = el('source')
 const toolbarEl = el('toolbar')
 const pauseBtn = el('tb-pause')
-const cardsEl = el('cards')
 const editorBarEl = el('editor-bar')
 const inspectorEl = el('inspector')
 /** phones and narrow windows: the panel starts collapsed, the sidebar is a drawer */
@@ -78,17 +78,9 @@ const narrow = window.matchMedia('(max-width: 700px)')
 /** the scene files' sources, fetched only when "view source" is opened (Vite: own chunks) */
 const SOURCES = import.meta.glob('../../scenes/**/*.js', { query: '?raw', import: 'default' })
 
-// scene picker: plain links, so they are keyboard-usable and shareable; built before the renderer
-// starts, so the sidebar does not shift once the canvas is up
-for (const s of SCENES) {
-  const li = document.createElement('li')
-  const a = document.createElement('a')
-  a.href = hashForScene(s.id)
-  a.textContent = s.title
-  a.dataset.id = s.id
-  li.appendChild(a)
-  navEl.appendChild(li)
-}
+// scene picker (grouped plain links) and the landing page's cards and search (src/app/landing.js),
+// built before the renderer starts, so the sidebar does not shift once the canvas is up
+setupLanding()
 
 const app = new Application()
 await app.init({
@@ -146,7 +138,7 @@ const T = {
   /** the landing page is shown */
   landing: false,
   /** thumbnails drawn on the landing page */
-  thumbnails: 0,
+  thumbnails: /** @type {number} */ (/** @type {any} */ (window).__bitphys?.thumbnails ?? 0),
   /** @type {any} the scene editor (src/app/editor/editor.js) */
   editor: null,
   /** world metres → canvas CSS px (tests aim the pointer with it) */
@@ -394,49 +386,7 @@ function showLanding(on) {
     el('metrics').textContent = ''
     for (const a of navEl.querySelectorAll('a')) a.removeAttribute('aria-current')
     notice('')
-    buildCards()
   }
-}
-
-/** The landing page's scene cards; thumbnails are drawn one per idle slot, from the scenes. */
-function buildCards() {
-  if (cardsEl.childElementCount > 0) return
-  const dpr = window.devicePixelRatio || 1
-  /** @type {{ canvas: HTMLCanvasElement, id: string }[]} */
-  const todo = []
-  for (const s of SCENES) {
-    const li = document.createElement('li')
-    const a = document.createElement('a')
-    a.href = hashForScene(s.id)
-    a.dataset.id = s.id
-    const canvas = document.createElement('canvas')
-    canvas.width = Math.round(320 * dpr)
-    canvas.height = Math.round(200 * dpr)
-    canvas.setAttribute('aria-hidden', 'true')
-    const h3 = document.createElement('h3')
-    h3.textContent = s.title
-    const p = document.createElement('p')
-    p.textContent = ''
-    a.append(canvas, h3, p)
-    li.appendChild(a)
-    cardsEl.appendChild(li)
-    todo.push({ canvas, id: s.id })
-  }
-  const next = async () => {
-    const job = todo.shift()
-    if (!job) return
-    try {
-      const scene = await getScene(job.id)
-      const desc = job.canvas.parentElement?.querySelector('p')
-      if (desc) desc.textContent = scene.description ?? ''
-      drawThumbnail(job.canvas, scene)
-      T.thumbnails++
-    } catch (err) {
-      console.error(err)
-    }
-    setTimeout(next, 0)
-  }
-  setTimeout(next, 0)
 }
 
 const actions = {
