@@ -242,7 +242,8 @@ export function wireSearch(boxes, lists, status) {
 }
 
 /**
- * The landing page and the sidebar list, built and wired once; main.js and entry.js both call it.
+ * The landing page and the sidebar list, built and wired once; main.js and entry.js both call it
+ * (the second call finds them built and only wires what is not wired yet).
  */
 export function setupLanding() {
   const $ = (/** @type {string} */ id) => /** @type {HTMLElement} */ (document.getElementById(id))
@@ -254,4 +255,17 @@ export function setupLanding() {
     [$('scene-search'), $('nav-search')].filter((b) => b !== null)
   )
   wireSearch(boxes, [cardsEl, navEl], $('search-status'))
+  // "/" jumps to the search box (the landing page's, else the sidebar's), as on many sites
+  if (cardsEl.dataset.searchKey) return
+  cardsEl.dataset.searchKey = '1'
+  window.addEventListener('keydown', (ev) => {
+    if (ev.key !== '/' || ev.ctrlKey || ev.metaKey || ev.altKey) return
+    const a = document.activeElement
+    if (a instanceof HTMLInputElement || a instanceof HTMLTextAreaElement || a instanceof HTMLSelectElement)
+      return
+    const box = boxes.find((b) => b.offsetParent !== null)
+    if (!box) return
+    ev.preventDefault()
+    box.focus()
+  })
 }
