@@ -293,6 +293,9 @@ describe('landing page', () => {
     page.on('pageerror', (err) => errors.push(err.message))
     try {
       await page.goto(baseUrl)
+      // a card's thumbnail is drawn when the card scrolls into view (src/app/landing.js)
+      await page.waitForFunction(() => document.querySelectorAll('#cards a').length > 0)
+      for (const card of await page.locator('#cards a').all()) await card.scrollIntoViewIfNeeded()
       await page.waitForFunction(
         (n) => /** @type {any} */ (window).__bitphys?.thumbnails === n,
         SCENES.length,
@@ -317,6 +320,7 @@ describe('landing page', () => {
         }),
       )
       for (const n of painted) expect(n, 'thumbnail pixels').toBeGreaterThan(200)
+      await page.locator('#landing').evaluate((e) => e.scrollTo(0, 0))
       saveShot('landing-desktop', await page.screenshot())
       await page.locator(`#cards a[data-id="${SCENES[1].id}"]`).click()
       await page.waitForFunction(

@@ -1,7 +1,7 @@
 /**
  * The front page as a visitor meets it: it loads light (the JS it fetches at 1280 × 800 until the
  * page is idle, summed over the .js responses, stays under half of what it fetched when the
- * thumbnails imported every scene and the page started PixiJS: 1154 KiB then), the scenes sit
+ * thumbnails imported every scene and the page started PixiJS: 1049–1154 KiB then), the scenes sit
  * in headed category groups, the search box filters the cards and the sidebar list as you type,
  * is reached with "/" and leads to a card with Tab and Enter, and fits a phone.
  */
@@ -9,8 +9,11 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest'
 import { CATEGORIES, SCENES } from '../../scenes/index.js'
 import { DESKTOP, PHONE, launchBrowser, waitForScene } from './harness.js'
 
-/** half of the 1154 KiB the landing page fetched before it loaded light */
-const MAX_JS_KIB = 577
+/**
+ * Half of what the landing page fetched before it loaded light (this measure on f4087d9: 1049 KiB
+ * at the first idle point, 1154 KiB once every thumbnail had drawn); 217–244 KiB since.
+ */
+const MAX_JS_KIB = 512
 
 /** @type {import('playwright-core').Browser} */
 let browser
