@@ -1,13 +1,14 @@
 /**
- * The gallery's groups of scenes, in the order they are shown.
+ * The gallery's groups of scenes, in the order the landing page and the sidebar show them (the
+ * games and the richer scenes first; the registry's own order below is the prev/next order).
  * @type {readonly {id: string, title: string}[]}
  */
 export const CATEGORIES = Object.freeze([
-  { id: 'pendulums', title: 'Pendulums and springs' },
-  { id: 'collisions', title: 'Collisions' },
-  { id: 'stacking', title: 'Stacking and piles' },
-  { id: 'machines', title: 'Joints and machines' },
   { id: 'games', title: 'Games' },
+  { id: 'machines', title: 'Joints and machines' },
+  { id: 'stacking', title: 'Stacking and piles' },
+  { id: 'collisions', title: 'Collisions' },
+  { id: 'pendulums', title: 'Pendulums and springs' },
 ])
 
 /**

@@ -47,7 +47,7 @@ describe('groupScenes', () => {
   it('names the scene, its category and the known ones when a category is unknown', () => {
     const bad = [{ ...SCENES[0], id: 'x', category: 'nope' }]
     expect(() => groupScenes(bad)).toThrow(
-      /groupScenes: scene 'x' has category 'nope', expected one of pendulums/,
+      /groupScenes: scene 'x' has category 'nope', expected one of games, machines/,
     )
   })
 })
