@@ -147,7 +147,7 @@ describe('landing page', () => {
       expect(s.cards).toEqual(['slingshot'])
       expect(s.list).toEqual(['slingshot'])
       expect(s.groups).toEqual(['Games'])
-      expect(s.status).toMatch(/1 of 16/)
+      expect(s.status).toBe(`1 of ${SCENES.length} scenes`)
       // a category name matches its scenes; a word of a description matches too
       await page.fill('#scene-search', 'stacking')
       s = await shown(page)

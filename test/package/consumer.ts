@@ -41,7 +41,7 @@ import { runScene as runHeadless } from 'bitphys/headless'
 import type * as joints from 'bitphys/joints'
 import { removeJoint } from 'bitphys/joints'
 import type * as scenes from 'bitphys/scenes'
-import { SCENES, getScene } from 'bitphys/scenes'
+import { CATEGORIES, SCENES, getScene } from 'bitphys/scenes'
 import type * as circles from 'bitphys/scenes/circles'
 import type * as collisions from 'bitphys/scenes/collisions'
 import type * as maze from 'bitphys/scenes/maze'
@@ -68,6 +68,11 @@ const ball: number = spawnCircle(world, { x: 0, y: 0, radius: 0.25 })
 step(world)
 const x: number = world.components.Position.x[ball]
 const ids: string[] = SCENES.map((s) => s.id)
+// the registry's gallery fields: every entry's category is one of CATEGORIES
+const entry: scenes.SceneEntry = SCENES[0]
+const groups: string[] = CATEGORIES.filter((c) => c.id === entry.category).map(
+  (c) => `${c.title}: ${entry.description}`,
+)
 const result = runScene(rope, { steps: 1, settings: { enableSleep: false } })
 const metrics: Record<string, number | string | boolean> = result.metrics
 const wheel: number = spawnWheelJoint(world, {
@@ -78,7 +83,18 @@ const wheel: number = spawnWheelJoint(world, {
   maxMotorTorque: 2,
 })
 const travel: number = jointTranslation(world, wheel)
-void [x, ids, metrics, travel, runHeadless, removeJoint, spawnScreenBounds, rigidBodySystems.length, getScene]
+void [
+  x,
+  ids,
+  groups,
+  metrics,
+  travel,
+  runHeadless,
+  removeJoint,
+  spawnScreenBounds,
+  rigidBodySystems.length,
+  getScene,
+]
 
 // the types a game names
 const part: PartOptions = { type: 'circle', x: 1, radius: 0.2, density: 2 }
