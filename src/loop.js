@@ -7,6 +7,7 @@
 import { commitRemovals } from 'bitecs'
 import { EDIT_ACTIVE, clearContactEdit } from './collision/contact-edit.js'
 import { syncMovedParts } from './compound-mass.js'
+import { PROFILE_STAGES, endProfile } from './profile.js'
 import { lock, unlock } from './structure.js'
 import { checkOptions, checkWorld, integer, positive } from './validate.js'
 
@@ -20,11 +21,15 @@ export function step(world) {
   if (!pipeline)
     throw new Error('step: the world has no pipeline; load a scene (loadScene) or call attachPipeline first')
   commitRemovals(world)
+  // settings.profile: no clock is read unless it is on (src/profile.js)
+  const profiling = world.settings.profile
+  const t0 = profiling ? performance.now() : 0
   try {
     beginStep(world)
     world.nanOrigin = ''
-    runSchedule(world, pipeline.schedule, world.settings.profile ? world.profile : null)
+    runSchedule(world, pipeline.schedule, profiling ? world.profile : null)
     endStep(world)
+    if (profiling) endProfile(world.stepProfile, performance.now() - t0, world.stepCount)
   } finally {
     // a step that threw between detection and the sleep update still applies what it queued
     if (world.structure.steps > 0) unlock(world, true)
@@ -49,8 +54,9 @@ export function stepN(world, count) {
 /**
  * Walk the pipeline's schedule once: every segment with h = dt (once-per-step phases) or
  * h = dt/substeps (substep stages; the substep loop repeats its segment `substeps` times).
- * With `prof`, each task's wall time is added to prof[task name] (ms, summed over substeps);
- * the same loop serves both, so the profiled step cannot drift from the plain one.
+ * With `prof`, each task's wall time is added to prof[task name] (ms, summed over substeps) and
+ * to its stage in world.stepProfile (src/profile.js); the same loop serves both, so the profiled
+ * step cannot drift from the plain one.
  * @param {import('./world.js').PhysicsWorld} world
  * @param {readonly import('./pipeline.js').Segment[]} schedule
  * @param {Record<string, number> | null} prof
@@ -65,7 +71,11 @@ function runSchedule(world, schedule, prof) {
     lengths[0] = dt
     lengths[1] = h
   }
-  if (prof) for (const k of Object.keys(prof)) prof[k] = 0
+  const stages = world.stepProfile.stages
+  if (prof) {
+    for (const k of Object.keys(prof)) prof[k] = 0
+    for (const k of PROFILE_STAGES) stages[/** @type {import('./profile.js').ProfileStage} */ (k)] = 0
+  }
   const guard = world.settings.nanGuard
   for (let s = 0; s < schedule.length; s++) {
     const seg = schedule[s]
@@ -84,8 +94,11 @@ function runSchedule(world, schedule, prof) {
         else {
           const t0 = performance.now()
           tasks[j].fn(world, hh)
+          const ms = performance.now() - t0
           const name = tasks[j].name
-          prof[name] = (prof[name] ?? 0) + performance.now() - t0
+          prof[name] = (prof[name] ?? 0) + ms
+          const stage = tasks[j].stage
+          if (stage !== '') stages[stage] += ms
         }
       }
     }

@@ -9,6 +9,7 @@
  * `run`. buildPipeline turns the list into one schedule (Pipeline.schedule) that step() and
  * the profiled step both walk, and collects the systems' hooks (Hooks).
  */
+import { profileStageOf } from './profile.js'
 import { checkWorld, num, show } from './validate.js'
 
 export const Phase = Object.freeze({
@@ -209,7 +210,8 @@ export function defineSystem(spec) {
 }
 
 /**
- * @typedef {{name: string, fn: RunFn}} Task
+ * @typedef {{name: string, fn: RunFn, stage: import('./profile.js').ProfileStage | ''}} Task  stage: where the
+ *   profiled step adds its time (src/profile.js; '' for the Render phase, which no step runs)
  * @typedef {object} Segment  one run of tasks in the step's schedule
  * @property {string} name        phase (or substep part) name, for profiles and errors
  * @property {Task[]} tasks
@@ -267,7 +269,8 @@ function pipelineAs(where, systems) {
   const phases = {}
   for (const p of PHASE_ORDER) phases[p] = []
   for (const s of systems) {
-    if (s.phase !== Phase.Substep && s.run) phases[s.phase].push({ name: s.name, fn: s.run })
+    if (s.phase !== Phase.Substep && s.run)
+      phases[s.phase].push({ name: s.name, fn: s.run, stage: profileStageOf(s.phase, undefined, s.provides) })
   }
   /** @param {readonly string[]} stages @returns {Task[]} */
   const substepTasks = (stages) => {
@@ -277,7 +280,12 @@ function pipelineAs(where, systems) {
       for (const s of systems) {
         if (s.phase !== Phase.Substep) continue
         const fn = s.stages ? s.stages[stage] : (s.stage ?? Stage.Solve) === stage ? s.run : undefined
-        if (fn) tasks.push({ name: s.stages ? `${s.name}.${stage}` : s.name, fn })
+        if (fn)
+          tasks.push({
+            name: s.stages ? `${s.name}.${stage}` : s.name,
+            fn,
+            stage: profileStageOf(Phase.Substep, stage, s.provides),
+          })
       }
     }
     return tasks

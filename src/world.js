@@ -18,6 +18,7 @@ import { createShapeComponents } from '../components/shape.js'
 import { createContactEdit } from './collision/contact-edit.js'
 import { createContactStore } from './collision/contact-store.js'
 import { createEvents } from './collision/events.js'
+import { createStepProfile } from './profile.js'
 import { createStructureState } from './structure.js'
 import { resolveSettings } from './settings.js'
 import { WORLDS, checkWorld, show } from './validate.js'
@@ -92,6 +93,8 @@ export function createPhysicsWorld(options = {}) {
     forcesDirty: false,
     /** per-system wall time of the last step, ms (settings.profile) */
     profile: /** @type {Record<string, number>} */ ({}),
+    /** the last profiled step by stage, ms, and its total (settings.profile; src/profile.js) */
+    stepProfile: createStepProfile(),
     /** one-time warnings already issued, by key */
     warned: /** @type {Set<string>} */ (new Set()),
     /** warnings issued, newest last (also sent to console.warn once each) */

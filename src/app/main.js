@@ -33,6 +33,7 @@ import { attachInput, isTyping } from './input.js'
 import { createPanel } from './panel.js'
 import { cleanParam } from './params.js'
 import { createPlots } from './plots.js'
+import { createProfiler } from './profiler.js'
 import { hashForScene, resolveRoute, sceneIdFromHash } from './router.js'
 import { drawThumbnail } from './thumbnail.js'
 import { createTouchPad } from './touch-pad.js'
@@ -116,7 +117,14 @@ const extraSystems = [
 
 /** Panel model: survives reloads of the same scene (params, substeps) and is reset per scene. */
 const model = {
-  sim: { paused: false, timeScale: 1, substeps: 4, integrator: 'semi-implicit', muted: true },
+  sim: {
+    paused: false,
+    timeScale: 1,
+    substeps: 4,
+    integrator: 'semi-implicit',
+    muted: true,
+    profiler: false,
+  },
   /** @type {Record<string, any>} */
   params: {},
   flags,
@@ -158,6 +166,7 @@ const T = {
 Object.assign(window, { __bitphys: T })
 
 const hud = createHud(hudEl, el('metrics'))
+const profiler = createProfiler(el('stage'))
 /** @type {{ refresh: () => void, dispose: () => void } | null} */
 let panel = null
 /** bumps on every navigation, so a slow import() cannot overwrite a newer one */
@@ -237,6 +246,7 @@ function start(scene) {
   T.loop = null
   /** @type {Record<string, any>} */
   const settings = { substeps: model.sim.substeps }
+  if (model.sim.profiler) settings.profile = true
   if (scene.settings?.integrator !== undefined) settings.integrator = model.sim.integrator
   try {
     const world = loadScene(scene, { params: { ...model.params }, settings, extraSystems })
@@ -477,6 +487,10 @@ const actions = {
   mute() {
     setMuted(audio, model.sim.muted)
   },
+  profiler() {
+    if (T.world) T.world.settings.profile = model.sim.profiler
+    profiler.show(model.sim.profiler)
+  },
 }
 
 /** @param {() => void} fn */
@@ -664,6 +678,7 @@ app.ticker.add((ticker) => {
   const refreshed = hud.frame(performance.now(), world, loop, T.error ? 'stopped: see the notice' : '')
   // the plots sample every frame (they keep one point per 1/20 s of simulated time)
   if (T.plots?.active) T.plots.sample(world, refreshed ?? world.scene?.metrics?.(world))
+  profiler.frame(world, performance.now())
   if (loop.paused !== shownPaused) {
     shownPaused = loop.paused
     pauseBtn.textContent = loop.paused ? 'Play' : 'Pause'

@@ -11,7 +11,7 @@ import { INTEGRATORS } from '../integrators/index.js'
 /**
  * What the panel edits (the app owns these objects).
  * @typedef {object} PanelModel
- * @property {{ paused: boolean, timeScale: number, substeps: number, integrator: string, muted: boolean }} sim
+ * @property {{ paused: boolean, timeScale: number, substeps: number, integrator: string, muted: boolean, profiler: boolean }} sim
  * @property {Record<string, any>} params   current scene parameters
  * @property {{ aabbs: boolean, contacts: boolean, velocities: boolean, sleeping: boolean }} flags
  */
@@ -24,6 +24,7 @@ import { INTEGRATORS } from '../integrators/index.js'
  * @property {() => void} timeScale    model.sim.timeScale changed
  * @property {() => void} reload       params, substeps or integrator changed: reload the scene with them
  * @property {() => void} mute         model.sim.muted changed
+ * @property {() => void} profiler     model.sim.profiler changed: time the steps and show the profiler
  */
 
 /**
@@ -55,6 +56,7 @@ export function createPanel(container, scene, model, actions, options = {}) {
     for (const k of INTEGRATORS) options[k] = k
     sim.addBinding(model.sim, 'integrator', { label: 'integrator', options }).on('change', actions.reload)
   }
+  sim.addBinding(model.sim, 'profiler', { label: 'profiler' }).on('change', actions.profiler)
 
   const specs = Object.entries(scene.params ?? {})
   if (specs.length > 0) {
