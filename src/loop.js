@@ -74,7 +74,7 @@ function runSchedule(world, schedule, prof) {
   const stages = world.stepProfile.stages
   if (prof) {
     for (const k of Object.keys(prof)) prof[k] = 0
-    for (const k of PROFILE_STAGES) stages[/** @type {import('./profile.js').ProfileStage} */ (k)] = 0
+    for (const k of PROFILE_STAGES) stages[k] = 0
   }
   const guard = world.settings.nanGuard
   for (let s = 0; s < schedule.length; s++) {

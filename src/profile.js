@@ -27,7 +27,7 @@
  * calls no clock.
  */
 
-/** The profile's stages, in step order. */
+/** @type {readonly ProfileStage[]} The profile's stages, in step order. */
 export const PROFILE_STAGES = Object.freeze([
   'input',
   'detect',

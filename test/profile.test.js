@@ -31,7 +31,7 @@ describe('settings.profile: the step by stage (world.stepProfile)', () => {
       const sp = world.stepProfile
       let sum = 0
       for (const s of PROFILE_STAGES) {
-        const ms = sp.stages[/** @type {import('../src/profile.js').ProfileStage} */ (s)]
+        const ms = sp.stages[s]
         expect(ms, s).toBeGreaterThanOrEqual(0)
         expect(Number.isFinite(ms), s).toBe(true)
         sum += ms
@@ -77,8 +77,7 @@ describe('settings.profile: the step by stage (world.stepProfile)', () => {
     expect(world.profile).toEqual({})
     expect(world.stepProfile.total).toBe(0)
     expect(world.stepProfile.step).toBe(0)
-    for (const s of PROFILE_STAGES)
-      expect(world.stepProfile.stages[/** @type {import('../src/profile.js').ProfileStage} */ (s)]).toBe(0)
+    for (const s of PROFILE_STAGES) expect(world.stepProfile.stages[s]).toBe(0)
     // turned on for a running world, the next step is timed; off again, the clock is left alone
     world.settings.profile = true
     step(world)

@@ -112,7 +112,7 @@ export function createProfiler(parent) {
     lastStep = -1
     lastTable = Number.NEGATIVE_INFINITY
     const used = new Set(w.pipeline?.schedule.flatMap((seg) => seg.tasks.map((task) => task.stage)) ?? [])
-    stages = /** @type {import('../profile.js').ProfileStage[]} */ (PROFILE_STAGES.filter((s) => used.has(s)))
+    stages = PROFILE_STAGES.filter((s) => used.has(s))
     u?.destroy()
     u = null
     figure.textContent = ''
@@ -162,7 +162,9 @@ export function createProfiler(parent) {
     }
     const body = stageTable.createTBody()
     cells = []
-    for (const s of [...stages, 'step']) {
+    /** @type {(import('../profile.js').ProfileStage | 'step')[]} */
+    const rows = [...stages, 'step']
+    for (const s of rows) {
       const row = body.insertRow()
       row.dataset.stage = s
       const th = document.createElement('th')
@@ -283,7 +285,7 @@ export function createProfiler(parent) {
   }
 }
 
-/** @param {string} stage @returns {string} */
+/** @param {import('../profile.js').ProfileStage} stage @returns {string} */
 function colorOf(stage) {
   return COLORS[PROFILE_STAGES.indexOf(stage) % COLORS.length]
 }

@@ -6,7 +6,7 @@
  * step's stages and the table of their times and the world's counters, and off again.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest'
-import { launchBrowser, openScene, waitForScene, waitFrames } from './harness.js'
+import { launchBrowser, openScene, saveShot, waitForScene, waitFrames } from './harness.js'
 
 /** @type {import('playwright-core').Browser} */
 let browser
@@ -94,6 +94,7 @@ describe('live plots: units, ticks and legends', () => {
     plots = await readPlots(page, '#plots')
     expectReadable(plots[0], 'J')
     expect(plots[0].legend).toEqual(['Elastic track', 'Inelastic track', 'Sticky track'])
+    saveShot('plots-collisions-desktop', await page.locator('#sidebar').screenshot())
     expect(errors).toEqual([])
   })
 })
@@ -113,6 +114,7 @@ describe('profiler', () => {
     await page.waitForTimeout(300)
     const step0 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.stepProfile.step)
     expect(step0).toBeGreaterThan(0)
+    saveShot('profiler-desktop', await page.screenshot())
     const [plot] = await readPlots(page, '#profiler')
     expectReadable(plot, 's')
     for (const s of ['detect (collide)', 'prepare', 'solve', 'relax', 'sleep islands'])
