@@ -48,7 +48,7 @@ import { bool, callerName, num as checkNum, positive as checkPositive } from './
  *   slower than sleepLinearSpeed by its rotation (|ω| × bounding radius: a small rolling ball)
  * @property {boolean} enableContinuous    sweep fast bodies against static geometry (and bullets against dynamic)
  * @property {boolean} nanGuard            check the moving (awake and kinematic) bodies for NaN/Infinity after each step and throw with the culprit
- * @property {boolean} profile             time each system (world.profile), off by default
+ * @property {boolean} profile             time each system (world.profile) and each stage of the step (world.stepProfile: src/profile.js), off by default
  */
 
 /** @type {Readonly<WorldSettings>} */

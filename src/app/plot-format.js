@@ -129,10 +129,11 @@ function powerOfTen(e) {
  * @returns {{ scale: number, unit: string }}
  */
 function scaleFor(mag, unit) {
-  if (!(mag > 0) || (mag >= 1e-2 && mag < 1e4)) return { scale: 1, unit }
+  const prefixed = PREFIXABLE.has(unit)
+  // below 0.1 a prefix reads better (10 ms, 50 mm); a bare power of ten only below 0.01
+  if (!(mag > 0) || (mag >= (prefixed ? 0.1 : 1e-2) && mag < 1e4)) return { scale: 1, unit }
   const e3 = Math.floor(Math.log10(mag) / 3) * 3
-  if (PREFIXABLE.has(unit) && PREFIX[e3] !== undefined)
-    return { scale: 10 ** e3, unit: `${PREFIX[e3]}${unit}` }
+  if (prefixed && PREFIX[e3] !== undefined) return { scale: 10 ** e3, unit: `${PREFIX[e3]}${unit}` }
   return { scale: 10 ** e3, unit: unit === '' ? powerOfTen(e3) : `${powerOfTen(e3)} ${unit}` }
 }
 

@@ -169,7 +169,7 @@ export function valueAxis(box, unit) {
       return f.labels
     },
     label: () => axis,
-    // about 6 px a character at 11 px, the tick and a gap
-    size: (_u, values) => 14 + 6 * Math.max(3, ...(values ?? []).map((v) => String(v).length)),
+    // about 7 px a character at 11 px (digits are 6.1), the tick and a gap
+    size: (_u, values) => 18 + 7 * Math.max(3, ...(values ?? []).map((v) => String(v).length)),
   }
 }

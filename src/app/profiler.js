@@ -75,7 +75,9 @@ export function createProfiler(parent) {
   root.setAttribute('aria-label', 'profiler')
   root.hidden = true
   const title = document.createElement('h2')
-  title.textContent = 'Profiler: step time by stage'
+  // a browser coarsens its clock (Chromium: 0.1 ms unless the page is cross-origin isolated):
+  // a stage shorter than that reads 0 or one tick, and only the mean over the window tells
+  title.textContent = `Profiler: step time by stage (clock ticks ${formatMs(clockTick())} ms)`
   const figure = document.createElement('figure')
   figure.className = 'plot'
   const stageTable = document.createElement('table')
@@ -297,5 +299,22 @@ function colorOf(stage) {
  * @returns {string}
  */
 export function formatMs(v) {
+  if (!Number.isFinite(v)) return '—'
   return v < 10 ? v.toFixed(3) : v.toFixed(1)
+}
+
+/**
+ * The smallest step performance.now() takes here, ms (the least of three).
+ * @returns {number}
+ */
+function clockTick() {
+  let best = Number.POSITIVE_INFINITY
+  for (let k = 0; k < 3; k++) {
+    const t0 = performance.now()
+    let t1 = t0
+    // at most 100,000 reads: a clock that never moves is reported as such (∞)
+    for (let i = 0; i < 100000 && t1 === t0; i++) t1 = performance.now()
+    if (t1 > t0 && t1 - t0 < best) best = t1 - t0
+  }
+  return best
 }

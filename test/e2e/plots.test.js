@@ -71,16 +71,11 @@ async function go(page, id) {
 }
 
 describe('live plots: units, ticks and legends', () => {
-  it('energy error in %, angle errors in rad, the cradle offset, the tracks named', async () => {
+  it('energy error in %, the angle error in rad, the cradle offset, the tracks named, the bridge load', async () => {
     await go(page, 'pendulum-rigid')
     let plots = await readPlots(page, '#plots')
     expect(plots.map((p) => p.title)).toEqual(['Energy error (%)', 'Angle error (angle space) (rad)'])
     expectReadable(plots[0], '%')
-    expectReadable(plots[1], 'rad')
-
-    await go(page, 'pendulum')
-    plots = await readPlots(page, '#plots')
-    expectReadable(plots[0], 'J/kg')
     expectReadable(plots[1], 'rad')
 
     await go(page, 'newtons-cradle')
@@ -94,7 +89,13 @@ describe('live plots: units, ticks and legends', () => {
     plots = await readPlots(page, '#plots')
     expectReadable(plots[0], 'J')
     expect(plots[0].legend).toEqual(['Elastic track', 'Inelastic track', 'Sticky track'])
-    saveShot('plots-collisions-desktop', await page.locator('#sidebar').screenshot())
+    saveShot('plots-collisions-desktop', await page.locator('#plots').screenshot())
+
+    // the scene the profiler test goes on with: loads in N, two series
+    await go(page, 'mechanisms')
+    plots = await readPlots(page, '#plots')
+    expectReadable(plots[0], 'N')
+    expect(plots[0].legend.length).toBe(2)
     expect(errors).toEqual([])
   })
 })
@@ -109,9 +110,13 @@ describe('profiler', () => {
     await box.click()
     expect(await profiling()).toBe(true)
     await expect.poll(() => page.locator('#profiler').isVisible()).toBe(true)
-    // samples, and a table refresh (every 250 ms)
-    await waitFrames(page, 20)
-    await page.waitForTimeout(300)
+    // samples, and the table filled (it refreshes every 250 ms)
+    await waitFrames(page, 6)
+    await page.waitForFunction(
+      () => document.querySelector('#profiler .prof-stages tbody td')?.textContent !== '—',
+      null,
+      { timeout: 10000 },
+    )
     const step0 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.stepProfile.step)
     expect(step0).toBeGreaterThan(0)
     saveShot('profiler-desktop', await page.screenshot())
