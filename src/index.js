@@ -6,6 +6,7 @@ export { createPhysicsWorld, warnOnce } from './world.js'
 export { DEFAULT_SETTINGS, resolveSettings } from './settings.js'
 export { Phase, Stage, defineSystem, buildPipeline, attachPipeline, renderFrame } from './pipeline.js'
 export { step, stepN, createLoop, checkFinite } from './loop.js'
+export { PROFILE_STAGES, worldCounters } from './profile.js'
 export { defineScene, loadScene, unloadScene, resolveParams } from './scene.js'
 export { runScene } from './headless.js'
 export { snapshot, restore } from './snapshot.js'
@@ -117,6 +118,9 @@ export { SHAPE_CIRCLE, SHAPE_POLYGON, SHAPE_CAPSULE, SHAPE_CHAIN_SEGMENT } from 
 /** @typedef {import('./world.js').PhysicsWorld} PhysicsWorld */
 /** @typedef {import('./world.js').Components} Components */
 /** @typedef {import('./settings.js').WorldSettings} WorldSettings */
+/** @typedef {import('./profile.js').StepProfile} StepProfile */
+/** @typedef {import('./profile.js').ProfileStage} ProfileStage */
+/** @typedef {import('./profile.js').WorldCounters} WorldCounters */
 /** @typedef {import('./pipeline.js').System} System */
 /** @typedef {import('./pipeline.js').SystemSpec} SystemSpec */
 /** @typedef {import('./pipeline.js').SystemState} SystemState */

@@ -27,6 +27,8 @@
  * calls no clock.
  */
 
+import { checkWorld } from './validate.js'
+
 /** @type {readonly ProfileStage[]} The profile's stages, in step order. */
 export const PROFILE_STAGES = Object.freeze([
   'input',
@@ -130,6 +132,7 @@ export function profileStageOf(phase, stage, provides) {
  * @returns {WorldCounters}
  */
 export function worldCounters(world) {
+  checkWorld('worldCounters', world)
   const q = world.q
   const C = world.contacts
   let touching = 0

@@ -164,6 +164,9 @@ export type NoAny = [
       PhysicsWorld: T.PhysicsWorld
       Components: T.Components
       WorldSettings: T.WorldSettings
+      StepProfile: T.StepProfile
+      ProfileStage: T.ProfileStage
+      WorldCounters: T.WorldCounters
       System: T.System
       SystemSpec: T.SystemSpec
       SystemState: T.SystemState
