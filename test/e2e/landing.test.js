@@ -113,7 +113,8 @@ describe('landing page', () => {
       // (every card is drawn in test/e2e/gallery.test.js)
       const before = await page.evaluate(() => /** @type {any} */ (window).__bitphys.thumbnails)
       expect(before, 'only the cards on screen are drawn at first').toBeLessThan(SCENES.length)
-      await page.locator('#cards a[data-id="slingshot"]').scrollIntoViewIfNeeded()
+      // the last card of the last group: below the fold at 1280 × 800
+      await page.locator('#cards a').last().scrollIntoViewIfNeeded()
       await page.waitForFunction((n) => /** @type {any} */ (window).__bitphys.thumbnails > n, before)
       expect(errors).toEqual([])
     }
