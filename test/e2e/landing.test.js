@@ -11,7 +11,7 @@ import { DESKTOP, PHONE, launchBrowser, waitForScene } from './harness.js'
 
 /**
  * Half of what the landing page fetched before it loaded light (this measure on f4087d9: 1049 KiB
- * at the first idle point, 1154 KiB once every thumbnail had drawn); 217–244 KiB since.
+ * at the first idle point, 1154 KiB once every thumbnail had drawn); 296 KiB since (games first).
  */
 const MAX_JS_KIB = 512
 
