@@ -11,7 +11,7 @@ import { DESKTOP, PHONE, launchBrowser, waitForScene } from './harness.js'
 
 /**
  * Half of what the landing page fetched before it loaded light (this measure on f4087d9: 1049 KiB
- * at the first idle point, 1154 KiB once every thumbnail had drawn); 217–244 KiB since.
+ * at the first idle point, 1154 KiB once every thumbnail had drawn); 296 KiB since (games first).
  */
 const MAX_JS_KIB = 512
 
@@ -113,7 +113,8 @@ describe('landing page', () => {
       // (every card is drawn in test/e2e/gallery.test.js)
       const before = await page.evaluate(() => /** @type {any} */ (window).__bitphys.thumbnails)
       expect(before, 'only the cards on screen are drawn at first').toBeLessThan(SCENES.length)
-      await page.locator('#cards a[data-id="slingshot"]').scrollIntoViewIfNeeded()
+      // the last card of the last group: below the fold at 1280 × 800
+      await page.locator('#cards a').last().scrollIntoViewIfNeeded()
       await page.waitForFunction((n) => /** @type {any} */ (window).__bitphys.thumbnails > n, before)
       expect(errors).toEqual([])
     }
