@@ -172,6 +172,12 @@ const EXPECTED_RENDER = [
   'panCamera',
   'zoomCameraAt',
   'wheelZoomFactor',
+  // the game camera (src/render/follow-camera.js)
+  'createFollowCamera',
+  'updateFollowCamera',
+  'easeFraction',
+  'deadZoneFocus',
+  'clampViewCenter',
 ].sort()
 
 describe('public API', () => {

@@ -27,9 +27,14 @@ export {
   zoomCameraAt,
   wheelZoomFactor,
 } from './camera.js'
+// the game camera: follow a body (dead zone, look-ahead, eased, clamped) or frame a region
+export { createFollowCamera, updateFollowCamera, easeFraction, deadZoneFocus, clampViewCenter } from './follow-camera.js'
 
 // Types (declarations only): import type { Camera, RenderView } from 'bitphys/render'
 /** @typedef {import('./camera.js').Camera} Camera */
 /** @typedef {import('./camera.js').Bounds} Bounds */
 /** @typedef {import('./camera.js').Insets} Insets */
 /** @typedef {import('./render-bodies.js').RenderView} RenderView */
+/** @typedef {import('./follow-camera.js').CameraShot} CameraShot */
+/** @typedef {import('./follow-camera.js').FollowCamera} FollowCamera */
+/** @typedef {import('./follow-camera.js').FollowOptions} FollowOptions */

@@ -10,11 +10,15 @@ import {
   MAX_SCALE,
   MIN_SCALE,
   clampScale,
+  clampViewCenter,
   createAudioState,
   createCamera,
+  createFollowCamera,
   createPlayContactSounds,
   createRenderBodies,
   createRenderDebug,
+  deadZoneFocus,
+  easeFraction,
   fitCamera,
   impulseGain,
   loadSceneAssets,
@@ -27,6 +31,7 @@ import {
   toScreenY,
   toWorldX,
   toWorldY,
+  updateFollowCamera,
   wheelZoomFactor,
   zoomCameraAt,
 } from 'bitphys/render'
@@ -56,6 +61,14 @@ const wx: number = toWorldX(camera, sx)
 const wy: number = toWorldY(camera, sy)
 const scale: number = clampScale(camera.scale * 2)
 export const view: R.RenderView = { stage, camera }
+// a game camera: follow a point with a dead zone and look-ahead, or frame a region
+const options: R.FollowOptions = { deadZoneX: 1, lookAhead: 0.5 }
+const follow: R.FollowCamera = createFollowCamera(options)
+const shot: R.CameraShot = { x: 1, y: 2, vx: 3, vy: 0, width: 14, height: 9, bounds: region }
+const wrote: boolean = updateFollowCamera(follow, camera, shot, 1 / 60, insets)
+updateFollowCamera(follow, camera, { frame: region, snap: true }, 1 / 60)
+const eased: number = easeFraction(1 / 60, 0.25) + deadZoneFocus(0, 2, 1) + clampViewCenter(0, 5, -10, 10)
+void [wrote, eased]
 void [wx, wy, scale, MIN_SCALE, MAX_SCALE, shade, mulColor, impulseGain, setMuted]
 void [createAudioState, createPlayContactSounds, loadSceneAssets]
 
@@ -80,10 +93,18 @@ export type NoAny = [
         | 'shade'
         | 'mulColor'
         | 'impulseGain'
+        | 'createFollowCamera'
+        | 'updateFollowCamera'
+        | 'easeFraction'
+        | 'deadZoneFocus'
+        | 'clampViewCenter'
       >
     >
   >,
   Expect<AnyMembers<{ Camera: R.Camera; Bounds: R.Bounds; Insets: R.Insets }>>,
+  Expect<
+    AnyMembers<{ CameraShot: R.CameraShot; FollowCamera: R.FollowCamera; FollowOptions: R.FollowOptions }>
+  >,
   Expect<AnyMembersShallow<typeof render>>,
   Expect<AnyMembersShallow<{ RenderView: R.RenderView } & R.RenderView>>,
 ]
