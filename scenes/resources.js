@@ -24,6 +24,9 @@
  * @property {number} score
  * @property {number} lives
  * @property {boolean} won
+ * @property {boolean} over   out of lives: the fresh level waits behind the game-over screen
+ * @property {number} finalScore  the score of the game that ended
+ * @property {number} winTime  s on the level's clock when the goal was reached
  * @property {number} time  s, the moving platform's clock
  * @property {number} falls
  */
@@ -98,6 +101,8 @@
  *     motorSpeed: number, motorTorque: number, resets: number },
  *   mechanisms: MechanismsBoard,
  *   ragdolls: { dolls: import('./ragdolls/ragdoll.js').Ragdoll[], overshoot: number, worst: number, time: number },
+ *   soundCues: string[] | undefined,
+ *   endButton: { x: number, y: number, width: number, height: number } | undefined,
  * }} SceneResources
  */
 
@@ -108,4 +113,25 @@
  */
 export function sceneResources(world) {
   return /** @type {any} */ (world.resources)
+}
+
+/**
+ * Ask for a game sound ('coin', 'score', 'win', 'lose', 'hit'): the gallery's audio system
+ * (src/render/play-contact-sounds.js) plays the cues of each step, when sound is on.
+ * @param {import('../src/world.js').PhysicsWorld} world @param {string} name
+ */
+export function cueSound(world, name) {
+  const R = sceneResources(world)
+  if (!R.soundCues) R.soundCues = []
+  R.soundCues.push(name)
+}
+
+/**
+ * Forget the cues nobody played (a headless run has no audio system): a game calls this at the
+ * start of its step, so the list never grows.
+ * @param {import('../src/world.js').PhysicsWorld} world
+ */
+export function clearSoundCues(world) {
+  const cues = sceneResources(world).soundCues
+  if (cues) cues.length = 0
 }

@@ -60,6 +60,10 @@ import { attachPipelineAs, checkState } from './pipeline.js'
  *   the settings it is given, so a test can still step past the limit)
  * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [draw]  extra scene drawing each frame over the bodies (browser only; in metres)
  * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [drawUnder]  scene drawing under the bodies (a board, a frame)
+ * @property {(world: import('./world.js').PhysicsWorld, screen: { width: number, height: number }) => import('./render/follow-camera.js').CameraShot | null} [camera]
+ *   a game camera (browser only): what to show this frame, a body to follow or a region to frame
+ *   (bitphys/render updateFollowCamera eases the gallery camera to it; `screen` is the canvas the
+ *   overlays leave free, CSS px); null leaves the camera to the user. Called once a frame.
  * @property {readonly string[]} [claimKeys]  KeyboardEvent.code values the scene takes from the
  *   gallery's shortcuts ('Space', 'KeyR', 'KeyF', 'Period'): the gallery then passes them to
  *   world.input instead of pausing or resetting (src/app/input.js shortcutFor)
@@ -111,6 +115,22 @@ import { attachPipelineAs, checkState } from './pipeline.js'
  * @property {(x: number, y: number, r: number, color: number, width?: number, alpha?: number) => void} ring  outline
  * @property {(points: ArrayLike<number>, color: number, alpha?: number) => void} polygon  filled, flat [x0, y0, ...] in metres
  * @property {(x: number, y: number, text: string, color?: number) => void} text  label at a world point
+ * @property {(x: number, y: number, text: string, style?: ScreenTextStyle) => void} [screenText]
+ *   text at a canvas point, CSS px from the top left (a game's HUD, its win screen); absent where
+ *   there is no canvas (thumbnails)
+ * @property {(x: number, y: number, width: number, height: number, color: number, alpha?: number) => void} [screenRect]
+ *   a filled rectangle in canvas CSS px
+ * @property {{ x: number, y: number, width: number, height: number }} [screen]  the part of the
+ *   canvas the page's overlays (panel, HUD, toolbar) leave free, CSS px (with screenText)
+ */
+
+/**
+ * @typedef {object} ScreenTextStyle
+ * @property {number} [size]      font size, CSS px (default 16)
+ * @property {number} [color]     default 0xffffff
+ * @property {'left' | 'center' | 'right'} [align]  which side of the text x is (default left)
+ * @property {number} [maxWidth]  CSS px: a longer text is scaled down to fit
+ * @property {boolean} [bold]
  */
 
 /**

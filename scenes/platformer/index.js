@@ -7,7 +7,12 @@
  * Level rules (the platformerRules system, after each step's events): touching a coin collects it
  * (+1 score; the coin stops colliding and is hidden); touching the goal wins; falling below the
  * level costs a life and puts the player back at the start; with no lives left, or on R, the
- * level restarts: every body is removed, newest first, and the level is built again. Nothing is
+ * level restarts: every body is removed, newest first, and the level is built again (with no
+ * lives left it then waits behind the game-over screen; the win screen waits too: a tap, a click,
+ * R or Enter plays again). The walk speed and jump height parameters are the character's
+ * maxSpeed and jumpHeight. The camera follows the player (the scene's `camera` hook: a dead zone
+ * and a look-ahead, inside the level), and the score, lives and coins are drawn on the canvas.
+ * Nothing is
  * removed during play, so the ids come back in the same order and the restarted level is the
  * fresh one to the last bit (the step's order depends on ids: bitECS hands out freed ids last
  * freed first).
@@ -34,7 +39,8 @@ import {
   wasActionPressed,
 } from 'bitphys'
 import { controlCharacters, rigidBodySystems, updateActions } from 'bitphys/systems'
-import { sceneResources } from '../resources.js'
+import { drawEndScreen, drawStatusBar, PLAY_AGAIN_ACTIONS, playAgainPressed } from '../game-hud.js'
+import { clearSoundCues, cueSound, sceneResources } from '../resources.js'
 
 const START = { x: -2, y: -0.8 }
 /** below this the player has fallen off the level, m (+y down) */
@@ -50,6 +56,8 @@ const COINS = [
 /** the moving platform: centre x = MID + AMP·sin(2π·t/PERIOD) at height Y */
 const PLATFORM = { mid: 15, amp: 2.2, period: 5, y: -0.25, width: 2.4 }
 const ONE_WAY = { x: 23.5, y: -2.2, width: 3.4 }
+/** what the camera may show: the level between its walls, from above the ledges to below the ground, m */
+const LEVEL = { minX: -5, minY: -8, maxX: 35, maxY: 2 }
 
 /** @typedef {import('bitphys').PhysicsWorld} PhysicsWorld */
 
@@ -105,8 +113,9 @@ function build(world) {
     ...START,
     width: 0.8,
     height: 1.4,
-    maxSpeed: 6,
-    jumpHeight: 2.6,
+    // the scene's parameters (the sliders): top walking speed, m/s, and the apex of a jump, m
+    maxSpeed: /** @type {number} */ (world.params.walkSpeed),
+    jumpHeight: /** @type {number} */ (world.params.jumpHeight),
     color: 0x4fc3f7,
   })
   setSprite(world, L.player, 'sprites/player.png')
@@ -115,6 +124,9 @@ function build(world) {
   L.score = 0
   L.lives = /** @type {number} */ (world.params.lives) // the scene's `lives` parameter
   L.won = false
+  L.over = false
+  L.finalScore = 0
+  L.winTime = 0
   L.time = 0
   L.falls = 0
 }
@@ -128,16 +140,24 @@ function restart(world) {
   build(world)
 }
 
-/** Input → the character, restart on R (the scene claims R from the gallery). */
+/**
+ * Input → the character, restart on R (the scene claims R from the gallery). On the win or
+ * game-over screen the player stands still, and a tap, a click, R or Enter plays again.
+ */
 const platformerInput = defineSystem({
   name: 'platformerInput',
   phase: Phase.Input,
   requires: ['actions'],
   run(world) {
+    clearSoundCues(world)
     const L = sceneResources(world).platformer
-    if (wasActionPressed(world, 'restart')) restart(world)
-    const move = L.won ? 0 : (isActionDown(world, 'right') ? 1 : 0) - (isActionDown(world, 'left') ? 1 : 0)
-    setCharacterInput(world, L.player, move, !L.won && wasActionPressed(world, 'jump'))
+    const again = (L.won || L.over) && playAgainPressed(world)
+    if (L.over && (again || wasActionPressed(world, 'restart'))) {
+      L.over = false // the level behind the game-over screen is already the fresh one
+    } else if (wasActionPressed(world, 'restart') || again) restart(world)
+    const still = L.won || L.over
+    const move = still ? 0 : (isActionDown(world, 'right') ? 1 : 0) - (isActionDown(world, 'left') ? 1 : 0)
+    setCharacterInput(world, L.player, move, !still && wasActionPressed(world, 'jump'))
   },
 })
 
@@ -192,17 +212,25 @@ const platformerRules = defineSystem({
         world.components.CollisionFilter.mask[ev.other] = 0
         world.components.Renderable.visible[ev.other] = 0
         L.score++
+        cueSound(world, 'coin')
       } else if (ev.other === L.goal && !L.won) {
         L.won = true
+        L.winTime = L.time
         setTint(world, L.goal, 0xfff59d)
-        setLabel(world, L.goal, 'YOU WIN')
+        cueSound(world, 'win')
       }
     }
     if (world.components.Position.y[p] > FALL_Y) {
       L.lives--
       L.falls++
-      if (L.lives <= 0) restart(world)
-      else {
+      if (L.lives <= 0) {
+        const score = L.score
+        restart(world)
+        L.over = true
+        L.finalScore = score
+        cueSound(world, 'lose')
+      } else {
+        cueSound(world, 'hit')
         teleport(world, p, START)
         setVelocity(world, p, 0, 0)
       }
@@ -245,6 +273,8 @@ export default defineScene({
       right: ['ArrowRight', 'KeyD'],
       jump: ['Space', 'ArrowUp', 'KeyW'],
       restart: ['KeyR'],
+      // play again from the win or game-over screen (Enter is not a gallery shortcut)
+      ...PLAY_AGAIN_ACTIONS,
     })
     // build() writes the rest of the level
     sceneResources(world).platformer = /** @type {import('../resources.js').PlatformerLevel} */ (
@@ -259,6 +289,7 @@ export default defineScene({
       coinsLeft: L.taken.filter((/** @type {boolean} */ t) => !t).length,
       lives: L.lives,
       won: L.won,
+      over: L.over,
       time: L.time,
       restarts: L.restarts,
       grounded: world.components.Character.grounded[L.player] === 1,
@@ -269,8 +300,39 @@ export default defineScene({
     coinsLeft: { label: 'coins left', integer: true, group: 'game' },
     lives: { label: 'lives', integer: true, group: 'game' },
     won: { label: 'reached the goal', group: 'game' },
+    over: { label: 'game over', group: 'game' },
     time: { label: 'level time', unit: 's', digits: 3, group: 'game' },
     restarts: { label: 'restarts', integer: true, group: 'game' },
     grounded: { label: 'on the ground', group: 'player' },
+  },
+  // the camera follows the player: 14 m × 8 m of the level at least, leading where it walks
+  camera(world) {
+    const L = sceneResources(world).platformer
+    const { Position, Velocity } = world.components
+    const p = L.player
+    return {
+      x: Position.x[p],
+      y: Position.y[p],
+      vx: Velocity.x[p],
+      vy: 0,
+      width: 14,
+      height: 8,
+      bounds: LEVEL,
+    }
+  },
+  // the HUD on the canvas: score, lives, coins; the win and game-over screens
+  draw(world, d) {
+    const L = sceneResources(world).platformer
+    const taken = L.taken.filter((/** @type {boolean} */ t) => t).length
+    drawStatusBar(d, `Score ${L.score}   Lives ${L.lives}   Coins ${taken}/${L.coins.length}`)
+    if (L.won)
+      drawEndScreen(
+        world,
+        d,
+        'YOU WIN',
+        `${L.score} of ${L.coins.length} coins in ${L.winTime.toFixed(1)} s`,
+        0xfff59d,
+      )
+    else if (L.over) drawEndScreen(world, d, 'GAME OVER', `out of lives · score ${L.finalScore}`, 0xff8a80)
   },
 })

@@ -1,12 +1,15 @@
-import { setBodyType, setVelocity, teleport, defineSystem, Phase } from 'bitphys'
-import { SLING } from './level.js'
-import { sceneResources } from '../resources.js'
+import { setBodyType, setVelocity, teleport, defineSystem, Phase, removeBody } from 'bitphys'
+import { playAgainPressed } from '../game-hud.js'
+import { buildLevel, loadProjectile, SLING } from './level.js'
+import { clearSoundCues, sceneResources } from '../resources.js'
 
 /**
  * Aim and launch (the game's input rule). A press within grabRadius of the projectile in the
  * sling grabs it; while held, the projectile follows the pointer, its pull (sling − projectile)
  * capped at maxPull; releasing launches it at launchGain × pull (m/s per m of pull), towards the
  * sling and beyond, and spends a shot. A release with a pull under minPull puts it back: no shot.
+ * On the win or out-of-shots screen a press on Play again, or Enter, plays the level again
+ * (playAgain).
  * Reads world.input and sceneResources(world).slingshot; moves the projectile through the public API.
  */
 export const aimSling = defineSystem({
@@ -18,7 +21,13 @@ export const aimSling = defineSystem({
     /** @type {import('./level.js').GameState} */
     const G = sceneResources(world).slingshot
     if (!G) return
+    clearSoundCues(world)
     const input = world.input
+    if ((G.phase === 'won' || G.phase === 'over') && playAgainPressed(world)) {
+      playAgain(world, G)
+      G.wasDown = input.pointerDown // the press that played again does not grab
+      return
+    }
     const e = G.projectile
     if (G.phase === 'ready' && input.pointerDown && !G.wasDown && e !== 0) {
       const P = world.components.Position
@@ -56,3 +65,24 @@ export const aimSling = defineSystem({
     G.wasDown = input.pointerDown
   },
 })
+
+/**
+ * The level again, in this world: every body removed (newest first), the level and a projectile
+ * built again, the game's state back to its start (score 0, the level's shots and rules).
+ * @param {import('bitphys').PhysicsWorld} world @param {import('./level.js').GameState} G
+ */
+export function playAgain(world, G) {
+  const L = sceneResources(world).slingshotLevel
+  const ids = Array.from(world.q.bodies.dense).sort((a, b) => b - a)
+  for (const e of ids) removeBody(world, e)
+  G.score = 0
+  G.shots = L.shots
+  G.rules = { ...L.rules }
+  G.phase = 'ready'
+  G.targets = []
+  G.targetsLeft = 0
+  G.pullX = G.pullY = 0
+  G.turnEnd = world.time
+  buildLevel(world, G)
+  loadProjectile(world, G)
+}

@@ -1,9 +1,25 @@
-import { defineScene, restore, snapshot } from 'bitphys'
-import { rigidBodySystems } from 'bitphys/systems'
+import { defineActions, defineScene, restore, snapshot } from 'bitphys'
+import { rigidBodySystems, updateActions } from 'bitphys/systems'
 import { aimSling } from './aim-sling.js'
-import { buildLevel, createGameComponents, loadProjectile, SLING } from './level.js'
+import { buildLevel, createGameComponents, loadProjectile, PROJECTILE_RADIUS, SLING } from './level.js'
 import { scoreHits } from './score-hits.js'
+import { flightPoint, launchVelocity } from './trajectory.js'
+import { drawEndScreen, drawStatusBar, PLAY_AGAIN_ACTIONS } from '../game-hud.js'
 import { sceneResources } from '../resources.js'
+
+/** the whole level: sling (with room for a full pull behind it) to the tower, m */
+const WHOLE = { minX: -12.5, minY: -6, maxX: 12, maxY: 1 }
+/** on a tall screen: the sling and the pull around it while aiming */
+const SLING_VIEW = { minX: SLING.x - 3.6, minY: -6, maxX: SLING.x + 4.6, maxY: 0.8 }
+/** the tower and its targets, close up */
+const TOWER_VIEW = { minX: 5.6, minY: -3.8, maxX: 11.4, maxY: 0.4 }
+/** the flight camera never shows beyond this */
+const FLIGHT_BOUNDS = { minX: -14, minY: -16, maxX: 16, maxY: 1.5 }
+/** s of simulated time a tall screen shows the tower at the start and after each turn */
+const TOWER_LINGER = 1.5
+/** preview dots: every DOT_DT s of flight, up to DOTS of them */
+const DOT_DT = 1 / 15
+const DOTS = 30
 
 /** @typedef {import('./level.js').GameState} GameState */
 
@@ -23,7 +39,7 @@ const scene = defineScene({
   hint: 'Press on the red ball, pull it back (up to 2 m) and release. Three shots; R restarts the level.',
   // the engine's rigid-body systems without the gallery's pointer drag: in this game the pointer
   // only aims (no dragging crates off the tower by hand)
-  systems: [aimSling, ...rigidBodySystems.filter((s) => s.name !== 'dragPointer'), scoreHits],
+  systems: [updateActions, aimSling, ...rigidBodySystems.filter((s) => s.name !== 'dragPointer'), scoreHits],
   settings: { dt: 1 / 60, substeps: 4 },
   params: {
     shots: { value: 3, min: 1, max: 10, step: 1, integer: true, label: 'shots' },
@@ -31,7 +47,7 @@ const scene = defineScene({
     launchGain: { value: 11, min: 1, max: 30, step: 0.5, label: 'launch speed per m of pull (1/s)' },
   },
   bounds: { minX: -45, minY: -60, maxX: 45, maxY: 10 },
-  view: { minX: -11, minY: -6, maxX: 12, maxY: 1 },
+  view: WHOLE,
   metricsSpec: {
     score: { label: 'score', integer: true, group: 'Game' },
     shots: { label: 'shots left', integer: true, group: 'Game' },
@@ -41,6 +57,8 @@ const scene = defineScene({
     launchSpeed: { label: 'launch speed', unit: 'm/s', digits: 3, group: 'Aim' },
   },
   setup(world, p) {
+    // play again from the end screen (R is the gallery's reset, which starts the level afresh)
+    defineActions(world, PLAY_AGAIN_ACTIONS)
     /** @type {GameState} */
     const G = {
       C: createGameComponents(world.settings.capacity),
@@ -55,6 +73,7 @@ const scene = defineScene({
       targetsLeft: 0,
       targets: [],
       wasDown: false,
+      turnEnd: 0,
       rules: {
         maxPull: 2,
         minPull: 0.2,
@@ -102,11 +121,54 @@ const scene = defineScene({
     }
     d.line(SLING.x - 0.35, SLING.y + 0.1, SLING.x, SLING.y + 1.5, 0x8d6e63, 5)
     d.line(SLING.x + 0.35, SLING.y + 0.1, SLING.x, SLING.y + 1.5, 0x8d6e63, 5)
-    if (G.phase === 'won' || G.phase === 'over')
-      d.text(0, -5, G.phase === 'won' ? `level cleared: ${G.score}` : `out of shots: ${G.score}`, 0xffffff)
+    if (G.phase === 'aiming') drawAim(world, G, d)
+    drawStatusBar(d, `Score ${G.score}   Shots ${G.shots}   Targets ${G.targetsLeft}`)
+    if (G.phase === 'won')
+      drawEndScreen(world, d, 'LEVEL CLEARED', `score ${G.score} · ${G.shots} shots to spare`, 0xc5e1a5)
+    else if (G.phase === 'over') drawEndScreen(world, d, 'OUT OF SHOTS', `score ${G.score}`, 0xff8a80)
+  },
+  // the camera: on a wide screen the whole level; on a tall one the tower first, the sling
+  // while aiming, the ball in flight, and the tower again after each turn
+  camera(world, screen) {
+    /** @type {GameState} */
+    const G = sceneResources(world).slingshot
+    if (screen.width >= screen.height) return { frame: WHOLE }
+    const e = G.projectile
+    if (G.phase === 'flying' && e !== 0) {
+      const { Position, Velocity } = world.components
+      return {
+        x: Position.x[e],
+        y: Position.y[e],
+        vx: Velocity.x[e],
+        vy: Velocity.y[e],
+        width: 10,
+        height: 8,
+        bounds: FLIGHT_BOUNDS,
+      }
+    }
+    if (G.phase === 'won' || G.phase === 'over') return { frame: TOWER_VIEW }
+    if (G.phase === 'ready' && world.time - G.turnEnd < TOWER_LINGER) return { frame: TOWER_VIEW }
+    return { frame: SLING_VIEW }
   },
 })
 export default scene
+
+/**
+ * The predicted flight while aiming: dots along the closed-form arc of the launch velocity the
+ * release would give (trajectory.js), until they reach the ground.
+ * @param {import('bitphys').PhysicsWorld} world @param {GameState} G @param {import('bitphys').DrawApi} d
+ */
+function drawAim(world, G, d) {
+  const v = launchVelocity(G, { x: 0, y: 0 })
+  if (v.x === 0 && v.y === 0) return
+  const g = world.settings.gravity
+  const p = { x: 0, y: 0 }
+  for (let i = 1; i <= DOTS; i++) {
+    flightPoint(v.x, v.y, g.x, g.y, i * DOT_DT, p)
+    if (p.y > -PROJECTILE_RADIUS) break
+    d.circle(p.x, p.y, 0.07, 0xffffff, 1 - (0.6 * i) / DOTS)
+  }
+}
 
 /**
  * The level as it started, as a new world (swap your reference to it): one restore of the

@@ -37,6 +37,7 @@ export function createGameComponents(capacity) {
  * @property {number} restTime     s the projectile has been slower than restSpeed
  * @property {number} targetsLeft
  * @property {boolean} wasDown     the pointer was down last step (a press is a change)
+ * @property {number} turnEnd      world.time when the last turn ended (0: the level's start)
  * @property {number[]} targets    target ids as built (destroyed ones are removed bodies)
  * @property {{ maxPull: number, minPull: number, launchGain: number, grabRadius: number, strength: number, value: number }} rules
  */

@@ -1,7 +1,7 @@
 import { addComponent, hasComponent, query } from 'bitecs'
 import { contactsOf, decodeValue, defineSystem, encodeValue, Phase, removeBody } from 'bitphys'
 import { createGameComponents, loadProjectile } from './level.js'
-import { sceneResources } from '../resources.js'
+import { cueSound, sceneResources } from '../resources.js'
 
 /** a projectile slower than this (m/s) for REST_TIME s, or flying for MAX_FLIGHT s, ends the turn */
 const REST_SPEED = 0.05
@@ -43,12 +43,14 @@ export const scoreHits = defineSystem({
       }
     }
     for (const t of S.doomed) {
+      cueSound(world, 'score')
       G.score += Target.value[t]
       G.targetsLeft--
       removeBody(world, t)
     }
     if (G.targetsLeft === 0 && G.phase !== 'won') {
       G.phase = 'won'
+      cueSound(world, 'win')
       return
     }
     if (G.phase !== 'flying') return
@@ -61,8 +63,11 @@ export const scoreHits = defineSystem({
     if (G.restTime < REST_TIME && G.flightTime < MAX_FLIGHT && !gone) return
     if (gone && hasComponent(world, e, G.C.Projectile)) removeBody(world, e)
     G.projectile = 0
-    if (G.shots <= 0) G.phase = 'over'
-    else {
+    G.turnEnd = world.time
+    if (G.shots <= 0) {
+      G.phase = 'over'
+      cueSound(world, 'lose')
+    } else {
       loadProjectile(world, G)
       G.phase = 'ready'
     }

@@ -28,6 +28,7 @@ import { createRenderGrid } from '../render/render-grid.js'
 import { createRenderDebug } from '../render/render-debug.js'
 import { createAudioState, createPlayContactSounds, setMuted } from '../render/play-contact-sounds.js'
 import { createCamera, fitCamera, resizeCamera, toScreenX, toScreenY } from '../render/camera.js'
+import { createGameCamera } from './game-camera.js'
 import { createHud } from './hud.js'
 import { attachInput, isTyping } from './input.js'
 import { createPanel } from './panel.js'
@@ -107,6 +108,8 @@ const camera = createCamera(host.clientWidth, host.clientHeight)
 const flags = { aabbs: false, contacts: false, velocities: false, sleeping: false }
 const view = { stage: app.stage, renderer: app.renderer, camera, flags }
 const audio = createAudioState()
+/** a game scene's own camera (its `camera` hook: follow the player, frame the tower) */
+const gameCamera = createGameCamera(view)
 const extraSystems = [
   createRenderGrid(view),
   createRenderBodies(view),
@@ -199,7 +202,9 @@ function fitView() {
     return
   }
   const region = T.scene ? sceneView(T.scene, T.world?.params ?? undefined) : undefined
-  fitCamera(camera, region, host.clientWidth, host.clientHeight, 0.03, insets())
+  const ins = insets()
+  fitCamera(camera, region, host.clientWidth, host.clientHeight, 0.03, ins)
+  gameCamera.setInsets(ins)
 }
 
 /**
@@ -657,6 +662,7 @@ app.ticker.add((ticker) => {
   updateLegend()
   if (!world || !loop) return
   guarded(() => loop.advance(ticker.deltaMS / 1000))
+  if (!editor.state.active) gameCamera.frame(world, ticker.deltaMS / 1000)
   // paused: show the current state exactly (alpha 1), so a single step is visible at once
   renderFrame(world, loop.paused ? 1 : loop.alpha)
   editor.frame()

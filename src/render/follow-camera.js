@@ -253,3 +253,13 @@ function freeArea(width, height, ins) {
     h: Math.max(useY ? height - top - bottom : height, 1),
   }
 }
+
+/**
+ * The free part of a canvas as a rectangle (the gallery's RenderView.free).
+ * @param {number} width @param {number} height @param {Insets} inset
+ * @returns {{ x: number, y: number, width: number, height: number }}
+ */
+export function freeRect(width, height, inset) {
+  const a = freeArea(width, height, inset)
+  return { x: a.x, y: a.y, width: a.w, height: a.h }
+}

@@ -28,7 +28,13 @@ export {
   wheelZoomFactor,
 } from './camera.js'
 // the game camera: follow a body (dead zone, look-ahead, eased, clamped) or frame a region
-export { createFollowCamera, updateFollowCamera, easeFraction, deadZoneFocus, clampViewCenter } from './follow-camera.js'
+export {
+  createFollowCamera,
+  updateFollowCamera,
+  easeFraction,
+  deadZoneFocus,
+  clampViewCenter,
+} from './follow-camera.js'
 
 // Types (declarations only): import type { Camera, RenderView } from 'bitphys/render'
 /** @typedef {import('./camera.js').Camera} Camera */

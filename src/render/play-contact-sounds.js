@@ -8,6 +8,11 @@
  * normal impulse (N·s), since loudness is perceived logarithmically; harder hits also sound
  * lower (a thud), light ones higher (a click).
  *
+ * Game sounds: a scene pushes cue names ('coin', 'score', 'win', 'lose', 'hit') onto the array
+ * world.resources.soundCues (it makes the array and empties it at the start of its own step, so
+ * headless runs keep it short); each step this system plays them, a short tone figure each, and
+ * empties the array.
+ *
  * Muted by default; the AudioContext is created on the first unmute (browsers only start audio
  * after a user gesture). The app passes this system as an extraSystem, so it never runs headless.
  */
@@ -81,6 +86,11 @@ export function createPlayContactSounds(audio) {
     name: 'playContactSounds',
     phase: Phase.Events,
     run(world) {
+      const cues = /** @type {string[] | undefined} */ (world.resources.soundCues)
+      if (cues && cues.length > 0) {
+        if (!audio.muted && audio.ctx) for (const cue of cues) playCue(audio, audio.ctx, cue)
+        cues.length = 0
+      }
       if (audio.muted || !audio.ctx) return
       const begin = world.events?.begin
       if (!begin || begin.count === 0) return
@@ -127,6 +137,38 @@ function playHit(audio, ctx, gain, impulse, t) {
     bp.connect(ng)
     ng.connect(out)
     src.start(t)
+  }
+  audio.played++
+}
+
+/** a game cue: notes (Hz) played one after the other, each `step` s long */
+const CUES = /** @type {Record<string, { notes: number[], step: number, type: OscillatorType }>} */ ({
+  coin: { notes: [988, 1319], step: 0.07, type: 'square' },
+  score: { notes: [660, 880, 1100], step: 0.06, type: 'triangle' },
+  win: { notes: [523, 659, 784, 1047], step: 0.12, type: 'triangle' },
+  lose: { notes: [392, 330, 262], step: 0.16, type: 'sawtooth' },
+  hit: { notes: [180], step: 0.1, type: 'sine' },
+})
+
+/**
+ * @param {AudioState} audio @param {AudioContext} ctx @param {string} name a key of CUES (others are ignored)
+ */
+function playCue(audio, ctx, name) {
+  const cue = CUES[name]
+  if (!cue) return
+  const t0 = ctx.currentTime
+  for (let i = 0; i < cue.notes.length; i++) {
+    const t = t0 + i * cue.step
+    const g = ctx.createGain()
+    g.gain.setValueAtTime(0.18, t)
+    g.gain.exponentialRampToValueAtTime(0.001, t + cue.step * 1.6)
+    g.connect(ctx.destination)
+    const osc = ctx.createOscillator()
+    osc.type = cue.type
+    osc.frequency.setValueAtTime(cue.notes[i], t)
+    osc.connect(g)
+    osc.start(t)
+    osc.stop(t + cue.step * 1.7)
   }
   audio.played++
 }

@@ -72,6 +72,8 @@ const SLEEP_TINT = 0x6a7380
  * @property {import('pixi.js').Renderer} [renderer]  when given, circles are sprites of a generated disc texture
  * @property {import('./camera.js').Camera} camera
  * @property {{ aabbs?: boolean, contacts?: boolean, velocities?: boolean, sleeping?: boolean }} [flags]  debug toggles
+ * @property {{ x: number, y: number, width: number, height: number }} [free]  the part of the canvas
+ *   the page's overlays leave free, CSS px (a scene's screen drawing lays its HUD out in it)
  */
 
 /**
@@ -160,8 +162,8 @@ export function createRenderBodies(view) {
       R.unobserve.push(observe(world, onAdd(Renderable), (e) => pending.push(e)))
       R.unobserve.push(observe(world, onRemove(Renderable), (e) => destroyObject(R, e)))
       for (const e of R.renderables.dense) pending.push(e)
-      R.drawApi = createDrawApi(R, overlay)
-      R.drawUnderApi = createDrawApi(R, under)
+      R.drawApi = createDrawApi(R, overlay, view)
+      R.drawUnderApi = createDrawApi(R, under, view)
       world.resources.render = R
     },
     teardown(world) {
@@ -783,9 +785,10 @@ function drawPart(world, e, g, G, color, ox, oy) {
  * (screen px): the overlay over the bodies, or the layer under them.
  * @param {any} R
  * @param {Graphics} ov
+ * @param {RenderView} view
  * @returns {import('../scene.js').DrawApi}
  */
-function createDrawApi(R, ov) {
+function createDrawApi(R, ov, view) {
   const cam = R.camera
   const stroke = { width: 1, color: 0xffffff, alpha: 1 }
   const fill = { color: 0xffffff, alpha: 1 }
@@ -832,7 +835,52 @@ function createDrawApi(R, ov) {
       if (t.text !== text) t.text = text
       if (t.style.fill !== color) t.style.fill = color
       t.visible = true
+      t.anchor.set(0, 0)
+      t.scale.set(1)
+      if (t.style.fontSize !== 13) t.style.fontSize = 13
+      if (t.style.fontWeight !== 'normal') t.style.fontWeight = 'normal'
       t.position.set(Math.round(sx(x)), Math.round(sy(y)))
     },
+    screenText(x, y, text, style = {}) {
+      const t = pooledText(R, text)
+      const size = style.size ?? 16
+      const color = style.color ?? 0xffffff
+      const weight = style.bold ? 'bold' : 'normal'
+      if (t.text !== text) t.text = text
+      if (t.style.fill !== color) t.style.fill = color
+      if (t.style.fontSize !== size) t.style.fontSize = size
+      if (t.style.fontWeight !== weight) t.style.fontWeight = weight
+      t.visible = true
+      t.anchor.set(style.align === 'center' ? 0.5 : style.align === 'right' ? 1 : 0, 0)
+      t.scale.set(1)
+      // a text wider than maxWidth is scaled down to fit (a phone's 390 px)
+      const max = style.maxWidth ?? Number.POSITIVE_INFINITY
+      if (t.width > max) t.scale.set(max / t.width)
+      t.position.set(Math.round(x), Math.round(y))
+    },
+    screenRect(x, y, width, height, color, alpha = 1) {
+      fill.color = color
+      fill.alpha = alpha
+      ov.rect(x, y, width, height).fill(fill)
+    },
+    get screen() {
+      return view.free ?? { x: 0, y: 0, width: cam.width, height: cam.height }
+    },
   }
+}
+
+/**
+ * The next pooled Text of this frame (made once, reused frame to frame, hidden when unused).
+ * @param {any} R @param {string} text
+ * @returns {Text}
+ */
+function pooledText(R, text) {
+  let t = R.texts[R.textsUsed]
+  if (!t) {
+    t = new Text({ text, style: { fontFamily: 'system-ui, sans-serif', fontSize: 13, fill: 0xffffff } })
+    R.texts.push(t)
+    R.labels.addChild(t)
+  }
+  R.textsUsed++
+  return t
 }
