@@ -102,6 +102,7 @@
  *   mechanisms: MechanismsBoard,
  *   ragdolls: { dolls: import('./ragdolls/ragdoll.js').Ragdoll[], overshoot: number, worst: number, time: number },
  *   soundCues: string[] | undefined,
+ *   platformerCamera: { falls: number, restarts: number } | undefined,
  *   endButton: { x: number, y: number, width: number, height: number } | undefined,
  * }} SceneResources
  */

@@ -305,20 +305,21 @@ export default defineScene({
     restarts: { label: 'restarts', integer: true, group: 'game' },
     grounded: { label: 'on the ground', group: 'player' },
   },
-  // the camera follows the player: 14 m × 8 m of the level at least, leading where it walks
+  // the camera follows the player: 14 m × 8 m of the level at least, leading where it walks (a
+  // fall or a restart puts the player back at the start: the camera cuts there)
   camera(world) {
-    const L = sceneResources(world).platformer
+    const R = sceneResources(world)
+    const L = R.platformer
     const { Position, Velocity } = world.components
     const p = L.player
-    return {
-      x: Position.x[p],
-      y: Position.y[p],
-      vx: Velocity.x[p],
-      vy: 0,
-      width: 14,
-      height: 8,
-      bounds: LEVEL,
-    }
+    const seen = R.platformerCamera ?? { falls: L.falls, restarts: L.restarts }
+    const snap = seen.falls !== L.falls || seen.restarts !== L.restarts
+    seen.falls = L.falls
+    seen.restarts = L.restarts
+    R.platformerCamera = seen
+    const x = Position.x[p],
+      y = Position.y[p]
+    return { x, y, vx: Velocity.x[p], vy: 0, width: 14, height: 8, bounds: LEVEL, snap }
   },
   // the HUD on the canvas: score, lives, coins; the win and game-over screens
   draw(world, d) {
