@@ -276,7 +276,7 @@ describe('slingshot HUD, camera and aim preview', () => {
       vy = G.rules.launchGain * G.pullY
     // the dots drawn are points of the closed-form arc
     const p = { x: 0, y: 0 }
-    flightPoint(vx, vy, 0, 9.81, 1 / 15, p)
+    flightPoint(vx, vy, 0, 9.81, 1 / 30, p)
     expect(dots[0][0]).toBeCloseTo(p.x, 9)
     expect(dots[0][1]).toBeCloseTo(p.y, 9)
     // release and fly: the release step puts the ball at the sling and moves it one step

@@ -16,10 +16,10 @@ const TOWER_VIEW = { minX: 5.6, minY: -3.8, maxX: 11.4, maxY: 0.4 }
 /** the flight camera never shows beyond this */
 const FLIGHT_BOUNDS = { minX: -14, minY: -16, maxX: 16, maxY: 1.5 }
 /** s of simulated time a tall screen shows the tower at the start and after each turn */
-const TOWER_LINGER = 1.5
+const TOWER_LINGER = 1.2
 /** preview dots: every DOT_DT s of flight, up to DOTS of them */
-const DOT_DT = 1 / 15
-const DOTS = 30
+const DOT_DT = 1 / 30
+const DOTS = 45
 
 /** @typedef {import('./level.js').GameState} GameState */
 

@@ -7,13 +7,18 @@
  */
 import { createFollowCamera, freeRect, updateFollowCamera } from '../render/follow-camera.js'
 
+/** s between two reads of the overlays' insets (the HUD grows as its rows fill in) */
+const INSETS_EVERY = 0.5
+
 /**
  * @param {import('../render/render-bodies.js').RenderView} view
+ * @param {() => import('../render/camera.js').Insets} readInsets  the canvas px the overlays cover now
  */
-export function createGameCamera(view) {
+export function createGameCamera(view, readInsets) {
   const follow = createFollowCamera({ deadZoneX: 1.2, deadZoneY: 0.8, lookAhead: 0.35, maxLookAhead: 2.5 })
   /** @type {import('../render/camera.js').Insets} */
   let insets = {}
+  let sinceInsets = 0
   return {
     /**
      * The overlays' insets changed (a fit, a resize): the free canvas is the rest.
@@ -31,8 +36,12 @@ export function createGameCamera(view) {
       const hook = world.scene?.camera
       if (!hook) return
       const cam = view.camera
-      if (!view.free || view.free.width > cam.width || view.free.height > cam.height)
+      sinceInsets += dt
+      if (sinceInsets >= INSETS_EVERY || !view.free) {
+        sinceInsets = 0
+        insets = readInsets()
         view.free = freeRect(cam.width, cam.height, insets)
+      }
       const shot = hook(world, { width: view.free.width, height: view.free.height })
       if (shot) updateFollowCamera(follow, cam, shot, Math.min(dt, 0.1), insets)
     },

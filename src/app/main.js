@@ -109,7 +109,7 @@ const flags = { aabbs: false, contacts: false, velocities: false, sleeping: fals
 const view = { stage: app.stage, renderer: app.renderer, camera, flags }
 const audio = createAudioState()
 /** a game scene's own camera (its `camera` hook: follow the player, frame the tower) */
-const gameCamera = createGameCamera(view)
+const gameCamera = createGameCamera(view, () => insets())
 const extraSystems = [
   createRenderGrid(view),
   createRenderBodies(view),
