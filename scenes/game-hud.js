@@ -33,7 +33,8 @@ export function playAgainPressed(world) {
 }
 
 /**
- * The status bar: one line ("Score 3 · Lives 2 · Coins 3/6"), centred at the top.
+ * The status bar: one line ("Score 3   Lives 2   Coins 3/6") at the top right of the free
+ * canvas (the gallery's own HUD sits at the top left).
  * @param {DrawApi} d @param {string} text
  */
 export function drawStatusBar(d, text) {
@@ -41,9 +42,9 @@ export function drawStatusBar(d, text) {
   const a = d.screen
   const size = Math.max(14, Math.min(20, a.width / 22))
   const w = Math.min(a.width - 16, 30 + text.length * size * 0.62)
-  const cx = a.x + a.width / 2
-  d.screenRect(cx - w / 2, a.y + 8, w, size + 14, 0x14171c, 0.78)
-  d.screenText(cx, a.y + 15, text, { size, bold: true, align: 'center', maxWidth: w - 16 })
+  const right = a.x + a.width - 8
+  d.screenRect(right - w, a.y + 8, w, size + 14, 0x14171c, 0.78)
+  d.screenText(right - w / 2, a.y + 15, text, { size, bold: true, align: 'center', maxWidth: w - 16 })
 }
 
 /**

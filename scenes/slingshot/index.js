@@ -9,6 +9,8 @@ import { sceneResources } from '../resources.js'
 
 /** the whole level: sling (with room for a full pull behind it) to the tower, m */
 const WHOLE = { minX: -12.5, minY: -6, maxX: 12, maxY: 1 }
+/** px/m below which the whole level is too small to play in (a phone): the camera then moves */
+const WHOLE_MIN_SCALE = 20
 /** on a tall screen: the sling and the pull around it while aiming */
 const SLING_VIEW = { minX: SLING.x - 3.6, minY: -6, maxX: SLING.x + 4.6, maxY: 0.8 }
 /** the tower and its targets, close up */
@@ -127,12 +129,17 @@ const scene = defineScene({
       drawEndScreen(world, d, 'LEVEL CLEARED', `score ${G.score} · ${G.shots} shots to spare`, 0xc5e1a5)
     else if (G.phase === 'over') drawEndScreen(world, d, 'OUT OF SHOTS', `score ${G.score}`, 0xff8a80)
   },
-  // the camera: on a wide screen the whole level; on a tall one the tower first, the sling
-  // while aiming, the ball in flight, and the tower again after each turn
+  // the camera: on a large screen the whole level; on a small one (a phone) the tower first, the
+  // sling while aiming, the ball in flight, and the tower again after each turn
   camera(world, screen) {
     /** @type {GameState} */
     const G = sceneResources(world).slingshot
-    if (screen.width >= screen.height) return { frame: WHOLE }
+    // room for the whole level at 20 px/m or more (a desktop window): show it all the time
+    const whole = Math.min(
+      screen.width / (WHOLE.maxX - WHOLE.minX),
+      screen.height / (WHOLE.maxY - WHOLE.minY),
+    )
+    if (whole * 0.92 >= WHOLE_MIN_SCALE) return { frame: WHOLE }
     const e = G.projectile
     if (G.phase === 'flying' && e !== 0) {
       const { Position, Velocity } = world.components
