@@ -5,6 +5,7 @@
 import { describe, expect, it } from 'vitest'
 import { loadScene, setVelocity, step, stepN, teleport } from '../src/index.js'
 import { createCamera } from '../src/render/camera.js'
+import { createAudioState, createPlayContactSounds } from '../src/render/play-contact-sounds.js'
 import { createFollowCamera, updateFollowCamera } from '../src/render/follow-camera.js'
 import platformer from '../scenes/platformer/index.js'
 import slingshot from '../scenes/slingshot/index.js'
@@ -347,5 +348,71 @@ describe('slingshot HUD, camera and aim preview', () => {
     const ballX = cam.x + cam.scale * (SLING.x - 2)
     expect(ballX).toBeGreaterThan(40)
     expect(ballX).toBeLessThan(390 - 40)
+  })
+})
+
+describe('game sounds', () => {
+  /** A stand-in AudioContext that counts the oscillators started. */
+  function fakeAudio() {
+    const node = () => ({
+      connect() {},
+      start() {},
+      stop() {},
+      gain: { value: 0, setValueAtTime() {}, exponentialRampToValueAtTime() {} },
+      frequency: { value: 0, setValueAtTime() {}, exponentialRampToValueAtTime() {} },
+      type: '',
+    })
+    let oscillators = 0
+    const ctx = {
+      currentTime: 0,
+      destination: {},
+      createGain: node,
+      createBiquadFilter: node,
+      createBufferSource: node,
+      createOscillator: () => {
+        oscillators++
+        return node()
+      },
+    }
+    const audio = createAudioState()
+    audio.muted = false
+    audio.ctx = /** @type {any} */ (ctx)
+    return { audio, count: () => oscillators }
+  }
+
+  it('a coin and the goal cue sounds, which the gallery audio plays when unmuted and drops when muted', () => {
+    const on = fakeAudio()
+    const w = loadScene(platformer, { extraSystems: [createPlayContactSounds(on.audio)] })
+    const L = sceneResources(w).platformer
+    const heard = []
+    for (let i = 0; i < 60; i++) {
+      const before = on.audio.played
+      hold(w, ['ArrowRight'], 1)
+      if (on.audio.played > before) heard.push(i)
+    }
+    expect(L.score).toBe(1)
+    expect(heard.length).toBeGreaterThan(0) // the coin's chime
+    expect(on.count()).toBeGreaterThan(0)
+    expect(sceneResources(w).soundCues).toEqual([]) // played and emptied
+    teleport(w, L.player, { x: 29, y: -0.75 })
+    const before = on.audio.played
+    hold(w, ['ArrowRight'], 90)
+    expect(L.won).toBe(true)
+    expect(on.audio.played).toBeGreaterThan(before) // the win
+    // muted (the default): nothing plays, and the cues do not pile up
+    const off = fakeAudio()
+    off.audio.muted = true
+    const m = loadScene(platformer, { extraSystems: [createPlayContactSounds(off.audio)] })
+    hold(m, ['ArrowRight'], 60)
+    expect(sceneResources(m).platformer.score).toBe(1)
+    expect(off.count()).toBe(0)
+    expect(sceneResources(m).soundCues).toEqual([])
+  })
+
+  it('headless (no audio system) the scenes keep at most one step of cues', () => {
+    const w = loadScene(platformer)
+    hold(w, ['ArrowRight'], 60)
+    expect(sceneResources(w).platformer.score).toBe(1)
+    expect((sceneResources(w).soundCues ?? []).length).toBeLessThanOrEqual(1)
   })
 })
