@@ -103,6 +103,7 @@
  *   ragdolls: { dolls: import('./ragdolls/ragdoll.js').Ragdoll[], overshoot: number, worst: number, time: number },
  *   soundCues: string[] | undefined,
  *   platformerCamera: { falls: number, restarts: number } | undefined,
+ *   slingshotCamera: { whole: boolean } | undefined,
  *   endButton: { x: number, y: number, width: number, height: number } | undefined,
  * }} SceneResources
  */

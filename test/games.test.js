@@ -322,7 +322,7 @@ describe('slingshot HUD, camera and aim preview', () => {
     expect(G.phase).toBe('flying')
   })
 
-  it('on a phone: the tower is framed large, and a full pull stays well inside the screen', () => {
+  it('on a phone: the whole level first, the sling while aiming (a full pull well inside), the ball in flight, then the tower large', () => {
     const w = loadScene(slingshot)
     const G = sceneResources(w).slingshot
     const free = { width: 390, height: 540 }
@@ -337,17 +337,37 @@ describe('slingshot HUD, camera and aim preview', () => {
         1 / 60,
         inset,
       )
-    // at the start it shows the tower: 2.9 m of crates and targets, at least 150 px tall
+    const sx = (/** @type {number} */ x) => cam.x + cam.scale * x
+    // at the start the whole level, sling to tower (the scene's declared view)
     frame()
-    expect(cam.scale * 2.9).toBeGreaterThan(150)
-    // while aiming, the sling: a full pull 2 m straight back keeps the ball (and the finger on it) 40 px in
-    stepN(w, 120)
+    expect(sx(SLING.x - 2)).toBeGreaterThanOrEqual(0)
+    expect(sx(10.6)).toBeLessThanOrEqual(390)
+    // while aiming, the sling: a full pull 2 m straight back keeps the ball (and the finger) 40 px in
+    stepN(w, 200)
+    frame()
     shoot(w, 2, 0, false)
     expect(G.phase).toBe('aiming')
     for (let i = 0; i < 120; i++) frame()
-    const ballX = cam.x + cam.scale * (SLING.x - 2)
-    expect(ballX).toBeGreaterThan(40)
-    expect(ballX).toBeLessThan(390 - 40)
+    expect(sx(SLING.x - 2)).toBeGreaterThan(40)
+    expect(sx(SLING.x - 2)).toBeLessThan(390 - 40)
+    // the flight: the camera keeps the ball on screen
+    w.input.pointerDown = false
+    const e = G.projectile
+    for (let i = 0; i < 90 && G.phase === 'flying'; i++) {
+      step(w)
+      frame()
+      if (i > 20) {
+        expect(sx(w.components.Position.x[e])).toBeGreaterThan(0)
+        expect(sx(w.components.Position.x[e])).toBeLessThan(390)
+      }
+    }
+    // the turn over, the tower: its 2.9 m of crates and targets at least 150 px tall (56 before)
+    for (let i = 0; i < 900 && G.turnEnd === 0; i++) step(w)
+    expect(G.turnEnd).toBeGreaterThan(0)
+    for (let i = 0; i < 60; i++) frame()
+    expect(cam.scale * 2.9).toBeGreaterThan(150)
+    expect(sx(8)).toBeGreaterThan(0)
+    expect(sx(8)).toBeLessThan(390)
   })
 })
 

@@ -265,7 +265,9 @@ export default defineScene({
     walkSpeed: { value: 6, min: 2, max: 12, label: 'walk speed (m/s)' },
     jumpHeight: { value: 2.6, min: 1.5, max: 4, label: 'jump height (m)' },
   },
-  view: { minX: -5.5, minY: -6, maxX: 35.5, maxY: 2 },
+  // the level's start: what the following camera shows first (14 m × 8 m from the left wall;
+  // fit-view and the thumbnail frame it too)
+  view: { minX: -5, minY: -6, maxX: 9, maxY: 2 },
   bounds: { minX: -6, minY: -40, maxX: 36, maxY: FALL_Y + 20 },
   setup(world) {
     defineActions(world, {

@@ -82,7 +82,7 @@ export function playAgain(world, G) {
   G.targets = []
   G.targetsLeft = 0
   G.pullX = G.pullY = 0
-  G.turnEnd = world.time
+  G.turnEnd = 0 // the level's start again
   buildLevel(world, G)
   loadProjectile(world, G)
 }

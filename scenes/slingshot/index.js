@@ -17,7 +17,9 @@ const SLING_VIEW = { minX: SLING.x - 3.6, minY: -6, maxX: SLING.x + 4.6, maxY: 0
 const TOWER_VIEW = { minX: 5.6, minY: -3.8, maxX: 11.4, maxY: 0.4 }
 /** the flight camera never shows beyond this */
 const FLIGHT_BOUNDS = { minX: -14, minY: -16, maxX: 16, maxY: 1.5 }
-/** s of simulated time a tall screen shows the tower at the start and after each turn */
+/** s of simulated time a small screen shows the whole level at the start (the declared view) */
+const INTRO = 3
+/** s it shows the tower after each turn */
 const TOWER_LINGER = 1.2
 /** preview dots: every DOT_DT s of flight, up to DOTS of them */
 const DOT_DT = 1 / 30
@@ -129,8 +131,8 @@ const scene = defineScene({
       drawEndScreen(world, d, 'LEVEL CLEARED', `score ${G.score} · ${G.shots} shots to spare`, 0xc5e1a5)
     else if (G.phase === 'over') drawEndScreen(world, d, 'OUT OF SHOTS', `score ${G.score}`, 0xff8a80)
   },
-  // the camera: on a large screen the whole level; on a small one (a phone) the tower first, the
-  // sling while aiming, the ball in flight, and the tower again after each turn
+  // the camera: on a large screen the whole level; on a small one (a phone) the whole level
+  // first, then the sling while aiming, the ball in flight, and the tower after each turn
   camera(world, screen) {
     /** @type {GameState} */
     const G = sceneResources(world).slingshot
@@ -154,7 +156,16 @@ const scene = defineScene({
       }
     }
     if (G.phase === 'won' || G.phase === 'over') return { frame: TOWER_VIEW }
-    if (G.phase === 'ready' && world.time - G.turnEnd < TOWER_LINGER) return { frame: TOWER_VIEW }
+    // (an aim that began on the whole level keeps it: a camera moving under a held finger would
+    // move the pull)
+    const R = sceneResources(world)
+    const C = R.slingshotCamera ?? { whole: false }
+    R.slingshotCamera = C
+    if (G.phase === 'ready' && G.turnEnd === 0 && world.time < INTRO) C.whole = true
+    else if (G.phase !== 'aiming') C.whole = false
+    if (C.whole) return { frame: WHOLE }
+    if (G.phase === 'ready' && G.turnEnd > 0 && world.time - G.turnEnd < TOWER_LINGER)
+      return { frame: TOWER_VIEW }
     return { frame: SLING_VIEW }
   },
 })

@@ -1,7 +1,7 @@
 /**
  * The two games played at phone size in the gallery: the HUD is drawn on the canvas (the
  * scene's text objects, inside the canvas), the platformer's camera follows the player (at least
- * 30 px tall), the slingshot frames the tower large and the sling while aiming, with the aim
+ * 30 px tall), the slingshot frames the sling while aiming and the tower large, with the aim
  * preview drawn on the predicted arc; win or lose, then Play again by a tap on the button and by
  * Enter. Saves games-platformer-phone-play.png and games-slingshot-phone-aim.png.
  */
@@ -163,18 +163,15 @@ describe('games at phone size', () => {
     }
   })
 
-  it('slingshot: the tower large, the sling while aiming with the predicted arc, a full pull inside; cleared → Play again', async () => {
+  it('slingshot: the sling while aiming with the predicted arc, a full pull inside; cleared: the tower large, Play again', async () => {
     if (!phone) throw new Error('the platformer test opens the phone page')
     const { page, errors } = phone
     try {
       await navigate(page, 'slingshot')
-      const scale = () => page.evaluate(() => /** @type {any} */ (window).__bitphys.camera.scale)
       await waitFrames(page, 3)
-      // first the tower: its 2.9 m of crates and targets (56 px tall before)
-      expect((await scale()) * 2.9, 'tower px').toBeGreaterThan(150)
       expectInside(await canvasTexts(page), 'Score 0   Shots 3   Targets 2', PHONE.width)
-      // then the sling: pull fully back and hold
-      await until(page, 'w.time > 2')
+      // the whole level first (3 s), then the sling: pull fully back and hold
+      await until(page, 'w.time > 3.5')
       const at = (/** @type {number} */ x, /** @type {number} */ y) =>
         page.evaluate(
           ([wx, wy]) => {
@@ -225,7 +222,10 @@ describe('games at phone size', () => {
         G.targetsLeft = 0
       })
       await until(page, "R.slingshot.phase === 'won'")
-      await waitFrames(page, 3)
+      // the end screen frames the tower: its 2.9 m of crates and targets (56 px tall before)
+      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.camera.scale * 2.9 > 150, null, {
+        timeout: 10000,
+      })
       const won = await canvasTexts(page)
       expectInside(won, 'LEVEL CLEARED', PHONE.width)
       expectInside(won, 'Play again', PHONE.width)
