@@ -60,7 +60,7 @@ import { attachPipelineAs, checkState } from './pipeline.js'
  *   the settings it is given, so a test can still step past the limit)
  * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [draw]  extra scene drawing each frame over the bodies (browser only; in metres)
  * @property {(world: import('./world.js').PhysicsWorld, draw: DrawApi) => void} [drawUnder]  scene drawing under the bodies (a board, a frame)
- * @property {(world: import('./world.js').PhysicsWorld, screen: { width: number, height: number }) => import('./render/follow-camera.js').CameraShot | null} [camera]
+ * @property {(world: import('./world.js').PhysicsWorld, screen: { width: number, height: number }) => CameraShot | null} [camera]
  *   a game camera (browser only): what to show this frame, a body to follow or a region to frame
  *   (bitphys/render updateFollowCamera eases the gallery camera to it; `screen` is the canvas the
  *   overlays leave free, CSS px); null leaves the camera to the user. Called once a frame.
@@ -122,6 +122,21 @@ import { attachPipelineAs, checkState } from './pipeline.js'
  *   a filled rectangle in canvas CSS px
  * @property {{ x: number, y: number, width: number, height: number }} [screen]  the part of the
  *   canvas the page's overlays (panel, HUD, toolbar) leave free, CSS px (with screenText)
+ */
+
+/**
+ * What a game asks its camera to show this frame (bitphys/render updateFollowCamera): a point to
+ * follow, or a region to frame.
+ * @typedef {object} CameraShot
+ * @property {number} [x]       the point to follow, m (with y)
+ * @property {number} [y]
+ * @property {number} [vx]      its velocity, m/s, for the look-ahead (default 0)
+ * @property {number} [vy]
+ * @property {number} [width]   metres of the world shown around it at least, across (default 16)
+ * @property {number} [height]  and down (default 10): the scale fits width × height into the canvas
+ * @property {Region} [frame]   instead of following: show this region whole (with a 4 % margin)
+ * @property {Region} [bounds]  the view never shows beyond this region (the level), m
+ * @property {boolean} [snap]   jump to the shot now instead of easing
  */
 
 /**

@@ -60,7 +60,7 @@ const NOT_PURE = {
   maze: 'tiltJoystick, tiltGravity, mazeRules',
   platformer:
     'updateActions, platformerInput, movePlatform, controlCharacters, oneWayPlatform, platformerRules',
-  slingshot: 'aimSling, scoreHits',
+  slingshot: 'updateActions, aimSling, scoreHits',
   car: 'updateActions, driveCar',
   mechanisms: 'updateActions, feedCrates, watchBridge',
   ragdolls: 'trackLimits',

@@ -28,19 +28,7 @@
  * @typedef {import('./camera.js').Insets} Insets
  */
 
-/**
- * What a game asks its camera to show this frame: a point to follow, or a region to frame.
- * @typedef {object} CameraShot
- * @property {number} [x]       the point to follow, m (with y)
- * @property {number} [y]
- * @property {number} [vx]      its velocity, m/s, for the look-ahead (default 0)
- * @property {number} [vy]
- * @property {number} [width]   metres of the world shown around it at least, across (default 16)
- * @property {number} [height]  and down (default 10): the scale fits width × height into the canvas
- * @property {Bounds} [frame]   instead of following: show this region whole (with a 4 % margin)
- * @property {Bounds} [bounds]  the view never shows beyond this region (the level), m
- * @property {boolean} [snap]   jump to the shot now instead of easing
- */
+/** @typedef {import('../scene.js').CameraShot} CameraShot  what a game asks its camera to show this frame */
 
 /**
  * @typedef {object} FollowOptions
