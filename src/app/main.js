@@ -29,6 +29,7 @@ import { createRenderGrid } from '../render/render-grid.js'
 import { createRenderDebug } from '../render/render-debug.js'
 import { createAudioState, createPlayContactSounds, setMuted } from '../render/play-contact-sounds.js'
 import { createCamera, fitCamera, resizeCamera, toScreenX, toScreenY } from '../render/camera.js'
+import { createGameCamera } from './game-camera.js'
 import { createHud } from './hud.js'
 import { attachInput, isTyping } from './input.js'
 import { createPanel } from './panel.js'
@@ -100,6 +101,8 @@ const camera = createCamera(host.clientWidth, host.clientHeight)
 const flags = { aabbs: false, contacts: false, velocities: false, sleeping: false }
 const view = { stage: app.stage, renderer: app.renderer, camera, flags }
 const audio = createAudioState()
+/** a game scene's own camera (its `camera` hook: follow the player, frame the tower) */
+const gameCamera = createGameCamera(view, () => insets())
 const extraSystems = [
   createRenderGrid(view),
   createRenderBodies(view),
@@ -200,7 +203,9 @@ function fitView() {
     return
   }
   const region = T.scene ? sceneView(T.scene, T.world?.params ?? undefined) : undefined
-  fitCamera(camera, region, host.clientWidth, host.clientHeight, 0.03, insets())
+  const ins = insets()
+  fitCamera(camera, region, host.clientWidth, host.clientHeight, 0.03, ins)
+  gameCamera.setInsets(ins)
 }
 
 /**
@@ -621,6 +626,7 @@ app.ticker.add((ticker) => {
   updateLegend()
   if (!world || !loop) return
   guarded(() => loop.advance(ticker.deltaMS / 1000))
+  if (!editor.state.active) gameCamera.frame(world, ticker.deltaMS / 1000)
   // paused: show the current state exactly (alpha 1), so a single step is visible at once
   renderFrame(world, loop.paused ? 1 : loop.alpha)
   editor.frame()
