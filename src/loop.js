@@ -287,17 +287,31 @@ function guardFinite(world) {
 /**
  * Browser driver: turns variable frame times into whole fixed steps.
  * Accumulator with a clamp on the frame delta (no spiral of death after a stall or a hidden
- * tab), time scale, pause and single step; `alpha` ∈ [0, 1) tells the renderer how far the
- * wall clock is between the previous and the current step.
+ * tab), a budget of wall time spent stepping per frame, time scale, pause and single step;
+ * `alpha` ∈ [0, 1) tells the renderer how far the wall clock is between the previous and the
+ * current step.
+ *
+ * The budget keeps the page responsive when the physics costs more than a frame: once `budgetMs`
+ * of stepping has passed in one advance(), no further step starts and the accumulated time left
+ * over is dropped (at least one step runs whenever one is due, so the simulation always moves).
+ * The simulation then runs slower than real time; `lastDropped` and `dropped` say by how much.
+ * A capped frame only drops wall time: every step is the same fixed dt, so the same number of
+ * steps gives the same state whatever the frame times were.
  * @param {import('./world.js').PhysicsWorld} world
- * @param {{ maxFrame?: number, maxStepsPerFrame?: number }} [options] maxFrame in s (default 0.25)
+ * @param {{ maxFrame?: number, maxStepsPerFrame?: number, budgetMs?: number, now?: () => number }} [options]
+ *   maxFrame in s (default 0.25); budgetMs: wall ms of stepping per frame (default 12); now: the
+ *   clock in ms (default performance.now; tests inject their own)
  */
 export function createLoop(world, options = {}) {
   const where = 'createLoop'
   checkWorld(where, world)
-  checkOptions(where, options, ['maxFrame', 'maxStepsPerFrame'])
+  checkOptions(where, options, ['maxFrame', 'maxStepsPerFrame', 'budgetMs', 'now'])
   const maxFrame = positive(where, 'maxFrame', options.maxFrame ?? 0.25, 60)
   const maxSteps = integer(where, 'maxStepsPerFrame', options.maxStepsPerFrame ?? 64, 1, 1 << 16)
+  const budgetMs = positive(where, 'budgetMs', options.budgetMs ?? 12, 60000)
+  if (options.now !== undefined && typeof options.now !== 'function')
+    throw new TypeError(`${where}: options.now must be a function returning ms, got ${typeof options.now}`)
+  const now = options.now ?? (() => performance.now())
   const loop = {
     world,
     paused: false,
@@ -308,27 +322,41 @@ export function createLoop(world, options = {}) {
     lastStepMs: 0,
     /** steps taken during the last advance() */
     lastSteps: 0,
+    /** simulated s the last advance() dropped (frame clamp, step cap or budget): 0 in real time */
+    lastDropped: 0,
+    /** simulated s dropped since the loop was made */
+    dropped: 0,
     /**
      * @param {number} frameSeconds wall time since the previous frame
      * @returns {number} steps taken
      */
     advance(frameSeconds) {
       if (!(frameSeconds >= 0)) frameSeconds = 0
+      loop.lastDropped = 0
       if (loop.paused) {
         loop.lastSteps = 0
         return 0
       }
-      loop.accumulator += Math.min(frameSeconds, maxFrame) * loop.timeScale
+      const scale = loop.timeScale
+      if (frameSeconds > maxFrame) loop.lastDropped = (frameSeconds - maxFrame) * scale
+      loop.accumulator += Math.min(frameSeconds, maxFrame) * scale
       const dt = loop.world.settings.dt
       let steps = 0
-      const t0 = performance.now()
-      while (loop.accumulator >= dt && steps < maxSteps) {
+      const t0 = now()
+      let t = t0
+      while (loop.accumulator >= dt && steps < maxSteps && (steps === 0 || t - t0 < budgetMs)) {
         step(loop.world)
         loop.accumulator -= dt
         steps++
+        t = now()
       }
-      if (steps === maxSteps) loop.accumulator = 0
-      loop.lastStepMs = performance.now() - t0
+      // capped (steps or budget) with whole steps still due: drop them, never run them later
+      if (loop.accumulator >= dt || steps === maxSteps) {
+        loop.lastDropped += loop.accumulator
+        loop.accumulator = 0
+      }
+      loop.dropped += loop.lastDropped
+      loop.lastStepMs = t - t0
       loop.lastSteps = steps
       loop.alpha = loop.accumulator / dt
       return steps

@@ -24,6 +24,31 @@ export function formatMetric(v) {
 }
 
 /**
+ * Format a parameter's value for the panel: the decimals its step implies, and more for a value
+ * below 1 so that it keeps 3 significant digits (0.001 with a step of 0.01 reads '0.001', not
+ * '0.00'); integers (step ≥ 1) without decimals.
+ * @param {number} v @param {number} [step]
+ * @returns {string}
+ */
+export function formatParam(v, step) {
+  if (!Number.isFinite(v)) return formatMetric(v)
+  const stepDecimals = step && step > 0 ? Math.max(0, -Math.floor(Math.log10(step) + 1e-9)) : 2
+  const a = Math.abs(v)
+  const sigDecimals = a > 0 && a < 1 ? 2 - Math.floor(Math.log10(a)) : 0
+  const d = Math.min(Math.max(stepDecimals, sigDecimals), 12)
+  let text = v.toFixed(d)
+  // the extra decimals only where they carry digits: trailing zeros beyond the step's go
+  if (d > stepDecimals && text.includes('.')) {
+    const keep = text.indexOf('.') + stepDecimals
+    let end = text.length
+    while (end - 1 > keep && text[end - 1] === '0') end--
+    if (end - 1 === keep && stepDecimals === 0) end--
+    text = text.slice(0, end)
+  }
+  return text
+}
+
+/**
  * Metric lines, names padded to a column.
  * @param {Record<string, number | string | boolean>} metrics
  * @returns {string}
@@ -92,6 +117,16 @@ export function metricRows(metrics, specs = {}) {
 }
 
 /**
+ * How fast the simulation runs against the wall clock, for the HUD ('× 0.31 real time').
+ * @param {number} ratio simulated seconds per wall second
+ * @returns {string}
+ */
+export function realTimeText(ratio) {
+  const r = ratio >= 0.1 ? ratio.toFixed(2) : ratio.toPrecision(2)
+  return `× ${r} real time`
+}
+
+/**
  * @param {HTMLElement} el        statistics over the canvas
  * @param {HTMLElement} metricsEl the scene's metrics (sidebar)
  */
@@ -110,7 +145,22 @@ export function createHud(el, metricsEl) {
     frames: 0,
     steps: 0,
     stepMs: 0,
+    /** simulated s the loop dropped during the interval (over its frame budget) */
+    dropped: 0,
     last: 0,
+    /**
+     * Refresh the text now (a scene just started), restarting the interval.
+     * @param {number} now @param {import('../world.js').PhysicsWorld} world @param {any} loop
+     * @param {string} [status]
+     */
+    refresh(now, world, loop, status = '') {
+      hud.last = 0
+      hud.frames = 0
+      hud.steps = 0
+      hud.stepMs = 0
+      hud.dropped = 0
+      return hud.frame(now, world, loop, status)
+    },
     /**
      * Count one rendered frame; refresh the text when the interval has passed.
      * @param {number} now performance.now()
@@ -124,6 +174,7 @@ export function createHud(el, metricsEl) {
       hud.frames++
       hud.steps += loop.lastSteps
       hud.stepMs += loop.lastSteps > 0 ? loop.lastStepMs : 0
+      hud.dropped += loop.lastDropped ?? 0
       // the first frame refreshes at once (no empty HUD for a quarter second), then every interval
       const first = hud.last === 0
       if (first) hud.last = now - HUD_INTERVAL
@@ -140,6 +191,9 @@ export function createHud(el, metricsEl) {
         `contacts   ${world.contacts?.count ?? 0}`,
         `t          ${world.time.toFixed(2)} s${loop.paused ? '  (paused)' : ''}`,
       ]
+      // over its frame budget the loop drops time: say how much slower than real time it runs
+      if (!first && hud.dropped > 0 && !loop.paused)
+        lines.push(`speed      ${realTimeText((hud.steps * world.settings.dt * 1000) / (now - hud.last))}`)
       if (status) lines.push(status)
       el.textContent = lines.join('\n')
       const metrics = world.scene?.metrics?.(world)
@@ -147,6 +201,7 @@ export function createHud(el, metricsEl) {
       hud.frames = 0
       hud.steps = 0
       hud.stepMs = 0
+      hud.dropped = 0
       hud.last = now
       return metrics
     },

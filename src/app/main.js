@@ -36,6 +36,7 @@ import { createPlots } from './plots.js'
 import { hashForScene, resolveRoute, sceneIdFromHash } from './router.js'
 import { drawThumbnail } from './thumbnail.js'
 import { createTouchPad } from './touch-pad.js'
+import { collapseWhenNarrow, scaleBarOffset, watchOverlays } from './layout.js'
 import { createEditor, emptyDoc, restoreLevel } from './editor/editor.js'
 import { captureScene } from './editor/capture.js'
 
@@ -105,6 +106,7 @@ host.appendChild(app.canvas)
 
 const camera = createCamera(host.clientWidth, host.clientHeight)
 const flags = { aabbs: false, contacts: false, velocities: false, sleeping: false }
+/** @type {import('../render/render-bodies.js').RenderView} */
 const view = { stage: app.stage, renderer: app.renderer, camera, flags }
 const audio = createAudioState()
 const extraSystems = [
@@ -158,7 +160,7 @@ const T = {
 Object.assign(window, { __bitphys: T })
 
 const hud = createHud(hudEl, el('metrics'))
-/** @type {{ refresh: () => void, dispose: () => void } | null} */
+/** @type {ReturnType<typeof createPanel> | null} */
 let panel = null
 /** bumps on every navigation, so a slow import() cannot overwrite a newer one */
 let generation = 0
@@ -250,6 +252,8 @@ function start(scene) {
     T.scenePointer = takesPointer(world)
     T.error = null
     lastGood = { ...model.params }
+    // the HUD's lines now, not on the first frame: the fit reads the HUD's height (phone insets)
+    hud.refresh(performance.now(), world, loop)
     const notes = [...world.warnings]
     if (raised) notes.push(`substeps raised to ${world.settings.substeps} so that this scene stays stable`)
     notice(notes.join(' · '), 'info')
@@ -311,6 +315,7 @@ async function openScene(id) {
   }
   showSource(SCENES[i].file)
   touchPad.show(scene.touchControls)
+  placeScaleBar()
   model.params = {}
   for (const [k, p] of Object.entries(scene.params ?? {})) model.params[k] = p.value
   model.sim.substeps = scene.settings?.substeps ?? 4
@@ -473,6 +478,8 @@ const actions = {
     for (const k of Object.keys(model.params)) model.params[k] = cleanParam(model.params[k], specs[k])
     panel?.refresh()
     start(T.scene)
+    // a parameter may change the scene's extent (rows, box size): frame it again, unless panned
+    if (!camera.userMoved) fitView()
   },
   mute() {
     setMuted(audio, model.sim.muted)
@@ -588,10 +595,23 @@ new ResizeObserver(() => {
   const w = host.clientWidth,
     h = host.clientHeight
   if (w === camera.width && h === camera.height) return
+  placeScaleBar()
   if (camera.userMoved) resizeCamera(camera, w, h)
   else fitView()
   T.plots?.resize()
 }).observe(host)
+
+// the overlays the fit leaves out (HUD lines, panel folders) change size: refit unless panned
+watchOverlays([hudEl, panelEl], () => {
+  if (!camera.userMoved && !editor.state.active && T.scene) fitView()
+})
+/** the scale bar clear of the toolbar and the touch buttons (src/app/layout.js) */
+function placeScaleBar() {
+  view.scaleBar = scaleBarOffset(host, [toolbarEl, el('touch-pad')])
+}
+watchOverlays([toolbarEl, el('touch-pad')], placeScaleBar)
+// a wide window shrunk to a phone's width: the open panel would cover half the canvas
+collapseWhenNarrow(narrow, () => panel?.setExpanded(false))
 
 // the touch toolbar: the same actions as Space, '.', R and F
 el('tb-pause').addEventListener('click', () => actions.togglePause())

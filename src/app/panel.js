@@ -6,6 +6,7 @@
  * operable from the keyboard.
  */
 import { Pane } from 'tweakpane'
+import { formatParam } from './hud.js'
 import { INTEGRATORS } from '../integrators/index.js'
 
 /**
@@ -32,7 +33,7 @@ import { INTEGRATORS } from '../integrators/index.js'
  * @param {PanelModel} model
  * @param {PanelActions} actions
  * @param {{ expanded?: boolean }} [options] expanded: false starts with only the title bar (phones)
- * @returns {{ refresh: () => void, dispose: () => void }}
+ * @returns {{ refresh: () => void, dispose: () => void, setExpanded: (on: boolean) => void }}
  */
 export function createPanel(container, scene, model, actions, options = {}) {
   // tweakpane's types come from a package it does not install (@tweakpane/core); use it untyped.
@@ -69,7 +70,15 @@ export function createPanel(container, scene, model, actions, options = {}) {
         for (const o of p.options) options[o] = o
         opts = { label, options }
       } else if (typeof p.value === 'number') {
-        opts = { label, min: p.min, max: p.max, step: p.step ?? (p.integer ? 1 : undefined) }
+        const step = p.step ?? (p.integer ? 1 : undefined)
+        // small values read (0.001 kg is not '0.00'): src/app/hud.js formatParam
+        opts = {
+          label,
+          min: p.min,
+          max: p.max,
+          step,
+          format: (/** @type {number} */ v) => formatParam(v, step),
+        }
       }
       pf.addBinding(model.params, name, opts).on(
         'change',
@@ -90,5 +99,9 @@ export function createPanel(container, scene, model, actions, options = {}) {
   return {
     refresh: () => pane.refresh(),
     dispose: () => pane.dispose(),
+    /** @param {boolean} on */
+    setExpanded: (on) => {
+      pane.expanded = on
+    },
   }
 }

@@ -47,6 +47,7 @@ import {
 } from '../../components/joint.js'
 import { SHAPE_CHAIN_SEGMENT } from '../../components/shape.js'
 import { defineSystem, Phase } from '../pipeline.js'
+import { destroyTree } from './destroy.js'
 import { warnOnce } from '../world.js'
 
 const KIND_NONE = 0
@@ -72,6 +73,8 @@ const SLEEP_TINT = 0x6a7380
  * @property {import('pixi.js').Renderer} [renderer]  when given, circles are sprites of a generated disc texture
  * @property {import('./camera.js').Camera} camera
  * @property {{ aabbs?: boolean, contacts?: boolean, velocities?: boolean, sleeping?: boolean }} [flags]  debug toggles
+ * @property {{ right: number, bottom: number }} [scaleBar]  where renderGrid draws its scale bar: px
+ *   from the canvas's lower right corner to the bar's right end and baseline (default: the corner)
  */
 
 /**
@@ -168,7 +171,7 @@ export function createRenderBodies(view) {
       const R = /** @type {any} */ (world.resources.render) // this module's own state (see destroyObject)
       if (!R) return
       for (const off of R.unobserve) off()
-      R.layer.destroy({ children: true })
+      destroyTree(R.layer)
       R.disc?.destroy(true)
       world.resources.render = undefined
     },

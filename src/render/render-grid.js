@@ -9,6 +9,7 @@
 import { Container, Graphics, Text } from 'pixi.js'
 import { defineSystem, Phase } from '../pipeline.js'
 import { lengthLabel, niceLength } from './camera.js'
+import { destroyTree } from './destroy.js'
 
 /** @typedef {{ layer: Container, grid: Graphics, bar: Graphics, label: Text, key: string }} GridState  world.resources.renderGrid */
 
@@ -44,13 +45,14 @@ export function createRenderGrid(view) {
     teardown(world) {
       const R = /** @type {GridState | undefined} */ (world.resources.renderGrid)
       if (!R) return
-      R.layer.destroy({ children: true })
+      destroyTree(R.layer)
       world.resources.renderGrid = undefined
     },
     run(world) {
       const R = /** @type {GridState} */ (world.resources.renderGrid) // made by setup
       const cam = view.camera
-      const key = `${cam.scale}|${cam.x}|${cam.y}|${cam.width}|${cam.height}`
+      const sb = view.scaleBar
+      const key = `${cam.scale}|${cam.x}|${cam.y}|${cam.width}|${cam.height}|${sb?.right}|${sb?.bottom}`
       if (key === R.key) return
       R.key = key
       const g = /** @type {Graphics} */ (R.grid)
@@ -80,10 +82,11 @@ export function createRenderGrid(view) {
       // scale bar, lower right
       const len = niceLength(SCALE_PX / cam.scale)
       const w = len * cam.scale
-      const x1 = cam.width - 16,
+      // the app may say where (view.scaleBar: clear of its toolbar and touch buttons); else on a
+      // narrow (phone) canvas the toolbar takes the bottom: the bar sits above it
+      const x1 = cam.width - (sb ? sb.right : 16),
         x0 = x1 - w,
-        // on a narrow (phone) canvas the toolbar takes the bottom: the bar sits above it
-        y = cam.width < 560 ? cam.height - 76 : cam.height - 14
+        y = sb ? cam.height - sb.bottom : cam.width < 560 ? cam.height - 76 : cam.height - 14
       const b = /** @type {Graphics} */ (R.bar)
       b.clear()
       b.moveTo(x0, y)
