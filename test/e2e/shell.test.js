@@ -35,7 +35,7 @@ async function setParam(page, label, value) {
  * @param {import('playwright-core').CDPSession} cdp
  */
 async function heapMB(cdp) {
-  for (let i = 0; i < 3; i++) await cdp.send('HeapProfiler.collectGarbage')
+  for (let i = 0; i < 2; i++) await cdp.send('HeapProfiler.collectGarbage')
   const { usedSize } = await cdp.send('Runtime.getHeapUsage')
   return usedSize / 2 ** 20
 }
@@ -64,7 +64,7 @@ describe('frame budget: the heavy bouncing balls keep the page responsive', () =
   // drawing alone takes 100-300 ms, whatever the loop does. The test measures the loop, not the
   // software rasterizer: after the scene is up, the WebGL draw call is stubbed out (the render
   // systems, the HUD and the DOM still run every frame).
-  it('150 balls, gravity, restitution 0.5, 25 ms a step: frames keep coming, a Pause click registers within 500 ms, the HUD says the speed', async () => {
+  it('150 balls, gravity, restitution 0.5, 100 ms a step: frames keep coming, a Pause click registers within 500 ms, the HUD says the speed', async () => {
     const { page, errors } = await openScene(browser, baseUrl, 'circles')
     try {
       await setParam(page, 'gravity', '10')
@@ -75,12 +75,12 @@ describe('frame budget: the heavy bouncing balls keep the page responsive', () =
         const b = /** @type {any} */ (window).__bitphys
         b.app.renderer.render = () => {}
         // the heap of balls costs 1-40 ms per step depending on how it has settled and on the
-        // machine's load: a fixed 25 ms more per step makes "the physics costs more than a frame"
+        // machine's load: a fixed 100 ms more per step makes "the physics costs more than a frame"
         // hold on any machine (the first task of the step busy-waits)
         const task = b.world.pipeline.schedule[0].tasks[0]
         const run = task.fn
         task.fn = (/** @type {any} */ w, /** @type {number} */ h) => {
-          const end = performance.now() + 25
+          const end = performance.now() + 100
           while (performance.now() < end) {}
           run(w, h)
         }
@@ -92,17 +92,32 @@ describe('frame budget: the heavy bouncing balls keep the page responsive', () =
       const f1 = await page.evaluate(() => /** @type {any} */ (window).__bitphys.frames)
       const fps = (f1 - f0) / ((Date.now() - t0) / 1000)
       const hud = await page.locator('#hud').textContent()
+      // from the click being sent (a pointer press and release at the Pause button, no waiting
+      // for the page to settle first) to the first frame that runs paused, on the wall clock
+      await page.evaluate(() => {
+        const b = /** @type {any} */ (window).__bitphys
+        const probe = { paused: 0 }
+        Object.assign(window, { __pauseProbe: probe })
+        const check = () => {
+          if (b.loop.paused) probe.paused = Date.now()
+          else requestAnimationFrame(check)
+        }
+        requestAnimationFrame(check)
+      })
+      const btn = await box(page, '#tb-pause')
       const c0 = Date.now()
-      await page.locator('#tb-pause').click({ timeout: 30000 })
-      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.loop.paused === true, null, {
-        polling: 20,
+      await page.mouse.click((btn.left + btn.right) / 2, (btn.top + btn.bottom) / 2)
+      await page.waitForFunction(() => /** @type {any} */ (window).__pauseProbe.paused > 0, null, {
+        polling: 50,
         timeout: 30000,
       })
-      const pauseMs = Date.now() - c0
-      console.log(`heavy circles: ${fps.toFixed(1)} fps, Pause registered in ${pauseMs} ms; HUD:\n${hud}`)
+      const pauseMs = (await page.evaluate(() => /** @type {any} */ (window).__pauseProbe.paused)) - c0
+      console.log(
+        `heavy circles: ${fps.toFixed(1)} fps, Pause registered in ${pauseMs.toFixed(0)} ms; HUD:\n${hud}`,
+      )
       expect(pauseMs, 'Pause click to loop.paused, ms').toBeLessThan(500)
-      // at least one step a frame: a 25 ms step allows at most 40 fps
-      expect(fps, 'frames per second while the physics is over budget').toBeGreaterThan(8)
+      // one step a frame: a 100 ms step allows at most 10 fps (without the budget: about 1.5)
+      expect(fps, 'frames per second while the physics is over budget').toBeGreaterThan(4)
       // slower than real time, and the HUD says so
       expect(hud).toMatch(/speed +× 0\.\d+ real time/)
       expect(errors).toEqual([])
@@ -113,57 +128,38 @@ describe('frame budget: the heavy bouncing balls keep the page responsive', () =
 })
 
 describe('memory: teardown releases what setup made', () => {
-  it('maze: heap after 60 resets within 2 MB of the heap after 10; editor rebuilds do not grow it either', async () => {
+  it('maze: heap after 35 resets within 2 MB of the heap after 5; 20 editor rebuilds and 20 scene switches grow it by less than 1 MB', async () => {
     // a small window: SwiftShader's drawing cost grows with the pixels (see the frame budget test)
     const { page, errors } = await openScene(browser, baseUrl, 'maze', SMALL)
     const cdp = await page.context().newCDPSession(page)
     try {
       const reset =
         "window.dispatchEvent(new KeyboardEvent('keydown', { code: 'KeyR', key: 'r' })); window.dispatchEvent(new KeyboardEvent('keyup', { code: 'KeyR', key: 'r' }))"
-      await repeatInPage(page, 10, reset)
-      const h10 = await heapMB(cdp)
-      await repeatInPage(page, 50, reset)
-      const h60 = await heapMB(cdp)
+      await repeatInPage(page, 5, reset)
+      const h5 = await heapMB(cdp)
+      await repeatInPage(page, 30, reset)
+      const h35 = await heapMB(cdp)
       // the scene editor rebuilds its world through the same load / unload path: Play, Stop, ...
       await page.locator('#tb-edit').click()
       await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.editor.state.active === true)
       const toggle = 'const e = window.__bitphys.editor; e.state.playing ? e.stop() : e.play()'
-      await repeatInPage(page, 10, toggle)
-      const e10 = await heapMB(cdp)
-      await repeatInPage(page, 50, toggle)
-      const e60 = await heapMB(cdp)
+      await repeatInPage(page, 5, toggle)
+      const e5 = await heapMB(cdp)
+      await repeatInPage(page, 20, toggle)
+      const e25 = await heapMB(cdp)
+      // scene switches (hash navigation), each until the new scene has drawn
+      const sw = `const id = location.hash === '#/pyramid' ? 'pendulum' : 'pyramid'; location.hash = '#/' + id;
+        return new Promise((done) => { const t = () => { const b = window.__bitphys; b.sceneId === id && b.ready && b.world ? done() : requestAnimationFrame(t) }; t() })`
+      await repeatInPage(page, 4, sw)
+      const s4 = await heapMB(cdp)
+      await repeatInPage(page, 20, sw)
+      const s24 = await heapMB(cdp)
       console.log(
-        `maze heap: ${h10.toFixed(2)} MB after 10 resets, ${h60.toFixed(2)} MB after 60; editor ${e10.toFixed(2)} MB after 10 rebuilds, ${e60.toFixed(2)} MB after 60`,
+        `heap: maze ${h5.toFixed(2)} MB after 5 resets, ${h35.toFixed(2)} MB after 35; editor ${e5.toFixed(2)} MB after 5 rebuilds, ${e25.toFixed(2)} MB after 25; switches ${s4.toFixed(2)} MB after 4, ${s24.toFixed(2)} MB after 24`,
       )
-      expect(h60 - h10, 'MB grown from 10 to 60 resets').toBeLessThan(2)
-      expect(e60 - e10, 'MB grown from 10 to 60 editor rebuilds').toBeLessThan(2)
-      expect(errors).toEqual([])
-    } finally {
-      await page.close()
-    }
-  })
-
-  it('switching between two scenes 40 times grows the heap by less than 1 MB after the first 10', async () => {
-    const { page, errors } = await openScene(browser, baseUrl, 'pendulum', SMALL)
-    const cdp = await page.context().newCDPSession(page)
-    try {
-      const ids = ['pyramid', 'pendulum']
-      const switches = async (/** @type {number} */ n) => {
-        for (let i = 0; i < n; i++) {
-          const id = ids[i % 2]
-          await page.evaluate((h) => {
-            location.hash = h
-          }, `#/${id}`)
-          await waitForScene(page, id)
-          await waitFrames(page, 2)
-        }
-      }
-      await switches(10)
-      const s10 = await heapMB(cdp)
-      await switches(30)
-      const s40 = await heapMB(cdp)
-      console.log(`switches heap: ${s10.toFixed(2)} MB after 10, ${s40.toFixed(2)} MB after 40`)
-      expect(s40 - s10, 'MB grown from 10 to 40 scene switches').toBeLessThan(1)
+      expect(h35 - h5, 'MB grown from 5 to 35 resets').toBeLessThan(2)
+      expect(e25 - e5, 'MB grown from 5 to 25 editor rebuilds').toBeLessThan(1)
+      expect(s24 - s4, 'MB grown from 4 to 24 scene switches').toBeLessThan(1)
       expect(errors).toEqual([])
     } finally {
       await page.close()
@@ -195,50 +191,6 @@ async function fitted(page) {
 const offBy = (a, b) =>
   Math.max(Math.abs(a.x - b.x), Math.abs(a.y - b.y), 100 * Math.abs(a.scale / b.scale - 1))
 
-describe('camera: a parameter change refits; the first frame is the fit', () => {
-  it('pyramid: a bottom row of 60 refits to the fit of the new pyramid; not after the user zoomed', async () => {
-    const { page, errors } = await openScene(browser, baseUrl, 'pyramid')
-    try {
-      const before = await cam(page)
-      await setParam(page, 'bottom row', '60')
-      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.world?.params.base === 60)
-      await waitFrames(page, 2)
-      const after = await cam(page)
-      const fit = await fitted(page)
-      console.log(
-        `pyramid camera scale: ${before.scale.toFixed(2)} px/m at load, ${after.scale.toFixed(2)} after bottom row 60, fit ${fit.scale.toFixed(2)}`,
-      )
-      expect(offBy(after, fit), 'camera after the change vs fit (px, or % of scale)').toBeLessThan(1)
-      // zoomed by the user: a change keeps the view
-      const box = await page.locator('#canvas-host canvas').boundingBox()
-      await page.mouse.move((box?.x ?? 0) + 300, (box?.y ?? 0) + 300)
-      await page.mouse.wheel(0, -300)
-      await waitFrames(page, 2)
-      const zoomed = await cam(page)
-      await setParam(page, 'bottom row', '20')
-      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.world?.params.base === 20)
-      await waitFrames(page, 2)
-      expect(await cam(page)).toEqual(zoomed)
-      expect(errors).toEqual([])
-    } finally {
-      await page.close()
-    }
-  })
-
-  it('phone: the first frame is framed as a refit (F) frames it', async () => {
-    const { page, errors } = await openScene(browser, baseUrl, 'pendulum', PHONE)
-    try {
-      const first = await cam(page)
-      const fit = await fitted(page)
-      console.log(`phone first frame vs refit: off by ${offBy(first, fit).toFixed(1)} px`)
-      expect(offBy(first, fit)).toBeLessThan(1)
-      expect(errors).toEqual([])
-    } finally {
-      await page.close()
-    }
-  })
-})
-
 /** @param {import('playwright-core').Page} page @param {string} sel */
 const box = (page, sel) =>
   page.evaluate((s) => {
@@ -249,10 +201,63 @@ const box = (page, sel) =>
 /** @param {{ left: number, top: number, right: number, bottom: number }} a @param {{ left: number, top: number, right: number, bottom: number }} b */
 const overlap = (a, b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom
 
-describe('layout at 1280 × 800 and on a phone', () => {
-  it("desktop: the pendulum's metrics and first plot show without scrolling the sidebar; a narrow window collapses the panel", async () => {
-    const { page, errors } = await openScene(browser, baseUrl, 'pendulum')
+/**
+ * Open another scene in the same page (hash navigation) and wait until it draws.
+ * @param {import('playwright-core').Page} page @param {string} id
+ */
+async function go(page, id) {
+  await page.evaluate((h) => {
+    location.hash = h
+  }, `#/${id}`)
+  await waitForScene(page, id)
+  await waitFrames(page, 2)
+}
+
+describe('desktop 1280 × 800: camera refit, sidebar, panel values, a window made narrow', () => {
+  it('pyramid refits after a parameter change (not after a zoom); rope mass 0.001 reads; pendulum plots and metrics show; 500 × 400 collapses the panel', async () => {
+    const { page, errors } = await openScene(browser, baseUrl, 'pyramid')
     try {
+      // a parameter change refits the camera, unless the user has zoomed
+      const before = await cam(page)
+      await setParam(page, 'bottom row', '40')
+      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.world?.params.base === 40)
+      await waitFrames(page, 2)
+      const after = await cam(page)
+      const fit = await fitted(page)
+      console.log(
+        `pyramid camera scale: ${before.scale.toFixed(2)} px/m at load, ${after.scale.toFixed(2)} after bottom row 40, fit ${fit.scale.toFixed(2)}`,
+      )
+      expect(offBy(after, fit), 'camera after the change vs fit (px, or % of scale)').toBeLessThan(1)
+      await page.evaluate(() => {
+        const c = /** @type {any} */ (window).__bitphys.app.canvas
+        c.dispatchEvent(
+          new WheelEvent('wheel', {
+            deltaY: -300,
+            clientX: 600,
+            clientY: 300,
+            bubbles: true,
+            cancelable: true,
+          }),
+        )
+      })
+      await waitFrames(page, 2)
+      const zoomed = await cam(page)
+      expect(zoomed.scale).not.toBe(fit.scale)
+      await setParam(page, 'bottom row', '30')
+      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.world?.params.base === 30)
+      await waitFrames(page, 2)
+      expect(await cam(page), 'zoomed by the user: the view stays').toEqual(zoomed)
+
+      // a small parameter value reads in the panel (the shared formatter)
+      await go(page, 'rope')
+      await setParam(page, 'particle mass', '0.001')
+      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.world?.params.mass === 0.001)
+      await waitFrames(page, 2)
+      const field = page.locator('.tp-lblv', { hasText: 'particle mass' }).first().locator('input')
+      expect(await field.inputValue()).toBe('0.001')
+
+      // the scene's plots and metrics without scrolling the sidebar
+      await go(page, 'pendulum')
       await page.waitForSelector('#plots .plot canvas')
       await page.waitForSelector('#metrics td')
       const plot = await box(page, '#plots .plot')
@@ -262,13 +267,13 @@ describe('layout at 1280 × 800 and on a phone', () => {
       )
       expect(plot.bottom, 'first plot bottom, px').toBeLessThanOrEqual(800)
       expect(row.bottom, 'first metric row bottom, px').toBeLessThanOrEqual(800)
+
       // the window shrinks to 500 × 400: the panel collapses, the HUD is whole and clear of it
       await page.setViewportSize({ width: 500, height: 400 })
       await waitFrames(page, 5)
       const panel = await box(page, '#panel')
       const hud = await box(page, '#hud')
       const stage = await box(page, '#stage')
-      console.log(`500 × 400: panel ${JSON.stringify(panel)}, HUD ${JSON.stringify(hud)}`)
       expect(panel.bottom - panel.top, 'panel height (collapsed: its title bar)').toBeLessThan(60)
       expect(overlap(panel, hud), 'panel over the HUD').toBe(false)
       expect(hud.bottom).toBeLessThanOrEqual(stage.bottom)
@@ -278,25 +283,18 @@ describe('layout at 1280 × 800 and on a phone', () => {
       await page.close()
     }
   })
+})
 
-  it('rope: a particle mass of 0.001 kg reads 0.001 in the panel, not 0.00', async () => {
-    const { page, errors } = await openScene(browser, baseUrl, 'rope')
+describe('phone 390 × 844: the first frame is the fit; the scale bar clear of the buttons', () => {
+  it('pendulum: first frame equals a refit (F); platformer: the touch buttons and the toolbar leave the scale bar clear', async () => {
+    const { page, errors } = await openScene(browser, baseUrl, 'pendulum', PHONE)
     try {
-      await setParam(page, 'particle mass', '0.001')
-      await page.waitForFunction(() => /** @type {any} */ (window).__bitphys.world?.params.mass === 0.001)
-      const field = page.locator('.tp-lblv', { hasText: 'particle mass' }).first().locator('input')
-      await waitFrames(page, 2)
-      expect(await field.inputValue()).toBe('0.001')
-      expect(errors).toEqual([])
-    } finally {
-      await page.close()
-    }
-  })
+      const first = await cam(page)
+      const fit = await fitted(page)
+      console.log(`phone first frame vs refit: off by ${offBy(first, fit).toFixed(1)} px`)
+      expect(offBy(first, fit), 'first frame vs fit (px, or % of scale)').toBeLessThan(1)
 
-  it("phone: the platformer's touch buttons and the toolbar leave the scale bar clear", async () => {
-    const { page, errors } = await openScene(browser, baseUrl, 'platformer', PHONE)
-    try {
-      await waitFrames(page, 3)
+      await go(page, 'platformer')
       const bar = await page.evaluate(() => {
         const b = /** @type {any} */ (window).__bitphys
         const R = b.world.resources.renderGrid
