@@ -191,9 +191,13 @@ export function createHud(el, metricsEl) {
         `contacts   ${world.contacts?.count ?? 0}`,
         `t          ${world.time.toFixed(2)} s${loop.paused ? '  (paused)' : ''}`,
       ]
-      // over its frame budget the loop drops time: say how much slower than real time it runs
-      if (!first && hud.dropped > 0 && !loop.paused)
-        lines.push(`speed      ${realTimeText((hud.steps * world.settings.dt * 1000) / (now - hud.last))}`)
+      // the time scale; over its frame budget the loop drops time: then how fast it really runs.
+      // Always a line (the HUD keeps its height: the camera fit leaves the HUD out on phones)
+      const ratio = (hud.steps * world.settings.dt * 1000) / (now - hud.last)
+      const speed = loop.paused
+        ? 'paused'
+        : realTimeText(!first && hud.dropped > 0 ? ratio : (loop.timeScale ?? 1))
+      lines.push(`speed      ${speed}`)
       if (status) lines.push(status)
       el.textContent = lines.join('\n')
       const metrics = world.scene?.metrics?.(world)
