@@ -47,6 +47,7 @@ import {
 } from '../../components/joint.js'
 import { SHAPE_CHAIN_SEGMENT } from '../../components/shape.js'
 import { defineSystem, Phase } from '../pipeline.js'
+import { destroyTree } from './destroy.js'
 import { warnOnce } from '../world.js'
 
 const KIND_NONE = 0
@@ -74,6 +75,8 @@ const SLEEP_TINT = 0x6a7380
  * @property {{ aabbs?: boolean, contacts?: boolean, velocities?: boolean, sleeping?: boolean }} [flags]  debug toggles
  * @property {{ x: number, y: number, width: number, height: number }} [free]  the part of the canvas
  *   the page's overlays leave free, CSS px (a scene's screen drawing lays its HUD out in it)
+ * @property {{ right: number, bottom: number }} [scaleBar]  where renderGrid draws its scale bar: px
+ *   from the canvas's lower right corner to the bar's right end and baseline (default: the corner)
  */
 
 /**
@@ -170,7 +173,7 @@ export function createRenderBodies(view) {
       const R = /** @type {any} */ (world.resources.render) // this module's own state (see destroyObject)
       if (!R) return
       for (const off of R.unobserve) off()
-      R.layer.destroy({ children: true })
+      destroyTree(R.layer)
       R.disc?.destroy(true)
       world.resources.render = undefined
     },
