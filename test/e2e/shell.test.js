@@ -271,6 +271,16 @@ describe('desktop 1280 × 800: camera refit, sidebar, panel values, a window mad
       // the window shrinks to 500 × 400: the panel collapses, the HUD is whole and clear of it
       await page.setViewportSize({ width: 500, height: 400 })
       await waitFrames(page, 5)
+      // tweakpane folds the panel with a CSS transition: measure once it has ended (its -cpl class)
+      await page
+        .waitForFunction(
+          () => document.querySelector('#panel .tp-rotv')?.classList.contains('tp-rotv-cpl'),
+          null,
+          {
+            timeout: 3000,
+          },
+        )
+        .catch(() => {})
       const panel = await box(page, '#panel')
       const hud = await box(page, '#hud')
       const stage = await box(page, '#stage')
