@@ -85,11 +85,29 @@ const SOURCES = import.meta.glob('../../scenes/**/*.js', { query: '?raw', import
 // built before the renderer starts, so the sidebar does not shift once the canvas is up
 setupLanding()
 
+/**
+ * Is WebGL drawn in software here (SwiftShader, llvmpipe: no GPU, as in a VM or headless)? Then
+ * multisampling is paid for in every frame on the CPU (about a quarter of the frame time of the
+ * scenes measured in headless Chromium), so the canvas is drawn without it.
+ * @returns {boolean}
+ */
+function softwareWebGL() {
+  try {
+    const gl = document.createElement('canvas').getContext('webgl')
+    const info = gl?.getExtension('WEBGL_debug_renderer_info')
+    const name = gl && info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : ''
+    gl?.getExtension('WEBGL_lose_context')?.loseContext()
+    return /swiftshader|llvmpipe|softpipe|software/i.test(name)
+  } catch {
+    return false
+  }
+}
+
 const app = new Application()
 await app.init({
   resizeTo: host,
   background: BACKGROUND,
-  antialias: true,
+  antialias: !softwareWebGL(),
   resolution: window.devicePixelRatio || 1,
   autoDensity: true,
   preference: 'webgl',

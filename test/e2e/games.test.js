@@ -201,19 +201,30 @@ describe('games at phone size', () => {
       })
       expect(held, 'the held ball, px from the left edge (11 before)').toBeGreaterThan(40)
       // the preview dots sit on the arc of the launch the release would give
-      const dot = await page.evaluate(() => {
-        const b = /** @type {any} */ (window).__bitphys
-        const G = b.world.resources.slingshot
-        const t = 3 / 30 // the third dot
-        const vx = G.rules.launchGain * G.pullX,
-          vy = G.rules.launchGain * G.pullY
-        return b.toScreen(-9 + vx * t, -2.4 + vy * t + 0.5 * 9.81 * t * t)
-      })
+      const arcDot = () =>
+        page.evaluate(() => {
+          const b = /** @type {any} */ (window).__bitphys
+          const G = b.world.resources.slingshot
+          const t = 3 / 30 // the third dot
+          const vx = G.rules.launchGain * G.pullX,
+            vy = G.rules.launchGain * G.pullY
+          return b.toScreen(-9 + vx * t, -2.4 + vy * t + 0.5 * 9.81 * t * t)
+        })
       const shot = await page.screenshot()
       saveShot('games-slingshot-phone-aim', shot)
       const { PNG } = await import('pngjs')
-      const png = PNG.sync.read(await page.locator('#canvas-host canvas').screenshot())
-      expect(drawnNear(png, dot[0], dot[1], 2), 'a preview dot on the arc').toBe(true)
+      // the game camera may still be easing towards its framing: judge a canvas shot taken while
+      // the arc's screen position held still (the same before and after the shot)
+      let onArc = false
+      for (let k = 0; k < 20 && !onArc; k++) {
+        const before = await arcDot()
+        const png = PNG.sync.read(await page.locator('#canvas-host canvas').screenshot())
+        const dot = await arcDot()
+        if (Math.hypot(dot[0] - before[0], dot[1] - before[1]) > 0.5) continue
+        onArc = drawnNear(png, dot[0], dot[1], 2)
+        if (!onArc) break
+      }
+      expect(onArc, 'a preview dot on the arc').toBe(true)
       await page.mouse.up()
       await until(page, "R.slingshot.phase === 'flying'")
       // the level cleared by hand (scoring is slingshot.test.js's), then play again
