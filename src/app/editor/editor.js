@@ -57,16 +57,6 @@ export const TOOLS = Object.freeze([
   'chain',
   'joint',
 ])
-/** the joint kinds the joint tool makes */
-export const JOINT_KINDS = Object.freeze([
-  'revolute',
-  'distance',
-  'rope',
-  'weld',
-  'prismatic',
-  'wheel',
-  'motor',
-])
 
 /**
  * @typedef {object} EditorHost  what the gallery (src/app/main.js) lends the editor
@@ -102,7 +92,6 @@ export function createEditor(o) {
     alt: false,
     world: null,
     ids: new Map(),
-    byEntity: new Map(),
     edits: 0,
     source: '',
   }
@@ -154,12 +143,10 @@ export function createEditor(o) {
     const world = host.run(scene, !state.playing)
     state.world = world
     state.ids = new Map()
-    state.byEntity = new Map()
     const ids =
       /** @type {{ ids: Record<string, number> } | undefined} */ (world?.resources.document)?.ids ?? {}
     for (const [id, e] of Object.entries(ids)) {
       state.ids.set(id, e)
-      state.byEntity.set(e, id)
     }
     o.stage.addChild(overlay)
     return true
@@ -567,8 +554,9 @@ export function createEditor(o) {
         minY = Number.POSITIVE_INFINITY,
         maxX = Number.NEGATIVE_INFINITY,
         maxY = Number.NEGATIVE_INFINITY
-      for (const e of state.byEntity.keys()) {
-        if (!state.history.doc.bodies.some((b) => state.ids.get(b.id) === e)) continue
+      for (const b of state.history.doc.bodies) {
+        const e = state.ids.get(b.id)
+        if (e === undefined) continue
         const x = bodyExtent(world, e)
         const r = Math.hypot(Math.max(-x.minX, x.maxX), Math.max(-x.minY, x.maxY))
         minX = Math.min(minX, x.cx - r)

@@ -14,6 +14,17 @@
 /** @typedef {import('../../document.js').DocumentJoint} DocumentJoint */
 /** @typedef {import('../../document.js').DocumentEdit} DocumentEdit */
 
+/** the joint kinds the joint tool makes (newJoint) */
+export const JOINT_KINDS = Object.freeze([
+  'revolute',
+  'distance',
+  'rope',
+  'weld',
+  'prismatic',
+  'wheel',
+  'motor',
+])
+
 /** joint options that are world points (moved and turned with the bodies when both move) */
 const WORLD_POINTS = Object.freeze(['anchorA', 'anchorB'])
 /** joint kinds whose (x, y) option is a world point */

@@ -45,7 +45,6 @@ export function createUi() {
  * @property {boolean} alt        Alt is held: no snapping
  * @property {PhysicsWorld | null} world  the world built from the document (or playing)
  * @property {Map<string, number>} ids    document id → entity in that world
- * @property {Map<number, string>} byEntity  and back
  * @property {number} edits       edits made since the document was opened
  * @property {string} source      where the document came from: a scene id, a file name, or 'new'
  */

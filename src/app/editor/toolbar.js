@@ -5,6 +5,8 @@
  * in their titles.
  */
 
+import { JOINT_KINDS } from './geometry.js'
+
 /**
  * @typedef {object} BarActions
  * @property {(tool: string) => void} tool
@@ -80,8 +82,7 @@ export function buildEditorBar(root, act) {
   kinds.className = 'ed-button'
   kinds.title = 'the kind of joint the joint tool makes'
   kinds.setAttribute('aria-label', 'joint kind')
-  for (const k of ['revolute', 'distance', 'rope', 'weld', 'prismatic', 'wheel', 'motor'])
-    kinds.add(new Option(k, k))
+  for (const k of JOINT_KINDS) kinds.add(new Option(k, k))
   kinds.addEventListener('change', () => act.jointKind(kinds.value))
   tools.appendChild(kinds)
   const types = document.createElement('select')
