@@ -8,6 +8,10 @@ import { join } from 'node:path'
 import { RESULTS_DIR, sig, spread } from './lib/harness.js'
 import { barChart, lineChart } from './lib/plot.js'
 
+/** Rapier's two builds, by adapter name (bench/peers/rapier.js). */
+const SIMD = 'rapier2d-simd-compat'
+const PLAIN = 'rapier2d-compat'
+
 /** @param {string} name @param {string} dir @returns {any} */
 function load(name, dir) {
   const p = join(dir, `${name}.json`)
@@ -115,6 +119,11 @@ export function equalTimeRatio(slow, fast, key) {
 export function report(o = {}) {
   const dir = o.dir ?? RESULTS_DIR
   const tp = load('throughput', dir)
+  const sc = load('scaling', dir)
+  // the ratios' reference: Rapier's SIMD build (what most Rapier users install), or its plain
+  // build in results measured before the SIMD build was a peer
+  const REF = tp?.engines?.some((/** @type {any} */ e) => e.name === SIMD) ? SIMD : PLAIN
+  const refLabel = REF === SIMD ? 'Rapier SIMD' : 'Rapier'
   const wp = load('work-precision', dir)
   const st = load('stability', dir)
   const sk = load('skip', dir)
@@ -178,12 +187,12 @@ export function report(o = {}) {
     }
     md.push('')
     md.push(
-      'Ratios to Rapier (engine ms/step ÷ rapier2d-compat ms/step: all / settled mean / settled median, each the median over the rounds of the same-round ratio; < 1 means faster than Rapier):',
+      `Ratios to ${refLabel} (engine ms/step ÷ ${REF} ms/step: all / settled mean / settled median, each the median over the rounds of the same-round ratio; < 1 means faster than ${refLabel}):`,
       '',
     )
     md.push(`| scene | ${engines.join(' | ')} |`, `|---|${engines.map(() => '---').join('|')}|`)
     for (const s of tp.scenes) {
-      const ra = s.results.find((/** @type {any} */ x) => x.engine === 'rapier2d-compat')
+      const ra = s.results.find((/** @type {any} */ x) => x.engine === REF)
       const cells = engines.map((/** @type {string} */ name) => {
         const r = s.results.find((/** @type {any} */ x) => x.engine === name)
         return r && ra
@@ -218,11 +227,11 @@ export function report(o = {}) {
 
     head.push('| scene | ' + engines.join(' | ') + ' |', `|---|${engines.map(() => '---').join('|')}|`)
     for (const s of tp.scenes) {
-      const ra = s.results.find((/** @type {any} */ x) => x.engine === 'rapier2d-compat')
+      const ra = s.results.find((/** @type {any} */ x) => x.engine === REF)
       const cells = engines.map((/** @type {string} */ name) => {
         const r = s.results.find((/** @type {any} */ x) => x.engine === name)
         const vsRapier =
-          ra && r && name !== ra.engine ? ` (${sig(pairedRatio(r, ra, 'all'), 2)}× Rapier)` : ''
+          ra && r && name !== ra.engine ? ` (${sig(pairedRatio(r, ra, 'all'), 2)}× ${refLabel})` : ''
         return r
           ? `${sig(allMs(r))} / ${sig(settledMs(r))} / ${sig(settledMedMs(r))} ms${vsRapier} · ${qualityText(s.scene, r.quality)}${r.truncated ? ` (${r.steps} steps)` : ''}`
           : '—'
@@ -235,56 +244,37 @@ export function report(o = {}) {
         `Each engine × scene ran in its own process; ${oc.scene} re-run with the engines in reverse order differs by at most ${pct(num(oc.maxRelDiff))} (${oc.agree ? 'within the runs’ own spread' : '**beyond the runs’ own spread: a noisy machine**'}).`,
         '',
       )
-    // targets: rain 4000 and pyramid 60 ≥ 5× planck and matter, ≤ Rapier, drift ≤ best peer
-    for (const id of ['pyramid60', 'rain4000', 'pyramid20', 'rain1000']) {
-      const s = tp.scenes.find((/** @type {any} */ x) => x.scene === id)
-      if (!s) continue
-      /** @param {string} n */
-      const row = (n) => s.results.find((/** @type {any} */ x) => x.engine === n)
-      const b = allMs(row('bitphys'))
-      // engine time ÷ bitphys time, same-round pairs (pairedRatio)
-      /** @param {string} n */
-      const vs = (n) => (row(n) ? pairedRatio(row(n), row('bitphys'), 'all') : Number.NaN)
-      const vsPlanck = vs('planck'),
-        vsMatter = vs('matter-js'),
-        vsRapier = vs('rapier2d-compat')
-      const box2d = id === 'pyramid60' ? 1.0 : id === 'rain4000' ? 1.85 : Number.NaN
+    // issue 33: Rapier SIMD ÷ bitphys ≥ 1 in both windows (same-round pairs), within 3× of Box2D
+    // v3 in C on one thread (the issue's figures, measured beside Rapier SIMD on a quiet machine)
+    /** @type {Record<string, number>} */
+    const BOX2D_C = { pyramid20: 0.074, pyramid60: 0.67, rain1000: 0.144, discPile4000: 1.38 }
+    for (const s of tp.scenes) {
+      const b = s.results.find((/** @type {any} */ x) => x.engine === 'bitphys')
+      const ra = s.results.find((/** @type {any} */ x) => x.engine === REF)
+      if (!b || !ra) continue
+      const all = pairedRatio(ra, b, 'all'),
+        late = pairedRatio(ra, b, 'settled')
+      const c = BOX2D_C[s.scene]
       targets.push(
-        `- ${s.label}: ${sig(vsPlanck, 2)}× planck, ${sig(vsMatter, 2)}× matter-js (target ≥ 5×: ${vsPlanck >= 5 && vsMatter >= 5 ? 'met' : 'missed'}); ` +
-          `Rapier/bitphys ${sig(vsRapier, 2)} (target ≥ 1: ${vsRapier >= 1 ? 'met' : 'missed'})` +
-          (Number.isFinite(box2d)
-            ? `; ${sig(b / box2d, 2)}× Box2D v3 C's ${box2d} ms/step (issue 3's figure)`
+        `- ${s.label}: ${refLabel}/bitphys ${sig(all, 3)} all steps, ${sig(late, 3)} last ${s.settledSteps} (target ≥ 1: ${all >= 1 && late >= 1 ? 'met' : 'missed'}; stretch 1.5: ${all >= 1.5 && late >= 1.5 ? 'met' : 'missed'})` +
+          (c
+            ? `; ${sig(allMs(b) / c, 2)}× Box2D v3 C's ${c} ms/step (target ≤ 3: ${allMs(b) / c <= 3 ? 'met' : 'missed'})`
             : ''),
       )
-      if (id.startsWith('pyramid')) {
+      if (s.scene.startsWith('pyramid')) {
         const drifts = s.results.map((/** @type {any} */ r) => ({ n: r.engine, d: num(r.quality.maxDrift) }))
         const mine = drifts.find((/** @type {any} */ d) => d.n === 'bitphys')?.d ?? Number.NaN
         const best = Math.min(
           ...drifts.filter((/** @type {any} */ d) => d.n !== 'bitphys').map((/** @type {any} */ d) => d.d),
         )
         targets.push(
-          `  - drift ${sig(mine * 100)} cm vs best peer ${sig(best * 100)} cm (target no worse: ${mine <= best ? 'met' : 'missed'})`,
+          `  - drift ${sig(mine * 100)} cm vs best peer ${sig(best * 100)} cm (no worse: ${mine <= best ? 'met' : 'missed'})`,
         )
       }
     }
-    // issue 14: Rapier ÷ bitphys ≥ 1 in both windows (same-round pairs), within 4× of Box2D v3 C
-    /** @type {Record<string, number>} */
-    const BOX2D_C = { pyramid20: 0.093, pyramid60: 0.74, rain1000: 0.16, rain4000: 1.54 }
-    for (const s of tp.scenes) {
-      const b = s.results.find((/** @type {any} */ x) => x.engine === 'bitphys')
-      const ra = s.results.find((/** @type {any} */ x) => x.engine === 'rapier2d-compat')
-      if (!b || !ra || s.scene.startsWith('pendulums')) continue
-      const all = pairedRatio(ra, b, 'all'),
-        late = pairedRatio(ra, b, 'settled')
-      const c = BOX2D_C[s.scene]
-      targets.push(
-        `- ${s.label} (issue 14): Rapier/bitphys ${sig(all, 3)} all steps, ${sig(late, 3)} last ${s.settledSteps} (target ≥ 1: ${all >= 1 && late >= 1 ? 'met' : 'missed'})` +
-          (c
-            ? `; ${sig(allMs(b) / c, 2)}× Box2D v3 C's ${c} ms/step (target ≤ 4: ${allMs(b) / c <= 4 ? 'met' : 'missed'})`
-            : ''),
-      )
-    }
   }
+
+  if (sc) scalingSection(sc, dir, md, head, targets, plots)
 
   if (wp) {
     md.push('## Work-precision', '', machineLine(wp.machine), '')
@@ -622,13 +612,14 @@ export function report(o = {}) {
     md.push('')
   }
 
-  if (targets.length) md.splice(4, 0, '## Targets (issue 6; issue 14 where marked)', '', ...targets, '')
+  if (targets.length) md.splice(4, 0, '## Targets (issue 33)', '', ...targets, '')
   const summary = `${md.join('\n')}\n`
   writeFileSync(join(dir, 'summary.md'), summary)
   const links = plots
     .filter(
       (p) =>
         p === 'throughput.svg' ||
+        p === 'scaling.svg' ||
         p.includes('pendulum60-maxAngleError') ||
         p.includes('kepler-maxEnergyDrift') ||
         p.includes('rigidPendulum-energyChange'),
@@ -640,6 +631,7 @@ export function report(o = {}) {
     ['work-precision', wp],
     ['stability', st],
     ['skip', sk],
+    ['scaling', sc],
   ]
     .filter(([, r]) => r)
     .map(
@@ -650,8 +642,8 @@ export function report(o = {}) {
     `Measured by \`npm run bench\` on ${m0 ? `${m0.cpu}, ${m0.cores} cores, Node ${m0.node}` : 'an unknown machine'}. Each part names the commit it ran at: ${parts.join('; ')}. Full tables: [bench/results/summary.md](bench/results/summary.md).`,
     '',
     tp?.scenes?.[0]?.results?.[0]?.rounds
-      ? `ms/step at dt 1/60, sleeping off, each engine × scene in its own process, in ${tp.scenes[0].runs} rounds (every engine once per round, the order reversed in every other round): median single step over all steps / mean of the settled last half / its median, each the median over the rounds; ratio to Rapier (all steps, the median of the same-round ratios); and each scene's quality figure:`
-      : "ms/step at dt 1/60, sleeping off, each engine × scene in its own process: median single step over all steps / mean of the settled last half / its median, ratio to Rapier (all steps), and each scene's quality figure:",
+      ? `ms/step at dt 1/60, sleeping off, each engine × scene in its own process, in ${tp.scenes[0].runs} rounds (every engine once per round, the order reversed in every other round): median single step over all steps / mean of the settled last half / its median, each the median over the rounds; ratio to ${refLabel} (all steps, the median of the same-round ratios); and each scene's quality figure:`
+      : `ms/step at dt 1/60, sleeping off, each engine × scene in its own process: median single step over all steps / mean of the settled last half / its median, ratio to ${refLabel} (all steps), and each scene's quality figure:`,
     '',
     ...head,
     `Plots: ${links.join(' · ')}`,
@@ -659,4 +651,100 @@ export function report(o = {}) {
   ].join('\n')
   writeFileSync(join(dir, 'headline.md'), headline)
   return { summary, headline, plots }
+}
+
+/**
+ * The scaling series (ms per step against bodies, log–log, every engine; bitphys's cost per body
+ * along it) and the asleep figures, into the summary, the headline and the targets.
+ * @param {any} sc scaling.json @param {string} dir @param {string[]} md @param {string[]} head
+ * @param {string[]} targets @param {string[]} plots
+ */
+function scalingSection(sc, dir, md, head, targets, plots) {
+  md.push('## Speed at scale', '', machineLine(sc.machine), '', sc.settings.note, '')
+  const engines = sc.engines.map((/** @type {any} */ e) => e.name)
+  md.push(`| disc pile (bodies) | ${engines.join(' | ')} |`, `|---|${engines.map(() => '---').join('|')}|`)
+  /** @type {import('./lib/plot.js').LineDatum[]} */
+  const points = []
+  for (const s of sc.series) {
+    const cells = engines.map((/** @type {string} */ name) => {
+      const r = s.results.find((/** @type {any} */ x) => x.engine === name)
+      if (!r) return '—'
+      points.push({ series: name, x: s.dynamicBodies, y: allMs(r) })
+      const perBody = (1000 * allMs(r)) / s.dynamicBodies
+      return `${sig(allMs(r))} ms (${sig(perBody, 3)} µs/body)${r.truncated ? ` (${r.steps} steps)` : ''}${r.runs < s.runs ? `, ${r.runs} round${r.runs > 1 ? 's' : ''}` : ''}`
+    })
+    md.push(`| ${s.label} | ${cells.join(' | ')} |`)
+  }
+  md.push('')
+  const svg = 'scaling.svg'
+  lineChart(join(dir, svg), points, {
+    title: 'Scaling: ms per step against bodies (deep disc pile, first 10 s), log–log',
+    x: 'dynamic bodies →',
+    y: '↑ ms/step (median)',
+    subtitle: `${sc.mode} mode · ${machineLine(sc.machine).split(', commit')[0]}`,
+  })
+  plots.push(svg)
+  md.push(`![scaling](${svg})`, '')
+  /** @param {string} name */
+  const perBodySpread = (name) => {
+    const per = sc.series
+      .map((/** @type {any} */ s) => {
+        const r = s.results.find((/** @type {any} */ x) => x.engine === name)
+        return r && !r.truncated ? allMs(r) / s.dynamicBodies : Number.NaN
+      })
+      .filter(Number.isFinite)
+    return per.length > 1 ? Math.max(...per) / Math.min(...per) : Number.NaN
+  }
+  /** @type {[string, number][]} */
+  const spreads = engines
+    .map((/** @type {string} */ n) => /** @type {[string, number]} */ ([n, perBodySpread(n)]))
+    .filter((/** @type {[string, number]} */ e) => Number.isFinite(e[1]))
+  const mine = perBodySpread('bitphys')
+  const sizes = sc.series.map((/** @type {any} */ s) => s.dynamicBodies).join(', ')
+  targets.push(
+    `- scaling series (disc pile ${sizes}): bitphys's cost per body varies ${sig(mine, 3)}× along it (target < 1.5: ${mine < 1.5 ? 'met' : 'missed'}); the peers: ${spreads
+      .filter(([n]) => n !== 'bitphys')
+      .map(([n, v]) => `${n} ${sig(Number(v), 3)}×`)
+      .join(', ')}`,
+  )
+  md.push(
+    '| asleep (sleeping on, after ' +
+      (sc.asleep[0]?.presteps ?? '?') +
+      ' steps) | ' +
+      sc.asleep[0]?.results.map((/** @type {any} */ r) => r.engine).join(' | ') +
+      ' |',
+    `|---|${(sc.asleep[0]?.results ?? []).map(() => '---').join('|')}|`,
+  )
+  for (const s of sc.asleep) {
+    md.push(
+      `| ${s.label} | ${s.results.map((/** @type {any} */ r) => `${sig(allMs(r))} ms · ${r.quality.moving} moving`).join(' | ')} |`,
+    )
+    const b = s.results.find((/** @type {any} */ r) => r.engine === 'bitphys')
+    if (b)
+      targets.push(
+        `- ${s.label}: bitphys ${sig(allMs(b))} ms/step, ${b.quality.moving} bodies moving (target ≤ 0.01 ms: ${allMs(b) <= 0.01 && b.quality.moving === 0 ? 'met' : 'missed'})`,
+      )
+  }
+  md.push('')
+  head.push(
+    `Scaling (deep disc pile, ${sc.series[0]?.steps} steps, ms/step, µs per body in brackets): ${sc.series
+      .map(
+        (/** @type {any} */ s) =>
+          `${s.dynamicBodies} discs ${s.results
+            .map(
+              (/** @type {any} */ r) =>
+                `${r.engine} ${sig(allMs(r))} (${sig((1000 * allMs(r)) / s.dynamicBodies, 2)})${r.truncated ? '*' : ''}`,
+            )
+            .join(', ')}`,
+      )
+      .join(
+        '; ',
+      )}${sc.series.some((/** @type {any} */ s) => s.results.some((/** @type {any} */ r) => r.truncated)) ? ' (* fewer steps: time budget)' : ''}. Cost per body along the series, max/min: ${spreads.map(([n, v]) => `${n} ${sig(Number(v), 3)}×`).join(', ')}. Asleep (sleeping on, ms/step): ${sc.asleep
+      .map(
+        (/** @type {any} */ s) =>
+          `${s.label.replace(' asleep', '')} ${s.results.map((/** @type {any} */ r) => `${r.engine} ${sig(allMs(r))}`).join(', ')}`,
+      )
+      .join('; ')}.`,
+    '',
+  )
 }

@@ -29,6 +29,7 @@ export const MODULES = Object.freeze({
   'work-precision': () => import('./work-precision.js'),
   stability: () => import('./stability.js'),
   skip: () => import('./skip.js'),
+  scaling: () => import('./scaling.js'),
 })
 
 /**

@@ -19,7 +19,7 @@ import {
   spread,
   writeResult,
 } from './lib/harness.js'
-import { jointGrid, pendulums, pyramid, rain } from './lib/scenes.js'
+import { discPile, jointGrid, pendulums, pyramid, rain } from './lib/scenes.js'
 import { ENGINES } from './peers/index.js'
 
 /**
@@ -66,13 +66,14 @@ export function throughputCases(o) {
       ['pyramid', [20], 'pyramid 20'],
       ['pyramid', [60], 'pyramid 60'],
       ['rain', [1000], 'rain 1000'],
-      ['rain', [4000], 'rain 4000'],
+      // rain 4000's bodies exactly (a 40 m box): the deep pile still settling in its first 10 s
+      ['discPile', [4000], 'disc pile 4000'],
       ['jointGrid', [100], 'joint grid 100×100'],
       ['pendulums', [1000], 'pendulums 1000'],
     ]
   }
   /** @type {Record<string, (...a: any[]) => import('./lib/scenes.js').SceneDesc>} */
-  const builders = { pyramid, rain, jointGrid, pendulums }
+  const builders = { pyramid, rain, discPile, jointGrid, pendulums }
   return list.map(([fn, args, label]) => ({
     desc: builders[fn](...args),
     scene: { fn, args },
@@ -89,8 +90,11 @@ export function throughputCases(o) {
  * @param {ReturnType<typeof throughputCases>[number]} c
  * @param {{ dt: number, substeps: number, sleep: boolean }} build
  * @param {BenchOptions} o
+ * @param {{ presteps?: number, budgetMs?: number }} [x] untimed steps first (no warm-up run then:
+ *   it would repeat them) and another time budget
  */
-function caseJob(engine, c, build, o) {
+export function caseJob(engine, c, build, o, x = {}) {
+  const presteps = x.presteps ?? 0
   return {
     task: 'throughput',
     engine,
@@ -99,10 +103,11 @@ function caseJob(engine, c, build, o) {
     steps: c.steps,
     settledSteps: c.settledSteps,
     runs: 1,
-    warmup: o.tiny ? 0 : 1,
+    presteps,
+    warmup: o.tiny || presteps > 0 ? 0 : 1,
     warmupSteps: Math.min(60, c.steps),
     // steps are cut only past twice the budget (see timeRuns); rounds are cut to fit it (runRounds)
-    budgetMs: o.tiny ? null : budgetMs(o),
+    budgetMs: o.tiny ? null : (x.budgetMs ?? budgetMs(o)),
   }
 }
 
@@ -127,16 +132,18 @@ const roundCount = (o) => (o.tiny ? 1 : o.quick ? 3 : 5)
  * @param {ReturnType<typeof throughputCases>[number]} c
  * @param {{ dt: number, substeps: number, sleep: boolean }} build
  * @param {BenchOptions} o
- * @returns {any[]} one merged row per engine, in ENGINES order (mergeRounds)
+ * @param {{ engines?: string[], rounds?: number, budgetMs?: number, presteps?: number }} [x]
+ *   another engine list, round count, time budget or untimed steps first (bench/scaling.js)
+ * @returns {any[]} one merged row per engine, in the order of the engine list (mergeRounds)
  */
-function runRounds(c, build, o) {
-  const names = ENGINES.map((e) => e.name)
+export function runRounds(c, build, o, x = {}) {
+  const names = x.engines ?? ENGINES.map((e) => e.name)
   /** @type {Record<string, any[]>} */
   const got = Object.fromEntries(names.map((n) => [n, []]))
   /** @type {Record<string, number>} */
   const spent = Object.fromEntries(names.map((n) => [n, 0]))
-  const budget = budgetMs(o)
-  const rounds = roundCount(o)
+  const budget = x.budgetMs ?? budgetMs(o)
+  const rounds = x.rounds ?? roundCount(o)
   for (let round = 0; round < rounds; round++) {
     const order = round % 2 === 0 ? names : [...names].reverse()
     for (const name of order) {
@@ -146,7 +153,7 @@ function runRounds(c, build, o) {
         const last = runs[runs.length - 1]
         if (spent[name] + last.msPerStep.median * last.steps > budget) continue
       }
-      const r = runInChild(caseJob(name, c, build, o))
+      const r = runInChild(caseJob(name, c, build, o, x))
       spent[name] += r.msPerStep.median * r.steps
       runs.push({ ...r, round })
     }

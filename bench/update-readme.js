@@ -17,7 +17,7 @@ const START = '<!-- bench:start -->'
 const END = '<!-- bench:end -->'
 
 /** The result files a headline is made of. */
-const PARTS = ['throughput', 'work-precision', 'stability', 'skip']
+const PARTS = ['throughput', 'work-precision', 'stability', 'skip', 'scaling']
 
 /**
  * Why the results in `dir` (and the tree, unless `checkTree` is false) may not go into the README.

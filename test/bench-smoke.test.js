@@ -11,6 +11,7 @@ import { afterAll, describe, expect, it } from 'vitest'
 import { ENGINES, initEngines } from '../bench/peers/index.js'
 import { equalTimeRatio, pairedRatio, report } from '../bench/report.js'
 import { parseArgs, QUICK_DIR } from '../bench/run.js'
+import { run as runScaling } from '../bench/scaling.js'
 import { run as runSkip } from '../bench/skip.js'
 import { chainTopEigenvalue, ropeLimits, run as runStability } from '../bench/stability.js'
 import { run as runThroughput } from '../bench/throughput.js'
@@ -117,6 +118,18 @@ describe('bench modules (tiny)', () => {
     expect(k.sleeping.runs.length).toBe(2)
   })
 
+  it('scaling runs the disc pile series and the asleep cases, with per-engine rows and the moving count', async () => {
+    const r = await runScaling(tiny)
+    expect(r.series.length).toBeGreaterThan(0)
+    for (const s of [...r.series, ...r.asleep]) {
+      expect(s.results.map((/** @type {any} */ x) => x.engine)).toEqual(['bitphys', 'rapier2d-simd-compat'])
+      for (const x of s.results) expect(x.medianStep.median).toBeGreaterThan(0)
+    }
+    // the asleep cases count the bodies still moving (a 3-step tiny run: the pyramid is not asleep yet)
+    for (const x of r.asleep[0].results) expect(Number.isInteger(x.quality.moving)).toBe(true)
+    expect(r.series[0].results[0].quality.escaped).toBe(0)
+  })
+
   it("chainTopEigenvalue is the largest eigenvalue of a fixed–free chain's stiffness matrix (power iteration)", () => {
     for (const n of [1, 2, 5, 20]) {
       // K = tridiag(−1, 2, −1) with K[n−1][n−1] = 1; its eigenvalues lie in (0, 4), so power
@@ -157,6 +170,8 @@ describe('bench modules (tiny)', () => {
     for (const p of r.plots)
       expect(readFileSync(join(dir, p), 'utf8')).toMatch(/^<svg xmlns="http:\/\/www.w3.org\/2000\/svg"/)
     expect(r.summary).toContain('## Throughput vs peer engines')
+    expect(r.summary).toContain('## Speed at scale')
+    expect(r.plots).toContain('scaling.svg')
     const readme = join(dir, 'README.md')
     writeFileSync(readme, '# x\n\n<!-- bench:start -->\nold\n<!-- bench:end -->\n\nafter\n')
     const headline = join(dir, 'headline.md')

@@ -12,7 +12,7 @@
  * imports only the one adapter the job names (the adapters share only bench/peers/format.js).
  *
  * Jobs:
- *   { task: 'throughput', engine, scene: { fn, args }, build, steps, runs, warmup, warmupSteps,
+ *   { task: 'throughput', engine, scene: { fn, args }, build, steps, runs, warmup, warmupSteps, presteps,
  *     budgetMs, settledSteps }   timeRuns (bench/lib/harness.js) on a bench/lib/scenes.js scene
  *   { task: 'rigidPendulum', engine, build, seconds, copies, timedSteps, runs, warmup }
  *                                 error figures of one pendulum and the cost of a batch of them
@@ -28,6 +28,7 @@ import { medianOfKeys, spread, timeRuns, toJson } from './harness.js'
 /** Adapter module and export name per engine name (one import per child). */
 const ADAPTERS = Object.freeze({
   bitphys: ['../peers/bitphys.js', 'bitphys'],
+  'rapier2d-simd-compat': ['../peers/rapier.js', 'rapierSimd'],
   'rapier2d-compat': ['../peers/rapier.js', 'rapier'],
   planck: ['../peers/planck.js', 'planckAdapter'],
   'matter-js': ['../peers/matter.js', 'matter'],
@@ -61,6 +62,20 @@ async function loadDesc(spec) {
   return make(...spec.args)
 }
 
+/**
+ * Dynamic bodies with any velocity left (0 in a fully asleep world: every engine here zeroes a
+ * sleeping body's velocity).
+ * @param {Float64Array} state @param {import('./scenes.js').SceneDesc} desc
+ */
+function movingBodies(state, desc) {
+  let n = 0
+  for (let i = 0; i < desc.bodies.length; i++) {
+    if (desc.bodies[i].isStatic) continue
+    if (state[6 * i + 3] !== 0 || state[6 * i + 4] !== 0 || state[6 * i + 5] !== 0) n++
+  }
+  return n
+}
+
 /** @param {any} job */
 async function throughput(job) {
   const eng = await loadAdapter(job.engine)
@@ -69,11 +84,14 @@ async function throughput(job) {
   const r = timeRuns(
     () => {
       const b = eng.build(desc, job.build)
+      // untimed steps before the timed ones (the asleep cases: the scene settles and sleeps first)
+      for (let i = 0; i < (job.presteps ?? 0); i++) b.step()
       return {
         step: b.step,
         quality: () => {
           b.read(state)
-          return desc.quality(state, desc)
+          const q = desc.quality(state, desc)
+          return job.presteps ? { ...q, moving: movingBodies(state, desc) } : q
         },
         dispose: b.dispose,
       }

@@ -109,8 +109,7 @@ export function pyramid(base, o = {}) {
   }
 }
 
-/** Inside of the rain box: x ∈ [0, 40], y ∈ [−160, 0]. */
-const RAIN_W = 40
+/** Height of the rain and disc-pile boxes' inside: y ∈ [−160, 0]. */
 const RAIN_H = 160
 
 /**
@@ -122,6 +121,31 @@ const RAIN_H = 160
  * @returns {SceneDesc}
  */
 export function rain(count, seed = 1) {
+  return discBox(`rain${count}`, count, 40, seed)
+}
+
+/**
+ * A deep pile of discs that is still settling: rain's discs (radius 0.2–0.4 m, the same seeded
+ * rows 0.9 m apart) in a box whose width grows with the count, count/100 m (at least 10 m), so
+ * every size drops 91 rows from the same height (the top row 84 m up lands at about 4.1 s) onto a
+ * pile about 34 m deep: the work per disc is the same at every size, and the scaling series
+ * (bench/scaling.js) reads what grows faster than the world. discPile(4000) is rain(4000).
+ * @param {number} count
+ * @param {number} [seed]
+ * @returns {SceneDesc}
+ */
+export function discPile(count, seed = 1) {
+  return discBox(`discPile${count}`, count, Math.max(10, count / 100), seed)
+}
+
+/**
+ * `count` circles in rows of floor(width / 0.9) above a closed box `width` m wide and 160 m
+ * tall inside (walls 2 m thick). Quality: circles outside the box (must be 0), non-finite states
+ * and the kinetic energy left (J).
+ * @param {string} name @param {number} count @param {number} width @param {number} seed
+ * @returns {SceneDesc}
+ */
+function discBox(name, count, width, seed) {
   const t = 2
   const wall = {
     shape: /** @type {const} */ ('box'),
@@ -132,13 +156,13 @@ export function rain(count, seed = 1) {
   }
   /** @type {BodyDesc[]} */
   const bodies = [
-    { ...wall, x: RAIN_W / 2, y: -RAIN_H - t / 2, w: RAIN_W + 2 * t, h: t },
-    { ...wall, x: RAIN_W / 2, y: t / 2, w: RAIN_W + 2 * t, h: t },
+    { ...wall, x: width / 2, y: -RAIN_H - t / 2, w: width + 2 * t, h: t },
+    { ...wall, x: width / 2, y: t / 2, w: width + 2 * t, h: t },
     { ...wall, x: -t / 2, y: -RAIN_H / 2, w: t, h: RAIN_H },
-    { ...wall, x: RAIN_W + t / 2, y: -RAIN_H / 2, w: t, h: RAIN_H },
+    { ...wall, x: width + t / 2, y: -RAIN_H / 2, w: t, h: RAIN_H },
   ]
   const rng = createRng(seed)
-  const cols = Math.floor(RAIN_W / 0.9)
+  const cols = Math.floor(width / 0.9)
   for (let i = 0; i < count; i++) {
     const r = rng.range(0.2, 0.4)
     const x = 0.45 + (i % cols) * 0.9 + rng.range(-0.04, 0.04)
@@ -146,7 +170,7 @@ export function rain(count, seed = 1) {
     bodies.push({ shape: 'circle', x, y, r, density: 1, friction: 0.4, restitution: 0.1 })
   }
   return {
-    name: `rain${count}`,
+    name,
     bodies,
     joints: [],
     gravity: GRAVITY,
@@ -162,7 +186,7 @@ export function rain(count, seed = 1) {
           nan++
           continue
         }
-        if (x < 0 || x > RAIN_W || y > 0 || y < -RAIN_H) escaped++
+        if (x < 0 || x > width || y > 0 || y < -RAIN_H) escaped++
         const r = b[i].r ?? 0
         const m = b[i].density * Math.PI * r * r
         ke += 0.5 * m * (state[6 * i + 3] ** 2 + state[6 * i + 4] ** 2)

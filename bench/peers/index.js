@@ -6,10 +6,10 @@ import { bitphys } from './bitphys.js'
 import { matter } from './matter.js'
 import { p2Adapter } from './p2.js'
 import { planckAdapter } from './planck.js'
-import { rapier } from './rapier.js'
+import { rapier, rapierSimd } from './rapier.js'
 
 /** @type {readonly import('./bitphys.js').EngineAdapter[]} */
-export const ENGINES = Object.freeze([bitphys, rapier, planckAdapter, matter, p2Adapter])
+export const ENGINES = Object.freeze([bitphys, rapierSimd, rapier, planckAdapter, matter, p2Adapter])
 
 /** Initialise every adapter (Rapier loads its WebAssembly). */
 export async function initEngines() {
