@@ -107,15 +107,9 @@ describe('stacking', () => {
     expect(metrics.maxDrift).toBeLessThan(0.04)
   })
 
-  it('pyramid base 60 does not collapse: no box moves more than 0.5 m in 10 s', () => {
-    const { metrics } = runScene(pyramid, {
-      seconds: 10,
-      params: { base: 60 },
-      settings: { enableSleep: false },
-    })
-    expect(metrics.fallen).toBe(0)
-    expect(metrics.maxDrift).toBeLessThan(0.5)
-  })
+  // Pyramid base 60 (no box more than 0.5 m from its start after 10 s, none fallen) is checked, more
+  // strictly, by test/solver-stacks.test.js on the same scene and settings: drift ≤ 0.27 m at 10 s,
+  // < 1 cm more by 30 s, none fallen (1,830 boxes for 600 steps twice was 15 s of the suite).
 
   it('a 100 kg box on a 1 kg box on the ground stays put (drift < 2 cm in 10 s)', () => {
     const world = rigidWorld({ enableSleep: false })
