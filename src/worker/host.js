@@ -262,11 +262,17 @@ function createHost(port, resolve) {
    */
   function stepFailed(err) {
     const info = errorInfo(err)
-    const undone = H.checkpoint !== null
-    if (undone) {
+    let undone = false
+    if (H.checkpoint !== null) {
       const sc = /** @type {import('../scene.js').Scene} */ (H.scene)
       const systems = /** @type {import('../pipeline.js').Pipeline} */ (world().pipeline).systems
-      replaceWorld(lib.restore(/** @type {any} */ (H.checkpoint), { scene: sc, systems }))
+      try {
+        replaceWorld(lib.restore(/** @type {any} */ (H.checkpoint), { scene: sc, systems }))
+        undone = true
+      } catch {
+        // a checkpoint the world had already broken (a NaN no step had run on yet) cannot be
+        // restored: the world stays where it failed, as an in-thread one would
+      }
     }
     for (const a of H.awaiting) port.post({ type: 'reply', id: a.id, ok: false, ...info })
     H.awaiting = []
@@ -284,7 +290,6 @@ function createHost(port, resolve) {
     H.timer = null
     for (const a of H.awaiting) reply(a.id, a.value)
     H.awaiting = []
-    H.checkpoint = null
   }
 
   function play() {
@@ -414,18 +419,27 @@ function createHost(port, resolve) {
     for (const t of v.taps ?? []) inp.taps.add(t)
   }
 
-  /** @param {unknown} n */
-  function stepCommand(n) {
+  /**
+   * Exactly n steps, paused; a step that throws is undone with the commands before it.
+   * @param {number} id @param {unknown} n
+   */
+  function stepCommand(id, n) {
     const w = world()
     if (!(Number.isInteger(n) && /** @type {number} */ (n) >= 0))
       throw new Error(`WorkerWorld.step: count must be an integer >= 0, got ${show(n)}`)
     pause()
-    H.checkpoint = lib.snapshot(w)
-    for (let i = 0; i < /** @type {number} */ (n); i++) stepOnce()
+    if (H.checkpoint === null) H.checkpoint = lib.snapshot(w)
+    try {
+      for (let i = 0; i < /** @type {number} */ (n); i++) stepOnce()
+    } catch (err) {
+      // the world is back where the step command (or the commands before it) found it
+      port.post({ type: 'reply', id, ok: false, ...stepFailed(err) })
+      return
+    }
     H.checkpoint = null
     H.acc = 0
     publish()
-    return w.stepCount
+    reply(id, w.stepCount)
   }
 
   /**
@@ -444,14 +458,16 @@ function createHost(port, resolve) {
           reply(id, await load(m))
           return
         case 'call': {
-          const running = !H.paused
-          if (running && H.checkpoint === null) H.checkpoint = lib.snapshot(world())
+          // the world before the first command since the last good step: a step these commands
+          // break is undone to it
+          if (H.checkpoint === null) H.checkpoint = lib.snapshot(world())
           const value = call(m.fn, m.args)
-          // while running, the answer waits for the next step: a command that breaks it is undone
-          if (running) H.awaiting.push({ id, value })
+          // while running, the answer waits for the next step, so a command that breaks it is
+          // refused; paused, it is answered now (the step command that fails says so)
+          if (!H.paused) H.awaiting.push({ id, value })
           else {
-            reply(id, value)
             publish()
+            reply(id, value)
           }
           return
         }
@@ -471,16 +487,7 @@ function createHost(port, resolve) {
           reply(id, null)
           return
         case 'step':
-          try {
-            reply(id, stepCommand(m.count))
-          } catch (err) {
-            if (H.checkpoint !== null) {
-              // the world is back where the step command found it
-              port.post({ type: 'reply', id, ok: false, ...stepFailed(err) })
-              return
-            }
-            throw err
-          }
+          stepCommand(id, m.count)
           return
         case 'timeScale': {
           const s = m.value
