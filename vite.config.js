@@ -1,10 +1,21 @@
 import { availableParallelism } from 'node:os'
 import { defineConfig } from 'vitest/config'
 
+// Cross-origin isolation (COOP + COEP) lets the page use SharedArrayBuffer: in Worker mode the
+// worker then writes poses where the main thread reads them (src/worker/), instead of a copy a step.
+const ISOLATED = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+}
+
 // One config for the gallery build and the headless Vitest suite.
 export default defineConfig({
   base: './',
   build: { manifest: true, target: 'es2022', chunkSizeWarningLimit: 1500 },
+  server: { headers: ISOLATED },
+  preview: { headers: ISOLATED },
+  // the physics worker imports scenes on demand: ES module workers keep their chunks apart
+  worker: { format: 'es' },
   test: {
     environment: 'node',
     include: ['test/**/*.test.js'],

@@ -107,7 +107,11 @@ describe.each([
     const want = []
     for (let i = 0; i < 80; i++) {
       stepN(w, 1)
-      want.push([w.stepCount, ...w.events.begin.a.slice(0, w.events.begin.count), ...w.events.begin.b.slice(0, w.events.begin.count)])
+      want.push([
+        w.stepCount,
+        ...w.events.begin.a.slice(0, w.events.begin.count),
+        ...w.events.begin.b.slice(0, w.events.begin.count),
+      ])
     }
     const p = ww.poses()
     expect(p.stepCount).toBe(80)
@@ -140,18 +144,30 @@ describe.each([
     const before = JSON.stringify(await ww.snapshot())
     const w = inThread(0)
     const cases = /** @type {[Promise<unknown>, string | RegExp][]} */ ([
-      [ww.call('spawnCircle', { x: 0, y: 0, radius: -1 }), thrown(() => spawnCircle(w, { x: 0, y: 0, radius: -1 }))],
-      [ww.call('spawnCircle', { x: 0, y: 0, radius: 1, thicknes: 2 }), thrown(() => spawnCircle(w, /** @type {any} */ ({ x: 0, y: 0, radius: 1, thicknes: 2 })))],
+      [
+        ww.call('spawnCircle', { x: 0, y: 0, radius: -1 }),
+        thrown(() => spawnCircle(w, { x: 0, y: 0, radius: -1 })),
+      ],
+      [
+        ww.call('spawnCircle', { x: 0, y: 0, radius: 1, thicknes: 2 }),
+        thrown(() => spawnCircle(w, /** @type {any} */ ({ x: 0, y: 0, radius: 1, thicknes: 2 }))),
+      ],
       [ww.remove(9000), thrown(() => removeBody(w, 9000))],
       [ww.call('applyImpulse', 10, Number.NaN, 0), thrown(() => applyImpulse(w, 10, Number.NaN, 0))],
       [ww.call('setVelocity', 10, '1', 0), thrown(() => setVelocity(w, 10, /** @type {any} */ ('1'), 0))],
-      [ww.call('raycast', { x: 0, y: 0, dx: 0, dy: 0 }), thrown(() => raycast(w, { x: 0, y: 0, dx: 0, dy: 0 }))],
+      [
+        ww.call('raycast', { x: 0, y: 0, dx: 0, dy: 0 }),
+        thrown(() => raycast(w, { x: 0, y: 0, dx: 0, dy: 0 })),
+      ],
       [ww.call('snapshot'), /unknown function 'snapshot'/],
       [ww.input({ dragTarget: 9000 }), /WorkerWorld\.input: dragTarget must be 0 or a live body, got 9000/],
-      [ww.input({ keys: 'Space' }), /WorkerWorld\.input: keys must be an array/],
+      [ww.input({ keys: /** @type {any} */ ('Space') }), /WorkerWorld\.input: keys must be an array/],
       [ww.step(-1), /WorkerWorld\.step: count must be an integer >= 0, got -1/],
       [ww.setTimeScale(0), /WorkerWorld\.setTimeScale: scale must be a number in \(0, 64\], got 0/],
-      [ww.reload({ params: { count: -5 } }), /WorkerWorld\.reload: scene 'rain': parameter count must be >= 1, got -5/],
+      [
+        ww.reload({ params: { count: -5 } }),
+        /WorkerWorld\.reload: scene 'rain': parameter count must be >= 1, got -5/,
+      ],
       [ww.reload({ params: { cuont: 5 } }), /unknown parameter 'cuont'/],
       [ww.restore({ format: 'nope' }), thrown(() => restore({ format: 'nope' }, { scene: rain }))],
     ])
@@ -203,7 +219,9 @@ describe('structural changes reach a mirror; failures are reported and undone', 
       // paused: the command applies; the step it breaks is refused and undone
       await ww.call('poison', body)
       const err = await rejection(ww.step(1))
-      expect(err.message).toMatch(new RegExp(`^step: non-finite .* the cause: non-finite Force\\.x = NaN on entity ${body}\\b`))
+      expect(err.message).toMatch(
+        new RegExp(`^step: non-finite .* the cause: non-finite Force\\.x = NaN on entity ${body}\\b`),
+      )
       expect(err.entity).toBe(body)
       expect(reported.map((r) => r.entity)).toEqual([body])
       expect(ww.paused).toBe(true)

@@ -33,7 +33,7 @@ import { createGameCamera } from './game-camera.js'
 import { createHud } from './hud.js'
 import { attachInput, isTyping } from './input.js'
 import { createPanel } from './panel.js'
-import { cleanParam } from './params.js'
+import { cleanParam, paramsFromHash } from './params.js'
 import { createPlots } from './plots.js'
 import { createProfiler } from './profiler.js'
 import { hashForScene, resolveRoute, sceneIdFromHash } from './router.js'
@@ -42,6 +42,7 @@ import { createTouchPad } from './touch-pad.js'
 import { collapseWhenNarrow, scaleBarOffset, watchOverlays } from './layout.js'
 import { createEditor, emptyDoc, restoreLevel } from './editor/editor.js'
 import { captureScene } from './editor/capture.js'
+import { runsInWorker, startInWorker, workerFlags } from './worker-mode.js'
 
 /**
  * Does the scene take the pointer itself (a virtual joystick, a held rope end)? Then a press on
@@ -139,6 +140,8 @@ const model = {
     integrator: 'semi-implicit',
     muted: true,
     profiler: false,
+    /** Worker mode: the scene steps in a worker, this thread draws (src/app/worker-mode.js) */
+    worker: false,
   },
   /** @type {Record<string, any>} */
   params: {},
@@ -172,6 +175,12 @@ const T = {
   thumbnails: /** @type {number} */ (/** @type {any} */ (window).__bitphys?.thumbnails ?? 0),
   /** @type {any} the scene editor (src/app/editor/editor.js) */
   editor: null,
+  /** Worker mode's state: on, poses on shared memory (tests read it) */
+  worker: { on: false, shared: false },
+  /** wall ms of the last frame's callback on this thread, and totals since the scene loaded */
+  frameMs: 0,
+  frameMsTotal: 0,
+  frameCount: 0,
   /** world metres → canvas CSS px (tests aim the pointer with it) */
   toScreen: (/** @type {number} */ x, /** @type {number} */ y) => [
     toScreenX(camera, x),
@@ -258,6 +267,7 @@ let lastGood = null
  * @param {import('../scene.js').Scene} scene
  */
 function start(scene) {
+  disposeLoop()
   if (T.world) unloadScene(T.world)
   T.world = null
   T.loop = null
@@ -265,6 +275,12 @@ function start(scene) {
   const settings = { substeps: model.sim.substeps }
   if (model.sim.profiler) settings.profile = true
   if (scene.settings?.integrator !== undefined) settings.integrator = model.sim.integrator
+  T.worker = { on: false, shared: false }
+  T.frameMsTotal = T.frameCount = 0
+  if (model.sim.worker && runsInWorker(scene.id)) {
+    startWorker(scene, settings)
+    return
+  }
   try {
     const world = loadScene(scene, { params: { ...model.params }, settings, extraSystems })
     // a scene with a stability floor (stiff springs) runs at least that many substeps
@@ -300,6 +316,49 @@ function start(scene) {
     }
     notice(`Could not load '${scene.id}': ${T.error}`)
     hud.message(`stopped: '${scene.id}' did not load\nsee the notice below`)
+  }
+}
+
+/** End Worker mode's worker with its loop (an in-thread loop holds nothing to end). */
+function disposeLoop() {
+  const loop = /** @type {any} */ (T.loop)
+  loop?.dispose?.()
+}
+
+/**
+ * start() in Worker mode: the scene steps in a worker; this thread draws its mirror.
+ * @param {import('../scene.js').Scene} scene @param {Record<string, any>} settings
+ */
+async function startWorker(scene, settings) {
+  const gen = generation
+  try {
+    const loop = await startInWorker(scene, {
+      params: { ...model.params },
+      settings,
+      systems: extraSystems.slice(0, 3), // render, grid, debug: no sounds from a mirror
+      paused: model.sim.paused,
+      timeScale: model.sim.timeScale,
+      shared: workerFlags(location.hash).shared,
+      onWorld: (w) => {
+        T.world = w
+      },
+    })
+    if (gen !== generation || T.scene !== scene) return loop.dispose()
+    T.world = loop.world
+    T.loop = /** @type {any} */ (loop)
+    T.worker = { on: true, shared: loop.ww.shared }
+    T.scenePointer = takesPointer(loop.world)
+    T.error = null
+    lastGood = { ...model.params }
+    hud.refresh(performance.now(), loop.world, loop)
+    notice(`Physics in a worker (poses ${loop.ww.shared ? 'on shared memory' : 'copied each step'})`, 'info')
+    T.plots?.dispose()
+    T.plots = createPlots(plotsEl, scene)
+    fitView()
+  } catch (err) {
+    T.error = errorText(err, scene.id)
+    console.error(err)
+    notice(`Could not start '${scene.id}' in a worker: ${T.error}`)
   }
 }
 
@@ -343,11 +402,13 @@ async function openScene(id) {
   placeScaleBar()
   model.params = {}
   for (const [k, p] of Object.entries(scene.params ?? {})) model.params[k] = p.value
+  Object.assign(model.params, paramsFromHash(location.hash, scene.params))
   model.sim.substeps = scene.settings?.substeps ?? 4
   model.sim.integrator = scene.settings?.integrator ?? 'semi-implicit'
   lastGood = null
+  if (workerFlags(location.hash).worker) model.sim.worker = true
   panel?.dispose()
-  panel = createPanel(panelEl, scene, model, actions, { expanded: !narrow.matches })
+  panel = createPanel(panelEl, scene, model, actions, { expanded: !narrow.matches, worker: runsInWorker(id) })
   start(scene)
   fitView()
   if (missing.length > 0)
@@ -404,6 +465,7 @@ function showLanding(on) {
   T.landing = on
   document.body.classList.toggle('landing', on)
   if (on) {
+    disposeLoop()
     if (T.world) unloadScene(T.world)
     T.world = null
     T.loop = null
@@ -471,6 +533,9 @@ const actions = {
     if (T.world) T.world.settings.profile = model.sim.profiler
     profiler.show(model.sim.profiler)
   },
+  worker() {
+    if (T.scene) start(T.scene)
+  },
 }
 
 /** @param {() => void} fn */
@@ -493,6 +558,7 @@ function guarded(fn) {
  * @param {import('../scene.js').Scene} scene @param {boolean} paused
  */
 function runForEditor(scene, paused) {
+  disposeLoop()
   if (T.world) unloadScene(T.world)
   T.world = null
   T.loop = null
@@ -542,6 +608,11 @@ function enterEditor(fromStart = false) {
     location.hash = '#/editor'
     return
   }
+  // the editor edits an in-thread world: Worker mode ends here
+  if (T.worker.on) {
+    model.sim.worker = false
+    fromStart = true
+  }
   // at its start: the scene loaded afresh with the panel's parameters
   if (fromStart) start(T.scene)
   if (!T.world) return
@@ -560,7 +631,10 @@ function leaveEditor() {
   notice('')
   if (T.scene && T.sceneId) {
     const scene = T.scene
-    panel = createPanel(panelEl, scene, model, actions, { expanded: !narrow.matches })
+    panel = createPanel(panelEl, scene, model, actions, {
+      expanded: !narrow.matches,
+      worker: runsInWorker(scene.id),
+    })
     touchPad.show(scene.touchControls)
     start(scene)
   } else location.hash = '#/'
@@ -659,11 +733,15 @@ function updateLegend() {
 
 let shownPaused = false
 app.ticker.add((ticker) => {
-  const world = T.world,
-    loop = T.loop
+  const t0 = performance.now()
+  let world = T.world
+  const loop = T.loop
   updateLegend()
   if (!world || !loop) return
   guarded(() => loop.advance(ticker.deltaMS / 1000))
+  // Worker mode rebuilds its mirror world when bodies are spawned or removed
+  world = T.world
+  if (!world) return
   if (!editor.state.active) gameCamera.frame(world, ticker.deltaMS / 1000)
   // paused: show the current state exactly (alpha 1), so a single step is visible at once
   renderFrame(world, loop.paused ? 1 : loop.alpha)
@@ -679,6 +757,9 @@ app.ticker.add((ticker) => {
     pauseBtn.setAttribute('aria-pressed', String(loop.paused))
   }
   T.ready = true
+  T.frameMs = performance.now() - t0
+  T.frameMsTotal += T.frameMs
+  T.frameCount++
 })
 
 window.addEventListener('hashchange', () => {

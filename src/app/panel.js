@@ -12,7 +12,7 @@ import { INTEGRATORS } from '../integrators/index.js'
 /**
  * What the panel edits (the app owns these objects).
  * @typedef {object} PanelModel
- * @property {{ paused: boolean, timeScale: number, substeps: number, integrator: string, muted: boolean, profiler: boolean }} sim
+ * @property {{ paused: boolean, timeScale: number, substeps: number, integrator: string, muted: boolean, profiler: boolean, worker: boolean }} sim
  * @property {Record<string, any>} params   current scene parameters
  * @property {{ aabbs: boolean, contacts: boolean, velocities: boolean, sleeping: boolean }} flags
  */
@@ -26,6 +26,7 @@ import { INTEGRATORS } from '../integrators/index.js'
  * @property {() => void} reload       params, substeps or integrator changed: reload the scene with them
  * @property {() => void} mute         model.sim.muted changed
  * @property {() => void} profiler     model.sim.profiler changed: time the steps and show the profiler
+ * @property {() => void} worker       model.sim.worker changed: reload the scene in a worker or here
  */
 
 /**
@@ -33,7 +34,8 @@ import { INTEGRATORS } from '../integrators/index.js'
  * @param {import('../scene.js').Scene} scene
  * @param {PanelModel} model
  * @param {PanelActions} actions
- * @param {{ expanded?: boolean }} [options] expanded: false starts with only the title bar (phones)
+ * @param {{ expanded?: boolean, worker?: boolean }} [options] expanded: false starts with only the title bar
+ *   (phones); worker: the scene can run in a worker (src/app/worker-mode.js), else the toggle says it cannot
  * @returns {{ refresh: () => void, dispose: () => void, setExpanded: (on: boolean) => void }}
  */
 export function createPanel(container, scene, model, actions, options = {}) {
@@ -58,6 +60,12 @@ export function createPanel(container, scene, model, actions, options = {}) {
     sim.addBinding(model.sim, 'integrator', { label: 'integrator', options }).on('change', actions.reload)
   }
   sim.addBinding(model.sim, 'profiler', { label: 'profiler' }).on('change', actions.profiler)
+  sim
+    .addBinding(model.sim, 'worker', {
+      label: options.worker ? 'physics in a worker' : 'worker: not for this scene',
+      disabled: !options.worker,
+    })
+    .on('change', actions.worker)
 
   const specs = Object.entries(scene.params ?? {})
   if (specs.length > 0) {

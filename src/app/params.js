@@ -33,3 +33,22 @@ export function cleanParam(value, spec) {
   if (spec.max !== undefined && v > spec.max) v = spec.max
   return v
 }
+
+/**
+ * Parameters named in the location's query after the scene (`#/rain?count=4000`): the scene's
+ * own parameter names only, numbers as numbers (the scene's loader checks the values).
+ * @param {string} hash
+ * @param {Record<string, import('../scene.js').ParamSpec> | undefined} specs
+ * @returns {Record<string, unknown>}
+ */
+export function paramsFromHash(hash, specs) {
+  /** @type {Record<string, unknown>} */
+  const out = {}
+  const q = new URLSearchParams(hash.split('?')[1] ?? '')
+  for (const [k, v] of q) {
+    const spec = specs?.[k]
+    if (!spec || !Object.hasOwn(specs, k)) continue
+    out[k] = typeof spec.value === 'number' && v.trim() !== '' && Number.isFinite(Number(v)) ? Number(v) : v
+  }
+  return out
+}

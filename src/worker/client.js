@@ -11,7 +11,18 @@
  * between two steps against the worker's current world.
  */
 import { checkOptions, show } from '../validate.js'
-import { H_ACC, H_AT, H_N, H_SEQ, H_STEP, H_TIME, H_VERSION, HEADER_BYTES, POSE_FIELDS, readPoses } from './protocol.js'
+import {
+  H_ACC,
+  H_AT,
+  H_N,
+  H_SEQ,
+  H_STEP,
+  H_TIME,
+  H_VERSION,
+  HEADER_BYTES,
+  POSE_FIELDS,
+  readPoses,
+} from './protocol.js'
 
 /** the default worker module, resolved from this file (not written inline: see defaultWorker) */
 const ENTRY = './worker-entry.js'
@@ -62,7 +73,7 @@ const ENTRY = './worker-entry.js'
  * @property {number} time       simulated s of the last frame received
  * @property {boolean} paused
  * @property {number} stepMs     the worker's wall ms per step, last tick
- * @property {Record<string, unknown> | null} metrics  the scene's metrics (with options.metrics)
+ * @property {Record<string, number | string | boolean> | null} metrics  the scene's metrics (with options.metrics)
  * @property {WorkerError | null} error  the last failure the worker reported
  * @property {{ version: number, snapshot: unknown }} structure  the latest snapshot the worker
  *   sent (at load, after spawns and removals): what a mirror world is rebuilt from

@@ -67,7 +67,9 @@ const BUDGET_MS = 12
 export async function hostWorld(options = {}) {
   checkOptions('hostWorld', options, ['resolve', 'port'])
   if (options.resolve !== undefined && typeof options.resolve !== 'function')
-    throw new Error(`hostWorld: resolve must be a function (specifier) => module, got ${show(options.resolve)}`)
+    throw new Error(
+      `hostWorld: resolve must be a function (specifier) => module, got ${show(options.resolve)}`,
+    )
   const port = options.port ? wrapPort(options.port) : await ownPort()
   const host = createHost(port, options.resolve ?? ((s) => import(/* @vite-ignore */ s)))
   port.listen((msg) => {
@@ -384,7 +386,8 @@ function createHost(port, resolve) {
   /** @param {string} fn @param {unknown[]} args */
   function call(fn, args) {
     const w = world()
-    if (!Array.isArray(args)) throw new Error(`WorkerWorld.call(${fn}): args must be an array, got ${show(args)}`)
+    if (!Array.isArray(args))
+      throw new Error(`WorkerWorld.call(${fn}): args must be an array, got ${show(args)}`)
     const f = CALLABLE.includes(fn) ? /** @type {any} */ (lib)[fn] : H.commands[fn]
     if (typeof f !== 'function')
       throw new Error(
@@ -408,7 +411,10 @@ function createHost(port, resolve) {
     if (v.dragTarget !== undefined && v.dragTarget !== 0 && !lib.isAlive(w, v.dragTarget))
       throw new Error(`${W}: dragTarget must be 0 or a live body, got ${show(v.dragTarget)}`)
     for (const k of ['keys', 'taps']) {
-      if (v[k] !== undefined && !(Array.isArray(v[k]) && v[k].every((/** @type {unknown} */ s) => typeof s === 'string')))
+      if (
+        v[k] !== undefined &&
+        !(Array.isArray(v[k]) && v[k].every((/** @type {unknown} */ s) => typeof s === 'string'))
+      )
         throw new Error(`${W}: ${k} must be an array of KeyboardEvent.code strings, got ${show(v[k])}`)
     }
     const inp = w.input

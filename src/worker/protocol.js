@@ -211,7 +211,7 @@ export function copyEvents(ev) {
   for (const [name, list] of Object.entries(ev)) {
     /** @type {any} */
     const l = { count: list.count }
-    for (const [k, v] of Object.entries(list)) if (k !== 'count') l[k] = v.slice(0, list.count)
+    for (const [k, v] of Object.entries(list)) if (typeof v !== 'number') l[k] = v.slice(0, list.count)
     out[name] = l
   }
   return out
