@@ -5,6 +5,7 @@ import * as headless from '../src/headless.js'
 import * as api from '../src/index.js'
 import * as joints from '../src/joints.js'
 import * as systemsModule from '../systems/index.js'
+import * as workerModule from '../src/worker/index.js'
 
 // Issue 29, item 8 (the "Check" section's fuzz test): every exported function is called with
 // wrong types, missing and extra fields and extreme values, each built from a valid call by one
@@ -556,4 +557,77 @@ describe('fuzz: every exported function refuses bad calls cleanly', () => {
       )
     })
   }
+})
+
+// bitphys/worker: its functions start threads or talk to one, so they are fuzzed where they
+// check their arguments, before a worker exists (the commands a worker runs are the library's
+// functions above, and test/worker.test.js sends each kind of bad command across): every bad
+// call throws or rejects with an Error naming the function.
+describe('fuzz: bitphys/worker refuses bad arguments before it starts a worker', () => {
+  const workerFns = Object.entries(workerModule).filter(([, v]) => typeof v === 'function')
+  it('covers every exported function', () => {
+    expect(workerFns.map(([k]) => k).sort()).toEqual(['createMirror', 'createWorkerWorld', 'hostWorld'])
+  })
+  const junk = fc.oneof(
+    fc.constant(undefined),
+    fc.constant(null),
+    fc.constant(Number.NaN),
+    fc.integer({ min: -5, max: 5 }),
+    fc.string({ maxLength: 3 }),
+    fc.constant([]),
+    fc.constant(() => 0),
+  )
+  /** always refused: a scene that is no specifier, a flag that is no boolean, an unknown key */
+  const badOptions = fc.oneof(
+    fc.record({ scene: fc.oneof(fc.constant(''), fc.integer(), fc.constant(null), fc.constant({})) }),
+    fc.record({
+      scene: fc.constant('x'),
+      paused: junk.filter((v) => typeof v !== 'boolean' && v !== undefined),
+    }),
+    fc.record({
+      scene: fc.constant('x'),
+      syncEvery: fc.oneof(fc.constant(-1), fc.constant(0.5), fc.constant('2')),
+    }),
+    fc.record({ scene: fc.constant('x'), shared: fc.oneof(fc.constant(1), fc.constant('yes')) }),
+    fc.record({ scene: fc.constant('x'), sceen: junk }),
+  )
+  it('createWorkerWorld', async () => {
+    await fc.assert(
+      fc.asyncProperty(badOptions, async (o) => {
+        await expect(workerModule.createWorkerWorld(/** @type {any} */ (o))).rejects.toThrow(
+          /^createWorkerWorld: /,
+        )
+      }),
+      { seed: 29, numRuns: 50 },
+    )
+  })
+  it('createMirror', () => {
+    fc.assert(
+      fc.property(junk, junk, (ww, options) => {
+        expect(() =>
+          workerModule.createMirror(
+            /** @type {any} */ (ww),
+            /** @type {any} */ ({}),
+            /** @type {any} */ (options ?? { x: 1 }),
+          ),
+        ).toThrow(/^createMirror: /)
+      }),
+      { seed: 29, numRuns: 50 },
+    )
+  })
+  it('hostWorld', async () => {
+    await fc.assert(
+      fc.asyncProperty(
+        fc.oneof(
+          fc.record({ resolve: junk.filter((v) => typeof v !== 'function' && v !== undefined) }),
+          fc.record({ port: fc.record({ postMessage: junk.filter((v) => typeof v !== 'function') }) }),
+          fc.record({ prot: junk }),
+        ),
+        async (o) => {
+          await expect(workerModule.hostWorld(/** @type {any} */ (o))).rejects.toThrow(/^hostWorld: /)
+        },
+      ),
+      { seed: 29, numRuns: 50 },
+    )
+  })
 })

@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs'
 import { describe, expect, it } from 'vitest'
 import * as api from '../src/index.js'
+import * as workerApi from '../src/worker/index.js'
 
 // The public API is deliberate: adding or removing an export must change this list too.
 const EXPECTED = [
@@ -182,9 +183,18 @@ const EXPECTED_RENDER = [
   'clampViewCenter',
 ].sort()
 
+// bitphys/worker (src/worker/index.js)
+const EXPECTED_WORKER = ['createWorkerWorld', 'createMirror', 'hostWorld', 'CALLABLE', 'POSE_FIELDS'].sort()
+
 describe('public API', () => {
   it('exports exactly the pinned names', () => {
     expect(Object.keys(api).sort()).toEqual(EXPECTED)
+  })
+
+  it('bitphys/worker exports exactly the pinned names; every function it lets a caller run is the library’s', () => {
+    expect(Object.keys(workerApi).sort()).toEqual(EXPECTED_WORKER)
+    for (const name of workerApi.CALLABLE)
+      expect(typeof (/** @type {any} */ (api)[name]), name).toBe('function')
   })
 
   it('bitphys/render exports exactly the pinned names, each from a module that defines it', () => {

@@ -191,7 +191,7 @@ describe('structural changes reach a mirror; failures are reported and undone', 
     try {
       const mirror = createMirror(ww, rain)
       const v0 = mirror.version
-      const e = await ww.call('spawnCircle', { x: 3, y: -20, radius: 0.5 })
+      const e = /** @type {number} */ (await ww.call('spawnCircle', { x: 3, y: -20, radius: 0.5 }))
       await ww.step(5)
       mirror.sync()
       expect(mirror.version).toBeGreaterThan(v0)

@@ -29,7 +29,7 @@ const ENTRY = './worker-entry.js'
 
 /**
  * @typedef {object} WorkerWorldOptions
- * @property {string | URL} scene  the scene module: a URL or specifier the worker imports (its
+ * @property {string | { href: string }} scene  the scene module: a URL or specifier the worker imports (its
  *   default export is the scene; a named export `commands` adds the game's own commands), or a
  *   name the custom worker's resolve knows
  * @property {Record<string, unknown>} [params]   the scene's parameters
@@ -41,8 +41,14 @@ const ENTRY = './worker-entry.js'
  * @property {boolean} [metrics]  the scene's metrics with every frame (default false)
  * @property {number} [syncEvery] also send a snapshot for a mirror every this many steps
  *   (default 0: only when bodies are spawned or removed)
- * @property {any} [worker]       a worker that runs hostWorld (a Web Worker or a worker_threads
+ * @property {WorkerLike} [worker]  a worker that runs hostWorld (a Web Worker or a worker_threads
  *   Worker); default: this library's own, which imports the scene by its specifier
+ */
+
+/**
+ * A Web Worker or a worker_threads Worker (what createWorkerWorld talks to).
+ * @typedef {{ postMessage(message: unknown, transfer?: readonly object[]): void, terminate(): unknown }
+ *   & ({ on(event: string, fn: (value: never) => void): unknown } | { addEventListener(event: string, fn: (ev: { data: unknown }) => void): void })} WorkerLike
  */
 
 /**
@@ -77,9 +83,9 @@ const ENTRY = './worker-entry.js'
  * @property {WorkerError | null} error  the last failure the worker reported
  * @property {{ version: number, snapshot: unknown }} structure  the latest snapshot the worker
  *   sent (at load, after spawns and removals): what a mirror world is rebuilt from
- * @property {(fn: string, ...args: unknown[]) => Promise<any>} call  run a library function (or a
+ * @property {<R = unknown>(fn: string, ...args: unknown[]) => Promise<R>} call  run a library function (or a
  *   scene command) on the worker's world: call('spawnCircle', { x, y, radius }) → the id
- * @property {(e: number) => Promise<void>} remove  removeBody
+ * @property {(e: number) => Promise<unknown>} remove  removeBody
  * @property {(input: Partial<{ pointerX: number, pointerY: number, pointerPx: number, pointerPy: number, pointerDown: boolean, dragTarget: number, keys: string[], taps: string[] }>) => Promise<void>} input
  *   world.input: held keys, taps, the pointer and the body it drags
  * @property {() => Promise<void>} play
@@ -88,7 +94,7 @@ const ENTRY = './worker-entry.js'
  * @property {(scale: number) => Promise<void>} setTimeScale
  * @property {(options?: { params?: Record<string, unknown>, settings?: Partial<import('../settings.js').WorldSettings> }) => Promise<void>} reload
  *   the scene again with these parameters
- * @property {() => Promise<any>} snapshot  the library's snapshot (plain data)
+ * @property {() => Promise<unknown>} snapshot  the library's snapshot (plain data)
  * @property {(snap: unknown) => Promise<number>} restore  the step count restored
  * @property {() => Poses} poses  a copy of the latest poses
  * @property {(world: import('../world.js').PhysicsWorld, version: number) => boolean} readPoses
@@ -118,7 +124,8 @@ export async function createWorkerWorld(options) {
     'syncEvery',
     'worker',
   ])
-  const scene = options.scene instanceof URL ? options.scene.href : options.scene
+  const given = /** @type {unknown} */ (options.scene)
+  const scene = given instanceof URL ? given.href : given
   if (typeof scene !== 'string' || scene === '')
     throw new Error(`${W}: scene must be a module URL or specifier, got ${show(options.scene)}`)
   for (const k of /** @type {const} */ (['paused', 'shared', 'events', 'metrics'])) {

@@ -46,7 +46,7 @@ const BUDGET_MS = 12
 
 /**
  * @typedef {object} Port
- * @property {(msg: any, transfer?: Transferable[]) => void} post
+ * @property {(msg: any, transfer?: ArrayBuffer[]) => void} post
  * @property {(fn: (msg: any) => void) => void} listen
  */
 
@@ -54,7 +54,8 @@ const BUDGET_MS = 12
  * @typedef {object} HostOptions
  * @property {(specifier: string) => unknown} [resolve]  the scene module for a specifier (a
  *   module namespace with a default export, or a scene); default: import(specifier)
- * @property {{ postMessage: Function, on?: Function, addEventListener?: Function }} [port]  where
+ * @property {{ postMessage(message: unknown, transfer?: readonly object[]): void, on?(event: string, fn: (value: never) => void): unknown,
+ *   addEventListener?(event: string, fn: (ev: { data: unknown }) => void): void }} [port]  where
  *   the commands come from (default: the worker's own: `self` in a Web Worker, parentPort in Node)
  */
 
@@ -201,7 +202,7 @@ function createHost(port, resolve) {
     }
     const n = usedIds(w)
     const at = epochMs()
-    /** @type {Transferable[]} */
+    /** @type {ArrayBuffer[]} */
     const transfer = []
     /** @type {Float64Array | null} */
     let poses = null

@@ -25,6 +25,13 @@ assert.equal(await getScene('pyramid'), pyramid)
 const run = runScene(pyramid, { steps: 10 })
 assert.equal(run.steps, 10)
 
+// a world in a worker (worker_threads) from the tarball's own worker module, stepping a bundled scene
+const { createWorkerWorld } = await import('bitphys/worker')
+const ww = await createWorkerWorld({ scene: import.meta.resolve('bitphys/scenes/pyramid'), paused: true })
+assert.equal(await ww.step(5), 5)
+assert.ok(ww.poses().n > 0)
+await ww.terminate()
+
 // the render entry point needs the optional peer pixi.js, which this consumer did not install
 await assert.rejects(import('bitphys/render'), /pixi\.js/)
 console.log('consumer.mjs: ok')

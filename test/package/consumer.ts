@@ -60,6 +60,8 @@ import type * as ragdolls from 'bitphys/scenes/ragdolls'
 import type * as mechanisms from 'bitphys/scenes/mechanisms'
 import type * as carScene from 'bitphys/scenes/car'
 import type * as systemsModule from 'bitphys/systems'
+import type * as workerModule from 'bitphys/worker'
+import { createMirror, createWorkerWorld } from 'bitphys/worker'
 import { rigidBodySystems } from 'bitphys/systems'
 import type { Expect, AnyMembers, IsAny } from './no-any.js'
 
@@ -134,6 +136,24 @@ void [
 ]
 void captured.doc.bodies.length
 
+// a world in a worker: typed commands, poses and events
+async function inWorker(): Promise<number> {
+  const ww: workerModule.WorkerWorld = await createWorkerWorld({ scene: 'bitphys/scenes/rain', params: { count: 10 }, paused: true })
+  const id = await ww.call<number>('spawnCircle', { x: 0, y: -5, radius: 0.3 })
+  ww.onStep((s: workerModule.StepEvents) => void s.events.begin.count)
+  ww.onError((e: workerModule.WorkerError) => void e.entity)
+  await ww.step(2)
+  const p: workerModule.Poses = ww.poses()
+  const m: workerModule.Mirror = createMirror(ww, rope)
+  void m.sync()
+  const opts: workerModule.WorkerWorldOptions = { scene: 'x' }
+  const host: workerModule.HostOptions = {}
+  void [opts, host]
+  await ww.terminate()
+  return p.x[id]
+}
+void inWorker
+
 // a scene's setup gets its parameters typed from their specs
 const scene: Scene = defineScene({
   id: 'consumer',
@@ -155,6 +175,7 @@ void [worldIsNotAny, paramsAreNotAny]
 export type NoAny = [
   Expect<AnyMembers<typeof bitphys>>,
   Expect<AnyMembers<typeof systemsModule>>,
+  Expect<AnyMembers<typeof workerModule>>,
   Expect<AnyMembers<typeof joints>>,
   Expect<AnyMembers<typeof bounds>>,
   Expect<AnyMembers<typeof headless>>,
