@@ -92,7 +92,22 @@ describe('README: the "Build your own game" examples of queries, body control an
       'revolute',
       'rope',
       'wheel',
+      'worker',
     ])
+  })
+
+  it('worker: the worker refuses a bad spawn with the library message, events arrive, restore goes back', async () => {
+    const line = await runExample('worker')
+    const m = /refused: (.*); (\d+) contacts began; ray hit (\d+); ball y (-?[\d.]+) → (-?[\d.]+) m/.exec(line)
+    expect(m, line).not.toBeNull()
+    const [, refused, began, hit, back, later] = /** @type {RegExpExecArray} */ (m)
+    const { createPhysicsWorld, spawnBox } = await import('../src/index.js')
+    expect(() => spawnBox(createPhysicsWorld(), { x: 0, y: 0, width: -1, height: 1 })).toThrow(refused)
+    expect(Number(began)).toBeGreaterThan(0)
+    expect(Number(hit)).toBeGreaterThan(0)
+    // after the restore the ball is where it was spawned (y = -30), before its 30 steps' fall
+    expect(Number(back)).toBe(-30)
+    expect(Number(later)).toBeGreaterThan(-30)
   })
 
   it('character: walks at maxSpeed, climbs the 25 cm step, jumps v0²/2g = 2 m (within 1%), lands', async () => {
