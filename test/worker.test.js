@@ -190,6 +190,18 @@ describe('structural changes reach a mirror; failures are reported and undone', 
     const ww = await createWorkerWorld({ scene: RAIN, params: { count: 40 }, paused: true })
     try {
       const mirror = createMirror(ww, rain)
+      const built = mirror.version
+      // a grab (the pointer drag's joint) is drawn from the input: no rebuild for it
+      await ww.input({ pointerX: 10, pointerY: -10, pointerDown: true, dragTarget: 20 })
+      await ww.step(3)
+      const snap = /** @type {any} */ (await ww.snapshot())
+      expect(snap.systems.dragPointer.joint, 'the drag made its joint').toBeGreaterThan(0)
+      mirror.sync()
+      expect(mirror.version).toBe(built)
+      await ww.input({ pointerDown: false, dragTarget: 0 })
+      await ww.step(1)
+      mirror.sync()
+      expect(mirror.version).toBe(built)
       const v0 = mirror.version
       const e = /** @type {number} */ (await ww.call('spawnCircle', { x: 3, y: -20, radius: 0.5 }))
       await ww.step(5)

@@ -9,7 +9,7 @@
  * SharedArrayBuffer the blocks are `capacity` long (fixed offsets), behind a header guarded by a
  * sequence number (a seqlock: odd while the worker writes, the reader retries when it changed).
  */
-import { $internal } from 'bitecs'
+import { $internal, query } from 'bitecs'
 
 /** The per-entity fields a pose block holds, in block order. */
 export const POSE_FIELDS = /** @type {const} */ ([
@@ -135,19 +135,35 @@ export const INPUT_KEYS = /** @type {const} */ ([
 ])
 
 /**
- * The entity index's size and a sum that every spawn and removal changes: the live count goes up
- * with a spawn, and a removal bumps its id's generation (src/body.js), so remove-then-spawn
- * (the same count, the id recycled) still changes the sum. The mirror rebuilds when it changes.
+ * What the mirror draws, summed: how many entities the render draws (Renderable: bodies, springs,
+ * chains) or joins (Joint), and the sum of their generations and compound versions. A spawn
+ * adds one; a removal drops one, and an id recycled by a later spawn comes back with its
+ * generation bumped (src/body.js), so remove-then-spawn changes the sum; addShape and removeShape
+ * bump the compound's version. The pointer drag's joint is left out: it comes and goes with every
+ * grab, and the render draws the grab from world.input (the mirror's own), so a grab does not
+ * rebuild the mirror. The mirror rebuilds when this changes.
  * @param {import('../world.js').PhysicsWorld} world
  * @returns {string}
  */
 export function structureSignature(world) {
-  const idx = /** @type {any} */ (world)[$internal].entityIndex
-  const gen = world.generation
-  const n = idx.maxId + 1
+  const c = world.components
+  const drawn = query(world, [c.Renderable])
+  const joints = c.Joint ? query(world, [c.Joint]) : []
+  const grab = /** @type {{ joint?: number } | undefined} */ (world.resources.drag)?.joint ?? 0
+  return `${drawn.length}:${joints.length - (grab !== 0 ? 1 : 0)}:${sumOf(drawn, world.generation, c.Compound.version, 0)}:${sumOf(joints, world.generation, null, grab)}`
+}
+
+/**
+ * Σ generation (+ version) over ids, leaving out `skip`.
+ * @param {ArrayLike<number>} ids @param {Uint32Array} gen @param {ArrayLike<number> | null} version @param {number} skip
+ */
+function sumOf(ids, gen, version, skip) {
   let sum = 0
-  for (let e = 0; e < n; e++) sum += gen[e]
-  return `${idx.aliveCount}:${idx.maxId}:${sum}`
+  for (let i = 0; i < ids.length; i++) {
+    const e = ids[i]
+    if (e !== skip) sum += gen[e] + (version === null ? 0 : version[e])
+  }
+  return sum
 }
 
 /**
