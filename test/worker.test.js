@@ -203,10 +203,13 @@ describe('structural changes reach a mirror; failures are reported and undone', 
       mirror.sync()
       expect(mirror.version).toBe(built)
       const v0 = mirror.version
+      // a key the page holds down (written into the mirror's input) stays held across a rebuild
+      mirror.world.input.keys.add('ArrowRight')
       const e = /** @type {number} */ (await ww.call('spawnCircle', { x: 3, y: -20, radius: 0.5 }))
       await ww.step(5)
       mirror.sync()
       expect(mirror.version).toBeGreaterThan(v0)
+      expect([...mirror.world.input.keys]).toEqual(['ArrowRight'])
       expect(mirror.world.q.bodies.has(e)).toBe(true)
       expect(worldBits(mirror.world)).toEqual(poseBits(ww.poses()))
       await ww.remove(e)

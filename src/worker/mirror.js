@@ -41,6 +41,9 @@ export function createMirror(ww, scene, options = {}) {
     sync() {
       if (ww.structure.version !== m.version) {
         const next = build()
+        // the input is this thread's (the page writes it, the worker gets a copy): a key held
+        // down before the rebuild is still held after it
+        next.input = m.world.input
         unloadScene(m.world)
         m.world = next
         m.version = ww.structure.version

@@ -71,7 +71,10 @@ const rainState = (page) =>
     const b = /** @type {any} */ (window).__bitphys
     const w = b.world
     const { circles } = w.resources.rain
+    const objs = w.resources.render.objs
     return {
+      shown: circles.filter((/** @type {number} */ e) => objs[e]?.visible === true).length,
+      drawnY: objs[circles[circles.length - 1]]?.position.y,
       y: w.components.Position.y[circles[circles.length - 1]],
       steps: b.loop.ww.stepCount,
       isolated: globalThis.crossOriginIsolated,
@@ -134,7 +137,10 @@ describe('rain in Worker mode', () => {
       const s1 = await rainState(page)
       expect(s1.steps).toBeGreaterThan(s0.steps)
       expect(s1.y, 'the top circle falls (+y is down)').toBeGreaterThan(s0.y + 0.05)
-      expect(countDrawn((await canvasShot(page)).png)).toBeGreaterThan(2000)
+      // drawn: every circle has its display object, shown, and the top one's moved with it
+      // (read from the render's objects: a canvas shot of 4000 discs costs seconds here)
+      expect(s1.shown).toBe(4000)
+      expect(s1.drawnY).not.toBe(s0.drawnY)
       expect(errors).toEqual([])
     } finally {
       await page.close()
