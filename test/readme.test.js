@@ -98,7 +98,9 @@ describe('README: the "Build your own game" examples of queries, body control an
 
   it('worker: the worker refuses a bad spawn with the library message, events arrive, restore goes back', async () => {
     const line = await runExample('worker')
-    const m = /refused: (.*); (\d+) contacts began; ray hit (\d+); ball y (-?[\d.]+) → (-?[\d.]+) m/.exec(line)
+    const m = /refused: (.*); (\d+) contacts began; ray hit (\d+); ball y (-?[\d.]+) → (-?[\d.]+) m/.exec(
+      line,
+    )
     expect(m, line).not.toBeNull()
     const [, refused, began, hit, back, later] = /** @type {RegExpExecArray} */ (m)
     const { createPhysicsWorld, spawnBox } = await import('../src/index.js')

@@ -57,8 +57,11 @@ function worldBits(w) {
     c.Velocity.x,
     c.Velocity.y,
     c.AngularVelocity.value,
+    c.Renderable.visible,
+    c.Renderable.alpha,
+    c.Renderable.tint,
   ]
-  return arrays.map((a) => Buffer.from(a.slice(0, n).buffer).toString('hex'))
+  return arrays.map((a) => Buffer.from(Float64Array.from(a.slice(0, n)).buffer).toString('hex'))
 }
 
 /** @param {Promise<unknown>} p @returns {Promise<any>} the rejection */
@@ -186,6 +189,25 @@ describe.each([
 })
 
 describe('structural changes reach a mirror; failures are reported and undone', () => {
+  it("a game's resources and a body's tint and visibility reach the mirror without a rebuild", async () => {
+    const ww = await createWorkerWorld({ scene: FIXTURE, paused: true, resources: ['game'] })
+    try {
+      const mirror = createMirror(ww, fixture)
+      const built = mirror.version
+      await ww.call('award', 7)
+      await ww.call('setTint', 3, 0xff8800)
+      await ww.step(1)
+      mirror.sync()
+      expect(mirror.version).toBe(built)
+      expect(mirror.world.resources.game).toEqual({ score: 7 })
+      expect(mirror.world.components.Renderable.tint[3]).toBe(0xff8800)
+      expect(mirror.world.components.Renderable.visible[4]).toBe(0)
+      mirror.dispose()
+    } finally {
+      await ww.terminate()
+    }
+  })
+
   it('spawns and removals rebuild the mirror; its poses are the worker’s', async () => {
     const ww = await createWorkerWorld({ scene: RAIN, params: { count: 40 }, paused: true })
     try {
@@ -224,7 +246,7 @@ describe('structural changes reach a mirror; failures are reported and undone', 
   it('a NaN a command causes is reported with the entity and the world is as before the command', async () => {
     const ww = await createWorkerWorld({ scene: FIXTURE, paused: true })
     try {
-      expect(ww.info.commands).toEqual(['poison'])
+      expect(ww.info.commands).toEqual(['poison', 'award'])
       await ww.step(10)
       const clean = poseBits(ww.poses())
       const body = 3

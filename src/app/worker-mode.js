@@ -5,25 +5,24 @@
  * input (held keys, taps, the pointer and the body it drags) goes to the worker every frame.
  *
  * Only the scenes in WORKER_SCENES run this way. The others keep state the main thread would
- * have to draw but the mirror does not get (what their own systems write besides poses: the
- * slingshot's aim and trajectory, the maze's joystick, the pendulum's ghost and the plots' traces,
- * joint readouts), or exist for the in-thread tools (the editor); the toggle says so for them.
+ * have to draw but the mirror is not sent (what their own systems keep besides poses and the
+ * world.resources entries listed here: the maze's joystick and board, the pendulums' ghosts and
+ * traces, the ropes' and mechanisms' joint readouts), or were not checked in Worker mode; the
+ * toggle says so for them.
  */
 import { createMirror } from '../worker/mirror.js'
 import { createWorkerWorld } from '../worker/client.js'
 
 /**
- * Scene ids that run in Worker mode, and how often (steps) their mirror gets a full snapshot
- * besides spawns and removals (0: never): a game's score, lives and taken coins live in its
- * resources and Renderable flags, which poses do not carry.
- * @type {Readonly<Record<string, number>>}
+ * Scene ids that run in Worker mode, and the world.resources entries their draw and camera hooks
+ * read, sent with every frame: a game's score, lives and aim (src/worker/client.js `resources`).
+ * @type {Readonly<Record<string, readonly string[]>>}
  */
 export const WORKER_SCENES = Object.freeze({
-  rain: 0,
-  pyramid: 0,
-  circles: 0,
-  'newtons-cradle': 0,
-  platformer: 6,
+  rain: [],
+  pyramid: [],
+  platformer: ['platformer'],
+  slingshot: ['slingshot'],
 })
 
 /**
@@ -61,7 +60,7 @@ export async function startInWorker(scene, o) {
     paused: o.paused,
     shared: o.shared && globalThis.crossOriginIsolated === true,
     metrics: true,
-    syncEvery: WORKER_SCENES[scene.id] ?? 0,
+    resources: WORKER_SCENES[scene.id] ?? [],
     worker,
   })
   if (o.timeScale !== 1) await ww.setTimeScale(o.timeScale)

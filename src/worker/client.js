@@ -41,6 +41,8 @@ const ENTRY = './worker-entry.js'
  * @property {boolean} [metrics]  the scene's metrics with every frame (default false)
  * @property {number} [syncEvery] also send a snapshot for a mirror every this many steps
  *   (default 0: only when bodies are spawned or removed)
+ * @property {readonly string[]} [resources]  world.resources keys sent (structured-cloned) with
+ *   every frame: a game's score, lives, aim, for a mirror's draw and camera hooks
  * @property {WorkerLike} [worker]  a worker that runs hostWorld (a Web Worker or a worker_threads
  *   Worker); default: this library's own, which imports the scene by its specifier
  */
@@ -64,6 +66,7 @@ const ENTRY = './worker-entry.js'
  * @property {Float64Array} prevX @property {Float64Array} prevY @property {Float64Array} prevAngle
  * @property {Float64Array} x @property {Float64Array} y @property {Float64Array} angle
  * @property {Float64Array} vx @property {Float64Array} vy @property {Float64Array} w
+ * @property {Float64Array} visible @property {Float64Array} alpha @property {Float64Array} tint  Renderable's
  */
 
 /**
@@ -80,6 +83,8 @@ const ENTRY = './worker-entry.js'
  * @property {boolean} paused
  * @property {number} stepMs     the worker's wall ms per step, last tick
  * @property {Record<string, number | string | boolean> | null} metrics  the scene's metrics (with options.metrics)
+ * @property {Record<string, unknown>} resources  the latest copy of options.resources' entries
+ * @property {number} frames  frames received (each carries the resources)
  * @property {WorkerError | null} error  the last failure the worker reported
  * @property {{ version: number, snapshot: unknown }} structure  the latest snapshot the worker
  *   sent (at load, after spawns and removals): what a mirror world is rebuilt from
@@ -122,6 +127,7 @@ export async function createWorkerWorld(options) {
     'events',
     'metrics',
     'syncEvery',
+    'resources',
     'worker',
   ])
   const given = /** @type {unknown} */ (options.scene)
@@ -135,6 +141,9 @@ export async function createWorkerWorld(options) {
   const se = options.syncEvery
   if (se !== undefined && !(Number.isInteger(se) && se >= 0))
     throw new Error(`${W}: syncEvery must be an integer >= 0, got ${show(se)}`)
+  const res = options.resources
+  if (res !== undefined && !(Array.isArray(res) && res.every((k) => typeof k === 'string' && k !== '')))
+    throw new Error(`${W}: resources must be an array of world.resources keys, got ${show(res)}`)
   const g = /** @type {any} */ (globalThis)
   const shared =
     options.shared ?? (typeof SharedArrayBuffer === 'function' && g.crossOriginIsolated !== false)
@@ -143,7 +152,15 @@ export async function createWorkerWorld(options) {
   await ww.ready
   /** @type {Record<string, unknown>} */
   const load = { scene, shared }
-  for (const k of /** @type {const} */ (['params', 'settings', 'paused', 'events', 'metrics', 'syncEvery']))
+  for (const k of /** @type {const} */ ([
+    'params',
+    'settings',
+    'paused',
+    'events',
+    'metrics',
+    'syncEvery',
+    'resources',
+  ]))
     if (options[k] !== undefined) load[k] = options[k]
   try {
     ww.api.info = await ww.send({ type: 'load', options: load })
@@ -268,6 +285,8 @@ function connect(worker) {
     api.paused = m.paused
     api.stepMs = m.stepMs
     if (m.metrics) api.metrics = m.metrics
+    if (m.resources) api.resources = m.resources
+    api.frames++
     for (const s of m.steps) for (const fn of stepFns) fn(s)
   }
 
@@ -324,6 +343,8 @@ function connect(worker) {
     paused: true,
     stepMs: 0,
     metrics: null,
+    resources: {},
+    frames: 0,
     error: null,
     structure: { version: 0, snapshot: null },
     call: (fn, ...args) => send({ type: 'call', fn, args }),

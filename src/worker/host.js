@@ -123,6 +123,8 @@ function createHost(port, resolve) {
     metrics: false,
     syncEvery: 0,
     sinceSync: 0,
+    /** @type {string[]} world.resources keys sent with every frame */
+    resources: /** @type {string[]} */ ([]),
     signature: '',
     version: 0,
     /** @type {SharedArrayBuffer | null} */
@@ -235,6 +237,13 @@ function createHost(port, resolve) {
         metrics = null
       }
     }
+    /** @type {Record<string, unknown> | null} */
+    let resources = null
+    if (H.resources.length > 0) {
+      resources = {}
+      const R = /** @type {Record<string, unknown>} */ (w.resources)
+      for (const k of H.resources) resources[k] = R[k]
+    }
     port.post(
       {
         type: 'frame',
@@ -252,6 +261,7 @@ function createHost(port, resolve) {
         shared: H.sab,
         snapshot: snap,
         metrics,
+        resources,
       },
       transfer,
     )
@@ -351,6 +361,7 @@ function createHost(port, resolve) {
       'events',
       'metrics',
       'syncEvery',
+      'resources',
     ])
     const o = m.options
     const mod = /** @type {any} */ (await resolve(o.scene))
@@ -370,6 +381,7 @@ function createHost(port, resolve) {
     H.events = o.events !== false
     H.metrics = o.metrics === true
     H.syncEvery = Number.isInteger(o.syncEvery) && o.syncEvery > 0 ? o.syncEvery : 0
+    H.resources = Array.isArray(o.resources) ? o.resources.map(String) : []
     H.wantShared = o.shared === true && typeof SharedArrayBuffer === 'function'
     replaceWorld(w)
     publish(true)

@@ -2,8 +2,9 @@
  * A mirror: a main-thread world that draws what a Worker-hosted world simulates. It is never
  * stepped; it is rebuilt from the worker's snapshot whenever the worker's structure changed
  * (spawns, removals, a reload or restore: the worker sends one with that frame) and every frame
- * gets the latest poses and velocities written into its arrays, so the render systems
- * (bitphys/render) and a scene's draw and camera hooks read it as they read an in-thread world.
+ * gets the latest poses, velocities and Renderable flags written into its arrays (and the
+ * world.resources entries the worker was told to send), so the render systems (bitphys/render)
+ * and a scene's draw and camera hooks read it as they read an in-thread world.
  */
 import { restore } from '../snapshot.js'
 import { unloadScene } from '../scene.js'
@@ -34,11 +35,13 @@ export function createMirror(ww, scene, options = {}) {
     throw new Error(`${W}: ww must be a world createWorkerWorld made, got ${show(ww)}`)
   const systems = [...scene.systems, ...(options.systems ?? [])]
   const build = () => restore(ww.structure.snapshot, { scene, systems })
+  let frames = -1
   /** @type {Mirror} */
   const m = {
     world: build(),
     version: ww.structure.version,
     sync() {
+      const rebuilt = ww.structure.version !== m.version
       if (ww.structure.version !== m.version) {
         const next = build()
         // the input is this thread's (the page writes it, the worker gets a copy): a key held
@@ -52,6 +55,10 @@ export function createMirror(ww, scene, options = {}) {
       if (ww.readPoses(m.world, m.version)) {
         m.world.stepCount = ww.stepCount
         m.world.time = ww.time
+      }
+      if (rebuilt || ww.frames !== frames) {
+        frames = ww.frames
+        Object.assign(m.world.resources, ww.resources)
       }
       return ww.alpha()
     },

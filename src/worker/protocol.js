@@ -5,7 +5,8 @@
  *
  * Poses are per entity id, 0..n−1 (n = the largest id used + 1), one block of n doubles per
  * field in POSE_FIELDS order: the pose the step started from (what the render interpolates from),
- * the pose it ended at, and the velocities (a game camera's look-ahead, a metric). On a
+ * the pose it ended at, the velocities (a game camera's look-ahead, a metric), and what a game
+ * changes of a body's look from its systems (shown, alpha, tint: a taken coin hides). On a
  * SharedArrayBuffer the blocks are `capacity` long (fixed offsets), behind a header guarded by a
  * sequence number (a seqlock: odd while the worker writes, the reader retries when it changed).
  */
@@ -22,6 +23,9 @@ export const POSE_FIELDS = /** @type {const} */ ([
   'vx',
   'vy',
   'w',
+  'visible',
+  'alpha',
+  'tint',
 ])
 
 /** Doubles per entity in a pose block. */
@@ -176,9 +180,9 @@ export function usedIds(world) {
 }
 
 /**
- * The world's pose arrays in POSE_FIELDS order.
+ * The world's arrays in POSE_FIELDS order (doubles in the block: exact for every one of them).
  * @param {import('../world.js').PhysicsWorld} world
- * @returns {Float64Array[]}
+ * @returns {(Float64Array | Float32Array | Uint32Array | Uint8Array)[]}
  */
 export function poseArrays(world) {
   const c = world.components
@@ -192,6 +196,9 @@ export function poseArrays(world) {
     c.Velocity.x,
     c.Velocity.y,
     c.AngularVelocity.value,
+    c.Renderable.visible,
+    c.Renderable.alpha,
+    c.Renderable.tint,
   ]
 }
 

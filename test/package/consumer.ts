@@ -138,7 +138,11 @@ void captured.doc.bodies.length
 
 // a world in a worker: typed commands, poses and events
 async function inWorker(): Promise<number> {
-  const ww: workerModule.WorkerWorld = await createWorkerWorld({ scene: 'bitphys/scenes/rain', params: { count: 10 }, paused: true })
+  const ww: workerModule.WorkerWorld = await createWorkerWorld({
+    scene: 'bitphys/scenes/rain',
+    params: { count: 10 },
+    paused: true,
+  })
   const id = await ww.call<number>('spawnCircle', { x: 0, y: -5, radius: 0.3 })
   ww.onStep((s: workerModule.StepEvents) => void s.events.begin.count)
   ww.onError((e: workerModule.WorkerError) => void e.entity)
