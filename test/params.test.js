@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest'
-import { cleanParam, stepDecimals } from '../src/app/params.js'
+import { cleanParam, paramsFromHash, stepDecimals } from '../src/app/params.js'
+import { runsInWorker, workerFlags } from '../src/app/worker-mode.js'
 
 describe('panel parameter values', () => {
   it('counts the decimals of a step', () => {
@@ -21,5 +22,28 @@ describe('panel parameter values', () => {
     expect(cleanParam(0.123456, { value: 1 })).toBe(0.123456)
     expect(cleanParam('rk4', { value: 'verlet', options: ['verlet', 'rk4'] })).toBe('rk4')
     expect(cleanParam(true, { value: false })).toBe(true)
+  })
+})
+
+describe('the hash query (#/rain?count=4000&worker=1)', () => {
+  const specs = {
+    count: { value: 1000, min: 1 },
+    seed: { value: 1 },
+    mode: { value: 'a', options: ['a', 'b'] },
+  }
+  it("takes the scene's own parameters, numbers as numbers, and nothing else", () => {
+    expect(paramsFromHash('#/rain?count=4000&worker=1&mode=b', specs)).toEqual({ count: 4000, mode: 'b' })
+    expect(paramsFromHash('#/rain', specs)).toEqual({})
+    // a value that is no number is passed on as given: the scene's loader refuses it, naming it
+    expect(paramsFromHash('#/rain?count=lots', specs)).toEqual({ count: 'lots' })
+    expect(paramsFromHash('#/rain?constructor=1&__proto__=2', specs)).toEqual({})
+  })
+  it('reads the Worker mode flags, and which scenes run in a worker', () => {
+    expect(workerFlags('#/rain?worker=1')).toEqual({ worker: true, shared: true })
+    expect(workerFlags('#/rain?worker=1&shared=0')).toEqual({ worker: true, shared: false })
+    expect(workerFlags('#/rain')).toEqual({ worker: false, shared: true })
+    expect(['rain', 'pyramid', 'platformer', 'slingshot'].every(runsInWorker)).toBe(true)
+    expect(runsInWorker('maze')).toBe(false)
+    expect(runsInWorker('constructor')).toBe(false)
   })
 })
