@@ -187,7 +187,7 @@ async function defaultWorker() {
  */
 function connect(worker) {
   const node = typeof worker.on === 'function'
-  /** @type {(msg: any, transfer?: Transferable[]) => void} */
+  /** @type {(msg: any, transfer?: ArrayBuffer[]) => void} */
   const post = (msg, transfer) => worker.postMessage(msg, transfer ?? [])
   /** @type {Map<number, { resolve: (v: any) => void, reject: (e: unknown) => void }>} */
   const pending = new Map()
@@ -204,91 +204,7 @@ function connect(worker) {
     ready = res
     notReady = rej
   })
-  const F = {
-    version: 0,
-    stepCount: 0,
-    time: 0,
-    acc: 0,
-    at: 0,
-    n: 0,
-    paused: true,
-    timeScale: 1,
-    dt: 1 / 60,
-    /** @type {Float64Array | null} the last transferred copy */
-    poses: null,
-    /** @type {SharedArrayBuffer | null} */
-    sab: null,
-    capacity: 0,
-    terminated: false,
-  }
-
-  /** @param {string} message @param {number} entity @returns {WorkerError} */
-  const workerError = (message, entity) => Object.assign(new Error(message), { entity })
-
-  /** @param {any} m */
-  function receive(m) {
-    switch (m?.type) {
-      case 'ready':
-        ready()
-        return
-      case 'reply': {
-        const p = pending.get(m.id)
-        if (!p) return
-        pending.delete(m.id)
-        if (m.ok) p.resolve(m.value)
-        else p.reject(workerError(m.message, m.entity))
-        return
-      }
-      case 'frame':
-        frame(m)
-        return
-      case 'error': {
-        const err = workerError(m.message, m.entity)
-        api.error = err
-        for (const fn of errorFns) fn(err)
-        return
-      }
-      case 'fatal': {
-        const err = workerError(`WorkerWorld: the worker failed: ${m.message}`, 0)
-        api.error = err
-        for (const p of pending.values()) p.reject(err)
-        pending.clear()
-        notReady(err)
-        return
-      }
-    }
-  }
-
-  /** @param {any} m */
-  function frame(m) {
-    if (m.snapshot !== undefined) api.structure = { version: m.version, snapshot: m.snapshot }
-    F.version = m.version
-    F.stepCount = m.stepCount
-    F.time = m.time
-    F.acc = m.acc
-    F.at = m.at
-    F.n = m.n
-    F.paused = m.paused
-    F.timeScale = m.timeScale
-    if (m.snapshot !== undefined) F.dt = /** @type {any} */ (m.snapshot).settings.dt
-    if (m.shared) {
-      F.sab = m.shared
-      F.capacity = (m.shared.byteLength - HEADER_BYTES) / (8 * POSE_FIELDS.length)
-    }
-    if (m.poses) {
-      // the previous copy goes back to the worker's pool
-      if (F.poses && !F.terminated) post({ type: 'recycle', buffer: F.poses.buffer }, [F.poses.buffer])
-      F.poses = m.poses
-    }
-    api.stepCount = m.stepCount
-    api.time = m.time
-    api.paused = m.paused
-    api.stepMs = m.stepMs
-    if (m.metrics) api.metrics = m.metrics
-    if (m.resources) api.resources = m.resources
-    api.frames++
-    for (const s of m.steps) for (const fn of stepFns) fn(s)
-  }
+  const F = frameState()
 
   /** @param {any} msg @returns {Promise<any>} */
   function send(msg) {
@@ -298,40 +214,6 @@ function connect(worker) {
       pending.set(id, { resolve, reject })
       post({ ...msg, id })
     })
-  }
-
-  /**
-   * The shared block's header, read between two equal even sequence numbers; null when the
-   * worker kept writing (the caller keeps what it had).
-   * @param {(data: Float64Array, n: number, block: number) => void} read
-   * @param {number} [version] only this structure version
-   */
-  function readShared(read, version) {
-    const sab = /** @type {SharedArrayBuffer} */ (F.sab)
-    const head = new Int32Array(sab, 0, 2)
-    const meta = new Float64Array(sab, 0, HEADER_BYTES / 8)
-    const data = new Float64Array(sab, HEADER_BYTES)
-    for (let tries = 0; tries < 8; tries++) {
-      const s1 = Atomics.load(head, H_SEQ)
-      if ((s1 & 1) === 1) continue
-      if (version !== undefined && Atomics.load(head, H_VERSION) !== version) return false
-      const n = meta[H_N],
-        stepCount = meta[H_STEP],
-        time = meta[H_TIME],
-        acc = meta[H_ACC],
-        at = meta[H_AT]
-      read(data, n, F.capacity)
-      if (Atomics.load(head, H_SEQ) !== s1) continue
-      F.n = n
-      F.stepCount = stepCount
-      F.time = time
-      F.acc = acc
-      F.at = at
-      api.stepCount = stepCount
-      api.time = time
-      return true
-    }
-    return false
   }
 
   /** @type {WorkerWorld} */
@@ -367,14 +249,14 @@ function connect(worker) {
           out[f] = data.slice(k * block, k * block + n)
         })
       }
-      if (F.sab) readShared(copy)
+      if (F.sab) readShared(C, copy)
       else if (F.poses) copy(F.poses, F.n, F.n)
       out.stepCount = F.stepCount
       out.time = F.time
       return out
     },
     readPoses(world, version) {
-      if (F.sab) return readShared((data, n, block) => readPoses(data, n, block, world), version)
+      if (F.sab) return readShared(C, (data, n, block) => readPoses(data, n, block, world), version)
       if (!F.poses || F.version !== version) return false
       readPoses(F.poses, F.n, F.n, world)
       return true
@@ -402,15 +284,153 @@ function connect(worker) {
     },
   }
 
+  /** @type {Connection} */
+  const C = { F, api, pending, stepFns, errorFns, post, ready, notReady }
   if (node) {
-    worker.on('message', receive)
-    worker.on('error', (/** @type {unknown} */ e) => receive({ type: 'fatal', message: String(e) }))
+    worker.on('message', (/** @type {any} */ m) => receive(C, m))
+    worker.on('error', (/** @type {unknown} */ e) => receive(C, { type: 'fatal', message: String(e) }))
   } else {
-    worker.addEventListener('message', (/** @type {MessageEvent} */ e) => receive(e.data))
+    worker.addEventListener('message', (/** @type {MessageEvent} */ e) => receive(C, e.data))
     worker.addEventListener('error', (/** @type {ErrorEvent} */ e) => {
       e.preventDefault?.()
-      receive({ type: 'fatal', message: e.message ?? String(e) })
+      receive(C, { type: 'fatal', message: e.message ?? String(e) })
     })
   }
   return { api, send, ready: readyP }
+}
+
+/**
+ * What the message handlers share with the WorkerWorld they serve.
+ * @typedef {{ F: FrameState, api: WorkerWorld, pending: Map<number, { resolve: (v: any) => void, reject: (e: unknown) => void }>,
+ *   stepFns: ((s: StepEvents) => void)[], errorFns: ((e: WorkerError) => void)[],
+ *   post: (msg: any, transfer?: ArrayBuffer[]) => void, ready: (v?: unknown) => void, notReady: (e: unknown) => void }} Connection
+ */
+
+/** The latest frame's meta and pose buffers, as the main thread last saw them. */
+function frameState() {
+  return {
+    version: 0,
+    stepCount: 0,
+    time: 0,
+    acc: 0,
+    at: 0,
+    n: 0,
+    paused: true,
+    timeScale: 1,
+    dt: 1 / 60,
+    /** @type {Float64Array<ArrayBuffer> | null} the last transferred copy */
+    poses: null,
+    /** @type {SharedArrayBuffer | null} */
+    sab: null,
+    capacity: 0,
+    terminated: false,
+  }
+}
+
+/** @typedef {ReturnType<typeof frameState>} FrameState */
+
+/** @param {string} message @param {number} entity @returns {WorkerError} */
+function workerError(message, entity) {
+  return Object.assign(new Error(message), { entity })
+}
+
+/** A message from the worker. @param {Connection} C @param {any} m */
+function receive(C, m) {
+  switch (m?.type) {
+    case 'ready':
+      C.ready()
+      return
+    case 'reply': {
+      const p = C.pending.get(m.id)
+      if (!p) return
+      C.pending.delete(m.id)
+      if (m.ok) p.resolve(m.value)
+      else p.reject(workerError(m.message, m.entity))
+      return
+    }
+    case 'frame':
+      frame(C, m)
+      return
+    case 'error': {
+      const err = workerError(m.message, m.entity)
+      C.api.error = err
+      for (const fn of C.errorFns) fn(err)
+      return
+    }
+    case 'fatal': {
+      const err = workerError(`WorkerWorld: the worker failed: ${m.message}`, 0)
+      C.api.error = err
+      for (const p of C.pending.values()) p.reject(err)
+      C.pending.clear()
+      C.notReady(err)
+      return
+    }
+  }
+}
+
+/** A published frame: poses, events, the structure's snapshot. @param {Connection} C @param {any} m */
+function frame(C, m) {
+  if (m.snapshot !== undefined) C.api.structure = { version: m.version, snapshot: m.snapshot }
+  C.F.version = m.version
+  C.F.stepCount = m.stepCount
+  C.F.time = m.time
+  C.F.acc = m.acc
+  C.F.at = m.at
+  C.F.n = m.n
+  C.F.paused = m.paused
+  C.F.timeScale = m.timeScale
+  if (m.snapshot !== undefined) C.F.dt = /** @type {any} */ (m.snapshot).settings.dt
+  if (m.shared) {
+    C.F.sab = m.shared
+    C.F.capacity = (m.shared.byteLength - HEADER_BYTES) / (8 * POSE_FIELDS.length)
+  }
+  if (m.poses) {
+    // the previous copy goes back to the worker's pool
+    if (C.F.poses && !C.F.terminated)
+      C.post({ type: 'recycle', buffer: C.F.poses.buffer }, [C.F.poses.buffer])
+    C.F.poses = m.poses
+  }
+  C.api.stepCount = m.stepCount
+  C.api.time = m.time
+  C.api.paused = m.paused
+  C.api.stepMs = m.stepMs
+  if (m.metrics) C.api.metrics = m.metrics
+  if (m.resources) C.api.resources = m.resources
+  C.api.frames++
+  for (const s of m.steps) for (const fn of C.stepFns) fn(s)
+}
+
+/**
+ * The shared block's header, read between two equal even sequence numbers; null when the
+ * worker kept writing (the caller keeps what it had).
+ * @param {(data: Float64Array, n: number, block: number) => void} read
+ * @param {Connection} C
+ * @param {number} [version] only this structure version
+ */
+function readShared(C, read, version) {
+  const sab = /** @type {SharedArrayBuffer} */ (C.F.sab)
+  const head = new Int32Array(sab, 0, 2)
+  const meta = new Float64Array(sab, 0, HEADER_BYTES / 8)
+  const data = new Float64Array(sab, HEADER_BYTES)
+  for (let tries = 0; tries < 8; tries++) {
+    const s1 = Atomics.load(head, H_SEQ)
+    if ((s1 & 1) === 1) continue
+    if (version !== undefined && Atomics.load(head, H_VERSION) !== version) return false
+    const n = meta[H_N],
+      stepCount = meta[H_STEP],
+      time = meta[H_TIME],
+      acc = meta[H_ACC],
+      at = meta[H_AT]
+    read(data, n, C.F.capacity)
+    if (Atomics.load(head, H_SEQ) !== s1) continue
+    C.F.n = n
+    C.F.stepCount = stepCount
+    C.F.time = time
+    C.F.acc = acc
+    C.F.at = at
+    C.api.stepCount = stepCount
+    C.api.time = time
+    return true
+  }
+  return false
 }
