@@ -177,10 +177,8 @@ const T = {
   editor: null,
   /** Worker mode's state: on, poses on shared memory (tests read it) */
   worker: { on: false, shared: false },
-  /** wall ms of the last frame's callback on this thread, and totals since the scene loaded */
-  frameMs: 0,
-  frameMsTotal: 0,
-  frameCount: 0,
+  /** wall ms of the frame callback on this thread, the last frames' (at most 240) */
+  frameMs: /** @type {number[]} */ ([]),
   /** world metres → canvas CSS px (tests aim the pointer with it) */
   toScreen: (/** @type {number} */ x, /** @type {number} */ y) => [
     toScreenX(camera, x),
@@ -276,7 +274,7 @@ function start(scene) {
   if (model.sim.profiler) settings.profile = true
   if (scene.settings?.integrator !== undefined) settings.integrator = model.sim.integrator
   T.worker = { on: false, shared: false }
-  T.frameMsTotal = T.frameCount = 0
+  T.frameMs.length = 0
   if (model.sim.worker && runsInWorker(scene.id)) {
     startWorker(scene, settings)
     return
@@ -757,9 +755,8 @@ app.ticker.add((ticker) => {
     pauseBtn.setAttribute('aria-pressed', String(loop.paused))
   }
   T.ready = true
-  T.frameMs = performance.now() - t0
-  T.frameMsTotal += T.frameMs
-  T.frameCount++
+  if (T.frameMs.length >= 240) T.frameMs.shift()
+  T.frameMs.push(performance.now() - t0)
 })
 
 window.addEventListener('hashchange', () => {

@@ -107,18 +107,23 @@ describe('rain in Worker mode', () => {
     try {
       await waitForScene(page, 'rain')
       expect(await page.evaluate(() => /** @type {any} */ (window).__bitphys.world.params.count)).toBe(4000)
-      /** mean ms of the frame callback over `n` frames, measured in the page (src/app/main.js) */
+      /**
+       * Median ms of the frame callback over `n` frames, measured in the page (src/app/main.js):
+       * the median, not the mean, so a frame the OS took the core from (2 cores, the worker and
+       * the compositor on them too) does not decide it
+       */
       const measure = async (/** @type {number} */ n) => {
         await waitFrames(page, 3)
         await page.evaluate(() => {
           const b = /** @type {any} */ (window).__bitphys
-          b.frameMsTotal = 0
-          b.frameCount = 0
+          b.frameMs.length = 0
         })
         await waitFrames(page, n)
         return page.evaluate(() => {
-          const b = /** @type {any} */ (window).__bitphys
-          return b.frameMsTotal / b.frameCount
+          const t = [.../** @type {number[]} */ (/** @type {any} */ (window).__bitphys.frameMs)].sort(
+            (a, b) => a - b,
+          )
+          return t[t.length >> 1]
         })
       }
       const inThread = await measure(12)
