@@ -55,6 +55,8 @@ export function createMirror(ww, scene, options = {}) {
       if (ww.readPoses(m.world, m.version)) {
         m.world.stepCount = ww.stepCount
         m.world.time = ww.time
+        // queries on the mirror see these poses (a teleport while paused keeps the step count)
+        m.world.queryVersion++
       }
       if (rebuilt || ww.frames !== frames) {
         frames = ww.frames
