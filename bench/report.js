@@ -661,6 +661,11 @@ export function report(o = {}) {
  */
 function scalingSection(sc, dir, md, head, targets, plots) {
   md.push('## Speed at scale', '', machineLine(sc.machine), '', sc.settings.note, '')
+  if (sc.remeasured)
+    md.push(
+      `Sizes ${sc.remeasured.sizes.join(', ')} re-measured (\`--sizes\`) on ${machineLine(sc.remeasured.machine)}.`,
+      '',
+    )
   const engines = sc.engines.map((/** @type {any} */ e) => e.name)
   md.push(`| disc pile (bodies) | ${engines.join(' | ')} |`, `|---|${engines.map(() => '---').join('|')}|`)
   /** @type {import('./lib/plot.js').LineDatum[]} */
@@ -727,7 +732,7 @@ function scalingSection(sc, dir, md, head, targets, plots) {
   }
   md.push('')
   head.push(
-    `Scaling (deep disc pile, ${sc.series[0]?.steps} steps, ms/step, µs per body in brackets): ${sc.series
+    `Scaling (deep disc pile, ${sc.series[0]?.steps} steps, ms/step, µs per body in brackets${sc.remeasured ? `; ${sc.remeasured.sizes.join(', ')} discs re-measured at commit ${String(sc.remeasured.machine.commit).slice(0, 7)}` : ''}): ${sc.series
       .map(
         (/** @type {any} */ s) =>
           `${s.dynamicBodies} discs ${s.results

@@ -9,6 +9,10 @@
  *   npm run bench -- --only throughput   one module: throughput | work-precision | stability | skip | report
  *   npm run bench -- --out /tmp/b     write somewhere else (the README is only rewritten from
  *                                     bench/results)
+ *   npm run bench -- --only scaling --sizes 1000,2000
+ *                                     re-measure only those sizes of the scaling series, kept
+ *                                     beside the other sizes of the last scaling.json (a size the
+ *                                     first run timed while something else held a core)
  *
  * Results go to bench/results/*.json, summary.md, headline.md and *.svg. Node is restarted with
  * --expose-gc (if it was not given) so garbage is collected between timed runs; every timed engine
@@ -34,11 +38,13 @@ export const MODULES = Object.freeze({
 
 /**
  * @param {string[]} argv
- * @returns {{ quick: boolean, only: string[], out?: string }}
+ * @returns {{ quick: boolean, only: string[], out?: string, sizes?: number[] }}
  */
 export function parseArgs(argv) {
   const only = []
   let quick = false
+  /** @type {number[] | undefined} */
+  let sizes
   /** @type {string | undefined} */
   let out
   for (let i = 0; i < argv.length; i++) {
@@ -49,7 +55,12 @@ export function parseArgs(argv) {
       if (!v) throw new Error('bench: --only needs a name')
       only.push(...v.split(','))
     } else if (a.startsWith('--only=')) only.push(...a.slice(7).split(','))
-    else if (a === '--out') {
+    else if (a === '--sizes') {
+      const v = argv[++i] ?? ''
+      sizes = v.split(',').map(Number)
+      if (!v || sizes.some((n) => !Number.isInteger(n) || n < 1))
+        throw new Error(`bench: --sizes needs disc counts like 1000,2000, got '${v}'`)
+    } else if (a === '--out') {
       out = argv[++i]
       if (!out) throw new Error('bench: --out needs a folder')
     } else
@@ -63,7 +74,7 @@ export function parseArgs(argv) {
         `bench: unknown module '${n}'; choose from ${[...Object.keys(MODULES), 'report'].join(', ')}`,
       )
   }
-  return out === undefined ? { quick, only } : { quick, only, out }
+  return { quick, only, ...(out === undefined ? {} : { out }), ...(sizes === undefined ? {} : { sizes }) }
 }
 
 async function main() {
@@ -91,7 +102,7 @@ async function main() {
   for (const name of names) {
     console.log(`bench: ${name}${quick ? ' (quick)' : ''}`)
     const mod = await MODULES[/** @type {keyof typeof MODULES} */ (name)]()
-    await mod.run({ quick, outDir: out })
+    await mod.run({ quick, outDir: out, sizes: args.sizes })
     console.log(`bench: ${name} done at ${((performance.now() - t0) / 1000).toFixed(0)} s`)
   }
   const r = report(out ? { dir: out } : {})

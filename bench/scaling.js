@@ -17,7 +17,9 @@
  * Both use throughput's rounds (bench/throughput.js runRounds: each engine once per round in a
  * fresh process, the order reversed every other round; same-round ratios).
  */
-import { machineInfo, writeResult } from './lib/harness.js'
+import { existsSync, readFileSync } from 'node:fs'
+import { join } from 'node:path'
+import { machineInfo, RESULTS_DIR, writeResult } from './lib/harness.js'
 import { discPile, pyramid, rain } from './lib/scenes.js'
 import { ENGINES } from './peers/index.js'
 import { runRounds } from './throughput.js'
@@ -25,6 +27,19 @@ import { runRounds } from './throughput.js'
 /** @param {import('./throughput.js').BenchOptions} o */
 function seriesSizes(o) {
   return o.tiny ? [100] : o.quick ? [1000, 2000, 4000] : [1000, 2000, 4000, 8000, 16000]
+}
+
+/**
+ * The last full scaling.json of the output folder (what --sizes re-measures part of).
+ * @param {import('./throughput.js').BenchOptions} o
+ */
+function lastResult(o) {
+  const path = join(o.outDir ?? RESULTS_DIR, 'scaling.json')
+  if (!existsSync(path))
+    throw new Error(`bench scaling: --sizes re-measures part of ${path}, which does not exist yet`)
+  const last = JSON.parse(readFileSync(path, 'utf8'))
+  if (!last.series || !last.asleep) throw new Error(`bench scaling: ${path} is not a finished scaling run`)
+  return last
 }
 
 /** The engines of tiny mode (the smoke test), one child process each per case. */
@@ -80,8 +95,11 @@ export async function run(o = {}) {
   const rounds = o.tiny ? 1 : 3
   // per engine × case over its rounds; a slow peer at 16k discs runs one round, cut to 2× this
   const budgetMs = o.tiny ? undefined : o.quick ? 10000 : 60000
+  // --sizes: only those are measured again; the last run's other sizes and its asleep cases stay
+  const last = o.sizes ? lastResult(o) : null
+  /** @type {any[]} */
   const series = []
-  for (const n of seriesSizes(o)) {
+  for (const n of o.sizes ?? seriesSizes(o)) {
     const c = makeCase(`disc pile ${n}`, { fn: 'discPile', args: [n] }, discPile(n), steps)
     // (the smoke test's tiny mode: two engines, to keep it short)
     const engines = o.tiny ? TINY_ENGINES : undefined

@@ -28,6 +28,7 @@ import { ENGINES } from './peers/index.js'
  * @property {boolean} [tiny]    a few steps of tiny scenes (the smoke test)
  * @property {string} [outDir]   where to write JSON (default bench/results)
  * @property {boolean} [write]   write the JSON file (default true)
+ * @property {number[]} [sizes]  scaling only: re-measure these sizes, keep the others (bench/scaling.js)
  */
 
 /**

@@ -128,6 +128,11 @@ describe('bench modules (tiny)', () => {
     // the asleep cases count the bodies still moving (a 3-step tiny run: the pyramid is not asleep yet)
     for (const x of r.asleep[0].results) expect(Number.isInteger(x.quality.moving)).toBe(true)
     expect(r.series[0].results[0].quality.escaped).toBe(0)
+    // --sizes re-measures one size and keeps the rest of the last run (here: the asleep cases)
+    const again = await runScaling({ ...tiny, sizes: [50] })
+    expect(again.series.map((/** @type {any} */ s) => s.dynamicBodies)).toEqual([50, 100])
+    expect(again.asleep.length).toBe(r.asleep.length)
+    expect(again.remeasured.sizes).toEqual([50])
   })
 
   it("chainTopEigenvalue is the largest eigenvalue of a fixed–free chain's stiffness matrix (power iteration)", () => {
@@ -277,5 +282,11 @@ describe('bench helpers', () => {
     expect(parseArgs(['--quick', '--only', 'throughput'])).toEqual({ quick: true, only: ['throughput'] })
     expect(() => parseArgs(['--fast'])).toThrow(/unknown argument/)
     expect(() => parseArgs(['--only', 'nope'])).toThrow(/unknown module/)
+    expect(parseArgs(['--only', 'scaling', '--sizes', '1000,2000'])).toEqual({
+      quick: false,
+      only: ['scaling'],
+      sizes: [1000, 2000],
+    })
+    expect(() => parseArgs(['--sizes', '1000,x'])).toThrow(/--sizes needs disc counts/)
   })
 })
