@@ -8,6 +8,9 @@ const ISOLATED = {
   'Cross-Origin-Embedder-Policy': 'require-corp',
 }
 
+/** Test files that mock modules (vi.mock): they run with a module graph of their own. */
+const MOCKING_FILES = ['test/impact-work.test.js']
+
 // One config for the gallery build and the headless Vitest suite.
 export default defineConfig({
   base: './',
@@ -18,8 +21,21 @@ export default defineConfig({
   worker: { format: 'es' },
   test: {
     environment: 'node',
-    include: ['test/**/*.test.js'],
-    exclude: ['test/e2e/**', 'node_modules/**'],
+    // The headless suite (test/**/*.test.js but the browser tests), in two projects: most files share their workers' module cache (isolate off: each file
+    // re-importing the library and its scenes cost about 20% of the suite's CPU, 322 -> 254 s on
+    // a 2-core machine); a file that mocks a module (vi.mock) needs a fresh module graph, so it
+    // runs isolated. Nothing of the engine is module state: every world carries its own.
+    projects: [
+      {
+        extends: true,
+        test: {
+          name: 'shared',
+          isolate: false,
+          exclude: ['test/e2e/**', 'node_modules/**', ...MOCKING_FILES],
+        },
+      },
+      { extends: true, test: { name: 'isolated', include: MOCKING_FILES, isolate: true } },
+    ],
     testTimeout: 60000,
     // one worker per core: Vitest's default (cores − 1) ran the suite in a single worker on the
     // 2-core machines, 322–336 s; with two, 170 s (the main process only waits)

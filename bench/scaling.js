@@ -104,9 +104,21 @@ export async function run(o = {}) {
     // (the smoke test's tiny mode: two engines, to keep it short)
     const engines = o.tiny ? TINY_ENGINES : undefined
     const rows = runRounds(c, awake, o, { engines, rounds, budgetMs })
-    series.push(sceneResult(c, rows, awake, rounds))
-    if (o.write !== false && !o.tiny)
+    series.push({ ...sceneResult(c, rows, awake, rounds), measuredAt: new Date().toISOString() })
+    if (o.write !== false && !o.tiny && !last)
       writeResult('scaling', { bench: 'scaling', partial: true, series }, o.outDir, machine)
+  }
+  if (last) {
+    const again = new Set(series.map((s) => s.dynamicBodies))
+    const kept = last.series.filter((/** @type {any} */ s) => !again.has(s.dynamicBodies))
+    const merged = [...kept, ...series].sort((a, b) => a.dynamicBodies - b.dynamicBodies)
+    const result = {
+      ...last,
+      series: merged,
+      remeasured: { sizes: [...again], at: new Date().toISOString(), machine },
+    }
+    if (o.write !== false) writeResult('scaling', result, o.outDir, last.machine)
+    return result
   }
   const presteps = o.tiny ? 3 : 900
   const timed = o.tiny ? 3 : o.quick ? 60 : 300
