@@ -31,7 +31,7 @@ export default defineConfig({
         test: {
           name: 'shared',
           isolate: false,
-          exclude: ['test/e2e/**', 'node_modules/**', ...MOCKING_FILES],
+          exclude: ['test/e2e/**', '**/node_modules/**', ...MOCKING_FILES],
         },
       },
       { extends: true, test: { name: 'isolated', include: MOCKING_FILES, isolate: true } },

@@ -7,7 +7,8 @@
 import { existsSync } from 'node:fs'
 import { resolve } from 'node:path'
 import { build, preview } from 'vite'
-import { chromiumPath } from './harness.js'
+import { chromium } from 'playwright-core'
+import { chromiumPath, LAUNCH_OPTIONS } from './harness.js'
 
 const ROOT = resolve(import.meta.dirname, '../..')
 export const OUT_DIR = resolve(ROOT, 'test-results/dist')
@@ -47,10 +48,14 @@ export default async function setup(project) {
   })
   const url = server.resolvedUrls?.local[0]
   if (!url) throw new Error('e2e: vite preview did not report a local URL')
+  // one Chromium for every file (harness.js launchBrowser connects to it)
+  const browserServer = await chromium.launchServer({ executablePath: exe, ...LAUNCH_OPTIONS })
+  project.provide('browserWs', browserServer.wsEndpoint())
   project.provide('baseUrl', url)
   project.provide('outDir', OUT_DIR)
   project.provide('chunks', chunks)
   return async () => {
+    await browserServer.close()
     await server.close()
   }
 }

@@ -6,6 +6,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs'
 import { resolve } from 'node:path'
 import { chromium } from 'playwright-core'
+import { inject } from 'vitest'
 import { PNG } from 'pngjs'
 import { SCENES } from '../../scenes/index.js'
 
@@ -23,22 +24,31 @@ export function chromiumPath() {
   return process.env.CHROMIUM_PATH ?? '/usr/bin/chromium'
 }
 
-/** Launch headless Chromium (a fresh temporary profile every time). */
+/** How the suite's Chromium is started (one server for the whole run: test/e2e/global-setup.js). */
+export const LAUNCH_OPTIONS = {
+  headless: true,
+  args: [
+    '--headless',
+    '--no-sandbox',
+    '--disable-gpu',
+    '--disable-quic',
+    '--no-first-run',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+  ],
+}
+
+/**
+ * The headless Chromium of this run: a connection to the one the global setup started (each file
+ * works in its own contexts, and its close() ends only its connection and contexts), or, run
+ * outside the suite's setup, a Chromium of its own. One browser for all files: starting Chromium
+ * and its software GPU process again for each of 13 files cost about 2 s each.
+ */
 export async function launchBrowser() {
-  return chromium.launch({
-    executablePath: chromiumPath(),
-    headless: true,
-    args: [
-      '--headless',
-      '--no-sandbox',
-      '--disable-gpu',
-      '--disable-quic',
-      '--no-first-run',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-    ],
-  })
+  const ws = inject('browserWs')
+  if (ws) return chromium.connect(ws)
+  return chromium.launch({ executablePath: chromiumPath(), ...LAUNCH_OPTIONS })
 }
 
 /**

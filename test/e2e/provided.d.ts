@@ -4,6 +4,8 @@ import 'vitest'
 declare module 'vitest' {
   export interface ProvidedContext {
     baseUrl: string
+    /** the run's Chromium server (global-setup.js); harness.js launchBrowser connects to it */
+    browserWs: string
     outDir: string
     chunks: Record<string, string[]>
   }
