@@ -69,6 +69,9 @@ function qualityText(scene, q) {
   if (scene.startsWith('pyramid'))
     return `drift ${sig(num(q.maxDrift) * 100, 3)} cm${num(q.fallen) ? `, ${q.fallen} fell` : ''}`
   if (scene.startsWith('rain')) return `${q.escaped} escaped${num(q.nan) ? `, ${q.nan} NaN` : ''}`
+  // the deep pile still settling: its kinetic energy left after 10 s says how far it settled
+  if (scene.startsWith('discPile'))
+    return `${q.escaped} escaped${num(q.nan) ? `, ${q.nan} NaN` : ''}, KE ${sig(num(q.kineticEnergy), 2)} J`
   if (scene.startsWith('jointGrid')) return `stretch ${sig(num(q.maxStretch) * 100, 3)} cm`
   if (scene.startsWith('pendulums')) return `energy ${pct(num(q.meanEnergyChange))}`
   return JSON.stringify(q)
