@@ -47,7 +47,8 @@ describe('README', () => {
     expect(pkg.scripts['test:unit']).toBe('vitest run')
     expect(pkg.scripts['test:e2e']).toContain('vitest run --config vitest.e2e.config.js')
     const ci = readFileSync(new URL('../.ci/run', import.meta.url), 'utf8')
-    expect(ci).toMatch(/npm ci\s*\n\s*npm test/)
+    // .ci/run installs (npm ci, beside Chromium's install) and then runs exactly npm test
+    expect(ci).toMatch(/^npm ci\b[^\n]*&\n[\s\S]*wait "\$npm_ci"[\s\S]*^npm test$/m)
   })
 })
 

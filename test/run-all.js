@@ -1,9 +1,9 @@
 /**
  * `npm test`: every check, in three phases, the independent ones side by side.
  *
- *   1. typecheck and lint, together (each a single process that waits for nothing else);
- *   2. the headless Vitest suite, and beside it the package check (test/package/run.js: mostly
- *      npm packing and installing into a scratch folder, which leaves the cores to Vitest);
+ *   1. the bench's peer engines installed (bench/deps.js, when missing) beside lint;
+ *   2. the headless Vitest suite, and beside it typecheck (one tsc process) and the package check
+ *      (test/package/run.js: mostly npm packing and installing into a scratch folder);
  *   3. the browser suite (it needs both cores: Chromium draws in software here).
  *
  * Each task's output is printed whole when it ends (Vitest's stays live: it is the long one), so
@@ -21,11 +21,14 @@ const npm = process.platform === 'win32' ? 'npm.cmd' : 'npm'
 /** @type {Task[][]} */
 const PHASES = [
   [
-    { name: 'typecheck', args: ['run', 'typecheck'] },
+    // the bench's peer engines (bench/deps.js) first: typecheck and the headless suite both need
+    // them, and two installs into bench/node_modules at once would collide
+    { name: 'bench deps', args: ['run', 'bench:deps'] },
     { name: 'lint', args: ['run', 'lint'] },
   ],
   [
     { name: 'unit', args: ['run', 'test:unit'], live: true },
+    { name: 'typecheck', args: ['run', 'typecheck'] },
     { name: 'package', args: ['run', 'test:package'] },
   ],
   [{ name: 'e2e', args: ['run', 'test:e2e'], live: true }],
