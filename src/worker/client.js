@@ -20,6 +20,7 @@ import {
   H_TIME,
   H_VERSION,
   HEADER_BYTES,
+  LOAD_OPTION_KEYS,
   POSE_FIELDS,
   readPoses,
 } from './protocol.js'
@@ -118,18 +119,7 @@ const ENTRY = './worker-entry.js'
  */
 export async function createWorkerWorld(options) {
   const W = 'createWorkerWorld'
-  checkOptions(W, options, [
-    'scene',
-    'params',
-    'settings',
-    'paused',
-    'shared',
-    'events',
-    'metrics',
-    'syncEvery',
-    'resources',
-    'worker',
-  ])
+  checkOptions(W, options, [...LOAD_OPTION_KEYS, 'worker'])
   const given = /** @type {unknown} */ (options.scene)
   const scene = given instanceof URL ? given.href : given
   if (typeof scene !== 'string' || scene === '')

@@ -31,6 +31,7 @@ import {
   H_VERSION,
   HEADER_BYTES,
   INPUT_KEYS,
+  LOAD_OPTION_KEYS,
   POSE_STRIDE,
   copyEvents,
   epochMs,
@@ -377,17 +378,7 @@ function tick(H) {
 
 /** @param {Host} H @param {any} m */
 async function load(H, m) {
-  checkOptions('createWorkerWorld', m.options, [
-    'scene',
-    'params',
-    'settings',
-    'paused',
-    'shared',
-    'events',
-    'metrics',
-    'syncEvery',
-    'resources',
-  ])
+  checkOptions('createWorkerWorld', m.options, LOAD_OPTION_KEYS)
   const o = m.options
   const mod = /** @type {any} */ (await H.resolve(o.scene))
   const scene = mod?.default ?? mod

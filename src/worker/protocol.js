@@ -126,6 +126,22 @@ export const CALLABLE = Object.freeze([
   'wasActionReleased',
 ])
 
+/**
+ * The options of createWorkerWorld the worker itself reads (the load message carries them; the
+ * page's own `worker` option stays on the page).
+ */
+export const LOAD_OPTION_KEYS = /** @type {const} */ ([
+  'scene',
+  'params',
+  'settings',
+  'paused',
+  'shared',
+  'events',
+  'metrics',
+  'syncEvery',
+  'resources',
+])
+
 /** The fields of world.input a caller sends (src/world.js). */
 export const INPUT_KEYS = /** @type {const} */ ([
   'pointerX',
