@@ -12,10 +12,12 @@ import { rigidWorld } from './helpers/rigid.js'
 const drift = (world) => Number(pyramid.metrics?.(world).maxDrift)
 
 describe('big stacks settle and stop creeping', () => {
+  // Base 60 (1,830 boxes, 1,800 steps: a third of this file's time) is measured by the bench's
+  // stability part for every engine (bench/stability.js pyramidCreep, base 20, 40 and 60; the
+  // README's "pyramid creep 10 → 30 s" line: bitphys 16.4 → 16.4 cm), not in every CI run.
   it.each([
     [20, 0.03],
     [40, 0.123],
-    [60, 0.27],
   ])(
     'pyramid base %i, sleeping off: drift at 10 s ≤ %f m and grows < 1 cm from 10 s to 30 s',
     (base, rapier) => {
@@ -29,7 +31,7 @@ describe('big stacks settle and stop creeping', () => {
       expect(pyramid.metrics?.(world).fallen).toBe(0)
     },
     300_000,
-  ) // base 60 is 1830 boxes for 1800 steps: tens of seconds on a shared 2-core machine
+  ) // base 40 is 820 boxes for 1800 steps: seconds on a shared 2-core machine
 
   it.each([40, 60])(
     'pyramid base %i, sleeping on: all asleep within 15 s and never woken by itself (60 s)',
