@@ -3,6 +3,7 @@
  * a change to it is deliberate.
  */
 export { createPhysicsWorld, warnOnce } from './world.js'
+export { solverThreads } from './solver/parallel.js'
 export { DEFAULT_SETTINGS, resolveSettings } from './settings.js'
 export { Phase, Stage, defineSystem, buildPipeline, attachPipeline, renderFrame } from './pipeline.js'
 export { step, stepN, createLoop, checkFinite } from './loop.js'

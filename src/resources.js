@@ -35,6 +35,15 @@
  * @property {Float64Array} softIn
  * @property {Float64Array} rows
  * @property {Int32Array} ints
+ * @property {Uint32Array} colorMask
+ * @property {Int32Array} rowOf
+ * @property {Int32Array} manifoldOf
+ * @property {Int32Array} colorStart
+ * @property {Float64Array} tsp
+ * @property {{ f64: (n: number) => Float64Array, i32: (n: number) => Int32Array }} alloc
+ * @property {import('./solver/parallel.js').RowBuffers} B
+ * @property {boolean} coloured
+ * @property {import('./solver/parallel.js').RowTeam | null} team
  */
 
 /**

@@ -4,6 +4,7 @@
  * settings run the same numbers.
  */
 import { LINEAR_SLOP } from './math/tolerances.js'
+import { MAX_THREADS } from './solver/parallel.js'
 import { INTEGRATORS } from './integrators/index.js'
 import { bool, callerName, num as checkNum, positive as checkPositive } from './validate.js'
 
@@ -48,6 +49,12 @@ import { bool, callerName, num as checkNum, positive as checkPositive } from './
  *   slower than sleepLinearSpeed by its rotation (|ω| × bounding radius: a small rolling ball)
  * @property {boolean} enableContinuous    sweep fast bodies against static geometry (and bullets against dynamic)
  * @property {boolean} nanGuard            check the moving (awake and kinematic) bodies for NaN/Infinity after each step and throw with the culprit
+ * @property {number} workers             threads that share the contact solve, the stepping thread included
+ *   (default 1). Above 1, the world's velocities and solver rows live on SharedArrayBuffers and
+ *   workers − 1 helper threads take equal shares of each graph colour (src/solver/parallel.js);
+ *   the result is bit-identical for every count, so a replay or a lockstep peer may use another.
+ *   Needs SharedArrayBuffer (Node; a cross-origin isolated page); without it the step runs in one
+ *   thread, with the same result
  * @property {boolean} profile             time each system (world.profile) and each stage of the step (world.stepProfile: src/profile.js), off by default
  */
 
@@ -81,6 +88,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
   enableContinuous: true,
   nanGuard: true,
   profile: false,
+  workers: 1,
 })
 
 const MIX = ['sqrt', 'min', 'max', 'mean']
@@ -224,5 +232,8 @@ export function resolveSettings(overrides = {}, where = 'resolveSettings') {
   bool(where, 'enableContinuous', s.enableContinuous)
   bool(where, 'nanGuard', s.nanGuard)
   bool(where, 'profile', s.profile)
+  if (!Number.isInteger(s.workers) || s.workers < 1 || s.workers > MAX_THREADS) {
+    throw new Error(`${where}: workers must be an integer in 1..${MAX_THREADS}, got ${s.workers}`)
+  }
   return s
 }

@@ -19,6 +19,7 @@ import { createContactEdit } from './collision/contact-edit.js'
 import { createContactStore } from './collision/contact-store.js'
 import { createEvents } from './collision/events.js'
 import { createStepProfile } from './profile.js'
+import { canShareMemory, sharedFloat64 } from './solver/parallel.js'
 import { createStructureState } from './structure.js'
 import { resolveSettings } from './settings.js'
 import { WORLDS, checkWorld, show } from './validate.js'
@@ -62,6 +63,15 @@ export function createPhysicsWorld(options = {}) {
   const settings = resolveSettings(options, 'createPhysicsWorld')
   const n = settings.capacity
   const components = createComponents(n)
+  // settings.workers > 1: what the parallel contact solve's helper threads read and write lives on
+  // SharedArrayBuffers (src/solver/parallel.js); zero-filled like the arrays they replace
+  const shared = settings.workers > 1 && canShareMemory()
+  if (shared) {
+    components.Velocity.x = sharedFloat64(n)
+    components.Velocity.y = sharedFloat64(n)
+    components.AngularVelocity.value = sharedFloat64(n)
+  }
+  const f64 = shared ? sharedFloat64 : (/** @type {number} */ k) => new Float64Array(k)
   const world = createWorld({
     settings,
     /** alias of settings.gravity: systems read world.gravity.x/y */
@@ -84,10 +94,10 @@ export function createPhysicsWorld(options = {}) {
      * deltaRotation), which stays exact far from the origin.
      */
     solverBodies: {
-      dpx: new Float64Array(n),
-      dpy: new Float64Array(n),
-      dqc: new Float64Array(n).fill(1),
-      dqs: new Float64Array(n),
+      dpx: f64(n),
+      dpy: f64(n),
+      dqc: f64(n).fill(1),
+      dqs: f64(n),
     },
     /** set by applyForce; Force accumulators are zeroed after a step only when dirty */
     forcesDirty: false,

@@ -1,6 +1,17 @@
 import { emitContactEvents } from '../src/collision/events.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
+import {
+  canShareMemory,
+  createRowTeam,
+  JOB_RELAX,
+  JOB_SOLVE,
+  JOB_WARM_START,
+  runSweep,
+  sharedFloat64,
+  sharedInt32,
+  stopTeam,
+} from '../src/solver/parallel.js'
 import { computeSupport, createSupport, supportWeight } from '../src/solver/support.js'
 
 /**
@@ -35,19 +46,67 @@ export const solveContacts = defineSystem({
   requires: ['contacts'],
   setup(world) {
     warnLongSubstep(world)
-    world.resources.contactSolver = {
+    const c = world.components
+    const sb = world.solverBodies
+    // settings.workers > 1: the buffers the sweeps touch live on SharedArrayBuffers, which a
+    // team of helper threads shares (src/solver/parallel.js; the world allocated the velocities
+    // and solver bodies there)
+    const shared = world.settings.workers > 1 && canShareMemory()
+    const f64 = shared ? sharedFloat64 : (/** @type {number} */ n) => new Float64Array(n)
+    const i32 = shared ? sharedInt32 : (/** @type {number} */ n) => new Int32Array(n)
+    /** @type {import('../src/resources.js').ContactSolverState} */
+    const R = {
       support: createSupport(world.settings.capacity),
       deep: new Int32Array(world.settings.capacity),
       pushScale: new Float64Array(1024),
       /** this step's softness: [0, 3) between dynamic bodies, [3, 6) against infinite mass; [6] 1/h, [7] maxPushout */
-      soft: new Float64Array(8),
+      soft: f64(8),
       /** the inputs \`soft\` was computed for: contact hertz, damping ratio, substep, maxPushout (NaN: none yet) */
       softIn: new Float64Array(4).fill(Number.NaN),
       /** MROW doubles per awake manifold (ROW fields below), in solve order */
-      rows: new Float64Array(MROW * 64),
-      /** bodies a, b, point count and round flags per awake manifold */
-      ints: new Int32Array(4 * 64),
+      rows: f64(MROW * 64),
+      /** bodies a, b, point count and round flags per row */
+      ints: i32(4 * 64),
+      /** per row: its manifold's tangent speed (a conveyor; read for rows flagged TANGENT_SPEED) */
+      tsp: f64(64),
+      /** per body: the colours its rows took this step, one bit each (orderRows) */
+      colorMask: new Uint32Array(world.settings.capacity),
+      /** per manifold: its colour; then its row (orderRows) */
+      rowOf: new Int32Array(64),
+      /** per row: its manifold */
+      manifoldOf: new Int32Array(64),
+      /** per colour: its end row (orderRows; the last colour is the overflow) */
+      colorStart: i32(COLORS + 1),
+      alloc: { f64, i32 },
+      /** what the sweeps read and write, one object the helper threads are sent (src/solver/parallel.js) */
+      B: {
+        rows: new Float64Array(0),
+        ints: new Int32Array(0),
+        soft: new Float64Array(0),
+        tsp: new Float64Array(0),
+        colourEnd: new Int32Array(0),
+        vx: c.Velocity.x,
+        vy: c.Velocity.y,
+        w: c.AngularVelocity.value,
+        dpx: sb.dpx,
+        dpy: sb.dpy,
+        dqc: sb.dqc,
+        dqs: sb.dqs,
+      },
+      /** graph-colour row order (settings.workers > 1, whether or not helper threads run) */
+      coloured: world.settings.workers > 1,
+      team: shared ? createRowTeam(world.settings.workers) : null,
     }
+    R.B.rows = R.rows
+    R.B.ints = R.ints
+    R.B.soft = R.soft
+    R.B.tsp = R.tsp
+    R.B.colourEnd = R.colorStart
+    world.resources.contactSolver = R
+  },
+  teardown(world) {
+    const team = world.resources.contactSolver?.team
+    if (team) stopTeam(team, 'the scene was unloaded')
   },
   stages: {
     prepare: prepareContacts,
@@ -111,6 +170,8 @@ const MROW = P0 + 2 * PSTRIDE
 const SOFT_RIGID = 4
 // bit 3: a row whose friction drives a tangent speed (a conveyor; ContactStore.tangentSpeed ≠ 0)
 const TANGENT_SPEED = 8
+// row colours (orderRows): 32, one bit each in a body's mask, and an overflow colour after them
+const COLORS = 33
 
 /**
  * Stacks and heavy-on-light: mass scaling by supported mass (a bitphys decision, beyond
@@ -164,13 +225,20 @@ function prepareContacts(world, h) {
   if (R.ints.length < 4 * n) {
     let m = R.ints.length / 4
     while (m < n) m *= 2
-    R.rows = new Float64Array(MROW * m)
-    R.ints = new Int32Array(4 * m)
+    R.rows = R.B.rows = R.alloc.f64(MROW * m)
+    R.ints = R.B.ints = R.alloc.i32(4 * m)
+    R.tsp = R.B.tsp = R.alloc.f64(m)
+    R.rowOf = new Int32Array(m)
+    R.manifoldOf = new Int32Array(m)
   }
+  if (R.coloured) orderRows(C.bodyA, C.bodyB, invMass, R.colorMask, R.rowOf, R.manifoldOf, R.colorStart, n)
+  else sweepOrder(R.rowOf, R.manifoldOf, R.colorStart, n)
   writeRows(
     C,
+    R.rowOf,
     R.rows,
     R.ints,
+    R.tsp,
     R.pushScale,
     R.soft,
     R.softIn,
@@ -186,6 +254,63 @@ function prepareContacts(world, h) {
 }
 
 // prepareContacts's loops, each alone in its function (docs/architecture.md, "Hot loops")
+
+/**
+ * The rows' solve order: manifolds coloured so that no two rows of one colour share a dynamic
+ * body (Box2D v3's constraint graph colours, found greedily in manifold order: each takes the
+ * lowest colour neither of its dynamic bodies has yet), the colours one after the other, each in
+ * manifold order. Consecutive rows of a colour touch different bodies, so one row's velocity
+ * updates are not what the next row waits for: the processor overlaps their arithmetic (about 13
+ * dependent products a point otherwise run one row after the other). Static and kinematic bodies
+ * (inverse mass 0) take no colour: no row changes their velocity. A manifold whose bodies have
+ * all 32 colours goes to the overflow colour, solved last in manifold order. Deterministic: the
+ * order is a function of the store's order and the bodies' masses.
+ * @param {Int32Array} A @param {Int32Array} B the manifolds' bodies @param {Float64Array} invMass
+ * @param {Uint32Array} mask per body @param {Int32Array} rowOf per manifold: its row (out)
+ * @param {Int32Array} manifoldOf per row: its manifold (out) @param {Int32Array} start COLORS + 1
+ * @param {number} n
+ */
+function orderRows(A, B, invMass, mask, rowOf, manifoldOf, start, n) {
+  for (let i = 0; i < n; i++) {
+    mask[A[i]] = 0
+    mask[B[i]] = 0
+  }
+  start.fill(0)
+  for (let i = 0; i < n; i++) {
+    const a = A[i],
+      b = B[i]
+    const dynA = invMass[a] > 0,
+      dynB = invMass[b] > 0
+    const used = (dynA ? mask[a] : 0) | (dynB ? mask[b] : 0)
+    // the lowest clear bit of `used` (0 when all 32 are set)
+    const bit = ~used & (used + 1)
+    const color = bit === 0 ? COLORS - 1 : 31 - Math.clz32(bit)
+    if (dynA) mask[a] |= bit
+    if (dynB) mask[b] |= bit
+    rowOf[i] = color
+    start[color + 1]++
+  }
+  for (let c = 1; c <= COLORS; c++) start[c] += start[c - 1]
+  for (let i = 0; i < n; i++) {
+    const r = start[rowOf[i]]++
+    rowOf[i] = r
+    manifoldOf[r] = i
+  }
+}
+
+/**
+ * The one-thread row order (settings.workers 1): manifold order, all in colour 0, which keeps the
+ * sweep close to the broad phase's spatial order (graph-colour order measured 1.0–1.3× slower in
+ * one thread on pyramid 60, alternating processes; docs/architecture.md, "Parallel solve").
+ * @param {Int32Array} rowOf @param {Int32Array} manifoldOf @param {Int32Array} ends @param {number} n
+ */
+function sweepOrder(rowOf, manifoldOf, ends, n) {
+  if (ends[0] !== n) ends.fill(n)
+  for (let i = 0; i < n; i++) {
+    rowOf[i] = i
+    manifoldOf[i] = i
+  }
+}
 
 /** @param {Int32Array} A @param {Int32Array} B @param {Int32Array} deep @param {number} n */
 function clearDeep(A, B, deep, n) {
@@ -231,15 +356,34 @@ function shareDeep(A, B, deep, pushScale, invMass, n) {
 }
 
 /**
- * The solver rows of manifolds [0, n) (the ROW fields above), and this step's softness.
- * @param {import('../src/collision/contact-store.js').ContactStore} C @param {Float64Array} rows
- * @param {Int32Array} ints @param {Float64Array} pushScale @param {Float64Array} soft @param {Float64Array} softIn
+ * The solver rows of manifolds [0, n) (the ROW fields above), manifold i in row rowOf[i], and this
+ * step's softness.
+ * @param {import('../src/collision/contact-store.js').ContactStore} C @param {Int32Array} rowOf
+ * @param {Float64Array} rows
+ * @param {Int32Array} ints @param {Float64Array} tsp each row's tangent speed @param {Float64Array} pushScale @param {Float64Array} soft @param {Float64Array} softIn
  * @param {import('../src/settings.js').WorldSettings} S
  * @param {Float64Array} invMass @param {Float64Array} invInertia @param {Float64Array | null} sup
  * @param {{ x: number, y: number }} g @param {Float64Array} gDir g, |g| and its direction (SupportScratch.dir)
  * @param {number} h @param {number} n
  */
-function writeRows(C, rows, ints, pushScale, soft, softIn, S, invMass, invInertia, sup, g, gDir, h, n) {
+function writeRows(
+  C,
+  rowOf,
+  rows,
+  ints,
+  tsp,
+  pushScale,
+  soft,
+  softIn,
+  S,
+  invMass,
+  invInertia,
+  sup,
+  g,
+  gDir,
+  h,
+  n,
+) {
   for (let i = 0; i < n; i++) {
     // The softness triples (and 1/h), recomputed only when their inputs change (a settings
     // change). Tested at every manifold: a branch taken at the first one of every call would have
@@ -294,12 +438,15 @@ function writeRows(C, rows, ints, pushScale, soft, softIn, S, invMass, invInerti
     const rigid = mA === 0 || mB === 0
     const nx = C.normalX[i],
       ny = C.normalY[i]
-    const o = MROW * i
+    const r = rowOf[i]
+    const o = MROW * r
     const pc = C.pointCount[i]
-    ints[4 * i] = a
-    ints[4 * i + 1] = b
-    ints[4 * i + 2] = pc
-    ints[4 * i + 3] = C.round[i] | (rigid ? SOFT_RIGID : 0) | (C.tangentSpeed[i] !== 0 ? TANGENT_SPEED : 0)
+    ints[4 * r] = a
+    ints[4 * r + 1] = b
+    ints[4 * r + 2] = pc
+    const ts = C.tangentSpeed[i]
+    ints[4 * r + 3] = C.round[i] | (rigid ? SOFT_RIGID : 0) | (ts !== 0 ? TANGENT_SPEED : 0)
+    tsp[r] = ts
     rows[o + NX] = nx
     rows[o + NY] = ny
     rows[o + MA] = mA
@@ -377,6 +524,7 @@ function storeRows(world) {
   storeRowImpulses(
     R.rows,
     R.ints,
+    R.manifoldOf,
     C.normalImpulse,
     C.tangentImpulse,
     C.maxNormalImpulse,
@@ -387,14 +535,16 @@ function storeRows(world) {
 
 /**
  * storeRows's loop, alone in its function (docs/architecture.md, "Hot loops").
- * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} ni @param {Float64Array} ti
- * @param {Float64Array} mni @param {Float64Array} si @param {number} n
+ * @param {Float64Array} rows @param {Int32Array} ints @param {Int32Array} manifoldOf
+ * @param {Float64Array} ni @param {Float64Array} ti @param {Float64Array} mni @param {Float64Array} si
+ * @param {number} n
  */
-function storeRowImpulses(rows, ints, ni, ti, mni, si, n) {
+function storeRowImpulses(rows, ints, manifoldOf, ni, ti, mni, si, n) {
   for (let i = 0; i < n; i++) {
     const pc = ints[4 * i + 2]
+    const m = manifoldOf[i]
     for (let j = 0; j < pc; j++) {
-      const k = 2 * i + j,
+      const k = 2 * m + j,
         q = MROW * i + P0 + PSTRIDE * j
       ni[k] = rows[q + NI]
       ti[k] = rows[q + TI]
@@ -418,25 +568,33 @@ function holdsNoImpulse(rows, o, pc) {
 
 /** @param {import('../src/world.js').PhysicsWorld} world */
 function warmStartContacts(world) {
-  const c = world.components
   const R = world.resources.contactSolver
-  warmStartManifolds(
-    R.rows,
-    R.ints,
-    c.Velocity.x,
-    c.Velocity.y,
-    c.AngularVelocity.value,
-    world.contacts.awakeCount,
-  )
+  if (world.contacts.awakeCount > 0) runSweep(R.team, R.B, JOB_WARM_START, COLORS, runRows)
+}
+
+/**
+ * Rows [from, to) of one sweep (a job of src/solver/parallel.js): what the stepping thread runs,
+ * and what each helper thread runs over its share of a colour.
+ * @param {import('../src/solver/parallel.js').RowBuffers} B @param {number} job
+ * @param {number} from @param {number} to
+ */
+export function runRows(B, job, from, to) {
+  if (job === JOB_SOLVE) {
+    sweepSoft(B.rows, B.ints, B.soft, B.vx, B.vy, B.w, B.dpx, B.dpy, B.dqc, B.dqs, B.tsp, from, to)
+  } else if (job === JOB_RELAX) {
+    sweepRigid(B.rows, B.ints, B.soft, B.vx, B.vy, B.w, B.dpx, B.dpy, B.dqc, B.dqs, B.tsp, from, to)
+  } else if (job === JOB_WARM_START) {
+    warmStartManifolds(B.rows, B.ints, B.vx, B.vy, B.w, from, to)
+  }
 }
 
 /**
  * warmStartContacts's loop, alone in its function (docs/architecture.md, "Hot loops").
  * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} vx @param {Float64Array} vy
- * @param {Float64Array} w @param {number} n
+ * @param {Float64Array} w @param {number} from @param {number} to the rows, [from, to)
  */
-function warmStartManifolds(rows, ints, vx, vy, w, n) {
-  for (let i = 0; i < n; i++) {
+export function warmStartManifolds(rows, ints, vx, vy, w, from, to) {
+  for (let i = from; i < to; i++) {
     const o = MROW * i
     const a = ints[4 * i],
       b = ints[4 * i + 1],
@@ -497,23 +655,8 @@ function warmStartManifolds(rows, ints, vx, vy, w, n) {
  * @param {import('../src/world.js').PhysicsWorld} world
  */
 function solveSoft(world) {
-  const c = world.components
-  const sb = world.solverBodies
   const R = world.resources.contactSolver
-  sweepSoft(
-    R.rows,
-    R.ints,
-    R.soft,
-    c.Velocity.x,
-    c.Velocity.y,
-    c.AngularVelocity.value,
-    sb.dpx,
-    sb.dpy,
-    sb.dqc,
-    sb.dqs,
-    world.contacts.tangentSpeed,
-    world.contacts.awakeCount,
-  )
+  if (world.contacts.awakeCount > 0) runSweep(R.team, R.B, JOB_SOLVE, COLORS, runRows)
 }
 
 /**
@@ -522,23 +665,8 @@ function solveSoft(world) {
  * @param {import('../src/world.js').PhysicsWorld} world
  */
 function solveRigid(world) {
-  const c = world.components
-  const sb = world.solverBodies
   const R = world.resources.contactSolver
-  sweepRigid(
-    R.rows,
-    R.ints,
-    R.soft,
-    c.Velocity.x,
-    c.Velocity.y,
-    c.AngularVelocity.value,
-    sb.dpx,
-    sb.dpy,
-    sb.dqc,
-    sb.dqs,
-    world.contacts.tangentSpeed,
-    world.contacts.awakeCount,
-  )
+  if (world.contacts.awakeCount > 0) runSweep(R.team, R.B, JOB_RELAX, COLORS, runRows)
 }
 
 // The two passes are two loops, not one loop told which pass it is in: a flag tested in the loop
@@ -586,11 +714,11 @@ function restsApart(rows, o, pc, s0, s1, nx, ny, vAx, vAy, wA, vBx, vBy, wB, inv
  * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} soft
  * @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {Float64Array} dpx
  * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs
- * @param {Float64Array} tsp the store's tangentSpeed (read only for rows flagged TANGENT_SPEED)
- * @param {number} n
+ * @param {Float64Array} tsp each row's tangent speed (read only for rows flagged TANGENT_SPEED)
+ * @param {number} from @param {number} to the rows swept, [from, to)
  */
-function sweepSoft(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, tsp, n) {
-  for (let i = 0; i < n; i++) {
+export function sweepSoft(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, tsp, from, to) {
+  for (let i = from; i < to; i++) {
     // 1/h and maxPushout were copied with the softness (a setting read here, a double field, is
     // two dependent loads at every row)
     const invH = soft[6],
@@ -845,11 +973,11 @@ function sweepSoft(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, tsp, n) {
  * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} soft
  * @param {Float64Array} vx @param {Float64Array} vy @param {Float64Array} w @param {Float64Array} dpx
  * @param {Float64Array} dpy @param {Float64Array} dqc @param {Float64Array} dqs
- * @param {Float64Array} tsp the store's tangentSpeed (read only for rows flagged TANGENT_SPEED)
- * @param {number} n
+ * @param {Float64Array} tsp each row's tangent speed (read only for rows flagged TANGENT_SPEED)
+ * @param {number} from @param {number} to the rows swept, [from, to)
  */
-function sweepRigid(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, tsp, n) {
-  for (let i = 0; i < n; i++) {
+export function sweepRigid(rows, ints, soft, vx, vy, w, dpx, dpy, dqc, dqs, tsp, from, to) {
+  for (let i = from; i < to; i++) {
     const invH = soft[6]
     const o = MROW * i
     const a = ints[4 * i],
@@ -1049,6 +1177,7 @@ function applyRestitution(world) {
   bounceRows(
     R.rows,
     R.ints,
+    R.manifoldOf,
     C.restitution,
     C.restitutionThreshold,
     C.relativeVelocity,
@@ -1062,15 +1191,17 @@ function applyRestitution(world) {
 
 /**
  * applyRestitution's loop, alone in its function (docs/architecture.md, "Hot loops").
- * @param {Float64Array} rows @param {Int32Array} ints @param {Float64Array} restitution
+ * @param {Float64Array} rows @param {Int32Array} ints @param {Int32Array} manifoldOf each row's manifold
+ * @param {Float64Array} restitution
  * @param {Float64Array} threshold @param {Float64Array} rv @param {Float64Array} vx @param {Float64Array} vy
  * @param {Float64Array} w @param {number} n
  */
-function bounceRows(rows, ints, restitution, threshold, rv, vx, vy, w, n) {
+function bounceRows(rows, ints, manifoldOf, restitution, threshold, rv, vx, vy, w, n) {
   for (let i = 0; i < n; i++) {
-    const e = restitution[i]
+    const m = manifoldOf[i]
+    const e = restitution[m]
     if (e === 0) continue
-    const vmin = threshold[i]
+    const vmin = threshold[m]
     const o = MROW * i
     const a = ints[4 * i],
       b = ints[4 * i + 1],
@@ -1088,7 +1219,7 @@ function bounceRows(rows, ints, restitution, threshold, rv, vx, vy, w, n) {
       vBy = vy[b],
       wB = w[b]
     for (let j = 0; j < pc; j++) {
-      const k = 2 * i + j,
+      const k = 2 * m + j,
         q = o + P0 + PSTRIDE * j
       if (rv[k] > -vmin || rows[q + MNI] === 0) continue
       const rnA = rows[q + RNA],

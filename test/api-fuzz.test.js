@@ -143,6 +143,7 @@ const VALID = {
   createLoop: (f) => [f.world, { maxFrame: 0.25, maxStepsPerFrame: 4 }],
   checkFinite: (f) => [f.world],
   worldCounters: (f) => [f.world],
+  solverThreads: (f) => [f.world],
   defineScene: () => [{ id: 'x', title: 'x', systems: rigidBodySystems, setup() {} }],
   loadScene: () => [tinyScene, { settings: { capacity: 16 } }],
   unloadScene: (f) => [f.world],

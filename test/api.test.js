@@ -140,6 +140,7 @@ const EXPECTED = [
   'spawnSpring',
   'spawnWeldJoint',
   'removeJoint',
+  'solverThreads',
   'step',
   'stepEuler',
   'stepN',

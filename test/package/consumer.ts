@@ -27,6 +27,7 @@ import {
   jointTranslation,
   raycast,
   runScene,
+  solverThreads,
   spawnChain,
   spawnCircle,
   spawnCompound,
@@ -69,6 +70,9 @@ const world: PhysicsWorld = createPhysicsWorld({ dt: 1 / 120, substeps: 8, gravi
 const ball: number = spawnCircle(world, { x: 0, y: 0, radius: 0.25 })
 step(world)
 const x: number = world.components.Position.x[ball]
+// settings.workers: the threads the contact solve runs in, once its helpers have started
+const threaded: PhysicsWorld = createPhysicsWorld({ workers: 2 })
+const threads: Promise<number> = solverThreads(threaded)
 const ids: string[] = SCENES.map((s) => s.id)
 // the registry's gallery fields: every entry's category is one of CATEGORIES
 const entry: scenes.SceneEntry = SCENES[0]
