@@ -315,6 +315,7 @@ describe('inspector fields (src/app/editor/fields.js)', () => {
       substeps: ['8', 8],
       integrator: ['rk4', 'rk4'],
       capacity: ['20000', 20000],
+      workers: ['2', 2],
       lengthUnit: ['2', 2],
       broadphase: ['grid', 'grid'],
       frictionMixing: ['min', 'min'],

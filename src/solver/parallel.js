@@ -385,9 +385,10 @@ function barrier(ctl, T, stepping) {
  * helper's event loop on JOB_RELOAD (the new buffers are the next message) and JOB_QUIT.
  * @param {Int32Array} ctl @param {RowBuffers} B @param {number} index this helper (1..T−1)
  * @param {RowRunner} run @param {number} gen the generation read when the buffers were acked
+ * @param {number} version the buffers' version
  * @returns {'reload' | 'quit'}
  */
-export function helperLoop(ctl, B, index, run, gen) {
+export function helperLoop(ctl, B, index, run, gen, version) {
   for (;;) {
     let spins = 0
     const limit = Math.min(IDLE_SPINS, ctl[SPIN])
@@ -396,7 +397,12 @@ export function helperLoop(ctl, B, index, run, gen) {
     }
     gen = Atomics.load(ctl, GEN)
     const job = Atomics.load(ctl, JOB)
-    if (job === JOB_RELOAD) return 'reload'
+    // a reload of the version this helper already holds (its message arrived before the bump
+    // that announces it) is not waited for again: there is no message behind it
+    if (job === JOB_RELOAD) {
+      if (Atomics.load(ctl, VERSION) !== version) return 'reload'
+      continue
+    }
     if (job === JOB_QUIT) return 'quit'
     sweepShare(ctl, B, job, ctl[COLOURS], index, ctl[THREADS], run, false)
   }

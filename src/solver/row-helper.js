@@ -17,26 +17,27 @@ function onMessage(msg) {
     index = msg.index
     // loaded: the team counts its helpers in (src/solver/parallel.js startHelpers)
     if (port) port.postMessage('ready')
-    /** @type {any} */ else (globalThis).postMessage('ready')
+    /** @type {any} */ else globalThis.postMessage('ready')
     return
   }
   if (ctl === null || !msg.buffers) return
   const gen = ackBuffers(ctl, index, msg.version)
   // a newer set of buffers is the next message: take that one
   if (gen < 0) return
-  if (helperLoop(ctl, msg.buffers, index, runRows, gen) === 'quit') close()
+  if (helperLoop(ctl, msg.buffers, index, runRows, gen, msg.version) === 'quit') close()
 }
 
 /** close this thread (a Web Worker closes itself; a worker_threads Worker ends with its port) */
 function close() {
   if (port) port.close()
-  /** @type {any} */ else (globalThis).close?.()
+  /** @type {any} */ else globalThis.close?.()
 }
 
 /** @type {any} */
 let port = null
 if (typeof (/** @type {any} */ (globalThis).WorkerGlobalScope) !== 'undefined') {
-  /** @type {any} */ ;(globalThis).onmessage = (/** @type {MessageEvent} */ e) => onMessage(e.data)
+  /** @type {any} */
+  globalThis.onmessage = (/** @type {MessageEvent} */ e) => onMessage(e.data)
 } else {
   const wt = await import(/* @vite-ignore */ ['node', 'worker_threads'].join(':'))
   port = wt.parentPort

@@ -340,6 +340,7 @@ export const SETTING_DEFS = {
   },
   lengthUnit: { label: 'Length unit', unit: 'm', kind: 'number', group: 'Stepping' },
   capacity: { label: 'Capacity (entity ids)', kind: 'number', group: 'Stepping' },
+  workers: { label: 'Solver threads', kind: 'number', group: 'Stepping' },
   contactHertz: { label: 'Contact stiffness', unit: 'Hz', kind: 'number', group: 'Contacts' },
   contactDampingRatio: { label: 'Contact damping ratio ζ', kind: 'number', group: 'Contacts' },
   maxPushout: { label: 'Max push-out speed', unit: 'm/s', kind: 'number', group: 'Contacts' },
