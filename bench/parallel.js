@@ -27,7 +27,7 @@ const CASES = [
   ['disc pile 4000', 'discPile', 4000],
   ['joint grid 100×100', 'jointGrid', 100],
 ]
-/** the stages the team splits (src/profile.js PROFILE_STAGES names) */
+/** the contact solver's stages the team splits (world.profile's solveContacts.<stage> tasks) */
 const SPLIT = ['warmStart', 'solve', 'relax']
 
 /**
@@ -55,9 +55,10 @@ async function child(fn, arg, mode, steps) {
   for (let i = half; i < steps; i++) {
     b.step()
     if (mode === 'profile') {
-      const sp = /** @type {any} */ (w.stepProfile)
-      for (const [k, v] of Object.entries(sp.stages ?? sp))
-        if (typeof v === 'number') stages[k] = (stages[k] ?? 0) + v
+      // the whole step, and the contact solver's share of each split stage (the joints solve in
+      // the same stages, on the stepping thread)
+      stages.step = (stages.step ?? 0) + /** @type {any} */ (w.stepProfile).total
+      for (const k of SPLIT) stages[k] = (stages[k] ?? 0) + (w.profile[`solveContacts.${k}`] ?? 0)
     }
   }
   const ms = (performance.now() - t0) / (steps - half)
@@ -122,7 +123,7 @@ async function main() {
       process.stderr.write(`${label} round ${k + 1}: ${f(one.ms)} / ${f(alone.ms)} / ${f(two.ms)} ms\n`)
     }
     const prof = run(fn, arg, 'profile')
-    const total = Object.values(prof.stages).reduce((s, v) => s + /** @type {number} */ (v), 0)
+    const total = prof.stages.step
     const split = SPLIT.reduce((s, k) => s + (prof.stages[k] ?? 0), 0)
     const p = total > 0 ? split / total : 0
     const amdahl = (/** @type {number} */ n) => 1 / (1 - p + p / n)
