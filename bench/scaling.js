@@ -38,8 +38,28 @@ function lastResult(o) {
   if (!existsSync(path))
     throw new Error(`bench scaling: --sizes re-measures part of ${path}, which does not exist yet`)
   const last = JSON.parse(readFileSync(path, 'utf8'))
-  if (!last.series || !last.asleep) throw new Error(`bench scaling: ${path} is not a finished scaling run`)
+  // a run stopped after some sizes (partial) is continued: its sizes are kept, then the asleep part runs
+  if (!last.series) throw new Error(`bench scaling: ${path} holds no scaling series`)
   return last
+}
+
+/**
+ * The engines to time at n discs: those whose one round, predicted from the largest smaller size
+ * measured (ms/step × n / its n × steps: linear, which flatters the slow peers), fits in twice
+ * the budget. A single round cannot be cut short, and planck's at 16,000 discs would take most of
+ * an hour; an engine left out shows as '—' at that size (bench/report.js).
+ * @param {any[]} done the sizes measured so far @param {number} n @param {number} steps
+ * @param {number | undefined} budgetMs
+ * @returns {string[] | undefined} undefined: every engine
+ */
+function withinBudget(done, n, steps, budgetMs) {
+  const below = done.filter((s) => s.dynamicBodies < n).sort((a, b) => b.dynamicBodies - a.dynamicBodies)[0]
+  if (!below || budgetMs === undefined) return undefined
+  return ENGINES.map((e) => e.name).filter((name) => {
+    const r = below.results.find((/** @type {any} */ x) => x.engine === name)
+    if (!r) return false
+    return r.medianStep.median * (n / below.dynamicBodies) * steps <= 2 * budgetMs
+  })
 }
 
 /** The engines of tiny mode (the smoke test), one child process each per case. */
@@ -102,13 +122,20 @@ export async function run(o = {}) {
   for (const n of o.sizes ?? seriesSizes(o)) {
     const c = makeCase(`disc pile ${n}`, { fn: 'discPile', args: [n] }, discPile(n), steps)
     // (the smoke test's tiny mode: two engines, to keep it short)
-    const engines = o.tiny ? TINY_ENGINES : undefined
+    const engines = o.tiny
+      ? TINY_ENGINES
+      : withinBudget(last ? [...last.series, ...series] : series, n, steps, budgetMs)
     const rows = runRounds(c, awake, o, { engines, rounds, budgetMs })
     series.push({ ...sceneResult(c, rows, awake, rounds), measuredAt: new Date().toISOString() })
     if (o.write !== false && !o.tiny && !last)
       writeResult('scaling', { bench: 'scaling', partial: true, series }, o.outDir, machine)
   }
-  if (last) {
+  if (last?.partial) {
+    // a stopped run continued: its sizes, then these; the asleep part below completes it
+    const again = new Set(series.map((s) => s.dynamicBodies))
+    const kept = last.series.filter((/** @type {any} */ s) => !again.has(s.dynamicBodies))
+    series.splice(0, series.length, ...[...kept, ...series].sort((a, b) => a.dynamicBodies - b.dynamicBodies))
+  } else if (last) {
     const again = new Set(series.map((s) => s.dynamicBodies))
     const kept = last.series.filter((/** @type {any} */ s) => !again.has(s.dynamicBodies))
     const merged = [...kept, ...series].sort((a, b) => a.dynamicBodies - b.dynamicBodies)
