@@ -130,11 +130,14 @@ export async function run(o = {}) {
     if (o.write !== false && !o.tiny && !last)
       writeResult('scaling', { bench: 'scaling', partial: true, series }, o.outDir, machine)
   }
+  /** the sizes this run added to a stopped one, and where (the summary says so) */
+  let continued = null
   if (last?.partial) {
     // a stopped run continued: its sizes, then these; the asleep part below completes it
     const again = new Set(series.map((s) => s.dynamicBodies))
     const kept = last.series.filter((/** @type {any} */ s) => !again.has(s.dynamicBodies))
     series.splice(0, series.length, ...[...kept, ...series].sort((a, b) => a.dynamicBodies - b.dynamicBodies))
+    continued = { sizes: [...again], at: new Date().toISOString(), machine }
   } else if (last) {
     const again = new Set(series.map((s) => s.dynamicBodies))
     const kept = last.series.filter((/** @type {any} */ s) => !again.has(s.dynamicBodies))
@@ -175,7 +178,9 @@ export async function run(o = {}) {
     engines: ENGINES.map((e) => ({ name: e.name, version: e.version, settings: e.describe(awake) })),
     series,
     asleep,
+    ...(continued ? { remeasured: continued } : {}),
   }
-  if (o.write !== false) writeResult('scaling', result, o.outDir, machine)
+  // a continued run keeps the first part's machine line (its commit and date), and says what was added
+  if (o.write !== false) writeResult('scaling', result, o.outDir, continued ? last.machine : machine)
   return result
 }
