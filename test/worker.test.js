@@ -20,6 +20,7 @@ import {
 import { applyMinSubsteps } from '../src/scene.js'
 import { createMirror, createWorkerWorld } from '../src/worker/index.js'
 import { POSE_FIELDS } from '../src/worker/protocol.js'
+import { stopTeam } from '../src/solver/parallel.js'
 import rain from '../scenes/rain.js'
 import fixture from './fixtures/worker-scene.js'
 
@@ -284,4 +285,32 @@ describe('structural changes reach a mirror; failures are reported and undone', 
       await ww.terminate()
     }
   })
+})
+
+describe('a Worker-hosted world with a threaded solve (settings.workers 2: helpers inside the worker)', () => {
+  it('steps bit for bit what the in-thread world with the same settings steps, and differs from workers 1', async () => {
+    // 1000 discs: enough rows that the colours are shared by two threads once the pile forms
+    const params = { count: 1000 }
+    const settings = { workers: 2 }
+    const ww = await createWorkerWorld({ scene: RAIN, params, settings, paused: true })
+    try {
+      await ww.step(150)
+      const got = poseBits(ww.poses())
+      const w = loadScene(rain, { params, settings })
+      applyMinSubsteps(w)
+      stepN(w, 150)
+      expect(got).toEqual(worldBits(w))
+      // the one-thread order gives other bits: the worker did run the coloured solve
+      const one = loadScene(rain, { params })
+      applyMinSubsteps(one)
+      stepN(one, 150)
+      expect(got).not.toEqual(worldBits(one))
+      for (const x of [w, one]) {
+        const team = x.resources.contactSolver?.team
+        if (team) stopTeam(team, 'test done')
+      }
+    } finally {
+      await ww.terminate()
+    }
+  }, 60_000)
 })
