@@ -40,6 +40,8 @@
  * @property {Int32Array} manifoldOf
  * @property {Int32Array} colorStart
  * @property {Float64Array} tsp
+ * @property {Int32Array} idCount
+ * @property {Int32Array} byId
  * @property {{ f64: (n: number) => Float64Array, i32: (n: number) => Int32Array }} alloc
  * @property {import('./solver/parallel.js').RowBuffers} B
  * @property {boolean} coloured
