@@ -19,6 +19,7 @@ import { writeFileSync } from 'node:fs'
 import os from 'node:os'
 import { join } from 'node:path'
 import { fileURLToPath } from 'node:url'
+import { spread } from './lib/harness.js'
 
 const HERE = fileURLToPath(new URL('.', import.meta.url))
 /** @type {[string, string, number][]} label, scene function, its argument */
@@ -67,11 +68,7 @@ async function child(fn, arg, mode, steps) {
 }
 
 /** @param {number[]} a */
-const median = (a) => {
-  const s = [...a].sort((x, y) => x - y)
-  const m = s.length >> 1
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2
-}
+const median = (a) => spread(a).median
 
 /** @param {number} x @param {number} [d] */
 const f = (x, d = 3) => (Number.isFinite(x) ? x.toPrecision(d) : '—')

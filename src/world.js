@@ -19,7 +19,7 @@ import { createContactEdit } from './collision/contact-edit.js'
 import { createContactStore } from './collision/contact-store.js'
 import { createEvents } from './collision/events.js'
 import { createStepProfile } from './profile.js'
-import { canShareMemory, sharedFloat64 } from './solver/parallel.js'
+import { arrayMakers, sharesMemory } from './solver/parallel.js'
 import { createStructureState } from './structure.js'
 import { resolveSettings } from './settings.js'
 import { WORLDS, checkWorld, show } from './validate.js'
@@ -65,13 +65,13 @@ export function createPhysicsWorld(options = {}) {
   const components = createComponents(n)
   // settings.workers > 1: what the parallel contact solve's helper threads read and write lives on
   // SharedArrayBuffers (src/solver/parallel.js); zero-filled like the arrays they replace
-  const shared = settings.workers > 1 && canShareMemory()
+  const shared = sharesMemory(settings)
+  const { f64 } = arrayMakers(shared)
   if (shared) {
-    components.Velocity.x = sharedFloat64(n)
-    components.Velocity.y = sharedFloat64(n)
-    components.AngularVelocity.value = sharedFloat64(n)
+    components.Velocity.x = f64(n)
+    components.Velocity.y = f64(n)
+    components.AngularVelocity.value = f64(n)
   }
-  const f64 = shared ? sharedFloat64 : (/** @type {number} */ k) => new Float64Array(k)
   const world = createWorld({
     settings,
     /** alias of settings.gravity: systems read world.gravity.x/y */

@@ -2,14 +2,13 @@ import { emitContactEvents } from '../src/collision/events.js'
 import { defineSystem, Phase } from '../src/pipeline.js'
 import { warnLongSubstep, writeSoftness } from '../src/solver/softness.js'
 import {
-  canShareMemory,
+  arrayMakers,
   createRowTeam,
   JOB_RELAX,
   JOB_SOLVE,
   JOB_WARM_START,
   runSweep,
-  sharedFloat64,
-  sharedInt32,
+  sharesMemory,
   stopTeam,
 } from '../src/solver/parallel.js'
 import { computeSupport, createSupport, supportWeight } from '../src/solver/support.js'
@@ -51,9 +50,9 @@ export const solveContacts = defineSystem({
     // settings.workers > 1: the buffers the sweeps touch live on SharedArrayBuffers, which a
     // team of helper threads shares (src/solver/parallel.js; the world allocated the velocities
     // and solver bodies there)
-    const shared = world.settings.workers > 1 && canShareMemory()
-    const f64 = shared ? sharedFloat64 : (/** @type {number} */ n) => new Float64Array(n)
-    const i32 = shared ? sharedInt32 : (/** @type {number} */ n) => new Int32Array(n)
+    const shared = sharesMemory(world.settings)
+    const alloc = arrayMakers(shared)
+    const { f64, i32 } = alloc
     /** @type {import('../src/resources.js').ContactSolverState} */
     const R = {
       support: createSupport(world.settings.capacity),
@@ -80,7 +79,7 @@ export const solveContacts = defineSystem({
       byId: new Int32Array(64),
       /** per colour: its end row (orderRows; the last colour is the overflow) */
       colorStart: i32(COLORS + 1),
-      alloc: { f64, i32 },
+      alloc,
       /** what the sweeps read and write, one object the helper threads are sent (src/solver/parallel.js) */
       B: {
         rows: new Float64Array(0),
@@ -105,6 +104,7 @@ export const solveContacts = defineSystem({
     R.B.soft = R.soft
     R.B.tsp = R.tsp
     R.B.colourEnd = R.colorStart
+    if (!R.coloured) identityOrder(R.rowOf, R.manifoldOf)
     world.resources.contactSolver = R
   },
   teardown(world) {
@@ -233,6 +233,7 @@ function prepareContacts(world, h) {
     R.tsp = R.B.tsp = R.alloc.f64(m)
     R.rowOf = new Int32Array(m)
     R.manifoldOf = new Int32Array(m)
+    if (!R.coloured) identityOrder(R.rowOf, R.manifoldOf)
     R.byId = new Int32Array(m)
   }
   if (R.coloured) {
@@ -248,7 +249,7 @@ function prepareContacts(world, h) {
       R.byId,
       n,
     )
-  } else sweepOrder(R.rowOf, R.manifoldOf, R.colorStart, n)
+  } else if (R.colorStart[0] !== n) R.colorStart.fill(n) // the one-thread order: one colour, all rows
   writeRows(
     C,
     R.rowOf,
@@ -333,11 +334,11 @@ function orderRows(A, B, invMass, mask, rowOf, manifoldOf, start, idCount, byId,
  * The one-thread row order (settings.workers 1): manifold order, all in colour 0, which keeps the
  * sweep close to the broad phase's spatial order (graph-colour order measured 1.0–1.3× slower in
  * one thread on pyramid 60, alternating processes; docs/architecture.md, "Parallel solve").
- * @param {Int32Array} rowOf @param {Int32Array} manifoldOf @param {Int32Array} ends @param {number} n
+ * Written once per allocation: nothing else writes these arrays when the rows are not coloured.
+ * @param {Int32Array} rowOf @param {Int32Array} manifoldOf
  */
-function sweepOrder(rowOf, manifoldOf, ends, n) {
-  if (ends[0] !== n) ends.fill(n)
-  for (let i = 0; i < n; i++) {
+function identityOrder(rowOf, manifoldOf) {
+  for (let i = 0; i < rowOf.length; i++) {
     rowOf[i] = i
     manifoldOf[i] = i
   }

@@ -81,7 +81,6 @@ const CAN_BLOCK = typeof (/** @type {any} */ (globalThis).document) === 'undefin
  * @property {any[]} helpers       the helper threads (Worker or worker_threads Worker)
  * @property {boolean} ready       every helper runs and holds the current buffers
  * @property {boolean} booted      every helper has run once (so a new version is taken at once)
- * @property {boolean} stale       the buffers changed since they were last sent
  * @property {RowBuffers | null} sent  the buffers last sent
  * @property {number} version      their version
  * @property {number} jobs         sweeps the team has run together (a count for tests and the bench)
@@ -92,6 +91,27 @@ const CAN_BLOCK = typeof (/** @type {any} */ (globalThis).document) === 'undefin
 /** Whether this runtime can share memory between threads (SharedArrayBuffer and Atomics). */
 export function canShareMemory() {
   return typeof SharedArrayBuffer === 'function' && typeof Atomics === 'object'
+}
+
+/**
+ * Whether a world with these settings keeps what the solve's threads share on SharedArrayBuffers
+ * (settings.workers > 1 where the runtime has them): decided once, read by the world and the
+ * contact solver alike.
+ * @param {{ workers: number }} settings
+ */
+export function sharesMemory(settings) {
+  return settings.workers > 1 && canShareMemory()
+}
+
+/**
+ * The array makers of a world: shared (sharesMemory) or plain.
+ * @param {boolean} shared
+ * @returns {{ f64: (n: number) => Float64Array, i32: (n: number) => Int32Array }}
+ */
+export function arrayMakers(shared) {
+  return shared
+    ? { f64: sharedFloat64, i32: sharedInt32 }
+    : { f64: (n) => new Float64Array(n), i32: (n) => new Int32Array(n) }
 }
 
 /** @param {number} n @returns {Float64Array} */
@@ -118,7 +138,6 @@ export function createRowTeam(threads) {
     ready: false,
     booted: false,
     jobs: 0,
-    stale: true,
     sent: null,
     version: 0,
     error: '',
@@ -255,7 +274,6 @@ export function runSweep(team, B, job, colours, run) {
 function syncBuffers(team, B) {
   const sent = team.sent
   if (
-    team.stale ||
     sent === null ||
     sent.rows !== B.rows ||
     sent.ints !== B.ints ||
@@ -272,7 +290,6 @@ function syncBuffers(team, B) {
     Atomics.add(ctl, GEN, 1)
     Atomics.notify(ctl, GEN)
     team.sent = msg.buffers
-    team.stale = false
     team.ready = false
     // running helpers take it within microseconds to milliseconds; a team still starting takes
     // it when it has started, and this thread sweeps alone until then (the same result)
